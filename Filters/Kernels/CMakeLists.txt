@@ -1,0 +1,18 @@
+# SparseVR's numerical kernels: plain C++17 on raw arrays and extents, no VTK. The VTK module in
+# Filters/ is a thin adapter over them; Testing/Cxx unit-tests and Testing/Benchmarks times them.
+# Each family adds its sources from its own folder.
+add_library(SparseVRKernels STATIC)
+add_library(SparseVR::Kernels ALIAS SparseVRKernels)
+target_include_directories(SparseVRKernels PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(SparseVRKernels PUBLIC cxx_std_17)
+target_link_libraries(SparseVRKernels PUBLIC OpenMP::OpenMP_CXX PkgConfig::FFTW3F)
+set_target_properties(SparseVRKernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# -O3 with vectorised loops matters for the per-frequency solves and the forest traversal.
+target_compile_options(SparseVRKernels PRIVATE $<$<CONFIG:Release>:-O3>)
+
+target_sources(SparseVRKernels PRIVATE
+  common/Memory.cxx)
+
+add_subdirectory(scenes)
+add_subdirectory(seeds)
+add_subdirectory(accuracy)

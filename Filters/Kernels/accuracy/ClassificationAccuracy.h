@@ -1,0 +1,52 @@
+#pragma once
+// Agreement between a predicted label volume and a ground truth: confusion matrix, and per class
+// Dice = 2TP / (2TP + FP + FN), precision = TP / (TP + FP), recall = TP / (TP + FN).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sparsevr
+{
+namespace accuracy
+{
+
+struct ConfusionMatrix
+{
+  int numberOfClasses = 0;            // L; classes are 1..L
+  std::vector<std::uint64_t> counts;  // counts[(truth-1) * L + (predicted-1)]
+  std::uint64_t ignored = 0;          // voxels whose truth is <= 0 (not labeled)
+  std::uint64_t unclassified = 0;     // labeled voxels whose prediction is outside 1..L
+  std::vector<std::uint64_t> unclassifiedByTruth; // the same, entry c-1 for truth class c
+
+  std::uint64_t at(int truth, int predicted) const
+  {
+    return counts[static_cast<std::size_t>(truth - 1) * static_cast<std::size_t>(numberOfClasses) +
+      static_cast<std::size_t>(predicted - 1)];
+  }
+};
+
+struct ClassScore
+{
+  std::uint64_t truePositives = 0;
+  std::uint64_t predictedVoxels = 0; // TP + FP
+  std::uint64_t trueVoxels = 0;      // TP + FN
+  // NaN where undefined (the class is absent from both volumes, or from the one a ratio divides by)
+  double dice = 0.0;
+  double precision = 0.0;
+  double recall = 0.0;
+};
+
+// numberOfClasses <= 0 means "the largest label found in either array". Voxels with truth <= 0
+// are ignored; a predicted label outside 1..L counts against recall as "unclassified".
+ConfusionMatrix confusionMatrix(
+  const int* truth, const int* predicted, std::size_t n, int numberOfClasses = 0);
+
+std::vector<ClassScore> classScores(const ConfusionMatrix& m);
+
+// Mean Dice over classes 2..L that occur in the truth or the prediction (class 1 is background);
+// over all classes when L == 1. NaN when no class qualifies.
+double meanForegroundDice(const std::vector<ClassScore>& scores);
+
+} // namespace accuracy
+} // namespace sparsevr

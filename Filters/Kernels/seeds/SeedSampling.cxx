@@ -1,0 +1,289 @@
+#include "seeds/SeedSampling.h"
+
+#include "common/Errors.h"
+#include "common/Random.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace sparsevr
+{
+namespace seeds
+{
+namespace
+{
+
+// Largest r <= rmax such that the cube of radius r around (i,j,k), clipped to the extent, holds
+// only label `c`. Grows shell by shell, so it costs O(r^3) only where the voxel is deep inside.
+int interiorDepth(const int* labels, const Extent& ext, int i, int j, int k, int c, int rmax)
+{
+  for (int r = 1; r <= rmax; ++r)
+  {
+    const int x0 = std::max(ext.lo(0), i - r), x1 = std::min(ext.hi(0), i + r);
+    const int y0 = std::max(ext.lo(1), j - r), y1 = std::min(ext.hi(1), j + r);
+    const int z0 = std::max(ext.lo(2), k - r), z1 = std::min(ext.hi(2), k + r);
+    for (int z = z0; z <= z1; ++z)
+    {
+      for (int y = y0; y <= y1; ++y)
+      {
+        const bool innerRow = std::abs(z - k) < r && std::abs(y - j) < r;
+        for (int x = x0; x <= x1; ++x)
+        {
+          // only the shell at Chebyshev distance r is new at this radius
+          if (innerRow && std::abs(x - i) < r)
+          {
+            x = std::min(x1, i + r - 1);
+            continue;
+          }
+          if (labels[ext.index(x, y, z)] != c)
+          {
+            return r - 1;
+          }
+        }
+      }
+    }
+  }
+  return rmax;
+}
+
+} // namespace
+
+SeedSamplingResult seedsFromLabels(
+  const int* labels, const Extent& extent, const SeedSamplingParameters& p, int* seeds)
+{
+  if (!labels || !seeds || extent.empty())
+  {
+    throw InputError("Seeds From Labels needs a non-empty label volume.");
+  }
+  if (p.axis < 0 || p.axis > 2)
+  {
+    throw InputError("The slice axis must be 0 (x), 1 (y) or 2 (z).");
+  }
+  if (p.numberOfSlices < 1)
+  {
+    throw InputError("At least one slice is needed to place seeds.");
+  }
+  if (p.erosionRadius < 0)
+  {
+    throw InputError("The erosion radius cannot be negative.");
+  }
+  if (!(p.fraction > 0.0 && p.fraction <= 1.0))
+  {
+    throw InputError("The fraction of interior voxels to keep must lie in (0, 1].");
+  }
+  if (p.maxPerClassAndSlice < 0)
+  {
+    throw InputError("The maximum number of seeds per class and slice cannot be negative (0 = no limit).");
+  }
+
+  const std::size_t n = extent.count();
+  std::fill(seeds, seeds + n, 0);
+  int L = 0;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    L = std::max(L, labels[v]);
+  }
+  if (L < 1)
+  {
+    throw InputError("The label array holds no class (all labels are <= 0).");
+  }
+
+  // Which classes appear on each slice.
+  const int axis = p.axis;
+  const int numSlices = extent.dim(axis);
+  std::vector<std::vector<char>> present(static_cast<std::size_t>(numSlices), std::vector<char>(L + 1, 0));
+  std::vector<char> inVolume(L + 1, 0);
+  for (int k = extent.lo(2); k <= extent.hi(2); ++k)
+    for (int j = extent.lo(1); j <= extent.hi(1); ++j)
+      for (int i = extent.lo(0); i <= extent.hi(0); ++i)
+      {
+        const int c = labels[extent.index(i, j, k)];
+        if (c > 0)
+        {
+          const int s = (axis == 0 ? i : axis == 1 ? j : k) - extent.lo(axis);
+          present[static_cast<std::size_t>(s)][static_cast<std::size_t>(c)] = 1;
+          inVolume[static_cast<std::size_t>(c)] = 1;
+        }
+      }
+
+  // Candidate slices hold every class; if none does, those holding the most classes.
+  std::vector<int> candidates;
+  int bestCount = 0;
+  for (int s = 0; s < numSlices; ++s)
+  {
+    int count = 0;
+    for (int c = 1; c <= L; ++c)
+    {
+      count += present[static_cast<std::size_t>(s)][static_cast<std::size_t>(c)];
+    }
+    if (count > bestCount)
+    {
+      bestCount = count;
+      candidates.clear();
+    }
+    if (count == bestCount && count > 0)
+    {
+      candidates.push_back(s);
+    }
+  }
+  // Evenly spread over the candidates, so strokes sample the structures' whole extent.
+  SeedSamplingResult result;
+  result.numberOfClasses = L;
+  result.seedsPerClass.assign(static_cast<std::size_t>(L), 0);
+  const int C = static_cast<int>(candidates.size());
+  const int N = std::min(p.numberOfSlices, C);
+  for (int s = 0; s < N; ++s)
+  {
+    const int pick = static_cast<int>(std::floor((s + 0.5) * C / N));
+    result.slices.push_back(extent.lo(axis) + candidates[static_cast<std::size_t>(std::min(pick, C - 1))]);
+  }
+
+  const int u = axis == 0 ? 1 : 0;
+  const int w = axis == 2 ? 1 : 2;
+  std::vector<std::vector<std::size_t>> interior(static_cast<std::size_t>(L + 1));
+  std::vector<std::vector<int>> depthOf(static_cast<std::size_t>(L + 1));
+  for (std::size_t si = 0; si < result.slices.size(); ++si)
+  {
+    const int slice = result.slices[si];
+    for (auto& list : interior)
+    {
+      list.clear();
+    }
+    for (auto& list : depthOf)
+    {
+      list.clear();
+    }
+    int ijk[3];
+    ijk[axis] = slice;
+    for (int b = extent.lo(w); b <= extent.hi(w); ++b)
+    {
+      ijk[w] = b;
+      for (int a = extent.lo(u); a <= extent.hi(u); ++a)
+      {
+        ijk[u] = a;
+        const std::size_t o = extent.index(ijk[0], ijk[1], ijk[2]);
+        const int c = labels[o];
+        if (c <= 0)
+        {
+          continue;
+        }
+        interior[static_cast<std::size_t>(c)].push_back(o);
+        depthOf[static_cast<std::size_t>(c)].push_back(
+          interiorDepth(labels, extent, ijk[0], ijk[1], ijk[2], c, p.erosionRadius));
+      }
+    }
+    for (int c = 1; c <= L; ++c)
+    {
+      const auto& cand = interior[static_cast<std::size_t>(c)];
+      const auto& depth = depthOf[static_cast<std::size_t>(c)];
+      if (cand.empty())
+      {
+        continue;
+      }
+      // Erode as far as asked; a class too thin for that keeps its deepest voxels instead.
+      const int deepest = *std::max_element(depth.begin(), depth.end());
+      const int r = std::min(p.erosionRadius, deepest);
+      std::vector<std::size_t> pool;
+      for (std::size_t q = 0; q < cand.size(); ++q)
+      {
+        if (depth[q] >= r)
+        {
+          pool.push_back(cand[q]);
+        }
+      }
+      std::size_t keep = static_cast<std::size_t>(std::ceil(p.fraction * static_cast<double>(pool.size())));
+      if (p.maxPerClassAndSlice > 0)
+      {
+        keep = std::min(keep, static_cast<std::size_t>(p.maxPerClassAndSlice));
+      }
+      Rng rng(p.seed, static_cast<std::uint64_t>(slice) * 4096u + static_cast<std::uint64_t>(c));
+      for (std::size_t q = 0; q < keep; ++q)
+      {
+        const std::size_t pickIndex = q + static_cast<std::size_t>(rng.below(pool.size() - q));
+        std::swap(pool[q], pool[pickIndex]);
+        seeds[pool[q]] = c;
+      }
+      result.seedsPerClass[static_cast<std::size_t>(c - 1)] += keep;
+    }
+  }
+  for (int c = 1; c <= L; ++c)
+  {
+    if (inVolume[static_cast<std::size_t>(c)] && result.seedsPerClass[static_cast<std::size_t>(c - 1)] == 0)
+    {
+      result.classesWithoutSeeds.push_back(c);
+    }
+  }
+  return result;
+}
+
+std::vector<std::size_t> rasterizeStrokes(const std::vector<Stroke>& strokes, double brushRadius,
+  const GridGeometry& grid, const Extent& piece, int* seeds)
+{
+  if (!seeds || piece.empty())
+  {
+    throw InputError("Scribble needs a non-empty reference grid.");
+  }
+  if (!(brushRadius >= 0.0) || !std::isfinite(brushRadius))
+  {
+    throw InputError("The brush radius must be a finite number >= 0.");
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(grid.spacing[a] > 0.0))
+    {
+      throw InputError("The reference grid must have positive spacing on every axis.");
+    }
+  }
+  const double hmin = std::min(grid.spacing[0], std::min(grid.spacing[1], grid.spacing[2]));
+  const double radius = std::max(brushRadius, 0.5 * hmin);
+  const double r2 = radius * radius;
+  std::vector<std::size_t> written(strokes.size(), 0);
+
+  for (std::size_t s = 0; s < strokes.size(); ++s)
+  {
+    const Stroke& stroke = strokes[s];
+    if (stroke.label < 0)
+    {
+      throw InputError("Stroke labels must be >= 0 (0 erases seeds).");
+    }
+    const std::size_t np = stroke.points.size();
+    std::vector<std::size_t> covered;
+    for (std::size_t q = 0; q < (np > 1 ? np - 1 : np); ++q)
+    {
+      const auto& a = stroke.points[q];
+      const auto& b = np > 1 ? stroke.points[q + 1] : stroke.points[q];
+      int lo[3], hi[3];
+      for (int ax = 0; ax < 3; ++ax)
+      {
+        const double mn = std::min(a[ax], b[ax]) - radius, mx = std::max(a[ax], b[ax]) + radius;
+        lo[ax] = std::max(piece.lo(ax), static_cast<int>(std::ceil((mn - grid.origin[ax]) / grid.spacing[ax] - 1e-9)));
+        hi[ax] = std::min(piece.hi(ax), static_cast<int>(std::floor((mx - grid.origin[ax]) / grid.spacing[ax] + 1e-9)));
+      }
+      const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          for (int i = lo[0]; i <= hi[0]; ++i)
+          {
+            const auto x = grid.point(i, j, k);
+            const double ap[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+            double t = len2 > 0 ? (ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / len2 : 0.0;
+            t = std::min(1.0, std::max(0.0, t));
+            const double d[3] = { ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2] };
+            if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2 * (1 + 1e-12))
+            {
+              const std::size_t o = piece.index(i, j, k);
+              seeds[o] = stroke.label;
+              covered.push_back(o);
+            }
+          }
+    }
+    std::sort(covered.begin(), covered.end());
+    written[s] = static_cast<std::size_t>(std::unique(covered.begin(), covered.end()) - covered.begin());
+  }
+  return written;
+}
+
+} // namespace seeds
+} // namespace sparsevr

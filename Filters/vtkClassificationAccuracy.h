@@ -1,0 +1,40 @@
+/**
+ * @class   vtkClassificationAccuracy
+ * @brief   Dice, precision, recall and confusion matrix of a predicted label array.
+ *
+ * Compares two integer point arrays of the input: the prediction (input array 0, default
+ * "Label", as the Forest Classifier writes it) and the ground truth (input array 1, default
+ * "TrueLabel"). Voxels whose truth is 0 or less are not counted. Output: a vtkTable with one row
+ * per class 1..L: Class, Name (from the input's "LabelNames"), Dice, Precision, Recall,
+ * TruePositives, PredictedVoxels, TrueVoxels, then one column "Predicted <name>" per class
+ * holding the confusion matrix (row = true class, column = predicted class). Field data:
+ * "MeanDice" (mean Dice over classes 2..L, class 1 being background), "EvaluatedVoxels",
+ * "IgnoredVoxels" and "UnclassifiedVoxels" (prediction outside 1..L). Undefined ratios are NaN.
+ */
+
+#ifndef vtkClassificationAccuracy_h
+#define vtkClassificationAccuracy_h
+
+#include "SparseVRFiltersModule.h"
+#include "vtkTableAlgorithm.h"
+
+class SPARSEVRFILTERS_EXPORT vtkClassificationAccuracy : public vtkTableAlgorithm
+{
+public:
+  static vtkClassificationAccuracy* New();
+  vtkTypeMacro(vtkClassificationAccuracy, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+protected:
+  vtkClassificationAccuracy();
+  ~vtkClassificationAccuracy() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkClassificationAccuracy(const vtkClassificationAccuracy&) = delete;
+  void operator=(const vtkClassificationAccuracy&) = delete;
+};
+
+#endif

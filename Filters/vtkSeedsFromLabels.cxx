@@ -1,0 +1,129 @@
+#include "vtkSeedsFromLabels.h"
+
+#include "vtkSparseVRDataUtilities.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include "common/Errors.h"
+#include "seeds/SeedSampling.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkSeedsFromLabels);
+
+vtkSeedsFromLabels::vtkSeedsFromLabels()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    vtkSparseVRDataUtilities::TrueLabelArrayName());
+}
+
+void vtkSeedsFromLabels::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SliceAxis: " << this->SliceAxis << "\n";
+  os << indent << "NumberOfSlices: " << this->NumberOfSlices << "\n";
+  os << indent << "ErosionRadius: " << this->ErosionRadius << "\n";
+  os << indent << "Fraction: " << this->Fraction << "\n";
+  os << indent << "MaxSeedsPerClassAndSlice: " << this->MaxSeedsPerClassAndSlice << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "SeedArrayName: " << this->SeedArrayName << "\n";
+}
+
+int vtkSeedsFromLabels::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!input)
+  {
+    vtkErrorMacro("Seeds From Labels needs image data (vtkImageData) as input.");
+    return 0;
+  }
+  if (this->SeedArrayName.empty())
+  {
+    vtkErrorMacro("The seed array needs a name.");
+    return 0;
+  }
+  vtkDataArray* labelArray = this->GetInputArrayToProcess(0, inputVector);
+  if (!labelArray)
+  {
+    vtkErrorMacro("No label array to draw seeds from. Choose a point array with the classes (e.g. "
+      "TrueLabel); the input has: " << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
+    return 0;
+  }
+  if (labelArray->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The label array must be a point array (one label per voxel).");
+    return 0;
+  }
+  std::vector<int> labels;
+  std::string error;
+  if (!vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  sparsevr::seeds::SeedSamplingParameters params;
+  params.axis = this->SliceAxis;
+  params.numberOfSlices = this->NumberOfSlices;
+  params.erosionRadius = this->ErosionRadius;
+  params.fraction = this->Fraction;
+  params.maxPerClassAndSlice = this->MaxSeedsPerClassAndSlice;
+  params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
+
+  vtkNew<vtkIntArray> seeds;
+  seeds->SetName(this->SeedArrayName.c_str());
+  seeds->SetNumberOfTuples(input->GetNumberOfPoints());
+  sparsevr::seeds::SeedSamplingResult result;
+  try
+  {
+    result = sparsevr::seeds::seedsFromLabels(
+      labels.data(), sparsevr::Extent::fromArray(input->GetExtent()), params, seeds->GetPointer(0));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  if (!result.classesWithoutSeeds.empty())
+  {
+    const auto names = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
+    std::ostringstream msg;
+    msg << "No slice normal to axis " << this->SliceAxis << " holds every class; no seeds for:";
+    for (int c : result.classesWithoutSeeds)
+    {
+      msg << " " << vtkSparseVRDataUtilities::ClassName(names, c);
+    }
+    msg << ". Try another slice axis.";
+    vtkWarningMacro(<< msg.str());
+  }
+
+  output->ShallowCopy(input);
+  output->GetPointData()->RemoveArray(this->SeedArrayName.c_str());
+  output->GetPointData()->AddArray(seeds);
+
+  vtkNew<vtkIntArray> slices;
+  slices->SetName("SeedSlices");
+  for (int s : result.slices)
+  {
+    slices->InsertNextValue(s);
+  }
+  vtkNew<vtkIdTypeArray> perClass;
+  perClass->SetName("SeedsPerClass");
+  for (std::size_t c : result.seedsPerClass)
+  {
+    perClass->InsertNextValue(static_cast<vtkIdType>(c));
+  }
+  output->GetFieldData()->AddArray(slices);
+  output->GetFieldData()->AddArray(perClass);
+  return 1;
+}

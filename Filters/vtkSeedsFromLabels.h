@@ -1,0 +1,91 @@
+/**
+ * @class   vtkSeedsFromLabels
+ * @brief   Simulates a user's scribbles from a label volume ("Seeds From Labels").
+ *
+ * Picks NumberOfSlices slices normal to SliceAxis on which every class appears (spread evenly
+ * over them), takes each class's interior on those slices eroded by ErosionRadius voxels, and
+ * keeps a random Fraction of it, at most MaxSeedsPerClassAndSlice voxels per class and slice.
+ * This is the paper's "voxel selection (N slices)". Output: the input with an added integer
+ * point array (SeedArrayName, default "Seeds"; 0 = not labeled, 1..L = classes) and field data
+ * "SeedSlices" (the chosen slice indices) and "SeedsPerClass". The label array is the first
+ * input array to process (default "TrueLabel"); labels <= 0 are never seeded.
+ */
+
+#ifndef vtkSeedsFromLabels_h
+#define vtkSeedsFromLabels_h
+
+#include "SparseVRFiltersModule.h"
+#include "vtkImageAlgorithm.h"
+
+#include <string>
+
+class SPARSEVRFILTERS_EXPORT vtkSeedsFromLabels : public vtkImageAlgorithm
+{
+public:
+  static vtkSeedsFromLabels* New();
+  vtkTypeMacro(vtkSeedsFromLabels, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Axis the slices are normal to: 0 = x, 1 = y, 2 = z (default).
+  vtkSetClampMacro(SliceAxis, int, 0, 2);
+  vtkGetMacro(SliceAxis, int);
+  ///@}
+
+  ///@{
+  /// Number of slices that receive seeds. Default 3.
+  vtkSetClampMacro(NumberOfSlices, int, 1, 100000);
+  vtkGetMacro(NumberOfSlices, int);
+  ///@}
+
+  ///@{
+  /// Seeds lie at least this many voxels inside their class (a class too thin for it keeps its
+  /// deepest voxels). Default 2.
+  vtkSetClampMacro(ErosionRadius, int, 0, 64);
+  vtkGetMacro(ErosionRadius, int);
+  ///@}
+
+  ///@{
+  /// Fraction of each class's eroded interior on a slice that is kept, in (0, 1]. Default 1.
+  vtkSetClampMacro(Fraction, double, 1e-9, 1.0);
+  vtkGetMacro(Fraction, double);
+  ///@}
+
+  ///@{
+  /// Upper bound on seeds per class and slice; 0 = no bound. Default 300.
+  vtkSetClampMacro(MaxSeedsPerClassAndSlice, int, 0, 1 << 30);
+  vtkGetMacro(MaxSeedsPerClassAndSlice, int);
+  ///@}
+
+  ///@{
+  /// Seed of the random thinning. Default 0.
+  vtkSetMacro(RandomSeed, int);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// Name of the output seed array. Default "Seeds".
+  vtkSetStdStringFromCharMacro(SeedArrayName);
+  vtkGetCharFromStdStringMacro(SeedArrayName);
+  ///@}
+
+protected:
+  vtkSeedsFromLabels();
+  ~vtkSeedsFromLabels() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SliceAxis = 2;
+  int NumberOfSlices = 3;
+  int ErosionRadius = 2;
+  double Fraction = 1.0;
+  int MaxSeedsPerClassAndSlice = 300;
+  int RandomSeed = 0;
+  std::string SeedArrayName = "Seeds";
+
+private:
+  vtkSeedsFromLabels(const vtkSeedsFromLabels&) = delete;
+  void operator=(const vtkSeedsFromLabels&) = delete;
+};
+
+#endif

@@ -1,0 +1,43 @@
+/**
+ * @class   vtkSparseVRKeys
+ * @brief   Information keys SparseVR puts on the arrays it produces.
+ *
+ * FEATURE_ARRAY marks a point array as a per-voxel feature (CSC response maps, intensity
+ * features, positions). The Forest Classifier's array selection lists only arrays with this key,
+ * and uses all of them when no selection is given, so ground-truth or seed arrays that travel
+ * with the volume are never fed to the forest by accident.
+ */
+
+#ifndef vtkSparseVRKeys_h
+#define vtkSparseVRKeys_h
+
+#include "SparseVRFiltersModule.h"
+#include "vtkObject.h"
+
+class vtkAbstractArray;
+class vtkInformationIntegerKey;
+
+class SPARSEVRFILTERS_EXPORT vtkSparseVRKeys : public vtkObject
+{
+public:
+  static vtkSparseVRKeys* New();
+  vtkTypeMacro(vtkSparseVRKeys, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  static vtkInformationIntegerKey* FEATURE_ARRAY();
+
+  /// Marks an array as a feature array.
+  static void MarkAsFeature(vtkAbstractArray* array);
+  /// True when the array carries FEATURE_ARRAY with a non-zero value.
+  static bool IsFeature(vtkAbstractArray* array);
+
+protected:
+  vtkSparseVRKeys() = default;
+  ~vtkSparseVRKeys() override = default;
+
+private:
+  vtkSparseVRKeys(const vtkSparseVRKeys&) = delete;
+  void operator=(const vtkSparseVRKeys&) = delete;
+};
+
+#endif

@@ -1,0 +1,13 @@
+# One GoogleTest executable per kernel family; every TEST becomes a CTest test.
+function (sparsevr_add_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE SparseVR::Kernels GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 120
+    TEST_PREFIX "${name}."
+    PROPERTIES LABELS "unit" TIMEOUT 300)
+endfunction ()
+
+sparsevr_add_unit_test(SyntheticScenesTest SyntheticScenesTest.cxx)
+sparsevr_add_unit_test(SeedSamplingTest SeedSamplingTest.cxx)
+sparsevr_add_unit_test(ClassificationAccuracyTest ClassificationAccuracyTest.cxx)

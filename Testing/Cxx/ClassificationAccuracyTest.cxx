@@ -1,0 +1,74 @@
+#include "accuracy/ClassificationAccuracy.h"
+#include "common/Errors.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace sparsevr;
+using namespace sparsevr::accuracy;
+
+TEST(ClassificationAccuracy, IdenticalLabelsScoreOne)
+{
+  const std::vector<int> truth{ 1, 1, 2, 2, 3, 3, 3, 1 };
+  const auto m = confusionMatrix(truth.data(), truth.data(), truth.size());
+  const auto s = classScores(m);
+  ASSERT_EQ(s.size(), 3u);
+  for (const auto& c : s)
+  {
+    EXPECT_DOUBLE_EQ(c.dice, 1.0);
+    EXPECT_DOUBLE_EQ(c.precision, 1.0);
+    EXPECT_DOUBLE_EQ(c.recall, 1.0);
+  }
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s), 1.0);
+}
+
+TEST(ClassificationAccuracy, ConstructedCaseHasKnownScores)
+{
+  // truth:     1 1 1 1 2 2 2 2 2 2
+  // predicted: 1 1 2 1 2 2 2 1 1 2   -> class 2: TP 4, FP 1, FN 2
+  const std::vector<int> truth{ 1, 1, 1, 1, 2, 2, 2, 2, 2, 2 };
+  const std::vector<int> predicted{ 1, 1, 2, 1, 2, 2, 2, 1, 1, 2 };
+  const auto m = confusionMatrix(truth.data(), predicted.data(), truth.size());
+  EXPECT_EQ(m.at(1, 1), 3u);
+  EXPECT_EQ(m.at(1, 2), 1u);
+  EXPECT_EQ(m.at(2, 1), 2u);
+  EXPECT_EQ(m.at(2, 2), 4u);
+  const auto s = classScores(m);
+  EXPECT_DOUBLE_EQ(s[1].dice, 8.0 / 11.0);
+  EXPECT_DOUBLE_EQ(s[1].precision, 4.0 / 5.0);
+  EXPECT_DOUBLE_EQ(s[1].recall, 4.0 / 6.0);
+  EXPECT_DOUBLE_EQ(s[0].dice, 6.0 / 9.0);
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s), 8.0 / 11.0) << "background is not in the mean";
+}
+
+TEST(ClassificationAccuracy, UnlabeledTruthIsIgnoredAndUnclassifiedCountsAgainstRecall)
+{
+  const std::vector<int> truth{ 0, 0, 2, 2, 2, 1 };
+  const std::vector<int> predicted{ 2, 2, 2, 0, 2, 1 };
+  const auto m = confusionMatrix(truth.data(), predicted.data(), truth.size());
+  EXPECT_EQ(m.ignored, 2u);
+  EXPECT_EQ(m.unclassified, 1u);
+  const auto s = classScores(m);
+  EXPECT_DOUBLE_EQ(s[1].recall, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s[1].precision, 1.0);
+  EXPECT_DOUBLE_EQ(s[1].dice, 4.0 / 5.0);
+}
+
+TEST(ClassificationAccuracy, AbsentClassesAreUndefinedAndLeftOutOfTheMean)
+{
+  const std::vector<int> truth{ 1, 1, 3, 3 };
+  const std::vector<int> predicted{ 1, 1, 3, 1 };
+  const auto s = classScores(confusionMatrix(truth.data(), predicted.data(), truth.size()));
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_TRUE(std::isnan(s[1].dice));
+  EXPECT_DOUBLE_EQ(s[2].dice, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s), 2.0 / 3.0);
+}
+
+TEST(ClassificationAccuracy, RefusesArraysWithoutClasses)
+{
+  const std::vector<int> zeros{ 0, 0, 0 };
+  EXPECT_THROW(confusionMatrix(zeros.data(), zeros.data(), zeros.size()), InputError);
+}

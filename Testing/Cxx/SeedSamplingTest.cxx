@@ -1,0 +1,270 @@
+#include "common/Errors.h"
+#include "seeds/SeedSampling.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+using namespace sparsevr;
+using namespace sparsevr::seeds;
+
+namespace
+{
+// Background (1) with a box of class 2 and a thin plate of class 3 (2 voxels thick, along x).
+std::vector<int> boxAndPlate(const Extent& e)
+{
+  std::vector<int> labels(e.count(), 1);
+  for (int k = e.lo(2); k <= e.hi(2); ++k)
+    for (int j = e.lo(1); j <= e.hi(1); ++j)
+      for (int i = e.lo(0); i <= e.hi(0); ++i)
+      {
+        int c = 1;
+        if (i >= 4 && i <= 15 && j >= 4 && j <= 15 && k >= 6 && k <= 25)
+        {
+          c = 2;
+        }
+        if (i >= 20 && i <= 21 && j >= 2 && j <= 28 && k >= 10 && k <= 20)
+        {
+          c = 3;
+        }
+        labels[e.index(i, j, k)] = c;
+      }
+  return labels;
+}
+
+bool interiorAtRadius(const std::vector<int>& labels, const Extent& e, int i, int j, int k, int r)
+{
+  const int c = labels[e.index(i, j, k)];
+  for (int z = std::max(e.lo(2), k - r); z <= std::min(e.hi(2), k + r); ++z)
+    for (int y = std::max(e.lo(1), j - r); y <= std::min(e.hi(1), j + r); ++y)
+      for (int x = std::max(e.lo(0), i - r); x <= std::min(e.hi(0), i + r); ++x)
+        if (labels[e.index(x, y, z)] != c)
+        {
+          return false;
+        }
+  return true;
+}
+} // namespace
+
+TEST(SeedsFromLabels, SeedsLieOnTheChosenSlicesInsideTheirClass)
+{
+  const Extent e(0, 31, 0, 31, 0, 31);
+  const auto labels = boxAndPlate(e);
+  SeedSamplingParameters p;
+  p.axis = 2;
+  p.numberOfSlices = 3;
+  p.erosionRadius = 2;
+  p.fraction = 1.0;
+  p.maxPerClassAndSlice = 0;
+  std::vector<int> seeds(e.count(), -7);
+  const auto result = seedsFromLabels(labels.data(), e, p, seeds.data());
+
+  ASSERT_EQ(result.slices.size(), 3u);
+  ASSERT_EQ(result.numberOfClasses, 3);
+  EXPECT_TRUE(result.classesWithoutSeeds.empty());
+  // all three classes appear only on slices 10..20: the slices are spread over that range
+  for (int s : result.slices)
+  {
+    EXPECT_GE(s, 10);
+    EXPECT_LE(s, 20);
+  }
+  EXPECT_EQ(std::set<int>(result.slices.begin(), result.slices.end()).size(), 3u);
+
+  std::vector<std::size_t> counted(3, 0);
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i)
+      {
+        const int s = seeds[e.index(i, j, k)];
+        ASSERT_GE(s, 0) << "every voxel is written";
+        if (s == 0)
+        {
+          continue;
+        }
+        ++counted[static_cast<std::size_t>(s - 1)];
+        ASSERT_NE(std::find(result.slices.begin(), result.slices.end(), k), result.slices.end());
+        ASSERT_EQ(s, labels[e.index(i, j, k)]) << "a seed carries its voxel's class";
+        if (s != 3)
+        {
+          ASSERT_TRUE(interiorAtRadius(labels, e, i, j, k, 2));
+        }
+      }
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_EQ(counted[static_cast<std::size_t>(c)], result.seedsPerClass[static_cast<std::size_t>(c)]);
+    EXPECT_GT(counted[static_cast<std::size_t>(c)], 0u);
+  }
+  // box interior at radius 2 on one slice: (12 - 4)^2 voxels; fraction 1 keeps all of them
+  EXPECT_EQ(result.seedsPerClass[1], 3u * 8u * 8u);
+  // the plate is 2 voxels thick: too thin for radius 2, so it keeps its deepest voxels (depth 0
+  // across the plate), i.e. every plate voxel on the slice: 2 x 27 per slice
+  EXPECT_EQ(result.seedsPerClass[2], 3u * 2u * 27u);
+}
+
+TEST(SeedsFromLabels, FractionAndMaximumThinTheSeeds)
+{
+  const Extent e(0, 31, 0, 31, 0, 31);
+  const auto labels = boxAndPlate(e);
+  SeedSamplingParameters p;
+  p.numberOfSlices = 2;
+  p.erosionRadius = 1;
+  p.fraction = 0.25;
+  p.maxPerClassAndSlice = 0;
+  std::vector<int> seeds(e.count());
+  auto result = seedsFromLabels(labels.data(), e, p, seeds.data());
+  // box interior at radius 1: 10 x 10 per slice; a quarter of it, rounded up
+  EXPECT_EQ(result.seedsPerClass[1], 2u * 25u);
+
+  p.fraction = 1.0;
+  p.maxPerClassAndSlice = 7;
+  result = seedsFromLabels(labels.data(), e, p, seeds.data());
+  for (std::size_t c : result.seedsPerClass)
+  {
+    EXPECT_EQ(c, 14u);
+  }
+}
+
+TEST(SeedsFromLabels, IsDeterministicForASeedAndVariesWithIt)
+{
+  const Extent e(0, 31, 0, 31, 0, 31);
+  const auto labels = boxAndPlate(e);
+  SeedSamplingParameters p;
+  p.fraction = 0.3;
+  std::vector<int> a(e.count()), b(e.count()), c(e.count());
+  seedsFromLabels(labels.data(), e, p, a.data());
+  seedsFromLabels(labels.data(), e, p, b.data());
+  p.seed = 99;
+  seedsFromLabels(labels.data(), e, p, c.data());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(SeedsFromLabels, ReportsClassesThatNoSliceHolds)
+{
+  // class 2 only on z = 0..3, class 3 only on z = 10..15: no z slice holds both
+  const Extent e(0, 15, 0, 15, 0, 15);
+  std::vector<int> labels(e.count(), 1);
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 16; ++i)
+      {
+        if (k <= 3 && i < 8)
+          labels[e.index(i, j, k)] = 2;
+        if (k >= 10 && i >= 8)
+          labels[e.index(i, j, k)] = 3;
+      }
+  SeedSamplingParameters p;
+  p.numberOfSlices = 1;
+  p.erosionRadius = 0;
+  std::vector<int> seeds(e.count());
+  const auto one = seedsFromLabels(labels.data(), e, p, seeds.data());
+  ASSERT_EQ(one.classesWithoutSeeds.size(), 1u) << "one z slice holds class 2 or 3, never both";
+  // with more slices, the slices holding the most classes are shared out and all are seeded
+  p.numberOfSlices = 2;
+  const auto two = seedsFromLabels(labels.data(), e, p, seeds.data());
+  EXPECT_TRUE(two.classesWithoutSeeds.empty());
+  ASSERT_EQ(two.slices.size(), 2u);
+  EXPECT_LE(two.slices[0], 3);
+  EXPECT_GE(two.slices[1], 10);
+  // every y slice holds all classes
+  p.numberOfSlices = 1;
+  p.axis = 1;
+  const auto alongY = seedsFromLabels(labels.data(), e, p, seeds.data());
+  EXPECT_TRUE(alongY.classesWithoutSeeds.empty());
+}
+
+TEST(SeedsFromLabels, UnknownLabelsAreNeverSeededAndBadParametersAreRefused)
+{
+  const Extent e(0, 7, 0, 7, 0, 7);
+  std::vector<int> labels(e.count(), 0);
+  std::vector<int> seeds(e.count());
+  SeedSamplingParameters p;
+  EXPECT_THROW(seedsFromLabels(labels.data(), e, p, seeds.data()), InputError);
+  labels[e.index(3, 3, 3)] = 2;
+  p.erosionRadius = 0;
+  const auto result = seedsFromLabels(labels.data(), e, p, seeds.data());
+  EXPECT_EQ(result.seedsPerClass[1], 1u);
+  EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 0), static_cast<long>(e.count() - 1));
+  p.axis = 3;
+  EXPECT_THROW(seedsFromLabels(labels.data(), e, p, seeds.data()), InputError);
+  p.axis = 2;
+  p.fraction = 0.0;
+  EXPECT_THROW(seedsFromLabels(labels.data(), e, p, seeds.data()), InputError);
+  p.fraction = 1.0;
+  p.numberOfSlices = 0;
+  EXPECT_THROW(seedsFromLabels(labels.data(), e, p, seeds.data()), InputError);
+}
+
+TEST(RasterizeStrokes, ThinLineMarksExactlyTheVoxelsAlongIt)
+{
+  GridGeometry g;
+  g.whole = Extent(0, 19, 0, 9, 0, 9);
+  g.origin = { -1.0, 0.0, 0.0 };
+  g.spacing = { 0.5, 1.0, 1.0 };
+  std::vector<int> seeds(g.whole.count(), 0);
+  Stroke s;
+  s.label = 2;
+  // from x = 0 (i = 2) to x = 4 (i = 10) along row j = 3, k = 4
+  s.points = { { 0.0, 3.0, 4.0 }, { 4.0, 3.0, 4.0 } };
+  const auto covered = rasterizeStrokes({ s }, 0.0, g, g.whole, seeds.data());
+  ASSERT_EQ(covered.size(), 1u);
+  // radius 0 becomes half the smallest spacing (0.25): only the row itself
+  EXPECT_EQ(covered[0], 9u);
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 20; ++i)
+      {
+        const bool onLine = j == 3 && k == 4 && i >= 2 && i <= 10;
+        EXPECT_EQ(seeds[g.whole.index(i, j, k)], onLine ? 2 : 0) << i << " " << j << " " << k;
+      }
+}
+
+TEST(RasterizeStrokes, BallBrushLaterStrokesWinAndZeroErases)
+{
+  GridGeometry g;
+  g.whole = Extent(0, 20, 0, 20, 0, 20);
+  std::vector<int> seeds(g.whole.count(), 0);
+  Stroke dot;
+  dot.label = 3;
+  dot.points = { { 10.0, 10.0, 10.0 } };
+  Stroke line;
+  line.label = 4;
+  line.points = { { 12.0, 0.0, 10.0 }, { 12.0, 20.0, 10.0 } };
+  const auto covered = rasterizeStrokes({ dot, line }, 2.0, g, g.whole, seeds.data());
+  int ballOutsideLine = 0;
+  for (int dz = -2; dz <= 2; ++dz)
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        if (dx * dx + dy * dy + dz * dz <= 4 && (dx - 2) * (dx - 2) + dz * dz > 4)
+          ++ballOutsideLine;
+  // the ball of radius 2 around a voxel centre covers 33 voxel centres
+  EXPECT_EQ(covered[0], 33u);
+  // a cylinder of radius 2 along y: 13 voxels per cross-section, 21 cross-sections
+  EXPECT_EQ(covered[1], 21u * 13u);
+  EXPECT_EQ(seeds[g.whole.index(10, 10, 10)], 4) << "the later stroke wins";
+  EXPECT_EQ(seeds[g.whole.index(9, 10, 10)], 3);
+  EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 3), ballOutsideLine);
+  EXPECT_GT(ballOutsideLine, 10);
+
+  Stroke eraser;
+  eraser.label = 0;
+  eraser.points = { { 11.0, 0.0, 10.0 }, { 11.0, 20.0, 10.0 } };
+  rasterizeStrokes({ eraser }, 5.0, g, g.whole, seeds.data());
+  EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 0), static_cast<long>(g.whole.count()));
+}
+
+TEST(RasterizeStrokes, StrokesOutsideThePieceTouchNothing)
+{
+  GridGeometry g;
+  g.whole = Extent(0, 9, 0, 9, 0, 9);
+  std::vector<int> seeds(g.whole.count(), 0);
+  Stroke far;
+  far.points = { { 50, 50, 50 }, { 60, 50, 50 } };
+  const auto covered = rasterizeStrokes({ far }, 1.0, g, g.whole, seeds.data());
+  EXPECT_EQ(covered[0], 0u);
+  EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 0), 1000);
+  EXPECT_THROW(rasterizeStrokes({ far }, -1.0, g, g.whole, seeds.data()), InputError);
+}

@@ -1,0 +1,111 @@
+"""Shared helpers of SparseVR's pvbatch tests.
+
+Every test script runs as ``pvbatch --dr script.py -B <baseline dir> -T <temp dir>`` with the
+environment variable SPARSEVR_PLUGIN naming the built plugin library and SPARSEVR_SHARED_DATA
+the folder of the team's real volumes (see Testing/Python/CMakeLists.txt).
+"""
+
+import os
+import sys
+
+from paraview import servermanager
+from paraview.simple import LoadPlugin
+
+
+def _option(flag):
+    args = sys.argv[1:]
+    for i, a in enumerate(args):
+        if a == flag and i + 1 < len(args):
+            return args[i + 1]
+    return None
+
+
+def baseline_dir():
+    return _option("-B") or os.path.join(os.path.dirname(__file__), "..", "Data", "Baseline")
+
+
+def temp_dir():
+    path = _option("-T") or os.environ.get("TMPDIR", "/tmp")
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def load_plugin(namespace):
+    """Loads the SparseVR plugin and adds its proxies to `namespace` (pass globals())."""
+    path = os.environ.get("SPARSEVR_PLUGIN")
+    if not path or not os.path.exists(path):
+        raise RuntimeError("SPARSEVR_PLUGIN must name the built SparseVR plugin library")
+    LoadPlugin(path, remote=False, ns=namespace)
+    return path
+
+
+def shared_data(name):
+    """Path of one of the team's real volumes, or None (the test then skips that part)."""
+    folder = os.environ.get("SPARSEVR_SHARED_DATA", "")
+    path = os.path.join(folder, name)
+    if folder and os.path.exists(path):
+        return path
+    print("SKIP: %s not found in SPARSEVR_SHARED_DATA (%r)" % (name, folder))
+    return None
+
+
+def point_array(proxy, name):
+    """The named point array of a proxy's output, fetched to the client as a numpy array."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    data = servermanager.Fetch(proxy)
+    array = data.GetPointData().GetArray(name)
+    if array is None:
+        raise AssertionError("output has no point array %r" % name)
+    return vtk_to_numpy(array)
+
+
+def field_array(data_object, name):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    array = data_object.GetFieldData().GetAbstractArray(name)
+    if array is None:
+        raise AssertionError("output has no field array %r" % name)
+    if array.IsA("vtkStringArray"):
+        return [array.GetValue(i) for i in range(array.GetNumberOfValues())]
+    return vtk_to_numpy(array)
+
+
+class ErrorCatcher:
+    """Collects VTK error and warning messages instead of printing them, so that a test of bad
+    input can assert the message (the test driver fails on any printed error line)."""
+
+    def __init__(self):
+        from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+
+        self._previous = vtkOutputWindow.GetInstance()
+        self._window = vtkStringOutputWindow()
+        vtkOutputWindow.SetInstance(self._window)
+
+    def text(self):
+        return self._window.GetOutput()
+
+    def clear(self):
+        self._window.Initialize()
+
+    def restore(self):
+        from vtkmodules.vtkCommonCore import vtkOutputWindow
+
+        vtkOutputWindow.SetInstance(self._previous)
+
+
+def compare_view(view, name, threshold=0.05):
+    """Compares the view's image with Testing/Data/Baseline/<name>.png (or <name>_N.png).
+    When it differs or no baseline exists, the rendered image is written to the temp dir."""
+    from vtkmodules.test import Testing
+
+    Testing.VTK_BASELINE_ROOT = baseline_dir()
+    Testing.VTK_TEMP_DIR = temp_dir()
+    view.StillRender()
+    Testing.compareImage(view.GetRenderWindow(), os.path.join(baseline_dir(), name + ".png"),
+                         threshold=threshold)
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)

@@ -1,0 +1,62 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ClassificationAccuracy"
+                 class="vtkClassificationAccuracy"
+                 label="Classification Accuracy">
+      <Documentation
+        short_help="Dice, precision, recall and confusion matrix of a classification."
+        long_help="Compares a predicted label array with a ground-truth label array and tabulates the agreement per class.">
+        Output: a table with one row per class (Class, Name, Dice, Precision, Recall,
+        TruePositives, PredictedVoxels, TrueVoxels) followed by the confusion matrix, one column
+        "Predicted name" per class (rows are true classes). Field data: MeanDice, the mean Dice
+        over the classes other than class 1 (background), and the numbers of evaluated, ignored
+        (true label 0 or less) and unclassified voxels. Open it in a Spreadsheet View. Both
+        arrays must be on the input; to compare two datasets on the same grid, merge them first
+        with Append Attributes.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+        <Documentation>A dataset carrying both label arrays as point arrays.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="PredictedArray"
+                            label="Predicted Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            default_values_delimiter=";"
+                            default_values="0;0;0;0;Label">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The predicted classes (the Forest Classifier's Label).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TrueArray"
+                            label="True Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            default_values_delimiter=";"
+                            default_values="1;0;0;0;TrueLabel">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The ground truth (0 or less = not labeled, not counted).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="SparseVR" />
+        <View type="SpreadSheetView" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
