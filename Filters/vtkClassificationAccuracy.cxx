@@ -11,6 +11,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
@@ -21,17 +22,11 @@
 
 vtkStandardNewMacro(vtkClassificationAccuracy);
 
-vtkClassificationAccuracy::vtkClassificationAccuracy()
-{
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-    vtkSparseVRDataUtilities::LabelArrayName());
-  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-    vtkSparseVRDataUtilities::TrueLabelArrayName());
-}
-
 void vtkClassificationAccuracy::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "PredictedArrayName: " << this->PredictedArrayName << "\n";
+  os << indent << "TrueArrayName: " << this->TrueArrayName << "\n";
 }
 
 int vtkClassificationAccuracy::FillInputPortInformation(int, vtkInformation* info)
@@ -50,15 +45,15 @@ int vtkClassificationAccuracy::RequestData(
     vtkErrorMacro("Classification Accuracy needs a dataset with a predicted and a true label array.");
     return 0;
   }
-  vtkDataArray* predictedArray = this->GetInputArrayToProcess(0, inputVector);
-  vtkDataArray* trueArray = this->GetInputArrayToProcess(1, inputVector);
+  vtkDataArray* predictedArray = input->GetPointData()->GetArray(this->PredictedArrayName.c_str());
+  vtkDataArray* trueArray = input->GetPointData()->GetArray(this->TrueArrayName.c_str());
   if (!predictedArray || !trueArray)
   {
     vtkErrorMacro("Classification Accuracy needs two point arrays on the same dataset: the "
                   "prediction (e.g. Label from the Forest Classifier) and the ground truth (e.g. "
                   "TrueLabel). "
-      << (!predictedArray ? "The predicted array is missing. " : "")
-      << (!trueArray ? "The true label array is missing. " : "")
+      << (!predictedArray ? "The predicted array '" + this->PredictedArrayName + "' is missing. " : "")
+      << (!trueArray ? "The true label array '" + this->TrueArrayName + "' is missing. " : "")
       << "To compare arrays of two datasets on the same grid, first merge them with Append "
          "Attributes.");
     return 0;

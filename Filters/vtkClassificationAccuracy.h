@@ -2,8 +2,8 @@
  * @class   vtkClassificationAccuracy
  * @brief   Dice, precision, recall and confusion matrix of a predicted label array.
  *
- * Compares two integer point arrays of the input: the prediction (input array 0, default
- * "Label", as the Forest Classifier writes it) and the ground truth (input array 1, default
+ * Compares two integer point arrays of the input: the prediction (PredictedArrayName, default
+ * "Label", as the Forest Classifier writes it) and the ground truth (TrueArrayName, default
  * "TrueLabel"). Voxels whose truth is 0 or less are not counted. Output: a vtkTable with one row
  * per class 1..L: Class, Name (from the input's "LabelNames"), Dice, Precision, Recall,
  * TruePositives, PredictedVoxels, TrueVoxels, then one column "Predicted <name>" per class
@@ -18,6 +18,8 @@
 #include "SparseVRFiltersModule.h"
 #include "vtkTableAlgorithm.h"
 
+#include <string>
+
 class SPARSEVRFILTERS_EXPORT vtkClassificationAccuracy : public vtkTableAlgorithm
 {
 public:
@@ -25,12 +27,27 @@ public:
   vtkTypeMacro(vtkClassificationAccuracy, vtkTableAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /// Point array with the predicted classes. Default "Label".
+  vtkSetStdStringFromCharMacro(PredictedArrayName);
+  vtkGetCharFromStdStringMacro(PredictedArrayName);
+  ///@}
+
+  ///@{
+  /// Point array with the true classes (0 or less = not labeled). Default "TrueLabel".
+  vtkSetStdStringFromCharMacro(TrueArrayName);
+  vtkGetCharFromStdStringMacro(TrueArrayName);
+  ///@}
+
 protected:
-  vtkClassificationAccuracy();
+  vtkClassificationAccuracy() = default;
   ~vtkClassificationAccuracy() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string PredictedArrayName = "Label";
+  std::string TrueArrayName = "TrueLabel";
 
 private:
   vtkClassificationAccuracy(const vtkClassificationAccuracy&) = delete;

@@ -19,12 +19,6 @@
 
 vtkStandardNewMacro(vtkSeedsFromLabels);
 
-vtkSeedsFromLabels::vtkSeedsFromLabels()
-{
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-    vtkSparseVRDataUtilities::TrueLabelArrayName());
-}
-
 void vtkSeedsFromLabels::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -34,6 +28,7 @@ void vtkSeedsFromLabels::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Fraction: " << this->Fraction << "\n";
   os << indent << "MaxSeedsPerClassAndSlice: " << this->MaxSeedsPerClassAndSlice << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "LabelArrayName: " << this->LabelArrayName << "\n";
   os << indent << "SeedArrayName: " << this->SeedArrayName << "\n";
 }
 
@@ -52,16 +47,12 @@ int vtkSeedsFromLabels::RequestData(
     vtkErrorMacro("The seed array needs a name.");
     return 0;
   }
-  vtkDataArray* labelArray = this->GetInputArrayToProcess(0, inputVector);
+  vtkDataArray* labelArray = input->GetPointData()->GetArray(this->LabelArrayName.c_str());
   if (!labelArray)
   {
-    vtkErrorMacro("No label array to draw seeds from. Choose a point array with the classes (e.g. "
-      "TrueLabel); the input has: " << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
-    return 0;
-  }
-  if (labelArray->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The label array must be a point array (one label per voxel).");
+    vtkErrorMacro("The input has no point array '" << this->LabelArrayName
+      << "' to draw seeds from. Choose the point array with the classes (e.g. TrueLabel); the "
+         "input has: " << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
     return 0;
   }
   std::vector<int> labels;

@@ -7,8 +7,8 @@
  * keeps a random Fraction of it, at most MaxSeedsPerClassAndSlice voxels per class and slice.
  * This is the paper's "voxel selection (N slices)". Output: the input with an added integer
  * point array (SeedArrayName, default "Seeds"; 0 = not labeled, 1..L = classes) and field data
- * "SeedSlices" (the chosen slice indices) and "SeedsPerClass". The label array is the first
- * input array to process (default "TrueLabel"); labels <= 0 are never seeded.
+ * "SeedSlices" (the chosen slice indices) and "SeedsPerClass". The label array is the point array
+ * named LabelArrayName (default "TrueLabel"); labels <= 0 are never seeded.
  */
 
 #ifndef vtkSeedsFromLabels_h
@@ -64,13 +64,19 @@ public:
   ///@}
 
   ///@{
+  /// Point array holding the classes to draw seeds from. Default "TrueLabel".
+  vtkSetStdStringFromCharMacro(LabelArrayName);
+  vtkGetCharFromStdStringMacro(LabelArrayName);
+  ///@}
+
+  ///@{
   /// Name of the output seed array. Default "Seeds".
   vtkSetStdStringFromCharMacro(SeedArrayName);
   vtkGetCharFromStdStringMacro(SeedArrayName);
   ///@}
 
 protected:
-  vtkSeedsFromLabels();
+  vtkSeedsFromLabels() = default;
   ~vtkSeedsFromLabels() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -81,6 +87,7 @@ protected:
   double Fraction = 1.0;
   int MaxSeedsPerClassAndSlice = 300;
   int RandomSeed = 0;
+  std::string LabelArrayName = "TrueLabel";
   std::string SeedArrayName = "Seeds";
 
 private:

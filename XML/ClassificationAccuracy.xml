@@ -27,11 +27,9 @@
       </InputProperty>
       <StringVectorProperty name="PredictedArray"
                             label="Predicted Array"
-                            command="SetInputArrayToProcess"
-                            number_of_elements="5"
-                            element_types="0 0 0 0 2"
-                            default_values_delimiter=";"
-                            default_values="0;0;0;0;Label">
+                            command="SetPredictedArrayName"
+                            number_of_elements="1"
+                            default_values="Label">
         <ArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
@@ -41,11 +39,9 @@
       </StringVectorProperty>
       <StringVectorProperty name="TrueArray"
                             label="True Array"
-                            command="SetInputArrayToProcess"
-                            number_of_elements="5"
-                            element_types="0 0 0 0 2"
-                            default_values_delimiter=";"
-                            default_values="1;0;0;0;TrueLabel">
+                            command="SetTrueArrayName"
+                            number_of_elements="1"
+                            default_values="TrueLabel">
         <ArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />

@@ -26,11 +26,9 @@
       </InputProperty>
       <StringVectorProperty name="LabelArray"
                             label="Label Array"
-                            command="SetInputArrayToProcess"
-                            number_of_elements="5"
-                            element_types="0 0 0 0 2"
-                            default_values_delimiter=";"
-                            default_values="0;0;0;0;TrueLabel">
+                            command="SetLabelArrayName"
+                            number_of_elements="1"
+                            default_values="TrueLabel">
         <ArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />

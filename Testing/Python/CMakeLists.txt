@@ -23,3 +23,6 @@ function (sparsevr_add_pvbatch_test name script)
 endfunction ()
 
 sparsevr_add_pvbatch_test(PluginLoads TestPluginLoads.py)
+sparsevr_add_pvbatch_test(SyntheticScene TestSyntheticScene.py)
+sparsevr_add_pvbatch_test(SeedDatasets TestSeedDatasets.py)
+sparsevr_add_pvbatch_test(ClassificationAccuracy TestClassificationAccuracy.py)
