@@ -76,11 +76,14 @@ class ErrorCatcher:
     input can assert the message (the test driver fails on any printed error line)."""
 
     def __init__(self):
-        from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+        from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
 
         self._previous = vtkOutputWindow.GetInstance()
         self._window = vtkStringOutputWindow()
         vtkOutputWindow.SetInstance(self._window)
+        # ParaView also logs errors to stderr through vtkLogger; silence that while capturing
+        self._verbosity = vtkLogger.GetCurrentVerbosityCutoff()
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
 
     def text(self):
         return self._window.GetOutput()
@@ -89,9 +92,17 @@ class ErrorCatcher:
         self._window.Initialize()
 
     def restore(self):
-        from vtkmodules.vtkCommonCore import vtkOutputWindow
+        from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow
 
         vtkOutputWindow.SetInstance(self._previous)
+        vtkLogger.SetStderrVerbosity(self._verbosity)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.restore()
+        return False
 
 
 def compare_view(view, name, threshold=0.05):
