@@ -5,21 +5,40 @@ set(sparsevr_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(sparsevr_test_temp_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${sparsevr_test_temp_dir}")
 
-function (sparsevr_add_pvbatch_test name script)
-  cmake_parse_arguments(arg "" "TIMEOUT" "" ${ARGN})
+set(sparsevr_test_environment
+  "SPARSEVR_PLUGIN=$<TARGET_FILE:SparseVR>"
+  "SPARSEVR_SHARED_DATA=${SPARSEVR_SHARED_DATA_DIR}"
+  "SPARSEVR_PVSERVER=$<TARGET_FILE:ParaView::pvserver>"
+  "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "OMP_NUM_THREADS=2")
+
+# sparsevr_add_python_test(<name> <script> [CLIENT pvbatch|pvpython|paraview] [TIMEOUT s])
+function (sparsevr_add_python_test name script)
+  cmake_parse_arguments(arg "" "TIMEOUT;CLIENT" "" ${ARGN})
   if (NOT arg_TIMEOUT)
     set(arg_TIMEOUT 300)
   endif ()
-  add_test(
-    NAME "pvbatch.${name}"
-    COMMAND ParaView::pvbatch --dr "${CMAKE_CURRENT_SOURCE_DIR}/${script}"
-            -B "${sparsevr_baseline_dir}" -T "${sparsevr_test_temp_dir}")
-  set_tests_properties("pvbatch.${name}" PROPERTIES
-    LABELS "pvbatch"
+  if (NOT arg_CLIENT)
+    set(arg_CLIENT pvbatch)
+  endif ()
+  set(script_path "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+  if (arg_CLIENT STREQUAL "paraview")
+    set(command ParaView::paraview "--script=${script_path}" --exit)
+  else ()
+    set(command ParaView::${arg_CLIENT} --dr "${script_path}"
+      -B "${sparsevr_baseline_dir}" -T "${sparsevr_test_temp_dir}")
+  endif ()
+  add_test(NAME "${arg_CLIENT}.${name}" COMMAND ${command})
+  set_tests_properties("${arg_CLIENT}.${name}" PROPERTIES
+    LABELS "${arg_CLIENT}"
     TIMEOUT ${arg_TIMEOUT}
     # A VTK/ParaView error line means the test is wrong even if its assertions held.
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
-    ENVIRONMENT "SPARSEVR_PLUGIN=$<TARGET_FILE:SparseVR>;SPARSEVR_SHARED_DATA=${SPARSEVR_SHARED_DATA_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=2")
+    ENVIRONMENT "${sparsevr_test_environment}")
+endfunction ()
+
+function (sparsevr_add_pvbatch_test name script)
+  sparsevr_add_python_test(${name} ${script} CLIENT pvbatch ${ARGN})
 endfunction ()
 
 sparsevr_add_pvbatch_test(PluginLoads TestPluginLoads.py)
@@ -28,3 +47,5 @@ sparsevr_add_pvbatch_test(SeedDatasets TestSeedDatasets.py)
 sparsevr_add_pvbatch_test(ClassificationAccuracy TestClassificationAccuracy.py)
 sparsevr_add_pvbatch_test(BadInput TestBadInput.py)
 sparsevr_add_pvbatch_test(SceneRendering TestSceneRendering.py)
+sparsevr_add_python_test(ClientServer TestClientServer.py CLIENT pvpython)
+sparsevr_add_python_test(GUILoads TestGUILoads.py CLIENT paraview)
