@@ -25,6 +25,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 # The numerical kernels are plain C++ (no VTK); the VTK modules and the unit tests link them.
 add_subdirectory(Filters/Kernels)
+add_subdirectory(Representations/Kernels)
 
 set("_paraview_plugin_default_SparseVR" ON)
 paraview_plugin_scan(
