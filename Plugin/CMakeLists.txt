@@ -4,12 +4,14 @@ set(sparsevr_xml_dir "${CMAKE_CURRENT_SOURCE_DIR}/../XML")
 set(sparsevr_server_manager_xmls
   "${sparsevr_xml_dir}/SyntheticSceneSource.xml"
   "${sparsevr_xml_dir}/SeedDatasets.xml"
-  "${sparsevr_xml_dir}/ClassificationAccuracy.xml")
+  "${sparsevr_xml_dir}/ClassificationAccuracy.xml"
+  "${sparsevr_xml_dir}/ProbabilisticVolumeRepresentation.xml")
 
 paraview_add_plugin(SparseVR
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  MODULES SparseVR::Filters
+  MODULES SparseVR::Filters SparseVR::Representations
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+               "${CMAKE_CURRENT_SOURCE_DIR}/../Representations/vtk.module"
   SERVER_MANAGER_XML ${sparsevr_server_manager_xmls})

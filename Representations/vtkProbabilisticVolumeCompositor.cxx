@@ -1,0 +1,485 @@
+#include "vtkProbabilisticVolumeCompositor.h"
+
+#include "vtkDataArray.h"
+#include "vtkDiscretizableColorTransferFunction.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkScalarsToColors.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "compositor/ClassDefaults.h"
+#include "compositor/ProbabilisticCompositor.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+namespace
+{
+namespace pc = sparsevr::compositor;
+
+struct ClassEntry
+{
+  std::string arrayName;
+  std::string className;
+  pc::ClassDefault defaults;
+};
+
+bool startsWith(const std::string& s, const std::string& prefix)
+{
+  return !prefix.empty() && s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
+}
+
+// Classes in label order: by LabelNames when the data names its classes, then any other array
+// with the prefix in point-data order (the Forest Classifier writes them in label order).
+std::vector<ClassEntry> findClasses(vtkImageData* image, const std::string& prefix)
+{
+  std::vector<std::string> arrays;
+  vtkPointData* pd = image->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    const char* name = pd->GetArrayName(i);
+    if (name && startsWith(name, prefix))
+    {
+      arrays.emplace_back(name);
+    }
+  }
+  std::vector<std::string> ordered;
+  std::vector<std::string> classNames;
+  bool namesGiven = false;
+  if (auto labelNames =
+        vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("LabelNames")))
+  {
+    namesGiven = labelNames->GetNumberOfValues() > 0;
+    for (vtkIdType i = 0; i < labelNames->GetNumberOfValues(); ++i)
+    {
+      const std::string candidate = prefix + labelNames->GetValue(i);
+      if (std::find(arrays.begin(), arrays.end(), candidate) != arrays.end() &&
+        std::find(ordered.begin(), ordered.end(), candidate) == ordered.end())
+      {
+        ordered.push_back(candidate);
+      }
+    }
+  }
+  for (const auto& a : arrays)
+  {
+    if (std::find(ordered.begin(), ordered.end(), a) == ordered.end())
+    {
+      ordered.push_back(a);
+    }
+  }
+  for (const auto& a : ordered)
+  {
+    classNames.push_back(a.substr(prefix.size()));
+  }
+  const auto defaults = pc::defaultClassTransferFunctions(classNames, namesGiven);
+  std::vector<ClassEntry> classes(ordered.size());
+  for (std::size_t n = 0; n < ordered.size(); ++n)
+  {
+    classes[n] = { ordered[n], classNames[n], defaults[n] };
+  }
+  return classes;
+}
+
+std::string listPointArrays(vtkImageData* image)
+{
+  std::ostringstream s;
+  vtkPointData* pd = image->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    s << (i ? ", " : "") << (pd->GetArrayName(i) ? pd->GetArrayName(i) : "(unnamed)");
+  }
+  return pd->GetNumberOfArrays() ? s.str() : std::string("no point arrays");
+}
+
+std::string voxelName(vtkImageData* image, std::size_t offset)
+{
+  int ext[6];
+  image->GetExtent(ext);
+  const std::size_t nx = static_cast<std::size_t>(ext[1] - ext[0] + 1);
+  const std::size_t ny = static_cast<std::size_t>(ext[3] - ext[2] + 1);
+  std::ostringstream s;
+  s << "(" << ext[0] + static_cast<int>(offset % nx) << ", "
+    << ext[2] + static_cast<int>((offset / nx) % ny) << ", "
+    << ext[4] + static_cast<int>(offset / (nx * ny)) << ")";
+  return s.str();
+}
+
+// Samples a class's lookup table and opacity function at TableSize probabilities over [0, 1].
+pc::ClassTable sampleTable(vtkScalarsToColors* lut, const pc::ClassDefault& defaults, int samples)
+{
+  if (!lut)
+  {
+    return pc::ClassTable::constantColor(
+      defaults.color[0], defaults.color[1], defaults.color[2], defaults.maxOpacity);
+  }
+  vtkPiecewiseFunction* opacity = nullptr;
+  if (auto dctf = vtkDiscretizableColorTransferFunction::SafeDownCast(lut))
+  {
+    opacity = dctf->GetScalarOpacityFunction();
+    // a discretized table is rebuilt only by Build(); ParaView calls it after each edit, a
+    // script editing the object directly may not
+    dctf->Build();
+  }
+  pc::ClassTable table;
+  table.rgba.resize(4 * static_cast<std::size_t>(samples));
+  for (int t = 0; t < samples; ++t)
+  {
+    const double p = static_cast<double>(t) / (samples - 1);
+    double rgb[3];
+    lut->GetColor(p, rgb);
+    const double alpha = opacity ? opacity->GetValue(p) : defaults.maxOpacity * p;
+    for (int c = 0; c < 3; ++c)
+    {
+      table.rgba[4 * t + c] = static_cast<float>(rgb[c]);
+    }
+    table.rgba[4 * t + 3] = static_cast<float>(alpha);
+  }
+  return table;
+}
+
+// A one-component array as float values: the array's own memory when it is float already, else a
+// converted copy kept until the array changes.
+struct FloatView
+{
+  vtkSmartPointer<vtkDataArray> source;
+  vtkMTimeType sourceTime = 0;
+  std::vector<float> copy;
+
+  const float* get(vtkDataArray* array)
+  {
+    if (auto f = vtkFloatArray::SafeDownCast(array))
+    {
+      this->source = array;
+      this->copy.clear();
+      return f->GetPointer(0);
+    }
+    if (this->source != array || this->sourceTime != array->GetMTime() || this->copy.empty())
+    {
+      const vtkIdType n = array->GetNumberOfTuples();
+      this->copy.resize(static_cast<std::size_t>(n));
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        this->copy[static_cast<std::size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
+      }
+      this->source = array;
+      this->sourceTime = array->GetMTime();
+    }
+    return this->copy.data();
+  }
+};
+} // namespace
+
+struct vtkProbabilisticVolumeCompositor::vtkInternals
+{
+  std::vector<std::string> Selected;
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkScalarsToColors>>> LookupTables;
+  std::map<std::string, FloatView> Views;
+
+  // what the last check of the input's probabilities was about, to check again only on change
+  std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
+  bool CheckPassed = false;
+  std::string LastNotice; // the last warning about the selection, to say it once
+
+  vtkScalarsToColors* lookupTableOf(const std::string& arrayName) const
+  {
+    for (const auto& entry : this->LookupTables)
+    {
+      if (entry.first == arrayName)
+      {
+        return entry.second;
+      }
+    }
+    return nullptr;
+  }
+};
+
+vtkStandardNewMacro(vtkProbabilisticVolumeCompositor);
+
+vtkProbabilisticVolumeCompositor::vtkProbabilisticVolumeCompositor()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkProbabilisticVolumeCompositor::~vtkProbabilisticVolumeCompositor() = default;
+
+void vtkProbabilisticVolumeCompositor::AddProbabilityArray(const char* name)
+{
+  if (name && *name)
+  {
+    this->Internals->Selected.emplace_back(name);
+    this->Modified();
+  }
+}
+
+void vtkProbabilisticVolumeCompositor::ClearProbabilityArrays()
+{
+  if (!this->Internals->Selected.empty())
+  {
+    this->Internals->Selected.clear();
+    this->Modified();
+  }
+}
+
+void vtkProbabilisticVolumeCompositor::AddClassLookupTable(
+  const char* arrayName, vtkScalarsToColors* lut)
+{
+  if (arrayName && *arrayName)
+  {
+    this->Internals->LookupTables.emplace_back(arrayName, lut);
+    this->Modified();
+  }
+}
+
+void vtkProbabilisticVolumeCompositor::RemoveAllClassLookupTables()
+{
+  if (!this->Internals->LookupTables.empty())
+  {
+    this->Internals->LookupTables.clear();
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkProbabilisticVolumeCompositor::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (const auto& entry : this->Internals->LookupTables)
+  {
+    if (vtkScalarsToColors* lut = entry.second)
+    {
+      t = std::max(t, lut->GetMTime());
+      if (auto dctf = vtkDiscretizableColorTransferFunction::SafeDownCast(lut))
+      {
+        if (vtkPiecewiseFunction* opacity = dctf->GetScalarOpacityFunction())
+        {
+          t = std::max(t, opacity->GetMTime());
+        }
+      }
+    }
+  }
+  return t;
+}
+
+std::vector<std::string> vtkProbabilisticVolumeCompositor::DescribeClasses(
+  vtkImageData* image, const std::string& prefix)
+{
+  std::vector<std::string> out;
+  if (!image)
+  {
+    return out;
+  }
+  for (const ClassEntry& c : findClasses(image, prefix))
+  {
+    out.push_back(c.arrayName);
+    out.push_back(c.className);
+    for (float v : c.defaults.color)
+    {
+      std::ostringstream s;
+      s << v;
+      out.push_back(s.str());
+    }
+    std::ostringstream s;
+    s << c.defaults.maxOpacity;
+    out.push_back(s.str());
+  }
+  return out;
+}
+
+int vtkProbabilisticVolumeCompositor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  this->CompositeValid = false;
+  if (!input || !output)
+  {
+    return 1;
+  }
+  output->Initialize();
+  output->CopyStructure(input);
+  const vtkIdType count = input->GetNumberOfPoints();
+  if (count == 0)
+  {
+    return 1;
+  }
+  vtkInternals& in = *this->Internals;
+
+  const std::vector<ClassEntry> classes = findClasses(input, this->ProbabilityArrayPrefix);
+  if (classes.empty())
+  {
+    vtkErrorMacro("Probabilistic Volume found no class probabilities: the input has no point "
+                  "array named "
+      << this->ProbabilityArrayPrefix << "<class> (it has: " << listPointArrays(input)
+      << "). Classify the volume first (Forest Classifier), or show a scalar array with the "
+         "Volume representation.");
+    return 1;
+  }
+
+  // Check every class probability (not only the composed ones) whenever one of them changed.
+  std::vector<vtkDataArray*> all;
+  std::vector<std::pair<vtkDataArray*, vtkMTimeType>> stamp;
+  for (const ClassEntry& c : classes)
+  {
+    vtkDataArray* a = input->GetPointData()->GetArray(c.arrayName.c_str());
+    if (!a || a->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("The class probability array " << c.arrayName
+                                                   << " must be a numeric point array with one "
+                                                      "component (one probability per voxel).");
+      in.CheckedArrays.clear();
+      return 1;
+    }
+    all.push_back(a);
+    stamp.emplace_back(a, a->GetMTime());
+  }
+  if (stamp != in.CheckedArrays)
+  {
+    in.CheckedArrays = stamp;
+    std::vector<const float*> values;
+    for (vtkDataArray* a : all)
+    {
+      values.push_back(in.Views[a->GetName()].get(a));
+    }
+    const pc::ProbabilityCheck check =
+      pc::checkProbabilities(values, static_cast<std::size_t>(count), this->SumTolerance);
+    in.CheckPassed = check.valuesInRange();
+    if (!check.valuesInRange())
+    {
+      vtkErrorMacro("The class probabilities must lie in [0, 1], but "
+        << check.outOfRange << " values do not (e.g. "
+        << classes[static_cast<std::size_t>(check.firstOutOfRangeClass)].arrayName << " = "
+        << check.firstOutOfRangeValue << " at voxel "
+        << voxelName(input, check.firstOutOfRangeVoxel)
+        << "). Probabilistic Volume renders the probabilities of a classifier such as the Forest "
+           "Classifier; rescale other data to [0, 1] first.");
+    }
+    else if (!check.sumsToOne())
+    {
+      vtkWarningMacro("The class probabilities do not sum to 1 in "
+        << check.sumOff << " of " << check.voxels << " voxels (e.g. " << check.worstSum
+        << " at voxel " << voxelName(input, check.worstSumVoxel) << "; tolerance "
+        << this->SumTolerance << "), so colours and opacities are not those of Eq. 8-9. Give "
+        << "the input one " << this->ProbabilityArrayPrefix
+        << "<class> array for every class, each voxel's summing to 1, as the Forest "
+           "Classifier writes them.");
+    }
+  }
+  if (!in.CheckPassed)
+  {
+    return 1;
+  }
+
+  // The composed classes, in label order.
+  std::vector<const ClassEntry*> composed;
+  std::string notice;
+  if (this->ComposeAllProbabilityArrays)
+  {
+    for (const ClassEntry& c : classes)
+    {
+      composed.push_back(&c);
+    }
+  }
+  else
+  {
+    for (const ClassEntry& c : classes)
+    {
+      if (std::find(in.Selected.begin(), in.Selected.end(), c.arrayName) != in.Selected.end())
+      {
+        composed.push_back(&c);
+      }
+    }
+    for (const std::string& s : in.Selected)
+    {
+      const bool found = std::any_of(
+        classes.begin(), classes.end(), [&](const ClassEntry& c) { return c.arrayName == s; });
+      if (!found)
+      {
+        notice += "The probability array " + s + " chosen for Probabilistic Volume is not in the "
+          "input; it is left out. ";
+      }
+    }
+    if (composed.empty())
+    {
+      notice += "No class is chosen in Probability Arrays, so Probabilistic Volume shows nothing.";
+    }
+  }
+  if (!notice.empty() && notice != in.LastNotice)
+  {
+    vtkWarningMacro(<< notice);
+  }
+  in.LastNotice = notice;
+  if (composed.empty())
+  {
+    return 1;
+  }
+
+  std::vector<const float*> probabilities;
+  std::vector<pc::ClassTable> tables;
+  for (const ClassEntry* c : composed)
+  {
+    vtkDataArray* a = input->GetPointData()->GetArray(c->arrayName.c_str());
+    probabilities.push_back(in.Views[c->arrayName].get(a));
+    tables.push_back(
+      sampleTable(in.lookupTableOf(c->arrayName), c->defaults, vtkProbabilisticVolumeCompositor::GetTableSize()));
+  }
+
+  const float* uncertainty = nullptr;
+  if (this->UncertaintyDisplay != 0 && !this->UncertaintyArrayName.empty())
+  {
+    vtkDataArray* u = input->GetPointData()->GetArray(this->UncertaintyArrayName.c_str());
+    if (u && u->GetNumberOfComponents() == 1)
+    {
+      uncertainty = in.Views[this->UncertaintyArrayName].get(u);
+    }
+  }
+
+  pc::CompositionOptions options;
+  options.opacityWeightedColor = this->OpacityWeightedColor;
+  options.uncertaintyDisplay = static_cast<pc::UncertaintyDisplay>(this->UncertaintyDisplay);
+  options.uncertaintyStrength = static_cast<float>(this->UncertaintyStrength);
+
+  vtkNew<vtkUnsignedCharArray> rgba;
+  rgba->SetName(vtkProbabilisticVolumeCompositor::OutputArrayName());
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(count);
+  try
+  {
+    pc::composeRGBA(probabilities, static_cast<std::size_t>(count), tables, uncertainty, options,
+      rgba->GetPointer(0));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 1;
+  }
+  output->GetPointData()->SetScalars(rgba);
+  this->CompositeValid = true;
+  return 1;
+}
+
+void vtkProbabilisticVolumeCompositor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ProbabilityArrayPrefix: " << this->ProbabilityArrayPrefix << "\n";
+  os << indent << "ComposeAllProbabilityArrays: " << this->ComposeAllProbabilityArrays << "\n";
+  os << indent << "ProbabilityArrays:";
+  for (const auto& s : this->Internals->Selected)
+  {
+    os << " " << s;
+  }
+  os << "\n" << indent << "ClassLookupTables: " << this->Internals->LookupTables.size() << "\n";
+  os << indent << "UncertaintyDisplay: " << this->UncertaintyDisplay << "\n";
+  os << indent << "UncertaintyStrength: " << this->UncertaintyStrength << "\n";
+  os << indent << "UncertaintyArrayName: " << this->UncertaintyArrayName << "\n";
+  os << indent << "OpacityWeightedColor: " << this->OpacityWeightedColor << "\n";
+  os << indent << "SumTolerance: " << this->SumTolerance << "\n";
+}

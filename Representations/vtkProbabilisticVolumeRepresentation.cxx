@@ -1,0 +1,232 @@
+#include "vtkProbabilisticVolumeRepresentation.h"
+
+#include "vtkProbabilisticVolumeCompositor.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPVLODVolume.h"
+#include "vtkPVRenderView.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkScalarsToColors.h"
+#include "vtkStringArray.h"
+#include "vtkVolumeProperty.h"
+
+vtkStandardNewMacro(vtkProbabilisticVolumeRepresentation);
+
+vtkProbabilisticVolumeRepresentation::vtkProbabilisticVolumeRepresentation()
+{
+  // The GPU ray caster itself rather than ParaView's multi-block/smart mapper: with the default
+  // (SCALAR) range type it spreads the opacity table over the data range of the 4th component,
+  // so a composite whose alpha only reaches 40/255 would be drawn as if it reached 1. NATIVE
+  // reads the table over its own range, 0..255, which makes alpha exactly the composed value.
+  auto mapper = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
+  mapper->SetScalarOpacityRangeType(vtkGPUVolumeRayCastMapper::NATIVE);
+  this->VolumeMapper = mapper;
+
+  this->Compositor->ComposeAllProbabilityArraysOff();
+  this->AlphaRamp->AddPoint(0.0, 0.0);
+  this->AlphaRamp->AddPoint(255.0, 1.0);
+  // With independent components off, a 4-component unsigned-char array is drawn as direct RGB
+  // with its 4th component through the scalar opacity function.
+  this->CompositeProperty->SetIndependentComponents(false);
+  this->CompositeProperty->SetScalarOpacity(this->AlphaRamp);
+  this->CompositeProperty->SetInterpolationTypeToLinear();
+  this->ClassDefaults->SetName("ClassDefaults");
+}
+
+vtkProbabilisticVolumeRepresentation::~vtkProbabilisticVolumeRepresentation() = default;
+
+vtkProbabilisticVolumeCompositor* vtkProbabilisticVolumeRepresentation::GetCompositor()
+{
+  return this->Compositor;
+}
+
+void vtkProbabilisticVolumeRepresentation::AddProbabilityArray(const char* name)
+{
+  this->Compositor->AddProbabilityArray(name);
+}
+
+void vtkProbabilisticVolumeRepresentation::ClearProbabilityArrays()
+{
+  this->Compositor->ClearProbabilityArrays();
+}
+
+void vtkProbabilisticVolumeRepresentation::AddClassLookupTable(vtkScalarsToColors* lut)
+{
+  this->ClassLookupTables.emplace_back(lut);
+  this->LookupTablesChanged = true;
+}
+
+void vtkProbabilisticVolumeRepresentation::RemoveAllClassLookupTables()
+{
+  this->ClassLookupTables.clear();
+  this->LookupTablesChanged = true;
+}
+
+void vtkProbabilisticVolumeRepresentation::AddClassLookupTableArray(const char* arrayName)
+{
+  this->ClassLookupTableArrays.emplace_back(arrayName ? arrayName : "");
+  this->LookupTablesChanged = true;
+}
+
+void vtkProbabilisticVolumeRepresentation::ClearClassLookupTableArrays()
+{
+  this->ClassLookupTableArrays.clear();
+  this->LookupTablesChanged = true;
+}
+
+void vtkProbabilisticVolumeRepresentation::PassLookupTablesToCompositor()
+{
+  // The two lists arrive as separate properties; pair them once both are in, at render time.
+  if (!this->LookupTablesChanged)
+  {
+    return;
+  }
+  this->LookupTablesChanged = false;
+  if (this->ClassLookupTables.size() != this->ClassLookupTableArrays.size())
+  {
+    vtkWarningMacro("Probabilistic Volume got " << this->ClassLookupTables.size()
+                                                << " class lookup tables for "
+                                                << this->ClassLookupTableArrays.size()
+                                                << " class arrays; only the pairs are used.");
+  }
+  this->Compositor->RemoveAllClassLookupTables();
+  const std::size_t pairs =
+    std::min(this->ClassLookupTables.size(), this->ClassLookupTableArrays.size());
+  for (std::size_t i = 0; i < pairs; ++i)
+  {
+    this->Compositor->AddClassLookupTable(
+      this->ClassLookupTableArrays[i].c_str(), this->ClassLookupTables[i]);
+  }
+}
+
+void vtkProbabilisticVolumeRepresentation::SetUncertaintyDisplay(int mode)
+{
+  this->Compositor->SetUncertaintyDisplay(mode);
+}
+
+void vtkProbabilisticVolumeRepresentation::SetUncertaintyStrength(double strength)
+{
+  this->Compositor->SetUncertaintyStrength(strength);
+}
+
+void vtkProbabilisticVolumeRepresentation::SetUncertaintyArrayName(const char* name)
+{
+  this->Compositor->SetUncertaintyArrayName(name ? name : "");
+}
+
+void vtkProbabilisticVolumeRepresentation::SetOpacityWeightedColor(bool weighted)
+{
+  this->Compositor->SetOpacityWeightedColor(weighted);
+}
+
+vtkStringArray* vtkProbabilisticVolumeRepresentation::GetClassDefaults()
+{
+  return this->ClassDefaults;
+}
+
+int vtkProbabilisticVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // the composite carries its own opacity; a separate opacity array has no meaning here
+  this->UseSeparateOpacityArray = false;
+  const int result = this->Superclass::RequestData(request, inputVector, outputVector);
+
+  this->ClassDefaults->Reset();
+  if (auto image = vtkImageData::SafeDownCast(this->Cache))
+  {
+    for (const std::string& s : vtkProbabilisticVolumeCompositor::DescribeClasses(
+           image, this->Compositor->GetProbabilityArrayPrefix()))
+    {
+      this->ClassDefaults->InsertNextValue(s);
+    }
+  }
+  return result;
+}
+
+int vtkProbabilisticVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (request_type != vtkPVView::REQUEST_RENDER())
+  {
+    return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  }
+  // REQUEST_RENDER is handled here rather than by vtkImageVolumeRepresentation, which would
+  // connect the mapper to the raw data first and so modify it on every frame.
+  if (!this->vtkVolumeRepresentation::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  this->OutlineMapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 1));
+  this->UpdateMapperParameters();
+
+  vtkAlgorithmOutput* producer = vtkPVRenderView::GetPieceProducer(inInfo, this, 0);
+  vtkImageData* piece = producer
+    ? vtkImageData::SafeDownCast(producer->GetProducer()->GetOutputDataObject(producer->GetIndex()))
+    : nullptr;
+  if (piece && piece->GetNumberOfPoints() > 0)
+  {
+    // Composing here, in the render pass, is what makes an edit of any class's transfer
+    // function take effect: the compositor's MTime includes them all.
+    this->PassLookupTablesToCompositor();
+    this->Compositor->SetInputConnection(producer);
+    this->VolumeMapper->SetInputConnection(this->Compositor->GetOutputPort());
+    this->Compositor->Update();
+    this->Actor->SetVisibility(this->Compositor->HasComposite());
+  }
+  else
+  {
+    // a process without data (the client of a client-server session) draws the outline only
+    this->VolumeMapper->RemoveAllInputConnections(0);
+    this->Actor->SetVisibility(true);
+  }
+  return 1;
+}
+
+void vtkProbabilisticVolumeRepresentation::UpdateMapperParameters()
+{
+  this->VolumeMapper->SelectScalarArray(vtkProbabilisticVolumeCompositor::OutputArrayName());
+  this->VolumeMapper->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  this->Actor->SetMapper(this->VolumeMapper);
+
+  if (this->VolumeMapper->GetCropping())
+  {
+    double planes[6];
+    for (int i = 0; i < 6; i++)
+    {
+      planes[i] = this->CroppingOrigin[i / 2] + this->DataBounds[i] * this->CroppingScale[i / 2];
+    }
+    this->VolumeMapper->SetCroppingRegionPlanes(planes);
+  }
+
+  // Lighting and sampling follow the representation's (shared) volume properties.
+  vtkVolumeProperty* from = this->Property;
+  vtkVolumeProperty* to = this->CompositeProperty;
+  to->SetShade(from->GetShade());
+  to->SetAmbient(from->GetAmbient());
+  to->SetDiffuse(from->GetDiffuse());
+  to->SetSpecular(from->GetSpecular());
+  to->SetSpecularPower(from->GetSpecularPower());
+  to->SetInterpolationType(from->GetInterpolationType());
+  to->SetScalarOpacityUnitDistance(from->GetScalarOpacityUnitDistance());
+  to->SetScatteringAnisotropy(from->GetScatteringAnisotropy());
+  to->SetSliceFunction(from->GetSliceFunction());
+  to->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  this->Actor->SetProperty(to);
+}
+
+void vtkProbabilisticVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ClassLookupTableArrays:";
+  for (const auto& s : this->ClassLookupTableArrays)
+  {
+    os << " " << s;
+  }
+  os << "\n" << indent << "Compositor:\n";
+  this->Compositor->PrintSelf(os, indent.GetNextIndent());
+}
