@@ -16,3 +16,4 @@ target_sources(SparseVRKernels PRIVATE
 add_subdirectory(scenes)
 add_subdirectory(seeds)
 add_subdirectory(accuracy)
+add_subdirectory(csc)

@@ -1,0 +1,176 @@
+#include "csc/ADMM.h"
+
+#include <cstddef>
+
+namespace sparsevr
+{
+namespace csc
+{
+namespace
+{
+// Frequencies per block: the K values of a and b for a block (2 x 24 x 256 x 8 bytes = 96 KiB)
+// stay in L2 between the two sweeps over k, so each spectrum is read from memory once.
+constexpr std::size_t FrequencyBlock = 256;
+} // namespace
+
+double solveRankOne(const SpectrumStack& a, const float* s, SpectrumStack& b, double rho,
+  const std::vector<char>* active)
+{
+  const Shape& shape = a.shape();
+  const std::size_t m = shape.complexCount();
+  const int K = a.count();
+  const int halfX = shape.halfX();
+  const std::size_t blocks = (m + FrequencyBlock - 1) / FrequencyBlock;
+  std::vector<double> partial(blocks, 0.0);
+  std::vector<int> atoms;
+  for (int k = 0; k < K; ++k)
+  {
+    if (!active || (*active)[static_cast<std::size_t>(k)])
+    {
+      atoms.push_back(k);
+    }
+  }
+  const float frho = static_cast<float>(rho);
+
+#pragma omp parallel for schedule(static) if (worthParallel(m * static_cast<std::size_t>(K)))
+  for (long long blk = 0; blk < static_cast<long long>(blocks); ++blk)
+  {
+    const std::size_t j0 = static_cast<std::size_t>(blk) * FrequencyBlock;
+    const std::size_t n = j0 + FrequencyBlock < m ? FrequencyBlock : m - j0;
+    float accR[FrequencyBlock], accI[FrequencyBlock], nrm[FrequencyBlock];
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      accR[j] = 0.0f;
+      accI[j] = 0.0f;
+      nrm[j] = 0.0f;
+    }
+    for (int k : atoms)
+    {
+      const float* ak = a.spectrum(k) + 2 * j0;
+      const float* bk = b.spectrum(k) + 2 * j0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        const float ar = ak[2 * j], ai = ak[2 * j + 1];
+        const float br = bk[2 * j], bi = bk[2 * j + 1];
+        accR[j] += ar * br - ai * bi;
+        accI[j] += ar * bi + ai * br;
+        nrm[j] += ar * ar + ai * ai;
+      }
+    }
+    // r = (s - a^T b) / (rho + |a|^2), kept in acc
+    const float* sj = s + 2 * j0;
+    double residual = 0.0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const float inv = 1.0f / (frho + nrm[j]);
+      const float rr = (sj[2 * j] - accR[j]) * inv;
+      const float ri = (sj[2 * j + 1] - accI[j]) * inv;
+      accR[j] = rr;
+      accI[j] = ri;
+      const int kx = static_cast<int>((j0 + j) % static_cast<std::size_t>(halfX));
+      residual += static_cast<double>(hermitianWeight(kx, shape.nx)) * (static_cast<double>(rr) * rr + static_cast<double>(ri) * ri);
+    }
+    partial[static_cast<std::size_t>(blk)] = residual * rho * rho;
+    for (int k : atoms)
+    {
+      const float* ak = a.spectrum(k) + 2 * j0;
+      float* bk = b.spectrum(k) + 2 * j0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        const float ar = ak[2 * j], ai = ak[2 * j + 1];
+        // conj(a) r
+        bk[2 * j] += ar * accR[j] + ai * accI[j];
+        bk[2 * j + 1] += ar * accI[j] - ai * accR[j];
+      }
+    }
+  }
+  double total = 0.0;
+  for (double p : partial)
+  {
+    total += p;
+  }
+  return total;
+}
+
+double residualEnergy(const SpectrumStack& a, const float* s, const SpectrumStack& b)
+{
+  const Shape& shape = a.shape();
+  const std::size_t m = shape.complexCount();
+  const int K = a.count();
+  const int halfX = shape.halfX();
+  const std::size_t blocks = (m + FrequencyBlock - 1) / FrequencyBlock;
+  std::vector<double> partial(blocks, 0.0);
+#pragma omp parallel for schedule(static) if (worthParallel(m * static_cast<std::size_t>(K)))
+  for (long long blk = 0; blk < static_cast<long long>(blocks); ++blk)
+  {
+    const std::size_t j0 = static_cast<std::size_t>(blk) * FrequencyBlock;
+    const std::size_t n = j0 + FrequencyBlock < m ? FrequencyBlock : m - j0;
+    float accR[FrequencyBlock], accI[FrequencyBlock];
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      accR[j] = -s[2 * (j0 + j)];
+      accI[j] = -s[2 * (j0 + j) + 1];
+    }
+    for (int k = 0; k < K; ++k)
+    {
+      const float* ak = a.spectrum(k) + 2 * j0;
+      const float* bk = b.spectrum(k) + 2 * j0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        accR[j] += ak[2 * j] * bk[2 * j] - ak[2 * j + 1] * bk[2 * j + 1];
+        accI[j] += ak[2 * j] * bk[2 * j + 1] + ak[2 * j + 1] * bk[2 * j];
+      }
+    }
+    double e = 0.0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const int kx = static_cast<int>((j0 + j) % static_cast<std::size_t>(halfX));
+      e += static_cast<double>(hermitianWeight(kx, shape.nx)) *
+        (static_cast<double>(accR[j]) * accR[j] + static_cast<double>(accI[j]) * accI[j]);
+    }
+    partial[static_cast<std::size_t>(blk)] = e;
+  }
+  double total = 0.0;
+  for (double p : partial)
+  {
+    total += p;
+  }
+  return total;
+}
+
+double rankOneRelativeResidual(const SpectrumStack& a, const float* s, const SpectrumStack& b,
+  const SpectrumStack& x, double rho)
+{
+  const std::size_t m = a.shape().complexCount();
+  const int K = a.count();
+  double num = 0.0, den = 0.0;
+  for (std::size_t j = 0; j < m; ++j)
+  {
+    double axR = 0.0, axI = 0.0; // a^T x
+    for (int k = 0; k < K; ++k)
+    {
+      const double ar = a.spectrum(k)[2 * j], ai = a.spectrum(k)[2 * j + 1];
+      const double xr = x.spectrum(k)[2 * j], xi = x.spectrum(k)[2 * j + 1];
+      axR += ar * xr - ai * xi;
+      axI += ar * xi + ai * xr;
+    }
+    const double sr = s[2 * j], si = s[2 * j + 1];
+    for (int k = 0; k < K; ++k)
+    {
+      const double ar = a.spectrum(k)[2 * j], ai = a.spectrum(k)[2 * j + 1];
+      const double xr = x.spectrum(k)[2 * j], xi = x.spectrum(k)[2 * j + 1];
+      const double br = b.spectrum(k)[2 * j], bi = b.spectrum(k)[2 * j + 1];
+      // lhs = conj(a) (a^T x) + rho x ; rhs = conj(a) s + rho b
+      const double lr = ar * axR + ai * axI + rho * xr;
+      const double li = ar * axI - ai * axR + rho * xi;
+      const double rr = ar * sr + ai * si + rho * br;
+      const double ri = ar * si - ai * sr + rho * bi;
+      num += (lr - rr) * (lr - rr) + (li - ri) * (li - ri);
+      den += rr * rr + ri * ri;
+    }
+  }
+  return den > 0.0 ? std::sqrt(num / den) : std::sqrt(num);
+}
+
+} // namespace csc
+} // namespace sparsevr

@@ -1,0 +1,695 @@
+#include "csc/HierarchicalCSC.h"
+
+#include "common/Errors.h"
+#include "common/Memory.h"
+#include "common/Parallel.h"
+#include "common/Random.h"
+#include "csc/DictionaryLearning.h"
+#include "csc/SparseCoding.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <sstream>
+
+namespace sparsevr
+{
+namespace csc
+{
+namespace
+{
+using Dims = std::array<int, 3>;
+
+std::string dimsText(const Dims& d)
+{
+  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
+}
+
+std::size_t countOf(const Dims& d)
+{
+  return static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1]) * static_cast<std::size_t>(d[2]);
+}
+
+Shape shapeOf(const Dims& d)
+{
+  return Shape(d[0], d[1], d[2]);
+}
+
+Dims codingDims(const Dims& dims, const Dims& support, Boundary boundary)
+{
+  if (boundary == Boundary::Circular)
+  {
+    return dims;
+  }
+  Dims c = dims;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (support[static_cast<std::size_t>(a)] > 1)
+    {
+      c[static_cast<std::size_t>(a)] = fftFriendlySize(dims[static_cast<std::size_t>(a)] + support[static_cast<std::size_t>(a)] - 1);
+    }
+  }
+  return c;
+}
+
+struct MosaicPlan
+{
+  Dims cell{ 0, 0, 0 };
+  Dims grid{ 1, 1, 1 };
+  Dims shape{ 0, 0, 0 };
+  int cells() const { return grid[0] * grid[1] * grid[2]; }
+};
+
+// Cells of max(32, 2 s) voxels per axis (FFT-friendly, at most the axis), as many as fit in
+// about `budget` voxels (at least enough voxels for the dictionary's coefficients), arranged in
+// a near-cubic grid over the axes the cells do not already span.
+MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget, int atoms)
+{
+  MosaicPlan p;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int n = dims[static_cast<std::size_t>(a)];
+    const int want = fftFriendlySize(std::max(32, 2 * support[static_cast<std::size_t>(a)]));
+    p.cell[static_cast<std::size_t>(a)] = std::min(n, want);
+  }
+  const std::size_t cellCount = countOf(p.cell);
+  const std::size_t coefficients = static_cast<std::size_t>(atoms) * countOf(support);
+  std::size_t cells = std::max<std::size_t>(1, budget / cellCount);
+  cells = std::max(cells, (coefficients + cellCount - 1) / cellCount);
+  while (static_cast<std::size_t>(p.cells()) < cells)
+  {
+    int best = -1;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (p.cell[static_cast<std::size_t>(a)] >= dims[static_cast<std::size_t>(a)] && dims[static_cast<std::size_t>(a)] < 2 * 32)
+      {
+        continue; // a thin axis: the cell already spans it
+      }
+      if (best < 0 ||
+        p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)] <
+          p.grid[static_cast<std::size_t>(best)] * p.cell[static_cast<std::size_t>(best)])
+      {
+        best = a;
+      }
+    }
+    if (best < 0)
+    {
+      break;
+    }
+    ++p.grid[static_cast<std::size_t>(best)];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    p.shape[static_cast<std::size_t>(a)] = p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)];
+  }
+  return p;
+}
+
+std::vector<float> buildMosaic(
+  const MosaicPlan& plan, const float* v, const Dims& dims, std::uint64_t seed, std::uint64_t stream)
+{
+  const int cells = plan.cells();
+  const int candidates = 2 * cells;
+  Rng rng(seed, 0x5A3B1E00u + stream);
+  std::vector<Dims> corner(static_cast<std::size_t>(candidates));
+  for (auto& c : corner)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const int range = dims[static_cast<std::size_t>(a)] - plan.cell[static_cast<std::size_t>(a)] + 1;
+      c[static_cast<std::size_t>(a)] = static_cast<int>(rng.below(static_cast<std::uint64_t>(range)));
+    }
+  }
+  const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]);
+  std::vector<double> variance(static_cast<std::size_t>(candidates), 0.0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int c = 0; c < candidates; ++c)
+  {
+    const Dims& o = corner[static_cast<std::size_t>(c)];
+    double s = 0.0, s2 = 0.0;
+    for (int z = 0; z < plan.cell[2]; ++z)
+      for (int y = 0; y < plan.cell[1]; ++y)
+      {
+        const float* row = v + (static_cast<std::size_t>(o[2] + z) * ny + static_cast<std::size_t>(o[1] + y)) * nx + static_cast<std::size_t>(o[0]);
+        for (int x = 0; x < plan.cell[0]; ++x)
+        {
+          s += row[x];
+          s2 += static_cast<double>(row[x]) * row[x];
+        }
+      }
+    const double n = static_cast<double>(countOf(plan.cell));
+    variance[static_cast<std::size_t>(c)] = s2 / n - (s / n) * (s / n);
+  }
+  std::vector<int> order(static_cast<std::size_t>(candidates));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return variance[static_cast<std::size_t>(a)] > variance[static_cast<std::size_t>(b)];
+  });
+  std::vector<float> mosaic(countOf(plan.shape));
+  const std::size_t mx = static_cast<std::size_t>(plan.shape[0]), my = static_cast<std::size_t>(plan.shape[1]);
+  int slot = 0;
+  for (int gz = 0; gz < plan.grid[2]; ++gz)
+    for (int gy = 0; gy < plan.grid[1]; ++gy)
+      for (int gx = 0; gx < plan.grid[0]; ++gx, ++slot)
+      {
+        const Dims& o = corner[static_cast<std::size_t>(order[static_cast<std::size_t>(slot)])];
+        for (int z = 0; z < plan.cell[2]; ++z)
+          for (int y = 0; y < plan.cell[1]; ++y)
+          {
+            const float* in = v + (static_cast<std::size_t>(o[2] + z) * ny + static_cast<std::size_t>(o[1] + y)) * nx + static_cast<std::size_t>(o[0]);
+            float* out = mosaic.data() +
+              (static_cast<std::size_t>(gz * plan.cell[2] + z) * my + static_cast<std::size_t>(gy * plan.cell[1] + y)) * mx +
+              static_cast<std::size_t>(gx * plan.cell[0]);
+            std::copy(in, in + plan.cell[0], out);
+          }
+      }
+  return mosaic;
+}
+
+// Index of grid coordinate p (0 <= p < padded) in the data [0, n): the data, then its mirror
+// image continuing from the high face for the first half of the padding and into the low face
+// (so that the periodic grid wraps smoothly) for the second half.
+int mirrorIndex(int p, int n, int padded)
+{
+  if (p < n)
+  {
+    return p;
+  }
+  const int beyond = p - (n - 1);  // distance past the high face
+  const int before = padded - p;   // distance before the low face, through the wrap
+  int i = beyond <= before ? (n - 1) - beyond : before;
+  return std::min(std::max(i, 0), n - 1);
+}
+
+void mirrorPad(const float* v, const Dims& dims, const Dims& padded, float* out)
+{
+  std::vector<int> mx(static_cast<std::size_t>(padded[0])), my(static_cast<std::size_t>(padded[1])),
+    mz(static_cast<std::size_t>(padded[2]));
+  for (int p = 0; p < padded[0]; ++p)
+    mx[static_cast<std::size_t>(p)] = mirrorIndex(p, dims[0], padded[0]);
+  for (int p = 0; p < padded[1]; ++p)
+    my[static_cast<std::size_t>(p)] = mirrorIndex(p, dims[1], padded[1]);
+  for (int p = 0; p < padded[2]; ++p)
+    mz[static_cast<std::size_t>(p)] = mirrorIndex(p, dims[2], padded[2]);
+  const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]);
+#pragma omp parallel for schedule(static)
+  for (int z = 0; z < padded[2]; ++z)
+  {
+    for (int y = 0; y < padded[1]; ++y)
+    {
+      const float* in = v + (static_cast<std::size_t>(mz[static_cast<std::size_t>(z)]) * ny + static_cast<std::size_t>(my[static_cast<std::size_t>(y)])) * nx;
+      float* o = out + (static_cast<std::size_t>(z) * padded[1] + static_cast<std::size_t>(y)) * padded[0];
+      for (int x = 0; x < padded[0]; ++x)
+      {
+        o[x] = in[mx[static_cast<std::size_t>(x)]];
+      }
+    }
+  }
+}
+
+double elapsedSince(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string levelName(int m)
+{
+  return "level " + std::to_string(m + 1);
+}
+} // namespace
+
+std::string featureName(int level, int atom)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "CSC_L%d_%02d", level, atom);
+  return buffer;
+}
+
+void writePositions(const Extent& piece, const Extent& whole, float* x, float* y, float* z)
+{
+  auto normalised = [&](int i, int axis) {
+    const int n = whole.dim(axis);
+    return n > 1 ? static_cast<float>(static_cast<double>(i - whole.lo(axis)) / (n - 1)) : 0.0f;
+  };
+  std::size_t o = 0;
+  for (int k = piece.lo(2); k <= piece.hi(2); ++k)
+    for (int j = piece.lo(1); j <= piece.hi(1); ++j)
+      for (int i = piece.lo(0); i <= piece.hi(0); ++i, ++o)
+      {
+        x[o] = normalised(i, 0);
+        y[o] = normalised(j, 1);
+        z[o] = normalised(k, 2);
+      }
+}
+
+HierarchicalCSC::HierarchicalCSC(const HierarchicalParameters& parameters)
+  : Parameters(parameters)
+{
+}
+
+std::array<int, 3> HierarchicalCSC::supportFor(const std::array<int, 3>& dims, int filterSize)
+{
+  return { std::min(filterSize, dims[0]), std::min(filterSize, dims[1]), std::min(filterSize, dims[2]) };
+}
+
+void HierarchicalCSC::setDictionaries(std::vector<Dictionary> dictionaries)
+{
+  this->Given = std::move(dictionaries);
+}
+
+void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
+{
+  const HierarchicalParameters& p = this->Parameters;
+  std::ostringstream msg;
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    throw InputError("The volume is empty: CSC features need at least one voxel on every axis.");
+  }
+  if (p.levels < 1)
+  {
+    throw InputError("Levels must be at least 1 (the paper uses 3).");
+  }
+  if (static_cast<int>(p.filterSizes.size()) != p.levels)
+  {
+    msg << "Levels is " << p.levels << " but FilterSizes lists " << p.filterSizes.size()
+        << " size(s): give one filter size per level (e.g. 7 15 31 for 3 levels).";
+    throw InputError(msg.str());
+  }
+  for (std::size_t m = 0; m < p.filterSizes.size(); ++m)
+  {
+    if (p.filterSizes[m] < 1)
+    {
+      msg << "FilterSizes must be positive; level " << m + 1 << " has " << p.filterSizes[m] << ".";
+      throw InputError(msg.str());
+    }
+  }
+  if (p.atoms < 1)
+  {
+    throw InputError("AtomsPerLevel must be at least 1 (the paper uses 24).");
+  }
+  if (!(p.lambda > 0.0) || !std::isfinite(p.lambda))
+  {
+    throw InputError("Lambda must be positive (it weighs the sparsity of the codes; e.g. 0.1).");
+  }
+  if (!(p.rho >= 0.0) || !std::isfinite(p.rho))
+  {
+    throw InputError("Rho must be 0 (adaptive) or positive (fixed penalty).");
+  }
+  if (!(p.relaxation > 0.0 && p.relaxation < 2.0))
+  {
+    throw InputError("Relaxation must lie in (0, 2) (1 = none; 1.8 is the usual over-relaxation).");
+  }
+  if (p.learningIterations < 0 || p.codingIterations < 1)
+  {
+    throw InputError("LearningIterations must be at least 0 and CodingIterations at least 1.");
+  }
+  if (!(p.tolerance >= 0.0))
+  {
+    throw InputError("Tolerance must be 0 or positive.");
+  }
+  if (!(p.blackoutFraction >= 0.0 && p.blackoutFraction < 1.0))
+  {
+    throw InputError("BlackoutFraction must lie in [0, 1) (the paper uses 0.125).");
+  }
+  const std::size_t voxels = countOf(dims);
+  if (!this->Given.empty() && static_cast<int>(this->Given.size()) != p.levels)
+  {
+    msg << "The Dictionary input has " << this->Given.size() << " level(s) but Levels is " << p.levels
+        << ": set Levels to " << this->Given.size() << " or give one dictionary block per level.";
+    throw InputError(msg.str());
+  }
+  for (int m = 0; m < p.levels; ++m)
+  {
+    const Dims support = supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)]);
+    if (!this->Given.empty())
+    {
+      const Dictionary& d = this->Given[static_cast<std::size_t>(m)];
+      if (d.count != p.atoms)
+      {
+        msg << "Dictionary level " << m + 1 << " has " << d.count << " atoms but AtomsPerLevel is " << p.atoms
+            << ": set AtomsPerLevel to " << d.count << ".";
+        throw InputError(msg.str());
+      }
+      if (d.support != support)
+      {
+        msg << "Dictionary level " << m + 1 << " has atoms of " << dimsText(d.support) << " voxels but FilterSizes "
+            << p.filterSizes[static_cast<std::size_t>(m)] << " on this " << dimsText(dims) << " volume needs "
+            << dimsText(support) << ": set FilterSizes to the dictionary's sizes, or use a dictionary learned "
+            << "on a volume of the same shape class (3D, one slice, thin).";
+        throw InputError(msg.str());
+      }
+      continue;
+    }
+    (void)support;
+  }
+  if (static_cast<std::size_t>(p.atoms) > voxels)
+  {
+    msg << p.atoms << " atoms per level are more than the " << voxels
+        << " voxels of the volume: such a dictionary can reproduce anything and describes nothing; "
+        << "use AtomsPerLevel " << voxels << " or less (far fewer is better).";
+    throw InputError(msg.str());
+  }
+}
+
+MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) const
+{
+  const HierarchicalParameters& p = this->Parameters;
+  MemoryEstimate e;
+  const std::size_t n = countOf(dims);
+  const int K = p.atoms;
+  e.features = static_cast<std::size_t>(p.levels) * static_cast<std::size_t>(K) * n * sizeof(float);
+  std::size_t peak = 0;
+  for (int m = 0; m < p.levels; ++m)
+  {
+    const int fs = m < static_cast<int>(p.filterSizes.size()) ? p.filterSizes[static_cast<std::size_t>(m)] : 1;
+    const Dims support = supportFor(dims, fs);
+    const Dims coding = codingDims(dims, support, p.boundary);
+    const Shape cs = shapeOf(coding);
+    const bool padded = coding != dims;
+    // level input + reconstruction + padded signal
+    std::size_t base = 2 * n * sizeof(float) + (padded ? cs.count() * sizeof(float) : 0);
+    // per-thread buffers (lambda_max) and the planner's scratch
+    base += static_cast<std::size_t>(maxThreads() + 1) * bufferBytes(cs);
+    const std::size_t coder = SparseCoder::bytes(cs, K, padded);
+    std::size_t learn = 0;
+    const bool learns = this->Given.empty() && p.learningIterations > 0;
+    if (learns)
+    {
+      if (cs.count() <= p.learningVoxels)
+      {
+        learn = coder + DictionaryUpdater::bytes(cs, K);
+      }
+      else
+      {
+        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels, K);
+        const Shape ms = shapeOf(plan.shape);
+        learn = ms.count() * sizeof(float) + SparseCoder::bytes(ms, K, true) + DictionaryUpdater::bytes(ms, K) +
+          static_cast<std::size_t>(maxThreads() + 1) * bufferBytes(ms);
+      }
+    }
+    peak = std::max(peak, base + std::max(learn, coder));
+  }
+  e.work = peak;
+  return e;
+}
+
+std::string HierarchicalCSC::settingsThatFit(const std::array<int, 3>& dims, std::size_t available) const
+{
+  std::vector<std::string> options;
+  HierarchicalParameters q = this->Parameters;
+  auto fits = [&](const HierarchicalParameters& t) {
+    HierarchicalCSC probe(t);
+    return probe.estimateMemory(dims).total() <= available;
+  };
+  if (q.boundary == Boundary::Padded)
+  {
+    HierarchicalParameters t = q;
+    t.boundary = Boundary::Circular;
+    if (fits(t))
+    {
+      options.push_back("Boundary Circular");
+    }
+  }
+  for (int k = q.atoms - 1; k >= 1; --k)
+  {
+    HierarchicalParameters t = q;
+    t.atoms = k;
+    if (fits(t))
+    {
+      options.push_back("AtomsPerLevel " + std::to_string(k));
+      break;
+    }
+  }
+  for (int l = q.levels - 1; l >= 1; --l)
+  {
+    HierarchicalParameters t = q;
+    t.levels = l;
+    t.filterSizes.resize(static_cast<std::size_t>(l));
+    if (fits(t))
+    {
+      options.push_back("Levels " + std::to_string(l));
+      break;
+    }
+  }
+  std::string text;
+  for (std::size_t i = 0; i < options.size(); ++i)
+  {
+    text += (i == 0 ? "" : ", or ") + options[i];
+  }
+  return text;
+}
+
+void HierarchicalCSC::run(const float* data, const Extent& extent, const std::vector<float*>& features,
+  const ProgressRange& progress)
+{
+  const HierarchicalParameters& p = this->Parameters;
+  const Dims dims = extent.dims();
+  this->validate(dims);
+  const int K = p.atoms;
+  const int L = p.levels;
+  if (static_cast<int>(features.size()) != L * K)
+  {
+    throw std::invalid_argument("HierarchicalCSC::run: levels x atoms feature arrays are required");
+  }
+  const std::size_t n = countOf(dims);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(data[i]))
+    {
+      std::ostringstream msg;
+      msg << "The scalars hold a non-finite value (NaN or infinity) at voxel " << i
+          << ": CSC needs finite values; replace them first (e.g. with a Threshold or Calculator filter).";
+      throw InputError(msg.str());
+    }
+  }
+  const MemoryEstimate need = this->estimateMemory(dims);
+  const std::size_t available = availableMemoryBytes();
+  if (available > 0 && need.work > available)
+  {
+    std::ostringstream msg;
+    msg << "Hierarchical CSC needs about " << formatBytes(static_cast<double>(need.work))
+        << " of working memory for this " << dimsText(dims) << " volume but only "
+        << formatBytes(static_cast<double>(available)) << " is available.";
+    const std::string fit = this->settingsThatFit(dims, available + need.features);
+    if (!fit.empty())
+    {
+      msg << " Settings that would fit: " << fit << ".";
+    }
+    throw InputError(msg.str());
+  }
+
+  // progress weights: learning iterations cost about three coding iterations of their grid
+  std::vector<double> weight(static_cast<std::size_t>(L), 0.0);
+  for (int m = 0; m < L; ++m)
+  {
+    const Dims support = supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)]);
+    const Shape cs = shapeOf(codingDims(dims, support, p.boundary));
+    double w = static_cast<double>(p.codingIterations + 2) * static_cast<double>(cs.count());
+    if (this->Given.empty())
+    {
+      const std::size_t lc = cs.count() <= p.learningVoxels ? cs.count() : countOf(planMosaic(dims, support, p.learningVoxels, K).shape);
+      w += 3.0 * p.learningIterations * static_cast<double>(lc);
+    }
+    weight[static_cast<std::size_t>(m)] = w;
+  }
+  const double totalWeight = std::accumulate(weight.begin(), weight.end(), 0.0);
+  double done = 0.0;
+
+  this->Dictionaries.clear();
+  this->Reports.assign(static_cast<std::size_t>(L), LevelReport());
+  std::vector<float> input(data, data + n);
+  std::vector<float> reconstruction(n, 0.0f);
+
+  for (int m = 0; m < L; ++m)
+  {
+    LevelReport& report = this->Reports[static_cast<std::size_t>(m)];
+    const ProgressRange levelProgress = progress.sub(done / totalWeight, (done + weight[static_cast<std::size_t>(m)]) / totalWeight);
+    done += weight[static_cast<std::size_t>(m)];
+    levelProgress.checkpoint();
+
+    // the level's input: standardised (or as is), never constant
+    const auto moments = deterministicSums<3>(n, [&](std::size_t i, std::array<double, 3>& acc) {
+      acc[0] += input[i];
+      acc[1] += static_cast<double>(input[i]) * input[i];
+      acc[2] += input[i] != input[0] ? 1.0 : 0.0;
+    });
+    if (moments[2] == 0.0)
+    {
+      std::ostringstream msg;
+      if (m == 0)
+      {
+        msg << "The volume is constant (every voxel is " << input[0]
+            << "): CSC features describe structure, and there is none to describe.";
+      }
+      else
+      {
+        msg << "Level " << m << "'s reconstruction is constant, so " << levelName(m)
+            << " has nothing to code: Lambda (" << p.lambda << ") is too large for this volume; "
+            << "try a smaller Lambda (level " << m << "'s lambda_max was "
+            << this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax << ") or fewer Levels.";
+      }
+      throw InputError(msg.str());
+    }
+    const double mean = moments[0] / static_cast<double>(n);
+    const double variance = std::max(0.0, moments[1] / static_cast<double>(n) - mean * mean);
+    report.inputMean = 0.0;
+    report.inputScale = 1.0;
+    if (p.normalize)
+    {
+      const double scale = variance > 0.0 ? std::sqrt(variance) : 1.0;
+      report.inputMean = mean;
+      report.inputScale = scale;
+      const float fm = static_cast<float>(mean);
+      const float fi = static_cast<float>(1.0 / scale);
+#pragma omp parallel for schedule(static)
+      for (long long i = 0; i < static_cast<long long>(n); ++i)
+      {
+        input[static_cast<std::size_t>(i)] = (input[static_cast<std::size_t>(i)] - fm) * fi;
+      }
+    }
+
+    const Dims support = supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)]);
+    const Dims coding = codingDims(dims, support, p.boundary);
+    const Shape cs = shapeOf(coding);
+    const bool padded = coding != dims;
+    report.support = support;
+    report.codingGrid = coding;
+    std::vector<float> paddedSignal;
+    const float* codingSignal = input.data();
+    if (padded)
+    {
+      paddedSignal.resize(cs.count());
+      mirrorPad(input.data(), dims, coding, paddedSignal.data());
+      codingSignal = paddedSignal.data();
+    }
+    std::vector<float*> levelFeatures(features.begin() + m * K, features.begin() + (m + 1) * K);
+
+    CodingOptions learningCoding = CodingOptions::learningDefaults(p.lambda);
+    CodingOptions codingOptions = CodingOptions::codingDefaults(p.lambda);
+    if (p.rho > 0.0)
+    {
+      learningCoding.rho = p.rho;
+      learningCoding.penalty.adaptive = false;
+      codingOptions.rho = p.rho;
+      codingOptions.penalty.adaptive = false;
+    }
+    learningCoding.relaxation = p.relaxation;
+    codingOptions.relaxation = p.relaxation;
+
+    std::unique_ptr<SparseCoder> coder;
+    bool warm = false; // the coder holds the state of learning on the coding grid
+    Dictionary dictionary;
+    const double learningWeight = 1.0 - static_cast<double>(p.codingIterations + 2) * static_cast<double>(cs.count()) /
+      weight[static_cast<std::size_t>(m)];
+    const ProgressRange learningProgress = levelProgress.sub(0.0, learningWeight);
+    const ProgressRange codingProgress = levelProgress.sub(learningWeight, 1.0);
+    const auto learningStart = std::chrono::steady_clock::now();
+    if (!this->Given.empty())
+    {
+      dictionary = this->Given[static_cast<std::size_t>(m)];
+      normaliseAtoms(dictionary);
+    }
+    else
+    {
+      const Dictionary initial = randomDictionary(K, support, p.seed, static_cast<std::uint64_t>(m));
+      LearningOptions lo;
+      lo.iterations = p.learningIterations;
+      lo.coding = learningCoding;
+      lo.blackoutFraction = p.blackoutFraction;
+      lo.seed = p.seed;
+      lo.stream = static_cast<std::uint64_t>(m);
+      LearningHistory history;
+      if (cs.count() <= p.learningVoxels)
+      {
+        coder = std::make_unique<SparseCoder>(cs, K, padded ? std::vector<float*>() : levelFeatures);
+        coder->setSignal(codingSignal);
+        dictionary = p.learningIterations > 0 ? learnDictionary(*coder, codingSignal, initial, lo, learningProgress, &history) : initial;
+        warm = p.learningIterations > 0;
+        report.learningGrid = coding;
+        report.learningCells = 1;
+      }
+      else
+      {
+        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels, K);
+        const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(m));
+        SparseCoder learner(shapeOf(plan.shape), K);
+        learner.setSignal(mosaic.data());
+        dictionary = p.learningIterations > 0 ? learnDictionary(learner, mosaic.data(), initial, lo, learningProgress, &history) : initial;
+        report.learningGrid = plan.shape;
+        report.learningCells = plan.cells();
+      }
+      report.learned = p.learningIterations > 0;
+      report.learningIterations = static_cast<int>(history.coding.size());
+      for (const IterationRecord& r : history.coding)
+      {
+        report.learningObjective.push_back(r.objective);
+        report.learningPrimal.push_back(r.primalResidual);
+        report.learningDual.push_back(r.dualResidual);
+        report.learningRho.push_back(r.rho);
+      }
+      for (const IterationRecord& r : history.update)
+      {
+        report.updateFidelity.push_back(r.dataFidelity);
+        report.updatePrimal.push_back(r.primalResidual);
+        report.updateDual.push_back(r.dualResidual);
+        report.updateRho.push_back(r.rho);
+      }
+    }
+    report.learningSeconds = elapsedSince(learningStart);
+
+    const auto codingStart = std::chrono::steady_clock::now();
+    if (coder)
+    {
+      coder->setDictionary(dictionary);
+      coder->setOptions(codingOptions, /*keepRho=*/warm);
+    }
+    else
+    {
+      coder = std::make_unique<SparseCoder>(cs, K, padded ? std::vector<float*>() : levelFeatures);
+      coder->setSignal(codingSignal);
+      coder->setDictionary(dictionary);
+      coder->setOptions(codingOptions);
+    }
+    coder->setScreening(true);
+    for (int it = 0; it < p.codingIterations; ++it)
+    {
+      codingProgress.checkpoint();
+      const IterationRecord r = coder->iterate();
+      report.codingObjective.push_back(r.objective);
+      report.codingPrimal.push_back(r.primalResidual);
+      report.codingDual.push_back(r.dualResidual);
+      report.codingRho.push_back(r.rho);
+      report.codingIterations = it + 1;
+      if (coder->zeroSolution())
+      {
+        std::ostringstream msg;
+        msg << "At " << levelName(m) << ", Lambda (" << p.lambda << ") is at least lambda_max ("
+            << coder->lambdaMax() << ") of the level's input for its atoms, so every sparse map is zero "
+            << "and the features would be empty: use a Lambda well below " << coder->lambdaMax() << ".";
+        throw InputError(msg.str());
+      }
+      if (coder->converged(p.tolerance))
+      {
+        report.converged = true;
+        break;
+      }
+      codingProgress.report(static_cast<double>(it + 1) / (p.codingIterations + 2));
+    }
+    report.lambdaMax = coder->lambdaMax();
+    codingProgress.checkpoint();
+    const Shape crop = shapeOf(dims);
+    report.finalObjective = coder->responses(levelFeatures, reconstruction.data(), &report.finalDataFidelity,
+      padded ? &crop : nullptr);
+    coder.reset();
+    report.codingSeconds = elapsedSince(codingStart);
+    codingProgress.report(1.0);
+    this->Dictionaries.push_back(dictionary);
+    input.swap(reconstruction);
+  }
+}
+
+} // namespace csc
+} // namespace sparsevr

@@ -1,0 +1,147 @@
+#pragma once
+// Hierarchical 3D convolutional sparse coding features (paper Sec. 4.3): level 1 learns K atoms
+// of size s_1 from the volume and codes it; level m+1 learns and codes the reconstruction
+// a^m = sum_k d_k^m * x_k^m of level m with larger atoms. The features are the response maps
+// r_k^m = d_k^m * x_k^m of every level, written straight into arrays the caller provides.
+//
+// Per level:
+// - input: the volume (level 1) or a^(m-1); with `normalize` it is shifted and scaled to zero
+//   mean and unit variance first, at every level, so that lambda weighs the sparsity of a
+//   unit-variance signal at every level (the responses are in those units);
+// - atoms: s_m per axis, clamped to the axis length, so a one-slice volume gets 2D atoms
+//   (s x s x 1) and a thin axis thin atoms, without padding or FFT work along it;
+// - boundary: Circular codes the periodic volume as it is (the textbook formulation); Padded
+//   codes the volume extended by s_m - 1 voxels (rounded up to an FFT-friendly size) of mirror
+//   image on the high side of every axis whose atoms are longer than one voxel, and crops the
+//   responses back;
+// - learning: on the coding grid itself when it has at most `learningVoxels` voxels (coding then
+//   continues from the learned state), otherwise on a mosaic of sub-volumes of about that many
+//   voxels in all (cells of max(32, 2 s_m) voxels per axis, FFT-friendly, the ones of highest
+//   variance among twice as many random candidates); the whole volume is then coded from zero
+//   with the learned atoms;
+// - coding: CBPDN with SPORCO's coding defaults (adaptive rho unless rho > 0), at most
+//   codingIterations iterations, stopping when both normalised residuals fall below the
+//   tolerance, with zero-solution screening (lambda >= lambda_max is reported as an error).
+//
+// Memory (float32): beside the caller's feature arrays, the whole-volume coding needs about 2.5
+// floats per atom and voxel (dictionary and work spectra, 16-bit dual; with Circular the sparse
+// maps live in the level's feature arrays until they are overwritten by the responses), one more
+// with Padded (the maps, on the larger grid), plus a few volumes.
+
+#include "common/Extent.h"
+#include "common/Progress.h"
+#include "csc/Dictionary.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sparsevr
+{
+namespace csc
+{
+
+enum class Boundary : int
+{
+  Circular = 0,
+  Padded = 1,
+};
+
+struct HierarchicalParameters
+{
+  int levels = 3;
+  int atoms = 24;
+  std::vector<int> filterSizes{ 7, 15, 31 };
+  double lambda = 0.1;
+  double rho = 0.0; // 0: adaptive (residual balancing); > 0: fixed
+  double relaxation = 1.8;
+  int learningIterations = 40;
+  int codingIterations = 30;
+  double tolerance = 0.01;
+  double blackoutFraction = 0.125;
+  Boundary boundary = Boundary::Circular;
+  bool normalize = true;
+  std::uint64_t seed = 0;
+  std::size_t learningVoxels = 64 * 64 * 64;
+};
+
+struct LevelReport
+{
+  std::array<int, 3> support{ 0, 0, 0 };
+  std::array<int, 3> codingGrid{ 0, 0, 0 };
+  std::array<int, 3> learningGrid{ 0, 0, 0 }; // zeros when the dictionary was given
+  int learningCells = 0;                      // sub-volumes in the mosaic; 1 = the coding grid
+  bool learned = false;
+  double inputMean = 0.0, inputScale = 1.0; // level input = (raw - mean) / scale
+  double lambdaMax = 0.0;
+  // per outer learning iteration: sparse coding step and dictionary update step
+  std::vector<double> learningObjective, learningPrimal, learningDual, learningRho;
+  std::vector<double> updateFidelity, updatePrimal, updateDual, updateRho;
+  // per whole-volume coding iteration
+  std::vector<double> codingObjective, codingPrimal, codingDual, codingRho;
+  int learningIterations = 0;
+  int codingIterations = 0;
+  bool converged = false;
+  double finalObjective = 0.0; // at the returned sparse maps, over the coding grid
+  double finalDataFidelity = 0.0;
+  double learningSeconds = 0.0;
+  double codingSeconds = 0.0;
+};
+
+struct MemoryEstimate
+{
+  std::size_t features = 0; // the caller's feature arrays (levels x atoms volumes)
+  std::size_t work = 0;     // peak of what the kernel allocates itself
+  std::size_t total() const { return features + work; }
+};
+
+class HierarchicalCSC
+{
+public:
+  explicit HierarchicalCSC(const HierarchicalParameters& parameters);
+
+  const HierarchicalParameters& parameters() const { return this->Parameters; }
+
+  // Atoms per level, clamped to the grid.
+  static std::array<int, 3> supportFor(const std::array<int, 3>& dims, int filterSize);
+
+  // Dictionaries to code with instead of learning: one per level, each with `atoms` atoms of the
+  // support supportFor(dims, filterSizes[m]) (checked by validate()).
+  void setDictionaries(std::vector<Dictionary> dictionaries);
+
+  // Throws InputError, with what is wrong and what to do, for settings that cannot work on a
+  // grid of `dims` voxels.
+  void validate(const std::array<int, 3>& dims) const;
+
+  MemoryEstimate estimateMemory(const std::array<int, 3>& dims) const;
+  // "AtomsPerLevel 12, or Boundary Circular, or Levels 2"-like advice for a budget (empty when
+  // nothing smaller fits).
+  std::string settingsThatFit(const std::array<int, 3>& dims, std::size_t availableBytes) const;
+
+  // Computes the features of `data` (one float per voxel, laid out over `extent`).
+  // features[m * atoms + k] receives r_k^(m+1) (dense over extent). Throws InputError on bad
+  // input or when the memory estimate exceeds what is available, Cancelled on abort.
+  void run(const float* data, const Extent& extent, const std::vector<float*>& features,
+    const ProgressRange& progress);
+
+  const std::vector<Dictionary>& dictionaries() const { return this->Dictionaries; }
+  const std::vector<LevelReport>& reports() const { return this->Reports; }
+
+private:
+  HierarchicalParameters Parameters;
+  std::vector<Dictionary> Given;
+  std::vector<Dictionary> Dictionaries;
+  std::vector<LevelReport> Reports;
+};
+
+// Feature array names: CSC_L<level from 1>_<atom, two digits>.
+std::string featureName(int level, int atom);
+
+// Voxel indices normalised to [0, 1] over `whole` (0 on an axis of one voxel), for the voxels of
+// `piece`, x fastest.
+void writePositions(const Extent& piece, const Extent& whole, float* x, float* y, float* z);
+
+} // namespace csc
+} // namespace sparsevr

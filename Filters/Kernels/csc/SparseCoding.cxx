@@ -1,0 +1,564 @@
+#include "csc/SparseCoding.h"
+
+#include "common/Parallel.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace sparsevr
+{
+namespace csc
+{
+namespace
+{
+constexpr float DualLevels = 32767.0f;
+
+double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Sums one pass over an atom needs, accumulated per row in float and per atom in double (one
+// thread per atom, rows in order: the same result for any thread count).
+enum Sum : int
+{
+  XX = 0,  // ||x||^2
+  YY,      // ||y||^2
+  XmY,     // ||x - y||^2
+  YmYold,  // ||y - y_prev||^2
+  UU,      // ||u||^2
+  L1X,     // ||x||_1
+  L1Y,     // ||y||_1
+  SumCount
+};
+} // namespace
+
+CodingOptions CodingOptions::codingDefaults(double lambda)
+{
+  CodingOptions o;
+  o.lambda = lambda;
+  o.rho = 0.0;
+  o.relaxation = 1.8;
+  o.penalty.adaptive = true;
+  o.penalty.period = 1;
+  o.penalty.autoScaling = true;
+  o.penalty.scaling = 1000.0;
+  o.penalty.ratio = 1.2;
+  o.penalty.target = lambda > 0.0 ? 1.0 + std::pow(18.3, std::log10(lambda) + 1.0) : 1.0;
+  return o;
+}
+
+CodingOptions CodingOptions::learningDefaults(double lambda)
+{
+  CodingOptions o;
+  o.lambda = lambda;
+  o.rho = 0.0;
+  o.relaxation = 1.8;
+  o.penalty.adaptive = true;
+  o.penalty.period = 10;
+  o.penalty.autoScaling = false;
+  o.penalty.scaling = 2.0;
+  o.penalty.ratio = 10.0;
+  o.penalty.target = 1.0;
+  return o;
+}
+
+std::size_t SparseCoder::bytes(const Shape& shape, int atoms, bool ownsCodes)
+{
+  const std::size_t k = static_cast<std::size_t>(atoms);
+  std::size_t b = 2 * k * bufferBytes(shape) + bufferBytes(shape) + k * shape.count() * sizeof(std::int16_t);
+  if (ownsCodes)
+  {
+    b += k * shape.count() * sizeof(float);
+  }
+  return b;
+}
+
+SparseCoder::SparseCoder(const Shape& shape, int atoms, std::vector<float*> codes)
+  : Grid(shape)
+  , K(atoms)
+  , N(shape.count())
+  , Plans(&plansFor(shape))
+  , Df(shape, atoms)
+  , B(shape, atoms)
+  , Sf(shape.bufferFloats())
+  , U(static_cast<std::size_t>(atoms) * shape.count(), 0)
+  , Codes(std::move(codes))
+  , Energies(static_cast<std::size_t>(atoms), 0.0)
+{
+  if (this->Codes.empty())
+  {
+    this->OwnedCodes.assign(static_cast<std::size_t>(atoms) * this->N, 0.0f);
+    for (int k = 0; k < atoms; ++k)
+    {
+      this->Codes.push_back(this->OwnedCodes.data() + static_cast<std::size_t>(k) * this->N);
+    }
+  }
+  else if (static_cast<int>(this->Codes.size()) != atoms)
+  {
+    throw std::invalid_argument("SparseCoder: one code array per atom is required");
+  }
+  else
+  {
+    for (float* c : this->Codes)
+    {
+      std::fill(c, c + this->N, 0.0f);
+    }
+  }
+  this->Options = CodingOptions::codingDefaults(0.1);
+  this->setOptions(this->Options);
+}
+
+void SparseCoder::setSignal(const float* signal)
+{
+  this->Signal = signal;
+  toPadded(this->Grid, signal, this->Sf.data());
+  forward(*this->Plans, this->Sf.data());
+  this->LambdaMax = -1.0;
+  this->ZeroSolution = false;
+  this->ScreenPending = true;
+}
+
+void SparseCoder::setDictionary(const Dictionary& d)
+{
+  if (d.count != this->K)
+  {
+    throw std::invalid_argument("SparseCoder: dictionary has the wrong number of atoms");
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d.support[static_cast<std::size_t>(a)] > this->Grid[a])
+    {
+      throw std::invalid_argument("SparseCoder: atoms larger than the signal");
+    }
+  }
+  const std::vector<std::size_t> offsets = supportOffsets(this->Grid, d.support);
+  const std::size_t sc = d.supportCount();
+#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+  for (int k = 0; k < this->K; ++k)
+  {
+    embedAtom(this->Grid, offsets, d.atom(k), sc, this->Df.real(k));
+    forward(*this->Plans, this->Df.real(k));
+  }
+  this->HasDictionary = true;
+  this->LambdaMax = -1.0;
+  this->ZeroSolution = false;
+  this->ScreenPending = true;
+}
+
+double SparseCoder::lambdaMax()
+{
+  if (this->LambdaMax >= 0.0)
+  {
+    return this->LambdaMax;
+  }
+  const std::size_t m = this->Grid.complexCount();
+  const std::size_t row = this->Grid.paddedRow();
+  const std::size_t rows = static_cast<std::size_t>(this->Grid.ny) * this->Grid.nz;
+  const float invN = 1.0f / static_cast<float>(this->N);
+  std::vector<double> best(static_cast<std::size_t>(this->K), 0.0);
+#pragma omp parallel if (worthParallel(this->N * this->K))
+  {
+    AlignedFloats buffer(this->Grid.bufferFloats());
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < this->K; ++k)
+    {
+      float* b = buffer.data();
+      const float* d = this->Df.spectrum(k);
+      const float* sf = this->Sf.data();
+      for (std::size_t j = 0; j < m; ++j)
+      {
+        // conj(D_k) S: the correlation of atom k with the signal
+        b[2 * j] = (d[2 * j] * sf[2 * j] + d[2 * j + 1] * sf[2 * j + 1]) * invN;
+        b[2 * j + 1] = (d[2 * j] * sf[2 * j + 1] - d[2 * j + 1] * sf[2 * j]) * invN;
+      }
+      inverse(*this->Plans, b);
+      float mx = 0.0f;
+      for (std::size_t r = 0; r < rows; ++r)
+      {
+        for (int i = 0; i < this->Grid.nx; ++i)
+        {
+          mx = std::max(mx, std::fabs(b[r * row + static_cast<std::size_t>(i)]));
+        }
+      }
+      best[static_cast<std::size_t>(k)] = mx;
+    }
+  }
+  this->LambdaMax = *std::max_element(best.begin(), best.end());
+  return this->LambdaMax;
+}
+
+void SparseCoder::setOptions(const CodingOptions& options, bool keepRho)
+{
+  this->Options = options;
+  this->ZeroSolution = false;
+  this->ScreenPending = true;
+  if (!keepRho)
+  {
+    this->Rho = options.rho > 0.0 ? options.rho : 50.0 * options.lambda + 1.0;
+    this->PendingFactor = 1.0;
+    this->Iterations = 0;
+  }
+}
+
+void SparseCoder::reset()
+{
+  for (float* c : this->Codes)
+  {
+    std::fill(c, c + this->N, 0.0f);
+  }
+  std::fill(this->U.begin(), this->U.end(), static_cast<std::int16_t>(0));
+  this->B.clear();
+  this->WorkValid = true;
+  this->CodesConsumed = false;
+  this->ZeroSolution = false;
+  this->ScreenPending = true;
+  this->Iterations = 0;
+  this->PendingFactor = 1.0;
+  this->Rho = this->Options.rho > 0.0 ? this->Options.rho : 50.0 * this->Options.lambda + 1.0;
+  std::fill(this->Energies.begin(), this->Energies.end(), 0.0);
+  this->Last = IterationRecord();
+}
+
+float SparseCoder::dual(int k, std::size_t i) const
+{
+  const float unit = static_cast<float>(this->Options.lambda / this->Rho) / DualLevels;
+  return this->U[static_cast<std::size_t>(k) * this->N + i] * unit;
+}
+
+void SparseCoder::refreshWork()
+{
+  if (this->WorkValid)
+  {
+    return;
+  }
+  const float unit = static_cast<float>(this->Options.lambda / this->Rho) / DualLevels;
+  const Shape g = this->Grid;
+  const std::size_t rows = static_cast<std::size_t>(g.ny) * g.nz;
+  const std::size_t row = g.paddedRow();
+  const std::size_t nx = static_cast<std::size_t>(g.nx);
+#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+  for (int k = 0; k < this->K; ++k)
+  {
+    float* b = this->B.real(k);
+    const float* y = this->Codes[static_cast<std::size_t>(k)];
+    const std::int16_t* q = this->U.data() + static_cast<std::size_t>(k) * this->N;
+    for (std::size_t r = 0; r < rows; ++r)
+    {
+      for (std::size_t i = 0; i < nx; ++i)
+      {
+        b[r * row + i] = y[r * nx + i] - q[r * nx + i] * unit;
+      }
+    }
+    forward(*this->Plans, b);
+  }
+  this->WorkValid = true;
+}
+
+IterationRecord SparseCoder::iterate()
+{
+  if (!this->HasDictionary || !this->Signal)
+  {
+    throw std::logic_error("SparseCoder: set the signal and the dictionary first");
+  }
+  if (this->CodesConsumed)
+  {
+    throw std::logic_error("SparseCoder: the sparse maps were overwritten by responses(); reset() first");
+  }
+  if (this->Screening && this->ScreenPending)
+  {
+    this->ScreenPending = false;
+    this->ZeroSolution = this->Options.lambda >= this->lambdaMax();
+    if (this->ZeroSolution)
+    {
+      for (float* c : this->Codes)
+      {
+        std::fill(c, c + this->N, 0.0f);
+      }
+      std::fill(this->U.begin(), this->U.end(), static_cast<std::int16_t>(0));
+      this->B.clear();
+      this->WorkValid = true;
+    }
+  }
+  if (this->ZeroSolution)
+  {
+    IterationRecord rec;
+    const float* s = this->Signal;
+    rec.dataFidelity = 0.5 * deterministicSum(this->N, [s](std::size_t i) { return static_cast<double>(s[i]) * s[i]; });
+    rec.objective = rec.dataFidelity;
+    rec.rho = this->Rho;
+    std::fill(this->Energies.begin(), this->Energies.end(), 0.0);
+    ++this->Iterations;
+    this->Last = rec;
+    return rec;
+  }
+  if (this->PendingFactor != 1.0)
+  {
+    // u is stored in units of lambda/rho, so rescaling it by 1/f is implicit; y - u changed
+    this->Rho *= this->PendingFactor;
+    this->PendingFactor = 1.0;
+    this->WorkValid = false;
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  if (!this->WorkValid)
+  {
+    this->refreshWork();
+    this->Times.refresh += secondsSince(t0);
+    t0 = std::chrono::steady_clock::now();
+  }
+  const double fidelity2N = solveRankOne(this->Df, this->Sf.data(), this->B, this->Rho);
+  this->Times.xStep += secondsSince(t0);
+  t0 = std::chrono::steady_clock::now();
+
+  const double lambda = this->Options.lambda;
+  const float thr = static_cast<float>(lambda / this->Rho);
+  const float unit = thr / DualLevels;
+  const float invUnit = thr > 0.0f ? DualLevels / thr : 0.0f;
+  const float alpha = static_cast<float>(this->Options.relaxation);
+  const float beta = 1.0f - alpha;
+  const float invN = 1.0f / static_cast<float>(this->N);
+  const Shape g = this->Grid;
+  const std::size_t rows = static_cast<std::size_t>(g.ny) * g.nz;
+  const std::size_t row = g.paddedRow();
+  const std::size_t nx = static_cast<std::size_t>(g.nx);
+  std::vector<std::array<double, SumCount>> sums(static_cast<std::size_t>(this->K));
+
+#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+  for (int k = 0; k < this->K; ++k)
+  {
+    float* b = this->B.real(k);
+    float* y = this->Codes[static_cast<std::size_t>(k)];
+    std::int16_t* q = this->U.data() + static_cast<std::size_t>(k) * this->N;
+    inverse(*this->Plans, b);
+    std::array<double, SumCount> acc{};
+    for (std::size_t r = 0; r < rows; ++r)
+    {
+      float* br = b + r * row;
+      float* yr = y + r * nx;
+      std::int16_t* qr = q + r * nx;
+      float sxx = 0, syy = 0, sxy = 0, sdy = 0, suu = 0, s1x = 0, s1y = 0;
+      // Vectorised: the simd reduction fixes the order of the partial sums at compile time, so
+      // results still do not depend on the thread count.
+#pragma omp simd reduction(+ : sxx, syy, sxy, sdy, suu, s1x, s1y)
+      for (std::size_t i = 0; i < nx; ++i)
+      {
+        const float x = br[i] * invN;
+        const float yOld = yr[i];
+        const float xr = alpha * x + beta * yOld;
+        const float v = xr + static_cast<float>(qr[i]) * unit;
+        // soft thresholding, branch-free: max(v - t, 0) + min(v + t, 0)
+        const float above = v - thr, below = v + thr;
+        const float yNew = (above > 0.0f ? above : 0.0f) + (below < 0.0f ? below : 0.0f);
+        // u = v - y lies in [-t, t]; stored as round(u 32767 / t)
+        // (clamped as integers: float comparisons here keep GCC from vectorising; rounding of
+        // v - y when |v| >> t can leave the range by a little)
+        const float scaled = (v - yNew) * invUnit;
+        int level = static_cast<int>(scaled + std::copysign(0.5f, scaled));
+        level = level > 32767 ? 32767 : level;
+        level = level < -32767 ? -32767 : level;
+        const float uNew = static_cast<float>(level) * unit;
+        qr[i] = static_cast<std::int16_t>(level);
+        yr[i] = yNew;
+        br[i] = yNew - uNew;
+        sxx += x * x;
+        syy += yNew * yNew;
+        sxy += (x - yNew) * (x - yNew);
+        sdy += (yNew - yOld) * (yNew - yOld);
+        suu += uNew * uNew;
+        s1x += std::fabs(x);
+        s1y += std::fabs(yNew);
+      }
+      acc[XX] += sxx;
+      acc[YY] += syy;
+      acc[XmY] += sxy;
+      acc[YmYold] += sdy;
+      acc[UU] += suu;
+      acc[L1X] += s1x;
+      acc[L1Y] += s1y;
+    }
+    forward(*this->Plans, b);
+    sums[static_cast<std::size_t>(k)] = acc;
+  }
+
+  this->Times.atomPass += secondsSince(t0);
+  std::array<double, SumCount> total{};
+  for (int k = 0; k < this->K; ++k)
+  {
+    for (int m = 0; m < SumCount; ++m)
+    {
+      total[static_cast<std::size_t>(m)] += sums[static_cast<std::size_t>(k)][static_cast<std::size_t>(m)];
+    }
+    this->Energies[static_cast<std::size_t>(k)] = sums[static_cast<std::size_t>(k)][YY];
+  }
+  IterationRecord rec;
+  rec.dataFidelity = fidelity2N / (2.0 * static_cast<double>(this->N));
+  rec.regulariser = lambda * total[L1X];
+  rec.objective = rec.dataFidelity + rec.regulariser;
+  const double primalNorm = std::max(std::sqrt(total[XX]), std::sqrt(total[YY]));
+  const double dualNorm = std::sqrt(total[UU]);
+  const double primal = std::sqrt(total[XmY]);
+  const double dual = std::sqrt(total[YmYold]);
+  rec.primalResidual = primalNorm > 0.0 ? primal / primalNorm : primal;
+  rec.dualResidual = dualNorm > 0.0 ? dual / dualNorm : this->Rho * dual;
+  rec.rho = this->Rho;
+  this->PendingFactor = this->Options.penalty.factor(this->Iterations, rec.primalResidual, rec.dualResidual);
+  ++this->Iterations;
+  this->Last = rec;
+  return rec;
+}
+
+double SparseCoder::responses(const std::vector<float*>& out, float* sum, double* dataFidelity, const Shape* crop)
+{
+  if (static_cast<int>(out.size()) != this->K)
+  {
+    throw std::invalid_argument("SparseCoder::responses: one output per atom is required");
+  }
+  const Shape region = crop ? *crop : this->Grid;
+  if (region.nx > this->Grid.nx || region.ny > this->Grid.ny || region.nz > this->Grid.nz)
+  {
+    throw std::invalid_argument("SparseCoder::responses: crop larger than the grid");
+  }
+  bool aliased = false;
+  for (int k = 0; k < this->K; ++k)
+  {
+    aliased = aliased || out[static_cast<std::size_t>(k)] == this->Codes[static_cast<std::size_t>(k)];
+  }
+  if (aliased && region != this->Grid)
+  {
+    throw std::invalid_argument("SparseCoder::responses: a cropped output cannot alias the codes");
+  }
+  const std::size_t m = this->Grid.complexCount();
+  const float invN = 1.0f / static_cast<float>(this->N);
+  std::vector<double> l1(static_cast<std::size_t>(this->K), 0.0);
+  // spectra of the sparse maps
+#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+  for (int k = 0; k < this->K; ++k)
+  {
+    float* b = this->B.real(k);
+    const float* y = this->Codes[static_cast<std::size_t>(k)];
+    double s1 = 0.0;
+    for (std::size_t i = 0; i < this->N; ++i)
+    {
+      s1 += std::fabs(y[i]);
+    }
+    l1[static_cast<std::size_t>(k)] = s1;
+    toPadded(this->Grid, y, b);
+    forward(*this->Plans, b);
+  }
+  this->WorkValid = false;
+  this->CodesConsumed = aliased; // then the sparse maps are gone: only a reset() can follow
+  const double fidelity = residualEnergy(this->Df, this->Sf.data(), this->B) / (2.0 * static_cast<double>(this->N));
+  const std::size_t row = this->Grid.paddedRow();
+#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+  for (int k = 0; k < this->K; ++k)
+  {
+    float* b = this->B.real(k);
+    const float* d = this->Df.spectrum(k);
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      const float br = b[2 * j], bi = b[2 * j + 1];
+      const float dr = d[2 * j], di = d[2 * j + 1];
+      b[2 * j] = (dr * br - di * bi) * invN;
+      b[2 * j + 1] = (dr * bi + di * br) * invN;
+    }
+    inverse(*this->Plans, b);
+    float* o = out[static_cast<std::size_t>(k)];
+    for (int z = 0; z < region.nz; ++z)
+    {
+      for (int y = 0; y < region.ny; ++y)
+      {
+        const float* in = b + (static_cast<std::size_t>(z) * this->Grid.ny + static_cast<std::size_t>(y)) * row;
+        float* dst = o + (static_cast<std::size_t>(z) * region.ny + static_cast<std::size_t>(y)) * region.nx;
+        std::copy(in, in + region.nx, dst);
+      }
+    }
+  }
+  if (sum)
+  {
+    const std::size_t n = region.count();
+    const int K = this->K;
+#pragma omp parallel for schedule(static) if (worthParallel(n * K))
+    for (long long i = 0; i < static_cast<long long>(n); ++i)
+    {
+      float a = 0.0f;
+      for (int k = 0; k < K; ++k)
+      {
+        a += out[static_cast<std::size_t>(k)][i];
+      }
+      sum[i] = a;
+    }
+  }
+  double l1Total = 0.0;
+  for (double v : l1)
+  {
+    l1Total += v;
+  }
+  if (dataFidelity)
+  {
+    *dataFidelity = fidelity;
+  }
+  return fidelity + this->Options.lambda * l1Total;
+}
+
+void synthesize(const SpectrumStack& d, const std::vector<const float*>& maps, float* out)
+{
+  const Shape& g = d.shape();
+  const PlanPair& plans = plansFor(g);
+  const std::size_t m = g.complexCount();
+  const float invN = 1.0f / static_cast<float>(g.count());
+  AlignedFloats total(g.bufferFloats());
+  AlignedFloats buffer(g.bufferFloats());
+  for (int k = 0; k < d.count(); ++k)
+  {
+    toPadded(g, maps[static_cast<std::size_t>(k)], buffer.data());
+    forward(plans, buffer.data());
+    const float* dk = d.spectrum(k);
+    const float* b = buffer.data();
+    float* t = total.data();
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      t[2 * j] += dk[2 * j] * b[2 * j] - dk[2 * j + 1] * b[2 * j + 1];
+      t[2 * j + 1] += dk[2 * j] * b[2 * j + 1] + dk[2 * j + 1] * b[2 * j];
+    }
+  }
+  inverse(plans, total.data());
+  fromPadded(g, total.data(), out, invN);
+}
+
+void correlate(const SpectrumStack& d, const float* signal, const std::vector<float*>& out)
+{
+  const Shape& g = d.shape();
+  const PlanPair& plans = plansFor(g);
+  const std::size_t m = g.complexCount();
+  const float invN = 1.0f / static_cast<float>(g.count());
+  AlignedFloats sf(g.bufferFloats());
+  toPadded(g, signal, sf.data());
+  forward(plans, sf.data());
+  const int K = d.count();
+#pragma omp parallel
+  {
+    AlignedFloats buffer(g.bufferFloats());
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < K; ++k)
+    {
+      const float* dk = d.spectrum(k);
+      const float* s = sf.data();
+      float* b = buffer.data();
+      for (std::size_t j = 0; j < m; ++j)
+      {
+        // conj(D_k) S
+        b[2 * j] = dk[2 * j] * s[2 * j] + dk[2 * j + 1] * s[2 * j + 1];
+        b[2 * j + 1] = dk[2 * j] * s[2 * j + 1] - dk[2 * j + 1] * s[2 * j];
+      }
+      inverse(plans, b);
+      fromPadded(g, b, out[static_cast<std::size_t>(k)], invN);
+    }
+  }
+}
+
+} // namespace csc
+} // namespace sparsevr
