@@ -16,6 +16,7 @@
 #include "vtkTable.h"
 
 #include "accuracy/ClassificationAccuracy.h"
+#include "common/ClassNames.h"
 
 #include <string>
 #include <vector>
@@ -141,7 +142,8 @@ int vtkClassificationAccuracy::RequestData(
   }
 
   auto meanDice = makeDouble("MeanDice");
-  meanDice->InsertNextValue(sparsevr::accuracy::meanForegroundDice(scores));
+  meanDice->InsertNextValue(
+    sparsevr::accuracy::meanForegroundDice(scores, sparsevr::backgroundClasses(names, L)));
   output->GetFieldData()->AddArray(meanDice);
   std::uint64_t evaluated = 0;
   for (auto count : matrix.counts)

@@ -8,7 +8,8 @@
  * per class 1..L: Class, Name (from the input's "LabelNames"), Dice, Precision, Recall,
  * TruePositives, PredictedVoxels, TrueVoxels, then one column "Predicted <name>" per class
  * holding the confusion matrix (row = true class, column = predicted class). Field data:
- * "MeanDice" (mean Dice over classes 2..L, class 1 being background), "EvaluatedVoxels",
+ * "MeanDice" (mean Dice over the classes that are not background: classes named "background",
+ * "outside" or "other", or class 1 when the input names no class), "EvaluatedVoxels",
  * "IgnoredVoxels" and "UnclassifiedVoxels" (prediction outside 1..L). Undefined ratios are NaN.
  */
 

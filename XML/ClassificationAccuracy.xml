@@ -9,7 +9,8 @@
         Output: a table with one row per class (Class, Name, Dice, Precision, Recall,
         TruePositives, PredictedVoxels, TrueVoxels) followed by the confusion matrix, one column
         "Predicted name" per class (rows are true classes). Field data: MeanDice, the mean Dice
-        over the classes other than class 1 (background), and the numbers of evaluated, ignored
+        over the classes that are not background (classes named background, outside or other;
+        class 1 when the input names no class), and the numbers of evaluated, ignored
         (true label 0 or less) and unclassified voxels. Open it in a Spreadsheet View. Both
         arrays must be on the input; to compare two datasets on the same grid, merge them first
         with Append Attributes.

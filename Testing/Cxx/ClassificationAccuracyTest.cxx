@@ -1,4 +1,5 @@
 #include "accuracy/ClassificationAccuracy.h"
+#include "common/ClassNames.h"
 #include "common/Errors.h"
 
 #include <gtest/gtest.h>
@@ -21,7 +22,7 @@ TEST(ClassificationAccuracy, IdenticalLabelsScoreOne)
     EXPECT_DOUBLE_EQ(c.precision, 1.0);
     EXPECT_DOUBLE_EQ(c.recall, 1.0);
   }
-  EXPECT_DOUBLE_EQ(meanForegroundDice(s), 1.0);
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s, backgroundClasses({}, 3)), 1.0);
 }
 
 TEST(ClassificationAccuracy, ConstructedCaseHasKnownScores)
@@ -40,7 +41,12 @@ TEST(ClassificationAccuracy, ConstructedCaseHasKnownScores)
   EXPECT_DOUBLE_EQ(s[1].precision, 4.0 / 5.0);
   EXPECT_DOUBLE_EQ(s[1].recall, 4.0 / 6.0);
   EXPECT_DOUBLE_EQ(s[0].dice, 6.0 / 9.0);
-  EXPECT_DOUBLE_EQ(meanForegroundDice(s), 8.0 / 11.0) << "background is not in the mean";
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s, backgroundClasses({}, 2)), 8.0 / 11.0)
+    << "without names class 1 is background and not in the mean";
+  // named classes: only those named like a background are left out (EM data: membrane, cell)
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s, backgroundClasses({ "membrane", "cell interior" }, 2)),
+    (6.0 / 9.0 + 8.0 / 11.0) / 2);
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s, backgroundClasses({ "lesion", " Background " }, 2)), 6.0 / 9.0);
 }
 
 TEST(ClassificationAccuracy, UnlabeledTruthIsIgnoredAndUnclassifiedCountsAgainstRecall)
@@ -64,7 +70,7 @@ TEST(ClassificationAccuracy, AbsentClassesAreUndefinedAndLeftOutOfTheMean)
   ASSERT_EQ(s.size(), 3u);
   EXPECT_TRUE(std::isnan(s[1].dice));
   EXPECT_DOUBLE_EQ(s[2].dice, 2.0 / 3.0);
-  EXPECT_DOUBLE_EQ(meanForegroundDice(s), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(meanForegroundDice(s, backgroundClasses({}, 3)), 2.0 / 3.0);
 }
 
 TEST(ClassificationAccuracy, RefusesArraysWithoutClasses)

@@ -88,14 +88,19 @@ std::vector<ClassScore> classScores(const ConfusionMatrix& m)
   return scores;
 }
 
-double meanForegroundDice(const std::vector<ClassScore>& scores)
+double meanForegroundDice(const std::vector<ClassScore>& scores, const std::vector<bool>& background)
 {
-  const std::size_t first = scores.size() > 1 ? 1 : 0;
+  bool anyForeground = false;
+  for (std::size_t c = 0; c < scores.size(); ++c)
+  {
+    anyForeground = anyForeground || !(c < background.size() && background[c]);
+  }
   double sum = 0.0;
   int count = 0;
-  for (std::size_t c = first; c < scores.size(); ++c)
+  for (std::size_t c = 0; c < scores.size(); ++c)
   {
-    if (!std::isnan(scores[c].dice))
+    const bool skip = anyForeground && c < background.size() && background[c];
+    if (!skip && !std::isnan(scores[c].dice))
     {
       sum += scores[c].dice;
       ++count;

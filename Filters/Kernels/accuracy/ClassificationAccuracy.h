@@ -44,9 +44,10 @@ ConfusionMatrix confusionMatrix(
 
 std::vector<ClassScore> classScores(const ConfusionMatrix& m);
 
-// Mean Dice over classes 2..L that occur in the truth or the prediction (class 1 is background);
-// over all classes when L == 1. NaN when no class qualifies.
-double meanForegroundDice(const std::vector<ClassScore>& scores);
+// Mean Dice over the classes that are not background (background[c-1] true for class c; see
+// common/ClassNames.h) and occur in the truth or the prediction; over all classes when every
+// class is background. NaN when no class qualifies.
+double meanForegroundDice(const std::vector<ClassScore>& scores, const std::vector<bool>& background);
 
 } // namespace accuracy
 } // namespace sparsevr
