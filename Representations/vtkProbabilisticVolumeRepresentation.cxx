@@ -164,10 +164,16 @@ int vtkProbabilisticVolumeRepresentation::ProcessViewRequest(
   this->OutlineMapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 1));
   this->UpdateMapperParameters();
 
+  // The delivered piece exists only once its producer has run (on this process it is the data;
+  // on a client without data, an empty placeholder).
   vtkAlgorithmOutput* producer = vtkPVRenderView::GetPieceProducer(inInfo, this, 0);
-  vtkImageData* piece = producer
-    ? vtkImageData::SafeDownCast(producer->GetProducer()->GetOutputDataObject(producer->GetIndex()))
-    : nullptr;
+  vtkImageData* piece = nullptr;
+  if (producer && producer->GetProducer())
+  {
+    producer->GetProducer()->Update(producer->GetIndex());
+    piece = vtkImageData::SafeDownCast(
+      producer->GetProducer()->GetOutputDataObject(producer->GetIndex()));
+  }
   if (piece && piece->GetNumberOfPoints() > 0)
   {
     // Composing here, in the render pass, is what makes an edit of any class's transfer

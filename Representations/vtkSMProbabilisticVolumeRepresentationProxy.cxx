@@ -15,6 +15,7 @@
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTransferFunctionManager.h"
+#include "vtkSMViewProxy.h"
 
 #include <algorithm>
 #include <cstring>
@@ -46,6 +47,42 @@ void setStrings(vtkSMProxy* proxy, const char* name, const std::vector<std::stri
     helper.Set(i, values[i].c_str());
   }
 }
+// Writes the class arrays and their lookup tables as two properties that the representation pairs
+// by index. vtkSIProxyProperty pushes a proxy list to the server as a set ordered by global id,
+// not in the order given, so both lists are written in global-id order: then they line up
+// whichever of the two orders the proxy property arrives in.
+void setPairs(vtkSMProxy* proxy, std::vector<std::string> arrays, std::vector<vtkSMProxy*> luts)
+{
+  std::vector<std::size_t> order(arrays.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return luts[a]->GetGlobalID() < luts[b]->GetGlobalID(); });
+  std::vector<std::string> sortedArrays;
+  std::vector<vtkSMProxy*> sortedLuts;
+  for (std::size_t i : order)
+  {
+    sortedArrays.push_back(arrays[i]);
+    sortedLuts.push_back(luts[i]);
+  }
+  setStrings(proxy, "ClassLookupTableArrays", sortedArrays);
+  vtkSMPropertyHelper(proxy, "ClassLookupTables")
+    .Set(sortedLuts.data(), static_cast<unsigned int>(sortedLuts.size()));
+}
+
+bool sortedByGlobalId(const std::vector<vtkSMProxy*>& luts)
+{
+  for (std::size_t i = 1; i < luts.size(); ++i)
+  {
+    if (luts[i - 1]->GetGlobalID() >= luts[i]->GetGlobalID())
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 vtkStandardNewMacro(vtkSMProbabilisticVolumeRepresentationProxy);
@@ -70,7 +107,22 @@ bool vtkSMProbabilisticVolumeRepresentationProxy::IsShown()
 void vtkSMProbabilisticVolumeRepresentationProxy::ViewUpdated(vtkSMProxy* view)
 {
   this->Superclass::ViewUpdated(view);
-  this->ConnectClassLookupTables();
+  if (this->InConnect)
+  {
+    return;
+  }
+  const bool recolored = this->ConnectClassLookupTables();
+  auto viewProxy = vtkSMViewProxy::SafeDownCast(view);
+  if (recolored && viewProxy)
+  {
+    // Changing the colouring array marks the representation modified on the server, after the
+    // view's update this call is part of; the view would then render without its data, and
+    // believe itself up to date. Updating again now (ours is a no-op this time) keeps both sides
+    // in step, so the very first render shows the classes.
+    this->InConnect = true;
+    viewProxy->Update();
+    this->InConnect = false;
+  }
 }
 
 bool vtkSMProbabilisticVolumeRepresentationProxy::GatherClasses(
@@ -138,12 +190,24 @@ bool vtkSMProbabilisticVolumeRepresentationProxy::ConnectClassLookupTables()
   }
   known.resize(std::min(known.size(), luts.size()));
   luts.resize(known.size());
-  const bool anyMissing = std::any_of(present.begin(), present.end(), [&](const std::string& a) {
-    auto it = std::find(known.begin(), known.end(), a);
-    return it == known.end() || luts[it - known.begin()] == nullptr;
-  });
+  for (std::size_t i = known.size(); i-- > 0;)
+  {
+    if (!luts[i])
+    {
+      known.erase(known.begin() + i);
+      luts.erase(luts.begin() + i);
+    }
+  }
+  const bool anyMissing = std::any_of(present.begin(), present.end(),
+    [&](const std::string& a) { return std::find(known.begin(), known.end(), a) == known.end(); });
   if (!anyMissing)
   {
+    if (!sortedByGlobalId(luts))
+    {
+      // e.g. after loading a state file, whose proxies get new ids
+      setPairs(this, known, luts);
+      this->UpdateVTKObjects();
+    }
     return false;
   }
 
@@ -157,6 +221,7 @@ bool vtkSMProbabilisticVolumeRepresentationProxy::ConnectClassLookupTables()
   vtkNew<vtkSMTransferFunctionManager> manager;
   std::vector<std::string> shown = stringsOf(this, "ProbabilityArrays");
   std::string firstVisible;
+  bool recolored = false;
   for (int c = 0; c < classes->GetNumberOfClasses(); ++c)
   {
     const std::string array = classes->GetArrayName(c);
@@ -164,8 +229,7 @@ bool vtkSMProbabilisticVolumeRepresentationProxy::ConnectClassLookupTables()
     {
       firstVisible = array;
     }
-    auto it = std::find(known.begin(), known.end(), array);
-    if (it != known.end() && luts[it - known.begin()] != nullptr)
+    if (std::find(known.begin(), known.end(), array) != known.end())
     {
       continue;
     }
@@ -182,22 +246,14 @@ bool vtkSMProbabilisticVolumeRepresentationProxy::ConnectClassLookupTables()
         classes->GetDefault(c, 2) };
       ApplyDefaults(lut, rgb, classes->GetDefault(c, 3));
     }
-    if (it != known.end())
-    {
-      luts[it - known.begin()] = lut;
-    }
-    else
-    {
-      known.push_back(array);
-      luts.push_back(lut);
-    }
+    known.push_back(array);
+    luts.push_back(lut);
     if (std::find(shown.begin(), shown.end(), array) == shown.end())
     {
       shown.push_back(array);
     }
   }
-  setStrings(this, "ClassLookupTableArrays", known);
-  vtkSMPropertyHelper(this, "ClassLookupTables").Set(luts.data(), static_cast<unsigned int>(luts.size()));
+  setPairs(this, known, luts);
   setStrings(this, "ProbabilityArrays", shown);
   this->UpdateVTKObjects();
 
@@ -213,10 +269,11 @@ bool vtkSMProbabilisticVolumeRepresentationProxy::ConnectClassLookupTables()
     {
       parent->SetScalarColoring(firstVisible.c_str(), vtkDataObject::POINT);
       parent->UpdateVTKObjects();
+      recolored = true;
     }
   }
   this->InConnect = false;
-  return true;
+  return recolored;
 }
 
 void vtkSMProbabilisticVolumeRepresentationProxy::ResetClassLookupTables()

@@ -42,8 +42,8 @@ public:
 
   /**
    * Connects a lookup table to every class array that has none (see the class documentation).
-   * Does nothing unless the parent shows this representation. Returns true when it changed
-   * something.
+   * Does nothing unless the parent shows this representation. Returns true when it also changed
+   * the parent's colouring array (which needs the view to update again).
    */
   bool ConnectClassLookupTables();
 
