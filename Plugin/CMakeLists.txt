@@ -14,4 +14,6 @@ paraview_add_plugin(SparseVR
   MODULES SparseVR::Filters SparseVR::Representations
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
                "${CMAKE_CURRENT_SOURCE_DIR}/../Representations/vtk.module"
+  # importable as `import sparsevr_volume` once the plugin is loaded (pvpython, pvbatch, GUI)
+  PYTHON_MODULES sparsevr_volume.py
   SERVER_MANAGER_XML ${sparsevr_server_manager_xmls})
