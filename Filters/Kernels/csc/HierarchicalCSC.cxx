@@ -579,8 +579,6 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     learningCoding.relaxation = p.relaxation;
     codingOptions.relaxation = p.relaxation;
 
-    std::unique_ptr<SparseCoder> coder;
-    bool warm = false; // the coder holds the state of learning on the coding grid
     Dictionary dictionary;
     const double learningWeight = 1.0 - static_cast<double>(p.codingIterations + 2) * static_cast<double>(cs.count()) /
       weight[static_cast<std::size_t>(m)];
@@ -590,7 +588,31 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     if (!this->Given.empty())
     {
       dictionary = this->Given[static_cast<std::size_t>(m)];
-      normaliseAtoms(dictionary);
+      // unit norm, as the atoms are learned (the l1 weight assumes it); atoms that are unit norm
+      // to float precision, such as learned ones, are kept bit for bit
+      for (int k = 0; k < dictionary.count; ++k)
+      {
+        double norm2 = 0.0;
+        for (std::size_t i = 0; i < dictionary.supportCount(); ++i)
+        {
+          norm2 += static_cast<double>(dictionary.atom(k)[i]) * dictionary.atom(k)[i];
+        }
+        if (norm2 == 0.0)
+        {
+          std::ostringstream msg;
+          msg << "Dictionary level " << m + 1 << ", atom " << k << " is zero everywhere: every atom needs "
+              << "some nonzero value.";
+          throw InputError(msg.str());
+        }
+        if (std::fabs(std::sqrt(norm2) - 1.0) > 1e-5)
+        {
+          const float inv = static_cast<float>(1.0 / std::sqrt(norm2));
+          for (std::size_t i = 0; i < dictionary.supportCount(); ++i)
+          {
+            dictionary.atom(k)[i] *= inv;
+          }
+        }
+      }
     }
     else
     {
@@ -604,10 +626,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       LearningHistory history;
       if (cs.count() <= p.learningVoxels)
       {
-        coder = std::make_unique<SparseCoder>(cs, K, padded ? std::vector<float*>() : levelFeatures);
-        coder->setSignal(codingSignal);
-        dictionary = p.learningIterations > 0 ? learnDictionary(*coder, codingSignal, initial, lo, learningProgress, &history) : initial;
-        warm = p.learningIterations > 0;
+        // learning on the coding grid; with Circular its sparse maps borrow the feature arrays
+        SparseCoder learner(cs, K, padded ? std::vector<float*>() : levelFeatures);
+        learner.setSignal(codingSignal);
+        dictionary = p.learningIterations > 0 ? learnDictionary(learner, codingSignal, initial, lo, learningProgress, &history) : initial;
         report.learningGrid = coding;
         report.learningCells = 1;
       }
@@ -640,19 +662,13 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     }
     report.learningSeconds = elapsedSince(learningStart);
 
+    // Coding always starts from zero, so that features are a function of the volume, the
+    // dictionary and the coding settings: a learned dictionary fed back reproduces them exactly.
     const auto codingStart = std::chrono::steady_clock::now();
-    if (coder)
-    {
-      coder->setDictionary(dictionary);
-      coder->setOptions(codingOptions, /*keepRho=*/warm);
-    }
-    else
-    {
-      coder = std::make_unique<SparseCoder>(cs, K, padded ? std::vector<float*>() : levelFeatures);
-      coder->setSignal(codingSignal);
-      coder->setDictionary(dictionary);
-      coder->setOptions(codingOptions);
-    }
+    auto coder = std::make_unique<SparseCoder>(cs, K, padded ? std::vector<float*>() : levelFeatures);
+    coder->setSignal(codingSignal);
+    coder->setDictionary(dictionary);
+    coder->setOptions(codingOptions);
     coder->setScreening(true);
     for (int it = 0; it < p.codingIterations; ++it)
     {

@@ -14,11 +14,11 @@
 //   codes the volume extended by s_m - 1 voxels (rounded up to an FFT-friendly size) of mirror
 //   image on the high side of every axis whose atoms are longer than one voxel, and crops the
 //   responses back;
-// - learning: on the coding grid itself when it has at most `learningVoxels` voxels (coding then
-//   continues from the learned state), otherwise on a mosaic of sub-volumes of about that many
-//   voxels in all (cells of max(32, 2 s_m) voxels per axis, FFT-friendly, the ones of highest
-//   variance among twice as many random candidates); the whole volume is then coded from zero
-//   with the learned atoms;
+// - learning: on the coding grid itself when it has at most `learningVoxels` voxels, otherwise
+//   on a mosaic of sub-volumes of about that many voxels in all (cells of max(32, 2 s_m) voxels
+//   per axis, FFT-friendly, the ones of highest variance among twice as many random candidates);
+//   the whole volume is then coded from zero with the learned atoms, so that feeding the learned
+//   dictionary back (setDictionaries) reproduces the features exactly;
 // - coding: CBPDN with SPORCO's coding defaults (adaptive rho unless rho > 0), at most
 //   codingIterations iterations, stopping when both normalised residuals fall below the
 //   tolerance, with zero-solution screening (lambda >= lambda_max is reported as an error).

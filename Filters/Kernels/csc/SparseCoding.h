@@ -38,15 +38,18 @@ namespace csc
 struct CodingOptions
 {
   double lambda = 0.1;
-  double rho = 0.0; // initial penalty; <= 0 means SPORCO's 50 lambda + 1
+  double rho = 0.0; // initial penalty; <= 0 means 10 lambda (see SparseCoding.cxx)
   PenaltyPolicy penalty;
   double relaxation = 1.8; // alpha in x_relaxed = alpha x + (1 - alpha) y_prev
 
-  // SPORCO's ConvBPDN defaults: residual balancing every iteration with auto-scaled factors
-  // capped at 1000, mu = 1.2, xi = 1 + 18.3^(log10(lambda) + 1).
+  // Residual balancing every 10 iterations by a factor 2 when the normalised residuals differ
+  // by more than 10 (SPORCO's policy inside dictionary learning), relaxation 1.8. SPORCO's
+  // ConvBPDN policy (every iteration, factors up to 1000, mu = 1.2, xi from lambda) wandered to
+  // penalties 5x below the best fixed one on standardised volumes and needed 1.5 - 2x more
+  // iterations for tolerance 1e-2; this slower policy keeps a good initial rho and still rescues
+  // a bad one.
   static CodingOptions codingDefaults(double lambda);
-  // SPORCO's defaults inside dictionary learning: balancing every 10 iterations by a factor 2,
-  // mu = 10, xi = 1.
+  // The same inside dictionary learning.
   static CodingOptions learningDefaults(double lambda);
 };
 
@@ -92,7 +95,7 @@ public:
   double rho() const { return this->Rho; }
   bool converged(double tolerance) const
   {
-    return this->Last.primalResidual < tolerance && this->Last.dualResidual < tolerance;
+    return this->Iterations > 0 && this->Last.primalResidual < tolerance && this->Last.dualResidual < tolerance;
   }
   const IterationRecord& last() const { return this->Last; }
 

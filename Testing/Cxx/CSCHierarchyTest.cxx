@@ -1,0 +1,357 @@
+// Unit tests of the hierarchical CSC features: determinism across thread counts, thin volumes,
+// the padded boundary, dictionaries fed back, bad input, the memory estimate, progress/cancel.
+
+#include "csc/HierarchicalCSC.h"
+#include "scenes/SyntheticScenes.h"
+
+#include "common/Errors.h"
+#include "common/Parallel.h"
+#include "common/Progress.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+using namespace sparsevr;
+using namespace sparsevr::csc;
+
+namespace
+{
+std::vector<float> scene(scenes::SceneKind kind, int nx, int ny, int nz)
+{
+  scenes::SceneParameters p;
+  p.kind = kind;
+  p.dims = { nx, ny, nz };
+  p.noise = 0.25;
+  const Extent e = Extent::fromDimensions(nx, ny, nz);
+  std::vector<float> v(e.count());
+  std::vector<int> labels(e.count());
+  scenes::generateScene(p, e, v.data(), labels.data());
+  return v;
+}
+
+struct Features
+{
+  std::vector<std::vector<float>> arrays;
+  std::vector<float*> pointers;
+  Features(int count, std::size_t n)
+    : arrays(static_cast<std::size_t>(count), std::vector<float>(n, 0.0f))
+  {
+    for (auto& a : arrays)
+      pointers.push_back(a.data());
+  }
+};
+
+HierarchicalParameters small()
+{
+  HierarchicalParameters p;
+  p.levels = 2;
+  p.atoms = 12;
+  p.filterSizes = { 5, 9 };
+  p.learningIterations = 8;
+  p.codingIterations = 10;
+  return p;
+}
+
+std::string messageOf(HierarchicalCSC& h, const std::vector<float>& v, const Extent& e)
+{
+  Features f(h.parameters().levels * h.parameters().atoms, e.count());
+  try
+  {
+    h.run(v.data(), e, f.pointers, ProgressRange(nullptr));
+  }
+  catch (const InputError& error)
+  {
+    return error.what();
+  }
+  return "";
+}
+
+class Recorder : public Progress
+{
+public:
+  explicit Recorder(int cancelAfter = -1)
+    : CancelAfter(cancelAfter)
+  {
+  }
+  void report(double f) override { this->Fractions.push_back(f); }
+  bool cancelRequested() override
+  {
+    return this->CancelAfter >= 0 && static_cast<int>(this->Fractions.size()) >= this->CancelAfter;
+  }
+  std::vector<double> Fractions;
+  int CancelAfter;
+};
+} // namespace
+
+TEST(CSCHierarchy, FeatureNamesAndPositions)
+{
+  EXPECT_EQ(featureName(1, 0), "CSC_L1_00");
+  EXPECT_EQ(featureName(3, 23), "CSC_L3_23");
+  const Extent whole(10, 14, 0, 4, 3, 3);
+  const Extent piece(12, 14, 0, 4, 3, 3);
+  std::vector<float> x(piece.count()), y(piece.count()), z(piece.count());
+  writePositions(piece, whole, x.data(), y.data(), z.data());
+  EXPECT_FLOAT_EQ(x[piece.index(12, 0, 3)], 0.5f);
+  EXPECT_FLOAT_EQ(x[piece.index(14, 2, 3)], 1.0f);
+  EXPECT_FLOAT_EQ(y[piece.index(13, 4, 3)], 1.0f);
+  EXPECT_FLOAT_EQ(y[piece.index(13, 1, 3)], 0.25f);
+  EXPECT_FLOAT_EQ(z[piece.index(13, 1, 3)], 0.0f); // one slice
+}
+
+// Same seed, one or two threads: the same dictionaries and features, bit for bit, both when
+// learning on the whole grid and on a mosaic of sub-volumes.
+TEST(CSCHierarchy, IdenticalResultsForOneAndTwoThreads)
+{
+  const int n = 40;
+  const std::vector<float> v = scene(scenes::SceneKind::BallsAndRods, n, n, n);
+  const Extent e = Extent::fromDimensions(n, n, n);
+  for (std::size_t learningVoxels : { std::size_t(n * n * n), std::size_t(24 * 24 * 24) })
+  {
+    HierarchicalParameters p = small();
+    p.learningVoxels = learningVoxels;
+    std::vector<Features> results;
+    std::vector<std::vector<Dictionary>> dictionaries;
+    for (int threads : { 1, 2 })
+    {
+      ScopedThreadCount scope(threads);
+      HierarchicalCSC h(p);
+      results.emplace_back(p.levels * p.atoms, e.count());
+      h.run(v.data(), e, results.back().pointers, ProgressRange(nullptr));
+      dictionaries.push_back(h.dictionaries());
+      if (learningVoxels < e.count())
+      {
+        EXPECT_EQ(h.reports()[0].learningGrid, (std::array<int, 3>{ 32, 32, 32 })); // a sampled cell
+      }
+    }
+    for (int l = 0; l < p.levels; ++l)
+    {
+      EXPECT_EQ(dictionaries[0][static_cast<std::size_t>(l)].atoms, dictionaries[1][static_cast<std::size_t>(l)].atoms);
+    }
+    for (std::size_t a = 0; a < results[0].arrays.size(); ++a)
+    {
+      ASSERT_EQ(results[0].arrays[a], results[1].arrays[a]) << "feature " << a << ", learning voxels " << learningVoxels;
+    }
+  }
+}
+
+TEST(CSCHierarchy, DictionaryFedBackReproducesTheFeatures)
+{
+  const int n = 32;
+  const std::vector<float> v = scene(scenes::SceneKind::Tubes, n, n, n);
+  const Extent e = Extent::fromDimensions(n, n, n);
+  HierarchicalParameters p = small();
+  HierarchicalCSC learn(p);
+  Features first(p.levels * p.atoms, e.count());
+  learn.run(v.data(), e, first.pointers, ProgressRange(nullptr));
+  EXPECT_TRUE(learn.reports()[0].learned);
+
+  HierarchicalCSC reuse(p);
+  reuse.setDictionaries(learn.dictionaries());
+  Features second(p.levels * p.atoms, e.count());
+  reuse.run(v.data(), e, second.pointers, ProgressRange(nullptr));
+  EXPECT_FALSE(reuse.reports()[0].learned);
+  for (std::size_t a = 0; a < first.arrays.size(); ++a)
+  {
+    ASSERT_EQ(first.arrays[a], second.arrays[a]) << "feature " << a;
+  }
+}
+
+// One slice: 2D atoms, no padding or transform along z, finite and informative features.
+TEST(CSCHierarchy, OneSliceVolumeCodesWithFlatAtoms)
+{
+  const std::vector<float> v = scene(scenes::SceneKind::Alphabet, 48, 40, 1);
+  const Extent e = Extent::fromDimensions(48, 40, 1);
+  for (Boundary b : { Boundary::Circular, Boundary::Padded })
+  {
+    HierarchicalParameters p = small();
+    p.filterSizes = { 7, 15 };
+    p.boundary = b;
+    HierarchicalCSC h(p);
+    Features f(p.levels * p.atoms, e.count());
+    h.run(v.data(), e, f.pointers, ProgressRange(nullptr));
+    EXPECT_EQ(h.reports()[0].support, (std::array<int, 3>{ 7, 7, 1 }));
+    EXPECT_EQ(h.reports()[1].support, (std::array<int, 3>{ 15, 15, 1 }));
+    EXPECT_EQ(h.dictionaries()[1].support, (std::array<int, 3>{ 15, 15, 1 }));
+    for (const LevelReport& r : h.reports())
+    {
+      EXPECT_EQ(r.codingGrid[2], 1);
+      if (b == Boundary::Padded)
+      {
+        EXPECT_GE(r.codingGrid[0], 48 + r.support[0] - 1);
+        EXPECT_GE(r.codingGrid[1], 40 + r.support[1] - 1);
+      }
+    }
+    double energy = 0.0;
+    for (const auto& a : f.arrays)
+      for (float x : a)
+      {
+        ASSERT_TRUE(std::isfinite(x));
+        energy += static_cast<double>(x) * x;
+      }
+    EXPECT_GT(energy, 0.0);
+  }
+}
+
+// A blob touching the low x face: with the periodic (Circular) boundary its atoms' responses
+// wrap to the high x face; with Padded the high face sees only its own mirror image.
+TEST(CSCHierarchy, PaddedBoundaryDoesNotWrapAround)
+{
+  const int n = 32;
+  std::vector<float> v(static_cast<std::size_t>(n) * n * n, 0.0f);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+      {
+        const double r2 = x * x + (y - 16.0) * (y - 16.0) + (z - 16.0) * (z - 16.0);
+        v[(static_cast<std::size_t>(z) * n + y) * n + x] = static_cast<float>(std::exp(-r2 / 8.0));
+      }
+  const Extent e = Extent::fromDimensions(n, n, n);
+  Dictionary blob(1, { 7, 7, 7 });
+  for (int c = 0; c < 7; ++c)
+    for (int b = 0; b < 7; ++b)
+      for (int a = 0; a < 7; ++a)
+        blob.atom(0)[(c * 7 + b) * 7 + a] = static_cast<float>(std::exp(-((a - 3.0) * (a - 3.0) + (b - 3.0) * (b - 3.0) + (c - 3.0) * (c - 3.0)) / 4.0));
+  double highFace[2] = { 0.0, 0.0 }, total[2] = { 0.0, 0.0 };
+  for (Boundary b : { Boundary::Circular, Boundary::Padded })
+  {
+    HierarchicalParameters p;
+    p.levels = 1;
+    p.atoms = 1;
+    p.filterSizes = { 7 };
+    p.lambda = 0.01;
+    p.normalize = false;
+    p.codingIterations = 60;
+    p.boundary = b;
+    HierarchicalCSC h(p);
+    h.setDictionaries({ blob });
+    Features f(1, e.count());
+    h.run(v.data(), e, f.pointers, ProgressRange(nullptr));
+    const int i = b == Boundary::Padded ? 1 : 0;
+    for (int z = 0; z < n; ++z)
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+        {
+          const double r = f.arrays[0][(static_cast<std::size_t>(z) * n + y) * n + x];
+          total[i] += r * r;
+          if (x >= n - 3)
+          {
+            highFace[i] += r * r;
+          }
+        }
+  }
+  EXPECT_GT(highFace[0], 1e-3 * total[0]); // wrapped
+  EXPECT_LT(highFace[1], 1e-6 * total[1]); // not
+}
+
+TEST(CSCHierarchy, BadInputIsRejectedWithClearMessages)
+{
+  const int n = 24;
+  const std::vector<float> v = scene(scenes::SceneKind::BallsAndRods, n, n, n);
+  const Extent e = Extent::fromDimensions(n, n, n);
+  {
+    HierarchicalParameters p = small();
+    p.filterSizes = { 5 };
+    HierarchicalCSC h(p);
+    EXPECT_NE(messageOf(h, v, e).find("Levels is 2 but FilterSizes lists 1"), std::string::npos);
+  }
+  {
+    HierarchicalCSC h(small());
+    const std::vector<float> flat(e.count(), 3.0f);
+    EXPECT_NE(messageOf(h, flat, e).find("constant"), std::string::npos);
+  }
+  {
+    HierarchicalCSC h(small());
+    std::vector<float> bad = v;
+    bad[100] = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_NE(messageOf(h, bad, e).find("non-finite value"), std::string::npos);
+  }
+  {
+    HierarchicalParameters p = small();
+    p.levels = 1;
+    p.filterSizes = { 3 };
+    p.atoms = 30;
+    HierarchicalCSC h(p);
+    const Extent tiny = Extent::fromDimensions(5, 5, 1);
+    const std::vector<float> t = scene(scenes::SceneKind::Alphabet, 5, 5, 1);
+    EXPECT_NE(messageOf(h, t, tiny).find("more than the 25 voxels"), std::string::npos);
+  }
+  {
+    HierarchicalParameters p = small();
+    p.lambda = 1e4;
+    HierarchicalCSC h(p);
+    const std::string m = messageOf(h, v, e);
+    EXPECT_NE(m.find("lambda_max"), std::string::npos) << m;
+  }
+  {
+    HierarchicalParameters p = small();
+    p.lambda = -1.0;
+    HierarchicalCSC h(p);
+    EXPECT_NE(messageOf(h, v, e).find("Lambda must be positive"), std::string::npos);
+  }
+  {
+    HierarchicalCSC h(small());
+    h.setDictionaries({ Dictionary(12, { 5, 5, 5 }) });
+    EXPECT_NE(messageOf(h, v, e).find("Dictionary input has 1 level(s) but Levels is 2"), std::string::npos);
+    h.setDictionaries({ Dictionary(12, { 5, 5, 5 }), Dictionary(12, { 7, 7, 7 }) });
+    EXPECT_NE(messageOf(h, v, e).find("Dictionary level 2 has atoms of 7x7x7 voxels"), std::string::npos);
+    h.setDictionaries({ Dictionary(10, { 5, 5, 5 }), Dictionary(10, { 9, 9, 9 }) });
+    EXPECT_NE(messageOf(h, v, e).find("has 10 atoms but AtomsPerLevel is 12"), std::string::npos);
+    h.setDictionaries({ Dictionary(12, { 5, 5, 5 }), Dictionary(12, { 9, 9, 9 }) });
+    EXPECT_NE(messageOf(h, v, e).find("atom 0 is zero everywhere"), std::string::npos);
+  }
+}
+
+TEST(CSCHierarchy, MemoryEstimateMeetsTheTargetsAndSuggestsWhatFits)
+{
+  HierarchicalParameters defaults;
+  const MemoryEstimate big = HierarchicalCSC(defaults).estimateMemory({ 256, 256, 256 });
+  EXPECT_EQ(big.features, std::size_t(72) * 256 * 256 * 256 * 4);
+  EXPECT_LT(big.total(), std::size_t(10) << 30) << big.work;
+  const MemoryEstimate mid = HierarchicalCSC(defaults).estimateMemory({ 128, 128, 128 });
+  EXPECT_LT(mid.total(), std::size_t(2) << 30) << mid.work;
+  // whole-volume coding needs a few (atoms x volume) float copies at most
+  EXPECT_LT(big.work, std::size_t(4) * 24 * 256 * 256 * 256 * 4);
+
+  HierarchicalParameters padded = defaults;
+  padded.boundary = Boundary::Padded;
+  const MemoryEstimate p = HierarchicalCSC(padded).estimateMemory({ 256, 256, 256 });
+  EXPECT_GT(p.work, big.work);
+  const std::string advice = HierarchicalCSC(padded).settingsThatFit({ 256, 256, 256 }, big.total());
+  EXPECT_NE(advice.find("Boundary Circular"), std::string::npos) << advice;
+  HierarchicalParameters fewer = defaults;
+  fewer.atoms = 12;
+  const std::size_t budget = HierarchicalCSC(fewer).estimateMemory({ 256, 256, 256 }).total();
+  const std::string a2 = HierarchicalCSC(defaults).settingsThatFit({ 256, 256, 256 }, budget);
+  EXPECT_NE(a2.find("AtomsPerLevel 12"), std::string::npos) << a2;
+}
+
+TEST(CSCHierarchy, ReportsProgressAndHonoursCancel)
+{
+  const int n = 24;
+  const std::vector<float> v = scene(scenes::SceneKind::BallsAndRods, n, n, n);
+  const Extent e = Extent::fromDimensions(n, n, n);
+  HierarchicalParameters p = small();
+  {
+    Recorder r;
+    HierarchicalCSC h(p);
+    Features f(p.levels * p.atoms, e.count());
+    h.run(v.data(), e, f.pointers, ProgressRange(&r));
+    ASSERT_GT(r.Fractions.size(), 20u);
+    for (std::size_t i = 1; i < r.Fractions.size(); ++i)
+    {
+      EXPECT_GE(r.Fractions[i], r.Fractions[i - 1] - 1e-12);
+    }
+    EXPECT_NEAR(r.Fractions.back(), 1.0, 1e-9);
+  }
+  {
+    Recorder r(5);
+    HierarchicalCSC h(p);
+    Features f(p.levels * p.atoms, e.count());
+    EXPECT_THROW(h.run(v.data(), e, f.pointers, ProgressRange(&r)), Cancelled);
+    EXPECT_LE(r.Fractions.size(), 6u);
+  }
+}
