@@ -6,6 +6,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationInformationVectorKey.h"
+#include "vtkInformationDoubleVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -147,6 +149,27 @@ pc::ClassTable sampleTable(vtkScalarsToColors* lut, const pc::ClassDefault& defa
   return table;
 }
 
+// Records each component's range in the array's range cache, where vtkDataArray::GetRange and
+// GetFiniteRange look first: the GPU mapper asks for them before every texture upload, and
+// computing them anew took longer than the composition itself (about 0.6 s at 256^3 here).
+void storeComponentRanges(vtkUnsignedCharArray* array, const pc::ComposedRange& range)
+{
+  vtkInformation* info = array->GetInformation();
+  for (vtkInformationInformationVectorKey* key :
+    { vtkAbstractArray::PER_COMPONENT(), vtkAbstractArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> perComponent;
+    perComponent->SetNumberOfInformationObjects(4);
+    for (int c = 0; c < 4; ++c)
+    {
+      const double componentRange[2] = { static_cast<double>(range.min[c]),
+        static_cast<double>(range.max[c]) };
+      perComponent->GetInformationObject(c)->Set(vtkDataArray::COMPONENT_RANGE(), componentRange, 2);
+    }
+    info->Set(key, perComponent);
+  }
+}
+
 // A one-component array as float values: the array's own memory when it is float already, else a
 // converted copy kept until the array changes.
 struct FloatView
@@ -189,6 +212,7 @@ struct vtkProbabilisticVolumeCompositor::vtkInternals
   std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
   bool CheckPassed = false;
   std::string LastNotice; // the last warning about the selection, to say it once
+  vtkSmartPointer<vtkUnsignedCharArray> Composite;
 
   vtkScalarsToColors* lookupTableOf(const std::string& arrayName) const
   {
@@ -447,20 +471,28 @@ int vtkProbabilisticVolumeCompositor::RequestData(
   options.uncertaintyDisplay = static_cast<pc::UncertaintyDisplay>(this->UncertaintyDisplay);
   options.uncertaintyStrength = static_cast<float>(this->UncertaintyStrength);
 
-  vtkNew<vtkUnsignedCharArray> rgba;
-  rgba->SetName(vtkProbabilisticVolumeCompositor::OutputArrayName());
-  rgba->SetNumberOfComponents(4);
-  rgba->SetNumberOfTuples(count);
+  // The same array is refilled on every edit: a fresh one costs page faults over its whole size.
+  if (!in.Composite || in.Composite->GetNumberOfTuples() != count)
+  {
+    in.Composite = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    in.Composite->SetName(vtkProbabilisticVolumeCompositor::OutputArrayName());
+    in.Composite->SetNumberOfComponents(4);
+    in.Composite->SetNumberOfTuples(count);
+  }
+  vtkUnsignedCharArray* rgba = in.Composite;
+  pc::ComposedRange range;
   try
   {
-    pc::composeRGBA(probabilities, static_cast<std::size_t>(count), tables, uncertainty, options,
-      rgba->GetPointer(0));
+    range = pc::composeRGBA(probabilities, static_cast<std::size_t>(count), tables, uncertainty,
+      options, rgba->GetPointer(0));
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< e.what());
     return 1;
   }
+  rgba->Modified();
+  storeComponentRanges(rgba, range); // after Modified(), so the cached ranges count as current
   output->GetPointData()->SetScalars(rgba);
   this->CompositeValid = true;
   return 1;

@@ -1,2 +1,9 @@
 # Benchmarks print figures against floors measured in the same run; they are built with the
 # project and run by hand (see the README), never as timed tests.
+
+# Probabilistic Volume: recomposition after a transfer-function edit (README: "Probabilistic
+# Volume benchmark"); the frame-time comparison with the Volume representation is the pvbatch
+# script ProbabilisticVolumeFrameTime.py next to it.
+add_executable(ProbabilisticCompositorBenchmark ProbabilisticCompositorBenchmark.cxx)
+target_link_libraries(ProbabilisticCompositorBenchmark PRIVATE SparseVR::RenderKernels)
+target_compile_options(ProbabilisticCompositorBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)

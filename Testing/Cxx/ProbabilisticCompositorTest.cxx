@@ -271,6 +271,36 @@ TEST(ProbabilisticCompositor, SameBytesForAnyThreadCount)
   EXPECT_EQ(one, two);
 }
 
+TEST(ProbabilisticCompositor, ReturnsTheByteRangeOfEachComponent)
+{
+  Rng rng(19);
+  for (std::size_t count : { 0u, 3u, 4u, 1001u, 40000u })
+  {
+    const Volume vol = count ? randomProbabilities(3, count, count) : Volume{ { {}, {}, {} } };
+    std::vector<ClassTable> tables;
+    for (int n = 0; n < 3; ++n)
+      tables.push_back(randomTable(rng, 8));
+    for (bool weighted : { false, true })
+    {
+      CompositionOptions o;
+      o.opacityWeightedColor = weighted;
+      std::vector<std::uint8_t> rgba(4 * count);
+      const ComposedRange r = composeRGBA(vol.pointers(), count, tables, nullptr, o, rgba.data());
+      for (int c = 0; c < 4; ++c)
+      {
+        std::uint8_t lo = count ? 255 : 0, hi = 0;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+          lo = std::min(lo, rgba[4 * i + c]);
+          hi = std::max(hi, rgba[4 * i + c]);
+        }
+        EXPECT_EQ(r.min[c], lo) << count << " voxels, component " << c;
+        EXPECT_EQ(r.max[c], hi) << count << " voxels, component " << c;
+      }
+    }
+  }
+}
+
 TEST(ProbabilisticCompositor, OutOfRangeAndNaNProbabilitiesAreClamped)
 {
   Volume vol;

@@ -54,6 +54,10 @@ try:
     d = P.difference(before, after)
     T.check(d > 0.5, "editing class g on the client did not change the server's image (%.3f)" % d)
     print("client-server: classes from the server, baseline matched, edit recomposed (%.2f)" % d)
+except Exception:
+    log.flush()
+    print("pvserver output:\n" + open(log_path).read())
+    raise
 finally:
     server.kill()
     server.wait(timeout=30)

@@ -251,38 +251,88 @@ void composeFour(const std::vector<const float*>& probabilities,
 #endif
 
 template <bool OpacityWeighted, bool ComputedUncertainty>
-void composeRange(const std::vector<const float*>& probabilities,
+ComposedRange composeRange(const std::vector<const float*>& probabilities,
   const std::vector<PreparedTable>& tables, const float* uncertainty,
   const CompositionOptions& options, std::uint8_t* rgba, std::size_t count)
 {
   const float strength = clamp01(options.uncertaintyStrength);
+  ComposedRange range;
+  range.min = { 255, 255, 255, 255 };
+  range.max = { 0, 0, 0, 0 };
+  auto merge = [&range](const ComposedRange& r) {
+    for (int c = 0; c < 4; ++c)
+    {
+      range.min[c] = std::min(range.min[c], r.min[c]);
+      range.max[c] = std::max(range.max[c], r.max[c]);
+    }
+  };
 #if defined(__SSE2__)
   const std::size_t groups = count / 4;
-#pragma omp parallel for schedule(static)
-  for (long long g = 0; g < static_cast<long long>(groups); ++g)
+#pragma omp parallel
   {
-    const std::size_t v = 4 * static_cast<std::size_t>(g);
-    composeFour<OpacityWeighted, ComputedUncertainty>(
-      probabilities, tables, uncertainty, options, strength, v, rgba + 4 * v);
+    // byte k of a group is component k % 4 of a voxel, so 16-lane min/max track all four
+    __m128i lo = _mm_set1_epi8(static_cast<char>(0xFF));
+    __m128i hi = _mm_setzero_si128();
+#pragma omp for schedule(static)
+    for (long long g = 0; g < static_cast<long long>(groups); ++g)
+    {
+      const std::size_t v = 4 * static_cast<std::size_t>(g);
+      composeFour<OpacityWeighted, ComputedUncertainty>(
+        probabilities, tables, uncertainty, options, strength, v, rgba + 4 * v);
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba + 4 * v));
+      lo = _mm_min_epu8(lo, bytes);
+      hi = _mm_max_epu8(hi, bytes);
+    }
+    alignas(16) std::uint8_t l[16], h[16];
+    _mm_store_si128(reinterpret_cast<__m128i*>(l), lo);
+    _mm_store_si128(reinterpret_cast<__m128i*>(h), hi);
+    ComposedRange local;
+    local.min = { 255, 255, 255, 255 };
+    local.max = { 0, 0, 0, 0 };
+    for (int k = 0; k < 16; ++k)
+    {
+      local.min[k % 4] = std::min(local.min[k % 4], l[k]);
+      local.max[k % 4] = std::max(local.max[k % 4], h[k]);
+    }
+#pragma omp critical(sparsevr_compose_range)
+    merge(local);
   }
-  for (std::size_t v = 4 * groups; v < count; ++v)
-  {
-    composeVoxel<OpacityWeighted, ComputedUncertainty>(
-      probabilities, tables, uncertainty, options, strength, v, rgba + 4 * v);
-  }
+  const std::size_t first = 4 * groups;
 #else
-#pragma omp parallel for schedule(static)
-  for (long long v = 0; v < static_cast<long long>(count); ++v)
-  {
-    composeVoxel<OpacityWeighted, ComputedUncertainty>(probabilities, tables, uncertainty,
-      options, strength, static_cast<std::size_t>(v), rgba + 4 * static_cast<std::size_t>(v));
-  }
+  const std::size_t first = 0;
 #endif
+  // the voxels left (all of them without SSE2), one by one
+  const long long remaining = static_cast<long long>(count - first);
+#pragma omp parallel
+  {
+    ComposedRange local;
+    local.min = { 255, 255, 255, 255 };
+    local.max = { 0, 0, 0, 0 };
+#pragma omp for schedule(static)
+    for (long long i = 0; i < remaining; ++i)
+    {
+      const std::size_t v = first + static_cast<std::size_t>(i);
+      composeVoxel<OpacityWeighted, ComputedUncertainty>(
+        probabilities, tables, uncertainty, options, strength, v, rgba + 4 * v);
+      for (int c = 0; c < 4; ++c)
+      {
+        local.min[c] = std::min(local.min[c], rgba[4 * v + c]);
+        local.max[c] = std::max(local.max[c], rgba[4 * v + c]);
+      }
+    }
+#pragma omp critical(sparsevr_compose_range)
+    merge(local);
+  }
+  if (count == 0)
+  {
+    range.min = { 0, 0, 0, 0 };
+  }
+  return range;
 }
 
 } // namespace
 
-void composeRGBA(const std::vector<const float*>& probabilities, std::size_t count,
+ComposedRange composeRGBA(const std::vector<const float*>& probabilities, std::size_t count,
   const std::vector<ClassTable>& tables, const float* uncertainty,
   const CompositionOptions& options, std::uint8_t* rgba)
 {
@@ -315,18 +365,13 @@ void composeRGBA(const std::vector<const float*>& probabilities, std::size_t cou
     options.uncertaintyDisplay != UncertaintyDisplay::Off && uncertainty == nullptr;
   if (options.opacityWeightedColor)
   {
-    if (computeUncertainty)
-      composeRange<true, true>(probabilities, prepared, uncertainty, options, rgba, count);
-    else
-      composeRange<true, false>(probabilities, prepared, uncertainty, options, rgba, count);
+    return computeUncertainty
+      ? composeRange<true, true>(probabilities, prepared, uncertainty, options, rgba, count)
+      : composeRange<true, false>(probabilities, prepared, uncertainty, options, rgba, count);
   }
-  else
-  {
-    if (computeUncertainty)
-      composeRange<false, true>(probabilities, prepared, uncertainty, options, rgba, count);
-    else
-      composeRange<false, false>(probabilities, prepared, uncertainty, options, rgba, count);
-  }
+  return computeUncertainty
+    ? composeRange<false, true>(probabilities, prepared, uncertainty, options, rgba, count)
+    : composeRange<false, false>(probabilities, prepared, uncertainty, options, rgba, count);
 }
 
 ProbabilityCheck checkProbabilities(

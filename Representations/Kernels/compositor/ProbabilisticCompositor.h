@@ -11,6 +11,7 @@
 // a GPU ray caster fetches at most 4 components per sample, so classifying N > 4 interpolated
 // probabilities per sample would need the mapper's private shader internals.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -52,17 +53,26 @@ struct CompositionOptions
   float uncertaintyStrength = 1.0f; // in [0, 1]
 };
 
+// Smallest and largest byte of each component (r, g, b, a) of a composite.
+struct ComposedRange
+{
+  std::array<std::uint8_t, 4> min{ { 0, 0, 0, 0 } };
+  std::array<std::uint8_t, 4> max{ { 0, 0, 0, 0 } };
+};
+
 /**
  * Composes one RGBA voxel per entry: probabilities[n] points to `count` probabilities of class n
  * and tables[n] is its transfer-function table. `uncertainty` is null or points to `count`
  * values in [0, 1] (the forest's Uncertainty = 1 - (p_first - p_second)); when null and an
  * uncertainty display is on, the same measure is computed from the given classes. Probabilities
  * are clamped to [0, 1] and NaN counts as 0. `rgba` receives 4 * count bytes, each the composed
- * value times 255 rounded to nearest. Parallel (OpenMP) and identical for any thread count.
+ * value times 255 rounded to nearest. Returns each component's byte range, which a volume mapper
+ * would otherwise compute in another pass over the composite (VTK's texture upload asks for it).
+ * Parallel (OpenMP) and identical for any thread count.
  * Throws InputError when the numbers of arrays and tables differ or a table has fewer than 2
  * samples.
  */
-void composeRGBA(const std::vector<const float*>& probabilities, std::size_t count,
+ComposedRange composeRGBA(const std::vector<const float*>& probabilities, std::size_t count,
   const std::vector<ClassTable>& tables, const float* uncertainty,
   const CompositionOptions& options, std::uint8_t* rgba);
 
