@@ -2,6 +2,7 @@
 # resulting arrays. Numerics belong in Kernels/, not here.
 set(classes
   vtkClassificationAccuracy
+  vtkHierarchicalCSCFeatures
   vtkScribbleSeeds
   vtkSeedsFromLabels
   vtkSparseVRKeys

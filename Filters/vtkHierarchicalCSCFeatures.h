@@ -1,0 +1,199 @@
+/**
+ * @class   vtkHierarchicalCSCFeatures
+ * @brief   Hierarchical 3D convolutional sparse coding features ("Hierarchical CSC Features").
+ *
+ * Learns a dictionary of AtomsPerLevel atoms per level (FilterSizes[m] voxels per axis) from the
+ * input volume, codes the volume with it, and passes the level's reconstruction to the next
+ * level (paper Sec. 4.3). It codes the point array ScalarsName (default Intensity; empty = the
+ * active scalars). Output 0 is the input plus one float point array per level and atom,
+ * CSC_L<m>_<kk> (the response map d_k^m * x_k^m; m from 1, kk two digits), and with
+ * AppendPosition the voxel index normalised to [0, 1] as Position_X, Position_Y, Position_Z;
+ * all are marked as features (vtkSparseVRKeys::FEATURE_ARRAY). Output 1 is the dictionary: a
+ * multiblock with one vtkImageData per level ("Level1", ...) whose point arrays Atom_0 ...
+ * Atom_{K-1} are the atoms. An optional second input "Dictionary" of that form (or one
+ * vtkImageData for one level) is used instead of learning.
+ *
+ * Field data of output 0, per level m (prefix CSC_L<m>_): LearningObjective,
+ * LearningPrimalResidual, LearningDualResidual (sparse coding step of every outer learning
+ * iteration), UpdateDataFidelity, UpdatePrimalResidual, UpdateDualResidual (dictionary update
+ * step), CodingObjective, CodingPrimalResidual, CodingDualResidual (whole-volume coding),
+ * LearningRho, UpdateRho, CodingRho (penalty histories, when Rho is 0 = adaptive),
+ * Iterations (learning, coding), Seconds (learning, coding), FinalObjective (objective of the
+ * returned codes), LambdaMax, Converged (1 when the tolerance was met), InputScale (mean and
+ * standard deviation the level's input was standardised with), LearningGrid and CodingGrid
+ * (voxels per axis), LearningCells (sub-volumes in the learning mosaic).
+ */
+
+#ifndef vtkHierarchicalCSCFeatures_h
+#define vtkHierarchicalCSCFeatures_h
+
+#include "SparseVRFiltersModule.h"
+#include "vtkAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkImageData;
+class vtkMultiBlockDataSet;
+
+class SPARSEVRFILTERS_EXPORT vtkHierarchicalCSCFeatures : public vtkAlgorithm
+{
+public:
+  static vtkHierarchicalCSCFeatures* New();
+  vtkTypeMacro(vtkHierarchicalCSCFeatures, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Name of the point array to code; empty = the active scalars. Default "Intensity".
+  vtkSetStdStringFromCharMacro(ScalarsName);
+  vtkGetCharFromStdStringMacro(ScalarsName);
+  ///@}
+
+  ///@{
+  /// Number of levels of the hierarchy. Default 3.
+  vtkSetClampMacro(Levels, int, 1, 16);
+  vtkGetMacro(Levels, int);
+  ///@}
+
+  ///@{
+  /// Atoms per level. Default 24.
+  vtkSetClampMacro(AtomsPerLevel, int, 1, 1024);
+  vtkGetMacro(AtomsPerLevel, int);
+  ///@}
+
+  ///@{
+  /// Atom size (voxels per axis) of every level; one entry per level. Default 7 15 31.
+  void SetNumberOfFilterSizes(int n);
+  int GetNumberOfFilterSizes() const { return static_cast<int>(this->FilterSizes.size()); }
+  void SetFilterSize(int level, int size);
+  int GetFilterSize(int level) const;
+  void AddFilterSize(int size);
+  void RemoveAllFilterSizes();
+  ///@}
+
+  ///@{
+  /// Weight of the l1 sparsity term. Default 0.1.
+  vtkSetMacro(Lambda, double);
+  vtkGetMacro(Lambda, double);
+  ///@}
+
+  ///@{
+  /// ADMM penalty: 0 = adaptive (residual balancing from 10 Lambda), > 0 fixed. Default 0.
+  vtkSetMacro(Rho, double);
+  vtkGetMacro(Rho, double);
+  ///@}
+
+  ///@{
+  /// ADMM over-relaxation in (0, 2). Default 1.8.
+  vtkSetMacro(Relaxation, double);
+  vtkGetMacro(Relaxation, double);
+  ///@}
+
+  ///@{
+  /// Outer dictionary learning iterations per level. Default 40.
+  vtkSetClampMacro(LearningIterations, int, 0, 100000);
+  vtkGetMacro(LearningIterations, int);
+  ///@}
+
+  ///@{
+  /// Maximum whole-volume coding iterations per level. Default 30.
+  vtkSetClampMacro(CodingIterations, int, 1, 100000);
+  vtkGetMacro(CodingIterations, int);
+  ///@}
+
+  ///@{
+  /// Coding stops when both normalised ADMM residuals are below this. Default 0.01.
+  vtkSetMacro(Tolerance, double);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /// Fraction of sparse maps dropped from every dictionary update (blackout). Default 0.125.
+  vtkSetMacro(BlackoutFraction, double);
+  vtkGetMacro(BlackoutFraction, double);
+  ///@}
+
+  enum BoundaryMode
+  {
+    CIRCULAR = 0,
+    PADDED = 1
+  };
+  ///@{
+  /// Boundary: CIRCULAR (periodic, default) or PADDED (mirror-padded, cropped back).
+  vtkSetClampMacro(Boundary, int, CIRCULAR, PADDED);
+  vtkGetMacro(Boundary, int);
+  ///@}
+
+  ///@{
+  /// Standardise every level's input to zero mean and unit variance. Default on.
+  vtkSetMacro(Normalize, bool);
+  vtkGetMacro(Normalize, bool);
+  vtkBooleanMacro(Normalize, bool);
+  ///@}
+
+  ///@{
+  /// Also output Position_X/Y/Z features. Default on (the paper's 75-dimensional vector).
+  vtkSetMacro(AppendPosition, bool);
+  vtkGetMacro(AppendPosition, bool);
+  vtkBooleanMacro(AppendPosition, bool);
+  ///@}
+
+  ///@{
+  /// Seed of the random initial atoms, sub-volume sampling and blackout. Default 0.
+  vtkSetMacro(RandomSeed, int);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// Voxels the dictionary is learned on per level (whole grid when smaller, else a mosaic of
+  /// sampled sub-volumes of about this size). Default 262144 (64^3).
+  vtkSetClampMacro(LearningVoxels, int, 4096, VTK_INT_MAX);
+  vtkGetMacro(LearningVoxels, int);
+  ///@}
+
+  /// Output 0 (features) and output 1 (dictionary).
+  vtkImageData* GetOutput();
+  vtkMultiBlockDataSet* GetDictionaryOutput();
+
+  /// The input volume and the optional dictionary input.
+  void SetInputData(vtkDataObject* input);
+  void SetDictionaryConnection(vtkAlgorithmOutput* output);
+  void SetDictionaryData(vtkDataObject* dictionary);
+
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+protected:
+  vtkHierarchicalCSCFeatures();
+  ~vtkHierarchicalCSCFeatures() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+
+  std::string ScalarsName = "Intensity";
+  int Levels = 3;
+  int AtomsPerLevel = 24;
+  std::vector<int> FilterSizes{ 7, 15, 31 };
+  double Lambda = 0.1;
+  double Rho = 0.0;
+  double Relaxation = 1.8;
+  int LearningIterations = 40;
+  int CodingIterations = 30;
+  double Tolerance = 0.01;
+  double BlackoutFraction = 0.125;
+  int Boundary = CIRCULAR;
+  bool Normalize = true;
+  bool AppendPosition = true;
+  int RandomSeed = 0;
+  int LearningVoxels = 64 * 64 * 64;
+
+private:
+  vtkHierarchicalCSCFeatures(const vtkHierarchicalCSCFeatures&) = delete;
+  void operator=(const vtkHierarchicalCSCFeatures&) = delete;
+};
+
+#endif

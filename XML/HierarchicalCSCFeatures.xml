@@ -1,0 +1,251 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="HierarchicalCSCFeatures"
+                 class="vtkHierarchicalCSCFeatures"
+                 label="Hierarchical CSC Features">
+      <Documentation
+        short_help="Per-voxel features from hierarchical 3D convolutional sparse coding."
+        long_help="Learns convolutional dictionaries from the volume, level by level, and outputs the response maps of every atom as per-voxel features for the Forest Classifier.">
+        Level 1 learns AtomsPerLevel atoms of FilterSizes[1] voxels per axis from the volume
+        and codes the volume with them (convolutional sparse coding by ADMM, paper Sec. 4.2);
+        level m+1 learns and codes level m's reconstruction with larger atoms (Sec. 4.3). The
+        output is the input plus one float point array per level and atom, CSC_L1_00 ...
+        CSC_L3_23 (the atom convolved with its sparse map), and with Append Position the voxel
+        index normalised to [0, 1] as Position_X, Position_Y, Position_Z: 75 features with the
+        defaults, all marked for the Forest Classifier. The second output is the dictionary, one
+        image per level (Level1, ...) with point arrays Atom_0 ... Atom_23, for volume rendering
+        the atoms or for coding another volume through the Dictionary input. Field data records
+        per level the objective and residual histories (CSC_L1_LearningObjective,
+        CSC_L1_CodingPrimalResidual, ...), iterations, seconds and lambda_max. A one-slice
+        image is coded in 2D. Large volumes learn on sampled sub-volumes and are then coded
+        whole; the filter refuses, before allocating, settings that do not fit in memory and
+        says which would.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+        <Documentation>The volume (image data with a one-component point array to code).</Documentation>
+      </InputProperty>
+      <InputProperty name="Dictionary" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkMultiBlockDataSet" />
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>
+          Optional: a dictionary to code with instead of learning one, as the Dictionary output
+          of this filter gives it (one image block per level with point arrays Atom_0 ...), or
+          one image for a single level. Its levels, atom counts and atom sizes must match Levels,
+          Atoms Per Level and Filter Sizes on this volume.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Scalars"
+                            label="Scalars"
+                            command="SetScalarsName"
+                            number_of_elements="1"
+                            default_values="Intensity">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point array to code (one component; NaN and infinity are refused). Empty means the
+          input's active scalars.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Levels"
+                         label="Levels"
+                         command="SetLevels"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="1" max="8" />
+        <Documentation>
+          Levels of the hierarchy; level m+1 codes level m's reconstruction. Give one filter size
+          per level.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AtomsPerLevel"
+                         label="Atoms Per Level"
+                         command="SetAtomsPerLevel"
+                         number_of_elements="1"
+                         default_values="24">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>
+          Atoms (filters) learned at every level; each gives one feature array. Memory and time
+          grow linearly with it.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FilterSizes"
+                         label="Filter Sizes"
+                         command="SetFilterSize"
+                         clean_command="RemoveAllFilterSizes"
+                         repeat_command="1"
+                         use_index="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="3"
+                         default_values="7 15 31">
+        <IntRangeDomain name="range" min="1" max="255" />
+        <Documentation>
+          Atom size in voxels per axis, one per level (the paper's 7 15 31). Sizes larger than an
+          axis are cut to it, so a one-slice image gets flat 2D atoms.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Lambda"
+                            label="Lambda"
+                            command="SetLambda"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Weight of the sparsity (l1) term, in units of the standardised signal when Normalize is
+          on: larger values give sparser codes and smoother responses. It must stay below each
+          level's lambda_max (recorded in the field data), else the codes are all zero.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Rho"
+                            label="Rho"
+                            command="SetRho"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          ADMM penalty of sparse coding: 0 starts at 10 x Lambda and adapts it by residual
+          balancing; a positive value fixes it.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Relaxation"
+                            label="Relaxation"
+                            command="SetRelaxation"
+                            number_of_elements="1"
+                            default_values="1.8"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1.99" />
+        <Documentation>ADMM over-relaxation factor in (0, 2); 1 means none.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LearningIterations"
+                         label="Learning Iterations"
+                         command="SetLearningIterations"
+                         number_of_elements="1"
+                         default_values="40">
+        <IntRangeDomain name="range" min="0" max="10000" />
+        <Documentation>
+          Outer dictionary learning iterations per level (one sparse coding and one dictionary
+          update step each); 0 keeps the random initial atoms.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CodingIterations"
+                         label="Coding Iterations"
+                         command="SetCodingIterations"
+                         number_of_elements="1"
+                         default_values="30">
+        <IntRangeDomain name="range" min="1" max="10000" />
+        <Documentation>
+          Maximum iterations of coding the whole volume with the learned atoms, per level; coding
+          stops earlier when the Tolerance is met.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Tolerance"
+                            label="Tolerance"
+                            command="SetTolerance"
+                            number_of_elements="1"
+                            default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Coding stops when both normalised ADMM residuals (primal and dual) are below this.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BlackoutFraction"
+                            label="Blackout Fraction"
+                            command="SetBlackoutFraction"
+                            number_of_elements="1"
+                            default_values="0.125">
+        <DoubleRangeDomain name="range" min="0" max="0.95" />
+        <Documentation>
+          Share of the sparse maps left out of every dictionary update (paper Sec. 4.2.2): half of
+          them the most used, half at random, so that a few atoms do not do all the work. 0 turns
+          blackout off.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Boundary"
+                         label="Boundary"
+                         command="SetBoundary"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Circular" />
+          <Entry value="1" text="Padded" />
+        </EnumerationDomain>
+        <Documentation>
+          Circular treats the volume as periodic (fastest, least memory; atoms near a face also
+          see the opposite face). Padded extends every axis by the atom size with the volume's
+          mirror image and crops back (more memory and time, most at the last level).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Normalize"
+                         label="Normalize"
+                         command="SetNormalize"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Standardise every level's input to zero mean and unit variance before coding, so that
+          Lambda means the same at every level and for any intensity range.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AppendPosition"
+                         label="Append Position"
+                         command="SetAppendPosition"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also output the voxel index normalised to [0, 1] as the features Position_X,
+          Position_Y and Position_Z (the paper's 75-dimensional feature vector).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed"
+                         label="Random Seed"
+                         command="SetRandomSeed"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Seed of the random initial atoms, the sampling of sub-volumes and blackout: the same seed
+          gives the same features whatever the number of threads.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LearningVoxels"
+                            label="Learning Voxels"
+                            command="SetLearningVoxels"
+                            number_of_elements="1"
+                            default_values="262144"
+                            panel_visibility="advanced">
+        <IntRangeDomain name="range" min="4096" />
+        <Documentation>
+          Dictionaries are learned on the whole volume when it has at most this many voxels (per
+          level, counting padding), otherwise on a mosaic of sampled sub-volumes of about this
+          size; the whole volume is always coded.
+        </Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Features" index="0" />
+      <OutputPort name="Dictionary" index="1" />
+      <Hints>
+        <ShowInMenu category="SparseVR" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
