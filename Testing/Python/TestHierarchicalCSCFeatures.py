@@ -1,0 +1,126 @@
+"""Hierarchical CSC Features in pvbatch: the documented properties and defaults, the feature
+arrays (names, feature key, finite values, positions), the dictionary output's shapes, the field
+data histories, the Dictionary input reproducing the features, and a one-slice input."""
+
+from paraview.simple import *
+from paraview import servermanager
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+
+import sparsevr_testing as T
+
+T.load_plugin(globals())
+
+# defaults, as documented
+defaults = HierarchicalCSCFeatures(Input=SyntheticScene(Dimensions=[8, 8, 8]))
+expected_defaults = {
+    "Scalars": "Intensity", "Levels": 3, "AtomsPerLevel": 24, "FilterSizes": [7, 15, 31],
+    "Rho": 0.0, "Relaxation": 1.8, "BlackoutFraction": 0.125, "Boundary": "Circular",
+    "Normalize": 1, "AppendPosition": 1, "RandomSeed": 0,
+}
+for name, value in expected_defaults.items():
+    got = defaults.GetPropertyValue(name)
+    if isinstance(value, list):
+        got = list(got)
+    T.check(got == value, "default %s is %r, expected %r" % (name, got, value))
+for name in ["Lambda", "LearningIterations", "CodingIterations", "Tolerance"]:
+    T.check(defaults.GetPropertyValue(name) > 0, "default %s must be positive" % name)
+Delete(defaults)
+
+levels, atoms, sizes = 2, 6, [5, 9]
+scene = SyntheticScene(Scene="Alphabet", Dimensions=[32, 32, 32])
+features = HierarchicalCSCFeatures(Input=scene, Levels=levels, AtomsPerLevel=atoms, FilterSizes=sizes,
+                                   LearningIterations=10, CodingIterations=10, RandomSeed=3)
+features.UpdatePipeline()
+
+names = ["CSC_L%d_%02d" % (m, k) for m in range(1, levels + 1) for k in range(atoms)]
+positions = ["Position_X", "Position_Y", "Position_Z"]
+info = features.GetDataInformation().DataInformation
+for name in names + positions:
+    ai = info.GetArrayInformation(name, vtkDataObject.POINT)
+    T.check(ai is not None, "no point array %s" % name)
+    T.check(ai.HasInformationKey("vtkSparseVRKeys", "FEATURE_ARRAY"),
+            "%s is not marked as a feature" % name)
+for name in ["Intensity", "TrueLabel"]:
+    ai = info.GetArrayInformation(name, vtkDataObject.POINT)
+    T.check(ai is not None and not ai.HasInformationKey("vtkSparseVRKeys", "FEATURE_ARRAY"),
+            "%s must pass through unmarked" % name)
+feature_arrays = [n for n in features.PointData.keys() if n.startswith("CSC_") or n.startswith("Position_")]
+T.check(sorted(feature_arrays) == sorted(names + positions), "feature arrays: %s" % feature_arrays)
+
+data = servermanager.Fetch(features)
+pd = data.GetPointData()
+energy = 0.0
+for name in names:
+    v = vtk_to_numpy(pd.GetArray(name))
+    T.check(v.dtype == np.float32 and v.shape == (32 ** 3,), "%s has shape %s" % (name, v.shape))
+    T.check(np.all(np.isfinite(v)), "%s holds non-finite values" % name)
+    energy += float(np.sum(v.astype(np.float64) ** 2))
+T.check(energy > 0.0, "every response is zero")
+x = vtk_to_numpy(pd.GetArray("Position_X"))
+z = vtk_to_numpy(pd.GetArray("Position_Z"))
+T.check(abs(x.min()) < 1e-7 and abs(x.max() - 1.0) < 1e-6 and abs(x[1] - 1.0 / 31) < 1e-6, "Position_X range")
+T.check(abs(z[32 * 32] - 1.0 / 31) < 1e-6, "Position_Z steps per slice")
+
+# field data: per level histories, iterations, timings, lambda_max
+fd = data.GetFieldData()
+for m in range(1, levels + 1):
+    p = "CSC_L%d_" % m
+    lo = T.field_array(data, p + "LearningObjective")
+    T.check(len(lo) == 10 and np.all(np.isfinite(lo)), "%sLearningObjective %s" % (p, lo))
+    for suffix in ["LearningPrimalResidual", "LearningDualResidual", "UpdateDataFidelity", "UpdatePrimalResidual",
+                   "UpdateDualResidual", "LearningRho", "UpdateRho"]:
+        T.check(len(T.field_array(data, p + suffix)) == 10, "%s%s" % (p, suffix))
+    co = T.field_array(data, p + "CodingObjective")
+    T.check(1 <= len(co) <= 10, "%sCodingObjective has %d entries" % (p, len(co)))
+    for suffix in ["CodingPrimalResidual", "CodingDualResidual", "CodingRho"]:
+        T.check(len(T.field_array(data, p + suffix)) == len(co), "%s%s" % (p, suffix))
+    it = T.field_array(data, p + "Iterations")
+    T.check(list(it) == [10, len(co)], "%sIterations %s" % (p, it))
+    seconds = T.field_array(data, p + "Seconds")
+    T.check(len(seconds) == 2 and min(seconds) >= 0.0, "%sSeconds %s" % (p, seconds))
+    T.check(T.field_array(data, p + "LambdaMax")[0] > 0.0, "%sLambdaMax" % p)
+    T.check(T.field_array(data, p + "FinalObjective")[0] > 0.0, "%sFinalObjective" % p)
+    T.check(list(T.field_array(data, p + "CodingGrid")) == [32, 32, 32], "%sCodingGrid" % p)
+    scale = T.field_array(data, p + "InputScale")
+    T.check(len(scale) == 2 and scale[1] > 0.0, "%sInputScale %s" % (p, scale))
+
+# the dictionary output: one image block per level, Atom_0 ... Atom_5 of s^3 voxels, unit norm
+dictionary = servermanager.Fetch(features, idx=1)
+T.check(dictionary.IsA("vtkMultiBlockDataSet") and dictionary.GetNumberOfBlocks() == levels,
+        "dictionary output: %s" % dictionary.GetClassName())
+for m, s in enumerate(sizes):
+    block = dictionary.GetBlock(m)
+    T.check(block.IsA("vtkImageData") and block.GetDimensions() == (s, s, s),
+            "block %d dims %s" % (m, block.GetDimensions()))
+    T.check(dictionary.GetMetaData(m).Get(dictionary.NAME()) == "Level%d" % (m + 1), "block name")
+    for k in range(atoms):
+        a = vtk_to_numpy(block.GetPointData().GetArray("Atom_%d" % k)).astype(np.float64)
+        T.check(abs(np.linalg.norm(a) - 1.0) < 1e-4, "atom %d of level %d has norm %g" % (k, m + 1, np.linalg.norm(a)))
+
+# the learned dictionary fed back reproduces the features exactly
+reuse = HierarchicalCSCFeatures(Input=scene, Dictionary=OutputPort(features, 1), Levels=levels, AtomsPerLevel=atoms,
+                                FilterSizes=sizes, LearningIterations=10, CodingIterations=10, RandomSeed=3)
+again = servermanager.Fetch(reuse)
+for name in names:
+    a = vtk_to_numpy(pd.GetArray(name))
+    b = vtk_to_numpy(again.GetPointData().GetArray(name))
+    T.check(np.array_equal(a, b), "%s differs with the dictionary fed back (max %g)" % (name, np.abs(a - b).max()))
+T.check(list(T.field_array(again, "CSC_L1_Iterations"))[0] == 0, "no learning with a given dictionary")
+
+# one slice: 2D atoms
+flat = SyntheticScene(Scene="Alphabet", Dimensions=[40, 36, 1])
+thin = HierarchicalCSCFeatures(Input=flat, Levels=2, AtomsPerLevel=6, FilterSizes=[7, 15], LearningIterations=10,
+                               CodingIterations=10, Boundary="Padded")
+thin_data = servermanager.Fetch(thin)
+for name in names:
+    v = vtk_to_numpy(thin_data.GetPointData().GetArray(name))
+    T.check(v.shape == (40 * 36,) and np.all(np.isfinite(v)), "one-slice %s" % name)
+T.check(list(T.field_array(thin_data, "CSC_L2_CodingGrid"))[2] == 1, "no padding along the one-voxel axis")
+thin_dictionary = servermanager.Fetch(thin, idx=1)
+T.check(thin_dictionary.GetBlock(0).GetDimensions() == (7, 7, 1) and
+        thin_dictionary.GetBlock(1).GetDimensions() == (15, 15, 1), "one-slice atoms are flat")
+print("Hierarchical CSC Features: %d features, dictionary shapes, histories, reuse and one slice checked"
+      % len(names + positions))
