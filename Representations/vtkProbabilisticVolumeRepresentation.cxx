@@ -209,16 +209,21 @@ void vtkProbabilisticVolumeRepresentation::UpdateMapperParameters()
     this->VolumeMapper->SetCroppingRegionPlanes(planes);
   }
 
-  // Lighting and sampling follow the representation's (shared) volume properties.
+  // Lighting and sampling follow the representation's (shared) volume properties. They are set on
+  // all four component slots: for dependent 4-component data VTK 9.2's GPU ray caster reads the
+  // opacity unit distance from another slot than 0 (measured: with slot 0 only, it ignored it).
   vtkVolumeProperty* from = this->Property;
   vtkVolumeProperty* to = this->CompositeProperty;
-  to->SetShade(from->GetShade());
-  to->SetAmbient(from->GetAmbient());
-  to->SetDiffuse(from->GetDiffuse());
-  to->SetSpecular(from->GetSpecular());
-  to->SetSpecularPower(from->GetSpecularPower());
+  for (int c = 0; c < 4; ++c)
+  {
+    to->SetShade(c, from->GetShade());
+    to->SetAmbient(c, from->GetAmbient());
+    to->SetDiffuse(c, from->GetDiffuse());
+    to->SetSpecular(c, from->GetSpecular());
+    to->SetSpecularPower(c, from->GetSpecularPower());
+    to->SetScalarOpacityUnitDistance(c, from->GetScalarOpacityUnitDistance());
+  }
   to->SetInterpolationType(from->GetInterpolationType());
-  to->SetScalarOpacityUnitDistance(from->GetScalarOpacityUnitDistance());
   to->SetScatteringAnisotropy(from->GetScatteringAnisotropy());
   to->SetSliceFunction(from->GetSliceFunction());
   to->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);

@@ -104,6 +104,30 @@ bool vtkSMProbabilisticVolumeRepresentationProxy::IsShown()
   return type && strcmp(type, RepresentationTypeName()) == 0;
 }
 
+void vtkSMProbabilisticVolumeRepresentationProxy::CreateVTKObjects()
+{
+  const bool created = this->ObjectsCreated != 0;
+  this->Superclass::CreateVTKObjects();
+  vtkSMProxy* parent = this->GetParentProxy();
+  if (created || !this->ObjectsCreated || !parent)
+  {
+    return;
+  }
+  for (const auto& pair : { std::make_pair("Shading", "Shade"),
+         std::make_pair("OpacityUnitDistance", "ScalarOpacityUnitDistance") })
+  {
+    vtkSMProperty* mine = this->GetProperty(pair.first);
+    vtkSMProperty* volumes = parent->GetProperty(pair.second);
+    if (mine && volumes)
+    {
+      // each copies into the other when modified; copying an equal value fires nothing, so the
+      // pair settles after one round
+      this->LinkProperty(volumes, mine);
+      this->LinkProperty(mine, volumes);
+    }
+  }
+}
+
 void vtkSMProbabilisticVolumeRepresentationProxy::ViewUpdated(vtkSMProxy* view)
 {
   this->Superclass::ViewUpdated(view);

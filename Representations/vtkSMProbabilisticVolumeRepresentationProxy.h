@@ -40,6 +40,10 @@ public:
 
   void ViewUpdated(vtkSMProxy* view) override;
 
+  /// Links Shading and OpacityUnitDistance both ways with the parent's Shade and
+  /// ScalarOpacityUnitDistance (the Volume representation's, which the GUI hides for this type).
+  void CreateVTKObjects() override;
+
   /**
    * Connects a lookup table to every class array that has none (see the class documentation).
    * Does nothing unless the parent shows this representation. Returns true when it also changed

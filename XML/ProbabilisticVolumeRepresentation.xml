@@ -129,6 +129,32 @@
           sum TableAlpha p, so invisible classes (the background) do not tint the others.
         </Documentation>
       </IntVectorProperty>
+      <!-- The Volume representation's Shade and ScalarOpacityUnitDistance, which the GUI panel
+           shows only for "Volume": the client-side proxy keeps these two in step with them both
+           ways, so display.Shade and display.Shading are the same setting. No command: the
+           shared Shade / ScalarOpacityUnitDistance reach the VTK object. -->
+      <IntVectorProperty name="Shading"
+                         label="Shading"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Lights the volume (Phong shading on the gradient of the composed opacity). The same
+          setting as the Volume representation's Shade.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OpacityUnitDistance"
+                            label="Opacity Unit Distance"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The thickness (in world units) over which a voxel's composed opacity applies; larger
+          values make the volume more transparent. The same setting as the Volume
+          representation's Scalar Opacity Unit Distance, which ParaView sets from the voxel size.
+        </Documentation>
+      </DoubleVectorProperty>
       <!-- End of ProbabilisticVolumeRepresentation -->
     </ProbabilisticVolumeRepresentationProxy>
 
@@ -158,6 +184,8 @@
             <Property name="UncertaintyStrength" />
             <Property name="UncertaintyArray" />
             <Property name="OpacityWeightedColor" />
+            <Property name="Shading" />
+            <Property name="OpacityUnitDistance" />
             <Property name="ClassLookupTables" />
             <Property name="ClassLookupTableArrays" />
             <Property name="ClassDefaults" />

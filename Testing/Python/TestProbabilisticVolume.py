@@ -16,7 +16,8 @@ proxy = servermanager.ProxyManager().NewProxy("representations", "ProbabilisticV
 T.check(proxy is not None, "no ProbabilisticVolumeRepresentation proxy")
 T.check(len(proxy.GetDocumentation().GetDescription() or "") > 40, "representation lacks documentation")
 own = ["ProbabilityArrays", "ClassLookupTables", "ClassLookupTableArrays", "ClassDefaults",
-       "UncertaintyDisplay", "UncertaintyStrength", "UncertaintyArray", "OpacityWeightedColor"]
+       "UncertaintyDisplay", "UncertaintyStrength", "UncertaintyArray", "OpacityWeightedColor",
+       "Shading", "OpacityUnitDistance"]
 for name in own:
     prop = proxy.GetProperty(name)
     T.check(prop is not None, "property %s missing" % name)

@@ -90,6 +90,22 @@ for name, value, original in [("UncertaintyDisplay", "Fade", "Off"),
     setattr(display, name, original)
     T.check(P.difference(edited, grab()) == 0.0, "%s back to %s is not the same image" % (name, original))
 
+# shading and the opacity unit distance: the panel's Shading / Opacity Unit Distance are the
+# Volume representation's Shade / ScalarOpacityUnitDistance, both ways, and both take effect
+display.Shading = 1
+T.check(display.Shade == 1, "Shading did not set Shade")
+shaded = grab()
+T.check(P.difference(edited, shaded) > 0.5, "shading changed nothing")
+display.Shade = 0
+T.check(display.Shading == 0, "Shade did not set Shading")
+unit = display.ScalarOpacityUnitDistance
+display.OpacityUnitDistance = 4.0 * unit
+T.check(abs(display.ScalarOpacityUnitDistance - 4.0 * unit) < 1e-12, "OpacityUnitDistance is not ScalarOpacityUnitDistance")
+thinner = grab()
+T.check(P.difference(edited, thinner) > 0.5, "a 4x opacity unit distance changed nothing")
+display.ScalarOpacityUnitDistance = unit
+T.check(P.difference(edited, grab()) == 0.0, "shading off and the unit distance back is not the same image")
+
 # leaving class g out of the composition removes it
 display.ProbabilityArrays = [a for a in display.ProbabilityArrays if a != "Probability_g"]
 without_g = grab()
