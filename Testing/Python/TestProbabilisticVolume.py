@@ -61,6 +61,16 @@ T.check(len(colours) == 4, "class colours are not distinct: %s" % colours)
 # the Color Map Editor opens on the first visible class
 T.check(display.ColorArrayName[1] == "Probability_a", "coloured by %s" % list(display.ColorArrayName))
 
+# the helper names classes by class name, array name or label, and says which classes exist
+T.check(sparsevr_volume.class_array_name(display, "g") == "Probability_g", "class g")
+T.check(sparsevr_volume.class_array_name(display, 4) == "Probability_g", "label 4")
+T.check(sparsevr_volume.class_array_name(display, "Probability_g") == "Probability_g", "array name")
+try:
+    sparsevr_volume.set_class_transfer_function(display, "spiral", color=(1, 0, 0))
+    T.check(False, "an unknown class was accepted")
+except ValueError as e:
+    T.check("no class 'spiral'" in str(e) and "background, a, c, g, h" in str(e), str(e))
+
 P.look_at_scene(view, 40)
 T.compare_view(view, "ProbabilisticVolume", threshold=0.05)
 print("Probabilistic Volume: %d classes connected, rendering matches its baseline" % len(expected))
