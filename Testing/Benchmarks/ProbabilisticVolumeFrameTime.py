@@ -92,7 +92,10 @@ for n in [int(s) for s in args.sizes.split(",")]:
     display = Show(volume_source, view)
     display.SetRepresentationType("Volume")
     ColorBy(display, ("POINTS", "Intensity"))
-    GetOpacityTransferFunction("Intensity").Points = [0.0, 0.0, 0.5, 0.0, args.classes - 1.0, 0.6, 0.5, 0.0]
+    # opacity 0 on the background up to 1 on the last class: as opaque as the Probabilistic
+    # Volume's defaults (a ray through a class saturates as soon), so neither gains from early
+    # ray termination
+    GetOpacityTransferFunction("Intensity").Points = [0.0, 0.0, 0.5, 0.0, args.classes - 1.0, 1.0, 0.5, 0.0]
     view.ResetCamera()
     stock = frames(view, args.frames)
 
