@@ -1,6 +1,13 @@
 # Benchmarks print figures against floors measured in the same run; they are built with the
 # project and run by hand (see the README), never as timed tests.
 
+# Forest: SparseVR vs scikit-learn on the same exported data (README: "Forest benchmark").
+add_executable(ForestBenchmark ForestBenchmark.cxx)
+target_link_libraries(ForestBenchmark PRIVATE SparseVR::Kernels)
+target_compile_options(ForestBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)
+target_compile_definitions(ForestBenchmark PRIVATE
+  SPARSEVR_SKLEARN_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/ForestBenchmarkSklearn.py")
+
 # Probabilistic Volume: recomposition after a transfer-function edit (README: "Probabilistic
 # Volume benchmark"); the frame-time comparison with the Volume representation is the pvbatch
 # script ProbabilisticVolumeFrameTime.py next to it.

@@ -1,0 +1,70 @@
+#pragma once
+// Per-feature 8-bit quantisation of a volume's feature vectors, computed once per volume.
+//
+// Why: a forest only ever compares a feature with thresholds, so what matters is the rank of a
+// value, not the value. Bin edges at quantiles of a sample of voxels keep ~1/256 of the voxels
+// per bin, which loses nothing a split on a few thousand seeds could resolve, and turn training
+// into histogram passes (no sorting per node) and prediction into byte compares on 75-byte rows
+// (a 256^3 volume with 75 features is 1.26 GB of codes instead of 5 GB of floats).
+//
+// code(v) = number of edges <= v, in [0, edges.size()]; "code <= t" is the same as
+// "v < edges[t]", so a node's threshold has a value in the feature's own units.
+
+#include "common/Progress.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sparsevr
+{
+namespace forest
+{
+
+// One feature of every voxel, as the caller holds it (a VTK array's contiguous values).
+// Exactly one of the pointers is set.
+struct FeatureColumn
+{
+  const float* f32 = nullptr;
+  const double* f64 = nullptr;
+  double at(std::size_t i) const { return this->f32 ? static_cast<double>(this->f32[i]) : this->f64[i]; }
+};
+
+class FeatureQuantiser
+{
+public:
+  static constexpr int MaxEdges = 255; // codes fit a byte
+
+  std::vector<std::string> names;        // feature names, in column order
+  std::vector<std::vector<float>> edges; // ascending, at most MaxEdges per feature
+
+  int numberOfFeatures() const { return static_cast<int>(this->names.size()); }
+
+  /**
+   * Bin edges from up to `sampleSize` voxels taken at a fixed stride (deterministic, spread over
+   * the whole volume). A value holding more than 1/256 of the sample gets a bin of its own, so
+   * the exact zeros of sparse codes are separable from small responses. Non-finite sample
+   * values are skipped here; encode() refuses them.
+   */
+  static FeatureQuantiser fit(const std::vector<FeatureColumn>& columns,
+    const std::vector<std::string>& names, std::size_t numberOfVoxels,
+    std::size_t sampleSize = 65536);
+
+  /**
+   * Codes of voxels [begin, end) written voxel-major (row v - begin holds its F codes contiguous,
+   * as the predictor reads them). Parallel over voxel blocks; the result does not depend on
+   * the thread count. Throws InputError naming the feature and voxel of the first NaN.
+   */
+  void encode(const std::vector<FeatureColumn>& columns, std::size_t begin, std::size_t end,
+    std::uint8_t* codes, const ProgressRange& progress = ProgressRange(nullptr)) const;
+
+  /// Code of one value of feature f (NaN maps to the top code; encode() refuses NaN instead).
+  std::uint8_t code(int f, double value) const;
+
+  /// Threshold t of feature f in the feature's units: code <= t  <=>  value < edgeValue(f, t).
+  double edgeValue(int f, int t) const;
+};
+
+} // namespace forest
+} // namespace sparsevr

@@ -1,0 +1,102 @@
+#pragma once
+// A trained random forest in the flat form the predictor walks, plus the quantiser that turns a
+// volume's features into the codes it compares, so a saved model classifies another volume
+// exactly as it would have classified the one it was trained on.
+//
+// Node layout (8 bytes): next = child + (code[feature] > threshold). Both children of a split
+// are adjacent; a leaf is a self-loop (feature 0, threshold 255, child = itself), so a block of
+// voxels can be walked in lock-step without a branch per voxel: the walk ends when every voxel
+// of the block sits on a leaf.
+
+#include "forest/FeatureQuantiser.h"
+
+#include "common/Progress.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sparsevr
+{
+namespace forest
+{
+
+struct FlatNode
+{
+  std::uint16_t feature = 0;
+  std::uint8_t threshold = 255;
+  std::uint8_t leaf = 1;
+  std::uint32_t child = 0; // index within the tree; for a leaf, itself
+};
+static_assert(sizeof(FlatNode) == 8, "FlatNode must stay 8 bytes");
+
+struct ForestParameters
+{
+  // Number of trees; 0 = automatic: grow in batches of `batchTrees` until the out-of-bag
+  // accuracy improves by less than `oobTolerance` over one batch (at most `maxTrees`).
+  int numberOfTrees = 100;
+  int maxDepth = 0;          // 0 = unlimited
+  int minSamplesLeaf = 1;    // distinct in-bag seeds per leaf
+  int featuresPerSplit = 0;  // 0 = floor(sqrt(F)), as scikit-learn's "sqrt"
+  bool balanceClasses = false; // class weights n / (L * n_c)
+  std::uint64_t seed = 0;
+  int batchTrees = 10;
+  int maxTrees = 200;
+  double oobTolerance = 0.001;
+};
+
+struct ForestModel
+{
+  FeatureQuantiser quantiser; // feature names and bin edges
+  int numberOfClasses = 0;    // classes 0..L-1 here (labels 1..L outside)
+  std::vector<std::string> classNames;
+
+  std::vector<FlatNode> nodes;           // all trees, tree t at [treeBegin[t], treeBegin[t+1])
+  std::vector<std::uint32_t> treeBegin;  // size trees + 1
+  std::vector<std::uint16_t> treeDepth;  // longest root-to-leaf path (edges) per tree
+  std::vector<std::uint32_t> leafValue;  // per node: offset in leafValues of its L probabilities
+  std::vector<float> leafValues;
+
+  // what training found (saved with the model)
+  ForestParameters parameters;
+  double oobAccuracy = 0.0;              // NaN when no seed was ever out of bag
+  std::vector<double> oobCurve;          // OOB accuracy after each batch (automatic size)
+  std::vector<double> importance;        // per feature, mean decrease in impurity, sums to 1
+  std::size_t numberOfSeeds = 0;
+  std::vector<std::size_t> seedsPerClass;
+
+  int numberOfTrees() const { return this->treeBegin.empty() ? 0 : static_cast<int>(this->treeBegin.size()) - 1; }
+  int numberOfFeatures() const { return this->quantiser.numberOfFeatures(); }
+  double meanDepth() const;
+  std::size_t numberOfLeaves() const;
+
+  /// Throws InputError (naming what is missing or extra) unless `names` are the model's features
+  /// in the same order and number.
+  void checkFeatures(const std::vector<std::string>& names) const;
+};
+
+// Where prediction writes: one array of probabilities per class (may be null to skip), and the
+// per-voxel summaries; every pointer may be null.
+struct PredictionOutput
+{
+  std::vector<float*> probability;
+  int* label = nullptr;         // most probable class, 1..L
+  float* confidence = nullptr;  // its probability
+  float* uncertainty = nullptr; // 1 - (p_first - p_second)
+};
+
+/**
+ * Classifies n voxels whose codes are voxel-major (row v = codes[v * F .. v * F + F)). For each
+ * voxel the trees' leaf distributions are summed in tree order and normalised, so the result is
+ * the same for any thread count. Ties go to the lower class. Reports progress and stops with
+ * Cancelled when asked.
+ */
+void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
+  const PredictionOutput& out, const ProgressRange& progress = ProgressRange(nullptr));
+
+/// Probabilities of one voxel (L values, sum 1): the reference the blocked predictor must match.
+std::vector<float> predictOne(const ForestModel& model, const std::uint8_t* row);
+
+} // namespace forest
+} // namespace sparsevr

@@ -1,0 +1,58 @@
+#pragma once
+// Random-forest training on quantised seeds (Breiman 2001, with scikit-learn's choices where the
+// user may compare: bootstrap of n draws, floor(sqrt(F)) features per split, Gini, leaves that
+// hold class distributions, "balanced" class weights n / (L n_c), mean decrease in impurity).
+//
+// Split search is a histogram pass per candidate feature over the node's seeds (codes are bytes,
+// so a node costs O(seeds + touched bins) per feature instead of a sort). Each tree draws from
+// its own random streams, (seed, 2t) for the bootstrap and (seed, 2t + 1) for feature choice;
+// trees are trained in parallel but each by one thread, and out-of-bag votes are summed in tree
+// order, so the model is bit-identical for any thread count.
+
+#include "forest/ForestModel.h"
+
+#include "common/Progress.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sparsevr
+{
+namespace forest
+{
+
+constexpr int MaxClasses = 255;
+
+// Seeds gathered from a volume's codes: feature-major codes (codes[f * n + i]), classes 0..L-1.
+struct SeedSet
+{
+  std::size_t n = 0;
+  int numberOfFeatures = 0;
+  int numberOfClasses = 0; // L = the largest label seen
+  std::vector<std::uint8_t> codes;
+  std::vector<std::uint8_t> labels;     // class index 0..L-1
+  std::vector<std::size_t> voxels;      // voxel index of each seed
+  std::vector<std::size_t> perClass;    // seeds of classes 1..L (entry c-1)
+};
+
+/**
+ * Collects the labeled voxels (seed label 1..L; 0 = not labeled) with their codes from the
+ * voxel-major code matrix. Throws InputError when no voxel is labeled, a label is negative or
+ * above MaxClasses, or fewer than two classes have seeds. Classes of 1..L without seeds are
+ * allowed (their probability is 0 everywhere); see SeedSet::perClass.
+ */
+SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
+  int numberOfFeatures, const int* seedLabels);
+
+/**
+ * Trains a forest on the seeds. The model keeps `quantiser` (so it can classify any volume with
+ * these features) and `classNames` (entry c names class c + 1; may be empty).
+ */
+ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
+  const ForestParameters& parameters, const std::vector<std::string>& classNames,
+  const ProgressRange& progress = ProgressRange(nullptr));
+
+} // namespace forest
+} // namespace sparsevr

@@ -1,0 +1,618 @@
+#include "common/Errors.h"
+#include "common/Parallel.h"
+#include "common/Random.h"
+#include "forest/FeatureQuantiser.h"
+#include "forest/ForestModel.h"
+#include "forest/ForestSerialisation.h"
+#include "forest/ForestTrainer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+using namespace sparsevr;
+using namespace sparsevr::forest;
+
+namespace
+{
+// A "volume" of n voxels with F features: features [0, informative) have class-dependent means
+// (class c: mean `separation` * (c + 1) on feature c % informative, 0 elsewhere), the rest are
+// noise; unit Gaussian noise everywhere. Class of voxel v is v % L + 1 unless `labels` given.
+struct Problem
+{
+  std::size_t n = 0;
+  int F = 0;
+  int L = 0;
+  std::vector<std::vector<float>> columns;
+  std::vector<int> truth; // 1..L
+  std::vector<std::string> names;
+  FeatureQuantiser quantiser;
+  std::vector<std::uint8_t> codes;
+
+  std::vector<FeatureColumn> featureColumns() const
+  {
+    std::vector<FeatureColumn> c(static_cast<std::size_t>(F));
+    for (int f = 0; f < F; ++f)
+    {
+      c[static_cast<std::size_t>(f)].f32 = columns[static_cast<std::size_t>(f)].data();
+    }
+    return c;
+  }
+  void quantise()
+  {
+    const auto c = featureColumns();
+    quantiser = FeatureQuantiser::fit(c, names, n);
+    codes.resize(n * static_cast<std::size_t>(F));
+    quantiser.encode(c, 0, n, codes.data());
+  }
+  // seeds: every `stride`-th voxel (offset) is labeled with its true class
+  std::vector<int> seeds(std::size_t stride, std::size_t offset = 0) const
+  {
+    std::vector<int> s(n, 0);
+    for (std::size_t v = offset; v < n; v += stride)
+    {
+      s[v] = truth[v];
+    }
+    return s;
+  }
+};
+
+Problem gaussianProblem(std::size_t n, int F, int L, int informative, double separation, std::uint64_t seed)
+{
+  Problem p;
+  p.n = n;
+  p.F = F;
+  p.L = L;
+  p.columns.assign(static_cast<std::size_t>(F), std::vector<float>(n));
+  p.truth.resize(n);
+  for (int f = 0; f < F; ++f)
+  {
+    p.names.push_back("feature" + std::to_string(f));
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const int c = static_cast<int>(v % static_cast<std::size_t>(L));
+    p.truth[v] = c + 1;
+    for (int f = 0; f < F; ++f)
+    {
+      double x = hashNormal(seed + static_cast<std::uint64_t>(f), v);
+      if (informative > 0 && f < informative && c % informative == f)
+      {
+        x += separation * (1 + c / informative);
+      }
+      p.columns[static_cast<std::size_t>(f)][v] = static_cast<float>(x);
+    }
+  }
+  p.quantise();
+  return p;
+}
+
+struct Prediction
+{
+  std::vector<std::vector<float>> probability;
+  std::vector<int> label;
+  std::vector<float> confidence, uncertainty;
+};
+
+Prediction predictAll(const ForestModel& model, const Problem& p)
+{
+  Prediction r;
+  r.probability.assign(static_cast<std::size_t>(model.numberOfClasses), std::vector<float>(p.n));
+  r.label.resize(p.n);
+  r.confidence.resize(p.n);
+  r.uncertainty.resize(p.n);
+  PredictionOutput out;
+  for (auto& a : r.probability)
+  {
+    out.probability.push_back(a.data());
+  }
+  out.label = r.label.data();
+  out.confidence = r.confidence.data();
+  out.uncertainty = r.uncertainty.data();
+  predict(model, p.codes.data(), p.n, out);
+  return r;
+}
+
+double accuracy(const Prediction& r, const Problem& p, const std::vector<int>& seeds, bool onSeeds)
+{
+  std::size_t counted = 0, correct = 0;
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    if ((seeds[v] != 0) == onSeeds)
+    {
+      ++counted;
+      correct += r.label[v] == p.truth[v];
+    }
+  }
+  return counted ? static_cast<double>(correct) / static_cast<double>(counted) : 0.0;
+}
+
+ForestModel trainOn(const Problem& p, const std::vector<int>& seeds, const ForestParameters& params)
+{
+  const SeedSet s = gatherSeeds(p.codes.data(), p.n, p.F, seeds.data());
+  return train(p.quantiser, s, params, {});
+}
+
+template <class F>
+std::string errorOf(F&& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const InputError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+} // namespace
+
+TEST(FeatureQuantiser, CodesAreRanksAndThresholdsHaveValues)
+{
+  const std::size_t n = 50000;
+  std::vector<float> x(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    x[v] = static_cast<float>(hashNormal(7, v) * 3.0);
+  }
+  std::vector<FeatureColumn> c(1);
+  c[0].f32 = x.data();
+  const auto q = FeatureQuantiser::fit(c, { "x" }, n);
+  ASSERT_EQ(q.edges[0].size(), 255u);
+  std::vector<std::uint8_t> codes(n);
+  q.encode(c, 0, n, codes.data());
+  std::vector<std::size_t> perCode(256, 0);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    // the grid lookup equals the definition: number of edges <= value
+    const auto expected = std::upper_bound(q.edges[0].begin(), q.edges[0].end(), x[v]) - q.edges[0].begin();
+    ASSERT_EQ(codes[v], expected) << "voxel " << v;
+    ASSERT_EQ(codes[v], q.code(0, x[v]));
+    // code <= t  <=>  value < edgeValue(t), for the thresholds a node may use
+    const int t = static_cast<int>(v % 255);
+    ASSERT_EQ(codes[v] <= t, x[v] < q.edgeValue(0, t));
+    ++perCode[codes[v]];
+  }
+  // quantile bins: each holds about n / 256 voxels (the sample is 65536 >= n here: all voxels)
+  for (std::size_t b = 0; b < 256; ++b)
+  {
+    EXPECT_NEAR(static_cast<double>(perCode[b]), n / 256.0, 3.0) << "bin " << b;
+  }
+}
+
+TEST(FeatureQuantiser, EdgeValuesAndInfinitiesMapExactly)
+{
+  // values exactly on edges, just below, infinities, denormals: the grid must agree with
+  // upper_bound on every one
+  std::vector<float> x;
+  for (int i = 0; i < 3000; ++i)
+  {
+    x.push_back(static_cast<float>(std::exp(hashNormal(3, static_cast<std::uint64_t>(i)) * 4.0)));
+  }
+  std::vector<FeatureColumn> c(1);
+  c[0].f32 = x.data();
+  const auto q = FeatureQuantiser::fit(c, { "lognormal" }, x.size());
+  std::vector<float> probes = { -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+    0.0f, std::numeric_limits<float>::denorm_min(), -1.0f, 1e30f };
+  for (float e : q.edges[0])
+  {
+    probes.push_back(e);
+    probes.push_back(std::nextafter(e, -std::numeric_limits<float>::infinity()));
+    probes.push_back(std::nextafter(e, std::numeric_limits<float>::infinity()));
+  }
+  std::vector<std::uint8_t> codes(probes.size());
+  c[0].f32 = probes.data();
+  q.encode(c, 0, probes.size(), codes.data());
+  for (std::size_t i = 0; i < probes.size(); ++i)
+  {
+    const auto expected = std::upper_bound(q.edges[0].begin(), q.edges[0].end(), probes[i]) - q.edges[0].begin();
+    EXPECT_EQ(codes[i], expected) << "value " << probes[i];
+  }
+}
+
+TEST(FeatureQuantiser, HeavyValuesGetTheirOwnCodeAndConstantsNone)
+{
+  // 60% exact zeros (sparse codes), the rest spread: zero must not share a code with small values
+  const std::size_t n = 40000;
+  std::vector<float> sparse(n), constant(n, 2.5f), few(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    sparse[v] = v % 5 < 3 ? 0.0f : static_cast<float>(1e-4 + std::fabs(hashNormal(5, v)));
+    few[v] = static_cast<float>(v % 7);
+  }
+  std::vector<FeatureColumn> c(3);
+  c[0].f32 = sparse.data();
+  c[1].f32 = constant.data();
+  c[2].f32 = few.data();
+  const auto q = FeatureQuantiser::fit(c, { "sparse", "constant", "few" }, n);
+  float smallest = 1e30f;
+  for (float v : sparse)
+  {
+    smallest = v > 0.0f ? std::min(smallest, v) : smallest;
+  }
+  EXPECT_LT(q.code(0, 0.0), q.code(0, smallest));
+  EXPECT_EQ(q.code(0, 0.0), 0);
+  EXPECT_TRUE(q.edges[1].empty());
+  EXPECT_EQ(q.code(1, 2.5), 0);
+  ASSERT_EQ(q.edges[2].size(), 6u); // 7 distinct values: one code each
+  for (int k = 0; k < 7; ++k)
+  {
+    EXPECT_EQ(q.code(2, k), k);
+  }
+}
+
+TEST(FeatureQuantiser, NaNIsRefusedWithItsVoxel)
+{
+  std::vector<float> x(5000, 1.0f), y(5000);
+  for (std::size_t v = 0; v < y.size(); ++v)
+  {
+    y[v] = static_cast<float>(v);
+  }
+  y[3210] = std::numeric_limits<float>::quiet_NaN();
+  std::vector<FeatureColumn> c(2);
+  c[0].f32 = x.data();
+  c[1].f32 = y.data();
+  const auto q = FeatureQuantiser::fit(c, { "ok", "broken" }, x.size());
+  std::vector<std::uint8_t> codes(x.size() * 2);
+  const std::string error = errorOf([&] { q.encode(c, 0, x.size(), codes.data()); });
+  EXPECT_NE(error.find("'broken' is NaN at voxel 3210"), std::string::npos) << error;
+}
+
+TEST(Forest, SeparableDataIsLearnedPerfectly)
+{
+  // class = which of 3 intervals feature 0 falls in; 4 noise features
+  Problem p = gaussianProblem(6000, 5, 3, 0, 0.0, 11);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    const float x = p.columns[0][v];
+    p.truth[v] = x < -0.5f ? 1 : (x < 0.7f ? 2 : 3);
+  }
+  p.quantise();
+  const auto seeds = p.seeds(10);
+  ForestParameters params;
+  params.numberOfTrees = 20;
+  const ForestModel model = trainOn(p, seeds, params);
+  const Prediction r = predictAll(model, p);
+  // thresholds lie between quantile edges, so voxels within a bin of a class boundary may go
+  // either way; all others are right
+  std::size_t wrong = 0;
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    wrong += r.label[v] != p.truth[v];
+  }
+  EXPECT_EQ(accuracy(r, p, seeds, true), 1.0);
+  EXPECT_LE(wrong, 2 * p.n / 256) << "errors beyond the quantisation of the two boundaries";
+  EXPECT_GT(model.oobAccuracy, 0.99);
+}
+
+TEST(Forest, ImportanceRanksTheInformativeFeatureFirst)
+{
+  // only feature 3 carries the class
+  Problem p = gaussianProblem(8000, 8, 2, 0, 0.0, 21);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    p.columns[3][v] += p.truth[v] == 2 ? 1.5f : 0.0f;
+  }
+  p.quantise();
+  ForestParameters params;
+  params.numberOfTrees = 30;
+  const ForestModel model = trainOn(p, p.seeds(3), params);
+  const auto best = std::max_element(model.importance.begin(), model.importance.end()) - model.importance.begin();
+  EXPECT_EQ(best, 3);
+  double sum = 0.0;
+  for (double v : model.importance)
+  {
+    EXPECT_GE(v, 0.0);
+    sum += v;
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  // noise features still get splits at full depth, but much less than the informative one
+  for (int f = 0; f < p.F; ++f)
+  {
+    if (f != 3)
+    {
+      EXPECT_LT(model.importance[static_cast<std::size_t>(f)], 0.5 * model.importance[3]);
+    }
+  }
+}
+
+TEST(Forest, ProbabilitiesAreDistributionsAndSummariesAgree)
+{
+  const Problem p = gaussianProblem(20000, 12, 4, 4, 1.2, 31);
+  ForestParameters params;
+  params.numberOfTrees = 25;
+  const ForestModel model = trainOn(p, p.seeds(7), params);
+  const Prediction r = predictAll(model, p);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    float sum = 0.0f, p1 = -1.0f, p2 = -1.0f;
+    int best = 0;
+    for (int c = 0; c < p.L; ++c)
+    {
+      const float q = r.probability[static_cast<std::size_t>(c)][v];
+      ASSERT_GE(q, 0.0f);
+      ASSERT_LE(q, 1.0f);
+      sum += q;
+      if (q > p1)
+      {
+        p2 = p1;
+        p1 = q;
+        best = c;
+      }
+      else if (q > p2)
+      {
+        p2 = q;
+      }
+    }
+    ASSERT_NEAR(sum, 1.0f, 1e-5f) << "voxel " << v;
+    ASSERT_EQ(r.label[v], best + 1);
+    ASSERT_EQ(r.confidence[v], p1);
+    ASSERT_FLOAT_EQ(r.uncertainty[v], 1.0f - (p1 - p2));
+    ASSERT_GE(r.uncertainty[v], 0.0f);
+    ASSERT_LE(r.uncertainty[v], 1.0f);
+  }
+  // the blocked lock-step predictor gives exactly what a plain walk of each tree gives
+  for (std::size_t v = 0; v < p.n; v += 37)
+  {
+    const auto one = predictOne(model, p.codes.data() + v * static_cast<std::size_t>(p.F));
+    for (int c = 0; c < p.L; ++c)
+    {
+      ASSERT_EQ(one[static_cast<std::size_t>(c)], r.probability[static_cast<std::size_t>(c)][v]);
+    }
+  }
+}
+
+TEST(Forest, IdenticalForAnyThreadCount)
+{
+  const Problem p = gaussianProblem(30000, 10, 3, 3, 1.0, 41);
+  const auto seeds = p.seeds(5);
+  ForestParameters params;
+  params.numberOfTrees = 16;
+  params.balanceClasses = true;
+  ForestModel one, two;
+  Prediction r1, r2;
+  {
+    ScopedThreadCount threads(1);
+    one = trainOn(p, seeds, params);
+    r1 = predictAll(one, p);
+  }
+  {
+    ScopedThreadCount threads(2);
+    two = trainOn(p, seeds, params);
+    r2 = predictAll(two, p);
+  }
+  ASSERT_EQ(one.nodes.size(), two.nodes.size());
+  for (std::size_t k = 0; k < one.nodes.size(); ++k)
+  {
+    ASSERT_EQ(one.nodes[k].feature, two.nodes[k].feature);
+    ASSERT_EQ(one.nodes[k].threshold, two.nodes[k].threshold);
+    ASSERT_EQ(one.nodes[k].child, two.nodes[k].child);
+  }
+  EXPECT_EQ(one.leafValues, two.leafValues);
+  EXPECT_EQ(one.importance, two.importance);
+  EXPECT_EQ(one.oobAccuracy, two.oobAccuracy);
+  EXPECT_EQ(r1.probability, r2.probability);
+  EXPECT_EQ(r1.label, r2.label);
+  // and another seed gives another forest
+  params.seed = 1;
+  const ForestModel other = trainOn(p, seeds, params);
+  EXPECT_NE(other.leafValues, one.leafValues);
+}
+
+TEST(Forest, OutOfBagAccuracyEstimatesHeldOutAccuracy)
+{
+  // overlapping classes: accuracy well below 1, so the estimate has something to estimate
+  const Problem p = gaussianProblem(60000, 10, 3, 3, 1.0, 51);
+  const auto seeds = p.seeds(7);
+  ForestParameters params;
+  params.numberOfTrees = 60;
+  params.minSamplesLeaf = 3;
+  const ForestModel model = trainOn(p, seeds, params);
+  const Prediction r = predictAll(model, p);
+  const double heldOut = accuracy(r, p, seeds, false);
+  EXPECT_GT(heldOut, 0.6);
+  EXPECT_LT(heldOut, 0.95);
+  EXPECT_NEAR(model.oobAccuracy, heldOut, 0.02) << "held-out " << heldOut;
+}
+
+TEST(Forest, AutomaticSizeStopsWhenOutOfBagAccuracyLevelsOff)
+{
+  const Problem p = gaussianProblem(20000, 10, 3, 3, 1.0, 61);
+  ForestParameters params;
+  params.numberOfTrees = 0;
+  params.batchTrees = 5;
+  params.maxTrees = 200;
+  params.oobTolerance = 0.002;
+  const ForestModel model = trainOn(p, p.seeds(5), params);
+  ASSERT_GE(model.oobCurve.size(), 2u);
+  EXPECT_EQ(model.numberOfTrees() % 5, 0);
+  EXPECT_LT(model.numberOfTrees(), 200);
+  EXPECT_EQ(static_cast<std::size_t>(model.numberOfTrees()), 5 * model.oobCurve.size());
+  const std::size_t last = model.oobCurve.size() - 1;
+  EXPECT_LT(model.oobCurve[last] - model.oobCurve[last - 1], 0.002);
+  for (std::size_t b = 1; b < last; ++b)
+  {
+    EXPECT_GE(model.oobCurve[b] - model.oobCurve[b - 1], 0.002) << "it should have stopped at batch " << b;
+  }
+  EXPECT_EQ(model.oobAccuracy, model.oobCurve[last]);
+}
+
+TEST(Forest, DepthAndLeafLimitsHold)
+{
+  const Problem p = gaussianProblem(20000, 10, 3, 3, 0.8, 71);
+  const auto seeds = p.seeds(2);
+  ForestParameters params;
+  params.numberOfTrees = 8;
+  params.maxDepth = 6;
+  const ForestModel shallow = trainOn(p, seeds, params);
+  for (auto d : shallow.treeDepth)
+  {
+    EXPECT_LE(d, 6);
+  }
+  EXPECT_LE(shallow.numberOfLeaves(), 8u * 64u);
+  params.maxDepth = 0;
+  params.minSamplesLeaf = 50;
+  const ForestModel coarse = trainOn(p, seeds, params);
+  // each leaf holds at least 50 distinct in-bag seeds of the ~6300 a tree draws
+  EXPECT_LE(coarse.numberOfLeaves(), 8u * 6400u / 50u);
+  params.minSamplesLeaf = 1;
+  const ForestModel full = trainOn(p, seeds, params);
+  EXPECT_GT(full.numberOfLeaves(), 4 * coarse.numberOfLeaves());
+}
+
+TEST(Forest, BalancingRaisesTheRareClassRecall)
+{
+  // class 2 is rare among the seeds (1 in 20) and overlaps class 1
+  Problem p = gaussianProblem(40000, 6, 2, 1, 0.0, 81);
+  std::vector<int> seeds(p.n, 0);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    p.truth[v] = v % 2 ? 2 : 1;
+    p.columns[0][v] += p.truth[v] == 2 ? 1.0f : 0.0f;
+    if (v % 4 == 0 || v % 40 == 1)
+    {
+      seeds[v] = p.truth[v];
+    }
+  }
+  p.quantise();
+  auto recall = [&](bool balance) {
+    ForestParameters params;
+    params.numberOfTrees = 30;
+    params.minSamplesLeaf = 20;
+    params.balanceClasses = balance;
+    const Prediction r = predictAll(trainOn(p, seeds, params), p);
+    std::size_t rare = 0, found = 0;
+    for (std::size_t v = 0; v < p.n; ++v)
+    {
+      if (p.truth[v] == 2)
+      {
+        ++rare;
+        found += r.label[v] == 2;
+      }
+    }
+    return static_cast<double>(found) / static_cast<double>(rare);
+  };
+  const double plain = recall(false), balanced = recall(true);
+  EXPECT_GT(balanced, plain + 0.3) << "plain " << plain << ", balanced " << balanced;
+}
+
+TEST(Forest, SavedModelGivesIdenticalProbabilities)
+{
+  const Problem p = gaussianProblem(10000, 9, 3, 3, 1.0, 91);
+  ForestParameters params;
+  params.numberOfTrees = 12;
+  ForestModel model = trainOn(p, p.seeds(4), params);
+  model.classNames = { "background", "a b", "c" };
+  const std::string file = testing::TempDir() + "forest-roundtrip.svrf";
+  saveModel(model, file);
+  const ForestModel loaded = loadModel(file);
+  EXPECT_EQ(loaded.quantiser.names, model.quantiser.names);
+  EXPECT_EQ(loaded.quantiser.edges, model.quantiser.edges);
+  EXPECT_EQ(loaded.classNames, model.classNames);
+  EXPECT_EQ(loaded.importance, model.importance);
+  EXPECT_EQ(loaded.oobAccuracy, model.oobAccuracy);
+  EXPECT_EQ(loaded.parameters.numberOfTrees, 12);
+  const Prediction a = predictAll(model, p), b = predictAll(loaded, p);
+  EXPECT_EQ(a.probability, b.probability);
+  EXPECT_EQ(a.label, b.label);
+
+  // a truncated file and a foreign file are refused, not crashed on
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t cut : { std::size_t(10), bytes.size() / 2, bytes.size() - 1 })
+  {
+    std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(cut));
+    EXPECT_NE(errorOf([&] { loadModel(file); }).find("not a valid SparseVR forest"), std::string::npos) << cut;
+  }
+  std::ofstream(file, std::ios::trunc) << "# vtk DataFile Version 3.0\n";
+  EXPECT_NE(errorOf([&] { loadModel(file); }).find("not a valid SparseVR forest"), std::string::npos);
+  // a corrupted child index is caught
+  std::string corrupt = bytes;
+  for (std::size_t k = bytes.size() / 2; k < bytes.size() / 2 + 64; ++k)
+  {
+    corrupt[k] = static_cast<char>(0xFF);
+  }
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(corrupt.data(), static_cast<std::streamsize>(corrupt.size()));
+  EXPECT_NE(errorOf([&] { loadModel(file); }), "");
+  EXPECT_NE(errorOf([&] { loadModel(file + ".missing"); }).find("Cannot open"), std::string::npos);
+  std::remove(file.c_str());
+}
+
+TEST(Forest, MismatchedFeaturesAreRefused)
+{
+  const Problem p = gaussianProblem(4000, 4, 2, 2, 1.0, 101);
+  ForestParameters params;
+  params.numberOfTrees = 4;
+  const ForestModel model = trainOn(p, p.seeds(3), params);
+  EXPECT_NO_THROW(model.checkFeatures(p.names));
+  const std::string fewer = errorOf([&] { model.checkFeatures({ "feature0", "feature1", "feature2" }); });
+  EXPECT_NE(fewer.find("trained on 4 features but the input offers 3"), std::string::npos) << fewer;
+  EXPECT_NE(fewer.find("Missing (1): feature3"), std::string::npos) << fewer;
+  const std::string renamed = errorOf([&] { model.checkFeatures({ "feature0", "feature1", "feature2", "other" }); });
+  EXPECT_NE(renamed.find("Not in the model (1): other"), std::string::npos) << renamed;
+  const std::string reordered = errorOf([&] { model.checkFeatures({ "feature1", "feature0", "feature2", "feature3" }); });
+  EXPECT_NE(reordered.find("in another order"), std::string::npos) << reordered;
+  // the quantiser refuses another number of columns too
+  std::vector<FeatureColumn> three(3);
+  for (int f = 0; f < 3; ++f)
+  {
+    three[static_cast<std::size_t>(f)].f32 = p.columns[static_cast<std::size_t>(f)].data();
+  }
+  std::vector<std::uint8_t> codes(p.n * 4);
+  EXPECT_NE(errorOf([&] { model.quantiser.encode(three, 0, p.n, codes.data()); }).find("made for 4 features"), std::string::npos);
+}
+
+TEST(Forest, BadSeedsGiveClearErrors)
+{
+  const Problem p = gaussianProblem(3000, 4, 3, 3, 1.0, 111);
+  std::vector<int> seeds(p.n, 0);
+  EXPECT_NE(errorOf([&] { gatherSeeds(p.codes.data(), p.n, p.F, seeds.data()); }).find("labels no voxel"), std::string::npos);
+  seeds[10] = 2;
+  seeds[20] = 2;
+  EXPECT_NE(errorOf([&] { gatherSeeds(p.codes.data(), p.n, p.F, seeds.data()); }).find("only one class (2, 2 voxels)"), std::string::npos);
+  seeds[30] = -1;
+  EXPECT_NE(errorOf([&] { gatherSeeds(p.codes.data(), p.n, p.F, seeds.data()); }).find("label -1 at voxel 30"), std::string::npos);
+  seeds[30] = 256;
+  EXPECT_NE(errorOf([&] { gatherSeeds(p.codes.data(), p.n, p.F, seeds.data()); }).find("label 256 at voxel 30"), std::string::npos);
+}
+
+TEST(Forest, SingleVoxelClassesAndUnseededClassesAreDocumentedBehaviour)
+{
+  // class 3 has one seed voxel, class 2 none: the forest trains; class 2 gets probability 0
+  // everywhere and class 3 a small but valid share
+  const Problem p = gaussianProblem(5000, 5, 3, 3, 2.0, 121);
+  std::vector<int> seeds(p.n, 0);
+  for (std::size_t v = 0; v < p.n; v += 3)
+  {
+    seeds[v] = 1; // v % 3 == 0 is class 1
+  }
+  seeds[2] = 3;
+  const SeedSet s = gatherSeeds(p.codes.data(), p.n, p.F, seeds.data());
+  ASSERT_EQ(s.numberOfClasses, 3);
+  EXPECT_EQ(s.perClass, (std::vector<std::size_t>{ (p.n + 2) / 3, 0, 1 }));
+  for (bool balance : { false, true })
+  {
+    ForestParameters params;
+    params.numberOfTrees = 20;
+    params.balanceClasses = balance;
+    const ForestModel model = train(p.quantiser, s, params, {});
+    const Prediction r = predictAll(model, p);
+    float maxThird = 0.0f;
+    for (std::size_t v = 0; v < p.n; ++v)
+    {
+      ASSERT_EQ(r.probability[1][v], 0.0f);
+      ASSERT_NEAR(r.probability[0][v] + r.probability[2][v], 1.0f, 1e-5f);
+      maxThird = std::max(maxThird, r.probability[2][v]);
+    }
+    // trees that drew the single seed give it a leaf of its own
+    EXPECT_GT(maxThird, 0.3f);
+    EXPECT_EQ(r.label[2], 3) << "the seed voxel itself";
+  }
+}
