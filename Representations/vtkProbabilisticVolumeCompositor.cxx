@@ -348,6 +348,15 @@ int vtkProbabilisticVolumeCompositor::RequestData(
     return 1;
   }
 
+  // Float views of arrays the input no longer has would keep those arrays alive.
+  for (auto it = in.Views.begin(); it != in.Views.end();)
+  {
+    const bool current = it->first == this->UncertaintyArrayName ||
+      std::any_of(classes.begin(), classes.end(),
+        [&](const ClassEntry& c) { return c.arrayName == it->first; });
+    it = current ? std::next(it) : in.Views.erase(it);
+  }
+
   // Check every class probability (not only the composed ones) whenever one of them changed.
   std::vector<vtkDataArray*> all;
   std::vector<std::pair<vtkDataArray*, vtkMTimeType>> stamp;
