@@ -263,7 +263,8 @@ private:
   // one 64-bit word adds (1 << 32) + draws for each seed, counting distinct seeds (for the leaf
   // size) and bootstrap draws in one add; the weights multiply in at scan time. Nodes of at most
   // SmallNode seeds sort their few codes instead of touching 256 bins. (Measured on 168k seeds:
-  // 161 ms per full-depth tree with weighted double histograms and a bin bitmap, ... with this.)
+  // 161 ms per full-depth tree with weighted double histograms and a bin bitmap, 134 ms with
+  // these and running sums of squares.)
   Split findSplit(std::size_t begin, std::size_t end, const std::vector<double>& totals, double W)
   {
     Split best;

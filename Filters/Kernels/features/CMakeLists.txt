@@ -1,0 +1,2 @@
+target_sources(SparseVRKernels PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/IntensityFeatures.cxx)
