@@ -1,14 +1,18 @@
 # The VTK module: each class reads its properties, calls a kernel from Kernels/ and attaches the
 # resulting arrays. Numerics belong in Kernels/, not here.
 set(classes
+  vtkApplyForest
   vtkClassificationAccuracy
+  vtkForestClassifier
   vtkHierarchicalCSCFeatures
+  vtkIntensityFeatures
   vtkScribbleSeeds
   vtkSeedsFromLabels
   vtkSparseVRKeys
   vtkSyntheticSceneSource)
 
 set(private_classes
+  vtkForestHelpers
   vtkSparseVRDataUtilities)
 
 set(private_headers

@@ -5,6 +5,8 @@ set(sparsevr_server_manager_xmls
   "${sparsevr_xml_dir}/SyntheticSceneSource.xml"
   "${sparsevr_xml_dir}/SeedDatasets.xml"
   "${sparsevr_xml_dir}/HierarchicalCSCFeatures.xml"
+  "${sparsevr_xml_dir}/IntensityFeatures.xml"
+  "${sparsevr_xml_dir}/ForestClassification.xml"
   "${sparsevr_xml_dir}/ClassificationAccuracy.xml"
   "${sparsevr_xml_dir}/ProbabilisticVolumeRepresentation.xml")
 

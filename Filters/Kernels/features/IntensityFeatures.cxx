@@ -1,6 +1,7 @@
 #include "features/IntensityFeatures.h"
 
 #include "common/Errors.h"
+#include "common/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -117,7 +118,8 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
     return n > 0 ? static_cast<float>(static_cast<double>(v - wholeExtent.lo(a)) / n) : 0.0f;
   };
   const int slices = k1 - k0 + 1;
-  const int stages = std::min(slices, 16);
+  // progress checkpoints between parallel regions, each with a few slices per thread
+  const int stages = std::max(1, std::min(16, slices / (4 * maxThreads())));
   for (int stage = 0; stage < stages; ++stage)
   {
     const int s0 = k0 + slices * stage / stages, s1 = k0 + slices * (stage + 1) / stages;

@@ -1,6 +1,7 @@
 #include "forest/FeatureQuantiser.h"
 
 #include "common/Errors.h"
+#include "common/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -218,7 +219,9 @@ void FeatureQuantiser::encode(const std::vector<FeatureColumn>& columns, std::si
   const std::size_t n = end - begin;
   const std::size_t blocks = (n + Block - 1) / Block;
   // a few progress checkpoints, each a parallel region over blocks
-  const std::size_t stages = std::min<std::size_t>(blocks, 32);
+  // progress checkpoints between parallel regions, each with enough blocks for every thread
+  const std::size_t stages =
+    std::max<std::size_t>(1, std::min<std::size_t>(32, blocks / (8 * static_cast<std::size_t>(maxThreads()))));
   std::size_t firstNaNVoxel = std::numeric_limits<std::size_t>::max();
   std::size_t firstNaNFeature = 0;
   for (std::size_t stage = 0; stage < stages; ++stage)

@@ -1,6 +1,7 @@
 #include "forest/ForestModel.h"
 
 #include "common/Errors.h"
+#include "common/Parallel.h"
 
 #include <algorithm>
 #include <sstream>
@@ -137,7 +138,9 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   // 33 / 22 / 24 / 22 ns per voxel and tree; 8 keeps the waste lowest on deep trees.
   constexpr std::size_t Lane = 8;
   const std::size_t blocks = (n + Block - 1) / Block;
-  const std::size_t stages = std::min<std::size_t>(blocks, 64);
+  // progress checkpoints between parallel regions, each with enough blocks for every thread
+  const std::size_t stages =
+    std::max<std::size_t>(1, std::min<std::size_t>(64, blocks / (8 * static_cast<std::size_t>(maxThreads()))));
   const FlatNode* nodes = model.nodes.data();
   const std::uint32_t* leafValue = model.leafValue.data();
   const float* leafValues = model.leafValues.data();

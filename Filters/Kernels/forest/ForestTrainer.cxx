@@ -555,8 +555,13 @@ ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
 
   // Batches: the automatic size needs the OOB accuracy after each; a fixed size uses them only
   // as progress checkpoints.
+  // Checkpoints cost a barrier each, and a barrier waits for a descheduled thread on a busy
+  // machine (measured: 100 trees on 1,100 seeds took 0.36 s in 20 batches, 0.01 s in one), so
+  // small jobs get few: about one per 200,000 seed-trees, at most 20.
+  const double work = static_cast<double>(seeds.n) * static_cast<double>(maxTrees);
+  const int checkpoints = static_cast<int>(std::max(1.0, std::min(20.0, work / 200000.0)));
   const int batch = automatic ? std::max(1, parameters.batchTrees)
-                              : std::max(2 * maxThreads(), (maxTrees + 19) / 20);
+                              : std::max(2 * maxThreads(), (maxTrees + checkpoints - 1) / checkpoints);
   double previous = -1.0;
   while (static_cast<int>(trees.size()) < maxTrees)
   {

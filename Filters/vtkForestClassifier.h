@@ -1,0 +1,138 @@
+/**
+ * @class   vtkForestClassifier
+ * @brief   Random-forest classification of every voxel from seed voxels ("Forest Classifier").
+ *
+ * Input 0 ("Input") is a volume with per-voxel feature arrays (Hierarchical CSC Features,
+ * Intensity Features, ...); input 1 ("Seeds") is a seed dataset on the same grid: an integer
+ * point array (SeedArray, default "Seeds"; 0 = not labeled, 1..L = classes) and optionally a
+ * field-data "LabelNames". The features used are the FeatureArrays given; none given means
+ * every point array marked vtkSparseVRKeys::FEATURE_ARRAY (so ground truth, seeds and raw
+ * intensity are used only when named). The forest is trained on the seeds and classifies every
+ * voxel.
+ *
+ * Output: the input plus one float point array per class, Probability_<name> (name from
+ * LabelNames, else class<c>, characters outside [A-Za-z0-9_] replaced by '_'; values in [0, 1]
+ * summing to 1 per voxel), Label (int, most probable class; ties to the lower class),
+ * Confidence (its probability) and Uncertainty (1 - (p_first - p_second)). Field data:
+ * LabelNames (the class names used), OOBAccuracy, FeatureNames and FeatureImportance (mean
+ * decrease in impurity, sums to 1), NumberOfTrees (trees grown), OOBAccuracyCurve (automatic
+ * size only), MeanTreeDepth, SeedsPerClass, QuantiseSeconds, TrainSeconds, PredictSeconds, and
+ * Recomputed (3 ints: features quantised, forest trained, voxels predicted in this execution).
+ *
+ * Caching: the volume's 8-bit feature codes are kept while the feature arrays are the same
+ * (pointer and modification time), the trained forest while the codes, seed labels and forest
+ * parameters are the same, and the prediction while the forest and codes are. So new strokes
+ * only re-train and re-predict, and changing ModelFileName only saves. The codes take one byte
+ * per voxel and feature (1.26 GB for 256^3 x 75).
+ *
+ * Bad seeds (none, one class only, negative labels, labels above 255, non-integer values,
+ * another grid) and NaN features are refused with an error; classes without seeds get
+ * probability 0 and a warning; a class with a single seed voxel trains (with a warning that
+ * its probabilities rest on one voxel).
+ */
+
+#ifndef vtkForestClassifier_h
+#define vtkForestClassifier_h
+
+#include "SparseVRFiltersModule.h"
+#include "vtkImageAlgorithm.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class SPARSEVRFILTERS_EXPORT vtkForestClassifier : public vtkImageAlgorithm
+{
+public:
+  static vtkForestClassifier* New();
+  vtkTypeMacro(vtkForestClassifier, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Feature arrays to use, in this order. None = every array marked as a feature.
+  void AddFeatureArray(const char* name);
+  void ClearFeatureArrays();
+  int GetNumberOfFeatureArrays() const { return static_cast<int>(this->FeatureArrays.size()); }
+  const char* GetFeatureArray(int i) const;
+  ///@}
+
+  ///@{
+  /// Name of the seed array on the Seeds input. Default "Seeds".
+  vtkSetStdStringFromCharMacro(SeedArray);
+  vtkGetCharFromStdStringMacro(SeedArray);
+  ///@}
+
+  ///@{
+  /// Number of trees; 0 = automatic (grow batches of 10 until the out-of-bag accuracy improves
+  /// by less than 0.1 point, at most 200). Default 100.
+  vtkSetClampMacro(NumberOfTrees, int, 0, 10000);
+  vtkGetMacro(NumberOfTrees, int);
+  ///@}
+
+  ///@{
+  /// Maximum tree depth; 0 = unlimited. Default 16.
+  vtkSetClampMacro(MaxDepth, int, 0, 1000);
+  vtkGetMacro(MaxDepth, int);
+  ///@}
+
+  ///@{
+  /// Minimum number of (distinct) seeds per leaf. Default 1.
+  vtkSetClampMacro(MinSamplesLeaf, int, 1, 1000000);
+  vtkGetMacro(MinSamplesLeaf, int);
+  ///@}
+
+  ///@{
+  /// Features tried per split; 0 = floor(sqrt(number of features)). Default 0.
+  vtkSetClampMacro(FeaturesPerSplit, int, 0, 65535);
+  vtkGetMacro(FeaturesPerSplit, int);
+  ///@}
+
+  ///@{
+  /// Weight classes inversely to their number of seeds. Default off.
+  vtkSetMacro(BalanceClasses, bool);
+  vtkGetMacro(BalanceClasses, bool);
+  vtkBooleanMacro(BalanceClasses, bool);
+  ///@}
+
+  ///@{
+  /// Seed of the bootstrap and feature draws. Default 0.
+  vtkSetMacro(RandomSeed, int);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// File the trained forest is saved to (for Apply Forest); empty = not saved. Default empty.
+  vtkSetStdStringFromCharMacro(ModelFileName);
+  vtkGetCharFromStdStringMacro(ModelFileName);
+  ///@}
+
+  /// Drops the cached codes, forest and prediction (they are rebuilt on the next update).
+  void ReleaseCaches();
+
+protected:
+  vtkForestClassifier();
+  ~vtkForestClassifier() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<std::string> FeatureArrays;
+  std::string SeedArray = "Seeds";
+  int NumberOfTrees = 100;
+  int MaxDepth = 16;
+  int MinSamplesLeaf = 1;
+  int FeaturesPerSplit = 0;
+  bool BalanceClasses = false;
+  int RandomSeed = 0;
+  std::string ModelFileName;
+
+private:
+  vtkForestClassifier(const vtkForestClassifier&) = delete;
+  void operator=(const vtkForestClassifier&) = delete;
+
+  struct Cache;
+  std::unique_ptr<Cache> Cached;
+};
+
+#endif

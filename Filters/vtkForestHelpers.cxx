@@ -1,0 +1,225 @@
+#include "vtkForestHelpers.h"
+
+#include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRKeys.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+
+std::vector<std::string> vtkForestHelpers::MarkedFeatureNames(vtkImageData* image)
+{
+  std::vector<std::string> names;
+  vtkPointData* pd = image ? image->GetPointData() : nullptr;
+  for (int a = 0; pd && a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = pd->GetAbstractArray(a);
+    if (array && array->GetName() && vtkSparseVRKeys::IsFeature(array))
+    {
+      names.emplace_back(array->GetName());
+    }
+  }
+  return names;
+}
+
+bool vtkForestHelpers::CollectFeatures(
+  vtkImageData* image, const std::vector<std::string>& names, Features& features, std::string& error)
+{
+  features = Features();
+  features.voxels = static_cast<std::size_t>(image->GetNumberOfPoints());
+  vtkPointData* pd = image->GetPointData();
+  for (const std::string& name : names)
+  {
+    vtkAbstractArray* abstract = pd->GetAbstractArray(name.c_str());
+    vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+    if (!abstract)
+    {
+      const auto marked = MarkedFeatureNames(image);
+      error = "The input has no point array '" + name + "'. Feature arrays available: ";
+      for (std::size_t i = 0; i < marked.size(); ++i)
+      {
+        error += (i ? ", " : "") + marked[i];
+      }
+      error += marked.empty() ? "none (compute features first, e.g. with Intensity Features or "
+                                "Hierarchical CSC Features)."
+                              : ".";
+      return false;
+    }
+    if (!array)
+    {
+      error = "The feature array '" + name + "' is not numeric; choose numeric point arrays.";
+      return false;
+    }
+    if (array->GetNumberOfComponents() != 1)
+    {
+      error = "The feature array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
+        " components; the forest takes one-component arrays (split it, e.g. with Calculator).";
+      return false;
+    }
+    if (static_cast<std::size_t>(array->GetNumberOfTuples()) != features.voxels)
+    {
+      error = "The feature array '" + name + "' is not a point array of the input's grid.";
+      return false;
+    }
+    sparsevr::forest::FeatureColumn column;
+    if (auto* f = vtkFloatArray::SafeDownCast(array))
+    {
+      column.f32 = f->GetPointer(0);
+    }
+    else if (auto* d = vtkDoubleArray::SafeDownCast(array))
+    {
+      column.f64 = d->GetPointer(0);
+    }
+    else
+    {
+      vtkNew<vtkFloatArray> copy;
+      copy->DeepCopy(array);
+      column.f32 = copy->GetPointer(0);
+      features.converted.emplace_back(copy);
+    }
+    features.names.push_back(name);
+    features.columns.push_back(column);
+    features.arrays.emplace_back(array);
+    features.key.emplace_back(static_cast<const void*>(array), array->GetMTime());
+  }
+  return true;
+}
+
+std::string vtkForestHelpers::ProbabilityArrayName(const std::string& className)
+{
+  std::string name = "Probability_" + className;
+  for (std::size_t i = 12; i < name.size(); ++i)
+  {
+    const char c = name[i];
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    if (!ok)
+    {
+      name[i] = '_';
+    }
+  }
+  return name;
+}
+
+std::vector<std::string> vtkForestHelpers::CompleteClassNames(const std::vector<std::string>& names, int classes)
+{
+  std::vector<std::string> complete;
+  for (int c = 1; c <= classes; ++c)
+  {
+    const std::size_t i = static_cast<std::size_t>(c - 1);
+    complete.push_back(i < names.size() && !names[i].empty() ? names[i] : "class" + std::to_string(c));
+  }
+  return complete;
+}
+
+sparsevr::forest::PredictionOutput vtkForestHelpers::Prediction::Allocate(
+  std::size_t voxels, const std::vector<std::string>& classNames)
+{
+  this->probability.clear();
+  sparsevr::forest::PredictionOutput out;
+  std::vector<std::string> used;
+  for (std::size_t c = 0; c < classNames.size(); ++c)
+  {
+    std::string name = vtkForestHelpers::ProbabilityArrayName(classNames[c]);
+    // two names that sanitise alike (e.g. "a b" and "a_b") keep distinct arrays
+    if (std::find(used.begin(), used.end(), name) != used.end())
+    {
+      name += "_" + std::to_string(c + 1);
+    }
+    used.push_back(name);
+    vtkNew<vtkFloatArray> p;
+    p->SetName(name.c_str());
+    p->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+    out.probability.push_back(p->GetPointer(0));
+    this->probability.emplace_back(p);
+  }
+  this->label = vtkSmartPointer<vtkIntArray>::New();
+  this->label->SetName(vtkSparseVRDataUtilities::LabelArrayName());
+  this->label->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  this->confidence = vtkSmartPointer<vtkFloatArray>::New();
+  this->confidence->SetName("Confidence");
+  this->confidence->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  this->uncertainty = vtkSmartPointer<vtkFloatArray>::New();
+  this->uncertainty->SetName("Uncertainty");
+  this->uncertainty->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  out.label = this->label->GetPointer(0);
+  out.confidence = this->confidence->GetPointer(0);
+  out.uncertainty = this->uncertainty->GetPointer(0);
+  return out;
+}
+
+void vtkForestHelpers::Prediction::Attach(vtkImageData* output) const
+{
+  vtkPointData* pd = output->GetPointData();
+  auto add = [pd](vtkDataArray* a) {
+    pd->RemoveArray(a->GetName());
+    pd->AddArray(a);
+  };
+  for (const auto& p : this->probability)
+  {
+    add(p);
+  }
+  add(this->label);
+  add(this->confidence);
+  add(this->uncertainty);
+}
+
+void vtkForestHelpers::AddValue(vtkFieldData* fieldData, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fieldData->RemoveArray(name);
+  fieldData->AddArray(a);
+}
+
+void vtkForestHelpers::AddModelFieldData(vtkFieldData* fd, const sparsevr::forest::ForestModel& model)
+{
+  vtkNew<vtkStringArray> names;
+  names->SetName("FeatureNames");
+  vtkNew<vtkDoubleArray> importance;
+  importance->SetName("FeatureImportance");
+  for (int f = 0; f < model.numberOfFeatures(); ++f)
+  {
+    names->InsertNextValue(model.quantiser.names[static_cast<std::size_t>(f)]);
+    importance->InsertNextValue(f < static_cast<int>(model.importance.size()) ? model.importance[static_cast<std::size_t>(f)] : 0.0);
+  }
+  for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(names), static_cast<vtkAbstractArray*>(importance) })
+  {
+    fd->RemoveArray(a->GetName());
+    fd->AddArray(a);
+  }
+  AddValue(fd, "OOBAccuracy", model.oobAccuracy);
+  AddValue(fd, "MeanTreeDepth", model.meanDepth());
+  vtkNew<vtkIntArray> trees;
+  trees->SetName("NumberOfTrees");
+  trees->InsertNextValue(model.numberOfTrees());
+  fd->RemoveArray("NumberOfTrees");
+  fd->AddArray(trees);
+  vtkNew<vtkIdTypeArray> perClass;
+  perClass->SetName("SeedsPerClass");
+  for (std::size_t c : model.seedsPerClass)
+  {
+    perClass->InsertNextValue(static_cast<vtkIdType>(c));
+  }
+  fd->RemoveArray("SeedsPerClass");
+  fd->AddArray(perClass);
+  fd->RemoveArray("OOBAccuracyCurve");
+  if (!model.oobCurve.empty())
+  {
+    vtkNew<vtkDoubleArray> curve;
+    curve->SetName("OOBAccuracyCurve");
+    for (double a : model.oobCurve)
+    {
+      curve->InsertNextValue(a);
+    }
+    fd->AddArray(curve);
+  }
+}

@@ -1,0 +1,95 @@
+// What the Forest Classifier and Apply Forest share on the VTK side: reading feature arrays as
+// kernel columns (with a key that tells when they changed), caching their 8-bit codes, and
+// making and attaching the classification arrays. Not wrapped: the adapters use it, users do not.
+#ifndef vtkForestHelpers_h
+#define vtkForestHelpers_h
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h" // held by smart pointers in Prediction
+#include "vtkIntArray.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include "forest/FeatureQuantiser.h"
+#include "forest/ForestModel.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkFieldData;
+class vtkImageData;
+
+class vtkForestHelpers
+{
+public:
+  /// Point arrays of `image` carrying vtkSparseVRKeys::FEATURE_ARRAY, in point-data order.
+  static std::vector<std::string> MarkedFeatureNames(vtkImageData* image);
+
+  /// The named point arrays as kernel columns. Float and double arrays are read in place; other
+  /// numeric types are converted to float copies held here.
+  struct Features
+  {
+    std::vector<std::string> names;
+    std::vector<sparsevr::forest::FeatureColumn> columns;
+    std::vector<vtkSmartPointer<vtkDataArray>> arrays;
+    std::vector<vtkSmartPointer<vtkDataArray>> converted;
+    // identity of the data: (array, modification time) per feature, and the voxel count
+    std::vector<std::pair<const void*, vtkMTimeType>> key;
+    std::size_t voxels = 0;
+  };
+
+  /// False (with a message saying what to do) when an array is missing, not a point array,
+  /// has several components, or is not numeric.
+  static bool CollectFeatures(vtkImageData* image, const std::vector<std::string>& names,
+    Features& features, std::string& error);
+
+  /// 8-bit codes of a volume's features, kept between executions: when only the seeds change,
+  /// the forest re-trains on these instead of quantising the volume again.
+  struct Codes
+  {
+    std::vector<std::string> names;
+    std::vector<std::pair<const void*, vtkMTimeType>> key;
+    std::size_t voxels = 0;
+    std::uint64_t quantiserOwner = 0; // Apply Forest: the model whose quantiser made the codes
+    sparsevr::forest::FeatureQuantiser quantiser;
+    std::vector<std::uint8_t> codes;
+    double seconds = 0.0;
+    std::uint64_t generation = 0;
+  };
+
+  static bool SameData(const Codes& codes, const Features& features)
+  {
+    return codes.voxels == features.voxels && codes.names == features.names && codes.key == features.key;
+  }
+
+  /// "Probability_<name>" with characters outside [A-Za-z0-9_] replaced by '_'.
+  static std::string ProbabilityArrayName(const std::string& className);
+
+  /// Class names 1..L for arrays and LabelNames: the given names where present and not empty,
+  /// else "class<c>".
+  static std::vector<std::string> CompleteClassNames(const std::vector<std::string>& names, int classes);
+
+  /// The per-voxel results of one prediction, kept so that an execution that changes nothing
+  /// the prediction depends on reuses them.
+  struct Prediction
+  {
+    std::vector<vtkSmartPointer<vtkFloatArray>> probability;
+    vtkSmartPointer<vtkIntArray> label;
+    vtkSmartPointer<vtkFloatArray> confidence;
+    vtkSmartPointer<vtkFloatArray> uncertainty;
+    double seconds = 0.0;
+
+    /// Allocates the arrays (names from the class names) and returns where predict() writes.
+    sparsevr::forest::PredictionOutput Allocate(std::size_t voxels, const std::vector<std::string>& classNames);
+    /// Adds the arrays to the output's point data (replacing arrays of the same names).
+    void Attach(vtkImageData* output) const;
+  };
+
+  /// Field-data arrays describing a model: importance, OOB accuracy, trees, depth.
+  static void AddModelFieldData(vtkFieldData* fieldData, const sparsevr::forest::ForestModel& model);
+  static void AddValue(vtkFieldData* fieldData, const char* name, double value);
+};
+
+#endif

@@ -1,0 +1,209 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ForestClassifier"
+                 class="vtkForestClassifier"
+                 label="Forest Classifier">
+      <Documentation
+        short_help="Classifies every voxel from seed voxels with a random forest."
+        long_help="Trains a random forest on the features of the seed voxels and gives every voxel a probability per class.">
+        Trains a random forest on the feature vectors of the labeled seed voxels (Seeds input:
+        0 = not labeled, 1..L = classes) and classifies every voxel of the Input. The output is
+        the Input plus one array Probability_name per class (name from the seeds' LabelNames,
+        else classN; probabilities sum to 1 per voxel), Label (the most probable class),
+        Confidence (its probability) and Uncertainty (1 minus the gap between the two most
+        probable classes: where the next stroke helps most). Field data report the out-of-bag
+        accuracy (OOBAccuracy), the importance of each feature (FeatureNames,
+        FeatureImportance), the trees grown (NumberOfTrees) and the seconds spent quantising,
+        training and predicting. The volume's features are quantised to 8 bits once and kept,
+        so drawing new strokes only re-trains and re-predicts. Set ModelFileName to save the
+        forest for Apply Forest.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="feature_arrays" attribute_type="point" number_of_components="1" />
+        <Documentation>
+          The volume with feature arrays (from Hierarchical CSC Features or Intensity Features).
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Seeds" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="seed_arrays" attribute_type="point" number_of_components="1" />
+        <Documentation>
+          A seed dataset on the Input's grid (Scribble or Seeds From Labels): an integer point
+          array, 0 = not labeled, 1..L = classes, and optionally LabelNames field data.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FeatureArrays"
+                            label="Feature Arrays"
+                            command="AddFeatureArray"
+                            clean_command="ClearFeatureArrays"
+                            repeat_command="1"
+                            number_of_elements_per_command="1">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="feature_arrays"
+                         key_locations="vtkSparseVRKeys"
+                         key_names="FEATURE_ARRAY"
+                         key_strategies="need_key">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The feature arrays to train on. The list shows the arrays marked as SparseVR features
+          and all of them are selected by default; an empty selection also means all of them.
+        </Documentation>
+        <Hints>
+          <WidgetHeight number_of_rows="8" />
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="SeedArray"
+                            label="Seed Array"
+                            command="SetSeedArray"
+                            number_of_elements="1"
+                            default_values="Seeds">
+        <ArrayListDomain name="array_list" input_domain_name="seed_arrays">
+          <RequiredProperties>
+            <Property name="Seeds" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point array of the Seeds input holding the seed labels (0 = not labeled, 1..L).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfTrees"
+                         label="Number Of Trees"
+                         command="SetNumberOfTrees"
+                         number_of_elements="1"
+                         default_values="100">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Trees in the forest. 0 = automatic: trees are grown in batches of 10 until the
+          out-of-bag accuracy improves by less than 0.1 point (at most 200); NumberOfTrees in the
+          output's field data tells how many were grown.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxDepth"
+                         label="Max Depth"
+                         command="SetMaxDepth"
+                         number_of_elements="1"
+                         default_values="16">
+        <IntRangeDomain name="range" min="0" max="64" />
+        <Documentation>
+          Deepest level a tree grows to; 0 = unlimited (as scikit-learn's default). Prediction
+          time grows with depth; 16 gave the accuracy of unlimited trees on the benchmark's data.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinSamplesLeaf"
+                         label="Min Samples Leaf"
+                         command="SetMinSamplesLeaf"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Smallest number of seed voxels a leaf may hold.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FeaturesPerSplit"
+                         label="Features Per Split"
+                         command="SetFeaturesPerSplit"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Features drawn at random for each split; 0 = the square root of the number of features.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BalanceClasses"
+                         label="Balance Classes"
+                         command="SetBalanceClasses"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Weight every class inversely to its number of seeds, so that a class with few strokes
+          counts as much as one with many.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed"
+                         label="Random Seed"
+                         command="SetRandomSeed"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Seed of the bootstrap samples and feature draws; the result does not depend on the
+          number of threads.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ModelFileName"
+                            label="Model File Name"
+                            command="SetModelFileName"
+                            number_of_elements="1"
+                            default_values="">
+        <FileListDomain name="files" />
+        <Documentation>
+          File the trained forest is saved to, for Apply Forest; empty = not saved.
+        </Documentation>
+        <Hints>
+          <AcceptAnyFile />
+          <FileChooser extensions="svrf" file_description="SparseVR forest" />
+        </Hints>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="SparseVR" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ApplyForest"
+                 class="vtkApplyForest"
+                 label="Apply Forest">
+      <Documentation
+        short_help="Classifies a volume with a forest saved by the Forest Classifier."
+        long_help="Loads a saved forest and classifies every voxel of a volume that carries the same feature arrays.">
+        Loads a forest saved by the Forest Classifier (its ModelFileName) and classifies every
+        voxel of the input, which must carry the feature arrays the forest was trained on, by
+        name: e.g. the next time step or a second scan, processed by the same feature filters
+        with the same settings. The features are quantised with the bin edges stored in the
+        model, so the training volume gets the probabilities the Forest Classifier gave it.
+        A model whose features are not all in the input is refused with a message naming them.
+        The output arrays are those of the Forest Classifier.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>The volume with the feature arrays the forest was trained on.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ModelFileName"
+                            label="Model File Name"
+                            command="SetModelFileName"
+                            number_of_elements="1"
+                            default_values="">
+        <FileListDomain name="files" />
+        <Documentation>The forest file saved by the Forest Classifier.</Documentation>
+        <Hints>
+          <FileChooser extensions="svrf" file_description="SparseVR forest" />
+        </Hints>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="SparseVR" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
