@@ -56,41 +56,6 @@ def blurred_probabilities(source, passes=1):
     return f
 
 
-# Class probabilities from intensity ranges of an unlabeled volume: with s(t) = logistic((I - t) /
-# SOFTNESS) at each threshold t_1 < t_2 < ..., class 1 = 1 - s(t_1), class k = s(t_{k-1}) - s(t_k),
-# last class = s(t_last): every class is in [0, 1] and they sum to 1.
-_INTENSITY_SCRIPT = r"""
-import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtk
-from vtkmodules.vtkCommonCore import vtkStringArray
-inp = self.GetInputDataObject(0, 0)
-out = self.GetOutputDataObject(0)
-out.ShallowCopy(inp)
-intensity = vtk_to_numpy(inp.GetPointData().GetArray("ARRAY")).astype(np.float64)
-thresholds, names, softness = THRESHOLDS, NAMES, SOFTNESS
-steps = [1.0 / (1.0 + np.exp(-(intensity - t) / softness)) for t in thresholds]
-cumulative = [np.ones_like(intensity)] + steps + [np.zeros_like(intensity)]
-labelnames = vtkStringArray()
-labelnames.SetName("LabelNames")
-for c, name in enumerate(names):
-    a = numpy_to_vtk((cumulative[c] - cumulative[c + 1]).astype(np.float32), deep=1)
-    a.SetName("Probability_" + name)
-    out.GetPointData().AddArray(a)
-    labelnames.InsertNextValue(name)
-out.GetFieldData().AddArray(labelnames)
-"""
-
-
-def intensity_classes(source, thresholds, names, softness=6.0, array="Intensity"):
-    """Probability_<name> arrays (and LabelNames) from intensity ranges, see above."""
-    assert len(names) == len(thresholds) + 1
-    f = simple.ProgrammableFilter(Input=source)
-    f.Script = (_INTENSITY_SCRIPT.replace("ARRAY", array).replace("THRESHOLDS", repr(list(thresholds)))
-                .replace("NAMES", repr(list(names))).replace("SOFTNESS", repr(float(softness))))
-    f.CopyArrays = 0
-    return f
-
-
 def standard_view(size=(300, 300)):
     view = simple.CreateView("RenderView")
     view.ViewSize = list(size)
