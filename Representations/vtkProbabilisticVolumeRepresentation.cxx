@@ -19,10 +19,11 @@ vtkStandardNewMacro(vtkProbabilisticVolumeRepresentation);
 
 vtkProbabilisticVolumeRepresentation::vtkProbabilisticVolumeRepresentation()
 {
-  // The GPU ray caster itself rather than ParaView's multi-block/smart mapper: with the default
-  // (SCALAR) range type it spreads the opacity table over the data range of the 4th component,
-  // so a composite whose alpha only reaches 40/255 would be drawn as if it reached 1. NATIVE
-  // reads the table over its own range, 0..255, which makes alpha exactly the composed value.
+  // The GPU ray caster itself rather than ParaView's multi-block/smart mapper, to set its range
+  // type: with the default (SCALAR), the opacity of dependent 4-component data depends on the
+  // data ranges of the components (measured here: a slab of uniform alpha 10/255 rendered with
+  // 7% of the opacity a 1-component volume of the same alpha gets). NATIVE reads the opacity
+  // table over its own range, 0..255, which makes alpha exactly the composed value.
   auto mapper = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
   mapper->SetScalarOpacityRangeType(vtkGPUVolumeRayCastMapper::NATIVE);
   this->VolumeMapper = mapper;
