@@ -73,7 +73,7 @@ public:
   ///@}
 
   ///@{
-  /// Weight of the l1 sparsity term. Default 0.1.
+  /// Weight of the l1 sparsity term. Default 1.
   vtkSetMacro(Lambda, double);
   vtkGetMacro(Lambda, double);
   ///@}
@@ -91,13 +91,13 @@ public:
   ///@}
 
   ///@{
-  /// Outer dictionary learning iterations per level. Default 40.
+  /// Outer dictionary learning iterations per level. Default 20.
   vtkSetClampMacro(LearningIterations, int, 0, 100000);
   vtkGetMacro(LearningIterations, int);
   ///@}
 
   ///@{
-  /// Maximum whole-volume coding iterations per level. Default 30.
+  /// Maximum whole-volume coding iterations per level. Default 20.
   vtkSetClampMacro(CodingIterations, int, 1, 100000);
   vtkGetMacro(CodingIterations, int);
   ///@}
@@ -178,11 +178,11 @@ protected:
   int Levels = 3;
   int AtomsPerLevel = 24;
   std::vector<int> FilterSizes{ 7, 15, 31 };
-  double Lambda = 0.1;
+  double Lambda = 1.0;
   double Rho = 0.0;
   double Relaxation = 1.8;
-  int LearningIterations = 40;
-  int CodingIterations = 30;
+  int LearningIterations = 20;
+  int CodingIterations = 20;
   double Tolerance = 0.01;
   double BlackoutFraction = 0.125;
   int Boundary = CIRCULAR;

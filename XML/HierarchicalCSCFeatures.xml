@@ -107,7 +107,7 @@
                             label="Lambda"
                             command="SetLambda"
                             number_of_elements="1"
-                            default_values="0.1">
+                            default_values="1">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           Weight of the sparsity (l1) term, in units of the standardised signal when Normalize is
@@ -140,7 +140,7 @@
                          label="Learning Iterations"
                          command="SetLearningIterations"
                          number_of_elements="1"
-                         default_values="40">
+                         default_values="20">
         <IntRangeDomain name="range" min="0" max="10000" />
         <Documentation>
           Outer dictionary learning iterations per level (one sparse coding and one dictionary
@@ -151,7 +151,7 @@
                          label="Coding Iterations"
                          command="SetCodingIterations"
                          number_of_elements="1"
-                         default_values="30">
+                         default_values="20">
         <IntRangeDomain name="range" min="1" max="10000" />
         <Documentation>
           Maximum iterations of coding the whole volume with the learned atoms, per level; coding

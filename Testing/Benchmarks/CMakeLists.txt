@@ -14,3 +14,10 @@ target_compile_definitions(ForestBenchmark PRIVATE
 add_executable(ProbabilisticCompositorBenchmark ProbabilisticCompositorBenchmark.cxx)
 target_link_libraries(ProbabilisticCompositorBenchmark PRIVATE SparseVR::RenderKernels)
 target_compile_options(ProbabilisticCompositorBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)
+
+# Hierarchical CSC: coding iteration against the FFT floor, full default features (time, peak
+# RSS), boundary study (README: "CSC benchmark"); Testing/Benchmarks/csc_benchmark.sh runs every
+# size in its own process.
+add_executable(CSCBenchmark CSCBenchmark.cxx)
+target_link_libraries(CSCBenchmark PRIVATE SparseVR::Kernels)
+target_compile_options(CSCBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)

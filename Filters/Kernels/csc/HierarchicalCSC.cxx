@@ -64,9 +64,11 @@ struct MosaicPlan
 };
 
 // Cells of max(32, 2 s) voxels per axis (FFT-friendly, at most the axis), as many as fit in
-// about `budget` voxels (at least enough voxels for the dictionary's coefficients), arranged in
-// a near-cubic grid over the axes the cells do not already span.
-MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget, int atoms)
+// about `budget` voxels (at least one), arranged in a near-cubic grid over the axes the cells do
+// not already span. The budget alone bounds the learning cost: also asking for as many voxels
+// as the dictionary has coefficients (24 x 31^3) made the level-3 mosaic of a 128^3 volume four
+// 63^3 cells, 4x the work of one.
+MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget)
 {
   MosaicPlan p;
   for (int a = 0; a < 3; ++a)
@@ -76,9 +78,7 @@ MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget,
     p.cell[static_cast<std::size_t>(a)] = std::min(n, want);
   }
   const std::size_t cellCount = countOf(p.cell);
-  const std::size_t coefficients = static_cast<std::size_t>(atoms) * countOf(support);
-  std::size_t cells = std::max<std::size_t>(1, budget / cellCount);
-  cells = std::max(cells, (coefficients + cellCount - 1) / cellCount);
+  const std::size_t cells = std::max<std::size_t>(1, budget / cellCount);
   while (static_cast<std::size_t>(p.cells()) < cells)
   {
     int best = -1;
@@ -292,7 +292,7 @@ void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
   }
   if (!(p.lambda > 0.0) || !std::isfinite(p.lambda))
   {
-    throw InputError("Lambda must be positive (it weighs the sparsity of the codes; e.g. 0.1).");
+    throw InputError("Lambda must be positive (it weighs the sparsity of the codes; e.g. 1).");
   }
   if (!(p.rho >= 0.0) || !std::isfinite(p.rho))
   {
@@ -384,7 +384,7 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
       }
       else
       {
-        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels, K);
+        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels);
         const Shape ms = shapeOf(plan.shape);
         learn = ms.count() * sizeof(float) + SparseCoder::bytes(ms, K, true) + DictionaryUpdater::bytes(ms, K) +
           static_cast<std::size_t>(maxThreads() + 1) * bufferBytes(ms);
@@ -490,7 +490,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     double w = static_cast<double>(p.codingIterations + 2) * static_cast<double>(cs.count());
     if (this->Given.empty())
     {
-      const std::size_t lc = cs.count() <= p.learningVoxels ? cs.count() : countOf(planMosaic(dims, support, p.learningVoxels, K).shape);
+      const std::size_t lc = cs.count() <= p.learningVoxels ? cs.count() : countOf(planMosaic(dims, support, p.learningVoxels).shape);
       w += 3.0 * p.learningIterations * static_cast<double>(lc);
     }
     weight[static_cast<std::size_t>(m)] = w;
@@ -635,7 +635,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
       else
       {
-        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels, K);
+        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels);
         const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(m));
         SparseCoder learner(shapeOf(plan.shape), K);
         learner.setSignal(mosaic.data());

@@ -54,11 +54,11 @@ struct HierarchicalParameters
   int levels = 3;
   int atoms = 24;
   std::vector<int> filterSizes{ 7, 15, 31 };
-  double lambda = 0.1;
+  double lambda = 1.0;
   double rho = 0.0; // 0: adaptive (residual balancing); > 0: fixed
   double relaxation = 1.8;
-  int learningIterations = 40;
-  int codingIterations = 30;
+  int learningIterations = 20;
+  int codingIterations = 20;
   double tolerance = 0.01;
   double blackoutFraction = 0.125;
   Boundary boundary = Boundary::Circular;
