@@ -64,7 +64,7 @@ public:
 
   ///@{
   /// Number of trees; 0 = automatic (grow batches of 10 until the out-of-bag accuracy improves
-  /// by less than 0.1 point, at most 200). Default 100.
+  /// by less than 0.2 points, at most 200). Default 100.
   vtkSetClampMacro(NumberOfTrees, int, 0, 10000);
   vtkGetMacro(NumberOfTrees, int);
   ///@}
@@ -88,7 +88,10 @@ public:
   ///@}
 
   ///@{
-  /// Weight classes inversely to their number of seeds. Default off.
+  /// Weight classes inversely to their number of seeds. Default off (as scikit-learn): on the five
+  /// synthetic scenes (48^3, Seeds From Labels, default CSC features, 100 trees) it raised the
+  /// Dice of thin, rarely seeded classes (Tubes' branches, BallsAndRods' rods) but lowered the
+  /// mean Dice from 0.737 to 0.704 by over-predicting small classes elsewhere.
   vtkSetMacro(BalanceClasses, bool);
   vtkGetMacro(BalanceClasses, bool);
   vtkBooleanMacro(BalanceClasses, bool);

@@ -90,8 +90,8 @@
         <IntRangeDomain name="range" min="0" max="1000" />
         <Documentation>
           Trees in the forest. 0 = automatic: trees are grown in batches of 10 until the
-          out-of-bag accuracy improves by less than 0.1 point (at most 200); NumberOfTrees in the
-          output's field data tells how many were grown.
+          out-of-bag accuracy improves by less than 0.2 points (at most 200); NumberOfTrees and
+          OOBAccuracyCurve in the output's field data tell how many were grown and why.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxDepth"
@@ -132,7 +132,8 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Weight every class inversely to its number of seeds, so that a class with few strokes
-          counts as much as one with many.
+          counts as much as one with many. It helps thin structures that get few seeds, and
+          over-predicts small classes elsewhere; off by default.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RandomSeed"

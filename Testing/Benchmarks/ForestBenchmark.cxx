@@ -387,9 +387,10 @@ int main(int argc, char** argv)
   full.maxDepth = 0;
   full.minSamplesLeaf = 1;
   runForest("sklearn-shaped (depth unlimited, leaf 1)", full);
-  ForestParameters defaults; // the filter's defaults
+  ForestParameters defaults; // the Forest Classifier's defaults (vtkForestClassifier.h)
   defaults.numberOfTrees = trees;
-  runForest("filter defaults", defaults);
+  defaults.maxDepth = 16;
+  runForest("filter defaults (depth 16)", defaults);
   ForestParameters automatic = defaults;
   automatic.numberOfTrees = 0;
   runForest("filter defaults, OOB-chosen size", automatic);

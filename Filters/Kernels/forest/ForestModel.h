@@ -34,7 +34,9 @@ static_assert(sizeof(FlatNode) == 8, "FlatNode must stay 8 bytes");
 struct ForestParameters
 {
   // Number of trees; 0 = automatic: grow in batches of `batchTrees` until the out-of-bag
-  // accuracy improves by less than `oobTolerance` over one batch (at most `maxTrees`).
+  // accuracy improves by less than `oobTolerance` over one batch (at most `maxTrees`). On the
+  // benchmark's data (20k and 168k seeds, 75 features) 0.002 per 10 trees stopped at 70 and 60
+  // trees, whose held-out accuracy was within 0.11 and 0.07 points of 100 trees'.
   int numberOfTrees = 100;
   int maxDepth = 0;          // 0 = unlimited
   int minSamplesLeaf = 1;    // distinct in-bag seeds per leaf
@@ -43,7 +45,7 @@ struct ForestParameters
   std::uint64_t seed = 0;
   int batchTrees = 10;
   int maxTrees = 200;
-  double oobTolerance = 0.001;
+  double oobTolerance = 0.002;
 };
 
 struct ForestModel

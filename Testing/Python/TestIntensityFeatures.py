@@ -1,0 +1,115 @@
+"""Intensity Features in pvbatch: the documented arrays of both methods (names, float, marked as
+features, Intensity and TrueLabel passed through unmarked), their values on a Synthetic Scene
+(intensity copied, neighbours shifted and clamped, positions in [0, 1], a gradient magnitude
+equal to numpy's central differences inside), a sub-extent request (Extract Subset) computed
+with ghost layers equal to the same voxels of the whole volume, and bad input refused."""
+
+from paraview.simple import *
+from paraview import servermanager
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+
+import sparsevr_testing as T
+
+T.load_plugin(globals())
+
+dims = [20, 16, 12]
+spacing = [0.5, 1.0, 2.0]
+scene = SyntheticScene(Scene="Tubes", Dimensions=dims, NoiseLevel=0.3, Spacing=spacing)
+tzeng_names = ["Tzeng11_Intensity", "Tzeng11_GradientMagnitude", "Tzeng11_NeighborXMinus", "Tzeng11_NeighborXPlus",
+               "Tzeng11_NeighborYMinus", "Tzeng11_NeighborYPlus", "Tzeng11_NeighborZMinus", "Tzeng11_NeighborZPlus",
+               "Position_X", "Position_Y", "Position_Z"]
+kniss_names = ["Kniss3_Intensity", "Kniss3_GradientMagnitude", "Kniss3_SecondDerivative"]
+
+tzeng = IntensityFeatures(Input=scene)
+T.check(tzeng.Method == "Tzeng11" and tzeng.IntensityArray == "Intensity", "defaults")
+kniss = IntensityFeatures(Input=scene, Method="Kniss3")
+for proxy, names in [(tzeng, tzeng_names), (kniss, kniss_names)]:
+    proxy.UpdatePipeline()
+    info = proxy.GetDataInformation().DataInformation
+    for name in names:
+        ai = info.GetArrayInformation(name, vtkDataObject.POINT)
+        T.check(ai is not None and ai.HasInformationKey("vtkSparseVRKeys", "FEATURE_ARRAY"),
+                "%s missing or not marked as a feature" % name)
+    for name in ["Intensity", "TrueLabel"]:
+        ai = info.GetArrayInformation(name, vtkDataObject.POINT)
+        T.check(ai is not None and not ai.HasInformationKey("vtkSparseVRKeys", "FEATURE_ARRAY"),
+                "%s must pass through unmarked" % name)
+    others = [n for n in proxy.PointData.keys() if n not in names + ["Intensity", "TrueLabel"]]
+    T.check(others == [], "unexpected arrays %s" % others)
+
+
+def volume(data, name):
+    a = vtk_to_numpy(data.GetPointData().GetArray(name))
+    T.check(a.dtype == np.float32, "%s is not float" % name)
+    return a.reshape(dims[2], dims[1], dims[0])  # z, y, x
+
+
+t = servermanager.Fetch(tzeng)
+f = volume(t, "Intensity")
+T.check(np.array_equal(volume(t, "Tzeng11_Intensity"), f), "intensity copied")
+pad = np.pad(f, 1, mode="edge")  # clamped neighbours
+expected = {"Tzeng11_NeighborXMinus": pad[1:-1, 1:-1, :-2], "Tzeng11_NeighborXPlus": pad[1:-1, 1:-1, 2:],
+            "Tzeng11_NeighborYMinus": pad[1:-1, :-2, 1:-1], "Tzeng11_NeighborYPlus": pad[1:-1, 2:, 1:-1],
+            "Tzeng11_NeighborZMinus": pad[:-2, 1:-1, 1:-1], "Tzeng11_NeighborZPlus": pad[2:, 1:-1, 1:-1]}
+for name, values in expected.items():
+    T.check(np.array_equal(volume(t, name), values), "%s is not the clamped neighbour" % name)
+for axis, name in enumerate(["Position_X", "Position_Y", "Position_Z"]):
+    p = volume(t, name)
+    index = np.indices(f.shape)[2 - axis]
+    T.check(np.abs(p - index / (dims[axis] - 1.0)).max() < 1e-6, "%s is not the normalised index" % name)
+# gradient magnitude inside: central differences in world units
+gz, gy, gx = np.gradient(f.astype(np.float64), spacing[2], spacing[1], spacing[0])
+magnitude = np.sqrt(gx ** 2 + gy ** 2 + gz ** 2)
+inside = (slice(1, -1), slice(1, -1), slice(1, -1))
+T.check(np.abs(volume(t, "Tzeng11_GradientMagnitude")[inside] - magnitude[inside]).max() < 1e-4,
+        "gradient magnitude differs from central differences")
+
+k = servermanager.Fetch(kniss)
+T.check(np.array_equal(volume(k, "Kniss3_GradientMagnitude"), volume(t, "Tzeng11_GradientMagnitude")),
+        "both methods compute the same gradient")
+second = volume(k, "Kniss3_SecondDerivative")
+T.check(np.all(np.isfinite(second)) and np.abs(second).max() > 0.1, "second derivative")
+
+# a sub-extent request: the filter reads two ghost layers and returns exactly the requested voxels
+voi = [3, 9, 2, 11, 4, 8]
+subset = ExtractSubset(Input=IntensityFeatures(Input=scene, Method="Kniss3"), VOI=voi)
+s = servermanager.Fetch(subset)
+T.check(list(s.GetExtent()) == voi, "extent %s" % (s.GetExtent(),))
+for name in kniss_names:
+    whole = volume(k, name)[voi[4]:voi[5] + 1, voi[2]:voi[3] + 1, voi[0]:voi[1] + 1]
+    piece = vtk_to_numpy(s.GetPointData().GetArray(name)).reshape(whole.shape)
+    T.check(np.array_equal(piece, whole), "%s of the sub-extent differs from the whole volume's" % name)
+
+
+def refused(proxy, *expected):
+    catcher = T.ErrorCatcher()
+    proxy.UpdatePipeline()
+    text = catcher.text()
+    catcher.restore()
+    for e in expected:
+        T.check(e in text, "expected %r in the error, got %r" % (e, text))
+
+
+refused(IntensityFeatures(Input=scene, IntensityArray="Nope"), "has no point array 'Nope' (IntensityArray)",
+        "Intensity, TrueLabel")
+broken = ProgrammableFilter(Input=scene)
+broken.Script = """
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+values = np.zeros(out.GetNumberOfPoints(), dtype=np.float64)
+values[77] = np.inf
+a = numpy_to_vtk(values, deep=1)
+a.SetName("Infinite")
+out.GetPointData().AddArray(a)
+v = numpy_to_vtk(np.zeros((out.GetNumberOfPoints(), 2)), deep=1)
+v.SetName("TwoComponents")
+out.GetPointData().AddArray(v)
+"""
+refused(IntensityFeatures(Input=broken, IntensityArray="Infinite"), "is not finite at voxel 77")
+refused(IntensityFeatures(Input=broken, IntensityArray="TwoComponents"), "must be a one-component point array")
+print("Intensity Features: arrays, values, sub-extents and bad input checked")
