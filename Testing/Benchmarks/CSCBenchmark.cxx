@@ -9,7 +9,9 @@
 //                                        full hierarchical features (defaults unless overridden:
 //                                        levels, atoms, sizes=7,15,31, lambda, learn, code, tol,
 //                                        boundary=circular|padded, blackout, learnvoxels, scene)
-//                                        with wall time, peak RSS (VmHWM) and iterations per level
+//                                        with wall time, peak RSS (VmHWM) and iterations per level;
+//                                        dump=<file> writes intensity, labels and features for
+//                                        CSCFeatureQuality.py (random-forest Dice of the features)
 //   CSCBenchmark boundary <n>            feature error near the faces, Circular vs Padded, on a
 //                                        crop of a larger volume coded with the same atoms
 // Run each size in its own process so that peak RSS figures do not mix.
@@ -51,7 +53,7 @@ std::string loadAverage()
   return a + " " + b + " " + c;
 }
 
-std::vector<float> scene(int kind, int nx, int ny, int nz)
+std::vector<float> scene(int kind, int nx, int ny, int nz, std::vector<int>* labelsOut = nullptr)
 {
   scenes::SceneParameters p;
   p.kind = static_cast<scenes::SceneKind>(kind);
@@ -61,6 +63,10 @@ std::vector<float> scene(int kind, int nx, int ny, int nz)
   std::vector<float> intensity(e.count());
   std::vector<int> labels(e.count());
   scenes::generateScene(p, e, intensity.data(), labels.data());
+  if (labelsOut)
+  {
+    *labelsOut = labels;
+  }
   return intensity;
 }
 
@@ -193,6 +199,7 @@ int featuresBenchmark(int n, int argc, char** argv)
 {
   HierarchicalParameters p;
   int kind = 1;
+  std::string dump;
   for (int i = 0; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -217,6 +224,8 @@ int featuresBenchmark(int n, int argc, char** argv)
       p.learningVoxels = static_cast<std::size_t>(std::atoll(v.c_str()));
     else if (option(a, "scene", v))
       kind = std::atoi(v.c_str());
+    else if (option(a, "dump", v))
+      dump = v;
     else if (option(a, "boundary", v))
       p.boundary = v == "padded" ? Boundary::Padded : Boundary::Circular;
     else if (option(a, "sizes", v))
@@ -246,7 +255,8 @@ int featuresBenchmark(int n, int argc, char** argv)
     p.lambda, p.learningIterations, p.codingIterations, p.tolerance,
     p.boundary == Boundary::Padded ? "padded" : "circular", p.blackoutFraction, p.learningVoxels, maxThreads(),
     loadAverage().c_str());
-  const std::vector<float> volume = scene(kind, n, n, n);
+  std::vector<int> labels;
+  const std::vector<float> volume = scene(kind, n, n, n, &labels);
   const Extent e = Extent::fromDimensions(n, n, n);
   HierarchicalCSC h(p);
   const MemoryEstimate m = h.estimateMemory({ n, n, n });
@@ -275,12 +285,28 @@ int featuresBenchmark(int n, int argc, char** argv)
       r.codingIterations, r.converged ? "converged" : "(cap)", r.codingSeconds, r.codingPrimal.back(),
       r.codingDual.back(), r.finalObjective);
   }
+  if (!dump.empty())
+  {
+    // raw little-endian: int32 n, levels, atoms; float32 intensity[n^3]; int32 labels[n^3];
+    // float32 features[levels * atoms][n^3]
+    std::ofstream out(dump, std::ios::binary);
+    const int header[3] = { n, p.levels, p.atoms };
+    out.write(reinterpret_cast<const char*>(header), sizeof(header));
+    out.write(reinterpret_cast<const char*>(volume.data()), static_cast<std::streamsize>(volume.size() * sizeof(float)));
+    out.write(reinterpret_cast<const char*>(labels.data()), static_cast<std::streamsize>(labels.size() * sizeof(int)));
+    for (const auto& f : storage)
+    {
+      out.write(reinterpret_cast<const char*>(f.data()), static_cast<std::streamsize>(f.size() * sizeof(float)));
+    }
+    std::printf("  features written to %s\n", dump.c_str());
+  }
   return 0;
 }
 
 // Features of a 64^3 crop coded alone (Circular or Padded) against the same crop of the features
-// of the 96^3 volume it was cut from (coded with the same atoms): the error near the faces shows
-// what each boundary treatment costs.
+// of the 96^3 volume it was cut from (same atoms, same tolerance): the error within half an atom
+// of the faces shows what each boundary treatment gets wrong, the error elsewhere what the
+// non-uniqueness of sparse codes and the stopping tolerance leave anyway.
 int boundaryBenchmark(int n)
 {
   const int big = n + n / 2;
@@ -321,6 +347,7 @@ int boundaryBenchmark(int n)
     for (auto& v : rf)
       rp.push_back(v.data());
     reference.run(volume.data(), Extent::fromDimensions(big, big, big), rp, ProgressRange(nullptr));
+    // the crops are coded to the reference's tolerance, so that only the boundary differs
     for (Boundary b : { Boundary::Circular, Boundary::Padded })
     {
       p.boundary = b;
@@ -339,7 +366,7 @@ int boundaryBenchmark(int n)
               const double v = f[static_cast<std::size_t>(k)][(static_cast<std::size_t>(z) * n + y) * n + x];
               const double r = rf[static_cast<std::size_t>(k)][(static_cast<std::size_t>(z + off) * big + (y + off)) * big + (x + off)];
               const int d = std::min({ x, y, z, n - 1 - x, n - 1 - y, n - 1 - z });
-              if (d < size)
+              if (d < size / 2)
               {
                 shellErr += (v - r) * (v - r);
                 shellRef += r * r;
@@ -350,8 +377,10 @@ int boundaryBenchmark(int n)
                 innerRef += r * r;
               }
             }
-      std::printf("  atoms %2d^3 %-8s: %5.2f s, relative response error near faces %.3f, inside %.3f\n", size,
-        b == Boundary::Padded ? "Padded" : "Circular", t, std::sqrt(shellErr / std::max(shellRef, 1e-30)),
+      std::printf("  atoms %2d^3 %-8s: %5.2f s, relative response error within %d voxels of a face %.3f, "
+                  "elsewhere %.3f\n",
+        size,
+        b == Boundary::Padded ? "Padded" : "Circular", t, size / 2, std::sqrt(shellErr / std::max(shellRef, 1e-30)),
         innerRef > 0 ? std::sqrt(innerErr / innerRef) : 0.0);
     }
   }

@@ -392,7 +392,8 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
     }
     peak = std::max(peak, base + std::max(learn, coder));
   }
-  e.work = peak;
+  // plans, thread stacks, allocator slack: measured peak RSS exceeded the sum above by 2-7%
+  e.work = peak + peak / 16 + (std::size_t(64) << 20);
   return e;
 }
 
