@@ -11,6 +11,60 @@ namespace
 // Frequencies per block: the K values of a and b for a block (2 x 24 x 256 x 8 bytes = 96 KiB)
 // stay in L2 between the two sweeps over k, so each spectrum is read from memory once.
 constexpr std::size_t FrequencyBlock = 256;
+
+// One block of frequencies of solveRankOne; returns sum_f w_f |r_f|^2 for the block. AVX2 and
+// baseline clones are dispatched at load time (same results for any thread count on a machine).
+__attribute__((target_clones("avx2", "default"))) double solveBlock(const SpectrumStack& a, const float* s,
+  SpectrumStack& b, const std::vector<int>& atoms, float frho, std::size_t j0, std::size_t n, int halfX, int nx)
+{
+  float accR[FrequencyBlock], accI[FrequencyBlock], nrm[FrequencyBlock];
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    accR[j] = 0.0f;
+    accI[j] = 0.0f;
+    nrm[j] = 0.0f;
+  }
+  for (int k : atoms)
+  {
+    const float* ak = a.spectrum(k) + 2 * j0;
+    const float* bk = b.spectrum(k) + 2 * j0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const float ar = ak[2 * j], ai = ak[2 * j + 1];
+      const float br = bk[2 * j], bi = bk[2 * j + 1];
+      accR[j] += ar * br - ai * bi;
+      accI[j] += ar * bi + ai * br;
+      nrm[j] += ar * ar + ai * ai;
+    }
+  }
+  // r = (s - a^T b) / (rho + |a|^2), kept in acc
+  const float* sj = s + 2 * j0;
+  double residual = 0.0;
+  int kx = static_cast<int>(j0 % static_cast<std::size_t>(halfX)); // (no division per frequency)
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    const float inv = 1.0f / (frho + nrm[j]);
+    const float rr = (sj[2 * j] - accR[j]) * inv;
+    const float ri = (sj[2 * j + 1] - accI[j]) * inv;
+    accR[j] = rr;
+    accI[j] = ri;
+    residual += static_cast<double>(hermitianWeight(kx, nx)) * (static_cast<double>(rr) * rr + static_cast<double>(ri) * ri);
+    kx = kx + 1 == halfX ? 0 : kx + 1;
+  }
+  for (int k : atoms)
+  {
+    const float* ak = a.spectrum(k) + 2 * j0;
+    float* bk = b.spectrum(k) + 2 * j0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const float ar = ak[2 * j], ai = ak[2 * j + 1];
+      // conj(a) r
+      bk[2 * j] += ar * accR[j] + ai * accI[j];
+      bk[2 * j + 1] += ar * accI[j] - ai * accR[j];
+    }
+  }
+  return residual;
+}
 } // namespace
 
 double solveRankOne(const SpectrumStack& a, const float* s, SpectrumStack& b, double rho,
@@ -37,52 +91,7 @@ double solveRankOne(const SpectrumStack& a, const float* s, SpectrumStack& b, do
   {
     const std::size_t j0 = static_cast<std::size_t>(blk) * FrequencyBlock;
     const std::size_t n = j0 + FrequencyBlock < m ? FrequencyBlock : m - j0;
-    float accR[FrequencyBlock], accI[FrequencyBlock], nrm[FrequencyBlock];
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      accR[j] = 0.0f;
-      accI[j] = 0.0f;
-      nrm[j] = 0.0f;
-    }
-    for (int k : atoms)
-    {
-      const float* ak = a.spectrum(k) + 2 * j0;
-      const float* bk = b.spectrum(k) + 2 * j0;
-      for (std::size_t j = 0; j < n; ++j)
-      {
-        const float ar = ak[2 * j], ai = ak[2 * j + 1];
-        const float br = bk[2 * j], bi = bk[2 * j + 1];
-        accR[j] += ar * br - ai * bi;
-        accI[j] += ar * bi + ai * br;
-        nrm[j] += ar * ar + ai * ai;
-      }
-    }
-    // r = (s - a^T b) / (rho + |a|^2), kept in acc
-    const float* sj = s + 2 * j0;
-    double residual = 0.0;
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      const float inv = 1.0f / (frho + nrm[j]);
-      const float rr = (sj[2 * j] - accR[j]) * inv;
-      const float ri = (sj[2 * j + 1] - accI[j]) * inv;
-      accR[j] = rr;
-      accI[j] = ri;
-      const int kx = static_cast<int>((j0 + j) % static_cast<std::size_t>(halfX));
-      residual += static_cast<double>(hermitianWeight(kx, shape.nx)) * (static_cast<double>(rr) * rr + static_cast<double>(ri) * ri);
-    }
-    partial[static_cast<std::size_t>(blk)] = residual * rho * rho;
-    for (int k : atoms)
-    {
-      const float* ak = a.spectrum(k) + 2 * j0;
-      float* bk = b.spectrum(k) + 2 * j0;
-      for (std::size_t j = 0; j < n; ++j)
-      {
-        const float ar = ak[2 * j], ai = ak[2 * j + 1];
-        // conj(a) r
-        bk[2 * j] += ar * accR[j] + ai * accI[j];
-        bk[2 * j + 1] += ar * accI[j] - ai * accR[j];
-      }
-    }
+    partial[static_cast<std::size_t>(blk)] = solveBlock(a, s, b, atoms, frho, j0, n, halfX, shape.nx) * rho * rho;
   }
   double total = 0.0;
   for (double p : partial)
@@ -122,11 +131,12 @@ double residualEnergy(const SpectrumStack& a, const float* s, const SpectrumStac
       }
     }
     double e = 0.0;
+    int kx = static_cast<int>(j0 % static_cast<std::size_t>(halfX));
     for (std::size_t j = 0; j < n; ++j)
     {
-      const int kx = static_cast<int>((j0 + j) % static_cast<std::size_t>(halfX));
       e += static_cast<double>(hermitianWeight(kx, shape.nx)) *
         (static_cast<double>(accR[j]) * accR[j] + static_cast<double>(accI[j]) * accI[j]);
+      kx = kx + 1 == halfX ? 0 : kx + 1;
     }
     partial[static_cast<std::size_t>(blk)] = e;
   }

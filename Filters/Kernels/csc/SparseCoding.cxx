@@ -41,6 +41,55 @@ enum Sum : int
   L1Y,     // ||y||_1
   SumCount
 };
+
+// The fused y- and u-step of one row, with the next x-step's input y - u written over x and the
+// row's sums in part[]. AVX2 and baseline clones are dispatched at load time: results are the
+// same for any thread count on one machine (the vector width fixes the summation order), and
+// the wider vectors cut the pass's compute share at 128^3 (it is close to memory-bound).
+__attribute__((target_clones("avx2", "default"))) void updateRow(float* br, float* yr, std::int16_t* qr,
+  std::size_t nx, float invN, float alpha, float beta, float unit, float thr, float invUnit, float* part)
+{
+  float sxx = 0, syy = 0, sxy = 0, sdy = 0, suu = 0, s1x = 0, s1y = 0;
+  // Vectorised: the simd reduction fixes the order of the partial sums at compile time, so
+  // results still do not depend on the thread count.
+#pragma omp simd reduction(+ : sxx, syy, sxy, sdy, suu, s1x, s1y)
+  for (std::size_t i = 0; i < nx; ++i)
+  {
+    const float x = br[i] * invN;
+    const float yOld = yr[i];
+    const float xr = alpha * x + beta * yOld;
+    const float v = xr + static_cast<float>(qr[i]) * unit;
+    // soft thresholding, branch-free: max(v - t, 0) + min(v + t, 0)
+    const float above = v - thr, below = v + thr;
+    const float yNew = (above > 0.0f ? above : 0.0f) + (below < 0.0f ? below : 0.0f);
+    // u = v - y lies in [-t, t]; stored as round(u 32767 / t)
+    // (clamped as integers: float comparisons here keep GCC from vectorising; rounding of
+    // v - y when |v| >> t can leave the range by a little)
+    const float scaled = (v - yNew) * invUnit;
+    int level = static_cast<int>(scaled + std::copysign(0.5f, scaled));
+    level = level > 32767 ? 32767 : level;
+    level = level < -32767 ? -32767 : level;
+    const float uNew = static_cast<float>(level) * unit;
+    qr[i] = static_cast<std::int16_t>(level);
+    yr[i] = yNew;
+    br[i] = yNew - uNew;
+    sxx += x * x;
+    syy += yNew * yNew;
+    sxy += (x - yNew) * (x - yNew);
+    sdy += (yNew - yOld) * (yNew - yOld);
+    suu += uNew * uNew;
+    s1x += std::fabs(x);
+    s1y += std::fabs(yNew);
+  }
+  part[XX] = sxx;
+  part[YY] = syy;
+  part[XmY] = sxy;
+  part[YmYold] = sdy;
+  part[UU] = suu;
+  part[L1X] = s1x;
+  part[L1Y] = s1y;
+}
+
 } // namespace
 
 CodingOptions CodingOptions::codingDefaults(double lambda)
@@ -336,38 +385,10 @@ IterationRecord SparseCoder::iterate()
       float* br = b + r * row;
       float* yr = y + r * nx;
       std::int16_t* qr = q + r * nx;
-      float sxx = 0, syy = 0, sxy = 0, sdy = 0, suu = 0, s1x = 0, s1y = 0;
-      // Vectorised: the simd reduction fixes the order of the partial sums at compile time, so
-      // results still do not depend on the thread count.
-#pragma omp simd reduction(+ : sxx, syy, sxy, sdy, suu, s1x, s1y)
-      for (std::size_t i = 0; i < nx; ++i)
-      {
-        const float x = br[i] * invN;
-        const float yOld = yr[i];
-        const float xr = alpha * x + beta * yOld;
-        const float v = xr + static_cast<float>(qr[i]) * unit;
-        // soft thresholding, branch-free: max(v - t, 0) + min(v + t, 0)
-        const float above = v - thr, below = v + thr;
-        const float yNew = (above > 0.0f ? above : 0.0f) + (below < 0.0f ? below : 0.0f);
-        // u = v - y lies in [-t, t]; stored as round(u 32767 / t)
-        // (clamped as integers: float comparisons here keep GCC from vectorising; rounding of
-        // v - y when |v| >> t can leave the range by a little)
-        const float scaled = (v - yNew) * invUnit;
-        int level = static_cast<int>(scaled + std::copysign(0.5f, scaled));
-        level = level > 32767 ? 32767 : level;
-        level = level < -32767 ? -32767 : level;
-        const float uNew = static_cast<float>(level) * unit;
-        qr[i] = static_cast<std::int16_t>(level);
-        yr[i] = yNew;
-        br[i] = yNew - uNew;
-        sxx += x * x;
-        syy += yNew * yNew;
-        sxy += (x - yNew) * (x - yNew);
-        sdy += (yNew - yOld) * (yNew - yOld);
-        suu += uNew * uNew;
-        s1x += std::fabs(x);
-        s1y += std::fabs(yNew);
-      }
+      float part[SumCount];
+      updateRow(br, yr, qr, nx, invN, alpha, beta, unit, thr, invUnit, part);
+      float sxx = part[XX], syy = part[YY], sxy = part[XmY], sdy = part[YmYold], suu = part[UU], s1x = part[L1X],
+            s1y = part[L1Y];
       acc[XX] += sxx;
       acc[YY] += syy;
       acc[XmY] += sxy;
