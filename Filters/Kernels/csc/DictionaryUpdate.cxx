@@ -115,14 +115,24 @@ void DictionaryUpdater::setCoefficients(
       continue; // never read: solveRankOne skips inactive entries
     }
     const float* m = maps[static_cast<std::size_t>(k)];
+    float* a = this->A.real(k);
+    const std::size_t row = this->Grid.paddedRow();
+    const std::size_t nx = static_cast<std::size_t>(this->Grid.nx);
     double e = 0.0;
-    for (std::size_t i = 0; i < this->N; ++i)
+    for (std::size_t r = 0; r < static_cast<std::size_t>(this->Grid.ny) * this->Grid.nz; ++r)
     {
-      e += static_cast<double>(m[i]) * m[i];
+      float er = 0.0f;
+#pragma omp simd reduction(+ : er)
+      for (std::size_t i = 0; i < nx; ++i)
+      {
+        const float v = m[r * nx + i];
+        a[r * row + i] = v;
+        er += v * v;
+      }
+      e += er;
     }
     energy[static_cast<std::size_t>(k)] = e;
-    toPadded(this->Grid, m, this->A.real(k));
-    forward(*this->Plans, this->A.real(k));
+    forward(*this->Plans, a);
   }
   if (this->Sigma <= 0.0)
   {
@@ -183,26 +193,44 @@ IterationRecord DictionaryUpdater::iterate()
         float* br = b + r * row;
         float* hr = h + r * nx;
         float sdd = 0, sgg = 0, sdg = 0, sgo = 0, shh = 0;
-        for (std::size_t i = 0; i < nx; ++i)
+        if (!rowInSupport)
         {
-          const float d = br[i] * invN;
-          const int cx = rowInSupport ? this->CompactX[i] : -1;
-          const std::size_t c = cx >= 0 ? (static_cast<std::size_t>(cz) * sy + cy) * sx + cx : 0;
-          const float gOld = cx >= 0 ? gk[c] : 0.0f;
-          const float v = alpha * d + beta * gOld + hScale * hr[i];
-          const float gNew = cx >= 0 ? v * invNorm : 0.0f;
-          const float hNew = v - gNew;
-          if (cx >= 0)
+          // g = 0 off the support: the common case, vectorised
+#pragma omp simd reduction(+ : sdd, sdg, shh)
+          for (std::size_t i = 0; i < nx; ++i)
           {
-            gk[c] = gNew;
+            const float d = br[i] * invN;
+            const float hNew = alpha * d + hScale * hr[i];
+            hr[i] = hNew;
+            br[i] = -hNew;
+            sdd += d * d;
+            sdg += d * d;
+            shh += hNew * hNew;
           }
-          hr[i] = hNew;
-          br[i] = gNew - hNew;
-          sdd += d * d;
-          sgg += gNew * gNew;
-          sdg += (d - gNew) * (d - gNew);
-          sgo += (gNew - gOld) * (gNew - gOld);
-          shh += hNew * hNew;
+        }
+        else
+        {
+          for (std::size_t i = 0; i < nx; ++i)
+          {
+            const float d = br[i] * invN;
+            const int cx = this->CompactX[i];
+            const std::size_t c = cx >= 0 ? (static_cast<std::size_t>(cz) * sy + cy) * sx + cx : 0;
+            const float gOld = cx >= 0 ? gk[c] : 0.0f;
+            const float v = alpha * d + beta * gOld + hScale * hr[i];
+            const float gNew = cx >= 0 ? v * invNorm : 0.0f;
+            const float hNew = v - gNew;
+            if (cx >= 0)
+            {
+              gk[c] = gNew;
+            }
+            hr[i] = hNew;
+            br[i] = gNew - hNew;
+            sdd += d * d;
+            sgg += gNew * gNew;
+            sdg += (d - gNew) * (d - gNew);
+            sgo += (gNew - gOld) * (gNew - gOld);
+            shh += hNew * hNew;
+          }
         }
         acc[DD] += sdd;
         acc[GG] += sgg;
