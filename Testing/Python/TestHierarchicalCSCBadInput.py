@@ -1,7 +1,8 @@
 """Hierarchical CSC Features refuses bad input with messages that say what is wrong and what to
 do, and never outputs features then: non-image input, a missing or multi-component scalar array,
 non-finite values, a constant volume, Levels/FilterSizes mismatch, more atoms than voxels, a
-Lambda above lambda_max, and a Dictionary input that does not match."""
+Lambda above lambda_max, a Dictionary input that does not match, and settings needing more memory
+than the machine has."""
 
 from paraview.simple import *
 from paraview import servermanager
@@ -80,6 +81,12 @@ two_levels = HierarchicalCSCFeatures(Input=scene, Dictionary=OutputPort(learned,
 expect_error(two_levels, ["Dictionary input has 1 level(s) but Levels is 2"], "dictionary levels")
 not_atoms = HierarchicalCSCFeatures(Input=scene, Dictionary=scene, **small)
 expect_error(not_atoms, ["has no point arrays Atom_0"], "dictionary without atoms")
+
+# far more than this machine has: refused before allocating, with settings that would fit
+big = SyntheticScene(Scene="BallsAndRods", Dimensions=[256, 256, 128], NoiseLevel=0.0)
+expect_error(HierarchicalCSCFeatures(Input=big, Levels=8, AtomsPerLevel=256, FilterSizes=[5] * 8),
+             ["Hierarchical CSC Features needs about", "for the feature arrays", "is available",
+              "Settings that would fit: AtomsPerLevel"], "memory guard")
 
 catcher.restore()
 print("Hierarchical CSC Features: bad input refused with clear messages")
