@@ -264,7 +264,7 @@ int main(int argc, char** argv)
     std::vector<float> row(F);
     for (std::size_t s = 0; s < sampleSize; ++s)
     {
-      const std::size_t v = static_cast<std::size_t>((static_cast<unsigned __int128>(2 * s + 1) * N) / (2 * sampleSize));
+      const std::size_t v = FeatureQuantiser::sampleVoxel(s, sampleSize, N);
       scene.voxel(v, row.data());
       for (int f = 0; f < F; ++f)
         sample[static_cast<std::size_t>(f)][s] = row[static_cast<std::size_t>(f)];

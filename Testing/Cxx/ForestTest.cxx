@@ -248,6 +248,39 @@ TEST(FeatureQuantiser, HeavyValuesGetTheirOwnCodeAndConstantsNone)
   }
 }
 
+TEST(FeatureQuantiser, SampleDoesNotAliasWithTheGrid)
+{
+  // 64^3 voxels, more than the 65536 sampled: every x position must still be seen, so that a
+  // position feature keeps one code per slice (a stride of 4 voxels would see 16 of the 64)
+  const int n = 64;
+  const std::size_t N = static_cast<std::size_t>(n) * n * n;
+  std::vector<float> x(N);
+  for (std::size_t v = 0; v < N; ++v)
+  {
+    x[v] = static_cast<float>(v % n) / (n - 1);
+  }
+  std::vector<FeatureColumn> c(1);
+  c[0].f32 = x.data();
+  const auto q = FeatureQuantiser::fit(c, { "Position_X" }, N);
+  ASSERT_EQ(q.edges[0].size(), static_cast<std::size_t>(n - 1));
+  for (int i = 0; i < n; ++i)
+  {
+    EXPECT_EQ(q.code(0, static_cast<float>(i) / (n - 1)), i);
+  }
+  // the sample is deterministic, inside the volume and one voxel per run
+  std::size_t previous = 0;
+  for (std::size_t s = 0; s < 65536; ++s)
+  {
+    const std::size_t v = FeatureQuantiser::sampleVoxel(s, 65536, N);
+    ASSERT_EQ(v, FeatureQuantiser::sampleVoxel(s, 65536, N));
+    ASSERT_LT(v, N);
+    ASSERT_GE(v, s * 4);
+    ASSERT_LT(v, s * 4 + 4);
+    ASSERT_TRUE(s == 0 || v > previous);
+    previous = v;
+  }
+}
+
 TEST(FeatureQuantiser, NaNIsRefusedWithItsVoxel)
 {
   std::vector<float> x(5000, 1.0f), y(5000);

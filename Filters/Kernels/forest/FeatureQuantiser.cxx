@@ -2,6 +2,7 @@
 
 #include "common/Errors.h"
 #include "common/Parallel.h"
+#include "common/Random.h"
 
 #include <algorithm>
 #include <cmath>
@@ -168,7 +169,6 @@ FeatureQuantiser FeatureQuantiser::fit(const std::vector<FeatureColumn>& columns
     return q;
   }
   const std::size_t m = std::min(sampleSize < 1 ? std::size_t(1) : sampleSize, numberOfVoxels);
-  // a stride that is not a multiple of small powers of two avoids aliasing with the grid axes
   const long long F = static_cast<long long>(columns.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (long long f = 0; f < F; ++f)
@@ -178,9 +178,7 @@ FeatureQuantiser FeatureQuantiser::fit(const std::vector<FeatureColumn>& columns
     sample.reserve(m);
     for (std::size_t s = 0; s < m; ++s)
     {
-      // voxel s * N / m, offset half a stride: spread over the volume, same for any N/m ratio
-      const std::size_t v = static_cast<std::size_t>(
-        (static_cast<unsigned __int128>(2 * s + 1) * numberOfVoxels) / (2 * m));
+      const std::size_t v = sampleVoxel(s, m, numberOfVoxels);
       const float x = static_cast<float>(column.at(v));
       if (std::isfinite(x))
       {
@@ -290,6 +288,19 @@ void FeatureQuantiser::encode(const std::vector<FeatureColumn>& columns, std::si
     }
     progress.reportAndCheck(static_cast<double>(stage + 1) / static_cast<double>(stages));
   }
+}
+
+std::size_t FeatureQuantiser::sampleVoxel(std::size_t s, std::size_t m, std::size_t n)
+{
+  if (m >= n)
+  {
+    return s;
+  }
+  // run [s n / m, (s + 1) n / m), a hashed offset inside it
+  const std::size_t begin = static_cast<std::size_t>((static_cast<unsigned __int128>(s) * n) / m);
+  const std::size_t end = static_cast<std::size_t>((static_cast<unsigned __int128>(s + 1) * n) / m);
+  const std::size_t offset = static_cast<std::size_t>(hashUniform(0x5EEDF0E57ull, s) * static_cast<double>(end - begin));
+  return begin + std::min(offset, end - begin - 1);
 }
 
 std::uint8_t FeatureQuantiser::code(int f, double value) const

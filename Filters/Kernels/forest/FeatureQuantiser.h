@@ -42,10 +42,10 @@ public:
   int numberOfFeatures() const { return static_cast<int>(this->names.size()); }
 
   /**
-   * Bin edges from up to `sampleSize` voxels taken at a fixed stride (deterministic, spread over
-   * the whole volume). A value holding more than 1/256 of the sample gets a bin of its own, so
-   * the exact zeros of sparse codes are separable from small responses. Non-finite sample
-   * values are skipped here; encode() refuses them.
+   * Bin edges from up to `sampleSize` voxels (sampleVoxel(): one at a random place in each of
+   * sampleSize equal runs of voxel indices, deterministic). A value holding more than 1/256 of
+   * the sample gets a bin of its own, so the exact zeros of sparse codes are separable from small
+   * responses. Non-finite sample values are skipped here; encode() refuses them.
    */
   static FeatureQuantiser fit(const std::vector<FeatureColumn>& columns,
     const std::vector<std::string>& names, std::size_t numberOfVoxels,
@@ -58,6 +58,11 @@ public:
    */
   void encode(const std::vector<FeatureColumn>& columns, std::size_t begin, std::size_t end,
     std::uint8_t* codes, const ProgressRange& progress = ProgressRange(nullptr)) const;
+
+  /// Voxel index of sample s of m among n voxels (stratified: one random voxel per run of n/m).
+  /// A fixed stride would alias with the grid: 256^3 voxels sampled every 256th all lie on one
+  /// x plane, and Position_X would get a single bin.
+  static std::size_t sampleVoxel(std::size_t s, std::size_t m, std::size_t n);
 
   /// Code of one value of feature f (NaN maps to the top code; encode() refuses NaN instead).
   std::uint8_t code(int f, double value) const;

@@ -129,8 +129,13 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   {
     throw InputError("internal: one probability array per class is needed");
   }
-  // Voxels per task: their codes (Block x F bytes) stay in L2 while every tree walks them.
-  constexpr std::size_t Block = 2048;
+  // Voxels per task, walked by every tree in turn: each tree's nodes are fetched once per block,
+  // so larger blocks amortise them (a 256^3 forest of 50 depth-16 trees is 5 MB of nodes and
+  // 8 MB of leaves, beyond L2), while the block's codes stream. Measured on 2M voxels of that
+  // forest, one thread: 512 / 2048 / 8192 / 32768 / 65536 voxels per block gave 42 / 27 / 23 /
+  // 21 / 19 ns per voxel and tree. Small volumes still get a few blocks per thread.
+  const std::size_t threads = static_cast<std::size_t>(maxThreads());
+  const std::size_t Block = std::max<std::size_t>(2048, std::min<std::size_t>(65536, (n / (4 * threads) + 7) / 8 * 8));
   // Voxels walked in lock-step (unrolled, kept in registers): independent chains hide the
   // latency of the node -> code -> node loads. A lane waits for its deepest voxel, so wider
   // lanes waste steps on deep trees. Measured on 128^3 x 75 codes, 100 full-depth trees (one
