@@ -79,7 +79,7 @@ public:
   ///@}
 
   ///@{
-  /// ADMM penalty: 0 = adaptive (residual balancing from 10 Lambda), > 0 fixed. Default 0.
+  /// ADMM penalty: 0 = adaptive (residual balancing from 5 Lambda^0.7), > 0 fixed. Default 0.
   vtkSetMacro(Rho, double);
   vtkGetMacro(Rho, double);
   ///@}

@@ -123,8 +123,9 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
-          ADMM penalty of sparse coding: 0 starts at 10 x Lambda and adapts it by residual
-          balancing; a positive value fixes it.
+          ADMM penalty of sparse coding: 0 starts at 5 x Lambda^0.7 (Lambda relative to the
+          signal's standard deviation) and adapts it by residual balancing; a positive value
+          fixes it.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Relaxation"

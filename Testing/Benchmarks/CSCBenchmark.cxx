@@ -390,6 +390,7 @@ int boundaryBenchmark(int n)
 
 int main(int argc, char** argv)
 {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // lines appear as they are measured, also in a pipe
   if (argc < 3)
   {
     std::fprintf(stderr,

@@ -570,6 +570,9 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
 
     CodingOptions learningCoding = CodingOptions::learningDefaults(p.lambda);
     CodingOptions codingOptions = CodingOptions::codingDefaults(p.lambda);
+    // the best initial penalty depends on lambda relative to the signal's spread
+    const double spread = p.normalize ? 1.0 : std::sqrt(variance);
+    learningCoding.rho = codingOptions.rho = CodingOptions::initialRho(p.lambda / (spread > 0.0 ? spread : 1.0));
     if (p.rho > 0.0)
     {
       learningCoding.rho = p.rho;

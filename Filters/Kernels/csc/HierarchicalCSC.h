@@ -19,8 +19,9 @@
 //   per axis, FFT-friendly, the ones of highest variance among twice as many random candidates);
 //   the whole volume is then coded from zero with the learned atoms, so that feeding the learned
 //   dictionary back (setDictionaries) reproduces the features exactly;
-// - coding: CBPDN with SPORCO's coding defaults (adaptive rho unless rho > 0), at most
-//   codingIterations iterations, stopping when both normalised residuals fall below the
+// - coding: CBPDN from rho = 5 (lambda / sd)^0.7 (sd = the level input's standard deviation,
+//   1 when normalised) with residual balancing every 10 iterations unless rho > 0 fixes it, at
+//   most codingIterations iterations, stopping when both normalised residuals fall below the
 //   tolerance, with zero-solution screening (lambda >= lambda_max is reported as an error).
 //
 // Memory (float32): beside the caller's feature arrays, the whole-volume coding needs about 2.5

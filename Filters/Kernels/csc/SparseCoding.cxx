@@ -17,11 +17,17 @@ namespace
 {
 constexpr float DualLevels = 32767.0f;
 
-// Initial penalty per unit of lambda. SPORCO starts at 50 lambda + 1, tuned for images in
-// [0, 1]; on standardised volumes (zero mean, unit variance) 10 lambda reached a given
-// objective gap in the fewest iterations for lambda 0.05 - 0.2 and atoms of 7^3 and 15^3
-// (gap of the objective at y after 20 iterations: about 2% against 7 - 9% from 50 lambda + 1).
-constexpr double InitialRhoPerLambda = 10.0;
+// Initial penalty for a unit-variance signal. SPORCO starts at 50 lambda + 1, tuned for images
+// in [0, 1]. On standardised scenes (48^3, atoms 7^3 and 15^3) the best fixed penalty, judged by
+// the gap of the objective at y after 20 iterations and by the iterations to tolerance 1e-2,
+// was about 10 lambda at lambda 0.1, 5 lambda at lambda 0.3 - 1 and 2.5 - 5 lambda at lambda 3:
+// 5 lambda^0.7 follows that (gap after 20 iterations at lambda 1: 0.1% against 0.4% at
+// 10 lambda; at lambda 0.1 SPORCO's 50 lambda + 1 left 7 - 9%). Rescaling the signal by c leaves the best rho of lambda c
+// unchanged, so callers with other signals pass initialRho(lambda / standard deviation).
+double defaultInitialRho(double lambda)
+{
+  return lambda > 0.0 ? 5.0 * std::pow(lambda, 0.7) : 1.0;
+}
 
 double secondsSince(std::chrono::steady_clock::time_point t0)
 {
@@ -92,11 +98,16 @@ __attribute__((target_clones("avx2", "default"))) void updateRow(float* br, floa
 
 } // namespace
 
+double CodingOptions::initialRho(double lambda)
+{
+  return defaultInitialRho(lambda);
+}
+
 CodingOptions CodingOptions::codingDefaults(double lambda)
 {
   CodingOptions o;
   o.lambda = lambda;
-  o.rho = 0.0; // 10 lambda
+  o.rho = 0.0; // defaultInitialRho(lambda)
   o.relaxation = 1.8;
   o.penalty.adaptive = true;
   o.penalty.period = 10;
@@ -244,7 +255,7 @@ void SparseCoder::setOptions(const CodingOptions& options, bool keepRho)
   this->ScreenPending = true;
   if (!keepRho)
   {
-    this->Rho = options.rho > 0.0 ? options.rho : InitialRhoPerLambda * options.lambda;
+    this->Rho = options.rho > 0.0 ? options.rho : defaultInitialRho(options.lambda);
     this->PendingFactor = 1.0;
     this->Iterations = 0;
   }
@@ -264,7 +275,7 @@ void SparseCoder::reset()
   this->ScreenPending = true;
   this->Iterations = 0;
   this->PendingFactor = 1.0;
-  this->Rho = this->Options.rho > 0.0 ? this->Options.rho : InitialRhoPerLambda * this->Options.lambda;
+  this->Rho = this->Options.rho > 0.0 ? this->Options.rho : defaultInitialRho(this->Options.lambda);
   std::fill(this->Energies.begin(), this->Energies.end(), 0.0);
   this->Last = IterationRecord();
 }

@@ -38,7 +38,7 @@ namespace csc
 struct CodingOptions
 {
   double lambda = 0.1;
-  double rho = 0.0; // initial penalty; <= 0 means 10 lambda (see SparseCoding.cxx)
+  double rho = 0.0; // initial penalty; <= 0 means initialRho(lambda)
   PenaltyPolicy penalty;
   double relaxation = 1.8; // alpha in x_relaxed = alpha x + (1 - alpha) y_prev
 
@@ -51,6 +51,9 @@ struct CodingOptions
   static CodingOptions codingDefaults(double lambda);
   // The same inside dictionary learning.
   static CodingOptions learningDefaults(double lambda);
+  // The initial penalty measured best for a unit-variance signal: 5 lambda^0.7 (see
+  // SparseCoding.cxx); for a signal of standard deviation sd use initialRho(lambda / sd).
+  static double initialRho(double lambda);
 };
 
 class SparseCoder
