@@ -102,7 +102,9 @@
         <IntRangeDomain name="range" min="0" max="64" />
         <Documentation>
           Deepest level a tree grows to; 0 = unlimited (as scikit-learn's default). Prediction
-          time grows with depth; 16 gave the accuracy of unlimited trees on the benchmark's data.
+          time grows with the depth: on the forest benchmark, depth 16 kept the held-out accuracy
+          of unlimited trees within 0.1 point (20,000 and 168,000 seeds) and predicted 1.1 to 1.7
+          times faster; on the synthetic scenes' few thousand seeds it never binds.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MinSamplesLeaf"

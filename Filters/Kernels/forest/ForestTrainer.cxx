@@ -124,7 +124,9 @@ public:
     const std::size_t n = this->S.n;
     // bootstrap: n draws with replacement
     Rng bootstrap(this->P.seed, 2 * static_cast<std::uint64_t>(treeIndex));
-    std::vector<std::uint32_t> draws(n, 0);
+    // reused across trees: a fresh vector per tree cost page faults (mmap-sized allocations)
+    std::vector<std::uint32_t>& draws = this->BootstrapDraws;
+    draws.assign(n, 0);
     for (std::size_t k = 0; k < n; ++k)
     {
       ++draws[bootstrap.below(n)];
@@ -401,6 +403,7 @@ private:
   int Mtry = 1;
   Rng Choice;
   static constexpr std::size_t SmallNode = 48;
+  std::vector<std::uint32_t> BootstrapDraws; // per seed
   std::vector<std::uint32_t> Index;  // seeds of the nodes, partitioned in place
   std::vector<std::uint8_t> Label;   // their classes
   std::vector<std::uint32_t> Draws;  // their bootstrap draws
