@@ -649,3 +649,54 @@ TEST(Forest, SingleVoxelClassesAndUnseededClassesAreDocumentedBehaviour)
     EXPECT_EQ(r.label[2], 3) << "the seed voxel itself";
   }
 }
+
+namespace
+{
+// asks to stop once `allowed` progress reports have been made
+class StopAfter : public Progress
+{
+public:
+  explicit StopAfter(int allowed)
+    : Allowed(allowed)
+  {
+  }
+  void report(double fraction) override
+  {
+    ++this->Reports;
+    this->Last = fraction;
+  }
+  bool cancelRequested() override { return this->Reports > this->Allowed; }
+  int Reports = 0;
+  double Last = -1.0;
+
+private:
+  int Allowed;
+};
+} // namespace
+
+TEST(Forest, ProgressIsReportedAndCancelStopsEveryStage)
+{
+  const Problem p = gaussianProblem(300000, 6, 3, 3, 1.0, 131);
+  const auto seeds = p.seeds(11);
+  const SeedSet s = gatherSeeds(p.codes.data(), p.n, p.F, seeds.data());
+  ForestParameters params;
+  params.numberOfTrees = 40;
+  // uninterrupted: progress runs to 1
+  StopAfter never(1 << 30);
+  const ForestModel model = train(p.quantiser, s, params, {}, ProgressRange(&never));
+  EXPECT_GT(never.Reports, 1);
+  EXPECT_EQ(never.Last, 1.0);
+  // interrupted after the first checkpoint of each stage
+  StopAfter early(1);
+  EXPECT_THROW(train(p.quantiser, s, params, {}, ProgressRange(&early)), Cancelled);
+  EXPECT_LT(early.Last, 1.0);
+  PredictionOutput out;
+  std::vector<int> label(p.n);
+  out.label = label.data();
+  StopAfter predictEarly(0);
+  EXPECT_THROW(predict(model, p.codes.data(), p.n, out, ProgressRange(&predictEarly)), Cancelled);
+  EXPECT_LT(predictEarly.Last, 1.0) << "stopped at the first checkpoint, not after the last";
+  StopAfter encodeEarly(0);
+  std::vector<std::uint8_t> codes(p.n * static_cast<std::size_t>(p.F));
+  EXPECT_THROW(p.quantiser.encode(p.featureColumns(), 0, p.n, codes.data(), ProgressRange(&encodeEarly)), Cancelled);
+}

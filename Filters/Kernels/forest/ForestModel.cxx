@@ -143,9 +143,8 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   // 33 / 22 / 24 / 22 ns per voxel and tree; 8 keeps the waste lowest on deep trees.
   constexpr std::size_t Lane = 8;
   const std::size_t blocks = (n + Block - 1) / Block;
-  // progress checkpoints between parallel regions, each with enough blocks for every thread
-  const std::size_t stages =
-    std::max<std::size_t>(1, std::min<std::size_t>(64, blocks / (8 * static_cast<std::size_t>(maxThreads()))));
+  // progress checkpoints between parallel regions, each with a block for every thread
+  const std::size_t stages = std::max<std::size_t>(1, std::min<std::size_t>(64, blocks / threads));
   const FlatNode* nodes = model.nodes.data();
   const std::uint32_t* leafValue = model.leafValue.data();
   const float* leafValues = model.leafValues.data();
