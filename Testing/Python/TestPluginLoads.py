@@ -10,7 +10,8 @@ T.load_plugin(globals())
 
 expected = {
     "sources": ["SyntheticScene"],
-    "filters": ["SeedsFromLabels", "ScribbleSeeds", "ClassificationAccuracy"],
+    "filters": ["SeedsFromLabels", "ScribbleSeeds", "ClassificationAccuracy", "HierarchicalCSCFeatures",
+                "IntensityFeatures", "ForestClassifier", "ApplyForest"],
 }
 pxm = servermanager.ProxyManager()
 checked = 0
@@ -32,9 +33,10 @@ for group, names in expected.items():
                 checked += 1
             it.Next()
 
-T.check(checked >= 20, "only %d properties were checked" % checked)
+T.check(checked >= 50, "only %d properties were checked" % checked)
 
 # pvpython names are the XML labels without spaces
-for constructor in ["SyntheticScene", "SeedsFromLabels", "Scribble", "ClassificationAccuracy"]:
+for constructor in ["SyntheticScene", "SeedsFromLabels", "Scribble", "ClassificationAccuracy",
+                    "HierarchicalCSCFeatures", "IntensityFeatures", "ForestClassifier", "ApplyForest"]:
     T.check(constructor in globals(), "pvpython has no %s()" % constructor)
 print("plugin loads; %d properties documented" % checked)

@@ -80,16 +80,18 @@ class ErrorCatcher:
 
         self._previous = vtkOutputWindow.GetInstance()
         self._window = vtkStringOutputWindow()
+        self._start = 0
         vtkOutputWindow.SetInstance(self._window)
         # ParaView also logs errors to stderr through vtkLogger; silence that while capturing
         self._verbosity = vtkLogger.GetCurrentVerbosityCutoff()
         vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
 
     def text(self):
-        return self._window.GetOutput()
+        return self._window.GetOutput()[self._start:]
 
     def clear(self):
-        self._window.Initialize()
+        """Forgets what was captured so far (text() then returns only later messages)."""
+        self._start = len(self._window.GetOutput())
 
     def restore(self):
         from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow
