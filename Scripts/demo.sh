@@ -9,6 +9,5 @@ build="${SPARSEVR_BUILD_DIR:-$top/build}"
 out="${SPARSEVR_DEMO_DIR:-$build/demo}"
 mkdir -p "$out"
 plugin="$build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so"
-xvfb-run -a -s "-screen 0 1280x1024x24" \
-  pvbatch --dr "$top/Scripts/demo.py" --plugin "$plugin" --output "$out" "$@"
+"$top/Scripts/with-xvfb.sh" pvbatch --dr "$top/Scripts/demo.py" --plugin "$plugin" --output "$out" "$@"
 echo "demo: wrote $out/sparsevr-demo.png and $out/metrics.json"

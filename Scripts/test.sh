@@ -7,5 +7,4 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 "$top/Scripts/build.sh"
 build="${SPARSEVR_BUILD_DIR:-$top/build}"
 cd "$build"
-# ParaView's renderer needs an X display; Debian's build has no offscreen (EGL/OSMesa) path.
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$(nproc)" "$@"
+"$top/Scripts/with-xvfb.sh" ctest --output-on-failure -j "$(nproc)" "$@"
