@@ -1,0 +1,165 @@
+"""One evaluation run, executed by pvbatch in a process of its own (so that its peak memory is
+its own): volume -> features -> forest trained on seeds -> Classification Accuracy.
+
+    pvbatch run_pipeline.py --plugin <SparseVR.so> --spec '<json>'
+
+prints one line "RESULT <json>" with the spec, the stage timings, the peak resident memory and
+the Dice of every class. The spec's keys are documented in evaluate.py (RunSpec).
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+from paraview import servermanager
+from paraview.simple import LoadPlugin, TrivialProducer, XMLImageDataReader
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--spec", required=True)
+parser.add_argument("--data-dir", default="")
+args = parser.parse_args()
+spec = json.loads(args.spec)
+LoadPlugin(args.plugin, remote=False, ns=globals())  # SyntheticScene, ForestClassifier, ...
+
+
+def peak_rss_mib():
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def field_value(data, name, default=float("nan")):
+    array = data.GetFieldData().GetAbstractArray(name)
+    if array is None or array.GetNumberOfValues() == 0:
+        return default
+    return array.GetVariantValue(0).ToDouble()
+
+
+def numpy_of(data, name):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    return vtk_to_numpy(data.GetPointData().GetArray(name))
+
+
+def producer_of(image):
+    """A pipeline source holding an image built in this script (builtin session only)."""
+    source = TrivialProducer()
+    source.GetClientSideObject().SetOutput(image)
+    source.UpdatePipeline()
+    return source
+
+
+result = dict(spec)
+timings = {}
+
+# --- the volume ---------------------------------------------------------------------------------
+start = time.perf_counter()
+if spec["scene"].startswith("file:"):
+    path = os.path.join(args.data_dir, spec["scene"][len("file:"):])
+    volume = XMLImageDataReader(FileName=[path])
+    volume.UpdatePipeline()
+else:
+    volume = SyntheticScene(Scene=spec["scene"], Dimensions=[spec["size"]] * 3,
+                            NoiseLevel=spec["noise"], RandomSeed=spec.get("scene_seed", 0))
+    volume.UpdatePipeline()
+timings["volume_s"] = time.perf_counter() - start
+
+# --- the seeds ----------------------------------------------------------------------------------
+seeding = spec.get("seeding", {})
+if seeding.get("given"):
+    seeds = volume  # the file carries a Seeds array drawn by the team
+else:
+    seeds = SeedsFromLabels(Input=volume, NumberOfSlices=seeding.get("slices", 3),
+                            MaxSeedsPerClassAndSlice=seeding.get("max_per_class", 300),
+                            ErosionRadius=seeding.get("erosion", 2),
+                            RandomSeed=seeding.get("seed", 0))
+    seeds.UpdatePipeline()
+    imbalance = seeding.get("imbalance", 1.0)
+    if imbalance != 1.0:
+        # keep all background seeds and 1/imbalance of every other class's (strokes are unbalanced)
+        import numpy as np
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        from vtkmodules.util.numpy_support import numpy_to_vtk
+        data = servermanager.Fetch(seeds)
+        s = numpy_of(data, "Seeds").copy()
+        rng = np.random.default_rng(seeding.get("seed", 0) + 1000)
+        foreground = np.nonzero(s > 1)[0]
+        drop = rng.choice(foreground, size=int(round(len(foreground) * (1 - 1 / imbalance))), replace=False)
+        s[drop] = 0
+        image = vtkImageData()
+        image.ShallowCopy(data)
+        array = numpy_to_vtk(s.astype(np.int32), deep=1)
+        array.SetName("Seeds")
+        image.GetPointData().RemoveArray("Seeds")
+        image.GetPointData().AddArray(array)
+        seeds = producer_of(image)
+seed_data = servermanager.Fetch(seeds)
+seed_values = numpy_of(seed_data, "Seeds")
+result["seed_count"] = int((seed_values > 0).sum())
+
+# --- features -----------------------------------------------------------------------------------
+method = spec["method"]
+start = time.perf_counter()
+if method in ("Tzeng11", "Kniss3"):
+    features = IntensityFeatures(Input=volume, Method=method)
+else:
+    csc = spec.get("csc", {})
+    features = HierarchicalCSCFeatures(Input=volume)
+    features.Levels = csc.get("levels", 3)
+    features.AtomsPerLevel = csc.get("atoms", 24)
+    features.FilterSizes = csc.get("filter_sizes", [7, 15, 31])
+    features.BlackoutFraction = csc.get("blackout", 0.125)
+    if "learning_iterations" in csc:
+        features.LearningIterations = csc["learning_iterations"]
+    if "coding_iterations" in csc:
+        features.CodingIterations = csc["coding_iterations"]
+    if not csc.get("hierarchical", True):
+        features.Hierarchical = 0
+    features.RandomSeed = csc.get("seed", 0)
+features.UpdatePipeline()
+timings["feature_s"] = time.perf_counter() - start
+
+# --- forest -------------------------------------------------------------------------------------
+forest_spec = spec.get("forest", {})
+start = time.perf_counter()
+forest = ForestClassifier(Input=features, Seeds=seeds)
+forest.NumberOfTrees = forest_spec.get("trees", 100)
+forest.RandomSeed = forest_spec.get("seed", 0)
+if "max_depth" in forest_spec:
+    forest.MaxDepth = forest_spec["max_depth"]
+if "min_samples_leaf" in forest_spec:
+    forest.MinSamplesLeaf = forest_spec["min_samples_leaf"]
+forest.UpdatePipeline()
+timings["forest_s"] = time.perf_counter() - start
+forest_data = servermanager.Fetch(forest)
+for key, name in (("train_s", "TrainSeconds"), ("predict_s", "PredictSeconds"),
+                  ("oob_accuracy", "OutOfBagAccuracy"), ("trees_used", "NumberOfTrees")):
+    result[key] = field_value(forest_data, name)
+
+# --- accuracy -----------------------------------------------------------------------------------
+accuracy = ClassificationAccuracy(Input=forest)
+table = servermanager.Fetch(accuracy)
+names = [table.GetColumnByName("Name").GetValue(r) for r in range(table.GetNumberOfRows())]
+dice = [table.GetColumnByName("Dice").GetValue(r) for r in range(table.GetNumberOfRows())]
+result["class_names"] = names
+result["dice"] = {n: (None if math.isnan(d) else d) for n, d in zip(names, dice)}
+result["mean_dice"] = field_value(table, "MeanDice")
+labels = numpy_of(forest_data, "Label")
+result["predicted_classes"] = int(len(set(labels.tolist())))
+finite = True
+for a in range(forest_data.GetPointData().GetNumberOfArrays()):
+    name = forest_data.GetPointData().GetArrayName(a)
+    if name.startswith("Probability_") or name.startswith("CSC_"):
+        import numpy as np
+        finite = finite and bool(np.isfinite(numpy_of(forest_data, name)).all())
+result["finite"] = finite
+result.update({k: round(v, 4) for k, v in timings.items()})
+result["total_s"] = round(sum(timings.values()), 4)
+result["peak_rss_mib"] = round(peak_rss_mib(), 1)
+print("RESULT " + json.dumps(result))
+sys.stdout.flush()
