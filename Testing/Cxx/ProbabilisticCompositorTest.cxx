@@ -4,6 +4,7 @@
 #include "common/Errors.h"
 #include "common/Parallel.h"
 #include "common/Random.h"
+#include "common/ClassNames.h"
 #include "compositor/ClassDefaults.h"
 #include "compositor/ProbabilisticCompositor.h"
 
@@ -368,12 +369,12 @@ TEST(ProbabilityCheck, FindsValuesOutsideTheUnitIntervalAndBadSums)
 
 TEST(ClassDefaults, BackgroundNamesAndClassOneWhenUnnamed)
 {
-  EXPECT_TRUE(isBackgroundName("background"));
-  EXPECT_TRUE(isBackgroundName(" Background "));
-  EXPECT_TRUE(isBackgroundName("OUTSIDE"));
-  EXPECT_TRUE(isBackgroundName("other"));
-  EXPECT_FALSE(isBackgroundName("spiral"));
-  EXPECT_FALSE(isBackgroundName("backgrounds"));
+  EXPECT_TRUE(sparsevr::isBackgroundName("background"));
+  EXPECT_TRUE(sparsevr::isBackgroundName(" Background "));
+  EXPECT_TRUE(sparsevr::isBackgroundName("OUTSIDE"));
+  EXPECT_TRUE(sparsevr::isBackgroundName("other"));
+  EXPECT_FALSE(sparsevr::isBackgroundName("spiral"));
+  EXPECT_FALSE(sparsevr::isBackgroundName("backgrounds"));
 
   const auto named = defaultClassTransferFunctions({ "tissue", "background", "lesion" }, true);
   EXPECT_FALSE(named[0].background);

@@ -5,6 +5,7 @@ environment variable SPARSEVR_PLUGIN naming the built plugin library and SPARSEV
 the folder of the team's real volumes (see Testing/Python/CMakeLists.txt).
 """
 
+import contextlib
 import os
 import sys
 
@@ -122,3 +123,51 @@ def compare_view(view, name, threshold=0.05):
 def check(condition, message):
     if not condition:
         raise AssertionError(message)
+
+
+@contextlib.contextmanager
+def pvserver_session(name, namespace):
+    """Starts a pvserver on a free port, connects this pvpython client to it and loads the plugin
+    on both sides (proxies into `namespace`); the server is killed on leaving. Its output goes to
+    <temp dir>/<name>-pvserver.log (an unread pipe would fill up and block the server) and is
+    printed when the test fails."""
+    import socket
+    import subprocess
+    import time
+
+    from paraview.simple import Connect
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    log_path = os.path.join(temp_dir(), name + "-pvserver.log")
+    log = open(log_path, "w")
+    server = subprocess.Popen([os.environ["SPARSEVR_PVSERVER"], "--server-port=%d" % port],
+                              stdout=log, stderr=subprocess.STDOUT)
+    try:
+        deadline = time.time() + 60
+        while "Accepting connection" not in open(log_path).read():
+            check(server.poll() is None and time.time() < deadline, "pvserver did not start")
+            time.sleep(0.2)
+        Connect("localhost", port)
+        check(servermanager.ActiveConnection.IsRemote(), "not connected to the pvserver")
+        plugin = os.environ["SPARSEVR_PLUGIN"]
+        LoadPlugin(plugin, remote=True, ns=namespace)
+        LoadPlugin(plugin, remote=False, ns=namespace)
+        yield port
+    except Exception:
+        log.flush()
+        print("pvserver output:\n" + open(log_path).read())
+        raise
+    finally:
+        server.kill()
+        server.wait(timeout=30)
+        log.close()
+
+
+def exit_without_cleanup():
+    """Ends a client-server test that passed. pvpython 5.11 keeps its client session open after
+    Disconnect() (the server never sees the client leave), and at exit would try to talk to the
+    server the test killed, printing a socket error; so leave without that clean-up."""
+    sys.stdout.flush()
+    os._exit(0)

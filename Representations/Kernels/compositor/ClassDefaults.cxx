@@ -1,5 +1,7 @@
 #include "compositor/ClassDefaults.h"
 
+#include "common/ClassNames.h"
+
 #include <cctype>
 
 namespace sparsevr
@@ -54,12 +56,6 @@ bool isPlaceholderNameOfClassOne(const std::string& name)
 }
 } // namespace
 
-bool isBackgroundName(const std::string& name)
-{
-  const std::string n = normalised(name);
-  return n == "background" || n == "outside" || n == "other";
-}
-
 std::array<float, 3> foregroundColor(std::size_t k)
 {
   return Palette[k % Palette.size()];
@@ -77,7 +73,7 @@ std::vector<ClassDefault> defaultClassTransferFunctions(
   std::size_t foreground = 0;
   for (std::size_t n = 0; n < classNames.size(); ++n)
   {
-    const bool background = isBackgroundName(classNames[n]) ||
+    const bool background = sparsevr::isBackgroundName(classNames[n]) ||
       (n == 0 && (!namesGiven || isPlaceholderNameOfClassOne(classNames[n])));
     defaults[n].background = background;
     defaults[n].color = background ? backgroundColor() : foregroundColor(foreground++);

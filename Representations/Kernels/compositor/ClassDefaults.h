@@ -2,7 +2,8 @@
 // Default transfer functions of the Probabilistic Volume (the paper's, section 4.5): a constant,
 // distinct colour per class and a linear opacity ramp TableAlpha(p) = p, except for a
 // background class, which starts fully transparent. One place decides them, so the server-side
-// fallback, the lookup tables the client creates and the Python helper agree.
+// fallback, the lookup tables the client creates and the Python helper agree. Which names mean
+// "background" is decided in common/ClassNames.h, shared with Classification Accuracy.
 
 #include <array>
 #include <cstddef>
@@ -13,10 +14,6 @@ namespace sparsevr
 {
 namespace compositor
 {
-
-// True for the names users give the class they do not want to see: "background", "outside",
-// "other" (case and surrounding blanks ignored).
-bool isBackgroundName(const std::string& name);
 
 struct ClassDefault
 {
