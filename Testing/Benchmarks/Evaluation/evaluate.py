@@ -198,13 +198,15 @@ def chart_pareto(results, path):
     fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.2 * rows), squeeze=False)
     markers = {"Tzeng11": "s", "Kniss3": "D", "CSC-single": "v", "CSC-multiscale": "^",
                "CSC-hierarchical": "o", "Auto": "*"}
+    colors = {"Tzeng11": "tab:blue", "Kniss3": "tab:orange", "CSC-single": "tab:purple",
+              "CSC-multiscale": "tab:green", "CSC-hierarchical": "tab:red", "Auto": "gold"}
     for ax, scene in zip(axes.flat, scenes):
         runs = [r for r in main if r["scene"] == scene]
         pts = [(r["total_s"], r["mean_dice"]) for r in runs]
         for r in runs:
             ax.scatter(r["total_s"], r["mean_dice"], marker=markers.get(r["method"], "o"),
-                       s=60 if r["method"] == "Auto" else 28, alpha=0.75,
-                       label=r["method"], edgecolors="k", linewidths=0.4)
+                       color=colors.get(r["method"], "grey"), s=140 if r["method"] == "Auto" else 30,
+                       alpha=0.8, label=r["method"], edgecolors="k", linewidths=0.4, zorder=3)
         front = pareto_front(pts)
         ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "k--", lw=1, label="Pareto front")
         ax.set_xscale("log")

@@ -159,7 +159,8 @@ for a in range(forest_data.GetPointData().GetNumberOfArrays()):
         finite = finite and bool(np.isfinite(numpy_of(forest_data, name)).all())
 result["finite"] = finite
 result.update({k: round(v, 4) for k, v in timings.items()})
-result["total_s"] = round(sum(timings.values()), 4)
+# what a user waits for once the volume is loaded: features, then the forest (train + predict)
+result["total_s"] = round(timings["feature_s"] + timings["forest_s"], 4)
 result["peak_rss_mib"] = round(peak_rss_mib(), 1)
 print("RESULT " + json.dumps(result))
 sys.stdout.flush()
