@@ -15,8 +15,8 @@
  * summing to 1 per voxel), Label (int, most probable class; ties to the lower class),
  * Confidence (its probability) and Uncertainty (1 - (p_first - p_second)). Field data:
  * LabelNames (the class names used), OOBAccuracy, FeatureNames and FeatureImportance (mean
- * decrease in impurity, sums to 1), NumberOfTrees (trees grown), OOBAccuracyCurve (automatic
- * size only), MeanTreeDepth, SeedsPerClass, QuantiseSeconds, TrainSeconds, PredictSeconds, and
+ * decrease in impurity, sums to 1), NumberOfTrees (trees grown), OOBAccuracyCurve and
+ * LabelChangeCurve (automatic size only), MeanTreeDepth, SeedsPerClass, QuantiseSeconds, TrainSeconds, PredictSeconds, and
  * Recomputed (3 ints: features quantised, forest trained, voxels predicted in this execution).
  *
  * Caching: the volume's 8-bit feature codes are kept while the feature arrays are the same
@@ -63,8 +63,9 @@ public:
   ///@}
 
   ///@{
-  /// Number of trees; 0 = automatic (grow batches of 10 until the out-of-bag accuracy improves
-  /// by less than 0.2 points, at most 200). Default 100.
+  /// Number of trees; 0 = automatic (grow batches of 10 until, over a batch, the out-of-bag
+  /// accuracy improves by less than 0.2 points and the classes given to 4096 unlabeled voxels
+  /// spread over the volume change by less than 2 % of each class; at most 200). Default 100.
   vtkSetClampMacro(NumberOfTrees, int, 0, 10000);
   vtkGetMacro(NumberOfTrees, int);
   ///@}

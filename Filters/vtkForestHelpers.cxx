@@ -211,15 +211,19 @@ void vtkForestHelpers::AddModelFieldData(vtkFieldData* fd, const sparsevr::fores
   }
   fd->RemoveArray("SeedsPerClass");
   fd->AddArray(perClass);
-  fd->RemoveArray("OOBAccuracyCurve");
-  if (!model.oobCurve.empty())
-  {
-    vtkNew<vtkDoubleArray> curve;
-    curve->SetName("OOBAccuracyCurve");
-    for (double a : model.oobCurve)
+  auto addCurve = [fd](const char* name, const std::vector<double>& values) {
+    fd->RemoveArray(name);
+    if (!values.empty())
     {
-      curve->InsertNextValue(a);
+      vtkNew<vtkDoubleArray> curve;
+      curve->SetName(name);
+      for (double a : values)
+      {
+        curve->InsertNextValue(a);
+      }
+      fd->AddArray(curve);
     }
-    fd->AddArray(curve);
-  }
+  };
+  addCurve("OOBAccuracyCurve", model.oobCurve);
+  addCurve("LabelChangeCurve", model.probeChangeCurve);
 }

@@ -89,9 +89,13 @@
                          default_values="100">
         <IntRangeDomain name="range" min="0" max="1000" />
         <Documentation>
-          Trees in the forest. 0 = automatic: trees are grown in batches of 10 until the
-          out-of-bag accuracy improves by less than 0.2 points (at most 200); NumberOfTrees and
-          OOBAccuracyCurve in the output's field data tell how many were grown and why.
+          Trees in the forest. 0 = automatic: trees are grown in batches of 10 until, over one
+          batch, the out-of-bag accuracy improves by less than 0.2 points and the classes given
+          to 4096 unlabeled voxels spread over the volume change by less than 2 % of each class
+          (at most 200). Strokes are interior voxels whose out-of-bag accuracy is often perfect
+          after a few trees, while the voxels between them still change: the second rule waits
+          for those. NumberOfTrees, OOBAccuracyCurve and LabelChangeCurve in the output's field
+          data tell how many were grown and why.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxDepth"

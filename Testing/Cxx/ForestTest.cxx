@@ -455,7 +455,7 @@ TEST(Forest, OutOfBagAccuracyEstimatesHeldOutAccuracy)
   EXPECT_NEAR(model.oobAccuracy, heldOut, 0.02) << "held-out " << heldOut;
 }
 
-TEST(Forest, AutomaticSizeStopsWhenOutOfBagAccuracyLevelsOff)
+TEST(Forest, AutomaticSizeStopsWhenOutOfBagAccuracyAndLabelsSettle)
 {
   const Problem p = gaussianProblem(20000, 10, 3, 3, 1.0, 61);
   ForestParameters params;
@@ -463,18 +463,67 @@ TEST(Forest, AutomaticSizeStopsWhenOutOfBagAccuracyLevelsOff)
   params.batchTrees = 5;
   params.maxTrees = 200;
   params.oobTolerance = 0.002;
+  params.probeTolerance = 0.02;
   const ForestModel model = trainOn(p, p.seeds(5), params);
   ASSERT_GE(model.oobCurve.size(), 2u);
+  ASSERT_EQ(model.probeChangeCurve.size(), model.oobCurve.size());
   EXPECT_EQ(model.numberOfTrees() % 5, 0);
   EXPECT_LT(model.numberOfTrees(), 200);
   EXPECT_EQ(static_cast<std::size_t>(model.numberOfTrees()), 5 * model.oobCurve.size());
   const std::size_t last = model.oobCurve.size() - 1;
   EXPECT_LT(model.oobCurve[last] - model.oobCurve[last - 1], 0.002);
+  EXPECT_LT(model.probeChangeCurve[last], 0.02);
   for (std::size_t b = 1; b < last; ++b)
   {
-    EXPECT_GE(model.oobCurve[b] - model.oobCurve[b - 1], 0.002) << "it should have stopped at batch " << b;
+    EXPECT_TRUE(model.oobCurve[b] - model.oobCurve[b - 1] >= 0.002 || model.probeChangeCurve[b] >= 0.02)
+      << "both rules held at batch " << b << ", so it should have stopped there";
   }
+  EXPECT_EQ(model.probeChangeCurve[0], 1.0) << "every probe gets its first class";
   EXPECT_EQ(model.oobAccuracy, model.oobCurve[last]);
+}
+
+TEST(Forest, AutomaticSizeWaitsForTheVoxelsBetweenStrokes)
+{
+  // Classes overlap (separation 0.6), but the seeds are only voxels far from the class boundary,
+  // as eroded strokes are: their out-of-bag accuracy levels off at once, while the voxels
+  // between them keep changing class as trees are added.
+  const Problem p = gaussianProblem(40000, 6, 2, 2, 0.6, 67);
+  std::vector<int> seeds(p.n, 0);
+  for (std::size_t v = 0; v < p.n; v += 3)
+  {
+    const float margin = p.columns[static_cast<std::size_t>(p.truth[v] - 1)][v] -
+      p.columns[static_cast<std::size_t>(2 - p.truth[v])][v];
+    if (margin > 1.5f)
+    {
+      seeds[v] = p.truth[v];
+    }
+  }
+  ForestParameters params;
+  params.numberOfTrees = 0;
+  params.probeTolerance = 1.0; // the out-of-bag rule alone
+  const ForestModel oobOnly = trainOn(p, seeds, params);
+  params.probeTolerance = 0.02;
+  const ForestModel settled = trainOn(p, seeds, params);
+  params.numberOfTrees = 200;
+  const ForestModel large = trainOn(p, seeds, params);
+  EXPECT_GT(oobOnly.oobAccuracy, 0.99) << "the seeds should be easy";
+  EXPECT_GT(settled.numberOfTrees(), oobOnly.numberOfTrees());
+  // the settled forest labels the unlabeled voxels more like a large forest does
+  const Prediction a = predictAll(oobOnly, p), b = predictAll(settled, p), c = predictAll(large, p);
+  std::size_t agreeOobOnly = 0, agreeSettled = 0, unlabeled = 0;
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    if (seeds[v] == 0)
+    {
+      ++unlabeled;
+      agreeOobOnly += a.label[v] == c.label[v];
+      agreeSettled += b.label[v] == c.label[v];
+    }
+  }
+  EXPECT_GT(agreeSettled, agreeOobOnly);
+  std::printf("trees: OOB rule alone %d, with settled labels %d; agreement with 200 trees %.4f -> %.4f\n",
+    oobOnly.numberOfTrees(), settled.numberOfTrees(), static_cast<double>(agreeOobOnly) / unlabeled,
+    static_cast<double>(agreeSettled) / unlabeled);
 }
 
 TEST(Forest, DepthAndLeafLimitsHold)

@@ -33,10 +33,14 @@ static_assert(sizeof(FlatNode) == 8, "FlatNode must stay 8 bytes");
 
 struct ForestParameters
 {
-  // Number of trees; 0 = automatic: grow in batches of `batchTrees` until the out-of-bag
-  // accuracy improves by less than `oobTolerance` over one batch (at most `maxTrees`). On the
-  // benchmark's data (20k and 168k seeds, 75 features) 0.002 per 10 trees stopped at 70 and 60
-  // trees, whose held-out accuracy was within 0.11 and 0.07 points of 100 trees'.
+  // Number of trees; 0 = automatic: grow in batches of `batchTrees` until, over one batch, the
+  // out-of-bag accuracy improves by less than `oobTolerance` AND the probe voxels (unlabeled
+  // voxels spread over the volume, SeedSet::probeRows) that enter or leave any class number less
+  // than `probeTolerance` of that class's probes (at most `maxTrees`). On the benchmark's data (20k and 168k seeds, 75
+  // features) the OOB rule alone stopped at 70 and 60 trees, within 0.11 and 0.07 points of 100
+  // trees' held-out accuracy. The probe rule is there because strokes are interior voxels: their
+  // OOB accuracy is often 1 after 10 trees while the voxels between strokes still flip (a
+  // NoisySpiral at 48^3 scored Dice 0.28 with the 20 trees the OOB rule alone chose, 0.78 with 100).
   int numberOfTrees = 100;
   int maxDepth = 0;          // 0 = unlimited
   int minSamplesLeaf = 1;    // distinct in-bag seeds per leaf
@@ -46,6 +50,7 @@ struct ForestParameters
   int batchTrees = 10;
   int maxTrees = 200;
   double oobTolerance = 0.002;
+  double probeTolerance = 0.02;
 };
 
 struct ForestModel
@@ -64,6 +69,7 @@ struct ForestModel
   ForestParameters parameters;
   double oobAccuracy = 0.0;              // NaN when no seed was ever out of bag
   std::vector<double> oobCurve;          // OOB accuracy after each batch (automatic size)
+  std::vector<double> probeChangeCurve;  // per batch, the largest relative change of a class's probes
   std::vector<double> importance;        // per feature, mean decrease in impurity, sums to 1
   std::size_t numberOfSeeds = 0;
   std::vector<std::size_t> seedsPerClass;

@@ -16,7 +16,7 @@ namespace forest
 {
 
 SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
-  int numberOfFeatures, const int* seedLabels)
+  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes)
 {
   SeedSet s;
   s.numberOfFeatures = numberOfFeatures;
@@ -74,6 +74,25 @@ SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
       s.codes[f * s.n + i] = row[f];
     }
     s.labels[i] = static_cast<std::uint8_t>(seedLabels[s.voxels[i]] - 1);
+  }
+  // probes: every k-th unlabeled voxel, so that they cover the whole volume
+  const std::size_t unlabeled = numberOfVoxels - s.n;
+  if (maxProbes > 0 && unlabeled > 0)
+  {
+    const std::size_t stride = std::max<std::size_t>(1, unlabeled / maxProbes);
+    std::size_t seen = 0;
+    for (std::size_t v = 0; v < numberOfVoxels && s.probeCount < maxProbes; ++v)
+    {
+      if (seedLabels[v] != 0)
+      {
+        continue;
+      }
+      if (seen++ % stride == stride / 2)
+      {
+        s.probeRows.insert(s.probeRows.end(), volumeCodes + v * F, volumeCodes + (v + 1) * F);
+        ++s.probeCount;
+      }
+    }
   }
   return s;
 }
@@ -497,6 +516,92 @@ private:
   std::vector<double> Votes;
   std::vector<std::uint8_t> Rows;
 };
+
+// Votes of all trees so far on the probe voxels, and how much the last batch changed the
+// classes they get: the automatic size stops when the picture the user sees has settled.
+class ProbeVotes
+{
+public:
+  explicit ProbeVotes(const SeedSet& s)
+    : S(s)
+    , Votes(s.probeCount * static_cast<std::size_t>(s.numberOfClasses), 0.0)
+    , Best(s.probeCount, -1)
+  {
+  }
+
+  // The largest, over classes, of (probes that entered or left the class) / (probes of the
+  // class), a class counting as at least 20 probes. Relative to each class and not to all
+  // probes: a thin structure holds a few percent of the voxels, and its false positives shrink
+  // batch after batch while the background's probes stay put (1 after the first batch).
+  double add(const std::vector<TrainedTree>& trees, std::size_t t0, std::size_t t1)
+  {
+    const std::size_t L = static_cast<std::size_t>(this->S.numberOfClasses);
+    const std::size_t F = static_cast<std::size_t>(this->S.numberOfFeatures);
+    const std::size_t n = this->S.probeCount;
+    if (n == 0)
+    {
+      return 0.0;
+    }
+    std::vector<int> previous = this->Best;
+#pragma omp parallel for schedule(static)
+    for (long long ii = 0; ii < static_cast<long long>(n); ++ii)
+    {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const std::uint8_t* row = this->S.probeRows.data() + i * F;
+      double* votes = this->Votes.data() + i * L;
+      for (std::size_t t = t0; t < t1; ++t)
+      {
+        const TrainedTree& tree = trees[t];
+        std::uint32_t at = 0;
+        while (!tree.nodes[at].leaf)
+        {
+          at = tree.nodes[at].child + (row[tree.nodes[at].feature] > tree.nodes[at].threshold ? 1u : 0u);
+        }
+        const float* p = tree.leafValues.data() + static_cast<std::size_t>(tree.leafOf[at]) * L;
+        for (std::size_t c = 0; c < L; ++c)
+        {
+          votes[c] += p[c];
+        }
+      }
+      int best = 0;
+      for (std::size_t c = 1; c < L; ++c)
+      {
+        if (votes[c] > votes[best])
+        {
+          best = static_cast<int>(c);
+        }
+      }
+      this->Best[i] = best;
+    }
+    std::vector<std::size_t> count(L, 0), moved(L, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ++count[static_cast<std::size_t>(this->Best[i])];
+      if (previous[i] != this->Best[i])
+      {
+        ++moved[static_cast<std::size_t>(this->Best[i])];
+        if (previous[i] >= 0)
+        {
+          ++moved[static_cast<std::size_t>(previous[i])];
+        }
+      }
+    }
+    double worst = 0.0;
+    for (std::size_t c = 0; c < L; ++c)
+    {
+      if (moved[c] > 0)
+      {
+        worst = std::max(worst, static_cast<double>(moved[c]) / static_cast<double>(std::max<std::size_t>(count[c], 20)));
+      }
+    }
+    return std::min(1.0, worst);
+  }
+
+private:
+  const SeedSet& S;
+  std::vector<double> Votes;
+  std::vector<int> Best;
+};
 } // namespace
 
 ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
@@ -548,6 +653,7 @@ ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
   std::vector<TrainedTree> trees;
   trees.reserve(static_cast<std::size_t>(maxTrees));
   OutOfBag oob(seeds);
+  ProbeVotes probes(seeds);
   ForestModel model;
   model.quantiser = quantiser;
   model.numberOfClasses = L;
@@ -582,13 +688,16 @@ ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
     }
     oob.add(trees, static_cast<std::size_t>(t0), static_cast<std::size_t>(t1));
     const double accuracy = oob.accuracy();
+    double changed = 0.0;
     if (automatic)
     {
+      changed = probes.add(trees, static_cast<std::size_t>(t0), static_cast<std::size_t>(t1));
       model.oobCurve.push_back(accuracy);
+      model.probeChangeCurve.push_back(changed);
     }
     progress.reportAndCheck(static_cast<double>(t1) / static_cast<double>(maxTrees));
     if (automatic && previous >= 0.0 && std::isfinite(accuracy) &&
-      accuracy - previous < parameters.oobTolerance)
+      accuracy - previous < parameters.oobTolerance && changed < parameters.probeTolerance)
     {
       break;
     }

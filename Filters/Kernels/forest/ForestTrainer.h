@@ -35,16 +35,22 @@ struct SeedSet
   std::vector<std::uint8_t> labels;     // class index 0..L-1
   std::vector<std::size_t> voxels;      // voxel index of each seed
   std::vector<std::size_t> perClass;    // seeds of classes 1..L (entry c-1)
+  // Unlabeled voxels the automatic forest size watches (voxel-major codes, probeCount rows):
+  // seeds are interior voxels and usually all separable, so their out-of-bag accuracy reaches
+  // 1 after a few trees while the classes of the voxels between strokes still change.
+  std::size_t probeCount = 0;
+  std::vector<std::uint8_t> probeRows;
 };
 
 /**
  * Collects the labeled voxels (seed label 1..L; 0 = not labeled) with their codes from the
  * voxel-major code matrix. Throws InputError when no voxel is labeled, a label is negative or
  * above MaxClasses, or fewer than two classes have seeds. Classes of 1..L without seeds are
- * allowed (their probability is 0 everywhere); see SeedSet::perClass.
+ * allowed (their probability is 0 everywhere); see SeedSet::perClass. Also draws up to maxProbes
+ * unlabeled voxels, evenly spread, for the automatic forest size (SeedSet::probeRows).
  */
 SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
-  int numberOfFeatures, const int* seedLabels);
+  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes = 4096);
 
 /**
  * Trains a forest on the seeds. The model keeps `quantiser` (so it can classify any volume with
