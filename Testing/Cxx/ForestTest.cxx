@@ -322,7 +322,43 @@ TEST(Forest, SeparableDataIsLearnedPerfectly)
   }
   EXPECT_EQ(accuracy(r, p, seeds, true), 1.0);
   EXPECT_LE(wrong, 2 * p.n / 256) << "errors beyond the quantisation of the two boundaries";
-  EXPECT_GT(model.oobAccuracy, 0.99);
+  // an out-of-bag seed can sit in a gap of its tree's bootstrap sample, where the threshold is
+  // placed mid-gap; measured 0.988
+  EXPECT_GT(model.oobAccuracy, 0.98);
+}
+
+TEST(Forest, ThresholdsSitInTheMiddleOfGapsBetweenSeeds)
+{
+  // two classes of seeds far apart on feature 0 (interior strokes): the voxels in between are
+  // shared out evenly instead of all going to the class above the gap
+  Problem p = gaussianProblem(20000, 1, 2, 0, 0.0, 13);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    p.truth[v] = p.columns[0][v] < 0.0f ? 1 : 2;
+  }
+  p.quantise();
+  std::vector<int> seeds(p.n, 0);
+  for (std::size_t v = 0; v < p.n; v += 7)
+  {
+    const float x = p.columns[0][v];
+    seeds[v] = x < -1.0f ? 1 : (x > 1.0f ? 2 : 0);
+  }
+  ForestParameters params;
+  params.numberOfTrees = 10;
+  const ForestModel model = trainOn(p, seeds, params);
+  const Prediction r = predictAll(model, p);
+  std::size_t between = 0, first = 0;
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    const float x = p.columns[0][v];
+    if (x > -1.0f && x < 1.0f)
+    {
+      ++between;
+      first += r.label[v] == 1;
+    }
+  }
+  const double share = static_cast<double>(first) / static_cast<double>(between);
+  EXPECT_NEAR(share, 0.5, 0.1) << "share of the gap's voxels given to the class below it";
 }
 
 TEST(Forest, ImportanceRanksTheInformativeFeatureFirst)

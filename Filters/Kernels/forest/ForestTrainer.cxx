@@ -310,7 +310,12 @@ private:
       left[c] = l + w;
       wl += w;
     };
-    auto consider = [&](int f, int threshold) {
+    // A split between the occupied codes `leftCode` and `nextCode` is placed in the middle of
+    // the gap, not against the left seeds: strokes are interior voxels, so gaps between classes
+    // are wide, and a threshold at one side's edge would hand every voxel in between to the
+    // other class (codes are quantile bins, so the middle code splits the volume's voxels in the
+    // gap evenly; scikit-learn likewise splits at the midpoint of two values).
+    auto consider = [&](int f, int leftCode, int nextCode) {
       if (nl < minLeaf || m - nl < minLeaf)
       {
         return;
@@ -325,7 +330,7 @@ private:
       {
         best.score = score;
         best.feature = f;
-        best.threshold = threshold;
+        best.threshold = (leftCode + nextCode - 1) / 2;
       }
     };
     for (int drawn = 0; drawn < this->F && evaluated < this->Mtry; ++drawn)
@@ -370,7 +375,7 @@ private:
           ++nl;
           if (a + 1 < m && keys[a + 1] >> 16 != keys[a] >> 16)
           {
-            consider(f, static_cast<int>(keys[a] >> 16));
+            consider(f, static_cast<int>(keys[a] >> 16), static_cast<int>(keys[a + 1] >> 16));
           }
         }
         continue;
@@ -407,11 +412,28 @@ private:
         }
         if (any && b < hi)
         {
-          consider(f, static_cast<int>(b));
+          unsigned next = b + 1;
+          while (next < hi && !this->occupied(hist + static_cast<std::size_t>(next) * Lz, Lz))
+          {
+            ++next;
+          }
+          consider(f, static_cast<int>(b), static_cast<int>(next));
         }
       }
     }
     return best;
+  }
+
+  static bool occupied(const std::uint64_t* h, std::size_t L)
+  {
+    for (std::size_t c = 0; c < L; ++c)
+    {
+      if (h[c])
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   const SeedSet& S;
