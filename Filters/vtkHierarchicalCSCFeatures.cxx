@@ -133,6 +133,7 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlackoutFraction: " << this->BlackoutFraction << "\n";
   os << indent << "Boundary: " << (this->Boundary == PADDED ? "Padded" : "Circular") << "\n";
   os << indent << "Normalize: " << this->Normalize << "\n";
+  os << indent << "Hierarchical: " << this->Hierarchical << "\n";
   os << indent << "AppendPosition: " << this->AppendPosition << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
@@ -371,6 +372,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.blackoutFraction = this->BlackoutFraction;
   p.boundary = this->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
   p.normalize = this->Normalize;
+  p.hierarchical = this->Hierarchical;
   p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   p.learningVoxels = static_cast<std::size_t>(this->LearningVoxels);
   sparsevr::csc::HierarchicalCSC csc(p);

@@ -133,6 +133,14 @@ public:
   ///@}
 
   ///@{
+  /// Level m+1 codes the approximation of level m (the paper's hierarchy). Off: every level
+  /// codes the volume itself with its own atom size (the multi-scale ablation). Default on.
+  vtkSetMacro(Hierarchical, bool);
+  vtkGetMacro(Hierarchical, bool);
+  vtkBooleanMacro(Hierarchical, bool);
+  ///@}
+
+  ///@{
   /// Also output Position_X/Y/Z features. Default on (the paper's 75-dimensional vector).
   vtkSetMacro(AppendPosition, bool);
   vtkGetMacro(AppendPosition, bool);
@@ -187,6 +195,7 @@ protected:
   double BlackoutFraction = 0.125;
   int Boundary = CIRCULAR;
   bool Normalize = true;
+  bool Hierarchical = true;
   bool AppendPosition = true;
   int RandomSeed = 0;
   int LearningVoxels = 64 * 64 * 64;

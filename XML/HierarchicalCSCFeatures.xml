@@ -207,6 +207,18 @@
           Lambda means the same at every level and for any intensity range.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Hierarchical"
+                         label="Hierarchical"
+                         command="SetHierarchical"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Level m+1 learns and codes the approximation that level m reconstructs (the paper's
+          hierarchy). Off: every level learns and codes the volume itself with its own atom size,
+          which gives multi-scale features without the hierarchy (the paper's ablation).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AppendPosition"
                          label="Append Position"
                          command="SetAppendPosition"

@@ -160,6 +160,44 @@ TEST(CSCHierarchy, DictionaryFedBackReproducesTheFeatures)
   }
 }
 
+// Hierarchical off: every level codes the volume itself, so level 2 of a two-level run is exactly
+// a one-level run of the volume with level 2's atoms; on, level 2 codes something else.
+TEST(CSCHierarchy, NonHierarchicalLevelsCodeTheVolumeItself)
+{
+  const int n = 32;
+  const std::vector<float> v = scene(scenes::SceneKind::Tubes, n, n, n);
+  const Extent e = Extent::fromDimensions(n, n, n);
+  HierarchicalParameters p = small();
+  p.hierarchical = false;
+  HierarchicalCSC flat(p);
+  Features multi(p.levels * p.atoms, e.count());
+  flat.run(v.data(), e, multi.pointers, ProgressRange(nullptr));
+  ASSERT_EQ(flat.reports().size(), 2u);
+  EXPECT_DOUBLE_EQ(flat.reports()[1].inputMean, flat.reports()[0].inputMean);
+  EXPECT_DOUBLE_EQ(flat.reports()[1].inputScale, flat.reports()[0].inputScale);
+
+  HierarchicalParameters one = p;
+  one.levels = 1;
+  one.filterSizes = { p.filterSizes[1] };
+  HierarchicalCSC single(one);
+  single.setDictionaries({ flat.dictionaries()[1] });
+  Features level2(p.atoms, e.count());
+  single.run(v.data(), e, level2.pointers, ProgressRange(nullptr));
+  for (int k = 0; k < p.atoms; ++k)
+  {
+    ASSERT_EQ(level2.arrays[static_cast<std::size_t>(k)], multi.arrays[static_cast<std::size_t>(p.atoms + k)]) << "atom " << k;
+  }
+
+  HierarchicalParameters h = p;
+  h.hierarchical = true;
+  HierarchicalCSC stacked(h);
+  stacked.setDictionaries(flat.dictionaries());
+  Features chained(h.levels * h.atoms, e.count());
+  stacked.run(v.data(), e, chained.pointers, ProgressRange(nullptr));
+  EXPECT_NE(stacked.reports()[1].inputScale, flat.reports()[1].inputScale);
+  EXPECT_NE(chained.arrays[static_cast<std::size_t>(p.atoms)], multi.arrays[static_cast<std::size_t>(p.atoms)]);
+}
+
 // One slice: 2D atoms, no padding or transform along z, finite and informative features.
 TEST(CSCHierarchy, OneSliceVolumeCodesWithFlatAtoms)
 {

@@ -1,6 +1,7 @@
 """Hierarchical CSC Features in pvbatch: the documented properties and defaults, the feature
 arrays (names, feature key, finite values, positions), the dictionary output's shapes, the field
-data histories, the Dictionary input reproducing the features, and a one-slice input."""
+data histories, the Dictionary input reproducing the features, Hierarchical off, and a one-slice
+input."""
 
 from paraview.simple import *
 from paraview import servermanager
@@ -18,7 +19,7 @@ defaults = HierarchicalCSCFeatures(Input=SyntheticScene(Dimensions=[8, 8, 8]))
 expected_defaults = {
     "Scalars": "Intensity", "Levels": 3, "AtomsPerLevel": 24, "FilterSizes": [7, 15, 31],
     "Rho": 0.0, "Relaxation": 1.8, "BlackoutFraction": 0.125, "Boundary": "Circular",
-    "Normalize": 1, "AppendPosition": 1, "RandomSeed": 0,
+    "Normalize": 1, "Hierarchical": 1, "AppendPosition": 1, "RandomSeed": 0,
 }
 for name, value in expected_defaults.items():
     got = defaults.GetPropertyValue(name)
@@ -110,6 +111,17 @@ for name in names:
     T.check(np.array_equal(a, b), "%s differs with the dictionary fed back (max %g)" % (name, np.abs(a - b).max()))
 T.check(list(T.field_array(again, "CSC_L1_Iterations"))[0] == 0, "no learning with a given dictionary")
 
+# Hierarchical off: level 2 codes the volume, so its input statistics are level 1's
+multi = HierarchicalCSCFeatures(Input=scene, Dictionary=OutputPort(features, 1), Levels=levels, AtomsPerLevel=atoms,
+                                FilterSizes=sizes, CodingIterations=10, Hierarchical=0)
+multi_data = servermanager.Fetch(multi)
+s1, s2 = T.field_array(multi_data, "CSC_L1_InputScale"), T.field_array(multi_data, "CSC_L2_InputScale")
+T.check(np.allclose(s1, s2), "Hierarchical off: level 2 should code the volume (input scale %s vs %s)" % (s2, s1))
+T.check(not np.allclose(T.field_array(data, "CSC_L2_InputScale"), T.field_array(data, "CSC_L1_InputScale")),
+        "Hierarchical on: level 2 should code level 1's approximation")
+T.check(np.array_equal(vtk_to_numpy(multi_data.GetPointData().GetArray("CSC_L1_00")), vtk_to_numpy(pd.GetArray("CSC_L1_00"))),
+        "Hierarchical off must not change level 1")
+
 # one slice: 2D atoms
 flat = SyntheticScene(Scene="Alphabet", Dimensions=[40, 36, 1])
 thin = HierarchicalCSCFeatures(Input=flat, Levels=2, AtomsPerLevel=6, FilterSizes=[7, 15], LearningIterations=10,
@@ -122,5 +134,5 @@ T.check(list(T.field_array(thin_data, "CSC_L2_CodingGrid"))[2] == 1, "no padding
 thin_dictionary = servermanager.Fetch(thin, idx=1)
 T.check(thin_dictionary.GetBlock(0).GetDimensions() == (7, 7, 1) and
         thin_dictionary.GetBlock(1).GetDimensions() == (15, 15, 1), "one-slice atoms are flat")
-print("Hierarchical CSC Features: %d features, dictionary shapes, histories, reuse and one slice checked"
+print("Hierarchical CSC Features: %d features, dictionary shapes, histories, reuse, Hierarchical off and one slice checked"
       % len(names + positions))

@@ -528,9 +528,15 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       else
       {
         msg << "Level " << m << "'s reconstruction is constant, so " << levelName(m)
-            << " has nothing to code: Lambda (" << p.lambda << ") is too large for this volume; "
-            << "try a smaller Lambda (level " << m << "'s lambda_max was "
-            << this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax << ") or fewer Levels.";
+            << " has nothing to code: its sparse maps stayed zero. Either Lambda (" << p.lambda
+            << ") is too large for this volume (level " << m << "'s lambda_max was "
+            << this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax << ")";
+        if (p.rho > 0.0)
+        {
+          msg << " or the fixed Rho (" << p.rho << ") is too far from the problem's scale for "
+              << p.codingIterations << " coding iterations to move the maps (set Rho to 0 for the adaptive penalty)";
+        }
+        msg << "; try a smaller Lambda, fewer Levels, or Hierarchical off.";
       }
       throw InputError(msg.str());
     }
@@ -707,7 +713,14 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     report.codingSeconds = elapsedSince(codingStart);
     codingProgress.report(1.0);
     this->Dictionaries.push_back(dictionary);
-    input.swap(reconstruction);
+    if (p.hierarchical)
+    {
+      input.swap(reconstruction);
+    }
+    else
+    {
+      input.assign(data, data + n);
+    }
   }
 }
 

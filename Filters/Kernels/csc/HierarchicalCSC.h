@@ -5,7 +5,7 @@
 // r_k^m = d_k^m * x_k^m of every level, written straight into arrays the caller provides.
 //
 // Per level:
-// - input: the volume (level 1) or a^(m-1); with `normalize` it is shifted and scaled to zero
+// - input: the volume (level 1, or every level when not hierarchical) or a^(m-1); with `normalize` it is shifted and scaled to zero
 //   mean and unit variance first, at every level, so that lambda weighs the sparsity of a
 //   unit-variance signal at every level (the responses are in those units);
 // - atoms: s_m per axis, clamped to the axis length, so a one-slice volume gets 2D atoms
@@ -64,6 +64,7 @@ struct HierarchicalParameters
   double blackoutFraction = 0.125;
   Boundary boundary = Boundary::Circular;
   bool normalize = true;
+  bool hierarchical = true; // false: every level codes the volume, not the previous approximation
   std::uint64_t seed = 0;
   std::size_t learningVoxels = 64 * 64 * 64;
 };
