@@ -21,10 +21,12 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "csc/HierarchicalCSC.h"
+#include "csc/ModelChoice.h"
 
 #include <cmath>
 #include <new>
@@ -134,6 +136,7 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Boundary: " << (this->Boundary == PADDED ? "Padded" : "Circular") << "\n";
   os << indent << "Normalize: " << this->Normalize << "\n";
   os << indent << "Hierarchical: " << this->Hierarchical << "\n";
+  os << indent << "Auto: " << this->Auto << "\n";
   os << indent << "AppendPosition: " << this->AppendPosition << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
@@ -375,11 +378,64 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.hierarchical = this->Hierarchical;
   p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   p.learningVoxels = static_cast<std::size_t>(this->LearningVoxels);
+
+  int extent[6];
+  input->GetExtent(extent);
+  const sparsevr::Extent piece = sparsevr::Extent::fromArray(extent);
+  const std::array<int, 3> dims = piece.dims();
+  std::vector<float> converted;
+  const float* data = nullptr;
+  if (scalars->GetDataType() == VTK_FLOAT)
+  {
+    data = static_cast<const float*>(scalars->GetVoidPointer(0));
+  }
+  else
+  {
+    converted.resize(static_cast<std::size_t>(voxels));
+    for (std::size_t i = 0; i < converted.size(); ++i)
+    {
+      converted[i] = static_cast<float>(scalars->GetComponent(static_cast<vtkIdType>(i), 0));
+    }
+    data = converted.data();
+  }
+
+  vtkDataObject* given =
+    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0) : nullptr;
+  vtkSparseVRKernelProgress progress(this);
+  const sparsevr::ProgressRange whole(&progress);
+  double choosing = 0.0;
+  std::vector<std::string> autoReasons;
+  if (this->Auto)
+  {
+    if (given)
+    {
+      vtkErrorMacro("Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn Auto "
+                    "off to code with the given dictionary.");
+      return 0;
+    }
+    choosing = 0.05;
+    try
+    {
+      const sparsevr::csc::ModelChoice choice =
+        sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), whole.sub(0.0, choosing));
+      p = choice.parameters;
+      autoReasons = choice.reasons;
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      output->Initialize();
+      dictionaryOut->Initialize();
+      return 1;
+    }
+  }
   sparsevr::csc::HierarchicalCSC csc(p);
 
   // the optional dictionary input
-  vtkDataObject* given =
-    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0) : nullptr;
   if (given)
   {
     std::vector<sparsevr::csc::Dictionary> levels;
@@ -426,10 +482,6 @@ int vtkHierarchicalCSCFeatures::RequestData(
     csc.setDictionaries(std::move(levels));
   }
 
-  int extent[6];
-  input->GetExtent(extent);
-  const sparsevr::Extent piece = sparsevr::Extent::fromArray(extent);
-  const std::array<int, 3> dims = piece.dims();
   try
   {
     csc.validate(dims);
@@ -459,29 +511,13 @@ int vtkHierarchicalCSCFeatures::RequestData(
     return 0;
   }
 
-  std::vector<float> converted;
-  const float* data = nullptr;
-  if (scalars->GetDataType() == VTK_FLOAT)
-  {
-    data = static_cast<const float*>(scalars->GetVoidPointer(0));
-  }
-  else
-  {
-    converted.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      converted[i] = static_cast<float>(scalars->GetComponent(static_cast<vtkIdType>(i), 0));
-    }
-    data = converted.data();
-  }
-
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> pointers;
   try
   {
-    for (int m = 0; m < this->Levels; ++m)
+    for (int m = 0; m < p.levels; ++m)
     {
-      for (int k = 0; k < this->AtomsPerLevel; ++k)
+      for (int k = 0; k < p.atoms; ++k)
       {
         auto a = vtkSmartPointer<vtkFloatArray>::New();
         a->SetName(sparsevr::csc::featureName(m + 1, k).c_str());
@@ -491,8 +527,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
         arrays.push_back(a);
       }
     }
-    vtkSparseVRKernelProgress progress(this);
-    csc.run(data, piece, pointers, sparsevr::ProgressRange(&progress));
+    csc.run(data, piece, pointers, whole.sub(choosing, 1.0));
   }
   catch (const sparsevr::InputError& e)
   {
@@ -555,6 +590,17 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
 
   vtkFieldData* fd = output->GetFieldData();
+  fd->RemoveArray("AutoModel");
+  if (this->Auto)
+  {
+    vtkNew<vtkStringArray> reasons;
+    reasons->SetName("AutoModel");
+    for (const std::string& reason : autoReasons)
+    {
+      reasons->InsertNextValue(reason);
+    }
+    fd->AddArray(reasons);
+  }
   const bool adaptive = this->Rho <= 0.0;
   for (std::size_t m = 0; m < csc.reports().size(); ++m)
   {

@@ -141,6 +141,15 @@ public:
   ///@}
 
   ///@{
+  /// Choose Levels, AtomsPerLevel and FilterSizes for the volume (csc/ModelChoice.h: sizes from
+  /// the scale of the structures, atoms from a probe dictionary) instead of the properties; the
+  /// choice and its reasons are in the field data array AutoModel. Default off.
+  vtkSetMacro(Auto, bool);
+  vtkGetMacro(Auto, bool);
+  vtkBooleanMacro(Auto, bool);
+  ///@}
+
+  ///@{
   /// Also output Position_X/Y/Z features. Default on (the paper's 75-dimensional vector).
   vtkSetMacro(AppendPosition, bool);
   vtkGetMacro(AppendPosition, bool);
@@ -196,6 +205,7 @@ protected:
   int Boundary = CIRCULAR;
   bool Normalize = true;
   bool Hierarchical = true;
+  bool Auto = false;
   bool AppendPosition = true;
   int RandomSeed = 0;
   int LearningVoxels = 64 * 64 * 64;

@@ -66,6 +66,21 @@
           input's active scalars.
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="Auto"
+                         label="Auto"
+                         command="SetAuto"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Choose Levels, Atoms Per Level and Filter Sizes for this volume instead: the largest
+          atoms span the largest structures (where the intensity autocorrelation falls below
+          10%), each level below halves them down to 5 voxels (at most 3 levels), and the atoms
+          per level are those of a 16-atom probe dictionary, learned on the volume's most varied
+          32^3 block, that carry more than an equal share of its code energy. The choice and its
+          reasons are in the output's field data array AutoModel.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Levels"
                          label="Levels"
                          command="SetLevels"
@@ -76,6 +91,9 @@
           Levels of the hierarchy; level m+1 codes level m's reconstruction. Give one filter size
           per level.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="AtomsPerLevel"
                          label="Atoms Per Level"
@@ -87,6 +105,9 @@
           Atoms (filters) learned at every level; each gives one feature array. Memory and time
           grow linearly with it.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="FilterSizes"
                          label="Filter Sizes"
@@ -102,6 +123,9 @@
           Atom size in voxels per axis, one per level (the paper's 7 15 31). Sizes larger than an
           axis are cut to it, so a one-slice image gets flat 2D atoms.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="Lambda"
                             label="Lambda"

@@ -19,7 +19,7 @@ defaults = HierarchicalCSCFeatures(Input=SyntheticScene(Dimensions=[8, 8, 8]))
 expected_defaults = {
     "Scalars": "Intensity", "Levels": 3, "AtomsPerLevel": 24, "FilterSizes": [7, 15, 31],
     "Rho": 0.0, "Relaxation": 1.8, "BlackoutFraction": 0.125, "Boundary": "Circular",
-    "Normalize": 1, "Hierarchical": 1, "AppendPosition": 1, "RandomSeed": 0,
+    "Normalize": 1, "Hierarchical": 1, "Auto": 0, "AppendPosition": 1, "RandomSeed": 0,
 }
 for name, value in expected_defaults.items():
     got = defaults.GetPropertyValue(name)
@@ -122,6 +122,28 @@ T.check(not np.allclose(T.field_array(data, "CSC_L2_InputScale"), T.field_array(
 T.check(np.array_equal(vtk_to_numpy(multi_data.GetPointData().GetArray("CSC_L1_00")), vtk_to_numpy(pd.GetArray("CSC_L1_00"))),
         "Hierarchical off must not change level 1")
 
+# Auto: the model chosen for the volume, its reasons in the field data, arrays to match
+auto = HierarchicalCSCFeatures(Input=scene, Auto=1, LearningIterations=10, CodingIterations=10)
+auto_data = servermanager.Fetch(auto)
+reasons = auto_data.GetFieldData().GetAbstractArray("AutoModel")
+T.check(reasons is not None and reasons.GetNumberOfValues() == 3, "Auto: no AutoModel reasons")
+reasons = [reasons.GetValue(i) for i in range(reasons.GetNumberOfValues())]
+chosen_sizes = [int(v) for v in reasons[0].split(":")[0].split()[1:]]
+chosen_levels = int(reasons[1].split(":")[0].split()[1])
+chosen_atoms = int(reasons[2].split(":")[0].split()[1])
+T.check(len(chosen_sizes) == chosen_levels and 4 <= chosen_atoms < 16, "Auto chose %s" % reasons)
+auto_names = sorted(n for n in auto.PointData.keys() if n.startswith("CSC_"))
+T.check(auto_names == sorted("CSC_L%d_%02d" % (m, k) for m in range(1, chosen_levels + 1) for k in range(chosen_atoms)),
+        "Auto's feature arrays %s do not match its choice %s" % (auto_names, reasons))
+auto_dictionary = servermanager.Fetch(auto, idx=1)
+T.check([auto_dictionary.GetBlock(m).GetDimensions()[0] for m in range(chosen_levels)] == chosen_sizes,
+        "Auto's atoms do not have the chosen sizes")
+print("Auto: " + " | ".join(reasons))
+with T.ErrorCatcher() as catcher:
+    refused = HierarchicalCSCFeatures(Input=scene, Dictionary=OutputPort(features, 1), Auto=1)
+    refused.UpdatePipeline()
+T.check("Auto chooses" in catcher.text(), "Auto with a Dictionary input should be refused: " + catcher.text())
+
 # one slice: 2D atoms
 flat = SyntheticScene(Scene="Alphabet", Dimensions=[40, 36, 1])
 thin = HierarchicalCSCFeatures(Input=flat, Levels=2, AtomsPerLevel=6, FilterSizes=[7, 15], LearningIterations=10,
@@ -134,5 +156,5 @@ T.check(list(T.field_array(thin_data, "CSC_L2_CodingGrid"))[2] == 1, "no padding
 thin_dictionary = servermanager.Fetch(thin, idx=1)
 T.check(thin_dictionary.GetBlock(0).GetDimensions() == (7, 7, 1) and
         thin_dictionary.GetBlock(1).GetDimensions() == (15, 15, 1), "one-slice atoms are flat")
-print("Hierarchical CSC Features: %d features, dictionary shapes, histories, reuse, Hierarchical off and one slice checked"
+print("Hierarchical CSC Features: %d features, dictionary shapes, histories, reuse, Hierarchical off, Auto and one slice checked"
       % len(names + positions))

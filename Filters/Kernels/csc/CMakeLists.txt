@@ -5,4 +5,5 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/DictionaryUpdate.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/FFT.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/HierarchicalCSC.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/ModelChoice.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SparseCoding.cxx)

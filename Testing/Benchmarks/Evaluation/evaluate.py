@@ -69,21 +69,26 @@ def build_grid(quick, data_dir):
         ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAndRods"]
     noises = [0.3] if quick else [0.25, 0.6]
     runs = []
+    auto = {"method": "Auto", "csc": {"blackout": 0.125}}
     for scene in scenes:
         for noise in noises:
-            for m in methods(quick) + model_sizes(quick):
-                for trees in ([30] if quick else [25, 100]):
-                    spec = {"group": "main", "scene": scene, "size": size, "noise": noise}
-                    spec.update(json.loads(json.dumps(m)))
-                    spec["forest"] = {"trees": trees}
-                    runs.append(spec)
+            # the methods with a 100-tree forest; the model sizes also with 25 trees; Auto picks
+            # its own model and forest size (NumberOfTrees 0)
+            entries = [(m, 30 if quick else 100) for m in methods(quick)]
+            entries += [(m, t) for m in model_sizes(quick) for t in ([30] if quick else [25, 100])]
+            entries.append((auto, 0))
+            for m, trees in entries:
+                spec = {"group": "main", "scene": scene, "size": size, "noise": noise}
+                spec.update(json.loads(json.dumps(m)))
+                spec["forest"] = {"trees": trees}
+                runs.append(spec)
     if not quick:
         for name in ("em-membranes.vti", "flair-lesion.vti"):
             if os.path.exists(os.path.join(data_dir, name)):
                 for m in [{"method": "Tzeng11"}, {"method": "Kniss3"},
-                          csc_method("CSC-hierarchical", 3, 24, [7, 15, 31], 0.125)]:
+                          csc_method("CSC-hierarchical", 3, 24, [7, 15, 31], 0.125), auto]:
                     spec = {"group": "main", "scene": "file:" + name, "noise": None,
-                            "seeding": {"given": True}, "forest": {"trees": 100}}
+                            "seeding": {"given": True}, "forest": {"trees": 0 if m is auto else 100}}
                     spec.update(json.loads(json.dumps(m)))
                     runs.append(spec)
             else:
@@ -312,6 +317,29 @@ def summary(results, output, quick):
         near = min((r for r in rows if r["mean_dice"] >= best - 0.01), key=lambda r: r["total_s"])
         lines.append("| %s | %.3f | %s (%s trees) | %.3f | %.1f |" % (scene, best, label_of(near),
                                                                     near["forest"]["trees"], near["mean_dice"], near["total_s"]))
+    lines += ["", "## Auto against the default model and the knee of the front", "",
+              "The knee: the fastest run within 0.02 Dice of the scene's best.", "",
+              "| scene | noise | Auto's model | Auto Dice | Auto time (s) | default 3x24 Dice | default time (s) "
+              "| knee | knee Dice | knee time (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    main_ok = [r for r in ok if r.get("group") == "main"]
+    for scene in sorted(set(r["scene"] for r in main_ok)):
+        for noise in sorted(set(r["noise"] for r in main_ok if r["scene"] == scene), key=str):
+            rows = [r for r in main_ok if r["scene"] == scene and r["noise"] == noise]
+            autos = [r for r in rows if r["method"] == "Auto"]
+            defaults = [r for r in rows if r["method"] == "CSC-hierarchical" and r["csc"]["levels"] == 3 and
+                        r["csc"]["atoms"] == 24 and r["csc"].get("blackout", 0) > 0 and r["forest"]["trees"] == 100]
+            if not autos:
+                continue
+            a = autos[0]
+            best = max(r["mean_dice"] for r in rows)
+            knee = min((r for r in rows if r["mean_dice"] >= best - 0.02), key=lambda r: r["total_s"])
+            d = defaults[0] if defaults else None
+            lines.append("| %s | %s | %dx%d, sizes %s, %s trees | %.3f | %.1f | %s | %s | %s | %.3f | %.1f |" % (
+                scene.replace("file:", ""), noise, a["csc"]["levels"], a["csc"]["atoms"],
+                " ".join(str(x) for x in a["csc"]["filter_sizes"]), int(a.get("trees_used", 0)), a["mean_dice"],
+                a["total_s"], "%.3f" % d["mean_dice"] if d else "-", "%.1f" % d["total_s"] if d else "-",
+                label_of(knee) + " (%d trees)" % int(knee.get("trees_used", knee["forest"]["trees"])),
+                knee["mean_dice"], knee["total_s"]))
     with open(os.path.join(output, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     return "\n".join(lines)

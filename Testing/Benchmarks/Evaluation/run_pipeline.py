@@ -120,9 +120,21 @@ else:
         features.CodingIterations = csc["coding_iterations"]
     if not csc.get("hierarchical", True):
         features.Hierarchical = 0
+    if method == "Auto":
+        features.Auto = 1
     features.RandomSeed = csc.get("seed", 0)
 features.UpdatePipeline()
 timings["feature_s"] = time.perf_counter() - start
+if method == "Auto":
+    # what Auto chose, so that the run is charted and listed with its model size
+    feature_data = servermanager.Fetch(features)
+    reasons = feature_data.GetFieldData().GetAbstractArray("AutoModel")
+    result["auto_model"] = [reasons.GetValue(i) for i in range(reasons.GetNumberOfValues())]
+    names = [feature_data.GetPointData().GetArrayName(a) for a in range(feature_data.GetPointData().GetNumberOfArrays())]
+    levels = len([n for n in names if n.startswith("CSC_L") and n.endswith("_00")])
+    atoms = len([n for n in names if n.startswith("CSC_L1_")])
+    sizes = [int(v) for v in result["auto_model"][0].split(":")[0].split()[1:]]
+    result["csc"] = dict(spec.get("csc", {}), levels=levels, atoms=atoms, filter_sizes=sizes)
 
 # --- forest -------------------------------------------------------------------------------------
 forest_spec = spec.get("forest", {})
