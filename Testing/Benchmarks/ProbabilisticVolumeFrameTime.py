@@ -2,7 +2,7 @@
 array of the same size, in the same run, and the time from a transfer-function edit to the next
 frame (recomposition + texture upload + frame).
 
-    xvfb-run -a pvbatch ProbabilisticVolumeFrameTime.py --plugin <SparseVR.so> [--sizes 128,256]
+    Scripts/with-xvfb.sh pvbatch ProbabilisticVolumeFrameTime.py --plugin <SparseVR.so> [--sizes 128,256]
         [--classes 6] [--frames 8] [--view 512]
 
 The data: a 24-site Voronoi partition of the n^3 cube into the classes (a third of the sites are
