@@ -74,10 +74,11 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Choose Levels, Atoms Per Level and Filter Sizes for this volume instead: the largest
-          atoms span the largest structures (where the intensity autocorrelation falls below
-          10%), each level below halves them down to 5 voxels (at most 3 levels), and the atoms
-          per level are those of a 16-atom probe dictionary, learned on the volume's most varied
-          32^3 block, that carry more than an equal share of its code energy. The choice and its
+          atoms span four times the lag at which the intensity autocorrelation falls below 10%
+          (at most 31 voxels and half the shortest axis), each level below halves them down to 5
+          voxels (at most 3 levels), and the atoms per level are those of a 16-atom probe
+          dictionary, learned on the volume's most varied 32^3 block, that carry at least half
+          an equal share of its code energy. The choice and its
           reasons are in the output's field data array AutoModel.
         </Documentation>
       </IntVectorProperty>

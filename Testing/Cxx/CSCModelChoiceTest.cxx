@@ -64,8 +64,9 @@ TEST(CSCModelChoice, FilterSizesFollowTheThicknessOfTheStructures)
   EXPECT_LT(thin.lagTenth, thick.lagTenth);
   EXPECT_LT(thin.parameters.filterSizes.back(), thick.parameters.filterSizes.back());
   EXPECT_LT(thin.parameters.levels, thick.parameters.levels);
-  EXPECT_EQ(thin.parameters.levels, 1);
-  EXPECT_LE(thin.parameters.filterSizes.back(), 9); // balls 5 voxels across
+  EXPECT_LE(thin.parameters.levels, 2);
+  EXPECT_LE(thin.parameters.filterSizes.back(), 13); // balls 5 voxels across, with context
+  EXPECT_EQ(thick.parameters.filterSizes.back(), 31);
 }
 
 // White noise has no structure beyond a voxel: one level of the smallest atoms.
@@ -106,7 +107,7 @@ TEST(CSCModelChoice, ChoicesAreConsistentExplainedAndDeterministic)
       }
     }
     EXPECT_GE(p.atoms, 4);
-    EXPECT_LT(p.atoms, ModelChoiceOptions().probeAtoms);
+    EXPECT_LE(p.atoms, ModelChoiceOptions().probeAtoms);
     EXPECT_EQ(p.atoms % 2, 0);
     ASSERT_EQ(c.reasons.size(), 3u);
     EXPECT_NE(c.reasons[2].find("AtomsPerLevel " + std::to_string(p.atoms)), std::string::npos) << c.reasons[2];

@@ -131,7 +131,7 @@ reasons = [reasons.GetValue(i) for i in range(reasons.GetNumberOfValues())]
 chosen_sizes = [int(v) for v in reasons[0].split(":")[0].split()[1:]]
 chosen_levels = int(reasons[1].split(":")[0].split()[1])
 chosen_atoms = int(reasons[2].split(":")[0].split()[1])
-T.check(len(chosen_sizes) == chosen_levels and 4 <= chosen_atoms < 16, "Auto chose %s" % reasons)
+T.check(len(chosen_sizes) == chosen_levels and 4 <= chosen_atoms <= 16, "Auto chose %s" % reasons)
 auto_names = sorted(n for n in auto.PointData.keys() if n.startswith("CSC_"))
 T.check(auto_names == sorted("CSC_L%d_%02d" % (m, k) for m in range(1, chosen_levels + 1) for k in range(chosen_atoms)),
         "Auto's feature arrays %s do not match its choice %s" % (auto_names, reasons))

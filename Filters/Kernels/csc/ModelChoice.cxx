@@ -23,6 +23,8 @@ using Dims = std::array<int, 3>;
 
 // Shortest axis that atoms span (a one-slice volume's z does not count).
 constexpr int ThinAxis = 8;
+// Larger atoms would mainly cost: learning cells are 2 s voxels per axis.
+constexpr int MaxFilterSize = 31;
 
 std::string sizesText(const std::vector<int>& sizes)
 {
@@ -214,9 +216,9 @@ ModelChoice chooseModel(const float* data, const Extent& extent, const Hierarchi
   }
   progress.reportAndCheck(0.1);
 
-  // the largest atoms span the largest structures (at most half the shortest axis); each level
-  // below halves them, down to 5 voxels
-  const int largest = std::min(2 * choice.lagTenth + 1, (shortest / 2 - 1) | 1);
+  // the largest atoms span the largest structures with as much context again (at most 31, the
+  // paper's largest, and half the shortest axis); each level below halves them, down to 5 voxels
+  const int largest = std::min({ 4 * choice.lagTenth + 1, MaxFilterSize, (shortest / 2 - 1) | 1 });
   std::vector<int> sizes{ std::max(5, largest) };
   while (static_cast<int>(sizes.size()) < options.maxLevels && (sizes.front() - 1) / 2 >= 5)
   {
@@ -228,13 +230,17 @@ ModelChoice chooseModel(const float* data, const Extent& extent, const Hierarchi
     std::ostringstream why;
     why << "FilterSizes " << sizesText(sizes) << ": the intensity correlation falls below 10% at a lag of "
         << choice.lagTenth << " voxels" << (tenth ? "" : " (the longest lag measured)") << ", so the last level's atoms span ";
-    if (largest < 2 * choice.lagTenth + 1)
+    if (largest == 4 * choice.lagTenth + 1)
     {
-      why << "half the " << shortest << "-voxel axis";
+      why << "four times that";
+    }
+    else if (largest == MaxFilterSize)
+    {
+      why << MaxFilterSize << " voxels (the largest Auto uses)";
     }
     else
     {
-      why << "twice that";
+      why << "half the " << shortest << "-voxel axis";
     }
     why << " and each level below halves them";
     choice.reasons.push_back(why.str());
@@ -283,14 +289,14 @@ ModelChoice chooseModel(const float* data, const Extent& extent, const Hierarchi
   {
     const double share = total > 0.0 ? energy[static_cast<std::size_t>(k)] / total : 0.0;
     choice.probeEnergyShares.push_back(share);
-    carrying += share >= 1.0 / K ? 1 : 0;
+    carrying += share >= 0.5 / K ? 1 : 0;
   }
   const int atoms = std::clamp(carrying + (carrying % 2), 4, K);
   choice.parameters.atoms = atoms;
   {
     std::ostringstream why;
     why << "AtomsPerLevel " << atoms << ": " << carrying << " of " << K << " atoms learned on the most varied "
-        << block[0] << "x" << block[1] << "x" << block[2] << " block carry more than an equal share of its code energy";
+        << block[0] << "x" << block[1] << "x" << block[2] << " block carry at least half an equal share of its code energy";
     if (total == 0.0)
     {
       why << " (every probe map stayed zero: Lambda may be too large)";

@@ -5,13 +5,17 @@
 // - filter sizes follow the scale of the structures: the autocorrelation of the standardised
 //   volume along its axes, relative to its value at lag 1 (white noise only adds to lag 0),
 //   falls below 10% at about the extent of the largest structures. The last level's atoms span
-//   twice that lag (at most half the shortest axis), each level below halves them, as the
+//   four times that lag, so that they see a structure with as much context again (at most 31,
+//   the paper's largest, and half the shortest axis); each level below halves them, as the
 //   paper's 7, 15, 31, while they stay 5 voxels or more: at most 3 levels, fewer for small
-//   structures (a thin tube in noise needs no 31^3 atoms).
+//   structures and one for noise without structure.
 // - atoms: a probe learns `probeAtoms` atoms of level 1's size on the most varied 32^3 block of
-//   the volume (12 iterations, the caller's lambda and blackout); the atoms a scene needs take
-//   more than an equal share (1 / probeAtoms) of the code energy, the others code residual
-//   noise. AtomsPerLevel is their count, rounded up to an even number in [4, probeAtoms].
+//   the volume (12 iterations, the caller's lambda and blackout); atoms that code little more
+//   than residual noise keep maps of little energy. AtomsPerLevel is the number of probe atoms
+//   with at least half an equal share (0.5 / probeAtoms) of the code energy, rounded up to an
+//   even number in [4, probeAtoms].
+// On the evaluation's scenes at 64^3 this gives 3 levels of 10-14 atoms where the 3 x 24 default
+// spends twice the time for about the same Dice (README, "Speed against accuracy").
 
 #include "common/Extent.h"
 #include "common/Progress.h"

@@ -279,13 +279,17 @@ def summary(results, output, quick):
         return statistics.mean(r["mean_dice"] for r in rows) if rows else float("nan")
 
     alphabet = [r for r in ok if r.get("group") == "main" and r["scene"] == "Alphabet"]
+    # the ablations compare the methods at their common atom count (methods()), not model sizes
+    method_atoms = methods(quick)[2]["csc"]["atoms"]
+    ablation = [r for r in alphabet if "csc" not in r or
+                (r["method"] != "Auto" and r["csc"]["atoms"] == method_atoms and r["forest"]["trees"] > 0 and
+                 r["csc"]["levels"] == (1 if r["method"] == "CSC-single" else 3))]
     lines += ["## Blackout (paper Table 1: Dice %.3f without, %.3f with)" %
               (PAPER_BLACKOUT["without"], PAPER_BLACKOUT["with"]), "",
               "| method | noise | without blackout | with blackout |", "|---|---|---|---|"]
     for method in ("CSC-single", "CSC-multiscale", "CSC-hierarchical"):
         for noise in sorted(set(r["noise"] for r in alphabet)):
-            rows = [r for r in alphabet if r["method"] == method and r["noise"] == noise and
-                    r["csc"]["atoms"] == max(x["csc"]["atoms"] for x in alphabet if "csc" in x)]
+            rows = [r for r in ablation if r["method"] == method and r["noise"] == noise]
             off = [r for r in rows if r["csc"]["blackout"] == 0]
             on = [r for r in rows if r["csc"]["blackout"] > 0]
             if off and on:
@@ -298,10 +302,20 @@ def summary(results, output, quick):
     for noise in sorted(set(r["noise"] for r in alphabet)):
         cells = []
         for method in ("CSC-single", "CSC-multiscale", "CSC-hierarchical", "Tzeng11", "Kniss3"):
-            rows = [r for r in alphabet if r["method"] == method and r["noise"] == noise and
-                    (r.get("csc", {}).get("blackout", 0.125) > 0) and
-                    (("csc" not in r) or r["csc"]["atoms"] == max(x["csc"]["atoms"] for x in alphabet if "csc" in x))]
+            rows = [r for r in ablation if r["method"] == method and r["noise"] == noise and
+                    r.get("csc", {}).get("blackout", 0.125) > 0]
             cells.append("%.3f" % mean_of(rows))
+        lines.append("| %s | %s |" % (noise, " | ".join(cells)))
+
+    synthetic = [r for r in ok if r.get("group") == "main" and not r["scene"].startswith("file:") and
+                 ("csc" not in r or (r["method"] != "Auto" and r["csc"]["atoms"] == method_atoms and
+                                     r["csc"]["levels"] == (1 if r["method"] == "CSC-single" else 3) and
+                                     r["csc"].get("blackout", 0) > 0))]
+    lines += ["", "Mean over every synthetic scene (%s):" % ", ".join(sorted(set(r["scene"] for r in synthetic))), "",
+              "| noise | single-scale | multi-scale | hierarchical | Tzeng11 | Kniss3 |", "|---|---|---|---|---|---|"]
+    for noise in sorted(set(r["noise"] for r in synthetic)):
+        cells = ["%.3f" % mean_of([r for r in synthetic if r["method"] == method and r["noise"] == noise])
+                 for method in ("CSC-single", "CSC-multiscale", "CSC-hierarchical", "Tzeng11", "Kniss3")]
         lines.append("| %s | %s |" % (noise, " | ".join(cells)))
 
     lines += ["", "## Stability (BallsAndRods, mean and std of mean Dice over seeds)", "",
