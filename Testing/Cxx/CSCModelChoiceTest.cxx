@@ -81,6 +81,7 @@ TEST(CSCModelChoice, NoiseAloneGetsOneLevelOfSmallAtoms)
   const ModelChoice c = choose(v, 32);
   EXPECT_EQ(c.parameters.levels, 1);
   EXPECT_EQ(c.parameters.filterSizes, std::vector<int>{ 5 });
+  EXPECT_NE(c.reasons[0].find("no more alike than noise"), std::string::npos) << c.reasons[0];
 }
 
 // On every scene: odd sizes that double from level to level, at most half the axis, an even

@@ -228,21 +228,29 @@ ModelChoice chooseModel(const float* data, const Extent& extent, const Hierarchi
   choice.parameters.filterSizes = sizes;
   {
     std::ostringstream why;
-    why << "FilterSizes " << sizesText(sizes) << ": the intensity correlation falls below 10% at a lag of "
-        << choice.lagTenth << " voxels" << (tenth ? "" : " (the longest lag measured)") << ", so the last level's atoms span ";
-    if (largest == 4 * choice.lagTenth + 1)
+    why << "FilterSizes " << sizesText(sizes) << ": ";
+    if (!structured)
     {
-      why << "four times that";
-    }
-    else if (largest == MaxFilterSize)
-    {
-      why << MaxFilterSize << " voxels (the largest Auto uses)";
+      why << "neighbouring voxels are no more alike than noise, so the atoms are the smallest Auto uses";
     }
     else
     {
-      why << "half the " << shortest << "-voxel axis";
+      why << "the intensity correlation falls below 10% at a lag of " << choice.lagTenth << " voxels"
+          << (tenth ? "" : " (the longest lag measured)") << ", so the last level's atoms span ";
+      if (largest == 4 * choice.lagTenth + 1)
+      {
+        why << "four times that";
+      }
+      else if (largest == MaxFilterSize)
+      {
+        why << MaxFilterSize << " voxels (the largest Auto uses)";
+      }
+      else
+      {
+        why << "half the " << shortest << "-voxel axis";
+      }
+      why << " and each level below halves them";
     }
-    why << " and each level below halves them";
     choice.reasons.push_back(why.str());
   }
   {
