@@ -26,6 +26,8 @@ parser.add_argument("--scene", default="BallsAndRods", help="Synthetic Scene to 
 parser.add_argument("--size", type=int, default=64, help="voxels per axis")
 parser.add_argument("--noise", type=float, default=0.3, help="noise level relative to contrast")
 parser.add_argument("--trees", type=int, default=100, help="trees of the forest")
+parser.add_argument("--auto", action="store_true",
+                    help="let CSC Auto choose levels, atoms and filter sizes, and the forest its size")
 args = parser.parse_args()
 
 LoadPlugin(args.plugin, remote=False, ns=globals())
@@ -49,11 +51,12 @@ def field(data, name):
 
 
 scene = timed("scene", SyntheticScene(Scene=args.scene, Dimensions=[args.size] * 3, NoiseLevel=args.noise))
-features = timed("csc_features", HierarchicalCSCFeatures(Input=scene))
+features = timed("csc_features", HierarchicalCSCFeatures(Input=scene, Auto=int(args.auto)))
 # the paper's "voxel selection (N slices)": every voxel one voxel inside its class on 3 slices
 seeds = timed("seeds", SeedsFromLabels(Input=scene, NumberOfSlices=3, ErosionRadius=1,
                                        MaxSeedsPerClassAndSlice=0))
-forest = timed("forest", ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=args.trees))
+trees = 0 if args.auto else args.trees
+forest = timed("forest", ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=trees))
 accuracy = timed("accuracy", ClassificationAccuracy(Input=forest))
 
 metrics["csc"] = {p: features.GetPropertyValue(p) for p in
@@ -62,6 +65,13 @@ metrics["csc"] = {p: features.GetPropertyValue(p) for p in
 metrics["csc"]["FilterSizes"] = [int(v) for v in features.FilterSizes]
 metrics["csc"]["Boundary"] = features.GetProperty("Boundary").GetData()
 forest_data = servermanager.Fetch(forest)
+if args.auto:
+    # what Auto chose, not the (ignored) properties
+    reasons = field(forest_data, "AutoModel")
+    metrics["csc"]["AutoModel"] = reasons
+    metrics["csc"]["FilterSizes"] = [int(v) for v in reasons[0].split(":")[0].split()[1:]]
+    metrics["csc"]["Levels"] = int(reasons[1].split(":")[0].split()[1])
+    metrics["csc"]["AtomsPerLevel"] = int(reasons[2].split(":")[0].split()[1])
 names = field(forest_data, "LabelNames")
 metrics["classes"] = names
 metrics["features"] = len(field(forest_data, "FeatureNames"))
@@ -77,7 +87,7 @@ metrics["mean_dice"] = round(table.GetFieldData().GetArray("MeanDice").GetValue(
 
 # the paper's comparison method, side by side: Tzeng et al.'s intensity features, same forest
 baseline = timed("tzeng11_features", IntensityFeatures(Input=scene, Method="Tzeng11"))
-baseline_forest = timed("tzeng11_forest", ForestClassifier(Input=baseline, Seeds=seeds, NumberOfTrees=args.trees))
+baseline_forest = timed("tzeng11_forest", ForestClassifier(Input=baseline, Seeds=seeds, NumberOfTrees=trees))
 baseline_table = servermanager.Fetch(ClassificationAccuracy(Input=baseline_forest))
 metrics["tzeng11_mean_dice"] = round(baseline_table.GetFieldData().GetArray("MeanDice").GetValue(0), 4)
 
