@@ -403,6 +403,12 @@ int vtkHierarchicalCSCFeatures::RequestData(
     inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0) : nullptr;
   vtkSparseVRKernelProgress progress(this);
   const sparsevr::ProgressRange whole(&progress);
+  // an abort leaves empty outputs and no error
+  auto aborted = [&]() {
+    output->Initialize();
+    dictionaryOut->Initialize();
+    return 1;
+  };
   double choosing = 0.0;
   std::vector<std::string> autoReasons;
   if (this->Auto)
@@ -428,9 +434,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
     }
     catch (const sparsevr::Cancelled&)
     {
-      output->Initialize();
-      dictionaryOut->Initialize();
-      return 1;
+      return aborted();
     }
   }
   sparsevr::csc::HierarchicalCSC csc(p);
@@ -536,9 +540,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   catch (const sparsevr::Cancelled&)
   {
-    output->Initialize();
-    dictionaryOut->Initialize();
-    return 1;
+    return aborted();
   }
   catch (const std::bad_alloc&)
   {
