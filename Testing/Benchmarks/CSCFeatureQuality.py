@@ -1,7 +1,7 @@
 """Random-forest quality of CSC features, the measure the CSC defaults were chosen by.
 
-    CSCBenchmark features 64 scene=1 dump=/tmp/f.bin [name=value ...]
-    /usr/bin/python3 Testing/Benchmarks/CSCFeatureQuality.py /tmp/f.bin
+    CSCBenchmark features 64 scene=1 dump=features.bin [name=value ...]
+    /usr/bin/python3 Testing/Benchmarks/CSCFeatureQuality.py features.bin
 
 Trains scikit-learn's random forest (60 trees) on seeds like the paper's "voxel selection": up
 to 300 voxels per class on each of 3 slices normal to z, then classifies every voxel with
