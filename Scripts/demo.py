@@ -69,9 +69,10 @@ if args.auto:
     # what Auto chose, not the (ignored) properties
     reasons = field(forest_data, "AutoModel")
     metrics["csc"]["AutoModel"] = reasons
-    metrics["csc"]["FilterSizes"] = [int(v) for v in reasons[0].split(":")[0].split()[1:]]
-    metrics["csc"]["Levels"] = int(reasons[1].split(":")[0].split()[1])
-    metrics["csc"]["AtomsPerLevel"] = int(reasons[2].split(":")[0].split()[1])
+    chosen = servermanager.Fetch(features, idx=1)  # the dictionary: one block of atoms per level
+    metrics["csc"]["Levels"] = chosen.GetNumberOfBlocks()
+    metrics["csc"]["FilterSizes"] = [chosen.GetBlock(m).GetDimensions()[0] for m in range(chosen.GetNumberOfBlocks())]
+    metrics["csc"]["AtomsPerLevel"] = chosen.GetBlock(0).GetPointData().GetNumberOfArrays()
 names = field(forest_data, "LabelNames")
 metrics["classes"] = names
 metrics["features"] = len(field(forest_data, "FeatureNames"))

@@ -111,6 +111,21 @@ struct TrainedTree
   int depth = 0;
 };
 
+// Adds the class distribution of the leaf that `row` (F codes) reaches in `tree` to votes[0..L).
+void addLeafVotes(const TrainedTree& tree, const std::uint8_t* row, std::size_t L, double* votes)
+{
+  std::uint32_t at = 0;
+  while (!tree.nodes[at].leaf)
+  {
+    at = tree.nodes[at].child + (row[tree.nodes[at].feature] > tree.nodes[at].threshold ? 1u : 0u);
+  }
+  const float* p = tree.leafValues.data() + static_cast<std::size_t>(tree.leafOf[at]) * L;
+  for (std::size_t c = 0; c < L; ++c)
+  {
+    votes[c] += p[c];
+  }
+}
+
 struct Split
 {
   int feature = -1;
@@ -491,16 +506,7 @@ public:
         {
           continue;
         }
-        std::uint32_t at = 0;
-        while (!tree.nodes[at].leaf)
-        {
-          at = tree.nodes[at].child + (row[tree.nodes[at].feature] > tree.nodes[at].threshold ? 1u : 0u);
-        }
-        const float* p = tree.leafValues.data() + static_cast<std::size_t>(tree.leafOf[at]) * L;
-        for (std::size_t c = 0; c < L; ++c)
-        {
-          votes[c] += p[c];
-        }
+        addLeafVotes(tree, row, L, votes);
       }
     }
   }
@@ -574,16 +580,7 @@ public:
       for (std::size_t t = t0; t < t1; ++t)
       {
         const TrainedTree& tree = trees[t];
-        std::uint32_t at = 0;
-        while (!tree.nodes[at].leaf)
-        {
-          at = tree.nodes[at].child + (row[tree.nodes[at].feature] > tree.nodes[at].threshold ? 1u : 0u);
-        }
-        const float* p = tree.leafValues.data() + static_cast<std::size_t>(tree.leafOf[at]) * L;
-        for (std::size_t c = 0; c < L; ++c)
-        {
-          votes[c] += p[c];
-        }
+        addLeafVotes(tree, row, L, votes);
       }
       int best = 0;
       for (std::size_t c = 1; c < L; ++c)

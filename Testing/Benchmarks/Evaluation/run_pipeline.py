@@ -133,7 +133,8 @@ if method == "Auto":
     names = [feature_data.GetPointData().GetArrayName(a) for a in range(feature_data.GetPointData().GetNumberOfArrays())]
     levels = len([n for n in names if n.startswith("CSC_L") and n.endswith("_00")])
     atoms = len([n for n in names if n.startswith("CSC_L1_")])
-    sizes = [int(v) for v in result["auto_model"][0].split(":")[0].split()[1:]]
+    dictionary = servermanager.Fetch(features, idx=1)
+    sizes = [dictionary.GetBlock(m).GetDimensions()[0] for m in range(dictionary.GetNumberOfBlocks())]
     result["csc"] = dict(spec.get("csc", {}), levels=levels, atoms=atoms, filter_sizes=sizes)
 
 # --- forest -------------------------------------------------------------------------------------
