@@ -11,7 +11,9 @@ set_target_properties(SparseVRKernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(SparseVRKernels PRIVATE $<$<CONFIG:Release>:-O3>)
 
 target_sources(SparseVRKernels PRIVATE
-  common/Memory.cxx)
+  common/Communicator.cxx
+  common/Memory.cxx
+  common/PieceLayout.cxx)
 
 add_subdirectory(scenes)
 add_subdirectory(seeds)
