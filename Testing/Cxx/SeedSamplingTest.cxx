@@ -1,6 +1,9 @@
 #include "common/Errors.h"
 #include "seeds/SeedSampling.h"
 
+#include "PieceSplit.h"
+#include "ThreadCommunicator.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -196,6 +199,110 @@ TEST(SeedsFromLabels, UnknownLabelsAreNeverSeededAndBadParametersAreRefused)
   p.fraction = 1.0;
   p.numberOfSlices = 0;
   EXPECT_THROW(seedsFromLabels(labels.data(), e, p, seeds.data()), InputError);
+}
+
+// Each rank's piece of the seed volume equals the same voxels of the single-process result, and
+// every rank reports the whole volume's slices and counts: for 2, 3 (uneven, split over two
+// axes) and 5 ranks, pieces with the erosion radius as ghost layers, random thinning on.
+TEST(SeedsFromLabels, PiecesOfManyRanksMakeTheSingleProcessSeeds)
+{
+  const Extent e(0, 31, 0, 30, 0, 29);
+  const auto labels = boxAndPlate(e);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    SeedSamplingParameters p;
+    p.axis = axis;
+    p.numberOfSlices = 3;
+    p.erosionRadius = 2;
+    p.fraction = 0.4;
+    p.maxPerClassAndSlice = 25;
+    p.seed = 7;
+    std::vector<int> reference(e.count());
+    const auto expected = seedsFromLabels(labels.data(), e, p, reference.data());
+    for (int ranks : { 2, 3, 5 })
+    {
+      multirank::runRanks(ranks, [&](Communicator& comm) {
+        const Extent piece = multirank::translatorPiece(e, comm.rank(), ranks);
+        const Extent data = multirank::translatorPiece(e, comm.rank(), ranks, p.erosionRadius);
+        const auto local = multirank::cropTo(labels, e, data);
+        const PieceLayout layout = PieceLayout::gather(comm, e, piece);
+        std::vector<int> seeds(piece.count(), -1);
+        const auto result = seedsFromLabels(local.data(), data, piece, layout, p, comm, seeds.data());
+        EXPECT_EQ(result.slices, expected.slices);
+        EXPECT_EQ(result.seedsPerClass, expected.seedsPerClass);
+        EXPECT_EQ(result.classesWithoutSeeds, expected.classesWithoutSeeds);
+        EXPECT_EQ(seeds, multirank::cropTo(reference, e, piece)) << ranks << " ranks, rank " << comm.rank();
+      });
+    }
+  }
+}
+
+TEST(SeedsFromLabels, RanksWithEmptyPiecesTakePartAndRefuseTogether)
+{
+  // 2 x 2 x 1 voxels on 6 ranks: the translator leaves some pieces empty
+  const Extent e(0, 1, 0, 1, 0, 0);
+  std::vector<int> labels{ 1, 2, 1, 2 };
+  SeedSamplingParameters p;
+  p.erosionRadius = 0;
+  p.axis = 0;
+  std::vector<int> reference(e.count());
+  const auto expected = seedsFromLabels(labels.data(), e, p, reference.data());
+  int failures = 0;
+  std::mutex m;
+  multirank::runRanks(6, [&](Communicator& comm) {
+    const Extent piece = multirank::translatorPiece(e, comm.rank(), 6);
+    const auto local = piece.empty() ? std::vector<int>() : multirank::cropTo(labels, e, piece);
+    const PieceLayout layout = PieceLayout::gather(comm, e, piece);
+    std::vector<int> seeds(piece.count());
+    const auto result = seedsFromLabels(local.data(), piece, piece, layout, p, comm, seeds.data());
+    EXPECT_EQ(result.seedsPerClass, expected.seedsPerClass);
+    // no class at all: every rank throws, none waits for the others
+    std::vector<int> none(local.size(), 0);
+    try
+    {
+      seedsFromLabels(none.data(), piece, piece, layout, p, comm, seeds.data());
+    }
+    catch (const InputError&)
+    {
+      std::lock_guard<std::mutex> lock(m);
+      ++failures;
+    }
+  });
+  EXPECT_EQ(failures, 6);
+}
+
+TEST(PieceLayout, EveryVoxelHasOneOwnerWhateverTheOverlap)
+{
+  const Extent e(0, 20, 0, 9, 0, 13);
+  for (int ranks : { 1, 2, 3, 4, 7 })
+  {
+    std::vector<Extent> pieces;
+    for (int r = 0; r < ranks; ++r)
+    {
+      pieces.push_back(multirank::translatorPiece(e, r, ranks, r % 2));
+    }
+    std::vector<int> owners(e.count(), 0);
+    std::uint64_t total = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      const PieceLayout layout(e, pieces, r);
+      layout.forEachOwnedRun(e, [&](int j, int k, int x0, int x1) {
+        for (int x = x0; x <= x1; ++x)
+        {
+          ++owners[e.index(x, j, k)];
+          EXPECT_EQ(layout.owner(x, j, k), r);
+        }
+      });
+      total += layout.ownedCount();
+    }
+    EXPECT_EQ(total, e.count());
+    EXPECT_EQ(std::count(owners.begin(), owners.end(), 1), static_cast<long>(e.count()));
+    EXPECT_TRUE(PieceLayout(e, pieces, 0).coversWhole());
+  }
+  // the whole volume on every rank: rank 0 owns it all
+  const PieceLayout everywhere(e, { e, e, e }, 2);
+  EXPECT_EQ(everywhere.ownedCount(), 0u);
+  EXPECT_FALSE(PieceLayout(e, { Extent(0, 20, 0, 9, 0, 5) }, 0).coversWhole());
 }
 
 TEST(RasterizeStrokes, ThinLineMarksExactlyTheVoxelsAlongIt)

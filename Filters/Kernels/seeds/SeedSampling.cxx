@@ -14,15 +14,16 @@ namespace seeds
 namespace
 {
 
-// Largest r <= rmax such that the cube of radius r around (i,j,k), clipped to the extent, holds
+// Largest r <= rmax such that the cube of radius r around (i,j,k), clipped to the whole volume
+// (`labels` is laid out over `ext`, which holds that cube), holds
 // only label `c`. Grows shell by shell, so it costs O(r^3) only where the voxel is deep inside.
-int interiorDepth(const int* labels, const Extent& ext, int i, int j, int k, int c, int rmax)
+int interiorDepth(const int* labels, const Extent& ext, const Extent& whole, int i, int j, int k, int c, int rmax)
 {
   for (int r = 1; r <= rmax; ++r)
   {
-    const int x0 = std::max(ext.lo(0), i - r), x1 = std::min(ext.hi(0), i + r);
-    const int y0 = std::max(ext.lo(1), j - r), y1 = std::min(ext.hi(1), j + r);
-    const int z0 = std::max(ext.lo(2), k - r), z1 = std::min(ext.hi(2), k + r);
+    const int x0 = std::max(whole.lo(0), i - r), x1 = std::min(whole.hi(0), i + r);
+    const int y0 = std::max(whole.lo(1), j - r), y1 = std::min(whole.hi(1), j + r);
+    const int z0 = std::max(whole.lo(2), k - r), z1 = std::min(whole.hi(2), k + r);
     for (int z = z0; z <= z1; ++z)
     {
       for (int y = y0; y <= y1; ++y)
@@ -52,7 +53,16 @@ int interiorDepth(const int* labels, const Extent& ext, int i, int j, int k, int
 SeedSamplingResult seedsFromLabels(
   const int* labels, const Extent& extent, const SeedSamplingParameters& p, int* seeds)
 {
-  if (!labels || !seeds || extent.empty())
+  SerialCommunicator serial;
+  return seedsFromLabels(labels, extent, extent, PieceLayout(extent), p, serial, seeds);
+}
+
+SeedSamplingResult seedsFromLabels(const int* labels, const Extent& dataExtent,
+  const Extent& outExtent, const PieceLayout& layout, const SeedSamplingParameters& p,
+  Communicator& comm, int* seeds)
+{
+  const Extent& whole = layout.whole();
+  if (whole.empty())
   {
     throw InputError("Seeds From Labels needs a non-empty label volume.");
   }
@@ -76,36 +86,65 @@ SeedSamplingResult seedsFromLabels(
   {
     throw InputError("The maximum number of seeds per class and slice cannot be negative (0 = no limit).");
   }
-
-  const std::size_t n = extent.count();
-  std::fill(seeds, seeds + n, 0);
-  int L = 0;
-  for (std::size_t v = 0; v < n; ++v)
+  const Extent owned = layout.myPiece().intersect(whole);
+  if (!owned.empty())
   {
-    L = std::max(L, labels[v]);
+    Extent needed = owned;
+    for (int a = 0; a < 3; ++a)
+    {
+      needed.e[2 * a] -= p.erosionRadius;
+      needed.e[2 * a + 1] += p.erosionRadius;
+    }
+    if (!labels || !dataExtent.contains(needed.intersect(whole)) || !dataExtent.contains(outExtent) ||
+      (!outExtent.empty() && !seeds))
+    {
+      throw InputError("internal: the labels must cover the piece plus the erosion radius, and the seeds lie inside them");
+    }
   }
+  if (!outExtent.empty())
+  {
+    std::fill(seeds, seeds + outExtent.count(), 0);
+  }
+  int localMax = 0;
+  layout.forEachOwnedRun(whole, [&](int j, int k, int x0, int x1) {
+    const int* row = labels + dataExtent.index(x0, j, k);
+    for (int x = 0; x <= x1 - x0; ++x)
+    {
+      localMax = std::max(localMax, row[x]);
+    }
+  });
+  const int L = static_cast<int>(comm.allReduceMax(static_cast<double>(localMax)));
   if (L < 1)
   {
     throw InputError("The label array holds no class (all labels are <= 0).");
   }
 
-  // Which classes appear on each slice.
+  // Which classes appear on each slice of the whole volume.
   const int axis = p.axis;
-  const int numSlices = extent.dim(axis);
-  std::vector<std::vector<char>> present(static_cast<std::size_t>(numSlices), std::vector<char>(L + 1, 0));
-  std::vector<char> inVolume(L + 1, 0);
-  for (int k = extent.lo(2); k <= extent.hi(2); ++k)
-    for (int j = extent.lo(1); j <= extent.hi(1); ++j)
-      for (int i = extent.lo(0); i <= extent.hi(0); ++i)
+  const int numSlices = whole.dim(axis);
+  const std::size_t width = static_cast<std::size_t>(L) + 1;
+  std::vector<double> present(static_cast<std::size_t>(numSlices) * width, 0.0);
+  layout.forEachOwnedRun(whole, [&](int j, int k, int x0, int x1) {
+    const int* row = labels + dataExtent.index(x0, j, k);
+    for (int x = x0; x <= x1; ++x)
+    {
+      const int c = row[x - x0];
+      if (c > 0)
       {
-        const int c = labels[extent.index(i, j, k)];
-        if (c > 0)
-        {
-          const int s = (axis == 0 ? i : axis == 1 ? j : k) - extent.lo(axis);
-          present[static_cast<std::size_t>(s)][static_cast<std::size_t>(c)] = 1;
-          inVolume[static_cast<std::size_t>(c)] = 1;
-        }
+        const int s = (axis == 0 ? x : axis == 1 ? j : k) - whole.lo(axis);
+        present[static_cast<std::size_t>(s) * width + static_cast<std::size_t>(c)] = 1.0;
       }
+    }
+  });
+  comm.allReduceMax(present);
+  std::vector<char> inVolume(width, 0);
+  for (int s = 0; s < numSlices; ++s)
+  {
+    for (std::size_t c = 1; c < width; ++c)
+    {
+      inVolume[c] |= present[static_cast<std::size_t>(s) * width + c] > 0.0 ? 1 : 0;
+    }
+  }
 
   // Candidate slices hold every class; if none does, those holding the most classes.
   std::vector<int> candidates;
@@ -113,9 +152,9 @@ SeedSamplingResult seedsFromLabels(
   for (int s = 0; s < numSlices; ++s)
   {
     int count = 0;
-    for (int c = 1; c <= L; ++c)
+    for (std::size_t c = 1; c < width; ++c)
     {
-      count += present[static_cast<std::size_t>(s)][static_cast<std::size_t>(c)];
+      count += present[static_cast<std::size_t>(s) * width + c] > 0.0 ? 1 : 0;
     }
     if (count > bestCount)
     {
@@ -136,16 +175,61 @@ SeedSamplingResult seedsFromLabels(
   for (int s = 0; s < N; ++s)
   {
     const int pick = static_cast<int>(std::floor((s + 0.5) * C / N));
-    result.slices.push_back(extent.lo(axis) + candidates[static_cast<std::size_t>(std::min(pick, C - 1))]);
+    result.slices.push_back(whole.lo(axis) + candidates[static_cast<std::size_t>(std::min(pick, C - 1))]);
   }
 
+  // The voxels of each class on a slice, in the slice's scan order (w outer, u inner) over the
+  // whole volume, with their interior depths: gathered from the ranks that own them.
   const int u = axis == 0 ? 1 : 0;
   const int w = axis == 2 ? 1 : 2;
-  std::vector<std::vector<std::size_t>> interior(static_cast<std::size_t>(L + 1));
-  std::vector<std::vector<int>> depthOf(static_cast<std::size_t>(L + 1));
+  const std::int64_t rowLength = whole.dim(u);
+  struct Candidate
+  {
+    std::int64_t position; // (b - whole.lo(w)) * rowLength + (a - whole.lo(u))
+    std::int32_t label;
+    std::int32_t depth;
+  };
+  std::vector<std::vector<std::int64_t>> interior(width);
+  std::vector<std::vector<int>> depthOf(width);
   for (std::size_t si = 0; si < result.slices.size(); ++si)
   {
     const int slice = result.slices[si];
+    Extent plane = whole;
+    plane.e[2 * axis] = plane.e[2 * axis + 1] = slice;
+    std::vector<Candidate> local;
+    layout.forEachOwnedRun(plane, [&](int j, int k, int x0, int x1) {
+      for (int x = x0; x <= x1; ++x)
+      {
+        const int c = labels[dataExtent.index(x, j, k)];
+        if (c <= 0)
+        {
+          continue;
+        }
+        const int ijk[3] = { x, j, k };
+        Candidate cand;
+        cand.position = static_cast<std::int64_t>(ijk[w] - whole.lo(w)) * rowLength + (ijk[u] - whole.lo(u));
+        cand.label = c;
+        cand.depth = interiorDepth(labels, dataExtent, whole, x, j, k, c, p.erosionRadius);
+        local.push_back(cand);
+      }
+    });
+    std::vector<Candidate> all;
+    if (comm.size() == 1)
+    {
+      all.swap(local);
+    }
+    else
+    {
+      ByteWriter out;
+      out.putVector(local);
+      for (const std::string& bytes : comm.allGather(out.bytes()))
+      {
+        ByteReader in(bytes);
+        const auto theirs = in.getVector<Candidate>();
+        all.insert(all.end(), theirs.begin(), theirs.end());
+      }
+      std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.position < b.position; });
+    }
     for (auto& list : interior)
     {
       list.clear();
@@ -154,24 +238,10 @@ SeedSamplingResult seedsFromLabels(
     {
       list.clear();
     }
-    int ijk[3];
-    ijk[axis] = slice;
-    for (int b = extent.lo(w); b <= extent.hi(w); ++b)
+    for (const Candidate& cand : all)
     {
-      ijk[w] = b;
-      for (int a = extent.lo(u); a <= extent.hi(u); ++a)
-      {
-        ijk[u] = a;
-        const std::size_t o = extent.index(ijk[0], ijk[1], ijk[2]);
-        const int c = labels[o];
-        if (c <= 0)
-        {
-          continue;
-        }
-        interior[static_cast<std::size_t>(c)].push_back(o);
-        depthOf[static_cast<std::size_t>(c)].push_back(
-          interiorDepth(labels, extent, ijk[0], ijk[1], ijk[2], c, p.erosionRadius));
-      }
+      interior[static_cast<std::size_t>(cand.label)].push_back(cand.position);
+      depthOf[static_cast<std::size_t>(cand.label)].push_back(cand.depth);
     }
     for (int c = 1; c <= L; ++c)
     {
@@ -184,7 +254,7 @@ SeedSamplingResult seedsFromLabels(
       // Erode as far as asked; a class too thin for that keeps its deepest voxels instead.
       const int deepest = *std::max_element(depth.begin(), depth.end());
       const int r = std::min(p.erosionRadius, deepest);
-      std::vector<std::size_t> pool;
+      std::vector<std::int64_t> pool;
       for (std::size_t q = 0; q < cand.size(); ++q)
       {
         if (depth[q] >= r)
@@ -202,7 +272,14 @@ SeedSamplingResult seedsFromLabels(
       {
         const std::size_t pickIndex = q + static_cast<std::size_t>(rng.below(pool.size() - q));
         std::swap(pool[q], pool[pickIndex]);
-        seeds[pool[q]] = c;
+        int ijk[3];
+        ijk[axis] = slice;
+        ijk[u] = whole.lo(u) + static_cast<int>(pool[q] % rowLength);
+        ijk[w] = whole.lo(w) + static_cast<int>(pool[q] / rowLength);
+        if (outExtent.contains(ijk[0], ijk[1], ijk[2]))
+        {
+          seeds[outExtent.index(ijk[0], ijk[1], ijk[2])] = c;
+        }
       }
       result.seedsPerClass[static_cast<std::size_t>(c - 1)] += keep;
     }

@@ -4,7 +4,9 @@
 // selects training voxels ("voxel selection (N slices)"): a few slices along one axis, on each
 // the eroded interior of every class, thinned to a fraction or a maximum count.
 
+#include "common/Communicator.h"
 #include "common/Extent.h"
+#include "common/PieceLayout.h"
 
 #include <array>
 #include <cstddef>
@@ -38,6 +40,17 @@ struct SeedSamplingResult
 // `seeds` is overwritten (0 where not seeded). Throws InputError when no class is present.
 SeedSamplingResult seedsFromLabels(const int* labels, const Extent& extent,
   const SeedSamplingParameters& p, int* seeds);
+
+// The same on a distributed volume: every rank passes its piece and gets its part of the one
+// seed volume a single process would make of the whole (the same slices, voxels and counts).
+// `labels` is laid out over `dataExtent`, which must hold every voxel within erosionRadius of
+// the rank's owned voxels (inside layout.whole()); `seeds` is laid out over `outExtent` (inside
+// dataExtent). Which slices hold every class and the random thinning per class and slice are
+// decided over the whole volume through `comm` (a collective: every rank calls it). Every rank
+// gets the whole volume's result; InputError is thrown on every rank alike.
+SeedSamplingResult seedsFromLabels(const int* labels, const Extent& dataExtent,
+  const Extent& outExtent, const PieceLayout& layout, const SeedSamplingParameters& p,
+  Communicator& comm, int* seeds);
 
 // A stroke: a polyline in world coordinates drawn with one label.
 struct Stroke
