@@ -1,10 +1,14 @@
 #include "common/Errors.h"
 #include "common/Parallel.h"
 #include "common/Random.h"
+#include "forest/DistributedForest.h"
 #include "forest/FeatureQuantiser.h"
 #include "forest/ForestModel.h"
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
+
+#include "PieceSplit.h"
+#include "ThreadCommunicator.h"
 
 #include <gtest/gtest.h>
 
@@ -784,4 +788,114 @@ TEST(Forest, ProgressIsReportedAndCancelStopsEveryStage)
   StopAfter encodeEarly(0);
   std::vector<std::uint8_t> codes(p.n * static_cast<std::size_t>(p.F));
   EXPECT_THROW(p.quantiser.encode(p.featureColumns(), 0, p.n, codes.data(), ProgressRange(&encodeEarly)), Cancelled);
+}
+
+// A volume split over 2, 3 and 5 ranks (pieces sharing layers, some with ghost layers) gives rank
+// 0 the seeds and probes of one process, every rank the bins of one process, and after the
+// broadcast every rank the model one process trains.
+TEST(DistributedForest, RanksReproduceTheSingleProcessForest)
+{
+  const Extent whole(0, 23, 0, 17, 0, 20);
+  const Problem p = gaussianProblem(whole.count(), 6, 3, 3, 1.5, 11);
+  std::vector<int> seeds = p.seeds(37, 5);
+  seeds[whole.index(3, 4, 5)] = 0;
+  const SeedSet expected = gatherSeeds(p.codes.data(), p.n, p.F, seeds.data(), 300);
+  ForestParameters params;
+  params.numberOfTrees = 0; // the automatic size uses the probes
+  params.maxTrees = 30;
+  const ForestModel model = train(p.quantiser, expected, params, { "a", "b", "c" });
+  const Prediction reference = predictAll(model, p);
+  for (int ranks : { 2, 3, 5 })
+  {
+    multirank::runRanks(ranks, [&](Communicator& comm) {
+      const Extent piece = multirank::translatorPiece(whole, comm.rank(), ranks);
+      const Extent data = multirank::translatorPiece(whole, comm.rank(), ranks, comm.rank() % 2);
+      const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
+      std::vector<std::vector<float>> columns;
+      std::vector<FeatureColumn> local;
+      for (int f = 0; f < p.F; ++f)
+      {
+        columns.push_back(multirank::cropTo(p.columns[static_cast<std::size_t>(f)], whole, data));
+      }
+      for (const auto& c : columns)
+      {
+        FeatureColumn column;
+        column.f32 = c.data();
+        local.push_back(column);
+      }
+      const FeatureQuantiser q = fitAcrossRanks(local, p.names, data, layout, comm);
+      EXPECT_EQ(q.edges, p.quantiser.edges);
+      std::vector<std::uint8_t> codes(data.count() * static_cast<std::size_t>(p.F));
+      q.encode(local, 0, data.count(), codes.data());
+      const std::vector<int> localSeeds = multirank::cropTo(seeds, whole, data);
+      const SeedSet s = gatherSeedsAcrossRanks(codes.data(), localSeeds.data(), data, layout, p.F, comm, 300);
+      EXPECT_EQ(s.n, expected.n);
+      EXPECT_EQ(s.perClass, expected.perClass);
+      EXPECT_EQ(s.numberOfClasses, expected.numberOfClasses);
+      ForestModel trained;
+      if (comm.rank() == 0)
+      {
+        EXPECT_EQ(s.voxels, expected.voxels);
+        EXPECT_EQ(s.codes, expected.codes);
+        EXPECT_EQ(s.labels, expected.labels);
+        EXPECT_EQ(s.probeCount, expected.probeCount);
+        EXPECT_EQ(s.probeRows, expected.probeRows);
+        trained = train(q, s, params, { "a", "b", "c" });
+      }
+      broadcastModel(trained, comm);
+      EXPECT_EQ(trained.numberOfTrees(), model.numberOfTrees());
+      EXPECT_EQ(trained.probeChangeCurve, model.probeChangeCurve);
+      std::vector<int> label(data.count());
+      PredictionOutput out;
+      out.label = label.data();
+      predict(trained, codes.data(), data.count(), out);
+      EXPECT_EQ(label, multirank::cropTo(reference.label, whole, data)) << ranks << " ranks, rank " << comm.rank();
+    });
+  }
+}
+
+TEST(DistributedForest, SeedErrorsReachEveryRank)
+{
+  const Extent whole(0, 9, 0, 9, 0, 9);
+  const Problem p = gaussianProblem(whole.count(), 3, 2, 2, 2.0, 3);
+  std::vector<int> oneClass(p.n, 0);
+  oneClass[whole.index(1, 1, 1)] = 2;
+  oneClass[whole.index(8, 8, 8)] = 2;
+  std::vector<int> badLabel(p.n, 0);
+  badLabel[whole.index(8, 8, 9)] = 300; // on the last rank only
+  std::vector<std::string> errors(3);
+  multirank::runRanks(3, [&](Communicator& comm) {
+    const Extent piece = multirank::translatorPiece(whole, comm.rank(), 3);
+    const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
+    std::vector<std::uint8_t> rows; // the piece's code rows, 3 bytes per voxel
+    for (int k = piece.lo(2); k <= piece.hi(2); ++k)
+      for (int j = piece.lo(1); j <= piece.hi(1); ++j)
+        for (int i = piece.lo(0); i <= piece.hi(0); ++i)
+          for (int f = 0; f < 3; ++f)
+            rows.push_back(p.codes[whole.index(i, j, k) * 3 + static_cast<std::size_t>(f)]);
+    const auto one = multirank::cropTo(oneClass, whole, piece);
+    const auto bad = multirank::cropTo(badLabel, whole, piece);
+    std::string text;
+    try
+    {
+      gatherSeedsAcrossRanks(rows.data(), one.data(), piece, layout, 3, comm);
+    }
+    catch (const InputError& e)
+    {
+      text = e.what();
+    }
+    try
+    {
+      gatherSeedsAcrossRanks(rows.data(), bad.data(), piece, layout, 3, comm);
+    }
+    catch (const InputError& e)
+    {
+      text += std::string(" | ") + e.what();
+    }
+    errors[static_cast<std::size_t>(comm.rank())] = text;
+  });
+  EXPECT_NE(errors[0].find("only one class"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("Rank 2 of 3: The seed array holds the label 300 at voxel 988"), std::string::npos) << errors[0];
+  EXPECT_EQ(errors[0], errors[1]);
+  EXPECT_EQ(errors[0], errors[2]);
 }

@@ -1,4 +1,5 @@
 target_sources(SparseVRKernels PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/DistributedForest.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/FeatureQuantiser.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestModel.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestTrainer.cxx

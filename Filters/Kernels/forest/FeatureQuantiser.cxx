@@ -190,6 +190,27 @@ FeatureQuantiser FeatureQuantiser::fit(const std::vector<FeatureColumn>& columns
   return q;
 }
 
+FeatureQuantiser FeatureQuantiser::fromSamples(
+  const std::vector<std::string>& names, std::vector<std::vector<float>> samples)
+{
+  if (samples.size() != names.size())
+  {
+    throw InputError("internal: feature names and samples differ in number");
+  }
+  FeatureQuantiser q;
+  q.names = names;
+  q.edges.resize(samples.size());
+  const long long F = static_cast<long long>(samples.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long f = 0; f < F; ++f)
+  {
+    std::vector<float>& sample = samples[static_cast<std::size_t>(f)];
+    sample.erase(std::remove_if(sample.begin(), sample.end(), [](float x) { return !std::isfinite(x); }), sample.end());
+    q.edges[static_cast<std::size_t>(f)] = edgesFromSample(sample);
+  }
+  return q;
+}
+
 void FeatureQuantiser::encode(const std::vector<FeatureColumn>& columns, std::size_t begin,
   std::size_t end, std::uint8_t* codes, const ProgressRange& progress) const
 {

@@ -51,6 +51,10 @@ public:
     const std::vector<std::string>& names, std::size_t numberOfVoxels,
     std::size_t sampleSize = 65536);
 
+  /// The bins fit() makes from the same samples, given per feature (any order; non-finite
+  /// values are skipped): for samples gathered from the ranks of a distributed volume.
+  static FeatureQuantiser fromSamples(const std::vector<std::string>& names, std::vector<std::vector<float>> samples);
+
   /**
    * Codes of voxels [begin, end) written voxel-major (row v - begin holds its F codes contiguous,
    * as the predictor reads them). Parallel over voxel blocks; the result does not depend on

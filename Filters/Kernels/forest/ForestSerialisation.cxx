@@ -122,14 +122,10 @@ private:
 };
 } // namespace
 
-void saveModel(const ForestModel& model, const std::string& fileName)
+namespace
 {
-  std::ofstream out(fileName, std::ios::binary | std::ios::trunc);
-  if (!out)
-  {
-    throw InputError("Cannot write the forest model to '" + fileName +
-      "': check that the folder exists and is writable.");
-  }
+void writeModel(const ForestModel& model, std::ostream& out)
+{
   Writer w(out);
   out.write(Magic, sizeof(Magic));
   w.put(Version);
@@ -183,6 +179,20 @@ void saveModel(const ForestModel& model, const std::string& fileName)
   w.putVector(child);
   w.putVector(model.leafValue);
   w.putVector(model.leafValues);
+}
+
+ForestModel readModel(std::istream& in, std::uint64_t size, const std::string& fileName);
+} // namespace
+
+void saveModel(const ForestModel& model, const std::string& fileName)
+{
+  std::ofstream out(fileName, std::ios::binary | std::ios::trunc);
+  if (!out)
+  {
+    throw InputError("Cannot write the forest model to '" + fileName +
+      "': check that the folder exists and is writable.");
+  }
+  writeModel(model, out);
   out.flush();
   if (!out)
   {
@@ -200,6 +210,26 @@ ForestModel loadModel(const std::string& fileName)
   }
   const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
   in.seekg(0);
+  return readModel(in, size, fileName);
+}
+
+std::string modelBytes(const ForestModel& model)
+{
+  std::ostringstream out(std::ios::binary);
+  writeModel(model, out);
+  return out.str();
+}
+
+ForestModel modelFromBytes(const std::string& bytes, const std::string& origin)
+{
+  std::istringstream in(bytes, std::ios::binary);
+  return readModel(in, bytes.size(), origin);
+}
+
+namespace
+{
+ForestModel readModel(std::istream& in, std::uint64_t size, const std::string& fileName)
+{
   Reader r(in, fileName, size);
   char magic[sizeof(Magic)];
   if (size < sizeof(Magic))
@@ -324,6 +354,7 @@ ForestModel loadModel(const std::string& fileName)
   }
   return m;
 }
+} // namespace
 
 } // namespace forest
 } // namespace sparsevr

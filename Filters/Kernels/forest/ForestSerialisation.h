@@ -19,5 +19,10 @@ void saveModel(const ForestModel& model, const std::string& fileName);
 /// Throws InputError when the file cannot be read or is not a valid SparseVR forest.
 ForestModel loadModel(const std::string& fileName);
 
+/// The bytes saveModel writes, and the model back from them (`origin` names their source in
+/// messages): for handing a model from one rank to the others.
+std::string modelBytes(const ForestModel& model);
+ForestModel modelFromBytes(const std::string& bytes, const std::string& origin);
+
 } // namespace forest
 } // namespace sparsevr
