@@ -13,7 +13,9 @@ set(classes
 
 set(private_classes
   vtkForestHelpers
-  vtkSparseVRDataUtilities)
+  vtkSparseVRCommunicator
+  vtkSparseVRDataUtilities
+  vtkSparseVRParallel)
 
 set(private_headers
   vtkSparseVRKernelProgress.h)

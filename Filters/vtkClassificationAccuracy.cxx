@@ -1,9 +1,12 @@
 #include "vtkClassificationAccuracy.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkImageData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -14,9 +17,13 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "accuracy/ClassificationAccuracy.h"
 #include "common/ClassNames.h"
+#include "common/Errors.h"
+
+#include <algorithm>
 
 #include <string>
 #include <vector>
@@ -41,51 +48,109 @@ int vtkClassificationAccuracy::RequestData(
 {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkTable* output = vtkTable::GetData(outputVector);
-  if (!input)
-  {
-    vtkErrorMacro("Classification Accuracy needs a dataset with a predicted and a true label array.");
-    return 0;
-  }
-  vtkDataArray* predictedArray = input->GetPointData()->GetArray(this->PredictedArrayName.c_str());
-  vtkDataArray* trueArray = input->GetPointData()->GetArray(this->TrueArrayName.c_str());
-  if (!predictedArray || !trueArray)
-  {
-    vtkErrorMacro("Classification Accuracy needs two point arrays on the same dataset: the "
-                  "prediction (e.g. Label from the Forest Classifier) and the ground truth (e.g. "
-                  "TrueLabel). "
-      << (!predictedArray ? "The predicted array '" + this->PredictedArrayName + "' is missing. " : "")
-      << (!trueArray ? "The true label array '" + this->TrueArrayName + "' is missing. " : "")
-      << "To compare arrays of two datasets on the same grid, first merge them with Append "
-         "Attributes.");
-    return 0;
-  }
+  const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
   std::vector<int> predicted, truth;
   std::string error;
-  if (!vtkSparseVRDataUtilities::ExtractLabels(predictedArray, "The predicted label array", predicted, error) ||
-    !vtkSparseVRDataUtilities::ExtractLabels(trueArray, "The true label array", truth, error))
+  if (!input)
   {
-    vtkErrorMacro(<< error);
+    error = "Classification Accuracy needs a dataset with a predicted and a true label array.";
+  }
+  else if (input->GetNumberOfPoints() > 0)
+  {
+    vtkDataArray* predictedArray = input->GetPointData()->GetArray(this->PredictedArrayName.c_str());
+    vtkDataArray* trueArray = input->GetPointData()->GetArray(this->TrueArrayName.c_str());
+    if (!predictedArray || !trueArray)
+    {
+      error = "Classification Accuracy needs two point arrays on the same dataset: the prediction (e.g. Label from "
+              "the Forest Classifier) and the ground truth (e.g. TrueLabel). " +
+        (!predictedArray ? "The predicted array '" + this->PredictedArrayName + "' is missing. " : std::string()) +
+        (!trueArray ? "The true label array '" + this->TrueArrayName + "' is missing. " : std::string()) +
+        "To compare arrays of two datasets on the same grid, first merge them with Append Attributes.";
+    }
+    else if (vtkSparseVRDataUtilities::ExtractLabels(predictedArray, "The predicted label array", predicted, error) &&
+      vtkSparseVRDataUtilities::ExtractLabels(trueArray, "The true label array", truth, error) &&
+      predicted.size() != truth.size())
+    {
+      error = "The predicted and true label arrays differ in length; both must be point arrays.";
+    }
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
     return 0;
   }
-  if (predicted.size() != truth.size())
+
+  // each voxel counted once: on a distributed image the lowest rank holding a voxel counts it,
+  // elsewhere ghost points are left out
+  std::vector<int> ownedTruth, ownedPredicted;
+  if (comm->size() > 1)
   {
-    vtkErrorMacro("The predicted and true label arrays differ in length; both must be point arrays.");
-    return 0;
+    std::vector<std::size_t> owned;
+    if (auto* image = vtkImageData::SafeDownCast(input))
+    {
+      const sparsevr::Extent data = sparsevr::Extent::fromArray(image->GetExtent());
+      const sparsevr::PieceLayout layout =
+        vtkSparseVRParallel::Layout(*comm, inputVector[0]->GetInformationObject(0), image);
+      layout.forEachOwnedRun(data, [&](int j, int k, int x0, int x1) {
+        for (int x = x0; x <= x1; ++x)
+        {
+          owned.push_back(data.index(x, j, k));
+        }
+      });
+    }
+    else
+    {
+      auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+        input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+      for (std::size_t v = 0; v < truth.size(); ++v)
+      {
+        if (!ghosts || !(ghosts->GetValue(static_cast<vtkIdType>(v)) & vtkDataSetAttributes::DUPLICATEPOINT))
+        {
+          owned.push_back(v);
+        }
+      }
+    }
+    for (std::size_t v : owned)
+    {
+      ownedTruth.push_back(truth[v]);
+      ownedPredicted.push_back(predicted[v]);
+    }
+    truth.swap(ownedTruth);
+    predicted.swap(ownedPredicted);
   }
+  int localClasses = 0;
+  for (std::size_t v = 0; v < truth.size(); ++v)
+  {
+    localClasses = std::max(localClasses, std::max(truth[v], predicted[v]));
+  }
+  const int classes = static_cast<int>(comm->allReduceMax(static_cast<double>(localClasses)));
 
   sparsevr::accuracy::ConfusionMatrix matrix;
   try
   {
-    matrix = sparsevr::accuracy::confusionMatrix(truth.data(), predicted.data(), truth.size());
+    if (classes <= 0)
+    {
+      throw sparsevr::InputError("Neither label array holds a class (all labels are <= 0).");
+    }
+    matrix = sparsevr::accuracy::confusionMatrix(truth.data(), predicted.data(), truth.size(), classes);
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    error = e.what();
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
     return 0;
   }
+  if (comm->size() > 1)
+  {
+    sparsevr::accuracy::allReduce(matrix, *comm);
+  }
   const auto scores = sparsevr::accuracy::classScores(matrix);
-  const auto names = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
+  const auto names = vtkSparseVRParallel::FirstNonEmpty(*comm, vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData()));
   const int L = matrix.numberOfClasses;
+  // one table for the whole volume: its rows on rank 0, so that gathering the ranks' tables
+  // (ParaView's spreadsheet, Fetch) shows them once; every rank has the columns and field data
+  const int rows = comm->rank() == 0 ? L : 0;
 
   auto makeDouble = [](const char* name) {
     vtkNew<vtkDoubleArray> a;
@@ -112,7 +177,7 @@ int vtkClassificationAccuracy::RequestData(
   {
     confusion.push_back(makeCount("Predicted " + vtkSparseVRDataUtilities::ClassName(names, c)));
   }
-  for (int c = 1; c <= L; ++c)
+  for (int c = 1; c <= rows; ++c)
   {
     const auto& s = scores[static_cast<std::size_t>(c - 1)];
     classColumn->InsertNextValue(c);

@@ -3,6 +3,7 @@
 #include "vtkForestHelpers.h"
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -17,6 +18,7 @@
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "common/Random.h"
+#include "forest/DistributedForest.h"
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
 
@@ -47,36 +49,38 @@ struct TrainingKey
   }
 };
 
-std::uint64_t hashLabels(const std::vector<int>& labels)
+// Spacing and origin from the pipeline information (a rank with an empty piece may have an
+// image without them), else from the image.
+struct Geometry
 {
-  std::uint64_t h = 0x9E3779B97F4A7C15ull;
-  for (std::size_t v = 0; v < labels.size(); ++v)
+  double spacing[3];
+  double origin[3];
+  Geometry(vtkInformation* info, vtkImageData* image)
   {
-    if (labels[v] != 0)
+    image->GetSpacing(this->spacing);
+    image->GetOrigin(this->origin);
+    if (info && info->Has(vtkDataObject::SPACING()))
     {
-      h = sparsevr::splitmix64(h ^ (static_cast<std::uint64_t>(v) * 0x100000001B3ull) ^
-        static_cast<std::uint64_t>(static_cast<std::uint32_t>(labels[v])));
+      info->Get(vtkDataObject::SPACING(), this->spacing);
+    }
+    if (info && info->Has(vtkDataObject::ORIGIN()))
+    {
+      info->Get(vtkDataObject::ORIGIN(), this->origin);
     }
   }
-  return h;
-}
+};
 
-bool sameGrid(vtkImageData* a, vtkImageData* b)
+// the same whole grid: whole extent, spacing and origin (pieces may differ)
+bool sameGrid(const Geometry& a, const sparsevr::Extent& wholeA, const Geometry& b, const sparsevr::Extent& wholeB)
 {
-  int ea[6], eb[6];
-  a->GetExtent(ea);
-  b->GetExtent(eb);
-  for (int i = 0; i < 6; ++i)
+  if (wholeA != wholeB)
   {
-    if (ea[i] != eb[i])
-    {
-      return false;
-    }
+    return false;
   }
-  const double* sa = a->GetSpacing();
-  const double* sb = b->GetSpacing();
-  const double* oa = a->GetOrigin();
-  const double* ob = b->GetOrigin();
+  const double* sa = a.spacing;
+  const double* sb = b.spacing;
+  const double* oa = a.origin;
+  const double* ob = b.origin;
   for (int i = 0; i < 3; ++i)
   {
     const double tolerance = 1e-6 * std::max(std::fabs(sa[i]), std::fabs(sb[i]));
@@ -88,17 +92,176 @@ bool sameGrid(vtkImageData* a, vtkImageData* b)
   return true;
 }
 
-std::string describeGrid(vtkImageData* image)
+std::string describeExtent(const sparsevr::Extent& e)
 {
-  int e[6];
-  image->GetExtent(e);
-  const double* s = image->GetSpacing();
-  const double* o = image->GetOrigin();
   std::ostringstream out;
-  out << "extent " << e[0] << ".." << e[1] << " " << e[2] << ".." << e[3] << " " << e[4] << ".." << e[5]
-      << ", spacing " << s[0] << " " << s[1] << " " << s[2] << ", origin " << o[0] << " " << o[1] << " " << o[2];
+  out << e.lo(0) << ".." << e.hi(0) << " " << e.lo(1) << ".." << e.hi(1) << " " << e.lo(2) << ".." << e.hi(2);
   return out.str();
 }
+
+std::string describeGrid(const Geometry& g, const sparsevr::Extent& whole)
+{
+  const double* s = g.spacing;
+  const double* o = g.origin;
+  std::ostringstream out;
+  out << "extent " << describeExtent(whole) << ", spacing " << s[0] << " " << s[1] << " " << s[2] << ", origin "
+      << o[0] << " " << o[1] << " " << o[2];
+  return out.str();
+}
+
+// the seeds' identity: their voxels (in the whole volume) and labels, in voxel order
+std::uint64_t hashSeeds(const sparsevr::forest::SeedSet& seeds)
+{
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (std::size_t i = 0; i < seeds.voxels.size(); ++i)
+  {
+    h = sparsevr::splitmix64(h ^ (static_cast<std::uint64_t>(seeds.voxels[i]) * 0x100000001B3ull) ^
+      static_cast<std::uint64_t>(seeds.labels[i] + 1));
+  }
+  return h;
+}
+
+std::string seedWarnings(const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames)
+{
+  std::ostringstream unseeded, single;
+  const int L = seeds.numberOfClasses;
+  for (int c = 1; c <= L; ++c)
+  {
+    const std::size_t count = seeds.perClass[static_cast<std::size_t>(c - 1)];
+    if (count == 0)
+    {
+      unseeded << " " << classNames[static_cast<std::size_t>(c - 1)];
+    }
+    else if (count == 1)
+    {
+      single << " " << classNames[static_cast<std::size_t>(c - 1)];
+    }
+  }
+  std::string text;
+  if (!unseeded.str().empty())
+  {
+    text = "No seeds for class(es)" + unseeded.str() + " (labels below the largest seeded label " + std::to_string(L) +
+      "): their probability is 0 everywhere.";
+  }
+  if (!single.str().empty())
+  {
+    text += (text.empty() ? "" : "\n") + std::string("Only one seed voxel for class(es)") + single.str() +
+      ": their probabilities rest on that voxel alone; add strokes.";
+  }
+  return text;
+}
+struct Inputs
+{
+  vtkForestHelpers::Features features;
+  std::vector<int> seedLabels;     // over dataExtent
+  sparsevr::Extent dataExtent;     // this rank's piece of the Input
+  sparsevr::PieceLayout layout;    // every rank's piece, for counting voxels once
+  std::vector<std::string> classNames;
+};
+
+// What one execution reads from its inputs: this rank's piece of features and seeds, and the
+// layout of all pieces. Collective; empty when every rank's piece is usable, else what is wrong.
+std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageData* seedsImage, vtkInformation* inInfo,
+  vtkInformation* seedsInfo, sparsevr::Communicator& comm, Inputs& in)
+{
+  if (!input)
+  {
+    return "The Forest Classifier needs image data (vtkImageData) with feature arrays as Input.";
+  }
+  if (!seedsImage)
+  {
+    return "The Forest Classifier needs a seed dataset as its Seeds input (e.g. Scribble or Seeds From Labels on the "
+           "same grid).";
+  }
+  // collectives first, so that every rank takes part whatever its piece holds
+  in.layout = vtkSparseVRParallel::Layout(comm, inInfo, input);
+  const std::uint64_t total = comm.allReduceSum(in.layout.ownedCount());
+  std::vector<std::string> names;
+  for (int f = 0; f < self->GetNumberOfFeatureArrays(); ++f)
+  {
+    names.emplace_back(self->GetFeatureArray(f));
+  }
+  if (names.empty())
+  {
+    names = vtkSparseVRParallel::FirstNonEmpty(comm, vtkForestHelpers::MarkedFeatureNames(input));
+  }
+  in.classNames = vtkSparseVRParallel::FirstNonEmpty(comm, vtkSparseVRDataUtilities::GetLabelNames(seedsImage->GetFieldData()));
+  if (in.classNames.empty())
+  {
+    in.classNames = vtkSparseVRParallel::FirstNonEmpty(comm, vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData()));
+  }
+  if (total == 0)
+  {
+    return "The Input volume is empty.";
+  }
+  const sparsevr::Extent whole = vtkSparseVRParallel::WholeExtent(inInfo, input);
+  const sparsevr::Extent seedsWhole = vtkSparseVRParallel::WholeExtent(seedsInfo, seedsImage);
+  in.dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const Geometry inputGrid(inInfo, input), seedsGrid(seedsInfo, seedsImage);
+  if (!sameGrid(inputGrid, whole, seedsGrid, seedsWhole))
+  {
+    return "The Seeds dataset is not on the Input's grid (Input: " + describeGrid(inputGrid, whole) + "; Seeds: " +
+      describeGrid(seedsGrid, seedsWhole) +
+      "). Make the seeds on the feature volume (e.g. Scribble or Seeds From Labels with it, or with the volume the "
+      "features were computed from, as input) or resample them onto it (Resample To Image).";
+  }
+  if (names.empty())
+  {
+    return "The Input has no feature arrays (none is marked as a SparseVR feature). Compute features first "
+           "(Intensity Features or Hierarchical CSC Features), or name the arrays to use in FeatureArrays. Point "
+           "arrays: " +
+      vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
+  }
+  std::string error;
+  if (!vtkForestHelpers::CollectFeatures(input, names, in.features, error) && input->GetNumberOfPoints() > 0)
+  {
+    return error;
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    in.features = vtkForestHelpers::Features();
+    in.features.names = names;
+    in.features.columns.resize(names.size());
+    return std::string();
+  }
+  // the seeds of this rank's piece (their piece may be larger, e.g. with ghost layers)
+  const sparsevr::Extent seedsExtent = sparsevr::Extent::fromArray(seedsImage->GetExtent());
+  if (!seedsExtent.contains(in.dataExtent))
+  {
+    std::ostringstream msg;
+    msg << "The Seeds piece (extent " << describeExtent(seedsExtent) << ") does not cover the Input piece (extent "
+        << describeExtent(in.dataExtent) << "): make the seeds from the same volume, or from the Input.";
+    return msg.str();
+  }
+  vtkDataArray* seedArray = seedsImage->GetPointData()->GetArray(self->GetSeedArray());
+  if (!seedArray)
+  {
+    return "The Seeds input has no point array '" + std::string(self->GetSeedArray()) + "' (SeedArray). Its point arrays: " +
+      vtkSparseVRDataUtilities::ListPointArrays(seedsImage) + ".";
+  }
+  std::vector<int> labels;
+  if (!vtkSparseVRDataUtilities::ExtractLabels(seedArray, "The seed array", labels, error))
+  {
+    return error;
+  }
+  if (seedsExtent == in.dataExtent)
+  {
+    in.seedLabels.swap(labels);
+  }
+  else
+  {
+    in.seedLabels.resize(in.dataExtent.count());
+    std::size_t o = 0;
+    for (int k = in.dataExtent.lo(2); k <= in.dataExtent.hi(2); ++k)
+      for (int j = in.dataExtent.lo(1); j <= in.dataExtent.hi(1); ++j)
+        for (int i = in.dataExtent.lo(0); i <= in.dataExtent.hi(0); ++i)
+        {
+          in.seedLabels[o++] = labels[seedsExtent.index(i, j, k)];
+        }
+  }
+  return std::string();
+}
+
 } // namespace
 
 struct vtkForestClassifier::Cache
@@ -206,85 +369,35 @@ int vtkForestClassifier::RequestData(
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (!input || !output)
-  {
-    vtkErrorMacro("The Forest Classifier needs image data (vtkImageData) with feature arrays as Input.");
-    return 0;
-  }
-  if (!seedsImage)
-  {
-    vtkErrorMacro("The Forest Classifier needs a seed dataset as its Seeds input (e.g. Scribble or "
-                  "Seeds From Labels on the same grid).");
-    return 0;
-  }
-  const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
-  if (voxels == 0)
-  {
-    vtkErrorMacro("The Input volume is empty.");
-    return 0;
-  }
-  if (!sameGrid(input, seedsImage))
-  {
-    vtkErrorMacro("The Seeds dataset is not on the Input's grid (Input: "
-      << describeGrid(input) << "; Seeds: " << describeGrid(seedsImage)
-      << "). Make the seeds on the feature volume (e.g. Scribble or Seeds From Labels with it, or "
-         "with the volume the features were computed from, as input) or resample them onto it "
-         "(Resample To Image).");
-    return 0;
-  }
+  const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
 
-  // features
-  std::vector<std::string> names = this->FeatureArrays;
-  if (names.empty())
+  // 0. inputs: every rank checks its piece; no rank goes on unless all can
+  Inputs in;
+  std::string error = readInputs(this, 
+    input, seedsImage, inputVector[0]->GetInformationObject(0), inputVector[1]->GetInformationObject(0), *comm, in);
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    names = vtkForestHelpers::MarkedFeatureNames(input);
-    if (names.empty())
-    {
-      vtkErrorMacro("The Input has no feature arrays (none is marked as a SparseVR feature). Compute "
-                    "features first (Intensity Features or Hierarchical CSC Features), or name the "
-                    "arrays to use in FeatureArrays. Point arrays: "
-        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
-      return 0;
-    }
-  }
-  vtkForestHelpers::Features features;
-  std::string error;
-  if (!vtkForestHelpers::CollectFeatures(input, names, features, error))
-  {
-    vtkErrorMacro(<< error);
     return 0;
   }
-
-  // seeds
-  vtkDataArray* seedArray = seedsImage->GetPointData()->GetArray(this->SeedArray.c_str());
-  if (!seedArray)
-  {
-    vtkErrorMacro("The Seeds input has no point array '" << this->SeedArray << "' (SeedArray). Its point arrays: "
-      << vtkSparseVRDataUtilities::ListPointArrays(seedsImage) << ".");
-    return 0;
-  }
-  std::vector<int> seedLabels;
-  if (!vtkSparseVRDataUtilities::ExtractLabels(seedArray, "The seed array", seedLabels, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
+  const std::size_t voxels = in.features.voxels;
 
   Cache& cache = *this->Cached;
   vtkSparseVRKernelProgress progress(this);
   const sparsevr::ProgressRange range(&progress);
   int recomputed[3] = { 0, 0, 0 };
+  std::vector<std::string> classNames;
   try
   {
-    // 1. codes of the volume's features (kept while the feature arrays are unchanged)
-    if (!vtkForestHelpers::SameData(cache.codes, features))
+    // 1. codes of the volume's features (kept while the feature arrays are unchanged on every rank)
+    if (comm->anyTrue(!vtkForestHelpers::SameData(cache.codes, in.features)))
     {
       cache.codes = vtkForestHelpers::Codes(); // free the old codes first
       cache.prediction = vtkForestHelpers::Prediction();
-      const std::size_t F = features.names.size();
+      const std::size_t F = in.features.names.size();
       const std::size_t L = 8; // typical class count, for the estimate only
       const double needed = static_cast<double>(voxels) * (static_cast<double>(F) + 4.0 * (L + 4.0));
       const std::size_t available = sparsevr::availableMemoryBytes();
+      std::string tooLarge;
       if (available > 0 && needed > static_cast<double>(available))
       {
         std::ostringstream msg;
@@ -292,14 +405,26 @@ int vtkForestClassifier::RequestData(
             << sparsevr::formatBytes(needed) << " (8-bit codes and the output arrays) but only "
             << sparsevr::formatBytes(static_cast<double>(available))
             << " is available. Use fewer features, a smaller volume (Extract Subset) or free memory.";
-        throw sparsevr::InputError(msg.str());
+        tooLarge = msg.str();
       }
+      comm->raiseIfAny(tooLarge);
       const auto start = std::chrono::steady_clock::now();
-      cache.codes.quantiser = sparsevr::forest::FeatureQuantiser::fit(features.columns, features.names, voxels);
+      cache.codes.quantiser = comm->size() > 1
+        ? sparsevr::forest::fitAcrossRanks(in.features.columns, in.features.names, in.dataExtent, in.layout, *comm)
+        : sparsevr::forest::FeatureQuantiser::fit(in.features.columns, in.features.names, voxels);
       cache.codes.codes.resize(voxels * F);
-      cache.codes.quantiser.encode(features.columns, 0, voxels, cache.codes.codes.data(), range.sub(0.0, 0.2));
-      cache.codes.names = features.names;
-      cache.codes.key = features.key;
+      std::string nan;
+      try
+      {
+        cache.codes.quantiser.encode(in.features.columns, 0, voxels, cache.codes.codes.data(), range.sub(0.0, 0.2));
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        nan = e.what();
+      }
+      comm->raiseIfAny(nan);
+      cache.codes.names = in.features.names;
+      cache.codes.key = in.features.key;
       cache.codes.voxels = voxels;
       cache.codes.seconds = secondsSince(start);
       cache.codes.generation = cache.nextGeneration++;
@@ -307,52 +432,27 @@ int vtkForestClassifier::RequestData(
     }
     range.reportAndCheck(0.2);
 
-    // 2. the forest (kept while codes, seeds and parameters are unchanged)
+    // 2. the forest, trained once (on rank 0) and kept while codes, seeds and parameters are unchanged
+    const int F = static_cast<int>(in.features.names.size());
+    const sparsevr::forest::SeedSet seeds = comm->size() > 1
+      ? sparsevr::forest::gatherSeedsAcrossRanks(
+          cache.codes.codes.data(), in.seedLabels.data(), in.dataExtent, in.layout, F, *comm)
+      : sparsevr::forest::gatherSeeds(cache.codes.codes.data(), voxels, F, in.seedLabels.data());
     TrainingKey key;
     key.codes = cache.codes.generation;
-    key.seedHash = hashLabels(seedLabels);
+    key.seedHash = comm->rank() == 0 ? hashSeeds(seeds) : 0;
     key.trees = this->NumberOfTrees;
     key.maxDepth = this->MaxDepth;
     key.minLeaf = this->MinSamplesLeaf;
     key.perSplit = this->FeaturesPerSplit;
     key.seed = this->RandomSeed;
     key.balance = this->BalanceClasses;
-    const sparsevr::forest::SeedSet seeds = sparsevr::forest::gatherSeeds(
-      cache.codes.codes.data(), voxels, static_cast<int>(features.names.size()), seedLabels.data());
     key.seeds = seeds.n;
     const int L = seeds.numberOfClasses;
-    std::vector<std::string> classNames = vtkSparseVRDataUtilities::GetLabelNames(seedsImage->GetFieldData());
-    if (classNames.empty())
-    {
-      classNames = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
-    }
-    classNames = vtkForestHelpers::CompleteClassNames(classNames, L);
-    {
-      std::ostringstream unseeded, single;
-      for (int c = 1; c <= L; ++c)
-      {
-        const std::size_t count = seeds.perClass[static_cast<std::size_t>(c - 1)];
-        if (count == 0)
-        {
-          unseeded << " " << classNames[static_cast<std::size_t>(c - 1)];
-        }
-        else if (count == 1)
-        {
-          single << " " << classNames[static_cast<std::size_t>(c - 1)];
-        }
-      }
-      if (!unseeded.str().empty())
-      {
-        vtkWarningMacro("No seeds for class(es)" << unseeded.str()
-          << " (labels below the largest seeded label " << L << "): their probability is 0 everywhere.");
-      }
-      if (!single.str().empty())
-      {
-        vtkWarningMacro("Only one seed voxel for class(es)" << single.str()
-          << ": their probabilities rest on that voxel alone; add strokes.");
-      }
-    }
-    if (!cache.model || !(cache.modelKey == key))
+    classNames = vtkForestHelpers::CompleteClassNames(in.classNames, L);
+    vtkSparseVRParallel::Warn(*comm, this, seedWarnings(seeds, classNames));
+    const bool retrain = comm->anyTrue(!cache.model || !(cache.modelKey == key));
+    if (retrain)
     {
       cache.model.reset();
       cache.prediction = vtkForestHelpers::Prediction();
@@ -364,8 +464,37 @@ int vtkForestClassifier::RequestData(
       params.balanceClasses = this->BalanceClasses;
       params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
       const auto start = std::chrono::steady_clock::now();
-      cache.model = std::make_shared<sparsevr::forest::ForestModel>(
-        sparsevr::forest::train(cache.codes.quantiser, seeds, params, classNames, range.sub(0.2, 0.45)));
+      auto model = std::make_shared<sparsevr::forest::ForestModel>();
+      std::string failed;
+      if (comm->rank() == 0)
+      {
+        try
+        {
+          *model = sparsevr::forest::train(cache.codes.quantiser, seeds, params, classNames, range.sub(0.2, 0.45));
+        }
+        catch (const sparsevr::Cancelled&)
+        {
+          failed = "cancelled";
+        }
+        catch (const std::exception& e)
+        {
+          failed = std::string("Training failed: ") + e.what();
+        }
+      }
+      comm->broadcast(failed, 0);
+      if (failed == "cancelled")
+      {
+        throw sparsevr::Cancelled();
+      }
+      if (!failed.empty())
+      {
+        throw sparsevr::InputError(failed);
+      }
+      if (comm->size() > 1)
+      {
+        sparsevr::forest::broadcastModel(*model, *comm);
+      }
+      cache.model = model;
       cache.trainSeconds = secondsSince(start);
       cache.modelKey = key;
       cache.modelGeneration = cache.nextGeneration++;
@@ -374,7 +503,7 @@ int vtkForestClassifier::RequestData(
     cache.model->classNames = classNames;
     range.reportAndCheck(0.45);
 
-    // 3. every voxel (kept while the forest and the codes are unchanged)
+    // 3. every voxel of this rank's piece (kept while the forest and the codes are unchanged)
     if (cache.predictionModel != cache.modelGeneration || cache.predictionCodes != cache.codes.generation ||
       cache.predictionNames != classNames || cache.prediction.probability.empty())
     {
@@ -388,11 +517,11 @@ int vtkForestClassifier::RequestData(
       cache.predictionNames = classNames;
       recomputed[2] = 1;
     }
+    error.clear();
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    error = e.what();
   }
   catch (const sparsevr::Cancelled&)
   {
@@ -403,7 +532,10 @@ int vtkForestClassifier::RequestData(
   catch (const std::bad_alloc&)
   {
     this->Cached.reset(new Cache);
-    vtkErrorMacro("The Forest Classifier ran out of memory. Use fewer features or a smaller volume.");
+    error = "The Forest Classifier ran out of memory. Use fewer features or a smaller volume.";
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
     return 0;
   }
 
@@ -424,23 +556,36 @@ int vtkForestClassifier::RequestData(
   fd->RemoveArray("Recomputed");
   fd->AddArray(recomputedArray);
 
-  // 4. save for Apply Forest
+  // 4. save for Apply Forest (rank 0 writes the one file)
   if (!this->ModelFileName.empty() &&
     (cache.savedModel != cache.modelGeneration || cache.savedFile != this->ModelFileName ||
       cache.savedNames != cache.model->classNames))
   {
-    try
+    std::string saveError;
+    if (comm->rank() == 0)
     {
-      sparsevr::forest::saveModel(*cache.model, this->ModelFileName);
+      try
+      {
+        sparsevr::forest::saveModel(*cache.model, this->ModelFileName);
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        saveError = e.what();
+      }
+    }
+    comm->broadcast(saveError, 0);
+    if (saveError.empty())
+    {
       cache.savedModel = cache.modelGeneration;
       cache.savedFile = this->ModelFileName;
       cache.savedNames = cache.model->classNames;
     }
-    catch (const sparsevr::InputError& e)
+    else
     {
       // the classification itself is fine: keep the output, report the file
-      vtkErrorMacro(<< e.what());
+      vtkSparseVRParallel::Agree(*comm, this, saveError);
     }
   }
   return 1;
 }
+

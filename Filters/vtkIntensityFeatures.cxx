@@ -1,6 +1,7 @@
 #include "vtkIntensityFeatures.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 #include "vtkSparseVRKernelProgress.h"
 #include "vtkSparseVRKeys.h"
 
@@ -17,6 +18,7 @@
 #include "features/IntensityFeatures.h"
 
 #include <algorithm>
+#include <sstream>
 
 vtkStandardNewMacro(vtkIntensityFeatures);
 
@@ -31,7 +33,8 @@ void vtkIntensityFeatures::PrintSelf(ostream& os, vtkIndent indent)
 int vtkIntensityFeatures::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // the stencils read two voxels around each output voxel (inside the whole extent)
+  // the stencils read two voxels around each output voxel (inside the whole extent): as ghost
+  // levels when the request is for a piece, as a larger extent when it is for an extent
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   int extent[6], whole[6];
@@ -43,6 +46,7 @@ int vtkIntensityFeatures::RequestUpdateExtent(
     extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + sparsevr::features::GhostLayers);
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  vtkSparseVRParallel::RequestGhostLevels(inInfo, outInfo, sparsevr::features::GhostLayers);
   return 1;
 }
 
@@ -53,39 +57,22 @@ int vtkIntensityFeatures::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (!input || !output)
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  const std::string error = input && output ? this->CheckInput(input, inInfo, outInfo)
+                                            : "Intensity Features needs image data (vtkImageData) as input.";
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    vtkErrorMacro("Intensity Features needs image data (vtkImageData) as input.");
     return 0;
+  }
+  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const sparsevr::Extent outPiece = vtkSparseVRParallel::OutputExtent(input, outInfo, true);
+  if (outPiece.empty())
+  {
+    // this rank holds no part of the volume
+    output->Initialize();
+    return 1;
   }
   vtkDataArray* intensity = input->GetPointData()->GetArray(this->IntensityArrayName.c_str());
-  if (!intensity)
-  {
-    vtkErrorMacro("The input has no point array '" << this->IntensityArrayName
-      << "' (IntensityArray). Choose the scalar point array to compute features from; the input has: "
-      << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
-    return 0;
-  }
-  if (intensity->GetNumberOfComponents() != 1 || intensity->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The intensity array '" << (intensity->GetName() ? intensity->GetName() : "")
-      << "' must be a one-component point array.");
-    return 0;
-  }
-  long long firstBad = -1;
-  if (!vtkSparseVRDataUtilities::AllFinite(intensity, firstBad))
-  {
-    vtkErrorMacro("The intensity array '" << intensity->GetName() << "' is not finite at voxel " << firstBad
-      << "; features need finite intensities (replace the NaN or infinite values first).");
-    return 0;
-  }
-
-  int whole[6], outExtent[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExtent);
-  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
-  const sparsevr::Extent outPiece = sparsevr::Extent::fromArray(outExtent).intersect(dataExtent);
-
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(intensity);
   if (!values)
   {
@@ -110,7 +97,7 @@ int vtkIntensityFeatures::RequestData(
   try
   {
     sparsevr::features::computeIntensityFeatures(method, values->GetPointer(0), dataExtent,
-      sparsevr::Extent::fromArray(whole), outPiece, { spacing[0], spacing[1], spacing[2] }, outputs,
+      vtkSparseVRParallel::WholeExtent(inInfo, input), outPiece, { spacing[0], spacing[1], spacing[2] }, outputs,
       sparsevr::ProgressRange(&progress));
   }
   catch (const sparsevr::InputError& e)
@@ -137,4 +124,37 @@ int vtkIntensityFeatures::RequestData(
     pd->AddArray(a);
   }
   return 1;
+}
+
+std::string vtkIntensityFeatures::CheckInput(vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return std::string(); // a rank without a piece has nothing to check
+  }
+  vtkDataArray* intensity = input->GetPointData()->GetArray(this->IntensityArrayName.c_str());
+  std::ostringstream msg;
+  if (!intensity)
+  {
+    msg << "The input has no point array '" << this->IntensityArrayName
+        << "' (IntensityArray). Choose the scalar point array to compute features from; the input has: "
+        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
+    return msg.str();
+  }
+  if (intensity->GetNumberOfComponents() != 1 || intensity->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    msg << "The intensity array '" << (intensity->GetName() ? intensity->GetName() : "")
+        << "' must be a one-component point array.";
+    return msg.str();
+  }
+  long long firstBad = -1;
+  if (!vtkSparseVRDataUtilities::AllFinite(intensity, firstBad))
+  {
+    msg << "The intensity array '" << intensity->GetName() << "' is not finite at voxel " << firstBad
+        << "; features need finite intensities (replace the NaN or infinite values first).";
+    return msg.str();
+  }
+  // a producer that ignores ghost-level requests leaves the stencils short at the piece's faces
+  return vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::OutputExtent(input, outInfo, true),
+    vtkSparseVRParallel::WholeExtent(inInfo, input), sparsevr::features::GhostLayers, "the derivatives");
 }

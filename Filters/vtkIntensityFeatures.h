@@ -15,7 +15,8 @@
  *   Kniss3_GradientMagnitude and Kniss3_SecondDerivative (along the gradient, g^T H g / |g|^2;
  *   0 where the gradient vanishes).
  * Derivatives are in world units (the spacing), central inside and second-order one-sided at
- * the borders. All outputs are float. The filter works on pieces (it asks for two ghost layers).
+ * the borders. All outputs are float. The filter works on pieces (it asks for two ghost layers),
+ * so on N MPI ranks each computes its piece and the result equals one rank's.
  */
 
 #ifndef vtkIntensityFeatures_h
@@ -25,6 +26,8 @@
 #include "vtkImageAlgorithm.h"
 
 #include <string>
+
+class vtkImageData;
 
 class SPARSEVRFILTERS_EXPORT vtkIntensityFeatures : public vtkImageAlgorithm
 {
@@ -57,6 +60,9 @@ protected:
 
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  // Empty when the input can be processed here; else what is wrong.
+  std::string CheckInput(vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo);
 
   int Method = TZENG11;
   std::string IntensityArrayName = "Intensity";

@@ -1,6 +1,7 @@
 #include "vtkScribbleSeeds.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -19,6 +20,60 @@
 
 #include <algorithm>
 #include <cmath>
+
+namespace
+{
+std::string collectStrokes(vtkInformationVector* strokeInputs, int defaultLabel, std::vector<sparsevr::seeds::Stroke>& strokes)
+{
+  // strokes in drawing order
+  const int connections = strokeInputs->GetNumberOfInformationObjects();
+  for (int c = 0; c < connections; ++c)
+  {
+    vtkPolyData* poly = vtkPolyData::GetData(strokeInputs, c);
+    if (!poly)
+    {
+      return "Strokes must be polygonal data (vtkPolyData), e.g. from a Poly Line Source.";
+    }
+    std::vector<int> cellLabels;
+    if (vtkDataArray* labelArray = poly->GetCellData()->GetArray(vtkSparseVRDataUtilities::LabelArrayName()))
+    {
+      std::string error;
+      if (!vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The strokes' Label cell array", cellLabels, error))
+      {
+        return error;
+      }
+    }
+    vtkIdType cellId = 0;
+    auto addCells = [&](vtkCellArray* cells) {
+      if (!cells)
+      {
+        return;
+      }
+      vtkIdType npts = 0;
+      const vtkIdType* ids = nullptr;
+      for (cells->InitTraversal(); cells->GetNextCell(npts, ids); ++cellId)
+      {
+        sparsevr::seeds::Stroke stroke;
+        stroke.label = cellLabels.empty() ? defaultLabel : cellLabels[static_cast<std::size_t>(cellId)];
+        for (vtkIdType q = 0; q < npts; ++q)
+        {
+          double x[3];
+          poly->GetPoint(ids[q], x);
+          stroke.points.push_back({ x[0], x[1], x[2] });
+        }
+        if (!stroke.points.empty())
+        {
+          strokes.push_back(std::move(stroke));
+        }
+      }
+    };
+    // vtkPolyData numbers cells verts, lines, polys, strips; strokes are verts and lines.
+    addCells(poly->GetVerts());
+    addCells(poly->GetLines());
+  }
+  return std::string();
+}
+} // namespace
 
 vtkStandardNewMacro(vtkScribbleSeeds);
 
@@ -69,110 +124,85 @@ int vtkScribbleSeeds::RequestData(
 {
   vtkImageData* reference = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  std::string error;
+  std::vector<sparsevr::seeds::Stroke> strokes;
   if (!reference)
   {
-    vtkErrorMacro("Scribble needs image data (vtkImageData) as its reference input.");
-    return 0;
+    error = "Scribble needs image data (vtkImageData) as its reference input.";
   }
-  if (this->SeedArrayName.empty())
+  else if (this->SeedArrayName.empty())
   {
-    vtkErrorMacro("The seed array needs a name.");
-    return 0;
+    error = "The seed array needs a name.";
   }
-
-  // Collect strokes in drawing order.
-  std::vector<sparsevr::seeds::Stroke> strokes;
-  const int connections = inputVector[1]->GetNumberOfInformationObjects();
-  for (int c = 0; c < connections; ++c)
+  else
   {
-    vtkPolyData* poly = vtkPolyData::GetData(inputVector[1], c);
-    if (!poly)
-    {
-      vtkErrorMacro("Strokes must be polygonal data (vtkPolyData), e.g. from a Poly Line Source.");
-      return 0;
-    }
-    std::vector<int> cellLabels;
-    if (vtkDataArray* labelArray = poly->GetCellData()->GetArray(vtkSparseVRDataUtilities::LabelArrayName()))
-    {
-      std::string error;
-      if (!vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The strokes' Label cell array", cellLabels, error))
-      {
-        vtkErrorMacro(<< error);
-        return 0;
-      }
-    }
-    vtkIdType cellId = 0;
-    auto addCells = [&](vtkCellArray* cells) {
-      if (!cells)
-      {
-        return;
-      }
-      vtkIdType npts = 0;
-      const vtkIdType* ids = nullptr;
-      for (cells->InitTraversal(); cells->GetNextCell(npts, ids); ++cellId)
-      {
-        sparsevr::seeds::Stroke stroke;
-        stroke.label = cellLabels.empty() ? this->Label : cellLabels[static_cast<std::size_t>(cellId)];
-        for (vtkIdType q = 0; q < npts; ++q)
-        {
-          double x[3];
-          poly->GetPoint(ids[q], x);
-          stroke.points.push_back({ x[0], x[1], x[2] });
-        }
-        if (!stroke.points.empty())
-        {
-          strokes.push_back(std::move(stroke));
-        }
-      }
-    };
-    // vtkPolyData numbers cells verts, lines, polys, strips; strokes are verts and lines.
-    addCells(poly->GetVerts());
-    addCells(poly->GetLines());
+    error = collectStrokes(inputVector[1], this->Label, strokes);
   }
-
+  const sparsevr::Extent piece = reference ? vtkSparseVRParallel::OutputExtent(reference, outInfo) : sparsevr::Extent();
+  const sparsevr::Extent dataExtent = reference ? sparsevr::Extent::fromArray(reference->GetExtent()) : sparsevr::Extent();
   vtkNew<vtkIntArray> seeds;
   seeds->SetName(this->SeedArrayName.c_str());
-  seeds->SetNumberOfTuples(reference->GetNumberOfPoints());
-  std::fill_n(seeds->GetPointer(0), reference->GetNumberOfPoints(), 0);
-  if (vtkDataArray* existing = reference->GetPointData()->GetArray(this->SeedArrayName.c_str()))
+  seeds->SetNumberOfTuples(static_cast<vtkIdType>(piece.count()));
+  std::fill_n(seeds->GetPointer(0), piece.count(), 0);
+  vtkDataArray* existing = reference ? reference->GetPointData()->GetArray(this->SeedArrayName.c_str()) : nullptr;
+  if (error.empty() && existing && !piece.empty())
   {
     std::vector<int> previous;
-    std::string error;
-    if (!vtkSparseVRDataUtilities::ExtractLabels(existing, "The reference's seed array", previous, error))
+    if (vtkSparseVRDataUtilities::ExtractLabels(existing, "The reference's seed array", previous, error))
     {
-      vtkErrorMacro(<< error);
-      return 0;
+      std::size_t o = 0;
+      for (int k = piece.lo(2); k <= piece.hi(2); ++k)
+        for (int j = piece.lo(1); j <= piece.hi(1); ++j)
+          for (int i = piece.lo(0); i <= piece.hi(0); ++i)
+          {
+            seeds->SetValue(static_cast<vtkIdType>(o++), previous[dataExtent.index(i, j, k)]);
+          }
     }
-    std::copy(previous.begin(), previous.end(), seeds->GetPointer(0));
   }
-
-  sparsevr::GridGeometry grid;
-  reference->GetOrigin(grid.origin.data());
-  reference->GetSpacing(grid.spacing.data());
-  grid.whole = sparsevr::Extent::fromArray(reference->GetExtent());
   std::size_t covered = 0;
-  try
+  if (error.empty() && !piece.empty())
   {
-    const auto written = sparsevr::seeds::rasterizeStrokes(
-      strokes, this->BrushRadius, grid, grid.whole, seeds->GetPointer(0));
-    for (std::size_t w : written)
+    sparsevr::GridGeometry grid;
+    reference->GetOrigin(grid.origin.data());
+    reference->GetSpacing(grid.spacing.data());
+    grid.whole = vtkSparseVRParallel::WholeExtent(inputVector[0]->GetInformationObject(0), reference);
+    try
     {
-      covered += w;
+      const auto written = sparsevr::seeds::rasterizeStrokes(strokes, this->BrushRadius, grid, piece, seeds->GetPointer(0));
+      for (std::size_t w : written)
+      {
+        covered += w;
+      }
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
     }
   }
-  catch (const std::exception& e)
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
-  if (!strokes.empty() && covered == 0)
+  if (!strokes.empty() && comm->allReduceSum(static_cast<std::uint64_t>(covered)) == 0)
   {
-    vtkWarningMacro("No stroke touched the reference grid: check that the strokes lie inside the "
-                    "volume's bounds (or enlarge the brush).");
+    vtkSparseVRParallel::Warn(*comm, this,
+      "No stroke touched the reference grid: check that the strokes lie inside the volume's bounds (or enlarge the "
+      "brush).");
   }
 
   output->ShallowCopy(reference);
+  if (piece.empty())
+  {
+    output->Initialize();
+  }
+  else if (piece != dataExtent)
+  {
+    output->Crop(piece.e.data());
+  }
   output->GetPointData()->RemoveArray(this->SeedArrayName.c_str());
   output->GetPointData()->AddArray(seeds);
   return 1;
 }
+

@@ -13,6 +13,9 @@
  * a copy of it, so Scribble filters can be chained, one per class; otherwise they start from an
  * empty (all 0) seed volume. Output: the reference with the seed array added or replaced; the
  * input is never modified.
+ *
+ * On N MPI ranks every rank draws the whole strokes into its piece of the reference, so the
+ * pieces make the one seed volume a single process would.
  */
 
 #ifndef vtkScribbleSeeds_h

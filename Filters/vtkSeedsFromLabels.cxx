@@ -1,6 +1,7 @@
 #include "vtkSeedsFromLabels.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -11,6 +12,7 @@
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
 #include "seeds/SeedSampling.h"
@@ -32,34 +34,51 @@ void vtkSeedsFromLabels::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeedArrayName: " << this->SeedArrayName << "\n";
 }
 
+int vtkSeedsFromLabels::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // a seed's depth inside its class looks ErosionRadius voxels around it
+  vtkSparseVRParallel::RequestGhostLevels(
+    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0), this->ErosionRadius);
+  return 1;
+}
+
 int vtkSeedsFromLabels::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+
+  std::string error;
+  std::vector<int> labels;
   if (!input)
   {
-    vtkErrorMacro("Seeds From Labels needs image data (vtkImageData) as input.");
-    return 0;
+    error = "Seeds From Labels needs image data (vtkImageData) as input.";
   }
-  if (this->SeedArrayName.empty())
+  else if (this->SeedArrayName.empty())
   {
-    vtkErrorMacro("The seed array needs a name.");
-    return 0;
+    error = "The seed array needs a name.";
   }
-  vtkDataArray* labelArray = input->GetPointData()->GetArray(this->LabelArrayName.c_str());
-  if (!labelArray)
+  else if (input->GetNumberOfPoints() > 0)
   {
-    vtkErrorMacro("The input has no point array '" << this->LabelArrayName
-      << "' to draw seeds from. Choose the point array with the classes (e.g. TrueLabel); the "
-         "input has: " << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
-    return 0;
+    vtkDataArray* labelArray = input->GetPointData()->GetArray(this->LabelArrayName.c_str());
+    if (!labelArray)
+    {
+      error = "The input has no point array '" + this->LabelArrayName +
+        "' to draw seeds from. Choose the point array with the classes (e.g. TrueLabel); the input has: " +
+        vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
+    }
+    else if (vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error))
+    {
+      error = vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::NonGhostExtent(input),
+        vtkSparseVRParallel::WholeExtent(inInfo, input), this->ErosionRadius, "the erosion radius");
+    }
   }
-  std::vector<int> labels;
-  std::string error;
-  if (!vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error))
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    vtkErrorMacro(<< error);
     return 0;
   }
 
@@ -71,20 +90,27 @@ int vtkSeedsFromLabels::RequestData(
   params.maxPerClassAndSlice = this->MaxSeedsPerClassAndSlice;
   params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
 
+  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const sparsevr::Extent outExtent = vtkSparseVRParallel::OutputExtent(input, outInfo);
   vtkNew<vtkIntArray> seeds;
   seeds->SetName(this->SeedArrayName.c_str());
-  seeds->SetNumberOfTuples(input->GetNumberOfPoints());
+  seeds->SetNumberOfTuples(static_cast<vtkIdType>(outExtent.count()));
   sparsevr::seeds::SeedSamplingResult result;
   try
   {
+    const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
     result = sparsevr::seeds::seedsFromLabels(
-      labels.data(), sparsevr::Extent::fromArray(input->GetExtent()), params, seeds->GetPointer(0));
+      labels.data(), dataExtent, outExtent, layout, params, *comm, seeds->GetPointer(0));
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    error = e.what();
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
     return 0;
   }
+  std::string warning;
   if (!result.classesWithoutSeeds.empty())
   {
     const auto names = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
@@ -95,10 +121,20 @@ int vtkSeedsFromLabels::RequestData(
       msg << " " << vtkSparseVRDataUtilities::ClassName(names, c);
     }
     msg << ". Try another slice axis.";
-    vtkWarningMacro(<< msg.str());
+    warning = msg.str();
   }
+  vtkSparseVRParallel::Warn(*comm, this, warning);
 
   output->ShallowCopy(input);
+  if (outExtent.empty())
+  {
+    output->Initialize();
+  }
+  else if (outExtent != dataExtent)
+  {
+    // drop the ghost layers read for the erosion
+    output->Crop(outExtent.e.data());
+  }
   output->GetPointData()->RemoveArray(this->SeedArrayName.c_str());
   output->GetPointData()->AddArray(seeds);
 

@@ -9,6 +9,10 @@
  * point array (SeedArrayName, default "Seeds"; 0 = not labeled, 1..L = classes) and field data
  * "SeedSlices" (the chosen slice indices) and "SeedsPerClass". The label array is the point array
  * named LabelArrayName (default "TrueLabel"); labels <= 0 are never seeded.
+ *
+ * On N MPI ranks each rank outputs its piece of the one seed volume a single process makes: the
+ * slices and the random thinning are chosen over the whole volume (the filter asks for
+ * ErosionRadius ghost layers and gathers each chosen slice's candidates from all ranks).
  */
 
 #ifndef vtkSeedsFromLabels_h
@@ -79,6 +83,7 @@ protected:
   vtkSeedsFromLabels() = default;
   ~vtkSeedsFromLabels() override = default;
 
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SliceAxis = 2;

@@ -171,3 +171,40 @@ def exit_without_cleanup():
     server the test killed, printing a socket error; so leave without that clean-up."""
     sys.stdout.flush()
     os._exit(0)
+
+
+def number_of_ranks():
+    """Ranks the pipeline runs on (1 unless pvbatch or pvserver runs under mpiexec)."""
+    connection = servermanager.ActiveConnection
+    return max(1, connection.GetNumberOfDataPartitions()) if connection else 1
+
+
+def gather_point_arrays(proxy, names, port=0):
+    """The named point arrays of an image proxy's output over its whole extent, as numpy arrays
+    (x fastest), assembled from every rank's piece; also the list of the ranks' extents.
+    Where pieces overlap (shared layers, ghost layers) the lowest rank's values are kept."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    pieces = [servermanager.Fetch(proxy, rank, idx=port) for rank in range(number_of_ranks())]
+    nonempty = [p.GetExtent() for p in pieces if p.GetNumberOfPoints() > 0]
+    check(nonempty, "no rank holds a piece of the output")
+    whole = [min(e[0] for e in nonempty), max(e[1] for e in nonempty), min(e[2] for e in nonempty),
+             max(e[3] for e in nonempty), min(e[4] for e in nonempty), max(e[5] for e in nonempty)]
+    dims = [whole[1] - whole[0] + 1, whole[3] - whole[2] + 1, whole[5] - whole[4] + 1]
+    arrays = {}
+    extents = []
+    for data in reversed(pieces):
+        e = data.GetExtent()
+        extents.insert(0, e)
+        if data.GetNumberOfPoints() == 0:
+            continue
+        for name in names:
+            a = data.GetPointData().GetArray(name)
+            check(a is not None, "a piece lacks the point array %r" % name)
+            values = vtk_to_numpy(a).reshape(e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1)
+            if name not in arrays:
+                arrays[name] = np.zeros((dims[2], dims[1], dims[0]), dtype=values.dtype)
+            arrays[name][e[4] - whole[4]:e[5] - whole[4] + 1, e[2] - whole[2]:e[3] - whole[2] + 1,
+                         e[0] - whole[0]:e[1] - whole[0] + 1] = values
+    return {name: a.ravel() for name, a in arrays.items()}, extents

@@ -62,6 +62,41 @@ ConfusionMatrix confusionMatrix(const int* truth, const int* predicted, std::siz
   return m;
 }
 
+void allReduce(ConfusionMatrix& m, Communicator& comm)
+{
+  // counts stay exact in doubles up to 2^53 voxels
+  std::vector<double> all;
+  all.reserve(m.counts.size() + m.unclassifiedByTruth.size() + 3);
+  all.push_back(static_cast<double>(m.numberOfClasses));
+  all.push_back(static_cast<double>(m.ignored));
+  all.push_back(static_cast<double>(m.unclassified));
+  for (std::uint64_t c : m.counts)
+  {
+    all.push_back(static_cast<double>(c));
+  }
+  for (std::uint64_t c : m.unclassifiedByTruth)
+  {
+    all.push_back(static_cast<double>(c));
+  }
+  const double classes = all[0];
+  comm.allReduceSum(all);
+  if (all[0] != classes * comm.size())
+  {
+    throw InputError("internal: the ranks' confusion matrices have different class counts");
+  }
+  std::size_t i = 1;
+  m.ignored = static_cast<std::uint64_t>(all[i++]);
+  m.unclassified = static_cast<std::uint64_t>(all[i++]);
+  for (auto& c : m.counts)
+  {
+    c = static_cast<std::uint64_t>(all[i++]);
+  }
+  for (auto& c : m.unclassifiedByTruth)
+  {
+    c = static_cast<std::uint64_t>(all[i++]);
+  }
+}
+
 std::vector<ClassScore> classScores(const ConfusionMatrix& m)
 {
   const int L = m.numberOfClasses;

@@ -2,6 +2,8 @@
 // Agreement between a predicted label volume and a ground truth: confusion matrix, and per class
 // Dice = 2TP / (2TP + FP + FN), precision = TP / (TP + FP), recall = TP / (TP + FN).
 
+#include "common/Communicator.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -43,6 +45,10 @@ ConfusionMatrix confusionMatrix(
   const int* truth, const int* predicted, std::size_t n, int numberOfClasses = 0);
 
 std::vector<ClassScore> classScores(const ConfusionMatrix& m);
+
+// Sums the ranks' matrices (every rank built its own with the same numberOfClasses) so that
+// every rank holds the whole volume's counts (a collective).
+void allReduce(ConfusionMatrix& m, Communicator& comm);
 
 // Mean Dice over the classes that are not background (background[c-1] true for class c; see
 // common/ClassNames.h) and occur in the truth or the prediction; over all classes when every

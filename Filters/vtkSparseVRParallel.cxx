@@ -1,0 +1,204 @@
+#include "vtkSparseVRParallel.h"
+
+#include "vtkSparseVRCommunicator.h"
+
+#include "vtkDataSetAttributes.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObject.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace
+{
+// Rank 0 reports each line of an agreed text; the other ranks stay silent.
+std::vector<std::string> linesOnRankZero(sparsevr::Communicator& comm, const std::string& text)
+{
+  std::vector<std::string> lines;
+  if (comm.rank() != 0 || text.empty())
+  {
+    return lines;
+  }
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    lines.push_back(line);
+  }
+  return lines;
+}
+} // namespace
+
+std::unique_ptr<sparsevr::Communicator> vtkSparseVRParallel::ForRequest(vtkInformation* outInfo)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1 && outInfo &&
+    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) == controller->GetNumberOfProcesses() &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) == controller->GetLocalProcessId())
+  {
+    return std::unique_ptr<sparsevr::Communicator>(new vtkSparseVRCommunicator(controller));
+  }
+  return std::unique_ptr<sparsevr::Communicator>(new sparsevr::SerialCommunicator);
+}
+
+void vtkSparseVRParallel::RequestGhostLevels(vtkInformation* inInfo, vtkInformation* outInfo, int extra)
+{
+  if (!inInfo)
+  {
+    return;
+  }
+  const int requested = outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), requested + extra);
+}
+
+sparsevr::Extent vtkSparseVRParallel::NonGhostExtent(vtkImageData* image)
+{
+  const sparsevr::Extent extent = sparsevr::Extent::fromArray(image->GetExtent());
+  auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+    image->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  if (extent.empty() || !ghosts || ghosts->GetNumberOfTuples() != static_cast<vtkIdType>(extent.count()))
+  {
+    return extent;
+  }
+  const unsigned char* flags = ghosts->GetPointer(0);
+  sparsevr::Extent box(extent.hi(0) + 1, extent.lo(0) - 1, extent.hi(1) + 1, extent.lo(1) - 1, extent.hi(2) + 1,
+    extent.lo(2) - 1);
+  std::size_t o = 0;
+  for (int k = extent.lo(2); k <= extent.hi(2); ++k)
+    for (int j = extent.lo(1); j <= extent.hi(1); ++j)
+      for (int i = extent.lo(0); i <= extent.hi(0); ++i, ++o)
+      {
+        if (!(flags[o] & vtkDataSetAttributes::DUPLICATEPOINT))
+        {
+          box.e[0] = std::min(box.e[0], i), box.e[1] = std::max(box.e[1], i);
+          box.e[2] = std::min(box.e[2], j), box.e[3] = std::max(box.e[3], j);
+          box.e[4] = std::min(box.e[4], k), box.e[5] = std::max(box.e[5], k);
+        }
+      }
+  return box.empty() ? sparsevr::Extent() : box;
+}
+
+sparsevr::Extent vtkSparseVRParallel::OutputExtent(vtkImageData* input, vtkInformation* outInfo, bool followUpdateExtent)
+{
+  const sparsevr::Extent data = sparsevr::Extent::fromArray(input->GetExtent());
+  sparsevr::Extent piece = NonGhostExtent(input);
+  if (piece.empty())
+  {
+    return sparsevr::Extent();
+  }
+  const int ghosts = outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    piece.e[2 * a] -= ghosts;
+    piece.e[2 * a + 1] += ghosts;
+  }
+  piece = piece.intersect(data);
+  if (followUpdateExtent && outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int update[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), update);
+    piece = piece.intersect(sparsevr::Extent::fromArray(update));
+  }
+  return piece.empty() ? sparsevr::Extent() : piece;
+}
+
+sparsevr::Extent vtkSparseVRParallel::WholeExtent(vtkInformation* inInfo, vtkImageData* image)
+{
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int whole[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    return sparsevr::Extent::fromArray(whole);
+  }
+  return image ? sparsevr::Extent::fromArray(image->GetExtent()) : sparsevr::Extent();
+}
+
+std::string vtkSparseVRParallel::MissingGhostLayers(
+  vtkImageData* input, const sparsevr::Extent& piece, const sparsevr::Extent& whole, int layers, const char* what)
+{
+  const sparsevr::Extent data = sparsevr::Extent::fromArray(input->GetExtent());
+  sparsevr::Extent needed = piece;
+  for (int a = 0; a < 3; ++a)
+  {
+    needed.e[2 * a] -= layers;
+    needed.e[2 * a + 1] += layers;
+  }
+  needed = needed.intersect(whole);
+  if (piece.empty() || needed.empty() || data.contains(needed))
+  {
+    return std::string();
+  }
+  std::ostringstream msg;
+  msg << "The input piece (extent " << data.lo(0) << ".." << data.hi(0) << " " << data.lo(1) << ".." << data.hi(1)
+      << " " << data.lo(2) << ".." << data.hi(2) << ") lacks the " << layers << " ghost layers " << what
+      << " needs: its producer does not provide ghost levels. Insert a Ghost Cells Generator before this filter, or "
+         "give every rank the whole volume.";
+  return msg.str();
+}
+
+sparsevr::PieceLayout vtkSparseVRParallel::Layout(sparsevr::Communicator& comm, vtkInformation* inInfo, vtkImageData* input)
+{
+  const sparsevr::Extent whole = WholeExtent(inInfo, input);
+  const sparsevr::Extent piece = input ? NonGhostExtent(input).intersect(whole) : sparsevr::Extent();
+  return sparsevr::PieceLayout::gather(comm, whole, piece.empty() ? sparsevr::Extent() : piece);
+}
+
+std::vector<std::string> vtkSparseVRParallel::FirstNonEmpty(
+  sparsevr::Communicator& comm, const std::vector<std::string>& local)
+{
+  if (comm.size() == 1)
+  {
+    return local;
+  }
+  sparsevr::ByteWriter out;
+  out.put(static_cast<std::uint64_t>(local.size()));
+  for (const std::string& s : local)
+  {
+    out.putString(s);
+  }
+  for (const std::string& bytes : comm.allGather(out.bytes()))
+  {
+    sparsevr::ByteReader in(bytes);
+    const std::uint64_t n = in.get<std::uint64_t>();
+    if (n > 0)
+    {
+      std::vector<std::string> list;
+      for (std::uint64_t i = 0; i < n; ++i)
+      {
+        list.push_back(in.getString());
+      }
+      return list;
+    }
+  }
+  return local;
+}
+
+bool vtkSparseVRParallel::Agree(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localError)
+{
+  const std::string text = comm.agree(localError);
+  for (const std::string& line : linesOnRankZero(comm, text))
+  {
+    vtkErrorWithObjectMacro(reporter, << line);
+  }
+  return text.empty();
+}
+
+void vtkSparseVRParallel::Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning)
+{
+  for (const std::string& line : linesOnRankZero(comm, comm.agree(localWarning)))
+  {
+    vtkWarningWithObjectMacro(reporter, << line);
+  }
+}

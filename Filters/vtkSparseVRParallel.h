@@ -1,0 +1,71 @@
+// How SparseVR's filters run on ParaView's MPI ranks (pvbatch or pvserver on N ranks): each
+// rank holds a piece of the volume, as VTK's extent translator splits it, plus the ghost layers
+// a filter asks for; the filters exchange only what their results depend on beyond the piece.
+//
+// - Distributed is a request for one piece per rank (UPDATE_NUMBER_OF_PIECES equal to the
+//   global controller's ranks); any other request runs on this process alone.
+// - A filter's output piece is the input's piece without the ghost layers the filter asked for
+//   itself (those the request asked for are kept): the box of the input's points that are not
+//   ghosts (vtkGhostType), grown by the requested ghost levels. Without a ghost array the whole
+//   input is the piece, so a volume held whole by every rank, or by one, works too.
+// - Messages: every rank takes part in Agree() before and after each collective stage, so that
+//   a failure on one rank lets every rank leave together instead of waiting for it. Rank 0
+//   reports each distinct message once: as is when every rank has it, prefixed with the ranks
+//   that have it otherwise. The other ranks print nothing.
+// Not wrapped: the adapters use it, users do not.
+#ifndef vtkSparseVRParallel_h
+#define vtkSparseVRParallel_h
+
+#include "common/Communicator.h"
+#include "common/Extent.h"
+#include "common/PieceLayout.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkImageData;
+class vtkInformation;
+class vtkObject;
+
+class vtkSparseVRParallel
+{
+public:
+  /// The ranks an execution with this output request runs on (one process when not distributed).
+  static std::unique_ptr<sparsevr::Communicator> ForRequest(vtkInformation* outInfo);
+
+  /// Asks the input for the ghost levels the output was asked for plus `extra`.
+  static void RequestGhostLevels(vtkInformation* inInfo, vtkInformation* outInfo, int extra);
+
+  /// Bounding box of the points that are not ghosts (DUPLICATEPOINT in vtkGhostType); the whole
+  /// extent of the image when it has no ghost array; empty when every point is a ghost.
+  static sparsevr::Extent NonGhostExtent(vtkImageData* image);
+
+  /// The output piece for `input` (see above); with followUpdateExtent, also inside the
+  /// request's UPDATE_EXTENT (streaming on one process).
+  static sparsevr::Extent OutputExtent(vtkImageData* input, vtkInformation* outInfo, bool followUpdateExtent = false);
+
+  /// The whole extent from the input's pipeline information (the image's extent if absent).
+  static sparsevr::Extent WholeExtent(vtkInformation* inInfo, vtkImageData* image);
+
+  /// Empty when `input` holds `piece` grown by `layers` voxels (inside `whole`); else a message
+  /// saying that its producer ignored the ghost levels `what` (e.g. "the derivatives") needs.
+  static std::string MissingGhostLayers(
+    vtkImageData* input, const sparsevr::Extent& piece, const sparsevr::Extent& whole, int layers, const char* what);
+
+  /// Every rank's non-ghost piece of `input`, for counting each voxel once (a collective).
+  static sparsevr::PieceLayout Layout(sparsevr::Communicator& comm, vtkInformation* inInfo, vtkImageData* input);
+
+  /// Collective: the first rank's list that is not empty (e.g. class names, which a rank
+  /// without a piece lacks).
+  static std::vector<std::string> FirstNonEmpty(sparsevr::Communicator& comm, const std::vector<std::string>& local);
+
+  /// Collective: true on every rank when `localError` is empty on every rank; rank 0 reports
+  /// the errors (see above) through `reporter`.
+  static bool Agree(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localError);
+
+  /// Collective: rank 0 reports the distinct warnings (empty = none) as warnings.
+  static void Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning);
+};
+
+#endif
