@@ -3,6 +3,7 @@
 #include "vtkForestHelpers.h"
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -13,6 +14,7 @@
 #include "vtkPointData.h"
 
 #include "common/Errors.h"
+#include "forest/DistributedForest.h"
 #include "forest/ForestSerialisation.h"
 
 #include <sys/stat.h>
@@ -52,6 +54,7 @@ int vtkApplyForest::RequestData(
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
   if (!input || !output)
   {
     vtkErrorMacro("Apply Forest needs image data (vtkImageData) with feature arrays as input.");
@@ -65,54 +68,64 @@ int vtkApplyForest::RequestData(
   }
   const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
   Cache& cache = *this->Cached;
+  std::string error;
   try
   {
-    // the model, read again when the file changes
-    struct stat info;
-    if (stat(this->ModelFileName.c_str(), &info) != 0)
+    // 1. the model, read on rank 0 (the file may exist there only) again when the file changes,
+    // and sent to the other ranks
+    std::string changed;
+    if (comm->rank() == 0)
     {
-      throw sparsevr::InputError("The forest model '" + this->ModelFileName +
-        "' does not exist. Save one with the Forest Classifier's ModelFileName first.");
+      try
+      {
+        struct stat info;
+        if (stat(this->ModelFileName.c_str(), &info) != 0)
+        {
+          throw sparsevr::InputError("The forest model '" + this->ModelFileName +
+            "' does not exist. Save one with the Forest Classifier's ModelFileName first.");
+        }
+        const long long mtime = static_cast<long long>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
+        if (!cache.model || cache.file != this->ModelFileName || cache.fileTime != mtime ||
+          cache.fileSize != static_cast<long long>(info.st_size))
+        {
+          cache.model.reset();
+          cache.model =
+            std::make_shared<sparsevr::forest::ForestModel>(sparsevr::forest::loadModel(this->ModelFileName));
+          cache.file = this->ModelFileName;
+          cache.fileTime = mtime;
+          cache.fileSize = static_cast<long long>(info.st_size);
+          changed = "changed";
+        }
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        changed = std::string("!") + e.what();
+      }
     }
-    const long long mtime = static_cast<long long>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
-    if (!cache.model || cache.file != this->ModelFileName || cache.fileTime != mtime ||
-      cache.fileSize != static_cast<long long>(info.st_size))
+    comm->broadcast(changed, 0);
+    if (!changed.empty() && changed[0] == '!')
     {
       cache.model.reset();
+      throw sparsevr::InputError(changed.substr(1));
+    }
+    if (comm->anyTrue(!changed.empty() || !cache.model))
+    {
+      if (!cache.model)
+      {
+        cache.model = std::make_shared<sparsevr::forest::ForestModel>();
+      }
+      if (comm->size() > 1)
+      {
+        sparsevr::forest::broadcastModel(*cache.model, *comm);
+      }
       cache.codes = vtkForestHelpers::Codes();
-      cache.model = std::make_shared<sparsevr::forest::ForestModel>(sparsevr::forest::loadModel(this->ModelFileName));
-      cache.file = this->ModelFileName;
-      cache.fileTime = mtime;
-      cache.fileSize = static_cast<long long>(info.st_size);
       cache.modelGeneration = cache.nextGeneration++;
     }
     const sparsevr::forest::ForestModel& model = *cache.model;
 
-    // the model's features, by name
+    // 2. the model's features, by name
     const std::vector<std::string>& wanted = model.quantiser.names;
-    const auto marked = vtkForestHelpers::MarkedFeatureNames(input);
-    std::vector<std::string> offered;
-    for (const auto& name : wanted)
-    {
-      vtkDataArray* a = input->GetPointData()->GetArray(name.c_str());
-      if (a && a->GetNumberOfComponents() == 1)
-      {
-        offered.push_back(name);
-      }
-    }
-    if (offered.size() != wanted.size())
-    {
-      // name what the model misses, and what the input offers instead
-      std::vector<std::string> candidates = offered;
-      for (const auto& name : marked)
-      {
-        if (std::find(wanted.begin(), wanted.end(), name) == wanted.end())
-        {
-          candidates.push_back(name);
-        }
-      }
-      model.checkFeatures(candidates);
-    }
+    const auto marked = vtkSparseVRParallel::FirstNonEmpty(*comm, vtkForestHelpers::MarkedFeatureNames(input));
     std::ostringstream unused;
     std::size_t unusedCount = 0;
     for (const auto& name : marked)
@@ -122,35 +135,84 @@ int vtkApplyForest::RequestData(
         unused << (unusedCount++ ? ", " : " ") << name;
       }
     }
-    if (unusedCount)
-    {
-      vtkWarningMacro("The input has " << unusedCount << " feature array(s) the forest was not trained on;"
-        << " they are ignored:" << unused.str() << ".");
-    }
     vtkForestHelpers::Features features;
-    std::string error;
-    if (!vtkForestHelpers::CollectFeatures(input, wanted, features, error))
+    std::string local;
+    if (voxels > 0)
     {
-      throw sparsevr::InputError(error);
+      try
+      {
+        std::vector<std::string> offered;
+        for (const auto& name : wanted)
+        {
+          vtkDataArray* a = input->GetPointData()->GetArray(name.c_str());
+          if (a && a->GetNumberOfComponents() == 1)
+          {
+            offered.push_back(name);
+          }
+        }
+        if (offered.size() != wanted.size())
+        {
+          // name what the model misses, and what the input offers instead
+          std::vector<std::string> candidates = offered;
+          for (const auto& name : marked)
+          {
+            if (std::find(wanted.begin(), wanted.end(), name) == wanted.end())
+            {
+              candidates.push_back(name);
+            }
+          }
+          model.checkFeatures(candidates);
+        }
+        if (!vtkForestHelpers::CollectFeatures(input, wanted, features, local))
+        {
+          throw sparsevr::InputError(local);
+        }
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        local = e.what();
+      }
     }
+    comm->raiseIfAny(local);
+    vtkSparseVRParallel::Warn(*comm, this,
+      unusedCount ? "The input has " + std::to_string(unusedCount) +
+          " feature array(s) the forest was not trained on; they are ignored:" + unused.str() + "."
+                  : std::string());
 
-    vtkSparseVRKernelProgress progress(this);
+    // 3. codes and prediction of this rank's piece
+    vtkSparseVRKernelProgress progress(this, comm->size() == 1);
     const sparsevr::ProgressRange range(&progress);
-    if (!vtkForestHelpers::SameData(cache.codes, features) || cache.codes.quantiserOwner != cache.modelGeneration)
+    if (voxels > 0 &&
+      (!vtkForestHelpers::SameData(cache.codes, features) || cache.codes.quantiserOwner != cache.modelGeneration))
     {
       cache.codes = vtkForestHelpers::Codes();
       cache.codes.codes.resize(voxels * wanted.size());
-      model.quantiser.encode(features.columns, 0, voxels, cache.codes.codes.data(), range.sub(0.0, 0.25));
+      try
+      {
+        model.quantiser.encode(features.columns, 0, voxels, cache.codes.codes.data(), range.sub(0.0, 0.25));
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        local = e.what();
+      }
       cache.codes.names = features.names;
       cache.codes.key = features.key;
       cache.codes.voxels = voxels;
       cache.codes.quantiserOwner = cache.modelGeneration;
     }
+    comm->raiseIfAny(local);
+    if (comm->size() > 1 && vtkSparseVRParallel::AbortRequested(*comm, this))
+    {
+      throw sparsevr::Cancelled();
+    }
     const auto names = vtkForestHelpers::CompleteClassNames(model.classNames, model.numberOfClasses);
     vtkForestHelpers::Prediction prediction;
     const auto start = std::chrono::steady_clock::now();
     const auto out = prediction.Allocate(voxels, names);
-    sparsevr::forest::predict(model, cache.codes.codes.data(), voxels, out, range.sub(0.25, 1.0));
+    if (voxels > 0)
+    {
+      sparsevr::forest::predict(model, cache.codes.codes.data(), voxels, out, range.sub(0.25, 1.0));
+    }
     prediction.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     output->ShallowCopy(input);
@@ -162,8 +224,7 @@ int vtkApplyForest::RequestData(
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    error = e.what();
   }
   catch (const sparsevr::Cancelled&)
   {
@@ -173,7 +234,11 @@ int vtkApplyForest::RequestData(
   catch (const std::bad_alloc&)
   {
     this->Cached.reset(new Cache);
-    vtkErrorMacro("Apply Forest ran out of memory. Use a smaller volume.");
+    error = "Apply Forest ran out of memory. Use a smaller volume.";
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    output->Initialize();
     return 0;
   }
   return 1;

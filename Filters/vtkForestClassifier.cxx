@@ -382,10 +382,18 @@ int vtkForestClassifier::RequestData(
   const std::size_t voxels = in.features.voxels;
 
   Cache& cache = *this->Cached;
-  vtkSparseVRKernelProgress progress(this);
+  vtkSparseVRKernelProgress progress(this, comm->size() == 1);
   const sparsevr::ProgressRange range(&progress);
   int recomputed[3] = { 0, 0, 0 };
   std::vector<std::string> classNames;
+  // progress, and an abort on any rank stops every rank here
+  auto stage = [&](double fraction) {
+    range.reportAndCheck(fraction);
+    if (comm->size() > 1 && vtkSparseVRParallel::AbortRequested(*comm, this))
+    {
+      throw sparsevr::Cancelled();
+    }
+  };
   try
   {
     // 1. codes of the volume's features (kept while the feature arrays are unchanged on every rank)
@@ -430,7 +438,7 @@ int vtkForestClassifier::RequestData(
       cache.codes.generation = cache.nextGeneration++;
       recomputed[0] = 1;
     }
-    range.reportAndCheck(0.2);
+    stage(0.2);
 
     // 2. the forest, trained once (on rank 0) and kept while codes, seeds and parameters are unchanged
     const int F = static_cast<int>(in.features.names.size());
@@ -501,7 +509,7 @@ int vtkForestClassifier::RequestData(
       recomputed[1] = 1;
     }
     cache.model->classNames = classNames;
-    range.reportAndCheck(0.45);
+    stage(0.45);
 
     // 3. every voxel of this rank's piece (kept while the forest and the codes are unchanged)
     if (cache.predictionModel != cache.modelGeneration || cache.predictionCodes != cache.codes.generation ||

@@ -2,6 +2,7 @@
 
 #include "vtkSparseVRCommunicator.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -193,6 +194,11 @@ bool vtkSparseVRParallel::Agree(sparsevr::Communicator& comm, vtkObject* reporte
     vtkErrorWithObjectMacro(reporter, << line);
   }
   return text.empty();
+}
+
+bool vtkSparseVRParallel::AbortRequested(sparsevr::Communicator& comm, vtkAlgorithm* algorithm)
+{
+  return comm.anyTrue(algorithm->GetAbortExecute() != 0);
 }
 
 void vtkSparseVRParallel::Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning)

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkImageData;
 class vtkInformation;
 class vtkObject;
@@ -63,6 +64,9 @@ public:
   /// Collective: true on every rank when `localError` is empty on every rank; rank 0 reports
   /// the errors (see above) through `reporter`.
   static bool Agree(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localError);
+
+  /// Collective: true on every rank when the user asked some rank's algorithm to abort.
+  static bool AbortRequested(sparsevr::Communicator& comm, vtkAlgorithm* algorithm);
 
   /// Collective: rank 0 reports the distinct warnings (empty = none) as warnings.
   static void Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning);
