@@ -260,6 +260,11 @@ void HierarchicalCSC::setDictionaries(std::vector<Dictionary> dictionaries)
   this->Given = std::move(dictionaries);
 }
 
+void HierarchicalCSC::setLevelStatistics(std::vector<LevelStatistics> statistics)
+{
+  this->Statistics = std::move(statistics);
+}
+
 void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
 {
   const HierarchicalParameters& p = this->Parameters;
@@ -517,7 +522,8 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       acc[1] += static_cast<double>(input[i]) * input[i];
       acc[2] += input[i] != input[0] ? 1.0 : 0.0;
     });
-    if (moments[2] == 0.0)
+    const bool givenStatistics = m < static_cast<int>(this->Statistics.size());
+    if (moments[2] == 0.0 && !givenStatistics)
     {
       std::ostringstream msg;
       if (m == 0)
@@ -540,8 +546,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
       throw InputError(msg.str());
     }
-    const double mean = moments[0] / static_cast<double>(n);
-    const double variance = std::max(0.0, moments[1] / static_cast<double>(n) - mean * mean);
+    const double mean = givenStatistics ? this->Statistics[static_cast<std::size_t>(m)].mean : moments[0] / static_cast<double>(n);
+    const double variance = givenStatistics
+      ? this->Statistics[static_cast<std::size_t>(m)].deviation * this->Statistics[static_cast<std::size_t>(m)].deviation
+      : std::max(0.0, moments[1] / static_cast<double>(n) - mean * mean);
     report.inputMean = 0.0;
     report.inputScale = 1.0;
     if (p.normalize)
@@ -626,13 +634,13 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     }
     else
     {
-      const Dictionary initial = randomDictionary(K, support, p.seed, static_cast<std::uint64_t>(m));
+      const Dictionary initial = randomDictionary(K, support, p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
       LearningOptions lo;
       lo.iterations = p.learningIterations;
       lo.coding = learningCoding;
       lo.blackoutFraction = p.blackoutFraction;
       lo.seed = p.seed;
-      lo.stream = static_cast<std::uint64_t>(m);
+      lo.stream = static_cast<std::uint64_t>(p.firstLevel + m);
       LearningHistory history;
       if (cs.count() <= p.learningVoxels)
       {
@@ -646,7 +654,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       else
       {
         const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels);
-        const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(m));
+        const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
         SparseCoder learner(shapeOf(plan.shape), K);
         learner.setSignal(mosaic.data());
         dictionary = p.learningIterations > 0 ? learnDictionary(learner, mosaic.data(), initial, lo, learningProgress, &history) : initial;
@@ -689,6 +697,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       report.codingDual.push_back(r.dualResidual);
       report.codingRho.push_back(r.rho);
       report.codingIterations = it + 1;
+      if (coder->zeroSolution() && givenStatistics)
+      {
+        break; // a block without structure above lambda: its codes are zero
+      }
       if (coder->zeroSolution())
       {
         std::ostringstream msg;
@@ -710,6 +722,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     report.finalObjective = coder->responses(levelFeatures, reconstruction.data(), &report.finalDataFidelity,
       padded ? &crop : nullptr);
     coder.reset();
+    if (this->KeepReconstruction && m == L - 1)
+    {
+      this->Reconstruction = reconstruction;
+    }
     report.codingSeconds = elapsedSince(codingStart);
     codingProgress.report(1.0);
     this->Dictionaries.push_back(dictionary);

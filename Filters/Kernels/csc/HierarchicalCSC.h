@@ -67,6 +67,9 @@ struct HierarchicalParameters
   bool hierarchical = true; // false: every level codes the volume, not the previous approximation
   std::uint64_t seed = 0;
   std::size_t learningVoxels = 64 * 64 * 64;
+  // the random streams (initial atoms, blackout, mosaic) of level m are those of level
+  // firstLevel + m: a run of one level of a deeper hierarchy learns as that level would
+  int firstLevel = 0;
 };
 
 struct LevelReport
@@ -92,6 +95,14 @@ struct LevelReport
   double codingSeconds = 0.0;
 };
 
+// A level input's mean and standard deviation, computed by the caller over the whole volume
+// (see HierarchicalCSC::setLevelStatistics).
+struct LevelStatistics
+{
+  double mean = 0.0;
+  double deviation = 1.0;
+};
+
 struct MemoryEstimate
 {
   std::size_t features = 0; // the caller's feature arrays (levels x atoms volumes)
@@ -112,6 +123,16 @@ public:
   // Dictionaries to code with instead of learning: one per level, each with `atoms` atoms of the
   // support supportFor(dims, filterSizes[m]) (checked by validate()).
   void setDictionaries(std::vector<Dictionary> dictionaries);
+
+  // For coding a block of a larger volume (csc/BlockwiseCoding.h): each level's input is
+  // standardised with these statistics of the whole volume instead of its own, and a level whose
+  // codes come out zero (lambda >= lambda_max of this block) is a result, not an error; the
+  // caller checks the whole volume's constancy and lambda_max.
+  void setLevelStatistics(std::vector<LevelStatistics> statistics);
+  // Keep the last level's reconstruction (sum of its responses, in its standardised units), the
+  // next level's input, for reconstruction() after run().
+  void setKeepReconstruction(bool keep) { this->KeepReconstruction = keep; }
+  const std::vector<float>& reconstruction() const { return this->Reconstruction; }
 
   // Throws InputError, with what is wrong and what to do, for settings that cannot work on a
   // grid of `dims` voxels.
@@ -134,6 +155,9 @@ public:
 private:
   HierarchicalParameters Parameters;
   std::vector<Dictionary> Given;
+  std::vector<LevelStatistics> Statistics;
+  bool KeepReconstruction = false;
+  std::vector<float> Reconstruction;
   std::vector<Dictionary> Dictionaries;
   std::vector<LevelReport> Reports;
 };

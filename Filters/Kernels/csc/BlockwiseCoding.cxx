@@ -1,0 +1,938 @@
+#include "csc/BlockwiseCoding.h"
+
+#include "common/Errors.h"
+#include "common/HaloExchange.h"
+#include "common/Random.h"
+#include "csc/FFT.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <sstream>
+
+namespace sparsevr
+{
+namespace csc
+{
+namespace
+{
+using Dims = std::array<int, 3>;
+
+std::size_t countOf(const Dims& d)
+{
+  return static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1]) * static_cast<std::size_t>(d[2]);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Where each grid position of a block's coding grid reads the level input, per axis. Positions
+// are "virtual" coordinates: whole-volume indices extended beyond the faces, which the halo
+// exchange fills with what whole-volume coding sees there (see virtualToWhole).
+
+struct AxisMap
+{
+  std::vector<int> virtualOf; // grid position -> virtual coordinate
+  int grid() const { return static_cast<int>(this->virtualOf.size()); }
+};
+
+// The block's range [o0, o1] on an axis of the volume [w0, w1]; `support` is the level's atom size
+// on the axis and `clamped` whether the axis is shorter than the filter size (atoms span it).
+AxisMap axisMap(int o0, int o1, int w0, int w1, int halo, int support, bool clamped, Boundary boundary)
+{
+  AxisMap m;
+  const int own = o1 - o0 + 1;
+  const int whole = w1 - w0 + 1;
+  if (support <= 1 || halo <= 0)
+  {
+    // flat atoms: every slice along this axis is coded on its own
+    for (int p = 0; p < own; ++p)
+    {
+      m.virtualOf.push_back(o0 + p);
+    }
+    return m;
+  }
+  // the periodic axis whole-volume coding codes: the axis (Circular; and an axis the atoms span,
+  // whose support follows the grid), or the axis with its mirror-padded band (Padded)
+  const int period = boundary == Boundary::Padded && !clamped ? fftFriendlySize(whole + support - 1) : whole;
+  if (clamped || own + 2 * halo >= period)
+  {
+    // the whole periodic axis, turned so that the block starts at position 0: exactly what
+    // whole-volume coding does along it (the halo exchange shows the padding band)
+    for (int p = 0; p < period; ++p)
+    {
+      m.virtualOf.push_back(p <= own - 1 + halo ? o0 + p : o0 + p - period);
+    }
+    return m;
+  }
+  // the block, its high halo, filler reflected at the halo's end, and (wrapping around to the
+  // grid's end) its low halo
+  const int grid = fftFriendlySize(own + 2 * halo);
+  const int extra = grid - own - 2 * halo;
+  const int high = halo + (extra + 1) / 2;
+  const int hiEnd = o1 + halo, loEnd = o0 - halo;
+  for (int p = 0; p < grid; ++p)
+  {
+    int v;
+    if (p < own)
+    {
+      v = o0 + p;
+    }
+    else if (p < own + high)
+    {
+      v = o1 + 1 + (p - own);
+      if (v > hiEnd)
+      {
+        v = std::max(o0, 2 * hiEnd - v);
+      }
+    }
+    else
+    {
+      v = o0 - (grid - p);
+      if (v < loEnd)
+      {
+        v = std::min(o1, 2 * loEnd - v);
+      }
+    }
+    m.virtualOf.push_back(v);
+  }
+  return m;
+}
+
+Extent grow(const Extent& e, const Dims& by)
+{
+  Extent g = e;
+  for (int a = 0; a < 3; ++a)
+  {
+    g.e[2 * a] -= by[static_cast<std::size_t>(a)];
+    g.e[2 * a + 1] += by[static_cast<std::size_t>(a)];
+  }
+  return g;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The learning mosaic of HierarchicalCSC (planMosaic and buildMosaic in HierarchicalCSC.cxx):
+// the same cells, candidates and random stream, so that the mosaic is the one a single process
+// learns from.
+
+struct MosaicPlan
+{
+  Dims cell{ 0, 0, 0 };
+  Dims grid{ 1, 1, 1 };
+  Dims shape{ 0, 0, 0 };
+  int cells() const { return grid[0] * grid[1] * grid[2]; }
+};
+
+MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget)
+{
+  MosaicPlan p;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int n = dims[static_cast<std::size_t>(a)];
+    const int want = fftFriendlySize(std::max(32, 2 * support[static_cast<std::size_t>(a)]));
+    p.cell[static_cast<std::size_t>(a)] = std::min(n, want);
+  }
+  const std::size_t cells = std::max<std::size_t>(1, budget / countOf(p.cell));
+  while (static_cast<std::size_t>(p.cells()) < cells)
+  {
+    int best = -1;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (p.cell[static_cast<std::size_t>(a)] >= dims[static_cast<std::size_t>(a)] && dims[static_cast<std::size_t>(a)] < 2 * 32)
+      {
+        continue;
+      }
+      if (best < 0 ||
+        p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)] <
+          p.grid[static_cast<std::size_t>(best)] * p.cell[static_cast<std::size_t>(best)])
+      {
+        best = a;
+      }
+    }
+    if (best < 0)
+    {
+      break;
+    }
+    ++p.grid[static_cast<std::size_t>(best)];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    p.shape[static_cast<std::size_t>(a)] = p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)];
+  }
+  return p;
+}
+
+// The mosaic on rank 0 (empty elsewhere).
+std::vector<float> gatherMosaic(const MosaicPlan& plan, const HaloBox& mine, const PieceLayout& layout,
+  const HaloExchange& exchange, std::uint64_t seed, std::uint64_t stream, Communicator& comm)
+{
+  const Extent& whole = layout.whole();
+  const Dims dims = whole.dims();
+  const int cells = plan.cells();
+  const int candidates = 2 * cells;
+  Rng rng(seed, 0x5A3B1E00u + stream);
+  std::vector<Dims> corner(static_cast<std::size_t>(candidates));
+  for (auto& c : corner)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const int range = dims[static_cast<std::size_t>(a)] - plan.cell[static_cast<std::size_t>(a)] + 1;
+      c[static_cast<std::size_t>(a)] = static_cast<int>(rng.below(static_cast<std::uint64_t>(range)));
+    }
+  }
+  auto cellBox = [&](int c) {
+    const Dims& o = corner[static_cast<std::size_t>(c)];
+    return Extent(whole.lo(0) + o[0], whole.lo(0) + o[0] + plan.cell[0] - 1, whole.lo(1) + o[1],
+      whole.lo(1) + o[1] + plan.cell[1] - 1, whole.lo(2) + o[2], whole.lo(2) + o[2] + plan.cell[2] - 1);
+  };
+  std::vector<double> sums(static_cast<std::size_t>(2 * candidates), 0.0);
+  for (int c = 0; c < candidates; ++c)
+  {
+    double s = 0.0, s2 = 0.0;
+    layout.forEachOwnedRun(cellBox(c), [&](int j, int k, int x0, int x1) {
+      for (int x = x0; x <= x1; ++x)
+      {
+        const double v = mine.at(x, j, k);
+        s += v;
+        s2 += v * v;
+      }
+    });
+    sums[static_cast<std::size_t>(2 * c)] = s;
+    sums[static_cast<std::size_t>(2 * c + 1)] = s2;
+  }
+  comm.allReduceSum(sums);
+  const double n = static_cast<double>(countOf(plan.cell));
+  std::vector<double> variance(static_cast<std::size_t>(candidates));
+  for (int c = 0; c < candidates; ++c)
+  {
+    const double m = sums[static_cast<std::size_t>(2 * c)] / n;
+    variance[static_cast<std::size_t>(c)] = sums[static_cast<std::size_t>(2 * c + 1)] / n - m * m;
+  }
+  std::vector<int> order(static_cast<std::size_t>(candidates));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return variance[static_cast<std::size_t>(a)] > variance[static_cast<std::size_t>(b)];
+  });
+  std::vector<float> mosaic;
+  if (comm.rank() == 0)
+  {
+    mosaic.assign(countOf(plan.shape), 0.0f);
+  }
+  const std::size_t mx = static_cast<std::size_t>(plan.shape[0]), my = static_cast<std::size_t>(plan.shape[1]);
+  int slot = 0;
+  for (int gz = 0; gz < plan.grid[2]; ++gz)
+    for (int gy = 0; gy < plan.grid[1]; ++gy)
+      for (int gx = 0; gx < plan.grid[0]; ++gx, ++slot)
+      {
+        const Extent box = cellBox(order[static_cast<std::size_t>(slot)]);
+        const std::vector<float> cell = exchange.gather(mine, box);
+        if (comm.rank() != 0)
+        {
+          continue;
+        }
+        std::size_t i = 0;
+        for (int z = 0; z < plan.cell[2]; ++z)
+          for (int y = 0; y < plan.cell[1]; ++y)
+          {
+            float* out = mosaic.data() +
+              (static_cast<std::size_t>(gz * plan.cell[2] + z) * my + static_cast<std::size_t>(gy * plan.cell[1] + y)) * mx +
+              static_cast<std::size_t>(gx * plan.cell[0]);
+            std::copy(cell.begin() + static_cast<std::ptrdiff_t>(i), cell.begin() + static_cast<std::ptrdiff_t>(i + plan.cell[0]), out);
+            i += static_cast<std::size_t>(plan.cell[0]);
+          }
+      }
+  return mosaic;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reports and dictionaries between ranks.
+
+void putReport(ByteWriter& w, const LevelReport& r)
+{
+  w.putVector(r.learningObjective).putVector(r.learningPrimal).putVector(r.learningDual).putVector(r.learningRho);
+  w.putVector(r.updateFidelity).putVector(r.updatePrimal).putVector(r.updateDual).putVector(r.updateRho);
+  w.put(r.learningIterations).put(r.learningSeconds).put(static_cast<int>(r.learned ? 1 : 0));
+  w.put(r.learningGrid[0]).put(r.learningGrid[1]).put(r.learningGrid[2]).put(r.learningCells);
+}
+
+void getReport(ByteReader& in, LevelReport& r)
+{
+  r.learningObjective = in.getVector<double>();
+  r.learningPrimal = in.getVector<double>();
+  r.learningDual = in.getVector<double>();
+  r.learningRho = in.getVector<double>();
+  r.updateFidelity = in.getVector<double>();
+  r.updatePrimal = in.getVector<double>();
+  r.updateDual = in.getVector<double>();
+  r.updateRho = in.getVector<double>();
+  r.learningIterations = in.get<int>();
+  r.learningSeconds = in.get<double>();
+  r.learned = in.get<int>() != 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    r.learningGrid[static_cast<std::size_t>(a)] = in.get<int>();
+  }
+  r.learningCells = in.get<int>();
+}
+
+void putDictionary(ByteWriter& w, const Dictionary& d)
+{
+  w.put(d.count).put(d.support[0]).put(d.support[1]).put(d.support[2]).putVector(d.atoms);
+}
+
+Dictionary getDictionary(ByteReader& in)
+{
+  Dictionary d;
+  d.count = in.get<int>();
+  for (int a = 0; a < 3; ++a)
+  {
+    d.support[static_cast<std::size_t>(a)] = in.get<int>();
+  }
+  d.atoms = in.getVector<float>();
+  return d;
+}
+
+// Sums per iteration over blocks that ran different numbers of iterations (each block's last
+// value carried on), then over the ranks.
+std::vector<double> sumHistories(const std::vector<std::vector<double>>& histories, Communicator& comm)
+{
+  std::size_t length = 0;
+  for (const auto& h : histories)
+  {
+    length = std::max(length, h.size());
+  }
+  length = static_cast<std::size_t>(comm.allReduceMax(static_cast<double>(length)));
+  std::vector<double> sum(length, 0.0);
+  for (const auto& h : histories)
+  {
+    for (std::size_t i = 0; i < length && !h.empty(); ++i)
+    {
+      sum[i] += h[std::min(i, h.size() - 1)];
+    }
+  }
+  comm.allReduceSum(sum);
+  return sum;
+}
+} // namespace
+
+BlockwiseCoding::BlockwiseCoding(const HierarchicalParameters& parameters, const BlockwiseOptions& options)
+  : Parameters(parameters)
+  , Options(options)
+{
+}
+
+std::array<int, 3> BlockwiseCoding::halo(int level, const std::array<int, 3>& wholeDims) const
+{
+  const Dims support = HierarchicalCSC::supportFor(wholeDims, this->Parameters.filterSizes[static_cast<std::size_t>(level)]);
+  Dims h{ 0, 0, 0 };
+  for (int a = 0; a < 3; ++a)
+  {
+    const int s = support[static_cast<std::size_t>(a)];
+    h[static_cast<std::size_t>(a)] = s > 1 ? static_cast<int>(std::ceil(this->Options.haloFactor * s)) : 0;
+  }
+  return h;
+}
+
+std::vector<Extent> BlockwiseCoding::planBlocks(const Extent& piece) const
+{
+  std::vector<Extent> blocks;
+  if (piece.empty())
+  {
+    return blocks;
+  }
+  Dims splits{ 1, 1, 1 };
+  const Dims n = piece.dims();
+  auto largest = [&]() {
+    Dims b;
+    for (int a = 0; a < 3; ++a)
+    {
+      b[static_cast<std::size_t>(a)] = (n[static_cast<std::size_t>(a)] + splits[static_cast<std::size_t>(a)] - 1) / splits[static_cast<std::size_t>(a)];
+    }
+    return b;
+  };
+  while (this->Options.maxBlockVoxels > 0 && countOf(largest()) > this->Options.maxBlockVoxels)
+  {
+    const Dims b = largest();
+    int axis = -1;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (b[static_cast<std::size_t>(a)] > 1 && (axis < 0 || b[static_cast<std::size_t>(a)] > b[static_cast<std::size_t>(axis)]))
+      {
+        axis = a;
+      }
+    }
+    if (axis < 0)
+    {
+      break;
+    }
+    ++splits[static_cast<std::size_t>(axis)];
+  }
+  for (int cz = 0; cz < splits[2]; ++cz)
+    for (int cy = 0; cy < splits[1]; ++cy)
+      for (int cx = 0; cx < splits[0]; ++cx)
+      {
+        const int c[3] = { cx, cy, cz };
+        Extent b;
+        for (int a = 0; a < 3; ++a)
+        {
+          const int sa = splits[static_cast<std::size_t>(a)], na = n[static_cast<std::size_t>(a)];
+          b.e[2 * a] = piece.lo(a) + na * c[a] / sa;
+          b.e[2 * a + 1] = piece.lo(a) + na * (c[a] + 1) / sa - 1;
+        }
+        if (!b.empty())
+        {
+          blocks.push_back(b);
+        }
+      }
+  return blocks;
+}
+
+namespace
+{
+struct BlockGrid
+{
+  std::array<AxisMap, 3> axes;
+  Dims dims() const { return { axes[0].grid(), axes[1].grid(), axes[2].grid() }; }
+};
+
+BlockGrid blockGrid(const Extent& block, const Extent& whole, const Dims& halo, const Dims& support, int filterSize,
+  Boundary boundary)
+{
+  BlockGrid g;
+  for (int a = 0; a < 3; ++a)
+  {
+    g.axes[static_cast<std::size_t>(a)] = axisMap(block.lo(a), block.hi(a), whole.lo(a), whole.hi(a),
+      halo[static_cast<std::size_t>(a)], support[static_cast<std::size_t>(a)], whole.dim(a) < filterSize, boundary);
+  }
+  return g;
+}
+} // namespace
+
+std::size_t BlockwiseCoding::blockBytes(const Extent& whole, const Extent& piece) const
+{
+  const HierarchicalParameters& p = this->Parameters;
+  std::size_t peak = 0;
+  for (const Extent& block : this->planBlocks(piece))
+  {
+    for (int m = 0; m < p.levels; ++m)
+    {
+      const int fs = p.filterSizes[static_cast<std::size_t>(m)];
+      const Dims support = HierarchicalCSC::supportFor(whole.dims(), fs);
+      const Dims dims = blockGrid(block, whole, this->halo(m, whole.dims()), support, fs, p.boundary).dims();
+      HierarchicalParameters q = p;
+      q.levels = 1;
+      q.filterSizes = { fs };
+      q.boundary = Boundary::Circular;
+      HierarchicalCSC level(q);
+      level.setDictionaries({ Dictionary(p.atoms, support) });
+      // the coding, its response volumes, the assembled signal and the kept reconstruction
+      peak = std::max(peak, level.estimateMemory(dims).total() + 2 * countOf(dims) * sizeof(float));
+    }
+    break; // the first block is the largest
+  }
+  return peak;
+}
+
+std::size_t BlockwiseCoding::inputBytes(const Extent& whole, const Extent& piece) const
+{
+  Dims most{ 0, 0, 0 };
+  for (int m = 0; m < this->Parameters.levels; ++m)
+  {
+    const Dims h = this->halo(m, whole.dims());
+    for (int a = 0; a < 3; ++a)
+    {
+      most[static_cast<std::size_t>(a)] = std::max(most[static_cast<std::size_t>(a)], h[static_cast<std::size_t>(a)]);
+    }
+  }
+  const Extent box = grow(piece, most);
+  return 2 * box.count() * sizeof(float);
+}
+
+std::size_t BlockwiseCoding::blockVoxelsFor(const Extent& whole, const Extent& piece, std::size_t budget) const
+{
+  BlockwiseCoding probe(this->Parameters, this->Options);
+  for (std::size_t voxels = std::max<std::size_t>(piece.count(), 1); voxels >= 32 * 32 * 32; voxels /= 2)
+  {
+    probe.Options.maxBlockVoxels = voxels;
+    if (probe.blockBytes(whole, piece) <= budget)
+    {
+      return voxels;
+    }
+  }
+  return 0;
+}
+
+void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Extent& piece, const PieceLayout& layout,
+  Communicator& comm, const std::vector<float*>& features, const ProgressRange& progress,
+  const std::function<bool()>& abortRequested)
+{
+  const HierarchicalParameters& p = this->Parameters;
+  const Extent& whole = layout.whole();
+  const Dims wholeDims = whole.dims();
+  const int L = p.levels, K = p.atoms;
+  {
+    HierarchicalCSC check(p);
+    if (!this->Given.empty())
+    {
+      check.setDictionaries(this->Given);
+    }
+    check.validate(wholeDims);
+  }
+  if (static_cast<int>(features.size()) != L * K)
+  {
+    throw std::invalid_argument("BlockwiseCoding::run: levels x atoms feature arrays are required");
+  }
+  if (!piece.empty() && !dataExtent.contains(piece))
+  {
+    throw InputError("internal: blockwise coding needs the data of its piece");
+  }
+  auto stop = [&]() {
+    if (comm.anyTrue(abortRequested && abortRequested()))
+    {
+      throw Cancelled();
+    }
+  };
+
+  // the blocks of this piece, and the halo box that holds every block's grid at every level
+  const std::vector<Extent> blocks = this->planBlocks(piece);
+  this->BlockCount = static_cast<int>(blocks.size());
+  std::vector<Dims> support(static_cast<std::size_t>(L)), halos(static_cast<std::size_t>(L));
+  for (int m = 0; m < L; ++m)
+  {
+    support[static_cast<std::size_t>(m)] = HierarchicalCSC::supportFor(wholeDims, p.filterSizes[static_cast<std::size_t>(m)]);
+    halos[static_cast<std::size_t>(m)] = this->halo(m, wholeDims);
+  }
+  Extent box = piece;
+  for (const Extent& block : blocks)
+  {
+    for (int m = 0; m < L; ++m)
+    {
+      const BlockGrid g = blockGrid(block, whole, halos[static_cast<std::size_t>(m)], support[static_cast<std::size_t>(m)],
+        p.filterSizes[static_cast<std::size_t>(m)], p.boundary);
+      for (int a = 0; a < 3; ++a)
+      {
+        const auto& v = g.axes[static_cast<std::size_t>(a)].virtualOf;
+        box.e[2 * a] = std::min(box.e[2 * a], *std::min_element(v.begin(), v.end()));
+        box.e[2 * a + 1] = std::max(box.e[2 * a + 1], *std::max_element(v.begin(), v.end()));
+      }
+    }
+  }
+  // beyond the volume's faces the halos show what whole-volume coding of level m sees there: the
+  // periodic volume, or its mirror-padded grid repeated
+  auto periodsOf = [&](int m) {
+    Dims periods = wholeDims;
+    for (int a = 0; a < 3 && p.boundary == Boundary::Padded; ++a)
+    {
+      const std::size_t ua = static_cast<std::size_t>(a);
+      const int s = support[static_cast<std::size_t>(m)][ua];
+      // axes the atoms span whole are coded periodic (see axisMap)
+      if (s > 1 && wholeDims[ua] >= p.filterSizes[static_cast<std::size_t>(m)])
+      {
+        periods[ua] = fftFriendlySize(wholeDims[ua] + s - 1);
+      }
+    }
+    return periods;
+  };
+  const Extent haloBox = piece.empty() ? Extent() : box;
+  std::unique_ptr<HaloExchange> exchange(new HaloExchange(layout, piece, haloBox, periodsOf(0), comm));
+
+  HaloBox input, next;
+  input.box = next.box = piece.empty() ? Extent() : box;
+  input.values.assign(input.box.count(), 0.0f);
+  next.values.assign(next.box.count(), 0.0f);
+  for (int k = piece.lo(2); k <= piece.hi(2); ++k)
+    for (int j = piece.lo(1); j <= piece.hi(1); ++j)
+      for (int i = piece.lo(0); i <= piece.hi(0); ++i)
+      {
+        input.at(i, j, k) = data[dataExtent.index(i, j, k)];
+      }
+  std::string nonFinite;
+  for (float v : input.values)
+  {
+    if (!std::isfinite(v))
+    {
+      nonFinite = "The scalars hold a non-finite value (NaN or infinity): CSC needs finite values; replace them first "
+                  "(e.g. with a Threshold or Calculator filter).";
+      break;
+    }
+  }
+  comm.raiseIfAny(nonFinite);
+  exchange->exchange(input, 0);
+  const HaloBox original = p.hierarchical ? HaloBox() : input;
+
+  this->Dictionaries.clear();
+  this->Reports.assign(static_cast<std::size_t>(L), LevelReport());
+  for (int m = 0; m < L; ++m)
+  {
+    LevelReport& report = this->Reports[static_cast<std::size_t>(m)];
+    const ProgressRange levelProgress = progress.sub(static_cast<double>(m) / L, static_cast<double>(m + 1) / L);
+    const int fs = p.filterSizes[static_cast<std::size_t>(m)];
+    const Dims& s = support[static_cast<std::size_t>(m)];
+    report.support = s;
+    stop();
+
+    // 1. the level input's statistics over the whole volume
+    std::vector<double> moments{ 0.0, 0.0, 0.0 };
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    layout.forEachOwnedRun(whole, [&](int j, int k, int x0, int x1) {
+      double sum = 0.0, sum2 = 0.0;
+      for (int x = x0; x <= x1; ++x)
+      {
+        const double v = input.at(x, j, k);
+        sum += v;
+        sum2 += v * v;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      moments[0] += sum;
+      moments[1] += sum2;
+      moments[2] += x1 - x0 + 1;
+    });
+    comm.allReduceSum(moments);
+    lo = comm.allReduceMin(lo);
+    hi = comm.allReduceMax(hi);
+    if (!(hi > lo))
+    {
+      std::ostringstream msg;
+      if (m == 0)
+      {
+        msg << "The volume is constant (every voxel is " << lo << "): CSC features describe structure, and there is none to describe.";
+      }
+      else
+      {
+        msg << "Level " << m << "'s reconstruction is constant, so level " << m + 1
+            << " has nothing to code: its sparse maps stayed zero. Either Lambda (" << p.lambda
+            << ") is too large for this volume (level " << m << "'s lambda_max was "
+            << this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax << "); try a smaller Lambda, fewer Levels, or Hierarchical off.";
+      }
+      throw InputError(msg.str());
+    }
+    LevelStatistics stats;
+    stats.mean = moments[0] / moments[2];
+    stats.deviation = std::sqrt(std::max(0.0, moments[1] / moments[2] - stats.mean * stats.mean));
+    report.inputMean = p.normalize ? stats.mean : 0.0;
+    report.inputScale = p.normalize ? (stats.deviation > 0.0 ? stats.deviation : 1.0) : 1.0;
+
+    HierarchicalParameters q = p;
+    q.levels = 1;
+    q.filterSizes = { fs };
+    q.firstLevel = m;
+
+    // 2. one dictionary for every block
+    Dictionary dictionary;
+    if (!this->Given.empty())
+    {
+      dictionary = this->Given[static_cast<std::size_t>(m)];
+    }
+    else
+    {
+      std::string packed;
+      HierarchicalParameters learn = q;
+      learn.codingIterations = 1;
+      Dims learningGrid{ 0, 0, 0 };
+      int cells = 1;
+      std::vector<float> signal;
+      Dims signalDims = wholeDims;
+      Dims codingGrid = wholeDims;
+      if (p.boundary == Boundary::Padded)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          if (s[static_cast<std::size_t>(a)] > 1)
+          {
+            codingGrid[static_cast<std::size_t>(a)] = fftFriendlySize(wholeDims[static_cast<std::size_t>(a)] + s[static_cast<std::size_t>(a)] - 1);
+          }
+        }
+      }
+      if (countOf(codingGrid) <= p.learningVoxels)
+      {
+        signal = exchange->gather(input, whole);
+        learningGrid = codingGrid;
+      }
+      else
+      {
+        const MosaicPlan plan = planMosaic(wholeDims, s, p.learningVoxels);
+        signal = gatherMosaic(plan, input, layout, *exchange, p.seed, static_cast<std::uint64_t>(m), comm);
+        signalDims = learningGrid = plan.shape;
+        cells = plan.cells();
+        learn.boundary = Boundary::Circular;
+        learn.learningVoxels = std::max(p.learningVoxels, countOf(plan.shape));
+      }
+      std::string failed;
+      if (comm.rank() == 0)
+      {
+        try
+        {
+          HierarchicalCSC learner(learn);
+          learner.setLevelStatistics({ stats });
+          const Extent e = Extent::fromDimensions(signalDims[0], signalDims[1], signalDims[2]);
+          std::vector<std::vector<float>> maps(static_cast<std::size_t>(K), std::vector<float>(e.count()));
+          std::vector<float*> pointers;
+          for (auto& mp : maps)
+          {
+            pointers.push_back(mp.data());
+          }
+          learner.run(signal.data(), e, pointers, levelProgress.sub(0.0, 0.3));
+          LevelReport learned = learner.reports()[0];
+          learned.learningGrid = learningGrid;
+          learned.learningCells = cells;
+          ByteWriter w;
+          putDictionary(w, learner.dictionaries()[0]);
+          putReport(w, learned);
+          packed = w.take();
+        }
+        catch (const Cancelled&)
+        {
+          failed = "cancelled";
+        }
+        catch (const std::exception& e)
+        {
+          failed = e.what();
+        }
+      }
+      comm.broadcast(failed, 0);
+      if (failed == "cancelled")
+      {
+        throw Cancelled();
+      }
+      if (!failed.empty())
+      {
+        throw InputError(failed);
+      }
+      comm.broadcast(packed, 0);
+      ByteReader r(packed);
+      dictionary = getDictionary(r);
+      getReport(r, report);
+    }
+
+    // 3. every block of this rank, with its halo
+    const auto codingStart = std::chrono::steady_clock::now();
+    double lambdaMax = 0.0;
+    int iterations = 0;
+    bool converged = true;
+    double objective = 0.0, fidelity = 0.0;
+    std::vector<std::vector<double>> objectives, primals, duals, rhos;
+    Dims largestGrid{ 0, 0, 0 };
+    std::string failed;
+    for (std::size_t b = 0; b < blocks.size() && failed.empty(); ++b)
+    {
+      const Extent& block = blocks[b];
+      const BlockGrid g = blockGrid(block, whole, halos[static_cast<std::size_t>(m)], s, fs, p.boundary);
+      const Dims dims = g.dims();
+      if (countOf(dims) > countOf(largestGrid))
+      {
+        largestGrid = dims;
+      }
+      std::vector<float> signal(countOf(dims));
+      std::size_t o = 0;
+      for (int z = 0; z < dims[2]; ++z)
+        for (int y = 0; y < dims[1]; ++y)
+        {
+          const int vk = g.axes[2].virtualOf[static_cast<std::size_t>(z)];
+          const int vj = g.axes[1].virtualOf[static_cast<std::size_t>(y)];
+          for (int x = 0; x < dims[0]; ++x)
+          {
+            signal[o++] = input.at(g.axes[0].virtualOf[static_cast<std::size_t>(x)], vj, vk);
+          }
+        }
+      try
+      {
+        HierarchicalParameters c = q;
+        c.boundary = Boundary::Circular; // the grid is already the block's periodic grid
+        HierarchicalCSC coder(c);
+        coder.setDictionaries({ dictionary });
+        coder.setLevelStatistics({ stats });
+        coder.setKeepReconstruction(true);
+        const Extent e = Extent::fromDimensions(dims[0], dims[1], dims[2]);
+        std::vector<std::vector<float>> maps(static_cast<std::size_t>(K), std::vector<float>(e.count()));
+        std::vector<float*> pointers;
+        for (auto& mp : maps)
+        {
+          pointers.push_back(mp.data());
+        }
+        const double b0 = 0.3 + 0.7 * static_cast<double>(b) / blocks.size();
+        const double b1 = 0.3 + 0.7 * static_cast<double>(b + 1) / blocks.size();
+        coder.run(signal.data(), e, pointers, levelProgress.sub(b0, b1));
+        const LevelReport& r = coder.reports()[0];
+        lambdaMax = std::max(lambdaMax, r.lambdaMax);
+        iterations = std::max(iterations, r.codingIterations);
+        converged = converged && (r.converged || r.lambdaMax <= p.lambda);
+        objective += r.finalObjective;
+        fidelity += r.finalDataFidelity;
+        objectives.push_back(r.codingObjective);
+        primals.push_back(r.codingPrimal);
+        duals.push_back(r.codingDual);
+        rhos.push_back(r.codingRho);
+        // the block sits at the grid's origin: crop it into the features and the next input
+        const std::vector<float>& reconstruction = coder.reconstruction();
+        const Dims bd = block.dims();
+        for (int z = 0; z < bd[2]; ++z)
+          for (int y = 0; y < bd[1]; ++y)
+          {
+            const std::size_t from = (static_cast<std::size_t>(z) * dims[1] + static_cast<std::size_t>(y)) * dims[0];
+            const std::size_t to = piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z);
+            for (int k = 0; k < K; ++k)
+            {
+              std::copy_n(maps[static_cast<std::size_t>(k)].data() + from, bd[0], features[static_cast<std::size_t>(m * K + k)] + to);
+            }
+            std::copy_n(reconstruction.data() + from, bd[0], &next.at(block.lo(0), block.lo(1) + y, block.lo(2) + z));
+          }
+      }
+      catch (const Cancelled&)
+      {
+        failed = "cancelled";
+      }
+      catch (const std::bad_alloc&)
+      {
+        failed = "Hierarchical CSC ran out of memory coding a block of " + std::to_string(dims[0]) + "x" +
+          std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " voxels.";
+      }
+      catch (const std::exception& e)
+      {
+        failed = e.what();
+      }
+    }
+    if (comm.anyTrue(failed == "cancelled"))
+    {
+      throw Cancelled();
+    }
+    comm.raiseIfAny(failed);
+    report.lambdaMax = comm.allReduceMax(lambdaMax);
+    if (p.lambda >= report.lambdaMax)
+    {
+      std::ostringstream msg;
+      msg << "At level " << m + 1 << ", Lambda (" << p.lambda << ") is at least lambda_max (" << report.lambdaMax
+          << ") of the level's input for its atoms, so every sparse map is zero "
+          << "and the features would be empty: use a Lambda well below " << report.lambdaMax << ".";
+      throw InputError(msg.str());
+    }
+    report.codingIterations = static_cast<int>(comm.allReduceMax(static_cast<double>(iterations)));
+    report.converged = comm.allTrue(converged);
+    report.finalObjective = comm.allReduceSum(objective);
+    report.finalDataFidelity = comm.allReduceSum(fidelity);
+    report.codingObjective = sumHistories(objectives, comm);
+    report.codingPrimal = sumHistories(primals, comm);
+    report.codingDual = sumHistories(duals, comm);
+    report.codingRho = sumHistories(rhos, comm);
+    for (int a = 0; a < 3; ++a)
+    {
+      report.codingGrid[static_cast<std::size_t>(a)] = static_cast<int>(comm.allReduceMax(static_cast<double>(largestGrid[static_cast<std::size_t>(a)])));
+    }
+    report.codingSeconds = comm.allReduceMax(secondsSince(codingStart));
+    this->Dictionaries.push_back(dictionary);
+    levelProgress.report(1.0);
+
+    // 4. the next level's input, with its halos
+    if (m + 1 < L)
+    {
+      if (p.hierarchical)
+      {
+        input.values.swap(next.values);
+        exchange.reset(new HaloExchange(layout, piece, haloBox, periodsOf(m + 1), comm));
+        exchange->exchange(input, m + 1);
+      }
+      else
+      {
+        input = original;
+        exchange.reset(new HaloExchange(layout, piece, haloBox, periodsOf(m + 1), comm));
+        exchange->exchange(input, m + 1);
+      }
+    }
+  }
+}
+
+ModelChoice chooseModelAcrossRanks(const float* data, const Extent& dataExtent, const PieceLayout& layout,
+  const HierarchicalParameters& base, const ModelChoiceOptions& options, Communicator& comm,
+  const ProgressRange& progress, std::size_t maxVoxels)
+{
+  const Extent& whole = layout.whole();
+  Extent region = whole;
+  if (whole.count() > maxVoxels)
+  {
+    // the central cube-ish block of at most maxVoxels voxels
+    const double scale = std::cbrt(static_cast<double>(maxVoxels) / static_cast<double>(whole.count()));
+    for (int a = 0; a < 3; ++a)
+    {
+      const int n = std::max(1, static_cast<int>(std::floor(whole.dim(a) * scale)));
+      region.e[2 * a] = whole.lo(a) + (whole.dim(a) - n) / 2;
+      region.e[2 * a + 1] = region.e[2 * a] + n - 1;
+    }
+  }
+  HaloBox mine;
+  const Extent piece = layout.myPiece().intersect(whole);
+  mine.box = piece;
+  mine.values.assign(piece.count(), 0.0f);
+  for (int k = piece.lo(2); k <= piece.hi(2); ++k)
+    for (int j = piece.lo(1); j <= piece.hi(1); ++j)
+      for (int i = piece.lo(0); i <= piece.hi(0); ++i)
+      {
+        mine.at(i, j, k) = data[dataExtent.index(i, j, k)];
+      }
+  const HaloExchange exchange(layout, piece, piece, whole.dims(), comm);
+  const std::vector<float> gathered = exchange.gather(mine, region);
+  std::string packed, failed;
+  if (comm.rank() == 0)
+  {
+    try
+    {
+      ModelChoice choice = chooseModel(gathered.data(), region, base, options, progress);
+      if (region != whole)
+      {
+        const Dims d = region.dims();
+        choice.reasons.push_back("Auto measured the central " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+          std::to_string(d[2]) + " block of the distributed volume");
+      }
+      ByteWriter w;
+      w.put(choice.parameters.levels).put(choice.parameters.atoms).putVector(choice.parameters.filterSizes);
+      w.put(choice.lagTenth).putVector(choice.correlation).putVector(choice.probeEnergyShares);
+      w.put(static_cast<std::uint64_t>(choice.reasons.size()));
+      for (const std::string& reason : choice.reasons)
+      {
+        w.putString(reason);
+      }
+      packed = w.take();
+    }
+    catch (const Cancelled&)
+    {
+      failed = "cancelled";
+    }
+    catch (const std::exception& e)
+    {
+      failed = e.what();
+    }
+  }
+  comm.broadcast(failed, 0);
+  if (failed == "cancelled")
+  {
+    throw Cancelled();
+  }
+  if (!failed.empty())
+  {
+    throw InputError(failed);
+  }
+  comm.broadcast(packed, 0);
+  ByteReader r(packed);
+  ModelChoice choice;
+  choice.parameters = base;
+  choice.parameters.levels = r.get<int>();
+  choice.parameters.atoms = r.get<int>();
+  choice.parameters.filterSizes = r.getVector<int>();
+  choice.lagTenth = r.get<int>();
+  choice.correlation = r.getVector<double>();
+  choice.probeEnergyShares = r.getVector<double>();
+  const std::uint64_t reasons = r.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < reasons; ++i)
+  {
+    choice.reasons.push_back(r.getString());
+  }
+  return choice;
+}
+
+} // namespace csc
+} // namespace sparsevr

@@ -1,0 +1,379 @@
+// Unit tests of blockwise and distributed CSC coding: halo exchange across ranks (threads here),
+// blockwise features against whole-volume coding, the same features on any number of ranks when
+// the halos span the volume, one dictionary for all, global errors on every rank.
+
+#include "common/Errors.h"
+#include "common/HaloExchange.h"
+#include "common/Parallel.h"
+#include "csc/BlockwiseCoding.h"
+#include "csc/HierarchicalCSC.h"
+#include "scenes/SyntheticScenes.h"
+
+#include "PieceSplit.h"
+#include "ThreadCommunicator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <atomic>
+#include <mutex>
+#include <string>
+#include <vector>
+
+using namespace sparsevr;
+using namespace sparsevr::csc;
+
+namespace
+{
+std::vector<float> scene(scenes::SceneKind kind, const Extent& e, double noise = 0.25)
+{
+  scenes::SceneParameters p;
+  p.kind = kind;
+  p.dims = e.dims();
+  p.noise = noise;
+  std::vector<float> v(e.count());
+  std::vector<int> labels(e.count());
+  scenes::generateScene(p, e, v.data(), labels.data());
+  return v;
+}
+
+struct Features
+{
+  std::vector<std::vector<float>> arrays;
+  std::vector<float*> pointers;
+  Features(int count, std::size_t n)
+    : arrays(static_cast<std::size_t>(count), std::vector<float>(n, 0.0f))
+  {
+    for (auto& a : arrays)
+      pointers.push_back(a.data());
+  }
+};
+
+HierarchicalParameters small()
+{
+  HierarchicalParameters p;
+  p.levels = 2;
+  p.atoms = 6;
+  p.filterSizes = { 5, 9 };
+  p.learningIterations = 6;
+  p.codingIterations = 8;
+  return p;
+}
+
+// largest |a - b| relative to the standard deviation of a, over all features
+double relativeDifference(const std::vector<std::vector<float>>& a, const std::vector<std::vector<float>>& b)
+{
+  double worst = 0.0;
+  for (std::size_t f = 0; f < a.size(); ++f)
+  {
+    double s = 0.0, s2 = 0.0, d = 0.0;
+    for (std::size_t i = 0; i < a[f].size(); ++i)
+    {
+      s += a[f][i];
+      s2 += static_cast<double>(a[f][i]) * a[f][i];
+      d = std::max(d, static_cast<double>(std::fabs(a[f][i] - b[f][i])));
+    }
+    const double n = static_cast<double>(a[f].size());
+    const double sd = std::sqrt(std::max(1e-30, s2 / n - (s / n) * (s / n)));
+    worst = std::max(worst, d / sd);
+  }
+  return worst;
+}
+
+// mean |a - b| relative to the standard deviation of a, averaged over the features
+double meanRelativeDifference(const std::vector<std::vector<float>>& a, const std::vector<std::vector<float>>& b)
+{
+  double total = 0.0;
+  for (std::size_t f = 0; f < a.size(); ++f)
+  {
+    double s = 0.0, s2 = 0.0, d = 0.0;
+    for (std::size_t i = 0; i < a[f].size(); ++i)
+    {
+      s += a[f][i];
+      s2 += static_cast<double>(a[f][i]) * a[f][i];
+      d += std::fabs(a[f][i] - b[f][i]);
+    }
+    const double n = static_cast<double>(a[f].size());
+    total += (d / n) / std::sqrt(std::max(1e-30, s2 / n - (s / n) * (s / n)));
+  }
+  return total / static_cast<double>(a.size());
+}
+
+// The features of every rank's piece, assembled over the whole volume (lowest rank wins).
+std::vector<std::vector<float>> codeOnRanks(int ranks, const HierarchicalParameters& p, const std::vector<float>& v,
+  const Extent& whole, const BlockwiseOptions& options = BlockwiseOptions(), int ghost = 0)
+{
+  const int F = p.levels * p.atoms;
+  std::vector<std::vector<float>> assembled(static_cast<std::size_t>(F), std::vector<float>(whole.count(), 0.0f));
+  std::vector<int> written(whole.count(), -1);
+  std::mutex m;
+  multirank::runRanks(ranks, [&](Communicator& comm) {
+    ScopedThreadCount one(1);
+    const Extent piece = multirank::translatorPiece(whole, comm.rank(), ranks);
+    const Extent out = multirank::translatorPiece(whole, comm.rank(), ranks, ghost);
+    const auto local = multirank::cropTo(v, whole, out);
+    const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
+    Features f(F, out.count());
+    BlockwiseCoding coding(p, options);
+    coding.run(local.data(), out, out, layout, comm, f.pointers, ProgressRange(nullptr));
+    std::lock_guard<std::mutex> lock(m);
+    for (int k = out.lo(2); k <= out.hi(2); ++k)
+      for (int j = out.lo(1); j <= out.hi(1); ++j)
+        for (int i = out.lo(0); i <= out.hi(0); ++i)
+        {
+          const std::size_t w = whole.index(i, j, k);
+          if (written[w] < 0 || written[w] > comm.rank())
+          {
+            written[w] = comm.rank();
+            for (int c = 0; c < F; ++c)
+            {
+              assembled[static_cast<std::size_t>(c)][w] = f.arrays[static_cast<std::size_t>(c)][out.index(i, j, k)];
+            }
+          }
+        }
+  });
+  return assembled;
+}
+} // namespace
+
+// Every entry of every rank's halo box shows the value of the whole-volume voxel it stands for:
+// its owner's, through the periodic or mirrored continuation beyond the faces, for halos wider
+// than the pieces, on 1 to 5 ranks.
+TEST(HaloExchange, EveryHaloEntryShowsItsVoxel)
+{
+  const Extent whole(0, 12, 0, 9, 0, 16);
+  auto value = [&](int i, int j, int k) { return static_cast<float>(whole.index(i, j, k)); };
+  const std::array<int, 3> plain = whole.dims();
+  const std::array<int, 3> padded{ 16, 14, 24 };
+  for (const std::array<int, 3>& periods : { plain, padded })
+  {
+    for (int ranks : { 1, 2, 3, 5 })
+    {
+      for (int halo : { 1, 4, 11 })
+      {
+        std::atomic<int> checked{ 0 };
+        multirank::runRanks(ranks, [&](Communicator& comm) {
+          const Extent piece = multirank::translatorPiece(whole, comm.rank(), ranks);
+          const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
+          Extent box = piece;
+          for (int a = 0; a < 3; ++a)
+          {
+            box.e[2 * a] -= halo + a;
+            box.e[2 * a + 1] += halo;
+          }
+          const HaloExchange exchange(layout, piece, box, periods, comm);
+          HaloBox mine;
+          mine.box = box;
+          mine.values.assign(box.count(), -1.0f);
+          for (int k = piece.lo(2); k <= piece.hi(2); ++k)
+            for (int j = piece.lo(1); j <= piece.hi(1); ++j)
+              for (int i = piece.lo(0); i <= piece.hi(0); ++i)
+                mine.at(i, j, k) = value(i, j, k);
+          exchange.exchange(mine, 3);
+          for (int k = box.lo(2); k <= box.hi(2); ++k)
+            for (int j = box.lo(1); j <= box.hi(1); ++j)
+              for (int i = box.lo(0); i <= box.hi(0); ++i)
+              {
+                const float expected = value(virtualToWhole(i, whole.lo(0), whole.hi(0), periods[0]),
+                  virtualToWhole(j, whole.lo(1), whole.hi(1), periods[1]), virtualToWhole(k, whole.lo(2), whole.hi(2), periods[2]));
+                ASSERT_EQ(mine.at(i, j, k), expected) << ranks << " ranks, halo " << halo << ", at " << i << " " << j << " " << k;
+              }
+          const std::vector<float> all = exchange.gather(mine, whole);
+          if (comm.rank() == 0)
+          {
+            for (std::size_t w = 0; w < whole.count(); ++w)
+              ASSERT_EQ(all[w], static_cast<float>(w));
+          }
+          ++checked;
+        });
+        EXPECT_EQ(checked.load(), ranks);
+      }
+    }
+  }
+  // padded to 14: 0..9, then 8, 7 (the high face's mirror), 2, 1 (the low face's), then 0 again
+  const int expected[] = { 1, 2, 7, 8, 9 };
+  for (int v = -1, i = 0; v >= -5; --v, ++i)
+    EXPECT_EQ(virtualToWhole(v, 0, 9, 14), expected[i]) << v;
+  EXPECT_EQ(virtualToWhole(10, 0, 9, 14), 8);
+  EXPECT_EQ(virtualToWhole(14, 0, 9, 14), 0);
+  EXPECT_EQ(virtualToWhole(-1, 0, 9, 10), 9);
+}
+
+// When the halos span the volume (atoms as large as half of it), every axis is coded whole and
+// periodic, as whole-volume coding does: the features and dictionaries agree with it on 1, 2
+// and 3 ranks (up to the order of the sums in the statistics).
+TEST(BlockwiseCoding, HalosSpanningTheVolumeGiveTheWholeVolumeFeatures)
+{
+  const Extent whole = Extent::fromDimensions(20, 18, 16);
+  const auto v = scene(scenes::SceneKind::BallsAndRods, whole);
+  HierarchicalParameters p = small();
+  p.filterSizes = { 7, 9 }; // halos of one atom reach across every piece of 3 ranks
+  HierarchicalCSC reference(p);
+  Features expected(p.levels * p.atoms, whole.count());
+  reference.run(v.data(), whole, expected.pointers, ProgressRange(nullptr));
+  for (int ranks : { 1, 2, 3 })
+  {
+    const auto got = codeOnRanks(ranks, p, v, whole);
+    EXPECT_LT(relativeDifference(expected.arrays, got), 2e-3) << ranks << " ranks";
+  }
+  // a Padded volume likewise (the halos reach around its mirror-padded grid)
+  HierarchicalParameters padded = p;
+  padded.boundary = Boundary::Padded;
+  padded.filterSizes = { 9, 11 };
+  HierarchicalCSC paddedReference(padded);
+  Features paddedExpected(p.levels * p.atoms, whole.count());
+  paddedReference.run(v.data(), whole, paddedExpected.pointers, ProgressRange(nullptr));
+  EXPECT_LT(relativeDifference(paddedExpected.arrays, codeOnRanks(2, padded, v, whole)), 2e-3);
+}
+
+// Blocks smaller than the volume: coded with halos and cropped, the features stay close to
+// whole-volume coding, whether the blocks are one process's or the ranks' pieces. The solver's
+// x-step is global (a solve in the Fourier domain), so a block's faces reach further than an
+// atom: measured mean differences at 48^3 in 8 blocks, 3 levels (5, 9, 15): 7%, 10% and 3% of
+// the features' spread with a halo of one atom, 0.8%, 0.8%, 0.4% with two.
+TEST(BlockwiseCoding, BlocksWithHalosStayCloseToWholeVolumeCoding)
+{
+  const Extent whole = Extent::fromDimensions(48, 40, 44);
+  const auto v = scene(scenes::SceneKind::Tubes, whole);
+  HierarchicalParameters p = small();
+  p.filterSizes = { 5, 7 };
+  HierarchicalCSC reference(p);
+  Features expected(p.levels * p.atoms, whole.count());
+  reference.run(v.data(), whole, expected.pointers, ProgressRange(nullptr));
+  // the same dictionaries, so that only the blocks differ
+  HierarchicalParameters q = p;
+  BlockwiseOptions blocks;
+  blocks.maxBlockVoxels = whole.count() / 5;
+  blocks.haloFactor = 2.0;
+  {
+    SerialCommunicator serial;
+    BlockwiseCoding coding(q, blocks);
+    coding.setDictionaries(reference.dictionaries());
+    Features got(p.levels * p.atoms, whole.count());
+    coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr));
+    EXPECT_GT(coding.blocks(), 4);
+    const double mean = meanRelativeDifference(expected.arrays, got.arrays);
+    EXPECT_LT(mean, 0.02) << "mean difference relative to the features' spread";
+    // halos of half an atom leave the blocks' faces less well coded
+    BlockwiseOptions thin = blocks;
+    thin.haloFactor = 0.5;
+    BlockwiseCoding worse(q, thin);
+    worse.setDictionaries(reference.dictionaries());
+    Features poorer(p.levels * p.atoms, whole.count());
+    worse.run(v.data(), whole, whole, PieceLayout(whole), serial, poorer.pointers, ProgressRange(nullptr));
+    EXPECT_GT(meanRelativeDifference(expected.arrays, poorer.arrays), 3.0 * mean);
+  }
+  // the ranks' pieces as blocks, the dictionary learned once for all
+  BlockwiseOptions pieces;
+  pieces.haloFactor = 2.0;
+  const auto distributed = codeOnRanks(3, p, v, whole, pieces, 1);
+  EXPECT_LT(meanRelativeDifference(expected.arrays, distributed), 0.02);
+}
+
+// One dictionary for all ranks: with the volume no larger than LearningVoxels it is learned
+// from the whole volume as one process learns it (level 1 exactly; later levels from the
+// blocks' reconstructions); with a larger volume, from the same mosaic of cells.
+TEST(BlockwiseCoding, OneDictionaryLearnedAsOneProcessLearnsIt)
+{
+  const Extent whole = Extent::fromDimensions(40, 36, 38);
+  const auto v = scene(scenes::SceneKind::Alphabet, whole);
+  for (std::size_t learningVoxels : { std::size_t(64 * 64 * 64), std::size_t(20000) })
+  {
+    HierarchicalParameters p = small();
+    p.learningVoxels = learningVoxels;
+    HierarchicalCSC reference(p);
+    Features expected(p.levels * p.atoms, whole.count());
+    reference.run(v.data(), whole, expected.pointers, ProgressRange(nullptr));
+    std::vector<std::vector<Dictionary>> dictionaries(2);
+    multirank::runRanks(2, [&](Communicator& comm) {
+      ScopedThreadCount one(1);
+      const Extent piece = multirank::translatorPiece(whole, comm.rank(), 2);
+      const auto local = multirank::cropTo(v, whole, piece);
+      const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
+      Features f(p.levels * p.atoms, piece.count());
+      BlockwiseCoding coding(p);
+      coding.run(local.data(), piece, piece, layout, comm, f.pointers, ProgressRange(nullptr));
+      dictionaries[static_cast<std::size_t>(comm.rank())] = coding.dictionaries();
+      EXPECT_EQ(coding.reports()[0].learningCells, reference.reports()[0].learningCells);
+    });
+    ASSERT_EQ(dictionaries[0].size(), 2u);
+    EXPECT_EQ(dictionaries[0][0].atoms, dictionaries[1][0].atoms);
+    EXPECT_EQ(dictionaries[0][1].atoms, dictionaries[1][1].atoms);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < dictionaries[0][0].atoms.size(); ++i)
+    {
+      worst = std::max(worst, static_cast<double>(std::fabs(dictionaries[0][0].atoms[i] - reference.dictionaries()[0].atoms[i])));
+    }
+    EXPECT_LT(worst, 1e-3) << "level 1's atoms, learning voxels " << learningVoxels;
+  }
+}
+
+TEST(BlockwiseCoding, GlobalErrorsReachEveryRankAndNoneWaits)
+{
+  const Extent whole = Extent::fromDimensions(16, 16, 20);
+  std::vector<float> constant(whole.count(), 3.0f);
+  auto v = scene(scenes::SceneKind::BallsAndRods, whole);
+  std::vector<std::string> errors(3);
+  multirank::runRanks(3, [&](Communicator& comm) {
+    ScopedThreadCount one(1);
+    const Extent piece = multirank::translatorPiece(whole, comm.rank(), 3);
+    const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
+    HierarchicalParameters p = small();
+    Features f(p.levels * p.atoms, piece.count());
+    std::string text;
+    try
+    {
+      const auto local = multirank::cropTo(constant, whole, piece);
+      BlockwiseCoding(p).run(local.data(), piece, piece, layout, comm, f.pointers, ProgressRange(nullptr));
+    }
+    catch (const InputError& e)
+    {
+      text = e.what();
+    }
+    try
+    {
+      p.lambda = 1e6;
+      const auto local = multirank::cropTo(v, whole, piece);
+      BlockwiseCoding(p).run(local.data(), piece, piece, layout, comm, f.pointers, ProgressRange(nullptr));
+    }
+    catch (const InputError& e)
+    {
+      text += std::string(" | ") + e.what();
+    }
+    errors[static_cast<std::size_t>(comm.rank())] = text;
+  });
+  EXPECT_NE(errors[0].find("The volume is constant (every voxel is 3)"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("is at least lambda_max"), std::string::npos) << errors[0];
+  EXPECT_EQ(errors[0], errors[1]);
+  EXPECT_EQ(errors[0], errors[2]);
+}
+
+TEST(BlockwiseCoding, BlockPlansTileThePieceWithinTheBudget)
+{
+  HierarchicalParameters p;
+  const Extent whole = Extent::fromDimensions(256, 256, 256);
+  const Extent piece(0, 255, 0, 255, 10, 140);
+  for (std::size_t voxels : { std::size_t(0), std::size_t(1) << 20, std::size_t(3) << 19 })
+  {
+    BlockwiseOptions o;
+    o.maxBlockVoxels = voxels;
+    BlockwiseCoding coding(p, o);
+    const auto blocks = coding.planBlocks(piece);
+    std::size_t total = 0;
+    for (const Extent& b : blocks)
+    {
+      EXPECT_TRUE(piece.contains(b));
+      EXPECT_TRUE(voxels == 0 || b.count() <= voxels);
+      total += b.count();
+    }
+    EXPECT_EQ(total, piece.count());
+  }
+  BlockwiseCoding coding(p);
+  const std::size_t budget = std::size_t(2) << 30;
+  const std::size_t voxels = coding.blockVoxelsFor(whole, piece, budget);
+  ASSERT_GT(voxels, 0u);
+  BlockwiseOptions o;
+  o.maxBlockVoxels = voxels;
+  EXPECT_LE(BlockwiseCoding(p, o).blockBytes(whole, piece), budget);
+  EXPECT_EQ(coding.blockVoxelsFor(whole, piece, std::size_t(1) << 20), 0u) << "1 MiB holds no block";
+}
