@@ -1,6 +1,7 @@
 #include "vtkHierarchicalCSCFeatures.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 #include "vtkSparseVRKernelProgress.h"
 #include "vtkSparseVRKeys.h"
 
@@ -25,9 +26,11 @@
 
 #include "common/Errors.h"
 #include "common/Memory.h"
+#include "csc/BlockwiseCoding.h"
 #include "csc/HierarchicalCSC.h"
 #include "csc/ModelChoice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <sstream>
@@ -140,6 +143,8 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AppendPosition: " << this->AppendPosition << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
+  os << indent << "BlockVoxels: " << this->BlockVoxels << "\n";
+  os << indent << "BlockHalo: " << this->BlockHalo << "\n";
 }
 
 void vtkHierarchicalCSCFeatures::SetNumberOfFilterSizes(int n)
@@ -311,54 +316,159 @@ int vtkHierarchicalCSCFeatures::RequestUpdateExtent(
   return 1;
 }
 
-int vtkHierarchicalCSCFeatures::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkMultiBlockDataSet* dictionaryOut = vtkMultiBlockDataSet::GetData(outputVector, 1);
-  if (!input || !output || !dictionaryOut)
-  {
-    vtkErrorMacro("Hierarchical CSC Features needs image data (vtkImageData) as input; resample other "
-                  "data onto an image first (e.g. with Resample To Image).");
-    return 0;
-  }
-  const vtkIdType voxels = input->GetNumberOfPoints();
-  if (voxels == 0)
-  {
-    vtkErrorMacro("The input image is empty.");
-    return 0;
-  }
-  vtkDataArray* scalars = this->ScalarsName.empty()
-    ? input->GetPointData()->GetScalars()
-    : input->GetPointData()->GetArray(this->ScalarsName.c_str());
+std::string checkScalars(vtkImageData* input, const std::string& name, vtkDataArray*& scalars)
+{
+  scalars = name.empty() ? input->GetPointData()->GetScalars() : input->GetPointData()->GetArray(name.c_str());
+  std::ostringstream msg;
   if (!scalars)
   {
-    vtkErrorMacro("No point array '" << this->ScalarsName
-                                     << "' to code. Choose a point array with the Scalars property; the input has: "
-                                     << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
-    return 0;
+    msg << "No point array '" << name << "' to code. Choose a point array with the Scalars property; the input has: "
+        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
+    return msg.str();
   }
-  if (scalars->GetNumberOfTuples() != voxels)
+  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
-    vtkErrorMacro("The scalars '" << (scalars->GetName() ? scalars->GetName() : "")
-                                  << "' must be a point array (one value per voxel).");
-    return 0;
+    msg << "The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' must be a point array (one value per voxel).";
+    return msg.str();
   }
   if (scalars->GetNumberOfComponents() != 1)
   {
-    vtkErrorMacro("The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-                                  << scalars->GetNumberOfComponents()
-                                  << " components; CSC codes one value per voxel: choose a one-component "
-                                     "array, or extract a component (e.g. with Calculator) first.");
-    return 0;
+    msg << "The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have " << scalars->GetNumberOfComponents()
+        << " components; CSC codes one value per voxel: choose a one-component array, or extract a component (e.g. with "
+           "Calculator) first.";
+    return msg.str();
   }
   long long firstBad = -1;
   if (!vtkSparseVRDataUtilities::AllFinite(scalars, firstBad))
   {
-    vtkErrorMacro("The scalars hold a non-finite value (NaN or infinity) at voxel "
-      << firstBad << ": CSC needs finite values; replace them first (e.g. with a Calculator filter).");
+    msg << "The scalars hold a non-finite value (NaN or infinity) at voxel " << firstBad
+        << ": CSC needs finite values; replace them first (e.g. with a Calculator filter).";
+    return msg.str();
+  }
+  return std::string();
+}
+
+// The optional Dictionary input as levels; `error` says what is wrong with it.
+std::vector<sparsevr::csc::Dictionary> readDictionaryInput(vtkDataObject* given, std::string& error)
+{
+  std::vector<sparsevr::csc::Dictionary> levels;
+  if (auto* image = vtkImageData::SafeDownCast(given))
+  {
+    if (image->GetNumberOfPoints() == 0)
+    {
+      return levels;
+    }
+    levels.emplace_back();
+    if (!readLevel(image, 1, levels.back(), error))
+    {
+      levels.clear();
+    }
+  }
+  else if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(given))
+  {
+    for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+    {
+      auto* image = vtkImageData::SafeDownCast(blocks->GetBlock(b));
+      if (!image)
+      {
+        error = "Block " + std::to_string(b) + " of the Dictionary input is not image data: the Dictionary input "
+                "takes one vtkImageData block of atoms per level.";
+        return {};
+      }
+      if (image->GetNumberOfPoints() == 0)
+      {
+        return {}; // a rank without the dictionary (it lives on rank 0)
+      }
+      levels.emplace_back();
+      if (!readLevel(image, static_cast<int>(b) + 1, levels.back(), error))
+      {
+        return {};
+      }
+    }
+  }
+  else if (given)
+  {
+    error = "The Dictionary input must be a multiblock of image blocks (one per level) or one image.";
+  }
+  return levels;
+}
+
+// Every rank gets the dictionary of the first rank whose Dictionary input holds one.
+std::vector<sparsevr::csc::Dictionary> shareDictionary(
+  sparsevr::Communicator& comm, const std::vector<sparsevr::csc::Dictionary>& local)
+{
+  if (comm.size() == 1)
+  {
+    return local;
+  }
+  sparsevr::ByteWriter out;
+  out.put(static_cast<std::uint64_t>(local.size()));
+  for (const auto& d : local)
+  {
+    out.put(d.count).put(d.support[0]).put(d.support[1]).put(d.support[2]).putVector(d.atoms);
+  }
+  for (const std::string& bytes : comm.allGather(out.bytes()))
+  {
+    sparsevr::ByteReader in(bytes);
+    const std::uint64_t n = in.get<std::uint64_t>();
+    if (n == 0)
+    {
+      continue;
+    }
+    std::vector<sparsevr::csc::Dictionary> levels(static_cast<std::size_t>(n));
+    for (auto& d : levels)
+    {
+      d.count = in.get<int>();
+      for (int& v : d.support)
+      {
+        v = in.get<int>();
+      }
+      d.atoms = in.getVector<float>();
+    }
+    return levels;
+  }
+  return {};
+}
+
+std::string dimsText(const sparsevr::Extent& e)
+{
+  return std::to_string(e.dim(0)) + "x" + std::to_string(e.dim(1)) + "x" + std::to_string(e.dim(2));
+}
+} // namespace
+
+int vtkHierarchicalCSCFeatures::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkMultiBlockDataSet* dictionaryOut = vtkMultiBlockDataSet::GetData(outputVector, 1);
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  const bool distributed = comm->size() > 1;
+
+  // 0. the input: every rank checks its piece, the volume must not be empty
+  std::string error;
+  vtkDataArray* scalars = nullptr;
+  if (!input || !output || !dictionaryOut)
+  {
+    error = "Hierarchical CSC Features needs image data (vtkImageData) as input; resample other data onto an image "
+            "first (e.g. with Resample To Image).";
+  }
+  else if (input->GetNumberOfPoints() > 0)
+  {
+    error = checkScalars(input, this->ScalarsName, scalars);
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return 0;
+  }
+  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
+  if (!vtkSparseVRParallel::Agree(*comm, this,
+        comm->allReduceSum(layout.ownedCount()) == 0 ? "The input image is empty." : ""))
+  {
     return 0;
   }
 
@@ -379,19 +489,20 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   p.learningVoxels = static_cast<std::size_t>(this->LearningVoxels);
 
-  int extent[6];
-  input->GetExtent(extent);
-  const sparsevr::Extent piece = sparsevr::Extent::fromArray(extent);
-  const std::array<int, 3> dims = piece.dims();
+  // what this rank holds (dataExtent), codes (piece) and the volume it is a piece of (whole)
+  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const sparsevr::Extent piece = distributed ? vtkSparseVRParallel::OutputExtent(input, outInfo) : dataExtent;
+  const sparsevr::Extent whole = distributed ? layout.whole() : dataExtent;
+  const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
   std::vector<float> converted;
   const float* data = nullptr;
-  if (scalars->GetDataType() == VTK_FLOAT)
+  if (scalars && scalars->GetDataType() == VTK_FLOAT)
   {
     data = static_cast<const float*>(scalars->GetVoidPointer(0));
   }
-  else
+  else if (scalars)
   {
-    converted.resize(static_cast<std::size_t>(voxels));
+    converted.resize(voxels);
     for (std::size_t i = 0; i < converted.size(); ++i)
     {
       converted[i] = static_cast<float>(scalars->GetComponent(static_cast<vtkIdType>(i), 0));
@@ -401,122 +512,190 @@ int vtkHierarchicalCSCFeatures::RequestData(
 
   vtkDataObject* given =
     inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0) : nullptr;
-  vtkSparseVRKernelProgress progress(this);
-  const sparsevr::ProgressRange whole(&progress);
+  vtkSparseVRKernelProgress progress(this, !distributed);
+  const sparsevr::ProgressRange range(&progress);
   // an abort leaves empty outputs and no error
   auto aborted = [&]() {
     output->Initialize();
     dictionaryOut->Initialize();
     return 1;
   };
+  auto abortRequested = [&]() { return this->GetAbortExecute() != 0; };
+
+  // 1. Auto: one choice for the whole volume
   double choosing = 0.0;
   std::vector<std::string> autoReasons;
   if (this->Auto)
   {
     if (given)
     {
-      vtkErrorMacro("Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn Auto "
-                    "off to code with the given dictionary.");
+      vtkSparseVRParallel::Agree(*comm, this,
+        "Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn Auto off to code "
+        "with the given dictionary.");
       return 0;
     }
     choosing = 0.05;
     try
     {
-      const sparsevr::csc::ModelChoice choice =
-        sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), whole.sub(0.0, choosing));
+      const sparsevr::csc::ModelChoice choice = distributed
+        ? sparsevr::csc::chooseModelAcrossRanks(
+            data, dataExtent, layout, p, sparsevr::csc::ModelChoiceOptions(), *comm, range.sub(0.0, choosing))
+        : sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), range.sub(0.0, choosing));
       p = choice.parameters;
       autoReasons = choice.reasons;
     }
     catch (const sparsevr::InputError& e)
     {
-      vtkErrorMacro(<< e.what());
-      return 0;
+      error = e.what();
     }
     catch (const sparsevr::Cancelled&)
     {
       return aborted();
     }
+    if (!vtkSparseVRParallel::Agree(*comm, this, error))
+    {
+      return 0;
+    }
   }
   sparsevr::csc::HierarchicalCSC csc(p);
 
-  // the optional dictionary input
+  // 2. the optional dictionary input, from the first rank that holds it
+  std::vector<sparsevr::csc::Dictionary> givenLevels;
   if (given)
   {
-    std::vector<sparsevr::csc::Dictionary> levels;
-    std::string error;
-    if (auto* image = vtkImageData::SafeDownCast(given))
+    givenLevels = readDictionaryInput(given, error);
+    if (!vtkSparseVRParallel::Agree(*comm, this, error))
     {
-      levels.emplace_back();
-      if (!readLevel(image, 1, levels.back(), error))
-      {
-        vtkErrorMacro(<< error);
-        return 0;
-      }
-    }
-    else if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(given))
-    {
-      for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
-      {
-        auto* image = vtkImageData::SafeDownCast(blocks->GetBlock(b));
-        if (!image)
-        {
-          vtkErrorMacro("Block " << b << " of the Dictionary input is not image data: the Dictionary input "
-                                 << "takes one vtkImageData block of atoms per level.");
-          return 0;
-        }
-        levels.emplace_back();
-        if (!readLevel(image, static_cast<int>(b) + 1, levels.back(), error))
-        {
-          vtkErrorMacro(<< error);
-          return 0;
-        }
-      }
-      if (levels.empty())
-      {
-        vtkErrorMacro("The Dictionary input has no blocks: give the Dictionary output of a Hierarchical CSC "
-                      "Features filter.");
-        return 0;
-      }
-    }
-    else
-    {
-      vtkErrorMacro("The Dictionary input must be a multiblock of image blocks (one per level) or one image.");
       return 0;
     }
-    csc.setDictionaries(std::move(levels));
+    givenLevels = shareDictionary(*comm, givenLevels);
+    if (!vtkSparseVRParallel::Agree(*comm, this,
+          givenLevels.empty()
+            ? "The Dictionary input has no blocks: give the Dictionary output of a Hierarchical CSC Features filter."
+            : ""))
+    {
+      return 0;
+    }
+    csc.setDictionaries(givenLevels);
   }
-
   try
   {
-    csc.validate(dims);
+    csc.validate(whole.dims());
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
+    error = e.what();
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
     return 0;
   }
 
-  // memory guard: refuse before allocating the feature arrays
-  const sparsevr::csc::MemoryEstimate need = csc.estimateMemory(dims);
-  const std::size_t n = static_cast<std::size_t>(voxels);
+  // 3. whole-volume coding when one process can hold it, else blocks (or this rank's piece)
+  const std::size_t n = piece.count();
+  const std::size_t features = static_cast<std::size_t>(p.levels) * static_cast<std::size_t>(p.atoms) * n * sizeof(float);
   const std::size_t positions = this->AppendPosition ? 3 * n * sizeof(float) : 0;
-  const std::size_t copy = scalars->GetDataType() == VTK_FLOAT ? 0 : n * sizeof(float);
-  const std::size_t total = need.total() + positions + copy;
+  const std::size_t copy = scalars && scalars->GetDataType() != VTK_FLOAT ? voxels * sizeof(float) : 0;
   const std::size_t available = sparsevr::availableMemoryBytes();
-  if (available > 0 && total > available)
+  const sparsevr::csc::MemoryEstimate need = csc.estimateMemory(whole.dims());
+  const std::size_t total = need.total() + positions + copy;
+  const bool blockwise = distributed || this->BlockVoxels > 0 || (available > 0 && total > available);
+  sparsevr::csc::BlockwiseOptions blockOptions;
+  blockOptions.haloFactor = this->BlockHalo;
+  blockOptions.maxBlockVoxels = static_cast<std::size_t>(this->BlockVoxels);
+  std::string notice;
+  if (blockwise)
   {
-    const std::string fit = csc.settingsThatFit(dims, available > positions + copy ? available - positions - copy : 0);
-    vtkErrorMacro("Hierarchical CSC Features needs about "
-      << sparsevr::formatBytes(static_cast<double>(total)) << " for this " << dims[0] << "x" << dims[1] << "x"
-      << dims[2] << " volume (" << sparsevr::formatBytes(static_cast<double>(need.features))
-      << " for the feature arrays, " << sparsevr::formatBytes(static_cast<double>(need.work))
-      << " of working memory) but only " << sparsevr::formatBytes(static_cast<double>(available))
-      << " is available." << (fit.empty() ? std::string(" Use a smaller volume.") : " Settings that would fit: " + fit + "."));
+    // the feature arrays, the level inputs, and rank 0's learning on at most LearningVoxels
+    // voxels stay; the rest of the memory holds one block's coding
+    auto fixedBytes = [&](const sparsevr::csc::HierarchicalParameters& t) {
+      const std::size_t side = static_cast<std::size_t>(std::cbrt(static_cast<double>(t.learningVoxels))) + 1;
+      sparsevr::csc::HierarchicalParameters learning = t;
+      learning.levels = 1;
+      learning.filterSizes = { *std::max_element(t.filterSizes.begin(), t.filterSizes.end()) };
+      const std::size_t learn = comm->rank() == 0 && givenLevels.empty()
+        ? sparsevr::csc::HierarchicalCSC(learning)
+            .estimateMemory({ static_cast<int>(side), static_cast<int>(side), static_cast<int>(side) })
+            .total()
+        : 0;
+      return static_cast<std::size_t>(t.levels) * static_cast<std::size_t>(t.atoms) * n * sizeof(float) + positions +
+        copy + sparsevr::csc::BlockwiseCoding(t, blockOptions).inputBytes(whole, piece) + learn;
+    };
+    auto fits = [&](const sparsevr::csc::HierarchicalParameters& t) {
+      const std::size_t fixed = fixedBytes(t);
+      return fixed < available &&
+        sparsevr::csc::BlockwiseCoding(t, blockOptions).blockVoxelsFor(whole, piece, available - fixed) > 0;
+    };
+    const std::size_t fixed = fixedBytes(p);
+    sparsevr::csc::BlockwiseCoding plan(p, blockOptions);
+    if (available > 0 && this->BlockVoxels == 0)
+    {
+      const std::size_t budget = available > fixed ? available - fixed : 0;
+      const bool oneBlock = plan.blockBytes(whole, piece) <= budget;
+      blockOptions.maxBlockVoxels = oneBlock ? 0 : plan.blockVoxelsFor(whole, piece, budget);
+      if (!oneBlock && blockOptions.maxBlockVoxels == 0)
+      {
+        std::vector<std::string> options;
+        for (int k = p.atoms - 1; k >= 1 && options.empty(); --k)
+        {
+          sparsevr::csc::HierarchicalParameters t = p;
+          t.atoms = k;
+          if (fits(t))
+          {
+            options.push_back("AtomsPerLevel " + std::to_string(k));
+          }
+        }
+        for (int l = p.levels - 1; l >= 1; --l)
+        {
+          sparsevr::csc::HierarchicalParameters t = p;
+          t.levels = l;
+          t.filterSizes.resize(static_cast<std::size_t>(l));
+          if (fits(t))
+          {
+            options.push_back("Levels " + std::to_string(l));
+            break;
+          }
+        }
+        std::ostringstream msg;
+        msg << "Hierarchical CSC Features needs about " << sparsevr::formatBytes(static_cast<double>(fixed))
+            << " for the feature arrays (" << sparsevr::formatBytes(static_cast<double>(features))
+            << ") and level inputs of this " << dimsText(piece) << " " << (distributed ? "piece" : "volume")
+            << " and more to code its smallest block, but only " << sparsevr::formatBytes(static_cast<double>(available))
+            << " is available.";
+        if (!options.empty())
+        {
+          msg << " Settings that would fit: " << options[0] << (options.size() > 1 ? ", or " + options[1] : "") << ".";
+        }
+        else
+        {
+          msg << " Use a smaller volume (Extract Subset)" << (distributed ? " or more ranks." : " or several MPI ranks.");
+        }
+        error = msg.str();
+      }
+    }
+    if (error.empty() && !distributed && this->BlockVoxels == 0)
+    {
+      sparsevr::csc::BlockwiseCoding blocks(p, blockOptions);
+      std::ostringstream msg;
+      msg << "Coding this " << dimsText(whole) << " volume in " << blocks.planBlocks(piece).size()
+          << " blocks (halos of " << this->BlockHalo << " atom widths): whole-volume coding would need about "
+          << sparsevr::formatBytes(static_cast<double>(total)) << " but only "
+          << sparsevr::formatBytes(static_cast<double>(available))
+          << " is available. Features near the blocks' faces differ slightly from whole-volume coding.";
+      notice = msg.str();
+    }
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
     return 0;
   }
+  vtkSparseVRParallel::Warn(*comm, this, notice);
 
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> pointers;
+  std::vector<sparsevr::csc::Dictionary> dictionaries;
+  std::vector<sparsevr::csc::LevelReport> reports;
+  int blocks = 0;
   try
   {
     for (int m = 0; m < p.levels; ++m)
@@ -525,18 +704,33 @@ int vtkHierarchicalCSCFeatures::RequestData(
       {
         auto a = vtkSmartPointer<vtkFloatArray>::New();
         a->SetName(sparsevr::csc::featureName(m + 1, k).c_str());
-        a->SetNumberOfTuples(voxels);
+        a->SetNumberOfTuples(static_cast<vtkIdType>(n));
         vtkSparseVRKeys::MarkAsFeature(a);
         pointers.push_back(a->GetPointer(0));
         arrays.push_back(a);
       }
     }
-    csc.run(data, piece, pointers, whole.sub(choosing, 1.0));
+    if (blockwise)
+    {
+      sparsevr::csc::BlockwiseCoding coding(p, blockOptions);
+      coding.setDictionaries(givenLevels);
+      // one process codes its input as the whole volume, as whole-volume coding does
+      const sparsevr::PieceLayout codingLayout = distributed ? layout : sparsevr::PieceLayout(dataExtent);
+      coding.run(data, dataExtent, piece, codingLayout, *comm, pointers, range.sub(choosing, 1.0), abortRequested);
+      dictionaries = coding.dictionaries();
+      reports = coding.reports();
+      blocks = coding.blocks();
+    }
+    else
+    {
+      csc.run(data, piece, pointers, range.sub(choosing, 1.0));
+      dictionaries = csc.dictionaries();
+      reports = csc.reports();
+    }
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    error = e.what();
   }
   catch (const sparsevr::Cancelled&)
   {
@@ -544,18 +738,29 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   catch (const std::bad_alloc&)
   {
-    vtkErrorMacro("Hierarchical CSC Features ran out of memory (its estimate was "
-      << sparsevr::formatBytes(static_cast<double>(total))
-      << "): close other programs, or use fewer AtomsPerLevel, fewer Levels or Boundary Circular.");
-    return 0;
+    error = "Hierarchical CSC Features ran out of memory (its estimate was " +
+      sparsevr::formatBytes(static_cast<double>(blockwise ? features : total)) +
+      "): close other programs, or use fewer AtomsPerLevel, fewer Levels or Boundary Circular.";
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro("Hierarchical CSC Features failed: " << e.what());
+    error = std::string("Hierarchical CSC Features failed: ") + e.what();
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
     return 0;
   }
 
+  // 4. outputs: this rank's piece of the features, the dictionary on rank 0
   output->ShallowCopy(input);
+  if (piece.empty())
+  {
+    output->Initialize();
+  }
+  else if (piece != dataExtent)
+  {
+    output->Crop(piece.e.data());
+  }
   vtkPointData* pd = output->GetPointData();
   for (auto& a : arrays)
   {
@@ -564,26 +769,17 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   if (this->AppendPosition)
   {
-    int whole[6];
-    if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    }
-    else
-    {
-      input->GetExtent(whole);
-    }
     vtkNew<vtkFloatArray> px, py, pz;
     px->SetName("Position_X");
     py->SetName("Position_Y");
     pz->SetName("Position_Z");
     for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
     {
-      a->SetNumberOfTuples(voxels);
+      a->SetNumberOfTuples(static_cast<vtkIdType>(n));
       vtkSparseVRKeys::MarkAsFeature(a);
     }
-    sparsevr::csc::writePositions(piece, sparsevr::Extent::fromArray(whole), px->GetPointer(0), py->GetPointer(0),
-      pz->GetPointer(0));
+    sparsevr::csc::writePositions(piece, vtkSparseVRParallel::WholeExtent(inInfo, input), px->GetPointer(0),
+      py->GetPointer(0), pz->GetPointer(0));
     for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
     {
       pd->RemoveArray(a->GetName());
@@ -604,9 +800,9 @@ int vtkHierarchicalCSCFeatures::RequestData(
     fd->AddArray(reasons);
   }
   const bool adaptive = this->Rho <= 0.0;
-  for (std::size_t m = 0; m < csc.reports().size(); ++m)
+  for (std::size_t m = 0; m < reports.size(); ++m)
   {
-    const sparsevr::csc::LevelReport& r = csc.reports()[m];
+    const sparsevr::csc::LevelReport& r = reports[m];
     const std::string prefix = "CSC_L" + std::to_string(m + 1) + "_";
     std::vector<vtkSmartPointer<vtkAbstractArray>> level = {
       doubles(prefix + "LearningObjective", r.learningObjective),
@@ -640,31 +836,36 @@ int vtkHierarchicalCSCFeatures::RequestData(
       fd->AddArray(a);
     }
   }
+  fd->RemoveArray("CSC_Blocks");
+  fd->AddArray(ints("CSC_Blocks", { blocks, comm->size() }));
 
-  // the dictionary: one image block per level, atoms centred on the origin
+  // the dictionary: one image block per level, atoms centred on the origin; on N ranks the
+  // atoms are on rank 0 and the other ranks' blocks are empty, so gathering shows them once
   dictionaryOut->Initialize();
   double spacing[3];
   input->GetSpacing(spacing);
-  const auto& dictionaries = csc.dictionaries();
   dictionaryOut->SetNumberOfBlocks(static_cast<unsigned int>(dictionaries.size()));
   for (std::size_t m = 0; m < dictionaries.size(); ++m)
   {
     const sparsevr::csc::Dictionary& d = dictionaries[m];
     vtkNew<vtkImageData> block;
-    block->SetDimensions(d.support[0], d.support[1], d.support[2]);
-    block->SetSpacing(spacing);
-    block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
-      -(d.support[2] / 2) * spacing[2]);
-    for (int k = 0; k < d.count; ++k)
+    if (comm->rank() == 0)
     {
-      vtkNew<vtkFloatArray> atom;
-      atom->SetName(("Atom_" + std::to_string(k)).c_str());
-      atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
-      std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
-      block->GetPointData()->AddArray(atom);
-      if (k == 0)
+      block->SetDimensions(d.support[0], d.support[1], d.support[2]);
+      block->SetSpacing(spacing);
+      block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
+        -(d.support[2] / 2) * spacing[2]);
+      for (int k = 0; k < d.count; ++k)
       {
-        block->GetPointData()->SetActiveScalars(atom->GetName());
+        vtkNew<vtkFloatArray> atom;
+        atom->SetName(("Atom_" + std::to_string(k)).c_str());
+        atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
+        std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
+        block->GetPointData()->AddArray(atom);
+        if (k == 0)
+        {
+          block->GetPointData()->SetActiveScalars(atom->GetName());
+        }
       }
     }
     dictionaryOut->SetBlock(static_cast<unsigned int>(m), block);

@@ -21,7 +21,16 @@
  * Iterations (learning, coding), Seconds (learning, coding), FinalObjective (objective of the
  * returned codes), LambdaMax, Converged (1 when the tolerance was met), InputScale (mean and
  * standard deviation the level's input was standardised with), LearningGrid and CodingGrid
- * (voxels per axis), LearningCells (sub-volumes in the learning mosaic).
+ * (voxels per axis), LearningCells (sub-volumes in the learning mosaic). CSC_Blocks: the
+ * blocks this process coded its piece in (0 = the whole volume at once) and the number of ranks.
+ *
+ * On N MPI ranks every rank codes its piece with a halo (BlockHalo atom widths of each level,
+ * exchanged with the neighbouring ranks between levels) and crops it back; the dictionary is
+ * learned once on rank 0 and the statistics that standardise each level are the whole volume's
+ * (csc/BlockwiseCoding.h). The same blockwise coding lets one process code a volume whose
+ * whole-volume coding does not fit in memory. The dictionary output holds the atoms on rank 0
+ * (the other ranks' blocks are empty images), and a Dictionary input is taken from the first
+ * rank that has it, so that a dictionary read on rank 0 only serves every rank.
  */
 
 #ifndef vtkHierarchicalCSCFeatures_h
@@ -169,6 +178,23 @@ public:
   vtkGetMacro(LearningVoxels, int);
   ///@}
 
+  ///@{
+  /// (advanced) Largest block, in voxels, the volume is coded in: 0 = automatic (the whole
+  /// volume when it fits in memory, else blocks as large as memory allows; on N MPI ranks each
+  /// rank's piece, in blocks if it does not fit); > 0 = blocks of at most this many voxels even
+  /// when the whole would fit. Default 0.
+  vtkSetClampMacro(BlockVoxels, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(BlockVoxels, vtkIdType);
+  ///@}
+
+  ///@{
+  /// (advanced) Halo a block is coded with on every side, in atom widths of each level. Default 2:
+  /// the solver's x-step couples voxels further than one atom (measured: 1 atom left block faces
+  /// 7-10% of the features' spread off whole-volume coding, 2 atoms under 1%).
+  vtkSetClampMacro(BlockHalo, double, 0.0, 16.0);
+  vtkGetMacro(BlockHalo, double);
+  ///@}
+
   /// Output 0 (features) and output 1 (dictionary).
   vtkImageData* GetOutput();
   vtkMultiBlockDataSet* GetDictionaryOutput();
@@ -209,6 +235,8 @@ protected:
   bool AppendPosition = true;
   int RandomSeed = 0;
   int LearningVoxels = 64 * 64 * 64;
+  vtkIdType BlockVoxels = 0;
+  double BlockHalo = 2.0;
 
 private:
   vtkHierarchicalCSCFeatures(const vtkHierarchicalCSCFeatures&) = delete;

@@ -279,6 +279,35 @@
           size; the whole volume is always coded.
         </Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="BlockVoxels"
+                            label="Block Voxels"
+                            command="SetBlockVoxels"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Largest block, in voxels, the volume is coded in. 0 (default) = automatic: the whole
+          volume at once when it fits in memory, else blocks as large as the memory allows (with
+          a warning); on N MPI ranks each rank codes its piece (in blocks if it does not fit).
+          A positive value codes in blocks of at most this many voxels even when the whole would
+          fit. Blocks are coded with halos and cropped, with one dictionary and the whole
+          volume's statistics, so their features differ from whole-volume coding only near the
+          blocks' faces.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="BlockHalo"
+                            label="Block Halo"
+                            command="SetBlockHalo"
+                            number_of_elements="1"
+                            default_values="2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="16" />
+        <Documentation>
+          Halo a block (or an MPI rank's piece) is coded with on every side, in atom widths of
+          each level; it is cropped back after coding. Larger halos bring the blocks' features
+          closer to whole-volume coding at the cost of coding more voxels.
+        </Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Features" index="0" />
       <OutputPort name="Dictionary" index="1" />
       <Hints>
