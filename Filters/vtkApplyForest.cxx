@@ -55,16 +55,13 @@ int vtkApplyForest::RequestData(
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
-  if (!input || !output)
+  if (!vtkSparseVRParallel::Agree(*comm, this,
+        !input || !output ? "Apply Forest needs image data (vtkImageData) with feature arrays as input."
+          : this->ModelFileName.empty() ? "Apply Forest needs a model file: set ModelFileName to a file the Forest "
+                                          "Classifier saved (its ModelFileName)."
+                                        : ""))
   {
-    vtkErrorMacro("Apply Forest needs image data (vtkImageData) with feature arrays as input.");
-    return 0;
-  }
-  if (this->ModelFileName.empty())
-  {
-    vtkErrorMacro("Apply Forest needs a model file: set ModelFileName to a file the Forest "
-                  "Classifier saved (its ModelFileName).");
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
   const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
   Cache& cache = *this->Cached;
@@ -238,8 +235,7 @@ int vtkApplyForest::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    output->Initialize();
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
   return 1;
 }

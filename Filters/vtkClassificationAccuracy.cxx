@@ -76,7 +76,7 @@ int vtkClassificationAccuracy::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
 
   // each voxel counted once: on a distributed image the lowest rank holding a voxel counts it,
@@ -139,7 +139,7 @@ int vtkClassificationAccuracy::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
   if (comm->size() > 1)
   {

@@ -377,7 +377,7 @@ int vtkForestClassifier::RequestData(
     input, seedsImage, inputVector[0]->GetInformationObject(0), inputVector[1]->GetInformationObject(0), *comm, in);
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
   const std::size_t voxels = in.features.voxels;
 
@@ -544,7 +544,7 @@ int vtkForestClassifier::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
 
   output->ShallowCopy(input);

@@ -318,7 +318,7 @@ int vtkHierarchicalCSCFeatures::RequestUpdateExtent(
 
 namespace
 {
-std::string checkScalars(vtkImageData* input, const std::string& name, vtkDataArray*& scalars)
+std::string checkScalars(vtkImageData* input, const sparsevr::Extent& whole, const std::string& name, vtkDataArray*& scalars)
 {
   scalars = name.empty() ? input->GetPointData()->GetScalars() : input->GetPointData()->GetArray(name.c_str());
   std::ostringstream msg;
@@ -343,7 +343,8 @@ std::string checkScalars(vtkImageData* input, const std::string& name, vtkDataAr
   long long firstBad = -1;
   if (!vtkSparseVRDataUtilities::AllFinite(scalars, firstBad))
   {
-    msg << "The scalars hold a non-finite value (NaN or infinity) at voxel " << firstBad
+    msg << "The scalars hold a non-finite value (NaN or infinity) at voxel "
+        << vtkSparseVRParallel::WholeVoxel(input, firstBad, whole)
         << ": CSC needs finite values; replace them first (e.g. with a Calculator filter).";
     return msg.str();
   }
@@ -459,17 +460,17 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   else if (input->GetNumberOfPoints() > 0)
   {
-    error = checkScalars(input, this->ScalarsName, scalars);
+    error = checkScalars(input, vtkSparseVRParallel::WholeExtent(inInfo, input), this->ScalarsName, scalars);
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
   const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
   if (!vtkSparseVRParallel::Agree(*comm, this,
         comm->allReduceSum(layout.ownedCount()) == 0 ? "The input image is empty." : ""))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
   sparsevr::csc::HierarchicalParameters p;
@@ -532,7 +533,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
       vtkSparseVRParallel::Agree(*comm, this,
         "Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn Auto off to code "
         "with the given dictionary.");
-      return 0;
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
     choosing = 0.05;
     try
@@ -554,7 +555,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
     }
     if (!vtkSparseVRParallel::Agree(*comm, this, error))
     {
-      return 0;
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
   }
   sparsevr::csc::HierarchicalCSC csc(p);
@@ -566,7 +567,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
     givenLevels = readDictionaryInput(given, error);
     if (!vtkSparseVRParallel::Agree(*comm, this, error))
     {
-      return 0;
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
     givenLevels = shareDictionary(*comm, givenLevels);
     if (!vtkSparseVRParallel::Agree(*comm, this,
@@ -574,7 +575,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
             ? "The Dictionary input has no blocks: give the Dictionary output of a Hierarchical CSC Features filter."
             : ""))
     {
-      return 0;
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
     csc.setDictionaries(givenLevels);
   }
@@ -588,7 +589,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
   // 3. whole-volume coding when one process can hold it, else blocks (or this rank's piece)
@@ -687,7 +688,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
   vtkSparseVRParallel::Warn(*comm, this, notice);
 
@@ -748,7 +749,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
   // 4. outputs: this rank's piece of the features, the dictionary on rank 0

@@ -58,26 +58,37 @@ int vtkIntensityFeatures::RequestData(
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
-  const std::string error = input && output ? this->CheckInput(input, inInfo, outInfo)
+  const std::string error = input && output ? this->CheckInput(input, inInfo, outInfo, comm->size() == 1)
                                             : "Intensity Features needs image data (vtkImageData) as input.";
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
-  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
   const sparsevr::Extent outPiece = vtkSparseVRParallel::OutputExtent(input, outInfo, true);
-  if (outPiece.empty())
-  {
-    // this rank holds no part of the volume
-    output->Initialize();
-    return 1;
-  }
-  vtkDataArray* intensity = input->GetPointData()->GetArray(this->IntensityArrayName.c_str());
+  const sparsevr::Extent whole = vtkSparseVRParallel::WholeExtent(inInfo, input);
+  vtkDataArray* intensity = outPiece.empty() ? nullptr : input->GetPointData()->GetArray(this->IntensityArrayName.c_str());
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(intensity);
-  if (!values)
+  if (!values && intensity)
   {
     values = vtkSmartPointer<vtkFloatArray>::New();
     values->DeepCopy(intensity);
+  }
+  // the stencils' ghost layers, from the neighbouring ranks when the producer gave fewer
+  sparsevr::Extent needed = outPiece;
+  for (int a = 0; a < 3; ++a)
+  {
+    needed.e[2 * a] -= sparsevr::features::GhostLayers;
+    needed.e[2 * a + 1] += sparsevr::features::GhostLayers;
+  }
+  needed = outPiece.empty() ? sparsevr::Extent() : needed.intersect(whole);
+  std::vector<float> completed;
+  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
+  const float* intensities = values ? values->GetPointer(0) : nullptr;
+  if (vtkSparseVRParallel::CompleteGhostLayers(*comm, layout, intensities, dataExtent, needed, completed))
+  {
+    intensities = completed.data();
+    dataExtent = needed;
   }
   const auto method = static_cast<sparsevr::features::IntensityMethod>(this->Method);
   const auto names = sparsevr::features::featureNames(method);
@@ -92,27 +103,39 @@ int vtkIntensityFeatures::RequestData(
     outputs.push_back(a->GetPointer(0));
     arrays.push_back(a);
   }
-  vtkSparseVRKernelProgress progress(this);
+  vtkSparseVRKernelProgress progress(this, comm->size() == 1);
   const double* spacing = input->GetSpacing();
+  std::string failure;
   try
   {
-    sparsevr::features::computeIntensityFeatures(method, values->GetPointer(0), dataExtent,
-      vtkSparseVRParallel::WholeExtent(inInfo, input), outPiece, { spacing[0], spacing[1], spacing[2] }, outputs,
-      sparsevr::ProgressRange(&progress));
+    if (!outPiece.empty())
+    {
+      sparsevr::features::computeIntensityFeatures(method, intensities, dataExtent, whole, outPiece,
+        { spacing[0], spacing[1], spacing[2] }, outputs, sparsevr::ProgressRange(&progress));
+    }
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    failure = e.what();
   }
   catch (const sparsevr::Cancelled&)
   {
     output->Initialize();
     return 1;
   }
+  if (!vtkSparseVRParallel::Agree(*comm, this, failure))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output });
+  }
+  if (outPiece.empty())
+  {
+    // this rank holds no part of the volume
+    output->Initialize();
+    return 1;
+  }
 
   output->ShallowCopy(input);
-  if (outPiece != dataExtent)
+  if (outPiece != sparsevr::Extent::fromArray(input->GetExtent()))
   {
     // drop the ghost layers read for the stencils
     output->Crop(outPiece.e.data());
@@ -126,7 +149,8 @@ int vtkIntensityFeatures::RequestData(
   return 1;
 }
 
-std::string vtkIntensityFeatures::CheckInput(vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo)
+std::string vtkIntensityFeatures::CheckInput(
+  vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo, bool alone)
 {
   if (input->GetNumberOfPoints() == 0)
   {
@@ -150,11 +174,13 @@ std::string vtkIntensityFeatures::CheckInput(vtkImageData* input, vtkInformation
   long long firstBad = -1;
   if (!vtkSparseVRDataUtilities::AllFinite(intensity, firstBad))
   {
-    msg << "The intensity array '" << intensity->GetName() << "' is not finite at voxel " << firstBad
+    msg << "The intensity array '" << intensity->GetName() << "' is not finite at voxel "
+        << vtkSparseVRParallel::WholeVoxel(input, firstBad, vtkSparseVRParallel::WholeExtent(inInfo, input))
         << "; features need finite intensities (replace the NaN or infinite values first).";
     return msg.str();
   }
   // a producer that ignores ghost-level requests leaves the stencils short at the piece's faces
-  return vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::OutputExtent(input, outInfo, true),
+  // (on several ranks the neighbours then provide them)
+  return !alone ? std::string() : vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::OutputExtent(input, outInfo, true),
     vtkSparseVRParallel::WholeExtent(inInfo, input), sparsevr::features::GhostLayers, "the derivatives");
 }

@@ -62,7 +62,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   // Empty when the input can be processed here; else what is wrong.
-  std::string CheckInput(vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo);
+  // `alone`: one process (no rank to get missing ghost layers from).
+  std::string CheckInput(vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo, bool alone);
 
   int Method = TZENG11;
   std::string IntensityArrayName = "Intensity";

@@ -183,7 +183,7 @@ int vtkScribbleSeeds::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
   if (!strokes.empty() && comm->allReduceSum(static_cast<std::uint64_t>(covered)) == 0)
   {

@@ -71,15 +71,17 @@ int vtkSeedsFromLabels::RequestData(
         "' to draw seeds from. Choose the point array with the classes (e.g. TrueLabel); the input has: " +
         vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
     }
-    else if (vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error))
+    else if (vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error) &&
+      comm->size() == 1)
     {
+      // (on several ranks the neighbours provide missing ghost layers)
       error = vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::NonGhostExtent(input),
         vtkSparseVRParallel::WholeExtent(inInfo, input), this->ErosionRadius, "the erosion radius");
     }
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
 
   sparsevr::seeds::SeedSamplingParameters params;
@@ -90,15 +92,33 @@ int vtkSeedsFromLabels::RequestData(
   params.maxPerClassAndSlice = this->MaxSeedsPerClassAndSlice;
   params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
 
-  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
   const sparsevr::Extent outExtent = vtkSparseVRParallel::OutputExtent(input, outInfo);
+  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
+  {
+    // the erosion's ghost layers, from the neighbouring ranks when the producer gave fewer
+    // (labels travel as floats: exact up to 2^24)
+    sparsevr::Extent needed = outExtent;
+    for (int a = 0; a < 3; ++a)
+    {
+      needed.e[2 * a] -= this->ErosionRadius;
+      needed.e[2 * a + 1] += this->ErosionRadius;
+    }
+    needed = outExtent.empty() ? sparsevr::Extent() : needed.intersect(layout.whole());
+    const std::vector<float> asFloat(labels.begin(), labels.end());
+    std::vector<float> completed;
+    if (vtkSparseVRParallel::CompleteGhostLayers(*comm, layout, asFloat.data(), dataExtent, needed, completed))
+    {
+      labels.assign(completed.begin(), completed.end());
+      dataExtent = needed;
+    }
+  }
   vtkNew<vtkIntArray> seeds;
   seeds->SetName(this->SeedArrayName.c_str());
   seeds->SetNumberOfTuples(static_cast<vtkIdType>(outExtent.count()));
   sparsevr::seeds::SeedSamplingResult result;
   try
   {
-    const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
     result = sparsevr::seeds::seedsFromLabels(
       labels.data(), dataExtent, outExtent, layout, params, *comm, seeds->GetPointer(0));
   }
@@ -108,7 +128,7 @@ int vtkSeedsFromLabels::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
   std::string warning;
   if (!result.classesWithoutSeeds.empty())
@@ -130,7 +150,7 @@ int vtkSeedsFromLabels::RequestData(
   {
     output->Initialize();
   }
-  else if (outExtent != dataExtent)
+  else if (outExtent != sparsevr::Extent::fromArray(input->GetExtent()))
   {
     // drop the ghost layers read for the erosion
     output->Crop(outExtent.e.data());

@@ -2,7 +2,10 @@
 
 #include "vtkSparseVRCommunicator.h"
 
+#include "common/HaloExchange.h"
+
 #include "vtkAlgorithm.h"
+#include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -149,6 +152,45 @@ std::string vtkSparseVRParallel::MissingGhostLayers(
   return msg.str();
 }
 
+bool vtkSparseVRParallel::CompleteGhostLayers(sparsevr::Communicator& comm, const sparsevr::PieceLayout& layout,
+  const float* values, const sparsevr::Extent& dataExtent, const sparsevr::Extent& needed, std::vector<float>& completed)
+{
+  completed.clear();
+  if (comm.size() == 1 || comm.allTrue(needed.empty() || dataExtent.contains(needed)))
+  {
+    return false;
+  }
+  const sparsevr::Extent held = needed.intersect(dataExtent);
+  sparsevr::HaloBox box;
+  box.box = needed.empty() ? sparsevr::Extent() : needed;
+  box.values.assign(box.box.count(), 0.0f);
+  for (int k = held.lo(2); k <= held.hi(2); ++k)
+    for (int j = held.lo(1); j <= held.hi(1); ++j)
+      for (int i = held.lo(0); i <= held.hi(0); ++i)
+      {
+        box.at(i, j, k) = values[dataExtent.index(i, j, k)];
+      }
+  const sparsevr::HaloExchange exchange(
+    layout, held.empty() ? sparsevr::Extent() : held, box.box, layout.whole().dims(), comm);
+  exchange.exchange(box, 0);
+  completed.swap(box.values);
+  return true;
+}
+
+long long vtkSparseVRParallel::WholeVoxel(vtkImageData* image, long long local, const sparsevr::Extent& whole)
+{
+  const sparsevr::Extent e = sparsevr::Extent::fromArray(image->GetExtent());
+  if (e == whole || local < 0 || e.empty())
+  {
+    return local;
+  }
+  const long long nx = e.dim(0), ny = e.dim(1);
+  const int i = e.lo(0) + static_cast<int>(local % nx);
+  const int j = e.lo(1) + static_cast<int>((local / nx) % ny);
+  const int k = e.lo(2) + static_cast<int>(local / (nx * ny));
+  return whole.contains(i, j, k) ? static_cast<long long>(whole.index(i, j, k)) : local;
+}
+
 sparsevr::PieceLayout vtkSparseVRParallel::Layout(sparsevr::Communicator& comm, vtkInformation* inInfo, vtkImageData* input)
 {
   const sparsevr::Extent whole = WholeExtent(inInfo, input);
@@ -194,6 +236,24 @@ bool vtkSparseVRParallel::Agree(sparsevr::Communicator& comm, vtkObject* reporte
     vtkErrorWithObjectMacro(reporter, << line);
   }
   return text.empty();
+}
+
+int vtkSparseVRParallel::Failed(sparsevr::Communicator& comm, std::initializer_list<vtkDataObject*> outputs)
+{
+  for (vtkDataObject* output : outputs)
+  {
+    if (output)
+    {
+      output->Initialize();
+    }
+  }
+  return comm.rank() == 0 ? 0 : 1;
+}
+
+bool vtkSparseVRParallel::IsReportingRank()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return !controller || controller->GetLocalProcessId() == 0;
 }
 
 bool vtkSparseVRParallel::AbortRequested(sparsevr::Communicator& comm, vtkAlgorithm* algorithm)

@@ -20,11 +20,13 @@
 #include "common/Extent.h"
 #include "common/PieceLayout.h"
 
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataObject;
 class vtkImageData;
 class vtkInformation;
 class vtkObject;
@@ -54,6 +56,19 @@ public:
   static std::string MissingGhostLayers(
     vtkImageData* input, const sparsevr::Extent& piece, const sparsevr::Extent& whole, int layers, const char* what);
 
+  /// Collective. Ghost layers a producer did not deliver: when some rank's input (`values`, laid
+  /// out over `dataExtent`) lacks voxels of its `needed` box (inside the whole extent), every
+  /// rank gets its `needed` box in `completed`, the missing voxels from the ranks that own them,
+  /// and true is returned. This happens with producers that ignore ghost-level requests, and
+  /// when another consumer of the same producer asked for fewer ghost levels later in the same
+  /// update (VTK passes a producer one request, the last). False when every rank has its box.
+  static bool CompleteGhostLayers(sparsevr::Communicator& comm, const sparsevr::PieceLayout& layout,
+    const float* values, const sparsevr::Extent& dataExtent, const sparsevr::Extent& needed, std::vector<float>& completed);
+
+  /// The voxel index one process would give voxel `local` of `image` (a piece of `whole`), so
+  /// that messages name the same voxel on every rank.
+  static long long WholeVoxel(vtkImageData* image, long long local, const sparsevr::Extent& whole);
+
   /// Every rank's non-ghost piece of `input`, for counting each voxel once (a collective).
   static sparsevr::PieceLayout Layout(sparsevr::Communicator& comm, vtkInformation* inInfo, vtkImageData* input);
 
@@ -64,6 +79,14 @@ public:
   /// Collective: true on every rank when `localError` is empty on every rank; rank 0 reports
   /// the errors (see above) through `reporter`.
   static bool Agree(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localError);
+
+  /// After a failed Agree(): empties the outputs and returns what RequestData returns, 0 on rank
+  /// 0 and 1 elsewhere, so that VTK's executive reports the failure once, not once per rank.
+  static int Failed(sparsevr::Communicator& comm, std::initializer_list<vtkDataObject*> outputs);
+
+  /// False on the ranks other than 0 of an MPI run: for messages every rank would give alike
+  /// where no request tells whether the execution is distributed (RequestInformation).
+  static bool IsReportingRank();
 
   /// Collective: true on every rank when the user asked some rank's algorithm to abort.
   static bool AbortRequested(sparsevr::Communicator& comm, vtkAlgorithm* algorithm);

@@ -2,6 +2,7 @@
 
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -41,13 +42,20 @@ int vtkSyntheticSceneSource::RequestInformation(
   {
     if (this->Dimensions[a] < 1 || this->Dimensions[a] > 4096)
     {
-      vtkErrorMacro("Dimensions must be between 1 and 4096 voxels per axis; got "
-        << this->Dimensions[0] << " x " << this->Dimensions[1] << " x " << this->Dimensions[2] << ".");
+      // every rank finds this alike: rank 0 says it
+      if (vtkSparseVRParallel::IsReportingRank())
+      {
+        vtkErrorMacro("Dimensions must be between 1 and 4096 voxels per axis; got "
+          << this->Dimensions[0] << " x " << this->Dimensions[1] << " x " << this->Dimensions[2] << ".");
+      }
       return 0;
     }
     if (!(this->Spacing[a] > 0.0))
     {
-      vtkErrorMacro("Spacing must be positive on every axis.");
+      if (vtkSparseVRParallel::IsReportingRank())
+      {
+        vtkErrorMacro("Spacing must be positive on every axis.");
+      }
       return 0;
     }
   }
@@ -111,8 +119,14 @@ int vtkSyntheticSceneSource::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    // (a function of the properties: every rank fails alike, rank 0 says it)
+    output->Initialize();
+    if (vtkSparseVRParallel::IsReportingRank())
+    {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+    return 1;
   }
 
   output->GetPointData()->SetScalars(intensity);

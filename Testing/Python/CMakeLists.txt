@@ -10,6 +10,8 @@ set(sparsevr_test_environment
   "SPARSEVR_SHARED_DATA=${SPARSEVR_SHARED_DATA_DIR}"
   "SPARSEVR_PVSERVER=$<TARGET_FILE:ParaView::pvserver>"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "SPARSEVR_MPIEXEC=${MPIEXEC_EXECUTABLE}"
+  "SPARSEVR_MPI_REFERENCE=${sparsevr_test_temp_dir}/mpi-reference.npz"
   "OMP_NUM_THREADS=2")
 
 # sparsevr_add_python_test(<name> <script> [CLIENT pvbatch|pvpython|paraview] [TIMEOUT s])
@@ -35,6 +37,36 @@ function (sparsevr_add_python_test name script)
     # A VTK/ParaView error line means the test is wrong even if its assertions held.
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
     ENVIRONMENT "${sparsevr_test_environment}")
+endfunction ()
+
+# sparsevr_add_mpi_test(<name> <script> RANKS <n> [SYMMETRIC] [CLIENT pvpython]): under mpiexec
+# (oversubscribed on this 2-core machine, one thread per rank), named mpi<n>.<name>; pvpython
+# tests start their own multi-rank pvserver instead. Every MPI test compares with the one-rank
+# results the mpi.Reference test writes.
+function (sparsevr_add_mpi_test name script)
+  cmake_parse_arguments(arg "SYMMETRIC" "RANKS;CLIENT" "" ${ARGN})
+  set(script_path "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+  set(arguments --dr "${script_path}" -B "${sparsevr_baseline_dir}" -T "${sparsevr_test_temp_dir}")
+  if (arg_CLIENT STREQUAL "pvpython")
+    set(command ParaView::pvpython ${arguments})
+  else ()
+    set(symmetric)
+    if (arg_SYMMETRIC)
+      set(symmetric --symmetric)
+    endif ()
+    set(command "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${arg_RANKS}
+      $<TARGET_FILE:ParaView::pvbatch> ${symmetric} ${arguments})
+  endif ()
+  set(test "mpi${arg_RANKS}.${name}")
+  add_test(NAME "${test}" COMMAND ${command})
+  set(environment ${sparsevr_test_environment})
+  list(FILTER environment EXCLUDE REGEX "^OMP_NUM_THREADS=")
+  set_tests_properties("${test}" PROPERTIES
+    LABELS "mpi"
+    TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
+    FIXTURES_REQUIRED mpi_reference
+    ENVIRONMENT "${environment};OMP_NUM_THREADS=1")
 endfunction ()
 
 function (sparsevr_add_pvbatch_test name script)
@@ -64,3 +96,16 @@ sparsevr_add_pvbatch_test(ApplyForest TestApplyForest.py)
 sparsevr_add_pvbatch_test(ForestBadInput TestForestBadInput.py)
 sparsevr_add_pvbatch_test(ForestDice TestForestDice.py)
 sparsevr_add_pvbatch_test(Stability TestStability.py)
+
+# the whole pipeline on several ranks, compared with one rank
+sparsevr_add_pvbatch_test(MPIReference TestMPIReference.py)
+set_tests_properties(pvbatch.MPIReference PROPERTIES FIXTURES_SETUP mpi_reference)
+if (MPIEXEC_EXECUTABLE)
+  sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 2)
+  sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 3)
+  sparsevr_add_mpi_test(Symmetric TestMPISymmetric.py RANKS 2 SYMMETRIC)
+  sparsevr_add_mpi_test(ClientServer TestMPIClientServer.py RANKS 2 CLIENT pvpython)
+  # the Probabilistic Volume of a volume split over ranks matches one rank's baseline image
+  sparsevr_add_mpi_test(ProbabilisticVolumeForest TestProbabilisticVolumeForest.py RANKS 2)
+  set_tests_properties(mpi2.ProbabilisticVolumeForest PROPERTIES FIXTURES_REQUIRED "")
+endif ()

@@ -126,9 +126,10 @@ def check(condition, message):
 
 
 @contextlib.contextmanager
-def pvserver_session(name, namespace):
-    """Starts a pvserver on a free port, connects this pvpython client to it and loads the plugin
-    on both sides (proxies into `namespace`); the server is killed on leaving. Its output goes to
+def pvserver_session(name, namespace, ranks=1):
+    """Starts a pvserver on a free port (on `ranks` MPI ranks through SPARSEVR_MPIEXEC when more
+    than one), connects this pvpython client to it and loads the plugin on both sides (proxies
+    into `namespace`); the server is killed on leaving. Its output goes to
     <temp dir>/<name>-pvserver.log (an unread pipe would fill up and block the server) and is
     printed when the test fails."""
     import socket
@@ -142,8 +143,13 @@ def pvserver_session(name, namespace):
         port = probe.getsockname()[1]
     log_path = os.path.join(temp_dir(), name + "-pvserver.log")
     log = open(log_path, "w")
-    server = subprocess.Popen([os.environ["SPARSEVR_PVSERVER"], "--server-port=%d" % port],
-                              stdout=log, stderr=subprocess.STDOUT)
+    command = [os.environ["SPARSEVR_PVSERVER"], "--server-port=%d" % port]
+    environment = None
+    if ranks > 1:
+        command = mpiexec(ranks) + command
+        # pvpython is an MPI singleton itself: mpiexec started with its MPI environment exits
+        environment = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+    server = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, env=environment)
     try:
         deadline = time.time() + 60
         while "Accepting connection" not in open(log_path).read():
@@ -160,9 +166,23 @@ def pvserver_session(name, namespace):
         print("pvserver output:\n" + open(log_path).read())
         raise
     finally:
-        server.kill()
-        server.wait(timeout=30)
+        if ranks > 1:
+            server.terminate()  # mpiexec passes it on to its pvservers
+            try:
+                server.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                server.kill()
+                server.wait(timeout=30)
+        else:
+            server.kill()
+            server.wait(timeout=30)
         log.close()
+
+
+def mpiexec(ranks):
+    """The command prefix that starts `ranks` MPI processes on this machine (also as root, and
+    more ranks than cores)."""
+    return [os.environ.get("SPARSEVR_MPIEXEC", "mpiexec"), "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
 
 
 def exit_without_cleanup():
@@ -179,6 +199,13 @@ def number_of_ranks():
     return max(1, connection.GetNumberOfDataPartitions()) if connection else 1
 
 
+def symmetric_rank():
+    """This process's rank under pvbatch --symmetric (every rank runs the script), else 0."""
+    from paraview.modules.vtkRemotingCore import vtkProcessModule
+    pm = vtkProcessModule.GetProcessModule()
+    return pm.GetPartitionId() if pm.GetSymmetricMPIMode() else 0
+
+
 def gather_point_arrays(proxy, names, port=0):
     """The named point arrays of an image proxy's output over its whole extent, as numpy arrays
     (x fastest), assembled from every rank's piece; also the list of the ranks' extents.
@@ -187,6 +214,8 @@ def gather_point_arrays(proxy, names, port=0):
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     pieces = [servermanager.Fetch(proxy, rank, idx=port) for rank in range(number_of_ranks())]
+    if symmetric_rank() != 0:
+        return {}, []  # (the ranks' pieces reach rank 0 only)
     nonempty = [p.GetExtent() for p in pieces if p.GetNumberOfPoints() > 0]
     check(nonempty, "no rank holds a piece of the output")
     whole = [min(e[0] for e in nonempty), max(e[1] for e in nonempty), min(e[2] for e in nonempty),

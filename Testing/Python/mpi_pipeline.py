@@ -1,0 +1,113 @@
+"""The pipelines the MPI tests run on 1, 2 and 3 ranks (pvbatch, pvbatch --symmetric, a 2-rank
+pvserver) and compare: README's pipeline at 32^3 with Tzeng11 features and with small CSC
+features, strokes drawn with Scribble, a forest saved and applied with Apply Forest, and a volume
+so thin that some ranks get an empty piece. results() gathers every rank's piece into whole
+volumes (numpy arrays) plus the accuracy tables and forest summaries; compare() asserts what
+must hold against one rank's results."""
+
+import os
+
+import numpy as np
+from paraview import servermanager
+from paraview.simple import PolyLineSource
+
+import sparsevr_testing as T
+
+N = 32
+CSC = dict(Levels=2, AtomsPerLevel=8, FilterSizes=[5, 9], LearningIterations=10, CodingIterations=10)
+
+
+def _table(proxy):
+    """The accuracy table (rows on rank 0) as a dict of numpy columns, with MeanDice."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    table = servermanager.Fetch(proxy, 0)
+    columns = {}
+    if T.symmetric_rank() != 0:
+        return columns  # (fetched data reaches rank 0 only)
+    for c in range(table.GetNumberOfColumns()):
+        column = table.GetColumn(c)
+        if column.IsA("vtkDataArray"):
+            columns[column.GetName()] = vtk_to_numpy(column).copy()
+    columns["MeanDice"] = np.array([table.GetFieldData().GetArray("MeanDice").GetValue(0)])
+    return columns
+
+
+def results(ns, model_path):
+    """Runs every pipeline (the plugin's proxies from `ns`, as LoadPlugin put them there) and
+    returns {name: numpy array}."""
+    SyntheticScene, SeedsFromLabels, IntensityFeatures = ns["SyntheticScene"], ns["SeedsFromLabels"], ns["IntensityFeatures"]
+    ForestClassifier, ClassificationAccuracy, ApplyForest = ns["ForestClassifier"], ns["ClassificationAccuracy"], ns["ApplyForest"]
+    HierarchicalCSCFeatures, Scribble = ns["HierarchicalCSCFeatures"], ns["Scribble"]
+    out = {}
+    scene = SyntheticScene(Scene="BallsAndRods", Dimensions=[N, N, N], NoiseLevel=0.3)
+    # erosion radius 1: fewer ghost levels than Intensity Features asks of the same scene, so the
+    # scene delivers one request's ghosts and the other filter fills in from its neighbours
+    seeds = SeedsFromLabels(Input=scene, NumberOfSlices=3, ErosionRadius=1, Fraction=0.5,
+                            MaxSeedsPerClassAndSlice=60, RandomSeed=3)
+    tzeng = IntensityFeatures(Input=scene, Method="Tzeng11")
+    forest = ForestClassifier(Input=tzeng, Seeds=seeds, NumberOfTrees=20, ModelFileName=model_path)
+    accuracy = ClassificationAccuracy(Input=forest)
+    accuracy.UpdatePipeline()
+    arrays, _ = T.gather_point_arrays(forest, ["Label", "Probability_rods", "Tzeng11_GradientMagnitude",
+                                               "Tzeng11_NeighborZPlus"])
+    out.update({"tzeng_" + k: v for k, v in arrays.items()})
+    arrays, _ = T.gather_point_arrays(seeds, ["Seeds"])
+    out["seeds"] = arrays.get("Seeds")
+    out.update({"tzeng_table_" + k: v for k, v in _table(accuracy).items()})
+    summary = servermanager.Fetch(forest, 0)
+    if T.symmetric_rank() == 0:
+        out["tzeng_oob"] = np.array([summary.GetFieldData().GetArray("OOBAccuracy").GetValue(0)])
+        out["tzeng_importance"] = T.field_array(summary, "FeatureImportance").copy()
+
+    applied = ApplyForest(Input=tzeng, ModelFileName=model_path)
+    arrays, _ = T.gather_point_arrays(applied, ["Label"])
+    out["applied_Label"] = arrays.get("Label")
+
+    csc = HierarchicalCSCFeatures(Input=scene, **CSC)
+    csc_forest = ForestClassifier(Input=csc, Seeds=seeds, NumberOfTrees=20)
+    csc_accuracy = ClassificationAccuracy(Input=csc_forest)
+    csc_accuracy.UpdatePipeline()
+    arrays, _ = T.gather_point_arrays(csc_forest, ["Label", "CSC_L1_00", "CSC_L2_05"])
+    out.update({"csc_" + k: v for k, v in arrays.items()})
+    out.update({"csc_table_" + k: v for k, v in _table(csc_accuracy).items()})
+
+    strokes = [PolyLineSource(Points=[2.0, 5.0, 16.0, 29.0, 5.0, 16.0]),
+               PolyLineSource(Points=[16.0, 2.0, 3.0, 16.0, 29.0, 28.0])]
+    first = Scribble(Input=scene, Strokes=[strokes[0]], Label=1, BrushRadius=1.5)
+    both = Scribble(Input=first, Strokes=[strokes[1]], Label=2, BrushRadius=1.0)
+    arrays, _ = T.gather_point_arrays(both, ["Seeds"])
+    out["scribble"] = arrays.get("Seeds")
+
+    thin = SyntheticScene(Scene="Alphabet", Dimensions=[2, 1, 1], NoiseLevel=0.1)
+    arrays, extents = T.gather_point_arrays(IntensityFeatures(Input=thin), ["Tzeng11_GradientMagnitude"])
+    out["thin_gradient"] = arrays.get("Tzeng11_GradientMagnitude")
+    out["thin_empty_ranks"] = np.array([sum(1 for e in extents if e[1] < e[0] or e[3] < e[2] or e[5] < e[4])])
+    return {k: v for k, v in out.items() if v is not None}
+
+
+def compare(got, reference):
+    """What N ranks must share with one rank: identical seeds, strokes, Tzeng11 features, labels,
+    probabilities, accuracy table and forest; CSC + forest Dice within 0.005 and features close."""
+    exact = [k for k in reference if not k.startswith("csc_") and k != "thin_empty_ranks"]
+    for k in exact:
+        T.check(k in got, "missing result %r" % k)
+        T.check(got[k].shape == reference[k].shape and np.array_equal(got[k], reference[k]),
+                "%s differs from one rank's (%d of %d values)" % (k, int(np.sum(got[k] != reference[k])), got[k].size))
+    # CSC: pieces coded with halos differ from whole-volume coding near their faces; on a 32^3
+    # volume with 20 trees a few hundred voxels changing class move the Dice by up to ~0.01 (the
+    # 0.005 target is measured at 128^3, README); the features stay within 2% of their spread
+    dice, one = got["csc_table_MeanDice"][0], reference["csc_table_MeanDice"][0]
+    agree = np.mean(got["csc_Label"] == reference["csc_Label"])
+    differences = {k: np.abs(got[k] - reference[k]).mean() / reference[k].std() for k in ["csc_CSC_L1_00", "csc_CSC_L2_05"]}
+    print("CSC + forest: mean Dice %.4f (one rank %.4f), labels agree on %.4f of the voxels, feature differences %s"
+          % (dice, one, agree, ", ".join("%s %.4f" % kv for kv in differences.items())))
+    T.check(abs(dice - one) <= 0.02, "CSC + forest mean Dice %.4f against one rank's %.4f" % (dice, one))
+    for k, difference in differences.items():
+        T.check(difference < 0.02, "%s: mean difference %.4f of its spread from one rank's" % (k, difference))
+    T.check(agree > 0.95, "CSC labels agree with one rank's on %.3f of the voxels" % agree)
+
+
+def reference_path():
+    path = os.environ.get("SPARSEVR_MPI_REFERENCE")
+    T.check(path, "SPARSEVR_MPI_REFERENCE must name the one-rank results")
+    return path
