@@ -46,15 +46,26 @@ int vtkClassificationAccuracy::RequestData(
     vtkErrorMacro("Classification Accuracy needs a dataset with a predicted and a true label array.");
     return 0;
   }
-  vtkDataArray* predictedArray = input->GetPointData()->GetArray(this->PredictedArrayName.c_str());
-  vtkDataArray* trueArray = input->GetPointData()->GetArray(this->TrueArrayName.c_str());
+  if (this->PredictedArrayName == this->TrueArrayName)
+  {
+    vtkErrorMacro("PredictedArray and TrueArray both name '"
+      << this->PredictedArrayName
+      << "': an array compared with itself always scores 1. Set PredictedArray to the classifier's Label and "
+         "TrueArray to the ground truth (e.g. TrueLabel).");
+    return 0;
+  }
+  std::string predictedError, trueError;
+  vtkDataArray* predictedArray = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->PredictedArrayName,
+    "PredictedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, predictedError);
+  vtkDataArray* trueArray = vtkSparseVRDataUtilities::GetNamedPointArray(
+    input, this->TrueArrayName, "TrueArray", vtkSparseVRDataUtilities::ArrayRole::Labels, trueError);
   if (!predictedArray || !trueArray)
   {
     vtkErrorMacro("Classification Accuracy needs two point arrays on the same dataset: the "
                   "prediction (e.g. Label from the Forest Classifier) and the ground truth (e.g. "
                   "TrueLabel). "
-      << (!predictedArray ? "The predicted array '" + this->PredictedArrayName + "' is missing. " : "")
-      << (!trueArray ? "The true label array '" + this->TrueArrayName + "' is missing. " : "")
+      << (!predictedArray ? "The predicted array: " + predictedError + " " : "")
+      << (!trueArray ? "The true label array: " + trueError + " " : "")
       << "To compare arrays of two datasets on the same grid, first merge them with Append "
          "Attributes.");
     return 0;
@@ -84,8 +95,15 @@ int vtkClassificationAccuracy::RequestData(
     return 0;
   }
   const auto scores = sparsevr::accuracy::classScores(matrix);
-  const auto names = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
+  const auto givenNames = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
   const int L = matrix.numberOfClasses;
+  // one column per class even when LabelNames repeats a name (the forest's rule, "same_3")
+  const auto names = sparsevr::uniqueClassNames(givenNames, L, "class ");
+  const std::string renamed = sparsevr::renamedClassesNotice(givenNames, names);
+  if (!renamed.empty())
+  {
+    vtkWarningMacro(<< renamed);
+  }
 
   auto makeDouble = [](const char* name) {
     vtkNew<vtkDoubleArray> a;
@@ -143,7 +161,7 @@ int vtkClassificationAccuracy::RequestData(
 
   auto meanDice = makeDouble("MeanDice");
   meanDice->InsertNextValue(
-    sparsevr::accuracy::meanForegroundDice(scores, sparsevr::backgroundClasses(names, L)));
+    sparsevr::accuracy::meanForegroundDice(scores, sparsevr::backgroundClasses(givenNames, L)));
   output->GetFieldData()->AddArray(meanDice);
   std::uint64_t evaluated = 0;
   for (auto count : matrix.counts)
@@ -158,6 +176,6 @@ int vtkClassificationAccuracy::RequestData(
   addCount("EvaluatedVoxels", evaluated + matrix.unclassified);
   addCount("IgnoredVoxels", matrix.ignored);
   addCount("UnclassifiedVoxels", matrix.unclassified);
-  vtkSparseVRDataUtilities::SetLabelNames(output->GetFieldData(), names);
+  vtkSparseVRDataUtilities::SetLabelNames(output->GetFieldData(), givenNames.empty() ? givenNames : names);
   return 1;
 }

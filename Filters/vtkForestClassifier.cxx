@@ -14,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include "common/ClassNames.h"
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "common/Random.h"
@@ -256,11 +257,11 @@ int vtkForestClassifier::RequestData(
   }
 
   // seeds
-  vtkDataArray* seedArray = seedsImage->GetPointData()->GetArray(this->SeedArray.c_str());
+  vtkDataArray* seedArray = vtkSparseVRDataUtilities::GetNamedPointArray(seedsImage, this->SeedArray,
+    "SeedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, error);
   if (!seedArray)
   {
-    vtkErrorMacro("The Seeds input has no point array '" << this->SeedArray << "' (SeedArray). Its point arrays: "
-      << vtkSparseVRDataUtilities::ListPointArrays(seedsImage) << ".");
+    vtkErrorMacro("The Seeds input: " << error);
     return 0;
   }
   std::vector<int> seedLabels;
@@ -326,7 +327,13 @@ int vtkForestClassifier::RequestData(
     {
       classNames = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
     }
+    const std::vector<std::string> givenNames = classNames;
     classNames = vtkForestHelpers::CompleteClassNames(classNames, L);
+    const std::string renamed = sparsevr::renamedClassesNotice(givenNames, classNames);
+    if (!renamed.empty())
+    {
+      vtkWarningMacro(<< renamed);
+    }
     {
       std::ostringstream unseeded, single;
       for (int c = 1; c <= L; ++c)

@@ -66,26 +66,26 @@ public:
   /// Number of trees; 0 = automatic (grow batches of 10 until, over a batch, the out-of-bag
   /// accuracy improves by less than 0.2 points and the classes given to 4096 unlabeled voxels
   /// spread over the volume change by less than 2 % of each class; at most 200). Default 100.
-  vtkSetClampMacro(NumberOfTrees, int, 0, 10000);
+  vtkSetMacro(NumberOfTrees, int);
   vtkGetMacro(NumberOfTrees, int);
   ///@}
 
   ///@{
   /// Maximum tree depth; 0 = unlimited. Default 16: on the forest benchmark (20k and 168k
   /// seeds) within 0.1 point of unlimited trees' held-out accuracy, with shorter prediction paths.
-  vtkSetClampMacro(MaxDepth, int, 0, 1000);
+  vtkSetMacro(MaxDepth, int);
   vtkGetMacro(MaxDepth, int);
   ///@}
 
   ///@{
   /// Minimum number of (distinct) seeds per leaf. Default 1.
-  vtkSetClampMacro(MinSamplesLeaf, int, 1, 1000000);
+  vtkSetMacro(MinSamplesLeaf, int);
   vtkGetMacro(MinSamplesLeaf, int);
   ///@}
 
   ///@{
   /// Features tried per split; 0 = floor(sqrt(number of features)). Default 0.
-  vtkSetClampMacro(FeaturesPerSplit, int, 0, 65535);
+  vtkSetMacro(FeaturesPerSplit, int);
   vtkGetMacro(FeaturesPerSplit, int);
   ///@}
 

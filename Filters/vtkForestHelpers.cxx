@@ -15,6 +15,8 @@
 
 #include <algorithm>
 
+#include "common/ClassNames.h"
+
 std::vector<std::string> vtkForestHelpers::MarkedFeatureNames(vtkImageData* image)
 {
   std::vector<std::string> names;
@@ -110,13 +112,7 @@ std::string vtkForestHelpers::ProbabilityArrayName(const std::string& className)
 
 std::vector<std::string> vtkForestHelpers::CompleteClassNames(const std::vector<std::string>& names, int classes)
 {
-  std::vector<std::string> complete;
-  for (int c = 1; c <= classes; ++c)
-  {
-    const std::size_t i = static_cast<std::size_t>(c - 1);
-    complete.push_back(i < names.size() && !names[i].empty() ? names[i] : "class" + std::to_string(c));
-  }
-  return complete;
+  return sparsevr::uniqueClassNames(names, classes, "class");
 }
 
 sparsevr::forest::PredictionOutput vtkForestHelpers::Prediction::Allocate(

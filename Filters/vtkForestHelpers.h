@@ -67,8 +67,8 @@ public:
   /// "Probability_<name>" with characters outside [A-Za-z0-9_] replaced by '_'.
   static std::string ProbabilityArrayName(const std::string& className);
 
-  /// Class names 1..L for arrays and LabelNames: the given names where present and not empty,
-  /// else "class<c>".
+  /// Class names 1..L for arrays and LabelNames (sparsevr::uniqueClassNames): the given names
+  /// where present and not empty, else "class<c>", a repeated name made unique ("same_3").
   static std::vector<std::string> CompleteClassNames(const std::vector<std::string>& names, int classes);
 
   /// The per-voxel results of one prediction, kept so that an execution that changes nothing

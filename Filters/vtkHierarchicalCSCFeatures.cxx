@@ -330,28 +330,12 @@ int vtkHierarchicalCSCFeatures::RequestData(
     vtkErrorMacro("The input image is empty.");
     return 0;
   }
-  vtkDataArray* scalars = this->ScalarsName.empty()
-    ? input->GetPointData()->GetScalars()
-    : input->GetPointData()->GetArray(this->ScalarsName.c_str());
+  std::string arrayError;
+  vtkDataArray* scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
+    input, this->ScalarsName, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
   if (!scalars)
   {
-    vtkErrorMacro("No point array '" << this->ScalarsName
-                                     << "' to code. Choose a point array with the Scalars property; the input has: "
-                                     << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
-    return 0;
-  }
-  if (scalars->GetNumberOfTuples() != voxels)
-  {
-    vtkErrorMacro("The scalars '" << (scalars->GetName() ? scalars->GetName() : "")
-                                  << "' must be a point array (one value per voxel).");
-    return 0;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-                                  << scalars->GetNumberOfComponents()
-                                  << " components; CSC codes one value per voxel: choose a one-component "
-                                     "array, or extract a component (e.g. with Calculator) first.");
+    vtkErrorMacro(<< arrayError);
     return 0;
   }
   long long firstBad = -1;

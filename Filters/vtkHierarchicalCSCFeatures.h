@@ -52,13 +52,13 @@ public:
 
   ///@{
   /// Number of levels of the hierarchy. Default 3.
-  vtkSetClampMacro(Levels, int, 1, 16);
+  vtkSetMacro(Levels, int);
   vtkGetMacro(Levels, int);
   ///@}
 
   ///@{
   /// Atoms per level. Default 24.
-  vtkSetClampMacro(AtomsPerLevel, int, 1, 1024);
+  vtkSetMacro(AtomsPerLevel, int);
   vtkGetMacro(AtomsPerLevel, int);
   ///@}
 
@@ -92,13 +92,13 @@ public:
 
   ///@{
   /// Outer dictionary learning iterations per level. Default 20.
-  vtkSetClampMacro(LearningIterations, int, 0, 100000);
+  vtkSetMacro(LearningIterations, int);
   vtkGetMacro(LearningIterations, int);
   ///@}
 
   ///@{
   /// Maximum whole-volume coding iterations per level. Default 20.
-  vtkSetClampMacro(CodingIterations, int, 1, 100000);
+  vtkSetMacro(CodingIterations, int);
   vtkGetMacro(CodingIterations, int);
   ///@}
 
@@ -121,7 +121,7 @@ public:
   };
   ///@{
   /// Boundary: CIRCULAR (periodic, default) or PADDED (mirror-padded, cropped back).
-  vtkSetClampMacro(Boundary, int, CIRCULAR, PADDED);
+  vtkSetMacro(Boundary, int);
   vtkGetMacro(Boundary, int);
   ///@}
 
@@ -165,7 +165,7 @@ public:
   ///@{
   /// Voxels the dictionary is learned on per level (whole grid when smaller, else a mosaic of
   /// sampled sub-volumes of about this size). Default 262144 (64^3).
-  vtkSetClampMacro(LearningVoxels, int, 4096, VTK_INT_MAX);
+  vtkSetMacro(LearningVoxels, int);
   vtkGetMacro(LearningVoxels, int);
   ///@}
 

@@ -58,18 +58,12 @@ int vtkIntensityFeatures::RequestData(
     vtkErrorMacro("Intensity Features needs image data (vtkImageData) as input.");
     return 0;
   }
-  vtkDataArray* intensity = input->GetPointData()->GetArray(this->IntensityArrayName.c_str());
+  std::string arrayError;
+  vtkDataArray* intensity = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->IntensityArrayName,
+    "IntensityArray", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
   if (!intensity)
   {
-    vtkErrorMacro("The input has no point array '" << this->IntensityArrayName
-      << "' (IntensityArray). Choose the scalar point array to compute features from; the input has: "
-      << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
-    return 0;
-  }
-  if (intensity->GetNumberOfComponents() != 1 || intensity->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The intensity array '" << (intensity->GetName() ? intensity->GetName() : "")
-      << "' must be a one-component point array.");
+    vtkErrorMacro(<< arrayError);
     return 0;
   }
   long long firstBad = -1;

@@ -47,7 +47,7 @@ public:
 
   ///@{
   /// TZENG11 (11 features, default) or KNISS3 (3 features).
-  vtkSetClampMacro(Method, int, TZENG11, KNISS3);
+  vtkSetMacro(Method, int);
   vtkGetMacro(Method, int);
   ///@}
 

@@ -36,13 +36,13 @@ public:
 
   ///@{
   /// Class given to the strokes (0 erases). Default 1.
-  vtkSetClampMacro(Label, int, 0, 1 << 30);
+  vtkSetMacro(Label, int);
   vtkGetMacro(Label, int);
   ///@}
 
   ///@{
   /// Brush radius in world units (raised to half the smallest voxel spacing). Default 1.
-  vtkSetClampMacro(BrushRadius, double, 0.0, 1e30);
+  vtkSetMacro(BrushRadius, double);
   vtkGetMacro(BrushRadius, double);
   ///@}
 

@@ -47,12 +47,12 @@ int vtkSeedsFromLabels::RequestData(
     vtkErrorMacro("The seed array needs a name.");
     return 0;
   }
-  vtkDataArray* labelArray = input->GetPointData()->GetArray(this->LabelArrayName.c_str());
+  std::string arrayError;
+  vtkDataArray* labelArray = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->LabelArrayName, "LabelArray",
+    vtkSparseVRDataUtilities::ArrayRole::Labels, arrayError);
   if (!labelArray)
   {
-    vtkErrorMacro("The input has no point array '" << this->LabelArrayName
-      << "' to draw seeds from. Choose the point array with the classes (e.g. TrueLabel); the "
-         "input has: " << vtkSparseVRDataUtilities::ListPointArrays(input) << ".");
+    vtkErrorMacro(<< arrayError << " Seeds From Labels draws seeds from the point array of classes (e.g. TrueLabel).");
     return 0;
   }
   std::vector<int> labels;

@@ -28,32 +28,32 @@ public:
 
   ///@{
   /// Axis the slices are normal to: 0 = x, 1 = y, 2 = z (default).
-  vtkSetClampMacro(SliceAxis, int, 0, 2);
+  vtkSetMacro(SliceAxis, int);
   vtkGetMacro(SliceAxis, int);
   ///@}
 
   ///@{
   /// Number of slices that receive seeds. Default 3.
-  vtkSetClampMacro(NumberOfSlices, int, 1, 100000);
+  vtkSetMacro(NumberOfSlices, int);
   vtkGetMacro(NumberOfSlices, int);
   ///@}
 
   ///@{
   /// Seeds lie at least this many voxels inside their class (a class too thin for it keeps its
   /// deepest voxels). Default 2.
-  vtkSetClampMacro(ErosionRadius, int, 0, 64);
+  vtkSetMacro(ErosionRadius, int);
   vtkGetMacro(ErosionRadius, int);
   ///@}
 
   ///@{
   /// Fraction of each class's eroded interior on a slice that is kept, in (0, 1]. Default 1.
-  vtkSetClampMacro(Fraction, double, 1e-9, 1.0);
+  vtkSetMacro(Fraction, double);
   vtkGetMacro(Fraction, double);
   ///@}
 
   ///@{
   /// Upper bound on seeds per class and slice; 0 = no bound. Default 300.
-  vtkSetClampMacro(MaxSeedsPerClassAndSlice, int, 0, 1 << 30);
+  vtkSetMacro(MaxSeedsPerClassAndSlice, int);
   vtkGetMacro(MaxSeedsPerClassAndSlice, int);
   ///@}
 

@@ -1,5 +1,6 @@
 #include "vtkSparseVRDataUtilities.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFieldData.h"
@@ -7,6 +8,10 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
+
+#include "common/ArrayRoles.h"
+#include "common/Errors.h"
+#include "common/Memory.h"
 
 #include <cmath>
 #include <limits>
@@ -136,4 +141,176 @@ std::string vtkSparseVRDataUtilities::ListPointArrays(vtkImageData* image)
     list += (list.empty() ? "" : ", ") + std::string(name ? name : "(unnamed)");
   }
   return list.empty() ? std::string("none") : list;
+}
+
+namespace
+{
+std::string describeArrays(vtkFieldData* fd)
+{
+  std::string list;
+  for (int a = 0; fd && a < fd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = fd->GetAbstractArray(a);
+    if (!array)
+    {
+      continue;
+    }
+    std::string item = array->GetName() ? array->GetName() : "(unnamed)";
+    if (array->GetNumberOfComponents() != 1)
+    {
+      item += " (" + std::to_string(array->GetNumberOfComponents()) + " components)";
+    }
+    list += (list.empty() ? "" : ", ") + item;
+  }
+  return list;
+}
+
+// one-component numeric point arrays; for data, not the label-like ones
+std::string workingArrays(vtkDataSet* data, vtkSparseVRDataUtilities::ArrayRole role, std::string& answers)
+{
+  std::string list;
+  vtkPointData* pd = data->GetPointData();
+  for (int a = 0; pd && a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (!array || !array->GetName() || array->GetNumberOfComponents() != 1)
+    {
+      continue;
+    }
+    const std::string name = array->GetName();
+    if (role == vtkSparseVRDataUtilities::ArrayRole::Data && sparsevr::isAnswerArrayName(name))
+    {
+      answers += (answers.empty() ? "" : ", ") + name;
+      continue;
+    }
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  return list;
+}
+} // namespace
+
+vtkDataArray* vtkSparseVRDataUtilities::GetNamedPointArray(
+  vtkDataSet* data, const std::string& requested, const std::string& property, ArrayRole role, std::string& error)
+{
+  error.clear();
+  if (!data)
+  {
+    error = "There is no input.";
+    return nullptr;
+  }
+  std::string answers;
+  const std::string working = workingArrays(data, role, answers);
+  std::string choices;
+  if (!working.empty())
+  {
+    choices = " Point arrays that would work: " + working + ".";
+  }
+  else
+  {
+    choices = role == ArrayRole::Data
+      ? " No point array of the input would work: give it a one-component point array of intensities."
+      : " No point array of the input would work: give it a one-component integer point array of classes.";
+  }
+  if (!answers.empty())
+  {
+    choices += " (" + answers + (answers.find(',') == std::string::npos ? " holds" : " hold") +
+      " labels, seeds or classifier results, never used as data unless " + property + " names them.)";
+  }
+  vtkPointData* pd = data->GetPointData();
+  std::string name = requested;
+  if (name.empty())
+  {
+    // empty = the active point scalars, unless those hold answers
+    vtkDataArray* active = pd->GetScalars();
+    if (!active || !active->GetName() || !*active->GetName())
+    {
+      error = property + " is empty, which means the input's active point scalars, but the input has none: name "
+        "the point array in " + property + "." + choices;
+      return nullptr;
+    }
+    if (role == ArrayRole::Data && sparsevr::isAnswerArrayName(active->GetName()))
+    {
+      error = property + " is empty, which means the input's active point scalars, but those are '" +
+        active->GetName() + "', labels or classifier results rather than data: name it in " + property +
+        " to use it anyway, or name a data array." + choices;
+      return nullptr;
+    }
+    name = active->GetName();
+  }
+  const std::string quoted = "'" + name + "' (" + property + ")";
+  vtkAbstractArray* abstract = pd->GetAbstractArray(name.c_str());
+  if (!abstract)
+  {
+    if (data->GetCellData()->GetAbstractArray(name.c_str()))
+    {
+      error = "The array " + quoted + " is cell data (one value per cell), not point data (one value per voxel): "
+        "convert it first with the Cell Data to Point Data filter." + choices;
+    }
+    else if (data->GetFieldData()->GetAbstractArray(name.c_str()))
+    {
+      error = "The array " + quoted + " is field data (values for the whole dataset), not a point array (one value "
+        "per voxel)." + choices;
+    }
+    else
+    {
+      const std::string points = describeArrays(pd);
+      const std::string cells = describeArrays(data->GetCellData());
+      error = "The input has no array " + quoted + ". Its point arrays: " + (points.empty() ? "none" : points) +
+        (cells.empty() ? "" : "; cell arrays: " + cells) + "." + choices;
+    }
+    return nullptr;
+  }
+  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array)
+  {
+    error = "The point array " + quoted + " is not numeric." + choices;
+    return nullptr;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    error = "The point array " + quoted + " has " + std::to_string(array->GetNumberOfComponents()) +
+      " components; one value per voxel is needed: extract a component or the magnitude first (Calculator, e.g. " +
+      name + "_X or mag(" + name + ")), or choose another array." + choices;
+    return nullptr;
+  }
+  if (array->GetNumberOfTuples() != data->GetNumberOfPoints())
+  {
+    error = "The point array " + quoted + " has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
+      std::to_string(data->GetNumberOfPoints()) + " points.";
+    return nullptr;
+  }
+  return array;
+}
+
+bool vtkSparseVRDataUtilities::CheckMemory(std::size_t bytes, const std::string& what, const std::string& detail,
+  const std::string& advice, std::string& error)
+{
+  try
+  {
+    sparsevr::requireMemory(bytes, what, detail, advice);
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    error = e.what();
+    return false;
+  }
+  return true;
+}
+
+bool vtkSparseVRDataUtilities::CheckedVoxelCount(
+  vtkImageData* image, const std::string& what, std::size_t& voxels, std::string& error)
+{
+  int e[6];
+  image->GetExtent(e);
+  try
+  {
+    voxels = sparsevr::checkedVoxelCount(static_cast<long long>(e[1]) - e[0] + 1,
+      static_cast<long long>(e[3]) - e[2] + 1, static_cast<long long>(e[5]) - e[4] + 1, what);
+  }
+  catch (const sparsevr::InputError& ex)
+  {
+    error = ex.what();
+    return false;
+  }
+  return true;
 }

@@ -4,11 +4,13 @@
 #ifndef vtkSparseVRDataUtilities_h
 #define vtkSparseVRDataUtilities_h
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 class vtkDataArray;
 class vtkDataObject;
+class vtkDataSet;
 class vtkFieldData;
 class vtkImageData;
 
@@ -43,6 +45,38 @@ public:
 
   /// Names of the point arrays of `image`, for messages listing what is available.
   static std::string ListPointArrays(vtkImageData* image);
+
+  /// What an array picked by name is for: data (an intensity to code or compute features from)
+  /// or labels (classes, seeds, ground truth).
+  enum class ArrayRole
+  {
+    Data,
+    Labels
+  };
+
+  /**
+   * The one-component point array `name` of `data`, named by the filter property `property`
+   * (e.g. "Scalars"). An array that does not fit is an error, never a reason to take another:
+   * returns nullptr with `error` saying whether the array is missing, cell or field data only,
+   * or has several components, listing the arrays present and those that would work. For data
+   * arrays, label-like arrays (sparsevr::isAnswerArrayName) are not offered as working choices.
+   * An empty name means the active point scalars, refused for data when they hold labels.
+   */
+  static vtkDataArray* GetNamedPointArray(vtkDataSet* data, const std::string& name, const std::string& property,
+    ArrayRole role, std::string& error);
+
+  /**
+   * The memory guard of the adapters: false with `error` set (the estimate, what is available
+   * and `advice`) when `bytes` cannot be allocated. `what` names the filter, `detail` what the
+   * bytes are for.
+   */
+  static bool CheckMemory(std::size_t bytes, const std::string& what, const std::string& detail,
+    const std::string& advice, std::string& error);
+
+  /// The voxel count of `image`, or false with `error` set when its extent is empty or the
+  /// count overflows the indices.
+  static bool CheckedVoxelCount(vtkImageData* image, const std::string& what, std::size_t& voxels,
+    std::string& error);
 };
 
 #endif

@@ -13,11 +13,36 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "scenes/SyntheticScenes.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 vtkStandardNewMacro(vtkSyntheticSceneSource);
+
+namespace
+{
+std::string memoryDetail(const int* dims, std::size_t voxels)
+{
+  return std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " = " +
+    std::to_string(voxels) + " voxels of a float Intensity and an int TrueLabel, 8 bytes each";
+}
+
+// the largest cube that fits in the available memory, for the refusal's advice
+std::string fittingDimensions()
+{
+  const double available = static_cast<double>(sparsevr::availableMemoryBytes());
+  const int side = static_cast<int>(std::floor(std::cbrt(available / 8.0 * 0.9)));
+  if (side < 1)
+  {
+    return "Free memory first.";
+  }
+  return "Use smaller Dimensions: about " + std::to_string(side) + "x" + std::to_string(side) + "x" +
+    std::to_string(side) + " voxels fit.";
+}
+} // namespace
 
 vtkSyntheticSceneSource::vtkSyntheticSceneSource()
 {
@@ -37,6 +62,20 @@ void vtkSyntheticSceneSource::PrintSelf(ostream& os, vtkIndent indent)
 int vtkSyntheticSceneSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  if (this->Scene < NOISY_SPIRAL || this->Scene > BALLS_AND_RODS)
+  {
+    vtkErrorMacro("Scene must be one of 0 (NoisySpiral), 1 (Alphabet), 2 (OverlappingAlphabet), 3 (Tubes) or 4 "
+                  "(BallsAndRods); got "
+      << this->Scene << ".");
+    return 0;
+  }
+  if (!(this->NoiseLevel >= 0.0) || !std::isfinite(this->NoiseLevel))
+  {
+    vtkErrorMacro("NoiseLevel is the standard deviation of the noise relative to the contrast: it must be 0 or "
+                  "positive and finite; got "
+      << this->NoiseLevel << ".");
+    return 0;
+  }
   for (int a = 0; a < 3; ++a)
   {
     if (this->Dimensions[a] < 1 || this->Dimensions[a] > 4096)
@@ -79,6 +118,18 @@ int vtkSyntheticSceneSource::RequestData(
   params.dims = { this->Dimensions[0], this->Dimensions[1], this->Dimensions[2] };
   params.noise = this->NoiseLevel;
   params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
+
+  // memory guard: a float intensity and an int label per voxel, refused before allocating
+  std::string error;
+  std::size_t voxels = 0;
+  if (!vtkSparseVRDataUtilities::CheckedVoxelCount(output, "The Synthetic Scene", voxels, error) ||
+    !vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, sizeof(float) + sizeof(int)),
+      "Synthetic Scene", memoryDetail(this->Dimensions, voxels), fittingDimensions(), error))
+  {
+    output->Initialize();
+    vtkErrorMacro(<< error);
+    return 0;
+  }
 
   vtkNew<vtkFloatArray> intensity;
   intensity->SetName(vtkSparseVRDataUtilities::IntensityArrayName());

@@ -35,7 +35,7 @@ public:
 
   ///@{
   /// Which scene (SceneTypes). Default NOISY_SPIRAL.
-  vtkSetClampMacro(Scene, int, NOISY_SPIRAL, BALLS_AND_RODS);
+  vtkSetMacro(Scene, int);
   vtkGetMacro(Scene, int);
   ///@}
 
@@ -48,7 +48,7 @@ public:
   ///@{
   /// Standard deviation of the additive Gaussian noise relative to the contrast (structures are
   /// 1 above the background). Default 0.25.
-  vtkSetClampMacro(NoiseLevel, double, 0.0, 100.0);
+  vtkSetMacro(NoiseLevel, double);
   vtkGetMacro(NoiseLevel, double);
   ///@}
 

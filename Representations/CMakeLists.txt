@@ -6,9 +6,12 @@ set(classes
   vtkProbabilisticVolumeCompositor
   vtkProbabilisticVolumeRepresentation
   vtkSMProbabilisticVolumeRepresentationProxy
-  vtkSMProbabilityArrayListDomain)
+  vtkSMProbabilityArrayListDomain
+  vtkSMSparseVRArrayListDomain)
 
 vtk_module_add_module(SparseVR::Representations
   FORCE_STATIC # linked into the one plugin library, like SparseVR::Filters
   CLASSES ${classes})
-vtk_module_link(SparseVR::Representations PRIVATE SparseVR::RenderKernels)
+# SparseVR::Kernels for common/ArrayRoles.h: the array-list domain knows the label-like arrays
+# the filters' adapters refuse to take by default
+vtk_module_link(SparseVR::Representations PRIVATE SparseVR::RenderKernels SparseVR::Kernels)

@@ -70,9 +70,9 @@ public:
   ///@{
   /// 0 = off, 1 = fade (alpha *= 1 - s u), 2 = desaturate (colour towards grey by s u), with u
   /// the voxel's uncertainty and s = UncertaintyStrength. Default 0.
-  vtkSetClampMacro(UncertaintyDisplay, int, 0, 2);
+  vtkSetMacro(UncertaintyDisplay, int);
   vtkGetMacro(UncertaintyDisplay, int);
-  vtkSetClampMacro(UncertaintyStrength, double, 0.0, 1.0);
+  vtkSetMacro(UncertaintyStrength, double);
   vtkGetMacro(UncertaintyStrength, double);
   ///@}
 
@@ -91,7 +91,7 @@ public:
   ///@}
 
   /// Tolerance of the "probabilities sum to 1" check. Default 0.01.
-  vtkSetClampMacro(SumTolerance, double, 0.0, 1.0);
+  vtkSetMacro(SumTolerance, double);
   vtkGetMacro(SumTolerance, double);
 
   /// Number of samples per class table taken from a lookup table over [0, 1].

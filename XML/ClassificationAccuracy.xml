@@ -31,11 +31,11 @@
                             command="SetPredictedArrayName"
                             number_of_elements="1"
                             default_values="Label">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        <SparseVRArrayListDomain name="array_list" role="labels" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </SparseVRArrayListDomain>
         <Documentation>The predicted classes (the Forest Classifier's Label).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="TrueArray"
@@ -43,11 +43,11 @@
                             command="SetTrueArrayName"
                             number_of_elements="1"
                             default_values="TrueLabel">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        <SparseVRArrayListDomain name="array_list" role="labels" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </SparseVRArrayListDomain>
         <Documentation>The ground truth (0 or less = not labeled, not counted).</Documentation>
       </StringVectorProperty>
       <Hints>

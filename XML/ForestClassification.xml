@@ -73,11 +73,11 @@
                             command="SetSeedArray"
                             number_of_elements="1"
                             default_values="Seeds">
-        <ArrayListDomain name="array_list" input_domain_name="seed_arrays">
+        <SparseVRArrayListDomain name="array_list" role="labels" input_domain_name="seed_arrays">
           <RequiredProperties>
             <Property name="Seeds" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </SparseVRArrayListDomain>
         <Documentation>
           The point array of the Seeds input holding the seed labels (0 = not labeled, 1..L).
         </Documentation>

@@ -55,15 +55,19 @@
                             label="Scalars"
                             command="SetScalarsName"
                             number_of_elements="1"
-                            default_values="Intensity">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+                            default_values="">
+        <SparseVRArrayListDomain name="array_list" role="data" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </SparseVRArrayListDomain>
         <Documentation>
-          The point array to code (one component; NaN and infinity are refused). Empty means the
-          input's active scalars.
+          The point array to code (one component; NaN and infinity are refused). By default the
+          input's active point scalars, or else its first one-component point array that is not a
+          label, seed, truth or classifier array (Label, TrueLabel, Seeds, Probability_..., Uncertainty):
+          those are coded only when named here. A named array that does not fit (several
+          components, cell data, missing) is refused with the arrays that would work, never
+          replaced by another. Empty means the active point scalars.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Auto"

@@ -34,13 +34,19 @@
                             label="Intensity Array"
                             command="SetIntensityArrayName"
                             number_of_elements="1"
-                            default_values="Intensity">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+                            default_values="">
+        <SparseVRArrayListDomain name="array_list" role="data" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>The scalar point array the features are computed from.</Documentation>
+        </SparseVRArrayListDomain>
+        <Documentation>
+          The one-component point array the features are computed from. By default the input's
+          active point scalars, or else its first one-component point array that is not a label,
+          seed, truth or classifier array (those are used only when named here). A named array
+          that does not fit is refused with the arrays that would work, never replaced by another.
+          Empty means the active point scalars.
+        </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Method"
                          label="Method"

@@ -29,11 +29,11 @@
                             command="SetLabelArrayName"
                             number_of_elements="1"
                             default_values="TrueLabel">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        <SparseVRArrayListDomain name="array_list" role="labels" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </SparseVRArrayListDomain>
         <Documentation>
           The point array of classes to draw seeds from (integer, or whole-valued floats; values
           of 0 or less are never seeded).

@@ -1,5 +1,10 @@
 #include "common/Memory.h"
 
+#include "common/Errors.h"
+
+#include <cstdlib>
+#include <limits>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -50,11 +55,46 @@ std::size_t cgroupLimitBytes()
   }
   return 0;
 }
+
+// SPARSEVR_MEMORY_LIMIT: "2000000", "512M", "1.5G"; 0 when unset or unreadable
+std::size_t environmentLimitBytes()
+{
+  const char* text = std::getenv("SPARSEVR_MEMORY_LIMIT");
+  if (!text || !*text)
+  {
+    return 0;
+  }
+  char* end = nullptr;
+  double value = std::strtod(text, &end);
+  if (end == text || !(value > 0.0))
+  {
+    return 0;
+  }
+  switch (*end)
+  {
+    case 'k': case 'K': value *= 1024.0; break;
+    case 'm': case 'M': value *= 1024.0 * 1024.0; break;
+    case 'g': case 'G': value *= 1024.0 * 1024.0 * 1024.0; break;
+    default: break;
+  }
+  return value >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(value);
+}
 } // namespace
 
 std::size_t availableMemoryBytes()
 {
   std::size_t available = readKiBField("/proc/meminfo", "MemAvailable:");
+  const std::size_t budget = environmentLimitBytes();
+  if (budget > 0)
+  {
+    // a budget for this process: what it already holds counts against it
+    const std::size_t used = currentResidentBytes();
+    const std::size_t left = budget > used ? budget - used : 0;
+    if (available == 0 || left < available)
+    {
+      available = left;
+    }
+  }
   const std::size_t limit = cgroupLimitBytes();
   if (limit > 0)
   {
@@ -66,6 +106,53 @@ std::size_t availableMemoryBytes()
     }
   }
   return available;
+}
+
+std::size_t bytesFor(std::size_t count, std::size_t bytesEach)
+{
+  if (bytesEach != 0 && count > std::numeric_limits<std::size_t>::max() / bytesEach)
+  {
+    return std::numeric_limits<std::size_t>::max();
+  }
+  return count * bytesEach;
+}
+
+std::size_t addBytes(std::size_t a, std::size_t b)
+{
+  return a > std::numeric_limits<std::size_t>::max() - b ? std::numeric_limits<std::size_t>::max() : a + b;
+}
+
+std::size_t checkedVoxelCount(long long nx, long long ny, long long nz, const std::string& what)
+{
+  constexpr unsigned long long limit = 1ull << 62;
+  if (nx < 1 || ny < 1 || nz < 1)
+  {
+    throw InputError(what + " has " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
+      std::to_string(nz) + " voxels: every axis needs at least one voxel.");
+  }
+  const unsigned long long x = static_cast<unsigned long long>(nx), y = static_cast<unsigned long long>(ny),
+                           z = static_cast<unsigned long long>(nz);
+  if (x > limit / y || x * y > limit / z || x * y * z > static_cast<unsigned long long>(std::numeric_limits<std::size_t>::max()))
+  {
+    throw InputError(what + " has " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
+      std::to_string(nz) + " voxels, more than a voxel index can count (2^62).");
+  }
+  return static_cast<std::size_t>(x * y * z);
+}
+
+void requireMemory(std::size_t bytes, const std::string& what, const std::string& detail, const std::string& advice)
+{
+  const std::size_t available = availableMemoryBytes();
+  if (available == 0 || bytes <= available)
+  {
+    return;
+  }
+  const std::string need = bytes == std::numeric_limits<std::size_t>::max()
+    ? std::string("more than 16 EiB")
+    : "about " + formatBytes(static_cast<double>(bytes));
+  throw InputError(what + " needs " + need + (detail.empty() ? std::string() : " (" + detail + ")") +
+    " but only " + formatBytes(static_cast<double>(available)) + " of memory is available." +
+    (advice.empty() ? std::string() : " " + advice));
 }
 
 std::size_t peakResidentBytes()

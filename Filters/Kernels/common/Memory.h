@@ -9,8 +9,26 @@ namespace sparsevr
 {
 
 // Bytes the kernel may still allocate: MemAvailable from /proc/meminfo, bounded by a cgroup
-// limit if one applies. Returns 0 when unknown.
+// limit if one applies and by the environment variable SPARSEVR_MEMORY_LIMIT (bytes, or with a
+// K, M or G suffix: a budget on a shared machine, and how tests exercise the guards). Returns 0
+// when unknown.
 std::size_t availableMemoryBytes();
+
+// count * bytesEach, saturating at SIZE_MAX instead of wrapping around (estimates of absurd
+// requests must stay absurd, not become small).
+std::size_t bytesFor(std::size_t count, std::size_t bytesEach);
+std::size_t addBytes(std::size_t a, std::size_t b);
+
+// Voxels of an nx x ny x nz grid. Throws InputError naming `what` when an axis is below 1 or
+// the count exceeds what voxel indices hold (2^62: vtkIdType and the kernels' 64-bit indices).
+std::size_t checkedVoxelCount(long long nx, long long ny, long long nz, const std::string& what);
+
+// The memory guard of every filter that allocates per voxel, called before allocating: throws
+// InputError "<what> needs about <bytes> (<detail>) but only <available> of memory is
+// available. <advice>" when `bytes` does not fit. Does nothing when the available memory is
+// unknown.
+void requireMemory(std::size_t bytes, const std::string& what, const std::string& detail,
+  const std::string& advice);
 
 // Peak resident set size of this process so far (VmHWM), 0 when unknown.
 std::size_t peakResidentBytes();
