@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "forest/ForestSerialisation.h"
 
 #include <sys/stat.h>
@@ -133,6 +134,13 @@ int vtkApplyForest::RequestData(
     {
       throw sparsevr::InputError(error);
     }
+    // memory guard: 8-bit codes per feature, then float probabilities per class, Label,
+    // Confidence and Uncertainty per voxel
+    const std::size_t perVoxel = wanted.size() + 4 * (static_cast<std::size_t>(model.numberOfClasses) + 3);
+    sparsevr::requireMemory(sparsevr::bytesFor(voxels, perVoxel), "Apply Forest",
+      std::to_string(voxels) + " voxels, " + std::to_string(perVoxel) + " bytes each for the 8-bit codes of " +
+        std::to_string(wanted.size()) + " features and the output arrays",
+      "Classify a smaller volume (Extract Subset) or free memory.");
 
     vtkSparseVRKernelProgress progress(this);
     const sparsevr::ProgressRange range(&progress);

@@ -17,6 +17,7 @@
 
 #include "accuracy/ClassificationAccuracy.h"
 #include "common/ClassNames.h"
+#include "common/Memory.h"
 
 #include <string>
 #include <vector>
@@ -70,8 +71,15 @@ int vtkClassificationAccuracy::RequestData(
          "Attributes.");
     return 0;
   }
-  std::vector<int> predicted, truth;
   std::string error;
+  if (!vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(static_cast<std::size_t>(input->GetNumberOfPoints()), 8),
+        "Classification Accuracy", "both label arrays as ints, 8 bytes per voxel",
+        "Compare a smaller volume (Extract Subset) or free memory.", error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  std::vector<int> predicted, truth;
   if (!vtkSparseVRDataUtilities::ExtractLabels(predictedArray, "The predicted label array", predicted, error) ||
     !vtkSparseVRDataUtilities::ExtractLabels(trueArray, "The true label array", truth, error))
   {

@@ -284,17 +284,10 @@ int vtkForestClassifier::RequestData(
       cache.prediction = vtkForestHelpers::Prediction();
       const std::size_t F = features.names.size();
       const std::size_t L = 8; // typical class count, for the estimate only
-      const double needed = static_cast<double>(voxels) * (static_cast<double>(F) + 4.0 * (L + 4.0));
-      const std::size_t available = sparsevr::availableMemoryBytes();
-      if (available > 0 && needed > static_cast<double>(available))
-      {
-        std::ostringstream msg;
-        msg << "Classifying " << voxels << " voxels with " << F << " features needs about "
-            << sparsevr::formatBytes(needed) << " (8-bit codes and the output arrays) but only "
-            << sparsevr::formatBytes(static_cast<double>(available))
-            << " is available. Use fewer features, a smaller volume (Extract Subset) or free memory.";
-        throw sparsevr::InputError(msg.str());
-      }
+      sparsevr::requireMemory(sparsevr::bytesFor(voxels, F + 4 * (L + 4)), "The Forest Classifier",
+        "classifying " + std::to_string(voxels) + " voxels with " + std::to_string(F) +
+          " features: 8-bit codes and the output arrays",
+        "Use fewer features, a smaller volume (Extract Subset) or free memory.");
       const auto start = std::chrono::steady_clock::now();
       cache.codes.quantiser = sparsevr::forest::FeatureQuantiser::fit(features.columns, features.names, voxels);
       cache.codes.codes.resize(voxels * F);
@@ -379,6 +372,21 @@ int vtkForestClassifier::RequestData(
       recomputed[1] = 1;
     }
     cache.model->classNames = classNames;
+    if (recomputed[1] && cache.model->meanDepth() == 0.0)
+    {
+      vtkWarningMacro("No tree found a split (MeanTreeDepth 0), so every voxel gets the seeds' class shares and the "
+                      "same class. The feature arrays do not tell the seeded classes apart"
+        << (this->MinSamplesLeaf > 1
+               ? " with MinSamplesLeaf " + std::to_string(this->MinSamplesLeaf) + " (try 1, the default)"
+               : std::string())
+        << ": use other features (e.g. Hierarchical CSC Features), or strokes on the structures themselves.");
+    }
+    if (recomputed[1] && this->FeaturesPerSplit > static_cast<int>(features.names.size()))
+    {
+      vtkWarningMacro("FeaturesPerSplit " << this->FeaturesPerSplit << " is more than the " << features.names.size()
+                                          << " feature arrays: every split tries all " << features.names.size()
+                                          << ".");
+    }
     range.reportAndCheck(0.45);
 
     // 3. every voxel (kept while the forest and the codes are unchanged)

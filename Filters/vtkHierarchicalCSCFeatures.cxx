@@ -28,6 +28,7 @@
 #include "csc/HierarchicalCSC.h"
 #include "csc/ModelChoice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <sstream>
@@ -105,6 +106,48 @@ bool readLevel(vtkImageData* block, int level, sparsevr::csc::Dictionary& d, std
   }
   return true;
 }
+std::string unusedAtomsNotice(
+  const std::vector<float*>& features, std::size_t voxels, const sparsevr::csc::HierarchicalParameters& p)
+{
+  // An atom the coding never uses gives a feature array that is zero everywhere: useless to the
+  // forest, and a sign that the dictionary is larger than the volume's structure needs.
+  std::ostringstream unused;
+  int total = 0;
+  for (int m = 0; m < p.levels; ++m)
+  {
+    int count = 0;
+    std::string first;
+    for (int k = 0; k < p.atoms; ++k)
+    {
+      const float* f = features[static_cast<std::size_t>(m * p.atoms + k)];
+      if (std::all_of(f, f + voxels, [](float v) { return v == 0.0f; }))
+      {
+        if (count++ == 0)
+        {
+          first = sparsevr::csc::featureName(m + 1, k);
+        }
+      }
+    }
+    if (count > 0)
+    {
+      unused << (total ? "; " : "") << "level " << m + 1 << ": " << count << " of " << p.atoms << " (e.g. " << first
+             << ")";
+      total += count;
+    }
+  }
+  if (total == 0)
+  {
+    return std::string();
+  }
+  std::ostringstream notice;
+  notice << total << " of the " << p.levels * p.atoms
+                    << " atoms are unused: their feature arrays are zero everywhere (" << unused.str()
+                    << "). Use fewer AtomsPerLevel (the atoms in use suffice for this volume), or a smaller Lambda "
+                       "(now "
+                    << p.lambda << ") so that more atoms take part.";
+  return notice.str();
+}
+
 } // namespace
 
 vtkHierarchicalCSCFeatures::vtkHierarchicalCSCFeatures()
@@ -330,6 +373,15 @@ int vtkHierarchicalCSCFeatures::RequestData(
     vtkErrorMacro("The input image is empty.");
     return 0;
   }
+  {
+    std::size_t counted = 0;
+    std::string error;
+    if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input volume", counted, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+  }
   std::string arrayError;
   vtkDataArray* scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
     input, this->ScalarsName, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
@@ -343,6 +395,17 @@ int vtkHierarchicalCSCFeatures::RequestData(
   {
     vtkErrorMacro("The scalars hold a non-finite value (NaN or infinity) at voxel "
       << firstBad << ": CSC needs finite values; replace them first (e.g. with a Calculator filter).");
+    return 0;
+  }
+
+  if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
+  {
+    vtkErrorMacro("Boundary must be 0 (Circular) or 1 (Padded); got " << this->Boundary << ".");
+    return 0;
+  }
+  if (this->LearningVoxels < 4096)
+  {
+    vtkErrorMacro("LearningVoxels must be at least 4096 (a 16x16x16 block); got " << this->LearningVoxels << ".");
     return 0;
   }
 
@@ -485,7 +548,12 @@ int vtkHierarchicalCSCFeatures::RequestData(
   const std::size_t n = static_cast<std::size_t>(voxels);
   const std::size_t positions = this->AppendPosition ? 3 * n * sizeof(float) : 0;
   const std::size_t copy = scalars->GetDataType() == VTK_FLOAT ? 0 : n * sizeof(float);
-  const std::size_t total = need.total() + positions + copy;
+  // the feature arrays alone, saturating: the kernel's sum could wrap around for absurd sizes
+  const std::size_t featureBytes = sparsevr::bytesFor(
+    sparsevr::bytesFor(n, static_cast<std::size_t>(std::max(1, p.levels)) * static_cast<std::size_t>(std::max(1, p.atoms))),
+    sizeof(float));
+  const std::size_t total =
+    std::max(featureBytes, sparsevr::addBytes(sparsevr::addBytes(need.total(), positions), copy));
   const std::size_t available = sparsevr::availableMemoryBytes();
   if (available > 0 && total > available)
   {
@@ -537,6 +605,12 @@ int vtkHierarchicalCSCFeatures::RequestData(
   {
     vtkErrorMacro("Hierarchical CSC Features failed: " << e.what());
     return 0;
+  }
+
+  const std::string unused = unusedAtomsNotice(pointers, static_cast<std::size_t>(voxels), p);
+  if (!unused.empty())
+  {
+    vtkWarningMacro(<< unused);
   }
 
   output->ShallowCopy(input);

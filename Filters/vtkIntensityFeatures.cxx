@@ -14,6 +14,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "features/IntensityFeatures.h"
 
 #include <algorithm>
@@ -58,6 +59,11 @@ int vtkIntensityFeatures::RequestData(
     vtkErrorMacro("Intensity Features needs image data (vtkImageData) as input.");
     return 0;
   }
+  if (this->Method != TZENG11 && this->Method != KNISS3)
+  {
+    vtkErrorMacro("Method must be 0 (Tzeng11) or 1 (Kniss3); got " << this->Method << ".");
+    return 0;
+  }
   std::string arrayError;
   vtkDataArray* intensity = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->IntensityArrayName,
     "IntensityArray", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
@@ -80,14 +86,27 @@ int vtkIntensityFeatures::RequestData(
   const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
   const sparsevr::Extent outPiece = sparsevr::Extent::fromArray(outExtent).intersect(dataExtent);
 
+  const auto method = static_cast<sparsevr::features::IntensityMethod>(this->Method);
+  const auto names = sparsevr::features::featureNames(method);
+  {
+    // memory guard: one float array per feature, plus a float copy of a non-float intensity
+    std::string error;
+    const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
+    const std::size_t perVoxel = 4 * (names.size() + (vtkFloatArray::SafeDownCast(intensity) ? 0 : 1));
+    if (!vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, perVoxel), "Intensity Features",
+          std::to_string(voxels) + " voxels, " + std::to_string(names.size()) + " float feature arrays",
+          "Use a smaller volume (Extract Subset) or free memory.", error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+  }
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(intensity);
   if (!values)
   {
     values = vtkSmartPointer<vtkFloatArray>::New();
     values->DeepCopy(intensity);
   }
-  const auto method = static_cast<sparsevr::features::IntensityMethod>(this->Method);
-  const auto names = sparsevr::features::featureNames(method);
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> outputs;
   for (const auto& name : names)

@@ -15,6 +15,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "seeds/SeedSampling.h"
 
 #include <algorithm>
@@ -79,6 +80,18 @@ int vtkScribbleSeeds::RequestData(
     vtkErrorMacro("The seed array needs a name.");
     return 0;
   }
+  if (this->Label < 0)
+  {
+    vtkErrorMacro("Label must be 0 (erase) or a class 1, 2, ...; got " << this->Label << ".");
+    return 0;
+  }
+  if (!(this->BrushRadius >= 0.0) || !std::isfinite(this->BrushRadius))
+  {
+    vtkErrorMacro("BrushRadius must be 0 or positive and finite (world units; it is raised to half the smallest "
+                  "voxel spacing); got "
+      << this->BrushRadius << ".");
+    return 0;
+  }
 
   // Collect strokes in drawing order.
   std::vector<sparsevr::seeds::Stroke> strokes;
@@ -130,6 +143,18 @@ int vtkScribbleSeeds::RequestData(
     addCells(poly->GetLines());
   }
 
+  {
+    std::string error;
+    std::size_t voxels = 0;
+    if (!vtkSparseVRDataUtilities::CheckedVoxelCount(reference, "The reference grid", voxels, error) ||
+      !vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, 2 * sizeof(int)), "Scribble",
+        std::to_string(voxels) + " voxels: the seed array and the seeds drawn before, 8 bytes each",
+        "Scribble on a smaller reference volume or free memory.", error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+  }
   vtkNew<vtkIntArray> seeds;
   seeds->SetName(this->SeedArrayName.c_str());
   seeds->SetNumberOfTuples(reference->GetNumberOfPoints());

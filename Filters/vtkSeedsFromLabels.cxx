@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "seeds/SeedSampling.h"
 
 #include <sstream>
@@ -47,6 +48,32 @@ int vtkSeedsFromLabels::RequestData(
     vtkErrorMacro("The seed array needs a name.");
     return 0;
   }
+  std::ostringstream bad;
+  if (this->SliceAxis < 0 || this->SliceAxis > 2)
+  {
+    bad << "SliceAxis must be 0 (X), 1 (Y) or 2 (Z); got " << this->SliceAxis << ".";
+  }
+  else if (this->NumberOfSlices < 1)
+  {
+    bad << "NumberOfSlices must be at least 1; got " << this->NumberOfSlices << ".";
+  }
+  else if (this->ErosionRadius < 0)
+  {
+    bad << "ErosionRadius must be 0 (no erosion) or positive; got " << this->ErosionRadius << ".";
+  }
+  else if (!(this->Fraction > 0.0 && this->Fraction <= 1.0))
+  {
+    bad << "Fraction must lie in (0, 1] (the share of each class's interior kept); got " << this->Fraction << ".";
+  }
+  else if (this->MaxSeedsPerClassAndSlice < 0)
+  {
+    bad << "MaxSeedsPerClassAndSlice must be 0 (no bound) or positive; got " << this->MaxSeedsPerClassAndSlice << ".";
+  }
+  if (!bad.str().empty())
+  {
+    vtkErrorMacro(<< bad.str());
+    return 0;
+  }
   std::string arrayError;
   vtkDataArray* labelArray = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->LabelArrayName, "LabelArray",
     vtkSparseVRDataUtilities::ArrayRole::Labels, arrayError);
@@ -55,8 +82,17 @@ int vtkSeedsFromLabels::RequestData(
     vtkErrorMacro(<< arrayError << " Seeds From Labels draws seeds from the point array of classes (e.g. TrueLabel).");
     return 0;
   }
-  std::vector<int> labels;
   std::string error;
+  std::size_t voxels = 0;
+  if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input", voxels, error) ||
+    !vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, 2 * sizeof(int)), "Seeds From Labels",
+      std::to_string(voxels) + " voxels: the labels as ints and the seed array, 8 bytes each",
+      "Use a smaller volume (Extract Subset) or free memory.", error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  std::vector<int> labels;
   if (!vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error))
   {
     vtkErrorMacro(<< error);

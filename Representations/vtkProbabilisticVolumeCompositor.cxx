@@ -21,7 +21,11 @@
 #include "compositor/ClassDefaults.h"
 #include "compositor/ProbabilisticCompositor.h"
 
+#include "common/Errors.h"
+#include "common/Memory.h"
+
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -200,6 +204,37 @@ struct FloatView
     return this->copy.data();
   }
 };
+// A sentence about the uncertainty values outside [0, 1], or "" when there are none.
+std::string uncertaintyRangeNotice(
+  vtkImageData* input, const std::string& arrayName, const float* uncertainty, std::size_t count)
+{
+  std::size_t outside = 0, first = 0;
+  float value = 0.0f;
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    const float u = uncertainty[v];
+    if (!(u >= 0.0f && u <= 1.0f))
+    {
+      if (outside++ == 0)
+      {
+        first = v;
+        value = u;
+      }
+    }
+  }
+  if (outside == 0)
+  {
+    return std::string();
+  }
+  std::ostringstream msg;
+  msg << "The uncertainty array " << arrayName << " holds " << outside
+      << " values outside [0, 1] (e.g. " << value << " at voxel " << voxelName(input, first)
+      << "): Uncertainty Display takes values above 1 as 1 (Fade makes such voxels fully transparent) and values "
+         "below 0 or NaN as 0. Give an uncertainty in [0, 1], as the Forest Classifier's Uncertainty, or rescale it "
+         "(e.g. with Calculator).";
+  return msg.str();
+}
+
 } // namespace
 
 struct vtkProbabilisticVolumeCompositor::vtkInternals
@@ -212,6 +247,9 @@ struct vtkProbabilisticVolumeCompositor::vtkInternals
   std::vector<std::pair<vtkDataArray*, vtkMTimeType>> CheckedArrays;
   bool CheckPassed = false;
   std::string LastNotice; // the last warning about the selection, to say it once
+  std::pair<vtkDataArray*, vtkMTimeType> CheckedUncertainty{ nullptr, 0 };
+  std::string UncertaintyRangeNotice;
+  std::string LastUncertaintyNotice;
   vtkSmartPointer<vtkUnsignedCharArray> Composite;
 
   vtkScalarsToColors* lookupTableOf(const std::string& arrayName) const
@@ -336,6 +374,24 @@ int vtkProbabilisticVolumeCompositor::RequestData(
     return 1;
   }
   vtkInternals& in = *this->Internals;
+
+  if (this->UncertaintyDisplay < 0 || this->UncertaintyDisplay > 2)
+  {
+    vtkErrorMacro("UncertaintyDisplay must be 0 (Off), 1 (Fade) or 2 (Desaturate); got " << this->UncertaintyDisplay
+                                                                                         << ".");
+    return 1;
+  }
+  if (!(this->UncertaintyStrength >= 0.0 && this->UncertaintyStrength <= 1.0))
+  {
+    vtkErrorMacro("UncertaintyStrength must lie in [0, 1] (0 = no effect, 1 = full); got " << this->UncertaintyStrength
+                                                                                          << ".");
+    return 1;
+  }
+  if (!(this->SumTolerance >= 0.0 && this->SumTolerance <= 1.0))
+  {
+    vtkErrorMacro("SumTolerance must lie in [0, 1]; got " << this->SumTolerance << ".");
+    return 1;
+  }
 
   const std::vector<ClassEntry> classes = findClasses(input, this->ProbabilityArrayPrefix);
   if (classes.empty())
@@ -466,14 +522,41 @@ int vtkProbabilisticVolumeCompositor::RequestData(
   }
 
   const float* uncertainty = nullptr;
+  std::string uncertaintyNotice;
   if (this->UncertaintyDisplay != 0 && !this->UncertaintyArrayName.empty())
   {
     vtkDataArray* u = input->GetPointData()->GetArray(this->UncertaintyArrayName.c_str());
     if (u && u->GetNumberOfComponents() == 1)
     {
       uncertainty = in.Views[this->UncertaintyArrayName].get(u);
+      // scanned once per change of the array, not at every transfer-function edit
+      if (in.CheckedUncertainty != std::make_pair(u, u->GetMTime()))
+      {
+        in.CheckedUncertainty = { u, u->GetMTime() };
+        in.UncertaintyRangeNotice =
+          uncertaintyRangeNotice(input, this->UncertaintyArrayName, uncertainty, static_cast<std::size_t>(count));
+      }
+      uncertaintyNotice = in.UncertaintyRangeNotice;
+    }
+    else if (u)
+    {
+      uncertaintyNotice = "The uncertainty array " + this->UncertaintyArrayName + " has " +
+        std::to_string(u->GetNumberOfComponents()) + " components; Uncertainty Display needs one value per voxel, " +
+        "so the uncertainty is computed from the shown classes (1 - (p_first - p_second)) instead. Choose a " +
+        "one-component array in Uncertainty Array.";
+    }
+    else if (this->UncertaintyArrayName != "Uncertainty")
+    {
+      uncertaintyNotice = "The uncertainty array " + this->UncertaintyArrayName + " is not a point array of the " +
+        "input (it has: " + listPointArrays(input) + "), so the uncertainty is computed from the shown classes " +
+        "(1 - (p_first - p_second)) instead.";
     }
   }
+  if (!uncertaintyNotice.empty() && uncertaintyNotice != in.LastUncertaintyNotice)
+  {
+    vtkWarningMacro(<< uncertaintyNotice);
+  }
+  in.LastUncertaintyNotice = uncertaintyNotice;
 
   pc::CompositionOptions options;
   options.opacityWeightedColor = this->OpacityWeightedColor;
@@ -483,6 +566,17 @@ int vtkProbabilisticVolumeCompositor::RequestData(
   // The same array is refilled on every edit: a fresh one costs page faults over its whole size.
   if (!in.Composite || in.Composite->GetNumberOfTuples() != count)
   {
+    in.Composite = nullptr;
+    try
+    {
+      sparsevr::requireMemory(sparsevr::bytesFor(static_cast<std::size_t>(count), 4), "Probabilistic Volume",
+        "the composed RGBA colours, 4 bytes per voxel", "Show a smaller volume (Extract Subset) or free memory.");
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      vtkErrorMacro(<< e.what());
+      return 1;
+    }
     in.Composite = vtkSmartPointer<vtkUnsignedCharArray>::New();
     in.Composite->SetName(vtkProbabilisticVolumeCompositor::OutputArrayName());
     in.Composite->SetNumberOfComponents(4);

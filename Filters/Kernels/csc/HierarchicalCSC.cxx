@@ -270,7 +270,7 @@ void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
   }
   if (p.levels < 1)
   {
-    throw InputError("Levels must be at least 1 (the paper uses 3).");
+    throw InputError("Levels must be at least 1 (the paper uses 3); got " + std::to_string(p.levels) + ".");
   }
   if (static_cast<int>(p.filterSizes.size()) != p.levels)
   {
@@ -288,7 +288,7 @@ void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
   }
   if (p.atoms < 1)
   {
-    throw InputError("AtomsPerLevel must be at least 1 (the paper uses 24).");
+    throw InputError("AtomsPerLevel must be at least 1 (the paper uses 24); got " + std::to_string(p.atoms) + ".");
   }
   if (!(p.lambda > 0.0) || !std::isfinite(p.lambda))
   {
@@ -333,23 +333,72 @@ void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
             << ": set AtomsPerLevel to " << d.count << ".";
         throw InputError(msg.str());
       }
+      if (d.support != support && (d.support[0] > dims[0] || d.support[1] > dims[1] || d.support[2] > dims[2]))
+      {
+        // FilterSizes are clamped to the volume, so no setting makes such atoms fit
+        msg << "Dictionary level " << m + 1 << " has atoms of " << dimsText(d.support) << " voxels, larger than this "
+            << dimsText(dims) << " volume: atoms cannot be larger than the volume they code (FilterSizes are clamped to "
+            << "the volume's size, here to " << dimsText(support) << "). Code a volume of at least "
+            << dimsText(d.support) << " voxels with this dictionary, or leave the Dictionary input empty to learn "
+            << "one on this volume.";
+        throw InputError(msg.str());
+      }
+      if (d.support != support && p.filterSizes[static_cast<std::size_t>(m)] != *std::max_element(d.support.begin(), d.support.end()))
+      {
+        msg << "Dictionary level " << m + 1 << " has atoms of " << dimsText(d.support) << " voxels but FilterSizes is "
+            << p.filterSizes[static_cast<std::size_t>(m)] << " at that level: set FilterSizes to the dictionary's "
+            << "sizes (" << *std::max_element(d.support.begin(), d.support.end()) << " at level " << m + 1 << ").";
+        throw InputError(msg.str());
+      }
       if (d.support != support)
       {
         msg << "Dictionary level " << m + 1 << " has atoms of " << dimsText(d.support) << " voxels but FilterSizes "
             << p.filterSizes[static_cast<std::size_t>(m)] << " on this " << dimsText(dims) << " volume needs "
-            << dimsText(support) << ": set FilterSizes to the dictionary's sizes, or use a dictionary learned "
-            << "on a volume of the same shape class (3D, one slice, thin).";
+            << dimsText(support) << ": the dictionary was learned on a volume of another shape (3D, one slice, "
+            << "thin); use a dictionary learned on a volume of this one's shape.";
         throw InputError(msg.str());
       }
       continue;
     }
     (void)support;
   }
+  if (voxels < 2)
+  {
+    throw InputError("The volume has a single voxel: CSC features describe how voxels vary around each other, and "
+                     "one voxel does not vary. Code a volume of at least a few voxels along one axis.");
+  }
+  // The advice must be a setting that passes every check: no more atoms than an atom of the
+  // smallest level has voxels (with more, the extra atoms stay zero everywhere: 500 atoms of 5^3
+  // gave 500 all-zero feature arrays), which is never more than the volume's voxels.
+  std::size_t smallest = voxels;
+  int smallestLevel = 0;
+  Dims smallestSupport = dims;
+  for (int m = 0; m < p.levels; ++m)
+  {
+    const Dims support = this->Given.empty() ? supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)])
+                                             : this->Given[static_cast<std::size_t>(m)].support;
+    const std::size_t count = countOf(support);
+    if (count < smallest)
+    {
+      smallest = count;
+      smallestLevel = m;
+      smallestSupport = support;
+    }
+  }
+  const std::string atomText = "the " + std::to_string(smallest) + " voxels of an atom at level " +
+    std::to_string(smallestLevel + 1) + " (" + dimsText(smallestSupport) + ")";
   if (static_cast<std::size_t>(p.atoms) > voxels)
   {
     msg << p.atoms << " atoms per level are more than the " << voxels
         << " voxels of the volume: such a dictionary can reproduce anything and describes nothing; "
-        << "use AtomsPerLevel " << voxels << " or less (far fewer is better).";
+        << "use AtomsPerLevel " << smallest << " or less (" << atomText << "; far fewer is better).";
+    throw InputError(msg.str());
+  }
+  if (static_cast<std::size_t>(p.atoms) > smallest)
+  {
+    msg << p.atoms << " atoms per level are more than " << atomText
+        << ": the extra atoms would stay unused, their feature arrays zero everywhere. Use AtomsPerLevel " << smallest
+        << " or less (far fewer is better), or larger FilterSizes.";
     throw InputError(msg.str());
   }
 }

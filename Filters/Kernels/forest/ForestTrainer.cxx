@@ -642,6 +642,33 @@ ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
   {
     throw InputError("The forest supports at most 65535 feature arrays.");
   }
+  if (parameters.numberOfTrees < 0)
+  {
+    throw InputError("NumberOfTrees must be 0 (automatic) or a positive number of trees; got " +
+      std::to_string(parameters.numberOfTrees) + ".");
+  }
+  if (parameters.maxDepth < 0)
+  {
+    throw InputError("MaxDepth must be 0 (unlimited) or positive; got " + std::to_string(parameters.maxDepth) + ".");
+  }
+  if (parameters.minSamplesLeaf < 1)
+  {
+    throw InputError("MinSamplesLeaf must be at least 1; got " + std::to_string(parameters.minSamplesLeaf) + ".");
+  }
+  if (parameters.featuresPerSplit < 0)
+  {
+    throw InputError("FeaturesPerSplit must be 0 (the square root of the number of features) or positive; got " +
+      std::to_string(parameters.featuresPerSplit) + ".");
+  }
+  // a node splits only when it holds at least two leaves' worth of seeds: past half the seeds
+  // no tree can split, and every voxel would get the seeds' class shares
+  if (2 * static_cast<std::size_t>(parameters.minSamplesLeaf) > seeds.n)
+  {
+    throw InputError("MinSamplesLeaf " + std::to_string(parameters.minSamplesLeaf) + " is more than half of the " +
+      std::to_string(seeds.n) + " seed voxels, so no tree could split and every voxel would get the same class. "
+      "Use MinSamplesLeaf " + std::to_string(std::max<std::size_t>(1, seeds.n / 4)) +
+      " or less (1, the default, grows full trees), or draw more strokes.");
+  }
   if (L < 2 || L > MaxClasses)
   {
     throw InputError("internal: the seed set must have 2.." + std::to_string(MaxClasses) + " classes");
