@@ -47,14 +47,6 @@ int vtkClassificationAccuracy::RequestData(
     vtkErrorMacro("Classification Accuracy needs a dataset with a predicted and a true label array.");
     return 0;
   }
-  if (this->PredictedArrayName == this->TrueArrayName)
-  {
-    vtkErrorMacro("PredictedArray and TrueArray both name '"
-      << this->PredictedArrayName
-      << "': an array compared with itself always scores 1. Set PredictedArray to the classifier's Label and "
-         "TrueArray to the ground truth (e.g. TrueLabel).");
-    return 0;
-  }
   std::string predictedError, trueError;
   vtkDataArray* predictedArray = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->PredictedArrayName,
     "PredictedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, predictedError);

@@ -70,6 +70,13 @@ void setPairs(vtkSMProxy* proxy, std::vector<std::string> arrays, std::vector<vt
   setStrings(proxy, "ClassLookupTableArrays", sortedArrays);
   vtkSMPropertyHelper(proxy, "ClassLookupTables")
     .Set(sortedLuts.data(), static_cast<unsigned int>(sortedLuts.size()));
+  // the parent's copy makes the tables producers of the representation the state saves
+  vtkSMProxy* parent = proxy->GetParentProxy();
+  if (parent && parent->GetProperty("ProbabilisticClassLookupTables"))
+  {
+    vtkSMPropertyHelper(parent, "ProbabilisticClassLookupTables")
+      .Set(sortedLuts.data(), static_cast<unsigned int>(sortedLuts.size()));
+  }
 }
 
 bool sortedByGlobalId(const std::vector<vtkSMProxy*>& luts)

@@ -164,6 +164,23 @@
       </Documentation>
       <RepresentationType subproxy="ProbabilisticVolumeRepresentation"
                           text="Probabilistic Volume" />
+      <!-- The class lookup tables again, on the representation itself: ParaView's Python state
+           (smstate) saves the transfer functions of the proxies a representation refers to
+           through its own properties, and those of a subproxy are not its own. Without this the
+           .py state kept only the coloured-by class's colour and opacity. No command and a
+           plain vtkSIProperty: nothing is sent to the server. -->
+      <ProxyProperty name="ProbabilisticClassLookupTables"
+                     si_class="vtkSIProperty"
+                     repeatable="1"
+                     panel_visibility="never">
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables" />
+        </ProxyGroupDomain>
+        <Documentation>
+          Every class's lookup table (the same as Class Lookup Tables), so that Python state
+          files restore each class's colour and opacity curves. Kept by the representation.
+        </Documentation>
+      </ProxyProperty>
       <SubProxy>
         <Proxy name="ProbabilisticVolumeRepresentation"
                proxygroup="representations"

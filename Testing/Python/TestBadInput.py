@@ -26,7 +26,7 @@ def expect_error(make_proxy, *fragments):
 
 expect_error(lambda: SeedsFromLabels(Input=Sphere()), "vtkImageData")
 expect_error(lambda: SeedsFromLabels(Input=scene, LabelArray="Nope"),
-             "no point array 'Nope'", "the input has: Intensity, TrueLabel")
+             "has no array 'Nope' (LabelArray)", "Its point arrays: Intensity, TrueLabel")
 expect_error(lambda: SeedsFromLabels(Input=scene, LabelArray="Intensity"),
              "labels must be whole numbers", "Calculator")
 
@@ -55,7 +55,7 @@ def accuracy_of_missing_label():
     return missing
 
 
-expect_error(accuracy_of_missing_label, "The predicted array 'Label' is missing", "Append Attributes")
+expect_error(accuracy_of_missing_label, "has no array 'Label' (PredictedArray)", "Append Attributes")
 expect_error(lambda: ClassificationAccuracy(Input=scene, PredictedArray="Intensity"), "whole numbers")
 
 # the source refuses impossible grids (scripts are not held to the GUI's domain)

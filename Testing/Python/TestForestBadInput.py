@@ -55,7 +55,7 @@ refused(ForestClassifier(Input=features, Seeds=other_grid), "is not on the Input
 shifted = SeedsFromLabels(Input=SyntheticScene(Scene="Alphabet", Dimensions=[24, 24, 24], Spacing=[2, 1, 1]))
 refused(ForestClassifier(Input=features, Seeds=shifted), "is not on the Input's grid", "spacing 2 1 1")
 refused(ForestClassifier(Input=features, Seeds=SeedsFromLabels(Input=scene), SeedArray="Strokes"),
-        "has no point array 'Strokes' (SeedArray)", "Seeds")
+        "has no array 'Strokes' (SeedArray)", "Seeds")
 
 # whole-valued float labels are accepted (label volumes saved as float by other tools)
 float_seeds = ForestClassifier(Input=features, Seeds=seeds_from("(coordsZ==12)*TrueLabel", "Double"), NumberOfTrees=5)

@@ -33,11 +33,12 @@ scene = SyntheticScene(Scene="BallsAndRods", Dimensions=[20, 20, 20])
 
 expect_error(HierarchicalCSCFeatures(Input=Sphere(), **small), ["vtkImageData"], "polydata input")
 expect_error(HierarchicalCSCFeatures(Input=scene, Scalars="Density", **small),
-             ["No point array 'Density'", "Intensity, TrueLabel"], "missing array")
+             ["has no array 'Density' (Scalars)", "Its point arrays: Intensity, TrueLabel",
+              "Point arrays that would work: Intensity"], "missing array")
 
 vector = Calculator(Input=scene, ResultArrayName="Vector", Function="Intensity*iHat + jHat")
 expect_error(HierarchicalCSCFeatures(Input=vector, Scalars="Vector", **small),
-             ["have 3 components", "one-component"], "vector array")
+             ["has 3 components", "one value per voxel", "Point arrays that would work: Intensity"], "vector array")
 
 nan = ProgrammableFilter(Input=scene, Script="""
 import numpy as np
@@ -63,7 +64,7 @@ expect_error(HierarchicalCSCFeatures(Input=scene, Levels=3, AtomsPerLevel=4, Fil
 
 tiny = SyntheticScene(Scene="Alphabet", Dimensions=[4, 4, 1])
 expect_error(HierarchicalCSCFeatures(Input=tiny, Levels=1, AtomsPerLevel=24, FilterSizes=[3]),
-             ["24 atoms per level are more than the 16 voxels", "AtomsPerLevel 16 or less"], "too many atoms")
+             ["24 atoms per level are more than the 16 voxels", "AtomsPerLevel 9 or less"], "too many atoms")
 
 expect_error(HierarchicalCSCFeatures(Input=scene, Lambda=1e6, **small),
              ["is at least lambda_max", "use a Lambda well below"], "Lambda too large")
@@ -72,7 +73,8 @@ learned = HierarchicalCSCFeatures(Input=scene, **small)
 learned.UpdatePipeline()
 mismatch = HierarchicalCSCFeatures(Input=scene, Dictionary=OutputPort(learned, 1), Levels=1, AtomsPerLevel=4,
                                    FilterSizes=[7], LearningIterations=3, CodingIterations=3)
-expect_error(mismatch, ["Dictionary level 1 has atoms of 5x5x5 voxels but FilterSizes 7"], "dictionary sizes")
+expect_error(mismatch, ["Dictionary level 1 has atoms of 5x5x5 voxels but FilterSizes is 7",
+                        "set FilterSizes to the dictionary's sizes (5 at level 1)"], "dictionary sizes")
 wrong_count = HierarchicalCSCFeatures(Input=scene, Dictionary=OutputPort(learned, 1), Levels=1, AtomsPerLevel=6,
                                       FilterSizes=[5], LearningIterations=3, CodingIterations=3)
 expect_error(wrong_count, ["has 4 atoms but AtomsPerLevel is 6"], "dictionary atoms")
@@ -84,7 +86,7 @@ expect_error(not_atoms, ["has no point arrays Atom_0"], "dictionary without atom
 
 # far more than this machine has: refused before allocating, with settings that would fit
 big = SyntheticScene(Scene="BallsAndRods", Dimensions=[256, 256, 128], NoiseLevel=0.0)
-expect_error(HierarchicalCSCFeatures(Input=big, Levels=8, AtomsPerLevel=256, FilterSizes=[5] * 8),
+expect_error(HierarchicalCSCFeatures(Input=big, Levels=8, AtomsPerLevel=100, FilterSizes=[5] * 8),
              ["Hierarchical CSC Features needs about", "for the feature arrays", "is available",
               "Settings that would fit: AtomsPerLevel"], "memory guard")
 

@@ -15,7 +15,9 @@ import sparsevr_testing as T
 T.load_plugin(globals())
 
 # defaults, as documented
-defaults = HierarchicalCSCFeatures(Input=SyntheticScene(Dimensions=[8, 8, 8]))
+default_scene = SyntheticScene(Dimensions=[8, 8, 8])
+default_scene.UpdatePipeline()  # the array list picks its default from the input's arrays
+defaults = HierarchicalCSCFeatures(Input=default_scene)
 expected_defaults = {
     "Scalars": "Intensity", "Levels": 3, "AtomsPerLevel": 24, "FilterSizes": [7, 15, 31],
     "Rho": 0.0, "Relaxation": 1.8, "BlackoutFraction": 0.125, "Boundary": "Circular",

@@ -23,6 +23,7 @@ tzeng_names = ["Tzeng11_Intensity", "Tzeng11_GradientMagnitude", "Tzeng11_Neighb
                "Position_X", "Position_Y", "Position_Z"]
 kniss_names = ["Kniss3_Intensity", "Kniss3_GradientMagnitude", "Kniss3_SecondDerivative"]
 
+scene.UpdatePipeline()  # the array list picks its default from the input's arrays
 tzeng = IntensityFeatures(Input=scene)
 T.check(tzeng.Method == "Tzeng11" and tzeng.IntensityArray == "Intensity", "defaults")
 kniss = IntensityFeatures(Input=scene, Method="Kniss3")
@@ -93,7 +94,7 @@ def refused(proxy, *expected):
         T.check(e in text, "expected %r in the error, got %r" % (e, text))
 
 
-refused(IntensityFeatures(Input=scene, IntensityArray="Nope"), "has no point array 'Nope' (IntensityArray)",
+refused(IntensityFeatures(Input=scene, IntensityArray="Nope"), "has no array 'Nope' (IntensityArray)",
         "Intensity, TrueLabel")
 broken = ProgrammableFilter(Input=scene)
 broken.Script = """
@@ -111,5 +112,5 @@ v.SetName("TwoComponents")
 out.GetPointData().AddArray(v)
 """
 refused(IntensityFeatures(Input=broken, IntensityArray="Infinite"), "is not finite at voxel 77")
-refused(IntensityFeatures(Input=broken, IntensityArray="TwoComponents"), "must be a one-component point array")
+refused(IntensityFeatures(Input=broken, IntensityArray="TwoComponents"), "has 2 components")
 print("Intensity Features: arrays, values, sub-extents and bad input checked")
