@@ -1,5 +1,7 @@
 #include "vtkProbabilisticVolumeRepresentation.h"
 
+#include <cmath>
+
 #include "vtkProbabilisticVolumeCompositor.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -215,6 +217,15 @@ void vtkProbabilisticVolumeRepresentation::UpdateMapperParameters()
   // opacity unit distance from another slot than 0 (measured: with slot 0 only, it ignored it).
   vtkVolumeProperty* from = this->Property;
   vtkVolumeProperty* to = this->CompositeProperty;
+  double unitDistance = from->GetScalarOpacityUnitDistance();
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
+  {
+    // the GPU ray caster divides by it: NaN crashed the render, 0 gives a black or blank volume
+    vtkErrorMacro("OpacityUnitDistance (Scalar Opacity Unit Distance) must be a positive, finite length in world "
+                  "units; got "
+      << unitDistance << ". Rendering with 1 instead; set it to about the voxel diagonal.");
+    unitDistance = 1.0;
+  }
   for (int c = 0; c < 4; ++c)
   {
     to->SetShade(c, from->GetShade());
@@ -222,7 +233,7 @@ void vtkProbabilisticVolumeRepresentation::UpdateMapperParameters()
     to->SetDiffuse(c, from->GetDiffuse());
     to->SetSpecular(c, from->GetSpecular());
     to->SetSpecularPower(c, from->GetSpecularPower());
-    to->SetScalarOpacityUnitDistance(c, from->GetScalarOpacityUnitDistance());
+    to->SetScalarOpacityUnitDistance(c, unitDistance);
   }
   to->SetInterpolationType(from->GetInterpolationType());
   to->SetScatteringAnisotropy(from->GetScatteringAnisotropy());

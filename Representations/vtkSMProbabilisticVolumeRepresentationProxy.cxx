@@ -1,5 +1,8 @@
 #include "vtkSMProbabilisticVolumeRepresentationProxy.h"
 
+#include "vtkNew.h"
+#include "vtkSMPropertyLink.h"
+
 #include "vtkPVProbabilityClassInformation.h"
 
 #include "vtkDataObject.h"
@@ -123,14 +126,17 @@ void vtkSMProbabilisticVolumeRepresentationProxy::CreateVTKObjects()
   for (const auto& pair : { std::make_pair("Shading", "Shade"),
          std::make_pair("OpacityUnitDistance", "ScalarOpacityUnitDistance") })
   {
-    vtkSMProperty* mine = this->GetProperty(pair.first);
-    vtkSMProperty* volumes = parent->GetProperty(pair.second);
-    if (mine && volumes)
+    if (this->GetProperty(pair.first) && parent->GetProperty(pair.second))
     {
-      // each copies into the other when modified; copying an equal value fires nothing, so the
-      // pair settles after one round
-      this->LinkProperty(volumes, mine);
-      this->LinkProperty(mine, volumes);
+      // each copies into the other when modified. A property link does it once per change: two
+      // LinkProperty calls copied back and forth until the values compared equal, which NaN
+      // never does (OpacityUnitDistance = nan overflowed the stack)
+      vtkNew<vtkSMPropertyLink> link;
+      link->AddLinkedProperty(this, pair.first, vtkSMLink::INPUT);
+      link->AddLinkedProperty(parent, pair.second, vtkSMLink::OUTPUT);
+      link->AddLinkedProperty(parent, pair.second, vtkSMLink::INPUT);
+      link->AddLinkedProperty(this, pair.first, vtkSMLink::OUTPUT);
+      this->SharedPropertyLinks.emplace_back(link);
     }
   }
 }

@@ -24,6 +24,11 @@
 
 #include "SparseVRRepresentationsModule.h"
 #include "vtkSMRepresentationProxy.h"
+#include "vtkSmartPointer.h" // for the property links
+
+#include <vector>
+
+class vtkSMPropertyLink;
 
 class vtkPVProbabilityClassInformation;
 
@@ -69,6 +74,8 @@ private:
   static void ApplyDefaults(vtkSMProxy* lut, const double rgb[3], double maxOpacity);
 
   bool InConnect = false;
+  // Shading <-> Shade and OpacityUnitDistance <-> ScalarOpacityUnitDistance
+  std::vector<vtkSmartPointer<vtkSMPropertyLink>> SharedPropertyLinks;
 };
 
 #endif

@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+"""Fuzz harness of the SparseVR plugin: random volumes, seed volumes, property values inside and
+outside their domains, corrupt model and dictionary files, for every SparseVR proxy. Every case
+must end in a result or a clear error of SparseVR's own: never a crash, a hang, an unclear
+message or a result computed from a label array nobody named (see fuzz_worker.py).
+
+    Scripts/fuzz.sh --cases 10000            (builds first, runs under a private X display)
+    python3 Testing/Fuzz/fuzz_sparsevr.py --plugin build/.../SparseVR.so --cases 200 --seed 1
+
+Cases run in pvbatch processes, --batch cases per process (start-up costs about 3 s); a batch
+whose process dies or overruns its time is re-run case by case to tell the case that crashed or
+hung from the others. Exit status 0 when no case failed. --report writes every case's outcome.
+"""
+
+import argparse
+import collections
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import fuzz_cases  # noqa: E402
+
+
+def run_batch(cases, args, scratch, timeout):
+    """Runs cases in one pvbatch; returns ({id: record}, the id started but not done, status)."""
+    batch_path = os.path.join(scratch, "batch-%d.json" % cases[0]["id"])
+    report_path = os.path.join(scratch, "report-%d.jsonl" % cases[0]["id"])
+    json.dump(cases, open(batch_path, "w"))
+    if os.path.exists(report_path):
+        os.remove(report_path)
+    env = dict(os.environ)
+    env["PYTHONPATH"] = HERE + os.pathsep + os.path.join(HERE, "..", "Python") + os.pathsep + env.get("PYTHONPATH", "")
+    env.setdefault("OMP_NUM_THREADS", "1")
+    command = [args.pvbatch, "--dr", os.path.join(HERE, "fuzz_worker.py"), args.plugin, batch_path, report_path,
+               scratch]
+    status = "ok"
+    try:
+        proc = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)
+        if proc.returncode != 0:
+            status = "crash (exit %d): %s" % (proc.returncode, proc.stdout.decode(errors="replace")[-600:])
+    except subprocess.TimeoutExpired:
+        status = "hang (over %.0f s)" % timeout
+    done, started = {}, None
+    if os.path.exists(report_path):
+        for line in open(report_path):
+            try:
+                record = json.loads(line)
+            except ValueError:
+                continue
+            if record["state"] == "start":
+                started = record["id"]
+            else:
+                done[record["id"]] = record
+                started = None
+    return done, started, status
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--plugin", required=True, help="the built SparseVR.so")
+    parser.add_argument("--pvbatch", default=shutil.which("pvbatch") or "pvbatch")
+    parser.add_argument("--cases", type=int, default=1000)
+    parser.add_argument("--first", type=int, default=0, help="index of the first case")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--batch", type=int, default=100, help="cases per pvbatch process")
+    parser.add_argument("--jobs", type=int, default=1, help="pvbatch processes at once")
+    parser.add_argument("--case-timeout", type=float, default=60.0, help="seconds one case may take")
+    parser.add_argument("--report", help="write every case's outcome here (JSON lines)")
+    parser.add_argument("--only", type=int, nargs="*", help="run just these case indices")
+    args = parser.parse_args()
+
+    indices = args.only if args.only else list(range(args.first, args.first + args.cases))
+    cases = [fuzz_cases.generate(args.seed, i) for i in indices]
+    batches = [cases[i:i + args.batch] for i in range(0, len(cases), args.batch)]
+    scratch = tempfile.mkdtemp(prefix="sparsevr-fuzz-")
+    start = time.time()
+    results = {}
+    failures = []
+
+    def settle(batch):
+        timeout = 20.0 + args.case_timeout * len(batch) / 4.0
+        done, started, status = run_batch(batch, args, scratch, timeout)
+        results.update(done)
+        rest = [c for c in batch if c["id"] not in done]
+        if not rest:
+            return
+        # the process died or overran: each case that did not finish runs alone
+        for case in rest:
+            alone, _, alone_status = run_batch([case], args, scratch, 20.0 + args.case_timeout)
+            if case["id"] in alone:
+                results.update(alone)
+            else:
+                results[case["id"]] = {"id": case["id"], "outcome": alone_status.split(" ")[0],
+                                       "detail": alone_status}
+
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        for n, _ in enumerate(pool.map(settle, batches)):
+            if len(batches) > 1:
+                print("batch %d/%d done, %.0f s" % (n + 1, len(batches), time.time() - start), flush=True)
+
+    counts = collections.Counter()
+    per_kind = collections.defaultdict(collections.Counter)
+    by_id = {c["id"]: c for c in cases}
+    for case_id, record in sorted(results.items()):
+        outcome = record["outcome"]
+        counts[outcome] += 1
+        per_kind[by_id[case_id]["kind"]][outcome] += 1
+        if outcome not in ("result", "error"):
+            failures.append((case_id, by_id[case_id]["kind"], outcome, record.get("detail", "")))
+    elapsed = time.time() - start
+    if args.report:
+        with open(args.report, "w") as out:
+            for case_id, record in sorted(results.items()):
+                out.write(json.dumps(dict(record, kind=by_id[case_id]["kind"])) + "\n")
+    print("fuzz: %d cases in %.0f s (seed %d): %s" % (len(results), elapsed, args.seed,
+                                                      ", ".join("%d %s" % (v, k) for k, v in sorted(counts.items()))))
+    for kind, c in sorted(per_kind.items()):
+        print("  %-18s %s" % (kind, ", ".join("%d %s" % (v, k) for k, v in sorted(c.items()))))
+    for case_id, kind, outcome, detail in failures:
+        print("FAILED case %d (%s, rerun: --seed %d --only %d): %s: %s" % (case_id, kind, args.seed, case_id, outcome,
+                                                                          detail[:500]))
+    shutil.rmtree(scratch, ignore_errors=True)
+    passed = len(results) - len(failures)
+    print("%d passed, %d failed" % (passed, len(failures)))
+    return 0 if not failures and len(results) == len(cases) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,457 @@
+"""One pvbatch process of the fuzz harness: runs the cases of a batch file, one after the other,
+and appends one JSON line per case to the report file (a "start" line before the case, an
+outcome line after it), flushed at once: when the process dies, the driver knows which case
+killed it.
+
+    pvbatch --dr fuzz_worker.py <plugin> <batch.json> <report.jsonl> <scratch dir>
+
+A case ends in one of
+- "result": the filter produced output and every check of it held;
+- "error":  the filter refused with a message of its own (a SparseVR class, naming the problem);
+- "violation": anything else -- a Python exception, output with an error, an error without a
+  message, non-finite or impossible output, features computed from a label array, or a
+  modified input. The driver counts crashes and hangs itself.
+"""
+
+import json
+import os
+import sys
+import traceback
+
+import numpy as np
+from paraview import servermanager
+from paraview.simple import *
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkMultiBlockDataSet
+
+import fuzz_cases as C
+
+plugin, batch_path, report_path, scratch = sys.argv[1:5]
+LoadPlugin(plugin, remote=False, ns=globals())
+
+# messages are captured, never printed: the outcome line carries them
+window = vtkStringOutputWindow()
+vtkOutputWindow.SetInstance(window)
+if not os.environ.get("SPARSEVR_FUZZ_VERBOSE"):
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+report = open(report_path, "a")
+
+SPARSEVR_CLASSES = ("vtkSyntheticSceneSource", "vtkSeedsFromLabels", "vtkScribbleSeeds", "vtkIntensityFeatures",
+                    "vtkHierarchicalCSCFeatures", "vtkForestClassifier", "vtkApplyForest", "vtkClassificationAccuracy",
+                    "vtkProbabilisticVolumeCompositor", "vtkProbabilisticVolumeRepresentation")
+# what a message a user reads must never contain
+UNCLEAR = ("internal:", "std::", "bad_alloc", "basic_string", "Unable to allocate", "vector::", "stoi", "nan%")
+
+
+def emit(record):
+    report.write(json.dumps(record) + "\n")
+    report.flush()
+
+
+# -- data ---------------------------------------------------------------------------------------
+
+def make_image(spec):
+    image = vtkImageData()
+    nx, ny, nz = spec["dims"]
+    image.SetDimensions(nx, ny, nz)
+    image.SetSpacing(*spec.get("spacing", (1.0, 1.0, 1.0)))
+    image.SetOrigin(*spec.get("origin", (0.0, 0.0, 0.0)))
+    for array in spec["arrays"]:
+        values = C.array_values(array, spec["dims"])
+        vtk_array = numpy_to_vtk(values, deep=1)
+        vtk_array.SetName(array["name"])
+        target = image.GetCellData() if array.get("cell") else image.GetPointData()
+        target.AddArray(vtk_array)
+    if spec.get("active"):
+        image.GetPointData().SetActiveScalars(spec["active"])
+    if spec.get("label_names") is not None:
+        from vtkmodules.vtkCommonCore import vtkStringArray
+        names = vtkStringArray()
+        names.SetName("LabelNames")
+        for n in spec["label_names"]:
+            names.InsertNextValue(n)
+        image.GetFieldData().AddArray(names)
+    return image
+
+
+def producer(data):
+    source = PVTrivialProducer()
+    source.GetClientSideObject().SetOutput(data)
+    source.UpdatePipeline()
+    return source
+
+
+def snapshot(data):
+    """Copies of every point and cell array, to check the input is left as it was."""
+    out = {}
+    for kind, attrs in (("p", data.GetPointData()), ("c", data.GetCellData())):
+        for i in range(attrs.GetNumberOfArrays()):
+            a = attrs.GetArray(i)
+            if a is not None:
+                out[kind + a.GetName()] = vtk_to_numpy(a).copy()
+    return out
+
+
+def same_snapshot(a, b):
+    if a.keys() != b.keys():
+        return False
+    return all(np.array_equal(a[k], b[k], equal_nan=True) for k in a)
+
+
+# -- outcome ------------------------------------------------------------------------------------
+
+def classify(case, proxy, output, errors, warnings, checks):
+    """The outcome of one case from its messages and output."""
+    if errors:
+        own = [e for e in errors if e.startswith(SPARSEVR_CLASSES)]
+        if not own:
+            return "violation", "an error without a SparseVR message: " + " | ".join(errors)[:400]
+        text = " ".join(own)
+        for bad in UNCLEAR:
+            if bad in " ".join(errors):
+                return "violation", "an unclear message (%r): %s" % (bad, " | ".join(errors)[:400])
+        if output is not None and checks.get("has_results"):
+            return "violation", "output results despite the error: " + text[:300]
+        return "error", text[:600]
+    problems = checks.get("problems", [])
+    if problems:
+        return "violation", "; ".join(problems)[:600]
+    return "result", ("; ".join(warnings))[:300]
+
+
+def messages():
+    """(errors, warnings) captured since the case began, each "vtkClass (0x...): text"."""
+    errors, warnings = [], []
+    for block in window.GetOutput().split("\n\n"):
+        lines = block.strip().split("\n", 1)
+        if len(lines) < 2:
+            continue
+        head, body = lines[0], lines[1].replace("\n", " ")
+        if head.startswith("ERROR"):
+            errors.append(body)
+        elif "Warning" in head:
+            warnings.append(body)
+    return errors, warnings
+
+
+def reset_messages():
+    global window
+    window = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(window)
+
+
+# -- models and dictionaries ------------------------------------------------------------------------
+
+_valid_models = {}
+
+
+def valid_model(method):
+    """A small trained forest saved to the scratch folder (once per method and process)."""
+    if method not in _valid_models:
+        path = os.path.join(scratch, "valid-%s-%d.svrf" % (method, os.getpid()))
+        scene = SyntheticScene(Scene="Alphabet", Dimensions=[12, 12, 12])
+        features = IntensityFeatures(Input=scene, Method=method)
+        seeds = SeedsFromLabels(Input=scene, NumberOfSlices=2)
+        forest = ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=3, ModelFileName=path)
+        forest.UpdatePipeline()
+        for proxy in (forest, seeds, features, scene):
+            Delete(proxy)
+        _valid_models[method] = open(path, "rb").read()
+    return _valid_models[method]
+
+
+def make_model_file(spec, method):
+    import random
+    r = random.Random(spec["seed"])
+    kind = spec["kind"]
+    path = os.path.join(scratch, "model-%d.svrf" % os.getpid())
+    if kind == "missing":
+        return os.path.join(scratch, "no-such-model.svrf")
+    if kind == "directory":
+        return scratch
+    other = {"Tzeng11": "Kniss3", "Kniss3": "Tzeng11"}[method]
+    data = bytearray(valid_model(other if kind == "other_features" else method))
+    if kind == "truncated":
+        data = data[: r.randrange(len(data))]
+    elif kind == "flipped":
+        for _ in range(r.choice([1, 2, 8, 64])):
+            i = r.randrange(len(data))
+            data[i] ^= 1 << r.randrange(8)
+    elif kind == "garbage":
+        data = bytearray(r.getrandbits(8) for _ in range(r.choice([0, 7, 100, 5000])))
+    elif kind == "empty":
+        data = bytearray()
+    elif kind == "appended":
+        data += bytearray(r.getrandbits(8) for _ in range(r.choice([1, 100])))
+    elif kind == "header_only":
+        data = data[:16]
+    with open(path, "wb") as f:
+        f.write(bytes(data))
+    return path
+
+
+def make_dictionary(spec):
+    """A Dictionary input: valid, or broken in one way."""
+    import random
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+    r = random.Random(spec["seed"])
+    g = np.random.default_rng(spec["seed"])
+    kind, size, atoms = spec["kind"], spec["size"], spec["atoms"]
+
+    def level(sz, k):
+        block = vtkImageData()
+        block.SetDimensions(sz, sz, sz)
+        for a in range(k):
+            values = g.normal(size=sz ** 3).astype(np.float32)
+            if kind == "nan" and a == k - 1:
+                values[0] = np.nan
+            if kind == "wrong_tuples" and a == 0:
+                values = values[: max(1, sz ** 3 - 3)]
+            arr = numpy_to_vtk(values, deep=1)
+            arr.SetName("Atom_%d" % (a + 1 if kind == "no_atoms" else a))
+            block.GetPointData().AddArray(arr)
+        return block
+
+    if kind == "single":
+        return level(size, atoms)
+    blocks = vtkMultiBlockDataSet()
+    if kind == "empty":
+        return blocks
+    sz = 40 if kind == "big_atoms" else size
+    for m in range(spec["levels"]):
+        blocks.SetBlock(m, level(sz, atoms))
+    if kind == "extra_poly":
+        sphere = vtkSphereSource()
+        sphere.Update()
+        blocks.SetBlock(spec["levels"], sphere.GetOutput())
+    if kind.startswith("file_"):
+        # one level through a legacy file, damaged as text
+        from vtkmodules.vtkIOLegacy import vtkDataSetWriter, vtkDataSetReader
+        path = os.path.join(scratch, "dictionary-%d.vtk" % os.getpid())
+        writer = vtkDataSetWriter()
+        writer.SetFileName(path)
+        writer.SetInputData(level(size, atoms))
+        writer.SetFileTypeToASCII()
+        writer.Write()
+        text = open(path).read()
+        if kind == "file_truncated":
+            text = text[: r.randrange(len(text))]
+        elif kind == "file_garbled":
+            chars = list(text)
+            for _ in range(r.choice([1, 5, 50])):
+                i = r.randrange(len(chars))
+                chars[i] = r.choice(["x", "-", "9", " ", "\n", "e", "."])
+            text = "".join(chars)
+        open(path, "w").write(text)
+        reader = vtkDataSetReader()
+        reader.SetFileName(path)
+        reader.Update()
+        out = reader.GetOutput()
+        return out if out is not None and out.IsA("vtkImageData") else vtkImageData()
+    return blocks
+
+
+def set_properties(proxy, props):
+    """Sets each property; a value ParaView's Python layer itself refuses ends the case as an
+    error of ParaView's (its own message), not of SparseVR."""
+    for name, value in props.items():
+        try:
+            setattr(proxy, name, value)
+        except Exception as e:
+            raise Refused("ParaView refused %s = %r: %s" % (name, value, e))
+
+
+class Refused(Exception):
+    pass
+
+
+# -- running a case -----------------------------------------------------------------------------
+
+def run_case(case):
+    reset_messages()
+    checks = {"problems": []}
+    kind = case["kind"]
+
+    def keep(p):
+        MADE.append(p)
+        return p
+
+    inputs = {}
+    for key in ("volume", "seeds"):
+        if key in case:
+            data = make_image(case[key])
+            inputs[key] = (data, snapshot(data), keep(producer(data)))
+    proxy = None
+    extra = {}
+    if kind == "scene":
+        proxy = keep(SyntheticScene())
+        set_properties(proxy, case["props"])
+    elif kind in ("csc", "intensity", "seeds_from_labels", "scribble", "accuracy"):
+        source = inputs["volume"][2]
+        if kind == "csc":
+            if case.get("dictionary"):
+                dictionary = keep(producer(make_dictionary(case["dictionary"])))
+                proxy = keep(HierarchicalCSCFeatures(Input=source, Dictionary=dictionary))
+            else:
+                proxy = keep(HierarchicalCSCFeatures(Input=source))
+        elif kind == "intensity":
+            proxy = keep(IntensityFeatures(Input=source))
+        elif kind == "seeds_from_labels":
+            proxy = keep(SeedsFromLabels(Input=source))
+        elif kind == "scribble":
+            strokes = [keep(PolyLineSource(Points=s)) for s in case["strokes"]]
+            proxy = keep(Scribble(Input=source, Strokes=strokes))
+        elif kind == "accuracy":
+            proxy = keep(ClassificationAccuracy(Input=source))
+        set_properties(proxy, case["props"])
+    elif kind in ("forest", "apply", "render"):
+        source = inputs["volume"][2]
+        features = keep(IntensityFeatures(Input=source, IntensityArray=case["intensity_array"], Method=case["method"]))
+        if kind == "apply":
+            model = make_model_file(case["model"], case["method"])
+            proxy = keep(ApplyForest(Input=features, ModelFileName=model))
+        else:
+            seeds = inputs["seeds"][2]
+            proxy = keep(ForestClassifier(Input=features, Seeds=seeds))
+            set_properties(proxy, case["props"] if kind == "forest" else case["forest_props"])
+    proxy.UpdatePipeline()
+    output = servermanager.Fetch(proxy)
+    if kind == "render":
+        extra["render"] = render(proxy, case)
+    errors, warnings = messages()
+    check_output(case, output, inputs, checks, errors)
+    return classify(case, proxy, output, errors, warnings, checks)
+
+
+MADE = []
+
+
+def delete_made():
+    for p in reversed(MADE):
+        try:
+            Delete(p)
+        except Exception:
+            pass
+    del MADE[:]
+
+
+def render(forest, case):
+    import sparsevr_volume
+    view = CreateView("RenderView")
+    view.ViewSize = [96, 96]
+    display = sparsevr_volume.show(forest, view)
+    try:
+        set_properties(display, case["display_props"])
+        view.StillRender()
+    finally:
+        Delete(view)
+    return True
+    Delete(view)
+    return True
+
+
+def check_output(case, output, inputs, checks, errors):
+    problems = checks["problems"]
+    kind = case["kind"]
+    for key, (data, before, _) in inputs.items():
+        if not same_snapshot(before, snapshot(data)):
+            problems.append("the %s input was modified" % key)
+    if output is None:
+        return
+    if kind == "accuracy":
+        checks["has_results"] = output.GetNumberOfRows() > 0
+        if checks["has_results"]:
+            dice = vtk_to_numpy(output.GetColumnByName("Dice"))
+            # NaN where a class is absent from both arrays (documented)
+            if not np.all(np.isnan(dice) | ((dice >= 0) & (dice <= 1))):
+                problems.append("Dice outside [0, 1]")
+        return
+    pd = output.GetPointData() if hasattr(output, "GetPointData") else None
+    if pd is None:
+        return
+    names = [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]
+    produced = [n for n in names if n and (n.startswith(("CSC_", "Tzeng11_", "Kniss3_", "Probability_")) or n in
+                                           ("Seeds", case.get("seed_array_name", "Seeds"), "Label"))]
+    checks["has_results"] = bool(produced) and output.GetNumberOfPoints() > 0
+    if errors or not checks["has_results"]:
+        return
+    for n in produced:
+        values = vtk_to_numpy(pd.GetArray(n))
+        if values.dtype.kind == "f" and not np.all(np.isfinite(values)):
+            problems.append("array %s has non-finite values" % n)
+            break
+    if kind in ("forest", "apply", "render"):
+        probs = [vtk_to_numpy(pd.GetArray(n)) for n in names if n.startswith("Probability_")]
+        if probs:
+            total = np.sum(probs, axis=0)
+            if not np.allclose(total, 1.0, atol=1e-3):
+                problems.append("probabilities do not sum to 1")
+        fd = output.GetFieldData()
+        fn = fd.GetAbstractArray("FeatureNames")
+        used = [fn.GetValue(i) for i in range(fn.GetNumberOfValues())] if fn else []
+        named = case.get("props", {}).get("FeatureArrays", []) if kind == "forest" else []
+        if any(C.is_answer_name(u) and u not in named for u in used):
+            problems.append("the forest trained on label arrays nobody named: %s" % used)
+    if kind in ("csc", "intensity"):
+        check_source_array(case, output, inputs["volume"][0], problems)
+
+
+def check_source_array(case, output, data, problems):
+    """Features must come from the array the user named (or, when none is named, from a data
+    array): never from a label array nobody asked for."""
+    named = case["props"].get("Scalars" if case["kind"] == "csc" else "IntensityArray")
+    pd = data.GetPointData()
+    if named:
+        source = named
+    else:
+        active = pd.GetScalars()
+        source = active.GetName() if active is not None and active.GetName() else None
+        if source is None or C.is_answer_name(source):
+            # the domain's pick: the first one-component data array
+            source = None
+    candidates = {}
+    for i in range(pd.GetNumberOfArrays()):
+        a = pd.GetArray(i)
+        if a is not None and a.GetNumberOfComponents() == 1:
+            candidates[a.GetName()] = vtk_to_numpy(a).astype(np.float64)
+    opd = output.GetPointData()
+    if case["kind"] == "intensity":
+        feature = opd.GetArray("Tzeng11_Intensity") or opd.GetArray("Kniss3_Intensity")
+        if feature is None:
+            problems.append("no intensity feature in the output")
+            return
+        f = vtk_to_numpy(feature).astype(np.float64)
+        matches = [n for n, v in candidates.items() if v.shape == f.shape and np.allclose(v, f, rtol=1e-5, atol=1e-4)]
+        used = [m for m in matches if m == source] or matches
+    else:
+        scale = output.GetFieldData().GetArray("CSC_L1_InputScale")
+        if scale is None or case["props"].get("Normalize", 1) == 0:
+            return
+        mean = scale.GetValue(0)
+        matches = [n for n, v in candidates.items() if abs(float(np.mean(v)) - mean) <= 1e-3 * (1 + abs(mean))]
+        used = [m for m in matches if m == source] or matches
+    if not used:
+        problems.append("features match no input array")
+        return
+    if source is not None and source not in used:
+        problems.append("features computed from %s, not the named %s" % (used, source))
+    elif source is None and all(C.is_answer_name(u) for u in used) and not named:
+        problems.append("features computed from the label array %s that nobody named" % used)
+
+
+# -- main loop ----------------------------------------------------------------------------------
+
+cases = json.load(open(batch_path))
+for case in cases:
+    emit({"id": case["id"], "state": "start"})
+    try:
+        outcome, detail = run_case(case)
+    except Refused as e:
+        outcome, detail = "error", str(e)[:600]
+    except Exception:
+        outcome, detail = "violation", "Python exception: " + traceback.format_exc()[-800:]
+    delete_made()
+    emit({"id": case["id"], "state": "done", "outcome": outcome, "detail": detail})
+report.close()
+os._exit(0)  # skip ParaView's slow clean-up of hundreds of proxies
