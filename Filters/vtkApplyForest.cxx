@@ -75,6 +75,11 @@ int vtkApplyForest::RequestData(
       throw sparsevr::InputError("The forest model '" + this->ModelFileName +
         "' does not exist. Save one with the Forest Classifier's ModelFileName first.");
     }
+    if (S_ISDIR(info.st_mode))
+    {
+      throw sparsevr::InputError("The forest model '" + this->ModelFileName +
+        "' is a folder, not a model file: set ModelFileName to the .svrf file the Forest Classifier saved.");
+    }
     const long long mtime = static_cast<long long>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
     if (!cache.model || cache.file != this->ModelFileName || cache.fileTime != mtime ||
       cache.fileSize != static_cast<long long>(info.st_size))

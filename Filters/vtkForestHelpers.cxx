@@ -3,6 +3,7 @@
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKeys.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -42,6 +43,12 @@ bool vtkForestHelpers::CollectFeatures(
   {
     vtkAbstractArray* abstract = pd->GetAbstractArray(name.c_str());
     vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+    if (!abstract && image->GetCellData()->GetAbstractArray(name.c_str()))
+    {
+      error = "The feature array '" + name + "' is cell data (one value per cell), not point data (one value per "
+        "voxel): convert it first with the Cell Data to Point Data filter, or leave it out of FeatureArrays.";
+      return false;
+    }
     if (!abstract)
     {
       const auto marked = MarkedFeatureNames(image);

@@ -84,20 +84,24 @@ def main():
     failures = []
 
     def settle(batch):
-        timeout = 20.0 + args.case_timeout * len(batch) / 4.0
-        done, started, status = run_batch(batch, args, scratch, timeout)
-        results.update(done)
-        rest = [c for c in batch if c["id"] not in done]
-        if not rest:
-            return
-        # the process died or overran: each case that did not finish runs alone
-        for case in rest:
-            alone, _, alone_status = run_batch([case], args, scratch, 20.0 + args.case_timeout)
-            if case["id"] in alone:
+        """Runs a batch; when its process dies or overruns, the case it was running runs alone
+        (to tell a crash or hang of that case from one of the process) and the cases after it
+        run as a new batch."""
+        while batch:
+            timeout = 20.0 + args.case_timeout * len(batch) / 4.0
+            done, started, status = run_batch(batch, args, scratch, timeout)
+            results.update(done)
+            rest = [c for c in batch if c["id"] not in done]
+            if not rest:
+                return
+            suspect = next((c for c in rest if c["id"] == started), rest[0])
+            alone, _, alone_status = run_batch([suspect], args, scratch, 20.0 + args.case_timeout)
+            if suspect["id"] in alone:
                 results.update(alone)
             else:
-                results[case["id"]] = {"id": case["id"], "outcome": alone_status.split(" ")[0],
-                                       "detail": alone_status}
+                results[suspect["id"]] = {"id": suspect["id"], "outcome": alone_status.split(" ")[0],
+                                          "detail": alone_status}
+            batch = [c for c in rest if c["id"] != suspect["id"]]
 
     from concurrent.futures import ThreadPoolExecutor
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:

@@ -9,6 +9,7 @@ set(sparsevr_test_environment
   "SPARSEVR_PLUGIN=$<TARGET_FILE:SparseVR>"
   "SPARSEVR_SHARED_DATA=${SPARSEVR_SHARED_DATA_DIR}"
   "SPARSEVR_PVSERVER=$<TARGET_FILE:ParaView::pvserver>"
+  "SPARSEVR_PVBATCH=$<TARGET_FILE:ParaView::pvbatch>"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "OMP_NUM_THREADS=2")
 
@@ -64,3 +65,13 @@ sparsevr_add_pvbatch_test(ApplyForest TestApplyForest.py)
 sparsevr_add_pvbatch_test(ForestBadInput TestForestBadInput.py)
 sparsevr_add_pvbatch_test(ForestDice TestForestDice.py)
 sparsevr_add_pvbatch_test(Stability TestStability.py)
+
+# Reliability: one regression test per defect of the hostile-input audit, and a fuzz sample
+sparsevr_add_pvbatch_test(MemoryGuard TestMemoryGuard.py)
+sparsevr_add_pvbatch_test(ArraySelection TestArraySelection.py)
+sparsevr_add_pvbatch_test(PythonStateClasses TestPythonStateClasses.py)
+sparsevr_add_pvbatch_test(UnusedAtoms TestUnusedAtoms.py)
+sparsevr_add_pvbatch_test(DuplicateClassNames TestDuplicateClassNames.py)
+sparsevr_add_pvbatch_test(DegenerateForest TestDegenerateForest.py)
+sparsevr_add_pvbatch_test(SilentClamps TestSilentClamps.py)
+sparsevr_add_pvbatch_test(ClearMessages TestClearMessages.py)

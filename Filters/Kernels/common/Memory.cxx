@@ -85,15 +85,9 @@ std::size_t availableMemoryBytes()
 {
   std::size_t available = readKiBField("/proc/meminfo", "MemAvailable:");
   const std::size_t budget = environmentLimitBytes();
-  if (budget > 0)
+  if (budget > 0 && (available == 0 || budget < available))
   {
-    // a budget for this process: what it already holds counts against it
-    const std::size_t used = currentResidentBytes();
-    const std::size_t left = budget > used ? budget - used : 0;
-    if (available == 0 || left < available)
-    {
-      available = left;
-    }
+    available = budget;
   }
   const std::size_t limit = cgroupLimitBytes();
   if (limit > 0)

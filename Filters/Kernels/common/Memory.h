@@ -10,8 +10,8 @@ namespace sparsevr
 
 // Bytes the kernel may still allocate: MemAvailable from /proc/meminfo, bounded by a cgroup
 // limit if one applies and by the environment variable SPARSEVR_MEMORY_LIMIT (bytes, or with a
-// K, M or G suffix: a budget on a shared machine, and how tests exercise the guards). Returns 0
-// when unknown.
+// K, M or G suffix: what one filter may allocate on a shared machine, and how tests exercise the
+// guards). Returns 0 when unknown.
 std::size_t availableMemoryBytes();
 
 // count * bytesEach, saturating at SIZE_MAX instead of wrapping around (estimates of absurd
