@@ -9,4 +9,5 @@ set(SPARSEVR_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data"
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)
+add_subdirectory(Fuzz)
 add_subdirectory(Benchmarks)

@@ -36,7 +36,11 @@
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </SparseVRArrayListDomain>
-        <Documentation>The predicted classes (the Forest Classifier's Label).</Documentation>
+        <Documentation>
+          The predicted classes (the Forest Classifier's Label). A name the input lacks is refused
+          with its arrays, never replaced by another. Repeated LabelNames get unique names
+          ("same", "same_3") so that no class loses its row or column.
+        </Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="TrueArray"
                             label="True Array"

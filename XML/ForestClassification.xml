@@ -79,7 +79,8 @@
           </RequiredProperties>
         </SparseVRArrayListDomain>
         <Documentation>
-          The point array of the Seeds input holding the seed labels (0 = not labeled, 1..L).
+          The point array of the Seeds input holding the seed labels (0 = not labeled, 1..L). A
+          name the Seeds input lacks is refused with its arrays, never replaced by another.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="NumberOfTrees"
@@ -89,7 +90,7 @@
                          default_values="100">
         <IntRangeDomain name="range" min="0" max="1000" />
         <Documentation>
-          Trees in the forest. 0 = automatic: trees are grown in batches of 10 until, over one
+          Trees in the forest (a negative count is refused). 0 = automatic: trees are grown in batches of 10 until, over one
           batch, the out-of-bag accuracy improves by less than 0.2 points and the classes given
           to 4096 unlabeled voxels spread over the volume change by less than 2 % of each class
           (at most 200). Strokes are interior voxels whose out-of-bag accuracy is often perfect
@@ -117,7 +118,11 @@
                          number_of_elements="1"
                          default_values="1">
         <IntRangeDomain name="range" min="1" max="1000" />
-        <Documentation>Smallest number of seed voxels a leaf may hold.</Documentation>
+        <Documentation>
+          Smallest number of seed voxels a leaf may hold (at least 1). More than half the seeds is
+          refused (no tree could split); when no tree finds a split (MeanTreeDepth 0) the filter
+          warns that every voxel gets the same class.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FeaturesPerSplit"
                          label="Features Per Split"

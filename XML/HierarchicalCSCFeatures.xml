@@ -108,7 +108,9 @@
         <IntRangeDomain name="range" min="1" max="256" />
         <Documentation>
           Atoms (filters) learned at every level; each gives one feature array. Memory and time
-          grow linearly with it.
+          grow linearly with it. At most the voxels of the smallest level's atom (its filter size
+          clamped to the volume, 125 for 5^3): more would stay zero everywhere. Atoms the coding
+          leaves unused (all-zero feature arrays) are counted in a warning.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />

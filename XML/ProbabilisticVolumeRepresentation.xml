@@ -112,7 +112,8 @@
         <Documentation>
           Point array holding each voxel's uncertainty in [0, 1] (the Forest Classifier's
           Uncertainty). When the input has no such array, 1 - (p_first - p_second) over the shown
-          classes is used.
+          classes is used (with a warning when the name is not the default). Values outside
+          [0, 1] are taken as 0 (below 0, NaN) or 1 (above 1), with a warning naming how many.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="OpacityWeightedColor"
@@ -150,8 +151,8 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
-          The thickness (in world units) over which a voxel's composed opacity applies; larger
-          values make the volume more transparent. The same setting as the Volume
+          The thickness (in world units, positive and finite) over which a voxel's composed
+          opacity applies; larger values make the volume more transparent. The same setting as the Volume
           representation's Scalar Opacity Unit Distance, which ParaView sets from the voxel size.
         </Documentation>
       </DoubleVectorProperty>

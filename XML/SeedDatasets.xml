@@ -36,7 +36,8 @@
         </SparseVRArrayListDomain>
         <Documentation>
           The point array of classes to draw seeds from (integer, or whole-valued floats; values
-          of 0 or less are never seeded).
+          of 0 or less are never seeded). A name the input lacks is refused with its arrays, never
+          replaced by another.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="SliceAxis"
