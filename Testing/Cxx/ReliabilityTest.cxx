@@ -1,0 +1,168 @@
+// The kernel-level parts of the reliability fixes: memory estimates that never wrap around, voxel
+// counts that refuse to overflow, the memory guard's message, unique class names, the names of
+// label-like arrays, and forest parameters that are refused instead of clamped.
+
+#include "common/ArrayRoles.h"
+#include "common/ClassNames.h"
+#include "common/Errors.h"
+#include "common/Memory.h"
+#include "csc/HierarchicalCSC.h"
+#include "forest/FeatureQuantiser.h"
+#include "forest/ForestTrainer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <vector>
+
+using namespace sparsevr;
+
+namespace
+{
+template <typename F>
+std::string errorOf(F&& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const InputError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+} // namespace
+
+TEST(Memory, EstimatesSaturateInsteadOfWrapping)
+{
+  const std::size_t big = std::numeric_limits<std::size_t>::max() / 2;
+  EXPECT_EQ(bytesFor(big, 4), std::numeric_limits<std::size_t>::max());
+  EXPECT_EQ(bytesFor(1000, 8), 8000u);
+  EXPECT_EQ(addBytes(big + 10, big), std::numeric_limits<std::size_t>::max());
+}
+
+TEST(Memory, VoxelCountsRefuseEmptyAxesAndOverflow)
+{
+  EXPECT_EQ(checkedVoxelCount(4000, 4000, 4000, "v"), 64000000000u);
+  EXPECT_NE(errorOf([] { checkedVoxelCount(0, 8, 8, "The volume"); }).find("every axis needs at least one voxel"),
+    std::string::npos);
+  EXPECT_NE(errorOf([] { checkedVoxelCount(2147483647, 2147483647, 2147483647, "The volume"); })
+              .find("more than a voxel index can count"),
+    std::string::npos);
+}
+
+TEST(Memory, GuardRefusesWithTheEstimateAndWhatIsAvailable)
+{
+  setenv("SPARSEVR_MEMORY_LIMIT", "1M", 1);
+  EXPECT_EQ(availableMemoryBytes(), 1024u * 1024u);
+  const std::string m = errorOf([] { requireMemory(3u << 20, "A filter", "what for", "Do less."); });
+  EXPECT_EQ(m, "A filter needs about 3.00 MiB (what for) but only 1.00 MiB of memory is available. Do less.");
+  EXPECT_EQ(errorOf([] { requireMemory(512u << 10, "A filter", "", ""); }), "");
+  const std::string huge =
+    errorOf([] { requireMemory(std::numeric_limits<std::size_t>::max(), "A filter", "", ""); });
+  EXPECT_NE(huge.find("needs more than 16 EiB"), std::string::npos) << huge;
+  unsetenv("SPARSEVR_MEMORY_LIMIT");
+}
+
+TEST(ClassNames, RepeatedAndMissingNamesBecomeUnique)
+{
+  EXPECT_EQ(uniqueClassNames({ "bg", "same", "same" }, 3), (std::vector<std::string>{ "bg", "same", "same_3" }));
+  EXPECT_EQ(uniqueClassNames({ "a", "", " " }, 4), (std::vector<std::string>{ "a", "class2", "class3", "class4" }));
+  // a repeat whose suffixed name is taken too
+  EXPECT_EQ(uniqueClassNames({ "x", "x_3", "x" }, 3), (std::vector<std::string>{ "x", "x_3", "x_3_1" }));
+  EXPECT_EQ(renamedClassesNotice({ "bg", "same", "same" }, uniqueClassNames({ "bg", "same", "same" }, 3)),
+    "LabelNames gives two classes the same name, so that no class is lost: class 3 'same' is called 'same_3' in "
+    "the output. Give every class its own name to choose the names yourself.");
+  EXPECT_EQ(renamedClassesNotice({ "a", "b" }, uniqueClassNames({ "a", "b" }, 2)), "");
+}
+
+TEST(ArrayRoles, LabelSeedTruthAndClassifierArraysAreAnswers)
+{
+  for (const char* name : { "Label", "TrueLabel", "labels", "Seeds", "Scribble", "Probability_rods", "Uncertainty",
+         "Confidence", "LabelNames", "vtkGhostType", "GroundTruth" })
+  {
+    EXPECT_TRUE(isAnswerArrayName(name)) << name;
+  }
+  for (const char* name : { "Intensity", "ImageScalars", "Density", "CSC_L1_00", "Tzeng11_Intensity" })
+  {
+    EXPECT_FALSE(isAnswerArrayName(name)) << name;
+  }
+}
+
+TEST(ForestParameters, OutOfDomainValuesAndUnsplittableLeavesAreRefused)
+{
+  const std::size_t n = 400;
+  std::vector<float> x(n);
+  std::vector<int> seeds(n, 0);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    x[v] = static_cast<float>(v);
+    if (v % 20 == 0)
+    {
+      seeds[v] = v < n / 2 ? 1 : 2; // 20 seeds
+    }
+  }
+  std::vector<forest::FeatureColumn> columns(1);
+  columns[0].f32 = x.data();
+  const auto quantiser = forest::FeatureQuantiser::fit(columns, { "x" }, n);
+  std::vector<std::uint8_t> codes(n);
+  quantiser.encode(columns, 0, n, codes.data());
+  const forest::SeedSet s = forest::gatherSeeds(codes.data(), n, 1, seeds.data());
+  auto trainWith = [&](forest::ForestParameters p) {
+    return errorOf([&] { forest::train(quantiser, s, p, { "a", "b" }); });
+  };
+  forest::ForestParameters p;
+  p.numberOfTrees = -5;
+  EXPECT_EQ(trainWith(p), "NumberOfTrees must be 0 (automatic) or a positive number of trees; got -5.");
+  p = forest::ForestParameters();
+  p.minSamplesLeaf = 0;
+  EXPECT_EQ(trainWith(p), "MinSamplesLeaf must be at least 1; got 0.");
+  p = forest::ForestParameters();
+  p.maxDepth = -1;
+  EXPECT_NE(trainWith(p).find("MaxDepth must be 0 (unlimited) or positive; got -1."), std::string::npos);
+  p = forest::ForestParameters();
+  p.featuresPerSplit = -1;
+  EXPECT_NE(trainWith(p).find("FeaturesPerSplit must be 0"), std::string::npos);
+  p = forest::ForestParameters();
+  p.minSamplesLeaf = 100000;
+  const std::string leaf = trainWith(p);
+  EXPECT_NE(leaf.find("MinSamplesLeaf 100000 is more than half of the 20 seed voxels"), std::string::npos) << leaf;
+  EXPECT_NE(leaf.find("Use MinSamplesLeaf 5 or less"), std::string::npos) << leaf;
+  // the advice works: the trees split
+  p.minSamplesLeaf = 5;
+  p.numberOfTrees = 5;
+  const forest::ForestModel model = forest::train(quantiser, s, p, { "a", "b" });
+  EXPECT_GT(model.meanDepth(), 0.0);
+}
+
+TEST(CSCValidation, AtomAdviceLeadsToASettingThatPasses)
+{
+  csc::HierarchicalParameters p;
+  p.levels = 1;
+  p.filterSizes = { 5 };
+  p.atoms = 500;
+  const std::string many = errorOf([&] { csc::HierarchicalCSC(p).validate({ 16, 16, 16 }); });
+  EXPECT_NE(many.find("500 atoms per level are more than the 125 voxels of an atom at level 1 (5x5x5)"),
+    std::string::npos) << many;
+  p.atoms = 125;
+  EXPECT_EQ(errorOf([&] { csc::HierarchicalCSC(p).validate({ 16, 16, 16 }); }), "");
+
+  p.filterSizes = { 3 };
+  p.atoms = 24;
+  const std::string tiny = errorOf([&] { csc::HierarchicalCSC(p).validate({ 4, 4, 1 }); });
+  EXPECT_NE(tiny.find("use AtomsPerLevel 9 or less"), std::string::npos) << tiny;
+  p.atoms = 9;
+  EXPECT_EQ(errorOf([&] { csc::HierarchicalCSC(p).validate({ 4, 4, 1 }); }), "");
+
+  const std::string single = errorOf([&] { csc::HierarchicalCSC(p).validate({ 1, 1, 1 }); });
+  EXPECT_NE(single.find("The volume has a single voxel"), std::string::npos) << single;
+  EXPECT_EQ(single.find("AtomsPerLevel"), std::string::npos) << single;
+
+  p.levels = 0;
+  p.filterSizes = {};
+  EXPECT_EQ(errorOf([&] { csc::HierarchicalCSC(p).validate({ 8, 8, 8 }); }),
+    "Levels must be at least 1 (the paper uses 3); got 0.");
+}
