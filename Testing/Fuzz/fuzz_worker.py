@@ -111,7 +111,10 @@ def classify(case, proxy, output, errors, warnings, checks):
         for bad in UNCLEAR:
             if bad in " ".join(errors):
                 return "violation", "an unclear message (%r): %s" % (bad, " | ".join(errors)[:400])
-        if output is not None and checks.get("has_results"):
+        display_only = case["kind"] == "render" and all(
+            e.startswith(("vtkProbabilisticVolumeCompositor", "vtkProbabilisticVolumeRepresentation")) for e in own)
+        if output is not None and checks.get("has_results") and not display_only:
+            # (a display setting the representation refuses leaves the forest's output as it is)
             return "violation", "output results despite the error: " + text[:300]
         return "error", text[:600]
     problems = checks.get("problems", [])
@@ -405,10 +408,11 @@ def check_source_array(case, output, data, problems):
     if named:
         source = named
     else:
+        # the documented default: the active point scalars when they fit and are data, else the
+        # first one-component data array (any data array is acceptable then, never a label)
         active = pd.GetScalars()
         source = active.GetName() if active is not None and active.GetName() else None
-        if source is None or C.is_answer_name(source):
-            # the domain's pick: the first one-component data array
+        if source is None or C.is_answer_name(source) or active.GetNumberOfComponents() != 1:
             source = None
     candidates = {}
     for i in range(pd.GetNumberOfArrays()):
