@@ -19,3 +19,4 @@ sparsevr_add_unit_test(ProbabilisticCompositorTest ProbabilisticCompositorTest.c
 target_link_libraries(ProbabilisticCompositorTest PRIVATE SparseVR::RenderKernels)
 sparsevr_add_unit_test(ForestTest ForestTest.cxx)
 sparsevr_add_unit_test(IntensityFeaturesTest IntensityFeaturesTest.cxx)
+sparsevr_add_unit_test(FilterBankTest FilterBankTest.cxx)

@@ -1,0 +1,766 @@
+// Filter Bank Features' kernel against independent computations: scipy.ndimage's own kernel
+// values and 1D results, closed-form derivatives and structure tensor of a Gaussian blob, a
+// brute-force (non-separable) 3D convolution in double with its own mirrored indexing and a Jacobi
+// eigen solver, known symmetric tensors; determinism across thread counts and pieces with ghost
+// layers equal to the whole computation, bit for bit.
+
+#include "common/Errors.h"
+#include "common/Parallel.h"
+#include "common/Random.h"
+#include "features/FilterBank.h"
+#include "features/GaussianKernel.h"
+#include "features/SeparableConvolution.h"
+#include "features/SymmetricEigenvalues.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace sparsevr;
+using namespace sparsevr::features;
+
+namespace
+{
+using Volume = std::vector<float>;
+
+std::vector<std::vector<float>> run(const FilterBankSettings& s, const Volume& v, const Extent& data,
+  const Extent& whole, const Extent& out, const ProgressRange& progress = ProgressRange(nullptr))
+{
+  const auto names = featureNames(s);
+  std::vector<std::vector<float>> arrays(names.size(), std::vector<float>(out.count(), -12345.0f));
+  std::vector<float*> outputs;
+  for (auto& a : arrays)
+  {
+    outputs.push_back(a.data());
+  }
+  computeFilterBank(s, v.data(), data, whole, out, outputs, progress);
+  return arrays;
+}
+
+Volume noiseVolume(const Extent& whole, std::uint64_t seed, double smooth = 0.0)
+{
+  Volume v(whole.count());
+  for (int k = whole.lo(2); k <= whole.hi(2); ++k)
+    for (int j = whole.lo(1); j <= whole.hi(1); ++j)
+      for (int i = whole.lo(0); i <= whole.hi(0); ++i)
+      {
+        const std::size_t o = whole.index(i, j, k);
+        v[o] = static_cast<float>(hashNormal(seed, o) + smooth * std::sin(0.3 * i + 0.2 * j - 0.25 * k));
+      }
+  return v;
+}
+
+// --- an independent reference: scipy's kernel formula in double, brute-force 3D convolution ---
+
+// scipy.ndimage._gaussian_kernel1d(sigma, order, radius), k(x) for x = -r..r
+std::vector<double> referenceKernel(double sigma, int order, bool trivial)
+{
+  const int r = trivial ? 0 : static_cast<int>(4.0 * sigma + 0.5);
+  std::vector<double> k(static_cast<std::size_t>(2 * r + 1));
+  if (r == 0)
+  {
+    k[0] = order == 0 ? 1.0 : 0.0;
+    return k;
+  }
+  double sum = 0.0;
+  for (int x = -r; x <= r; ++x)
+  {
+    sum += std::exp(-0.5 * x * x / (sigma * sigma));
+  }
+  for (int x = -r; x <= r; ++x)
+  {
+    const double phi = std::exp(-0.5 * x * x / (sigma * sigma)) / sum;
+    const double s2 = sigma * sigma;
+    const double q = order == 0 ? 1.0 : (order == 1 ? -x / s2 : x * x / (s2 * s2) - 1.0 / s2);
+    k[static_cast<std::size_t>(x + r)] = q * phi;
+  }
+  return k;
+}
+
+// scipy's 'reflect' extension, written independently of reflectIndex: walk and bounce
+int bounce(int t, int n)
+{
+  while (t < 0 || t >= n)
+  {
+    t = t < 0 ? -t - 1 : 2 * n - 1 - t;
+  }
+  return t;
+}
+
+struct Reference
+{
+  std::array<int, 3> n;
+  std::vector<double> v;
+  double at(int i, int j, int k) const
+  {
+    return v[(static_cast<std::size_t>(bounce(k, n[2])) * n[1] + bounce(j, n[1])) * n[0] + bounce(i, n[0])];
+  }
+  // direct (non-separable) 3D convolution with kx(a) ky(b) kz(c)
+  std::vector<double> convolve(const std::vector<double>& kx, const std::vector<double>& ky,
+    const std::vector<double>& kz) const
+  {
+    const int rx = static_cast<int>(kx.size() / 2), ry = static_cast<int>(ky.size() / 2), rz = static_cast<int>(kz.size() / 2);
+    std::vector<double> out(v.size());
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+        {
+          double s = 0.0;
+          for (int c = -rz; c <= rz; ++c)
+            for (int b = -ry; b <= ry; ++b)
+              for (int a = -rx; a <= rx; ++a)
+              {
+                s += kx[static_cast<std::size_t>(a + rx)] * ky[static_cast<std::size_t>(b + ry)] *
+                  kz[static_cast<std::size_t>(c + rz)] * at(i - a, j - b, k - c);
+              }
+          out[(static_cast<std::size_t>(k) * n[1] + j) * n[0] + i] = s;
+        }
+    return out;
+  }
+};
+
+// cyclic Jacobi eigenvalues of a symmetric 3x3 matrix, ascending
+std::array<double, 3> jacobi(std::array<std::array<double, 3>, 3> a)
+{
+  for (int sweep = 0; sweep < 60; ++sweep)
+  {
+    double off = 0.0;
+    for (int p = 0; p < 3; ++p)
+      for (int q = p + 1; q < 3; ++q)
+        off += a[p][q] * a[p][q];
+    if (off < 1e-300)
+    {
+      break;
+    }
+    for (int p = 0; p < 3; ++p)
+      for (int q = p + 1; q < 3; ++q)
+      {
+        if (a[p][q] == 0.0)
+        {
+          continue;
+        }
+        const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+      }
+  }
+  std::array<double, 3> e{ a[0][0], a[1][1], a[2][2] };
+  std::sort(e.begin(), e.end());
+  return e;
+}
+
+// All features of the reference pipeline by brute force, by name.
+std::map<std::string, std::vector<double>> referenceFeatures(const FilterBankSettings& s, const Reference& ref)
+{
+  std::map<std::string, std::vector<double>> f;
+  const std::size_t count = ref.v.size();
+  auto trivial = [&](int a, double sigma) {
+    return ref.n[static_cast<std::size_t>(a)] == 1 || (s.axisScale[static_cast<std::size_t>(a)] < 1.0 && sigma < 0.7);
+  };
+  auto kernel = [&](int a, double sigma, int order) {
+    const double f = s.axisScale[static_cast<std::size_t>(a)];
+    auto k = referenceKernel(sigma * f, order, trivial(a, sigma * f));
+    for (double& w : k)
+    {
+      w *= std::pow(f, order);
+    }
+    return k;
+  };
+  for (double sigma : s.scales)
+  {
+    const std::string n = formatScale(sigma);
+    auto derivative = [&](int ox, int oy, int oz) {
+      return ref.convolve(kernel(0, sigma, ox), kernel(1, sigma, oy), kernel(2, sigma, oz));
+    };
+    const auto g = derivative(0, 0, 0);
+    const auto gx = derivative(1, 0, 0), gy = derivative(0, 1, 0), gz = derivative(0, 0, 1);
+    const auto xx = derivative(2, 0, 0), yy = derivative(0, 2, 0), zz = derivative(0, 0, 2);
+    const auto xy = derivative(1, 1, 0), xz = derivative(1, 0, 1), yz = derivative(0, 1, 1);
+    const double inner = DoGInnerRatio * sigma;
+    const auto g66 = ref.convolve(kernel(0, inner, 0), kernel(1, inner, 0), kernel(2, inner, 0));
+    std::vector<double> log(count), gm(count), dog(count);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      log[i] = xx[i] + yy[i] + zz[i];
+      gm[i] = std::sqrt(gx[i] * gx[i] + gy[i] * gy[i] + gz[i] * gz[i]);
+      dog[i] = g[i] - g66[i];
+    }
+    f["FB_Gaussian_" + n] = g;
+    f["FB_LaplacianOfGaussian_" + n] = log;
+    f["FB_GradientMagnitude_" + n] = gm;
+    f["FB_DifferenceOfGaussians_" + n] = dog;
+    // structure tensor: products of the gradients, each smoothed by brute force at 2 sigma
+    const double outer = StructureTensorOuterRatio * sigma;
+    const std::vector<double>* grads[3] = { &gx, &gy, &gz };
+    std::vector<double> tensor[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b)
+      {
+        Reference product{ ref.n, std::vector<double>(count) };
+        for (std::size_t i = 0; i < count; ++i)
+        {
+          // the pipeline multiplies float gradients
+          product.v[i] = static_cast<double>(static_cast<float>((*grads[a])[i])) * static_cast<float>((*grads[b])[i]);
+        }
+        tensor[a][b] = tensor[b][a] =
+          product.convolve(kernel(0, outer, 0), kernel(1, outer, 0), kernel(2, outer, 0));
+      }
+    const std::vector<double>* h[3][3] = { { &xx, &xy, &xz }, { &xy, &yy, &yz }, { &xz, &yz, &zz } };
+    for (int c = 0; c < 3; ++c)
+    {
+      f["FB_StructureTensorEigenvalues_" + n + "_" + std::to_string(c)].resize(count);
+      f["FB_HessianEigenvalues_" + n + "_" + std::to_string(c)].resize(count);
+    }
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      std::array<std::array<double, 3>, 3> st{}, hs{};
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+        {
+          st[a][b] = tensor[a][b][i];
+          hs[a][b] = (*h[a][b])[i];
+        }
+      const auto es = jacobi(st), eh = jacobi(hs);
+      for (int c = 0; c < 3; ++c)
+      {
+        f["FB_StructureTensorEigenvalues_" + n + "_" + std::to_string(c)][i] = es[static_cast<std::size_t>(c)];
+        f["FB_HessianEigenvalues_" + n + "_" + std::to_string(c)][i] = eh[static_cast<std::size_t>(c)];
+      }
+    }
+  }
+  return f;
+}
+
+// Compares every feature with the reference, relative to the reference's value range.
+void expectMatchesReference(const FilterBankSettings& s, const std::array<int, 3>& dims, std::uint64_t seed,
+  double tolerance)
+{
+  const Extent whole = Extent::fromDimensions(dims[0], dims[1], dims[2]);
+  const Volume v = noiseVolume(whole, seed, 1.0);
+  Reference ref{ dims, std::vector<double>(v.begin(), v.end()) };
+  const auto expected = referenceFeatures(s, ref);
+  const auto names = featureNames(s);
+  const auto got = run(s, v, whole, whole, whole);
+  for (std::size_t f = 0; f < names.size(); ++f)
+  {
+    const auto& e = expected.at(names[f]);
+    const double lo = *std::min_element(e.begin(), e.end()), hi = *std::max_element(e.begin(), e.end());
+    double span = std::max(hi - lo, 1e-12);
+    if (names[f].rfind("Eigenvalues_") != std::string::npos)
+    {
+      // an eigenvalue that is identically 0 (a 2D tensor) is compared relative to the largest one
+      const std::string largest = names[f].substr(0, names[f].size() - 1) + "2";
+      const auto& l = expected.at(largest);
+      span = std::max(span, *std::max_element(l.begin(), l.end()) - *std::min_element(l.begin(), l.end()));
+    }
+    double worst = 0.0;
+    std::size_t where = 0;
+    for (std::size_t i = 0; i < e.size(); ++i)
+    {
+      const double d = std::fabs(got[f][i] - e[i]) / span;
+      if (d > worst)
+      {
+        worst = d;
+        where = i;
+      }
+    }
+    EXPECT_LT(worst, tolerance) << names[f] << " at voxel " << where << ": " << got[f][where] << " against "
+                                << e[where] << " (range " << span << ")";
+  }
+}
+} // namespace
+
+TEST(GaussianKernel, EqualsScipysWeights)
+{
+  // scipy.ndimage._gaussian_kernel1d(1.0, order, 4) (scipy 1.10), x = -4..4
+  const double g0[] = { 1.3383062461474175e-04, 4.4318616200312664e-03, 5.3991127420704395e-02, 2.4197144565660073e-01,
+    3.9894346935609776e-01 };
+  const double g1[] = { 0.00053532249845897, 0.0132955848600938, 0.10798225484140879, 0.24197144565660073, 0.0 };
+  const double g2[] = { 0.00200745936922113, 0.03545489296025013, 0.1619733822621132, 0.0, -0.39894346935609776 };
+  const GaussianKernel k0(1.0, 0), k1(1.0, 1), k2(1.0, 2);
+  ASSERT_EQ(k0.radius(), 4);
+  for (int x = -4; x <= 4; ++x)
+  {
+    const std::size_t m = static_cast<std::size_t>(4 - (x < 0 ? -x : x));
+    EXPECT_NEAR(k0.full()[static_cast<std::size_t>(x + 4)], g0[m], 1e-15);
+    EXPECT_NEAR(k2.full()[static_cast<std::size_t>(x + 4)], g2[m], 1e-15);
+    // k(x) = -x phi(x): negative for x > 0
+    EXPECT_NEAR(k1.full()[static_cast<std::size_t>(x + 4)], x > 0 ? -g1[m] : g1[m], 1e-15);
+  }
+  EXPECT_EQ(GaussianKernel::radiusFor(0.7), 3);
+  EXPECT_EQ(GaussianKernel::radiusFor(0.462), 2);
+  EXPECT_EQ(GaussianKernel::radiusFor(5.0), 20);
+  EXPECT_EQ(GaussianKernel::radiusFor(10.0), 40);
+  // a trivial axis: identity and zero derivatives
+  const GaussianKernel t0(3.0, 0, 1.0, true), t2(3.0, 2, 1.0, true);
+  EXPECT_EQ(t0.radius(), 0);
+  EXPECT_EQ(t0.half()[0], 1.0f);
+  EXPECT_EQ(t2.half()[0], 0.0f);
+  // derivative units: order n weights scale by unit^n
+  const GaussianKernel u2(2.0, 2, 0.5);
+  const GaussianKernel v2(2.0, 2);
+  EXPECT_NEAR(u2.halfDouble()[3], 0.25 * v2.halfDouble()[3], 1e-15);
+}
+
+TEST(SeparableConvolution, ReflectsAsScipyDoes)
+{
+  EXPECT_EQ(reflectIndex(-1, 0, 4), 0);
+  EXPECT_EQ(reflectIndex(-2, 0, 4), 1);
+  EXPECT_EQ(reflectIndex(5, 0, 4), 4);
+  EXPECT_EQ(reflectIndex(6, 0, 4), 3);
+  EXPECT_EQ(reflectIndex(10, 0, 4), 0); // d c b a | a b c d e | e d c b a | a ...
+  EXPECT_EQ(reflectIndex(-11, 0, 4), 0);
+  EXPECT_EQ(reflectIndex(7, 3, 3), 3);
+  for (int t = -40; t < 40; ++t)
+  {
+    EXPECT_EQ(reflectIndex(t + 10, 10, 16), bounce(t, 7) + 10) << t;
+  }
+  // scipy.ndimage.gaussian_filter1d([1, 2, 3, 4, 5], sigma) along each axis, also with a kernel
+  // (radius 16) much longer than the line
+  struct Case
+  {
+    double sigma;
+    int order;
+    double expected[5];
+  };
+  const Case cases[] = {
+    { 1.0, 0, { 1.4270409503911736, 2.0678220347792573, 3.0, 3.9321779652207427, 4.572959049608826 } },
+    { 4.0, 0, { 2.919483431978691, 2.950235024493936, 3.0000000000000004, 3.049764975506065, 3.08051656802131 } },
+    { 1.0, 1, { 0.3637846078565623, 0.8488470554146272, 0.9701248951161298, 0.8488470554146272, 0.3637846078565623 } },
+  };
+  const std::vector<float> line{ 1, 2, 3, 4, 5 };
+  for (const Case& c : cases)
+  {
+    const GaussianKernel k(c.sigma, c.order);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      Extent e(0, 0, 0, 0, 0, 0);
+      e.e[static_cast<std::size_t>(2 * axis + 1)] = 4;
+      std::vector<float> out(5, 0.0f);
+      if (axis == 0)
+      {
+        std::vector<float> pad;
+        float* o[1] = { out.data() };
+        convolveLineX(line.data(), 0, 5, 0, 4, { &k }, o, 0, 4, pad);
+      }
+      else
+      {
+        convolveRows(axis, line.data(), e, e, { &k }, { out.data() }, e);
+      }
+      for (int i = 0; i < 5; ++i)
+      {
+        EXPECT_NEAR(out[static_cast<std::size_t>(i)], c.expected[i], 2e-6)
+          << "sigma " << c.sigma << " order " << c.order << " axis " << axis << " voxel " << i;
+      }
+    }
+  }
+}
+
+TEST(SymmetricEigenvalues, KnownTensors)
+{
+  auto expectEigen = [](std::array<std::array<double, 3>, 3> a, std::array<double, 3> expected, double tol) {
+    double e[3];
+    symmetricEigenvalues(a[0][0], a[1][1], a[2][2], a[0][1], a[0][2], a[1][2], e[0], e[1], e[2]);
+    std::sort(expected.begin(), expected.end());
+    const double scale = std::max({ 1e-300, std::fabs(expected[0]), std::fabs(expected[2]) });
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_NEAR(e[c], expected[static_cast<std::size_t>(c)], tol * scale) << "eigenvalue " << c;
+    }
+    EXPECT_LE(e[0], e[1]);
+    EXPECT_LE(e[1], e[2]);
+  };
+  // the documented accuracy: 1.2e-8 of the eigenvalue spread, at most 2.4e-8 of the largest
+  // |eigenvalue| (float32 LAPACK, as numpy.linalg.eigvalsh runs on float features, is 6e-8)
+  const double tol = 3e-8;
+  expectEigen({ { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } } }, { 0, 0, 0 }, 0.0);
+  expectEigen({ { { 2, 0, 0 }, { 0, 2, 0 }, { 0, 0, 2 } } }, { 2, 2, 2 }, 1e-15);
+  expectEigen({ { { -3, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } }, { -3, 1, 1 }, tol);
+  expectEigen({ { { 5, 0, 0 }, { 0, -1, 0 }, { 0, 0, 2 } } }, { -1, 2, 5 }, tol);
+  // rank one u u^T: eigenvalues 0, 0, |u|^2
+  expectEigen({ { { 1, 2, 3 }, { 2, 4, 6 }, { 3, 6, 9 } } }, { 0, 0, 14 }, tol);
+  // a 2D tensor (one axis absent) keeps a zero eigenvalue
+  expectEigen({ { { 2, 1, 0 }, { 1, 2, 0 }, { 0, 0, 0 } } }, { 0, 1, 3 }, tol);
+  // rotated tensors with repeated, nearly repeated and zero eigenvalues, tiny and huge scales
+  Rng rng(7, 1);
+  const std::array<double, 3> spectra[] = { { 1, 1, 2 }, { 1, 2, 2 }, { -1, -1, 3 }, { 1, 1 + 1e-9, 1 + 2e-9 },
+    { 0, 0, 1 }, { 0, 1, 1 }, { -2, 0, 2 }, { 3, 3, 3 }, { 1e-20, 2e-20, 5e-20 }, { 1e20, -3e20, 7e20 } };
+  for (const auto& d : spectra)
+  {
+    for (int trial = 0; trial < 50; ++trial)
+    {
+      // a random rotation from a normalised quaternion
+      double q[4];
+      double norm = 0.0;
+      for (double& x : q)
+      {
+        x = rng.normal();
+        norm += x * x;
+      }
+      norm = std::sqrt(norm);
+      for (double& x : q)
+      {
+        x /= norm;
+      }
+      const double w = q[0], x = q[1], y = q[2], z = q[3];
+      const double r[3][3] = { { 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y) },
+        { 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x) },
+        { 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y) } };
+      std::array<std::array<double, 3>, 3> a{};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          for (int k = 0; k < 3; ++k)
+            a[i][j] += r[i][k] * d[static_cast<std::size_t>(k)] * r[j][k];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < i; ++j)
+          a[i][j] = a[j][i];
+      expectEigen(a, jacobi(a), tol);
+    }
+  }
+}
+
+TEST(SymmetricEigenvalues, LineEqualsScalar)
+{
+  const int n = 37;
+  std::vector<float> m[6];
+  for (int c = 0; c < 6; ++c)
+  {
+    m[c].resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      m[c][static_cast<std::size_t>(i)] = static_cast<float>(hashNormal(11, static_cast<std::uint64_t>(c * n + i)));
+    }
+  }
+  std::vector<float> e0(n), e1(n), e2(n);
+  symmetricEigenvaluesOfLine(m[0].data(), m[1].data(), m[2].data(), m[3].data(), m[4].data(), m[5].data(), n,
+    e0.data(), e1.data(), e2.data());
+  for (int i = 0; i < n; ++i)
+  {
+    const auto u = static_cast<std::size_t>(i);
+    const auto e = jacobi({ { { m[0][u], m[3][u], m[4][u] }, { m[3][u], m[1][u], m[5][u] }, { m[4][u], m[5][u], m[2][u] } } });
+    EXPECT_NEAR(e0[u], e[0], 1e-6 * (std::fabs(e[0]) + std::fabs(e[2])));
+    EXPECT_NEAR(e1[u], e[1], 1e-6 * (std::fabs(e[0]) + std::fabs(e[2])));
+    EXPECT_NEAR(e2[u], e[2], 1e-6 * (std::fabs(e[0]) + std::fabs(e[2])));
+  }
+}
+
+TEST(FilterBank, NamesOrderAndFormatting)
+{
+  FilterBankSettings s;
+  const auto names = featureNames(s);
+  ASSERT_EQ(names.size(), 50u);
+  EXPECT_EQ(names[0], "FB_Gaussian_0.7");
+  EXPECT_EQ(names[1], "FB_LaplacianOfGaussian_0.7");
+  EXPECT_EQ(names[2], "FB_GradientMagnitude_0.7");
+  EXPECT_EQ(names[3], "FB_DifferenceOfGaussians_0.7");
+  EXPECT_EQ(names[4], "FB_StructureTensorEigenvalues_0.7_0");
+  EXPECT_EQ(names[9], "FB_HessianEigenvalues_0.7_2");
+  EXPECT_EQ(names[10], "FB_Gaussian_1");
+  EXPECT_EQ(names[49], "FB_HessianEigenvalues_5_2");
+  EXPECT_EQ(formatScale(1.6), "1.6");
+  EXPECT_EQ(formatScale(12.25), "12.25");
+  EXPECT_EQ(formatScale(1.0 / 3.0), "0.333");
+  EXPECT_EQ(formatScale(10.0), "10");
+  s.families = { { false, false, false, false, false, true } };
+  s.scales = { 2.0 };
+  EXPECT_EQ(featureNames(s), (std::vector<std::string>{ "FB_HessianEigenvalues_2_0", "FB_HessianEigenvalues_2_1",
+                               "FB_HessianEigenvalues_2_2" }));
+}
+
+TEST(FilterBank, GhostLayers)
+{
+  FilterBankSettings s;
+  const Extent whole = Extent::fromDimensions(64, 64, 64);
+  // radius of sigma 5 (20) plus that of the tensor's outer scale 10 (40)
+  EXPECT_EQ(ghostLayers(s, whole), (std::array<int, 3>{ { 60, 60, 60 } }));
+  s.families[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)] = false;
+  EXPECT_EQ(ghostLayers(s, whole), (std::array<int, 3>{ { 20, 20, 20 } }));
+  EXPECT_EQ(ghostLayers(s, Extent::fromDimensions(64, 64, 1)), (std::array<int, 3>{ { 20, 20, 0 } }));
+  // scales in units of the smallest spacing, z 12.5 times coarser: sigma_z = 5/12.5 < 0.7 is not filtered
+  s.axisScale = axisScalesForSpacing({ { 1.0, 1.0, 12.5 } });
+  EXPECT_EQ(ghostLayers(s, whole), (std::array<int, 3>{ { 20, 20, 0 } }));
+  s.families[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)] = true;
+  // the tensor's outer scale 10 becomes 0.8 voxels along z (radius 3)
+  EXPECT_EQ(ghostLayers(s, whole), (std::array<int, 3>{ { 60, 60, 3 } }));
+}
+
+TEST(FilterBank, RefusesWhatTheVolumeCannotTake)
+{
+  const Extent whole = Extent::fromDimensions(64, 48, 16);
+  auto message = [&](FilterBankSettings s) {
+    try
+    {
+      validateFilterBank(s, whole);
+    }
+    catch (const InputError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  FilterBankSettings s;
+  s.scales = { 1.0, -2.0 };
+  EXPECT_NE(message(s).find("Scale -2 (entry 2 of Scales) is not a positive number"), std::string::npos) << message(s);
+  s.scales = { 0.5 };
+  EXPECT_NE(message(s).find("Scale 0.5 is below 0.7"), std::string::npos) << message(s);
+  s.families = { { true, false, false, true, false, false } };
+  EXPECT_EQ(message(s), "");
+  s.scales = { 0.2 };
+  EXPECT_NE(message(s).find("below 0.3"), std::string::npos) << message(s);
+  s = FilterBankSettings();
+  // 4 * 5 = 20 voxels along z, which has 16: scales below (16 + 0.5) / 4 = 4.125 fit
+  const std::string tooLarge = message(s);
+  EXPECT_NE(tooLarge.find("Scale 5 is too large for this volume: its Gaussian reaches 20 voxels (4 sigma) along Z, which "
+                          "has only 16. Scales below 4.125 fit every axis"),
+    std::string::npos)
+    << tooLarge;
+  s.scales = { 1.0, 1.0004 };
+  EXPECT_NE(message(s).find("are the same scale (1)"), std::string::npos) << message(s);
+  s.scales = {};
+  EXPECT_NE(message(s).find("at least one scale"), std::string::npos);
+  s = FilterBankSettings();
+  s.families = {};
+  EXPECT_NE(message(s).find("every feature family turned off"), std::string::npos);
+  // a one-slice volume is 2D: any scale that fits x and y
+  s = FilterBankSettings();
+  EXPECT_NO_THROW(validateFilterBank(s, Extent::fromDimensions(64, 48, 1)));
+}
+
+TEST(FilterBank, EqualsBruteForceConvolutionWithMirroredBorders)
+{
+  FilterBankSettings s;
+  s.scales = { 0.7, 1.0 };
+  // 9 x 8 x 7: every voxel is within reach of a border; the tensor's outer kernel (radius 8)
+  // is longer than every axis, so it reflects more than once
+  expectMatchesReference(s, { 9, 8, 7 }, 3, 2e-6);
+}
+
+TEST(FilterBank, OneSliceVolumeIsTwoDimensional)
+{
+  FilterBankSettings s;
+  s.scales = { 1.0, 1.6 };
+  expectMatchesReference(s, { 13, 11, 1 }, 4, 2e-6);
+  // z derivatives vanish: the Hessian and the tensor keep a zero eigenvalue for z
+  const Extent whole = Extent::fromDimensions(13, 11, 1);
+  const Volume v = noiseVolume(whole, 4, 1.0);
+  const auto names = featureNames(s);
+  const auto got = run(s, v, whole, whole, whole);
+  for (std::size_t f = 0; f < names.size(); ++f)
+  {
+    if (names[f].rfind("FB_StructureTensorEigenvalues_", 0) == 0 && names[f].back() == '0')
+    {
+      for (float x : got[f])
+      {
+        EXPECT_NEAR(x, 0.0f, 1e-6f) << names[f];
+      }
+    }
+  }
+}
+
+TEST(FilterBank, ThinAxisReflects)
+{
+  FilterBankSettings s;
+  s.scales = { 0.7 }; // radius 3 on an axis of 4 voxels
+  expectMatchesReference(s, { 10, 9, 4 }, 5, 2e-6);
+}
+
+TEST(FilterBank, ScalesInUnitsOfTheSmallestSpacing)
+{
+  FilterBankSettings s;
+  s.scales = { 1.0, 2.0 };
+  // z twice as coarse: sigma_z = 0.5 (not filtered at 1: below 0.7), 1.0 at 2 (and derivatives
+  // along z per x voxel)
+  s.axisScale = axisScalesForSpacing({ { 1.0, 1.0, 2.0 } });
+  EXPECT_DOUBLE_EQ(s.axisScale[2], 0.5);
+  expectMatchesReference(s, { 12, 10, 9 }, 6, 2e-6);
+}
+
+TEST(FilterBank, GaussianBlobHasClosedFormFeatures)
+{
+  // v = exp(-|x - c|^2 / (2 s0^2)); G_sigma * v = (s0^2 / s^2)^(3/2) exp(-|x - c|^2 / (2 s^2)),
+  // s^2 = s0^2 + sigma^2, so its derivatives, Laplacian, gradient magnitude and Hessian are
+  // closed-form; so is the structure tensor (see below).
+  const int n = 48;
+  const double s0 = 3.0, c = 23.5;
+  const Extent whole = Extent::fromDimensions(n, n, n);
+  Volume v(whole.count());
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double r2 = (i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c);
+        v[whole.index(i, j, k)] = static_cast<float>(std::exp(-r2 / (2 * s0 * s0)));
+      }
+  FilterBankSettings s;
+  s.scales = { 1.0, 1.6, 3.5 };
+  const auto names = featureNames(s);
+  const auto got = run(s, v, whole, whole, whole);
+  auto value = [&](const std::string& name, int i, int j, int k) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    return static_cast<double>(got[static_cast<std::size_t>(it - names.begin())][whole.index(i, j, k)]);
+  };
+  for (double sigma : s.scales)
+  {
+    const std::string tag = formatScale(sigma);
+    const double S = s0 * s0 + sigma * sigma;
+    const double amplitude = std::pow(s0 * s0 / S, 1.5);
+    const double inner = DoGInnerRatio * sigma, S66 = s0 * s0 + inner * inner;
+    // structure tensor: grad G grad G^T = x x^T / S^2 G^2, G^2 a Gaussian of variance t = S/2;
+    // smoothing x x^T g_t with a Gaussian of variance u = (2 sigma)^2 gives
+    // (t/T)^(3/2) g_T [(t/T)^2 x x^T + (t u / T) I], T = t + u
+    const double t = S / 2.0, u = 4.0 * sigma * sigma, T = t + u;
+    const double tensorScale = amplitude * amplitude / (S * S) * std::pow(t / T, 1.5);
+    const double peak = amplitude; // scale of G
+    for (int k = 16; k <= 31; k += 3)
+      for (int j = 18; j <= 29; j += 2)
+        for (int i = 17; i <= 30; i += 3)
+        {
+          const double x = i - c, y = j - c, z = k - c, r2 = x * x + y * y + z * z;
+          const double G = amplitude * std::exp(-r2 / (2 * S));
+          EXPECT_NEAR(value("FB_Gaussian_" + tag, i, j, k), G, 2e-4 * peak) << sigma;
+          EXPECT_NEAR(value("FB_GradientMagnitude_" + tag, i, j, k), std::sqrt(r2) / S * G, 2e-4 * peak / std::sqrt(S));
+          // second derivatives: scipy's kernel, truncated at int(4 sigma + 0.5) (3.75 sigma at 1.6)
+          // and not moment-corrected, loses ~0.3% of a second moment, hence the looser bound
+          EXPECT_NEAR(value("FB_LaplacianOfGaussian_" + tag, i, j, k), (r2 / (S * S) - 3.0 / S) * G, 5e-3 * peak / S);
+          const double G66 = std::pow(s0 * s0 / S66, 1.5) * std::exp(-r2 / (2 * S66));
+          // the inner Gaussian (0.66 voxels at sigma 1) is undersampled: its sampled variance is off
+          EXPECT_NEAR(value("FB_DifferenceOfGaussians_" + tag, i, j, k), G - G66, 1e-3 * peak);
+          // Hessian (x x^T / S^2 - I / S) G: eigenvalues -G/S (twice) and (r^2/S^2 - 1/S) G
+          std::array<double, 3> h{ -G / S, -G / S, (r2 / (S * S) - 1.0 / S) * G };
+          std::sort(h.begin(), h.end());
+          const double g = std::exp(-r2 / (2 * T));
+          std::array<double, 3> st{ tensorScale * g * t * u / T, tensorScale * g * t * u / T,
+            tensorScale * g * ((t / T) * (t / T) * r2 + t * u / T) };
+          std::sort(st.begin(), st.end());
+          for (int e = 0; e < 3; ++e)
+          {
+            EXPECT_NEAR(value("FB_HessianEigenvalues_" + tag + "_" + std::to_string(e), i, j, k), h[static_cast<std::size_t>(e)],
+              5e-3 * peak / S)
+              << "sigma " << sigma << " eigenvalue " << e << " at " << i << "," << j << "," << k;
+            EXPECT_NEAR(value("FB_StructureTensorEigenvalues_" + tag + "_" + std::to_string(e), i, j, k),
+              st[static_cast<std::size_t>(e)], 1e-3 * tensorScale * t * u / T)
+              << "sigma " << sigma << " eigenvalue " << e << " at " << i << "," << j << "," << k;
+          }
+        }
+  }
+}
+
+TEST(FilterBank, SameResultOnOneAndTwoThreads)
+{
+  const Extent whole = Extent::fromDimensions(37, 29, 23);
+  const Volume v = noiseVolume(whole, 8, 0.5);
+  FilterBankSettings s;
+  s.scales = { 0.7, 1.6, 3.5 };
+  std::vector<std::vector<float>> one, two;
+  {
+    ScopedThreadCount threads(1);
+    one = run(s, v, whole, whole, whole);
+  }
+  {
+    ScopedThreadCount threads(2);
+    two = run(s, v, whole, whole, whole);
+  }
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t f = 0; f < one.size(); ++f)
+  {
+    EXPECT_TRUE(one[f] == two[f]) << featureNames(s)[f];
+  }
+}
+
+TEST(FilterBank, PieceWithGhostLayersEqualsTheWholeCropped)
+{
+  const Extent whole(-3, 41, 2, 36, 0, 27);
+  const Volume v = noiseVolume(whole, 9, 0.7);
+  FilterBankSettings s;
+  s.scales = { 0.7, 1.6, 3.0 };
+  const auto names = featureNames(s);
+  const auto full = run(s, v, whole, whole, whole);
+  const std::array<int, 3> ghost = ghostLayers(s, whole);
+  const Extent pieces[] = { Extent(5, 20, 2, 36, 10, 12), Extent(-3, 0, 2, 5, 0, 27), Extent(30, 41, 20, 36, 25, 27),
+    Extent(7, 7, 9, 9, 14, 14) };
+  for (const Extent& out : pieces)
+  {
+    Extent data = out;
+    for (int a = 0; a < 3; ++a)
+    {
+      data.e[static_cast<std::size_t>(2 * a)] -= ghost[static_cast<std::size_t>(a)];
+      data.e[static_cast<std::size_t>(2 * a + 1)] += ghost[static_cast<std::size_t>(a)];
+    }
+    data = data.intersect(whole);
+    Volume block(data.count());
+    for (int k = data.lo(2); k <= data.hi(2); ++k)
+      for (int j = data.lo(1); j <= data.hi(1); ++j)
+        for (int i = data.lo(0); i <= data.hi(0); ++i)
+          block[data.index(i, j, k)] = v[whole.index(i, j, k)];
+    const auto piece = run(s, block, data, whole, out);
+    for (std::size_t f = 0; f < names.size(); ++f)
+    {
+      bool equal = true;
+      for (int k = out.lo(2); k <= out.hi(2); ++k)
+        for (int j = out.lo(1); j <= out.hi(1); ++j)
+          for (int i = out.lo(0); i <= out.hi(0); ++i)
+            equal = equal && piece[f][out.index(i, j, k)] == full[f][whole.index(i, j, k)];
+      EXPECT_TRUE(equal) << names[f] << " differs in piece " << out.e[0] << ".." << out.e[1] << ", " << out.e[2] << ".."
+                         << out.e[3] << ", " << out.e[4] << ".." << out.e[5];
+    }
+  }
+  // a data block without the ghost layers is refused
+  Volume small(Extent(5, 20, 2, 36, 10, 12).count());
+  EXPECT_THROW(run(s, small, Extent(5, 20, 2, 36, 10, 12), whole, Extent(5, 20, 2, 36, 10, 12)), InputError);
+}
+
+TEST(FilterBank, ReportsProgressAndStopsWhenCancelled)
+{
+  class Recorder : public Progress
+  {
+  public:
+    void report(double f) override { this->Fractions.push_back(f); }
+    bool cancelRequested() override { return this->CancelAfter >= 0 && static_cast<int>(this->Fractions.size()) > this->CancelAfter; }
+    std::vector<double> Fractions;
+    int CancelAfter = -1;
+  };
+  const Extent whole = Extent::fromDimensions(24, 20, 16);
+  const Volume v = noiseVolume(whole, 10);
+  FilterBankSettings s;
+  s.scales = { 0.7, 1.0, 1.6 };
+  Recorder all;
+  run(s, v, whole, whole, whole, ProgressRange(&all));
+  ASSERT_GT(all.Fractions.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(all.Fractions.begin(), all.Fractions.end()));
+  EXPECT_NEAR(all.Fractions.back(), 1.0, 1e-9);
+  Recorder cancelled;
+  cancelled.CancelAfter = 3;
+  EXPECT_THROW(run(s, v, whole, whole, whole, ProgressRange(&cancelled)), Cancelled);
+  EXPECT_EQ(cancelled.Fractions.size(), 4u);
+}
+
+TEST(FilterBank, MemoryEstimateCoversTheOutputsAndWork)
+{
+  FilterBankSettings s;
+  const Extent whole = Extent::fromDimensions(96, 96, 96);
+  const FilterBankMemory m = estimateFilterBankMemory(s, whole, whole);
+  EXPECT_EQ(m.outputs, 50u * whole.count() * sizeof(float));
+  // twelve work volumes of the whole at most (the structure tensor's stage)
+  EXPECT_GE(m.work, 12u * whole.count() * sizeof(float));
+  EXPECT_LT(m.work, 13u * whole.count() * sizeof(float));
+  s.families = { { true, false, false, false, false, false } };
+  EXPECT_LT(estimateFilterBankMemory(s, whole, whole).work, 3u * whole.count() * sizeof(float));
+}
