@@ -21,3 +21,11 @@ target_compile_options(ProbabilisticCompositorBenchmark PRIVATE $<$<CONFIG:Relea
 add_executable(CSCBenchmark CSCBenchmark.cxx)
 target_link_libraries(CSCBenchmark PRIVATE SparseVR::Kernels)
 target_compile_options(CSCBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)
+
+# Filter Bank Features: the kernel against scipy.ndimage (and VIGRA when importable) on the same
+# volume and features in one run, with the largest difference per family (README: "Filter bank").
+add_executable(FilterBankBenchmark FilterBankBenchmark.cxx)
+target_link_libraries(FilterBankBenchmark PRIVATE SparseVR::Kernels)
+target_compile_options(FilterBankBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)
+target_compile_definitions(FilterBankBenchmark PRIVATE
+  SPARSEVR_SCIPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/FilterBankBenchmarkScipy.py")
