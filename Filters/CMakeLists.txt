@@ -3,6 +3,7 @@
 set(classes
   vtkApplyForest
   vtkClassificationAccuracy
+  vtkFilterBankFeatures
   vtkForestClassifier
   vtkHierarchicalCSCFeatures
   vtkIntensityFeatures

@@ -6,6 +6,7 @@ set(sparsevr_server_manager_xmls
   "${sparsevr_xml_dir}/SeedDatasets.xml"
   "${sparsevr_xml_dir}/HierarchicalCSCFeatures.xml"
   "${sparsevr_xml_dir}/IntensityFeatures.xml"
+  "${sparsevr_xml_dir}/FilterBankFeatures.xml"
   "${sparsevr_xml_dir}/ForestClassification.xml"
   "${sparsevr_xml_dir}/ClassificationAccuracy.xml"
   "${sparsevr_xml_dir}/ProbabilisticVolumeRepresentation.xml")
@@ -14,9 +15,10 @@ paraview_add_plugin(SparseVR
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  MODULES SparseVR::Filters SparseVR::Representations
+  MODULES SparseVR::Filters SparseVR::Representations SparseVR::ServerManager
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
                "${CMAKE_CURRENT_SOURCE_DIR}/../Representations/vtk.module"
+               "${CMAKE_CURRENT_SOURCE_DIR}/../ServerManager/vtk.module"
   # importable as `import sparsevr_volume` once the plugin is loaded (pvpython, pvbatch, GUI)
   PYTHON_MODULES sparsevr_volume.py
   SERVER_MANAGER_XML ${sparsevr_server_manager_xmls})

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 namespace sparsevr
@@ -737,6 +738,7 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
       }
     }
   }
+  std::map<std::string, double> formatted;
   for (std::size_t i = 0; i < s.scales.size(); ++i)
   {
     const double sigma = s.scales[i];
@@ -781,14 +783,12 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
         throw InputError(msg.str());
       }
     }
-    for (std::size_t j = 0; j < i; ++j)
+    const auto seen = formatted.emplace(formatScale(sigma), sigma);
+    if (!seen.second)
     {
-      if (formatScale(s.scales[j]) == formatScale(sigma))
-      {
-        msg << "Scales " << s.scales[j] << " and " << sigma << " are the same scale (" << formatScale(sigma)
-            << ") as array names show it: give each scale once, differing in the first 3 decimals.";
-        throw InputError(msg.str());
-      }
+      msg << "Scales " << seen.first->second << " and " << sigma << " are the same scale (" << seen.first->first
+          << ") as array names show it: give each scale once, differing in the first 3 decimals.";
+      throw InputError(msg.str());
     }
   }
 }

@@ -1,0 +1,333 @@
+#include "vtkFilterBankFeatures.h"
+
+#include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRKernelProgress.h"
+#include "vtkSparseVRKeys.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include "common/Errors.h"
+#include "common/Memory.h"
+#include "features/FilterBank.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <new>
+#include <sstream>
+
+vtkStandardNewMacro(vtkFilterBankFeatures);
+
+namespace
+{
+using sparsevr::features::FilterBankSettings;
+using sparsevr::features::FilterFamily;
+
+FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[3])
+{
+  FilterBankSettings s;
+  s.scales = self->GetScales();
+  s.families = { { self->GetGaussianSmoothing() != 0, self->GetLaplacianOfGaussian() != 0,
+    self->GetGradientMagnitude() != 0, self->GetDifferenceOfGaussians() != 0,
+    self->GetStructureTensorEigenvalues() != 0, self->GetHessianEigenvalues() != 0 } };
+  if (self->GetScaleUnits() == vtkFilterBankFeatures::SMALLEST_SPACING && spacing)
+  {
+    s.axisScale = sparsevr::features::axisScalesForSpacing({ { spacing[0], spacing[1], spacing[2] } });
+  }
+  return s;
+}
+
+std::string oneComponentPointArrays(vtkImageData* input)
+{
+  std::string list;
+  vtkPointData* pd = input->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (array && array->GetNumberOfComponents() == 1 && array->GetName())
+    {
+      list += (list.empty() ? "" : ", ") + std::string(array->GetName());
+    }
+  }
+  return list.empty() ? std::string("none") : list;
+}
+
+// The Scalars array, or an error that names what the input has instead: never another array.
+vtkDataArray* findScalars(vtkImageData* input, const std::string& name, std::string& error)
+{
+  std::ostringstream msg;
+  if (name.empty())
+  {
+    msg << "Scalars is empty: choose the point array to filter. The input's point arrays are: "
+        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
+    error = msg.str();
+    return nullptr;
+  }
+  vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
+  if (!array)
+  {
+    msg << "The input has no point array '" << name << "' (Scalars)";
+    if (input->GetCellData()->GetArray(name.c_str()))
+    {
+      msg << ": it is a cell array, and Filter Bank Features filters point arrays (apply Cell Data to Point Data "
+             "first)";
+    }
+    msg << ". Choose the point array to filter; the input's point arrays are: "
+        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
+    error = msg.str();
+    return nullptr;
+  }
+  if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    msg << "The Scalars array '" << name << "' has " << array->GetNumberOfComponents()
+        << " components; Filter Bank Features needs a one-component point array (extract a component first, e.g. with "
+           "the Calculator). One-component point arrays of the input: "
+        << oneComponentPointArrays(input) << ".";
+    error = msg.str();
+    return nullptr;
+  }
+  return array;
+}
+
+// Empty, or the message naming the first voxel that is NaN or infinite.
+std::string firstNonFinite(vtkDataArray* scalars, const sparsevr::Extent& extent)
+{
+  long long bad = -1;
+  if (vtkSparseVRDataUtilities::AllFinite(scalars, bad))
+  {
+    return std::string();
+  }
+  const long long nx = extent.dim(0), ny = extent.dim(1);
+  const long long i = extent.lo(0) + bad % nx, j = extent.lo(1) + (bad / nx) % ny, k = extent.lo(2) + bad / (nx * ny);
+  std::ostringstream msg;
+  msg << "The Scalars array '" << scalars->GetName() << "' is " << scalars->GetComponent(bad, 0) << " at voxel " << bad
+      << " (i, j, k = " << i << ", " << j << ", " << k
+      << "); the filter bank needs finite values (replace NaN and infinite values first, e.g. with the Calculator).";
+  return msg.str();
+}
+
+// Empty, or why the computation would not fit in memory (before anything is allocated).
+std::string memoryError(const FilterBankSettings& s, const sparsevr::Extent& whole, const sparsevr::Extent& out,
+  std::size_t conversionBytes)
+{
+  const sparsevr::features::FilterBankMemory need = sparsevr::features::estimateFilterBankMemory(s, whole, out);
+  const std::size_t total = need.total() + conversionBytes;
+  const std::size_t available = sparsevr::availableMemoryBytes();
+  if (available == 0 || total <= available)
+  {
+    return std::string();
+  }
+  const std::size_t arrays = sparsevr::features::featureNames(s).size();
+  std::ostringstream msg;
+  msg << "Filter Bank Features needs about " << sparsevr::formatBytes(static_cast<double>(total)) << " for this "
+      << out.dim(0) << "x" << out.dim(1) << "x" << out.dim(2) << " extent ("
+      << sparsevr::formatBytes(static_cast<double>(need.outputs)) << " for the " << arrays << " feature arrays, "
+      << sparsevr::formatBytes(static_cast<double>(need.work + conversionBytes)) << " of working memory) but only "
+      << sparsevr::formatBytes(static_cast<double>(available))
+      << " is available. Use fewer Scales or feature families (each array takes "
+      << sparsevr::formatBytes(static_cast<double>(out.count() * sizeof(float))) << "), or a smaller volume.";
+  return msg.str();
+}
+} // namespace
+
+vtkFilterBankFeatures::vtkFilterBankFeatures() = default;
+
+vtkFilterBankFeatures::~vtkFilterBankFeatures() = default;
+
+void vtkFilterBankFeatures::AddScale(double sigma)
+{
+  this->Scales.push_back(sigma);
+  this->Modified();
+}
+
+void vtkFilterBankFeatures::RemoveAllScales()
+{
+  if (!this->Scales.empty())
+  {
+    this->Scales.clear();
+    this->Modified();
+  }
+}
+
+void vtkFilterBankFeatures::SetScales(const std::vector<double>& scales)
+{
+  if (scales != this->Scales)
+  {
+    this->Scales = scales;
+    this->Modified();
+  }
+}
+
+void vtkFilterBankFeatures::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ScalarsName: " << this->ScalarsName << "\n";
+  os << indent << "Scales:";
+  for (double s : this->Scales)
+  {
+    os << " " << s;
+  }
+  os << "\n";
+  os << indent << "GaussianSmoothing: " << this->GaussianSmoothing << "\n";
+  os << indent << "LaplacianOfGaussian: " << this->LaplacianOfGaussian << "\n";
+  os << indent << "GradientMagnitude: " << this->GradientMagnitude << "\n";
+  os << indent << "DifferenceOfGaussians: " << this->DifferenceOfGaussians << "\n";
+  os << indent << "StructureTensorEigenvalues: " << this->StructureTensorEigenvalues << "\n";
+  os << indent << "HessianEigenvalues: " << this->HessianEigenvalues << "\n";
+  os << indent << "ScaleUnits: " << (this->ScaleUnits == SMALLEST_SPACING ? "SmallestSpacing" : "Voxels") << "\n";
+}
+
+int vtkFilterBankFeatures::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // as vtkImageGradient does: the requested extent grown by the stencils' half-widths, clipped to
+  // the whole extent
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  int extent[6], whole[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  const std::array<int, 3> ghost =
+    sparsevr::features::ghostLayers(settingsOf(this, spacing), sparsevr::Extent::fromArray(whole));
+  for (int a = 0; a < 3; ++a)
+  {
+    extent[2 * a] = std::max(whole[2 * a], extent[2 * a] - ghost[static_cast<std::size_t>(a)]);
+    extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + ghost[static_cast<std::size_t>(a)]);
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  return 1;
+}
+
+int vtkFilterBankFeatures::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const auto start = std::chrono::steady_clock::now();
+  // VTK 9.2's executive leaves the abort flag set after an aborted run; an abort applies to the
+  // run in progress, not to every later one
+  this->SetAbortExecute(0);
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Filter Bank Features needs image data (vtkImageData) as input.");
+    return 0;
+  }
+  std::string error;
+  vtkDataArray* scalars = findScalars(input, this->ScalarsName, error);
+  if (!scalars)
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  int whole[6], requested[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+  const sparsevr::Extent wholeExtent = sparsevr::Extent::fromArray(whole);
+  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const sparsevr::Extent outExtent = sparsevr::Extent::fromArray(requested).intersect(dataExtent);
+  const FilterBankSettings settings = settingsOf(this, input->GetSpacing());
+  try
+  {
+    sparsevr::features::validateFilterBank(settings, wholeExtent);
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  error = firstNonFinite(scalars, dataExtent);
+  if (error.empty())
+  {
+    const bool converting = scalars->GetDataType() != VTK_FLOAT;
+    error = memoryError(settings, wholeExtent, outExtent, converting ? dataExtent.count() * sizeof(float) : 0);
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  // the kernel reads float; other types are converted into a copy (the input is never modified)
+  vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(scalars);
+  const auto names = sparsevr::features::featureNames(settings);
+  std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
+  std::vector<float*> pointers;
+  vtkSparseVRKernelProgress progress(this);
+  try
+  {
+    if (!values)
+    {
+      values = vtkSmartPointer<vtkFloatArray>::New();
+      values->DeepCopy(scalars);
+    }
+    for (const auto& name : names)
+    {
+      auto a = vtkSmartPointer<vtkFloatArray>::New();
+      a->SetName(name.c_str());
+      a->SetNumberOfTuples(static_cast<vtkIdType>(outExtent.count()));
+      vtkSparseVRKeys::MarkAsFeature(a);
+      pointers.push_back(a->GetPointer(0));
+      arrays.push_back(a);
+    }
+    sparsevr::features::computeFilterBank(settings, values->GetPointer(0), dataExtent, wholeExtent, outExtent,
+      pointers, sparsevr::ProgressRange(&progress));
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  catch (const sparsevr::Cancelled&)
+  {
+    // an abort leaves an empty output and no error
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Filter Bank Features ran out of memory: use fewer Scales or feature families, or close other "
+                  "programs.");
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  if (outExtent != dataExtent)
+  {
+    // drop the ghost layers read for the kernels
+    output->Crop(outExtent.e.data());
+  }
+  vtkPointData* pd = output->GetPointData();
+  for (auto& a : arrays)
+  {
+    pd->RemoveArray(a->GetName());
+    pd->AddArray(a);
+  }
+  vtkNew<vtkDoubleArray> seconds;
+  seconds->SetName("FilterBankSeconds");
+  seconds->InsertNextValue(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  output->GetFieldData()->RemoveArray(seconds->GetName());
+  output->GetFieldData()->AddArray(seconds);
+  return 1;
+}
