@@ -1,0 +1,269 @@
+"""Filter Bank Features in pvbatch: documented properties and defaults; the documented arrays
+(names, float, marked as features, the input's arrays passed through unmarked, the input left
+untouched); values equal to scipy.ndimage's with the reference pipeline's definitions; family
+selection; a piece request (the filter reads only its ghost layers and computes only the
+requested extent, equal to the same voxels of the whole); a working abort; bad input refused with
+messages that name the value and what would work; and the Forest Classifier training on the
+arrays by default."""
+
+from paraview.simple import *
+from paraview import servermanager
+
+import builtins
+
+import numpy as np
+from scipy import ndimage as ndi
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+
+import sparsevr_testing as T
+
+T.load_plugin(globals())
+
+# documentation and defaults
+proxy = servermanager.ProxyManager().NewProxy("filters", "FilterBankFeatures")
+T.check(proxy is not None and len(proxy.GetDocumentation().GetDescription() or "") > 200, "undocumented proxy")
+it = proxy.NewPropertyIterator()
+it.Begin()
+while not it.IsAtEnd():
+    prop = it.GetProperty()
+    if not prop.GetInformationOnly() and prop.GetPanelVisibility() != "never":
+        doc = prop.GetDocumentation()
+        T.check(doc is not None and len(doc.GetDescription().strip()) > 20, "property %s is undocumented" % it.GetKey())
+    it.Next()
+
+families = ["GaussianSmoothing", "LaplacianOfGaussian", "GradientMagnitude", "DifferenceOfGaussians",
+            "StructureTensorEigenvalues", "HessianEigenvalues"]
+array_family = {"GaussianSmoothing": "Gaussian", "LaplacianOfGaussian": "LaplacianOfGaussian",
+                "GradientMagnitude": "GradientMagnitude", "DifferenceOfGaussians": "DifferenceOfGaussians",
+                "StructureTensorEigenvalues": "StructureTensorEigenvalues", "HessianEigenvalues": "HessianEigenvalues"}
+
+
+def scale_name(s):
+    return ("%.3f" % s).rstrip("0").rstrip(".")
+
+
+def expected_names(scales, on=families):
+    names = []
+    for s in scales:
+        for f in families:
+            if f not in on:
+                continue
+            base = "FB_%s_%s" % (array_family[f], scale_name(s))
+            names += [base + "_%d" % k for k in range(3)] if f.endswith("Eigenvalues") else [base]
+    return names
+
+
+dims = [28, 24, 22]
+scene = SyntheticScene(Scene="Tubes", Dimensions=dims, NoiseLevel=0.3, Spacing=[1.0, 1.0, 2.0])
+bank = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])
+defaults = FilterBankFeatures(Input=scene)
+T.check(defaults.Scalars == "Intensity", "default Scalars %r" % defaults.Scalars)
+T.check(list(defaults.Scales) == [0.7, 1.0, 1.6, 3.5, 5.0], "default Scales %s" % list(defaults.Scales))
+T.check(defaults.ScaleUnits == "Voxels", "default ScaleUnits %r" % defaults.ScaleUnits)
+for f in families:
+    T.check(defaults.GetPropertyValue(f) == 1, "%s must be on by default" % f)
+Delete(defaults)
+
+bank.UpdatePipeline()
+names = expected_names([0.7, 1.6, 3.5])
+T.check(len(names) == 30, "10 arrays per scale")
+info = bank.GetDataInformation().DataInformation
+for name in names:
+    ai = info.GetArrayInformation(name, vtkDataObject.POINT)
+    T.check(ai is not None and ai.HasInformationKey("vtkSparseVRKeys", "FEATURE_ARRAY"),
+            "%s missing or not marked as a feature" % name)
+for name in ["Intensity", "TrueLabel"]:
+    ai = info.GetArrayInformation(name, vtkDataObject.POINT)
+    T.check(ai is not None and not ai.HasInformationKey("vtkSparseVRKeys", "FEATURE_ARRAY"),
+            "%s must pass through unmarked" % name)
+others = sorted(set(bank.PointData.keys()) - set(names) - {"Intensity", "TrueLabel"})
+T.check(others == [], "unexpected arrays %s" % others)
+
+out = servermanager.Fetch(bank)
+seconds = out.GetFieldData().GetArray("FilterBankSeconds")
+T.check(seconds is not None and 0.0 < seconds.GetValue(0) < 60.0, "FilterBankSeconds")
+source = servermanager.Fetch(scene)
+T.check(source.GetPointData().GetNumberOfArrays() == 2 and source.GetFieldData().GetArray("FilterBankSeconds") is None,
+        "the input must not be modified")
+
+
+# (not "volume": a Programmable Filter script star-imports numpy_interface.algorithms into this namespace)
+def as_volume(data, name):
+    a = vtk_to_numpy(data.GetPointData().GetArray(name))
+    T.check(a.dtype == np.float32, "%s is not float" % name)
+    return a.reshape(tuple(reversed([e[1] - e[0] + 1 for e in zip(data.GetExtent()[::2], data.GetExtent()[1::2])])))
+
+
+# values: scipy.ndimage with the reference pipeline's definitions (arrays are z, y, x)
+v = as_volume(out, "Intensity")
+
+
+def eigenvalues(m):
+    return np.moveaxis(np.linalg.eigvalsh(np.moveaxis(m.astype(np.float64), (0, 1), (-2, -1))), -1, 0)
+
+
+reference = {}
+for s in [0.7, 1.6, 3.5]:
+    n = scale_name(s)
+    g = ndi.gaussian_filter(v, s)
+    reference["FB_Gaussian_" + n] = g
+    reference["FB_LaplacianOfGaussian_" + n] = ndi.gaussian_laplace(v, s)
+    reference["FB_GradientMagnitude_" + n] = ndi.gaussian_gradient_magnitude(v, s)
+    reference["FB_DifferenceOfGaussians_" + n] = g - ndi.gaussian_filter(v, 0.66 * s)
+    grads = [ndi.gaussian_filter(v, s, order=o) for o in ((1, 0, 0), (0, 1, 0), (0, 0, 1))]
+    st = np.empty((3, 3) + v.shape, np.float32)
+    hs = np.empty((3, 3) + v.shape, np.float32)
+    for i in range(3):
+        for j in range(i, 3):
+            st[i, j] = st[j, i] = ndi.gaussian_filter(grads[i] * grads[j], 2 * s)
+            o = [0, 0, 0]
+            o[i] += 1
+            o[j] += 1
+            hs[i, j] = hs[j, i] = ndi.gaussian_filter(v, s, order=o)
+    for family, tensor in (("StructureTensorEigenvalues", st), ("HessianEigenvalues", hs)):
+        for k, e in enumerate(eigenvalues(tensor)):
+            reference["FB_%s_%s_%d" % (family, n, k)] = e
+for name in names:
+    r = reference[name].astype(np.float64)
+    span = r.max() - r.min()
+    d = np.abs(as_volume(out, name) - r).max() / span
+    T.check(d < 1e-5, "%s differs from scipy.ndimage by %.2e of its range" % (name, d))
+
+# family selection and scale formatting
+only = FilterBankFeatures(Input=scene, Scales=[1.25, 2], GaussianSmoothing=0, LaplacianOfGaussian=0,
+                          GradientMagnitude=0, DifferenceOfGaussians=0, StructureTensorEigenvalues=0)
+only.UpdatePipeline()
+got = sorted(n for n in only.PointData.keys() if n.startswith("FB_"))
+T.check(got == sorted(expected_names([1.25, 2.0], ["HessianEigenvalues"])), "family selection gives %s" % got)
+
+# scales in units of the smallest spacing: z (spacing 2) is smoothed over half as many voxels
+aniso = FilterBankFeatures(Input=scene, Scales=[3.0], ScaleUnits="Smallest Spacing",
+                           LaplacianOfGaussian=0, GradientMagnitude=0, DifferenceOfGaussians=0,
+                           StructureTensorEigenvalues=0, HessianEigenvalues=0)
+g = as_volume(servermanager.Fetch(aniso), "FB_Gaussian_3")
+expected = ndi.gaussian_filter(v, [1.5, 3.0, 3.0])
+T.check(np.abs(g - expected).max() < 1e-5 * (expected.max() - expected.min()), "Smallest Spacing scales")
+
+# a piece: a downstream filter asks for a sub-extent; the filter must read only the piece plus its
+# ghost layers (recorded upstream) and return exactly the piece, equal to the whole's voxels
+recorder = ProgrammableFilter(Input=scene)
+recorder.Script = """
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+import vtk
+e = vtk.vtkIntArray()
+e.SetName("ComputedExtent")
+for x in self.GetInput().GetExtent():
+    e.InsertNextValue(x)
+out.GetFieldData().AddArray(e)
+"""
+piece_bank = FilterBankFeatures(Input=recorder, Scales=[0.7, 1.6])
+voi = [3, 15, 4, 9, 10, 12]
+requester = ProgrammableFilter(Input=piece_bank)
+requester.RequestUpdateExtentScript = """
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+self.GetInputInformation(0, 0).Set(sddp.UPDATE_EXTENT(), %s, 6)
+""" % (voi,)
+requester.Script = """
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+"""
+piece = servermanager.Fetch(requester)
+T.check(list(piece.GetExtent()) == voi, "the piece's extent is %s, requested %s" % (piece.GetExtent(), voi))
+computed = list(vtk_to_numpy(piece.GetFieldData().GetArray("ComputedExtent")))
+# ghost layers of sigma 1.6: radius 6 + the tensor's outer radius 13 = 19, clipped to the volume
+ghost = 19
+expected_extent = []
+for a in range(3):  # (a Programmable Filter script imports numpy_interface.algorithms, whose max and min shadow the builtins here)
+    expected_extent += [builtins.max(0, voi[2 * a] - ghost), builtins.min(dims[a] - 1, voi[2 * a + 1] + ghost)]
+T.check(computed == expected_extent, "upstream computed %s, expected the piece plus ghost layers %s"
+        % (computed, expected_extent))
+sl = (slice(voi[4], voi[5] + 1), slice(voi[2], voi[3] + 1), slice(voi[0], voi[1] + 1))
+for name in expected_names([0.7, 1.6]):
+    T.check(np.array_equal(as_volume(piece, name), as_volume(out, name)[sl]),
+            "%s of the piece differs from the whole volume's" % name)
+subset = servermanager.Fetch(ExtractSubset(Input=bank, VOI=[0, 5, 20, 23, 0, 21]))
+T.check(np.array_equal(as_volume(subset, "FB_HessianEigenvalues_3.5_0"),
+                       as_volume(out, "FB_HessianEigenvalues_3.5_0")[:, 20:24, 0:6]), "Extract Subset at a corner")
+
+# abort: an empty output and no error; the next update computes again
+aborting = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])
+algorithm = aborting.GetClientSideObject()
+observer = algorithm.AddObserver("ProgressEvent",
+                                 lambda o, e: o.SetAbortExecute(1) if o.GetProgress() > 0.3 else None)
+with T.ErrorCatcher() as catcher:
+    aborting.UpdatePipeline()
+    T.check(catcher.text() == "", "abort printed %r" % catcher.text())
+T.check(servermanager.Fetch(aborting).GetNumberOfPoints() == 0, "an aborted run must leave an empty output")
+algorithm.RemoveObserver(observer)
+aborting.Scales = [0.7, 1.6, 3.6]
+aborting.UpdatePipeline()
+T.check(servermanager.Fetch(aborting).GetPointData().GetArray("FB_Gaussian_3.6") is not None, "run after an abort")
+
+
+def refused(proxy, *expected):
+    with T.ErrorCatcher() as catcher:
+        proxy.UpdatePipeline()
+        text = catcher.text()
+    for e in expected:
+        T.check(e in text, "expected %r in the error, got %r" % (e, text))
+
+
+# the named array is missing: an error naming the arrays present, never another array
+no_intensity = PassArrays(Input=scene, PointDataArrays=["TrueLabel"])
+missing = FilterBankFeatures(Input=no_intensity)
+T.check(missing.Scalars == "Intensity", "Scalars must stay Intensity, got %r" % missing.Scalars)
+refused(missing, "has no point array 'Intensity' (Scalars)", "point arrays are: TrueLabel")
+broken = ProgrammableFilter(Input=scene)
+broken.Script = """
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+values = np.zeros(out.GetNumberOfPoints(), dtype=np.float64)
+values[77] = np.nan
+a = numpy_to_vtk(values, deep=1)
+a.SetName("WithNaN")
+out.GetPointData().AddArray(a)
+v = numpy_to_vtk(np.zeros((out.GetNumberOfPoints(), 2)), deep=1)
+v.SetName("TwoComponents")
+out.GetPointData().AddArray(v)
+c = numpy_to_vtk(np.zeros(out.GetNumberOfCells()), deep=1)
+c.SetName("CellOnly")
+out.GetCellData().AddArray(c)
+"""
+refused(FilterBankFeatures(Input=broken, Scalars="WithNaN"), "is nan at voxel 77 (i, j, k = 21, 2, 0)")
+refused(FilterBankFeatures(Input=broken, Scalars="TwoComponents"), "'TwoComponents' has 2 components",
+        "One-component point arrays of the input: Intensity, TrueLabel, WithNaN")
+refused(FilterBankFeatures(Input=broken, Scalars="CellOnly"), "it is a cell array")
+refused(FilterBankFeatures(Input=scene, Scales=[1, 0]), "Scale 0 (entry 2 of Scales) is not a positive number")
+refused(FilterBankFeatures(Input=scene, Scales=[0.5]), "Scale 0.5 is below 0.7")
+refused(FilterBankFeatures(Input=scene, Scales=[6]),
+        "Scale 6 is too large for this volume: its Gaussian reaches 24 voxels (4 sigma) along Z, which has only 22. "
+        "Scales below 5.625 fit every axis")
+refused(FilterBankFeatures(Input=scene, Scales=[1, 1.0001]), "are the same scale (1)")
+refused(FilterBankFeatures(Input=scene, GaussianSmoothing=0, LaplacianOfGaussian=0, GradientMagnitude=0,
+                           DifferenceOfGaussians=0, StructureTensorEigenvalues=0, HessianEigenvalues=0),
+        "every feature family turned off")
+# memory guard: 5000 scales x 10 arrays of this volume would need tens of GiB; refused before
+# allocating, naming the estimate
+many = [round(0.7 + 0.001 * i, 3) for i in range(5000)]
+big = SyntheticScene(Scene="Tubes", Dimensions=[64, 64, 64])
+refused(FilterBankFeatures(Input=big, Scales=many), "Filter Bank Features needs about 4", "GiB for this 64x64x64 extent",
+        "for the 50000 feature arrays", "Use fewer Scales or feature families")
+
+# the Forest Classifier trains on the bank by default (the noisy spiral: smoothing is what
+# separates it; Tzeng11's features give 0.03 on this volume)
+spiral = SyntheticScene(Scene="NoisySpiral", Dimensions=[40, 40, 40], NoiseLevel=0.6)
+features = FilterBankFeatures(Input=spiral, Scales=[0.7, 1.6, 3.5])
+seeds = SeedsFromLabels(Input=spiral)
+forest = ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=30)
+accuracy = ClassificationAccuracy(Input=forest)
+forest.UpdatePipeline()
+trained = servermanager.Fetch(forest)
+T.check(T.field_array(trained, "FeatureNames") == expected_names([0.7, 1.6, 3.5]),
+        "the forest's features are %s" % T.field_array(trained, "FeatureNames")[:5])
+dice = servermanager.Fetch(accuracy).GetFieldData().GetArray("MeanDice").GetValue(0)
+T.check(dice > 0.65, "mean Dice %.3f with the filter bank on the noisy spiral (measured 0.755)" % dice)
+print("Filter Bank Features: arrays, values, pieces, abort, bad input and the forest checked (spiral Dice %.3f)" % dice)
