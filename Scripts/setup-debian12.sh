@@ -18,7 +18,7 @@ packages=(
   # the kernels: FFTW3 (single precision, with its OpenMP and threads variants)
   libfftw3-dev
   # tests and benchmarks
-  libgtest-dev libbenchmark-dev xvfb xauth python3-numpy python3-matplotlib python3-sklearn
+  libgtest-dev libbenchmark-dev xvfb xauth python3-numpy python3-scipy python3-matplotlib python3-sklearn
 )
 
 missing=()

@@ -11,7 +11,7 @@ T.load_plugin(globals())
 expected = {
     "sources": ["SyntheticScene"],
     "filters": ["SeedsFromLabels", "ScribbleSeeds", "ClassificationAccuracy", "HierarchicalCSCFeatures",
-                "IntensityFeatures", "ForestClassifier", "ApplyForest"],
+                "IntensityFeatures", "FilterBankFeatures", "ForestClassifier", "ApplyForest"],
 }
 pxm = servermanager.ProxyManager()
 checked = 0
@@ -37,6 +37,7 @@ T.check(checked >= 50, "only %d properties were checked" % checked)
 
 # pvpython names are the XML labels without spaces
 for constructor in ["SyntheticScene", "SeedsFromLabels", "Scribble", "ClassificationAccuracy",
-                    "HierarchicalCSCFeatures", "IntensityFeatures", "ForestClassifier", "ApplyForest"]:
+                    "HierarchicalCSCFeatures", "IntensityFeatures", "FilterBankFeatures", "ForestClassifier",
+                    "ApplyForest"]:
     T.check(constructor in globals(), "pvpython has no %s()" % constructor)
 print("plugin loads; %d properties documented" % checked)
