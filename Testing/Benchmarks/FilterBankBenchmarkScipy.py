@@ -61,16 +61,16 @@ def vigra_features(vigra, v):
     f = {}
     for s in SCALES:
         n = scale_name(s)
-        g = vigra.filters.gaussianSmoothing(v, s)
+        g = np.asarray(vigra.filters.gaussianSmoothing(v, s))
         f["FB_Gaussian_" + n] = g
-        f["FB_LaplacianOfGaussian_" + n] = vigra.filters.laplacianOfGaussian(v, s)
-        f["FB_GradientMagnitude_" + n] = vigra.filters.gaussianGradientMagnitude(v, s)
-        f["FB_DifferenceOfGaussians_" + n] = g - vigra.filters.gaussianSmoothing(v, 0.66 * s)
-        st = vigra.filters.structureTensorEigenvalues(v, s, 2 * s)
-        hs = vigra.filters.hessianOfGaussianEigenvalues(v, s)
+        f["FB_LaplacianOfGaussian_" + n] = np.asarray(vigra.filters.laplacianOfGaussian(v, s))
+        f["FB_GradientMagnitude_" + n] = np.asarray(vigra.filters.gaussianGradientMagnitude(v, s))
+        f["FB_DifferenceOfGaussians_" + n] = g - np.asarray(vigra.filters.gaussianSmoothing(v, 0.66 * s))
+        st = np.asarray(vigra.filters.structureTensorEigenvalues(v, s, 2 * s))
+        hs = np.asarray(vigra.filters.hessianOfGaussianEigenvalues(v, s))
         for family, e in (("StructureTensorEigenvalues", st), ("HessianEigenvalues", hs)):
             for k in range(3):  # VIGRA sorts descending
-                f["FB_%s_%s_%d" % (family, n, k)] = np.asarray(e[..., 2 - k])
+                f["FB_%s_%s_%d" % (family, n, k)] = e[..., 2 - k]
     return f
 
 
