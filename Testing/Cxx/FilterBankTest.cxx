@@ -743,7 +743,8 @@ TEST(FilterBank, ReportsProgressAndStopsWhenCancelled)
   s.scales = { 0.7, 1.0, 1.6 };
   Recorder all;
   run(s, v, whole, whole, whole, ProgressRange(&all));
-  ASSERT_GT(all.Fractions.size(), 10u);
+  // at least one report per stage (DoG's inner Gaussian, derivatives, tensor) and scale
+  ASSERT_GE(all.Fractions.size(), 9u);
   EXPECT_TRUE(std::is_sorted(all.Fractions.begin(), all.Fractions.end()));
   EXPECT_NEAR(all.Fractions.back(), 1.0, 1e-9);
   Recorder cancelled;
@@ -758,9 +759,9 @@ TEST(FilterBank, MemoryEstimateCoversTheOutputsAndWork)
   const Extent whole = Extent::fromDimensions(96, 96, 96);
   const FilterBankMemory m = estimateFilterBankMemory(s, whole, whole);
   EXPECT_EQ(m.outputs, 50u * whole.count() * sizeof(float));
-  // twelve work volumes of the whole at most (the structure tensor's stage)
-  EXPECT_GE(m.work, 12u * whole.count() * sizeof(float));
-  EXPECT_LT(m.work, 13u * whole.count() * sizeof(float));
+  // the structure tensor's six product volumes, and a few planes per thread
+  EXPECT_GE(m.work, 6u * whole.count() * sizeof(float));
+  EXPECT_LT(m.work, 7u * whole.count() * sizeof(float));
   s.families = { { true, false, false, false, false, false } };
-  EXPECT_LT(estimateFilterBankMemory(s, whole, whole).work, 3u * whole.count() * sizeof(float));
+  EXPECT_LT(estimateFilterBankMemory(s, whole, whole).work, whole.count() * sizeof(float) / 2);
 }

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <type_traits>
 #include <map>
 #include <sstream>
 
@@ -52,12 +54,6 @@ const YSource YSources[6] = {
   { 0, 2, { LineDzz, -1, -1 } },
 };
 
-// Work volumes: z-filtered at 0..2 (by z order), y-filtered at 3..8 (by YSources index); the
-// structure tensor's products at ProductSlots, its z-smoothed products at 3..8 and its
-// y-smoothed ones at ProductSlots again. DoG's inner Gaussian uses 0 and 1 first.
-constexpr int SlotCount = 12;
-const int ProductSlots[6] = { 0, 1, 2, 9, 10, 11 };
-
 // Which line buffers one scale needs.
 std::array<bool, LineCount> linesNeeded(const FilterBankSettings& s)
 {
@@ -83,36 +79,6 @@ bool sourceNeeded(const YSource& y, const std::array<bool, LineCount>& need)
     }
   }
   return false;
-}
-
-std::array<bool, SlotCount> slotsUsed(const FilterBankSettings& s)
-{
-  std::array<bool, SlotCount> used{};
-  const auto need = linesNeeded(s);
-  for (int y = 0; y < 6; ++y)
-  {
-    if (sourceNeeded(YSources[y], need))
-    {
-      used[static_cast<std::size_t>(YSources[y].c)] = true;
-      used[static_cast<std::size_t>(3 + y)] = true;
-    }
-  }
-  if (s.enabled(FilterFamily::DifferenceOfGaussians))
-  {
-    used[0] = used[1] = true;
-  }
-  if (s.enabled(FilterFamily::StructureTensorEigenvalues))
-  {
-    for (int p : ProductSlots)
-    {
-      used[static_cast<std::size_t>(p)] = true;
-    }
-    for (int i = 3; i < 9; ++i)
-    {
-      used[static_cast<std::size_t>(i)] = true;
-    }
-  }
-  return used;
 }
 
 bool trivialAxis(const FilterBankSettings& s, const Extent& whole, int axis, double sigmaOnAxis)
@@ -202,42 +168,7 @@ std::array<int, 3> outerRadius(double sigma, const FilterBankSettings& s, const 
   return r;
 }
 
-std::size_t workVoxels(const FilterBankSettings& s, const Extent& whole, const Extent& out)
-{
-  std::size_t most = 0;
-  for (double sigma : s.scales)
-  {
-    const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
-    const ScaleRegions r = regionsAt(k, outerRadius(sigma, s, whole), whole, out);
-    most = std::max(most, r.zFiltered().count());
-  }
-  return most;
-}
-
-// Lazily allocated work volumes, each of the largest region any scale needs.
-class WorkVolumes
-{
-public:
-  explicit WorkVolumes(std::size_t voxels)
-    : Voxels(voxels)
-  {
-  }
-  float* operator[](int slot)
-  {
-    auto& v = this->Slots[static_cast<std::size_t>(slot)];
-    if (v.empty())
-    {
-      v.resize(this->Voxels);
-    }
-    return v.data();
-  }
-
-private:
-  std::size_t Voxels;
-  std::array<std::vector<float>, SlotCount> Slots;
-};
-
-// Progress over all scales, weighted by each pass's taps.
+// Progress over all scales, weighted by each stage's taps; a checkpoint between chunks of slices.
 class PassProgress
 {
 public:
@@ -258,18 +189,65 @@ private:
   double Done = 0.0;
 };
 
-double passCost(const std::array<int, 3>& radius, int axis, const Extent& region, int kernels)
+double passCost(const std::array<int, 3>& radius, int axis, std::size_t voxels, int kernels)
 {
-  return static_cast<double>(region.count()) * (radius[static_cast<std::size_t>(axis)] + 1) * kernels;
+  return static_cast<double>(voxels) * (radius[static_cast<std::size_t>(axis)] + 1) * kernels;
 }
 
-// Writes one x line of a volume's pass: out[s] over [x0, x1] from the volume's row (j, k).
-void lineOf(const float* volume, const Extent& extent, int j, int k, const Extent& whole, const PassKernels& kernels,
-  float* const* out, int x0, int x1, std::vector<float>& pad)
+// Runs body(k) for every slice k of [k0, k1] in parallel (dynamic: a descheduled thread on a
+// shared machine does not hold the others up), in chunks of about 4e8 taps (~0.1 s) with a
+// progress and abort checkpoint after each. Few chunks on purpose: every chunk ends in a barrier,
+// and on a machine running more threads than cores a barrier waits a scheduler time slice for
+// the descheduled thread (measured at 96^3 under load 8: 45 barriers made 2 threads 1.8x slower
+// than one). Each slice's arithmetic does not depend on the thread running it. Exceptions thrown
+// by body are rethrown on the calling thread.
+template <class Body>
+void forSlices(int k0, int k1, double costPerSlice, PassProgress& progress, Body&& body)
 {
-  convolveLineX(volume + extent.index(extent.lo(0), j, k), extent.lo(0), extent.dim(0), whole.lo(0), whole.hi(0),
-    kernels, out, x0, x1, pad);
+  const int slices = k1 - k0 + 1;
+  const int chunk = std::max(4, std::min(slices, static_cast<int>(std::ceil(4e8 / std::max(costPerSlice, 1.0)))));
+  for (int c0 = k0; c0 <= k1; c0 += chunk)
+  {
+    const int c1 = std::min(k1, c0 + chunk - 1);
+    std::exception_ptr failure;
+#pragma omp parallel
+    {
+      typename std::decay<Body>::type::Scratch scratch;
+#pragma omp for schedule(dynamic, 1)
+      for (int k = c0; k <= c1; ++k)
+      {
+        try
+        {
+          body(k, scratch);
+        }
+        catch (...)
+        {
+#pragma omp critical(sparsevr_filter_bank_failure)
+          failure = std::current_exception();
+        }
+      }
+    }
+    if (failure)
+    {
+      std::rethrow_exception(failure);
+    }
+    progress.done(costPerSlice * (c1 - c0 + 1));
+  }
 }
+
+// A plane of floats, reused between slices by one thread.
+struct Plane
+{
+  std::vector<float> v;
+  float* of(std::size_t n)
+  {
+    if (this->v.size() < n)
+    {
+      this->v.resize(n);
+    }
+    return this->v.data();
+  }
+};
 
 struct OutputIndex
 {
@@ -293,172 +271,198 @@ std::vector<OutputIndex> outputIndices(const FilterBankSettings& s)
   return r;
 }
 
-// DoG's inner Gaussian G(0.66 s) over the output extent, into the DoG output (stage A subtracts).
-void innerGaussian(double sigma, const FilterBankSettings& s, const float* input, const Extent& data,
-  const Extent& whole, const Extent& out, float* dog, WorkVolumes& work, PassProgress& progress)
+// DoG's inner Gaussian G(0.66 s) over the output extent, into the DoG output (stage A subtracts);
+// z, y and x are fused per slice.
+struct InnerGaussian
 {
-  const ScaleKernels k = kernelsAt(DoGInnerRatio * sigma, 0, s, whole);
-  const Extent reach = grow(out, k.radius, whole);
-  const Extent zExtent = withAxis(reach, 2, out);
-  const Extent yExtent = withAxis(zExtent, 1, out);
-  float* z = work[0];
-  float* y = work[1];
-  convolveRows(2, input, data, whole, { &k.k[2][0] }, { z }, zExtent);
-  progress.done(passCost(k.radius, 2, zExtent, 1));
-  convolveRows(1, z, zExtent, whole, { &k.k[1][0] }, { y }, yExtent);
-  progress.done(passCost(k.radius, 1, yExtent, 1));
-  const PassKernels xKernel{ &k.k[0][0] };
-  const long long lines = static_cast<long long>(out.dim(1)) * out.dim(2);
-#pragma omp parallel
-  {
-    std::vector<float> pad;
-#pragma omp for schedule(dynamic, 8)
-    for (long long line = 0; line < lines; ++line)
-    {
-      const int j = out.lo(1) + static_cast<int>(line % out.dim(1));
-      const int k2 = out.lo(2) + static_cast<int>(line / out.dim(1));
-      float* target[1] = { dog + out.index(out.lo(0), j, k2) };
-      lineOf(y, yExtent, j, k2, whole, xKernel, target, out.lo(0), out.hi(0), pad);
-    }
-  }
-  progress.done(passCost(k.radius, 0, out, 1));
-}
+  const float* input;
+  const Extent& data;
+  const Extent& whole;
+  const Extent& out;
+  const ScaleKernels& k;
+  Extent reach; // out grown by the kernel radius
+  float* dog;
 
-// Stage A: G and the derivatives at sigma over R2, the x pass fused with every per-voxel feature
-// and with the structure tensor's products.
-void derivativeFeatures(const FilterBankSettings& s, const float* input, const Extent& data,
-  const Extent& whole, const ScaleKernels& k, const ScaleRegions& regions, const OutputIndex& index,
-  const std::vector<float*>& outputs, WorkVolumes& work, PassProgress& progress)
-{
-  const auto need = linesNeeded(s);
-  bool ySource[6];
-  for (int y = 0; y < 6; ++y)
+  struct Scratch
   {
-    ySource[y] = sourceNeeded(YSources[y], need);
-  }
-  // z pass: orders c needed by some y source
-  const Extent zExtent = regions.zFiltered();
+    Plane z, y;
+    std::vector<const float*> taps;
+    std::vector<float> pad;
+  };
+
+  void operator()(int kk, Scratch& t) const
   {
-    PassKernels kernels;
-    std::vector<float*> dst;
-    for (int c = 0; c < 3; ++c)
+    const int nx = reach.dim(0);
+    float* z = t.z.of(static_cast<std::size_t>(nx) * reach.dim(1));
+    float* y = t.y.of(static_cast<std::size_t>(nx) * out.dim(1));
+    float* zs[1] = { z };
+    float* ys[1] = { y };
+    convolvePlaneZ(input, data, whole, { &k.k[2][0] }, kk, reach.lo(0), reach.hi(0), reach.lo(1), reach.hi(1), zs,
+      static_cast<std::size_t>(nx), t.taps);
+    convolvePlaneY(z, static_cast<std::size_t>(nx), reach.lo(1), reach.hi(1), whole.lo(1), whole.hi(1), { &k.k[1][0] },
+      nx, out.lo(1), out.hi(1), ys, static_cast<std::size_t>(nx), t.taps);
+    for (int j = out.lo(1); j <= out.hi(1); ++j)
     {
-      bool used = false;
-      for (int y = 0; y < 6; ++y)
-      {
-        used = used || (ySource[y] && YSources[y].c == c);
-      }
-      if (used)
-      {
-        kernels.push_back(&k.k[2][static_cast<std::size_t>(c)]);
-        dst.push_back(work[c]);
-      }
+      float* target[1] = { dog + out.index(out.lo(0), j, kk) };
+      convolveLineX(y + static_cast<std::size_t>(j - out.lo(1)) * nx, reach.lo(0), nx, whole.lo(0), whole.hi(0),
+        { &k.k[0][0] }, target, out.lo(0), out.hi(0), t.pad);
     }
-    convolveRows(2, input, data, whole, kernels, dst, zExtent);
-    progress.done(passCost(k.radius, 2, zExtent, static_cast<int>(kernels.size())));
   }
-  // y pass: from each z order c, the y orders b its sources need
-  const Extent yExtent = regions.yFiltered();
+};
+
+// Stage A: G and the derivatives at sigma, z, y and x fused per slice of R2; the x pass is fused
+// with every per-voxel feature and with the structure tensor's products (kept over R2 for its
+// outer smoothing).
+struct DerivativeFeatures
+{
+  const FilterBankSettings& s;
+  const float* input;
+  const Extent& data;
+  const Extent& whole;
+  const ScaleKernels& k;
+  const ScaleRegions& regions;
+  const OutputIndex& index;
+  const std::vector<float*>& outputs;
+  float* const* products; // six volumes over R2 (xx, xy, xz, yy, yz, zz), or null
+
+  std::array<bool, LineCount> need;
+  bool ySource[6];
+  PassKernels zKernels;
+  std::vector<int> zOrders;   // z order of each z plane
+  PassKernels yKernels[3];    // per z order c: the y orders its sources need
+  std::vector<int> yTargets[3];
+  PassKernels xKernels[6];
+  std::vector<int> xLines[6];
+
+  DerivativeFeatures(const FilterBankSettings& settings, const float* in, const Extent& d, const Extent& w,
+    const ScaleKernels& kernels, const ScaleRegions& r, const OutputIndex& i, const std::vector<float*>& o,
+    float* const* p)
+    : s(settings)
+    , input(in)
+    , data(d)
+    , whole(w)
+    , k(kernels)
+    , regions(r)
+    , index(i)
+    , outputs(o)
+    , products(p)
   {
-    std::vector<RowPass> passes;
-    int kernelCount = 0;
+    need = linesNeeded(s);
+    for (int y = 0; y < 6; ++y)
+    {
+      ySource[y] = sourceNeeded(YSources[y], need);
+    }
     for (int c = 0; c < 3; ++c)
     {
-      RowPass pass;
       for (int y = 0; y < 6; ++y)
       {
         if (ySource[y] && YSources[y].c == c)
         {
-          pass.kernels.push_back(&k.k[1][static_cast<std::size_t>(YSources[y].b)]);
-          pass.dst.push_back(work[3 + y]);
+          yKernels[c].push_back(&k.k[1][static_cast<std::size_t>(YSources[y].b)]);
+          yTargets[c].push_back(y);
         }
       }
-      if (!pass.kernels.empty())
+      if (!yKernels[c].empty())
       {
-        pass.src = work[c];
-        kernelCount += static_cast<int>(pass.kernels.size());
-        passes.push_back(pass);
+        zKernels.push_back(&k.k[2][static_cast<std::size_t>(c)]);
+        zOrders.push_back(c);
       }
     }
-    convolveRows(1, passes, zExtent, whole, yExtent);
-    progress.done(passCost(k.radius, 1, yExtent, kernelCount));
-  }
-  // x pass fused with the per-voxel features
-  PassKernels xKernels[6];
-  int xLines[6][3];
-  int xCount[6];
-  for (int y = 0; y < 6; ++y)
-  {
-    xCount[y] = 0;
-    for (int a = 0; a < 3 && ySource[y]; ++a)
+    for (int y = 0; y < 6; ++y)
     {
-      const int line = YSources[y].lines[a];
-      if (line >= 0 && need[static_cast<std::size_t>(line)])
+      for (int a = 0; a < 3 && ySource[y]; ++a)
       {
-        xKernels[y].push_back(&k.k[0][static_cast<std::size_t>(a)]);
-        xLines[y][xCount[y]++] = line;
+        const int line = YSources[y].lines[a];
+        if (line >= 0 && need[static_cast<std::size_t>(line)])
+        {
+          xKernels[y].push_back(&k.k[0][static_cast<std::size_t>(a)]);
+          xLines[y].push_back(line);
+        }
       }
     }
   }
-  const Extent& r2 = regions.r2;
-  const Extent& o = regions.out;
-  auto out = [&](FilterFamily f, int component) -> float* {
+
+  float* out(FilterFamily f, int component) const
+  {
     const int i = index.first[static_cast<std::size_t>(f)];
     return i < 0 ? nullptr : outputs[static_cast<std::size_t>(i + component)];
-  };
-  float* gOut = out(FilterFamily::GaussianSmoothing, 0);
-  float* dogOut = out(FilterFamily::DifferenceOfGaussians, 0);
-  float* logOut = out(FilterFamily::LaplacianOfGaussian, 0);
-  float* gmOut = out(FilterFamily::GradientMagnitude, 0);
-  float* hessian[3] = { out(FilterFamily::HessianEigenvalues, 0), out(FilterFamily::HessianEigenvalues, 1),
-    out(FilterFamily::HessianEigenvalues, 2) };
-  const bool tensor = s.enabled(FilterFamily::StructureTensorEigenvalues);
-  float* products[6] = { nullptr, nullptr, nullptr, nullptr, nullptr, nullptr };
-  if (tensor)
-  {
-    for (int p = 0; p < 6; ++p)
-    {
-      products[p] = work[ProductSlots[p]];
-    }
   }
-  float* ySlots[6];
-  for (int y = 0; y < 6; ++y)
+
+  struct Scratch
   {
-    ySlots[y] = ySource[y] ? work[3 + y] : nullptr;
-  }
-  const int n = r2.dim(0);
-  const int offset = o.lo(0) - r2.lo(0);
-  const long long lines = static_cast<long long>(r2.dim(1)) * r2.dim(2);
-#pragma omp parallel
-  {
+    Plane z[3], y[6];
+    std::vector<float> lines[LineCount];
+    std::vector<const float*> taps;
     std::vector<float> pad;
-    std::vector<std::vector<float>> buffer(LineCount);
+  };
+
+  void operator()(int kk, Scratch& t) const
+  {
+    const Extent& r1 = regions.r1;
+    const Extent& r2 = regions.r2;
+    const Extent& o = regions.out;
+    const int nx = r1.dim(0);
+    const std::size_t stride = static_cast<std::size_t>(nx);
+    // z: the planes of every z order some source needs, over (R1x, R1y)
+    float* zPlanes[3] = { nullptr, nullptr, nullptr };
+    float* zTargets[3] = { nullptr, nullptr, nullptr };
+    for (std::size_t q = 0; q < zOrders.size(); ++q)
+    {
+      zPlanes[zOrders[q]] = zTargets[q] = t.z[q].of(stride * r1.dim(1));
+    }
+    convolvePlaneZ(input, data, whole, zKernels, kk, r1.lo(0), r1.hi(0), r1.lo(1), r1.hi(1), zTargets, stride, t.taps);
+    // y: each source plane over (R1x, R2y)
+    float* yPlanes[6] = { nullptr, nullptr, nullptr, nullptr, nullptr, nullptr };
+    for (int c = 0; c < 3; ++c)
+    {
+      if (yKernels[c].empty())
+      {
+        continue;
+      }
+      float* targets[3] = { nullptr, nullptr, nullptr };
+      for (std::size_t q = 0; q < yTargets[c].size(); ++q)
+      {
+        const int y = yTargets[c][q];
+        yPlanes[y] = targets[q] = t.y[y].of(stride * r2.dim(1));
+      }
+      convolvePlaneY(zPlanes[c], stride, r1.lo(1), r1.hi(1), whole.lo(1), whole.hi(1), yKernels[c], nx, r2.lo(1),
+        r2.hi(1), targets, stride, t.taps);
+    }
+    // x, line by line, with the per-voxel features
+    const int n = r2.dim(0);
     for (int l = 0; l < LineCount; ++l)
     {
       if (need[static_cast<std::size_t>(l)])
       {
-        buffer[static_cast<std::size_t>(l)].resize(static_cast<std::size_t>(n));
+        t.lines[l].resize(static_cast<std::size_t>(n));
       }
     }
-    auto L = [&](int l) { return buffer[static_cast<std::size_t>(l)].data(); };
-#pragma omp for schedule(dynamic, 8)
-    for (long long line = 0; line < lines; ++line)
+    auto L = [&](int l) { return t.lines[l].data(); };
+    const bool inSlice = kk >= o.lo(2) && kk <= o.hi(2);
+    float* gOut = out(FilterFamily::GaussianSmoothing, 0);
+    float* dogOut = out(FilterFamily::DifferenceOfGaussians, 0);
+    float* logOut = out(FilterFamily::LaplacianOfGaussian, 0);
+    float* gmOut = out(FilterFamily::GradientMagnitude, 0);
+    float* hessian = out(FilterFamily::HessianEigenvalues, 0);
+    const int offset = o.lo(0) - r2.lo(0);
+    const int m = o.dim(0);
+    for (int j = r2.lo(1); j <= r2.hi(1); ++j)
     {
-      const int j = r2.lo(1) + static_cast<int>(line % r2.dim(1));
-      const int kk = r2.lo(2) + static_cast<int>(line / r2.dim(1));
       for (int y = 0; y < 6; ++y)
       {
-        if (xCount[y] > 0)
+        if (xKernels[y].empty())
         {
-          float* target[3] = { nullptr, nullptr, nullptr };
-          for (int t = 0; t < xCount[y]; ++t)
-          {
-            target[t] = L(xLines[y][t]);
-          }
-          lineOf(ySlots[y], yExtent, j, kk, whole, xKernels[y], target, r2.lo(0), r2.hi(0), pad);
+          continue;
         }
+        float* target[3] = { nullptr, nullptr, nullptr };
+        for (std::size_t q = 0; q < xLines[y].size(); ++q)
+        {
+          target[q] = L(xLines[y][q]);
+        }
+        convolveLineX(yPlanes[y] + static_cast<std::size_t>(j - r2.lo(1)) * stride, r1.lo(0), nx, whole.lo(0),
+          whole.hi(0), xKernels[y], target, r2.lo(0), r2.hi(0), t.pad);
       }
-      if (tensor)
+      if (products)
       {
         const std::size_t at = r2.index(r2.lo(0), j, kk);
         const float* dx = L(LineDx);
@@ -481,12 +485,11 @@ void derivativeFeatures(const FilterBankSettings& s, const float* input, const E
           pzz[x] = dz[x] * dz[x];
         }
       }
-      if (j < o.lo(1) || j > o.hi(1) || kk < o.lo(2) || kk > o.hi(2))
+      if (!inSlice || j < o.lo(1) || j > o.hi(1))
       {
         continue; // a ghost line: only the tensor's products are needed there
       }
       const std::size_t at = o.index(o.lo(0), j, kk);
-      const int m = o.dim(0);
       if (gOut)
       {
         std::copy(L(LineG) + offset, L(LineG) + offset + m, gOut + at);
@@ -523,92 +526,126 @@ void derivativeFeatures(const FilterBankSettings& s, const float* input, const E
           d[x] = std::sqrt((gz[x] * gz[x] + gy[x] * gy[x]) + gx[x] * gx[x]);
         }
       }
-      if (hessian[0])
+      if (hessian)
       {
-        const float* xx = L(LineDxx) + offset;
-        const float* yy = L(LineDyy) + offset;
-        const float* zz = L(LineDzz) + offset;
-        const float* xy = L(LineDxy) + offset;
-        const float* xz = L(LineDxz) + offset;
-        const float* yz = L(LineDyz) + offset;
-        symmetricEigenvaluesOfLine(xx, yy, zz, xy, xz, yz, m, hessian[0] + at, hessian[1] + at, hessian[2] + at);
+        const int first = index.first[static_cast<std::size_t>(FilterFamily::HessianEigenvalues)];
+        symmetricEigenvaluesOfLine(L(LineDxx) + offset, L(LineDyy) + offset, L(LineDzz) + offset, L(LineDxy) + offset,
+          L(LineDxz) + offset, L(LineDyz) + offset, m, outputs[static_cast<std::size_t>(first)] + at,
+          outputs[static_cast<std::size_t>(first + 1)] + at, outputs[static_cast<std::size_t>(first + 2)] + at);
       }
     }
   }
-  progress.done(passCost(k.radius, 0, r2, 10));
-}
+};
 
-// The structure tensor: its products smoothed at 2 sigma (z, y, then x fused with eigenvalues).
-void structureTensor(double sigma, const FilterBankSettings& s, const Extent& whole, const ScaleRegions& regions,
-  const OutputIndex& index, const std::vector<float*>& outputs, WorkVolumes& work, PassProgress& progress)
+// The structure tensor: its six products smoothed at 2 sigma, z, y and x fused per output slice
+// with the eigenvalues.
+struct StructureTensor
 {
-  const ScaleKernels k = kernelsAt(StructureTensorOuterRatio * sigma, 0, s, whole);
-  const Extent& r2 = regions.r2;
-  const Extent& o = regions.out;
-  const Extent zExtent = withAxis(r2, 2, o);
-  const Extent yExtent = withAxis(zExtent, 1, o);
-  std::vector<RowPass> zPasses, yPasses;
-  for (int p = 0; p < 6; ++p)
+  const Extent& whole;
+  const ScaleKernels& k; // at 2 sigma
+  const ScaleRegions& regions;
+  float* const* products; // over R2
+  float* eigen[3];
+
+  struct Scratch
   {
-    zPasses.push_back(RowPass{ work[ProductSlots[p]], { &k.k[2][0] }, { work[3 + p] } });
-    yPasses.push_back(RowPass{ work[3 + p], { &k.k[1][0] }, { work[ProductSlots[p]] } });
-  }
-  convolveRows(2, zPasses, r2, whole, zExtent);
-  progress.done(passCost(k.radius, 2, zExtent, 6));
-  convolveRows(1, yPasses, zExtent, whole, yExtent);
-  progress.done(passCost(k.radius, 1, yExtent, 6));
-  float* smoothed[6];
-  for (int p = 0; p < 6; ++p)
-  {
-    smoothed[p] = work[ProductSlots[p]];
-  }
-  const int first = index.first[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)];
-  float* eigen[3] = { outputs[static_cast<std::size_t>(first)], outputs[static_cast<std::size_t>(first + 1)],
-    outputs[static_cast<std::size_t>(first + 2)] };
-  const PassKernels xKernel{ &k.k[0][0] };
-  const int m = o.dim(0);
-  const long long lines = static_cast<long long>(o.dim(1)) * o.dim(2);
-#pragma omp parallel
-  {
+    Plane z[6], y[6];
+    std::vector<float> smoothed;
+    std::vector<const float*> taps;
     std::vector<float> pad;
-    std::vector<float> buffer(static_cast<std::size_t>(6 * m));
-#pragma omp for schedule(dynamic, 8)
-    for (long long line = 0; line < lines; ++line)
+  };
+
+  void operator()(int kk, Scratch& t) const
+  {
+    const Extent& r2 = regions.r2;
+    const Extent& o = regions.out;
+    const int nx = r2.dim(0);
+    const std::size_t stride = static_cast<std::size_t>(nx);
+    const int m = o.dim(0);
+    t.smoothed.resize(static_cast<std::size_t>(6 * m));
+    float* y[6];
+    for (int p = 0; p < 6; ++p)
     {
-      const int j = o.lo(1) + static_cast<int>(line % o.dim(1));
-      const int kk = o.lo(2) + static_cast<int>(line / o.dim(1));
+      float* z[1] = { t.z[p].of(stride * r2.dim(1)) };
+      convolvePlaneZ(products[p], r2, whole, { &k.k[2][0] }, kk, r2.lo(0), r2.hi(0), r2.lo(1), r2.hi(1), z, stride,
+        t.taps);
+      y[p] = t.y[p].of(stride * o.dim(1));
+      float* ys[1] = { y[p] };
+      convolvePlaneY(z[0], stride, r2.lo(1), r2.hi(1), whole.lo(1), whole.hi(1), { &k.k[1][0] }, nx, o.lo(1), o.hi(1),
+        ys, stride, t.taps);
+    }
+    float* s = t.smoothed.data();
+    for (int j = o.lo(1); j <= o.hi(1); ++j)
+    {
       for (int p = 0; p < 6; ++p)
       {
-        float* target[1] = { buffer.data() + static_cast<std::size_t>(p * m) };
-        lineOf(smoothed[p], yExtent, j, kk, whole, xKernel, target, o.lo(0), o.hi(0), pad);
+        float* target[1] = { s + static_cast<std::size_t>(p * m) };
+        convolveLineX(y[p] + static_cast<std::size_t>(j - o.lo(1)) * stride, r2.lo(0), nx, whole.lo(0), whole.hi(0),
+          { &k.k[0][0] }, target, o.lo(0), o.hi(0), t.pad);
       }
-      const float* t = buffer.data();
       const std::size_t at = o.index(o.lo(0), j, kk);
       // products in the order xx, xy, xz, yy, yz, zz
-      symmetricEigenvaluesOfLine(t, t + 3 * m, t + 5 * m, t + m, t + 2 * m, t + 4 * m, m, eigen[0] + at, eigen[1] + at,
+      symmetricEigenvaluesOfLine(s, s + 3 * m, s + 5 * m, s + m, s + 2 * m, s + 4 * m, m, eigen[0] + at, eigen[1] + at,
         eigen[2] + at);
     }
   }
-  progress.done(passCost(k.radius, 0, o, 6));
-}
+};
 
-double scaleCost(double sigma, const FilterBankSettings& s, const Extent& whole, const Extent& out)
+// Taps (per voxel and kernel) of each stage of one scale, for progress.
+struct ScaleCost
 {
+  double inner = 0.0, derivatives = 0.0, tensor = 0.0;
+  double total() const { return inner + derivatives + tensor; }
+};
+
+ScaleCost scaleCost(double sigma, const FilterBankSettings& s, const Extent& whole, const Extent& out)
+{
+  ScaleCost c;
   const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
   const ScaleRegions r = regionsAt(k, outerRadius(sigma, s, whole), whole, out);
-  double cost = passCost(k.radius, 2, r.zFiltered(), 3) + passCost(k.radius, 1, r.yFiltered(), 6) +
-    passCost(k.radius, 0, r.r2, 10);
+  c.derivatives = passCost(k.radius, 2, r.zFiltered().count(), 3) + passCost(k.radius, 1, r.yFiltered().count(), 6) +
+    passCost(k.radius, 0, r.r2.count(), 10);
   if (s.enabled(FilterFamily::DifferenceOfGaussians))
   {
     const ScaleKernels d = kernelsAt(DoGInnerRatio * sigma, 0, s, whole);
-    cost += 3.0 * passCost(d.radius, 0, out, 1);
+    c.inner = passCost(d.radius, 2, out.count(), 1) + passCost(d.radius, 1, out.count(), 1) +
+      passCost(d.radius, 0, out.count(), 1);
   }
   if (s.enabled(FilterFamily::StructureTensorEigenvalues))
   {
     const ScaleKernels t = kernelsAt(StructureTensorOuterRatio * sigma, 0, s, whole);
-    cost += passCost(t.radius, 2, r.r2, 6) + passCost(t.radius, 1, r.r2, 6) + passCost(t.radius, 0, out, 6);
+    c.tensor = passCost(t.radius, 2, r.r2.count(), 6) + passCost(t.radius, 1, r.r2.count(), 6) +
+      passCost(t.radius, 0, out.count(), 6);
   }
-  return cost;
+  return c;
+}
+
+// The largest R2 any scale needs (the tensor's product volumes), 0 without the tensor.
+std::size_t productVoxels(const FilterBankSettings& s, const Extent& whole, const Extent& out)
+{
+  std::size_t most = 0;
+  if (s.enabled(FilterFamily::StructureTensorEigenvalues))
+  {
+    for (double sigma : s.scales)
+    {
+      const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+      most = std::max(most, regionsAt(k, outerRadius(sigma, s, whole), whole, out).r2.count());
+    }
+  }
+  return most;
+}
+
+// Per-thread planes of the largest (R1x, R1y) any scale needs.
+std::size_t planeVoxels(const FilterBankSettings& s, const Extent& whole, const Extent& out)
+{
+  std::size_t most = 0;
+  for (double sigma : s.scales)
+  {
+    const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+    const Extent r1 = regionsAt(k, outerRadius(sigma, s, whole), whole, out).r1;
+    most = std::max(most, static_cast<std::size_t>(r1.dim(0)) * static_cast<std::size_t>(r1.dim(1)));
+  }
+  return most;
 }
 } // namespace
 
@@ -816,16 +853,13 @@ FilterBankMemory estimateFilterBankMemory(const FilterBankSettings& s, const Ext
 {
   FilterBankMemory m;
   m.outputs = featureNames(s).size() * out.count() * sizeof(float);
-  const std::size_t voxels = workVoxels(s, whole, out);
-  const auto used = slotsUsed(s);
-  std::size_t slots = 0;
-  for (bool u : used)
-  {
-    slots += u ? 1 : 0;
-  }
+  // the tensor's six product volumes, and per thread up to 9 planes (stage A: 3 z, 6 y; the
+  // tensor: 6 z and 6 y of R2's plane, no larger) and the line buffers
+  const std::size_t planes = 12 * planeVoxels(s, whole, out);
   const std::array<int, 3> g = ghostLayers(s, whole);
   const std::size_t line = static_cast<std::size_t>(out.dim(0) + 2 * g[0] + 8);
-  m.work = slots * voxels * sizeof(float) + static_cast<std::size_t>(maxThreads()) * (LineCount + 2) * line * sizeof(float);
+  m.work = (6 * productVoxels(s, whole, out) +
+             static_cast<std::size_t>(maxThreads()) * (planes + (LineCount + 8) * line)) * sizeof(float);
   return m;
 }
 
@@ -860,26 +894,47 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
   double total = 0.0;
   for (double sigma : settings.scales)
   {
-    total += scaleCost(sigma, settings, wholeExtent, outExtent);
+    total += scaleCost(sigma, settings, wholeExtent, outExtent).total();
   }
   PassProgress passes(progress, total);
-  WorkVolumes work(workVoxels(settings, wholeExtent, outExtent));
+  const bool tensor = settings.enabled(FilterFamily::StructureTensorEigenvalues);
+  std::vector<std::vector<float>> productVolumes(tensor ? 6 : 0);
+  for (auto& v : productVolumes)
+  {
+    v.resize(productVoxels(settings, wholeExtent, outExtent));
+  }
+  float* products[6] = { nullptr, nullptr, nullptr, nullptr, nullptr, nullptr };
+  for (std::size_t p = 0; p < productVolumes.size(); ++p)
+  {
+    products[p] = productVolumes[p].data();
+  }
   const std::vector<OutputIndex> index = outputIndices(settings);
   progress.checkpoint();
   for (std::size_t i = 0; i < settings.scales.size(); ++i)
   {
     const double sigma = settings.scales[i];
+    const ScaleCost cost = scaleCost(sigma, settings, wholeExtent, outExtent);
     if (settings.enabled(FilterFamily::DifferenceOfGaussians))
     {
-      float* dog = outputs[static_cast<std::size_t>(index[i].first[static_cast<std::size_t>(FilterFamily::DifferenceOfGaussians)])];
-      innerGaussian(sigma, settings, input, dataExtent, wholeExtent, outExtent, dog, work, passes);
+      const ScaleKernels inner = kernelsAt(DoGInnerRatio * sigma, 0, settings, wholeExtent);
+      const InnerGaussian stage{ input, dataExtent, wholeExtent, outExtent, inner,
+        grow(outExtent, inner.radius, wholeExtent),
+        outputs[static_cast<std::size_t>(index[i].first[static_cast<std::size_t>(FilterFamily::DifferenceOfGaussians)])] };
+      forSlices(outExtent.lo(2), outExtent.hi(2), cost.inner / outExtent.dim(2), passes, stage);
     }
     const ScaleKernels k = kernelsAt(sigma, 2, settings, wholeExtent);
     const ScaleRegions regions = regionsAt(k, outerRadius(sigma, settings, wholeExtent), wholeExtent, outExtent);
-    derivativeFeatures(settings, input, dataExtent, wholeExtent, k, regions, index[i], outputs, work, passes);
-    if (settings.enabled(FilterFamily::StructureTensorEigenvalues))
+    const DerivativeFeatures stage(settings, input, dataExtent, wholeExtent, k, regions, index[i], outputs,
+      tensor ? products : nullptr);
+    forSlices(regions.r2.lo(2), regions.r2.hi(2), cost.derivatives / regions.r2.dim(2), passes, stage);
+    if (tensor)
     {
-      structureTensor(sigma, settings, wholeExtent, regions, index[i], outputs, work, passes);
+      const ScaleKernels outer = kernelsAt(StructureTensorOuterRatio * sigma, 0, settings, wholeExtent);
+      const int first = index[i].first[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)];
+      const StructureTensor smoothing{ wholeExtent, outer, regions, products,
+        { outputs[static_cast<std::size_t>(first)], outputs[static_cast<std::size_t>(first + 1)],
+          outputs[static_cast<std::size_t>(first + 2)] } };
+      forSlices(outExtent.lo(2), outExtent.hi(2), cost.tensor / outExtent.dim(2), passes, smoothing);
     }
   }
 }

@@ -14,10 +14,13 @@
 // Cost and layout: per scale, z is filtered once with orders 0/1/2, y then x from those (19 line
 // passes give G, the 3 first and the 6 second derivatives, each pass sharing the rows it loads
 // between its orders), and the x pass is fused with everything computed per voxel (LoG, gradient
-// magnitude, Hessian eigenvalues, DoG, the structure tensor's products), so no derivative volume
-// is stored; the tensor's six products are smoothed by 18 more passes, fused with its
-// eigenvalues. z and y passes vectorise across contiguous x; kernels are applied by halves
-// (symmetry). Work memory: at most twelve float volumes of the computed region.
+// magnitude, Hessian eigenvalues, DoG, the structure tensor's products); the tensor's six
+// products are smoothed by 18 more passes, fused with its eigenvalues. The z, y and x passes of
+// a stage run one z slice at a time in per-thread planes, so no derivative volume is stored and a
+// scale costs three barriers (DoG's inner Gaussian, the derivatives, the tensor). z and y passes
+// vectorise across contiguous x; kernels are applied by halves (symmetry). Work memory: the
+// tensor's six product volumes of the computed region plus its ghost layers, and a few planes
+// per thread.
 //
 // Pieces: the input block may be a piece of a larger volume plus ghost layers. Mirroring applies
 // only at the faces of the whole extent; inside it the ghost voxels are used, so a piece equals the

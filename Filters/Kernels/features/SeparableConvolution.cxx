@@ -3,6 +3,7 @@
 #include "common/Errors.h"
 
 #include <algorithm>
+#include <exception>
 #include <string>
 
 namespace sparsevr
@@ -193,96 +194,151 @@ KernelTable tableOf(const PassKernels& kernels)
 }
 } // namespace
 
-void convolveRows(int axis, const std::vector<RowPass>& passes, const Extent& srcExtent, const Extent& whole,
-  const Extent& dstExtent)
+void convolvePlaneZ(const float* src, const Extent& srcExtent, const Extent& whole, const PassKernels& kernels, int k,
+  int x0, int x1, int j0, int j1, float* const* dst, std::size_t dstRowStride, std::vector<const float*>& taps)
 {
-  if (axis != 1 && axis != 2)
+  const KernelTable table = tableOf(kernels);
+  const int r = table.radius;
+  const int w0 = whole.lo(2), w1 = whole.hi(2);
+  bool inside = x0 >= srcExtent.lo(0) && x1 <= srcExtent.hi(0) && j0 >= srcExtent.lo(1) && j1 <= srcExtent.hi(1);
+  for (int m = -r; inside && m <= r; ++m)
   {
-    throw InputError("internal: convolveRows works along y or z");
+    const int t = reflectIndex(k + m, w0, w1);
+    inside = t >= srcExtent.lo(2) && t <= srcExtent.hi(2);
   }
-  if (passes.empty() || dstExtent.empty())
+  if (!inside)
+  {
+    throw InputError("internal: the source of a z pass does not cover its taps");
+  }
+  const int n = x1 - x0 + 1;
+  if (n <= 0 || j1 < j0)
   {
     return;
   }
-  std::vector<KernelTable> tables;
-  int r = 0;
-  for (const RowPass& pass : passes)
+  taps.resize(static_cast<std::size_t>(2 * r + 1));
+  float* out[3] = { nullptr, nullptr, nullptr };
+  for (int j = j0; j <= j1; ++j)
   {
-    tables.push_back(tableOf(pass.kernels));
-    if (pass.dst.size() != pass.kernels.size() || !pass.src)
+    auto at = [&](int t) { return src + srcExtent.index(x0, j, reflectIndex(t, w0, w1)); };
+    taps[0] = at(k);
+    for (int m = 1; m <= r; ++m)
     {
-      throw InputError("internal: one output per kernel, and a source, for every pass");
+      taps[static_cast<std::size_t>(2 * m - 1)] = at(k + m);
+      taps[static_cast<std::size_t>(2 * m)] = at(k - m);
     }
-    r = std::max(r, tables.back().radius);
-  }
-  const int across = axis == 1 ? 2 : 1;
-  const int w0 = whole.lo(axis), w1 = whole.hi(axis);
-  // every tap must be inside the source (its caller grew the source by the ghost layers)
-  bool inside = srcExtent.lo(0) <= dstExtent.lo(0) && srcExtent.hi(0) >= dstExtent.hi(0) &&
-    srcExtent.lo(across) <= dstExtent.lo(across) && srcExtent.hi(across) >= dstExtent.hi(across);
-  for (int c = dstExtent.lo(axis); inside && c <= dstExtent.hi(axis); ++c)
-  {
-    for (int m = -r; m <= r; ++m)
+    for (int s = 0; s < table.count; ++s)
     {
-      const int t = reflectIndex(c + m, w0, w1);
-      inside = inside && t >= srcExtent.lo(axis) && t <= srcExtent.hi(axis);
+      out[s] = dst[s] + static_cast<std::size_t>(j - j0) * dstRowStride;
+    }
+    dispatchTaps(taps.data(), r, n, table.count, table.odd, table.weights, out);
+  }
+}
+
+void convolvePlaneY(const float* src, std::size_t srcRowStride, int srcJ0, int srcJ1, int wholeJ0, int wholeJ1,
+  const PassKernels& kernels, int n, int j0, int j1, float* const* dst, std::size_t dstRowStride,
+  std::vector<const float*>& taps)
+{
+  const KernelTable table = tableOf(kernels);
+  const int r = table.radius;
+  bool inside = true;
+  for (int j = j0; inside && j <= j1; ++j)
+  {
+    for (int m = -r; inside && m <= r; ++m)
+    {
+      const int t = reflectIndex(j + m, wholeJ0, wholeJ1);
+      inside = t >= srcJ0 && t <= srcJ1;
     }
   }
   if (!inside)
   {
-    throw InputError("internal: the source of a separable pass does not cover its taps along axis " +
-      std::to_string(axis));
+    throw InputError("internal: the source of a y pass does not cover its taps");
   }
-  const int n = dstExtent.dim(0);
-  const int x0 = dstExtent.lo(0);
-  const int j0 = dstExtent.lo(1), nj = dstExtent.dim(1);
-  const int k0 = dstExtent.lo(2), nk = dstExtent.dim(2);
-  const long long rows = static_cast<long long>(nj) * nk;
-  const long long all = rows * static_cast<long long>(passes.size());
-  // One parallel region for all passes: a barrier costs a scheduler time slice when the machine
-  // is shared, so passes that can run together do.
-#pragma omp parallel
+  if (n <= 0)
   {
-    std::vector<const float*> taps(static_cast<std::size_t>(2 * r + 1));
-    float* out[3] = { nullptr, nullptr, nullptr };
-    // Rows along the pass's axis are consecutive (z: k fastest within a y plane) so that
-    // consecutive rows share all but one of their taps in cache. Dynamic chunks keep both
-    // threads busy when the machine is shared; each voxel's arithmetic does not depend on who
-    // computes it.
-#pragma omp for schedule(dynamic, 16)
-    for (long long item = 0; item < all; ++item)
+    return;
+  }
+  taps.resize(static_cast<std::size_t>(2 * r + 1));
+  float* out[3] = { nullptr, nullptr, nullptr };
+  for (int j = j0; j <= j1; ++j)
+  {
+    auto at = [&](int t) {
+      return src + static_cast<std::size_t>(reflectIndex(t, wholeJ0, wholeJ1) - srcJ0) * srcRowStride;
+    };
+    taps[0] = at(j);
+    for (int m = 1; m <= r; ++m)
     {
-      const std::size_t which = static_cast<std::size_t>(item / rows);
-      const long long row = item % rows;
-      const RowPass& pass = passes[which];
-      const KernelTable& table = tables[which];
-      const int j = axis == 1 ? j0 + static_cast<int>(row % nj) : j0 + static_cast<int>(row / nk);
-      const int k = axis == 1 ? k0 + static_cast<int>(row / nj) : k0 + static_cast<int>(row % nk);
-      const int c = axis == 1 ? j : k;
-      auto at = [&](int t) {
-        const int u = reflectIndex(t, w0, w1);
-        return pass.src + (axis == 1 ? srcExtent.index(x0, u, k) : srcExtent.index(x0, j, u));
-      };
-      taps[0] = at(c);
-      for (int m = 1; m <= table.radius; ++m)
-      {
-        taps[static_cast<std::size_t>(2 * m - 1)] = at(c + m);
-        taps[static_cast<std::size_t>(2 * m)] = at(c - m);
-      }
-      const std::size_t o = dstExtent.index(x0, j, k);
-      for (int s = 0; s < table.count; ++s)
-      {
-        out[s] = pass.dst[static_cast<std::size_t>(s)] + o;
-      }
-      dispatchTaps(taps.data(), table.radius, n, table.count, table.odd, table.weights, out);
+      taps[static_cast<std::size_t>(2 * m - 1)] = at(j + m);
+      taps[static_cast<std::size_t>(2 * m)] = at(j - m);
     }
+    for (int s = 0; s < table.count; ++s)
+    {
+      out[s] = dst[s] + static_cast<std::size_t>(j - j0) * dstRowStride;
+    }
+    dispatchTaps(taps.data(), r, n, table.count, table.odd, table.weights, out);
   }
 }
 
 void convolveRows(int axis, const float* src, const Extent& srcExtent, const Extent& whole,
   const PassKernels& kernels, const std::vector<float*>& dst, const Extent& dstExtent)
 {
-  convolveRows(axis, { RowPass{ src, kernels, dst } }, srcExtent, whole, dstExtent);
+  if (axis != 1 && axis != 2)
+  {
+    throw InputError("internal: convolveRows works along y or z");
+  }
+  if (dst.size() != kernels.size())
+  {
+    throw InputError("internal: one output per kernel");
+  }
+  if (dstExtent.empty())
+  {
+    return;
+  }
+  if (!srcExtent.contains(Extent(dstExtent.lo(0), dstExtent.hi(0), axis == 1 ? srcExtent.lo(1) : dstExtent.lo(1),
+        axis == 1 ? srcExtent.hi(1) : dstExtent.hi(1), axis == 2 ? srcExtent.lo(2) : dstExtent.lo(2),
+        axis == 2 ? srcExtent.hi(2) : dstExtent.hi(2))))
+  {
+    throw InputError("internal: the source of a separable pass does not cover its output across the axis");
+  }
+  const std::size_t stride = static_cast<std::size_t>(dstExtent.dim(0));
+  const int slices = dstExtent.dim(2);
+  std::exception_ptr failure;
+#pragma omp parallel
+  {
+    std::vector<const float*> taps;
+    float* out[3] = { nullptr, nullptr, nullptr };
+#pragma omp for schedule(dynamic, 1)
+    for (int slice = 0; slice < slices; ++slice)
+    {
+      const int k = dstExtent.lo(2) + slice;
+      for (std::size_t s = 0; s < dst.size(); ++s)
+      {
+        out[s] = dst[s] + dstExtent.index(dstExtent.lo(0), dstExtent.lo(1), k);
+      }
+      try
+      {
+        if (axis == 2)
+        {
+          convolvePlaneZ(src, srcExtent, whole, kernels, k, dstExtent.lo(0), dstExtent.hi(0), dstExtent.lo(1),
+            dstExtent.hi(1), out, stride, taps);
+        }
+        else
+        {
+          convolvePlaneY(src + srcExtent.index(dstExtent.lo(0), srcExtent.lo(1), k),
+            static_cast<std::size_t>(srcExtent.dim(0)), srcExtent.lo(1), srcExtent.hi(1), whole.lo(1), whole.hi(1),
+            kernels, dstExtent.dim(0), dstExtent.lo(1), dstExtent.hi(1), out, stride, taps);
+        }
+      }
+      catch (...)
+      {
+#pragma omp critical(sparsevr_separable_failure)
+        failure = std::current_exception();
+      }
+    }
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
 }
 
 void convolveLineX(const float* row, int rowX0, int rowLength, int wholeX0, int wholeX1, const PassKernels& kernels,

@@ -16,6 +16,7 @@
 #include "common/Extent.h"
 #include "features/GaussianKernel.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace sparsevr
@@ -44,25 +45,30 @@ inline int reflectIndex(int t, int lo, int hi)
 using PassKernels = std::vector<const GaussianKernel*>;
 
 /**
- * Convolves `src` (laid out over srcExtent) along `axis` (1 = y or 2 = z) with each of `kernels`,
- * writing dst[s] (laid out over dstExtent) for every voxel of dstExtent. Taps outside `whole`
- * along the axis are mirrored into it; srcExtent must contain dstExtent across the axis and,
- * along it, every mirrored tap. Parallel over rows (OpenMP).
+ * One z slice of a pass along z: dst[s] row j (x0..x1, rows j0..j1, row j at dst[s] + (j - j0) *
+ * dstRowStride) = kernels[s] along z at slice k of `src` (laid out over srcExtent). Taps outside
+ * `whole` are mirrored into it and must fall inside srcExtent. `taps` is scratch. Sequential: the
+ * caller runs slices in parallel.
+ */
+void convolvePlaneZ(const float* src, const Extent& srcExtent, const Extent& whole, const PassKernels& kernels, int k,
+  int x0, int x1, int j0, int j1, float* const* dst, std::size_t dstRowStride, std::vector<const float*>& taps);
+
+/**
+ * A pass along y within one plane: `src` holds rows srcJ0..srcJ1 of n values each (row j at
+ * src + (j - srcJ0) * srcRowStride); dst[s] rows j0..j1 are written. Taps outside
+ * [wholeJ0, wholeJ1] are mirrored into it and must fall inside [srcJ0, srcJ1]. Sequential.
+ */
+void convolvePlaneY(const float* src, std::size_t srcRowStride, int srcJ0, int srcJ1, int wholeJ0, int wholeJ1,
+  const PassKernels& kernels, int n, int j0, int j1, float* const* dst, std::size_t dstRowStride,
+  std::vector<const float*>& taps);
+
+/**
+ * A whole-volume pass along `axis` (1 = y or 2 = z), parallel over slices: dst[s] (laid out
+ * over dstExtent) = kernels[s] along the axis of `src` (laid out over srcExtent). Used where a
+ * pass is not fused with others (and by the tests).
  */
 void convolveRows(int axis, const float* src, const Extent& srcExtent, const Extent& whole,
   const PassKernels& kernels, const std::vector<float*>& dst, const Extent& dstExtent);
-
-/// One source and its kernels and outputs, for passes run together (one parallel region).
-struct RowPass
-{
-  const float* src = nullptr;
-  PassKernels kernels;
-  std::vector<float*> dst;
-};
-
-/// Several passes along the same axis, over the same source and output extents, at once.
-void convolveRows(int axis, const std::vector<RowPass>& passes, const Extent& srcExtent, const Extent& whole,
-  const Extent& dstExtent);
 
 /**
  * Convolves one x line along x: `row` holds the line's values for x in [rowX0, rowX0 + rowLength),
