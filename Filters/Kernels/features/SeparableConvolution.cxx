@@ -240,41 +240,39 @@ void convolvePlaneY(const float* src, std::size_t srcRowStride, int srcJ0, int s
 {
   const KernelTable table = tableOf(kernels);
   const int r = table.radius;
-  bool inside = true;
-  for (int j = j0; inside && j <= j1; ++j)
-  {
-    for (int m = -r; inside && m <= r; ++m)
-    {
-      const int t = reflectIndex(j + m, wholeJ0, wholeJ1);
-      inside = t >= srcJ0 && t <= srcJ1;
-    }
-  }
-  if (!inside)
-  {
-    throw InputError("internal: the source of a y pass does not cover its taps");
-  }
-  if (n <= 0)
+  if (n <= 0 || j1 < j0)
   {
     return;
   }
-  taps.resize(static_cast<std::size_t>(2 * r + 1));
+  // the rows of every raw tap index j0 - r .. j1 + r, mirrored once for the whole plane
+  const int first = j0 - r, count = j1 - j0 + 1 + 2 * r;
+  std::vector<const float*>& rows = taps;
+  rows.resize(static_cast<std::size_t>(count) + static_cast<std::size_t>(2 * r + 1));
+  for (int t = 0; t < count; ++t)
+  {
+    const int u = reflectIndex(first + t, wholeJ0, wholeJ1);
+    if (u < srcJ0 || u > srcJ1)
+    {
+      throw InputError("internal: the source of a y pass does not cover its taps");
+    }
+    rows[static_cast<std::size_t>(t)] = src + static_cast<std::size_t>(u - srcJ0) * srcRowStride;
+  }
+  const float** row = rows.data() + count;
   float* out[3] = { nullptr, nullptr, nullptr };
   for (int j = j0; j <= j1; ++j)
   {
-    auto at = [&](int t) {
-      return src + static_cast<std::size_t>(reflectIndex(t, wholeJ0, wholeJ1) - srcJ0) * srcRowStride;
-    };
-    taps[0] = at(j);
+    const float* const* at = rows.data() + (j - first);
+    row[0] = at[0];
     for (int m = 1; m <= r; ++m)
     {
-      taps[static_cast<std::size_t>(2 * m - 1)] = at(j + m);
-      taps[static_cast<std::size_t>(2 * m)] = at(j - m);
+      row[2 * m - 1] = at[m];
+      row[2 * m] = at[-m];
     }
     for (int s = 0; s < table.count; ++s)
     {
       out[s] = dst[s] + static_cast<std::size_t>(j - j0) * dstRowStride;
     }
-    dispatchTaps(taps.data(), r, n, table.count, table.odd, table.weights, out);
+    dispatchTaps(row, r, n, table.count, table.odd, table.weights, out);
   }
 }
 
