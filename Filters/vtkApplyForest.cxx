@@ -14,6 +14,7 @@
 #include "vtkPointData.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "forest/DistributedForest.h"
 #include "forest/ForestSerialisation.h"
 
@@ -80,6 +81,11 @@ int vtkApplyForest::RequestData(
         {
           throw sparsevr::InputError("The forest model '" + this->ModelFileName +
             "' does not exist. Save one with the Forest Classifier's ModelFileName first.");
+        }
+        if (S_ISDIR(info.st_mode))
+        {
+          throw sparsevr::InputError("The forest model '" + this->ModelFileName +
+            "' is a folder, not a model file: set ModelFileName to the .svrf file the Forest Classifier saved.");
         }
         const long long mtime = static_cast<long long>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
         if (!cache.model || cache.file != this->ModelFileName || cache.fileTime != mtime ||
@@ -164,6 +170,13 @@ int vtkApplyForest::RequestData(
         {
           throw sparsevr::InputError(local);
         }
+        // memory guard: 8-bit codes per feature, then float probabilities per class, Label,
+        // Confidence and Uncertainty per voxel
+        const std::size_t perVoxel = wanted.size() + 4 * (static_cast<std::size_t>(model.numberOfClasses) + 3);
+        sparsevr::requireMemory(sparsevr::bytesFor(voxels, perVoxel), "Apply Forest",
+          std::to_string(voxels) + " voxels, " + std::to_string(perVoxel) + " bytes each for the 8-bit codes of " +
+            std::to_string(wanted.size()) + " features and the output arrays",
+          "Classify a smaller volume (Extract Subset) or free memory.");
       }
       catch (const sparsevr::InputError& e)
       {

@@ -22,6 +22,7 @@
 #include "accuracy/ClassificationAccuracy.h"
 #include "common/ClassNames.h"
 #include "common/Errors.h"
+#include "common/Memory.h"
 
 #include <algorithm>
 
@@ -57,15 +58,24 @@ int vtkClassificationAccuracy::RequestData(
   }
   else if (input->GetNumberOfPoints() > 0)
   {
-    vtkDataArray* predictedArray = input->GetPointData()->GetArray(this->PredictedArrayName.c_str());
-    vtkDataArray* trueArray = input->GetPointData()->GetArray(this->TrueArrayName.c_str());
+    std::string predictedError, trueError;
+    vtkDataArray* predictedArray = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->PredictedArrayName,
+      "PredictedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, predictedError);
+    vtkDataArray* trueArray = vtkSparseVRDataUtilities::GetNamedPointArray(
+      input, this->TrueArrayName, "TrueArray", vtkSparseVRDataUtilities::ArrayRole::Labels, trueError);
     if (!predictedArray || !trueArray)
     {
       error = "Classification Accuracy needs two point arrays on the same dataset: the prediction (e.g. Label from "
               "the Forest Classifier) and the ground truth (e.g. TrueLabel). " +
-        (!predictedArray ? "The predicted array '" + this->PredictedArrayName + "' is missing. " : std::string()) +
-        (!trueArray ? "The true label array '" + this->TrueArrayName + "' is missing. " : std::string()) +
+        (!predictedArray ? "The predicted array: " + predictedError + " " : std::string()) +
+        (!trueArray ? "The true label array: " + trueError + " " : std::string()) +
         "To compare arrays of two datasets on the same grid, first merge them with Append Attributes.";
+    }
+    else if (!vtkSparseVRDataUtilities::CheckMemory(
+               sparsevr::bytesFor(static_cast<std::size_t>(input->GetNumberOfPoints()), 8), "Classification Accuracy",
+               "both label arrays as ints, 8 bytes per voxel", "Compare a smaller volume (Extract Subset) or free memory.",
+               error))
+    {
     }
     else if (vtkSparseVRDataUtilities::ExtractLabels(predictedArray, "The predicted label array", predicted, error) &&
       vtkSparseVRDataUtilities::ExtractLabels(trueArray, "The true label array", truth, error) &&
@@ -146,8 +156,12 @@ int vtkClassificationAccuracy::RequestData(
     sparsevr::accuracy::allReduce(matrix, *comm);
   }
   const auto scores = sparsevr::accuracy::classScores(matrix);
-  const auto names = vtkSparseVRParallel::FirstNonEmpty(*comm, vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData()));
+  const auto givenNames =
+    vtkSparseVRParallel::FirstNonEmpty(*comm, vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData()));
   const int L = matrix.numberOfClasses;
+  // one column per class even when LabelNames repeats a name (the forest's rule, "same_3")
+  const auto names = sparsevr::uniqueClassNames(givenNames, L, "class ");
+  vtkSparseVRParallel::Warn(*comm, this, sparsevr::renamedClassesNotice(givenNames, names));
   // one table for the whole volume: its rows on rank 0, so that gathering the ranks' tables
   // (ParaView's spreadsheet, Fetch) shows them once; every rank has the columns and field data
   const int rows = comm->rank() == 0 ? L : 0;
@@ -208,7 +222,7 @@ int vtkClassificationAccuracy::RequestData(
 
   auto meanDice = makeDouble("MeanDice");
   meanDice->InsertNextValue(
-    sparsevr::accuracy::meanForegroundDice(scores, sparsevr::backgroundClasses(names, L)));
+    sparsevr::accuracy::meanForegroundDice(scores, sparsevr::backgroundClasses(givenNames, L)));
   output->GetFieldData()->AddArray(meanDice);
   std::uint64_t evaluated = 0;
   for (auto count : matrix.counts)
@@ -223,6 +237,6 @@ int vtkClassificationAccuracy::RequestData(
   addCount("EvaluatedVoxels", evaluated + matrix.unclassified);
   addCount("IgnoredVoxels", matrix.ignored);
   addCount("UnclassifiedVoxels", matrix.unclassified);
-  vtkSparseVRDataUtilities::SetLabelNames(output->GetFieldData(), names);
+  vtkSparseVRDataUtilities::SetLabelNames(output->GetFieldData(), givenNames.empty() ? givenNames : names);
   return 1;
 }

@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include "common/ClassNames.h"
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "common/Random.h"
@@ -233,11 +234,12 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
         << describeExtent(in.dataExtent) << "): make the seeds from the same volume, or from the Input.";
     return msg.str();
   }
-  vtkDataArray* seedArray = seedsImage->GetPointData()->GetArray(self->GetSeedArray());
+  std::string arrayError;
+  vtkDataArray* seedArray = vtkSparseVRDataUtilities::GetNamedPointArray(
+    seedsImage, self->GetSeedArray(), "SeedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, arrayError);
   if (!seedArray)
   {
-    return "The Seeds input has no point array '" + std::string(self->GetSeedArray()) + "' (SeedArray). Its point arrays: " +
-      vtkSparseVRDataUtilities::ListPointArrays(seedsImage) + ".";
+    return "The Seeds input: " + arrayError;
   }
   std::vector<int> labels;
   if (!vtkSparseVRDataUtilities::ExtractLabels(seedArray, "The seed array", labels, error))
@@ -403,17 +405,17 @@ int vtkForestClassifier::RequestData(
       cache.prediction = vtkForestHelpers::Prediction();
       const std::size_t F = in.features.names.size();
       const std::size_t L = 8; // typical class count, for the estimate only
-      const double needed = static_cast<double>(voxels) * (static_cast<double>(F) + 4.0 * (L + 4.0));
-      const std::size_t available = sparsevr::availableMemoryBytes();
       std::string tooLarge;
-      if (available > 0 && needed > static_cast<double>(available))
+      try
       {
-        std::ostringstream msg;
-        msg << "Classifying " << voxels << " voxels with " << F << " features needs about "
-            << sparsevr::formatBytes(needed) << " (8-bit codes and the output arrays) but only "
-            << sparsevr::formatBytes(static_cast<double>(available))
-            << " is available. Use fewer features, a smaller volume (Extract Subset) or free memory.";
-        tooLarge = msg.str();
+        sparsevr::requireMemory(sparsevr::bytesFor(voxels, F + 4 * (L + 4)), "The Forest Classifier",
+          "classifying " + std::to_string(voxels) + " voxels with " + std::to_string(F) +
+            " features: 8-bit codes and the output arrays",
+          "Use fewer features, a smaller volume (Extract Subset) or free memory.");
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        tooLarge = e.what();
       }
       comm->raiseIfAny(tooLarge);
       const auto start = std::chrono::steady_clock::now();
@@ -458,6 +460,7 @@ int vtkForestClassifier::RequestData(
     key.seeds = seeds.n;
     const int L = seeds.numberOfClasses;
     classNames = vtkForestHelpers::CompleteClassNames(in.classNames, L);
+    vtkSparseVRParallel::Warn(*comm, this, sparsevr::renamedClassesNotice(in.classNames, classNames));
     vtkSparseVRParallel::Warn(*comm, this, seedWarnings(seeds, classNames));
     const bool retrain = comm->anyTrue(!cache.model || !(cache.modelKey == key));
     if (retrain)
@@ -486,7 +489,7 @@ int vtkForestClassifier::RequestData(
         }
         catch (const std::exception& e)
         {
-          failed = std::string("Training failed: ") + e.what();
+          failed = e.what();
         }
       }
       comm->broadcast(failed, 0);
@@ -509,6 +512,22 @@ int vtkForestClassifier::RequestData(
       recomputed[1] = 1;
     }
     cache.model->classNames = classNames;
+    std::string degenerate;
+    if (recomputed[1] && cache.model->meanDepth() == 0.0)
+    {
+      degenerate = "No tree found a split (MeanTreeDepth 0), so every voxel gets the seeds' class shares and the "
+                   "same class. The feature arrays do not tell the seeded classes apart" +
+        (this->MinSamplesLeaf > 1 ? " with MinSamplesLeaf " + std::to_string(this->MinSamplesLeaf) + " (try 1, the default)"
+                                  : std::string()) +
+        ": use other features (e.g. Hierarchical CSC Features), or strokes on the structures themselves.";
+    }
+    if (recomputed[1] && this->FeaturesPerSplit > static_cast<int>(in.features.names.size()))
+    {
+      degenerate += (degenerate.empty() ? "" : "\n") + std::string("FeaturesPerSplit ") +
+        std::to_string(this->FeaturesPerSplit) + " is more than the " + std::to_string(in.features.names.size()) +
+        " feature arrays: every split tries all " + std::to_string(in.features.names.size()) + ".";
+    }
+    vtkSparseVRParallel::Warn(*comm, this, degenerate);
     stage(0.45);
 
     // 3. every voxel of this rank's piece (kept while the forest and the codes are unchanged)

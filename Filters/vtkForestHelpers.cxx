@@ -3,6 +3,7 @@
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKeys.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -14,6 +15,8 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+
+#include "common/ClassNames.h"
 
 std::vector<std::string> vtkForestHelpers::MarkedFeatureNames(vtkImageData* image)
 {
@@ -40,6 +43,12 @@ bool vtkForestHelpers::CollectFeatures(
   {
     vtkAbstractArray* abstract = pd->GetAbstractArray(name.c_str());
     vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+    if (!abstract && image->GetCellData()->GetAbstractArray(name.c_str()))
+    {
+      error = "The feature array '" + name + "' is cell data (one value per cell), not point data (one value per "
+        "voxel): convert it first with the Cell Data to Point Data filter, or leave it out of FeatureArrays.";
+      return false;
+    }
     if (!abstract)
     {
       const auto marked = MarkedFeatureNames(image);
@@ -110,13 +119,7 @@ std::string vtkForestHelpers::ProbabilityArrayName(const std::string& className)
 
 std::vector<std::string> vtkForestHelpers::CompleteClassNames(const std::vector<std::string>& names, int classes)
 {
-  std::vector<std::string> complete;
-  for (int c = 1; c <= classes; ++c)
-  {
-    const std::size_t i = static_cast<std::size_t>(c - 1);
-    complete.push_back(i < names.size() && !names[i].empty() ? names[i] : "class" + std::to_string(c));
-  }
-  return complete;
+  return sparsevr::uniqueClassNames(names, classes, "class");
 }
 
 sparsevr::forest::PredictionOutput vtkForestHelpers::Prediction::Allocate(

@@ -108,6 +108,56 @@ bool readLevel(vtkImageData* block, int level, sparsevr::csc::Dictionary& d, std
   }
   return true;
 }
+// Per atom, 1 when its feature array is nonzero somewhere in `voxels` voxels.
+std::vector<double> atomsInUse(const std::vector<float*>& features, std::size_t voxels)
+{
+  std::vector<double> used(features.size(), 0.0);
+  for (std::size_t f = 0; f < features.size(); ++f)
+  {
+    used[f] = std::any_of(features[f], features[f] + voxels, [](float v) { return v != 0.0f; }) ? 1.0 : 0.0;
+  }
+  return used;
+}
+
+std::string unusedAtomsNotice(const std::vector<double>& used, const sparsevr::csc::HierarchicalParameters& p)
+{
+  // An atom the coding never uses gives a feature array that is zero everywhere: useless to the
+  // forest, and a sign that the dictionary is larger than the volume's structure needs.
+  std::ostringstream unused;
+  int total = 0;
+  for (int m = 0; m < p.levels; ++m)
+  {
+    int count = 0;
+    std::string first;
+    for (int k = 0; k < p.atoms; ++k)
+    {
+      if (used[static_cast<std::size_t>(m * p.atoms + k)] == 0.0)
+      {
+        if (count++ == 0)
+        {
+          first = sparsevr::csc::featureName(m + 1, k);
+        }
+      }
+    }
+    if (count > 0)
+    {
+      unused << (total ? "; " : "") << "level " << m + 1 << ": " << count << " of " << p.atoms << " (e.g. " << first
+             << ")";
+      total += count;
+    }
+  }
+  if (total == 0)
+  {
+    return std::string();
+  }
+  std::ostringstream notice;
+  notice << total << " of the " << p.levels * p.atoms
+         << " atoms are unused: their feature arrays are zero everywhere (" << unused.str()
+         << "). Use fewer AtomsPerLevel (the atoms in use suffice for this volume), or a smaller Lambda (now "
+         << p.lambda << ") so that more atoms take part.";
+  return notice.str();
+}
+
 } // namespace
 
 vtkHierarchicalCSCFeatures::vtkHierarchicalCSCFeatures()
@@ -320,29 +370,22 @@ namespace
 {
 std::string checkScalars(vtkImageData* input, const sparsevr::Extent& whole, const std::string& name, vtkDataArray*& scalars)
 {
-  scalars = name.empty() ? input->GetPointData()->GetScalars() : input->GetPointData()->GetArray(name.c_str());
-  std::ostringstream msg;
+  std::string error;
+  std::size_t counted = 0;
+  if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input volume", counted, error))
+  {
+    return error;
+  }
+  scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
+    input, name, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, error);
   if (!scalars)
   {
-    msg << "No point array '" << name << "' to code. Choose a point array with the Scalars property; the input has: "
-        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
-    return msg.str();
-  }
-  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    msg << "The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' must be a point array (one value per voxel).";
-    return msg.str();
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    msg << "The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have " << scalars->GetNumberOfComponents()
-        << " components; CSC codes one value per voxel: choose a one-component array, or extract a component (e.g. with "
-           "Calculator) first.";
-    return msg.str();
+    return error;
   }
   long long firstBad = -1;
   if (!vtkSparseVRDataUtilities::AllFinite(scalars, firstBad))
   {
+    std::ostringstream msg;
     msg << "The scalars hold a non-finite value (NaN or infinity) at voxel "
         << vtkSparseVRParallel::WholeVoxel(input, firstBad, whole)
         << ": CSC needs finite values; replace them first (e.g. with a Calculator filter).";
@@ -458,6 +501,14 @@ int vtkHierarchicalCSCFeatures::RequestData(
     error = "Hierarchical CSC Features needs image data (vtkImageData) as input; resample other data onto an image "
             "first (e.g. with Resample To Image).";
   }
+  else if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
+  {
+    error = "Boundary must be 0 (Circular) or 1 (Padded); got " + std::to_string(this->Boundary) + ".";
+  }
+  else if (this->LearningVoxels < 4096)
+  {
+    error = "LearningVoxels must be at least 4096 (a 16x16x16 block); got " + std::to_string(this->LearningVoxels) + ".";
+  }
   else if (input->GetNumberOfPoints() > 0)
   {
     error = checkScalars(input, vtkSparseVRParallel::WholeExtent(inInfo, input), this->ScalarsName, scalars);
@@ -471,6 +522,17 @@ int vtkHierarchicalCSCFeatures::RequestData(
         comm->allReduceSum(layout.ownedCount()) == 0 ? "The input image is empty." : ""))
   {
     return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+  }
+
+  if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
+  {
+    vtkErrorMacro("Boundary must be 0 (Circular) or 1 (Padded); got " << this->Boundary << ".");
+    return 0;
+  }
+  if (this->LearningVoxels < 4096)
+  {
+    vtkErrorMacro("LearningVoxels must be at least 4096 (a 16x16x16 block); got " << this->LearningVoxels << ".");
+    return 0;
   }
 
   sparsevr::csc::HierarchicalParameters p;
@@ -599,7 +661,12 @@ int vtkHierarchicalCSCFeatures::RequestData(
   const std::size_t copy = scalars && scalars->GetDataType() != VTK_FLOAT ? voxels * sizeof(float) : 0;
   const std::size_t available = sparsevr::availableMemoryBytes();
   const sparsevr::csc::MemoryEstimate need = csc.estimateMemory(whole.dims());
-  const std::size_t total = need.total() + positions + copy;
+  // the feature arrays alone, saturating: the kernel's sum could wrap around for absurd sizes
+  const std::size_t featureBytes = sparsevr::bytesFor(
+    sparsevr::bytesFor(whole.count(), static_cast<std::size_t>(std::max(1, p.levels)) * static_cast<std::size_t>(std::max(1, p.atoms))),
+    sizeof(float));
+  const std::size_t total =
+    std::max(featureBytes, sparsevr::addBytes(sparsevr::addBytes(need.total(), positions), copy));
   const bool blockwise = distributed || this->BlockVoxels > 0 || (available > 0 && total > available);
   sparsevr::csc::BlockwiseOptions blockOptions;
   blockOptions.haloFactor = this->BlockHalo;
@@ -751,6 +818,10 @@ int vtkHierarchicalCSCFeatures::RequestData(
   {
     return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
+
+  std::vector<double> used = atomsInUse(pointers, n);
+  comm->allReduceMax(used);
+  vtkSparseVRParallel::Warn(*comm, this, unusedAtomsNotice(used, p));
 
   // 4. outputs: this rank's piece of the features, the dictionary on rank 0
   output->ShallowCopy(input);

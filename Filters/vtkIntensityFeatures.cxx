@@ -15,6 +15,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "features/IntensityFeatures.h"
 
 #include <algorithm>
@@ -67,7 +68,10 @@ int vtkIntensityFeatures::RequestData(
   sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
   const sparsevr::Extent outPiece = vtkSparseVRParallel::OutputExtent(input, outInfo, true);
   const sparsevr::Extent whole = vtkSparseVRParallel::WholeExtent(inInfo, input);
-  vtkDataArray* intensity = outPiece.empty() ? nullptr : input->GetPointData()->GetArray(this->IntensityArrayName.c_str());
+  std::string unused;
+  vtkDataArray* intensity = outPiece.empty() ? nullptr
+                                             : vtkSparseVRDataUtilities::GetNamedPointArray(input, this->IntensityArrayName,
+                                                 "IntensityArray", vtkSparseVRDataUtilities::ArrayRole::Data, unused);
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(intensity);
   if (!values && intensity)
   {
@@ -152,24 +156,22 @@ int vtkIntensityFeatures::RequestData(
 std::string vtkIntensityFeatures::CheckInput(
   vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo, bool alone)
 {
+  std::ostringstream msg;
+  if (this->Method != TZENG11 && this->Method != KNISS3)
+  {
+    msg << "Method must be 0 (Tzeng11) or 1 (Kniss3); got " << this->Method << ".";
+    return msg.str();
+  }
   if (input->GetNumberOfPoints() == 0)
   {
     return std::string(); // a rank without a piece has nothing to check
   }
-  vtkDataArray* intensity = input->GetPointData()->GetArray(this->IntensityArrayName.c_str());
-  std::ostringstream msg;
+  std::string arrayError;
+  vtkDataArray* intensity = vtkSparseVRDataUtilities::GetNamedPointArray(
+    input, this->IntensityArrayName, "IntensityArray", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
   if (!intensity)
   {
-    msg << "The input has no point array '" << this->IntensityArrayName
-        << "' (IntensityArray). Choose the scalar point array to compute features from; the input has: "
-        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
-    return msg.str();
-  }
-  if (intensity->GetNumberOfComponents() != 1 || intensity->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    msg << "The intensity array '" << (intensity->GetName() ? intensity->GetName() : "")
-        << "' must be a one-component point array.";
-    return msg.str();
+    return arrayError;
   }
   long long firstBad = -1;
   if (!vtkSparseVRDataUtilities::AllFinite(intensity, firstBad))
@@ -179,8 +181,22 @@ std::string vtkIntensityFeatures::CheckInput(
         << "; features need finite intensities (replace the NaN or infinite values first).";
     return msg.str();
   }
+  {
+    // memory guard: one float array per feature, plus a float copy of a non-float intensity
+    std::string error;
+    const std::size_t names = sparsevr::features::featureNames(static_cast<sparsevr::features::IntensityMethod>(this->Method)).size();
+    const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
+    const std::size_t perVoxel = 4 * (names + (vtkFloatArray::SafeDownCast(intensity) ? 0 : 1));
+    if (!vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, perVoxel), "Intensity Features",
+          std::to_string(voxels) + " voxels, " + std::to_string(names) + " float feature arrays",
+          "Use a smaller volume (Extract Subset) or free memory.", error))
+    {
+      return error;
+    }
+  }
   // a producer that ignores ghost-level requests leaves the stencils short at the piece's faces
   // (on several ranks the neighbours then provide them)
-  return !alone ? std::string() : vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::OutputExtent(input, outInfo, true),
-    vtkSparseVRParallel::WholeExtent(inInfo, input), sparsevr::features::GhostLayers, "the derivatives");
+  return !alone ? std::string()
+                : vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::OutputExtent(input, outInfo, true),
+                    vtkSparseVRParallel::WholeExtent(inInfo, input), sparsevr::features::GhostLayers, "the derivatives");
 }

@@ -16,10 +16,12 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "seeds/SeedSampling.h"
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace
 {
@@ -136,9 +138,31 @@ int vtkScribbleSeeds::RequestData(
   {
     error = "The seed array needs a name.";
   }
+  else if (this->Label < 0)
+  {
+    error = "Label must be 0 (erase) or a class 1, 2, ...; got " + std::to_string(this->Label) + ".";
+  }
+  else if (!(this->BrushRadius >= 0.0) || !std::isfinite(this->BrushRadius))
+  {
+    std::ostringstream msg;
+    msg << "BrushRadius must be 0 or positive and finite (world units; it is raised to half the smallest voxel "
+           "spacing); got "
+        << this->BrushRadius << ".";
+    error = msg.str();
+  }
   else
   {
     error = collectStrokes(inputVector[1], this->Label, strokes);
+  }
+  if (error.empty() && reference && reference->GetNumberOfPoints() > 0)
+  {
+    std::size_t voxels = 0;
+    if (!vtkSparseVRDataUtilities::CheckedVoxelCount(reference, "The reference grid", voxels, error) ||
+      !vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, 2 * sizeof(int)), "Scribble",
+        std::to_string(voxels) + " voxels: the seed array and the seeds drawn before, 8 bytes each",
+        "Scribble on a smaller reference volume or free memory.", error))
+    {
+    }
   }
   const sparsevr::Extent piece = reference ? vtkSparseVRParallel::OutputExtent(reference, outInfo) : sparsevr::Extent();
   const sparsevr::Extent dataExtent = reference ? sparsevr::Extent::fromArray(reference->GetExtent()) : sparsevr::Extent();

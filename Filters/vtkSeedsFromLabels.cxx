@@ -15,8 +15,10 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "seeds/SeedSampling.h"
 
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkSeedsFromLabels);
@@ -39,8 +41,34 @@ int vtkSeedsFromLabels::RequestUpdateExtent(
 {
   // a seed's depth inside its class looks ErosionRadius voxels around it
   vtkSparseVRParallel::RequestGhostLevels(
-    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0), this->ErosionRadius);
+    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0), std::max(0, this->ErosionRadius));
   return 1;
+}
+
+std::string vtkSeedsFromLabels::CheckParameters() const
+{
+  std::ostringstream bad;
+  if (this->SliceAxis < 0 || this->SliceAxis > 2)
+  {
+    bad << "SliceAxis must be 0 (X), 1 (Y) or 2 (Z); got " << this->SliceAxis << ".";
+  }
+  else if (this->NumberOfSlices < 1)
+  {
+    bad << "NumberOfSlices must be at least 1; got " << this->NumberOfSlices << ".";
+  }
+  else if (this->ErosionRadius < 0)
+  {
+    bad << "ErosionRadius must be 0 (no erosion) or positive; got " << this->ErosionRadius << ".";
+  }
+  else if (!(this->Fraction > 0.0 && this->Fraction <= 1.0))
+  {
+    bad << "Fraction must lie in (0, 1] (the share of each class's interior kept); got " << this->Fraction << ".";
+  }
+  else if (this->MaxSeedsPerClassAndSlice < 0)
+  {
+    bad << "MaxSeedsPerClassAndSlice must be 0 (no bound) or positive; got " << this->MaxSeedsPerClassAndSlice << ".";
+  }
+  return bad.str();
 }
 
 int vtkSeedsFromLabels::RequestData(
@@ -62,14 +90,24 @@ int vtkSeedsFromLabels::RequestData(
   {
     error = "The seed array needs a name.";
   }
+  else if (!(error = this->CheckParameters()).empty())
+  {
+  }
   else if (input->GetNumberOfPoints() > 0)
   {
-    vtkDataArray* labelArray = input->GetPointData()->GetArray(this->LabelArrayName.c_str());
+    std::string arrayError;
+    std::size_t voxels = 0;
+    vtkDataArray* labelArray = vtkSparseVRDataUtilities::GetNamedPointArray(
+      input, this->LabelArrayName, "LabelArray", vtkSparseVRDataUtilities::ArrayRole::Labels, arrayError);
     if (!labelArray)
     {
-      error = "The input has no point array '" + this->LabelArrayName +
-        "' to draw seeds from. Choose the point array with the classes (e.g. TrueLabel); the input has: " +
-        vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
+      error = arrayError + " Seeds From Labels draws seeds from the point array of classes (e.g. TrueLabel).";
+    }
+    else if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input", voxels, error) ||
+      !vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, 2 * sizeof(int)), "Seeds From Labels",
+        std::to_string(voxels) + " voxels: the labels as ints and the seed array, 8 bytes each",
+        "Use a smaller volume (Extract Subset) or free memory.", error))
+    {
     }
     else if (vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error) &&
       comm->size() == 1)

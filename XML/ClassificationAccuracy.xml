@@ -31,23 +31,27 @@
                             command="SetPredictedArrayName"
                             number_of_elements="1"
                             default_values="Label">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        <SparseVRArrayListDomain name="array_list" role="labels" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>The predicted classes (the Forest Classifier's Label).</Documentation>
+        </SparseVRArrayListDomain>
+        <Documentation>
+          The predicted classes (the Forest Classifier's Label). A name the input lacks is refused
+          with its arrays, never replaced by another. Repeated LabelNames get unique names
+          ("same", "same_3") so that no class loses its row or column.
+        </Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="TrueArray"
                             label="True Array"
                             command="SetTrueArrayName"
                             number_of_elements="1"
                             default_values="TrueLabel">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        <SparseVRArrayListDomain name="array_list" role="labels" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </SparseVRArrayListDomain>
         <Documentation>The ground truth (0 or less = not labeled, not counted).</Documentation>
       </StringVectorProperty>
       <Hints>

@@ -1,6 +1,6 @@
 """The pipelines the MPI tests run on 1, 2 and 3 ranks (pvbatch, pvbatch --symmetric, a 2-rank
-pvserver) and compare: README's pipeline at 32^3 with Tzeng11 features and with small CSC
-features, strokes drawn with Scribble, a forest saved and applied with Apply Forest, and a volume
+pvserver) and compare: README's pipeline at 32^3 with Tzeng11 features, filter-bank features and
+small CSC features, strokes drawn with Scribble, a forest saved and applied with Apply Forest, and a volume
 so thin that some ranks get an empty piece. results() gathers every rank's piece into whole
 volumes (numpy arrays) plus the accuracy tables and forest summaries; compare() asserts what
 must hold against one rank's results."""
@@ -38,6 +38,7 @@ def results(ns, model_path):
     SyntheticScene, SeedsFromLabels, IntensityFeatures = ns["SyntheticScene"], ns["SeedsFromLabels"], ns["IntensityFeatures"]
     ForestClassifier, ClassificationAccuracy, ApplyForest = ns["ForestClassifier"], ns["ClassificationAccuracy"], ns["ApplyForest"]
     HierarchicalCSCFeatures, Scribble = ns["HierarchicalCSCFeatures"], ns["Scribble"]
+    FilterBankFeatures = ns["FilterBankFeatures"]
     out = {}
     scene = SyntheticScene(Scene="BallsAndRods", Dimensions=[N, N, N], NoiseLevel=0.3)
     # erosion radius 1: fewer ghost levels than Intensity Features asks of the same scene, so the
@@ -63,6 +64,15 @@ def results(ns, model_path):
     arrays, _ = T.gather_point_arrays(applied, ["Label"])
     out["applied_Label"] = arrays.get("Label")
 
+    # the filter bank's kernels reach up to 3.5 sigma: more ghost layers than a thin piece has
+    bank = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])
+    bank_forest = ForestClassifier(Input=bank, Seeds=seeds, NumberOfTrees=20)
+    bank_accuracy = ClassificationAccuracy(Input=bank_forest)
+    bank_accuracy.UpdatePipeline()
+    arrays, _ = T.gather_point_arrays(bank_forest, ["Label", "FB_Gaussian_3.5", "FB_HessianEigenvalues_1.6_2"])
+    out.update({"bank_" + k: v for k, v in arrays.items()})
+    out.update({"bank_table_" + k: v for k, v in _table(bank_accuracy).items()})
+
     csc = HierarchicalCSCFeatures(Input=scene, **CSC)
     csc_forest = ForestClassifier(Input=csc, Seeds=seeds, NumberOfTrees=20)
     csc_accuracy = ClassificationAccuracy(Input=csc_forest)
@@ -86,8 +96,8 @@ def results(ns, model_path):
 
 
 def compare(got, reference):
-    """What N ranks must share with one rank: identical seeds, strokes, Tzeng11 features, labels,
-    probabilities, accuracy table and forest; CSC + forest Dice within 0.005 and features close."""
+    """What N ranks must share with one rank: identical seeds, strokes, Tzeng11 and filter-bank
+    features, labels, probabilities, accuracy tables and forest; CSC + forest close (below)."""
     exact = [k for k in reference if not k.startswith("csc_") and k != "thin_empty_ranks"]
     for k in exact:
         T.check(k in got, "missing result %r" % k)
