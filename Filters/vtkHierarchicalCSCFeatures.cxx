@@ -25,6 +25,7 @@
 #include "vtkStringArray.h"
 
 #include "common/Errors.h"
+#include "common/MappedBuffer.h"
 #include "common/Memory.h"
 #include "csc/BlockwiseCoding.h"
 #include "csc/HierarchicalCSC.h"
@@ -195,6 +196,7 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
   os << indent << "BlockVoxels: " << this->BlockVoxels << "\n";
   os << indent << "BlockHalo: " << this->BlockHalo << "\n";
+  os << indent << "FeatureFolder: " << this->FeatureFolder << "\n";
 }
 
 void vtkHierarchicalCSCFeatures::SetNumberOfFilterSizes(int n)
@@ -476,6 +478,32 @@ std::vector<sparsevr::csc::Dictionary> shareDictionary(
   return {};
 }
 
+void freeMapped(void* pointer)
+{
+  sparsevr::MappedBuffer::free(pointer);
+}
+
+// A float feature array of n values, in memory or (folder not empty) in a file of that folder.
+vtkSmartPointer<vtkFloatArray> featureArray(const std::string& name, std::size_t n, const std::string& folder)
+{
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name.c_str());
+  if (folder.empty())
+  {
+    a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  }
+  else if (n > 0)
+  {
+    sparsevr::MappedBuffer buffer(folder, n * sizeof(float));
+    a->SetArray(static_cast<float*>(buffer.detach()), static_cast<vtkIdType>(n), 0,
+      vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+    // after SetArray: VTK 9.2's SetArray gives user-defined memory free() (vtkAOSDataArrayTemplate.txx)
+    a->SetArrayFreeFunction(&freeMapped);
+  }
+  vtkSparseVRKeys::MarkAsFeature(a);
+  return a;
+}
+
 std::string dimsText(const sparsevr::Extent& e)
 {
   return std::to_string(e.dim(0)) + "x" + std::to_string(e.dim(1)) + "x" + std::to_string(e.dim(2));
@@ -667,7 +695,8 @@ int vtkHierarchicalCSCFeatures::RequestData(
     sizeof(float));
   const std::size_t total =
     std::max(featureBytes, sparsevr::addBytes(sparsevr::addBytes(need.total(), positions), copy));
-  const bool blockwise = distributed || this->BlockVoxels > 0 || (available > 0 && total > available);
+  const bool onDisk = !this->FeatureFolder.empty();
+  const bool blockwise = distributed || onDisk || this->BlockVoxels > 0 || (available > 0 && total > available);
   sparsevr::csc::BlockwiseOptions blockOptions;
   blockOptions.haloFactor = this->BlockHalo;
   blockOptions.maxBlockVoxels = static_cast<std::size_t>(this->BlockVoxels);
@@ -686,8 +715,9 @@ int vtkHierarchicalCSCFeatures::RequestData(
             .estimateMemory({ static_cast<int>(side), static_cast<int>(side), static_cast<int>(side) })
             .total()
         : 0;
-      return static_cast<std::size_t>(t.levels) * static_cast<std::size_t>(t.atoms) * n * sizeof(float) + positions +
-        copy + sparsevr::csc::BlockwiseCoding(t, blockOptions).inputBytes(whole, piece) + learn;
+      const std::size_t arrays =
+        onDisk ? 0 : static_cast<std::size_t>(t.levels) * static_cast<std::size_t>(t.atoms) * n * sizeof(float) + positions;
+      return arrays + copy + sparsevr::csc::BlockwiseCoding(t, blockOptions).inputBytes(whole, piece) + learn;
     };
     auto fits = [&](const sparsevr::csc::HierarchicalParameters& t) {
       const std::size_t fixed = fixedBytes(t);
@@ -738,10 +768,25 @@ int vtkHierarchicalCSCFeatures::RequestData(
         {
           msg << " Use a smaller volume (Extract Subset)" << (distributed ? " or more ranks." : " or several MPI ranks.");
         }
+        if (!onDisk && features + positions > available / 2)
+        {
+          msg << " Or keep the feature arrays on disk: set FeatureFolder to a folder with "
+              << sparsevr::formatBytes(static_cast<double>(features + positions)) << " free.";
+        }
         error = msg.str();
       }
     }
-    if (error.empty() && !distributed && this->BlockVoxels == 0)
+    if (error.empty() && onDisk)
+    {
+      const std::size_t space = sparsevr::MappedBuffer::freeBytes(this->FeatureFolder);
+      if (space > 0 && space < features + positions)
+      {
+        error = "The FeatureFolder '" + this->FeatureFolder + "' has " + sparsevr::formatBytes(static_cast<double>(space)) +
+          " free but the feature arrays need " + sparsevr::formatBytes(static_cast<double>(features + positions)) +
+          ": give a folder on a larger disk.";
+      }
+    }
+    if (error.empty() && !distributed && !onDisk && this->BlockVoxels == 0)
     {
       sparsevr::csc::BlockwiseCoding blocks(p, blockOptions);
       std::ostringstream msg;
@@ -770,13 +815,20 @@ int vtkHierarchicalCSCFeatures::RequestData(
     {
       for (int k = 0; k < p.atoms; ++k)
       {
-        auto a = vtkSmartPointer<vtkFloatArray>::New();
-        a->SetName(sparsevr::csc::featureName(m + 1, k).c_str());
-        a->SetNumberOfTuples(static_cast<vtkIdType>(n));
-        vtkSparseVRKeys::MarkAsFeature(a);
+        auto a = featureArray(sparsevr::csc::featureName(m + 1, k), n, this->FeatureFolder);
         pointers.push_back(a->GetPointer(0));
         arrays.push_back(a);
       }
+    }
+    if (onDisk)
+    {
+      // what a block wrote goes to the files, so that memory holds one block's coding
+      blockOptions.blockWritten = [&pointers]() {
+        for (float* p : pointers)
+        {
+          sparsevr::MappedBuffer::release(p);
+        }
+      };
     }
     if (blockwise)
     {
@@ -841,21 +893,16 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   if (this->AppendPosition)
   {
-    vtkNew<vtkFloatArray> px, py, pz;
-    px->SetName("Position_X");
-    py->SetName("Position_Y");
-    pz->SetName("Position_Z");
-    for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
-    {
-      a->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      vtkSparseVRKeys::MarkAsFeature(a);
-    }
+    auto px = featureArray("Position_X", n, this->FeatureFolder);
+    auto py = featureArray("Position_Y", n, this->FeatureFolder);
+    auto pz = featureArray("Position_Z", n, this->FeatureFolder);
     sparsevr::csc::writePositions(piece, vtkSparseVRParallel::WholeExtent(inInfo, input), px->GetPointer(0),
       py->GetPointer(0), pz->GetPointer(0));
     for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
     {
       pd->RemoveArray(a->GetName());
       pd->AddArray(a);
+      sparsevr::MappedBuffer::release(a->GetPointer(0));
     }
   }
 

@@ -195,6 +195,16 @@ public:
   vtkGetMacro(BlockHalo, double);
   ///@}
 
+  ///@{
+  /// (advanced) Folder where the feature arrays are kept in files instead of memory; empty
+  /// (default) = in memory. For volumes whose features do not fit in memory: the volume is then
+  /// coded in blocks (see BlockVoxels) and each block's features are written to the files, so
+  /// memory holds one block's coding; the files need the features' size in free space and are
+  /// deleted with the arrays. Reading them back (e.g. the Forest Classifier) goes at disk speed.
+  vtkSetStdStringFromCharMacro(FeatureFolder);
+  vtkGetCharFromStdStringMacro(FeatureFolder);
+  ///@}
+
   /// Output 0 (features) and output 1 (dictionary).
   vtkImageData* GetOutput();
   vtkMultiBlockDataSet* GetDictionaryOutput();
@@ -237,6 +247,7 @@ protected:
   int LearningVoxels = 64 * 64 * 64;
   vtkIdType BlockVoxels = 0;
   double BlockHalo = 2.0;
+  std::string FeatureFolder;
 
 private:
   vtkHierarchicalCSCFeatures(const vtkHierarchicalCSCFeatures&) = delete;

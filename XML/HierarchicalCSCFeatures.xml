@@ -314,6 +314,25 @@
           closer to whole-volume coding at the cost of coding more voxels.
         </Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="FeatureFolder"
+                            label="Feature Folder"
+                            command="SetFeatureFolder"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <FileListDomain name="files" />
+        <Hints>
+          <UseDirectoryName />
+        </Hints>
+        <Documentation>
+          Folder where the feature arrays are kept in files instead of memory; empty (default) =
+          in memory. For volumes whose features do not fit in memory (the 72 default arrays of a
+          512^3 volume are 36 GiB): the volume is then coded in blocks and each block's features
+          are written to the files, so memory holds one block's coding. The folder needs the
+          features' size in free space; the files are deleted with the arrays. Filters reading
+          the features (the Forest Classifier) then read them at disk speed.
+        </Documentation>
+      </StringVectorProperty>
       <OutputPort name="Features" index="0" />
       <OutputPort name="Dictionary" index="1" />
       <Hints>

@@ -1,26 +1,37 @@
 """Blockwise CSC coding against whole-volume coding, by what the user sees: the forest's mean Dice.
-For each scene, the default CSC features are computed once whole and once in blocks (BlockVoxels,
-BlockHalo), and forests with several random seeds are trained on the same seeds (Seeds From Labels)
-from each; a forest's Dice varies with its seed, so the comparison is between the means.
+For each scene the default CSC features are computed once whole and once in blocks (BlockVoxels,
+BlockHalo). A forest's Dice moves by a few hundredths with its random seed alone (its quantile
+bins and trees follow any change of the features), so the comparison is made two ways for each of
+several forest seeds on the same seeds (Seeds From Labels):
+- applied: the forest trained on the whole-volume features classifies the blockwise features
+  (Apply Forest: the same trees, only the features differ), against the same forest on the
+  whole-volume features;
+- trained: a forest trained on the blockwise features, against one trained on the whole-volume
+  features with the same seed.
 
-    pvbatch BlockwiseQuality.py --plugin <SparseVR.so> --size 128 --block-voxels 1048576
+    pvbatch BlockwiseQuality.py --plugin <SparseVR.so> --size 128
 
-prints one line per scene and a summary, "RESULT <json>" lines for the README.
+prints "RESULT <json>" per scene and halo and a summary per halo.
 """
 
 import argparse
 import json
+import os
+import tempfile
 import time
 
+import numpy as np
+from paraview import servermanager
 from paraview.simple import Delete, LoadPlugin
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
 parser.add_argument("--size", type=int, default=128)
 parser.add_argument("--scenes", default="BallsAndRods,Tubes,Alphabet,NoisySpiral")
 parser.add_argument("--noise", type=float, default=0.3)
-parser.add_argument("--block-voxels", type=int, default=0, help="0: half the volume")
-parser.add_argument("--block-halos", default="2")
+parser.add_argument("--block-voxels", type=int, default=0, help="0: half the volume (two blocks, as two ranks)")
+parser.add_argument("--block-halos", default="1,2")
 parser.add_argument("--forest-seeds", type=int, default=3)
 parser.add_argument("--trees", type=int, default=50)
 args, _ = parser.parse_known_args()
@@ -28,21 +39,22 @@ LoadPlugin(args.plugin, remote=False, ns=globals())
 
 block_voxels = args.block_voxels or args.size ** 3 // 2
 halos = [float(h) for h in args.block_halos.split(",")]
+model = os.path.join(tempfile.mkdtemp(), "quality.svrf")
 
 
-def dice_of(features, seeds):
-    values = []
-    for s in range(args.forest_seeds):
-        forest = ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=args.trees, RandomSeed=s)
-        accuracy = ClassificationAccuracy(Input=forest)
-        accuracy.UpdatePipeline()
-        values.append(accuracy.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("MeanDice").GetValue(0))
-        Delete(accuracy)
-        Delete(forest)
-    return sum(values) / len(values), values
+def dice(proxy):
+    accuracy = ClassificationAccuracy(Input=proxy)
+    accuracy.UpdatePipeline()
+    value = accuracy.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("MeanDice").GetValue(0)
+    Delete(accuracy)
+    return value
 
 
-summary = {h: [] for h in halos}
+def labels(proxy):
+    return vtk_to_numpy(proxy.GetClientSideObject().GetOutputDataObject(0).GetPointData().GetArray("Label")).copy()
+
+
+summary = {h: {"applied": [], "trained": []} for h in halos}
 for name in args.scenes.split(","):
     scene = SyntheticScene(Scene=name, Dimensions=[args.size] * 3, NoiseLevel=args.noise)
     seeds = SeedsFromLabels(Input=scene, NumberOfSlices=3)
@@ -50,23 +62,36 @@ for name in args.scenes.split(","):
     start = time.time()
     whole.UpdatePipeline()
     whole_seconds = time.time() - start
-    whole_dice, whole_values = dice_of(whole, seeds)
-    Delete(whole)
     for halo in halos:
         blocked = HierarchicalCSCFeatures(Input=scene, BlockVoxels=block_voxels, BlockHalo=halo)
         start = time.time()
         blocked.UpdatePipeline()
         seconds = time.time() - start
         blocks = blocked.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("CSC_Blocks").GetValue(0)
-        dice, values = dice_of(blocked, seeds)
-        Delete(blocked)
-        summary[halo].append(dice - whole_dice)
+        rows = []
+        for s in range(args.forest_seeds):
+            forest = ForestClassifier(Input=whole, Seeds=seeds, NumberOfTrees=args.trees, RandomSeed=s, ModelFileName=model)
+            whole_dice = dice(forest)
+            applied = ApplyForest(Input=blocked, ModelFileName=model)
+            applied_dice = dice(applied)
+            agree = float(np.mean(labels(forest) == labels(applied)))
+            retrained = ForestClassifier(Input=blocked, Seeds=seeds, NumberOfTrees=args.trees, RandomSeed=s)
+            trained_dice = dice(retrained)
+            rows.append((whole_dice, applied_dice, trained_dice, agree))
+            for p in (retrained, applied, forest):
+                Delete(p)
+        w, a, t, g = (float(np.mean([r[i] for r in rows])) for i in range(4))
+        summary[halo]["applied"].append(a - w)
+        summary[halo]["trained"].append(t - w)
         print("RESULT " + json.dumps(dict(scene=name, size=args.size, noise=args.noise, blocks=blocks, halo=halo,
-                                          whole_dice=round(whole_dice, 4), block_dice=round(dice, 4),
-                                          difference=round(dice - whole_dice, 4), whole_s=round(whole_seconds, 1),
-                                          block_s=round(seconds, 1), whole_dices=[round(v, 4) for v in whole_values],
-                                          block_dices=[round(v, 4) for v in values])), flush=True)
-for halo, differences in summary.items():
-    mean = sum(differences) / len(differences)
-    print("SUMMARY halo %.2f: mean Dice difference (blocks - whole) %+.4f over %d scenes, largest |difference| %.4f"
-          % (halo, mean, len(differences), max(abs(d) for d in differences)), flush=True)
+                                          whole_dice=round(w, 4), applied_dice=round(a, 4), trained_dice=round(t, 4),
+                                          applied_difference=round(a - w, 4), trained_difference=round(t - w, 4),
+                                          label_agreement=round(g, 4), whole_s=round(whole_seconds, 1),
+                                          block_s=round(seconds, 1), per_seed=[[round(v, 4) for v in r] for r in rows])),
+              flush=True)
+        Delete(blocked)
+    Delete(whole)
+for halo, d in summary.items():
+    print("SUMMARY halo %.2f over %d scenes: mean Dice difference (blocks - whole) applied %+.4f (largest |d| %.4f), "
+          "trained %+.4f (largest |d| %.4f)" % (halo, len(d["applied"]), np.mean(d["applied"]), np.max(np.abs(d["applied"])),
+                                                 np.mean(d["trained"]), np.max(np.abs(d["trained"]))), flush=True)

@@ -783,6 +783,10 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
             }
             std::copy_n(reconstruction.data() + from, bd[0], &next.at(block.lo(0), block.lo(1) + y, block.lo(2) + z));
           }
+        if (this->Options.blockWritten)
+        {
+          this->Options.blockWritten();
+        }
       }
       catch (const Cancelled&)
       {

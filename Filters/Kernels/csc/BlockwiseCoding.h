@@ -50,6 +50,8 @@ struct BlockwiseOptions
   double haloFactor = 1.0;
   // largest block, in voxels of the block itself (0 = the whole piece); see planBlocks()
   std::size_t maxBlockVoxels = 0;
+  // called after each block's features are written (e.g. to release file-backed pages)
+  std::function<void()> blockWritten;
 };
 
 class BlockwiseCoding

@@ -1,0 +1,62 @@
+"""Hierarchical CSC Features coded in blocks on one process (BlockVoxels): the features stay close
+to whole-volume coding and the forest's classification follows; with FeatureFolder the same
+blockwise features are kept in files (deleted with the arrays), and a folder that cannot hold
+them is refused with a message naming it."""
+
+import os
+
+import numpy as np
+from paraview import servermanager
+from paraview.simple import Delete
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import sparsevr_testing as T
+
+T.load_plugin(globals())
+N = 40
+scene = SyntheticScene(Scene="Tubes", Dimensions=[N, N, N], NoiseLevel=0.25)
+model = dict(Levels=2, AtomsPerLevel=8, FilterSizes=[5, 7], LearningIterations=8, CodingIterations=10)
+whole = HierarchicalCSCFeatures(Input=scene, **model)
+# blocks of 40 x 40 x 10 with halos of 8 and 11 voxels: each block's grid is smaller than the volume
+blocks = HierarchicalCSCFeatures(Input=scene, BlockVoxels=N * N * N // 4, BlockHalo=1.5, **model)
+
+
+def arrays(proxy, names):
+    data = servermanager.Fetch(proxy)
+    return {n: vtk_to_numpy(data.GetPointData().GetArray(n)).copy() for n in names}, data
+
+
+names = ["CSC_L1_00", "CSC_L1_05", "CSC_L2_02", "CSC_L2_07"]
+w, _ = arrays(whole, names)
+b, data = arrays(blocks, names)
+T.check(list(T.field_array(data, "CSC_Blocks")) == [4, 1], "blocks %s" % list(T.field_array(data, "CSC_Blocks")))
+for n in names:
+    d = np.abs(w[n] - b[n]).mean() / w[n].std()
+    print("%s: blockwise mean difference %.4f of the spread" % (n, d))
+    T.check(0 < d < 0.05, "%s: blockwise features differ by %.4f of their spread" % (n, d))
+
+seeds = SeedsFromLabels(Input=scene, NumberOfSlices=3)
+dice = []
+for features in (whole, blocks):
+    accuracy = ClassificationAccuracy(Input=ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=30))
+    accuracy.UpdatePipeline()
+    dice.append(servermanager.Fetch(accuracy).GetFieldData().GetArray("MeanDice").GetValue(0))
+print("mean Dice whole %.4f, blockwise %.4f" % tuple(dice))
+T.check(abs(dice[0] - dice[1]) < 0.05, "blockwise Dice %.4f against whole %.4f" % (dice[1], dice[0]))
+
+folder = os.path.join(T.temp_dir(), "TestBlockwiseCSC-features")
+os.makedirs(folder, exist_ok=True)
+on_disk = HierarchicalCSCFeatures(Input=scene, BlockVoxels=N * N * N // 4, BlockHalo=1.5, FeatureFolder=folder, **model)
+d, _ = arrays(on_disk, names + ["Position_Y"])
+for n in names:
+    T.check(np.array_equal(d[n], b[n]), "%s: features kept on disk differ from those in memory" % n)
+T.check(abs(d["Position_Y"].max() - 1.0) < 1e-6, "positions on disk")
+T.check(os.listdir(folder) == [], "the feature files must not outlive their arrays: %s" % os.listdir(folder))
+Delete(on_disk)
+
+with T.ErrorCatcher() as catcher:
+    missing = HierarchicalCSCFeatures(Input=scene, FeatureFolder=os.path.join(folder, "no", "such"), **model)
+    missing.UpdatePipeline()
+    text = catcher.text()
+T.check("Cannot create a feature file in the folder" in text and "no/such" in text, "missing folder: %r" % text)
+print("blockwise CSC and features on disk OK")
