@@ -5,9 +5,12 @@ bins and trees follow any change of the features), so the comparison is made two
 several forest seeds on the same seeds (Seeds From Labels):
 - applied: the forest trained on the whole-volume features classifies the blockwise features
   (Apply Forest: the same trees, only the features differ), against the same forest on the
-  whole-volume features;
+  whole-volume features; meaningful with --same-dictionary (the blockwise run codes with the
+  whole run's dictionary, so each atom's feature means the same): it measures the coding alone;
 - trained: a forest trained on the blockwise features, against one trained on the whole-volume
-  features with the same seed.
+  features with the same seed: the whole effect, with dictionaries learned blockwise (levels 2
+  and up learn from blockwise reconstructions, so their atoms differ, and atom k's feature is
+  another feature: only retrained forests compare).
 
     pvbatch BlockwiseQuality.py --plugin <SparseVR.so> --size 128
 
@@ -22,7 +25,7 @@ import time
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import Delete, LoadPlugin
+from paraview.simple import Delete, LoadPlugin, OutputPort
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 parser = argparse.ArgumentParser()
@@ -34,6 +37,7 @@ parser.add_argument("--block-voxels", type=int, default=0, help="0: half the vol
 parser.add_argument("--block-halos", default="1,2")
 parser.add_argument("--forest-seeds", type=int, default=3)
 parser.add_argument("--trees", type=int, default=50)
+parser.add_argument("--same-dictionary", action="store_true")
 args, _ = parser.parse_known_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -64,6 +68,8 @@ for name in args.scenes.split(","):
     whole_seconds = time.time() - start
     for halo in halos:
         blocked = HierarchicalCSCFeatures(Input=scene, BlockVoxels=block_voxels, BlockHalo=halo)
+        if args.same_dictionary:
+            blocked.Dictionary = OutputPort(whole, 1)
         start = time.time()
         blocked.UpdatePipeline()
         seconds = time.time() - start
@@ -73,8 +79,8 @@ for name in args.scenes.split(","):
             forest = ForestClassifier(Input=whole, Seeds=seeds, NumberOfTrees=args.trees, RandomSeed=s, ModelFileName=model)
             whole_dice = dice(forest)
             applied = ApplyForest(Input=blocked, ModelFileName=model)
-            applied_dice = dice(applied)
-            agree = float(np.mean(labels(forest) == labels(applied)))
+            applied_dice = dice(applied) if args.same_dictionary else float("nan")
+            agree = float(np.mean(labels(forest) == labels(applied))) if args.same_dictionary else float("nan")
             retrained = ForestClassifier(Input=blocked, Seeds=seeds, NumberOfTrees=args.trees, RandomSeed=s)
             trained_dice = dice(retrained)
             rows.append((whole_dice, applied_dice, trained_dice, agree))
@@ -84,6 +90,7 @@ for name in args.scenes.split(","):
         summary[halo]["applied"].append(a - w)
         summary[halo]["trained"].append(t - w)
         print("RESULT " + json.dumps(dict(scene=name, size=args.size, noise=args.noise, blocks=blocks, halo=halo,
+                                          same_dictionary=args.same_dictionary,
                                           whole_dice=round(w, 4), applied_dice=round(a, 4), trained_dice=round(t, 4),
                                           applied_difference=round(a - w, 4), trained_difference=round(t - w, 4),
                                           label_agreement=round(g, 4), whole_s=round(whole_seconds, 1),
