@@ -30,12 +30,15 @@ public:
     ALPHABET = 1,
     OVERLAPPING_ALPHABET = 2,
     TUBES = 3,
-    BALLS_AND_RODS = 4
+    BALLS_AND_RODS = 4,
+    TEXTURES = 5,
+    SHELLS = 6,
+    HELIX = 7
   };
 
   ///@{
   /// Which scene (SceneTypes). Default NOISY_SPIRAL.
-  vtkSetClampMacro(Scene, int, NOISY_SPIRAL, BALLS_AND_RODS);
+  vtkSetClampMacro(Scene, int, NOISY_SPIRAL, HELIX);
   vtkGetMacro(Scene, int);
   ///@}
 

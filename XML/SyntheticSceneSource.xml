@@ -12,8 +12,10 @@
         spiral tube in noise, the paper's Fig. 10), Alphabet (block letters a, c, g, h of equal
         intensity), OverlappingAlphabet (letters a and g crossing each other), Tubes (a thick
         trunk with thin branches of the same intensity, like the MRI-Aneurysm case) and
-        BallsAndRods (balls and thin rods of equal intensity that differ only in shape). The same
-        settings always produce the same volume.
+        BallsAndRods (balls and thin rods of equal intensity that differ only in shape), Textures
+        (regions of equal mean and variance that differ only in texture), Shells (nested spherical
+        shells of equal intensity, alternately thin and thick) and Helix (a thin helix wound round
+        a thick tube of the same intensity). The same settings always produce the same volume.
       </Documentation>
       <IntVectorProperty name="Scene"
                          label="Scene"
@@ -26,12 +28,18 @@
           <Entry value="2" text="OverlappingAlphabet" />
           <Entry value="3" text="Tubes" />
           <Entry value="4" text="BallsAndRods" />
+          <Entry value="5" text="Textures" />
+          <Entry value="6" text="Shells" />
+          <Entry value="7" text="Helix" />
         </EnumerationDomain>
         <Documentation>
           Which scene to generate. NoisySpiral: 2 classes (background, spiral). Alphabet: 5
           (background, a, c, g, h). OverlappingAlphabet: 3 (background, a, g; where the letters
           cross, the voxels belong to a). Tubes: 3 (background, trunk, branches). BallsAndRods: 3
-          (background, balls, rods).
+          (background, balls, rods). Textures: 4 (background, fine, coarse, stripes; every region
+          has mean 0.5 and standard deviation 0.25: plane waves of 12 voxels along one diagonal,
+          eight random waves of 3 voxels, eight of 9 voxels, one of 6 voxels along x, at 64^3).
+          Shells: 3 (background, thin, thick). Helix: 3 (background, helix, tube).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Dimensions"
@@ -63,7 +71,8 @@
                          default_values="0">
         <IntRangeDomain name="range" min="0" />
         <Documentation>
-          Seed of the noise and of the random placement of shapes (BallsAndRods).
+          Seed of the noise, of the random placement of shapes (BallsAndRods) and of the texture
+          waves' directions and phases (Textures).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Spacing"

@@ -62,6 +62,10 @@ TEST_P(EveryScene, EveryClassIsPresentAndLabelsAreInRange)
 TEST_P(EveryScene, NoiselessIntensityIsZeroOutsideOneInsideAndPartialAtBoundaries)
 {
   const auto kind = static_cast<SceneKind>(GetParam());
+  if (kind == SceneKind::Textures)
+  {
+    GTEST_SKIP() << "Textures fills every region, background included, with texture (TexturesDifferOnlyInTexture)";
+  }
   const Volume v = generate(kind, { 40, 40, 40 }, 0.0, 1);
   std::size_t partial = 0;
   for (std::size_t i = 0; i < v.labels.size(); ++i)
@@ -220,6 +224,46 @@ TEST(SyntheticScenes, TubesHaveOneIntensityButTwoThicknesses)
   EXPECT_DOUBLE_EQ(trunkSum / trunkPure, branchSum / branchPure);
   // thin branches: a much larger share of their voxels sits on the boundary
   EXPECT_LT(static_cast<double>(branchPure) / branches, 0.75 * static_cast<double>(trunkPure) / trunk);
+}
+
+TEST(SyntheticScenes, TexturesDifferOnlyInTexture)
+{
+  // Every region has mean 0.5 and standard deviation 0.25 (within sampling error), so neither
+  // intensity nor its spread tells them apart; the typical difference between x neighbours does.
+  const std::array<int, 3> dims{ 64, 64, 64 };
+  const Volume v = generate(SceneKind::Textures, dims, 0.0, 0);
+  const Extent whole = Extent::fromDimensions(dims[0], dims[1], dims[2]);
+  double sum[5] = {}, sum2[5] = {}, step[5] = {};
+  std::size_t count[5] = {};
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i + 1 < dims[0]; ++i)
+      {
+        const std::size_t o = whole.index(i, j, k);
+        const int c = v.labels[o];
+        if (c != v.labels[o + 1])
+        {
+          continue;
+        }
+        sum[c] += v.intensity[o];
+        sum2[c] += static_cast<double>(v.intensity[o]) * v.intensity[o];
+        step[c] += std::fabs(v.intensity[o + 1] - v.intensity[o]);
+        ++count[c];
+      }
+  double roughness[5] = {};
+  for (int c = 1; c <= 4; ++c)
+  {
+    ASSERT_GT(count[c], 1000u);
+    const double n = static_cast<double>(count[c]);
+    const double mean = sum[c] / n;
+    EXPECT_NEAR(mean, 0.5, 0.04) << "class " << c;
+    EXPECT_NEAR(std::sqrt(sum2[c] / n - mean * mean), 0.25, 0.04) << "class " << c;
+    roughness[c] = step[c] / n;
+  }
+  // fine (3-voxel waves) is rougher than coarse (9 voxels); stripes (6 voxels along x) in between
+  EXPECT_GT(roughness[2], 2.0 * roughness[3]);
+  EXPECT_GT(roughness[4], roughness[3]);
+  EXPECT_GT(roughness[2], roughness[4]);
 }
 
 TEST(SyntheticScenes, RejectsBadInput)

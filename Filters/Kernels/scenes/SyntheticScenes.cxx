@@ -58,10 +58,12 @@ struct Primitive
   {
     Capsule,
     Ball,
-    Letter
+    Letter,
+    Shell
   } type;
   int label;
-  // Capsule: segment a-b, radius r. Ball: centre a, radius r.
+  // Capsule: segment a-b, radius r. Ball: centre a, radius r. Shell: centre a, mid-radius r,
+  // half-thickness cell.
   Vec3 a{}, b{};
   double r = 0.0;
   // Letter: corner `a` at the top-left of the glyph, columns along u, rows along v, extruded
@@ -88,6 +90,11 @@ struct Primitive
       {
         const Vec3 d = p - this->a;
         return dot(d, d) <= this->r * this->r;
+      }
+      case Shell:
+      {
+        const Vec3 d = p - this->a;
+        return std::fabs(std::sqrt(dot(d, d)) - this->r) <= this->cell;
       }
       case Letter:
       {
@@ -124,10 +131,11 @@ struct Primitive
       return;
     }
     const Vec3& b2 = this->type == Capsule ? this->b : this->a;
+    const double reach = this->r + (this->type == Shell ? this->cell : 0.0);
     for (int k = 0; k < 3; ++k)
     {
-      lo[k] = std::min(this->a[k], b2[k]) - this->r;
-      hi[k] = std::max(this->a[k], b2[k]) + this->r;
+      lo[k] = std::min(this->a[k], b2[k]) - reach;
+      hi[k] = std::max(this->a[k], b2[k]) + reach;
     }
   }
 };
@@ -146,6 +154,15 @@ Primitive ball(int label, const Vec3& c, double r)
   Primitive p{ Primitive::Ball, label };
   p.a = c;
   p.r = r;
+  return p;
+}
+
+Primitive shell(int label, const Vec3& c, double radius, double halfThickness)
+{
+  Primitive p{ Primitive::Shell, label };
+  p.a = c;
+  p.r = radius;
+  p.cell = halfThickness;
   return p;
 }
 
@@ -331,9 +348,91 @@ std::vector<Primitive> buildScene(SceneKind kind, std::uint64_t seed)
       }
       break;
     }
+    case SceneKind::Textures:
+    {
+      // Three overlapping-free blobs; what fills them (and the background) is the texture.
+      prims.push_back(ball(2, { 0.32, 0.30, 0.36 }, 0.19));
+      prims.push_back(ball(3, { 0.70, 0.38, 0.62 }, 0.19));
+      prims.push_back(ball(4, { 0.45, 0.74, 0.50 }, 0.19));
+      break;
+    }
+    case SceneKind::Shells:
+    {
+      // Mid-radii and half-thicknesses in units of the cube; thin shells are about two voxels
+      // thick at 64^3, thick ones five.
+      const Vec3 centre{ 0.5, 0.52, 0.48 };
+      const double radii[4] = { 0.12, 0.2, 0.28, 0.38 };
+      for (int n = 0; n < 4; ++n)
+      {
+        const bool thin = n % 2 == 0;
+        prims.push_back(shell(thin ? 2 : 3, centre, radii[n], thin ? 0.016 : 0.04));
+      }
+      break;
+    }
+    case SceneKind::Helix:
+    {
+      // The helix comes first, so it owns the voxels where it touches the tube.
+      const double pi = 3.14159265358979323846;
+      appendTube(
+        prims, 2,
+        [pi](double t) {
+          const double angle = 2.0 * pi * 3.0 * t;
+          return Vec3{ 0.5 + 0.25 * std::cos(angle), 0.5 + 0.25 * std::sin(angle), 0.1 + 0.8 * t };
+        },
+        0.02, 300);
+      prims.push_back(capsule(3, { 0.5, 0.5, 0.08 }, { 0.5, 0.5, 0.92 }, 0.09));
+      break;
+    }
   }
   return prims;
 }
+
+// The Textures scene's fill: per class a zero-mean, unit-variance pattern, as sums of plane waves
+// (so any voxel is computed on its own). Background: waves of a 12-voxel wavelength (at 64^3)
+// along one direction; "fine" and "coarse": eight waves of random directions and phases with
+// wavelengths of 3 and 9 voxels (isotropic); "stripes": one wave of 6 voxels along another axis.
+class TextureField
+{
+public:
+  explicit TextureField(std::uint64_t seed)
+  {
+    Rng rng(seed, 0x7E47u);
+    auto direction = [&rng]() {
+      const double z = 2 * rng.uniform() - 1;
+      const double phi = 6.283185307179586 * rng.uniform();
+      const double s = std::sqrt(1 - z * z);
+      return Vec3{ s * std::cos(phi), s * std::sin(phi), z };
+    };
+    const double twoPi = 6.283185307179586;
+    this->Waves[1].push_back({ (twoPi * 64.0 / 12.0) * normalized(Vec3{ 0.0, 1.0, 1.0 }), twoPi * rng.uniform() });
+    for (int w = 0; w < 8; ++w)
+    {
+      this->Waves[2].push_back({ (twoPi * 64.0 / 3.0) * direction(), twoPi * rng.uniform() });
+      this->Waves[3].push_back({ (twoPi * 64.0 / 9.0) * direction(), twoPi * rng.uniform() });
+    }
+    this->Waves[4].push_back({ (twoPi * 64.0 / 6.0) * Vec3{ 1.0, 0.0, 0.0 }, twoPi * rng.uniform() });
+  }
+
+  // In [-sqrt(2), sqrt(2)] for one wave; unit variance over the region in every case.
+  double value(int label, const Vec3& p) const
+  {
+    const auto& waves = this->Waves[std::min(std::max(label, 1), 4)];
+    double v = 0.0;
+    for (const Wave& w : waves)
+    {
+      v += std::cos(dot(w.k, p) + w.phase);
+    }
+    return v * std::sqrt(2.0 / static_cast<double>(waves.size()));
+  }
+
+private:
+  struct Wave
+  {
+    Vec3 k;
+    double phase;
+  };
+  std::vector<Wave> Waves[5];
+};
 
 // A uniform grid of buckets over the unit cube, so a point is tested against the few primitives
 // near it rather than all of them (the spiral alone has 240 capsules).
@@ -401,6 +500,12 @@ const char* sceneName(SceneKind kind)
       return "Tubes";
     case SceneKind::BallsAndRods:
       return "BallsAndRods";
+    case SceneKind::Textures:
+      return "Textures";
+    case SceneKind::Shells:
+      return "Shells";
+    case SceneKind::Helix:
+      return "Helix";
   }
   return "unknown";
 }
@@ -437,6 +542,12 @@ std::vector<std::string> classNames(SceneKind kind)
       return { "background", "trunk", "branches" };
     case SceneKind::BallsAndRods:
       return { "background", "balls", "rods" };
+    case SceneKind::Textures:
+      return { "background", "fine", "coarse", "stripes" };
+    case SceneKind::Shells:
+      return { "background", "thin", "thick" };
+    case SceneKind::Helix:
+      return { "background", "helix", "tube" };
   }
   return { "background" };
 }
@@ -470,6 +581,16 @@ void generateScene(const SceneParameters& p, const Extent& piece, float* intensi
 
   const std::vector<Primitive> prims = buildScene(p.kind, p.seed);
   const PrimitiveIndex index(prims);
+  const bool textured = p.kind == SceneKind::Textures;
+  const TextureField texture(p.seed);
+  // intensity of a point of class `label`: 0/1 shapes, or the class's texture around 0.5
+  auto fill = [&](int label, const Vec3& q) {
+    if (textured)
+    {
+      return 0.5 + 0.25 * texture.value(label, q);
+    }
+    return label == 1 ? 0.0 : 1.0;
+  };
   const int n = std::max(p.dims[0], std::max(p.dims[1], p.dims[2]));
   const double h = 1.0 / n;
   // Unit-cube coordinate of voxel centre i on an axis of d voxels: the grid is centred in the cube.
@@ -502,17 +623,17 @@ void generateScene(const SceneParameters& p, const Extent& piece, float* intensi
             c[2] + ((q & 4) ? 0.25 : -0.25) * h };
           pure = index.label(s) == centreLabel;
         }
-        double value = centreLabel == 1 ? 0.0 : 1.0;
+        double value = fill(centreLabel, c);
         if (!pure)
         {
-          int inside = 0;
+          double sum = 0.0;
           for (int q = 0; q < 64; ++q)
           {
             const Vec3 s{ c[0] + ((q & 3) - 1.5) * 0.25 * h, c[1] + (((q >> 2) & 3) - 1.5) * 0.25 * h,
               c[2] + (((q >> 4) & 3) - 1.5) * 0.25 * h };
-            inside += index.label(s) != 1 ? 1 : 0;
+            sum += fill(index.label(s), s);
           }
-          value = inside / 64.0;
+          value = sum / 64.0;
         }
         const std::uint64_t g =
           (static_cast<std::uint64_t>(k) * p.dims[1] + static_cast<std::uint64_t>(j)) * p.dims[0] +

@@ -3,7 +3,8 @@
 // Shapes are defined in a unit cube that spans the longest axis of the grid, so a scene keeps
 // its look (in voxels) at any resolution and a one-slice grid is the scene's middle slice.
 // Intensity is 0 for background and 1 inside structures (contrast 1), with partial-volume
-// voxels at boundaries; Gaussian noise of standard deviation `noise` (relative to that contrast)
+// voxels at boundaries (Textures: every region, background included, has mean 0.5 and standard
+// deviation 0.25, and only its texture differs); Gaussian noise of standard deviation `noise` (relative to that contrast)
 // is a pure function of (seed, voxel index), so any piece of the grid can be generated alone.
 
 #include "common/Extent.h"
@@ -25,9 +26,12 @@ enum class SceneKind : int
   OverlappingAlphabet = 2, // letters a and g interpenetrating at right angles (user-study task 2)
   Tubes = 3,               // a thick trunk with thin branches of the same intensity (MRI-Aneurysm)
   BallsAndRods = 4,        // balls and thin rods of equal intensity: only shape tells them apart
+  Textures = 5,            // regions of equal mean and variance that differ only in texture
+  Shells = 6,              // nested spherical shells of equal intensity, alternately thin and thick
+  Helix = 7,               // a thin helix wound round a thick straight tube of the same intensity
 };
 
-constexpr int NumberOfScenes = 5;
+constexpr int NumberOfScenes = 8;
 
 const char* sceneName(SceneKind kind);
 // Parses a name as printed by sceneName (case-sensitive); throws InputError when unknown.
