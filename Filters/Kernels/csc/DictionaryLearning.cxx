@@ -22,6 +22,90 @@ Dictionary randomDictionary(
   return d;
 }
 
+std::vector<int> unusedAtoms(const std::vector<double>& energies, double share)
+{
+  double total = 0.0;
+  for (double e : energies)
+  {
+    total += e;
+  }
+  const double bound = share * total / static_cast<double>(std::max<std::size_t>(1, energies.size()));
+  std::vector<int> out;
+  for (std::size_t k = 0; k < energies.size(); ++k)
+  {
+    if (total <= 0.0 || energies[k] < bound)
+    {
+      out.push_back(static_cast<int>(k));
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<float>> residualPatches(const float* residual, const Shape& shape,
+  const std::array<int, 3>& support, int count)
+{
+  const std::size_t n = shape.count();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  // only the `count` largest matter, but a box may exclude many of them: sort a generous head
+  const std::size_t head = std::min(n, static_cast<std::size_t>(count) * (support[0] * support[1] * support[2] + 1));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(head), order.end(),
+    [&](std::size_t a, std::size_t b) {
+      const float fa = std::fabs(residual[a]), fb = std::fabs(residual[b]);
+      return fa > fb || (fa == fb && a < b);
+    });
+  auto wrap = [](int v, int m) { return ((v % m) + m) % m; };
+  std::vector<std::array<int, 3>> chosen;
+  std::vector<std::vector<float>> patches;
+  for (std::size_t h = 0; h < head && static_cast<int>(patches.size()) < count; ++h)
+  {
+    const std::size_t i = order[h];
+    if (residual[i] == 0.0f)
+    {
+      break;
+    }
+    const std::array<int, 3> p{ static_cast<int>(i % static_cast<std::size_t>(shape.nx)),
+      static_cast<int>(i / static_cast<std::size_t>(shape.nx) % static_cast<std::size_t>(shape.ny)),
+      static_cast<int>(i / (static_cast<std::size_t>(shape.nx) * static_cast<std::size_t>(shape.ny))) };
+    bool covered = false;
+    for (const auto& c : chosen)
+    {
+      bool inside = true;
+      for (int a = 0; a < 3 && inside; ++a)
+      {
+        const int m = shape[a];
+        int d = std::abs(p[static_cast<std::size_t>(a)] - c[static_cast<std::size_t>(a)]);
+        d = std::min(d, m - d);
+        inside = d <= support[static_cast<std::size_t>(a)] / 2;
+      }
+      covered = covered || inside;
+    }
+    if (covered)
+    {
+      continue;
+    }
+    chosen.push_back(p);
+    std::vector<float> patch(static_cast<std::size_t>(support[0]) * support[1] * support[2]);
+    std::size_t o = 0;
+    for (int c = 0; c < support[2]; ++c)
+    {
+      const int z = wrap(p[2] + c - support[2] / 2, shape.nz);
+      for (int b = 0; b < support[1]; ++b)
+      {
+        const int y = wrap(p[1] + b - support[1] / 2, shape.ny);
+        for (int a = 0; a < support[0]; ++a, ++o)
+        {
+          const int x = wrap(p[0] + a - support[0] / 2, shape.nx);
+          patch[o] = residual[(static_cast<std::size_t>(z) * shape.ny + static_cast<std::size_t>(y)) * shape.nx +
+            static_cast<std::size_t>(x)];
+        }
+      }
+    }
+    patches.push_back(std::move(patch));
+  }
+  return patches;
+}
+
 std::vector<int> blackoutSelection(const std::vector<double>& energies, double fraction, Rng& rng)
 {
   const int K = static_cast<int>(energies.size());
@@ -64,6 +148,34 @@ Dictionary learnDictionary(SparseCoder& coder, const float* signal, const Dictio
   {
     progress.checkpoint();
     const IterationRecord x = coder.iterate();
+    std::vector<int> replaced;
+    if (options.replaceEvery > 0 && (j + 1) % options.replaceEvery == 0 && j + options.replaceEvery < options.iterations)
+    {
+      replaced = unusedAtoms(coder.codeEnergies(), options.unusedShare);
+      if (!replaced.empty())
+      {
+        // the residual of the current codes with the current atoms
+        std::vector<const float*> current(static_cast<std::size_t>(K));
+        for (int k = 0; k < K; ++k)
+        {
+          current[static_cast<std::size_t>(k)] = coder.code(k);
+        }
+        std::vector<float> residual(coder.shape().count());
+        synthesize(coder.dictionarySpectra(), current, residual.data());
+        for (std::size_t i = 0; i < residual.size(); ++i)
+        {
+          residual[i] = signal[i] - residual[i];
+        }
+        const auto patches =
+          residualPatches(residual.data(), coder.shape(), updater.dictionary().support, static_cast<int>(replaced.size()));
+        replaced.resize(patches.size());
+        for (std::size_t r = 0; r < replaced.size(); ++r)
+        {
+          updater.replaceAtom(replaced[r], patches[r].data());
+          coder.clearAtom(replaced[r]);
+        }
+      }
+    }
     std::vector<char> active(static_cast<std::size_t>(K), 1);
     std::vector<int> dropped;
     if (options.blackoutFraction > 0.0)
@@ -86,6 +198,7 @@ Dictionary learnDictionary(SparseCoder& coder, const float* signal, const Dictio
       history->coding.push_back(x);
       history->update.push_back(d);
       history->dropped.push_back(dropped);
+      history->replaced.push_back(replaced);
     }
     progress.report(static_cast<double>(j + 1) / options.iterations);
   }

@@ -62,6 +62,8 @@ struct HierarchicalParameters
   int codingIterations = 20;
   double tolerance = 0.01;
   double blackoutFraction = 0.125;
+  int replaceEvery = 0;      // restart unused atoms from the residual every this many learning iterations (0 = never)
+  double unusedShare = 0.05; // ... when their maps carry less than this share of an equal share of the energy
   Boundary boundary = Boundary::Circular;
   bool normalize = true;
   bool hierarchical = true; // false: every level codes the volume, not the previous approximation
@@ -75,6 +77,7 @@ struct LevelReport
   std::array<int, 3> codingGrid{ 0, 0, 0 };
   std::array<int, 3> learningGrid{ 0, 0, 0 }; // zeros when the dictionary was given
   int learningCells = 0;                      // sub-volumes in the mosaic; 1 = the coding grid
+  int replacedAtoms = 0;                      // atoms restarted from the residual during learning
   bool learned = false;
   double inputMean = 0.0, inputScale = 1.0; // level input = (raw - mean) / scale
   double lambdaMax = 0.0;
