@@ -38,7 +38,7 @@ public:
 
   ///@{
   /// Which scene (SceneTypes). Default NOISY_SPIRAL.
-  vtkSetClampMacro(Scene, int, NOISY_SPIRAL, HELIX);
+  vtkSetMacro(Scene, int);
   vtkGetMacro(Scene, int);
   ///@}
 
@@ -51,7 +51,7 @@ public:
   ///@{
   /// Standard deviation of the additive Gaussian noise relative to the contrast (structures are
   /// 1 above the background). Default 0.25.
-  vtkSetClampMacro(NoiseLevel, double, 0.0, 100.0);
+  vtkSetMacro(NoiseLevel, double);
   vtkGetMacro(NoiseLevel, double);
   ///@}
 

@@ -112,7 +112,8 @@
         <Documentation>
           Point array holding each voxel's uncertainty in [0, 1] (the Forest Classifier's
           Uncertainty). When the input has no such array, 1 - (p_first - p_second) over the shown
-          classes is used.
+          classes is used (with a warning when the name is not the default). Values outside
+          [0, 1] are taken as 0 (below 0, NaN) or 1 (above 1), with a warning naming how many.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="OpacityWeightedColor"
@@ -150,8 +151,8 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
-          The thickness (in world units) over which a voxel's composed opacity applies; larger
-          values make the volume more transparent. The same setting as the Volume
+          The thickness (in world units, positive and finite) over which a voxel's composed
+          opacity applies; larger values make the volume more transparent. The same setting as the Volume
           representation's Scalar Opacity Unit Distance, which ParaView sets from the voxel size.
         </Documentation>
       </DoubleVectorProperty>
@@ -164,6 +165,23 @@
       </Documentation>
       <RepresentationType subproxy="ProbabilisticVolumeRepresentation"
                           text="Probabilistic Volume" />
+      <!-- The class lookup tables again, on the representation itself: ParaView's Python state
+           (smstate) saves the transfer functions of the proxies a representation refers to
+           through its own properties, and those of a subproxy are not its own. Without this the
+           .py state kept only the coloured-by class's colour and opacity. No command and a
+           plain vtkSIProperty: nothing is sent to the server. -->
+      <ProxyProperty name="ProbabilisticClassLookupTables"
+                     si_class="vtkSIProperty"
+                     repeatable="1"
+                     panel_visibility="never">
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables" />
+        </ProxyGroupDomain>
+        <Documentation>
+          Every class's lookup table (the same as Class Lookup Tables), so that Python state
+          files restore each class's colour and opacity curves. Kept by the representation.
+        </Documentation>
+      </ProxyProperty>
       <SubProxy>
         <Proxy name="ProbabilisticVolumeRepresentation"
                proxygroup="representations"
