@@ -106,9 +106,11 @@ bool readLevel(vtkImageData* block, int level, sparsevr::csc::Dictionary& d, std
   }
   return true;
 }
-std::string unusedAtomsNotice(
-  const std::vector<float*>& features, std::size_t voxels, const sparsevr::csc::HierarchicalParameters& p)
+std::string unusedAtomsNotice(const std::vector<float*>& features, const std::vector<std::string>& names,
+  std::size_t voxels, const sparsevr::csc::HierarchicalParameters& p)
 {
+  // an atom's arrays (raw, pooled) are zero together: look at the first of each atom's
+  const std::size_t perLevel = features.size() / static_cast<std::size_t>(std::max(1, p.levels));
   // An atom the coding never uses gives a feature array that is zero everywhere: useless to the
   // forest, and a sign that the dictionary is larger than the volume's structure needs.
   std::ostringstream unused;
@@ -119,12 +121,13 @@ std::string unusedAtomsNotice(
     std::string first;
     for (int k = 0; k < p.atoms; ++k)
     {
-      const float* f = features[static_cast<std::size_t>(m * p.atoms + k)];
+      const std::size_t j = static_cast<std::size_t>(m) * perLevel + static_cast<std::size_t>(k);
+      const float* f = features[j];
       if (std::all_of(f, f + voxels, [](float v) { return v == 0.0f; }))
       {
         if (count++ == 0)
         {
-          first = sparsevr::csc::featureName(m + 1, k);
+          first = names[j];
         }
       }
     }
@@ -177,6 +180,8 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "BlackoutFraction: " << this->BlackoutFraction << "\n";
   os << indent << "Boundary: " << (this->Boundary == PADDED ? "Padded" : "Circular") << "\n";
+  os << indent << "Responses: " << (this->Responses == RAW ? "Raw" : (this->Responses == POOLED ? "Pooled" : "Raw and Pooled"))
+     << "\n";
   os << indent << "Normalize: " << this->Normalize << "\n";
   os << indent << "Hierarchical: " << this->Hierarchical << "\n";
   os << indent << "Auto: " << this->Auto << "\n";
@@ -398,6 +403,11 @@ int vtkHierarchicalCSCFeatures::RequestData(
     return 0;
   }
 
+  if (this->Responses < RAW || this->Responses > RAW_AND_POOLED)
+  {
+    vtkErrorMacro("Responses must be 0 (Raw), 1 (Pooled) or 2 (Raw and Pooled); got " << this->Responses << ".");
+    return 0;
+  }
   if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
   {
     vtkErrorMacro("Boundary must be 0 (Circular) or 1 (Padded); got " << this->Boundary << ".");
@@ -421,6 +431,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.tolerance = this->Tolerance;
   p.blackoutFraction = this->BlackoutFraction;
   p.boundary = this->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
+  p.responses = static_cast<sparsevr::csc::Responses>(this->Responses);
   p.normalize = this->Normalize;
   p.hierarchical = this->Hierarchical;
   p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
@@ -550,7 +561,8 @@ int vtkHierarchicalCSCFeatures::RequestData(
   const std::size_t copy = scalars->GetDataType() == VTK_FLOAT ? 0 : n * sizeof(float);
   // the feature arrays alone, saturating: the kernel's sum could wrap around for absurd sizes
   const std::size_t featureBytes = sparsevr::bytesFor(
-    sparsevr::bytesFor(n, static_cast<std::size_t>(std::max(1, p.levels)) * static_cast<std::size_t>(std::max(1, p.atoms))),
+    sparsevr::bytesFor(n, static_cast<std::size_t>(std::max(1, p.levels)) *
+        static_cast<std::size_t>(std::max(1, csc.outputsPerLevel()))),
     sizeof(float));
   const std::size_t total =
     std::max(featureBytes, sparsevr::addBytes(sparsevr::addBytes(need.total(), positions), copy));
@@ -569,19 +581,17 @@ int vtkHierarchicalCSCFeatures::RequestData(
 
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> pointers;
+  const std::vector<std::string> names = sparsevr::csc::featureNames(p);
   try
   {
-    for (int m = 0; m < p.levels; ++m)
+    for (const std::string& name : names)
     {
-      for (int k = 0; k < p.atoms; ++k)
-      {
-        auto a = vtkSmartPointer<vtkFloatArray>::New();
-        a->SetName(sparsevr::csc::featureName(m + 1, k).c_str());
-        a->SetNumberOfTuples(voxels);
-        vtkSparseVRKeys::MarkAsFeature(a);
-        pointers.push_back(a->GetPointer(0));
-        arrays.push_back(a);
-      }
+      auto a = vtkSmartPointer<vtkFloatArray>::New();
+      a->SetName(name.c_str());
+      a->SetNumberOfTuples(voxels);
+      vtkSparseVRKeys::MarkAsFeature(a);
+      pointers.push_back(a->GetPointer(0));
+      arrays.push_back(a);
     }
     csc.run(data, piece, pointers, whole.sub(choosing, 1.0));
   }
@@ -607,7 +617,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
     return 0;
   }
 
-  const std::string unused = unusedAtomsNotice(pointers, static_cast<std::size_t>(voxels), p);
+  const std::string unused = unusedAtomsNotice(pointers, names, static_cast<std::size_t>(voxels), p);
   if (!unused.empty())
   {
     vtkWarningMacro(<< unused);

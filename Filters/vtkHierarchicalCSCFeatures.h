@@ -125,6 +125,20 @@ public:
   vtkGetMacro(Boundary, int);
   ///@}
 
+  enum ResponseForms
+  {
+    RAW = 0,
+    POOLED = 1,
+    RAW_AND_POOLED = 2
+  };
+  ///@{
+  /// Which feature arrays each atom gives: RAW, the response map d_k * x_k (CSC_L<m>_<kk>, the
+  /// paper's); POOLED, |d_k * x_k| smoothed by a Gaussian of a quarter of the atom's size
+  /// (CSC_L<m>_<kk>_Pooled); or RAW_AND_POOLED, both (default).
+  vtkSetMacro(Responses, int);
+  vtkGetMacro(Responses, int);
+  ///@}
+
   ///@{
   /// Standardise every level's input to zero mean and unit variance. Default on.
   vtkSetMacro(Normalize, bool);
@@ -203,6 +217,7 @@ protected:
   double Tolerance = 0.01;
   double BlackoutFraction = 0.125;
   int Boundary = CIRCULAR;
+  int Responses = RAW_AND_POOLED;
   bool Normalize = true;
   bool Hierarchical = true;
   bool Auto = false;

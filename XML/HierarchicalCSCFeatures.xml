@@ -134,6 +134,24 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="Responses"
+                         label="Responses"
+                         command="SetResponses"
+                         number_of_elements="1"
+                         default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Raw" />
+          <Entry value="1" text="Pooled" />
+          <Entry value="2" text="Raw and Pooled" />
+        </EnumerationDomain>
+        <Documentation>
+          The feature arrays of every atom. Raw: its response map, the atom convolved with its
+          sparse map (CSC_L1_00, ...; the paper's features). Pooled: the response's magnitude
+          smoothed by a Gaussian of a quarter of the atom's size (CSC_L1_00_Pooled, ...), the local
+          energy of the atom's use, which tells textures apart where the raw map flickers from
+          voxel to voxel. Raw and Pooled (default): both.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Lambda"
                             label="Lambda"
                             command="SetLambda"

@@ -1,5 +1,7 @@
 #include "csc/DictionaryLearning.h"
 
+#include "features/GaussianSmoothing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -41,7 +43,7 @@ std::vector<int> unusedAtoms(const std::vector<double>& energies, double share)
   return out;
 }
 
-std::vector<std::vector<float>> residualPatches(const float* residual, const Shape& shape,
+std::vector<std::vector<float>> patchesAtPeaks(const float* values, const float* score, const Shape& shape,
   const std::array<int, 3>& support, int count)
 {
   const std::size_t n = shape.count();
@@ -51,7 +53,7 @@ std::vector<std::vector<float>> residualPatches(const float* residual, const Sha
   const std::size_t head = std::min(n, static_cast<std::size_t>(count) * (support[0] * support[1] * support[2] + 1));
   std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(head), order.end(),
     [&](std::size_t a, std::size_t b) {
-      const float fa = std::fabs(residual[a]), fb = std::fabs(residual[b]);
+      const float fa = score[a], fb = score[b];
       return fa > fb || (fa == fb && a < b);
     });
   auto wrap = [](int v, int m) { return ((v % m) + m) % m; };
@@ -60,7 +62,7 @@ std::vector<std::vector<float>> residualPatches(const float* residual, const Sha
   for (std::size_t h = 0; h < head && static_cast<int>(patches.size()) < count; ++h)
   {
     const std::size_t i = order[h];
-    if (residual[i] == 0.0f)
+    if (score[i] <= 0.0f)
     {
       break;
     }
@@ -96,7 +98,7 @@ std::vector<std::vector<float>> residualPatches(const float* residual, const Sha
         for (int a = 0; a < support[0]; ++a, ++o)
         {
           const int x = wrap(p[0] + a - support[0] / 2, shape.nx);
-          patch[o] = residual[(static_cast<std::size_t>(z) * shape.ny + static_cast<std::size_t>(y)) * shape.nx +
+          patch[o] = values[(static_cast<std::size_t>(z) * shape.ny + static_cast<std::size_t>(y)) * shape.nx +
             static_cast<std::size_t>(x)];
         }
       }
@@ -104,6 +106,28 @@ std::vector<std::vector<float>> residualPatches(const float* residual, const Sha
     patches.push_back(std::move(patch));
   }
   return patches;
+}
+
+Dictionary patchDictionary(int atoms, const std::array<int, 3>& support, const float* signal, const Shape& shape,
+  std::uint64_t seed, std::uint64_t stream)
+{
+  Dictionary d = randomDictionary(atoms, support, seed, stream);
+  const std::size_t n = shape.count();
+  std::vector<float> energy(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    energy[i] = signal[i] * signal[i];
+  }
+  std::vector<float> work;
+  const std::array<double, 3> sigma{ 0.25 * support[0], 0.25 * support[1], 0.25 * support[2] };
+  features::gaussianSmooth(energy.data(), { shape.nx, shape.ny, shape.nz }, sigma, energy.data(), work);
+  const auto patches = patchesAtPeaks(signal, energy.data(), shape, support, atoms);
+  for (std::size_t k = 0; k < patches.size(); ++k)
+  {
+    std::copy(patches[k].begin(), patches[k].end(), d.atom(static_cast<int>(k)));
+  }
+  normaliseAtoms(d);
+  return d;
 }
 
 std::vector<int> blackoutSelection(const std::vector<double>& energies, double fraction, Rng& rng)
@@ -166,8 +190,13 @@ Dictionary learnDictionary(SparseCoder& coder, const float* signal, const Dictio
         {
           residual[i] = signal[i] - residual[i];
         }
-        const auto patches =
-          residualPatches(residual.data(), coder.shape(), updater.dictionary().support, static_cast<int>(replaced.size()));
+        std::vector<float> score(residual.size());
+        for (std::size_t i = 0; i < residual.size(); ++i)
+        {
+          score[i] = std::fabs(residual[i]);
+        }
+        const auto patches = patchesAtPeaks(
+          residual.data(), score.data(), coder.shape(), updater.dictionary().support, static_cast<int>(replaced.size()));
         replaced.resize(patches.size());
         for (std::size_t r = 0; r < replaced.size(); ++r)
         {

@@ -56,12 +56,19 @@ Dictionary randomDictionary(int atoms, const std::array<int, 3>& support, std::u
 // is zero).
 std::vector<int> unusedAtoms(const std::vector<double>& energies, double share);
 
-// Patches of `residual` (dense over `shape`, periodic) of the atoms' support around its
-// `count` largest absolute values, each chosen outside the support-sized boxes of those before;
-// patch[a] = residual[p + a - support / 2], so that the atom centred at a code at p reproduces
-// the residual there. Fewer when the residual is zero everywhere else.
-std::vector<std::vector<float>> residualPatches(const float* residual, const Shape& shape,
+// Patches of `values` (dense over `shape`, periodic) of the atoms' support around the `count`
+// largest entries of `score`, each chosen outside the support-sized boxes of those before;
+// patch[a] = values[p + a - support / 2], so that the atom centred at a code at p reproduces
+// the values there. Fewer when `score` is zero everywhere else.
+std::vector<std::vector<float>> patchesAtPeaks(const float* values, const float* score, const Shape& shape,
   const std::array<int, 3>& support, int count);
+
+// Atoms from the signal itself: patches around the peaks of its local energy (s^2 smoothed by a
+// Gaussian of a quarter of the support), unit norm; random atoms (randomDictionary with `seed`,
+// `stream`) where the signal has fewer distinct peaks than atoms. Depends on the signal only,
+// so the learned dictionary depends less on the random seed.
+Dictionary patchDictionary(int atoms, const std::array<int, 3>& support, const float* signal, const Shape& shape,
+  std::uint64_t seed, std::uint64_t stream);
 
 // Which maps blackout drops given their energies (see above); empty when q = 0.
 std::vector<int> blackoutSelection(const std::vector<double>& energies, double fraction, Rng& rng);

@@ -6,6 +6,7 @@
 #include "common/Random.h"
 #include "csc/DictionaryLearning.h"
 #include "csc/SparseCoding.h"
+#include "features/GaussianSmoothing.h"
 
 #include <algorithm>
 #include <chrono>
@@ -228,6 +229,39 @@ std::string featureName(int level, int atom)
   return buffer;
 }
 
+std::string pooledFeatureName(int level, int atom)
+{
+  return featureName(level, atom) + "_Pooled";
+}
+
+std::vector<std::string> featureNames(const HierarchicalParameters& p)
+{
+  std::vector<std::string> names;
+  for (int m = 0; m < p.levels; ++m)
+  {
+    if (p.responses != Responses::Pooled)
+    {
+      for (int k = 0; k < p.atoms; ++k)
+      {
+        names.push_back(featureName(m + 1, k));
+      }
+    }
+    if (p.responses != Responses::Raw)
+    {
+      for (int k = 0; k < p.atoms; ++k)
+      {
+        names.push_back(pooledFeatureName(m + 1, k));
+      }
+    }
+  }
+  return names;
+}
+
+int HierarchicalCSC::outputsPerLevel() const
+{
+  return this->Parameters.responses == Responses::RawAndPooled ? 2 * this->Parameters.atoms : this->Parameters.atoms;
+}
+
 void writePositions(const Extent& piece, const Extent& whole, float* x, float* y, float* z)
 {
   auto normalised = [&](int i, int axis) {
@@ -409,7 +443,12 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
   MemoryEstimate e;
   const std::size_t n = countOf(dims);
   const int K = p.atoms;
-  e.features = static_cast<std::size_t>(p.levels) * static_cast<std::size_t>(K) * n * sizeof(float);
+  const std::size_t perLevel = static_cast<std::size_t>(K) * (p.responses == Responses::RawAndPooled ? 2 : 1);
+  e.features = static_cast<std::size_t>(p.levels) * perLevel * n * sizeof(float);
+  // Pooled alone: the raw responses of a level in the kernel's own arrays; pooling: two volumes
+  const std::size_t pooling = p.responses == Responses::Raw
+    ? 0
+    : 2 * n * sizeof(float) + (p.responses == Responses::Pooled ? static_cast<std::size_t>(K) * n * sizeof(float) : 0);
   std::size_t peak = 0;
   for (int m = 0; m < p.levels; ++m)
   {
@@ -439,7 +478,7 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
           static_cast<std::size_t>(maxThreads() + 1) * bufferBytes(ms);
       }
     }
-    peak = std::max(peak, base + std::max(learn, coder));
+    peak = std::max(peak, base + std::max(learn, coder) + pooling);
   }
   // plans, thread stacks, allocator slack: measured peak RSS exceeded the sum above by 2-7%
   e.work = peak + peak / 16 + (std::size_t(64) << 20);
@@ -500,9 +539,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
   this->validate(dims);
   const int K = p.atoms;
   const int L = p.levels;
-  if (static_cast<int>(features.size()) != L * K)
+  const int perLevel = this->outputsPerLevel();
+  if (static_cast<int>(features.size()) != L * perLevel)
   {
-    throw std::invalid_argument("HierarchicalCSC::run: levels x atoms feature arrays are required");
+    throw std::invalid_argument("HierarchicalCSC::run: levels x outputsPerLevel() feature arrays are required");
   }
   const std::size_t n = countOf(dims);
   for (std::size_t i = 0; i < n; ++i)
@@ -621,7 +661,28 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       mirrorPad(input.data(), dims, coding, paddedSignal.data());
       codingSignal = paddedSignal.data();
     }
-    std::vector<float*> levelFeatures(features.begin() + m * K, features.begin() + (m + 1) * K);
+    // the level's raw responses: the caller's arrays, or the kernel's own when only pooled ones are asked for
+    std::vector<float> ownRaw;
+    std::vector<float*> levelFeatures;
+    std::vector<float*> levelPooled;
+    const auto first = features.begin() + m * perLevel;
+    if (p.responses == Responses::Pooled)
+    {
+      ownRaw.resize(static_cast<std::size_t>(K) * n);
+      for (int k = 0; k < K; ++k)
+      {
+        levelFeatures.push_back(ownRaw.data() + static_cast<std::size_t>(k) * n);
+      }
+      levelPooled.assign(first, first + K);
+    }
+    else
+    {
+      levelFeatures.assign(first, first + K);
+      if (p.responses == Responses::RawAndPooled)
+      {
+        levelPooled.assign(first + K, first + 2 * K);
+      }
+    }
 
     CodingOptions learningCoding = CodingOptions::learningDefaults(p.lambda);
     CodingOptions codingOptions = CodingOptions::codingDefaults(p.lambda);
@@ -675,7 +736,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     }
     else
     {
-      const Dictionary initial = randomDictionary(K, support, p.seed, static_cast<std::uint64_t>(m));
+      Dictionary initial = randomDictionary(K, support, p.seed, static_cast<std::uint64_t>(m));
       LearningOptions lo;
       lo.iterations = p.learningIterations;
       lo.coding = learningCoding;
@@ -690,6 +751,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
         // learning on the coding grid; with Circular its sparse maps borrow the feature arrays
         SparseCoder learner(cs, K, padded ? std::vector<float*>() : levelFeatures);
         learner.setSignal(codingSignal);
+        if (p.patchInitialisation)
+        {
+          initial = patchDictionary(K, support, codingSignal, cs, p.seed, static_cast<std::uint64_t>(m));
+        }
         dictionary = p.learningIterations > 0 ? learnDictionary(learner, codingSignal, initial, lo, learningProgress, &history) : initial;
         report.learningGrid = coding;
         report.learningCells = 1;
@@ -700,6 +765,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
         const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(m));
         SparseCoder learner(shapeOf(plan.shape), K);
         learner.setSignal(mosaic.data());
+        if (p.patchInitialisation)
+        {
+          initial = patchDictionary(K, support, mosaic.data(), shapeOf(plan.shape), p.seed, static_cast<std::uint64_t>(m));
+        }
         dictionary = p.learningIterations > 0 ? learnDictionary(learner, mosaic.data(), initial, lo, learningProgress, &history) : initial;
         report.learningGrid = plan.shape;
         report.learningCells = plan.cells();
@@ -765,6 +834,29 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     report.finalObjective = coder->responses(levelFeatures, reconstruction.data(), &report.finalDataFidelity,
       padded ? &crop : nullptr);
     coder.reset();
+    if (!levelPooled.empty())
+    {
+      // |r_k| smoothed at the atom's scale; an axis the atom does not extend along stays as it is
+      std::array<double, 3> sigma{};
+      for (int a = 0; a < 3; ++a)
+      {
+        sigma[static_cast<std::size_t>(a)] =
+          support[static_cast<std::size_t>(a)] > 1 ? p.poolingScale * support[static_cast<std::size_t>(a)] : 0.0;
+      }
+      std::vector<float> work;
+      for (int k = 0; k < K; ++k)
+      {
+        codingProgress.checkpoint();
+        const float* r = levelFeatures[static_cast<std::size_t>(k)];
+        float* out = levelPooled[static_cast<std::size_t>(k)];
+#pragma omp parallel for schedule(static) if (worthParallel(n))
+        for (long long i = 0; i < static_cast<long long>(n); ++i)
+        {
+          out[static_cast<std::size_t>(i)] = std::fabs(r[static_cast<std::size_t>(i)]);
+        }
+        features::gaussianSmooth(out, dims, sigma, out, work);
+      }
+    }
     report.codingSeconds = elapsedSince(codingStart);
     codingProgress.report(1.0);
     this->Dictionaries.push_back(dictionary);

@@ -50,6 +50,19 @@ enum class Boundary : int
   Padded = 1,
 };
 
+// What a level outputs per atom. Raw: the response map r_k = d_k * x_k (the paper's feature).
+// Pooled: |r_k| smoothed by a Gaussian of poolingScale times the atom's size per axis, the local
+// energy of the atom's use around a voxel: a response map is sparse and changes from voxel to
+// voxel with where the coefficients fall, which a forest cannot use well (appended to the filter
+// bank on 20 scene/noise/seeding cases, 64^3, scikit-learn's forest: bank 0.774, + raw 0.805,
+// + pooled 0.800, + both 0.826 mean Dice; textures 0.75 -> 0.92 only with pooled).
+enum class Responses : int
+{
+  Raw = 0,
+  Pooled = 1,
+  RawAndPooled = 2,
+};
+
 struct HierarchicalParameters
 {
   int levels = 3;
@@ -62,9 +75,12 @@ struct HierarchicalParameters
   int codingIterations = 20;
   double tolerance = 0.01;
   double blackoutFraction = 0.125;
+  bool patchInitialisation = false; // initial atoms from the signal's peaks of local energy, not random
   int replaceEvery = 0;      // restart unused atoms from the residual every this many learning iterations (0 = never)
   double unusedShare = 0.05; // ... when their maps carry less than this share of an equal share of the energy
   Boundary boundary = Boundary::Circular;
+  Responses responses = Responses::Raw;
+  double poolingScale = 0.25; // pooling sigma per axis, in units of the atom's size along it
   bool normalize = true;
   bool hierarchical = true; // false: every level codes the volume, not the previous approximation
   std::uint64_t seed = 0;
@@ -125,9 +141,14 @@ public:
   // nothing smaller fits).
   std::string settingsThatFit(const std::array<int, 3>& dims, std::size_t availableBytes) const;
 
-  // Computes the features of `data` (one float per voxel, laid out over `extent`).
-  // features[m * atoms + k] receives r_k^(m+1) (dense over extent). Throws InputError on bad
-  // input or when the memory estimate exceeds what is available, Cancelled on abort.
+  // Feature arrays per level: atoms, or 2 atoms for RawAndPooled.
+  int outputsPerLevel() const;
+
+  // Computes the features of `data` (one float per voxel, laid out over `extent`). Level m's
+  // arrays are features[m * outputsPerLevel() + j] (dense over extent): for Raw j = k receives
+  // r_k^(m+1), for Pooled the pooled |r_k^(m+1)|, for RawAndPooled j = k the raw and
+  // j = atoms + k the pooled response. Throws InputError on bad input or when the memory
+  // estimate exceeds what is available, Cancelled on abort.
   void run(const float* data, const Extent& extent, const std::vector<float*>& features,
     const ProgressRange& progress);
 
@@ -141,8 +162,11 @@ private:
   std::vector<LevelReport> Reports;
 };
 
-// Feature array names: CSC_L<level from 1>_<atom, two digits>.
+// Feature array names: CSC_L<level from 1>_<atom, two digits>, and CSC_L<level>_<atom>_Pooled.
 std::string featureName(int level, int atom);
+std::string pooledFeatureName(int level, int atom);
+// The names of the arrays run() fills, in its order.
+std::vector<std::string> featureNames(const HierarchicalParameters& parameters);
 
 // Voxel indices normalised to [0, 1] over `whole` (0 on an axis of one voxel), for the voxels of
 // `piece`, x fastest.

@@ -1,6 +1,7 @@
 set(sparsevr_filter_bank_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/FilterBank.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/GaussianKernel.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/GaussianSmoothing.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SeparableConvolution.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SymmetricEigenvalues.cxx)
 target_sources(SparseVRKernels PRIVATE
