@@ -361,6 +361,42 @@ TEST(Forest, ThresholdsSitInTheMiddleOfGapsBetweenSeeds)
   EXPECT_NEAR(share, 0.5, 0.1) << "share of the gap's voxels given to the class below it";
 }
 
+TEST(Forest, ThresholdsSitAtTheMidpointOfValuesNotOfVoxelRanks)
+{
+  // a rare bright class (5 % of the voxels, values 0.6-1) in a background (0-0.4), seeded only
+  // in their interiors (below 0.2 and above 0.8): a threshold at the middle quantile code of the
+  // gap would lie near 0.3, inside the background's values, and give it a quarter of them; the
+  // midpoint of the values (0.5) separates the two classes
+  Problem p = gaussianProblem(40000, 1, 2, 0, 0.0, 17);
+  Rng rng(5, 0);
+  std::vector<int> seeds(p.n, 0);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    const bool bright = v % 20 == 0;
+    const double u = rng.uniform();
+    p.columns[0][v] = static_cast<float>(bright ? 0.6 + 0.4 * u : 0.4 * u);
+    p.truth[v] = bright ? 2 : 1;
+    if (v % 5 == 0 || bright)
+    {
+      seeds[v] = p.columns[0][v] < 0.2f ? 1 : (p.columns[0][v] > 0.8f ? 2 : 0);
+    }
+  }
+  p.quantise();
+  ForestParameters params;
+  params.numberOfTrees = 10;
+  const ForestModel model = trainOn(p, seeds, params);
+  const Prediction r = predictAll(model, p);
+  std::size_t wrong = 0;
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    wrong += r.label[v] != p.truth[v];
+  }
+  // only the one quantile bin that straddles the empty range between the classes (0.4-0.6, it
+  // holds the background's top values) may go either way: at most 1/256 of the voxels, where a
+  // middle-code threshold gave about a quarter of the background (9,500 voxels) to the bright class
+  EXPECT_LE(wrong, p.n / 256) << "voxels between the seeds given to the wrong side of the value midpoint";
+}
+
 TEST(Forest, ImportanceRanksTheInformativeFeatureFirst)
 {
   // only feature 3 carries the class

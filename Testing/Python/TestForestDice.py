@@ -15,9 +15,10 @@ import sparsevr_testing as T
 T.load_plugin(globals())
 
 # measured with these settings (identical with 1 and 2 threads), floors 0.05 below; changes of the
-# CSC solver moved these by up to 0.015 while this test was written
-measured = {"NoisySpiral": 0.869, "Alphabet": 0.724, "OverlappingAlphabet": 0.551, "Tubes": 0.544,
-            "BallsAndRods": 0.657}
+# CSC solver moved these by up to 0.015 while this test was written, and the forest's thresholds
+# at the midpoint of bin values (instead of the middle code) by up to 0.087 (Alphabet, upwards)
+measured = {"NoisySpiral": 0.860, "Alphabet": 0.811, "OverlappingAlphabet": 0.586, "Tubes": 0.542,
+            "BallsAndRods": 0.645}
 
 
 def mean_dice(features, seeds):
@@ -39,7 +40,7 @@ for name in ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAn
           (name, results[name], measured[name] - 0.05, tzeng))
     T.check(results[name] > measured[name] - 0.05, "%s: mean Dice %.3f" % (name, results[name]))
     if name == "BallsAndRods":
-        # measured: CSC 0.657, Tzeng11 0.467
+        # measured: CSC 0.645, Tzeng11 0.487
         T.check(results[name] > tzeng + 0.1, "CSC %.3f does not beat Tzeng11 %.3f by 0.1" % (results[name], tzeng))
     Delete(csc)
 print("mean Dice over the scenes: %.3f" % (sum(results.values()) / len(results)))

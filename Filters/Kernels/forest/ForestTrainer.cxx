@@ -130,14 +130,17 @@ struct Split
 {
   int feature = -1;
   int threshold = -1;
+  int leftCode = -1, nextCode = -1; // the occupied codes either side of the split
   double score = -1.0; // sum_c L_c^2 / W_L + sum_c R_c^2 / W_R
 };
 
 class TreeBuilder
 {
 public:
-  TreeBuilder(const SeedSet& s, const ForestParameters& p, const std::vector<double>& classWeight)
+  TreeBuilder(const SeedSet& s, const ForestParameters& p, const std::vector<double>& classWeight,
+    const std::vector<std::vector<float>>& edges)
     : S(s)
+    , Edges(edges)
     , P(p)
     , ClassWeight(classWeight)
     , L(s.numberOfClasses)
@@ -326,10 +329,9 @@ private:
       wl += w;
     };
     // A split between the occupied codes `leftCode` and `nextCode` is placed in the middle of
-    // the gap, not against the left seeds: strokes are interior voxels, so gaps between classes
-    // are wide, and a threshold at one side's edge would hand every voxel in between to the
-    // other class (codes are quantile bins, so the middle code splits the volume's voxels in the
-    // gap evenly; scikit-learn likewise splits at the midpoint of two values).
+    // the gap (thresholdBetween), not against the left seeds: strokes are interior voxels, so
+    // gaps between classes are wide, and a threshold at one side's edge would hand every voxel
+    // in between to the other class.
     auto consider = [&](int f, int leftCode, int nextCode) {
       if (nl < minLeaf || m - nl < minLeaf)
       {
@@ -345,7 +347,8 @@ private:
       {
         best.score = score;
         best.feature = f;
-        best.threshold = (leftCode + nextCode - 1) / 2;
+        best.leftCode = leftCode;
+        best.nextCode = nextCode;
       }
     };
     for (int drawn = 0; drawn < this->F && evaluated < this->Mtry; ++drawn)
@@ -436,6 +439,52 @@ private:
         }
       }
     }
+    if (best.feature >= 0)
+    {
+      best.threshold = this->thresholdBetween(best.feature, best.leftCode, best.nextCode);
+    }
+    return best;
+  }
+
+  // The code t in [a, b) ("code <= t" goes left, i.e. value < edges[t]) whose edge lies nearest
+  // the midpoint of the values of bins a and b, as scikit-learn splits at the midpoint of two
+  // values. The middle code instead (the middle voxel rank of the gap) leaned towards the rarer
+  // class: for a thin bright structure in a large background most quantile bins of the gap hold
+  // background values, so the structure shrank (Filter Bank Features on 10 synthetic cases and 2
+  // volumes, 100 trees: mean Dice 0.604 with the middle code, 0.624 with the midpoint value,
+  // scikit-learn on the same arrays 0.621).
+  int thresholdBetween(int f, int a, int b) const
+  {
+    const std::vector<float>& e = this->Edges[static_cast<std::size_t>(f)];
+    const int E = static_cast<int>(e.size());
+    if (E == 0 || b - a <= 1)
+    {
+      return a;
+    }
+    // a bin's value: its edges' midpoint; the open end bins stand at their one edge
+    auto centre = [&](int c) {
+      if (c <= 0)
+      {
+        return static_cast<double>(e.front());
+      }
+      if (c >= E)
+      {
+        return static_cast<double>(e.back());
+      }
+      return 0.5 * (static_cast<double>(e[static_cast<std::size_t>(c - 1)]) + e[static_cast<std::size_t>(c)]);
+    };
+    const double mid = 0.5 * (centre(a) + centre(b));
+    int best = a;
+    double distance = std::numeric_limits<double>::infinity();
+    for (int t = a; t < b && t < E; ++t)
+    {
+      const double d = std::fabs(static_cast<double>(e[static_cast<std::size_t>(t)]) - mid);
+      if (d < distance)
+      {
+        distance = d;
+        best = t;
+      }
+    }
     return best;
   }
 
@@ -452,6 +501,7 @@ private:
   }
 
   const SeedSet& S;
+  const std::vector<std::vector<float>>& Edges; // the quantiser's bin edges per feature
   const ForestParameters& P;
   const std::vector<double>& ClassWeight;
   const int L;
@@ -725,7 +775,7 @@ ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
     trees.resize(static_cast<std::size_t>(t1));
 #pragma omp parallel
     {
-      TreeBuilder builder(seeds, parameters, classWeight);
+      TreeBuilder builder(seeds, parameters, classWeight, quantiser.edges);
 #pragma omp for schedule(dynamic, 1)
       for (int t = t0; t < t1; ++t)
       {
