@@ -51,58 +51,6 @@ FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[
   return s;
 }
 
-std::string oneComponentPointArrays(vtkImageData* input)
-{
-  std::string list;
-  vtkPointData* pd = input->GetPointData();
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-  {
-    vtkDataArray* array = pd->GetArray(a);
-    if (array && array->GetNumberOfComponents() == 1 && array->GetName())
-    {
-      list += (list.empty() ? "" : ", ") + std::string(array->GetName());
-    }
-  }
-  return list.empty() ? std::string("none") : list;
-}
-
-// The Scalars array, or an error that names what the input has instead: never another array.
-vtkDataArray* findScalars(vtkImageData* input, const std::string& name, std::string& error)
-{
-  std::ostringstream msg;
-  if (name.empty())
-  {
-    msg << "Scalars is empty: choose the point array to filter. The input's point arrays are: "
-        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
-    error = msg.str();
-    return nullptr;
-  }
-  vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
-  if (!array)
-  {
-    msg << "The input has no point array '" << name << "' (Scalars)";
-    if (input->GetCellData()->GetArray(name.c_str()))
-    {
-      msg << ": it is a cell array, and Filter Bank Features filters point arrays (apply Cell Data to Point Data "
-             "first)";
-    }
-    msg << ". Choose the point array to filter; the input's point arrays are: "
-        << vtkSparseVRDataUtilities::ListPointArrays(input) << ".";
-    error = msg.str();
-    return nullptr;
-  }
-  if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    msg << "The Scalars array '" << name << "' has " << array->GetNumberOfComponents()
-        << " components; Filter Bank Features needs a one-component point array (extract a component first, e.g. with "
-           "the Calculator). One-component point arrays of the input: "
-        << oneComponentPointArrays(input) << ".";
-    error = msg.str();
-    return nullptr;
-  }
-  return array;
-}
-
 // Empty, or the message naming the first voxel that is NaN or infinite.
 std::string firstNonFinite(vtkDataArray* scalars, const sparsevr::Extent& extent)
 {
@@ -234,7 +182,9 @@ int vtkFilterBankFeatures::RequestData(
     return 0;
   }
   std::string error;
-  vtkDataArray* scalars = findScalars(input, this->ScalarsName, error);
+  // the named array or an error naming what would work: never another array in its place
+  vtkDataArray* scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
+    input, this->ScalarsName, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, error);
   if (!scalars)
   {
     vtkErrorMacro(<< error);

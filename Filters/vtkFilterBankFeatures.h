@@ -2,7 +2,7 @@
  * @class   vtkFilterBankFeatures
  * @brief   The standard multi-scale filter bank of pixel classification ("Filter Bank Features").
  *
- * Computes from one scalar point array (Scalars, default "Intensity") ilastik's feature
+ * Computes from one scalar point array (Scalars, default the active point scalars) ilastik's feature
  * families at every scale of Scales (Gaussian standard deviations, default 0.7 1 1.6 3.5 5):
  * Gaussian smoothing, Laplacian of Gaussian, Gaussian gradient magnitude, difference of
  * Gaussians G(s) - G(0.66 s), the three structure-tensor eigenvalues (gradients at s, products
@@ -39,7 +39,8 @@ public:
   };
 
   ///@{
-  /// The one-component point array to filter. Default "Intensity"; never replaced by another.
+  /// The one-component point array to filter; empty (default) = the active point scalars. A
+  /// named array that does not fit is an error, never replaced by another.
   vtkSetStdStringFromCharMacro(ScalarsName);
   vtkGetCharFromStdStringMacro(ScalarsName);
   ///@}
@@ -90,7 +91,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::string ScalarsName = "Intensity";
+  std::string ScalarsName; // empty: the active point scalars
   std::vector<double> Scales{ 0.7, 1.0, 1.6, 3.5, 5.0 };
   vtkTypeBool GaussianSmoothing = 1;
   vtkTypeBool LaplacianOfGaussian = 1;

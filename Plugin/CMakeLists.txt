@@ -15,10 +15,9 @@ paraview_add_plugin(SparseVR
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  MODULES SparseVR::Filters SparseVR::Representations SparseVR::ServerManager
+  MODULES SparseVR::Filters SparseVR::Representations
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
                "${CMAKE_CURRENT_SOURCE_DIR}/../Representations/vtk.module"
-               "${CMAKE_CURRENT_SOURCE_DIR}/../ServerManager/vtk.module"
   # importable as `import sparsevr_volume` once the plugin is loaded (pvpython, pvbatch, GUI)
   PYTHON_MODULES sparsevr_volume.py
   SERVER_MANAGER_XML ${sparsevr_server_manager_xmls})

@@ -43,17 +43,19 @@
                             label="Scalars"
                             command="SetScalarsName"
                             number_of_elements="1"
-                            default_values="Intensity">
-        <StrictArrayListDomain name="array_list" input_domain_name="input_array">
+                            default_values="">
+        <SparseVRArrayListDomain name="array_list" role="data" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </StrictArrayListDomain>
+        </SparseVRArrayListDomain>
         <Documentation>
-          The one-component point array to filter (default Intensity). The filter never uses
-          another array in its place: when the input lacks it (it shows as "Intensity (?)"), it
-          is a cell array or it has several components, the filter stops with an error that names
-          the arrays the input has. NaN and infinite values are refused.
+          The one-component point array to filter. By default the input's active point scalars,
+          or else its first one-component point array that is not a label, seed, truth or
+          classifier array (Label, TrueLabel, Seeds, Probability_..., Uncertainty): those are
+          filtered only when named here. A named array that does not fit (several components,
+          cell data, missing) is refused with the arrays that would work, never replaced by
+          another. NaN and infinite values are refused.
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Scales"

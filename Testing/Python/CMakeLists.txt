@@ -65,7 +65,6 @@ sparsevr_add_pvbatch_test(ApplyForest TestApplyForest.py)
 sparsevr_add_pvbatch_test(ForestBadInput TestForestBadInput.py)
 sparsevr_add_pvbatch_test(ForestDice TestForestDice.py)
 sparsevr_add_pvbatch_test(Stability TestStability.py)
-sparsevr_add_pvbatch_test(FilterBankFeatures TestFilterBankFeatures.py)
 
 # Reliability: one regression test per defect of the hostile-input audit, and a fuzz sample
 sparsevr_add_pvbatch_test(MemoryGuard TestMemoryGuard.py)
@@ -76,3 +75,4 @@ sparsevr_add_pvbatch_test(DuplicateClassNames TestDuplicateClassNames.py)
 sparsevr_add_pvbatch_test(DegenerateForest TestDegenerateForest.py)
 sparsevr_add_pvbatch_test(SilentClamps TestSilentClamps.py)
 sparsevr_add_pvbatch_test(ClearMessages TestClearMessages.py)
+sparsevr_add_pvbatch_test(FilterBankFeatures TestFilterBankFeatures.py)

@@ -57,6 +57,7 @@ def expected_names(scales, on=families):
 dims = [28, 24, 22]
 scene = SyntheticScene(Scene="Tubes", Dimensions=dims, NoiseLevel=0.3, Spacing=[1.0, 1.0, 2.0])
 bank = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])
+scene.UpdatePipeline()  # the array domain picks the default from the input's arrays
 defaults = FilterBankFeatures(Input=scene)
 T.check(defaults.Scalars == "Intensity", "default Scalars %r" % defaults.Scalars)
 T.check(list(defaults.Scales) == [0.7, 1.0, 1.6, 3.5, 5.0], "default Scales %s" % list(defaults.Scales))
@@ -210,11 +211,13 @@ def refused(proxy, *expected):
         T.check(e in text, "expected %r in the error, got %r" % (e, text))
 
 
-# the named array is missing: an error naming the arrays present, never another array
+# the named array is missing: an error naming the arrays present, never another array (TrueLabel
+# is there, but holds labels: it is never offered in its place)
 no_intensity = PassArrays(Input=scene, PointDataArrays=["TrueLabel"])
-missing = FilterBankFeatures(Input=no_intensity)
+missing = FilterBankFeatures(Input=no_intensity, Scalars="Intensity")
 T.check(missing.Scalars == "Intensity", "Scalars must stay Intensity, got %r" % missing.Scalars)
-refused(missing, "has no point array 'Intensity' (Scalars)", "point arrays are: TrueLabel")
+refused(missing, "The input has no array 'Intensity' (Scalars). Its point arrays: TrueLabel",
+        "TrueLabel holds labels, seeds or classifier results, never used as data unless Scalars names them")
 broken = ProgrammableFilter(Input=scene)
 broken.Script = """
 import numpy as np
@@ -234,9 +237,10 @@ c.SetName("CellOnly")
 out.GetCellData().AddArray(c)
 """
 refused(FilterBankFeatures(Input=broken, Scalars="WithNaN"), "is nan at voxel 77 (i, j, k = 21, 2, 0)")
-refused(FilterBankFeatures(Input=broken, Scalars="TwoComponents"), "'TwoComponents' has 2 components",
-        "One-component point arrays of the input: Intensity, TrueLabel, WithNaN")
-refused(FilterBankFeatures(Input=broken, Scalars="CellOnly"), "it is a cell array")
+refused(FilterBankFeatures(Input=broken, Scalars="TwoComponents"), "'TwoComponents' (Scalars) has 2 components",
+        "Point arrays that would work: Intensity, WithNaN")
+refused(FilterBankFeatures(Input=broken, Scalars="CellOnly"), "'CellOnly' (Scalars) is cell data",
+        "Cell Data to Point Data")
 refused(FilterBankFeatures(Input=scene, Scales=[1, 0]), "Scale 0 (entry 2 of Scales) is not a positive number")
 refused(FilterBankFeatures(Input=scene, Scales=[0.5]), "Scale 0.5 is below 0.7")
 refused(FilterBankFeatures(Input=scene, Scales=[6]),
