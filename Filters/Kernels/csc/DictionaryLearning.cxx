@@ -24,25 +24,6 @@ Dictionary randomDictionary(
   return d;
 }
 
-std::vector<int> unusedAtoms(const std::vector<double>& energies, double share)
-{
-  double total = 0.0;
-  for (double e : energies)
-  {
-    total += e;
-  }
-  const double bound = share * total / static_cast<double>(std::max<std::size_t>(1, energies.size()));
-  std::vector<int> out;
-  for (std::size_t k = 0; k < energies.size(); ++k)
-  {
-    if (total <= 0.0 || energies[k] < bound)
-    {
-      out.push_back(static_cast<int>(k));
-    }
-  }
-  return out;
-}
-
 std::vector<std::vector<float>> patchesAtPeaks(const float* values, const float* score, const Shape& shape,
   const std::array<int, 3>& support, int count)
 {
@@ -172,39 +153,6 @@ Dictionary learnDictionary(SparseCoder& coder, const float* signal, const Dictio
   {
     progress.checkpoint();
     const IterationRecord x = coder.iterate();
-    std::vector<int> replaced;
-    if (options.replaceEvery > 0 && (j + 1) % options.replaceEvery == 0 && j + options.replaceEvery < options.iterations)
-    {
-      replaced = unusedAtoms(coder.codeEnergies(), options.unusedShare);
-      if (!replaced.empty())
-      {
-        // the residual of the current codes with the current atoms
-        std::vector<const float*> current(static_cast<std::size_t>(K));
-        for (int k = 0; k < K; ++k)
-        {
-          current[static_cast<std::size_t>(k)] = coder.code(k);
-        }
-        std::vector<float> residual(coder.shape().count());
-        synthesize(coder.dictionarySpectra(), current, residual.data());
-        for (std::size_t i = 0; i < residual.size(); ++i)
-        {
-          residual[i] = signal[i] - residual[i];
-        }
-        std::vector<float> score(residual.size());
-        for (std::size_t i = 0; i < residual.size(); ++i)
-        {
-          score[i] = std::fabs(residual[i]);
-        }
-        const auto patches = patchesAtPeaks(
-          residual.data(), score.data(), coder.shape(), updater.dictionary().support, static_cast<int>(replaced.size()));
-        replaced.resize(patches.size());
-        for (std::size_t r = 0; r < replaced.size(); ++r)
-        {
-          updater.replaceAtom(replaced[r], patches[r].data());
-          coder.clearAtom(replaced[r]);
-        }
-      }
-    }
     std::vector<char> active(static_cast<std::size_t>(K), 1);
     std::vector<int> dropped;
     if (options.blackoutFraction > 0.0)
@@ -227,7 +175,6 @@ Dictionary learnDictionary(SparseCoder& coder, const float* signal, const Dictio
       history->coding.push_back(x);
       history->update.push_back(d);
       history->dropped.push_back(dropped);
-      history->replaced.push_back(replaced);
     }
     progress.report(static_cast<double>(j + 1) / options.iterations);
   }

@@ -28,14 +28,6 @@ struct LearningOptions
   CodingOptions coding = CodingOptions::learningDefaults(0.1);
   UpdateOptions update = UpdateOptions::learningDefaults();
   double blackoutFraction = 0.125;
-  // Atoms whose maps carry less than `unusedShare` of an equal share (1/K) of the code energy
-  // are restarted, every `replaceEvery` iterations (0 = never, and never in the last
-  // `replaceEvery` iterations, so that a new atom has time to settle), from the patch of the
-  // residual s - sum_k d_k * y_k around its largest value not yet covered by another new atom:
-  // the part of the signal the dictionary explains worst (as K-SVD and SPORCO's examples
-  // re-seed atoms no coefficient uses).
-  int replaceEvery = 0;
-  double unusedShare = 0.05;
   std::uint64_t seed = 0;
   std::uint64_t stream = 0; // e.g. the level, so that levels draw independent blackouts
 };
@@ -45,16 +37,11 @@ struct LearningHistory
   std::vector<IterationRecord> coding;
   std::vector<IterationRecord> update;
   std::vector<std::vector<int>> dropped; // per outer iteration, the blacked-out atoms
-  std::vector<std::vector<int>> replaced; // per outer iteration, the atoms restarted from the residual
 };
 
 // Atoms with i.i.d. standard normal values (Rng stream (seed, stream)), scaled to unit norm.
 Dictionary randomDictionary(int atoms, const std::array<int, 3>& support, std::uint64_t seed,
   std::uint64_t stream);
-
-// Atoms of `energies` below `share` of an equal share of their total (all of them when the total
-// is zero).
-std::vector<int> unusedAtoms(const std::vector<double>& energies, double share);
 
 // Patches of `values` (dense over `shape`, periodic) of the atoms' support around the `count`
 // largest entries of `score`, each chosen outside the support-sized boxes of those before;

@@ -148,34 +148,6 @@ void DictionaryUpdater::setCoefficients(
   }
 }
 
-void DictionaryUpdater::replaceAtom(int k, const float* atom)
-{
-  if (k < 0 || k >= this->K)
-  {
-    throw std::invalid_argument("DictionaryUpdater::replaceAtom: no such atom");
-  }
-  const std::size_t sc = this->G.supportCount();
-  std::copy(atom, atom + sc, this->G.atom(k));
-  double norm2 = 0.0;
-  for (std::size_t i = 0; i < sc; ++i)
-  {
-    norm2 += static_cast<double>(this->G.atom(k)[i]) * this->G.atom(k)[i];
-  }
-  if (norm2 > 0.0)
-  {
-    const float inv = static_cast<float>(1.0 / std::sqrt(norm2));
-    for (std::size_t i = 0; i < sc; ++i)
-    {
-      this->G.atom(k)[i] *= inv;
-    }
-  }
-  float* h = this->H.data() + static_cast<std::size_t>(k) * this->N;
-  std::fill(h, h + this->N, 0.0f);
-  // b = g - h with h = 0: the next d-step starts from the new atom
-  embedAtom(this->Grid, this->Offsets, this->G.atom(k), sc, this->B.real(k));
-  forward(*this->Plans, this->B.real(k));
-}
-
 IterationRecord DictionaryUpdater::iterate()
 {
   const double fidelity2N = solveRankOne(this->A, this->Sf.data(), this->B, this->Sigma, &this->Active);

@@ -53,10 +53,6 @@ public:
   // The constrained atoms g (unit norm, on the support).
   const Dictionary& dictionary() const { return this->G; }
 
-  // Restarts atom k from `atom` (supportCount() values, scaled to unit norm here) with a zero
-  // dual, as if it had been the initial atom: how learning replaces an atom no map uses.
-  void replaceAtom(int k, const float* atom);
-
 private:
   Shape Grid;
   int K;

@@ -741,8 +741,6 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       lo.iterations = p.learningIterations;
       lo.coding = learningCoding;
       lo.blackoutFraction = p.blackoutFraction;
-      lo.replaceEvery = p.replaceEvery;
-      lo.unusedShare = p.unusedShare;
       lo.seed = p.seed;
       lo.stream = static_cast<std::uint64_t>(m);
       LearningHistory history;
@@ -775,10 +773,6 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
       report.learned = p.learningIterations > 0;
       report.learningIterations = static_cast<int>(history.coding.size());
-      for (const auto& r : history.replaced)
-      {
-        report.replacedAtoms += static_cast<int>(r.size());
-      }
       for (const IterationRecord& r : history.coding)
       {
         report.learningObjective.push_back(r.objective);

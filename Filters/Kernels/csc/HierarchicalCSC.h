@@ -76,8 +76,6 @@ struct HierarchicalParameters
   double tolerance = 0.01;
   double blackoutFraction = 0.125;
   bool patchInitialisation = false; // initial atoms from the signal's peaks of local energy, not random
-  int replaceEvery = 0;      // restart unused atoms from the residual every this many learning iterations (0 = never)
-  double unusedShare = 0.05; // ... when their maps carry less than this share of an equal share of the energy
   Boundary boundary = Boundary::Circular;
   Responses responses = Responses::Raw;
   double poolingScale = 0.25; // pooling sigma per axis, in units of the atom's size along it
@@ -93,7 +91,6 @@ struct LevelReport
   std::array<int, 3> codingGrid{ 0, 0, 0 };
   std::array<int, 3> learningGrid{ 0, 0, 0 }; // zeros when the dictionary was given
   int learningCells = 0;                      // sub-volumes in the mosaic; 1 = the coding grid
-  int replacedAtoms = 0;                      // atoms restarted from the residual during learning
   bool learned = false;
   double inputMean = 0.0, inputScale = 1.0; // level input = (raw - mean) / scale
   double lambdaMax = 0.0;

@@ -280,20 +280,6 @@ void SparseCoder::reset()
   this->Last = IterationRecord();
 }
 
-void SparseCoder::clearAtom(int k)
-{
-  if (k < 0 || k >= this->K)
-  {
-    throw std::invalid_argument("SparseCoder::clearAtom: no such atom");
-  }
-  float* y = this->Codes[static_cast<std::size_t>(k)];
-  std::fill(y, y + this->N, 0.0f);
-  std::int16_t* q = this->U.data() + static_cast<std::size_t>(k) * this->N;
-  std::fill(q, q + this->N, static_cast<std::int16_t>(0));
-  this->Energies[static_cast<std::size_t>(k)] = 0.0;
-  this->WorkValid = false; // y - u of atom k changed
-}
-
 float SparseCoder::dual(int k, std::size_t i) const
 {
   const float unit = static_cast<float>(this->Options.lambda / this->Rho) / DualLevels;

@@ -81,8 +81,6 @@ public:
   void setOptions(const CodingOptions& options, bool keepRho = false);
   // Zero sparse maps and dual.
   void reset();
-  // Zero sparse map and dual of atom k only (its atom is being replaced).
-  void clearAtom(int k);
 
   // Zero-solution screening: before the first iteration after the signal or dictionary changed,
   // compute lambda_max = max_k ||d_k (correlated with) s||_inf (K inverse FFTs); when
