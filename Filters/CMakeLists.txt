@@ -13,6 +13,7 @@ set(classes
   vtkSyntheticSceneSource)
 
 set(private_classes
+  vtkFeatureFamilyChoice
   vtkForestHelpers
   vtkSparseVRDataUtilities)
 

@@ -1,5 +1,6 @@
 #include "vtkHierarchicalCSCFeatures.h"
 
+#include "vtkFeatureFamilyChoice.h"
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
 #include "vtkSparseVRKeys.h"
@@ -155,7 +156,7 @@ std::string unusedAtomsNotice(const std::vector<float*>& features, const std::ve
 
 vtkHierarchicalCSCFeatures::vtkHierarchicalCSCFeatures()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
   this->ScalarsName = vtkSparseVRDataUtilities::IntensityArrayName();
 }
@@ -180,12 +181,14 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "BlackoutFraction: " << this->BlackoutFraction << "\n";
   os << indent << "Boundary: " << (this->Boundary == PADDED ? "Padded" : "Circular") << "\n";
+  os << indent << "InitialAtoms: " << (this->InitialAtoms == PATCHES ? "Patches" : "Random") << "\n";
   os << indent << "Responses: " << (this->Responses == RAW ? "Raw" : (this->Responses == POOLED ? "Pooled" : "Raw and Pooled"))
      << "\n";
   os << indent << "Normalize: " << this->Normalize << "\n";
   os << indent << "Hierarchical: " << this->Hierarchical << "\n";
   os << indent << "Auto: " << this->Auto << "\n";
   os << indent << "AppendPosition: " << this->AppendPosition << "\n";
+  os << indent << "SeedArray: " << this->SeedArray << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
 }
@@ -263,11 +266,22 @@ void vtkHierarchicalCSCFeatures::SetDictionaryData(vtkDataObject* dictionary)
   this->SetInputDataInternal(1, dictionary);
 }
 
+void vtkHierarchicalCSCFeatures::SetSeedsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(2, output);
+}
+
 int vtkHierarchicalCSCFeatures::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 0)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    return 1;
+  }
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
     return 1;
   }
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
@@ -356,6 +370,14 @@ int vtkHierarchicalCSCFeatures::RequestUpdateExtent(
         d->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
     }
   }
+  // Auto validates on every seed: the whole seed volume
+  vtkInformation* seeds = inputVector[2]->GetInformationObject(0);
+  if (seeds && seeds->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    seeds->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      seeds->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    seeds->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  }
   return 1;
 }
 
@@ -408,6 +430,11 @@ int vtkHierarchicalCSCFeatures::RequestData(
     vtkErrorMacro("Responses must be 0 (Raw), 1 (Pooled) or 2 (Raw and Pooled); got " << this->Responses << ".");
     return 0;
   }
+  if (this->InitialAtoms != RANDOM && this->InitialAtoms != PATCHES)
+  {
+    vtkErrorMacro("InitialAtoms must be 0 (Random) or 1 (Patches); got " << this->InitialAtoms << ".");
+    return 0;
+  }
   if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
   {
     vtkErrorMacro("Boundary must be 0 (Circular) or 1 (Padded); got " << this->Boundary << ".");
@@ -432,6 +459,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.blackoutFraction = this->BlackoutFraction;
   p.boundary = this->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
   p.responses = static_cast<sparsevr::csc::Responses>(this->Responses);
+  p.patchInitialisation = this->InitialAtoms == PATCHES;
   p.normalize = this->Normalize;
   p.hierarchical = this->Hierarchical;
   p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
@@ -469,6 +497,39 @@ int vtkHierarchicalCSCFeatures::RequestData(
   };
   double choosing = 0.0;
   std::vector<std::string> autoReasons;
+  // Auto with seeds: first whether CSC can add anything to the input's features at all
+  vtkImageData* seedsImage = vtkImageData::GetData(inputVector[2]);
+  vtkFeatureFamilyChoice family;
+  const bool choosingFamilies = this->Auto && seedsImage;
+  // the input alone, with the reasons why (CSC was not worth computing)
+  auto withoutCSC = [&]() {
+    output->ShallowCopy(input);
+    output->GetFieldData()->RemoveArray("AutoModel");
+    family.AddFieldData(output->GetFieldData());
+    dictionaryOut->Initialize();
+    return 1;
+  };
+  if (choosingFamilies)
+  {
+    std::string error;
+    if (!family.Prepare(input, seedsImage, this->SeedArray, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    try
+    {
+      family.ChooseBeforeCoding(whole.sub(0.0, 0.02));
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      return aborted();
+    }
+    if (!family.KeepsCSC())
+    {
+      return withoutCSC();
+    }
+  }
   if (this->Auto)
   {
     if (given)
@@ -481,7 +542,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
     try
     {
       const sparsevr::csc::ModelChoice choice =
-        sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), whole.sub(0.0, choosing));
+        sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), whole.sub(0.02, choosing));
       p = choice.parameters;
       autoReasons = choice.reasons;
     }
@@ -593,7 +654,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
       pointers.push_back(a->GetPointer(0));
       arrays.push_back(a);
     }
-    csc.run(data, piece, pointers, whole.sub(choosing, 1.0));
+    csc.run(data, piece, pointers, whole.sub(choosing, choosingFamilies ? 0.98 : 1.0));
   }
   catch (const sparsevr::InputError& e)
   {
@@ -621,6 +682,21 @@ int vtkHierarchicalCSCFeatures::RequestData(
   if (!unused.empty())
   {
     vtkWarningMacro(<< unused);
+  }
+  if (choosingFamilies)
+  {
+    try
+    {
+      family.ChooseAfterCoding(pointers, whole.sub(0.98, 1.0));
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      return aborted();
+    }
+    if (!family.KeepsCSC())
+    {
+      return withoutCSC();
+    }
   }
 
   output->ShallowCopy(input);
@@ -670,6 +746,10 @@ int vtkHierarchicalCSCFeatures::RequestData(
       reasons->InsertNextValue(reason);
     }
     fd->AddArray(reasons);
+    if (choosingFamilies)
+    {
+      family.AddFieldData(fd);
+    }
   }
   const bool adaptive = this->Rho <= 0.0;
   for (std::size_t m = 0; m < csc.reports().size(); ++m)

@@ -57,7 +57,8 @@ public:
   ///@}
 
   ///@{
-  /// Atoms per level. Default 24.
+  /// Atoms per level. Default 12 (the paper's 24 took twice the time for the same Dice once the
+  /// filter bank carries the small-scale features; README, "Default features").
   vtkSetMacro(AtomsPerLevel, int);
   vtkGetMacro(AtomsPerLevel, int);
   ///@}
@@ -125,6 +126,19 @@ public:
   vtkGetMacro(Boundary, int);
   ///@}
 
+  enum InitialAtomsModes
+  {
+    RANDOM = 0,
+    PATCHES = 1
+  };
+  ///@{
+  /// Where learning starts: RANDOM, atoms of i.i.d. normal values (the paper's), or PATCHES
+  /// (default), patches of the level's input around the peaks of its local energy, so that the
+  /// dictionary depends less on RandomSeed.
+  vtkSetMacro(InitialAtoms, int);
+  vtkGetMacro(InitialAtoms, int);
+  ///@}
+
   enum ResponseForms
   {
     RAW = 0,
@@ -164,6 +178,13 @@ public:
   ///@}
 
   ///@{
+  /// The seed array of the optional Seeds input (port 2), which Auto uses to decide whether CSC
+  /// adds to the features the input already carries. Default "Seeds".
+  vtkSetStdStringFromCharMacro(SeedArray);
+  vtkGetCharFromStdStringMacro(SeedArray);
+  ///@}
+
+  ///@{
   /// Also output Position_X/Y/Z features. Default on (the paper's 75-dimensional vector).
   vtkSetMacro(AppendPosition, bool);
   vtkGetMacro(AppendPosition, bool);
@@ -191,6 +212,7 @@ public:
   void SetInputData(vtkDataObject* input);
   void SetDictionaryConnection(vtkAlgorithmOutput* output);
   void SetDictionaryData(vtkDataObject* dictionary);
+  void SetSeedsConnection(vtkAlgorithmOutput* output);
 
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -207,7 +229,7 @@ protected:
 
   std::string ScalarsName = "Intensity";
   int Levels = 3;
-  int AtomsPerLevel = 24;
+  int AtomsPerLevel = 12;
   std::vector<int> FilterSizes{ 7, 15, 31 };
   double Lambda = 1.0;
   double Rho = 0.0;
@@ -218,10 +240,12 @@ protected:
   double BlackoutFraction = 0.125;
   int Boundary = CIRCULAR;
   int Responses = RAW_AND_POOLED;
+  int InitialAtoms = PATCHES;
   bool Normalize = true;
   bool Hierarchical = true;
   bool Auto = false;
   bool AppendPosition = true;
+  std::string SeedArray = "Seeds";
   int RandomSeed = 0;
   int LearningVoxels = 64 * 64 * 64;
 

@@ -9,17 +9,19 @@
         Level 1 learns AtomsPerLevel atoms of FilterSizes[1] voxels per axis from the volume
         and codes the volume with them (convolutional sparse coding by ADMM, paper Sec. 4.2);
         level m+1 learns and codes level m's reconstruction with larger atoms (Sec. 4.3). The
-        output is the input plus one float point array per level and atom, CSC_L1_00 ...
-        CSC_L3_23 (the atom convolved with its sparse map), and with Append Position the voxel
-        index normalised to [0, 1] as Position_X, Position_Y, Position_Z: 75 features with the
-        defaults, all marked for the Forest Classifier. The second output is the dictionary, one
-        image per level (Level1, ...) with point arrays Atom_0 ... Atom_23, for volume rendering
-        the atoms or for coding another volume through the Dictionary input. Field data records
-        per level the objective and residual histories (CSC_L1_LearningObjective,
-        CSC_L1_CodingPrimalResidual, ...), iterations, seconds and lambda_max. A one-slice
-        image is coded in 2D. Large volumes learn on sampled sub-volumes and are then coded
-        whole; the filter refuses, before allocating, settings that do not fit in memory and
-        says which would.
+        output is the input (all its arrays passed through, so it chains after Filter Bank
+        Features) plus, per level and atom, the response map (the atom convolved with its sparse
+        map, CSC_L1_00 ...) and its pooled magnitude (CSC_L1_00_Pooled ...), as Responses says,
+        and with Append Position the voxel index normalised to [0, 1] as Position_X, Position_Y,
+        Position_Z: 75 features with the defaults, all marked for the Forest Classifier. The
+        second output is the dictionary, one image per level (Level1, ...) with point arrays
+        Atom_0 ..., for volume rendering the atoms or for coding another volume through the
+        Dictionary input. Field data records per level the objective and residual histories
+        (CSC_L1_LearningObjective, CSC_L1_CodingPrimalResidual, ...), iterations, seconds and
+        lambda_max. A one-slice image is coded in 2D. Large volumes learn on sampled
+        sub-volumes and are then coded whole; the filter refuses, before allocating, settings
+        that do not fit in memory and says which would. With Auto and a Seeds input it also
+        decides whether CSC is worth computing on top of the input's features.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -49,6 +51,25 @@
           of this filter gives it (one image block per level with point arrays Atom_0 ...), or
           one image for a single level. Its levels, atom counts and atom sizes must match Levels,
           Atoms Per Level and Filter Sizes on this volume.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Seeds" command="SetInputConnection" port_index="2">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="seed_arrays" attribute_type="point" number_of_components="1" />
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>
+          Optional, for Auto: the seeds the Forest Classifier will train on (Seed Editor, Seeds
+          From Labels, ...), on the Input's grid, with strokes on at least two slices. Auto then
+          also decides whether CSC features are worth computing on top of the Input's features.
+          Without Auto the seeds are not read.
         </Documentation>
       </InputProperty>
       <StringVectorProperty name="Scalars"
@@ -82,10 +103,33 @@
           (at most 31 voxels and half the shortest axis), each level below halves them down to 5
           voxels (at most 3 levels), and the atoms per level are those of a 16-atom probe
           dictionary, learned on the volume's most varied 32^3 block, that carry at least half
-          an equal share of its code energy. The choice and its
-          reasons are in the output's field data array AutoModel.
+          an equal share of its code energy. With a Seeds input, Auto first decides whether CSC
+          adds to the features the input already carries (e.g. Filter Bank Features): a forest
+          trained on the seeds of all stroke slices but one labels the seeds of the slice left
+          out (mean F1 over the slices); when the input's features alone score within 0.01 of a
+          perfect 1, CSC cannot be worth its time and the output is the input without CSC
+          arrays; otherwise CSC is computed and kept unless it validates worse by more than
+          0.01. The choices, their scores
+          (AutoFeatureScores: without, with CSC; -1 = not measured), the families kept
+          (AutoFeatures) and the reasons (AutoModel) are in the output's field data.
         </Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="SeedArray"
+                            label="Seed Array"
+                            command="SetSeedArray"
+                            number_of_elements="1"
+                            default_values="Seeds"
+                            panel_visibility="advanced">
+        <SparseVRArrayListDomain name="array_list" role="labels" input_domain_name="seed_arrays">
+          <RequiredProperties>
+            <Property name="Seeds" function="Input" />
+          </RequiredProperties>
+        </SparseVRArrayListDomain>
+        <Documentation>
+          The point array of the Seeds input holding the seed labels (0 = not labeled, 1..L),
+          read by Auto only.
+        </Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Levels"
                          label="Levels"
                          command="SetLevels"
@@ -104,11 +148,12 @@
                          label="Atoms Per Level"
                          command="SetAtomsPerLevel"
                          number_of_elements="1"
-                         default_values="24">
+                         default_values="12">
         <IntRangeDomain name="range" min="1" max="256" />
         <Documentation>
-          Atoms (filters) learned at every level; each gives one feature array. Memory and time
-          grow linearly with it. At most the voxels of the smallest level's atom (its filter size
+          Atoms (filters) learned at every level; each gives one feature array per response form
+          (Responses). Memory and time grow linearly with it. Default 12 (the paper used 24:
+          with the filter bank in front, 24 gave the same Dice in twice the time). At most the voxels of the smallest level's atom (its filter size
           clamped to the volume, 125 for 5^3): more would stay zero everywhere. Atoms the coding
           leaves unused (all-zero feature arrays) are counted in a warning.
         </Documentation>
@@ -133,6 +178,23 @@
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
         </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="InitialAtoms"
+                         label="Initial Atoms"
+                         command="SetInitialAtoms"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Random" />
+          <Entry value="1" text="Patches" />
+        </EnumerationDomain>
+        <Documentation>
+          Where dictionary learning starts. Random: atoms of independent normal values (the
+          paper's). Patches (default): patches of the level's input around the peaks of its
+          local energy, so that the atoms start from the volume's structures and the features
+          depend less on Random Seed.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Responses"
                          label="Responses"

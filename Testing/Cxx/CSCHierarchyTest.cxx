@@ -1,7 +1,11 @@
 // Unit tests of the hierarchical CSC features: determinism across thread counts, thin volumes,
 // the padded boundary, dictionaries fed back, bad input, the memory estimate, progress/cancel.
 
+#include "csc/DictionaryLearning.h"
+#include "csc/FamilyChoice.h"
 #include "csc/HierarchicalCSC.h"
+#include "features/GaussianSmoothing.h"
+#include "forest/SliceValidation.h"
 #include "scenes/SyntheticScenes.h"
 
 #include "common/Errors.h"
@@ -392,4 +396,156 @@ TEST(CSCHierarchy, ReportsProgressAndHonoursCancel)
     EXPECT_THROW(h.run(v.data(), e, f.pointers, ProgressRange(&r)), Cancelled);
     EXPECT_LE(r.Fractions.size(), 6u);
   }
+}
+
+// Pooled responses are |raw| smoothed at a quarter of the atom's size per axis (clamped atoms
+// on thin axes), and asking for them does not change the raw ones.
+TEST(CSCHierarchy, PooledResponsesAreSmoothedMagnitudesOfTheRawOnes)
+{
+  const int nx = 24, ny = 20, nz = 6; // level 2's atoms (9) are clamped to the 6-slice axis
+  const Extent e = Extent::fromDimensions(nx, ny, nz);
+  const std::vector<float> v = scene(scenes::SceneKind::Tubes, nx, ny, nz);
+  HierarchicalParameters raw = small();
+  HierarchicalCSC rawOnly(raw);
+  Features r(raw.levels * raw.atoms, e.count());
+  rawOnly.run(v.data(), e, r.pointers, ProgressRange(nullptr));
+  HierarchicalParameters both = small();
+  both.responses = Responses::RawAndPooled;
+  HierarchicalCSC withPooled(both);
+  ASSERT_EQ(withPooled.outputsPerLevel(), 2 * both.atoms);
+  Features f(both.levels * withPooled.outputsPerLevel(), e.count());
+  withPooled.run(v.data(), e, f.pointers, ProgressRange(nullptr));
+  const std::vector<std::string> names = featureNames(both);
+  ASSERT_EQ(names.size(), f.arrays.size());
+  EXPECT_EQ(names[0], "CSC_L1_00");
+  EXPECT_EQ(names[static_cast<std::size_t>(both.atoms)], "CSC_L1_00_Pooled");
+  std::vector<float> work, expected(e.count()), magnitude(e.count());
+  for (int m = 0; m < both.levels; ++m)
+  {
+    const std::array<int, 3> support = HierarchicalCSC::supportFor({ nx, ny, nz }, both.filterSizes[static_cast<std::size_t>(m)]);
+    for (int k = 0; k < both.atoms; ++k)
+    {
+      const auto& rawMap = f.arrays[static_cast<std::size_t>(m * 2 * both.atoms + k)];
+      EXPECT_EQ(rawMap, r.arrays[static_cast<std::size_t>(m * both.atoms + k)]) << "raw responses changed, level " << m + 1;
+      for (std::size_t i = 0; i < magnitude.size(); ++i)
+      {
+        magnitude[i] = std::fabs(rawMap[i]);
+      }
+      features::gaussianSmooth(magnitude.data(), { nx, ny, nz },
+        { 0.25 * support[0], 0.25 * support[1], 0.25 * support[2] }, expected.data(), work);
+      EXPECT_EQ(f.arrays[static_cast<std::size_t>(m * 2 * both.atoms + both.atoms + k)], expected)
+        << "level " << m + 1 << " atom " << k;
+    }
+  }
+}
+
+// Atoms started from patches of the volume depend on the volume only: without learning, two
+// random seeds give the same features; the patches are the volume's, at its most energetic places.
+TEST(CSCHierarchy, PatchInitialisationDependsOnTheVolumeNotTheSeed)
+{
+  const int n = 24;
+  const Extent e = Extent::fromDimensions(n, n, n);
+  const std::vector<float> v = scene(scenes::SceneKind::BallsAndRods, n, n, n);
+  auto features = [&](std::uint64_t seed, bool patches) {
+    HierarchicalParameters p = small();
+    p.learningIterations = 0;
+    p.patchInitialisation = patches;
+    p.seed = seed;
+    HierarchicalCSC h(p);
+    Features f(p.levels * p.atoms, e.count());
+    h.run(v.data(), e, f.pointers, ProgressRange(nullptr));
+    return f.arrays;
+  };
+  EXPECT_EQ(features(1, true), features(2, true));
+  EXPECT_NE(features(1, false), features(2, false));
+  // a patch is the signal around a peak of its local energy, unit norm
+  const csc::Shape shape(n, n, n);
+  const Dictionary d = patchDictionary(4, { 5, 5, 5 }, v.data(), shape, 0, 0);
+  for (int k = 0; k < d.count; ++k)
+  {
+    double norm = 0.0;
+    for (std::size_t i = 0; i < d.supportCount(); ++i)
+    {
+      norm += static_cast<double>(d.atom(k)[i]) * d.atom(k)[i];
+    }
+    EXPECT_NEAR(norm, 1.0, 1e-5);
+  }
+  // the first atom is the patch around the largest smoothed energy, found by brute force here
+  std::vector<float> energy(v.size()), work;
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    energy[i] = v[i] * v[i];
+  }
+  features::gaussianSmooth(energy.data(), { n, n, n }, { 1.25, 1.25, 1.25 }, energy.data(), work);
+  const std::size_t peak = static_cast<std::size_t>(std::max_element(energy.begin(), energy.end()) - energy.begin());
+  const int pi = static_cast<int>(peak % n), pj = static_cast<int>(peak / n % n), pk = static_cast<int>(peak / (n * n));
+  double dot = 0.0, norm = 0.0;
+  std::size_t o = 0;
+  for (int c = -2; c <= 2; ++c)
+    for (int b = -2; b <= 2; ++b)
+      for (int a = -2; a <= 2; ++a, ++o)
+      {
+        const float value = v[e.index((pi + a + n) % n, (pj + b + n) % n, (pk + c + n) % n)];
+        dot += static_cast<double>(value) * d.atom(0)[o];
+        norm += static_cast<double>(value) * value;
+      }
+  EXPECT_NEAR(dot / std::sqrt(norm), 1.0, 1e-5);
+}
+
+// Auto's choice of families: present features that label every left-out slice need no CSC;
+// weak ones wait for CSC, which stays unless it validates worse.
+TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
+{
+  const Extent e = Extent::fromDimensions(20, 20, 12);
+  Rng rng(9, 0);
+  std::vector<float> signal(e.count()), noise(e.count()), other(e.count());
+  std::vector<int> seeds(e.count(), 0);
+  for (std::size_t v = 0; v < e.count(); ++v)
+  {
+    signal[v] = static_cast<float>(rng.normal());
+    noise[v] = static_cast<float>(rng.normal());
+    other[v] = static_cast<float>(rng.normal());
+  }
+  for (int k : { 2, 6, 10 })
+    for (int j = 0; j < 20; ++j)
+      for (int i = 0; i < 20; ++i)
+      {
+        const std::size_t v = e.index(i, j, k);
+        seeds[v] = signal[v] < 0.0f ? 1 : 2;
+      }
+  const forest::SliceFolds folds = forest::sliceFolds(seeds.data(), e);
+  auto column = [](const std::vector<float>& a) {
+    forest::FeatureColumn c;
+    c.f32 = a.data();
+    return c;
+  };
+  FamilyChoiceOptions options;
+  const FamilyChoice good = chooseBeforeCoding({ column(signal) }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(good.decision, FamilyChoice::WithoutCSC);
+  EXPECT_GE(good.scoreWithout, 0.99);
+  FamilyChoice weak = chooseBeforeCoding({ column(noise) }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(weak.decision, FamilyChoice::Undecided);
+  EXPECT_LT(weak.scoreWithout, 0.7);
+  FamilyChoice helped = weak;
+  chooseAfterCoding(helped, { column(noise) }, { column(signal) }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(helped.decision, FamilyChoice::WithCSC);
+  EXPECT_GT(helped.scoreWith, 0.95);
+  // CSC that validates worse than the present features by more than the margin is dropped (here
+  // against a perfect score for the present features, so that the comparison is certain)
+  FamilyChoice worse = weak;
+  worse.scoreWithout = 1.0;
+  chooseAfterCoding(worse, { column(noise) }, { column(other) }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(worse.decision, FamilyChoice::WithoutCSC);
+  EXPECT_LT(worse.scoreWith, 0.9);
+  // nothing to validate with: no present features, or seeds on one slice
+  EXPECT_EQ(chooseBeforeCoding({}, folds, options, ProgressRange(nullptr)).decision, FamilyChoice::WithCSC);
+  std::vector<int> oneSlice(e.count(), 0);
+  for (int i = 0; i < 20; ++i)
+  {
+    oneSlice[e.index(i, 3, 5)] = 1 + i % 2;
+  }
+  const FamilyChoice blind =
+    chooseBeforeCoding({ column(signal) }, forest::sliceFolds(oneSlice.data(), e), options, ProgressRange(nullptr));
+  EXPECT_EQ(blind.decision, FamilyChoice::WithCSC);
+  EXPECT_NE(blind.reasons[0].find("one run of slices"), std::string::npos);
 }

@@ -9,6 +9,7 @@
 #include "common/Random.h"
 #include "features/FilterBank.h"
 #include "features/GaussianKernel.h"
+#include "features/GaussianSmoothing.h"
 #include "features/SeparableConvolution.h"
 #include "features/SymmetricEigenvalues.h"
 
@@ -764,4 +765,33 @@ TEST(FilterBank, MemoryEstimateCoversTheOutputsAndWork)
   EXPECT_LT(m.work, 7u * whole.count() * sizeof(float));
   s.families = { { true, false, false, false, false, false } };
   EXPECT_LT(estimateFilterBankMemory(s, whole, whole).work, whole.count() * sizeof(float) / 2);
+}
+
+TEST(GaussianSmoothing, EqualsBruteForceConvolutionPerAxis)
+{
+  // anisotropic sigma, an axis shorter than its kernel (mirrored as scipy does), one axis unfiltered
+  const std::array<int, 3> dims{ 13, 9, 6 };
+  const Extent e = Extent::fromDimensions(dims[0], dims[1], dims[2]);
+  const Volume v = noiseVolume(e, 21, 1.0);
+  Reference ref{ dims, std::vector<double>(v.begin(), v.end()) };
+  for (const std::array<double, 3>& sigma : { std::array<double, 3>{ 1.75, 3.0, 0.0 }, std::array<double, 3>{ 0.0, 0.0, 1.5 },
+         std::array<double, 3>{ 2.5, 2.5, 2.5 } })
+  {
+    const std::vector<double> expected = ref.convolve(referenceKernel(sigma[0], 0, sigma[0] < 0.125),
+      referenceKernel(sigma[1], 0, sigma[1] < 0.125), referenceKernel(sigma[2], 0, sigma[2] < 0.125));
+    Volume out(e.count());
+    std::vector<float> work;
+    gaussianSmooth(v.data(), dims, sigma, out.data(), work);
+    double worst = 0.0, range = 0.0;
+    for (std::size_t i = 0; i < out.size(); ++i)
+    {
+      worst = std::max(worst, std::fabs(out[i] - expected[i]));
+      range = std::max(range, std::fabs(expected[i]));
+    }
+    EXPECT_LT(worst, 2e-6 * range) << sigma[0] << " " << sigma[1] << " " << sigma[2];
+    // in place gives the same
+    Volume same = v;
+    gaussianSmooth(same.data(), dims, sigma, same.data(), work);
+    EXPECT_EQ(same, out);
+  }
 }

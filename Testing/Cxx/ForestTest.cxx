@@ -5,6 +5,7 @@
 #include "forest/ForestModel.h"
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
+#include "forest/SliceValidation.h"
 
 #include <gtest/gtest.h>
 
@@ -820,4 +821,66 @@ TEST(Forest, ProgressIsReportedAndCancelStopsEveryStage)
   StopAfter encodeEarly(0);
   std::vector<std::uint8_t> codes(p.n * static_cast<std::size_t>(p.F));
   EXPECT_THROW(p.quantiser.encode(p.featureColumns(), 0, p.n, codes.data(), ProgressRange(&encodeEarly)), Cancelled);
+}
+
+TEST(SliceValidation, FoldsAreTheSeededSlicesAlongTheAxisWithFewestRuns)
+{
+  // seeds on z slices 2, 3 (one stroke across two slices) and 7, spread in x and y
+  const Extent e = Extent::fromDimensions(10, 8, 10);
+  std::vector<int> seeds(e.count(), 0);
+  for (int k : { 2, 3, 7 })
+    for (int i = 1; i < 9; ++i)
+    {
+      seeds[e.index(i, 4, k)] = 1 + (i % 2);
+    }
+  const SliceFolds f = sliceFolds(seeds.data(), e);
+  EXPECT_EQ(f.axis, 2);
+  ASSERT_EQ(f.folds(), 2);
+  EXPECT_EQ(f.firstSlice[0], 2);
+  EXPECT_EQ(f.lastSlice[0], 3);
+  EXPECT_EQ(f.firstSlice[1], 7);
+  EXPECT_EQ(f.seeds.size(), 24u);
+  // one seeded slice on every axis: nothing to validate
+  std::vector<int> one(e.count(), 0);
+  one[e.index(3, 3, 3)] = 1;
+  one[e.index(4, 3, 3)] = 2;
+  EXPECT_EQ(sliceFolds(one.data(), e).axis, -1) << "one run of slices on every axis";
+}
+
+TEST(SliceValidation, InformativeFeaturesScoreHighAndNoiseLow)
+{
+  // class = sign of feature 0 everywhere; feature 1 is noise; seeds on 4 z slices
+  const Extent e = Extent::fromDimensions(24, 24, 16);
+  Rng rng(3, 0);
+  std::vector<float> informative(e.count()), noise(e.count());
+  std::vector<int> seeds(e.count(), 0);
+  for (std::size_t v = 0; v < e.count(); ++v)
+  {
+    informative[v] = static_cast<float>(rng.normal());
+    noise[v] = static_cast<float>(rng.normal());
+  }
+  for (int k : { 1, 5, 9, 13 })
+    for (int j = 0; j < 24; j += 2)
+      for (int i = 0; i < 24; i += 2)
+      {
+        const std::size_t v = e.index(i, j, k);
+        seeds[v] = informative[v] < 0.0f ? 1 : 2;
+      }
+  const SliceFolds f = sliceFolds(seeds.data(), e);
+  ASSERT_EQ(f.folds(), 4);
+  ForestParameters params;
+  params.numberOfTrees = 20;
+  FeatureColumn good, bad;
+  good.f32 = informative.data();
+  bad.f32 = noise.data();
+  const SliceValidation withSignal = validateAcrossSlices({ good, bad }, f, params);
+  const SliceValidation noiseOnly = validateAcrossSlices({ bad }, f, params);
+  ASSERT_TRUE(withSignal.valid && noiseOnly.valid);
+  EXPECT_EQ(withSignal.foldScores.size(), 4u);
+  EXPECT_GT(withSignal.score, 0.95);
+  EXPECT_LT(noiseOnly.score, 0.65) << "noise should score near chance (0.5)";
+  // the same for any thread count
+  ScopedThreadCount one(1);
+  const SliceValidation single = validateAcrossSlices({ good, bad }, f, params);
+  EXPECT_EQ(single.score, withSignal.score);
 }

@@ -33,7 +33,8 @@ for name in ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAn
     seeds = SeedsFromLabels(Input=scene)
     csc = HierarchicalCSCFeatures(Input=scene, Levels=2, AtomsPerLevel=12, FilterSizes=[7, 15], Lambda=0.1,
                                   LearningIterations=20, CodingIterations=20, Tolerance=0.01, Normalize=1,
-                                  Boundary="Circular", AppendPosition=1, RandomSeed=0)
+                                  Boundary="Circular", AppendPosition=1, RandomSeed=0, Responses="Raw",
+                                  InitialAtoms="Random")
     results[name] = mean_dice(csc, seeds)
     tzeng = mean_dice(IntensityFeatures(Input=scene, Method="Tzeng11"), seeds)
     print("%-20s CSC + forest mean Dice %.3f (floor %.3f)   Tzeng11 + forest %.3f" %

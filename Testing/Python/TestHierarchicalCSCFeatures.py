@@ -19,7 +19,8 @@ default_scene = SyntheticScene(Dimensions=[8, 8, 8])
 default_scene.UpdatePipeline()  # the array list picks its default from the input's arrays
 defaults = HierarchicalCSCFeatures(Input=default_scene)
 expected_defaults = {
-    "Scalars": "Intensity", "Levels": 3, "AtomsPerLevel": 24, "FilterSizes": [7, 15, 31],
+    "Scalars": "Intensity", "Levels": 3, "AtomsPerLevel": 12, "FilterSizes": [7, 15, 31],
+    "Responses": "Raw and Pooled", "InitialAtoms": "Patches", "SeedArray": "Seeds",
     "Rho": 0.0, "Relaxation": 1.8, "BlackoutFraction": 0.125, "Boundary": "Circular",
     "Normalize": 1, "Hierarchical": 1, "Auto": 0, "AppendPosition": 1, "RandomSeed": 0,
 }
@@ -38,7 +39,8 @@ features = HierarchicalCSCFeatures(Input=scene, Levels=levels, AtomsPerLevel=ato
                                    LearningIterations=10, CodingIterations=10, RandomSeed=3)
 features.UpdatePipeline()
 
-names = ["CSC_L%d_%02d" % (m, k) for m in range(1, levels + 1) for k in range(atoms)]
+raw_names = ["CSC_L%d_%02d" % (m, k) for m in range(1, levels + 1) for k in range(atoms)]
+names = raw_names + [n + "_Pooled" for n in raw_names]
 positions = ["Position_X", "Position_Y", "Position_Z"]
 info = features.GetDataInformation().DataInformation
 for name in names + positions:
@@ -62,6 +64,30 @@ for name in names:
     T.check(np.all(np.isfinite(v)), "%s holds non-finite values" % name)
     energy += float(np.sum(v.astype(np.float64) ** 2))
 T.check(energy > 0.0, "every response is zero")
+
+# a pooled response is the raw response's magnitude smoothed by a Gaussian of a quarter of the
+# atom's size (scipy.ndimage, mirrored borders, as the filter bank)
+from scipy import ndimage
+for m, size in ((1, sizes[0]), (2, sizes[1])):
+    for k in (0, atoms - 1):
+        name = "CSC_L%d_%02d" % (m, k)
+        r = vtk_to_numpy(pd.GetArray(name)).reshape(32, 32, 32).astype(np.float64)
+        expected = ndimage.gaussian_filter(np.abs(r), size / 4.0, mode="reflect", truncate=4.0)
+        pooled = vtk_to_numpy(pd.GetArray(name + "_Pooled")).reshape(32, 32, 32)
+        error = float(np.abs(pooled - expected).max() / (np.abs(expected).max() + 1e-12))
+        T.check(error < 1e-5, "%s_Pooled differs from the smoothed magnitude by %.2e" % (name, error))
+
+# one response form alone
+for form, expected_names in (("Raw", raw_names), ("Pooled", [n + "_Pooled" for n in raw_names])):
+    only = HierarchicalCSCFeatures(Input=scene, Levels=levels, AtomsPerLevel=atoms, FilterSizes=sizes,
+                                   LearningIterations=10, CodingIterations=10, RandomSeed=3, Responses=form)
+    got = sorted(n for n in only.PointData.keys() if n.startswith("CSC_"))
+    T.check(got == sorted(expected_names), "Responses %s gives %s" % (form, got))
+    if form == "Pooled":
+        # the same coding as with both forms: the pooled arrays are equal
+        p1 = T.point_array(only, "CSC_L2_01_Pooled")
+        T.check(np.array_equal(p1, vtk_to_numpy(pd.GetArray("CSC_L2_01_Pooled"))), "Pooled alone differs")
+    Delete(only)
 x = vtk_to_numpy(pd.GetArray("Position_X"))
 z = vtk_to_numpy(pd.GetArray("Position_Z"))
 T.check(abs(x.min()) < 1e-7 and abs(x.max() - 1.0) < 1e-6 and abs(x[1] - 1.0 / 31) < 1e-6, "Position_X range")
@@ -135,7 +161,8 @@ chosen_levels = int(reasons[1].split(":")[0].split()[1])
 chosen_atoms = int(reasons[2].split(":")[0].split()[1])
 T.check(len(chosen_sizes) == chosen_levels and 4 <= chosen_atoms <= 16, "Auto chose %s" % reasons)
 auto_names = sorted(n for n in auto.PointData.keys() if n.startswith("CSC_"))
-T.check(auto_names == sorted("CSC_L%d_%02d" % (m, k) for m in range(1, chosen_levels + 1) for k in range(chosen_atoms)),
+T.check(auto_names == sorted(n + p for n in ("CSC_L%d_%02d" % (m, k) for m in range(1, chosen_levels + 1)
+                                              for k in range(chosen_atoms)) for p in ("", "_Pooled")),
         "Auto's feature arrays %s do not match its choice %s" % (auto_names, reasons))
 auto_dictionary = servermanager.Fetch(auto, idx=1)
 T.check([auto_dictionary.GetBlock(m).GetDimensions()[0] for m in range(chosen_levels)] == chosen_sizes,
@@ -160,3 +187,31 @@ T.check(thin_dictionary.GetBlock(0).GetDimensions() == (7, 7, 1) and
         thin_dictionary.GetBlock(1).GetDimensions() == (15, 15, 1), "one-slice atoms are flat")
 print("Hierarchical CSC Features: %d features, dictionary shapes, histories, reuse, Hierarchical off, Auto and one slice checked"
       % len(names + positions))
+
+# Auto with seeds: CSC only where the input's own features leave room for it
+def auto_with_seeds(scene_name):
+    volume = SyntheticScene(Scene=scene_name, Dimensions=[32, 32, 32], NoiseLevel=0.25)
+    bank = FilterBankFeatures(Input=volume, Scales=[0.7, 1.6, 3.5])
+    chosen = HierarchicalCSCFeatures(Input=bank, Seeds=SeedsFromLabels(Input=volume), Auto=1,
+                                     LearningIterations=10, CodingIterations=10)
+    out = servermanager.Fetch(chosen)
+    arrays = [out.GetPointData().GetArrayName(i) for i in range(out.GetPointData().GetNumberOfArrays())]
+    scores = list(T.field_array(out, "AutoFeatureScores"))
+    kept = T.field_array(out, "AutoFeatures")
+    reasons = T.field_array(out, "AutoModel")
+    return arrays, scores, kept, reasons
+
+
+arrays, scores, kept, reasons = auto_with_seeds("NoisySpiral")
+print("Auto on NoisySpiral: %s | %s" % (scores, reasons[-1]))
+# the bank alone labels every left-out stroke slice's seeds: no CSC is computed
+T.check(scores[0] >= 0.99 and scores[1] == -1.0, "NoisySpiral scores %s" % scores)
+T.check(kept == ["FB"] and not any(a.startswith("CSC_") for a in arrays), "NoisySpiral kept %s, arrays %s" % (kept, arrays))
+T.check("within 0.010 of a perfect 1" in reasons[-1], reasons[-1])
+T.check(any(a.startswith("FB_") for a in arrays), "the bank's arrays pass through")
+arrays, scores, kept, reasons = auto_with_seeds("Alphabet")
+print("Auto on Alphabet: %s | %s" % (scores, reasons[-1]))
+# the letters need more context than the bank's largest scale: CSC is computed and kept
+T.check(scores[0] < 0.99 and scores[1] >= 0.0, "Alphabet scores %s" % scores)
+T.check(kept == ["FB", "CSC"] and any(a.endswith("_Pooled") for a in arrays), "Alphabet kept %s" % kept)
+T.check(len(reasons) == 4 and reasons[-1].startswith("Features: the input's and CSC"), reasons)

@@ -38,7 +38,7 @@ scene = SyntheticScene(Scene="Tubes", Dimensions=[24, 24, 24], NoiseLevel=0.3)
 # a huge dynamic range: intensities around 1e9 varying by 1e6
 huge = Calculator(Input=scene, ResultArrayName="Huge", Function="1e9 + 1e6*Intensity", ResultArrayType="Double")
 normalised = features_of(HierarchicalCSCFeatures(Input=huge, Scalars="Huge", **small))
-T.check(len(normalised) == 12 and all_finite(normalised), "huge range with Normalize: non-finite features")
+T.check(len(normalised) == 24 and all_finite(normalised), "huge range with Normalize: non-finite features")
 reference = features_of(HierarchicalCSCFeatures(Input=scene, **small))
 # Normalize makes the features independent of an affine change of the intensities
 worst = max(float(np.abs(normalised[k] - reference[k]).max() / (np.abs(reference[k]).max() + 1e-12))

@@ -3,6 +3,7 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/Dictionary.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/DictionaryLearning.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/DictionaryUpdate.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/FamilyChoice.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/FFT.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/HierarchicalCSC.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ModelChoice.cxx

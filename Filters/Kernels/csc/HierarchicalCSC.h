@@ -53,9 +53,10 @@ enum class Boundary : int
 // What a level outputs per atom. Raw: the response map r_k = d_k * x_k (the paper's feature).
 // Pooled: |r_k| smoothed by a Gaussian of poolingScale times the atom's size per axis, the local
 // energy of the atom's use around a voxel: a response map is sparse and changes from voxel to
-// voxel with where the coefficients fall, which a forest cannot use well (appended to the filter
-// bank on 20 scene/noise/seeding cases, 64^3, scikit-learn's forest: bank 0.774, + raw 0.805,
-// + pooled 0.800, + both 0.826 mean Dice; textures 0.75 -> 0.92 only with pooled).
+// voxel with where the coefficients fall, which a forest cannot use well. Appended to the filter
+// bank (38 cases: 19 scene/noise volumes at 64^3, each with interior and boundary-near seeds;
+// scikit-learn's forest, 3 x 24 atoms): bank 0.774, + raw 0.805, + raw and pooled 0.826 mean
+// Dice; on the textures, bank 0.75, + raw 0.77-0.79, + pooled 0.89-0.92.
 enum class Responses : int
 {
   Raw = 0,

@@ -1,0 +1,109 @@
+#include "csc/FamilyChoice.h"
+
+#include <cstdio>
+
+namespace sparsevr
+{
+namespace csc
+{
+namespace
+{
+std::string fixed3(double v)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3f", v);
+  return buffer;
+}
+
+forest::ForestParameters validationForest(const FamilyChoiceOptions& options)
+{
+  forest::ForestParameters p;
+  p.numberOfTrees = options.trees;
+  p.seed = options.seed;
+  return p;
+}
+
+const char* axisName(int axis)
+{
+  return axis == 0 ? "x" : (axis == 1 ? "y" : "z");
+}
+} // namespace
+
+FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& present, const forest::SliceFolds& folds,
+  const FamilyChoiceOptions& options, const ProgressRange& progress)
+{
+  FamilyChoice c;
+  c.axis = folds.axis;
+  if (present.empty())
+  {
+    c.decision = FamilyChoice::WithCSC;
+    c.reasons.push_back("Features: CSC, because the input carries no other feature arrays to classify with.");
+    return c;
+  }
+  if (folds.axis < 0)
+  {
+    c.decision = FamilyChoice::WithCSC;
+    c.reasons.push_back("Features: the input's and CSC, because the seeds lie on one run of slices along every axis, "
+                        "so no stroke slice can be left out to validate a choice: draw strokes on a second slice to "
+                        "let Auto choose.");
+    return c;
+  }
+  const forest::SliceValidation v = forest::validateAcrossSlices(present, folds, validationForest(options), progress);
+  c.folds = 0;
+  for (double s : v.foldScores)
+  {
+    c.folds += s == s ? 1 : 0;
+  }
+  if (!v.valid)
+  {
+    c.decision = FamilyChoice::WithCSC;
+    c.reasons.push_back("Features: the input's and CSC, because no class is seeded on two of the " +
+      std::to_string(folds.folds()) + " stroke slices along " + axisName(folds.axis) +
+      ", so none can be validated on a slice left out.");
+    return c;
+  }
+  c.scoreWithout = v.score;
+  if (v.score >= 1.0 - options.margin)
+  {
+    c.decision = FamilyChoice::WithoutCSC;
+    c.reasons.push_back("Features: the input's alone, without CSC: a forest on them labels the seeds of each of " +
+      std::to_string(c.folds) + " stroke slices (along " + axisName(folds.axis) +
+      ") left out with mean F1 " + fixed3(v.score) + ", within " + fixed3(options.margin) +
+      " of a perfect 1, so CSC could not be worth its time.");
+  }
+  return c;
+}
+
+void chooseAfterCoding(FamilyChoice& c, const std::vector<forest::FeatureColumn>& present,
+  const std::vector<forest::FeatureColumn>& csc, const forest::SliceFolds& folds, const FamilyChoiceOptions& options,
+  const ProgressRange& progress)
+{
+  if (c.decision != FamilyChoice::Undecided)
+  {
+    return;
+  }
+  std::vector<forest::FeatureColumn> both = present;
+  both.insert(both.end(), csc.begin(), csc.end());
+  const forest::SliceValidation v = forest::validateAcrossSlices(both, folds, validationForest(options), progress);
+  c.scoreWith = v.score;
+  // Coding is done: dropping CSC now saves nothing but some prediction time, and a validation on
+  // interior seeds misses much of what CSC adds (OverlappingAlphabet 64^3, noise 0.25: mean F1
+  // 0.628 without CSC, 0.635 with, but mean Dice 0.52 without, 0.69 with), so CSC stays unless
+  // it validates worse by more than the margin.
+  if (v.valid && v.score < c.scoreWithout - options.margin)
+  {
+    c.decision = FamilyChoice::WithoutCSC;
+    c.reasons.push_back("Features: the input's alone: with CSC the seeds of the stroke slices left out get mean F1 " +
+      fixed3(v.score) + ", without " + fixed3(c.scoreWithout) + ", more than " + fixed3(options.margin) + " better.");
+  }
+  else
+  {
+    c.decision = FamilyChoice::WithCSC;
+    c.reasons.push_back("Features: the input's and CSC: with CSC the seeds of the stroke slices left out get mean F1 " +
+      (v.valid ? fixed3(v.score) : std::string("(not validated)")) + ", without " + fixed3(c.scoreWithout) +
+      " (CSC is kept unless it validates worse by more than " + fixed3(options.margin) + ").");
+  }
+}
+
+} // namespace csc
+} // namespace sparsevr

@@ -1,0 +1,114 @@
+#include "vtkFeatureFamilyChoice.h"
+
+#include "vtkSparseVRDataUtilities.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <sstream>
+
+bool vtkFeatureFamilyChoice::Prepare(
+  vtkImageData* input, vtkImageData* seeds, const std::string& seedArray, std::string& error)
+{
+  int a[6], b[6];
+  input->GetExtent(a);
+  seeds->GetExtent(b);
+  for (int i = 0; i < 6; ++i)
+  {
+    if (a[i] != b[i])
+    {
+      std::ostringstream msg;
+      msg << "The Seeds input (extent " << b[0] << ".." << b[1] << " " << b[2] << ".." << b[3] << " " << b[4] << ".."
+          << b[5] << ") is not on the Input's grid (extent " << a[0] << ".." << a[1] << " " << a[2] << ".." << a[3]
+          << " " << a[4] << ".." << a[5] << "): Auto validates features on the seed voxels, so give it the seeds "
+          << "the Forest Classifier uses.";
+      error = msg.str();
+      return false;
+    }
+  }
+  vtkDataArray* labels = vtkSparseVRDataUtilities::GetNamedPointArray(
+    seeds, seedArray, "SeedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, error);
+  if (!labels)
+  {
+    return false;
+  }
+  std::vector<int> values;
+  if (!vtkSparseVRDataUtilities::ExtractLabels(labels, "The seed array", values, error))
+  {
+    return false;
+  }
+  this->Folds = sparsevr::forest::sliceFolds(values.data(), sparsevr::Extent::fromArray(a));
+  std::vector<std::string> names;
+  for (const std::string& name : vtkForestHelpers::MarkedFeatureNames(input))
+  {
+    // a CSC filter upstream (e.g. another level of features) counts as present, positions do not
+    // describe the data
+    if (name.rfind("Position_", 0) != 0)
+    {
+      names.push_back(name);
+    }
+  }
+  return names.empty() || vtkForestHelpers::CollectFeatures(input, names, this->Present, error);
+}
+
+void vtkFeatureFamilyChoice::ChooseBeforeCoding(const sparsevr::ProgressRange& progress)
+{
+  this->Result = sparsevr::csc::chooseBeforeCoding(this->Present.columns, this->Folds, this->Options, progress);
+}
+
+void vtkFeatureFamilyChoice::ChooseAfterCoding(const std::vector<float*>& csc, const sparsevr::ProgressRange& progress)
+{
+  std::vector<sparsevr::forest::FeatureColumn> columns(csc.size());
+  for (std::size_t c = 0; c < csc.size(); ++c)
+  {
+    columns[c].f32 = csc[c];
+  }
+  sparsevr::csc::chooseAfterCoding(this->Result, this->Present.columns, columns, this->Folds, this->Options, progress);
+}
+
+void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
+{
+  vtkNew<vtkStringArray> kept;
+  kept->SetName("AutoFeatures");
+  // the present families by their arrays' prefixes (FB_..., Tzeng11_...), then CSC when kept
+  std::vector<std::string> families;
+  for (const std::string& name : this->Present.names)
+  {
+    const std::string family = name.substr(0, name.find('_'));
+    if (std::find(families.begin(), families.end(), family) == families.end())
+    {
+      families.push_back(family);
+      kept->InsertNextValue(family);
+    }
+  }
+  if (this->KeepsCSC())
+  {
+    kept->InsertNextValue("CSC");
+  }
+  fd->RemoveArray("AutoFeatures");
+  fd->AddArray(kept);
+  vtkNew<vtkDoubleArray> scores;
+  scores->SetName("AutoFeatureScores");
+  scores->InsertNextValue(this->Result.scoreWithout);
+  scores->InsertNextValue(this->Result.scoreWith);
+  fd->RemoveArray("AutoFeatureScores");
+  fd->AddArray(scores);
+  auto* reasons = vtkStringArray::SafeDownCast(fd->GetAbstractArray("AutoModel"));
+  if (!reasons)
+  {
+    vtkNew<vtkStringArray> created;
+    created->SetName("AutoModel");
+    fd->AddArray(created);
+    reasons = created;
+  }
+  for (const std::string& reason : this->Result.reasons)
+  {
+    reasons->InsertNextValue(reason);
+  }
+}

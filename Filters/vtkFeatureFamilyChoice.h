@@ -1,0 +1,45 @@
+// The VTK side of Auto's choice of feature families (csc/FamilyChoice.h) for Hierarchical CSC
+// Features: the features a volume already carries, the seeds' stroke slices, and the field data
+// that records the choice. Not wrapped: the CSC adapter uses it, users do not.
+#ifndef vtkFeatureFamilyChoice_h
+#define vtkFeatureFamilyChoice_h
+
+#include "vtkForestHelpers.h"
+
+#include "common/Progress.h"
+#include "csc/FamilyChoice.h"
+#include "forest/SliceValidation.h"
+
+#include <string>
+#include <vector>
+
+class vtkFieldData;
+class vtkImageData;
+
+class vtkFeatureFamilyChoice
+{
+public:
+  /// Reads the input's feature arrays (marked as SparseVR features) and the seeds (the point
+  /// array `seedArray` of `seeds`, on the input's grid). False with `error` when the seeds do
+  /// not fit.
+  bool Prepare(vtkImageData* input, vtkImageData* seeds, const std::string& seedArray, std::string& error);
+
+  /// Step 1 (before coding) and step 2 (with the CSC arrays, one float per voxel each).
+  void ChooseBeforeCoding(const sparsevr::ProgressRange& progress);
+  void ChooseAfterCoding(const std::vector<float*>& csc, const sparsevr::ProgressRange& progress);
+
+  const sparsevr::csc::FamilyChoice& Choice() const { return this->Result; }
+  bool KeepsCSC() const { return this->Result.decision != sparsevr::csc::FamilyChoice::WithoutCSC; }
+
+  /// AutoFeatures ("FilterBank"-like names of the families kept), AutoFeatureScores (without,
+  /// with; -1 = not measured) and the reasons, appended to AutoModel.
+  void AddFieldData(vtkFieldData* fieldData) const;
+
+private:
+  vtkForestHelpers::Features Present;
+  sparsevr::forest::SliceFolds Folds;
+  sparsevr::csc::FamilyChoiceOptions Options;
+  sparsevr::csc::FamilyChoice Result;
+};
+
+#endif
