@@ -10,6 +10,7 @@ endfunction ()
 
 sparsevr_add_unit_test(SyntheticScenesTest SyntheticScenesTest.cxx)
 sparsevr_add_unit_test(SeedSamplingTest SeedSamplingTest.cxx)
+sparsevr_add_unit_test(PaintStrokesTest PaintStrokesTest.cxx)
 sparsevr_add_unit_test(ClassificationAccuracyTest ClassificationAccuracyTest.cxx)
 sparsevr_add_unit_test(CSCSolverTest CSCSolverTest.cxx)
 sparsevr_add_unit_test(CSCLearningTest CSCLearningTest.cxx)

@@ -1,2 +1,3 @@
 target_sources(SparseVRKernels PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/PaintStrokes.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SeedSampling.cxx)

@@ -1,0 +1,586 @@
+#include "seeds/PaintStrokes.h"
+
+#include "common/Errors.h"
+#include "common/Parallel.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <sstream>
+
+namespace sparsevr
+{
+namespace seeds
+{
+namespace
+{
+const char* const LayoutHelp =
+  "(the layout per stroke: kind, class, radius, axis, n, n x 3 coordinates, and for a region grow "
+  "tolerance and maxRadius)";
+
+std::string trimmed(const std::string& s)
+{
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b])))
+    ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1])))
+    --e;
+  return s.substr(b, e - b);
+}
+
+bool wholeNumber(double v, long long& out)
+{
+  if (!std::isfinite(v) || v != std::floor(v) || std::fabs(v) > 1e15)
+  {
+    return false;
+  }
+  out = static_cast<long long>(v);
+  return true;
+}
+
+std::string number(double v)
+{
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string kindName(StrokeKind k)
+{
+  switch (k)
+  {
+    case StrokeKind::Brush:
+      return "brush";
+    case StrokeKind::Erase:
+      return "erase";
+    default:
+      return "region grow";
+  }
+}
+
+std::string classList(const std::vector<std::string>& names)
+{
+  std::string list;
+  for (std::size_t c = 0; c < names.size(); ++c)
+  {
+    list += (c ? ", " : "") + std::to_string(c + 1) + " " + (trimmed(names[c]).empty() ? "(no name)" : names[c]);
+  }
+  return list.empty() ? std::string("none") : list;
+}
+
+// The axes a slice stroke measures distances in: all three for a 3D stroke, else the two in-plane.
+std::vector<int> measuredAxes(int axis)
+{
+  std::vector<int> axes;
+  for (int d = 0; d < 3; ++d)
+  {
+    if (d != axis)
+    {
+      axes.push_back(d);
+    }
+  }
+  return axes;
+}
+
+// Does the segment [a, b] meet the closed box [lo, hi] (in the measured axes)? Liang-Barsky.
+bool segmentMeetsBox(const std::array<double, 3>& a, const std::array<double, 3>& b,
+  const double lo[3], const double hi[3], const std::vector<int>& axes)
+{
+  double t0 = 0.0, t1 = 1.0;
+  for (int d : axes)
+  {
+    const double dir = b[d] - a[d];
+    if (std::fabs(dir) < 1e-300)
+    {
+      if (a[d] < lo[d] || a[d] > hi[d])
+      {
+        return false;
+      }
+      continue;
+    }
+    double enter = (lo[d] - a[d]) / dir, exit = (hi[d] - a[d]) / dir;
+    if (enter > exit)
+    {
+      std::swap(enter, exit);
+    }
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, exit);
+    if (t0 > t1)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+double squaredDistanceToSegment(const std::array<double, 3>& x, const std::array<double, 3>& a,
+  const std::array<double, 3>& b, const std::vector<int>& axes)
+{
+  double ab2 = 0.0, apab = 0.0;
+  for (int d : axes)
+  {
+    ab2 += (b[d] - a[d]) * (b[d] - a[d]);
+    apab += (x[d] - a[d]) * (b[d] - a[d]);
+  }
+  const double t = ab2 > 0.0 ? std::min(1.0, std::max(0.0, apab / ab2)) : 0.0;
+  double d2 = 0.0;
+  for (int d : axes)
+  {
+    const double q = x[d] - (a[d] + t * (b[d] - a[d]));
+    d2 += q * q;
+  }
+  return d2;
+}
+
+// Calls f(i, j, k) for every voxel of `box` in the footprint of a brush or erase stroke (a voxel
+// may come more than once, from neighbouring segments); stops when f returns false.
+template <class F>
+void forEachFootprintVoxel(const PaintStroke& stroke, const GridGeometry& grid, const Extent& box, F&& f)
+{
+  if (box.empty())
+  {
+    return;
+  }
+  const std::vector<int> axes = measuredAxes(stroke.axis);
+  int slice = 0;
+  if (stroke.axis >= 0)
+  {
+    slice = strokeSlice(stroke, grid);
+    if (slice < box.lo(stroke.axis) || slice > box.hi(stroke.axis))
+    {
+      return;
+    }
+  }
+  const double r2 = stroke.radius * stroke.radius * (1.0 + 1e-12);
+  const std::size_t np = stroke.points.size();
+  for (std::size_t q = 0; q < (np > 1 ? np - 1 : np); ++q)
+  {
+    std::array<double, 3> a = stroke.points[q];
+    std::array<double, 3> b = np > 1 ? stroke.points[q + 1] : stroke.points[q];
+    int lo[3], hi[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      if (d == stroke.axis)
+      {
+        lo[d] = hi[d] = slice;
+        a[d] = b[d] = grid.origin[d] + slice * grid.spacing[d];
+        continue;
+      }
+      const double reach = std::max(stroke.radius, 0.5 * grid.spacing[d]);
+      const double mn = std::min(a[d], b[d]) - reach, mx = std::max(a[d], b[d]) + reach;
+      const double flo = std::ceil((mn - grid.origin[d]) / grid.spacing[d] - 1e-9);
+      const double fhi = std::floor((mx - grid.origin[d]) / grid.spacing[d] + 1e-9);
+      lo[d] = static_cast<int>(std::max(static_cast<double>(box.lo(d)), flo));
+      hi[d] = static_cast<int>(std::min(static_cast<double>(box.hi(d)), fhi));
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i)
+        {
+          const auto x = grid.point(i, j, k);
+          bool inside = squaredDistanceToSegment(x, a, b, axes) <= r2;
+          if (!inside)
+          {
+            double cellLo[3], cellHi[3];
+            for (int d = 0; d < 3; ++d)
+            {
+              const double half = 0.5 * grid.spacing[d] * (1.0 + 1e-9);
+              cellLo[d] = x[d] - half;
+              cellHi[d] = x[d] + half;
+            }
+            inside = segmentMeetsBox(a, b, cellLo, cellHi, axes);
+          }
+          if (inside && !f(i, j, k))
+          {
+            return;
+          }
+        }
+  }
+}
+
+// The voxel nearest to a region grow's point (on its slice for a slice stroke); false if outside.
+bool startVoxel(const PaintStroke& stroke, const GridGeometry& grid, int ijk[3])
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    ijk[d] = d == stroke.axis
+      ? strokeSlice(stroke, grid)
+      : static_cast<int>(std::lround((stroke.points[0][d] - grid.origin[d]) / grid.spacing[d]));
+  }
+  return grid.whole.contains(ijk[0], ijk[1], ijk[2]);
+}
+
+std::size_t regionGrow(const PaintStroke& stroke, const GridGeometry& grid, int* seeds,
+  const float* intensity, double intensityStd, std::vector<std::uint8_t>& visited,
+  std::vector<StrokeProblem>& problems)
+{
+  const Extent& whole = grid.whole;
+  int start[3];
+  if (!startVoxel(stroke, grid, start))
+  {
+    std::ostringstream msg;
+    msg << "stroke " << stroke.index << " (region grow) starts at (" << stroke.points[0][0] << ", "
+        << stroke.points[0][1] << ", " << stroke.points[0][2] << "), voxel (" << start[0] << ", "
+        << start[1] << ", " << start[2] << "), outside the volume's voxels " << whole.lo(0) << ".."
+        << whole.hi(0) << " x " << whole.lo(1) << ".." << whole.hi(1) << " x " << whole.lo(2) << ".."
+        << whole.hi(2) << "; it was not applied.";
+    problems.push_back({ stroke.index, msg.str() });
+    return 0;
+  }
+  const float reference = intensity[whole.index(start[0], start[1], start[2])];
+  if (!std::isfinite(reference))
+  {
+    problems.push_back({ stroke.index,
+      "stroke " + std::to_string(stroke.index) +
+        " (region grow) starts on a voxel whose intensity is not a finite number; it was not applied." });
+    return 0;
+  }
+  const double band = stroke.tolerance * intensityStd * (1.0 + 1e-12);
+  const double reach2 = stroke.maxRadius * stroke.maxRadius * (1.0 + 1e-12);
+  const auto& p = stroke.points[0];
+  auto accept = [&](int i, int j, int k) {
+    const float v = intensity[whole.index(i, j, k)];
+    if (!std::isfinite(v) || std::fabs(static_cast<double>(v) - reference) > band)
+    {
+      return false;
+    }
+    if (stroke.maxRadius > 0.0)
+    {
+      const auto x = grid.point(i, j, k);
+      double d2 = 0.0;
+      for (int d = 0; d < 3; ++d)
+      {
+        if (d != stroke.axis)
+        {
+          d2 += (x[d] - p[d]) * (x[d] - p[d]);
+        }
+      }
+      if (d2 > reach2)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+
+  visited.assign(whole.count(), 0);
+  std::deque<std::array<int, 3>> queue;
+  queue.push_back({ start[0], start[1], start[2] });
+  visited[whole.index(start[0], start[1], start[2])] = 1;
+  std::size_t grown = 0;
+  static const int steps[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  while (!queue.empty())
+  {
+    const auto v = queue.front();
+    queue.pop_front();
+    seeds[whole.index(v[0], v[1], v[2])] = stroke.label;
+    ++grown;
+    for (const auto& s : steps)
+    {
+      const int d = s[0] != 0 ? 0 : (s[1] != 0 ? 1 : 2);
+      if (d == stroke.axis)
+      {
+        continue; // a slice grow stays on its slice
+      }
+      const int n[3] = { v[0] + s[0], v[1] + s[1], v[2] + s[2] };
+      if (!whole.contains(n[0], n[1], n[2]))
+      {
+        continue;
+      }
+      std::uint8_t& seen = visited[whole.index(n[0], n[1], n[2])];
+      if (seen || !accept(n[0], n[1], n[2]))
+      {
+        seen = 1;
+        continue;
+      }
+      seen = 1;
+      queue.push_back({ n[0], n[1], n[2] });
+    }
+  }
+  return grown;
+}
+} // namespace
+
+bool StrokeList::hasRegionGrow() const
+{
+  return std::any_of(this->strokes.begin(), this->strokes.end(),
+    [](const PaintStroke& s) { return s.kind == StrokeKind::RegionGrow; });
+}
+
+std::vector<StrokeProblem> checkClassNames(const std::vector<std::string>& classNames)
+{
+  std::vector<StrokeProblem> problems;
+  for (std::size_t c = 0; c < classNames.size(); ++c)
+  {
+    const std::string name = trimmed(classNames[c]);
+    if (name.empty())
+    {
+      problems.push_back({ StrokeProblem::NoStroke,
+        "class " + std::to_string(c + 1) +
+          " has no name in ClassNames: every class needs one (it names the class's probability "
+          "array); strokes of that class are not applied." });
+      continue;
+    }
+    for (std::size_t o = 0; o < c; ++o)
+    {
+      if (trimmed(classNames[o]) == name)
+      {
+        problems.push_back({ StrokeProblem::NoStroke,
+          "classes " + std::to_string(o + 1) + " and " + std::to_string(c + 1) + " are both named '" +
+            name + "' in ClassNames: give each class its own name." });
+        break;
+      }
+    }
+  }
+  return problems;
+}
+
+StrokeList parseStrokes(const std::vector<double>& values, const std::vector<std::string>& classNames)
+{
+  StrokeList list;
+  const std::size_t total = values.size();
+  std::size_t pos = 0;
+  std::size_t index = 0;
+  const long long numberOfClasses = static_cast<long long>(classNames.size());
+  auto stop = [&](const std::string& why) {
+    list.problems.push_back({ index,
+      "stroke " + std::to_string(index) + " " + why + " Strokes from " + std::to_string(index) +
+        " on are ignored: their layout cannot be read " + LayoutHelp + "." });
+  };
+  for (; pos < total; ++index)
+  {
+    const std::size_t remaining = total - pos;
+    if (remaining < 5)
+    {
+      stop("has only " + std::to_string(remaining) + " of the 5 values every stroke starts with.");
+      break;
+    }
+    const double* v = values.data() + pos;
+    long long kindValue = -1, n = -1;
+    if (!wholeNumber(v[0], kindValue) || kindValue < 0 || kindValue > 2)
+    {
+      stop("has kind " + number(v[0]) + "; a kind is 0 (brush), 1 (erase) or 2 (region grow).");
+      break;
+    }
+    const StrokeKind kind = static_cast<StrokeKind>(kindValue);
+    if (!wholeNumber(v[4], n) || n < 1)
+    {
+      stop("has " + number(v[4]) + " as its number of points; it needs a whole number of at least 1.");
+      break;
+    }
+    const std::size_t extra = kind == StrokeKind::RegionGrow ? 2 : 0;
+    if (static_cast<double>(n) * 3.0 + 5.0 + static_cast<double>(extra) > static_cast<double>(remaining))
+    {
+      stop("(" + kindName(kind) + ", " + std::to_string(n) + " points) needs " +
+        std::to_string(5 + 3 * n + static_cast<long long>(extra)) + " values but the list has only " +
+        std::to_string(remaining) + " left.");
+      break;
+    }
+    const std::size_t length = 5 + 3 * static_cast<std::size_t>(n) + extra;
+    pos += length;
+
+    PaintStroke stroke;
+    stroke.kind = kind;
+    stroke.index = index;
+    std::string problem;
+    long long label = -1, axis = -2;
+    const std::string what = "stroke " + std::to_string(index) + " (" + kindName(kind) + ")";
+    for (std::size_t q = 0; q < length && problem.empty(); ++q)
+    {
+      if (!std::isfinite(v[q]))
+      {
+        problem = what + " holds " + number(v[q]) + " at its value " + std::to_string(q) +
+          ": every value must be a finite number " + LayoutHelp + ".";
+      }
+    }
+    if (problem.empty() && !wholeNumber(v[1], label))
+    {
+      problem = what + " has class " + number(v[1]) + "; a class is a whole number.";
+    }
+    if (problem.empty())
+    {
+      const long long lowest = kind == StrokeKind::Erase ? 0 : 1;
+      if (label < lowest || label > numberOfClasses)
+      {
+        problem = what + " has class " + std::to_string(label) + ", but ClassNames names " +
+          std::to_string(numberOfClasses) + " class" + (numberOfClasses == 1 ? "" : "es") + " (" +
+          classList(classNames) + "): " +
+          (label > numberOfClasses ? "add a name for class " + std::to_string(label) + " or use"
+                                   : "use") +
+          " one of " + (kind == StrokeKind::Erase ? "0 (any class), " : "") + "1.." +
+          std::to_string(numberOfClasses) + ".";
+      }
+      else if (label > 0 && trimmed(classNames[static_cast<std::size_t>(label - 1)]).empty())
+      {
+        problem = what + " has class " + std::to_string(label) +
+          ", which has no name in ClassNames: give class " + std::to_string(label) + " a name.";
+      }
+    }
+    if (problem.empty() && kind != StrokeKind::RegionGrow && v[2] < 0.0)
+    {
+      problem = what + " has radius " + number(v[2]) + "; a radius is >= 0 (world units).";
+    }
+    if (problem.empty() && (!wholeNumber(v[3], axis) || axis < -1 || axis > 2))
+    {
+      problem = what + " has axis " + number(v[3]) +
+        "; an axis is 0, 1 or 2 (the slice normal: x, y, z) or -1 (a 3D stroke).";
+    }
+    if (problem.empty() && kind == StrokeKind::RegionGrow)
+    {
+      const double tolerance = v[length - 2], maxRadius = v[length - 1];
+      if (n != 1)
+      {
+        problem = what + " has " + std::to_string(n) + " points; a region grow has exactly one.";
+      }
+      else if (tolerance < 0.0)
+      {
+        problem = what + " has tolerance " + number(tolerance) + "; a tolerance is >= 0.";
+      }
+      else if (maxRadius < 0.0)
+      {
+        problem = what + " has maxRadius " + number(maxRadius) + "; it is >= 0 (0 = no limit).";
+      }
+      stroke.tolerance = tolerance;
+      stroke.maxRadius = maxRadius;
+    }
+    if (!problem.empty())
+    {
+      list.problems.push_back({ index, problem + " It was not applied." });
+      continue;
+    }
+    stroke.label = static_cast<int>(label);
+    stroke.radius = v[2];
+    stroke.axis = static_cast<int>(axis);
+    for (long long q = 0; q < n; ++q)
+    {
+      stroke.points.push_back({ v[5 + 3 * q], v[6 + 3 * q], v[7 + 3 * q] });
+    }
+    list.strokes.push_back(std::move(stroke));
+  }
+  return list;
+}
+
+int strokeSlice(const PaintStroke& stroke, const GridGeometry& grid)
+{
+  const int a = stroke.axis;
+  if (a < 0 || a > 2 || stroke.points.empty())
+  {
+    return 0;
+  }
+  double mean = 0.0;
+  for (const auto& p : stroke.points)
+  {
+    mean += p[a];
+  }
+  mean /= static_cast<double>(stroke.points.size());
+  const double index = std::floor((mean - grid.origin[a]) / grid.spacing[a] + 0.5);
+  // far outside the grid: any index beyond it says "outside" without overflowing an int
+  return static_cast<int>(std::max(-2e9, std::min(2e9, index)));
+}
+
+double standardDeviation(const float* values, std::size_t count)
+{
+  const auto first = deterministicSums<2>(count, [&](std::size_t i, std::array<double, 2>& acc) {
+    if (std::isfinite(values[i]))
+    {
+      acc[0] += 1.0;
+      acc[1] += values[i];
+    }
+  });
+  if (first[0] < 1.0)
+  {
+    return 0.0;
+  }
+  const double mean = first[1] / first[0];
+  const double squares = deterministicSum(count, [&](std::size_t i) {
+    return std::isfinite(values[i]) ? (values[i] - mean) * (values[i] - mean) : 0.0;
+  });
+  return std::sqrt(squares / first[0]);
+}
+
+PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeometry& grid,
+  const Extent& piece, int* seeds, const float* intensity, double intensityStd)
+{
+  if (!seeds || piece.empty() || !grid.whole.contains(piece))
+  {
+    throw InputError("The Seed Editor needs a non-empty piece inside the volume's extent.");
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    if (!(grid.spacing[d] > 0.0) || !std::isfinite(grid.spacing[d]))
+    {
+      throw InputError("The volume must have positive spacing on every axis (it has " +
+        number(grid.spacing[0]) + " " + number(grid.spacing[1]) + " " + number(grid.spacing[2]) + ").");
+    }
+  }
+  PaintResult result;
+  result.painted.assign(strokes.size(), 0);
+  std::vector<std::uint8_t> visited;
+  const Extent& whole = grid.whole;
+  for (std::size_t s = 0; s < strokes.size(); ++s)
+  {
+    const PaintStroke& stroke = strokes[s];
+    if (stroke.kind == StrokeKind::RegionGrow)
+    {
+      if (!intensity || piece != whole)
+      {
+        throw InputError("A region grow needs the intensity of the whole volume (internal error: "
+                         "the caller gave a piece or no intensity).");
+      }
+      result.painted[s] = regionGrow(stroke, grid, seeds, intensity, intensityStd, visited, result.problems);
+      continue;
+    }
+    std::vector<std::size_t> covered;
+    forEachFootprintVoxel(stroke, grid, piece, [&](int i, int j, int k) {
+      const std::size_t o = piece.index(i, j, k);
+      if (stroke.kind == StrokeKind::Brush)
+      {
+        seeds[o] = stroke.label;
+      }
+      else if (stroke.label == 0 || seeds[o] == stroke.label)
+      {
+        seeds[o] = 0;
+      }
+      covered.push_back(o);
+      return true;
+    });
+    std::sort(covered.begin(), covered.end());
+    result.painted[s] = static_cast<std::size_t>(std::unique(covered.begin(), covered.end()) - covered.begin());
+
+    bool touchesVolume = result.painted[s] > 0;
+    if (!touchesVolume && piece != whole)
+    {
+      forEachFootprintVoxel(stroke, grid, whole, [&](int, int, int) {
+        touchesVolume = true;
+        return false;
+      });
+    }
+    if (!touchesVolume)
+    {
+      std::ostringstream msg;
+      msg << "stroke " << stroke.index << " (" << kindName(stroke.kind) << ") lies outside the volume";
+      if (stroke.axis >= 0)
+      {
+        const int slice = strokeSlice(stroke, grid);
+        const char axisName = static_cast<char>('x' + stroke.axis);
+        if (slice < whole.lo(stroke.axis) || slice > whole.hi(stroke.axis))
+        {
+          msg << ": it is on slice " << slice << " along " << axisName << " (coordinate "
+              << grid.origin[stroke.axis] + slice * grid.spacing[stroke.axis] << "), but the volume has slices "
+              << whole.lo(stroke.axis) << ".." << whole.hi(stroke.axis);
+        }
+      }
+      const auto lo = grid.point(whole.lo(0), whole.lo(1), whole.lo(2));
+      const auto hi = grid.point(whole.hi(0), whole.hi(1), whole.hi(2));
+      msg << " (bounds " << lo[0] << ".." << hi[0] << " x " << lo[1] << ".." << hi[1] << " x " << lo[2]
+          << ".." << hi[2] << "); it changed nothing.";
+      result.problems.push_back({ stroke.index, msg.str() });
+    }
+  }
+  return result;
+}
+
+} // namespace seeds
+} // namespace sparsevr
