@@ -7,6 +7,7 @@ set(classes
   vtkHierarchicalCSCFeatures
   vtkIntensityFeatures
   vtkScribbleSeeds
+  vtkSeedEditor
   vtkSeedsFromLabels
   vtkSparseVRKeys
   vtkSyntheticSceneSource)
@@ -23,4 +24,5 @@ vtk_module_add_module(SparseVR::Filters
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(SparseVR::Filters PRIVATE SparseVR::Kernels)
+# RenderKernels: the Seed Editor gives uncoloured classes the Probabilistic Volume's default colours.
+vtk_module_link(SparseVR::Filters PRIVATE SparseVR::Kernels SparseVR::RenderKernels)

@@ -4,6 +4,7 @@ set(sparsevr_xml_dir "${CMAKE_CURRENT_SOURCE_DIR}/../XML")
 set(sparsevr_server_manager_xmls
   "${sparsevr_xml_dir}/SyntheticSceneSource.xml"
   "${sparsevr_xml_dir}/SeedDatasets.xml"
+  "${sparsevr_xml_dir}/SeedEditor.xml"
   "${sparsevr_xml_dir}/HierarchicalCSCFeatures.xml"
   "${sparsevr_xml_dir}/IntensityFeatures.xml"
   "${sparsevr_xml_dir}/ForestClassification.xml"

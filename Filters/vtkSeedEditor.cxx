@@ -1,0 +1,491 @@
+#include "vtkSeedEditor.h"
+
+#include "vtkSparseVRDataUtilities.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include "common/Errors.h"
+#include "common/Memory.h"
+#include "compositor/ClassDefaults.h"
+#include "seeds/PaintStrokes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+namespace ss = sparsevr::seeds;
+
+std::string describeGrid(const int extent[6], const double origin[3], const double spacing[3])
+{
+  std::ostringstream out;
+  out << "extent " << extent[0] << ".." << extent[1] << " " << extent[2] << ".." << extent[3] << " "
+      << extent[4] << ".." << extent[5] << ", origin " << origin[0] << " " << origin[1] << " " << origin[2]
+      << ", spacing " << spacing[0] << " " << spacing[1] << " " << spacing[2];
+  return out.str();
+}
+
+bool sameGrid(vtkInformation* a, vtkInformation* b)
+{
+  int ea[6], eb[6];
+  a->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ea);
+  b->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), eb);
+  const double* oa = a->Get(vtkDataObject::ORIGIN());
+  const double* ob = b->Get(vtkDataObject::ORIGIN());
+  const double* sa = a->Get(vtkDataObject::SPACING());
+  const double* sb = b->Get(vtkDataObject::SPACING());
+  if (!std::equal(ea, ea + 6, eb) || !oa || !ob || !sa || !sb)
+  {
+    return false;
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    // the tolerance the Forest Classifier's same-grid check uses
+    const double tolerance = 1e-6 * std::max(std::fabs(sa[d]), std::fabs(sb[d]));
+    if (std::fabs(sa[d] - sb[d]) > tolerance || std::fabs(oa[d] - ob[d]) > tolerance)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Copies the seed array of `image` over `box` (which its extent must contain) into `seeds`.
+bool copySeeds(vtkImageData* image, vtkDataArray* array, const sparsevr::Extent& box, int* seeds, std::string& error)
+{
+  std::vector<int> labels;
+  if (!vtkSparseVRDataUtilities::ExtractLabels(array, "The Seeds input's seed array", labels, error))
+  {
+    return false;
+  }
+  const sparsevr::Extent have = sparsevr::Extent::fromArray(image->GetExtent());
+  if (!have.contains(box))
+  {
+    error = "The Seeds input did not provide the requested extent.";
+    return false;
+  }
+  for (int k = box.lo(2); k <= box.hi(2); ++k)
+    for (int j = box.lo(1); j <= box.hi(1); ++j)
+    {
+      std::copy_n(labels.data() + have.index(box.lo(0), j, k), box.dim(0), seeds + box.index(box.lo(0), j, k));
+    }
+  return true;
+}
+
+// The region grows' intensity over the whole volume, as floats.
+bool readIntensity(vtkImageData* input, const std::string& name, std::vector<float>& converted,
+  const float*& values, std::string& error)
+{
+  vtkDataArray* array = name.empty() ? input->GetPointData()->GetScalars()
+                                     : input->GetPointData()->GetArray(name.c_str());
+  if (!array)
+  {
+    error = (name.empty() ? std::string("The volume has no active point scalars")
+                          : "The volume has no point array '" + name + "' (Scalars)") +
+      " for the region grows to compare; its point arrays: " + vtkSparseVRDataUtilities::ListPointArrays(input) +
+      ". Choose one in Scalars.";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    error = "The Scalars array '" + std::string(array->GetName() ? array->GetName() : "") + "' has " +
+      std::to_string(array->GetNumberOfComponents()) + " components; region grows compare one.";
+    return false;
+  }
+  if (auto floats = vtkFloatArray::SafeDownCast(array))
+  {
+    values = floats->GetPointer(0);
+    return true;
+  }
+  converted.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+  std::size_t i = 0;
+  for (const double v : vtk::DataArrayValueRange<1>(array))
+  {
+    converted[i++] = static_cast<float>(v);
+  }
+  values = converted.data();
+  return true;
+}
+} // namespace
+
+vtkStandardNewMacro(vtkSeedEditor);
+
+vtkSeedEditor::vtkSeedEditor()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+void vtkSeedEditor::AddClassName(const char* name)
+{
+  this->ClassNames.emplace_back(name ? name : "");
+  this->Modified();
+}
+
+void vtkSeedEditor::ClearClassNames()
+{
+  if (!this->ClassNames.empty())
+  {
+    this->ClassNames.clear();
+    this->Modified();
+  }
+}
+
+const char* vtkSeedEditor::GetClassNameAt(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->ClassNames.size()) ? this->ClassNames[static_cast<std::size_t>(i)].c_str()
+                                                                 : nullptr;
+}
+
+void vtkSeedEditor::SetNumberOfClassColorValues(int n)
+{
+  const std::size_t size = static_cast<std::size_t>(std::max(0, n));
+  if (size != this->ClassColors.size())
+  {
+    this->ClassColors.resize(size, 0.0);
+    this->Modified();
+  }
+}
+
+void vtkSeedEditor::SetClassColorValue(int i, double value)
+{
+  if (i >= 0 && i < static_cast<int>(this->ClassColors.size()) && this->ClassColors[static_cast<std::size_t>(i)] != value)
+  {
+    this->ClassColors[static_cast<std::size_t>(i)] = value;
+    this->Modified();
+  }
+}
+
+double vtkSeedEditor::GetClassColorValue(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->ClassColors.size()) ? this->ClassColors[static_cast<std::size_t>(i)] : 0.0;
+}
+
+void vtkSeedEditor::SetNumberOfStrokeValues(int n)
+{
+  const std::size_t size = static_cast<std::size_t>(std::max(0, n));
+  if (size != this->Strokes.size())
+  {
+    this->Strokes.resize(size, 0.0);
+    this->Modified();
+  }
+}
+
+void vtkSeedEditor::SetStrokeValue(int i, double value)
+{
+  if (i < 0 || i >= static_cast<int>(this->Strokes.size()))
+  {
+    return;
+  }
+  double& v = this->Strokes[static_cast<std::size_t>(i)];
+  // NaN != NaN: compare bit for bit so that re-sending a NaN does not re-execute
+  if (!(v == value) && !(std::isnan(v) && std::isnan(value)))
+  {
+    v = value;
+    this->Modified();
+  }
+}
+
+double vtkSeedEditor::GetStrokeValue(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->Strokes.size()) ? this->Strokes[static_cast<std::size_t>(i)] : 0.0;
+}
+
+void vtkSeedEditor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ClassNames:";
+  for (const auto& n : this->ClassNames)
+  {
+    os << " '" << n << "'";
+  }
+  os << "\n" << indent << "ClassColors: " << this->ClassColors.size() << " values\n";
+  os << indent << "Strokes: " << this->Strokes.size() << " values\n";
+  os << indent << "ScalarsName: " << this->ScalarsName << "\n";
+  os << indent << "SeedArrayName: " << this->SeedArrayName << "\n";
+}
+
+int vtkSeedEditor::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+bool vtkSeedEditor::NeedsWholeExtent() const
+{
+  return ss::parseStrokes(this->Strokes, this->ClassNames).hasRegionGrow();
+}
+
+int vtkSeedEditor::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const bool whole = this->NeedsWholeExtent();
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* inInfo = inputVector[port]->GetInformationObject(0);
+    if (!inInfo)
+    {
+      continue;
+    }
+    int extent[6];
+    if (whole && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+    }
+    else
+    {
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+    }
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  }
+  return 1;
+}
+
+int vtkSeedEditor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* seedsInfo = inputVector[1]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* startingSeeds = seedsInfo ? vtkImageData::GetData(inputVector[1]) : nullptr;
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!input || !output)
+  {
+    vtkErrorMacro("The Seed Editor needs image data (vtkImageData) as its Input: the volume to paint on.");
+    return 0;
+  }
+  if (this->SeedArrayName.empty())
+  {
+    vtkErrorMacro("The seed array needs a name (SeedArrayName).");
+    return 0;
+  }
+  if (seedsInfo && !sameGrid(inInfo, seedsInfo))
+  {
+    int ea[6], eb[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ea);
+    seedsInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), eb);
+    vtkErrorMacro("The Seeds input is not on the Input volume's grid (Input: "
+      << describeGrid(ea, inInfo->Get(vtkDataObject::ORIGIN()), inInfo->Get(vtkDataObject::SPACING()))
+      << "; Seeds: "
+      << describeGrid(eb, seedsInfo->Get(vtkDataObject::ORIGIN()), seedsInfo->Get(vtkDataObject::SPACING()))
+      << "). Start from seeds made on this volume, or resample them onto it (Resample To Image).");
+    return 0;
+  }
+
+  sparsevr::GridGeometry grid;
+  int whole[6], requested[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+  input->GetOrigin(grid.origin.data());
+  input->GetSpacing(grid.spacing.data());
+  grid.whole = sparsevr::Extent::fromArray(whole);
+  const sparsevr::Extent outputExtent = sparsevr::Extent::fromArray(requested).intersect(grid.whole);
+  if (outputExtent.empty())
+  {
+    output->Initialize();
+    return 1;
+  }
+
+  // 1. the strokes and classes, checked
+  std::vector<ss::StrokeProblem> problems = ss::checkClassNames(this->ClassNames);
+  ss::StrokeList strokes = ss::parseStrokes(this->Strokes, this->ClassNames);
+  problems.insert(problems.end(), strokes.problems.begin(), strokes.problems.end());
+  if (this->ClassColors.size() % 3 != 0)
+  {
+    problems.push_back({ ss::StrokeProblem::NoStroke,
+      "ClassColors has " + std::to_string(this->ClassColors.size()) +
+        " values, not 3 (red, green, blue) per class; the incomplete last colour is not used." });
+  }
+  for (std::size_t c = 0; c + 2 < this->ClassColors.size(); c += 3)
+  {
+    const double* rgb = this->ClassColors.data() + c;
+    if (!std::all_of(rgb, rgb + 3, [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }))
+    {
+      std::ostringstream msg;
+      msg << "ClassColors gives class " << c / 3 + 1 << " the colour " << rgb[0] << " " << rgb[1] << " "
+          << rgb[2] << "; a colour is red, green and blue in [0, 1]. The class's default colour is used.";
+      problems.push_back({ ss::StrokeProblem::NoStroke, msg.str() });
+    }
+  }
+  const bool regionGrows = strokes.hasRegionGrow();
+  const sparsevr::Extent work = regionGrows ? grid.whole : outputExtent;
+
+  // 2. memory: the seeds being painted and the output array (one int per voxel each), and for
+  // region grows a visited byte and possibly a float copy of the intensity per voxel
+  const double voxels = static_cast<double>(work.count());
+  const double needed = voxels * (2.0 * sizeof(int)) + (regionGrows ? voxels * (1.0 + sizeof(float)) : 0.0);
+  const std::size_t available = sparsevr::availableMemoryBytes();
+  if (available > 0 && needed > static_cast<double>(available))
+  {
+    vtkErrorMacro("The Seed Editor needs about " << sparsevr::formatBytes(needed) << " for "
+      << work.count() << " voxels (one int per voxel for the seeds and the output"
+      << (regionGrows ? ", a byte and a float per voxel for the region grows" : "")
+      << ") but only " << sparsevr::formatBytes(static_cast<double>(available))
+      << " is available. Paint on a smaller volume (Extract Subset) or free memory.");
+    return 0;
+  }
+
+  // 3. the seeds to start from
+  std::vector<int> seeds(work.count(), 0);
+  std::vector<std::string> startingNames;
+  if (startingSeeds)
+  {
+    vtkDataArray* array = startingSeeds->GetPointData()->GetArray(this->SeedArrayName.c_str());
+    std::string error;
+    if (!array)
+    {
+      vtkErrorMacro("The Seeds input has no point array '" << this->SeedArrayName
+        << "' (SeedArrayName). Its point arrays: " << vtkSparseVRDataUtilities::ListPointArrays(startingSeeds) << ".");
+      return 0;
+    }
+    if (!copySeeds(startingSeeds, array, work, seeds.data(), error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    startingNames = vtkSparseVRDataUtilities::GetLabelNames(startingSeeds->GetFieldData());
+  }
+
+  // 4. the strokes, in order
+  std::vector<float> converted;
+  const float* intensity = nullptr;
+  double intensityStd = 0.0;
+  if (regionGrows)
+  {
+    std::string error;
+    if (!readIntensity(input, this->ScalarsName, converted, intensity, error))
+    {
+      problems.push_back({ ss::StrokeProblem::NoStroke, error + " The region grows were not applied." });
+      auto& list = strokes.strokes;
+      list.erase(std::remove_if(list.begin(), list.end(),
+                   [](const ss::PaintStroke& s) { return s.kind == ss::StrokeKind::RegionGrow; }),
+        list.end());
+    }
+    else
+    {
+      intensityStd = ss::standardDeviation(intensity, grid.whole.count());
+    }
+  }
+  std::size_t applied = 0;
+  try
+  {
+    const ss::PaintResult painted = ss::paintStrokes(strokes.strokes, grid, work, seeds.data(), intensity, intensityStd);
+    problems.insert(problems.end(), painted.problems.begin(), painted.problems.end());
+    applied = strokes.strokes.size() - painted.problems.size();
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  if (!problems.empty())
+  {
+    std::stable_sort(problems.begin(), problems.end(),
+      [](const ss::StrokeProblem& a, const ss::StrokeProblem& b) { return a.stroke + 1 < b.stroke + 1; });
+    std::ostringstream msg;
+    msg << "The Seed Editor applied " << applied << " stroke(s) and found "
+        << problems.size() << " problem(s):";
+    for (const auto& p : problems)
+    {
+      msg << "\n  " << p.message;
+    }
+    vtkErrorMacro(<< msg.str());
+  }
+
+  // 5. the output: the requested extent of the painted seeds, on the volume's grid
+  output->Initialize();
+  output->SetExtent(const_cast<int*>(outputExtent.e.data()));
+  output->SetOrigin(grid.origin.data());
+  output->SetSpacing(grid.spacing.data());
+  output->SetDirectionMatrix(input->GetDirectionMatrix());
+  vtkNew<vtkIntArray> out;
+  out->SetName(this->SeedArrayName.c_str());
+  out->SetNumberOfTuples(static_cast<vtkIdType>(outputExtent.count()));
+  int* o = out->GetPointer(0);
+  int largest = 0;
+  for (int k = outputExtent.lo(2); k <= outputExtent.hi(2); ++k)
+    for (int j = outputExtent.lo(1); j <= outputExtent.hi(1); ++j)
+    {
+      const int* row = seeds.data() + work.index(outputExtent.lo(0), j, k);
+      std::copy_n(row, outputExtent.dim(0), o + outputExtent.index(outputExtent.lo(0), j, k));
+    }
+  for (std::size_t v = 0; v < outputExtent.count(); ++v)
+  {
+    largest = std::max(largest, o[v]);
+  }
+  output->GetPointData()->AddArray(out);
+  output->GetPointData()->SetActiveScalars(this->SeedArrayName.c_str());
+
+  // 6. field data: class names and colours, seed counts
+  const int classes = std::max(largest, static_cast<int>(this->ClassNames.size()));
+  std::vector<std::string> names(static_cast<std::size_t>(classes));
+  for (int c = 1; c <= classes; ++c)
+  {
+    const std::size_t n = static_cast<std::size_t>(c - 1);
+    names[n] = n < this->ClassNames.size()          ? this->ClassNames[n]
+      : n < startingNames.size() && !startingNames[n].empty() ? startingNames[n]
+                                                              : "class " + std::to_string(c);
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  vtkSparseVRDataUtilities::SetLabelNames(fd, names);
+  const auto defaults = sparsevr::compositor::defaultClassTransferFunctions(names, true);
+  vtkNew<vtkDoubleArray> colors;
+  colors->SetName("ClassColors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(classes);
+  for (int c = 0; c < classes; ++c)
+  {
+    for (int ch = 0; ch < 3; ++ch)
+    {
+      const std::size_t first = static_cast<std::size_t>(3 * c);
+      const bool given = first + 3 <= this->ClassColors.size() &&
+        std::all_of(this->ClassColors.begin() + first, this->ClassColors.begin() + first + 3,
+          [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; });
+      colors->SetComponent(c, ch, given ? this->ClassColors[first + ch] : defaults[static_cast<std::size_t>(c)].color[ch]);
+    }
+  }
+  fd->AddArray(colors);
+  vtkNew<vtkIdTypeArray> perClass;
+  perClass->SetName("SeedsPerClass");
+  perClass->SetNumberOfTuples(classes);
+  perClass->Fill(0);
+  for (std::size_t v = 0; v < outputExtent.count(); ++v)
+  {
+    if (o[v] > 0)
+    {
+      perClass->SetValue(o[v] - 1, perClass->GetValue(o[v] - 1) + 1);
+    }
+  }
+  int seeded = 0;
+  for (int c = 0; c < classes; ++c)
+  {
+    seeded += perClass->GetValue(c) > 0;
+  }
+  fd->AddArray(perClass);
+  vtkNew<vtkIntArray> seededClasses;
+  seededClasses->SetName("SeededClasses");
+  seededClasses->InsertNextValue(seeded);
+  fd->AddArray(seededClasses);
+  return 1;
+}
