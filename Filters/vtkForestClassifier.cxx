@@ -206,6 +206,12 @@ int vtkForestClassifier::RequestData(
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (output && this->CheckAbort())
+  {
+    // an upstream filter (the features) was aborted: an empty output, no error
+    output->Initialize();
+    return 1;
+  }
   if (!input || !output)
   {
     vtkErrorMacro("The Forest Classifier needs image data (vtkImageData) with feature arrays as Input.");

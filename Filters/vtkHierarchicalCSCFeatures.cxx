@@ -409,6 +409,10 @@ int vtkHierarchicalCSCFeatures::RequestData(
     dictionaryOut->Initialize();
     return 1;
   };
+  if (progress.cancelRequested())
+  {
+    return aborted(); // an upstream filter was aborted: nothing to code
+  }
   double choosing = 0.0;
   std::vector<std::string> autoReasons;
   if (this->Auto)

@@ -1,5 +1,10 @@
 // Connects a kernel's sparsevr::Progress to a VTK algorithm: progress events and the abort flag
-// that ParaView's progress bar sets.
+// that ParaView's progress bar sets. cancelRequested() asks vtkAlgorithm::CheckAbort(), which also
+// answers true when an input arrived ABORTED (an upstream filter was stopped), and marks the
+// output so that the executive empties it and flags it ABORTED: the next update runs again.
+// AbortExecute stays set until whoever set it clears it (VTK's convention; the SparseVR GUI clears
+// it when ParaView's update that was aborted has ended), so that the other output ports updated
+// in the same request stop at once instead of computing again.
 #ifndef vtkSparseVRKernelProgress_h
 #define vtkSparseVRKernelProgress_h
 
@@ -14,7 +19,7 @@ public:
   {
   }
   void report(double fraction) override { this->Algorithm->UpdateProgress(fraction); }
-  bool cancelRequested() override { return this->Algorithm->GetAbortExecute() != 0; }
+  bool cancelRequested() override { return this->Algorithm->CheckAbort(); }
 
 private:
   vtkAlgorithm* Algorithm;
