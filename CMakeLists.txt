@@ -13,12 +13,13 @@ endif ()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(SPARSEVR_BUILD_TESTING "Build SparseVR's unit tests, pvbatch tests and benchmarks" ON)
 
+# before ParaView: its plugin macros for Qt parts need CMAKE_INSTALL_INCLUDEDIR
+include(GNUInstallDirs)
 find_package(ParaView 5.11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 
-include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -26,6 +27,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 # The numerical kernels are plain C++ (no VTK); the VTK modules and the unit tests link them.
 add_subdirectory(Filters/Kernels)
 add_subdirectory(Representations/Kernels)
+# The Qt part (painting panel, Classify, abort, class picker), linked into the plugin.
+add_subdirectory(GUI)
 
 set("_paraview_plugin_default_SparseVR" ON)
 paraview_plugin_scan(

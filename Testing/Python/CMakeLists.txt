@@ -37,6 +37,29 @@ function (sparsevr_add_python_test name script)
     ENVIRONMENT "${sparsevr_test_environment}")
 endfunction ()
 
+# sparsevr_add_gui_events_test(<name> <events.xml> [MAX_ACTIONS n] [TIMEOUT s]): the real paraview
+# replays a recorded session (Testing/GUI/<events.xml>); run_gui_test.py counts its user actions.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+function (sparsevr_add_gui_events_test name events)
+  cmake_parse_arguments(arg "" "TIMEOUT;MAX_ACTIONS" "" ${ARGN})
+  if (NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 600)
+  endif ()
+  set(limit)
+  if (arg_MAX_ACTIONS)
+    set(limit --max-actions ${arg_MAX_ACTIONS})
+  endif ()
+  add_test(NAME "paraview.${name}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.py"
+      "$<TARGET_FILE:ParaView::paraview>" "${CMAKE_CURRENT_SOURCE_DIR}/../GUI/${events}" ${limit}
+      --timeout ${arg_TIMEOUT})
+  set_tests_properties("paraview.${name}" PROPERTIES
+    LABELS "paraview"
+    TIMEOUT ${arg_TIMEOUT}
+    FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback;GUI TEST FAILED"
+    ENVIRONMENT "${sparsevr_test_environment};TMPDIR=${sparsevr_test_temp_dir}")
+endfunction ()
+
 function (sparsevr_add_pvbatch_test name script)
   sparsevr_add_python_test(${name} ${script} CLIENT pvbatch ${ARGN})
 endfunction ()
@@ -66,3 +89,4 @@ sparsevr_add_pvbatch_test(ForestBadInput TestForestBadInput.py)
 sparsevr_add_pvbatch_test(ForestDice TestForestDice.py)
 sparsevr_add_pvbatch_test(Stability TestStability.py)
 sparsevr_add_pvbatch_test(Abort TestAbort.py)
+sparsevr_add_gui_events_test(PaintingGUI PaintThreeClasses.xml MAX_ACTIONS 12)

@@ -1,0 +1,161 @@
+#include "pqSparseVRClassColors.h"
+
+#include "compositor/ClassDefaults.h"
+
+#include "pqServer.h"
+#include "vtkDataObject.h"
+#include "vtkSMCoreUtilities.h"
+#include "vtkSMPVRepresentationProxy.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMSessionProxyManager.h"
+#include "vtkSMTransferFunctionManager.h"
+
+#include <string>
+
+QStringList pqSparseVRClassColors::names(vtkSMProxy* editor)
+{
+  QStringList list;
+  if (!editor || !editor->GetProperty("ClassNames"))
+  {
+    return list;
+  }
+  vtkSMPropertyHelper helper(editor, "ClassNames");
+  for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+  {
+    list << QString::fromUtf8(helper.GetAsString(i));
+  }
+  return list;
+}
+
+QList<QColor> pqSparseVRClassColors::colors(vtkSMProxy* editor)
+{
+  const QStringList classes = names(editor);
+  QList<QColor> list;
+  std::vector<double> values;
+  if (editor && editor->GetProperty("ClassColors"))
+  {
+    values = vtkSMPropertyHelper(editor, "ClassColors").GetDoubleArray();
+  }
+  for (int c = 0; c < classes.size(); ++c)
+  {
+    const std::size_t i = static_cast<std::size_t>(3 * c);
+    if (i + 2 < values.size())
+    {
+      list << QColor::fromRgbF(qBound(0.0, values[i], 1.0), qBound(0.0, values[i + 1], 1.0),
+        qBound(0.0, values[i + 2], 1.0));
+    }
+    else
+    {
+      list << defaultColor(classes, c);
+    }
+  }
+  return list;
+}
+
+QColor pqSparseVRClassColors::defaultColor(const QStringList& names, int index)
+{
+  std::vector<std::string> classNames;
+  for (const QString& n : names)
+  {
+    classNames.push_back(n.toStdString());
+  }
+  while (static_cast<int>(classNames.size()) <= index)
+  {
+    classNames.push_back("class " + std::to_string(classNames.size() + 1));
+  }
+  const auto defaults = sparsevr::compositor::defaultClassTransferFunctions(classNames, true);
+  const auto& rgb = defaults[static_cast<std::size_t>(index)].color;
+  return QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
+}
+
+std::vector<double> pqSparseVRClassColors::colorValues(const QList<QColor>& colors)
+{
+  std::vector<double> values;
+  for (const QColor& c : colors)
+  {
+    values.push_back(c.redF());
+    values.push_back(c.greenF());
+    values.push_back(c.blueF());
+  }
+  return values;
+}
+
+QString pqSparseVRClassColors::probabilityArrayName(const QString& className)
+{
+  QString name = className;
+  for (QChar& ch : name)
+  {
+    const ushort u = ch.unicode();
+    const bool ok = (u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || (u >= '0' && u <= '9') || u == '_';
+    if (!ok)
+    {
+      ch = QLatin1Char('_');
+    }
+  }
+  return QStringLiteral("Probability_") + name;
+}
+
+void pqSparseVRClassColors::showSeedsAsOverlay(
+  vtkSMProxy* display, const QStringList& names, const QList<QColor>& colors)
+{
+  if (!display)
+  {
+    return;
+  }
+  vtkSMPVRepresentationProxy::SetScalarColoring(display, "Seeds", vtkDataObject::POINT);
+  vtkSMProxy* lut = vtkSMPropertyHelper(display, "LookupTable", true).GetAsProxy();
+  if (!lut)
+  {
+    return;
+  }
+  std::vector<std::string> annotations;
+  std::vector<double> indexed;
+  for (int c = 0; c < names.size(); ++c)
+  {
+    annotations.push_back(std::to_string(c + 1));
+    annotations.push_back(names[c].toStdString());
+    const QColor color = c < colors.size() ? colors[c] : defaultColor(names, c);
+    indexed.push_back(color.redF());
+    indexed.push_back(color.greenF());
+    indexed.push_back(color.blueF());
+  }
+  vtkSMPropertyHelper(lut, "IndexedLookup").Set(1);
+  vtkSMPropertyHelper annotationHelper(lut, "Annotations");
+  annotationHelper.SetNumberOfElements(static_cast<unsigned int>(annotations.size()));
+  for (unsigned int i = 0; i < annotations.size(); ++i)
+  {
+    annotationHelper.Set(i, annotations[i].c_str());
+  }
+  vtkSMPropertyHelper(lut, "IndexedColors").Set(indexed.data(), static_cast<unsigned int>(indexed.size()));
+  // 0 (not labeled) is not a category: it takes the NaN colour, made fully transparent, so the
+  // slice underneath shows through everywhere but on the seeds
+  vtkSMPropertyHelper(lut, "NanOpacity").Set(0.0);
+  lut->UpdateVTKObjects();
+  vtkSMPropertyHelper(display, "MapScalars", true).Set(1);
+  display->UpdateVTKObjects();
+}
+
+void pqSparseVRClassColors::applyToProbabilityTables(
+  pqServer* server, const QStringList& names, const QList<QColor>& colors)
+{
+  vtkSMSessionProxyManager* pxm = server ? server->proxyManager() : nullptr;
+  if (!pxm)
+  {
+    return;
+  }
+  for (int c = 0; c < names.size() && c < colors.size(); ++c)
+  {
+    const std::string array = probabilityArrayName(names[c]).toStdString();
+    const std::string registered = vtkSMCoreUtilities::SanitizeName(array) + ".PVLookupTable";
+    vtkSMProxy* lut = pxm->GetProxy("lookup_tables", registered.c_str());
+    if (!lut)
+    {
+      continue;
+    }
+    const QColor& q = colors[c];
+    // a constant colour over the probability's whole range, as the Probabilistic Volume's defaults
+    const double points[8] = { 0.0, q.redF(), q.greenF(), q.blueF(), 1.0, q.redF(), q.greenF(), q.blueF() };
+    vtkSMPropertyHelper(lut, "RGBPoints").Set(points, 8);
+    lut->UpdateVTKObjects();
+  }
+}

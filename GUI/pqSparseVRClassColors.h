@@ -1,0 +1,52 @@
+/**
+ * @class   pqSparseVRClassColors
+ * @brief   One colour per class, shared by the seeds overlay and the Probabilistic Volume.
+ *
+ * The Seed Editor's ClassNames and ClassColors are the truth. From them this sets the
+ * categorical lookup table that shows a seed volume over a slice (class colours, 0 transparent)
+ * and the constant colour of each class's Probability_<name> lookup table, which the
+ * Probabilistic Volume composes and the Color Map Editor edits. Classes without a colour get
+ * the Probabilistic Volume's default one (Representations/Kernels/compositor/ClassDefaults.h).
+ */
+
+#ifndef pqSparseVRClassColors_h
+#define pqSparseVRClassColors_h
+
+#include <QColor>
+#include <QList>
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+class pqServer;
+class vtkSMProxy;
+
+class pqSparseVRClassColors
+{
+public:
+  /// The classes of a Seed Editor proxy: its ClassNames, and ClassColors completed with defaults.
+  static QStringList names(vtkSMProxy* editor);
+  static QList<QColor> colors(vtkSMProxy* editor);
+
+  /// The Probabilistic Volume's default colour of class `index` (0-based) among `names`.
+  static QColor defaultColor(const QStringList& names, int index);
+
+  /// ClassColors property values (3 per class) for these colours.
+  static std::vector<double> colorValues(const QList<QColor>& colors);
+
+  /// The Forest Classifier's probability array of a class (Probability_<name>, characters
+  /// outside [A-Za-z0-9_] replaced by '_', as vtkForestHelpers::ProbabilityArrayName does).
+  static QString probabilityArrayName(const QString& className);
+
+  /// Colours `display` (a representation of a seed volume) by its Seeds array through the
+  /// categorical "Seeds" lookup table: each class its colour, 0 (not labeled) transparent.
+  static void showSeedsAsOverlay(vtkSMProxy* display, const QStringList& names, const QList<QColor>& colors);
+
+  /// Sets the constant colour of every class's Probability_<name> lookup table that exists
+  /// (the Probabilistic Volume creates them, with its opacity defaults, when it first shows the
+  /// class; the forest passes ClassColors on, so those defaults are these colours already).
+  static void applyToProbabilityTables(pqServer* server, const QStringList& names, const QList<QColor>& colors);
+};
+
+#endif

@@ -1,0 +1,72 @@
+/**
+ * @class   pqSparseVRPaintTool
+ * @brief   Left-drag painting on the slices shown in render views.
+ *
+ * Watches every render view's interactor (ahead of the camera interaction) and, while a painting
+ * mode is on and the mouse is pressed on a slice of the painted volume (see
+ * pqSparseVRSlicePlane), collects the world points under the mouse on that slice, draws the
+ * stroke and the brush outline as it goes, and at release emits strokeFinished(). It writes
+ * nothing itself: the painting panel turns a finished stroke into Seed Editor properties. Other
+ * buttons, and the left button outside a slice or in Navigate mode, move the camera as usual.
+ */
+
+#ifndef pqSparseVRPaintTool_h
+#define pqSparseVRPaintTool_h
+
+#include "pqSparseVRSlicePlane.h"
+
+#include <QColor>
+#include <QObject>
+#include <QVector>
+
+#include <memory>
+
+class pqView;
+class vtkCommand;
+class vtkObject;
+
+class pqSparseVRPaintTool : public QObject
+{
+  Q_OBJECT
+  typedef QObject Superclass;
+
+public:
+  enum Mode
+  {
+    Navigate = 0,
+    Brush = 1,
+    Erase = 2,
+    RegionGrow = 3
+  };
+
+  explicit pqSparseVRPaintTool(QObject* parent = nullptr);
+  ~pqSparseVRPaintTool() override;
+
+  void setMode(Mode mode);
+  Mode mode() const;
+
+  /// The grid of the volume being painted; strokes are only taken on slices of it.
+  void setGrid(const pqSparseVRGrid& grid);
+
+  /// How the outline of the brush is drawn (world radius; a 3D brush is drawn the same).
+  void setBrush(double radius, const QColor& color);
+
+Q_SIGNALS:
+  /// A stroke ended: its slice normal, and its points (x, y, z, x, y, z, ...) on the slice.
+  void strokeFinished(int axis, const QVector<double>& points);
+  /// A press that could not paint, explained.
+  void message(const QString& text);
+
+private Q_SLOTS:
+  void watchViews();
+  void unwatchView(pqView* view);
+
+private:
+  void onEvent(vtkObject* interactor, unsigned long event, vtkCommand* command);
+  void updateFeedback(bool visible);
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

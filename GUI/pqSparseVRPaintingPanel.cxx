@@ -1,0 +1,615 @@
+#include "pqSparseVRPaintingPanel.h"
+
+#include "pqSparseVRClassColors.h"
+#include "pqSparseVRLiveUpdate.h"
+#include "pqSparseVRObserver.h"
+#include "pqSparseVRPaintTool.h"
+#include "pqSparseVRPipelineBuilder.h"
+
+#include "pqActiveObjects.h"
+#include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
+#include "pqOutputPort.h"
+#include "pqPipelineFilter.h"
+#include "pqPipelineSource.h"
+#include "pqRenderView.h"
+#include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+#include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPainter>
+#include <QPixmap>
+#include <QPointer>
+#include <QPushButton>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <vector>
+
+namespace
+{
+const char* const PaintLabel = "Paint stroke";
+const char* const EraseLabel = "Erase stroke";
+const char* const WandLabel = "Magic wand stroke";
+const char* const AddClassLabel = "Add class";
+const char* const RenameClassLabel = "Rename class";
+const char* const RecolorClassLabel = "Recolour class";
+
+bool isPanelEdit(const QString& label)
+{
+  for (const char* ours : { PaintLabel, EraseLabel, WandLabel, AddClassLabel, RenameClassLabel, RecolorClassLabel })
+  {
+    if (label == QObject::tr(ours))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+QIcon swatch(const QColor& color)
+{
+  QPixmap pixmap(14, 14);
+  pixmap.fill(color);
+  QPainter painter(&pixmap);
+  painter.setPen(Qt::black);
+  painter.drawRect(0, 0, 13, 13);
+  return QIcon(pixmap);
+}
+
+QToolButton* toolButton(const QString& name, const QString& text, const QString& tip, QWidget* parent)
+{
+  auto button = new QToolButton(parent);
+  button->setObjectName(name);
+  button->setText(text);
+  button->setToolTip(tip);
+  button->setCheckable(true);
+  button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  return button;
+}
+} // namespace
+
+struct pqSparseVRPaintingPanel::Internals
+{
+  QPointer<pqPipelineSource> Editor;
+  vtkWeakPointer<vtkSMProxy> EditorProxy;
+  unsigned long EditorTag = 0;
+  vtkSmartPointer<pqSparseVRObserver> EditorObserver;
+  bool RefreshScheduled = false;
+
+  pqSparseVRPaintTool* Tool = nullptr;
+  pqSparseVRLiveUpdate* Live = nullptr;
+
+  QPushButton* Classify = nullptr;
+  QLabel* EditorLabel = nullptr;
+  QListWidget* Classes = nullptr;
+  QPushButton* AddClass = nullptr;
+  QPushButton* Recolor = nullptr;
+  QButtonGroup* Tools = nullptr;
+  QDoubleSpinBox* Radius = nullptr;
+  QCheckBox* In3D = nullptr;
+  QCheckBox* EraseSelectedOnly = nullptr;
+  QDoubleSpinBox* Tolerance = nullptr;
+  QDoubleSpinBox* MaxRadius = nullptr;
+  QPushButton* Undo = nullptr;
+  QPushButton* Redo = nullptr;
+  QCheckBox* LiveUpdate = nullptr;
+  QPushButton* Update = nullptr;
+  QLabel* Status = nullptr;
+};
+
+pqSparseVRPaintingPanel::pqSparseVRPaintingPanel(const QString& title, QWidget* parent, Qt::WindowFlags flags)
+  : Superclass(title, parent, flags)
+  , Internal(new Internals)
+{
+  this->constructor();
+}
+
+pqSparseVRPaintingPanel::pqSparseVRPaintingPanel(QWidget* parent, Qt::WindowFlags flags)
+  : Superclass(parent, flags)
+  , Internal(new Internals)
+{
+  this->constructor();
+}
+
+pqSparseVRPaintingPanel::~pqSparseVRPaintingPanel()
+{
+  this->setEditor(nullptr);
+}
+
+void pqSparseVRPaintingPanel::constructor()
+{
+  Internals& d = *this->Internal;
+  this->setWindowTitle(tr("SparseVR Painting"));
+  auto body = new QWidget(this);
+  body->setObjectName("Body");
+  auto layout = new QVBoxLayout(body);
+
+  d.Classify = new QPushButton(tr("Classify"), body);
+  d.Classify->setObjectName("Classify");
+  d.Classify->setToolTip(tr("Build the default pipeline for the active volume: Hierarchical CSC Features, Seed "
+                            "Editor, Forest Classifier, Probabilistic Volume. Then paint strokes on the slice."));
+  layout->addWidget(d.Classify);
+  d.EditorLabel = new QLabel(body);
+  d.EditorLabel->setObjectName("EditorLabel");
+  d.EditorLabel->setWordWrap(true);
+  layout->addWidget(d.EditorLabel);
+
+  auto classBox = new QGroupBox(tr("Classes"), body);
+  classBox->setObjectName("ClassBox");
+  auto classLayout = new QVBoxLayout(classBox);
+  d.Classes = new QListWidget(classBox);
+  d.Classes->setObjectName("Classes");
+  d.Classes->setToolTip(tr("The class painted; double-click a name to rename it."));
+  d.Classes->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  classLayout->addWidget(d.Classes);
+  auto classButtons = new QHBoxLayout;
+  d.AddClass = new QPushButton(tr("Add Class"), classBox);
+  d.AddClass->setObjectName("AddClass");
+  d.Recolor = new QPushButton(tr("Colour..."), classBox);
+  d.Recolor->setObjectName("RecolorClass");
+  classButtons->addWidget(d.AddClass);
+  classButtons->addWidget(d.Recolor);
+  classLayout->addLayout(classButtons);
+  layout->addWidget(classBox);
+
+  auto toolBox = new QGroupBox(tr("Tool"), body);
+  toolBox->setObjectName("ToolBox");
+  auto toolLayout = new QVBoxLayout(toolBox);
+  auto toolRow = new QHBoxLayout;
+  d.Tools = new QButtonGroup(this);
+  d.Tools->setExclusive(true);
+  const struct
+  {
+    pqSparseVRPaintTool::Mode mode;
+    const char* name;
+    const char* text;
+    const char* tip;
+  } tools[] = {
+    { pqSparseVRPaintTool::Navigate, "Navigate", "Navigate", "The left button moves the camera." },
+    { pqSparseVRPaintTool::Brush, "Brush", "Brush", "Left-drag on a slice paints the selected class." },
+    { pqSparseVRPaintTool::Erase, "Erase", "Erase", "Left-drag on a slice erases seeds." },
+    { pqSparseVRPaintTool::RegionGrow, "RegionGrow", "Wand",
+      "Magic wand: a click on a slice takes the connected voxels of similar intensity." },
+  };
+  for (const auto& t : tools)
+  {
+    QToolButton* button = toolButton(t.name, tr(t.text), tr(t.tip), toolBox);
+    d.Tools->addButton(button, t.mode);
+    toolRow->addWidget(button);
+  }
+  d.Tools->button(pqSparseVRPaintTool::Navigate)->setChecked(true);
+  toolLayout->addLayout(toolRow);
+  auto form = new QFormLayout;
+  d.Radius = new QDoubleSpinBox(toolBox);
+  d.Radius->setObjectName("Radius");
+  d.Radius->setDecimals(2);
+  d.Radius->setRange(0.0, 1e6);
+  d.Radius->setValue(2.0);
+  d.Radius->setToolTip(tr("Brush radius in world units; even 0 marks the voxels under the stroke."));
+  form->addRow(tr("Radius"), d.Radius);
+  d.In3D = new QCheckBox(tr("3D (ball brush, 3D wand)"), toolBox);
+  d.In3D->setObjectName("Brush3D");
+  form->addRow(d.In3D);
+  d.EraseSelectedOnly = new QCheckBox(tr("Erase the selected class only"), toolBox);
+  d.EraseSelectedOnly->setObjectName("EraseSelectedOnly");
+  form->addRow(d.EraseSelectedOnly);
+  d.Tolerance = new QDoubleSpinBox(toolBox);
+  d.Tolerance->setObjectName("Tolerance");
+  d.Tolerance->setRange(0.0, 100.0);
+  d.Tolerance->setSingleStep(0.1);
+  d.Tolerance->setValue(1.0);
+  d.Tolerance->setToolTip(tr("Magic wand: largest intensity difference from the clicked voxel, in "
+                             "units of the volume's standard deviation."));
+  form->addRow(tr("Wand tolerance"), d.Tolerance);
+  d.MaxRadius = new QDoubleSpinBox(toolBox);
+  d.MaxRadius->setObjectName("MaxRadius");
+  d.MaxRadius->setRange(0.0, 1e6);
+  d.MaxRadius->setValue(0.0);
+  d.MaxRadius->setToolTip(tr("Magic wand: how far from the click it grows (world units; 0 = no limit)."));
+  form->addRow(tr("Wand reach"), d.MaxRadius);
+  toolLayout->addLayout(form);
+  layout->addWidget(toolBox);
+
+  auto undoRow = new QHBoxLayout;
+  d.Undo = new QPushButton(tr("Undo"), body);
+  d.Undo->setObjectName("Undo");
+  d.Redo = new QPushButton(tr("Redo"), body);
+  d.Redo->setObjectName("Redo");
+  undoRow->addWidget(d.Undo);
+  undoRow->addWidget(d.Redo);
+  layout->addLayout(undoRow);
+
+  auto updateRow = new QHBoxLayout;
+  d.LiveUpdate = new QCheckBox(tr("Live Update"), body);
+  d.LiveUpdate->setObjectName("LiveUpdate");
+  d.LiveUpdate->setChecked(true);
+  d.LiveUpdate->setToolTip(tr("Re-train the Forest Classifier and re-render at the end of every stroke "
+                              "(the features are not recomputed)."));
+  d.Update = new QPushButton(tr("Update"), body);
+  d.Update->setObjectName("UpdateClassification");
+  updateRow->addWidget(d.LiveUpdate);
+  updateRow->addWidget(d.Update);
+  layout->addLayout(updateRow);
+
+  d.Status = new QLabel(body);
+  d.Status->setObjectName("Status");
+  d.Status->setWordWrap(true);
+  d.Status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(d.Status);
+  layout->addStretch(1);
+  this->setWidget(body);
+
+  d.Tool = new pqSparseVRPaintTool(this);
+  d.Live = new pqSparseVRLiveUpdate(this);
+  d.EditorObserver = vtkSmartPointer<pqSparseVRObserver>::New();
+  d.EditorObserver->SetCallback([this](vtkObject*, unsigned long, vtkCommand*) {
+    if (!this->Internal->RefreshScheduled)
+    {
+      this->Internal->RefreshScheduled = true;
+      QTimer::singleShot(0, this, &pqSparseVRPaintingPanel::refreshClasses);
+    }
+  });
+
+  QObject::connect(d.Classify, &QPushButton::clicked, this, &pqSparseVRPaintingPanel::classify);
+  QObject::connect(d.AddClass, &QPushButton::clicked, this, &pqSparseVRPaintingPanel::addClass);
+  QObject::connect(d.Recolor, &QPushButton::clicked, this, &pqSparseVRPaintingPanel::recolorSelectedClass);
+  QObject::connect(d.Classes, &QListWidget::itemChanged, this, &pqSparseVRPaintingPanel::classRenamed);
+  QObject::connect(d.Classes, &QListWidget::currentRowChanged, this, &pqSparseVRPaintingPanel::selectedClassChanged);
+  QObject::connect(d.Tools, QOverload<int>::of(&QButtonGroup::buttonClicked), this, &pqSparseVRPaintingPanel::toolChanged);
+  QObject::connect(d.Radius, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, &pqSparseVRPaintingPanel::brushChanged);
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::strokeFinished, this, &pqSparseVRPaintingPanel::strokeFinished);
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::message, this, &pqSparseVRPaintingPanel::showStatus);
+  QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, &pqSparseVRPaintingPanel::showStatus);
+  QObject::connect(d.LiveUpdate, &QCheckBox::toggled, d.Live, &pqSparseVRLiveUpdate::setEnabled);
+  QObject::connect(d.Update, &QPushButton::clicked, d.Live, &pqSparseVRLiveUpdate::classifyNow);
+
+  pqUndoStack* stack = pqApplicationCore::instance()->getUndoStack();
+  if (stack)
+  {
+    QObject::connect(stack, &pqUndoStack::stackChanged, this, &pqSparseVRPaintingPanel::refreshUndo);
+    QObject::connect(d.Undo, &QPushButton::clicked, stack, &pqUndoStack::undo);
+    QObject::connect(d.Redo, &QPushButton::clicked, stack, &pqUndoStack::redo);
+  }
+  QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
+    &pqSparseVRPaintingPanel::activeSourceChanged);
+  QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::portChanged, this,
+    &pqSparseVRPaintingPanel::activePortChanged);
+  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(), &pqServerManagerModel::sourceRemoved,
+    this, &pqSparseVRPaintingPanel::editorRemoved);
+  this->setEditor(nullptr);
+  this->refreshUndo();
+}
+
+pqPipelineSource* pqSparseVRPaintingPanel::editor() const
+{
+  return this->Internal->Editor;
+}
+
+void pqSparseVRPaintingPanel::setEditor(pqPipelineSource* editor)
+{
+  Internals& d = *this->Internal;
+  if (d.EditorProxy && d.EditorTag)
+  {
+    d.EditorProxy->RemoveObserver(d.EditorTag);
+  }
+  d.EditorTag = 0;
+  d.Editor = editor;
+  d.EditorProxy = editor ? editor->getProxy() : nullptr;
+  d.Live->setEditor(editor);
+  if (d.EditorProxy)
+  {
+    d.EditorTag = d.EditorProxy->AddObserver(vtkCommand::PropertyModifiedEvent, d.EditorObserver);
+  }
+  const bool enabled = editor != nullptr;
+  for (QWidget* w : std::vector<QWidget*>{ d.Classes, d.AddClass, d.Recolor, d.Radius, d.In3D, d.EraseSelectedOnly,
+         d.Tolerance, d.MaxRadius, d.Update })
+  {
+    w->setEnabled(enabled);
+  }
+  for (QAbstractButton* b : d.Tools->buttons())
+  {
+    b->setEnabled(enabled);
+  }
+  d.EditorLabel->setText(editor ? tr("Painting the seeds of %1.").arg(editor->getSMName())
+                                : tr("Select a volume and press Classify, or select a Seed Editor."));
+  this->updateGrid();
+  this->refreshClasses();
+  if (editor && d.Classes->count() > 0 && d.Classes->currentRow() < 0)
+  {
+    // the first class that is not the background: what one paints first
+    d.Classes->setCurrentRow(d.Classes->count() > 1 ? 1 : 0);
+  }
+}
+
+void pqSparseVRPaintingPanel::editorRemoved(pqPipelineSource* source)
+{
+  if (source == this->Internal->Editor)
+  {
+    this->setEditor(nullptr);
+  }
+}
+
+void pqSparseVRPaintingPanel::activeSourceChanged(pqPipelineSource* source)
+{
+  if (pqSparseVRPipelineBuilder::isSeedEditor(source) && source != this->Internal->Editor)
+  {
+    this->setEditor(source);
+  }
+}
+
+void pqSparseVRPaintingPanel::activePortChanged()
+{
+  this->updateGrid();
+}
+
+void pqSparseVRPaintingPanel::updateGrid()
+{
+  Internals& d = *this->Internal;
+  pqSparseVRGrid grid;
+  if (auto filter = qobject_cast<pqPipelineFilter*>(d.Editor.data()))
+  {
+    const QList<pqOutputPort*> inputs = filter->getInputs("Input");
+    if (!inputs.isEmpty())
+    {
+      grid = pqSparseVRGrid::fromDataInformation(inputs.first()->getDataInformation());
+    }
+    if (!grid.Valid)
+    {
+      grid = pqSparseVRGrid::fromDataInformation(filter->getOutputPort(0)->getDataInformation());
+    }
+  }
+  d.Tool->setGrid(grid);
+}
+
+void pqSparseVRPaintingPanel::classify()
+{
+  Internals& d = *this->Internal;
+  pqOutputPort* port = pqActiveObjects::instance().activePort();
+  QString error;
+  const pqSparseVRPipelineBuilder::Pipeline pipeline = pqSparseVRPipelineBuilder::classify(port, error);
+  if (!pipeline.Editor)
+  {
+    this->showStatus(error);
+    return;
+  }
+  this->setEditor(pipeline.Editor);
+  d.Live->setClassificationView(pipeline.ClassificationView);
+  if (pipeline.Volume)
+  {
+    const pqSparseVRGrid grid = pqSparseVRGrid::fromDataInformation(pipeline.Volume->getOutputPort(pipeline.Port)->getDataInformation());
+    if (grid.Valid)
+    {
+      d.Radius->setValue(2.0 * grid.smallestSpacing());
+    }
+  }
+  d.Tools->button(pqSparseVRPaintTool::Brush)->setChecked(true);
+  this->toolChanged();
+  this->showStatus(tr("Paint a stroke of each class on the slice (left-drag); the classification appears on the "
+                      "right once two classes have strokes."));
+}
+
+void pqSparseVRPaintingPanel::refreshClasses()
+{
+  Internals& d = *this->Internal;
+  d.RefreshScheduled = false;
+  const QStringList names = pqSparseVRClassColors::names(d.EditorProxy);
+  const QList<QColor> colors = pqSparseVRClassColors::colors(d.EditorProxy);
+  const int row = d.Classes->currentRow();
+  {
+    const QSignalBlocker blocker(d.Classes);
+    d.Classes->clear();
+    for (int c = 0; c < names.size(); ++c)
+    {
+      auto item = new QListWidgetItem(swatch(colors[c]), names[c], d.Classes);
+      item->setFlags(item->flags() | Qt::ItemIsEditable);
+      item->setToolTip(tr("Class %1 (label %1 in the seeds)").arg(c + 1));
+    }
+    if (row >= 0 && row < d.Classes->count())
+    {
+      d.Classes->setCurrentRow(row);
+    }
+  }
+  this->updateOverlays();
+  this->brushChanged();
+}
+
+void pqSparseVRPaintingPanel::updateOverlays()
+{
+  Internals& d = *this->Internal;
+  if (!d.Editor)
+  {
+    return;
+  }
+  // derived from the classes, which are the undoable edit
+  pqScopedUndoExclude notUndoable;
+  const QStringList names = pqSparseVRClassColors::names(d.EditorProxy);
+  const QList<QColor> colors = pqSparseVRClassColors::colors(d.EditorProxy);
+  for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
+  {
+    for (pqDataRepresentation* repr : d.Editor->getOutputPort(0)->getRepresentations(view))
+    {
+      const char* colorBy = vtkSMPropertyHelper(repr->getProxy(), "ColorArrayName", true).GetInputArrayNameToProcess();
+      if (colorBy && QString(colorBy) == "Seeds")
+      {
+        pqSparseVRClassColors::showSeedsAsOverlay(repr->getProxy(), names, colors);
+      }
+    }
+  }
+  pqSparseVRClassColors::applyToProbabilityTables(d.Editor->getServer(), names, colors);
+}
+
+void pqSparseVRPaintingPanel::setClasses(const QStringList& names, const QList<QColor>& colors, const QString& undoLabel)
+{
+  Internals& d = *this->Internal;
+  if (!d.EditorProxy)
+  {
+    return;
+  }
+  BEGIN_UNDO_SET(undoLabel);
+  vtkSMPropertyHelper nameHelper(d.EditorProxy, "ClassNames");
+  nameHelper.SetNumberOfElements(static_cast<unsigned int>(names.size()));
+  for (int c = 0; c < names.size(); ++c)
+  {
+    nameHelper.Set(static_cast<unsigned int>(c), names[c].toUtf8().constData());
+  }
+  const std::vector<double> values = pqSparseVRClassColors::colorValues(colors);
+  vtkSMPropertyHelper(d.EditorProxy, "ClassColors").Set(values.data(), static_cast<unsigned int>(values.size()));
+  d.EditorProxy->UpdateVTKObjects();
+  END_UNDO_SET();
+}
+
+void pqSparseVRPaintingPanel::addClass()
+{
+  Internals& d = *this->Internal;
+  QStringList names = pqSparseVRClassColors::names(d.EditorProxy);
+  QList<QColor> colors = pqSparseVRClassColors::colors(d.EditorProxy);
+  QString name = tr("class %1").arg(names.size() + 1);
+  for (int k = names.size() + 2; names.contains(name); ++k)
+  {
+    name = tr("class %1").arg(k);
+  }
+  names << name;
+  colors << pqSparseVRClassColors::defaultColor(names, names.size() - 1);
+  this->setClasses(names, colors, tr(AddClassLabel));
+  this->refreshClasses();
+  d.Classes->setCurrentRow(d.Classes->count() - 1);
+}
+
+void pqSparseVRPaintingPanel::recolorSelectedClass()
+{
+  Internals& d = *this->Internal;
+  const int row = d.Classes->currentRow();
+  QList<QColor> colors = pqSparseVRClassColors::colors(d.EditorProxy);
+  if (row < 0 || row >= colors.size())
+  {
+    this->showStatus(tr("Select the class to recolour."));
+    return;
+  }
+  const QColor chosen = QColorDialog::getColor(colors[row], this, tr("Colour of %1").arg(d.Classes->item(row)->text()));
+  if (!chosen.isValid())
+  {
+    return;
+  }
+  colors[row] = chosen;
+  this->setClasses(pqSparseVRClassColors::names(d.EditorProxy), colors, tr(RecolorClassLabel));
+  this->refreshClasses();
+  pqApplicationCore::instance()->render();
+}
+
+void pqSparseVRPaintingPanel::classRenamed(QListWidgetItem* item)
+{
+  Internals& d = *this->Internal;
+  const int row = d.Classes->row(item);
+  QStringList names = pqSparseVRClassColors::names(d.EditorProxy);
+  if (row < 0 || row >= names.size())
+  {
+    return;
+  }
+  const QString name = item->text().trimmed();
+  if (name.isEmpty() || (names.contains(name) && names.indexOf(name) != row))
+  {
+    this->showStatus(name.isEmpty() ? tr("A class needs a name.") : tr("Another class is named %1.").arg(name));
+    QTimer::singleShot(0, this, &pqSparseVRPaintingPanel::refreshClasses);
+    return;
+  }
+  names[row] = name;
+  this->setClasses(names, pqSparseVRClassColors::colors(d.EditorProxy), tr(RenameClassLabel));
+}
+
+void pqSparseVRPaintingPanel::selectedClassChanged()
+{
+  this->brushChanged();
+}
+
+void pqSparseVRPaintingPanel::toolChanged()
+{
+  Internals& d = *this->Internal;
+  this->updateGrid();
+  d.Tool->setMode(static_cast<pqSparseVRPaintTool::Mode>(d.Tools->checkedId()));
+  this->brushChanged();
+}
+
+void pqSparseVRPaintingPanel::brushChanged()
+{
+  Internals& d = *this->Internal;
+  const QList<QColor> colors = pqSparseVRClassColors::colors(d.EditorProxy);
+  const int row = d.Classes->currentRow();
+  QColor color = row >= 0 && row < colors.size() ? colors[row] : QColor(Qt::yellow);
+  if (d.Tools->checkedId() == pqSparseVRPaintTool::Erase)
+  {
+    color = Qt::white;
+  }
+  d.Tool->setBrush(d.Radius->value(), color);
+}
+
+void pqSparseVRPaintingPanel::strokeFinished(int axis, const QVector<double>& points)
+{
+  Internals& d = *this->Internal;
+  const int mode = d.Tools->checkedId();
+  const int selected = d.Classes->currentRow();
+  if (!d.EditorProxy || points.size() < 3 || mode == pqSparseVRPaintTool::Navigate)
+  {
+    return;
+  }
+  if (selected < 0 && !(mode == pqSparseVRPaintTool::Erase && !d.EraseSelectedOnly->isChecked()))
+  {
+    this->showStatus(tr("Select the class to paint."));
+    return;
+  }
+  d.Live->strokeEnded();
+  const int kind = mode == pqSparseVRPaintTool::Brush ? 0 : (mode == pqSparseVRPaintTool::Erase ? 1 : 2);
+  const int label = mode == pqSparseVRPaintTool::Erase && !d.EraseSelectedOnly->isChecked() ? 0 : selected + 1;
+  const int count = kind == 2 ? 1 : points.size() / 3;
+  std::vector<double> stroke = { double(kind), double(label), kind == 2 ? 0.0 : d.Radius->value(),
+    double(d.In3D->isChecked() ? -1 : axis), double(count) };
+  for (int i = 0; i < 3 * count; ++i)
+  {
+    stroke.push_back(points[i]);
+  }
+  if (kind == 2)
+  {
+    stroke.push_back(d.Tolerance->value());
+    stroke.push_back(d.MaxRadius->value());
+  }
+  std::vector<double> all = vtkSMPropertyHelper(d.EditorProxy, "Strokes").GetDoubleArray();
+  all.insert(all.end(), stroke.begin(), stroke.end());
+  BEGIN_UNDO_SET(kind == 0 ? tr(PaintLabel) : (kind == 1 ? tr(EraseLabel) : tr(WandLabel)));
+  vtkSMPropertyHelper(d.EditorProxy, "Strokes").Set(all.data(), static_cast<unsigned int>(all.size()));
+  d.EditorProxy->UpdateVTKObjects();
+  END_UNDO_SET();
+}
+
+void pqSparseVRPaintingPanel::refreshUndo()
+{
+  Internals& d = *this->Internal;
+  pqUndoStack* stack = pqApplicationCore::instance()->getUndoStack();
+  const bool undo = stack && stack->canUndo() && isPanelEdit(stack->undoLabel());
+  const bool redo = stack && stack->canRedo() && isPanelEdit(stack->redoLabel());
+  d.Undo->setEnabled(undo);
+  d.Redo->setEnabled(redo);
+  d.Undo->setToolTip(undo ? tr("Undo %1").arg(stack->undoLabel()) : tr("Nothing painted to undo"));
+  d.Redo->setToolTip(redo ? tr("Redo %1").arg(stack->redoLabel()) : tr("Nothing painted to redo"));
+}
+
+void pqSparseVRPaintingPanel::showStatus(const QString& text)
+{
+  if (!text.isEmpty())
+  {
+    this->Internal->Status->setText(text);
+  }
+}

@@ -1,0 +1,69 @@
+/**
+ * @class   pqSparseVRPaintingPanel
+ * @brief   The "SparseVR Painting" dock: classes, brush, eraser, magic wand, live results.
+ *
+ * Edits the current Seed Editor (the active source when it is one, or the one Classify made)
+ * and nothing else, through its properties, each edit one step of ParaView's undo stack:
+ * - Classify: the default pipeline for the active volume (pqSparseVRPipelineBuilder);
+ * - the class list: add, rename (double-click), recolour (ClassNames, ClassColors); the colours
+ *   also go to the seeds overlay and the classes' Probability_<name> lookup tables;
+ * - tools: Navigate, Brush, Erase, Magic Wand (region grow), with the radius, 3D (ball brush,
+ *   3D grow), the wand's tolerance and reach; a left-drag on a slice paints (pqSparseVRPaintTool)
+ *   and appends one stroke to Strokes;
+ * - Undo / Redo of strokes and class edits (ParaView's own undo stack);
+ * - Live Update (pqSparseVRLiveUpdate) and Update, with a status line saying where the time went.
+ */
+
+#ifndef pqSparseVRPaintingPanel_h
+#define pqSparseVRPaintingPanel_h
+
+#include <QDockWidget>
+
+#include <memory>
+
+class pqPipelineSource;
+class QListWidgetItem;
+
+class pqSparseVRPaintingPanel : public QDockWidget
+{
+  Q_OBJECT
+  typedef QDockWidget Superclass;
+
+public:
+  pqSparseVRPaintingPanel(const QString& title, QWidget* parent = nullptr, Qt::WindowFlags flags = Qt::WindowFlags());
+  pqSparseVRPaintingPanel(QWidget* parent = nullptr, Qt::WindowFlags flags = Qt::WindowFlags());
+  ~pqSparseVRPaintingPanel() override;
+
+  /// The Seed Editor being painted (nullptr if none).
+  pqPipelineSource* editor() const;
+
+public Q_SLOTS:
+  void setEditor(pqPipelineSource* editor);
+  void classify();
+  void addClass();
+  void recolorSelectedClass();
+
+private Q_SLOTS:
+  void activeSourceChanged(pqPipelineSource* source);
+  void activePortChanged();
+  void classRenamed(QListWidgetItem* item);
+  void selectedClassChanged();
+  void toolChanged();
+  void brushChanged();
+  void strokeFinished(int axis, const QVector<double>& points);
+  void refreshClasses();
+  void refreshUndo();
+  void showStatus(const QString& text);
+  void editorRemoved(pqPipelineSource* source);
+
+private:
+  void constructor();
+  void setClasses(const QStringList& names, const QList<QColor>& colors, const QString& undoLabel);
+  void updateOverlays();
+  void updateGrid();
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

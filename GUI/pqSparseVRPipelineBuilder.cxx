@@ -1,0 +1,290 @@
+#include "pqSparseVRPipelineBuilder.h"
+
+#include "pqSparseVRClassColors.h"
+
+#include "pqActiveObjects.h"
+#include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
+#include "pqObjectBuilder.h"
+#include "pqOutputPort.h"
+#include "pqPipelineFilter.h"
+#include "pqPipelineSource.h"
+#include "pqRenderView.h"
+#include "pqServer.h"
+#include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
+#include "vtkNew.h"
+#include "vtkPVArrayInformation.h"
+#include "vtkPVDataInformation.h"
+#include "vtkPVDataSetAttributesInformation.h"
+#include "vtkSMPVRepresentationProxy.h"
+#include "vtkSMParaViewPipelineControllerWithRendering.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMPropertyLink.h"
+#include "vtkSMRenderViewProxy.h"
+#include "vtkSMSessionProxyManager.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSMTransferFunctionProxy.h"
+#include "vtkSMViewLayoutProxy.h"
+
+#include <QMap>
+
+#include <array>
+
+#include <cstring>
+
+namespace
+{
+// What Apply does to a new filter, without showing it: its properties go to the server and the
+// Properties panel no longer asks for Apply.
+void applyWithoutShowing(pqPipelineSource* source)
+{
+  source->getProxy()->UpdateVTKObjects();
+  source->setModifiedState(pqProxy::UNMODIFIED);
+}
+
+pqPipelineSource* createFilter(const char* name, const QMap<QString, QList<pqOutputPort*>>& inputs)
+{
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  pqServer* server = inputs.first().first()->getServer();
+  return builder->createFilter("filters", name, inputs, server);
+}
+
+// Keeps a representation property of `b` equal to that of `a`, both ways (saved in state files).
+void linkProperty(vtkSMProxy* a, vtkSMProxy* b, const char* property)
+{
+  vtkNew<vtkSMPropertyLink> link;
+  link->AddLinkedProperty(a, property, vtkSMLink::INPUT);
+  link->AddLinkedProperty(b, property, vtkSMLink::OUTPUT);
+  link->AddLinkedProperty(b, property, vtkSMLink::INPUT);
+  link->AddLinkedProperty(a, property, vtkSMLink::OUTPUT);
+  const std::string name = "SparseVRSeedsOverlay" + std::to_string(b->GetGlobalID()) + property;
+  a->GetSessionProxyManager()->RegisterLink(name.c_str(), link);
+}
+
+pqRenderView* activeRenderView(pqServer* server)
+{
+  if (auto view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView()))
+  {
+    if (std::strcmp(view->getProxy()->GetXMLName(), "RenderView") == 0)
+    {
+      return view;
+    }
+  }
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  auto view = qobject_cast<pqRenderView*>(builder->createView("RenderView", server));
+  if (view)
+  {
+    vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+    controller->AssignViewToLayout(view->getViewProxy());
+  }
+  return view;
+}
+
+// A render view beside `view` (its layout cell split in two), for the classification.
+pqRenderView* viewBeside(pqRenderView* view)
+{
+  vtkSMViewProxy* viewProxy = view->getViewProxy();
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMViewLayoutProxy* layout = vtkSMViewLayoutProxy::FindLayout(viewProxy);
+  int cell = -1;
+  if (layout)
+  {
+    const int location = layout->GetViewLocation(viewProxy);
+    const int first = location >= 0 ? layout->SplitHorizontal(location, 0.5) : -1;
+    cell = first >= 0 ? first + 1 : -1;
+  }
+  vtkSMSessionProxyManager* pxm = viewProxy->GetSessionProxyManager();
+  vtkSmartPointer<vtkSMProxy> created;
+  created.TakeReference(pxm->NewProxy("views", "RenderView"));
+  auto newView = vtkSMViewProxy::SafeDownCast(created);
+  if (!newView)
+  {
+    return nullptr;
+  }
+  controller->InitializeProxy(newView);
+  controller->RegisterViewProxy(newView);
+  if (layout && cell >= 0)
+  {
+    layout->AssignView(cell, newView);
+  }
+  else
+  {
+    controller->AssignViewToLayout(newView, layout);
+  }
+  return pqApplicationCore::instance()->getServerManagerModel()->findItem<pqRenderView*>(newView);
+}
+
+// The volume as a grey slice across the middle of z, seen from +z, 2D interaction.
+vtkSMProxy* showSliceToPaintOn(pqOutputPort* volume, pqRenderView* view)
+{
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMProxy* repr = controller->Show(volume->getSourceProxy(), volume->getPortNumber(), view->getViewProxy());
+  if (!repr)
+  {
+    return nullptr;
+  }
+  vtkSMRepresentationProxy::SetRepresentationType(repr, "Slice");
+  vtkPVDataInformation* info = volume->getDataInformation();
+  const int* e = info->GetExtent();
+  vtkSMPropertyHelper(repr, "SliceMode").Set(5); // XY plane
+  vtkSMPropertyHelper(repr, "Slice").Set((e[5] - e[4]) / 2);
+  if (vtkSMProxy* lut = vtkSMPropertyHelper(repr, "LookupTable", true).GetAsProxy())
+  {
+    vtkSMTransferFunctionProxy::ApplyPreset(lut, "Grayscale", true);
+    lut->UpdateVTKObjects();
+  }
+  repr->UpdateVTKObjects();
+  vtkSMProxy* viewProxy = view->getProxy();
+  vtkSMPropertyHelper(viewProxy, "InteractionMode").Set(1); // 2D: parallel projection, no rotation
+  const double* b = info->GetBounds();
+  const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double position[3] = { center[0], center[1], center[2] + 10.0 * (1.0 + b[5] - b[4]) };
+  const double up[3] = { 0.0, 1.0, 0.0 };
+  vtkSMPropertyHelper(viewProxy, "CameraFocalPoint").Set(center, 3);
+  vtkSMPropertyHelper(viewProxy, "CameraPosition").Set(position, 3);
+  vtkSMPropertyHelper(viewProxy, "CameraViewUp").Set(up, 3);
+  viewProxy->UpdateVTKObjects();
+  view->resetCamera();
+  return repr;
+}
+} // namespace
+
+bool pqSparseVRPipelineBuilder::isSeedEditor(pqPipelineSource* source)
+{
+  return source && std::strcmp(source->getProxy()->GetXMLName(), "SeedEditor") == 0;
+}
+
+QList<pqPipelineSource*> pqSparseVRPipelineBuilder::classifiersOf(pqPipelineSource* editor)
+{
+  QList<pqPipelineSource*> forests;
+  if (!editor)
+  {
+    return forests;
+  }
+  for (pqPipelineSource* consumer : editor->getAllConsumers())
+  {
+    auto filter = qobject_cast<pqPipelineFilter*>(consumer);
+    if (filter && std::strcmp(filter->getProxy()->GetXMLName(), "ForestClassifier") == 0)
+    {
+      for (pqOutputPort* seeds : filter->getInputs("Seeds"))
+      {
+        if (seeds->getSource() == editor && !forests.contains(filter))
+        {
+          forests << filter;
+        }
+      }
+    }
+  }
+  return forests;
+}
+
+pqPipelineSource* pqSparseVRPipelineBuilder::createDefaultFeatures(pqPipelineSource* volume, int port)
+{
+  // The lead switches this to FilterBankFeatures -> HierarchicalCSCFeatures when Filter Bank
+  // Features is part of the product; nothing else in the GUI names the features.
+  QMap<QString, QList<pqOutputPort*>> inputs;
+  inputs["Input"] << volume->getOutputPort(port);
+  return createFilter("HierarchicalCSCFeatures", inputs);
+}
+
+pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(pqOutputPort* volume, QString& error)
+{
+  Pipeline pipeline;
+  vtkPVDataInformation* info = volume ? volume->getDataInformation() : nullptr;
+  const char* type = info ? info->GetDataSetTypeAsString() : nullptr;
+  if (!type || std::strcmp(type, "vtkImageData") != 0 || info->GetNumberOfPoints() == 0)
+  {
+    error = QObject::tr("Classify needs a volume (image data) as the active source; %1 is %2.")
+              .arg(volume ? volume->getSource()->getSMName() : QObject::tr("nothing"))
+              .arg(type ? type : QObject::tr("empty"));
+    return pipeline;
+  }
+  if (info->GetPointDataInformation()->GetNumberOfArrays() == 0)
+  {
+    error = QObject::tr("%1 has no point array to classify.").arg(volume->getSource()->getSMName());
+    return pipeline;
+  }
+
+  pqScopedUndoSet undo(QObject::tr("Classify"));
+  pipeline.Volume = volume->getSource();
+  pipeline.Port = volume->getPortNumber();
+  pipeline.Features = createDefaultFeatures(pipeline.Volume, pipeline.Port);
+
+  QMap<QString, QList<pqOutputPort*>> editorInputs;
+  editorInputs["Input"] << volume;
+  pipeline.Editor = createFilter("SeedEditor", editorInputs);
+
+  QMap<QString, QList<pqOutputPort*>> forestInputs;
+  forestInputs["Input"] << pipeline.Features->getOutputPort(0);
+  forestInputs["Seeds"] << pipeline.Editor->getOutputPort(0);
+  pipeline.Forest = createFilter("ForestClassifier", forestInputs);
+  if (!pipeline.Features || !pipeline.Editor || !pipeline.Forest)
+  {
+    error = QObject::tr("Classify could not create its filters: is the SparseVR plugin loaded on the server too?");
+    return Pipeline();
+  }
+  vtkSMProxy* editor = pipeline.Editor->getProxy();
+  const QStringList names = pqSparseVRClassColors::names(editor);
+  QList<QColor> colors;
+  for (int c = 0; c < names.size(); ++c)
+  {
+    colors << pqSparseVRClassColors::defaultColor(names, c);
+  }
+  const std::vector<double> values = pqSparseVRClassColors::colorValues(colors);
+  vtkSMPropertyHelper(editor, "ClassColors").Set(values.data(), static_cast<unsigned int>(values.size()));
+  for (pqPipelineSource* s : { pipeline.Features.data(), pipeline.Editor.data(), pipeline.Forest.data() })
+  {
+    applyWithoutShowing(s);
+  }
+
+  pipeline.PaintView = activeRenderView(volume->getServer());
+  if (!pipeline.PaintView)
+  {
+    error = QObject::tr("Classify found no render view to paint in.");
+    return pipeline;
+  }
+  vtkSMProxy* slice = showSliceToPaintOn(volume, pipeline.PaintView);
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMProxy* overlay = controller->Show(pipeline.Editor->getSourceProxy(), 0, pipeline.PaintView->getViewProxy());
+  if (slice && overlay)
+  {
+    vtkSMRepresentationProxy::SetRepresentationType(overlay, "Slice");
+    vtkSMPropertyHelper(overlay, "SliceMode").Set(vtkSMPropertyHelper(slice, "SliceMode").GetAsInt());
+    vtkSMPropertyHelper(overlay, "Slice").Set(vtkSMPropertyHelper(slice, "Slice").GetAsInt());
+    pqSparseVRClassColors::showSeedsAsOverlay(overlay, names, colors);
+    linkProperty(slice, overlay, "Slice");
+    linkProperty(slice, overlay, "SliceMode");
+  }
+  pipeline.ClassificationView = viewBeside(pipeline.PaintView);
+  pqActiveObjects::instance().setActiveView(pipeline.PaintView);
+  pqActiveObjects::instance().setActiveSource(pipeline.Editor);
+  pipeline.PaintView->render();
+
+  // the features now (progress bar, abortable), so that strokes only train and predict
+  pipeline.Features->updatePipeline();
+  return pipeline;
+}
+
+pqDataRepresentation* pqSparseVRPipelineBuilder::showClassification(pqPipelineSource* forest, pqRenderView* view)
+{
+  if (!forest || !view)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMProxy* repr = controller->Show(forest->getSourceProxy(), 0, view->getViewProxy());
+  if (!repr || !vtkSMRepresentationProxy::SetRepresentationType(repr, "Probabilistic Volume"))
+  {
+    return nullptr;
+  }
+  repr->UpdateVTKObjects();
+  // seen from above the painted slices and a little aside, so that depth reads
+  vtkSMRenderViewProxy* viewProxy = view->getRenderViewProxy();
+  vtkSMPropertyHelper(viewProxy, "CameraPosition").Set(std::array<double, 3>{ 0.6, -1.0, 1.6 }.data(), 3);
+  vtkSMPropertyHelper(viewProxy, "CameraFocalPoint").Set(std::array<double, 3>{ 0.0, 0.0, 0.0 }.data(), 3);
+  vtkSMPropertyHelper(viewProxy, "CameraViewUp").Set(std::array<double, 3>{ 0.0, 1.0, 0.0 }.data(), 3);
+  viewProxy->UpdateVTKObjects();
+  view->resetCamera();
+  return forest->getOutputPort(0)->getRepresentation(view);
+}

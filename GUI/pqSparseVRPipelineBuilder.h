@@ -1,0 +1,59 @@
+/**
+ * @class   pqSparseVRPipelineBuilder
+ * @brief   The one-step "Classify": the default pipeline for a volume, laid out to paint on.
+ *
+ * classify() builds, for the active volume, features -> Seed Editor -> Forest Classifier, shows
+ * the volume as a grey slice with the seeds over it (categorical, 0 transparent) in the active
+ * render view, splits the layout for a render view where the Forest Classifier's output appears
+ * as Probabilistic Volume once two classes have strokes, and computes the features (with
+ * progress; the progress bar's abort button stops them). One undo step.
+ */
+
+#ifndef pqSparseVRPipelineBuilder_h
+#define pqSparseVRPipelineBuilder_h
+
+#include <QList>
+#include <QPointer>
+#include <QString>
+
+class pqDataRepresentation;
+class pqOutputPort;
+class pqPipelineSource;
+class pqRenderView;
+
+class pqSparseVRPipelineBuilder
+{
+public:
+  struct Pipeline
+  {
+    QPointer<pqPipelineSource> Volume;
+    int Port = 0;
+    QPointer<pqPipelineSource> Features;
+    QPointer<pqPipelineSource> Editor;
+    QPointer<pqPipelineSource> Forest;
+    QPointer<pqRenderView> PaintView;
+    QPointer<pqRenderView> ClassificationView;
+  };
+
+  /**
+   * The features Classify computes. THE one place that chooses them: Hierarchical CSC Features
+   * with its defaults. (When Filter Bank Features is part of the product, this becomes
+   * FilterBankFeatures followed by HierarchicalCSCFeatures.)
+   */
+  static pqPipelineSource* createDefaultFeatures(pqPipelineSource* volume, int port);
+
+  /// Builds and shows the pipeline for `volume`; on failure returns an empty Pipeline and says
+  /// why in `error`.
+  static Pipeline classify(pqOutputPort* volume, QString& error);
+
+  /// Shows `forest` as Probabilistic Volume in `view` (resetting its camera) and returns it.
+  static pqDataRepresentation* showClassification(pqPipelineSource* forest, pqRenderView* view);
+
+  /// The Forest Classifiers whose Seeds input is `editor`'s output.
+  static QList<pqPipelineSource*> classifiersOf(pqPipelineSource* editor);
+
+  /// True for a Seed Editor proxy.
+  static bool isSeedEditor(pqPipelineSource* source);
+};
+
+#endif

@@ -1,0 +1,64 @@
+"""Runs a recorded GUI session (ParaView's XML event playback) in the real paraview client and
+counts its user actions.
+
+    python3 run_gui_test.py <paraview> <events.xml> [--max-actions N] [--expect MARKER]
+
+A user action is one event a user makes: a click on a button, menu entry or list item, a value
+typed, or one mouse drag in a view (press, moves and release together). Events on the Python
+shell's console and the "Lock View Size" menu entry are the test harness, not actions. With
+--max-actions the test fails when the session takes more. The client runs with --dr (no saved
+settings, no welcome dialog) and must print MARKER (the harness's checks print it when they
+pass)."""
+
+import argparse
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+HARNESS_OBJECTS = ("pythonShellDock/pythonShell/consoleWidget",)
+HARNESS_ARGUMENTS = ("actionTesting_Window_Size", "Python Shell")
+FOLLOW_UPS = ("mouseMove", "mouseRelease", "mouseWheel", "keyEvent")
+
+
+def count_actions(path):
+    actions = []
+    for event in ET.parse(path).getroot().iter("pqevent"):
+        obj, command, arguments = event.get("object", ""), event.get("command", ""), event.get("arguments", "")
+        if obj.endswith(HARNESS_OBJECTS) or arguments in HARNESS_ARGUMENTS or command in FOLLOW_UPS:
+            continue
+        actions.append("%s %s %s" % (obj.rsplit("/", 1)[-1], command, arguments))
+    return actions
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("paraview")
+    parser.add_argument("events")
+    parser.add_argument("--max-actions", type=int, default=0)
+    parser.add_argument("--expect", default="SPARSEVR-GUI-CHECKS-PASSED")
+    parser.add_argument("--timeout", type=float, default=600)
+    args = parser.parse_args()
+
+    actions = count_actions(args.events)
+    print("%d GUI actions from the opened volume:" % len(actions))
+    for i, a in enumerate(actions, 1):
+        print("  %2d. %s" % (i, a))
+    sys.stdout.flush()
+    result = subprocess.run([args.paraview, "--dr", "--test-script=%s" % args.events, "--exit"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=args.timeout)
+    output = result.stdout.decode("utf-8", "replace")
+    print(output)
+    failures = []
+    if args.max_actions and len(actions) > args.max_actions:
+        failures.append("the session takes %d actions, more than %d" % (len(actions), args.max_actions))
+    if result.returncode != 0:
+        failures.append("paraview exited with status %d" % result.returncode)
+    if args.expect not in output:
+        failures.append("paraview did not print %s" % args.expect)
+    for f in failures:
+        print("GUI TEST FAILED: " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
