@@ -125,6 +125,15 @@ void vtkProbabilisticVolumeRepresentation::SetOpacityWeightedColor(bool weighted
   this->Compositor->SetOpacityWeightedColor(weighted);
 }
 
+void vtkProbabilisticVolumeRepresentation::SetOpacity(double opacity)
+{
+  opacity = opacity < 0.0 ? 0.0 : (opacity > 1.0 ? 1.0 : opacity);
+  // the composed alpha (0..255) reaches the ray caster through this ramp
+  this->AlphaRamp->RemoveAllPoints();
+  this->AlphaRamp->AddPoint(0.0, 0.0);
+  this->AlphaRamp->AddPoint(255.0, opacity);
+}
+
 vtkStringArray* vtkProbabilisticVolumeRepresentation::GetClassDefaults()
 {
   return this->ClassDefaults;

@@ -74,6 +74,10 @@ public:
   void SetOpacityWeightedColor(bool weighted);
   ///@}
 
+  /// Scales the composed opacity (the Styling > Opacity of the display, shared with the surface
+  /// representations): 1 renders Eq. 9 as it is, 0.5 every voxel half as opaque. Default 1.
+  void SetOpacity(double opacity);
+
   /**
    * The classes of the last input on this process, in label order, as 6 strings per class
    * (array name, class name, default red, green, blue, default max opacity). The proxy gathers

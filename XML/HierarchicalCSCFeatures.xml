@@ -279,10 +279,17 @@
           size; the whole volume is always coded.
         </Documentation>
       </IntVectorProperty>
+      <!-- the properties panel shows a repeatable list without its label: the group names it -->
+      <PropertyGroup label="Filter Sizes (voxels per axis, one per level)">
+        <Property name="FilterSizes" />
+      </PropertyGroup>
       <OutputPort name="Features" index="0" />
       <OutputPort name="Dictionary" index="1" />
       <Hints>
         <ShowInMenu category="SparseVR" />
+        <!-- Apply shows the features; the dictionary (atoms to volume-render, or to code another
+             volume with) only when asked for -->
+        <View type="None" port="1" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -155,6 +155,28 @@
           representation's Scalar Opacity Unit Distance, which ParaView sets from the voxel size.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Opacity"
+                            command="SetOpacity"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="never">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Scales the composed opacity of every voxel. Not shown in this group: it is the
+          display's Styling &gt; Opacity, which the representation shares.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="EditClass"
+                            label="Edit Class"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_widget="sparsevr_class_picker">
+        <Documentation>
+          Choose a class by name to edit its colour and opacity curves (over its probability) in
+          the Color Map Editor: the display is coloured by the class's Probability_&lt;class&gt;
+          array, whose lookup table is that class's transfer function.
+        </Documentation>
+      </StringVectorProperty>
       <!-- End of ProbabilisticVolumeRepresentation -->
     </ProbabilisticVolumeRepresentationProxy>
 
@@ -179,6 +201,7 @@
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Probabilistic Volume">
+            <Property name="EditClass" />
             <Property name="ProbabilityArrays" />
             <Property name="UncertaintyDisplay" />
             <Property name="UncertaintyStrength" />
