@@ -151,6 +151,7 @@ int vtkApplyForest::RequestData(
     const auto start = std::chrono::steady_clock::now();
     const auto out = prediction.Allocate(voxels, names);
     sparsevr::forest::predict(model, cache.codes.codes.data(), voxels, out, range.sub(0.25, 1.0));
+    prediction.CacheRanges();
     prediction.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     output->ShallowCopy(input);

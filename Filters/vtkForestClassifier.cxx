@@ -388,6 +388,7 @@ int vtkForestClassifier::RequestData(
       const auto start = std::chrono::steady_clock::now();
       const auto out = cache.prediction.Allocate(voxels, classNames);
       sparsevr::forest::predict(*cache.model, cache.codes.codes.data(), voxels, out, range.sub(0.45, 1.0));
+      cache.prediction.CacheRanges();
       cache.prediction.seconds = secondsSince(start);
       cache.predictionModel = cache.modelGeneration;
       cache.predictionCodes = cache.codes.generation;
@@ -417,6 +418,12 @@ int vtkForestClassifier::RequestData(
   cache.prediction.Attach(output);
   vtkFieldData* fd = output->GetFieldData();
   vtkSparseVRDataUtilities::SetLabelNames(fd, cache.model->classNames);
+  // the painted classes' colours (Seed Editor), for the Probabilistic Volume's defaults
+  fd->RemoveArray("ClassColors");
+  if (vtkDataArray* colors = seedsImage->GetFieldData()->GetArray("ClassColors"))
+  {
+    fd->AddArray(colors);
+  }
   vtkForestHelpers::AddModelFieldData(fd, *cache.model);
   vtkForestHelpers::AddValue(fd, "QuantiseSeconds", cache.codes.seconds);
   vtkForestHelpers::AddValue(fd, "TrainSeconds", cache.trainSeconds);

@@ -17,7 +17,9 @@
  * LabelNames (the class names used), OOBAccuracy, FeatureNames and FeatureImportance (mean
  * decrease in impurity, sums to 1), NumberOfTrees (trees grown), OOBAccuracyCurve and
  * LabelChangeCurve (automatic size only), MeanTreeDepth, SeedsPerClass, QuantiseSeconds, TrainSeconds, PredictSeconds, and
- * Recomputed (3 ints: features quantised, forest trained, voxels predicted in this execution).
+ * Recomputed (3 ints: features quantised, forest trained, voxels predicted in this execution),
+ * and the Seeds' ClassColors when they have them (the Seed Editor's: the Probabilistic Volume's
+ * default class colours).
  *
  * Caching: the volume's 8-bit feature codes are kept while the feature arrays are the same
  * (pointer and modification time), the trained forest while the codes, seed labels and forest

@@ -1,5 +1,7 @@
 #include "vtkForestHelpers.h"
 
+#include <array>
+
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKeys.h"
 
@@ -169,6 +171,32 @@ void vtkForestHelpers::Prediction::Attach(vtkImageData* output) const
   add(this->label);
   add(this->confidence);
   add(this->uncertainty);
+}
+
+void vtkForestHelpers::Prediction::CacheRanges() const
+{
+  std::vector<vtkDataArray*> arrays = { this->label, this->confidence, this->uncertainty };
+  for (const auto& p : this->probability)
+  {
+    arrays.push_back(p);
+  }
+  std::vector<std::array<double, 4>> ranges(arrays.size());
+  std::vector<char> computed(arrays.size(), 0);
+  // the passes in parallel; VTK objects (the cache's information vectors) made on this thread
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int a = 0; a < static_cast<int>(arrays.size()); ++a)
+  {
+    auto& r = ranges[static_cast<std::size_t>(a)];
+    computed[static_cast<std::size_t>(a)] =
+      vtkSparseVRDataUtilities::ComputeRange(arrays[static_cast<std::size_t>(a)], r.data(), r.data() + 2);
+  }
+  for (std::size_t a = 0; a < arrays.size(); ++a)
+  {
+    if (computed[a])
+    {
+      vtkSparseVRDataUtilities::CacheRange(arrays[a], ranges[a].data(), ranges[a].data() + 2);
+    }
+  }
 }
 
 void vtkForestHelpers::AddValue(vtkFieldData* fieldData, const char* name, double value)

@@ -85,6 +85,9 @@ public:
     sparsevr::forest::PredictionOutput Allocate(std::size_t voxels, const std::vector<std::string>& classNames);
     /// Adds the arrays to the output's point data (replacing arrays of the same names).
     void Attach(vtkImageData* output) const;
+    /// Caches the arrays' ranges (see vtkSparseVRDataUtilities::ComputeAndCacheRange); call
+    /// once predict() has filled them.
+    void CacheRanges() const;
   };
 
   /// Field-data arrays describing a model: importance, OOB accuracy, trees, depth.

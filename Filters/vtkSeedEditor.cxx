@@ -434,6 +434,7 @@ int vtkSeedEditor::RequestData(
   {
     largest = std::max(largest, o[v]);
   }
+  vtkSparseVRDataUtilities::ComputeAndCacheRange(out); // ParaView asks for it after every stroke
   output->GetPointData()->AddArray(out);
   output->GetPointData()->SetActiveScalars(this->SeedArrayName.c_str());
 

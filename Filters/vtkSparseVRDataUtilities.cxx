@@ -3,11 +3,16 @@
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -136,4 +141,73 @@ std::string vtkSparseVRDataUtilities::ListPointArrays(vtkImageData* image)
     list += (list.empty() ? "" : ", ") + std::string(name ? name : "(unnamed)");
   }
   return list.empty() ? std::string("none") : list;
+}
+
+namespace
+{
+template <class T>
+bool plainRange(const T* v, vtkIdType n, double range[2], double finite[2])
+{
+  double lo = std::numeric_limits<double>::max(), hi = -lo, flo = lo, fhi = -lo;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double x = static_cast<double>(v[i]);
+    if (x != x)
+    {
+      return false; // NaN: leave it to VTK, which defines the range with NaN
+    }
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+    if (std::isfinite(x))
+    {
+      flo = std::min(flo, x);
+      fhi = std::max(fhi, x);
+    }
+  }
+  range[0] = lo;
+  range[1] = hi;
+  finite[0] = flo;
+  finite[1] = fhi;
+  return n > 0;
+}
+
+void cache(vtkDataArray* array, vtkInformationInformationVectorKey* key, const double range[2])
+{
+  vtkNew<vtkInformationVector> components;
+  components->SetNumberOfInformationObjects(1);
+  components->GetInformationObject(0)->Set(vtkDataArray::COMPONENT_RANGE(), range, 2);
+  array->GetInformation()->Set(key, components);
+}
+} // namespace
+
+bool vtkSparseVRDataUtilities::ComputeRange(vtkDataArray* array, double range[2], double finite[2])
+{
+  if (!array || array->GetNumberOfComponents() != 1)
+  {
+    return false;
+  }
+  if (auto f = vtkFloatArray::SafeDownCast(array))
+  {
+    return plainRange(f->GetPointer(0), f->GetNumberOfTuples(), range, finite);
+  }
+  if (auto i = vtkIntArray::SafeDownCast(array))
+  {
+    return plainRange(i->GetPointer(0), i->GetNumberOfTuples(), range, finite);
+  }
+  return false;
+}
+
+void vtkSparseVRDataUtilities::CacheRange(vtkDataArray* array, const double range[2], const double finite[2])
+{
+  cache(array, vtkAbstractArray::PER_COMPONENT(), range);
+  cache(array, vtkAbstractArray::PER_FINITE_COMPONENT(), finite);
+}
+
+void vtkSparseVRDataUtilities::ComputeAndCacheRange(vtkDataArray* array)
+{
+  double range[2], finite[2];
+  if (ComputeRange(array, range, finite))
+  {
+    CacheRange(array, range, finite);
+  }
 }

@@ -41,6 +41,18 @@ public:
   /// that is not.
   static bool AllFinite(vtkDataArray* array, long long& firstBad);
 
+  /**
+   * Computes the range of a one-component float or int array in one plain pass and stores it
+   * where vtkDataArray caches its range (and finite range). ParaView gathers the range of every
+   * new array after each update; VTK 9.2's own computation cost about 50 ns a value on this
+   * project's machine (0.16 s for the Forest Classifier's six new arrays at 64^3, on every
+   * stroke), a plain pass about 1 ns. The cache lasts until the array is modified.
+   */
+  static void ComputeAndCacheRange(vtkDataArray* array);
+  /// The two halves of it: the pass (thread-safe, for different arrays at once) and the cache.
+  static bool ComputeRange(vtkDataArray* array, double range[2], double finiteRange[2]);
+  static void CacheRange(vtkDataArray* array, const double range[2], const double finiteRange[2]);
+
   /// Names of the point arrays of `image`, for messages listing what is available.
   static std::string ListPointArrays(vtkImageData* image);
 };

@@ -13,8 +13,9 @@
  * - on a click, sets the running algorithm's abort flag: it stops at its next checkpoint with an
  *   empty output and no error, and so do the filters downstream;
  * - keeps the flag set until the user asks for a new run, so that the rest of the aborted update
- *   (other output ports, the views' updates) stops at once too; the aborted filter is marked
- *   modified, so Apply runs it again, and its flag is cleared when it is applied.
+ *   (other output ports, the views' updates) stops at once too; the aborted filter is then
+ *   marked modified, and Apply clears the flag and runs it again (the live update clears it for
+ *   the classifiers it re-runs).
  * Client-server sessions keep ParaView's behaviour (the algorithms live on the server).
  */
 

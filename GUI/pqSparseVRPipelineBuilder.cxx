@@ -224,6 +224,10 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(pqOutput
     error = QObject::tr("Classify could not create its filters: is the SparseVR plugin loaded on the server too?");
     return Pipeline();
   }
+  // Live painting re-trains and predicts the whole volume after every stroke; prediction time
+  // grows with the trees. 30 trees keep a stroke's update within half a second at 64^3 (the
+  // forest's default, 100, is for a final classification: raise it in the Properties panel).
+  vtkSMPropertyHelper(pipeline.Forest->getProxy(), "NumberOfTrees").Set(pqSparseVRPipelineBuilder::LivePaintingTrees);
   vtkSMProxy* editor = pipeline.Editor->getProxy();
   const QStringList names = pqSparseVRClassColors::names(editor);
   QList<QColor> colors;

@@ -35,6 +35,9 @@ public:
     QPointer<pqRenderView> ClassificationView;
   };
 
+  /// The forest size Classify sets (see classify()).
+  static constexpr int LivePaintingTrees = 30;
+
   /**
    * The features Classify computes. THE one place that chooses them: Hierarchical CSC Features
    * with its defaults. (When Filter Bank Features is part of the product, this becomes

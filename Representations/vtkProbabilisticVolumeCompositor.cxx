@@ -22,6 +22,7 @@
 #include "compositor/ProbabilisticCompositor.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <sstream>
 
@@ -43,6 +44,19 @@ bool startsWith(const std::string& s, const std::string& prefix)
 
 // Classes in label order: by LabelNames when the data names its classes, then any other array
 // with the prefix in point-data order (the Forest Classifier writes them in label order).
+// The array suffix the Forest Classifier makes of a class name (vtkForestHelpers::ProbabilityArrayName):
+// characters outside [A-Za-z0-9_] become '_'.
+std::string arraySuffix(const std::string& className)
+{
+  std::string s = className;
+  for (char& c : s)
+  {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    c = ok ? c : '_';
+  }
+  return s;
+}
+
 std::vector<ClassEntry> findClasses(vtkImageData* image, const std::string& prefix)
 {
   std::vector<std::string> arrays;
@@ -57,18 +71,34 @@ std::vector<ClassEntry> findClasses(vtkImageData* image, const std::string& pref
   }
   std::vector<std::string> ordered;
   std::vector<std::string> classNames;
+  std::map<std::string, std::array<float, 3>> givenColors;
   bool namesGiven = false;
   if (auto labelNames =
         vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("LabelNames")))
   {
     namesGiven = labelNames->GetNumberOfValues() > 0;
+    // the painted classes' colours (the Seed Editor's ClassColors, passed on by the forest), in
+    // the order of LabelNames
+    vtkDataArray* colors = image->GetFieldData()->GetArray("ClassColors");
+    if (colors && colors->GetNumberOfComponents() != 3)
+    {
+      colors = nullptr;
+    }
     for (vtkIdType i = 0; i < labelNames->GetNumberOfValues(); ++i)
     {
-      const std::string candidate = prefix + labelNames->GetValue(i);
+      const std::string name = labelNames->GetValue(i);
+      const std::string candidate = prefix + arraySuffix(name);
       if (std::find(arrays.begin(), arrays.end(), candidate) != arrays.end() &&
         std::find(ordered.begin(), ordered.end(), candidate) == ordered.end())
       {
         ordered.push_back(candidate);
+        classNames.push_back(name);
+        if (colors && i < colors->GetNumberOfTuples())
+        {
+          const double* rgb = colors->GetTuple3(i);
+          givenColors[candidate] = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+            static_cast<float>(rgb[2]) };
+        }
       }
     }
   }
@@ -77,17 +107,19 @@ std::vector<ClassEntry> findClasses(vtkImageData* image, const std::string& pref
     if (std::find(ordered.begin(), ordered.end(), a) == ordered.end())
     {
       ordered.push_back(a);
+      classNames.push_back(a.substr(prefix.size()));
     }
-  }
-  for (const auto& a : ordered)
-  {
-    classNames.push_back(a.substr(prefix.size()));
   }
   const auto defaults = pc::defaultClassTransferFunctions(classNames, namesGiven);
   std::vector<ClassEntry> classes(ordered.size());
   for (std::size_t n = 0; n < ordered.size(); ++n)
   {
     classes[n] = { ordered[n], classNames[n], defaults[n] };
+    auto given = givenColors.find(ordered[n]);
+    if (given != givenColors.end())
+    {
+      classes[n].defaults.color = given->second;
+    }
   }
   return classes;
 }

@@ -14,7 +14,8 @@
         probable classes: where the next stroke helps most). Field data report the out-of-bag
         accuracy (OOBAccuracy), the importance of each feature (FeatureNames,
         FeatureImportance), the trees grown (NumberOfTrees) and the seconds spent quantising,
-        training and predicting. The volume's features are quantised to 8 bits once and kept,
+        training and predicting; the seeds' class colours (ClassColors, from the Seed Editor)
+        pass on to the Probabilistic Volume. The volume's features are quantised to 8 bits once and kept,
         so drawing new strokes only re-trains and re-predicts. Set ModelFileName to save the
         forest for Apply Forest.
       </Documentation>

@@ -7,8 +7,8 @@ A user action is one event a user makes: a click on a button, menu entry or list
 typed, or one mouse drag in a view (press, moves and release together). Events on the Python
 shell's console and the "Lock View Size" menu entry are the test harness, not actions. With
 --max-actions the test fails when the session takes more. The client runs with --dr (no saved
-settings, no welcome dialog) and must print MARKER (the harness's checks print it when they
-pass)."""
+settings, no welcome dialog) and must print every MARKER (by default the one the harness's
+checks print when they pass)."""
 
 import argparse
 import subprocess
@@ -35,7 +35,8 @@ def main():
     parser.add_argument("paraview")
     parser.add_argument("events")
     parser.add_argument("--max-actions", type=int, default=0)
-    parser.add_argument("--expect", default="SPARSEVR-GUI-CHECKS-PASSED")
+    parser.add_argument("--expect", action="append", default=[],
+                        help="text the client must print (repeatable; default SPARSEVR-GUI-CHECKS-PASSED)")
     parser.add_argument("--timeout", type=float, default=600)
     args = parser.parse_args()
 
@@ -53,8 +54,9 @@ def main():
         failures.append("the session takes %d actions, more than %d" % (len(actions), args.max_actions))
     if result.returncode != 0:
         failures.append("paraview exited with status %d" % result.returncode)
-    if args.expect not in output:
-        failures.append("paraview did not print %s" % args.expect)
+    for marker in args.expect or ["SPARSEVR-GUI-CHECKS-PASSED"]:
+        if marker not in output:
+            failures.append("paraview did not print %r" % marker)
     for f in failures:
         print("GUI TEST FAILED: " + f)
     return 1 if failures else 0
