@@ -31,8 +31,14 @@ add_subdirectory(Representations/Kernels)
 add_subdirectory(GUI)
 
 set("_paraview_plugin_default_SparseVR" ON)
+set(sparsevr_plugin_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin")
+if (SPARSEVR_BUILD_TESTING)
+  # a test-only GUI plugin (clicks the abort button through the X server); not shipped
+  set("_paraview_plugin_default_SparseVRTestAbortClicker" ON)
+  list(APPEND sparsevr_plugin_files "${CMAKE_CURRENT_SOURCE_DIR}/Testing/GUI/AbortClicker/paraview.plugin")
+endif ()
 paraview_plugin_scan(
-  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PLUGIN_FILES      ${sparsevr_plugin_files}
   PROVIDES_PLUGINS  plugins
   REQUIRES_MODULES  required_modules)
 

@@ -19,6 +19,8 @@ packages=(
   libfftw3-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev xvfb xauth python3-numpy python3-matplotlib python3-sklearn
+  # the GUI abort test clicks through the X server
+  xdotool
 )
 
 missing=()

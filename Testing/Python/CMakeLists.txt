@@ -10,6 +10,7 @@ set(sparsevr_test_environment
   "SPARSEVR_SHARED_DATA=${SPARSEVR_SHARED_DATA_DIR}"
   "SPARSEVR_PVSERVER=$<TARGET_FILE:ParaView::pvserver>"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "SPARSEVR_TEST_ABORT_CLICKER=$<TARGET_FILE:SparseVRTestAbortClicker>"
   "OMP_NUM_THREADS=2")
 
 # sparsevr_add_python_test(<name> <script> [CLIENT pvbatch|pvpython|paraview] [TIMEOUT s])
@@ -37,11 +38,11 @@ function (sparsevr_add_python_test name script)
     ENVIRONMENT "${sparsevr_test_environment}")
 endfunction ()
 
-# sparsevr_add_gui_events_test(<name> <events.xml> [MAX_ACTIONS n] [TIMEOUT s]): the real paraview
+# sparsevr_add_gui_events_test(<name> <events.xml> [MAX_ACTIONS n] [EXPECT text...] [TIMEOUT s]): the real paraview
 # replays a recorded session (Testing/GUI/<events.xml>); run_gui_test.py counts its user actions.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 function (sparsevr_add_gui_events_test name events)
-  cmake_parse_arguments(arg "" "TIMEOUT;MAX_ACTIONS" "" ${ARGN})
+  cmake_parse_arguments(arg "" "TIMEOUT;MAX_ACTIONS" "EXPECT" ${ARGN})
   if (NOT arg_TIMEOUT)
     set(arg_TIMEOUT 600)
   endif ()
@@ -49,6 +50,9 @@ function (sparsevr_add_gui_events_test name events)
   if (arg_MAX_ACTIONS)
     set(limit --max-actions ${arg_MAX_ACTIONS})
   endif ()
+  foreach (marker IN LISTS arg_EXPECT)
+    list(APPEND limit --expect "${marker}")
+  endforeach ()
   add_test(NAME "paraview.${name}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.py"
       "$<TARGET_FILE:ParaView::paraview>" "${CMAKE_CURRENT_SOURCE_DIR}/../GUI/${events}" ${limit}
@@ -92,3 +96,5 @@ sparsevr_add_pvbatch_test(Stability TestStability.py)
 sparsevr_add_pvbatch_test(Abort TestAbort.py)
 sparsevr_add_gui_events_test(PaintingGUI PaintThreeClasses.xml MAX_ACTIONS 12)
 sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)
+sparsevr_add_gui_events_test(AbortInGUI AbortInGUI.xml
+  EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "(button enabled)")
