@@ -9,8 +9,10 @@
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMTransferFunctionManager.h"
+#include "vtkNew.h"
 
 #include <string>
+#include <vector>
 
 QStringList pqSparseVRClassColors::names(vtkSMProxy* editor)
 {
@@ -102,8 +104,26 @@ void pqSparseVRClassColors::showSeedsAsOverlay(
   {
     return;
   }
-  vtkSMPVRepresentationProxy::SetScalarColoring(display, "Seeds", vtkDataObject::POINT);
-  vtkSMProxy* lut = vtkSMPropertyHelper(display, "LookupTable", true).GetAsProxy();
+  // Only what differs is set: every change of a display's colouring is also seen by the
+  // Properties panel, which records it as an undo step of its own.
+  const char* colorBy = vtkSMPropertyHelper(display, "ColorArrayName", true).GetInputArrayNameToProcess();
+  if (!colorBy || std::string(colorBy) != "Seeds")
+  {
+    vtkSMPVRepresentationProxy::SetScalarColoring(display, "Seeds", vtkDataObject::POINT);
+  }
+  configureSeedsLookupTable(display->GetSessionProxyManager(), names, colors);
+  if (vtkSMPropertyHelper(display, "MapScalars", true).GetAsInt() != 1)
+  {
+    vtkSMPropertyHelper(display, "MapScalars", true).Set(1);
+    display->UpdateVTKObjects();
+  }
+}
+
+void pqSparseVRClassColors::configureSeedsLookupTable(
+  vtkSMSessionProxyManager* pxm, const QStringList& names, const QList<QColor>& colors)
+{
+  vtkNew<vtkSMTransferFunctionManager> manager;
+  vtkSMProxy* lut = pxm ? manager->GetColorTransferFunction("Seeds", pxm) : nullptr;
   if (!lut)
   {
     return;
@@ -119,6 +139,20 @@ void pqSparseVRClassColors::showSeedsAsOverlay(
     indexed.push_back(color.greenF());
     indexed.push_back(color.blueF());
   }
+  std::vector<std::string> currentAnnotations;
+  {
+    vtkSMPropertyHelper helper(lut, "Annotations");
+    for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+    {
+      currentAnnotations.emplace_back(helper.GetAsString(i));
+    }
+  }
+  const std::vector<double> currentColors = vtkSMPropertyHelper(lut, "IndexedColors").GetDoubleArray();
+  if (vtkSMPropertyHelper(lut, "IndexedLookup").GetAsInt() == 1 && currentAnnotations == annotations &&
+    currentColors == indexed && vtkSMPropertyHelper(lut, "NanOpacity").GetAsDouble() == 0.0)
+  {
+    return;
+  }
   vtkSMPropertyHelper(lut, "IndexedLookup").Set(1);
   vtkSMPropertyHelper annotationHelper(lut, "Annotations");
   annotationHelper.SetNumberOfElements(static_cast<unsigned int>(annotations.size()));
@@ -131,8 +165,6 @@ void pqSparseVRClassColors::showSeedsAsOverlay(
   // slice underneath shows through everywhere but on the seeds
   vtkSMPropertyHelper(lut, "NanOpacity").Set(0.0);
   lut->UpdateVTKObjects();
-  vtkSMPropertyHelper(display, "MapScalars", true).Set(1);
-  display->UpdateVTKObjects();
 }
 
 void pqSparseVRClassColors::applyToProbabilityTables(
@@ -154,8 +186,11 @@ void pqSparseVRClassColors::applyToProbabilityTables(
     }
     const QColor& q = colors[c];
     // a constant colour over the probability's whole range, as the Probabilistic Volume's defaults
-    const double points[8] = { 0.0, q.redF(), q.greenF(), q.blueF(), 1.0, q.redF(), q.greenF(), q.blueF() };
-    vtkSMPropertyHelper(lut, "RGBPoints").Set(points, 8);
-    lut->UpdateVTKObjects();
+    const std::vector<double> points = { 0.0, q.redF(), q.greenF(), q.blueF(), 1.0, q.redF(), q.greenF(), q.blueF() };
+    if (vtkSMPropertyHelper(lut, "RGBPoints").GetDoubleArray() != points)
+    {
+      vtkSMPropertyHelper(lut, "RGBPoints").Set(points.data(), 8);
+      lut->UpdateVTKObjects();
+    }
   }
 }

@@ -21,6 +21,7 @@
 
 class pqServer;
 class vtkSMProxy;
+class vtkSMSessionProxyManager;
 
 class pqSparseVRClassColors
 {
@@ -42,6 +43,11 @@ public:
   /// Colours `display` (a representation of a seed volume) by its Seeds array through the
   /// categorical "Seeds" lookup table: each class its colour, 0 (not labeled) transparent.
   static void showSeedsAsOverlay(vtkSMProxy* display, const QStringList& names, const QList<QColor>& colors);
+
+  /// The "Seeds" lookup table alone (ParaView shares it among all displays coloured by an
+  /// array named Seeds): categorical, the classes' colours, 0 transparent.
+  static void configureSeedsLookupTable(
+    vtkSMSessionProxyManager* pxm, const QStringList& names, const QList<QColor>& colors);
 
   /// Sets the constant colour of every class's Probability_<name> lookup table that exists
   /// (the Probabilistic Volume creates them, with its opacity defaults, when it first shows the

@@ -13,6 +13,7 @@
 #include "pqPipelineFilter.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
+#include "pqServer.h"
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
 #include "vtkSMPropertyHelper.h"
@@ -439,17 +440,8 @@ void pqSparseVRPaintingPanel::updateOverlays()
   pqScopedUndoExclude notUndoable;
   const QStringList names = pqSparseVRClassColors::names(d.EditorProxy);
   const QList<QColor> colors = pqSparseVRClassColors::colors(d.EditorProxy);
-  for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
-  {
-    for (pqDataRepresentation* repr : d.Editor->getOutputPort(0)->getRepresentations(view))
-    {
-      const char* colorBy = vtkSMPropertyHelper(repr->getProxy(), "ColorArrayName", true).GetInputArrayNameToProcess();
-      if (colorBy && QString(colorBy) == "Seeds")
-      {
-        pqSparseVRClassColors::showSeedsAsOverlay(repr->getProxy(), names, colors);
-      }
-    }
-  }
+  // every display coloured by Seeds shows them through this one lookup table
+  pqSparseVRClassColors::configureSeedsLookupTable(d.Editor->getServer()->proxyManager(), names, colors);
   pqSparseVRClassColors::applyToProbabilityTables(d.Editor->getServer(), names, colors);
 }
 

@@ -22,8 +22,14 @@ def _simple():
 
 
 def _seeds():
-    import sparsevr_testing as T
-    return T.point_array(_simple().FindSource("SeedEditor1"), "Seeds").reshape(SIZE[::-1])
+    """The seeds, read from the Seed Editor's VTK object (the session is built in): fetching
+    them through proxies would make Python-shell undo steps, and the panel's Undo undoes only
+    its own edits."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    editor = _simple().FindSource("SeedEditor1")
+    editor.UpdatePipeline()
+    data = editor.GetClientSideObject().GetOutputDataObject(0)
+    return vtk_to_numpy(data.GetPointData().GetArray("Seeds")).reshape(SIZE[::-1]).copy()
 
 
 def _remember():
@@ -151,6 +157,86 @@ def check_stroke(axis, index, label):
     T.check(np.allclose(coordinates, plane, atol=0.45 * SPACING[axis]),
             "the stroke's points lie on the displayed slice (%g): %s" % (plane, coordinates))
     sys.__stdout__.write("stroke on axis %d slice %d: %d voxels of class %d\n" % (axis, index, len(changed), label))
+    sys.__stdout__.flush()
+    _remember()
+
+
+def _last_stroke():
+    values = list(_simple().FindSource("SeedEditor1").Strokes)
+    pos, last, count = 0, None, 0
+    while pos < len(values):
+        n = int(values[pos + 4])
+        length = 5 + 3 * n + (2 if values[pos] == 2 else 0)
+        last = values[pos:pos + length]
+        pos += length
+        count += 1
+    return last, count
+
+
+@_report
+def check_erase(axis, index):
+    """The last drag (the eraser) cleared seeds, only on slice `index` normal to `axis`."""
+    import sparsevr_testing as T
+
+    seeds, before = _seeds(), _state["before"]
+    changed = np.argwhere(seeds != before)
+    T.check(len(changed) > 3, "the eraser cleared %d voxels" % len(changed))
+    T.check(set(changed[:, 2 - axis].tolist()) == {index}, "the eraser changed other slices")
+    T.check(np.all(seeds[seeds != before] == 0), "the eraser only clears")
+    stroke, _ = _last_stroke()
+    T.check(int(stroke[0]) == 1 and int(stroke[1]) == 0 and int(stroke[3]) == axis,
+            "an erase stroke of any class on axis %d: %s" % (axis, stroke[:5]))
+    sys.__stdout__.write("erased %d voxels on axis %d slice %d\n" % (len(changed), axis, index))
+    sys.__stdout__.flush()
+    _state["erased"] = seeds.copy()
+    _remember()
+
+
+@_report
+def check_undone(strokes):
+    """Undo removed the last stroke: `strokes` remain and the seeds are those before it."""
+    import sparsevr_testing as T
+
+    _, count = _last_stroke()
+    T.check(count == strokes, "after Undo %d strokes remain, expected %d" % (count, strokes))
+    T.check(np.array_equal(_seeds(), _state["before_erase"]), "Undo must restore the seeds before the stroke")
+    sys.__stdout__.write("undo: %d strokes\n" % count)
+    sys.__stdout__.flush()
+
+
+@_report
+def check_redone(strokes):
+    """Undo then Redo of an erase stroke: the stroke is back, and so is its erasure."""
+    import sparsevr_testing as T
+
+    stroke, count = _last_stroke()
+    T.check(count == strokes and int(stroke[0]) == 1, "after Redo %d strokes, the last an erase: %s"
+            % (count, stroke[:5]))
+    T.check(np.array_equal(_seeds(), _state["erased"]), "Redo must erase again")
+    sys.__stdout__.write("redo: %d strokes\n" % count)
+    sys.__stdout__.flush()
+    _remember()
+
+
+@_report
+def remember_before_erase():
+    _state["before_erase"] = _seeds().copy()
+
+
+@_report
+def check_grow(axis, index, label):
+    """The last click (the magic wand) grew a region of `label`, only on slice `index`."""
+    import sparsevr_testing as T
+
+    seeds, before = _seeds(), _state["before"]
+    changed = np.argwhere(seeds != before)
+    T.check(len(changed) > 3, "the wand grew %d voxels" % len(changed))
+    T.check(set(changed[:, 2 - axis].tolist()) == {index}, "the wand grew across slices")
+    T.check(np.all(seeds[seeds != before] == label), "the wand painted class %d" % label)
+    stroke, _ = _last_stroke()
+    T.check(int(stroke[0]) == 2 and int(stroke[4]) == 1 and int(stroke[3]) == axis and stroke[-2] == 1.0,
+            "a region grow with one point, the slice's axis and the panel's tolerance 1: %s" % stroke)
+    sys.__stdout__.write("wand grew %d voxels on axis %d slice %d\n" % (len(changed), axis, index))
     sys.__stdout__.flush()
     _remember()
 
