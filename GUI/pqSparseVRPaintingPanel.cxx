@@ -492,12 +492,14 @@ void pqSparseVRPaintingPanel::recolorSelectedClass()
     this->showStatus(tr("Select the class to recolour."));
     return;
   }
-  const QColor chosen = QColorDialog::getColor(colors[row], this, tr("Colour of %1").arg(d.Classes->item(row)->text()));
-  if (!chosen.isValid())
+  QColorDialog dialog(colors[row], this);
+  dialog.setObjectName("ClassColorDialog");
+  dialog.setWindowTitle(tr("Colour of %1").arg(d.Classes->item(row)->text()));
+  if (dialog.exec() != QDialog::Accepted || !dialog.currentColor().isValid())
   {
     return;
   }
-  colors[row] = chosen;
+  colors[row] = dialog.currentColor();
   this->setClasses(pqSparseVRClassColors::names(d.EditorProxy), colors, tr(RecolorClassLabel));
   this->refreshClasses();
   pqApplicationCore::instance()->render();
