@@ -235,3 +235,19 @@ data = servermanager.Fetch(scene)
 T.check(data.GetPointData().GetArray("Seeds") is None, "the Seed Editor added an array to its input")
 T.check(np.array_equal(T.point_array(scene, "Intensity"), before_input), "the input's intensity changed")
 print("Seed Editor OK")
+
+# --- a state file keeps the classes and strokes: loading it paints the same seeds ----------
+import os
+editor.ClassNames = ["background", "a", "c"]
+editor.ClassColors = [0.5, 0.5, 0.5, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+editor.Strokes = horizontal + vertical + stroke(ERASE, 3, 2.0, 2, [20, 10, 15])
+painted = seeds_of(editor, dims)
+state = os.path.join(T.temp_dir(), "TestSeedEditor.pvsm")
+SaveState(state)
+ResetSession()  # the plugin stays loaded
+LoadState(state)
+restored = FindSource("SeedEditor1")
+T.check(list(restored.ClassNames) == ["background", "a", "c"], "the state keeps the classes: %s" % list(restored.ClassNames))
+T.check(len(restored.Strokes) == len(horizontal + vertical) + 8, "the state keeps the strokes")
+T.check(np.array_equal(seeds_of(restored, dims), painted), "the state file must reproduce the painted seeds")
+print("Seed Editor state round trip OK")
