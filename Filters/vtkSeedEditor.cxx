@@ -16,6 +16,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
@@ -120,6 +121,141 @@ bool readIntensity(vtkImageData* input, const std::string& name, std::vector<flo
   }
   values = converted.data();
   return true;
+}
+// ClassColors must hold 3 values in [0, 1] per class; a bad colour is reported, never replaced silently.
+std::vector<ss::StrokeProblem> checkClassColors(const std::vector<double>& colors)
+{
+  std::vector<ss::StrokeProblem> problems;
+  if (colors.size() % 3 != 0)
+  {
+    problems.push_back({ ss::StrokeProblem::NoStroke,
+      "ClassColors has " + std::to_string(colors.size()) +
+        " values, not 3 (red, green, blue) per class; the incomplete last colour is not used." });
+  }
+  for (std::size_t c = 0; c + 2 < colors.size(); c += 3)
+  {
+    const double* rgb = colors.data() + c;
+    if (!std::all_of(rgb, rgb + 3, [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }))
+    {
+      std::ostringstream msg;
+      msg << "ClassColors gives class " << c / 3 + 1 << " the colour " << rgb[0] << " " << rgb[1] << " "
+          << rgb[2] << "; a colour is red, green and blue in [0, 1]. The class's default colour is used.";
+      problems.push_back({ ss::StrokeProblem::NoStroke, msg.str() });
+    }
+  }
+  return problems;
+}
+
+// LabelNames (the class names, then the starting seeds' names, then "class <c>"), ClassColors
+// (the given colour of a class, else the Probabilistic Volume's default), SeedsPerClass over the
+// output's voxels and SeededClasses.
+void addClassFieldData(vtkFieldData* fd, const std::vector<std::string>& classNames,
+  const std::vector<std::string>& startingNames, const std::vector<double>& classColors, const int* seeds,
+  std::size_t count, int largest)
+{
+  const int classes = std::max(largest, static_cast<int>(classNames.size()));
+  std::vector<std::string> names(static_cast<std::size_t>(classes));
+  for (int c = 1; c <= classes; ++c)
+  {
+    const std::size_t n = static_cast<std::size_t>(c - 1);
+    names[n] = n < classNames.size()                    ? classNames[n]
+      : n < startingNames.size() && !startingNames[n].empty() ? startingNames[n]
+                                                              : "class " + std::to_string(c);
+  }
+  vtkSparseVRDataUtilities::SetLabelNames(fd, names);
+
+  const auto defaults = sparsevr::compositor::defaultClassTransferFunctions(names, true);
+  vtkNew<vtkDoubleArray> colors;
+  colors->SetName("ClassColors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(classes);
+  for (int c = 0; c < classes; ++c)
+  {
+    const std::size_t first = static_cast<std::size_t>(3 * c);
+    const bool given = first + 3 <= classColors.size() &&
+      std::all_of(classColors.begin() + first, classColors.begin() + first + 3,
+        [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; });
+    for (int ch = 0; ch < 3; ++ch)
+    {
+      colors->SetComponent(c, ch, given ? classColors[first + ch] : defaults[static_cast<std::size_t>(c)].color[ch]);
+    }
+  }
+  fd->AddArray(colors);
+
+  vtkNew<vtkIdTypeArray> perClass;
+  perClass->SetName("SeedsPerClass");
+  perClass->SetNumberOfTuples(classes);
+  perClass->Fill(0);
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    if (seeds[v] > 0)
+    {
+      perClass->SetValue(seeds[v] - 1, perClass->GetValue(seeds[v] - 1) + 1);
+    }
+  }
+  int seeded = 0;
+  for (int c = 0; c < classes; ++c)
+  {
+    seeded += perClass->GetValue(c) > 0;
+  }
+  fd->AddArray(perClass);
+  vtkNew<vtkIntArray> seededClasses;
+  seededClasses->SetName("SeededClasses");
+  seededClasses->InsertNextValue(seeded);
+  fd->AddArray(seededClasses);
+}
+// The memory guard: one int per voxel for the seeds being painted and one for the output, and for
+// region grows a visited byte and possibly a float copy of the intensity. Empty when it fits.
+std::string memoryShortage(std::size_t voxelCount, bool regionGrows)
+{
+  const double voxels = static_cast<double>(voxelCount);
+  const double needed = voxels * (2.0 * sizeof(int)) + (regionGrows ? voxels * (1.0 + sizeof(float)) : 0.0);
+  const std::size_t available = sparsevr::availableMemoryBytes();
+  if (available == 0 || needed <= static_cast<double>(available))
+  {
+    return std::string();
+  }
+  std::ostringstream msg;
+  msg << "The Seed Editor needs about " << sparsevr::formatBytes(needed) << " for " << voxelCount
+      << " voxels (one int per voxel for the seeds and the output"
+      << (regionGrows ? ", a byte and a float per voxel for the region grows" : "") << ") but only "
+      << sparsevr::formatBytes(static_cast<double>(available))
+      << " is available. Paint on a smaller volume (Extract Subset) or free memory.";
+  return msg.str();
+}
+
+// One message for all problems, class problems first, then by stroke.
+std::string describeProblems(std::vector<ss::StrokeProblem> problems, std::size_t applied)
+{
+  std::stable_sort(problems.begin(), problems.end(),
+    [](const ss::StrokeProblem& a, const ss::StrokeProblem& b) { return a.stroke + 1 < b.stroke + 1; });
+  std::ostringstream msg;
+  msg << "The Seed Editor applied " << applied << " stroke(s) and found " << problems.size() << " problem(s):";
+  for (const auto& p : problems)
+  {
+    msg << "\n  " << p.message;
+  }
+  return msg.str();
+}
+
+// The output array: `piece` cut from the seeds painted over `work`, its range cached (ParaView
+// asks for it after every stroke).
+vtkSmartPointer<vtkIntArray> cutSeeds(
+  const std::vector<int>& seeds, const sparsevr::Extent& work, const sparsevr::Extent& piece, const std::string& name)
+{
+  auto out = vtkSmartPointer<vtkIntArray>::New();
+  out->SetName(name.c_str());
+  out->SetNumberOfTuples(static_cast<vtkIdType>(piece.count()));
+  int* o = out->GetPointer(0);
+  for (int k = piece.lo(2); k <= piece.hi(2); ++k)
+  {
+    for (int j = piece.lo(1); j <= piece.hi(1); ++j)
+    {
+      std::copy_n(seeds.data() + work.index(piece.lo(0), j, k), piece.dim(0), o + piece.index(piece.lo(0), j, k));
+    }
+  }
+  vtkSparseVRDataUtilities::ComputeAndCacheRange(out);
+  return out;
 }
 } // namespace
 
@@ -311,38 +447,16 @@ int vtkSeedEditor::RequestData(
   std::vector<ss::StrokeProblem> problems = ss::checkClassNames(this->ClassNames);
   ss::StrokeList strokes = ss::parseStrokes(this->Strokes, this->ClassNames);
   problems.insert(problems.end(), strokes.problems.begin(), strokes.problems.end());
-  if (this->ClassColors.size() % 3 != 0)
-  {
-    problems.push_back({ ss::StrokeProblem::NoStroke,
-      "ClassColors has " + std::to_string(this->ClassColors.size()) +
-        " values, not 3 (red, green, blue) per class; the incomplete last colour is not used." });
-  }
-  for (std::size_t c = 0; c + 2 < this->ClassColors.size(); c += 3)
-  {
-    const double* rgb = this->ClassColors.data() + c;
-    if (!std::all_of(rgb, rgb + 3, [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }))
-    {
-      std::ostringstream msg;
-      msg << "ClassColors gives class " << c / 3 + 1 << " the colour " << rgb[0] << " " << rgb[1] << " "
-          << rgb[2] << "; a colour is red, green and blue in [0, 1]. The class's default colour is used.";
-      problems.push_back({ ss::StrokeProblem::NoStroke, msg.str() });
-    }
-  }
+  const std::vector<ss::StrokeProblem> colorProblems = checkClassColors(this->ClassColors);
+  problems.insert(problems.end(), colorProblems.begin(), colorProblems.end());
   const bool regionGrows = strokes.hasRegionGrow();
   const sparsevr::Extent work = regionGrows ? grid.whole : outputExtent;
 
-  // 2. memory: the seeds being painted and the output array (one int per voxel each), and for
-  // region grows a visited byte and possibly a float copy of the intensity per voxel
-  const double voxels = static_cast<double>(work.count());
-  const double needed = voxels * (2.0 * sizeof(int)) + (regionGrows ? voxels * (1.0 + sizeof(float)) : 0.0);
-  const std::size_t available = sparsevr::availableMemoryBytes();
-  if (available > 0 && needed > static_cast<double>(available))
+  // 2. memory, before allocating
+  const std::string memory = memoryShortage(work.count(), regionGrows);
+  if (!memory.empty())
   {
-    vtkErrorMacro("The Seed Editor needs about " << sparsevr::formatBytes(needed) << " for "
-      << work.count() << " voxels (one int per voxel for the seeds and the output"
-      << (regionGrows ? ", a byte and a float per voxel for the region grows" : "")
-      << ") but only " << sparsevr::formatBytes(static_cast<double>(available))
-      << " is available. Paint on a smaller volume (Extract Subset) or free memory.");
+    vtkErrorMacro(<< memory);
     return 0;
   }
 
@@ -401,16 +515,7 @@ int vtkSeedEditor::RequestData(
   }
   if (!problems.empty())
   {
-    std::stable_sort(problems.begin(), problems.end(),
-      [](const ss::StrokeProblem& a, const ss::StrokeProblem& b) { return a.stroke + 1 < b.stroke + 1; });
-    std::ostringstream msg;
-    msg << "The Seed Editor applied " << applied << " stroke(s) and found "
-        << problems.size() << " problem(s):";
-    for (const auto& p : problems)
-    {
-      msg << "\n  " << p.message;
-    }
-    vtkErrorMacro(<< msg.str());
+    vtkErrorMacro(<< describeProblems(problems, applied));
   }
 
   // 5. the output: the requested extent of the painted seeds, on the volume's grid
@@ -419,74 +524,16 @@ int vtkSeedEditor::RequestData(
   output->SetOrigin(grid.origin.data());
   output->SetSpacing(grid.spacing.data());
   output->SetDirectionMatrix(input->GetDirectionMatrix());
-  vtkNew<vtkIntArray> out;
-  out->SetName(this->SeedArrayName.c_str());
-  out->SetNumberOfTuples(static_cast<vtkIdType>(outputExtent.count()));
-  int* o = out->GetPointer(0);
-  int largest = 0;
-  for (int k = outputExtent.lo(2); k <= outputExtent.hi(2); ++k)
-    for (int j = outputExtent.lo(1); j <= outputExtent.hi(1); ++j)
-    {
-      const int* row = seeds.data() + work.index(outputExtent.lo(0), j, k);
-      std::copy_n(row, outputExtent.dim(0), o + outputExtent.index(outputExtent.lo(0), j, k));
-    }
-  for (std::size_t v = 0; v < outputExtent.count(); ++v)
-  {
-    largest = std::max(largest, o[v]);
-  }
-  vtkSparseVRDataUtilities::ComputeAndCacheRange(out); // ParaView asks for it after every stroke
+  vtkSmartPointer<vtkIntArray> out = cutSeeds(seeds, work, outputExtent, this->SeedArrayName);
   output->GetPointData()->AddArray(out);
   output->GetPointData()->SetActiveScalars(this->SeedArrayName.c_str());
+  double range[2];
+  out->GetRange(range); // cached by cutSeeds
+  const int largest = static_cast<int>(range[1]);
+  const int* o = out->GetPointer(0);
 
   // 6. field data: class names and colours, seed counts
-  const int classes = std::max(largest, static_cast<int>(this->ClassNames.size()));
-  std::vector<std::string> names(static_cast<std::size_t>(classes));
-  for (int c = 1; c <= classes; ++c)
-  {
-    const std::size_t n = static_cast<std::size_t>(c - 1);
-    names[n] = n < this->ClassNames.size()          ? this->ClassNames[n]
-      : n < startingNames.size() && !startingNames[n].empty() ? startingNames[n]
-                                                              : "class " + std::to_string(c);
-  }
-  vtkFieldData* fd = output->GetFieldData();
-  vtkSparseVRDataUtilities::SetLabelNames(fd, names);
-  const auto defaults = sparsevr::compositor::defaultClassTransferFunctions(names, true);
-  vtkNew<vtkDoubleArray> colors;
-  colors->SetName("ClassColors");
-  colors->SetNumberOfComponents(3);
-  colors->SetNumberOfTuples(classes);
-  for (int c = 0; c < classes; ++c)
-  {
-    for (int ch = 0; ch < 3; ++ch)
-    {
-      const std::size_t first = static_cast<std::size_t>(3 * c);
-      const bool given = first + 3 <= this->ClassColors.size() &&
-        std::all_of(this->ClassColors.begin() + first, this->ClassColors.begin() + first + 3,
-          [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; });
-      colors->SetComponent(c, ch, given ? this->ClassColors[first + ch] : defaults[static_cast<std::size_t>(c)].color[ch]);
-    }
-  }
-  fd->AddArray(colors);
-  vtkNew<vtkIdTypeArray> perClass;
-  perClass->SetName("SeedsPerClass");
-  perClass->SetNumberOfTuples(classes);
-  perClass->Fill(0);
-  for (std::size_t v = 0; v < outputExtent.count(); ++v)
-  {
-    if (o[v] > 0)
-    {
-      perClass->SetValue(o[v] - 1, perClass->GetValue(o[v] - 1) + 1);
-    }
-  }
-  int seeded = 0;
-  for (int c = 0; c < classes; ++c)
-  {
-    seeded += perClass->GetValue(c) > 0;
-  }
-  fd->AddArray(perClass);
-  vtkNew<vtkIntArray> seededClasses;
-  seededClasses->SetName("SeededClasses");
-  seededClasses->InsertNextValue(seeded);
-  fd->AddArray(seededClasses);
+  addClassFieldData(output->GetFieldData(), this->ClassNames, startingNames, this->ClassColors, o,
+    outputExtent.count(), largest);
   return 1;
 }
