@@ -271,7 +271,7 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.Recolor, &QPushButton::clicked, this, &pqSparseVRPaintingPanel::recolorSelectedClass);
   QObject::connect(d.Classes, &QListWidget::itemChanged, this, &pqSparseVRPaintingPanel::classRenamed);
   QObject::connect(d.Classes, &QListWidget::currentRowChanged, this, &pqSparseVRPaintingPanel::selectedClassChanged);
-  QObject::connect(d.Tools, QOverload<int>::of(&QButtonGroup::buttonClicked), this, &pqSparseVRPaintingPanel::toolChanged);
+  QObject::connect(d.Tools, &QButtonGroup::idClicked, this, &pqSparseVRPaintingPanel::toolChanged);
   QObject::connect(d.Radius, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, &pqSparseVRPaintingPanel::brushChanged);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::strokeFinished, this, &pqSparseVRPaintingPanel::strokeFinished);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::message, this, &pqSparseVRPaintingPanel::showStatus);
