@@ -495,6 +495,10 @@ int vtkHierarchicalCSCFeatures::RequestData(
     dictionaryOut->Initialize();
     return 1;
   };
+  if (progress.cancelRequested())
+  {
+    return aborted(); // an upstream filter was aborted: nothing to code
+  }
   double choosing = 0.0;
   std::vector<std::string> autoReasons;
   // Auto with seeds: first whether CSC can add anything to the input's features at all
