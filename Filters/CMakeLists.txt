@@ -8,11 +8,13 @@ set(classes
   vtkHierarchicalCSCFeatures
   vtkIntensityFeatures
   vtkScribbleSeeds
+  vtkSeedEditor
   vtkSeedsFromLabels
   vtkSparseVRKeys
   vtkSyntheticSceneSource)
 
 set(private_classes
+  vtkFeatureFamilyChoice
   vtkForestHelpers
   vtkSparseVRCommunicator
   vtkSparseVRDataUtilities
@@ -26,4 +28,5 @@ vtk_module_add_module(SparseVR::Filters
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(SparseVR::Filters PRIVATE SparseVR::Kernels)
+# RenderKernels: the Seed Editor gives uncoloured classes the Probabilistic Volume's default colours.
+vtk_module_link(SparseVR::Filters PRIVATE SparseVR::Kernels SparseVR::RenderKernels)

@@ -372,6 +372,12 @@ int vtkForestClassifier::RequestData(
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
+  if (output && this->CheckAbort())
+  {
+    // an upstream filter (the features) was aborted: an empty output, no error
+    output->Initialize();
+    return 1;
+  }
 
   // 0. inputs: every rank checks its piece; no rank goes on unless all can
   Inputs in;
@@ -538,6 +544,7 @@ int vtkForestClassifier::RequestData(
       const auto start = std::chrono::steady_clock::now();
       const auto out = cache.prediction.Allocate(voxels, classNames);
       sparsevr::forest::predict(*cache.model, cache.codes.codes.data(), voxels, out, range.sub(0.45, 1.0));
+      cache.prediction.CacheRanges();
       cache.prediction.seconds = secondsSince(start);
       cache.predictionModel = cache.modelGeneration;
       cache.predictionCodes = cache.codes.generation;
@@ -570,6 +577,12 @@ int vtkForestClassifier::RequestData(
   cache.prediction.Attach(output);
   vtkFieldData* fd = output->GetFieldData();
   vtkSparseVRDataUtilities::SetLabelNames(fd, cache.model->classNames);
+  // the painted classes' colours (Seed Editor), for the Probabilistic Volume's defaults
+  fd->RemoveArray("ClassColors");
+  if (vtkDataArray* colors = seedsImage->GetFieldData()->GetArray("ClassColors"))
+  {
+    fd->AddArray(colors);
+  }
   vtkForestHelpers::AddModelFieldData(fd, *cache.model);
   vtkForestHelpers::AddValue(fd, "QuantiseSeconds", cache.codes.seconds);
   vtkForestHelpers::AddValue(fd, "TrainSeconds", cache.trainSeconds);

@@ -1,5 +1,6 @@
 #include "vtkHierarchicalCSCFeatures.h"
 
+#include "vtkFeatureFamilyChoice.h"
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRParallel.h"
 #include "vtkSparseVRKernelProgress.h"
@@ -109,8 +110,8 @@ bool readLevel(vtkImageData* block, int level, sparsevr::csc::Dictionary& d, std
   }
   return true;
 }
-// Per atom, 1 when its feature array is nonzero somewhere in `voxels` voxels.
-std::vector<double> atomsInUse(const std::vector<float*>& features, std::size_t voxels)
+// Per feature array, 1 when it is nonzero somewhere in `voxels` voxels.
+std::vector<double> arraysInUse(const std::vector<float*>& features, std::size_t voxels)
 {
   std::vector<double> used(features.size(), 0.0);
   for (std::size_t f = 0; f < features.size(); ++f)
@@ -120,8 +121,11 @@ std::vector<double> atomsInUse(const std::vector<float*>& features, std::size_t 
   return used;
 }
 
-std::string unusedAtomsNotice(const std::vector<double>& used, const sparsevr::csc::HierarchicalParameters& p)
+std::string unusedAtomsNotice(
+  const std::vector<double>& used, const std::vector<std::string>& names, const sparsevr::csc::HierarchicalParameters& p)
 {
+  // an atom's arrays (raw, pooled) are zero together: look at the first of each atom's
+  const std::size_t perLevel = used.size() / static_cast<std::size_t>(std::max(1, p.levels));
   // An atom the coding never uses gives a feature array that is zero everywhere: useless to the
   // forest, and a sign that the dictionary is larger than the volume's structure needs.
   std::ostringstream unused;
@@ -132,11 +136,12 @@ std::string unusedAtomsNotice(const std::vector<double>& used, const sparsevr::c
     std::string first;
     for (int k = 0; k < p.atoms; ++k)
     {
-      if (used[static_cast<std::size_t>(m * p.atoms + k)] == 0.0)
+      const std::size_t j = static_cast<std::size_t>(m) * perLevel + static_cast<std::size_t>(k);
+      if (used[j] == 0.0)
       {
         if (count++ == 0)
         {
-          first = sparsevr::csc::featureName(m + 1, k);
+          first = names[j];
         }
       }
     }
@@ -163,7 +168,7 @@ std::string unusedAtomsNotice(const std::vector<double>& used, const sparsevr::c
 
 vtkHierarchicalCSCFeatures::vtkHierarchicalCSCFeatures()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
   this->ScalarsName = vtkSparseVRDataUtilities::IntensityArrayName();
 }
@@ -188,10 +193,14 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "BlackoutFraction: " << this->BlackoutFraction << "\n";
   os << indent << "Boundary: " << (this->Boundary == PADDED ? "Padded" : "Circular") << "\n";
+  os << indent << "InitialAtoms: " << (this->InitialAtoms == PATCHES ? "Patches" : "Random") << "\n";
+  os << indent << "Responses: " << (this->Responses == RAW ? "Raw" : (this->Responses == POOLED ? "Pooled" : "Raw and Pooled"))
+     << "\n";
   os << indent << "Normalize: " << this->Normalize << "\n";
   os << indent << "Hierarchical: " << this->Hierarchical << "\n";
   os << indent << "Auto: " << this->Auto << "\n";
   os << indent << "AppendPosition: " << this->AppendPosition << "\n";
+  os << indent << "SeedArray: " << this->SeedArray << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
   os << indent << "BlockVoxels: " << this->BlockVoxels << "\n";
@@ -272,11 +281,22 @@ void vtkHierarchicalCSCFeatures::SetDictionaryData(vtkDataObject* dictionary)
   this->SetInputDataInternal(1, dictionary);
 }
 
+void vtkHierarchicalCSCFeatures::SetSeedsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(2, output);
+}
+
 int vtkHierarchicalCSCFeatures::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 0)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    return 1;
+  }
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
     return 1;
   }
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
@@ -364,6 +384,14 @@ int vtkHierarchicalCSCFeatures::RequestUpdateExtent(
       d->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
         d->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
     }
+  }
+  // Auto validates on every seed: the whole seed volume
+  vtkInformation* seeds = inputVector[2]->GetInformationObject(0);
+  if (seeds && seeds->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    seeds->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      seeds->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    seeds->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
   }
   return 1;
 }
@@ -537,6 +565,14 @@ int vtkHierarchicalCSCFeatures::RequestData(
   {
     error = "LearningVoxels must be at least 4096 (a 16x16x16 block); got " + std::to_string(this->LearningVoxels) + ".";
   }
+  else if (this->Responses < RAW || this->Responses > RAW_AND_POOLED)
+  {
+    error = "Responses must be 0 (Raw), 1 (Pooled) or 2 (Raw and Pooled); got " + std::to_string(this->Responses) + ".";
+  }
+  else if (this->InitialAtoms != RANDOM && this->InitialAtoms != PATCHES)
+  {
+    error = "InitialAtoms must be 0 (Random) or 1 (Patches); got " + std::to_string(this->InitialAtoms) + ".";
+  }
   else if (input->GetNumberOfPoints() > 0)
   {
     error = checkScalars(input, vtkSparseVRParallel::WholeExtent(inInfo, input), this->ScalarsName, scalars);
@@ -552,17 +588,6 @@ int vtkHierarchicalCSCFeatures::RequestData(
     return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
-  if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
-  {
-    vtkErrorMacro("Boundary must be 0 (Circular) or 1 (Padded); got " << this->Boundary << ".");
-    return 0;
-  }
-  if (this->LearningVoxels < 4096)
-  {
-    vtkErrorMacro("LearningVoxels must be at least 4096 (a 16x16x16 block); got " << this->LearningVoxels << ".");
-    return 0;
-  }
-
   sparsevr::csc::HierarchicalParameters p;
   p.levels = this->Levels;
   p.atoms = this->AtomsPerLevel;
@@ -575,6 +600,8 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.tolerance = this->Tolerance;
   p.blackoutFraction = this->BlackoutFraction;
   p.boundary = this->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
+  p.responses = static_cast<sparsevr::csc::Responses>(this->Responses);
+  p.patchInitialisation = this->InitialAtoms == PATCHES;
   p.normalize = this->Normalize;
   p.hierarchical = this->Hierarchical;
   p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
@@ -612,10 +639,53 @@ int vtkHierarchicalCSCFeatures::RequestData(
     return 1;
   };
   auto abortRequested = [&]() { return this->GetAbortExecute() != 0; };
+  if (comm->anyTrue(this->CheckAbort()))
+  {
+    return aborted(); // an upstream filter was aborted: nothing to code
+  }
 
   // 1. Auto: one choice for the whole volume
   double choosing = 0.0;
   std::vector<std::string> autoReasons;
+  // Auto with seeds: first whether CSC can add anything to the input's features at all
+  vtkImageData* seedsImage = vtkImageData::GetData(inputVector[2]);
+  vtkFeatureFamilyChoice family;
+  const bool choosingFamilies = this->Auto && seedsImage;
+  // the input alone, with the reasons why (CSC was not worth computing)
+  auto withoutCSC = [&]() {
+    output->ShallowCopy(input);
+    output->GetFieldData()->RemoveArray("AutoModel");
+    family.AddFieldData(output->GetFieldData());
+    dictionaryOut->Initialize();
+    return 1;
+  };
+  if (choosingFamilies)
+  {
+    // every rank holds the whole input and the whole seed volume (RequestUpdateExtent), so every
+    // rank makes the same choice; the agreement below only guards against a disagreement
+    family.Prepare(input, seedsImage, this->SeedArray, error);
+    if (!vtkSparseVRParallel::Agree(*comm, this, error))
+    {
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+    }
+    bool cancelled = false;
+    try
+    {
+      family.ChooseBeforeCoding(range.sub(0.0, 0.02));
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      cancelled = true;
+    }
+    if (comm->anyTrue(cancelled))
+    {
+      return aborted();
+    }
+    if (!comm->anyTrue(family.KeepsCSC()))
+    {
+      return withoutCSC();
+    }
+  }
   if (this->Auto)
   {
     if (given)
@@ -630,8 +700,8 @@ int vtkHierarchicalCSCFeatures::RequestData(
     {
       const sparsevr::csc::ModelChoice choice = distributed
         ? sparsevr::csc::chooseModelAcrossRanks(
-            data, dataExtent, layout, p, sparsevr::csc::ModelChoiceOptions(), *comm, range.sub(0.0, choosing))
-        : sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), range.sub(0.0, choosing));
+            data, dataExtent, layout, p, sparsevr::csc::ModelChoiceOptions(), *comm, range.sub(0.02, choosing))
+        : sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), range.sub(0.02, choosing));
       p = choice.parameters;
       autoReasons = choice.reasons;
     }
@@ -684,14 +754,18 @@ int vtkHierarchicalCSCFeatures::RequestData(
 
   // 3. whole-volume coding when one process can hold it, else blocks (or this rank's piece)
   const std::size_t n = piece.count();
-  const std::size_t features = static_cast<std::size_t>(p.levels) * static_cast<std::size_t>(p.atoms) * n * sizeof(float);
+  // feature arrays per level: the raw and/or pooled responses of every atom
+  auto outputsOf = [](const sparsevr::csc::HierarchicalParameters& t) {
+    return static_cast<std::size_t>(std::max(1, sparsevr::csc::HierarchicalCSC(t).outputsPerLevel()));
+  };
+  const std::size_t features = static_cast<std::size_t>(p.levels) * outputsOf(p) * n * sizeof(float);
   const std::size_t positions = this->AppendPosition ? 3 * n * sizeof(float) : 0;
   const std::size_t copy = scalars && scalars->GetDataType() != VTK_FLOAT ? voxels * sizeof(float) : 0;
   const std::size_t available = sparsevr::availableMemoryBytes();
   const sparsevr::csc::MemoryEstimate need = csc.estimateMemory(whole.dims());
   // the feature arrays alone, saturating: the kernel's sum could wrap around for absurd sizes
   const std::size_t featureBytes = sparsevr::bytesFor(
-    sparsevr::bytesFor(whole.count(), static_cast<std::size_t>(std::max(1, p.levels)) * static_cast<std::size_t>(std::max(1, p.atoms))),
+    sparsevr::bytesFor(whole.count(), static_cast<std::size_t>(std::max(1, p.levels)) * outputsOf(p)),
     sizeof(float));
   const std::size_t total =
     std::max(featureBytes, sparsevr::addBytes(sparsevr::addBytes(need.total(), positions), copy));
@@ -716,7 +790,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
             .total()
         : 0;
       const std::size_t arrays =
-        onDisk ? 0 : static_cast<std::size_t>(t.levels) * static_cast<std::size_t>(t.atoms) * n * sizeof(float) + positions;
+        onDisk ? 0 : static_cast<std::size_t>(t.levels) * outputsOf(t) * n * sizeof(float) + positions;
       return arrays + copy + sparsevr::csc::BlockwiseCoding(t, blockOptions).inputBytes(whole, piece) + learn;
     };
     auto fits = [&](const sparsevr::csc::HierarchicalParameters& t) {
@@ -809,16 +883,14 @@ int vtkHierarchicalCSCFeatures::RequestData(
   std::vector<sparsevr::csc::Dictionary> dictionaries;
   std::vector<sparsevr::csc::LevelReport> reports;
   int blocks = 0;
+  const std::vector<std::string> names = sparsevr::csc::featureNames(p);
   try
   {
-    for (int m = 0; m < p.levels; ++m)
+    for (const std::string& name : names)
     {
-      for (int k = 0; k < p.atoms; ++k)
-      {
-        auto a = featureArray(sparsevr::csc::featureName(m + 1, k), n, this->FeatureFolder);
-        pointers.push_back(a->GetPointer(0));
-        arrays.push_back(a);
-      }
+      auto a = featureArray(name, n, this->FeatureFolder);
+      pointers.push_back(a->GetPointer(0));
+      arrays.push_back(a);
     }
     if (onDisk)
     {
@@ -836,14 +908,14 @@ int vtkHierarchicalCSCFeatures::RequestData(
       coding.setDictionaries(givenLevels);
       // one process codes its input as the whole volume, as whole-volume coding does
       const sparsevr::PieceLayout codingLayout = distributed ? layout : sparsevr::PieceLayout(dataExtent);
-      coding.run(data, dataExtent, piece, codingLayout, *comm, pointers, range.sub(choosing, 1.0), abortRequested);
+      coding.run(data, dataExtent, piece, codingLayout, *comm, pointers, range.sub(choosing, choosingFamilies ? 0.98 : 1.0), abortRequested);
       dictionaries = coding.dictionaries();
       reports = coding.reports();
       blocks = coding.blocks();
     }
     else
     {
-      csc.run(data, piece, pointers, range.sub(choosing, 1.0));
+      csc.run(data, piece, pointers, range.sub(choosing, choosingFamilies ? 0.98 : 1.0));
       dictionaries = csc.dictionaries();
       reports = csc.reports();
     }
@@ -871,9 +943,31 @@ int vtkHierarchicalCSCFeatures::RequestData(
     return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
-  std::vector<double> used = atomsInUse(pointers, n);
+  std::vector<double> used = arraysInUse(pointers, n);
   comm->allReduceMax(used);
-  vtkSparseVRParallel::Warn(*comm, this, unusedAtomsNotice(used, p));
+  vtkSparseVRParallel::Warn(*comm, this, unusedAtomsNotice(used, names, p));
+  if (choosingFamilies && distributed)
+  {
+    // the check needs the CSC features of every seed, which lie on other ranks' pieces
+    family.KeepWithoutCheck("On " + std::to_string(comm->size()) +
+      " ranks the CSC features are kept without the check after coding (it needs every seed's features on one "
+      "rank).");
+  }
+  else if (choosingFamilies)
+  {
+    try
+    {
+      family.ChooseAfterCoding(pointers, range.sub(0.98, 1.0));
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      return aborted();
+    }
+    if (!family.KeepsCSC())
+    {
+      return withoutCSC();
+    }
+  }
 
   // 4. outputs: this rank's piece of the features, the dictionary on rank 0
   output->ShallowCopy(input);
@@ -917,6 +1011,10 @@ int vtkHierarchicalCSCFeatures::RequestData(
       reasons->InsertNextValue(reason);
     }
     fd->AddArray(reasons);
+    if (choosingFamilies)
+    {
+      family.AddFieldData(fd);
+    }
   }
   const bool adaptive = this->Rho <= 0.0;
   for (std::size_t m = 0; m < reports.size(); ++m)

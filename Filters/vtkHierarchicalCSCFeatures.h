@@ -66,7 +66,8 @@ public:
   ///@}
 
   ///@{
-  /// Atoms per level. Default 24.
+  /// Atoms per level. Default 12 (the paper's 24 took twice the time for the same Dice once the
+  /// filter bank carries the small-scale features; README, "Default features").
   vtkSetMacro(AtomsPerLevel, int);
   vtkGetMacro(AtomsPerLevel, int);
   ///@}
@@ -134,6 +135,33 @@ public:
   vtkGetMacro(Boundary, int);
   ///@}
 
+  enum InitialAtomsModes
+  {
+    RANDOM = 0,
+    PATCHES = 1
+  };
+  ///@{
+  /// Where learning starts: RANDOM, atoms of i.i.d. normal values (the paper's), or PATCHES
+  /// (default), patches of the level's input around the peaks of its local energy, so that the
+  /// dictionary depends less on RandomSeed.
+  vtkSetMacro(InitialAtoms, int);
+  vtkGetMacro(InitialAtoms, int);
+  ///@}
+
+  enum ResponseForms
+  {
+    RAW = 0,
+    POOLED = 1,
+    RAW_AND_POOLED = 2
+  };
+  ///@{
+  /// Which feature arrays each atom gives: RAW, the response map d_k * x_k (CSC_L<m>_<kk>, the
+  /// paper's); POOLED, |d_k * x_k| smoothed by a Gaussian of a quarter of the atom's size
+  /// (CSC_L<m>_<kk>_Pooled); or RAW_AND_POOLED, both (default).
+  vtkSetMacro(Responses, int);
+  vtkGetMacro(Responses, int);
+  ///@}
+
   ///@{
   /// Standardise every level's input to zero mean and unit variance. Default on.
   vtkSetMacro(Normalize, bool);
@@ -156,6 +184,13 @@ public:
   vtkSetMacro(Auto, bool);
   vtkGetMacro(Auto, bool);
   vtkBooleanMacro(Auto, bool);
+  ///@}
+
+  ///@{
+  /// The seed array of the optional Seeds input (port 2), which Auto uses to decide whether CSC
+  /// adds to the features the input already carries. Default "Seeds".
+  vtkSetStdStringFromCharMacro(SeedArray);
+  vtkGetCharFromStdStringMacro(SeedArray);
   ///@}
 
   ///@{
@@ -213,6 +248,7 @@ public:
   void SetInputData(vtkDataObject* input);
   void SetDictionaryConnection(vtkAlgorithmOutput* output);
   void SetDictionaryData(vtkDataObject* dictionary);
+  void SetSeedsConnection(vtkAlgorithmOutput* output);
 
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -229,7 +265,7 @@ protected:
 
   std::string ScalarsName = "Intensity";
   int Levels = 3;
-  int AtomsPerLevel = 24;
+  int AtomsPerLevel = 12;
   std::vector<int> FilterSizes{ 7, 15, 31 };
   double Lambda = 1.0;
   double Rho = 0.0;
@@ -239,10 +275,13 @@ protected:
   double Tolerance = 0.01;
   double BlackoutFraction = 0.125;
   int Boundary = CIRCULAR;
+  int Responses = RAW_AND_POOLED;
+  int InitialAtoms = PATCHES;
   bool Normalize = true;
   bool Hierarchical = true;
   bool Auto = false;
   bool AppendPosition = true;
+  std::string SeedArray = "Seeds";
   int RandomSeed = 0;
   int LearningVoxels = 64 * 64 * 64;
   vtkIdType BlockVoxels = 0;

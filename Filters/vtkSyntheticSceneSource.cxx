@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkSyntheticSceneSource);
@@ -63,11 +64,15 @@ void vtkSyntheticSceneSource::PrintSelf(ostream& os, vtkIndent indent)
 int vtkSyntheticSceneSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  if (this->Scene < NOISY_SPIRAL || this->Scene > BALLS_AND_RODS)
+  if (this->Scene < NOISY_SPIRAL || this->Scene > HELIX)
   {
-    vtkErrorMacro("Scene must be one of 0 (NoisySpiral), 1 (Alphabet), 2 (OverlappingAlphabet), 3 (Tubes) or 4 "
-                  "(BallsAndRods); got "
-      << this->Scene << ".");
+    std::ostringstream known;
+    for (int k = 0; k < sparsevr::scenes::NumberOfScenes; ++k)
+    {
+      known << (k == 0 ? "" : (k + 1 == sparsevr::scenes::NumberOfScenes ? " or " : ", ")) << k << " ("
+            << sparsevr::scenes::sceneName(static_cast<sparsevr::scenes::SceneKind>(k)) << ")";
+    }
+    vtkErrorMacro("Scene must be one of " << known.str() << "; got " << this->Scene << ".");
     return 0;
   }
   if (!(this->NoiseLevel >= 0.0) || !std::isfinite(this->NoiseLevel))

@@ -30,7 +30,10 @@ public:
     ALPHABET = 1,
     OVERLAPPING_ALPHABET = 2,
     TUBES = 3,
-    BALLS_AND_RODS = 4
+    BALLS_AND_RODS = 4,
+    TEXTURES = 5,
+    SHELLS = 6,
+    HELIX = 7
   };
 
   ///@{

@@ -103,7 +103,7 @@ double meanRelativeDifference(const std::vector<std::vector<float>>& a, const st
 std::vector<std::vector<float>> codeOnRanks(int ranks, const HierarchicalParameters& p, const std::vector<float>& v,
   const Extent& whole, const BlockwiseOptions& options = BlockwiseOptions(), int ghost = 0)
 {
-  const int F = p.levels * p.atoms;
+  const int F = p.levels * HierarchicalCSC(p).outputsPerLevel();
   std::vector<std::vector<float>> assembled(static_cast<std::size_t>(F), std::vector<float>(whole.count(), 0.0f));
   std::vector<int> written(whole.count(), -1);
   std::mutex m;
@@ -268,6 +268,57 @@ TEST(BlockwiseCoding, BlocksWithHalosStayCloseToWholeVolumeCoding)
   pieces.haloFactor = 2.0;
   const auto distributed = codeOnRanks(3, p, v, whole, pieces, 1);
   EXPECT_LT(meanRelativeDifference(expected.arrays, distributed), 0.02);
+}
+
+// Pooled responses (|r_k| smoothed at a quarter of the atom's size) are pooled per block in
+// volume order, the halo included and the volume's faces mirrored as whole-volume pooling does:
+// blocks and ranks give the pooled features of whole-volume coding, as they do the raw ones,
+// in HierarchicalCSC::run's array order.
+TEST(BlockwiseCoding, PooledResponsesFollowWholeVolumeCoding)
+{
+  const Extent whole = Extent::fromDimensions(40, 36, 38);
+  const auto v = scene(scenes::SceneKind::Tubes, whole);
+  HierarchicalParameters p = small();
+  p.filterSizes = { 5, 7 };
+  p.responses = Responses::RawAndPooled;
+  HierarchicalCSC reference(p);
+  ASSERT_EQ(reference.outputsPerLevel(), 2 * p.atoms);
+  Features expected(p.levels * 2 * p.atoms, whole.count());
+  reference.run(v.data(), whole, expected.pointers, ProgressRange(nullptr));
+  BlockwiseOptions blocks;
+  blocks.maxBlockVoxels = whole.count() / 5;
+  blocks.haloFactor = 2.0;
+  SerialCommunicator serial;
+  BlockwiseCoding coding(p, blocks);
+  coding.setDictionaries(reference.dictionaries());
+  Features got(p.levels * 2 * p.atoms, whole.count());
+  coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr));
+  EXPECT_GT(coding.blocks(), 4);
+  std::vector<std::vector<float>> rawExpected, rawGot, pooledExpected, pooledGot;
+  for (std::size_t f = 0; f < got.arrays.size(); ++f)
+  {
+    const bool pooled = f % static_cast<std::size_t>(2 * p.atoms) >= static_cast<std::size_t>(p.atoms);
+    (pooled ? pooledExpected : rawExpected).push_back(expected.arrays[f]);
+    (pooled ? pooledGot : rawGot).push_back(got.arrays[f]);
+  }
+  // measured: raw 2e-6, pooled 6e-5 of the features' spread (pooling on the periodic block grid
+  // with a reflecting border instead gave 0.04)
+  EXPECT_LT(meanRelativeDifference(rawExpected, rawGot), 1e-3);
+  EXPECT_LT(meanRelativeDifference(pooledExpected, pooledGot), 1e-3);
+  // the pooled arrays are the second half of each level's: non-negative and smoother than raw
+  for (int m = 0; m < p.levels; ++m)
+  {
+    const auto& pooled = got.arrays[static_cast<std::size_t>(m * 2 * p.atoms + p.atoms)];
+    EXPECT_GE(*std::min_element(pooled.begin(), pooled.end()), 0.0f) << "level " << m + 1;
+  }
+  // a wrong number of arrays is refused
+  Features tooFew(p.levels * p.atoms, whole.count());
+  EXPECT_THROW(coding.run(v.data(), whole, whole, PieceLayout(whole), serial, tooFew.pointers, ProgressRange(nullptr)),
+    std::invalid_argument);
+  // the ranks' pieces likewise
+  BlockwiseOptions pieces;
+  pieces.haloFactor = 2.0;
+  EXPECT_LT(meanRelativeDifference(expected.arrays, codeOnRanks(2, p, v, whole, pieces, 1)), 0.02);
 }
 
 // One dictionary for all ranks: with the volume no larger than LearningVoxels it is learned

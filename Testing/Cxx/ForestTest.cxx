@@ -6,6 +6,7 @@
 #include "forest/ForestModel.h"
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
+#include "forest/SliceValidation.h"
 
 #include "PieceSplit.h"
 #include "ThreadCommunicator.h"
@@ -363,6 +364,42 @@ TEST(Forest, ThresholdsSitInTheMiddleOfGapsBetweenSeeds)
   }
   const double share = static_cast<double>(first) / static_cast<double>(between);
   EXPECT_NEAR(share, 0.5, 0.1) << "share of the gap's voxels given to the class below it";
+}
+
+TEST(Forest, ThresholdsSitAtTheMidpointOfValuesNotOfVoxelRanks)
+{
+  // a rare bright class (5 % of the voxels, values 0.6-1) in a background (0-0.4), seeded only
+  // in their interiors (below 0.2 and above 0.8): a threshold at the middle quantile code of the
+  // gap would lie near 0.3, inside the background's values, and give it a quarter of them; the
+  // midpoint of the values (0.5) separates the two classes
+  Problem p = gaussianProblem(40000, 1, 2, 0, 0.0, 17);
+  Rng rng(5, 0);
+  std::vector<int> seeds(p.n, 0);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    const bool bright = v % 20 == 0;
+    const double u = rng.uniform();
+    p.columns[0][v] = static_cast<float>(bright ? 0.6 + 0.4 * u : 0.4 * u);
+    p.truth[v] = bright ? 2 : 1;
+    if (v % 5 == 0 || bright)
+    {
+      seeds[v] = p.columns[0][v] < 0.2f ? 1 : (p.columns[0][v] > 0.8f ? 2 : 0);
+    }
+  }
+  p.quantise();
+  ForestParameters params;
+  params.numberOfTrees = 10;
+  const ForestModel model = trainOn(p, seeds, params);
+  const Prediction r = predictAll(model, p);
+  std::size_t wrong = 0;
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    wrong += r.label[v] != p.truth[v];
+  }
+  // only the one quantile bin that straddles the empty range between the classes (0.4-0.6, it
+  // holds the background's top values) may go either way: at most 1/256 of the voxels, where a
+  // middle-code threshold gave about a quarter of the background (9,500 voxels) to the bright class
+  EXPECT_LE(wrong, p.n / 256) << "voxels between the seeds given to the wrong side of the value midpoint";
 }
 
 TEST(Forest, ImportanceRanksTheInformativeFeatureFirst)
@@ -898,4 +935,66 @@ TEST(DistributedForest, SeedErrorsReachEveryRank)
   EXPECT_NE(errors[0].find("Rank 2 of 3: The seed array holds the label 300 at voxel 988"), std::string::npos) << errors[0];
   EXPECT_EQ(errors[0], errors[1]);
   EXPECT_EQ(errors[0], errors[2]);
+}
+
+TEST(SliceValidation, FoldsAreTheSeededSlicesAlongTheAxisWithFewestRuns)
+{
+  // seeds on z slices 2, 3 (one stroke across two slices) and 7, spread in x and y
+  const Extent e = Extent::fromDimensions(10, 8, 10);
+  std::vector<int> seeds(e.count(), 0);
+  for (int k : { 2, 3, 7 })
+    for (int i = 1; i < 9; ++i)
+    {
+      seeds[e.index(i, 4, k)] = 1 + (i % 2);
+    }
+  const SliceFolds f = sliceFolds(seeds.data(), e);
+  EXPECT_EQ(f.axis, 2);
+  ASSERT_EQ(f.folds(), 2);
+  EXPECT_EQ(f.firstSlice[0], 2);
+  EXPECT_EQ(f.lastSlice[0], 3);
+  EXPECT_EQ(f.firstSlice[1], 7);
+  EXPECT_EQ(f.seeds.size(), 24u);
+  // one seeded slice on every axis: nothing to validate
+  std::vector<int> one(e.count(), 0);
+  one[e.index(3, 3, 3)] = 1;
+  one[e.index(4, 3, 3)] = 2;
+  EXPECT_EQ(sliceFolds(one.data(), e).axis, -1) << "one run of slices on every axis";
+}
+
+TEST(SliceValidation, InformativeFeaturesScoreHighAndNoiseLow)
+{
+  // class = sign of feature 0 everywhere; feature 1 is noise; seeds on 4 z slices
+  const Extent e = Extent::fromDimensions(24, 24, 16);
+  Rng rng(3, 0);
+  std::vector<float> informative(e.count()), noise(e.count());
+  std::vector<int> seeds(e.count(), 0);
+  for (std::size_t v = 0; v < e.count(); ++v)
+  {
+    informative[v] = static_cast<float>(rng.normal());
+    noise[v] = static_cast<float>(rng.normal());
+  }
+  for (int k : { 1, 5, 9, 13 })
+    for (int j = 0; j < 24; j += 2)
+      for (int i = 0; i < 24; i += 2)
+      {
+        const std::size_t v = e.index(i, j, k);
+        seeds[v] = informative[v] < 0.0f ? 1 : 2;
+      }
+  const SliceFolds f = sliceFolds(seeds.data(), e);
+  ASSERT_EQ(f.folds(), 4);
+  ForestParameters params;
+  params.numberOfTrees = 20;
+  FeatureColumn good, bad;
+  good.f32 = informative.data();
+  bad.f32 = noise.data();
+  const SliceValidation withSignal = validateAcrossSlices({ good, bad }, f, params);
+  const SliceValidation noiseOnly = validateAcrossSlices({ bad }, f, params);
+  ASSERT_TRUE(withSignal.valid && noiseOnly.valid);
+  EXPECT_EQ(withSignal.foldScores.size(), 4u);
+  EXPECT_GT(withSignal.score, 0.95);
+  EXPECT_LT(noiseOnly.score, 0.65) << "noise should score near chance (0.5)";
+  // the same for any thread count
+  ScopedThreadCount one(1);
+  const SliceValidation single = validateAcrossSlices({ good, bad }, f, params);
+  EXPECT_EQ(single.score, withSignal.score);
 }

@@ -13,6 +13,7 @@ set(sparsevr_test_environment
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "SPARSEVR_MPIEXEC=${MPIEXEC_EXECUTABLE}"
   "SPARSEVR_MPI_REFERENCE=${sparsevr_test_temp_dir}/mpi-reference.npz"
+  "SPARSEVR_TEST_ABORT_CLICKER=$<TARGET_FILE:SparseVRTestAbortClicker>"
   "OMP_NUM_THREADS=2")
 
 # sparsevr_add_python_test(<name> <script> [CLIENT pvbatch|pvpython|paraview] [TIMEOUT s])
@@ -70,6 +71,32 @@ function (sparsevr_add_mpi_test name script)
     ENVIRONMENT "${environment};OMP_NUM_THREADS=1")
 endfunction ()
 
+# sparsevr_add_gui_events_test(<name> <events.xml> [MAX_ACTIONS n] [EXPECT text...] [TIMEOUT s]): the real paraview
+# replays a recorded session (Testing/GUI/<events.xml>); run_gui_test.py counts its user actions.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+function (sparsevr_add_gui_events_test name events)
+  cmake_parse_arguments(arg "" "TIMEOUT;MAX_ACTIONS" "EXPECT" ${ARGN})
+  if (NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 600)
+  endif ()
+  set(limit)
+  if (arg_MAX_ACTIONS)
+    set(limit --max-actions ${arg_MAX_ACTIONS})
+  endif ()
+  foreach (marker IN LISTS arg_EXPECT)
+    list(APPEND limit --expect "${marker}")
+  endforeach ()
+  add_test(NAME "paraview.${name}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.py"
+      "$<TARGET_FILE:ParaView::paraview>" "${CMAKE_CURRENT_SOURCE_DIR}/../GUI/${events}" ${limit}
+      --timeout ${arg_TIMEOUT})
+  set_tests_properties("paraview.${name}" PROPERTIES
+    LABELS "paraview"
+    TIMEOUT ${arg_TIMEOUT}
+    FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback;GUI TEST FAILED"
+    ENVIRONMENT "${sparsevr_test_environment};TMPDIR=${sparsevr_test_temp_dir}")
+endfunction ()
+
 function (sparsevr_add_pvbatch_test name script)
   sparsevr_add_python_test(${name} ${script} CLIENT pvbatch ${ARGN})
 endfunction ()
@@ -77,6 +104,9 @@ endfunction ()
 sparsevr_add_pvbatch_test(PluginLoads TestPluginLoads.py)
 sparsevr_add_pvbatch_test(SyntheticScene TestSyntheticScene.py)
 sparsevr_add_pvbatch_test(SeedDatasets TestSeedDatasets.py)
+sparsevr_add_pvbatch_test(SeedEditor TestSeedEditor.py)
+sparsevr_add_pvbatch_test(PaintedClassesRendering TestPaintedClassesRendering.py)
+sparsevr_add_pvbatch_test(PanelHints TestPanelHints.py)
 sparsevr_add_pvbatch_test(ClassificationAccuracy TestClassificationAccuracy.py)
 sparsevr_add_pvbatch_test(BadInput TestBadInput.py)
 sparsevr_add_pvbatch_test(SceneRendering TestSceneRendering.py)
@@ -122,3 +152,11 @@ if (MPIEXEC_EXECUTABLE)
   sparsevr_add_mpi_test(ProbabilisticVolumeForest TestProbabilisticVolumeForest.py RANKS 2)
   set_tests_properties(mpi2.ProbabilisticVolumeForest PROPERTIES FIXTURES_REQUIRED "")
 endif ()
+
+sparsevr_add_pvbatch_test(Abort TestAbort.py)
+sparsevr_add_gui_events_test(PaintingGUI PaintThreeClasses.xml MAX_ACTIONS 12)
+sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)
+sparsevr_add_gui_events_test(EditClassGUI EditClass.xml)
+sparsevr_add_gui_events_test(ClassesGUI EditClasses.xml)
+sparsevr_add_gui_events_test(AbortInGUI AbortInGUI.xml
+  EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "(button enabled)")

@@ -4,6 +4,9 @@
 #include "common/HaloExchange.h"
 #include "common/Random.h"
 #include "csc/FFT.h"
+#include "features/GaussianKernel.h"
+#include "features/GaussianSmoothing.h"
+#include "features/SeparableConvolution.h"
 
 #include <algorithm>
 #include <chrono>
@@ -412,6 +415,81 @@ BlockGrid blockGrid(const Extent& block, const Extent& whole, const Dims& halo, 
   }
   return g;
 }
+
+// Pooled responses of one block, as whole-volume coding pools them: |r_k| smoothed by a Gaussian
+// of poolingScale times the atom's size per axis with the 'reflect' border at the volume's faces.
+// The coding grid is periodic (the low halo wraps to the grid's end) and beyond the volume's
+// faces holds what whole-volume coding sees there, so the pooling reads |r_k| from the grid
+// into a box of the block plus the Gaussian's radius on every side, in volume order, mirrored
+// at the volume's faces; interior voxels of the block are then pooled exactly when the radius
+// fits in the halo (it is one atom width: BlockHalo >= 1).
+void poolBlock(const std::vector<std::vector<float>>& raw, const BlockGrid& g, const Extent& block, const Extent& whole,
+  const Dims& support, double poolingScale, const Extent& piece, float* const* pooledOut)
+{
+  std::array<double, 3> sigma{};
+  std::array<std::vector<int>, 3> gridOf; // box position -> grid position
+  Dims box{};
+  Dims radius{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::size_t A = static_cast<std::size_t>(a);
+    sigma[A] = support[A] > 1 ? poolingScale * support[A] : 0.0;
+    radius[A] = block.dim(a) > 1 || whole.dim(a) > 1 ? features::GaussianKernel::radiusFor(sigma[A]) : 0;
+    if (whole.dim(a) == 1)
+    {
+      radius[A] = 0;
+    }
+    const std::vector<int>& v = g.axes[A].virtualOf;
+    // the grid position of every voxel of the volume the grid holds
+    std::vector<int> at(static_cast<std::size_t>(whole.dim(a)), -1);
+    for (std::size_t x = 0; x < v.size(); ++x)
+    {
+      if (v[x] >= whole.lo(a) && v[x] <= whole.hi(a) && at[static_cast<std::size_t>(v[x] - whole.lo(a))] < 0)
+      {
+        at[static_cast<std::size_t>(v[x] - whole.lo(a))] = static_cast<int>(x);
+      }
+    }
+    box[A] = block.dim(a) + 2 * radius[A];
+    for (int t = 0; t < box[A]; ++t)
+    {
+      int c = features::reflectIndex(block.lo(a) - radius[A] + t, whole.lo(a), whole.hi(a));
+      int x = at[static_cast<std::size_t>(c - whole.lo(a))];
+      if (x < 0)
+      {
+        // beyond the halo (a halo thinner than the radius): the nearest voxel of the block
+        c = std::min(std::max(c, block.lo(a)), block.hi(a));
+        x = at[static_cast<std::size_t>(c - whole.lo(a))];
+      }
+      gridOf[A].push_back(x);
+    }
+  }
+  const Dims dims = g.dims();
+  const std::size_t boxCount = countOf(box);
+  std::vector<float> values(boxCount), work;
+  for (std::size_t k = 0; k < raw.size(); ++k)
+  {
+    std::size_t o = 0;
+    for (int z = 0; z < box[2]; ++z)
+      for (int y = 0; y < box[1]; ++y)
+      {
+        const std::size_t row = (static_cast<std::size_t>(gridOf[2][static_cast<std::size_t>(z)]) * dims[1] +
+                                  static_cast<std::size_t>(gridOf[1][static_cast<std::size_t>(y)])) * dims[0];
+        for (int x = 0; x < box[0]; ++x)
+        {
+          values[o++] = std::fabs(raw[k][row + static_cast<std::size_t>(gridOf[0][static_cast<std::size_t>(x)])]);
+        }
+      }
+    features::gaussianSmooth(values.data(), box, sigma, values.data(), work);
+    const Dims bd = block.dims();
+    for (int z = 0; z < bd[2]; ++z)
+      for (int y = 0; y < bd[1]; ++y)
+      {
+        const std::size_t from = ((static_cast<std::size_t>(z + radius[2])) * box[1] + static_cast<std::size_t>(y + radius[1])) * box[0] +
+          static_cast<std::size_t>(radius[0]);
+        std::copy_n(values.data() + from, bd[0], pooledOut[k] + piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z));
+      }
+  }
+}
 } // namespace
 
 std::size_t BlockwiseCoding::blockBytes(const Extent& whole, const Extent& piece) const
@@ -476,6 +554,8 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   const Extent& whole = layout.whole();
   const Dims wholeDims = whole.dims();
   const int L = p.levels, K = p.atoms;
+  // feature arrays per level: the raw and/or pooled responses (HierarchicalCSC::run's layout)
+  const int P = HierarchicalCSC(p).outputsPerLevel();
   {
     HierarchicalCSC check(p);
     if (!this->Given.empty())
@@ -484,9 +564,9 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     }
     check.validate(wholeDims);
   }
-  if (static_cast<int>(features.size()) != L * K)
+  if (static_cast<int>(features.size()) != L * P)
   {
-    throw std::invalid_argument("BlockwiseCoding::run: levels x atoms feature arrays are required");
+    throw std::invalid_argument("BlockwiseCoding::run: levels x outputsPerLevel() feature arrays are required");
   }
   if (!piece.empty() && !dataExtent.contains(piece))
   {
@@ -635,6 +715,7 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
       std::string packed;
       HierarchicalParameters learn = q;
       learn.codingIterations = 1;
+      learn.responses = Responses::Raw; // the learner's responses are discarded
       Dims learningGrid{ 0, 0, 0 };
       int cells = 1;
       std::vector<float> signal;
@@ -745,6 +826,7 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
       {
         HierarchicalParameters c = q;
         c.boundary = Boundary::Circular; // the grid is already the block's periodic grid
+        c.responses = Responses::Raw;     // pooled below, in volume order (poolBlock)
         HierarchicalCSC coder(c);
         coder.setDictionaries({ dictionary });
         coder.setLevelStatistics({ stats });
@@ -777,12 +859,17 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
           {
             const std::size_t from = (static_cast<std::size_t>(z) * dims[1] + static_cast<std::size_t>(y)) * dims[0];
             const std::size_t to = piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z);
-            for (int k = 0; k < K; ++k)
+            for (int k = 0; k < K && p.responses != Responses::Pooled; ++k)
             {
-              std::copy_n(maps[static_cast<std::size_t>(k)].data() + from, bd[0], features[static_cast<std::size_t>(m * K + k)] + to);
+              std::copy_n(maps[static_cast<std::size_t>(k)].data() + from, bd[0], features[static_cast<std::size_t>(m * P + k)] + to);
             }
             std::copy_n(reconstruction.data() + from, bd[0], &next.at(block.lo(0), block.lo(1) + y, block.lo(2) + z));
           }
+        if (p.responses != Responses::Raw)
+        {
+          const std::size_t first = static_cast<std::size_t>(m * P + (p.responses == Responses::RawAndPooled ? K : 0));
+          poolBlock(maps, g, block, whole, s, p.poolingScale, piece, features.data() + first);
+        }
         if (this->Options.blockWritten)
         {
           this->Options.blockWritten();
