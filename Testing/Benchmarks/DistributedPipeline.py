@@ -28,10 +28,11 @@ parser.add_argument("--noise", type=float, default=0.3)
 parser.add_argument("--block-voxels", type=int, default=0)
 parser.add_argument("--block-halo", type=float, default=2.0)
 parser.add_argument("--levels", type=int, default=3)
-parser.add_argument("--atoms", type=int, default=24)
+parser.add_argument("--atoms", type=int, default=12)
 parser.add_argument("--filter-sizes", default="7,15,31")
 parser.add_argument("--trees", type=int, default=50)
 parser.add_argument("--features-only", action="store_true")
+parser.add_argument("--feature-folder", default="", help="keep the feature arrays in files there (FeatureFolder)")
 args, _ = parser.parse_known_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -51,7 +52,8 @@ def peak_rss_mib():
 sizes = [int(s) for s in args.filter_sizes.split(",")]
 scene = SyntheticScene(Scene=args.scene, Dimensions=[args.size] * 3, NoiseLevel=args.noise)
 features = HierarchicalCSCFeatures(Input=scene, Levels=args.levels, AtomsPerLevel=args.atoms,
-                                   FilterSizes=sizes, BlockVoxels=args.block_voxels, BlockHalo=args.block_halo)
+                                   FilterSizes=sizes, BlockVoxels=args.block_voxels, BlockHalo=args.block_halo,
+                                   FeatureFolder=args.feature_folder)
 start = time.time()
 features.UpdatePipeline()
 feature_seconds = time.time() - start
@@ -75,6 +77,7 @@ print("RANK " + json.dumps(line), flush=True)
 if rank == 0:
     print("RESULT " + json.dumps(dict(size=args.size, scene=args.scene, noise=args.noise, ranks=ranks,
                                       block_voxels=args.block_voxels, block_halo=args.block_halo,
+                                      feature_folder=bool(args.feature_folder),
                                       levels=args.levels, atoms=args.atoms, filter_sizes=sizes,
                                       trees=args.trees, mean_dice=mean_dice)), flush=True)
 sys.stdout.flush()

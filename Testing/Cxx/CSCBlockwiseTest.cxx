@@ -224,6 +224,17 @@ TEST(BlockwiseCoding, HalosSpanningTheVolumeGiveTheWholeVolumeFeatures)
   Features paddedExpected(p.levels * p.atoms, whole.count());
   paddedReference.run(v.data(), whole, paddedExpected.pointers, ProgressRange(nullptr));
   EXPECT_LT(relativeDifference(paddedExpected.arrays, codeOnRanks(2, padded, v, whole)), 2e-3);
+  // pooled responses too: a piece's grid holds the rest of the axis as its periodic image, which
+  // the pooling reads back in volume order
+  HierarchicalParameters pooled = p;
+  pooled.responses = Responses::RawAndPooled;
+  HierarchicalCSC pooledReference(pooled);
+  Features pooledExpected(p.levels * 2 * p.atoms, whole.count());
+  pooledReference.run(v.data(), whole, pooledExpected.pointers, ProgressRange(nullptr));
+  for (int ranks : { 2, 3 })
+  {
+    EXPECT_LT(relativeDifference(pooledExpected.arrays, codeOnRanks(ranks, pooled, v, whole)), 2e-3) << ranks << " ranks";
+  }
 }
 
 // Blocks smaller than the volume: coded with halos and cropped, the features stay close to

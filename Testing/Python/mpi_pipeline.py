@@ -1,6 +1,6 @@
 """The pipelines the MPI tests run on 1, 2 and 3 ranks (pvbatch, pvbatch --symmetric, a 2-rank
 pvserver) and compare: README's pipeline at 32^3 with Tzeng11 features, filter-bank features and
-small CSC features, strokes drawn with Scribble, a forest saved and applied with Apply Forest, and a volume
+small CSC features after the filter bank (the default chain), strokes drawn with Scribble, a forest saved and applied with Apply Forest, and a volume
 so thin that some ranks get an empty piece. results() gathers every rank's piece into whole
 volumes (numpy arrays) plus the accuracy tables and forest summaries; compare() asserts what
 must hold against one rank's results."""
@@ -73,11 +73,12 @@ def results(ns, model_path):
     out.update({"bank_" + k: v for k, v in arrays.items()})
     out.update({"bank_table_" + k: v for k, v in _table(bank_accuracy).items()})
 
-    csc = HierarchicalCSCFeatures(Input=scene, **CSC)
+    # the default pipeline: the filter bank's features, then CSC's (raw and pooled) passing them on
+    csc = HierarchicalCSCFeatures(Input=bank, **CSC)
     csc_forest = ForestClassifier(Input=csc, Seeds=seeds, NumberOfTrees=20)
     csc_accuracy = ClassificationAccuracy(Input=csc_forest)
     csc_accuracy.UpdatePipeline()
-    arrays, _ = T.gather_point_arrays(csc_forest, ["Label", "CSC_L1_00", "CSC_L2_05"])
+    arrays, _ = T.gather_point_arrays(csc_forest, ["Label", "CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled", "FB_Gaussian_3.5"])
     out.update({"csc_" + k: v for k, v in arrays.items()})
     out.update({"csc_table_" + k: v for k, v in _table(csc_accuracy).items()})
 
@@ -98,7 +99,7 @@ def results(ns, model_path):
 def compare(got, reference):
     """What N ranks must share with one rank: identical seeds, strokes, Tzeng11 and filter-bank
     features, labels, probabilities, accuracy tables and forest; CSC + forest close (below)."""
-    exact = [k for k in reference if not k.startswith("csc_") and k != "thin_empty_ranks"]
+    exact = [k for k in reference if (not k.startswith("csc_") or k == "csc_FB_Gaussian_3.5") and k != "thin_empty_ranks"]
     for k in exact:
         T.check(k in got, "missing result %r" % k)
         T.check(got[k].shape == reference[k].shape and np.array_equal(got[k], reference[k]),
@@ -108,7 +109,7 @@ def compare(got, reference):
     # 0.005 target is measured at 128^3, README); the features stay within 2% of their spread
     dice, one = got["csc_table_MeanDice"][0], reference["csc_table_MeanDice"][0]
     agree = np.mean(got["csc_Label"] == reference["csc_Label"])
-    differences = {k: np.abs(got[k] - reference[k]).mean() / reference[k].std() for k in ["csc_CSC_L1_00", "csc_CSC_L2_05"]}
+    differences = {k: np.abs(got[k] - reference[k]).mean() / reference[k].std() for k in ["csc_CSC_L1_00", "csc_CSC_L2_05", "csc_CSC_L2_05_Pooled"]}
     print("CSC + forest: mean Dice %.4f (one rank %.4f), labels agree on %.4f of the voxels, feature differences %s"
           % (dice, one, agree, ", ".join("%s %.4f" % kv for kv in differences.items())))
     T.check(abs(dice - one) <= 0.02, "CSC + forest mean Dice %.4f against one rank's %.4f" % (dice, one))

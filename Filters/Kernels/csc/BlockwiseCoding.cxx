@@ -424,7 +424,7 @@ BlockGrid blockGrid(const Extent& block, const Extent& whole, const Dims& halo, 
 // at the volume's faces; interior voxels of the block are then pooled exactly when the radius
 // fits in the halo (it is one atom width: BlockHalo >= 1).
 void poolBlock(const std::vector<std::vector<float>>& raw, const BlockGrid& g, const Extent& block, const Extent& whole,
-  const Dims& support, double poolingScale, const Extent& piece, float* const* pooledOut)
+  const Dims& support, double poolingScale, Boundary boundary, const Extent& piece, float* const* pooledOut)
 {
   std::array<double, 3> sigma{};
   std::array<std::vector<int>, 3> gridOf; // box position -> grid position
@@ -440,13 +440,24 @@ void poolBlock(const std::vector<std::vector<float>>& raw, const BlockGrid& g, c
       radius[A] = 0;
     }
     const std::vector<int>& v = g.axes[A].virtualOf;
-    // the grid position of every voxel of the volume the grid holds
+    // the grid position of every voxel of the volume the grid holds: at its own coordinate, or
+    // (Circular) at a periodic image of it, as on an axis coded whole with the block first
     std::vector<int> at(static_cast<std::size_t>(whole.dim(a)), -1);
-    for (std::size_t x = 0; x < v.size(); ++x)
+    for (int pass = 0; pass < (boundary == Boundary::Circular ? 2 : 1); ++pass)
     {
-      if (v[x] >= whole.lo(a) && v[x] <= whole.hi(a) && at[static_cast<std::size_t>(v[x] - whole.lo(a))] < 0)
+      for (std::size_t x = 0; x < v.size(); ++x)
       {
-        at[static_cast<std::size_t>(v[x] - whole.lo(a))] = static_cast<int>(x);
+        const bool inside = v[x] >= whole.lo(a) && v[x] <= whole.hi(a);
+        if (inside != (pass == 0))
+        {
+          continue;
+        }
+        const int period = whole.dim(a);
+        const int c = ((v[x] - whole.lo(a)) % period + period) % period;
+        if (at[static_cast<std::size_t>(c)] < 0)
+        {
+          at[static_cast<std::size_t>(c)] = static_cast<int>(x);
+        }
       }
     }
     box[A] = block.dim(a) + 2 * radius[A];
@@ -868,7 +879,7 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
         if (p.responses != Responses::Raw)
         {
           const std::size_t first = static_cast<std::size_t>(m * P + (p.responses == Responses::RawAndPooled ? K : 0));
-          poolBlock(maps, g, block, whole, s, p.poolingScale, piece, features.data() + first);
+          poolBlock(maps, g, block, whole, s, p.poolingScale, p.boundary, piece, features.data() + first);
         }
         if (this->Options.blockWritten)
         {
