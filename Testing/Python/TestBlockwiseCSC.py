@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import Delete
+from paraview.simple import Delete, OutputPort
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import sparsevr_testing as T
@@ -19,6 +19,12 @@ model = dict(Levels=2, AtomsPerLevel=8, FilterSizes=[5, 7], LearningIterations=8
 whole = HierarchicalCSCFeatures(Input=scene, **model)
 # blocks of 40 x 40 x 10 with halos of 8 and 11 voxels: each block's grid is smaller than the volume
 blocks = HierarchicalCSCFeatures(Input=scene, BlockVoxels=N * N * N // 4, BlockHalo=1.5, **model)
+# the same blocks coded with the whole run's dictionary: the coding's difference alone (a level
+# learned from blockwise reconstructions starts from other patches, so its atom k is another
+# feature: measured 0.06-0.09 of the spread at level 2 with learned dictionaries, 0.02 from random
+# atoms; the forest's Dice below is what has to follow)
+same = HierarchicalCSCFeatures(Input=scene, BlockVoxels=N * N * N // 4, BlockHalo=1.5, **model)
+same.Dictionary = OutputPort(whole, 1)
 
 
 def arrays(proxy, names):
@@ -26,12 +32,13 @@ def arrays(proxy, names):
     return {n: vtk_to_numpy(data.GetPointData().GetArray(n)).copy() for n in names}, data
 
 
-names = ["CSC_L1_00", "CSC_L1_05", "CSC_L2_02", "CSC_L2_07"]
+names = ["CSC_L1_00", "CSC_L1_05", "CSC_L2_02", "CSC_L2_07", "CSC_L2_02_Pooled"]
 w, _ = arrays(whole, names)
 b, data = arrays(blocks, names)
+s, _ = arrays(same, names)
 T.check(list(T.field_array(data, "CSC_Blocks")) == [4, 1], "blocks %s" % list(T.field_array(data, "CSC_Blocks")))
 for n in names:
-    d = np.abs(w[n] - b[n]).mean() / w[n].std()
+    d = np.abs(w[n] - s[n]).mean() / w[n].std()
     print("%s: blockwise mean difference %.4f of the spread" % (n, d))
     T.check(0 < d < 0.05, "%s: blockwise features differ by %.4f of their spread" % (n, d))
 
