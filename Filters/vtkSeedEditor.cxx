@@ -375,7 +375,11 @@ int vtkSeedEditor::RequestUpdateExtent(
       continue;
     }
     int extent[6];
-    if (whole && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    // seeds on another grid are refused in RequestData, naming both grids: ask for all of them,
+    // so that their producer is not asked for a piece of a grid that is not the volume's
+    vtkInformation* volumeInfo = inputVector[0]->GetInformationObject(0);
+    const bool otherGrid = port == 1 && volumeInfo && !sameGrid(volumeInfo, inInfo);
+    if ((whole || otherGrid) && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
     {
       inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
     }
