@@ -16,7 +16,9 @@ set(classes
 set(private_classes
   vtkFeatureFamilyChoice
   vtkForestHelpers
-  vtkSparseVRDataUtilities)
+  vtkSparseVRCommunicator
+  vtkSparseVRDataUtilities
+  vtkSparseVRParallel)
 
 set(private_headers
   vtkSparseVRKernelProgress.h)

@@ -2,6 +2,7 @@
 
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
+#include "vtkSparseVRParallel.h"
 #include "vtkSparseVRKeys.h"
 
 #include "vtkCellData.h"
@@ -51,8 +52,9 @@ FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[
   return s;
 }
 
-// Empty, or the message naming the first voxel that is NaN or infinite.
-std::string firstNonFinite(vtkDataArray* scalars, const sparsevr::Extent& extent)
+// Empty, or the message naming the first voxel that is NaN or infinite (its index in the whole
+// volume, as one process numbers it).
+std::string firstNonFinite(vtkDataArray* scalars, const sparsevr::Extent& extent, const sparsevr::Extent& whole)
 {
   long long bad = -1;
   if (vtkSparseVRDataUtilities::AllFinite(scalars, bad))
@@ -62,7 +64,10 @@ std::string firstNonFinite(vtkDataArray* scalars, const sparsevr::Extent& extent
   const long long nx = extent.dim(0), ny = extent.dim(1);
   const long long i = extent.lo(0) + bad % nx, j = extent.lo(1) + (bad / nx) % ny, k = extent.lo(2) + bad / (nx * ny);
   std::ostringstream msg;
-  msg << "The Scalars array '" << scalars->GetName() << "' is " << scalars->GetComponent(bad, 0) << " at voxel " << bad
+  const long long index = whole.contains(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k))
+    ? static_cast<long long>(whole.index(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k)))
+    : bad;
+  msg << "The Scalars array '" << scalars->GetName() << "' is " << scalars->GetComponent(bad, 0) << " at voxel " << index
       << " (i, j, k = " << i << ", " << j << ", " << k
       << "); the filter bank needs finite values (replace NaN and infinite values first, e.g. with the Calculator).";
   return msg.str();
@@ -162,6 +167,8 @@ int vtkFilterBankFeatures::RequestUpdateExtent(
     extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + ghost[static_cast<std::size_t>(a)]);
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  // on MPI ranks: as ghost levels (the pieces' faces inside the volume)
+  vtkSparseVRParallel::RequestGhostLevels(inInfo, outInfo, *std::max_element(ghost.begin(), ghost.end()));
   return 1;
 }
 
@@ -176,62 +183,97 @@ int vtkFilterBankFeatures::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  std::string error;
+  vtkDataArray* scalars = nullptr;
+  FilterBankSettings settings;
+  sparsevr::Extent wholeExtent, dataExtent, outExtent;
   if (!input || !output)
   {
-    vtkErrorMacro("Filter Bank Features needs image data (vtkImageData) as input.");
-    return 0;
+    error = "Filter Bank Features needs image data (vtkImageData) as input.";
   }
-  std::string error;
-  // the named array or an error naming what would work: never another array in its place
-  vtkDataArray* scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
-    input, this->ScalarsName, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, error);
-  if (!scalars)
+  else
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    wholeExtent = vtkSparseVRParallel::WholeExtent(inInfo, input);
+    dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+    outExtent = vtkSparseVRParallel::OutputExtent(input, outInfo, true);
+    double spacing[3] = { 1.0, 1.0, 1.0 };
+    if (inInfo->Has(vtkDataObject::SPACING()))
+    {
+      inInfo->Get(vtkDataObject::SPACING(), spacing); // (a rank without a piece may lack it on its image)
+    }
+    else
+    {
+      input->GetSpacing(spacing);
+    }
+    settings = settingsOf(this, spacing);
+    try
+    {
+      sparsevr::features::validateFilterBank(settings, wholeExtent);
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      error = e.what();
+    }
+    if (error.empty() && input->GetNumberOfPoints() > 0)
+    {
+      // the named array or an error naming what would work: never another array in its place
+      scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
+        input, this->ScalarsName, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, error);
+      if (scalars)
+      {
+        error = firstNonFinite(scalars, dataExtent, wholeExtent);
+      }
+      if (error.empty())
+      {
+        const bool converting = scalars->GetDataType() != VTK_FLOAT;
+        error = memoryError(settings, wholeExtent, outExtent, converting ? dataExtent.count() * sizeof(float) : 0);
+      }
+      if (error.empty() && comm->size() == 1)
+      {
+        const std::array<int, 3> ghost = sparsevr::features::ghostLayers(settings, wholeExtent);
+        error = vtkSparseVRParallel::MissingGhostLayers(input, outExtent, wholeExtent,
+          *std::max_element(ghost.begin(), ghost.end()), "the filter bank's kernels");
+      }
+    }
   }
-
-  int whole[6], requested[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
-  const sparsevr::Extent wholeExtent = sparsevr::Extent::fromArray(whole);
-  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
-  const sparsevr::Extent outExtent = sparsevr::Extent::fromArray(requested).intersect(dataExtent);
-  const FilterBankSettings settings = settingsOf(this, input->GetSpacing());
-  try
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    sparsevr::features::validateFilterBank(settings, wholeExtent);
-  }
-  catch (const sparsevr::InputError& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  }
-  error = firstNonFinite(scalars, dataExtent);
-  if (error.empty())
-  {
-    const bool converting = scalars->GetDataType() != VTK_FLOAT;
-    error = memoryError(settings, wholeExtent, outExtent, converting ? dataExtent.count() * sizeof(float) : 0);
-  }
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
 
   // the kernel reads float; other types are converted into a copy (the input is never modified)
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(scalars);
+  if (!values && scalars)
+  {
+    values = vtkSmartPointer<vtkFloatArray>::New();
+    values->DeepCopy(scalars);
+  }
+  // the kernels' ghost layers, from the neighbouring ranks when the producer gave fewer
+  const std::array<int, 3> ghost = sparsevr::features::ghostLayers(settings, wholeExtent);
+  sparsevr::Extent needed = outExtent;
+  for (int a = 0; a < 3; ++a)
+  {
+    needed.e[2 * a] -= ghost[static_cast<std::size_t>(a)];
+    needed.e[2 * a + 1] += ghost[static_cast<std::size_t>(a)];
+  }
+  needed = outExtent.empty() ? sparsevr::Extent() : needed.intersect(wholeExtent);
+  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
+  const float* data = values ? values->GetPointer(0) : nullptr;
+  std::vector<float> completed;
+  sparsevr::Extent readExtent = dataExtent;
+  if (vtkSparseVRParallel::CompleteGhostLayers(*comm, layout, data, dataExtent, needed, completed))
+  {
+    data = completed.data();
+    readExtent = needed;
+  }
+
   const auto names = sparsevr::features::featureNames(settings);
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> pointers;
-  vtkSparseVRKernelProgress progress(this);
+  vtkSparseVRKernelProgress progress(this, comm->size() == 1);
   try
   {
-    if (!values)
-    {
-      values = vtkSmartPointer<vtkFloatArray>::New();
-      values->DeepCopy(scalars);
-    }
     for (const auto& name : names)
     {
       auto a = vtkSmartPointer<vtkFloatArray>::New();
@@ -241,13 +283,15 @@ int vtkFilterBankFeatures::RequestData(
       pointers.push_back(a->GetPointer(0));
       arrays.push_back(a);
     }
-    sparsevr::features::computeFilterBank(settings, values->GetPointer(0), dataExtent, wholeExtent, outExtent,
-      pointers, sparsevr::ProgressRange(&progress));
+    if (!outExtent.empty())
+    {
+      sparsevr::features::computeFilterBank(
+        settings, data, readExtent, wholeExtent, outExtent, pointers, sparsevr::ProgressRange(&progress));
+    }
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    error = e.what();
   }
   catch (const sparsevr::Cancelled&)
   {
@@ -257,15 +301,23 @@ int vtkFilterBankFeatures::RequestData(
   }
   catch (const std::bad_alloc&)
   {
-    vtkErrorMacro("Filter Bank Features ran out of memory: use fewer Scales or feature families, or close other "
-                  "programs.");
-    return 0;
+    error = "Filter Bank Features ran out of memory: use fewer Scales or feature families, or close other programs.";
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output });
+  }
+  if (outExtent.empty())
+  {
+    // this rank holds no part of the volume
+    output->Initialize();
+    return 1;
   }
 
   output->ShallowCopy(input);
   if (outExtent != dataExtent)
   {
-    // drop the ghost layers read for the kernels
+    // drop the ghost layers read for the kernels (and those another consumer asked for)
     output->Crop(outExtent.e.data());
   }
   vtkPointData* pd = output->GetPointData();

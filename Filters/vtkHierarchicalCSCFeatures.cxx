@@ -2,6 +2,7 @@
 
 #include "vtkFeatureFamilyChoice.h"
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 #include "vtkSparseVRKernelProgress.h"
 #include "vtkSparseVRKeys.h"
 
@@ -25,7 +26,9 @@
 #include "vtkStringArray.h"
 
 #include "common/Errors.h"
+#include "common/MappedBuffer.h"
 #include "common/Memory.h"
+#include "csc/BlockwiseCoding.h"
 #include "csc/HierarchicalCSC.h"
 #include "csc/ModelChoice.h"
 
@@ -107,11 +110,22 @@ bool readLevel(vtkImageData* block, int level, sparsevr::csc::Dictionary& d, std
   }
   return true;
 }
-std::string unusedAtomsNotice(const std::vector<float*>& features, const std::vector<std::string>& names,
-  std::size_t voxels, const sparsevr::csc::HierarchicalParameters& p)
+// Per feature array, 1 when it is nonzero somewhere in `voxels` voxels.
+std::vector<double> arraysInUse(const std::vector<float*>& features, std::size_t voxels)
+{
+  std::vector<double> used(features.size(), 0.0);
+  for (std::size_t f = 0; f < features.size(); ++f)
+  {
+    used[f] = std::any_of(features[f], features[f] + voxels, [](float v) { return v != 0.0f; }) ? 1.0 : 0.0;
+  }
+  return used;
+}
+
+std::string unusedAtomsNotice(
+  const std::vector<double>& used, const std::vector<std::string>& names, const sparsevr::csc::HierarchicalParameters& p)
 {
   // an atom's arrays (raw, pooled) are zero together: look at the first of each atom's
-  const std::size_t perLevel = features.size() / static_cast<std::size_t>(std::max(1, p.levels));
+  const std::size_t perLevel = used.size() / static_cast<std::size_t>(std::max(1, p.levels));
   // An atom the coding never uses gives a feature array that is zero everywhere: useless to the
   // forest, and a sign that the dictionary is larger than the volume's structure needs.
   std::ostringstream unused;
@@ -123,8 +137,7 @@ std::string unusedAtomsNotice(const std::vector<float*>& features, const std::ve
     for (int k = 0; k < p.atoms; ++k)
     {
       const std::size_t j = static_cast<std::size_t>(m) * perLevel + static_cast<std::size_t>(k);
-      const float* f = features[j];
-      if (std::all_of(f, f + voxels, [](float v) { return v == 0.0f; }))
+      if (used[j] == 0.0)
       {
         if (count++ == 0)
         {
@@ -145,10 +158,9 @@ std::string unusedAtomsNotice(const std::vector<float*>& features, const std::ve
   }
   std::ostringstream notice;
   notice << total << " of the " << p.levels * p.atoms
-                    << " atoms are unused: their feature arrays are zero everywhere (" << unused.str()
-                    << "). Use fewer AtomsPerLevel (the atoms in use suffice for this volume), or a smaller Lambda "
-                       "(now "
-                    << p.lambda << ") so that more atoms take part.";
+         << " atoms are unused: their feature arrays are zero everywhere (" << unused.str()
+         << "). Use fewer AtomsPerLevel (the atoms in use suffice for this volume), or a smaller Lambda (now "
+         << p.lambda << ") so that more atoms take part.";
   return notice.str();
 }
 
@@ -191,6 +203,9 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeedArray: " << this->SeedArray << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
+  os << indent << "BlockVoxels: " << this->BlockVoxels << "\n";
+  os << indent << "BlockHalo: " << this->BlockHalo << "\n";
+  os << indent << "FeatureFolder: " << this->FeatureFolder << "\n";
 }
 
 void vtkHierarchicalCSCFeatures::SetNumberOfFilterSizes(int n)
@@ -381,69 +396,196 @@ int vtkHierarchicalCSCFeatures::RequestUpdateExtent(
   return 1;
 }
 
-int vtkHierarchicalCSCFeatures::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkMultiBlockDataSet* dictionaryOut = vtkMultiBlockDataSet::GetData(outputVector, 1);
-  if (!input || !output || !dictionaryOut)
+std::string checkScalars(vtkImageData* input, const sparsevr::Extent& whole, const std::string& name, vtkDataArray*& scalars)
+{
+  std::string error;
+  std::size_t counted = 0;
+  if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input volume", counted, error))
   {
-    vtkErrorMacro("Hierarchical CSC Features needs image data (vtkImageData) as input; resample other "
-                  "data onto an image first (e.g. with Resample To Image).");
-    return 0;
+    return error;
   }
-  const vtkIdType voxels = input->GetNumberOfPoints();
-  if (voxels == 0)
-  {
-    vtkErrorMacro("The input image is empty.");
-    return 0;
-  }
-  {
-    std::size_t counted = 0;
-    std::string error;
-    if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input volume", counted, error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-  }
-  std::string arrayError;
-  vtkDataArray* scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
-    input, this->ScalarsName, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
+  scalars = vtkSparseVRDataUtilities::GetNamedPointArray(
+    input, name, "Scalars", vtkSparseVRDataUtilities::ArrayRole::Data, error);
   if (!scalars)
   {
-    vtkErrorMacro(<< arrayError);
-    return 0;
+    return error;
   }
   long long firstBad = -1;
   if (!vtkSparseVRDataUtilities::AllFinite(scalars, firstBad))
   {
-    vtkErrorMacro("The scalars hold a non-finite value (NaN or infinity) at voxel "
-      << firstBad << ": CSC needs finite values; replace them first (e.g. with a Calculator filter).");
-    return 0;
+    std::ostringstream msg;
+    msg << "The scalars hold a non-finite value (NaN or infinity) at voxel "
+        << vtkSparseVRParallel::WholeVoxel(input, firstBad, whole)
+        << ": CSC needs finite values; replace them first (e.g. with a Calculator filter).";
+    return msg.str();
   }
+  return std::string();
+}
 
-  if (this->Responses < RAW || this->Responses > RAW_AND_POOLED)
+// The optional Dictionary input as levels; `error` says what is wrong with it.
+std::vector<sparsevr::csc::Dictionary> readDictionaryInput(vtkDataObject* given, std::string& error)
+{
+  std::vector<sparsevr::csc::Dictionary> levels;
+  if (auto* image = vtkImageData::SafeDownCast(given))
   {
-    vtkErrorMacro("Responses must be 0 (Raw), 1 (Pooled) or 2 (Raw and Pooled); got " << this->Responses << ".");
-    return 0;
+    if (image->GetNumberOfPoints() == 0)
+    {
+      return levels;
+    }
+    levels.emplace_back();
+    if (!readLevel(image, 1, levels.back(), error))
+    {
+      levels.clear();
+    }
   }
-  if (this->InitialAtoms != RANDOM && this->InitialAtoms != PATCHES)
+  else if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(given))
   {
-    vtkErrorMacro("InitialAtoms must be 0 (Random) or 1 (Patches); got " << this->InitialAtoms << ".");
-    return 0;
+    for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+    {
+      auto* image = vtkImageData::SafeDownCast(blocks->GetBlock(b));
+      if (!image)
+      {
+        error = "Block " + std::to_string(b) + " of the Dictionary input is not image data: the Dictionary input "
+                "takes one vtkImageData block of atoms per level.";
+        return {};
+      }
+      if (image->GetNumberOfPoints() == 0)
+      {
+        return {}; // a rank without the dictionary (it lives on rank 0)
+      }
+      levels.emplace_back();
+      if (!readLevel(image, static_cast<int>(b) + 1, levels.back(), error))
+      {
+        return {};
+      }
+    }
   }
-  if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
+  else if (given)
   {
-    vtkErrorMacro("Boundary must be 0 (Circular) or 1 (Padded); got " << this->Boundary << ".");
-    return 0;
+    error = "The Dictionary input must be a multiblock of image blocks (one per level) or one image.";
   }
-  if (this->LearningVoxels < 4096)
+  return levels;
+}
+
+// Every rank gets the dictionary of the first rank whose Dictionary input holds one.
+std::vector<sparsevr::csc::Dictionary> shareDictionary(
+  sparsevr::Communicator& comm, const std::vector<sparsevr::csc::Dictionary>& local)
+{
+  if (comm.size() == 1)
   {
-    vtkErrorMacro("LearningVoxels must be at least 4096 (a 16x16x16 block); got " << this->LearningVoxels << ".");
-    return 0;
+    return local;
+  }
+  sparsevr::ByteWriter out;
+  out.put(static_cast<std::uint64_t>(local.size()));
+  for (const auto& d : local)
+  {
+    out.put(d.count).put(d.support[0]).put(d.support[1]).put(d.support[2]).putVector(d.atoms);
+  }
+  for (const std::string& bytes : comm.allGather(out.bytes()))
+  {
+    sparsevr::ByteReader in(bytes);
+    const std::uint64_t n = in.get<std::uint64_t>();
+    if (n == 0)
+    {
+      continue;
+    }
+    std::vector<sparsevr::csc::Dictionary> levels(static_cast<std::size_t>(n));
+    for (auto& d : levels)
+    {
+      d.count = in.get<int>();
+      for (int& v : d.support)
+      {
+        v = in.get<int>();
+      }
+      d.atoms = in.getVector<float>();
+    }
+    return levels;
+  }
+  return {};
+}
+
+void freeMapped(void* pointer)
+{
+  sparsevr::MappedBuffer::free(pointer);
+}
+
+// A float feature array of n values, in memory or (folder not empty) in a file of that folder.
+vtkSmartPointer<vtkFloatArray> featureArray(const std::string& name, std::size_t n, const std::string& folder)
+{
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name.c_str());
+  if (folder.empty())
+  {
+    a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  }
+  else if (n > 0)
+  {
+    sparsevr::MappedBuffer buffer(folder, n * sizeof(float));
+    a->SetArray(static_cast<float*>(buffer.detach()), static_cast<vtkIdType>(n), 0,
+      vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+    // after SetArray: VTK 9.2's SetArray gives user-defined memory free() (vtkAOSDataArrayTemplate.txx)
+    a->SetArrayFreeFunction(&freeMapped);
+  }
+  vtkSparseVRKeys::MarkAsFeature(a);
+  return a;
+}
+
+std::string dimsText(const sparsevr::Extent& e)
+{
+  return std::to_string(e.dim(0)) + "x" + std::to_string(e.dim(1)) + "x" + std::to_string(e.dim(2));
+}
+} // namespace
+
+int vtkHierarchicalCSCFeatures::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkMultiBlockDataSet* dictionaryOut = vtkMultiBlockDataSet::GetData(outputVector, 1);
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  const bool distributed = comm->size() > 1;
+
+  // 0. the input: every rank checks its piece, the volume must not be empty
+  std::string error;
+  vtkDataArray* scalars = nullptr;
+  if (!input || !output || !dictionaryOut)
+  {
+    error = "Hierarchical CSC Features needs image data (vtkImageData) as input; resample other data onto an image "
+            "first (e.g. with Resample To Image).";
+  }
+  else if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
+  {
+    error = "Boundary must be 0 (Circular) or 1 (Padded); got " + std::to_string(this->Boundary) + ".";
+  }
+  else if (this->LearningVoxels < 4096)
+  {
+    error = "LearningVoxels must be at least 4096 (a 16x16x16 block); got " + std::to_string(this->LearningVoxels) + ".";
+  }
+  else if (this->Responses < RAW || this->Responses > RAW_AND_POOLED)
+  {
+    error = "Responses must be 0 (Raw), 1 (Pooled) or 2 (Raw and Pooled); got " + std::to_string(this->Responses) + ".";
+  }
+  else if (this->InitialAtoms != RANDOM && this->InitialAtoms != PATCHES)
+  {
+    error = "InitialAtoms must be 0 (Random) or 1 (Patches); got " + std::to_string(this->InitialAtoms) + ".";
+  }
+  else if (input->GetNumberOfPoints() > 0)
+  {
+    error = checkScalars(input, vtkSparseVRParallel::WholeExtent(inInfo, input), this->ScalarsName, scalars);
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+  }
+  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
+  if (!vtkSparseVRParallel::Agree(*comm, this,
+        comm->allReduceSum(layout.ownedCount()) == 0 ? "The input image is empty." : ""))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
   sparsevr::csc::HierarchicalParameters p;
@@ -465,19 +607,20 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
   p.learningVoxels = static_cast<std::size_t>(this->LearningVoxels);
 
-  int extent[6];
-  input->GetExtent(extent);
-  const sparsevr::Extent piece = sparsevr::Extent::fromArray(extent);
-  const std::array<int, 3> dims = piece.dims();
+  // what this rank holds (dataExtent), codes (piece) and the volume it is a piece of (whole)
+  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const sparsevr::Extent piece = distributed ? vtkSparseVRParallel::OutputExtent(input, outInfo) : dataExtent;
+  const sparsevr::Extent whole = distributed ? layout.whole() : dataExtent;
+  const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
   std::vector<float> converted;
   const float* data = nullptr;
-  if (scalars->GetDataType() == VTK_FLOAT)
+  if (scalars && scalars->GetDataType() == VTK_FLOAT)
   {
     data = static_cast<const float*>(scalars->GetVoidPointer(0));
   }
-  else
+  else if (scalars)
   {
-    converted.resize(static_cast<std::size_t>(voxels));
+    converted.resize(voxels);
     for (std::size_t i = 0; i < converted.size(); ++i)
     {
       converted[i] = static_cast<float>(scalars->GetComponent(static_cast<vtkIdType>(i), 0));
@@ -487,18 +630,21 @@ int vtkHierarchicalCSCFeatures::RequestData(
 
   vtkDataObject* given =
     inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0) : nullptr;
-  vtkSparseVRKernelProgress progress(this);
-  const sparsevr::ProgressRange whole(&progress);
+  vtkSparseVRKernelProgress progress(this, !distributed);
+  const sparsevr::ProgressRange range(&progress);
   // an abort leaves empty outputs and no error
   auto aborted = [&]() {
     output->Initialize();
     dictionaryOut->Initialize();
     return 1;
   };
-  if (progress.cancelRequested())
+  auto abortRequested = [&]() { return this->GetAbortExecute() != 0; };
+  if (comm->anyTrue(this->CheckAbort()))
   {
     return aborted(); // an upstream filter was aborted: nothing to code
   }
+
+  // 1. Auto: one choice for the whole volume
   double choosing = 0.0;
   std::vector<std::string> autoReasons;
   // Auto with seeds: first whether CSC can add anything to the input's features at all
@@ -515,21 +661,27 @@ int vtkHierarchicalCSCFeatures::RequestData(
   };
   if (choosingFamilies)
   {
-    std::string error;
-    if (!family.Prepare(input, seedsImage, this->SeedArray, error))
+    // every rank holds the whole input and the whole seed volume (RequestUpdateExtent), so every
+    // rank makes the same choice; the agreement below only guards against a disagreement
+    family.Prepare(input, seedsImage, this->SeedArray, error);
+    if (!vtkSparseVRParallel::Agree(*comm, this, error))
     {
-      vtkErrorMacro(<< error);
-      return 0;
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
+    bool cancelled = false;
     try
     {
-      family.ChooseBeforeCoding(whole.sub(0.0, 0.02));
+      family.ChooseBeforeCoding(range.sub(0.0, 0.02));
     }
     catch (const sparsevr::Cancelled&)
     {
+      cancelled = true;
+    }
+    if (comm->anyTrue(cancelled))
+    {
       return aborted();
     }
-    if (!family.KeepsCSC())
+    if (!comm->anyTrue(family.KeepsCSC()))
     {
       return withoutCSC();
     }
@@ -538,132 +690,239 @@ int vtkHierarchicalCSCFeatures::RequestData(
   {
     if (given)
     {
-      vtkErrorMacro("Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn Auto "
-                    "off to code with the given dictionary.");
-      return 0;
+      vtkSparseVRParallel::Agree(*comm, this,
+        "Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn Auto off to code "
+        "with the given dictionary.");
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
     choosing = 0.05;
     try
     {
-      const sparsevr::csc::ModelChoice choice =
-        sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), whole.sub(0.02, choosing));
+      const sparsevr::csc::ModelChoice choice = distributed
+        ? sparsevr::csc::chooseModelAcrossRanks(
+            data, dataExtent, layout, p, sparsevr::csc::ModelChoiceOptions(), *comm, range.sub(0.02, choosing))
+        : sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), range.sub(0.02, choosing));
       p = choice.parameters;
       autoReasons = choice.reasons;
     }
     catch (const sparsevr::InputError& e)
     {
-      vtkErrorMacro(<< e.what());
-      return 0;
+      error = e.what();
     }
     catch (const sparsevr::Cancelled&)
     {
       return aborted();
     }
+    if (!vtkSparseVRParallel::Agree(*comm, this, error))
+    {
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+    }
   }
   sparsevr::csc::HierarchicalCSC csc(p);
 
-  // the optional dictionary input
+  // 2. the optional dictionary input, from the first rank that holds it
+  std::vector<sparsevr::csc::Dictionary> givenLevels;
   if (given)
   {
-    std::vector<sparsevr::csc::Dictionary> levels;
-    std::string error;
-    if (auto* image = vtkImageData::SafeDownCast(given))
+    givenLevels = readDictionaryInput(given, error);
+    if (!vtkSparseVRParallel::Agree(*comm, this, error))
     {
-      levels.emplace_back();
-      if (!readLevel(image, 1, levels.back(), error))
-      {
-        vtkErrorMacro(<< error);
-        return 0;
-      }
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
-    else if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(given))
+    givenLevels = shareDictionary(*comm, givenLevels);
+    if (!vtkSparseVRParallel::Agree(*comm, this,
+          givenLevels.empty()
+            ? "The Dictionary input has no blocks: give the Dictionary output of a Hierarchical CSC Features filter."
+            : ""))
     {
-      for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
-      {
-        auto* image = vtkImageData::SafeDownCast(blocks->GetBlock(b));
-        if (!image)
-        {
-          vtkErrorMacro("Block " << b << " of the Dictionary input is not image data: the Dictionary input "
-                                 << "takes one vtkImageData block of atoms per level.");
-          return 0;
-        }
-        levels.emplace_back();
-        if (!readLevel(image, static_cast<int>(b) + 1, levels.back(), error))
-        {
-          vtkErrorMacro(<< error);
-          return 0;
-        }
-      }
-      if (levels.empty())
-      {
-        vtkErrorMacro("The Dictionary input has no blocks: give the Dictionary output of a Hierarchical CSC "
-                      "Features filter.");
-        return 0;
-      }
+      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
     }
-    else
-    {
-      vtkErrorMacro("The Dictionary input must be a multiblock of image blocks (one per level) or one image.");
-      return 0;
-    }
-    csc.setDictionaries(std::move(levels));
+    csc.setDictionaries(givenLevels);
   }
-
   try
   {
-    csc.validate(dims);
+    csc.validate(whole.dims());
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    error = e.what();
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
-  // memory guard: refuse before allocating the feature arrays
-  const sparsevr::csc::MemoryEstimate need = csc.estimateMemory(dims);
-  const std::size_t n = static_cast<std::size_t>(voxels);
+  // 3. whole-volume coding when one process can hold it, else blocks (or this rank's piece)
+  const std::size_t n = piece.count();
+  // feature arrays per level: the raw and/or pooled responses of every atom
+  auto outputsOf = [](const sparsevr::csc::HierarchicalParameters& t) {
+    return static_cast<std::size_t>(std::max(1, sparsevr::csc::HierarchicalCSC(t).outputsPerLevel()));
+  };
+  const std::size_t features = static_cast<std::size_t>(p.levels) * outputsOf(p) * n * sizeof(float);
   const std::size_t positions = this->AppendPosition ? 3 * n * sizeof(float) : 0;
-  const std::size_t copy = scalars->GetDataType() == VTK_FLOAT ? 0 : n * sizeof(float);
+  const std::size_t copy = scalars && scalars->GetDataType() != VTK_FLOAT ? voxels * sizeof(float) : 0;
+  const std::size_t available = sparsevr::availableMemoryBytes();
+  const sparsevr::csc::MemoryEstimate need = csc.estimateMemory(whole.dims());
   // the feature arrays alone, saturating: the kernel's sum could wrap around for absurd sizes
   const std::size_t featureBytes = sparsevr::bytesFor(
-    sparsevr::bytesFor(n, static_cast<std::size_t>(std::max(1, p.levels)) *
-        static_cast<std::size_t>(std::max(1, csc.outputsPerLevel()))),
+    sparsevr::bytesFor(whole.count(), static_cast<std::size_t>(std::max(1, p.levels)) * outputsOf(p)),
     sizeof(float));
   const std::size_t total =
     std::max(featureBytes, sparsevr::addBytes(sparsevr::addBytes(need.total(), positions), copy));
-  const std::size_t available = sparsevr::availableMemoryBytes();
-  if (available > 0 && total > available)
+  const bool onDisk = !this->FeatureFolder.empty();
+  const bool blockwise = distributed || onDisk || this->BlockVoxels > 0 || (available > 0 && total > available);
+  sparsevr::csc::BlockwiseOptions blockOptions;
+  blockOptions.haloFactor = this->BlockHalo;
+  blockOptions.maxBlockVoxels = static_cast<std::size_t>(this->BlockVoxels);
+  std::string notice;
+  if (blockwise)
   {
-    const std::string fit = csc.settingsThatFit(dims, available > positions + copy ? available - positions - copy : 0);
-    vtkErrorMacro("Hierarchical CSC Features needs about "
-      << sparsevr::formatBytes(static_cast<double>(total)) << " for this " << dims[0] << "x" << dims[1] << "x"
-      << dims[2] << " volume (" << sparsevr::formatBytes(static_cast<double>(need.features))
-      << " for the feature arrays, " << sparsevr::formatBytes(static_cast<double>(need.work))
-      << " of working memory) but only " << sparsevr::formatBytes(static_cast<double>(available))
-      << " is available." << (fit.empty() ? std::string(" Use a smaller volume.") : " Settings that would fit: " + fit + "."));
-    return 0;
+    // the feature arrays, the level inputs, and rank 0's learning on at most LearningVoxels
+    // voxels stay; the rest of the memory holds one block's coding
+    auto fixedBytes = [&](const sparsevr::csc::HierarchicalParameters& t) {
+      const std::size_t side = static_cast<std::size_t>(std::cbrt(static_cast<double>(t.learningVoxels))) + 1;
+      sparsevr::csc::HierarchicalParameters learning = t;
+      learning.levels = 1;
+      learning.filterSizes = { *std::max_element(t.filterSizes.begin(), t.filterSizes.end()) };
+      const std::size_t learn = comm->rank() == 0 && givenLevels.empty()
+        ? sparsevr::csc::HierarchicalCSC(learning)
+            .estimateMemory({ static_cast<int>(side), static_cast<int>(side), static_cast<int>(side) })
+            .total()
+        : 0;
+      const std::size_t arrays =
+        onDisk ? 0 : static_cast<std::size_t>(t.levels) * outputsOf(t) * n * sizeof(float) + positions;
+      return arrays + copy + sparsevr::csc::BlockwiseCoding(t, blockOptions).inputBytes(whole, piece) + learn;
+    };
+    auto fits = [&](const sparsevr::csc::HierarchicalParameters& t) {
+      const std::size_t fixed = fixedBytes(t);
+      return fixed < available &&
+        sparsevr::csc::BlockwiseCoding(t, blockOptions).blockVoxelsFor(whole, piece, available - fixed) > 0;
+    };
+    const std::size_t fixed = fixedBytes(p);
+    sparsevr::csc::BlockwiseCoding plan(p, blockOptions);
+    if (available > 0 && this->BlockVoxels == 0)
+    {
+      const std::size_t budget = available > fixed ? available - fixed : 0;
+      const bool oneBlock = plan.blockBytes(whole, piece) <= budget;
+      blockOptions.maxBlockVoxels = oneBlock ? 0 : plan.blockVoxelsFor(whole, piece, budget);
+      if (!oneBlock && blockOptions.maxBlockVoxels == 0)
+      {
+        std::vector<std::string> options;
+        for (int k = p.atoms - 1; k >= 1 && options.empty(); --k)
+        {
+          sparsevr::csc::HierarchicalParameters t = p;
+          t.atoms = k;
+          if (fits(t))
+          {
+            options.push_back("AtomsPerLevel " + std::to_string(k));
+          }
+        }
+        for (int l = p.levels - 1; l >= 1; --l)
+        {
+          sparsevr::csc::HierarchicalParameters t = p;
+          t.levels = l;
+          t.filterSizes.resize(static_cast<std::size_t>(l));
+          if (fits(t))
+          {
+            options.push_back("Levels " + std::to_string(l));
+            break;
+          }
+        }
+        std::ostringstream msg;
+        msg << "Hierarchical CSC Features needs about " << sparsevr::formatBytes(static_cast<double>(fixed))
+            << " for the feature arrays (" << sparsevr::formatBytes(static_cast<double>(features))
+            << ") and level inputs of this " << dimsText(piece) << " " << (distributed ? "piece" : "volume")
+            << " and more to code its smallest block, but only " << sparsevr::formatBytes(static_cast<double>(available))
+            << " is available.";
+        if (!options.empty())
+        {
+          msg << " Settings that would fit: " << options[0] << (options.size() > 1 ? ", or " + options[1] : "") << ".";
+        }
+        else
+        {
+          msg << " Use a smaller volume (Extract Subset)" << (distributed ? " or more ranks." : " or several MPI ranks.");
+        }
+        if (!onDisk && features + positions > available / 2)
+        {
+          msg << " Or keep the feature arrays on disk: set FeatureFolder to a folder with "
+              << sparsevr::formatBytes(static_cast<double>(features + positions)) << " free.";
+        }
+        error = msg.str();
+      }
+    }
+    if (error.empty() && onDisk)
+    {
+      const std::size_t space = sparsevr::MappedBuffer::freeBytes(this->FeatureFolder);
+      if (space > 0 && space < features + positions)
+      {
+        error = "The FeatureFolder '" + this->FeatureFolder + "' has " + sparsevr::formatBytes(static_cast<double>(space)) +
+          " free but the feature arrays need " + sparsevr::formatBytes(static_cast<double>(features + positions)) +
+          ": give a folder on a larger disk.";
+      }
+    }
+    if (error.empty() && !distributed && !onDisk && this->BlockVoxels == 0)
+    {
+      sparsevr::csc::BlockwiseCoding blocks(p, blockOptions);
+      std::ostringstream msg;
+      msg << "Coding this " << dimsText(whole) << " volume in " << blocks.planBlocks(piece).size()
+          << " blocks (halos of " << this->BlockHalo << " atom widths): whole-volume coding would need about "
+          << sparsevr::formatBytes(static_cast<double>(total)) << " but only "
+          << sparsevr::formatBytes(static_cast<double>(available))
+          << " is available. Features near the blocks' faces differ slightly from whole-volume coding.";
+      notice = msg.str();
+    }
   }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+  }
+  vtkSparseVRParallel::Warn(*comm, this, notice);
 
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> pointers;
+  std::vector<sparsevr::csc::Dictionary> dictionaries;
+  std::vector<sparsevr::csc::LevelReport> reports;
+  int blocks = 0;
   const std::vector<std::string> names = sparsevr::csc::featureNames(p);
   try
   {
     for (const std::string& name : names)
     {
-      auto a = vtkSmartPointer<vtkFloatArray>::New();
-      a->SetName(name.c_str());
-      a->SetNumberOfTuples(voxels);
-      vtkSparseVRKeys::MarkAsFeature(a);
+      auto a = featureArray(name, n, this->FeatureFolder);
       pointers.push_back(a->GetPointer(0));
       arrays.push_back(a);
     }
-    csc.run(data, piece, pointers, whole.sub(choosing, choosingFamilies ? 0.98 : 1.0));
+    if (onDisk)
+    {
+      // what a block wrote goes to the files, so that memory holds one block's coding
+      blockOptions.blockWritten = [&pointers]() {
+        for (float* p : pointers)
+        {
+          sparsevr::MappedBuffer::release(p);
+        }
+      };
+    }
+    if (blockwise)
+    {
+      sparsevr::csc::BlockwiseCoding coding(p, blockOptions);
+      coding.setDictionaries(givenLevels);
+      // one process codes its input as the whole volume, as whole-volume coding does
+      const sparsevr::PieceLayout codingLayout = distributed ? layout : sparsevr::PieceLayout(dataExtent);
+      coding.run(data, dataExtent, piece, codingLayout, *comm, pointers, range.sub(choosing, choosingFamilies ? 0.98 : 1.0), abortRequested);
+      dictionaries = coding.dictionaries();
+      reports = coding.reports();
+      blocks = coding.blocks();
+    }
+    else
+    {
+      csc.run(data, piece, pointers, range.sub(choosing, choosingFamilies ? 0.98 : 1.0));
+      dictionaries = csc.dictionaries();
+      reports = csc.reports();
+    }
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    error = e.what();
   }
   catch (const sparsevr::Cancelled&)
   {
@@ -671,27 +930,34 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   catch (const std::bad_alloc&)
   {
-    vtkErrorMacro("Hierarchical CSC Features ran out of memory (its estimate was "
-      << sparsevr::formatBytes(static_cast<double>(total))
-      << "): close other programs, or use fewer AtomsPerLevel, fewer Levels or Boundary Circular.");
-    return 0;
+    error = "Hierarchical CSC Features ran out of memory (its estimate was " +
+      sparsevr::formatBytes(static_cast<double>(blockwise ? features : total)) +
+      "): close other programs, or use fewer AtomsPerLevel, fewer Levels or Boundary Circular.";
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro("Hierarchical CSC Features failed: " << e.what());
-    return 0;
+    error = std::string("Hierarchical CSC Features failed: ") + e.what();
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
-  const std::string unused = unusedAtomsNotice(pointers, names, static_cast<std::size_t>(voxels), p);
-  if (!unused.empty())
+  std::vector<double> used = arraysInUse(pointers, n);
+  comm->allReduceMax(used);
+  vtkSparseVRParallel::Warn(*comm, this, unusedAtomsNotice(used, names, p));
+  if (choosingFamilies && distributed)
   {
-    vtkWarningMacro(<< unused);
+    // the check needs the CSC features of every seed, which lie on other ranks' pieces
+    family.KeepWithoutCheck("On " + std::to_string(comm->size()) +
+      " ranks the CSC features are kept without the check after coding (it needs every seed's features on one "
+      "rank).");
   }
-  if (choosingFamilies)
+  else if (choosingFamilies)
   {
     try
     {
-      family.ChooseAfterCoding(pointers, whole.sub(0.98, 1.0));
+      family.ChooseAfterCoding(pointers, range.sub(0.98, 1.0));
     }
     catch (const sparsevr::Cancelled&)
     {
@@ -703,7 +969,16 @@ int vtkHierarchicalCSCFeatures::RequestData(
     }
   }
 
+  // 4. outputs: this rank's piece of the features, the dictionary on rank 0
   output->ShallowCopy(input);
+  if (piece.empty())
+  {
+    output->Initialize();
+  }
+  else if (piece != dataExtent)
+  {
+    output->Crop(piece.e.data());
+  }
   vtkPointData* pd = output->GetPointData();
   for (auto& a : arrays)
   {
@@ -712,30 +987,16 @@ int vtkHierarchicalCSCFeatures::RequestData(
   }
   if (this->AppendPosition)
   {
-    int whole[6];
-    if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    }
-    else
-    {
-      input->GetExtent(whole);
-    }
-    vtkNew<vtkFloatArray> px, py, pz;
-    px->SetName("Position_X");
-    py->SetName("Position_Y");
-    pz->SetName("Position_Z");
-    for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
-    {
-      a->SetNumberOfTuples(voxels);
-      vtkSparseVRKeys::MarkAsFeature(a);
-    }
-    sparsevr::csc::writePositions(piece, sparsevr::Extent::fromArray(whole), px->GetPointer(0), py->GetPointer(0),
-      pz->GetPointer(0));
+    auto px = featureArray("Position_X", n, this->FeatureFolder);
+    auto py = featureArray("Position_Y", n, this->FeatureFolder);
+    auto pz = featureArray("Position_Z", n, this->FeatureFolder);
+    sparsevr::csc::writePositions(piece, vtkSparseVRParallel::WholeExtent(inInfo, input), px->GetPointer(0),
+      py->GetPointer(0), pz->GetPointer(0));
     for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
     {
       pd->RemoveArray(a->GetName());
       pd->AddArray(a);
+      sparsevr::MappedBuffer::release(a->GetPointer(0));
     }
   }
 
@@ -756,9 +1017,9 @@ int vtkHierarchicalCSCFeatures::RequestData(
     }
   }
   const bool adaptive = this->Rho <= 0.0;
-  for (std::size_t m = 0; m < csc.reports().size(); ++m)
+  for (std::size_t m = 0; m < reports.size(); ++m)
   {
-    const sparsevr::csc::LevelReport& r = csc.reports()[m];
+    const sparsevr::csc::LevelReport& r = reports[m];
     const std::string prefix = "CSC_L" + std::to_string(m + 1) + "_";
     std::vector<vtkSmartPointer<vtkAbstractArray>> level = {
       doubles(prefix + "LearningObjective", r.learningObjective),
@@ -792,31 +1053,36 @@ int vtkHierarchicalCSCFeatures::RequestData(
       fd->AddArray(a);
     }
   }
+  fd->RemoveArray("CSC_Blocks");
+  fd->AddArray(ints("CSC_Blocks", { blocks, comm->size() }));
 
-  // the dictionary: one image block per level, atoms centred on the origin
+  // the dictionary: one image block per level, atoms centred on the origin; on N ranks the
+  // atoms are on rank 0 and the other ranks' blocks are empty, so gathering shows them once
   dictionaryOut->Initialize();
   double spacing[3];
   input->GetSpacing(spacing);
-  const auto& dictionaries = csc.dictionaries();
   dictionaryOut->SetNumberOfBlocks(static_cast<unsigned int>(dictionaries.size()));
   for (std::size_t m = 0; m < dictionaries.size(); ++m)
   {
     const sparsevr::csc::Dictionary& d = dictionaries[m];
     vtkNew<vtkImageData> block;
-    block->SetDimensions(d.support[0], d.support[1], d.support[2]);
-    block->SetSpacing(spacing);
-    block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
-      -(d.support[2] / 2) * spacing[2]);
-    for (int k = 0; k < d.count; ++k)
+    if (comm->rank() == 0)
     {
-      vtkNew<vtkFloatArray> atom;
-      atom->SetName(("Atom_" + std::to_string(k)).c_str());
-      atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
-      std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
-      block->GetPointData()->AddArray(atom);
-      if (k == 0)
+      block->SetDimensions(d.support[0], d.support[1], d.support[2]);
+      block->SetSpacing(spacing);
+      block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
+        -(d.support[2] / 2) * spacing[2]);
+      for (int k = 0; k < d.count; ++k)
       {
-        block->GetPointData()->SetActiveScalars(atom->GetName());
+        vtkNew<vtkFloatArray> atom;
+        atom->SetName(("Atom_" + std::to_string(k)).c_str());
+        atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
+        std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
+        block->GetPointData()->AddArray(atom);
+        if (k == 0)
+        {
+          block->GetPointData()->SetActiveScalars(atom->GetName());
+        }
       }
     }
     dictionaryOut->SetBlock(static_cast<unsigned int>(m), block);

@@ -1,6 +1,7 @@
 #include "vtkIntensityFeatures.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 #include "vtkSparseVRKernelProgress.h"
 #include "vtkSparseVRKeys.h"
 
@@ -18,6 +19,7 @@
 #include "features/IntensityFeatures.h"
 
 #include <algorithm>
+#include <sstream>
 
 vtkStandardNewMacro(vtkIntensityFeatures);
 
@@ -32,7 +34,8 @@ void vtkIntensityFeatures::PrintSelf(ostream& os, vtkIndent indent)
 int vtkIntensityFeatures::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // the stencils read two voxels around each output voxel (inside the whole extent)
+  // the stencils read two voxels around each output voxel (inside the whole extent): as ghost
+  // levels when the request is for a piece, as a larger extent when it is for an extent
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   int extent[6], whole[6];
@@ -44,6 +47,7 @@ int vtkIntensityFeatures::RequestUpdateExtent(
     extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + sparsevr::features::GhostLayers);
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  vtkSparseVRParallel::RequestGhostLevels(inInfo, outInfo, sparsevr::features::GhostLayers);
   return 1;
 }
 
@@ -54,59 +58,44 @@ int vtkIntensityFeatures::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (!input || !output)
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  const std::string error = input && output ? this->CheckInput(input, inInfo, outInfo, comm->size() == 1)
+                                            : "Intensity Features needs image data (vtkImageData) as input.";
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    vtkErrorMacro("Intensity Features needs image data (vtkImageData) as input.");
-    return 0;
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
-  if (this->Method != TZENG11 && this->Method != KNISS3)
-  {
-    vtkErrorMacro("Method must be 0 (Tzeng11) or 1 (Kniss3); got " << this->Method << ".");
-    return 0;
-  }
-  std::string arrayError;
-  vtkDataArray* intensity = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->IntensityArrayName,
-    "IntensityArray", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
-  if (!intensity)
-  {
-    vtkErrorMacro(<< arrayError);
-    return 0;
-  }
-  long long firstBad = -1;
-  if (!vtkSparseVRDataUtilities::AllFinite(intensity, firstBad))
-  {
-    vtkErrorMacro("The intensity array '" << intensity->GetName() << "' is not finite at voxel " << firstBad
-      << "; features need finite intensities (replace the NaN or infinite values first).");
-    return 0;
-  }
-
-  int whole[6], outExtent[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExtent);
-  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
-  const sparsevr::Extent outPiece = sparsevr::Extent::fromArray(outExtent).intersect(dataExtent);
-
-  const auto method = static_cast<sparsevr::features::IntensityMethod>(this->Method);
-  const auto names = sparsevr::features::featureNames(method);
-  {
-    // memory guard: one float array per feature, plus a float copy of a non-float intensity
-    std::string error;
-    const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
-    const std::size_t perVoxel = 4 * (names.size() + (vtkFloatArray::SafeDownCast(intensity) ? 0 : 1));
-    if (!vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, perVoxel), "Intensity Features",
-          std::to_string(voxels) + " voxels, " + std::to_string(names.size()) + " float feature arrays",
-          "Use a smaller volume (Extract Subset) or free memory.", error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-  }
+  sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const sparsevr::Extent outPiece = vtkSparseVRParallel::OutputExtent(input, outInfo, true);
+  const sparsevr::Extent whole = vtkSparseVRParallel::WholeExtent(inInfo, input);
+  std::string unused;
+  vtkDataArray* intensity = outPiece.empty() ? nullptr
+                                             : vtkSparseVRDataUtilities::GetNamedPointArray(input, this->IntensityArrayName,
+                                                 "IntensityArray", vtkSparseVRDataUtilities::ArrayRole::Data, unused);
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(intensity);
-  if (!values)
+  if (!values && intensity)
   {
     values = vtkSmartPointer<vtkFloatArray>::New();
     values->DeepCopy(intensity);
   }
+  // the stencils' ghost layers, from the neighbouring ranks when the producer gave fewer
+  sparsevr::Extent needed = outPiece;
+  for (int a = 0; a < 3; ++a)
+  {
+    needed.e[2 * a] -= sparsevr::features::GhostLayers;
+    needed.e[2 * a + 1] += sparsevr::features::GhostLayers;
+  }
+  needed = outPiece.empty() ? sparsevr::Extent() : needed.intersect(whole);
+  std::vector<float> completed;
+  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
+  const float* intensities = values ? values->GetPointer(0) : nullptr;
+  if (vtkSparseVRParallel::CompleteGhostLayers(*comm, layout, intensities, dataExtent, needed, completed))
+  {
+    intensities = completed.data();
+    dataExtent = needed;
+  }
+  const auto method = static_cast<sparsevr::features::IntensityMethod>(this->Method);
+  const auto names = sparsevr::features::featureNames(method);
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> outputs;
   for (const auto& name : names)
@@ -118,27 +107,39 @@ int vtkIntensityFeatures::RequestData(
     outputs.push_back(a->GetPointer(0));
     arrays.push_back(a);
   }
-  vtkSparseVRKernelProgress progress(this);
+  vtkSparseVRKernelProgress progress(this, comm->size() == 1);
   const double* spacing = input->GetSpacing();
+  std::string failure;
   try
   {
-    sparsevr::features::computeIntensityFeatures(method, values->GetPointer(0), dataExtent,
-      sparsevr::Extent::fromArray(whole), outPiece, { spacing[0], spacing[1], spacing[2] }, outputs,
-      sparsevr::ProgressRange(&progress));
+    if (!outPiece.empty())
+    {
+      sparsevr::features::computeIntensityFeatures(method, intensities, dataExtent, whole, outPiece,
+        { spacing[0], spacing[1], spacing[2] }, outputs, sparsevr::ProgressRange(&progress));
+    }
   }
   catch (const sparsevr::InputError& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    failure = e.what();
   }
   catch (const sparsevr::Cancelled&)
   {
     output->Initialize();
     return 1;
   }
+  if (!vtkSparseVRParallel::Agree(*comm, this, failure))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output });
+  }
+  if (outPiece.empty())
+  {
+    // this rank holds no part of the volume
+    output->Initialize();
+    return 1;
+  }
 
   output->ShallowCopy(input);
-  if (outPiece != dataExtent)
+  if (outPiece != sparsevr::Extent::fromArray(input->GetExtent()))
   {
     // drop the ghost layers read for the stencils
     output->Crop(outPiece.e.data());
@@ -150,4 +151,52 @@ int vtkIntensityFeatures::RequestData(
     pd->AddArray(a);
   }
   return 1;
+}
+
+std::string vtkIntensityFeatures::CheckInput(
+  vtkImageData* input, vtkInformation* inInfo, vtkInformation* outInfo, bool alone)
+{
+  std::ostringstream msg;
+  if (this->Method != TZENG11 && this->Method != KNISS3)
+  {
+    msg << "Method must be 0 (Tzeng11) or 1 (Kniss3); got " << this->Method << ".";
+    return msg.str();
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return std::string(); // a rank without a piece has nothing to check
+  }
+  std::string arrayError;
+  vtkDataArray* intensity = vtkSparseVRDataUtilities::GetNamedPointArray(
+    input, this->IntensityArrayName, "IntensityArray", vtkSparseVRDataUtilities::ArrayRole::Data, arrayError);
+  if (!intensity)
+  {
+    return arrayError;
+  }
+  long long firstBad = -1;
+  if (!vtkSparseVRDataUtilities::AllFinite(intensity, firstBad))
+  {
+    msg << "The intensity array '" << intensity->GetName() << "' is not finite at voxel "
+        << vtkSparseVRParallel::WholeVoxel(input, firstBad, vtkSparseVRParallel::WholeExtent(inInfo, input))
+        << "; features need finite intensities (replace the NaN or infinite values first).";
+    return msg.str();
+  }
+  {
+    // memory guard: one float array per feature, plus a float copy of a non-float intensity
+    std::string error;
+    const std::size_t names = sparsevr::features::featureNames(static_cast<sparsevr::features::IntensityMethod>(this->Method)).size();
+    const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
+    const std::size_t perVoxel = 4 * (names + (vtkFloatArray::SafeDownCast(intensity) ? 0 : 1));
+    if (!vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, perVoxel), "Intensity Features",
+          std::to_string(voxels) + " voxels, " + std::to_string(names) + " float feature arrays",
+          "Use a smaller volume (Extract Subset) or free memory.", error))
+    {
+      return error;
+    }
+  }
+  // a producer that ignores ghost-level requests leaves the stencils short at the piece's faces
+  // (on several ranks the neighbours then provide them)
+  return !alone ? std::string()
+                : vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::OutputExtent(input, outInfo, true),
+                    vtkSparseVRParallel::WholeExtent(inInfo, input), sparsevr::features::GhostLayers, "the derivatives");
 }

@@ -1,6 +1,7 @@
 #include "vtkSeedsFromLabels.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -11,11 +12,13 @@
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "seeds/SeedSampling.h"
 
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkSeedsFromLabels);
@@ -33,21 +36,17 @@ void vtkSeedsFromLabels::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeedArrayName: " << this->SeedArrayName << "\n";
 }
 
-int vtkSeedsFromLabels::RequestData(
+int vtkSeedsFromLabels::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (!input)
-  {
-    vtkErrorMacro("Seeds From Labels needs image data (vtkImageData) as input.");
-    return 0;
-  }
-  if (this->SeedArrayName.empty())
-  {
-    vtkErrorMacro("The seed array needs a name.");
-    return 0;
-  }
+  // a seed's depth inside its class looks ErosionRadius voxels around it
+  vtkSparseVRParallel::RequestGhostLevels(
+    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0), std::max(0, this->ErosionRadius));
+  return 1;
+}
+
+std::string vtkSeedsFromLabels::CheckParameters() const
+{
   std::ostringstream bad;
   if (this->SliceAxis < 0 || this->SliceAxis > 2)
   {
@@ -69,34 +68,58 @@ int vtkSeedsFromLabels::RequestData(
   {
     bad << "MaxSeedsPerClassAndSlice must be 0 (no bound) or positive; got " << this->MaxSeedsPerClassAndSlice << ".";
   }
-  if (!bad.str().empty())
-  {
-    vtkErrorMacro(<< bad.str());
-    return 0;
-  }
-  std::string arrayError;
-  vtkDataArray* labelArray = vtkSparseVRDataUtilities::GetNamedPointArray(input, this->LabelArrayName, "LabelArray",
-    vtkSparseVRDataUtilities::ArrayRole::Labels, arrayError);
-  if (!labelArray)
-  {
-    vtkErrorMacro(<< arrayError << " Seeds From Labels draws seeds from the point array of classes (e.g. TrueLabel).");
-    return 0;
-  }
+  return bad.str();
+}
+
+int vtkSeedsFromLabels::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+
   std::string error;
-  std::size_t voxels = 0;
-  if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input", voxels, error) ||
-    !vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, 2 * sizeof(int)), "Seeds From Labels",
-      std::to_string(voxels) + " voxels: the labels as ints and the seed array, 8 bytes each",
-      "Use a smaller volume (Extract Subset) or free memory.", error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
   std::vector<int> labels;
-  if (!vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error))
+  if (!input)
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    error = "Seeds From Labels needs image data (vtkImageData) as input.";
+  }
+  else if (this->SeedArrayName.empty())
+  {
+    error = "The seed array needs a name.";
+  }
+  else if (!(error = this->CheckParameters()).empty())
+  {
+  }
+  else if (input->GetNumberOfPoints() > 0)
+  {
+    std::string arrayError;
+    std::size_t voxels = 0;
+    vtkDataArray* labelArray = vtkSparseVRDataUtilities::GetNamedPointArray(
+      input, this->LabelArrayName, "LabelArray", vtkSparseVRDataUtilities::ArrayRole::Labels, arrayError);
+    if (!labelArray)
+    {
+      error = arrayError + " Seeds From Labels draws seeds from the point array of classes (e.g. TrueLabel).";
+    }
+    else if (!vtkSparseVRDataUtilities::CheckedVoxelCount(input, "The input", voxels, error) ||
+      !vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, 2 * sizeof(int)), "Seeds From Labels",
+        std::to_string(voxels) + " voxels: the labels as ints and the seed array, 8 bytes each",
+        "Use a smaller volume (Extract Subset) or free memory.", error))
+    {
+    }
+    else if (vtkSparseVRDataUtilities::ExtractLabels(labelArray, "The label array", labels, error) &&
+      comm->size() == 1)
+    {
+      // (on several ranks the neighbours provide missing ghost layers)
+      error = vtkSparseVRParallel::MissingGhostLayers(input, vtkSparseVRParallel::NonGhostExtent(input),
+        vtkSparseVRParallel::WholeExtent(inInfo, input), this->ErosionRadius, "the erosion radius");
+    }
+  }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output });
   }
 
   sparsevr::seeds::SeedSamplingParameters params;
@@ -107,20 +130,45 @@ int vtkSeedsFromLabels::RequestData(
   params.maxPerClassAndSlice = this->MaxSeedsPerClassAndSlice;
   params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
 
+  sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
+  const sparsevr::Extent outExtent = vtkSparseVRParallel::OutputExtent(input, outInfo);
+  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
+  {
+    // the erosion's ghost layers, from the neighbouring ranks when the producer gave fewer
+    // (labels travel as floats: exact up to 2^24)
+    sparsevr::Extent needed = outExtent;
+    for (int a = 0; a < 3; ++a)
+    {
+      needed.e[2 * a] -= this->ErosionRadius;
+      needed.e[2 * a + 1] += this->ErosionRadius;
+    }
+    needed = outExtent.empty() ? sparsevr::Extent() : needed.intersect(layout.whole());
+    const std::vector<float> asFloat(labels.begin(), labels.end());
+    std::vector<float> completed;
+    if (vtkSparseVRParallel::CompleteGhostLayers(*comm, layout, asFloat.data(), dataExtent, needed, completed))
+    {
+      labels.assign(completed.begin(), completed.end());
+      dataExtent = needed;
+    }
+  }
   vtkNew<vtkIntArray> seeds;
   seeds->SetName(this->SeedArrayName.c_str());
-  seeds->SetNumberOfTuples(input->GetNumberOfPoints());
+  seeds->SetNumberOfTuples(static_cast<vtkIdType>(outExtent.count()));
   sparsevr::seeds::SeedSamplingResult result;
   try
   {
     result = sparsevr::seeds::seedsFromLabels(
-      labels.data(), sparsevr::Extent::fromArray(input->GetExtent()), params, seeds->GetPointer(0));
+      labels.data(), dataExtent, outExtent, layout, params, *comm, seeds->GetPointer(0));
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    error = e.what();
   }
+  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  {
+    return vtkSparseVRParallel::Failed(*comm, { output });
+  }
+  std::string warning;
   if (!result.classesWithoutSeeds.empty())
   {
     const auto names = vtkSparseVRDataUtilities::GetLabelNames(input->GetFieldData());
@@ -131,10 +179,20 @@ int vtkSeedsFromLabels::RequestData(
       msg << " " << vtkSparseVRDataUtilities::ClassName(names, c);
     }
     msg << ". Try another slice axis.";
-    vtkWarningMacro(<< msg.str());
+    warning = msg.str();
   }
+  vtkSparseVRParallel::Warn(*comm, this, warning);
 
   output->ShallowCopy(input);
+  if (outExtent.empty())
+  {
+    output->Initialize();
+  }
+  else if (outExtent != sparsevr::Extent::fromArray(input->GetExtent()))
+  {
+    // drop the ghost layers read for the erosion
+    output->Crop(outExtent.e.data());
+  }
   output->GetPointData()->RemoveArray(this->SeedArrayName.c_str());
   output->GetPointData()->AddArray(seeds);
 

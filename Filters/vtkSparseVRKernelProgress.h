@@ -4,7 +4,9 @@
 // output so that the executive empties it and flags it ABORTED: the next update runs again.
 // AbortExecute stays set until whoever set it clears it (VTK's convention; the SparseVR GUI clears
 // it when ParaView's update that was aborted has ended), so that the other output ports updated
-// in the same request stop at once instead of computing again.
+// in the same request stop at once instead of computing again. On several ranks an abort must
+// stop every rank at the same point, so there the kernels never see it (local = false) and the
+// adapters check it together at their collective stages (vtkSparseVRParallel::AbortRequested).
 #ifndef vtkSparseVRKernelProgress_h
 #define vtkSparseVRKernelProgress_h
 
@@ -14,15 +16,17 @@
 class vtkSparseVRKernelProgress : public sparsevr::Progress
 {
 public:
-  explicit vtkSparseVRKernelProgress(vtkAlgorithm* algorithm)
+  explicit vtkSparseVRKernelProgress(vtkAlgorithm* algorithm, bool local = true)
     : Algorithm(algorithm)
+    , Local(local)
   {
   }
   void report(double fraction) override { this->Algorithm->UpdateProgress(fraction); }
-  bool cancelRequested() override { return this->Algorithm->CheckAbort(); }
+  bool cancelRequested() override { return this->Local && this->Algorithm->CheckAbort(); }
 
 private:
   vtkAlgorithm* Algorithm;
+  bool Local;
 };
 
 #endif

@@ -2,6 +2,7 @@
 
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -85,13 +86,20 @@ int vtkSyntheticSceneSource::RequestInformation(
   {
     if (this->Dimensions[a] < 1 || this->Dimensions[a] > 4096)
     {
-      vtkErrorMacro("Dimensions must be between 1 and 4096 voxels per axis; got "
-        << this->Dimensions[0] << " x " << this->Dimensions[1] << " x " << this->Dimensions[2] << ".");
+      // every rank finds this alike: rank 0 says it
+      if (vtkSparseVRParallel::IsReportingRank())
+      {
+        vtkErrorMacro("Dimensions must be between 1 and 4096 voxels per axis; got "
+          << this->Dimensions[0] << " x " << this->Dimensions[1] << " x " << this->Dimensions[2] << ".");
+      }
       return 0;
     }
     if (!(this->Spacing[a] > 0.0))
     {
-      vtkErrorMacro("Spacing must be positive on every axis.");
+      if (vtkSparseVRParallel::IsReportingRank())
+      {
+        vtkErrorMacro("Spacing must be positive on every axis.");
+      }
       return 0;
     }
   }
@@ -124,6 +132,18 @@ int vtkSyntheticSceneSource::RequestData(
   params.noise = this->NoiseLevel;
   params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
 
+  if (piece.empty() && outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    // a rank whose piece is empty (more ranks than the volume can be split into): no voxels, the
+    // arrays still there, and no error, so that the filters downstream run on every rank
+    output->GetPointData()->SetScalars(vtkNew<vtkFloatArray>().GetPointer());
+    output->GetPointData()->GetScalars()->SetName(vtkSparseVRDataUtilities::IntensityArrayName());
+    vtkNew<vtkIntArray> none;
+    none->SetName(vtkSparseVRDataUtilities::TrueLabelArrayName());
+    output->GetPointData()->AddArray(none);
+    vtkSparseVRDataUtilities::SetLabelNames(output->GetFieldData(), sparsevr::scenes::classNames(params.kind));
+    return 1;
+  }
   // memory guard: a float intensity and an int label per voxel, refused before allocating
   std::string error;
   std::size_t voxels = 0;
@@ -167,8 +187,14 @@ int vtkSyntheticSceneSource::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    // (a function of the properties: every rank fails alike, rank 0 says it)
+    output->Initialize();
+    if (vtkSparseVRParallel::IsReportingRank())
+    {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+    return 1;
   }
 
   output->GetPointData()->SetScalars(intensity);

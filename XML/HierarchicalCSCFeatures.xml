@@ -365,6 +365,54 @@
           size; the whole volume is always coded.
         </Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="BlockVoxels"
+                            label="Block Voxels"
+                            command="SetBlockVoxels"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Largest block, in voxels, the volume is coded in. 0 (default) = automatic: the whole
+          volume at once when it fits in memory, else blocks as large as the memory allows (with
+          a warning); on N MPI ranks each rank codes its piece (in blocks if it does not fit).
+          A positive value codes in blocks of at most this many voxels even when the whole would
+          fit. Blocks are coded with halos and cropped, with one dictionary and the whole
+          volume's statistics, so their features differ from whole-volume coding only near the
+          blocks' faces.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="BlockHalo"
+                            label="Block Halo"
+                            command="SetBlockHalo"
+                            number_of_elements="1"
+                            default_values="2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="16" />
+        <Documentation>
+          Halo a block (or an MPI rank's piece) is coded with on every side, in atom widths of
+          each level; it is cropped back after coding. Larger halos bring the blocks' features
+          closer to whole-volume coding at the cost of coding more voxels.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="FeatureFolder"
+                            label="Feature Folder"
+                            command="SetFeatureFolder"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <FileListDomain name="files" />
+        <Hints>
+          <UseDirectoryName />
+        </Hints>
+        <Documentation>
+          Folder where the feature arrays are kept in files instead of memory; empty (default) =
+          in memory. For volumes whose features do not fit in memory (the 72 default arrays of a
+          512^3 volume are 36 GiB): the volume is then coded in blocks and each block's features
+          are written to the files, so memory holds one block's coding. The folder needs the
+          features' size in free space; the files are deleted with the arrays. Filters reading
+          the features (the Forest Classifier) then read them at disk speed.
+        </Documentation>
+      </StringVectorProperty>
       <!-- the properties panel shows a repeatable list without its label: the group names it -->
       <PropertyGroup label="Filter Sizes (voxels per axis, one per level)">
         <Property name="FilterSizes" />

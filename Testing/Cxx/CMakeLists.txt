@@ -22,3 +22,5 @@ sparsevr_add_unit_test(ForestTest ForestTest.cxx)
 sparsevr_add_unit_test(IntensityFeaturesTest IntensityFeaturesTest.cxx)
 sparsevr_add_unit_test(ReliabilityTest ReliabilityTest.cxx)
 sparsevr_add_unit_test(FilterBankTest FilterBankTest.cxx)
+
+sparsevr_add_unit_test(CSCBlockwiseTest CSCBlockwiseTest.cxx)

@@ -11,6 +11,8 @@ set(sparsevr_test_environment
   "SPARSEVR_PVSERVER=$<TARGET_FILE:ParaView::pvserver>"
   "SPARSEVR_PVBATCH=$<TARGET_FILE:ParaView::pvbatch>"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "SPARSEVR_MPIEXEC=${MPIEXEC_EXECUTABLE}"
+  "SPARSEVR_MPI_REFERENCE=${sparsevr_test_temp_dir}/mpi-reference.npz"
   "SPARSEVR_TEST_ABORT_CLICKER=$<TARGET_FILE:SparseVRTestAbortClicker>"
   "OMP_NUM_THREADS=2")
 
@@ -37,6 +39,36 @@ function (sparsevr_add_python_test name script)
     # A VTK/ParaView error line means the test is wrong even if its assertions held.
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
     ENVIRONMENT "${sparsevr_test_environment}")
+endfunction ()
+
+# sparsevr_add_mpi_test(<name> <script> RANKS <n> [SYMMETRIC] [CLIENT pvpython]): under mpiexec
+# (oversubscribed on this 2-core machine, one thread per rank), named mpi<n>.<name>; pvpython
+# tests start their own multi-rank pvserver instead. Every MPI test compares with the one-rank
+# results the mpi.Reference test writes.
+function (sparsevr_add_mpi_test name script)
+  cmake_parse_arguments(arg "SYMMETRIC" "RANKS;CLIENT" "" ${ARGN})
+  set(script_path "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+  set(arguments --dr "${script_path}" -B "${sparsevr_baseline_dir}" -T "${sparsevr_test_temp_dir}")
+  if (arg_CLIENT STREQUAL "pvpython")
+    set(command ParaView::pvpython ${arguments})
+  else ()
+    set(symmetric)
+    if (arg_SYMMETRIC)
+      set(symmetric --symmetric)
+    endif ()
+    set(command "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${arg_RANKS}
+      $<TARGET_FILE:ParaView::pvbatch> ${symmetric} ${arguments})
+  endif ()
+  set(test "mpi${arg_RANKS}.${name}")
+  add_test(NAME "${test}" COMMAND ${command})
+  set(environment ${sparsevr_test_environment})
+  list(FILTER environment EXCLUDE REGEX "^OMP_NUM_THREADS=")
+  set_tests_properties("${test}" PROPERTIES
+    LABELS "mpi"
+    TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
+    FIXTURES_REQUIRED mpi_reference
+    ENVIRONMENT "${environment};OMP_NUM_THREADS=1")
 endfunction ()
 
 # sparsevr_add_gui_events_test(<name> <events.xml> [MAX_ACTIONS n] [EXPECT text...] [TIMEOUT s]): the real paraview
@@ -80,6 +112,7 @@ sparsevr_add_pvbatch_test(BadInput TestBadInput.py)
 sparsevr_add_pvbatch_test(SceneRendering TestSceneRendering.py)
 sparsevr_add_pvbatch_test(HierarchicalCSCFeatures TestHierarchicalCSCFeatures.py)
 sparsevr_add_pvbatch_test(HierarchicalCSCBadInput TestHierarchicalCSCBadInput.py)
+sparsevr_add_pvbatch_test(BlockwiseCSC TestBlockwiseCSC.py)
 sparsevr_add_python_test(ClientServer TestClientServer.py CLIENT pvpython)
 sparsevr_add_python_test(GUILoads TestGUILoads.py CLIENT paraview)
 sparsevr_add_pvbatch_test(ProbabilisticVolume TestProbabilisticVolume.py)
@@ -106,6 +139,20 @@ sparsevr_add_pvbatch_test(DegenerateForest TestDegenerateForest.py)
 sparsevr_add_pvbatch_test(SilentClamps TestSilentClamps.py)
 sparsevr_add_pvbatch_test(ClearMessages TestClearMessages.py)
 sparsevr_add_pvbatch_test(FilterBankFeatures TestFilterBankFeatures.py)
+
+# the whole pipeline on several ranks, compared with one rank
+sparsevr_add_pvbatch_test(MPIReference TestMPIReference.py)
+set_tests_properties(pvbatch.MPIReference PROPERTIES FIXTURES_SETUP mpi_reference)
+if (MPIEXEC_EXECUTABLE)
+  sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 2)
+  sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 3)
+  sparsevr_add_mpi_test(Symmetric TestMPISymmetric.py RANKS 2 SYMMETRIC)
+  sparsevr_add_mpi_test(ClientServer TestMPIClientServer.py RANKS 2 CLIENT pvpython)
+  # the Probabilistic Volume of a volume split over ranks matches one rank's baseline image
+  sparsevr_add_mpi_test(ProbabilisticVolumeForest TestProbabilisticVolumeForest.py RANKS 2)
+  set_tests_properties(mpi2.ProbabilisticVolumeForest PROPERTIES FIXTURES_REQUIRED "")
+endif ()
+
 sparsevr_add_pvbatch_test(Abort TestAbort.py)
 sparsevr_add_gui_events_test(PaintingGUI PaintThreeClasses.xml MAX_ACTIONS 12)
 sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)

@@ -294,6 +294,11 @@ void HierarchicalCSC::setDictionaries(std::vector<Dictionary> dictionaries)
   this->Given = std::move(dictionaries);
 }
 
+void HierarchicalCSC::setLevelStatistics(std::vector<LevelStatistics> statistics)
+{
+  this->Statistics = std::move(statistics);
+}
+
 void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
 {
   const HierarchicalParameters& p = this->Parameters;
@@ -606,7 +611,8 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       acc[1] += static_cast<double>(input[i]) * input[i];
       acc[2] += input[i] != input[0] ? 1.0 : 0.0;
     });
-    if (moments[2] == 0.0)
+    const bool givenStatistics = m < static_cast<int>(this->Statistics.size());
+    if (moments[2] == 0.0 && !givenStatistics)
     {
       std::ostringstream msg;
       if (m == 0)
@@ -629,8 +635,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
       throw InputError(msg.str());
     }
-    const double mean = moments[0] / static_cast<double>(n);
-    const double variance = std::max(0.0, moments[1] / static_cast<double>(n) - mean * mean);
+    const double mean = givenStatistics ? this->Statistics[static_cast<std::size_t>(m)].mean : moments[0] / static_cast<double>(n);
+    const double variance = givenStatistics
+      ? this->Statistics[static_cast<std::size_t>(m)].deviation * this->Statistics[static_cast<std::size_t>(m)].deviation
+      : std::max(0.0, moments[1] / static_cast<double>(n) - mean * mean);
     report.inputMean = 0.0;
     report.inputScale = 1.0;
     if (p.normalize)
@@ -736,13 +744,13 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     }
     else
     {
-      Dictionary initial = randomDictionary(K, support, p.seed, static_cast<std::uint64_t>(m));
+      Dictionary initial = randomDictionary(K, support, p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
       LearningOptions lo;
       lo.iterations = p.learningIterations;
       lo.coding = learningCoding;
       lo.blackoutFraction = p.blackoutFraction;
       lo.seed = p.seed;
-      lo.stream = static_cast<std::uint64_t>(m);
+      lo.stream = static_cast<std::uint64_t>(p.firstLevel + m);
       LearningHistory history;
       if (cs.count() <= p.learningVoxels)
       {
@@ -751,7 +759,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
         learner.setSignal(codingSignal);
         if (p.patchInitialisation)
         {
-          initial = patchDictionary(K, support, codingSignal, cs, p.seed, static_cast<std::uint64_t>(m));
+          initial = patchDictionary(K, support, codingSignal, cs, p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
         }
         dictionary = p.learningIterations > 0 ? learnDictionary(learner, codingSignal, initial, lo, learningProgress, &history) : initial;
         report.learningGrid = coding;
@@ -760,12 +768,12 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       else
       {
         const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels);
-        const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(m));
+        const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
         SparseCoder learner(shapeOf(plan.shape), K);
         learner.setSignal(mosaic.data());
         if (p.patchInitialisation)
         {
-          initial = patchDictionary(K, support, mosaic.data(), shapeOf(plan.shape), p.seed, static_cast<std::uint64_t>(m));
+          initial = patchDictionary(K, support, mosaic.data(), shapeOf(plan.shape), p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
         }
         dictionary = p.learningIterations > 0 ? learnDictionary(learner, mosaic.data(), initial, lo, learningProgress, &history) : initial;
         report.learningGrid = plan.shape;
@@ -807,6 +815,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       report.codingDual.push_back(r.dualResidual);
       report.codingRho.push_back(r.rho);
       report.codingIterations = it + 1;
+      if (coder->zeroSolution() && givenStatistics)
+      {
+        break; // a block without structure above lambda: its codes are zero
+      }
       if (coder->zeroSolution())
       {
         std::ostringstream msg;
@@ -850,6 +862,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
         }
         features::gaussianSmooth(out, dims, sigma, out, work);
       }
+    }
+    if (this->KeepReconstruction && m == L - 1)
+    {
+      this->Reconstruction = reconstruction;
     }
     report.codingSeconds = elapsedSince(codingStart);
     codingProgress.report(1.0);
