@@ -17,8 +17,8 @@ packages=(
   libboost-dev libx11-dev python3-mpi4py
   # the kernels: FFTW3 (single precision, with its OpenMP and threads variants)
   libfftw3-dev
-  # tests and benchmarks
-  libgtest-dev libbenchmark-dev xvfb xauth python3-numpy python3-scipy python3-matplotlib python3-sklearn
+  # tests and benchmarks (openmpi-bin: mpiexec for the MPI tests)
+  openmpi-bin libgtest-dev libbenchmark-dev xvfb xauth python3-numpy python3-scipy python3-matplotlib python3-sklearn
   # the GUI abort test clicks through the X server
   xdotool
 )

@@ -151,6 +151,8 @@ if (MPIEXEC_EXECUTABLE)
   # the Probabilistic Volume of a volume split over ranks matches one rank's baseline image
   sparsevr_add_mpi_test(ProbabilisticVolumeForest TestProbabilisticVolumeForest.py RANKS 2)
   set_tests_properties(mpi2.ProbabilisticVolumeForest PROPERTIES FIXTURES_REQUIRED "")
+else ()
+  message(WARNING "mpiexec was not found (Debian: openmpi-bin): the MPI tests are not added.")
 endif ()
 
 sparsevr_add_pvbatch_test(Abort TestAbort.py)
