@@ -1,22 +1,32 @@
-"""SparseVR's evaluation: speed against accuracy, stability where methods fail, and model size.
+"""SparseVR's evaluation: speed against accuracy of the pipelines a user chooses between, the
+paper's ablations, and stability.
 
-Runs whole pipelines (features -> forest -> Classification Accuracy) over a grid of methods and
-model sizes, on the synthetic scenes at several noise levels and on the team's labeled volumes,
-each run in its own pvbatch process. Writes
+Runs whole pipelines (features -> forest -> Classification Accuracy), with the same seeds and
+forest: Tzeng11, FilterBank (Filter Bank Features), CSC alone (Hierarchical CSC Features'
+defaults), Bank+CSC (the default pipeline: the bank, then CSC chained) and Auto (the same chain,
+CSC Auto with the seeds on its Seeds port, forest NumberOfTrees 0), on every Synthetic Scene at
+64^3 and noise 0.25 and 0.6 and on the team's labeled volumes with their own strokes; the
+paper's ablations (single-scale, multi-scale, hierarchical CSC, with and without blackout; Kniss3)
+on Alphabet and OverlappingAlphabet; CSC's RandomSeed alone on OverlappingAlphabet; and sweeps of
+noise, seeded slices, seeds per class and class imbalance with 5 random seeds per point. Each
+main run has a pvbatch process of its own; the seed and stability runs share processes. Writes
 
     <output>/results.csv        one row per run
-    <output>/pareto.png         time (log) against mean Dice, a panel per scene, Pareto front marked
+    <output>/pareto.png         time (log) against mean Dice, a panel per scene and noise, Pareto front dashed
     <output>/stability-*.png    Dice against noise, seeded slices, seeds per class, imbalance
-    <output>/summary.md         the ablations next to the paper's numbers, and the spread of Dice
+    <output>/summary.md         the tables: pipelines per case, bank + CSC against the bank, Auto
+                                against the best fixed pipeline, ablations, seeds, stability
 
 Usage (Scripts/evaluate.sh wraps it):
     /usr/bin/python3 evaluate.py --plugin <SparseVR.so> --output <dir> [--quick] [--data-dir <dir>]
 
-RunSpec (the JSON given to run_pipeline.py): scene (a Synthetic Scene name, or "file:<name>.vti"
-in --data-dir), size, noise, scene_seed, method (Tzeng11 | Kniss3 | CSC-single | CSC-multiscale
-| CSC-hierarchical | Auto), csc {levels, atoms, filter_sizes, blackout, hierarchical,
-learning_iterations, coding_iterations, seed}, forest {trees, seed, ...}, seeding {slices,
-max_per_class, erosion, seed, imbalance, given}, group (which experiment the run belongs to).
+RunSpec (the JSON given to run_pipeline.py; a list of them runs in one process): scene (a
+Synthetic Scene name, or "file:<name>.vti" in --data-dir), size, noise, scene_seed, method
+(Tzeng11 | Kniss3 | FilterBank | CSC-single | CSC-multiscale | CSC-hierarchical | Bank+CSC |
+Auto), csc {levels, atoms, filter_sizes, blackout, hierarchical, responses, learning_iterations,
+coding_iterations, seed; absent keys keep the filter's defaults}, forest {trees, seed, ...},
+seeding {slices, max_per_class, erosion, seed, imbalance, given}, group (which experiment the
+run belongs to), memberships (the sweeps and values a stability run counts in).
 """
 
 import argparse
@@ -36,117 +46,158 @@ PAPER_BLACKOUT = {"without": 0.876, "with": 0.880}
 PAPER_HIERARCHY = {"single-scale": 0.900, "multi-scale": 0.945, "hierarchical": 0.997}
 
 
-def csc_method(name, levels, atoms, sizes, blackout, hierarchical=True, **extra):
-    csc = {"levels": levels, "atoms": atoms, "filter_sizes": sizes, "blackout": blackout,
-           "hierarchical": hierarchical}
+def csc_method(name, levels=None, atoms=None, sizes=None, blackout=None, hierarchical=True, **extra):
+    """A CSC run; what is not given keeps Hierarchical CSC Features' defaults."""
+    csc = {"hierarchical": hierarchical}
+    for key, value in (("levels", levels), ("atoms", atoms), ("filter_sizes", sizes), ("blackout", blackout)):
+        if value is not None:
+            csc[key] = value
     csc.update(extra)
     return {"method": name, "csc": csc}
 
 
-def methods(quick):
-    """The feature methods compared, each with and without blackout where it applies."""
-    atoms = 8 if quick else 24
-    out = [{"method": "Tzeng11"}, {"method": "Kniss3"}]
+# The pipelines a user chooses between, all with the same seeds and forest: the paper's baseline,
+# the filter bank, CSC alone (its defaults), the default pipeline (bank, then CSC) and Auto.
+TZENG = {"method": "Tzeng11"}
+BANK = {"method": "FilterBank"}
+CSC_ALONE = csc_method("CSC-hierarchical")
+DEFAULT = csc_method("Bank+CSC")
+AUTO = csc_method("Auto")
+PIPELINES = ["Tzeng11", "FilterBank", "CSC-hierarchical", "Bank+CSC", "Auto"]
+FIXED = ["Tzeng11", "FilterBank", "CSC-hierarchical", "Bank+CSC"]
+SCENES = ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAndRods", "Textures",
+          "Shells", "Helix"]
+ABLATION_SCENES = ["Alphabet", "OverlappingAlphabet"]
+
+
+def ablations():
+    """The paper's dictionary types, each with and without blackout (CSC defaults otherwise), and
+    Kniss3; hierarchical with blackout is CSC_ALONE, run with the pipelines."""
+    out = [{"method": "Kniss3"}]
     for blackout in (0.0, 0.125):
-        out.append(csc_method("CSC-single", 1, atoms, [7], blackout))
-        out.append(csc_method("CSC-multiscale", 3, atoms, [7, 15, 31], blackout, hierarchical=False))
-        out.append(csc_method("CSC-hierarchical", 3, atoms, [7, 15, 31], blackout))
+        out.append(csc_method("CSC-single", 1, None, [7], blackout))
+        out.append(csc_method("CSC-multiscale", 3, None, [7, 15, 31], blackout, hierarchical=False))
+    out.append(csc_method("CSC-hierarchical", blackout=0.0))
     return out
 
 
-def model_sizes(quick):
-    """Smaller and larger CSC models and forests, for the speed-accuracy chart."""
-    if quick:
-        return [csc_method("CSC-hierarchical", 2, 4, [5, 9], 0.125)]
-    return [csc_method("CSC-hierarchical", 2, 8, [7, 15], 0.125),
-            csc_method("CSC-hierarchical", 3, 12, [7, 15, 31], 0.125),
-            csc_method("CSC-hierarchical", 3, 32, [7, 15, 31], 0.125)]
+def trees_of(m, trees):
+    return 0 if m["method"] == "Auto" else trees
 
 
 def build_grid(quick, data_dir):
     size = 32 if quick else 64
-    scenes = ["BallsAndRods", "Alphabet"] if quick else \
-        ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAndRods"]
+    scenes = ["BallsAndRods", "Alphabet"] if quick else SCENES
     noises = [0.3] if quick else [0.25, 0.6]
+    trees = 30 if quick else 100
     runs = []
-    auto = {"method": "Auto", "csc": {"blackout": 0.125}}
     for scene in scenes:
         for noise in noises:
-            # the methods with a 100-tree forest; the model sizes also with 25 trees; Auto picks
-            # its own model and forest size (NumberOfTrees 0)
-            entries = [(m, 30 if quick else 100) for m in methods(quick)]
-            entries += [(m, t) for m in model_sizes(quick) for t in ([30] if quick else [25, 100])]
-            entries.append((auto, 0))
-            for m, trees in entries:
+            entries = [TZENG, BANK, CSC_ALONE, DEFAULT, AUTO]
+            if scene in ABLATION_SCENES:
+                entries += ablations()
+            for m in entries:
                 spec = {"group": "main", "scene": scene, "size": size, "noise": noise}
                 spec.update(json.loads(json.dumps(m)))
-                spec["forest"] = {"trees": trees}
+                spec["forest"] = {"trees": trees_of(m, trees)}
                 runs.append(spec)
     if not quick:
         for name in ("em-membranes.vti", "flair-lesion.vti"):
             if os.path.exists(os.path.join(data_dir, name)):
-                for m in [{"method": "Tzeng11"}, {"method": "Kniss3"},
-                          csc_method("CSC-hierarchical", 3, 24, [7, 15, 31], 0.125), auto]:
+                for m in [TZENG, BANK, CSC_ALONE, DEFAULT, AUTO]:
                     spec = {"group": "main", "scene": "file:" + name, "noise": None,
-                            "seeding": {"given": True}, "forest": {"trees": 0 if m is auto else 100}}
+                            "seeding": {"given": True}, "forest": {"trees": trees_of(m, 100)}}
                     spec.update(json.loads(json.dumps(m)))
                     runs.append(spec)
             else:
                 print("evaluate: %s not found in %s, skipped" % (name, data_dir))
 
-    # Stability: sweeps with several random seeds per point.
+    # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
+    for m in (DEFAULT, CSC_ALONE):
+        for seed in ([0, 1] if quick else [0, 1, 2, 3, 4]):
+            spec = {"group": "csc-seeds", "scene": "OverlappingAlphabet", "size": size,
+                    "noise": 0.25, "sweep_value": seed}
+            spec.update(json.loads(json.dumps(m)))
+            spec["csc"]["seed"] = seed
+            spec["forest"] = {"trees": trees}
+            runs.append(spec)
+
+    # Stability: sweeps with several random seeds (scene noise, strokes, CSC, forest) per point.
+    # The point every sweep passes through (noise 0.3, 3 slices, 100 seeds per class and slice,
+    # no imbalance) runs once and counts in each sweep (memberships).
+    # 48^3 (not 64^3) keeps the 150 sweep runs within a quarter of the evaluation's time
     seeds = [0, 1] if quick else [0, 1, 2, 3, 4]
-    compared = [{"method": "Tzeng11"},
-                csc_method("CSC-hierarchical", 2 if quick else 3, 4 if quick else 16,
-                           [5, 9] if quick else [7, 15, 31], 0.125)]
+    sweep_size = 32 if quick else 48
+    compared = [BANK, DEFAULT, AUTO]
+    baseline = {"noise": 0.3, "slices": 3, "max_per_class": 100, "imbalance": 1.0}
     sweeps = {
-        "noise": [("noise", v) for v in ([0.2, 0.8] if quick else [0.1, 0.3, 0.6, 0.9, 1.2])],
-        "slices": [("slices", v) for v in ([1, 3] if quick else [1, 2, 3, 5])],
-        "seeds_per_class": [("max_per_class", v) for v in ([20, 200] if quick else [10, 30, 100, 300])],
-        "imbalance": [("imbalance", v) for v in ([1.0, 8.0] if quick else [1.0, 4.0, 16.0])],
+        "noise": ("noise", [0.2, 0.8] if quick else [0.1, 0.3, 0.6, 1.2]),
+        "slices": ("slices", [1, 3] if quick else [1, 3, 5]),
+        "seeds_per_class": ("max_per_class", [20, 100] if quick else [10, 100, 300]),
+        "imbalance": ("imbalance", [1.0, 8.0] if quick else [1.0, 4.0, 16.0]),
     }
-    sweep_scene = "BallsAndRods"
-    for sweep, points in sweeps.items():
-        for key, value in points:
-            for m in compared:
-                for seed in seeds:
-                    spec = {"group": "stability-" + sweep, "scene": sweep_scene, "size": size,
-                            "noise": 0.3, "scene_seed": seed, "sweep_value": value}
-                    spec.update(json.loads(json.dumps(m)))
-                    spec["seeding"] = {"seed": seed, "slices": 3, "max_per_class": 100}
-                    spec["forest"] = {"trees": 30 if quick else 50, "seed": seed}
-                    if "csc" in spec:
-                        spec["csc"]["seed"] = seed
-                    if key == "noise":
-                        spec["noise"] = value
-                    else:
-                        spec["seeding"][key] = value
-                    runs.append(spec)
+    points = {}
+    for sweep, (key, values) in sweeps.items():
+        for value in values:
+            point = dict(baseline, **{key: value})
+            points.setdefault(tuple(sorted(point.items())), []).append(("stability-" + sweep, value))
+    for point, memberships in points.items():
+        point = dict(point)
+        for m in compared:
+            for seed in seeds:
+                spec = {"group": memberships[0][0], "memberships": memberships, "scene": "BallsAndRods",
+                        "size": sweep_size, "noise": point["noise"], "scene_seed": seed,
+                        "sweep_value": memberships[0][1]}
+                spec.update(json.loads(json.dumps(m)))
+                spec["seeding"] = {"seed": seed, "slices": point["slices"],
+                                   "max_per_class": point["max_per_class"]}
+                if point["imbalance"] != 1.0:
+                    spec["seeding"]["imbalance"] = point["imbalance"]
+                spec["forest"] = {"trees": trees_of(m, 30 if quick else 50), "seed": seed}
+                if "csc" in spec:
+                    spec["csc"]["seed"] = seed
+                runs.append(spec)
     return runs
 
 
-def run_one(spec, plugin, data_dir, timeout):
+def run_batch(specs, plugin, data_dir, timeout):
+    """Runs specs in one pvbatch process (one spec: its peak RSS is its own); a result per spec."""
     command = ["pvbatch", "--dr", os.path.join(HERE, "run_pipeline.py"), "--plugin", plugin,
-               "--spec", json.dumps(spec), "--data-dir", data_dir]
+               "--spec", json.dumps(specs[0] if len(specs) == 1 else specs), "--data-dir", data_dir]
     start = time.perf_counter()
     try:
-        done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return dict(spec, error="timeout after %d s" % timeout)
-    for line in done.stdout.splitlines():
-        if line.startswith("RESULT "):
-            result = json.loads(line[len("RESULT "):])
-            result["wall_s"] = round(time.perf_counter() - start, 2)
-            return result
-    tail = (done.stdout + done.stderr).strip().splitlines()[-5:]
-    return dict(spec, error="no result (exit %d): %s" % (done.returncode, " | ".join(tail)))
+        done = subprocess.run(command, capture_output=True, text=True, timeout=timeout * len(specs))
+        output, code = done.stdout, done.returncode
+        tail = (done.stdout + done.stderr).strip().splitlines()[-5:]
+    except subprocess.TimeoutExpired as expired:
+        output = expired.stdout.decode() if isinstance(expired.stdout, bytes) else (expired.stdout or "")
+        code, tail = None, ["timeout after %d s" % (timeout * len(specs))]
+    results = [json.loads(line[len("RESULT "):]) for line in output.splitlines() if line.startswith("RESULT ")]
+    wall = round(time.perf_counter() - start, 2)
+    for r in results:
+        r["wall_s"] = wall if len(specs) == 1 else None
+    for spec in specs[len(results):]:
+        results.append(dict(spec, error="no result (exit %s): %s" % (code, " | ".join(tail))))
+    return results
+
+
+# Runs of these groups share pvbatch processes (batches of this many): they report Dice, and a
+# process start (3.4 s) per run would cost a sixth of the evaluation.
+BATCHED_GROUPS = ("stability-", "csc-seeds")
+BATCH = 10
+
+
+def batches(grid):
+    single = [[s] for s in grid if not s["group"].startswith(BATCHED_GROUPS)]
+    shared = [s for s in grid if s["group"].startswith(BATCHED_GROUPS)]
+    return single + [shared[i:i + BATCH] for i in range(0, len(shared), BATCH)]
 
 
 CSV_COLUMNS = ["group", "scene", "noise", "method", "atoms", "levels", "filter_sizes", "blackout",
                "hierarchical", "learning_iterations", "coding_iterations", "trees", "trees_used",
-               "seed", "sweep_value", "seed_count", "feature_s", "train_s", "predict_s", "total_s",
+               "seed", "sweep_value", "seed_count", "feature_count", "bank_s", "feature_s", "train_s", "predict_s", "total_s",
                "peak_rss_mib", "mean_dice", "per_class_dice", "predicted_classes", "finite",
-               "oob_accuracy", "error"]
+               "oob_accuracy", "auto_features", "error"]
 
 
 def csv_row(r):
@@ -160,25 +211,34 @@ def csv_row(r):
         "learning_iterations": r.get("learning_iterations_used", csc.get("learning_iterations", "")),
         "coding_iterations": r.get("coding_iterations_used", csc.get("coding_iterations", "")),
         "trees": r.get("forest", {}).get("trees"), "trees_used": r.get("trees_used", ""),
-        "seed": r.get("seeding", {}).get("seed", 0), "sweep_value": r.get("sweep_value", ""),
-        "seed_count": r.get("seed_count", ""), "feature_s": r.get("feature_s", ""),
+        "seed": r.get("csc", {}).get("seed", 0) if r.get("group") == "csc-seeds" else r.get("seeding", {}).get("seed", 0), "sweep_value": r.get("sweep_value", ""),
+        "seed_count": r.get("seed_count", ""), "feature_count": r.get("feature_count", ""),
+        "bank_s": r.get("bank_s", ""), "feature_s": r.get("feature_s", ""),
         "train_s": r.get("train_s", ""), "predict_s": r.get("predict_s", ""),
         "total_s": r.get("total_s", ""), "peak_rss_mib": r.get("peak_rss_mib", ""),
         "mean_dice": r.get("mean_dice", ""),
         "per_class_dice": ";".join("%s=%.4f" % (k, v) for k, v in dice.items() if v is not None),
         "predicted_classes": r.get("predicted_classes", ""), "finite": r.get("finite", ""),
-        "oob_accuracy": r.get("oob_accuracy", ""), "error": r.get("error", ""),
+        "oob_accuracy": r.get("oob_accuracy", ""),
+        "auto_features": " ".join(r.get("auto_features", [])), "error": r.get("error", ""),
     }
 
 
 def label_of(r):
     csc = r.get("csc")
-    if not csc:
+    if not csc or "levels" not in csc or "atoms" not in csc:
         return r["method"]
+    if r["method"] == "Auto" and csc["levels"] == 0:
+        return "Auto (bank only)"
     name = "%s %dx%d" % (r["method"], csc["levels"], csc["atoms"])
     if csc.get("blackout", 0) > 0:
         name += " +blackout"
     return name
+
+
+def case_name(scene, noise):
+    scene = scene.replace("file:", "").replace(".vti", "")
+    return scene if noise is None else "%s %s" % (scene, noise)
 
 
 def pareto_front(points):
@@ -190,51 +250,71 @@ def pareto_front(points):
     return sorted(front, key=lambda i: points[i][0])
 
 
+def main_cases(results):
+    """(scene, noise) of the main grid: synthetic scenes in SCENES order, then the real volumes."""
+    main = [r for r in results if r.get("group") == "main"]
+    cases = sorted(set((r["scene"], r["noise"]) for r in main),
+                   key=lambda c: (c[0].startswith("file:"),
+                                  SCENES.index(c[0]) if c[0] in SCENES else 99, c[0], str(c[1])))
+    return cases
+
+
+MARKERS = {"Tzeng11": "s", "Kniss3": "D", "FilterBank": "P", "CSC-single": "v", "CSC-multiscale": "^",
+           "CSC-hierarchical": "o", "Bank+CSC": "h", "Auto": "*"}
+COLORS = {"Tzeng11": "tab:blue", "Kniss3": "tab:orange", "FilterBank": "tab:cyan", "CSC-single": "tab:purple",
+          "CSC-multiscale": "tab:green", "CSC-hierarchical": "tab:red", "Bank+CSC": "black", "Auto": "gold"}
+
+
 def chart_pareto(results, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     main = [r for r in results if r.get("group") == "main" and "error" not in r]
-    scenes = sorted(set(r["scene"] for r in main))
-    if not scenes:
+    cases = main_cases(main)
+    if not cases:
         return
-    cols = min(3, len(scenes))
-    rows = int(math.ceil(len(scenes) / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.2 * rows), squeeze=False)
-    markers = {"Tzeng11": "s", "Kniss3": "D", "CSC-single": "v", "CSC-multiscale": "^",
-               "CSC-hierarchical": "o", "Auto": "*"}
-    colors = {"Tzeng11": "tab:blue", "Kniss3": "tab:orange", "CSC-single": "tab:purple",
-              "CSC-multiscale": "tab:green", "CSC-hierarchical": "tab:red", "Auto": "gold"}
-    for ax, scene in zip(axes.flat, scenes):
-        runs = [r for r in main if r["scene"] == scene]
+    cols = min(6, len(cases))
+    rows = int(math.ceil(len(cases) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.2 * rows), squeeze=False)
+    for ax, (scene, noise) in zip(axes.flat, cases):
+        runs = [r for r in main if r["scene"] == scene and r["noise"] == noise]
         pts = [(r["total_s"], r["mean_dice"]) for r in runs]
         for r in runs:
-            ax.scatter(r["total_s"], r["mean_dice"], marker=markers.get(r["method"], "o"),
-                       color=colors.get(r["method"], "grey"), s=140 if r["method"] == "Auto" else 30,
-                       alpha=0.8, label=r["method"], edgecolors="k", linewidths=0.4, zorder=3)
+            big = r["method"] in ("Auto", "Bank+CSC")
+            ax.scatter(r["total_s"], r["mean_dice"], marker=MARKERS.get(r["method"], "o"),
+                       color=COLORS.get(r["method"], "grey"), s=110 if big else 28,
+                       alpha=0.85, label=r["method"], edgecolors="k", linewidths=0.4, zorder=3)
         front = pareto_front(pts)
-        ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "k--", lw=1, label="Pareto front")
+        ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "k--", lw=0.8, zorder=2)
         ax.set_xscale("log")
-        ax.set_title(scene.replace("file:", ""))
-        ax.set_xlabel("features + forest time (s, log)")
-        ax.set_ylabel("mean Dice")
+        ax.set_title(case_name(scene, noise if noise is None else "noise %s" % noise), fontsize=9)
+        ax.tick_params(labelsize=7)
         ax.grid(True, which="both", alpha=0.3)
-        handles, labels = ax.get_legend_handles_labels()
-        unique = dict(zip(labels, handles))
-        ax.legend(unique.values(), unique.keys(), fontsize=7, loc="lower right")
-    for ax in list(axes.flat)[len(scenes):]:
+    for ax in axes[-1]:
+        ax.set_xlabel("features + forest (s, log)", fontsize=8)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("mean Dice", fontsize=8)
+    for ax in list(axes.flat)[len(cases):]:
         ax.axis("off")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    handles, labels = [], []
+    for ax in axes.flat:
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            if l not in labels:
+                handles.append(h)
+                labels.append(l)
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
 def stability_groups(results):
     groups = {}
     for r in results:
-        if r.get("group", "").startswith("stability-") and "error" not in r:
-            key = (r["group"], r["method"], r["sweep_value"])
-            groups.setdefault(key, []).append(r["mean_dice"])
+        if "error" in r:
+            continue
+        for group, value in r.get("memberships", []):
+            groups.setdefault((group, r["method"], value), []).append(r["mean_dice"])
     return groups
 
 
@@ -243,6 +323,7 @@ def chart_stability(results, output):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     groups = stability_groups(results)
+    size = next((r["size"] for r in results if r.get("memberships")), 0)
     titles = {"stability-noise": "noise level", "stability-slices": "seeded slices",
               "stability-seeds_per_class": "max seeds per class and slice",
               "stability-imbalance": "background : foreground seed ratio"}
@@ -251,14 +332,19 @@ def chart_stability(results, output):
         if not keys:
             continue
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        for method in sorted(set(k[1] for k in keys)):
+        for i, method in enumerate(m for m in PIPELINES if m in set(k[1] for k in keys)):
             xs = sorted(k[2] for k in keys if k[1] == method)
             means = [statistics.mean(groups[(group, method, x)]) for x in xs]
             spread = [statistics.pstdev(groups[(group, method, x)]) for x in xs]
-            ax.errorbar(xs, means, yerr=spread, marker="o", capsize=3, label=method)
+            # a small horizontal offset so that the error bars do not hide each other
+            shift = [x * (1 + 0.015 * (i - 1)) if group != "stability-noise" else x + 0.01 * (i - 1) for x in xs]
+            ax.errorbar(shift, means, yerr=spread, marker=MARKERS.get(method, "o"), capsize=3, label=method,
+                        color=COLORS.get(method) if method != "Auto" else "goldenrod")
+        if group in ("stability-seeds_per_class", "stability-imbalance"):
+            ax.set_xscale("log")
         ax.set_xlabel(xlabel)
         ax.set_ylabel("mean Dice (mean and std over seeds)")
-        ax.set_title("BallsAndRods: " + xlabel)
+        ax.set_title("BallsAndRods %d³: %s" % (size, xlabel))
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
         fig.tight_layout()
@@ -274,86 +360,141 @@ def summary(results, output, quick):
     for r in failed:
         lines.append("- failed: %s %s: %s" % (r.get("scene"), label_of(r), r["error"]))
     lines.append("")
+    lines.append("Time: features + forest (train and predict) in seconds, one pvbatch process per run; "
+                 "Dice: mean over the classes (Classification Accuracy).")
+    lines.append("")
 
-    def mean_of(rows):
-        return statistics.mean(r["mean_dice"] for r in rows) if rows else float("nan")
+    def mean(values):
+        values = list(values)
+        return statistics.mean(values) if values else float("nan")
 
-    alphabet = [r for r in ok if r.get("group") == "main" and r["scene"] == "Alphabet"]
-    # the ablations compare the methods at their common atom count (methods()), not model sizes
-    method_atoms = methods(quick)[2]["csc"]["atoms"]
-    ablation = [r for r in alphabet if "csc" not in r or
-                (r["method"] != "Auto" and r["csc"]["atoms"] == method_atoms and r["forest"]["trees"] > 0 and
-                 r["csc"]["levels"] == (1 if r["method"] == "CSC-single" else 3))]
-    lines += ["## Blackout (paper Table 1: Dice %.3f without, %.3f with)" %
-              (PAPER_BLACKOUT["without"], PAPER_BLACKOUT["with"]), "",
-              "| method | noise | without blackout | with blackout |", "|---|---|---|---|"]
-    for method in ("CSC-single", "CSC-multiscale", "CSC-hierarchical"):
-        for noise in sorted(set(r["noise"] for r in alphabet)):
-            rows = [r for r in ablation if r["method"] == method and r["noise"] == noise]
-            off = [r for r in rows if r["csc"]["blackout"] == 0]
-            on = [r for r in rows if r["csc"]["blackout"] > 0]
-            if off and on:
-                lines.append("| %s | %s | %.3f | %.3f |" % (method, noise, mean_of(off), mean_of(on)))
-    lines += ["", "## Dictionary types (paper Table 2: single %.3f, multi-scale %.3f, hierarchical %.3f)" %
-              (PAPER_HIERARCHY["single-scale"], PAPER_HIERARCHY["multi-scale"],
-               PAPER_HIERARCHY["hierarchical"]), "",
-              "| noise | single-scale | multi-scale | hierarchical | Tzeng11 | Kniss3 |",
-              "|---|---|---|---|---|---|"]
-    for noise in sorted(set(r["noise"] for r in alphabet)):
+    main = [r for r in ok if r.get("group") == "main"]
+    cases = main_cases(main)
+
+    def run_of(scene, noise, method, pred=None):
+        rows = [r for r in main if r["scene"] == scene and r["noise"] == noise and r["method"] == method and
+                (pred is None or pred(r))]
+        return rows[0] if rows else None
+
+    def default_csc(r):
+        return r["csc"].get("blackout", 0) > 0 and r["csc"].get("hierarchical", True) and r["csc"]["levels"] == 3
+
+    def pipeline_run(scene, noise, method):
+        return run_of(scene, noise, method, default_csc if method == "CSC-hierarchical" else None)
+
+    table = {(c, m): pipeline_run(c[0], c[1], m) for c in cases for m in PIPELINES}
+    lines += ["## The pipelines, per scene and noise (mean Dice / seconds)", "",
+              "| case | " + " | ".join(PIPELINES) + " | Bank+CSC − FilterBank | Auto chose |",
+              "|---|" + "---|" * (len(PIPELINES) + 2)]
+    for c in cases:
         cells = []
-        for method in ("CSC-single", "CSC-multiscale", "CSC-hierarchical", "Tzeng11", "Kniss3"):
-            rows = [r for r in ablation if r["method"] == method and r["noise"] == noise and
-                    r.get("csc", {}).get("blackout", 0.125) > 0]
-            cells.append("%.3f" % mean_of(rows))
-        lines.append("| %s | %s |" % (noise, " | ".join(cells)))
+        for m in PIPELINES:
+            r = table[(c, m)]
+            cells.append("%.3f / %.1f" % (r["mean_dice"], r["total_s"]) if r else "–")
+        b, d, a = table[(c, "FilterBank")], table[(c, "Bank+CSC")], table[(c, "Auto")]
+        gain = "%+.3f" % (d["mean_dice"] - b["mean_dice"]) if b and d else "–"
+        chose = ("bank + CSC %dx%d" % (a["csc"]["levels"], a["csc"]["atoms"]) if a["csc"]["levels"]
+                 else "bank only") + ", %d trees" % int(a.get("trees_used", 0)) if a else "–"
+        lines.append("| %s | %s | %s | %s |" % (case_name(*c), " | ".join(cells), gain, chose))
 
-    synthetic = [r for r in ok if r.get("group") == "main" and not r["scene"].startswith("file:") and
-                 ("csc" not in r or (r["method"] != "Auto" and r["csc"]["atoms"] == method_atoms and
-                                     r["csc"]["levels"] == (1 if r["method"] == "CSC-single" else 3) and
-                                     r["csc"].get("blackout", 0) > 0))]
-    lines += ["", "Mean over every synthetic scene (%s):" % ", ".join(sorted(set(r["scene"] for r in synthetic))), "",
-              "| noise | single-scale | multi-scale | hierarchical | Tzeng11 | Kniss3 |", "|---|---|---|---|---|---|"]
-    for noise in sorted(set(r["noise"] for r in synthetic)):
-        cells = ["%.3f" % mean_of([r for r in synthetic if r["method"] == method and r["noise"] == noise])
-                 for method in ("CSC-single", "CSC-multiscale", "CSC-hierarchical", "Tzeng11", "Kniss3")]
-        lines.append("| %s | %s |" % (noise, " | ".join(cells)))
+    def group_mean(subset, label):
+        if not subset:
+            return
+        cells = []
+        for m in PIPELINES:
+            rows = [table[(c, m)] for c in subset]
+            if all(rows):
+                cells.append("**%.3f** / %.1f" % (mean(r["mean_dice"] for r in rows), mean(r["total_s"] for r in rows)))
+            else:
+                cells.append("–")
+        gains = [table[(c, "Bank+CSC")]["mean_dice"] - table[(c, "FilterBank")]["mean_dice"] for c in subset
+                 if table[(c, "Bank+CSC")] and table[(c, "FilterBank")]]
+        lines.append("| %s | %s | %s | |" % (label, " | ".join(cells), "%+.3f" % mean(gains) if gains else "–"))
 
-    lines += ["", "## Stability (BallsAndRods, mean and std of mean Dice over seeds)", "",
-              "| sweep | value | method | mean | std | runs |", "|---|---|---|---|---|---|"]
-    for (group, method, value), dices in sorted(stability_groups(results).items(), key=str):
+    synthetic = [c for c in cases if not c[0].startswith("file:")]
+    real = [c for c in cases if c[0].startswith("file:")]
+    group_mean(synthetic, "**mean, %d synthetic**" % len(synthetic))
+    group_mean(real, "**mean, %d real**" % len(real))
+    group_mean(cases, "**mean, all %d**" % len(cases))
+
+    gains = [(c, table[(c, "Bank+CSC")]["mean_dice"] - table[(c, "FilterBank")]["mean_dice"]) for c in cases
+             if table[(c, "Bank+CSC")] and table[(c, "FilterBank")]]
+    if gains:
+        worst = min(gains, key=lambda g: g[1])
+        lines += ["", "**Bank+CSC against FilterBank** (target: mean ≥ +0.02, no case below −0.01): mean %+.3f "
+                  "over %d cases, %d cases below −0.01, worst %s (%+.3f), best %s (%+.3f)." % (
+                      mean(g for _, g in gains), len(gains), sum(1 for _, g in gains if g < -0.01),
+                      case_name(*worst[0]), worst[1], case_name(*max(gains, key=lambda g: g[1])[0]),
+                      max(g for _, g in gains))]
+
+    # Auto against the best fixed pipeline: the one of highest mean Dice over all cases (what a user
+    # would fix without Auto), and per case the best fixed pipeline of that case (with hindsight).
+    complete = [c for c in cases if all(table[(c, m)] for m in PIPELINES)]
+    if complete:
+        by_mean = {m: mean(table[(c, m)]["mean_dice"] for c in complete) for m in FIXED}
+        best = max(by_mean, key=by_mean.get)
+        auto_dice = mean(table[(c, "Auto")]["mean_dice"] for c in complete)
+        auto_time = mean(table[(c, "Auto")]["total_s"] for c in complete)
+        best_time = mean(table[(c, best)]["total_s"] for c in complete)
+        hindsight = [max((table[(c, m)] for m in FIXED), key=lambda r: r["mean_dice"]) for c in complete]
+        lines += ["", "**Auto against the best fixed pipeline** (target: within 0.01 mean Dice at ≤ half its time), "
+                  "over %d cases: the best fixed pipeline on average is %s, %.3f in %.1f s on average; Auto %.3f "
+                  "(%+.3f) in %.1f s (%.2f of its time). The best fixed pipeline of each case, chosen with "
+                  "hindsight: %.3f in %.1f s on average (Auto %+.3f)." % (
+                      len(complete), best, by_mean[best], best_time, auto_dice, auto_dice - by_mean[best],
+                      auto_time, auto_time / best_time, mean(r["mean_dice"] for r in hindsight),
+                      mean(r["total_s"] for r in hindsight), auto_dice - mean(r["mean_dice"] for r in hindsight)),
+                  "", "| case | Auto Dice / s | best fixed of the case | its Dice / s | Auto − it | Auto time / %s time |" % best,
+                  "|---|---|---|---|---|---|"]
+        for c, h in zip(complete, hindsight):
+            a = table[(c, "Auto")]
+            lines.append("| %s | %.3f / %.1f | %s | %.3f / %.1f | %+.3f | %.2f |" % (
+                case_name(*c), a["mean_dice"], a["total_s"], h["method"], h["mean_dice"], h["total_s"],
+                a["mean_dice"] - h["mean_dice"], a["total_s"] / table[(c, best)]["total_s"]))
+
+    # The paper's ablations (CSC alone, the CSC defaults but for what is ablated).
+    ablation_cases = [c for c in cases if c[0] in ABLATION_SCENES]
+    kinds = [("single-scale", "CSC-single"), ("multi-scale", "CSC-multiscale"), ("hierarchical", "CSC-hierarchical")]
+    lines += ["", "## The paper's ablations (paper, Alphabet: single-scale %.3f, multi-scale %.3f, hierarchical "
+              "%.3f; without / with blackout %.3f / %.3f)" % (
+                  PAPER_HIERARCHY["single-scale"], PAPER_HIERARCHY["multi-scale"], PAPER_HIERARCHY["hierarchical"],
+                  PAPER_BLACKOUT["without"], PAPER_BLACKOUT["with"]), "",
+              "CSC alone (no filter bank), defaults but for the dictionary type; Dice without / with blackout.", "",
+              "| case | single-scale | multi-scale | hierarchical | Tzeng11 | Kniss3 | FilterBank | Bank+CSC |",
+              "|---|---|---|---|---|---|---|---|"]
+    for c in ablation_cases:
+        cells = []
+        for _, method in kinds:
+            pair = []
+            for on in (False, True):
+                r = run_of(c[0], c[1], method, lambda r, on=on: (r["csc"].get("blackout", 0) > 0) == on)
+                pair.append("%.3f" % r["mean_dice"] if r else "–")
+            cells.append(" / ".join(pair))
+        for method in ("Tzeng11", "Kniss3", "FilterBank", "Bank+CSC"):
+            r = run_of(c[0], c[1], method)
+            cells.append("%.3f" % r["mean_dice"] if r else "–")
+        lines.append("| %s | %s |" % (case_name(*c), " | ".join(cells)))
+
+    seeds_rows = [r for r in ok if r.get("group") == "csc-seeds"]
+    if seeds_rows:
+        lines += ["", "## CSC RandomSeed (OverlappingAlphabet, noise 0.25; strokes and forest fixed; target std ≤ 0.02)",
+                  "", "| pipeline | Dice per CSC seed | mean | std |", "|---|---|---|---|"]
+        for method in ("Bank+CSC", "CSC-hierarchical"):
+            rows = sorted((r for r in seeds_rows if r["method"] == method), key=lambda r: r["sweep_value"])
+            if rows:
+                dices = [r["mean_dice"] for r in rows]
+                lines.append("| %s | %s | %.3f | %.3f |" % (method, " ".join("%.3f" % d for d in dices),
+                                                           mean(dices), statistics.pstdev(dices)))
+
+    size = next((r["size"] for r in results if r.get("memberships")), 0)
+    count = max([len(d) for d in stability_groups(results).values()] or [0])
+    lines += ["", "## Stability (BallsAndRods %d³, mean and std of mean Dice over %d seeds of scene noise, strokes, "
+              "CSC and forest)" % (size, count), "", "| sweep | value | method | mean | std | runs |", "|---|---|---|---|---|---|"]
+    order = {m: i for i, m in enumerate(PIPELINES)}
+    for (group, method, value), dices in sorted(stability_groups(results).items(),
+                                                key=lambda kv: (kv[0][0], kv[0][2], order.get(kv[0][1], 9))):
         lines.append("| %s | %s | %s | %.3f | %.3f | %d |" % (group.replace("stability-", ""), value, method,
                                                             statistics.mean(dices), statistics.pstdev(dices), len(dices)))
-    lines += ["", "## Fastest run within 0.01 Dice of the best, per scene", "",
-              "| scene | best Dice | fastest near-best | its Dice | its time (s) |", "|---|---|---|---|---|"]
-    for scene in sorted(set(r["scene"] for r in ok if r.get("group") == "main")):
-        rows = [r for r in ok if r.get("group") == "main" and r["scene"] == scene]
-        best = max(r["mean_dice"] for r in rows)
-        near = min((r for r in rows if r["mean_dice"] >= best - 0.01), key=lambda r: r["total_s"])
-        lines.append("| %s | %.3f | %s (%s trees) | %.3f | %.1f |" % (scene, best, label_of(near),
-                                                                    near["forest"]["trees"], near["mean_dice"], near["total_s"]))
-    lines += ["", "## Auto against the default model and the knee of the front", "",
-              "The knee: the fastest run within 0.02 Dice of the scene's best.", "",
-              "| scene | noise | Auto's model | Auto Dice | Auto time (s) | default 3x24 Dice | default time (s) "
-              "| knee | knee Dice | knee time (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
-    main_ok = [r for r in ok if r.get("group") == "main"]
-    for scene in sorted(set(r["scene"] for r in main_ok)):
-        for noise in sorted(set(r["noise"] for r in main_ok if r["scene"] == scene), key=str):
-            rows = [r for r in main_ok if r["scene"] == scene and r["noise"] == noise]
-            autos = [r for r in rows if r["method"] == "Auto"]
-            defaults = [r for r in rows if r["method"] == "CSC-hierarchical" and r["csc"]["levels"] == 3 and
-                        r["csc"]["atoms"] == 24 and r["csc"].get("blackout", 0) > 0 and r["forest"]["trees"] == 100]
-            if not autos:
-                continue
-            a = autos[0]
-            best = max(r["mean_dice"] for r in rows)
-            knee = min((r for r in rows if r["mean_dice"] >= best - 0.02), key=lambda r: r["total_s"])
-            d = defaults[0] if defaults else None
-            lines.append("| %s | %s | %dx%d, sizes %s, %s trees | %.3f | %.1f | %s | %s | %s | %.3f | %.1f |" % (
-                scene.replace("file:", ""), noise, a["csc"]["levels"], a["csc"]["atoms"],
-                " ".join(str(x) for x in a["csc"]["filter_sizes"]), int(a.get("trees_used", 0)), a["mean_dice"],
-                a["total_s"], "%.3f" % d["mean_dice"] if d else "-", "%.1f" % d["total_s"] if d else "-",
-                label_of(knee) + " (%d trees)" % int(knee.get("trees_used", knee["forest"]["trees"])),
-                knee["mean_dice"], knee["total_s"]))
     with open(os.path.join(output, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     return "\n".join(lines)
@@ -376,15 +517,16 @@ def main():
     with open(os.path.join(args.output, "results.csv"), "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS)
         writer.writeheader()
-        for i, spec in enumerate(grid):
-            r = run_one(spec, args.plugin, data_dir, args.timeout)
-            results.append(r)
-            writer.writerow(csv_row(r))
-            f.flush()
-            print("[%d/%d] %-16s %-26s noise %-5s trees %-4s -> %s" % (
-                i + 1, len(grid), r.get("scene"), label_of(r), r.get("noise"), r.get("forest", {}).get("trees"),
-                r.get("error") or "Dice %.3f in %.1f s" % (r["mean_dice"], r["total_s"])))
-            sys.stdout.flush()
+        for batch in batches(grid):
+            for r in run_batch(batch, args.plugin, data_dir, args.timeout):
+                results.append(r)
+                writer.writerow(csv_row(r))
+                f.flush()
+                print("[%d/%d] %-16s %-26s noise %-5s trees %-4s -> %s" % (
+                    len(results), len(grid), r.get("scene"), label_of(r), r.get("noise"),
+                    r.get("forest", {}).get("trees"),
+                    r.get("error") or "Dice %.3f in %.1f s" % (r["mean_dice"], r["total_s"])))
+                sys.stdout.flush()
     with open(os.path.join(args.output, "results.json"), "w") as f:
         json.dump(results, f, indent=1)
     chart_pareto(results, os.path.join(args.output, "pareto.png"))

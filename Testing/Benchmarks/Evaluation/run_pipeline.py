@@ -54,126 +54,181 @@ def producer_of(image):
     return source
 
 
-result = dict(spec)
-timings = {}
+def run(spec):
+    result = dict(spec)
+    timings = {}
 
-# --- the volume ---------------------------------------------------------------------------------
-start = time.perf_counter()
-if spec["scene"].startswith("file:"):
-    path = os.path.join(args.data_dir, spec["scene"][len("file:"):])
-    volume = XMLImageDataReader(FileName=[path])
-    volume.UpdatePipeline()
-else:
-    volume = SyntheticScene(Scene=spec["scene"], Dimensions=[spec["size"]] * 3,
-                            NoiseLevel=spec["noise"], RandomSeed=spec.get("scene_seed", 0))
-    volume.UpdatePipeline()
-timings["volume_s"] = time.perf_counter() - start
+    # --- the volume ---------------------------------------------------------------------------------
+    start = time.perf_counter()
+    if spec["scene"].startswith("file:"):
+        path = os.path.join(args.data_dir, spec["scene"][len("file:"):])
+        volume = XMLImageDataReader(FileName=[path])
+        volume.UpdatePipeline()
+    else:
+        volume = SyntheticScene(Scene=spec["scene"], Dimensions=[spec["size"]] * 3,
+                                NoiseLevel=spec["noise"], RandomSeed=spec.get("scene_seed", 0))
+        volume.UpdatePipeline()
+    timings["volume_s"] = time.perf_counter() - start
 
-# --- the seeds ----------------------------------------------------------------------------------
-seeding = spec.get("seeding", {})
-if seeding.get("given"):
-    seeds = volume  # the file carries a Seeds array drawn by the team
-else:
-    seeds = SeedsFromLabels(Input=volume, NumberOfSlices=seeding.get("slices", 3),
-                            MaxSeedsPerClassAndSlice=seeding.get("max_per_class", 300),
-                            ErosionRadius=seeding.get("erosion", 2),
-                            RandomSeed=seeding.get("seed", 0))
-    seeds.UpdatePipeline()
-    imbalance = seeding.get("imbalance", 1.0)
-    if imbalance != 1.0:
-        # keep all background seeds and 1/imbalance of every other class's (strokes are unbalanced)
-        import numpy as np
-        from vtkmodules.vtkCommonDataModel import vtkImageData
-        from vtkmodules.util.numpy_support import numpy_to_vtk
-        data = servermanager.Fetch(seeds)
-        s = numpy_of(data, "Seeds").copy()
-        rng = np.random.default_rng(seeding.get("seed", 0) + 1000)
-        foreground = np.nonzero(s > 1)[0]
-        drop = rng.choice(foreground, size=int(round(len(foreground) * (1 - 1 / imbalance))), replace=False)
-        s[drop] = 0
-        image = vtkImageData()
-        image.ShallowCopy(data)
-        array = numpy_to_vtk(s.astype(np.int32), deep=1)
-        array.SetName("Seeds")
-        image.GetPointData().RemoveArray("Seeds")
-        image.GetPointData().AddArray(array)
-        seeds = producer_of(image)
-seed_data = servermanager.Fetch(seeds)
-seed_values = numpy_of(seed_data, "Seeds")
-result["seed_count"] = int((seed_values > 0).sum())
+    # --- the seeds ----------------------------------------------------------------------------------
+    seeding = spec.get("seeding", {})
+    if seeding.get("given"):
+        seeds = volume  # the file carries a Seeds array drawn by the team
+    else:
+        seeds = SeedsFromLabels(Input=volume, NumberOfSlices=seeding.get("slices", 3),
+                                MaxSeedsPerClassAndSlice=seeding.get("max_per_class", 300),
+                                ErosionRadius=seeding.get("erosion", 2),
+                                RandomSeed=seeding.get("seed", 0))
+        seeds.UpdatePipeline()
+        imbalance = seeding.get("imbalance", 1.0)
+        if imbalance != 1.0:
+            # keep all background seeds and 1/imbalance of every other class's (strokes are unbalanced)
+            import numpy as np
+            from vtkmodules.vtkCommonDataModel import vtkImageData
+            from vtkmodules.util.numpy_support import numpy_to_vtk
+            data = servermanager.Fetch(seeds)
+            s = numpy_of(data, "Seeds").copy()
+            rng = np.random.default_rng(seeding.get("seed", 0) + 1000)
+            foreground = np.nonzero(s > 1)[0]
+            drop = rng.choice(foreground, size=int(round(len(foreground) * (1 - 1 / imbalance))), replace=False)
+            s[drop] = 0
+            image = vtkImageData()
+            image.ShallowCopy(data)
+            array = numpy_to_vtk(s.astype(np.int32), deep=1)
+            array.SetName("Seeds")
+            image.GetPointData().RemoveArray("Seeds")
+            image.GetPointData().AddArray(array)
+            seeds = producer_of(image)
+    seed_data = servermanager.Fetch(seeds)
+    seed_values = numpy_of(seed_data, "Seeds")
+    result["seed_count"] = int((seed_values > 0).sum())
 
-# --- features -----------------------------------------------------------------------------------
-method = spec["method"]
-start = time.perf_counter()
-if method in ("Tzeng11", "Kniss3"):
-    features = IntensityFeatures(Input=volume, Method=method)
-else:
-    csc = spec.get("csc", {})
-    features = HierarchicalCSCFeatures(Input=volume)
-    features.Levels = csc.get("levels", 3)
-    features.AtomsPerLevel = csc.get("atoms", 24)
-    features.FilterSizes = csc.get("filter_sizes", [7, 15, 31])
-    features.BlackoutFraction = csc.get("blackout", 0.125)
-    if "learning_iterations" in csc:
-        features.LearningIterations = csc["learning_iterations"]
-    if "coding_iterations" in csc:
-        features.CodingIterations = csc["coding_iterations"]
-    if not csc.get("hierarchical", True):
-        features.Hierarchical = 0
-    if method == "Auto":
-        features.Auto = 1
-    features.RandomSeed = csc.get("seed", 0)
-features.UpdatePipeline()
-timings["feature_s"] = time.perf_counter() - start
-if method == "Auto":
-    # what Auto chose, so that the run is charted and listed with its model size
-    feature_data = servermanager.Fetch(features)
-    reasons = feature_data.GetFieldData().GetAbstractArray("AutoModel")
-    result["auto_model"] = [reasons.GetValue(i) for i in range(reasons.GetNumberOfValues())]
-    names = [feature_data.GetPointData().GetArrayName(a) for a in range(feature_data.GetPointData().GetNumberOfArrays())]
-    levels = len([n for n in names if n.startswith("CSC_L") and n.endswith("_00")])
-    atoms = len([n for n in names if n.startswith("CSC_L1_")])
-    dictionary = servermanager.Fetch(features, idx=1)
-    sizes = [dictionary.GetBlock(m).GetDimensions()[0] for m in range(dictionary.GetNumberOfBlocks())]
-    result["csc"] = dict(spec.get("csc", {}), levels=levels, atoms=atoms, filter_sizes=sizes)
+    # --- features -----------------------------------------------------------------------------------
+    # Tzeng11 | Kniss3: intensity features; FilterBank: Filter Bank Features (defaults); CSC-*: CSC on
+    # the volume alone; Bank+CSC: the default pipeline (Filter Bank Features, then Hierarchical CSC
+    # Features chained); Auto: the same chain with CSC Auto and the seeds on its Seeds port.
+    # CSC properties absent from the spec keep the filter's defaults.
+    method = spec["method"]
 
-# --- forest -------------------------------------------------------------------------------------
-forest_spec = spec.get("forest", {})
-start = time.perf_counter()
-forest = ForestClassifier(Input=features, Seeds=seeds)
-forest.NumberOfTrees = forest_spec.get("trees", 100)
-forest.RandomSeed = forest_spec.get("seed", 0)
-if "max_depth" in forest_spec:
-    forest.MaxDepth = forest_spec["max_depth"]
-if "min_samples_leaf" in forest_spec:
-    forest.MinSamplesLeaf = forest_spec["min_samples_leaf"]
-forest.UpdatePipeline()
-timings["forest_s"] = time.perf_counter() - start
-forest_data = servermanager.Fetch(forest)
-for key, name in (("train_s", "TrainSeconds"), ("predict_s", "PredictSeconds"),
-                  ("oob_accuracy", "OutOfBagAccuracy"), ("trees_used", "NumberOfTrees")):
-    result[key] = field_value(forest_data, name)
 
-# --- accuracy -----------------------------------------------------------------------------------
-accuracy = ClassificationAccuracy(Input=forest)
-table = servermanager.Fetch(accuracy)
-names = [table.GetColumnByName("Name").GetValue(r) for r in range(table.GetNumberOfRows())]
-dice = [table.GetColumnByName("Dice").GetValue(r) for r in range(table.GetNumberOfRows())]
-result["class_names"] = names
-result["dice"] = {n: (None if math.isnan(d) else d) for n, d in zip(names, dice)}
-result["mean_dice"] = field_value(table, "MeanDice")
-labels = numpy_of(forest_data, "Label")
-result["predicted_classes"] = int(len(set(labels.tolist())))
-finite = True
-for a in range(forest_data.GetPointData().GetNumberOfArrays()):
-    name = forest_data.GetPointData().GetArrayName(a)
-    if name.startswith("Probability_") or name.startswith("CSC_"):
-        import numpy as np
-        finite = finite and bool(np.isfinite(numpy_of(forest_data, name)).all())
-result["finite"] = finite
-result.update({k: round(v, 4) for k, v in timings.items()})
-# what a user waits for once the volume is loaded: features, then the forest (train + predict)
-result["total_s"] = round(timings["feature_s"] + timings["forest_s"], 4)
-result["peak_rss_mib"] = round(peak_rss_mib(), 1)
-print("RESULT " + json.dumps(result))
-sys.stdout.flush()
+    def csc_filter(upstream):
+        csc = spec.get("csc", {})
+        features = HierarchicalCSCFeatures(Input=upstream)
+        for key, prop in (("levels", "Levels"), ("atoms", "AtomsPerLevel"), ("filter_sizes", "FilterSizes"),
+                          ("blackout", "BlackoutFraction"), ("learning_iterations", "LearningIterations"),
+                          ("coding_iterations", "CodingIterations"), ("seed", "RandomSeed")):
+            if key in csc:
+                setattr(features, prop, csc[key])
+        if "responses" in csc:
+            features.Responses = csc["responses"]
+        if not csc.get("hierarchical", True):
+            features.Hierarchical = 0
+        if method == "Auto":
+            features.Auto = 1
+            features.Seeds = seeds
+        return features
+
+
+    start = time.perf_counter()
+    if method in ("Tzeng11", "Kniss3"):
+        features = IntensityFeatures(Input=volume, Method=method)
+    elif method == "FilterBank":
+        features = FilterBankFeatures(Input=volume)
+    elif method in ("Bank+CSC", "Auto"):
+        bank = FilterBankFeatures(Input=volume)
+        bank.UpdatePipeline()
+        timings["bank_s"] = time.perf_counter() - start
+        features = csc_filter(bank)
+    else:
+        features = csc_filter(volume)
+    features.UpdatePipeline()
+    timings["feature_s"] = time.perf_counter() - start
+    if "csc" in spec or method in ("Bank+CSC", "Auto"):
+        # the model actually used (Auto's choice, or the filter's defaults), so that the run is
+        # charted and listed with its model size
+        feature_data = features.GetClientSideObject().GetOutputDataObject(0)  # builtin session: no copy
+        if method == "Auto":
+            for key, name in (("auto_model", "AutoModel"), ("auto_features", "AutoFeatures"),
+                              ("auto_feature_scores", "AutoFeatureScores")):
+                array = feature_data.GetFieldData().GetAbstractArray(name)
+                if array is not None:
+                    result[key] = [array.GetVariantValue(i).ToString() if array.IsA("vtkStringArray")
+                                   else array.GetVariantValue(i).ToDouble() for i in range(array.GetNumberOfValues())]
+        names = [feature_data.GetPointData().GetArrayName(a) for a in range(feature_data.GetPointData().GetNumberOfArrays())]
+        levels = len([n for n in names if n.startswith("CSC_L") and n.endswith("_00")])
+        atoms = len([n for n in names if n.startswith("CSC_L1_") and not n.endswith("_Pooled")])
+        if atoms == 0:
+            atoms = len([n for n in names if n.startswith("CSC_L1_")])
+        sizes = []
+        if levels:
+            dictionary = features.GetClientSideObject().GetOutputDataObject(1)
+            sizes = [dictionary.GetBlock(m).GetDimensions()[0] for m in range(dictionary.GetNumberOfBlocks())]
+        result["csc"] = dict(spec.get("csc", {}), levels=levels, atoms=atoms, filter_sizes=sizes,
+                             blackout=features.BlackoutFraction)
+        result["feature_count"] = len([n for n in names if n.startswith(("CSC_", "FB_", "Position_"))])
+
+    # --- forest -------------------------------------------------------------------------------------
+    forest_spec = spec.get("forest", {})
+    start = time.perf_counter()
+    forest = ForestClassifier(Input=features, Seeds=seeds)
+    forest.NumberOfTrees = forest_spec.get("trees", 100)
+    forest.RandomSeed = forest_spec.get("seed", 0)
+    if "max_depth" in forest_spec:
+        forest.MaxDepth = forest_spec["max_depth"]
+    if "min_samples_leaf" in forest_spec:
+        forest.MinSamplesLeaf = forest_spec["min_samples_leaf"]
+    forest.UpdatePipeline()
+    timings["forest_s"] = time.perf_counter() - start
+    forest_data = servermanager.Fetch(forest)
+    for key, name in (("train_s", "TrainSeconds"), ("predict_s", "PredictSeconds"),
+                      ("oob_accuracy", "OOBAccuracy"), ("trees_used", "NumberOfTrees")):
+        result[key] = field_value(forest_data, name)
+
+    # --- accuracy -----------------------------------------------------------------------------------
+    accuracy = ClassificationAccuracy(Input=forest)
+    table = servermanager.Fetch(accuracy)
+    names = [table.GetColumnByName("Name").GetValue(r) for r in range(table.GetNumberOfRows())]
+    dice = [table.GetColumnByName("Dice").GetValue(r) for r in range(table.GetNumberOfRows())]
+    result["class_names"] = names
+    result["dice"] = {n: (None if math.isnan(d) else d) for n, d in zip(names, dice)}
+    result["mean_dice"] = field_value(table, "MeanDice")
+    labels = numpy_of(forest_data, "Label")
+    result["predicted_classes"] = int(len(set(labels.tolist())))
+    finite = True
+    for a in range(forest_data.GetPointData().GetNumberOfArrays()):
+        name = forest_data.GetPointData().GetArrayName(a)
+        if name.startswith("Probability_") or name.startswith("CSC_"):
+            import numpy as np
+            finite = finite and bool(np.isfinite(numpy_of(forest_data, name)).all())
+    result["finite"] = finite
+    result.update({k: round(v, 4) for k, v in timings.items()})
+    # what a user waits for once the volume is loaded: features, then the forest (train + predict)
+    result["total_s"] = round(timings["feature_s"] + timings["forest_s"], 4)
+    result["peak_rss_mib"] = round(peak_rss_mib(), 1)
+    return result
+
+
+def delete_all():
+    """Frees a run's proxies before the next run in the same process."""
+    from paraview.simple import Delete, GetSources
+    for _ in range(10):
+        sources = list(GetSources().values())
+        if not sources:
+            return
+        for source in sources:
+            try:
+                Delete(source)
+            except Exception:
+                pass  # still used by a downstream filter: deleted in the next round
+
+
+# one spec per process for the main grid (its peak RSS is its own); a list runs in one process
+# (the stability sweeps: Dice only, without a pvbatch start for every run)
+specs = spec if isinstance(spec, list) else [spec]
+for one in specs:
+    result = run(one)
+    if len(specs) > 1:
+        result["peak_rss_mib"] = None  # the process's, not the run's
+    print("RESULT " + json.dumps(result))
+    sys.stdout.flush()
+    delete_all()
