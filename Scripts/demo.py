@@ -1,8 +1,10 @@
 """SparseVR's end-to-end demo, run by Scripts/demo.sh under pvbatch.
 
-Synthetic Scene -> Hierarchical CSC Features -> Seeds From Labels (simulated strokes) -> Forest
-Classifier -> Classification Accuracy -> Probabilistic Volume rendering, and the paper's baseline
-(Tzeng11 intensity features with the same forest) for comparison. Writes, in --output:
+Synthetic Scene -> Filter Bank Features -> Hierarchical CSC Features (the default pipeline: both
+feature sets chained) -> Forest Classifier on simulated strokes (Seeds From Labels) ->
+Classification Accuracy -> Probabilistic Volume rendering; with the same seeds and forest, the
+filter bank alone, CSC alone and the paper's baseline (Tzeng11 intensity features) for
+comparison. Writes, in --output:
 
     sparsevr-demo.png    the classified scene as a Probabilistic Volume
     sparsevr-atoms.png   middle slices of a few learned atoms of every level
@@ -27,7 +29,8 @@ parser.add_argument("--size", type=int, default=64, help="voxels per axis")
 parser.add_argument("--noise", type=float, default=0.3, help="noise level relative to contrast")
 parser.add_argument("--trees", type=int, default=100, help="trees of the forest")
 parser.add_argument("--auto", action="store_true",
-                    help="let CSC Auto choose levels, atoms and filter sizes, and the forest its size")
+                    help="let CSC Auto decide from the seeds whether CSC adds to the bank and with which "
+                         "model, and the forest its size")
 args = parser.parse_args()
 
 LoadPlugin(args.plugin, remote=False, ns=globals())
@@ -50,29 +53,48 @@ def field(data, name):
             for i in range(array.GetNumberOfValues() if array.IsA("vtkStringArray") else array.GetNumberOfTuples())]
 
 
+def mean_dice(forest):
+    table = servermanager.Fetch(ClassificationAccuracy(Input=forest))
+    return table, round(table.GetFieldData().GetArray("MeanDice").GetValue(0), 4)
+
+
 scene = timed("scene", SyntheticScene(Scene=args.scene, Dimensions=[args.size] * 3, NoiseLevel=args.noise))
-features = timed("csc_features", HierarchicalCSCFeatures(Input=scene, Auto=int(args.auto)))
 # the paper's "voxel selection (N slices)": every voxel one voxel inside its class on 3 slices
 seeds = timed("seeds", SeedsFromLabels(Input=scene, NumberOfSlices=3, ErosionRadius=1,
                                        MaxSeedsPerClassAndSlice=0))
+# the default pipeline: the filter bank, then CSC on the same volume (each passes its input's
+# arrays through), and the forest on all of them; --auto lets CSC decide from the seeds whether it
+# adds anything to the bank, and which model, and the forest its size
+bank = timed("bank_features", FilterBankFeatures(Input=scene))
+features = HierarchicalCSCFeatures(Input=bank)
+if args.auto:
+    features.Auto = 1
+    features.Seeds = seeds
+timed("csc_features", features)
+metrics["seconds"]["features"] = round(metrics["seconds"]["bank_features"] + metrics["seconds"]["csc_features"], 3)
 trees = 0 if args.auto else args.trees
 forest = timed("forest", ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=trees))
 accuracy = timed("accuracy", ClassificationAccuracy(Input=forest))
 
+metrics["pipeline"] = "FilterBankFeatures -> HierarchicalCSCFeatures%s -> ForestClassifier" % (
+    " (Auto, Seeds)" if args.auto else "")
 metrics["csc"] = {p: features.GetPropertyValue(p) for p in
                   ("Levels", "AtomsPerLevel", "Lambda", "LearningIterations", "CodingIterations",
                    "BlackoutFraction")}
 metrics["csc"]["FilterSizes"] = [int(v) for v in features.FilterSizes]
 metrics["csc"]["Boundary"] = features.GetProperty("Boundary").GetData()
+metrics["csc"]["Responses"] = features.GetProperty("Responses").GetData()
 forest_data = servermanager.Fetch(forest)
 if args.auto:
     # what Auto chose, not the (ignored) properties
-    reasons = field(forest_data, "AutoModel")
-    metrics["csc"]["AutoModel"] = reasons
+    for name in ("AutoModel", "AutoFeatures", "AutoFeatureScores"):
+        if forest_data.GetFieldData().GetAbstractArray(name) is not None:
+            metrics["csc"][name] = field(forest_data, name)
     chosen = servermanager.Fetch(features, idx=1)  # the dictionary: one block of atoms per level
     metrics["csc"]["Levels"] = chosen.GetNumberOfBlocks()
     metrics["csc"]["FilterSizes"] = [chosen.GetBlock(m).GetDimensions()[0] for m in range(chosen.GetNumberOfBlocks())]
-    metrics["csc"]["AtomsPerLevel"] = chosen.GetBlock(0).GetPointData().GetNumberOfArrays()
+    metrics["csc"]["AtomsPerLevel"] = (chosen.GetBlock(0).GetPointData().GetNumberOfArrays()
+                                       if chosen.GetNumberOfBlocks() else 0)
 names = field(forest_data, "LabelNames")
 metrics["classes"] = names
 metrics["features"] = len(field(forest_data, "FeatureNames"))
@@ -81,16 +103,32 @@ metrics["forest"] = {"trees": int(field(forest_data, "NumberOfTrees")[0]),
                      "oob_accuracy": round(field(forest_data, "OOBAccuracy")[0], 4),
                      "train_s": round(field(forest_data, "TrainSeconds")[0], 3),
                      "predict_s": round(field(forest_data, "PredictSeconds")[0], 3)}
-table = servermanager.Fetch(accuracy)
+table, metrics["mean_dice"] = mean_dice(forest)
 dice = table.GetColumnByName("Dice")
 metrics["dice"] = {names[r]: round(dice.GetValue(r), 4) for r in range(table.GetNumberOfRows())}
-metrics["mean_dice"] = round(table.GetFieldData().GetArray("MeanDice").GetValue(0), 4)
 
-# the paper's comparison method, side by side: Tzeng et al.'s intensity features, same forest
-baseline = timed("tzeng11_features", IntensityFeatures(Input=scene, Method="Tzeng11"))
-baseline_forest = timed("tzeng11_forest", ForestClassifier(Input=baseline, Seeds=seeds, NumberOfTrees=trees))
-baseline_table = servermanager.Fetch(ClassificationAccuracy(Input=baseline_forest))
-metrics["tzeng11_mean_dice"] = round(baseline_table.GetFieldData().GetArray("MeanDice").GetValue(0), 4)
+# the alternatives side by side, same seeds and forest: the bank alone, CSC alone (its defaults,
+# on the volume) and the paper's baseline, Tzeng et al.'s intensity features
+metrics["comparison"] = {"Bank+CSC" if not args.auto else "Auto": {
+    "features_s": metrics["seconds"]["features"], "forest_s": metrics["seconds"]["forest"],
+    "mean_dice": metrics["mean_dice"]}}
+csc_alone = None
+for name, make in (("FilterBank", lambda: bank),
+                   ("CSC", lambda: HierarchicalCSCFeatures(Input=scene)),
+                   ("Tzeng11", lambda: IntensityFeatures(Input=scene, Method="Tzeng11"))):
+    alternative = make()
+    start = time.perf_counter()
+    alternative.UpdatePipeline()
+    seconds = metrics["seconds"]["bank_features"] if name == "FilterBank" else time.perf_counter() - start
+    start = time.perf_counter()
+    alternative_forest = ForestClassifier(Input=alternative, Seeds=seeds, NumberOfTrees=trees)
+    alternative_forest.UpdatePipeline()
+    forest_seconds = time.perf_counter() - start
+    metrics["comparison"][name] = {"features_s": round(seconds, 3), "forest_s": round(forest_seconds, 3),
+                                   "mean_dice": mean_dice(alternative_forest)[1]}
+    if name == "CSC":
+        csc_alone = alternative
+metrics["tzeng11_mean_dice"] = metrics["comparison"]["Tzeng11"]["mean_dice"]
 
 # --- the rendering -------------------------------------------------------------------------------
 view = CreateView("RenderView")
@@ -114,7 +152,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
+# the default pipeline's dictionary (CSC alone's when Auto computed no CSC)
 dictionary = servermanager.Fetch(features, idx=1)
+if dictionary.GetNumberOfBlocks() == 0:
+    dictionary = servermanager.Fetch(csc_alone, idx=1)
 levels = dictionary.GetNumberOfBlocks()
 shown = 8
 fig, axes = plt.subplots(levels, shown, figsize=(1.4 * shown, 1.55 * levels), squeeze=False)
