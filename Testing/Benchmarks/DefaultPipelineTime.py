@@ -1,0 +1,68 @@
+"""Time and peak memory of the default pipeline's features (Filter Bank Features, then
+Hierarchical CSC Features with its defaults) on a Synthetic Scene, one pvbatch process per size
+so that each peak RSS is its own. Prints figures; not a test.
+
+    Scripts/with-xvfb.sh pvbatch Testing/Benchmarks/DefaultPipelineTime.py \
+        --plugin build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so --sizes 128,164
+"""
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--sizes", default="128,164", help="voxels per axis, comma-separated")
+parser.add_argument("--scene", default="BallsAndRods")
+parser.add_argument("--noise", type=float, default=0.3)
+parser.add_argument("--child", type=int, default=0, help=argparse.SUPPRESS)
+args = parser.parse_args()
+
+
+def peak_rss_mib():
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+if args.child:
+    from paraview.simple import LoadPlugin
+    LoadPlugin(args.plugin, remote=False, ns=globals())
+    n = args.child
+    scene = SyntheticScene(Scene=args.scene, Dimensions=[n, n, n], NoiseLevel=args.noise)
+    scene.UpdatePipeline()
+    before = peak_rss_mib()
+    start = time.perf_counter()
+    bank = FilterBankFeatures(Input=scene)
+    bank.UpdatePipeline()
+    bank_s = time.perf_counter() - start
+    csc = HierarchicalCSCFeatures(Input=bank)
+    csc.UpdatePipeline()
+    total_s = time.perf_counter() - start
+    arrays = csc.PointData.keys()
+    print("RESULT " + json.dumps({
+        "size": n, "voxels": n ** 3, "bank_s": round(bank_s, 2), "csc_s": round(total_s - bank_s, 2),
+        "features_s": round(total_s, 2), "peak_rss_mib": round(peak_rss_mib(), 1),
+        "scene_rss_mib": round(before, 1), "arrays": len(arrays),
+        "feature_arrays": len([a for a in arrays if a.startswith(("FB_", "CSC_", "Position_"))])}))
+    sys.exit(0)
+
+print("default pipeline features (Filter Bank Features -> Hierarchical CSC Features, defaults), %s, noise %s"
+      % (args.scene, args.noise))
+print("%6s %10s %8s %8s %10s %10s %9s" % ("size", "voxels", "bank s", "CSC s", "features s", "peak RSS", "features"))
+for size in [int(s) for s in args.sizes.split(",")]:
+    done = subprocess.run(["pvbatch", "--dr", sys.argv[0], "--plugin", args.plugin, "--scene", args.scene,
+                           "--noise", str(args.noise), "--child", str(size)], capture_output=True, text=True)
+    results = [json.loads(line[7:]) for line in done.stdout.splitlines() if line.startswith("RESULT ")]
+    if not results:
+        print("%6d failed (exit %d): %s" % (size, done.returncode, (done.stdout + done.stderr)[-800:]))
+        continue
+    r = results[0]
+    print("%6d %10d %8.2f %8.2f %10.2f %7.2f GiB %9d" % (size, r["voxels"], r["bank_s"], r["csc_s"],
+                                                        r["features_s"], r["peak_rss_mib"] / 1024.0,
+                                                        r["feature_arrays"]))
+    sys.stdout.flush()
