@@ -444,6 +444,12 @@ def summary(results, output, quick):
                       len(complete), best, by_mean[best], best_time, auto_dice, auto_dice - by_mean[best],
                       auto_time, auto_time / best_time, mean(r["mean_dice"] for r in hindsight),
                       mean(r["total_s"] for r in hindsight), auto_dice - mean(r["mean_dice"] for r in hindsight)),
+                  "", "Against the default pipeline (Bank+CSC), whose choice Auto automates: Bank+CSC %.3f in %.1f s; "
+                  "Auto %+.3f in %.2f of its time." % (
+                      mean(table[(c, "Bank+CSC")]["mean_dice"] for c in complete),
+                      mean(table[(c, "Bank+CSC")]["total_s"] for c in complete),
+                      auto_dice - mean(table[(c, "Bank+CSC")]["mean_dice"] for c in complete),
+                      auto_time / mean(table[(c, "Bank+CSC")]["total_s"] for c in complete)),
                   "", "| case | Auto Dice / s | best fixed of the case | its Dice / s | Auto − it | Auto time / %s time |" % best,
                   "|---|---|---|---|---|---|"]
         for c, h in zip(complete, hindsight):
@@ -508,7 +514,16 @@ def main():
     parser.add_argument("--quick", action="store_true", help="a small grid that fits in a few minutes")
     parser.add_argument("--timeout", type=int, default=1800, help="seconds allowed per run")
     parser.add_argument("--only", default="", help="run only groups starting with this prefix")
+    parser.add_argument("--report", action="store_true",
+                        help="no runs: redraw the charts and summary from <output>/results.json")
     args = parser.parse_args()
+    if args.report:
+        with open(os.path.join(args.output, "results.json")) as f:
+            results = json.load(f)
+        chart_pareto(results, os.path.join(args.output, "pareto.png"))
+        chart_stability(results, args.output)
+        print(summary(results, args.output, args.quick))
+        return 0
     os.makedirs(args.output, exist_ok=True)
     data_dir = os.path.abspath(args.data_dir)
     grid = [s for s in build_grid(args.quick, data_dir) if s["group"].startswith(args.only)]
