@@ -302,8 +302,8 @@ def chart_pareto(results, path):
             if l not in labels:
                 handles.append(h)
                 labels.append(l)
-    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 2 * cols), fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.1 if cols < 4 else 0.04, 1, 1))
     fig.savefig(path, dpi=100)
     plt.close(fig)
 
