@@ -14,10 +14,11 @@ import time
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("--plugin", required=True)
-parser.add_argument("--sizes", default="128,164", help="voxels per axis, comma-separated")
+parser.add_argument("--sizes", default="128,164",
+                    help="comma-separated: n (an n^3 cube) or nx x ny x nz, e.g. 128,160x165x168")
 parser.add_argument("--scene", default="BallsAndRods")
 parser.add_argument("--noise", type=float, default=0.3)
-parser.add_argument("--child", type=int, default=0, help=argparse.SUPPRESS)
+parser.add_argument("--child", default="", help=argparse.SUPPRESS)
 args = parser.parse_args()
 
 
@@ -32,8 +33,8 @@ def peak_rss_mib():
 if args.child:
     from paraview.simple import LoadPlugin
     LoadPlugin(args.plugin, remote=False, ns=globals())
-    n = args.child
-    scene = SyntheticScene(Scene=args.scene, Dimensions=[n, n, n], NoiseLevel=args.noise)
+    dims = [int(v) for v in args.child.split("x")]
+    scene = SyntheticScene(Scene=args.scene, Dimensions=dims, NoiseLevel=args.noise)
     scene.UpdatePipeline()
     before = peak_rss_mib()
     start = time.perf_counter()
@@ -45,7 +46,7 @@ if args.child:
     total_s = time.perf_counter() - start
     arrays = csc.PointData.keys()
     print("RESULT " + json.dumps({
-        "size": n, "voxels": n ** 3, "bank_s": round(bank_s, 2), "csc_s": round(total_s - bank_s, 2),
+        "size": args.child, "voxels": dims[0] * dims[1] * dims[2], "bank_s": round(bank_s, 2), "csc_s": round(total_s - bank_s, 2),
         "features_s": round(total_s, 2), "peak_rss_mib": round(peak_rss_mib(), 1),
         "scene_rss_mib": round(before, 1), "arrays": len(arrays),
         "feature_arrays": len([a for a in arrays if a.startswith(("FB_", "CSC_", "Position_"))])}))
@@ -53,16 +54,17 @@ if args.child:
 
 print("default pipeline features (Filter Bank Features -> Hierarchical CSC Features, defaults), %s, noise %s"
       % (args.scene, args.noise))
-print("%6s %10s %8s %8s %10s %10s %9s" % ("size", "voxels", "bank s", "CSC s", "features s", "peak RSS", "features"))
-for size in [int(s) for s in args.sizes.split(",")]:
+print("%12s %10s %8s %8s %10s %10s %9s" % ("size", "voxels", "bank s", "CSC s", "features s", "peak RSS", "features"))
+for size in args.sizes.split(","):
+    size = size if "x" in size else "x".join([size] * 3)
     done = subprocess.run(["pvbatch", "--dr", sys.argv[0], "--plugin", args.plugin, "--scene", args.scene,
-                           "--noise", str(args.noise), "--child", str(size)], capture_output=True, text=True)
+                           "--noise", str(args.noise), "--child", size], capture_output=True, text=True)
     results = [json.loads(line[7:]) for line in done.stdout.splitlines() if line.startswith("RESULT ")]
     if not results:
-        print("%6d failed (exit %d): %s" % (size, done.returncode, (done.stdout + done.stderr)[-800:]))
+        print("%12s failed (exit %d): %s" % (size, done.returncode, (done.stdout + done.stderr)[-800:]))
         continue
     r = results[0]
-    print("%6d %10d %8.2f %8.2f %10.2f %7.2f GiB %9d" % (size, r["voxels"], r["bank_s"], r["csc_s"],
+    print("%12s %10d %8.2f %8.2f %10.2f %7.2f GiB %9d" % (size, r["voxels"], r["bank_s"], r["csc_s"],
                                                         r["features_s"], r["peak_rss_mib"] / 1024.0,
                                                         r["feature_arrays"]))
     sys.stdout.flush()
