@@ -156,6 +156,8 @@ else ()
 endif ()
 
 sparsevr_add_pvbatch_test(Abort TestAbort.py)
+sparsevr_add_pvbatch_test(ReadmeExample TestReadmeExample.py)
+sparsevr_add_pvbatch_test(Demo TestDemo.py TIMEOUT 900)
 sparsevr_add_gui_events_test(PaintingGUI PaintThreeClasses.xml MAX_ACTIONS 12)
 sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)
 sparsevr_add_gui_events_test(EditClassGUI EditClass.xml)
