@@ -39,6 +39,10 @@ function (sparsevr_add_python_test name script)
     # A VTK/ParaView error line means the test is wrong even if its assertions held.
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback"
     ENVIRONMENT "${sparsevr_test_environment}")
+  if (arg_CLIENT STREQUAL "paraview")
+    # GUI windows share the test run's X display: one at a time (see sparsevr_add_gui_events_test)
+    set_tests_properties("${arg_CLIENT}.${name}" PROPERTIES RESOURCE_LOCK x_display_windows)
+  endif ()
 endfunction ()
 
 # sparsevr_add_mpi_test(<name> <script> RANKS <n> [SYMMETRIC] [CLIENT pvpython]): under mpiexec
@@ -94,7 +98,10 @@ function (sparsevr_add_gui_events_test name events)
     LABELS "paraview"
     TIMEOUT ${arg_TIMEOUT}
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback;GUI TEST FAILED"
-    ENVIRONMENT "${sparsevr_test_environment};TMPDIR=${sparsevr_test_temp_dir}")
+    ENVIRONMENT "${sparsevr_test_environment};TMPDIR=${sparsevr_test_temp_dir}"
+    # the GUI tests share the test run's X display, and AbortInGUI clicks at screen coordinates
+    # (xdotool): two paraview windows at once take each other's clicks and focus
+    RESOURCE_LOCK x_display_windows)
 endfunction ()
 
 function (sparsevr_add_pvbatch_test name script)
