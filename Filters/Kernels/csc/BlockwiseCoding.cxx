@@ -4,6 +4,7 @@
 #include "common/HaloExchange.h"
 #include "common/Random.h"
 #include "csc/FFT.h"
+#include "csc/LearningMosaic.h"
 #include "features/GaussianKernel.h"
 #include "features/GaussianSmoothing.h"
 #include "features/SeparableConvolution.h"
@@ -120,56 +121,8 @@ Extent grow(const Extent& e, const Dims& by)
 }
 
 // ---------------------------------------------------------------------------------------------
-// The learning mosaic of HierarchicalCSC (planMosaic and buildMosaic in HierarchicalCSC.cxx):
-// the same cells, candidates and random stream, so that the mosaic is the one a single process
-// learns from.
-
-struct MosaicPlan
-{
-  Dims cell{ 0, 0, 0 };
-  Dims grid{ 1, 1, 1 };
-  Dims shape{ 0, 0, 0 };
-  int cells() const { return grid[0] * grid[1] * grid[2]; }
-};
-
-MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget)
-{
-  MosaicPlan p;
-  for (int a = 0; a < 3; ++a)
-  {
-    const int n = dims[static_cast<std::size_t>(a)];
-    const int want = fftFriendlySize(std::max(32, 2 * support[static_cast<std::size_t>(a)]));
-    p.cell[static_cast<std::size_t>(a)] = std::min(n, want);
-  }
-  const std::size_t cells = std::max<std::size_t>(1, budget / countOf(p.cell));
-  while (static_cast<std::size_t>(p.cells()) < cells)
-  {
-    int best = -1;
-    for (int a = 0; a < 3; ++a)
-    {
-      if (p.cell[static_cast<std::size_t>(a)] >= dims[static_cast<std::size_t>(a)] && dims[static_cast<std::size_t>(a)] < 2 * 32)
-      {
-        continue;
-      }
-      if (best < 0 ||
-        p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)] <
-          p.grid[static_cast<std::size_t>(best)] * p.cell[static_cast<std::size_t>(best)])
-      {
-        best = a;
-      }
-    }
-    if (best < 0)
-    {
-      break;
-    }
-    ++p.grid[static_cast<std::size_t>(best)];
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    p.shape[static_cast<std::size_t>(a)] = p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)];
-  }
-  return p;
-}
+// The learning mosaic of HierarchicalCSC (csc/LearningMosaic.h), gathered from the ranks: the
+// same cells, candidates and order, so that the mosaic is the one a single process learns from.
 
 // The mosaic on rank 0 (empty elsewhere).
 std::vector<float> gatherMosaic(const MosaicPlan& plan, const HaloBox& mine, const PieceLayout& layout,
@@ -177,18 +130,8 @@ std::vector<float> gatherMosaic(const MosaicPlan& plan, const HaloBox& mine, con
 {
   const Extent& whole = layout.whole();
   const Dims dims = whole.dims();
-  const int cells = plan.cells();
-  const int candidates = 2 * cells;
-  Rng rng(seed, 0x5A3B1E00u + stream);
-  std::vector<Dims> corner(static_cast<std::size_t>(candidates));
-  for (auto& c : corner)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      const int range = dims[static_cast<std::size_t>(a)] - plan.cell[static_cast<std::size_t>(a)] + 1;
-      c[static_cast<std::size_t>(a)] = static_cast<int>(rng.below(static_cast<std::uint64_t>(range)));
-    }
-  }
+  const std::vector<Dims> corner = mosaicCandidates(plan, dims, seed, stream);
+  const int candidates = static_cast<int>(corner.size());
   auto cellBox = [&](int c) {
     const Dims& o = corner[static_cast<std::size_t>(c)];
     return Extent(whole.lo(0) + o[0], whole.lo(0) + o[0] + plan.cell[0] - 1, whole.lo(1) + o[1],
@@ -217,11 +160,7 @@ std::vector<float> gatherMosaic(const MosaicPlan& plan, const HaloBox& mine, con
     const double m = sums[static_cast<std::size_t>(2 * c)] / n;
     variance[static_cast<std::size_t>(c)] = sums[static_cast<std::size_t>(2 * c + 1)] / n - m * m;
   }
-  std::vector<int> order(static_cast<std::size_t>(candidates));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return variance[static_cast<std::size_t>(a)] > variance[static_cast<std::size_t>(b)];
-  });
+  const std::vector<int> order = mosaicOrder(variance);
   std::vector<float> mosaic;
   if (comm.rank() == 0)
   {

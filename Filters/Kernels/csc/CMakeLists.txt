@@ -7,5 +7,6 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/FamilyChoice.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/FFT.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/HierarchicalCSC.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/LearningMosaic.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ModelChoice.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SparseCoding.cxx)

@@ -5,6 +5,7 @@
 #include "common/Parallel.h"
 #include "common/Random.h"
 #include "csc/DictionaryLearning.h"
+#include "csc/LearningMosaic.h"
 #include "csc/SparseCoding.h"
 #include "features/GaussianSmoothing.h"
 
@@ -56,74 +57,11 @@ Dims codingDims(const Dims& dims, const Dims& support, Boundary boundary)
   return c;
 }
 
-struct MosaicPlan
-{
-  Dims cell{ 0, 0, 0 };
-  Dims grid{ 1, 1, 1 };
-  Dims shape{ 0, 0, 0 };
-  int cells() const { return grid[0] * grid[1] * grid[2]; }
-};
-
-// Cells of max(32, 2 s) voxels per axis (FFT-friendly, at most the axis), as many as fit in
-// about `budget` voxels (at least one), arranged in a near-cubic grid over the axes the cells do
-// not already span. The budget alone bounds the learning cost: also asking for as many voxels
-// as the dictionary has coefficients (24 x 31^3) made the level-3 mosaic of a 128^3 volume four
-// 63^3 cells, 4x the work of one.
-MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget)
-{
-  MosaicPlan p;
-  for (int a = 0; a < 3; ++a)
-  {
-    const int n = dims[static_cast<std::size_t>(a)];
-    const int want = fftFriendlySize(std::max(32, 2 * support[static_cast<std::size_t>(a)]));
-    p.cell[static_cast<std::size_t>(a)] = std::min(n, want);
-  }
-  const std::size_t cellCount = countOf(p.cell);
-  const std::size_t cells = std::max<std::size_t>(1, budget / cellCount);
-  while (static_cast<std::size_t>(p.cells()) < cells)
-  {
-    int best = -1;
-    for (int a = 0; a < 3; ++a)
-    {
-      if (p.cell[static_cast<std::size_t>(a)] >= dims[static_cast<std::size_t>(a)] && dims[static_cast<std::size_t>(a)] < 2 * 32)
-      {
-        continue; // a thin axis: the cell already spans it
-      }
-      if (best < 0 ||
-        p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)] <
-          p.grid[static_cast<std::size_t>(best)] * p.cell[static_cast<std::size_t>(best)])
-      {
-        best = a;
-      }
-    }
-    if (best < 0)
-    {
-      break;
-    }
-    ++p.grid[static_cast<std::size_t>(best)];
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    p.shape[static_cast<std::size_t>(a)] = p.grid[static_cast<std::size_t>(a)] * p.cell[static_cast<std::size_t>(a)];
-  }
-  return p;
-}
-
 std::vector<float> buildMosaic(
   const MosaicPlan& plan, const float* v, const Dims& dims, std::uint64_t seed, std::uint64_t stream)
 {
-  const int cells = plan.cells();
-  const int candidates = 2 * cells;
-  Rng rng(seed, 0x5A3B1E00u + stream);
-  std::vector<Dims> corner(static_cast<std::size_t>(candidates));
-  for (auto& c : corner)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      const int range = dims[static_cast<std::size_t>(a)] - plan.cell[static_cast<std::size_t>(a)] + 1;
-      c[static_cast<std::size_t>(a)] = static_cast<int>(rng.below(static_cast<std::uint64_t>(range)));
-    }
-  }
+  const std::vector<Dims> corner = mosaicCandidates(plan, dims, seed, stream);
+  const int candidates = static_cast<int>(corner.size());
   const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]);
   std::vector<double> variance(static_cast<std::size_t>(candidates), 0.0);
 #pragma omp parallel for schedule(dynamic, 1)
@@ -144,11 +82,7 @@ std::vector<float> buildMosaic(
     const double n = static_cast<double>(countOf(plan.cell));
     variance[static_cast<std::size_t>(c)] = s2 / n - (s / n) * (s / n);
   }
-  std::vector<int> order(static_cast<std::size_t>(candidates));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return variance[static_cast<std::size_t>(a)] > variance[static_cast<std::size_t>(b)];
-  });
+  const std::vector<int> order = mosaicOrder(variance);
   std::vector<float> mosaic(countOf(plan.shape));
   const std::size_t mx = static_cast<std::size_t>(plan.shape[0]), my = static_cast<std::size_t>(plan.shape[1]);
   int slot = 0;
