@@ -1,6 +1,6 @@
 """The pipelines the MPI tests run on 1, 2 and 3 ranks (pvbatch, pvbatch --symmetric, a 2-rank
 pvserver) and compare: README's pipeline at 32^3 with Tzeng11 features, filter-bank features and
-small CSC features after the filter bank (the default chain), strokes drawn with Scribble, a forest saved and applied with Apply Forest, and a volume
+small CSC features after the filter bank (the default chain), strokes drawn with Scribble and with the Seed Editor, a forest saved and applied with Apply Forest, and a volume
 so thin that some ranks get an empty piece. results() gathers every rank's piece into whole
 volumes (numpy arrays) plus the accuracy tables and forest summaries; compare() asserts what
 must hold against one rank's results."""
@@ -88,6 +88,16 @@ def results(ns, model_path):
     both = Scribble(Input=first, Strokes=[strokes[1]], Label=2, BrushRadius=1.0)
     arrays, _ = T.gather_point_arrays(both, ["Seeds"])
     out["scribble"] = arrays.get("Seeds")
+
+    # the Seed Editor: a brush stroke across the pieces on a z slice, an erase, and a 3D region
+    # grow (which reads the whole volume) from a voxel of one piece
+    SeedEditor = ns["SeedEditor"]
+    editor = SeedEditor(Input=scene, ClassNames=["background", "balls", "rods"])
+    editor.Strokes = ([0, 1, 2.0, 2, 2, 3.0, 16.0, 15.0, 28.0, 16.0, 15.0] +
+                      [1, 0, 1.5, 2, 1, 16.0, 16.0, 15.0] +
+                      [2, 2, 0.0, -1, 1, 16.0, 16.0, 24.0, 1.0, 6.0])
+    arrays, _ = T.gather_point_arrays(editor, ["Seeds"])
+    out["editor"] = arrays.get("Seeds")
 
     thin = SyntheticScene(Scene="Alphabet", Dimensions=[2, 1, 1], NoiseLevel=0.1)
     arrays, extents = T.gather_point_arrays(IntensityFeatures(Input=thin), ["Tzeng11_GradientMagnitude"])
