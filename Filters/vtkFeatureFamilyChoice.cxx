@@ -72,15 +72,6 @@ void vtkFeatureFamilyChoice::ChooseAfterCoding(const std::vector<float*>& csc, c
   sparsevr::csc::chooseAfterCoding(this->Result, this->Present.columns, columns, this->Folds, this->Options, progress);
 }
 
-void vtkFeatureFamilyChoice::KeepWithoutCheck(const std::string& reason)
-{
-  if (this->Result.decision == sparsevr::csc::FamilyChoice::Undecided)
-  {
-    this->Result.decision = sparsevr::csc::FamilyChoice::WithCSC;
-    this->Result.reasons.push_back(reason);
-  }
-}
-
 void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
 {
   vtkNew<vtkStringArray> kept;

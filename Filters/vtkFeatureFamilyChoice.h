@@ -28,9 +28,6 @@ public:
   void ChooseBeforeCoding(const sparsevr::ProgressRange& progress);
   void ChooseAfterCoding(const std::vector<float*>& csc, const sparsevr::ProgressRange& progress);
 
-  /// Keeps the CSC features of an undecided choice without step 2, for the reason given.
-  void KeepWithoutCheck(const std::string& reason);
-
   const sparsevr::csc::FamilyChoice& Choice() const { return this->Result; }
   bool KeepsCSC() const { return this->Result.decision != sparsevr::csc::FamilyChoice::WithoutCSC; }
 

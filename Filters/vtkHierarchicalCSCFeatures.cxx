@@ -650,7 +650,18 @@ int vtkHierarchicalCSCFeatures::RequestData(
   // Auto with seeds: first whether CSC can add anything to the input's features at all
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[2]);
   vtkFeatureFamilyChoice family;
-  const bool choosingFamilies = this->Auto && seedsImage;
+  // On several ranks the seeds and the features under them lie on different ranks, and the
+  // validation needs them all on one: not made there (yet), and said so, rather than each rank
+  // validating its own piece's seeds
+  const bool choosingFamilies = this->Auto && seedsImage && !distributed;
+  if (this->Auto && seedsImage && distributed)
+  {
+    const std::string notChosen = "On " + std::to_string(comm->size()) +
+      " ranks Auto does not choose between the input's features alone and them with CSC (the validation across "
+      "stroke slices needs every seed's features on one rank): the CSC features are computed.";
+    autoReasons.push_back(notChosen);
+    vtkSparseVRParallel::Warn(*comm, this, notChosen);
+  }
   // the input alone, with the reasons why (CSC was not worth computing)
   auto withoutCSC = [&]() {
     output->ShallowCopy(input);
@@ -661,8 +672,6 @@ int vtkHierarchicalCSCFeatures::RequestData(
   };
   if (choosingFamilies)
   {
-    // every rank holds the whole input and the whole seed volume (RequestUpdateExtent), so every
-    // rank makes the same choice; the agreement below only guards against a disagreement
     family.Prepare(input, seedsImage, this->SeedArray, error);
     if (!vtkSparseVRParallel::Agree(*comm, this, error))
     {
@@ -703,7 +712,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
             data, dataExtent, layout, p, sparsevr::csc::ModelChoiceOptions(), *comm, range.sub(0.02, choosing))
         : sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), range.sub(0.02, choosing));
       p = choice.parameters;
-      autoReasons = choice.reasons;
+      autoReasons.insert(autoReasons.end(), choice.reasons.begin(), choice.reasons.end());
     }
     catch (const sparsevr::InputError& e)
     {
@@ -946,14 +955,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   std::vector<double> used = arraysInUse(pointers, n);
   comm->allReduceMax(used);
   vtkSparseVRParallel::Warn(*comm, this, unusedAtomsNotice(used, names, p));
-  if (choosingFamilies && distributed)
-  {
-    // the check needs the CSC features of every seed, which lie on other ranks' pieces
-    family.KeepWithoutCheck("On " + std::to_string(comm->size()) +
-      " ranks the CSC features are kept without the check after coding (it needs every seed's features on one "
-      "rank).");
-  }
-  else if (choosingFamilies)
+  if (choosingFamilies)
   {
     try
     {

@@ -42,4 +42,21 @@ with T.ErrorCatcher() as catcher:
     text = catcher.text()
 T.check(text.count("is not finite at voxel 3839") == 1, "the NaN must be reported once: %r" % text)
 T.check(" of %d: The intensity array 'Broken'" % ranks in text, "the ranks are named: %r" % text)
+# Auto with seeds cannot validate across stroke slices on several ranks: it says so, once, and
+# computes the CSC features
+auto_scene = SyntheticScene(Scene="NoisySpiral", Dimensions=[24, 24, 24], NoiseLevel=0.25)
+auto_seeds = SeedsFromLabels(Input=auto_scene, NumberOfSlices=3)
+auto = HierarchicalCSCFeatures(Input=FilterBankFeatures(Input=auto_scene, Scales=[0.7, 1.6]), Auto=1, Seeds=auto_seeds,
+                               LearningIterations=3, CodingIterations=3)
+executions = [0]
+auto.GetClientSideObject().AddObserver("StartEvent", lambda o, e: executions.__setitem__(0, executions[0] + 1))
+with T.ErrorCatcher() as catcher:
+    auto.UpdatePipeline()
+    text = catcher.text()
+# once per execution, from rank 0 (not once per rank); ParaView updates the filter's two output
+# ports one after the other, which on several ranks runs it twice (not fixed yet)
+T.check(text.count("ranks Auto does not choose between the input's features alone and them with CSC") == executions[0] >= 1,
+        "one warning per execution (%d) on %d ranks: %r" % (executions[0], ranks, text))
+arrays, _ = T.gather_point_arrays(auto, ["CSC_L1_00"])
+T.check(arrays.get("CSC_L1_00") is not None, "the CSC features are computed")
 print("%d ranks: the pipelines give one rank's results" % ranks)
