@@ -192,6 +192,40 @@ std::vector<float> gatherMosaic(const MosaicPlan& plan, const HaloBox& mine, con
   return mosaic;
 }
 
+// Runs `work` on rank 0 only and gives every rank its bytes, or makes every rank throw what
+// it threw (Cancelled, or InputError with its message): the pattern of the collective stages
+// whose work one process does (learning, Auto's choice).
+std::string fromRankZero(Communicator& comm, const std::function<std::string()>& work)
+{
+  std::string packed, failed;
+  if (comm.rank() == 0)
+  {
+    try
+    {
+      packed = work();
+    }
+    catch (const Cancelled&)
+    {
+      failed = "cancelled";
+    }
+    catch (const std::exception& e)
+    {
+      failed = *e.what() ? e.what() : "internal: an unnamed failure on rank 0";
+    }
+  }
+  comm.broadcast(failed, 0);
+  if (failed == "cancelled")
+  {
+    throw Cancelled();
+  }
+  if (!failed.empty())
+  {
+    throw InputError(failed);
+  }
+  comm.broadcast(packed, 0);
+  return packed;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reports and dictionaries between ranks.
 
@@ -695,11 +729,7 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
         learn.boundary = Boundary::Circular;
         learn.learningVoxels = std::max(p.learningVoxels, countOf(plan.shape));
       }
-      std::string failed;
-      if (comm.rank() == 0)
-      {
-        try
-        {
+      packed = fromRankZero(comm, [&]() {
           HierarchicalCSC learner(learn);
           learner.setLevelStatistics({ stats });
           const Extent e = Extent::fromDimensions(signalDims[0], signalDims[1], signalDims[2]);
@@ -716,27 +746,8 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
           ByteWriter w;
           putDictionary(w, learner.dictionaries()[0]);
           putReport(w, learned);
-          packed = w.take();
-        }
-        catch (const Cancelled&)
-        {
-          failed = "cancelled";
-        }
-        catch (const std::exception& e)
-        {
-          failed = e.what();
-        }
-      }
-      comm.broadcast(failed, 0);
-      if (failed == "cancelled")
-      {
-        throw Cancelled();
-      }
-      if (!failed.empty())
-      {
-        throw InputError(failed);
-      }
-      comm.broadcast(packed, 0);
+          return w.take();
+      });
       ByteReader r(packed);
       dictionary = getDictionary(r);
       getReport(r, report);
@@ -917,11 +928,7 @@ ModelChoice chooseModelAcrossRanks(const float* data, const Extent& dataExtent, 
       }
   const HaloExchange exchange(layout, piece, piece, whole.dims(), comm);
   const std::vector<float> gathered = exchange.gather(mine, region);
-  std::string packed, failed;
-  if (comm.rank() == 0)
-  {
-    try
-    {
+  const std::string packed = fromRankZero(comm, [&]() {
       ModelChoice choice = chooseModel(gathered.data(), region, base, options, progress);
       if (region != whole)
       {
@@ -937,27 +944,8 @@ ModelChoice chooseModelAcrossRanks(const float* data, const Extent& dataExtent, 
       {
         w.putString(reason);
       }
-      packed = w.take();
-    }
-    catch (const Cancelled&)
-    {
-      failed = "cancelled";
-    }
-    catch (const std::exception& e)
-    {
-      failed = e.what();
-    }
-  }
-  comm.broadcast(failed, 0);
-  if (failed == "cancelled")
-  {
-    throw Cancelled();
-  }
-  if (!failed.empty())
-  {
-    throw InputError(failed);
-  }
-  comm.broadcast(packed, 0);
+      return w.take();
+  });
   ByteReader r(packed);
   ModelChoice choice;
   choice.parameters = base;
