@@ -329,7 +329,9 @@ vtkTypeBool vtkHierarchicalCSCFeatures::ProcessRequest(
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    return this->RequestData(request, inputVector, outputVector);
+    const int done = this->RequestData(request, inputVector, outputVector);
+    this->MarkDictionaryMadeForFeatureRequest(outputVector);
+    return done;
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
@@ -364,9 +366,32 @@ int vtkHierarchicalCSCFeatures::RequestInformation(
   return 1;
 }
 
+void vtkHierarchicalCSCFeatures::MarkDictionaryMadeForFeatureRequest(vtkInformationVector* outputVector)
+{
+  // On N ranks ParaView updates the two output ports one after the other and asks the dictionary
+  // port (it has no extent) for ghost levels, the features port for none. The executive marks both
+  // outputs as made with the features' ghost levels, and the dictionary's request then ran the
+  // whole coding a second time (measured: twice per update on 2 ranks). Every rank holds the whole
+  // dictionary, so it meets any ghost-level request; saying so lets one execution serve both.
+  vtkDataObject* dictionary = outputVector->GetInformationObject(1)->Get(vtkDataObject::DATA_OBJECT());
+  if (dictionary)
+  {
+    dictionary->GetInformation()->Set(vtkDataObject::DATA_NUMBER_OF_GHOST_LEVELS(), AllGhostLevels);
+  }
+}
+
 int vtkHierarchicalCSCFeatures::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
+  // The whole input is asked for, so its ghost levels carry nothing; a request of the dictionary
+  // port (ParaView asks it for ghost levels) must not make the source upstream run again.
+  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  {
+    for (int c = 0; c < inputVector[port]->GetNumberOfInformationObjects(); ++c)
+    {
+      inputVector[port]->GetInformationObject(c)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    }
+  }
   // coding couples every voxel with every other: the whole volume is needed
   vtkInformation* in = inputVector[0]->GetInformationObject(0);
   if (in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))

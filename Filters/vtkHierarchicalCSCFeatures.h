@@ -261,6 +261,10 @@ protected:
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  // marks the dictionary output as made for the features' piece request (see the .cxx)
+  void MarkDictionaryMadeForFeatureRequest(vtkInformationVector* outputVector);
+  // any ghost-level request is met by the dictionary, which every rank holds whole
+  static constexpr int AllGhostLevels = 1 << 20;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   std::string ScalarsName = "Intensity";

@@ -53,10 +53,12 @@ auto.GetClientSideObject().AddObserver("StartEvent", lambda o, e: executions.__s
 with T.ErrorCatcher() as catcher:
     auto.UpdatePipeline()
     text = catcher.text()
-# once per execution, from rank 0 (not once per rank); ParaView updates the filter's two output
-# ports one after the other, which on several ranks runs it twice (not fixed yet)
-T.check(text.count("ranks Auto does not choose between the input's features alone and them with CSC") == executions[0] >= 1,
-        "one warning per execution (%d) on %d ranks: %r" % (executions[0], ranks, text))
+# ParaView updates the filter's two output ports (features, dictionary) one after the other: one
+# execution serves both (it ran twice on several ranks before), and the warning comes once, from
+# rank 0 (not once per rank)
+T.check(executions[0] == 1, "one execution per update on %d ranks, not %d" % (ranks, executions[0]))
+T.check(text.count("ranks Auto does not choose between the input's features alone and them with CSC") == 1,
+        "one warning on %d ranks: %r" % (ranks, text))
 arrays, _ = T.gather_point_arrays(auto, ["CSC_L1_00"])
 T.check(arrays.get("CSC_L1_00") is not None, "the CSC features are computed")
 print("%d ranks: the pipelines give one rank's results" % ranks)
