@@ -433,6 +433,49 @@ TEST(Forest, ImportanceRanksTheInformativeFeatureFirst)
   }
 }
 
+TEST(Forest, FeaturesPerSplitPerTree)
+{
+  EXPECT_EQ(featuresPerSplitOfTree(0, 122, 0), 11); // floor(sqrt(F))
+  EXPECT_EQ(featuresPerSplitOfTree(0, 122, 1), 11);
+  EXPECT_EQ(featuresPerSplitOfTree(7, 122, 3), 7);
+  EXPECT_EQ(featuresPerSplitOfTree(500, 122, 3), 122);
+  EXPECT_EQ(featuresPerSplitOfTree(MixedFeaturesPerSplit, 122, 0), 2);
+  EXPECT_EQ(featuresPerSplitOfTree(MixedFeaturesPerSplit, 122, 1), 30);
+  EXPECT_EQ(featuresPerSplitOfTree(MixedFeaturesPerSplit, 122, 4), 2);
+  EXPECT_EQ(featuresPerSplitOfTree(MixedFeaturesPerSplit, 5, 1), 2);
+  EXPECT_EQ(featuresPerSplitOfTree(MixedFeaturesPerSplit, 1, 0), 1);
+  EXPECT_EQ(featuresPerSplitOfTree(MixedFeaturesPerSplit, 1, 1), 1);
+}
+
+TEST(Forest, MixedDrawGrowsTheTreesOfBothDraws)
+{
+  // Tree t draws its bootstrap and features from its own streams, so in the mixed forest the
+  // even trees are those of a forest drawing 2 features per split and the odd trees those of one
+  // drawing F/4 (here 10), node for node.
+  Problem p = gaussianProblem(3000, 40, 3, 3, 0.8, 5);
+  ForestParameters params;
+  params.numberOfTrees = 6;
+  params.featuresPerSplit = MixedFeaturesPerSplit;
+  const ForestModel mixed = trainOn(p, p.seeds(4), params);
+  params.featuresPerSplit = 2;
+  const ForestModel few = trainOn(p, p.seeds(4), params);
+  params.featuresPerSplit = 10;
+  const ForestModel many = trainOn(p, p.seeds(4), params);
+  auto tree = [](const ForestModel& m, int t) {
+    std::vector<std::pair<int, int>> nodes;
+    for (std::uint32_t k = m.treeBegin[t]; k < m.treeBegin[t + 1]; ++k)
+    {
+      nodes.emplace_back(static_cast<int>(m.nodes[k].feature), m.nodes[k].leaf ? -1 : static_cast<int>(m.nodes[k].threshold));
+    }
+    return nodes;
+  };
+  for (int t = 0; t < params.numberOfTrees; ++t)
+  {
+    EXPECT_EQ(tree(mixed, t), tree(t % 2 == 0 ? few : many, t)) << "tree " << t;
+    EXPECT_NE(tree(few, t), tree(many, t)) << "tree " << t << ": the two draws must grow different trees here";
+  }
+}
+
 TEST(Forest, ProbabilitiesAreDistributionsAndSummariesAgree)
 {
   const Problem p = gaussianProblem(20000, 12, 4, 4, 1.2, 31);

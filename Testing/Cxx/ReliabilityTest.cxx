@@ -124,7 +124,7 @@ TEST(ForestParameters, OutOfDomainValuesAndUnsplittableLeavesAreRefused)
   p.maxDepth = -1;
   EXPECT_NE(trainWith(p).find("MaxDepth must be 0 (unlimited) or positive; got -1."), std::string::npos);
   p = forest::ForestParameters();
-  p.featuresPerSplit = -1;
+  p.featuresPerSplit = -2;
   EXPECT_NE(trainWith(p).find("FeaturesPerSplit must be 0"), std::string::npos);
   p = forest::ForestParameters();
   p.minSamplesLeaf = 100000;

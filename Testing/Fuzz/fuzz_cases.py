@@ -156,7 +156,7 @@ def forest_props(r, hostile):
     p["NumberOfTrees"] = choose(r, [0, 1, 3, 5, 10], [-5], hostile)
     p["MaxDepth"] = choose(r, [0, 1, 3, 16], [-1], hostile)
     p["MinSamplesLeaf"] = choose(r, [1, 1, 2, 5], [-1, 0, 100000], hostile)
-    p["FeaturesPerSplit"] = choose(r, [0, 0, 1, 3], [-1, 100], hostile)
+    p["FeaturesPerSplit"] = choose(r, [0, 0, 1, 3, -1], [-2, 100], hostile)
     p["BalanceClasses"] = choose(r, [0, 1], [], hostile)
     p["RandomSeed"] = choose(r, [0, 3], [-1], hostile)
     if hostile and r.random() < 0.3:

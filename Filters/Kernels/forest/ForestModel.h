@@ -44,7 +44,7 @@ struct ForestParameters
   int numberOfTrees = 100;
   int maxDepth = 0;          // 0 = unlimited
   int minSamplesLeaf = 1;    // distinct in-bag seeds per leaf
-  int featuresPerSplit = 0;  // 0 = floor(sqrt(F)), as scikit-learn's "sqrt"
+  int featuresPerSplit = 0;  // 0 = floor(sqrt(F)), as scikit-learn's "sqrt"; -1 = mixed (featuresPerSplitOfTree)
   bool balanceClasses = false; // class weights n / (L * n_c)
   std::uint64_t seed = 0;
   int batchTrees = 10;

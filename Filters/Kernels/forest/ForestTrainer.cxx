@@ -146,9 +146,6 @@ public:
     , L(s.numberOfClasses)
     , F(s.numberOfFeatures)
   {
-    const int mtry = p.featuresPerSplit > 0 ? p.featuresPerSplit
-                                            : static_cast<int>(std::floor(std::sqrt(static_cast<double>(F))));
-    this->Mtry = std::max(1, std::min(F, mtry));
     this->Hist.assign(static_cast<std::size_t>(Bins * L), 0);
     this->Keys.resize(SmallNode);
     this->LeftTotals.resize(static_cast<std::size_t>(L));
@@ -183,6 +180,7 @@ public:
       }
     }
     this->Choice = Rng(this->P.seed, 2 * static_cast<std::uint64_t>(treeIndex) + 1);
+    this->Mtry = featuresPerSplitOfTree(this->P.featuresPerSplit, this->F, treeIndex);
     std::iota(this->Features.begin(), this->Features.end(), 0);
     tree.importance.assign(static_cast<std::size_t>(this->F), 0.0);
 
@@ -673,6 +671,22 @@ private:
 };
 } // namespace
 
+int featuresPerSplitOfTree(int featuresPerSplit, int numberOfFeatures, int treeIndex)
+{
+  const int F = std::max(1, numberOfFeatures);
+  if (featuresPerSplit > 0)
+  {
+    return std::min(F, featuresPerSplit);
+  }
+  if (featuresPerSplit == MixedFeaturesPerSplit)
+  {
+    const int few = std::min(F, 2);
+    const int many = std::min(F, std::max(2, F / 4));
+    return treeIndex % 2 == 0 ? few : many;
+  }
+  return std::max(1, static_cast<int>(std::floor(std::sqrt(static_cast<double>(F)))));
+}
+
 ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
   const ForestParameters& parameters, const std::vector<std::string>& classNames,
   const ProgressRange& progress)
@@ -705,9 +719,10 @@ ForestModel train(const FeatureQuantiser& quantiser, const SeedSet& seeds,
   {
     throw InputError("MinSamplesLeaf must be at least 1; got " + std::to_string(parameters.minSamplesLeaf) + ".");
   }
-  if (parameters.featuresPerSplit < 0)
+  if (parameters.featuresPerSplit < MixedFeaturesPerSplit)
   {
-    throw InputError("FeaturesPerSplit must be 0 (the square root of the number of features) or positive; got " +
+    throw InputError("FeaturesPerSplit must be 0 (the square root of the number of features), -1 (mixed: every other "
+                     "tree draws 2 features per split, the others a quarter of them) or positive; got " +
       std::to_string(parameters.featuresPerSplit) + ".");
   }
   // a node splits only when it holds at least two leaves' worth of seeds: past half the seeds

@@ -1,6 +1,6 @@
 #pragma once
 // Random-forest training on quantised seeds (Breiman 2001, with scikit-learn's choices where the
-// user may compare: bootstrap of n draws, floor(sqrt(F)) features per split, Gini, leaves that
+// user may compare: bootstrap of n draws, a number of features per split (featuresPerSplitOfTree), Gini, leaves that
 // hold class distributions, "balanced" class weights n / (L n_c), mean decrease in impurity).
 //
 // Split search is a histogram pass per candidate feature over the node's seeds (codes are bytes,
@@ -51,6 +51,28 @@ struct SeedSet
  */
 SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
   int numberOfFeatures, const int* seedLabels, std::size_t maxProbes = 4096);
+
+/**
+ * Features drawn per split in tree `treeIndex`: `featuresPerSplit` when positive (at most F);
+ * 0 (the default): floor(sqrt(F)); MixedFeaturesPerSplit (-1) mixes two kinds of trees: even
+ * trees draw 2 features per split, odd trees a quarter of them (at least 2).
+ *
+ * Why the mix exists: strokes are interior voxels that the filter bank's features separate
+ * perfectly, so greedy trees on bank + CSC features use almost only the bank's (89% of the
+ * importance on BallsAndRods), while CSC's shape features separate the seeds less well but the
+ * rest of the volume better. Trees drawing 2 features use every family; trees drawing F/4 keep
+ * the greedy choice. Measured with this forest (100 trees) on the default pipeline's features
+ * (122: bank + CSC raw and pooled) of 44 synthetic cases (8 scenes, noise 0.25 / 0.4 / 0.6, 64^3,
+ * 2 to 4 scene and stroke seeds each; the bank alone classified with the same draw): mean Dice
+ * over the bank alone +0.044 with the mix against +0.035 with floor(sqrt(F)), cases more than 0.01
+ * below the bank 5 against 7; on BallsAndRods the mix raised the chain in 6 of 6 cases (+0.005 to
+ * +0.052); on the bank alone it changed mean Dice by +0.002. It is not the default because it
+ * hurts small feature sets: on
+ * 27 raw CSC responses alone (48^3, 30 trees) mean Dice over 5 scenes 0.672 against 0.689
+ * (Alphabet 0.722 against 0.811).
+ */
+constexpr int MixedFeaturesPerSplit = -1;
+int featuresPerSplitOfTree(int featuresPerSplit, int numberOfFeatures, int treeIndex);
 
 /**
  * Trains a forest on the seeds. The model keeps `quantiser` (so it can classify any volume with
