@@ -136,8 +136,11 @@
           Features drawn at random for each split; 0 = the square root of the number of features;
           -1 = mixed: every other tree draws 2 features per split, the others a quarter of them.
           The mix lets features that separate the strokes less sharply than others but the rest of
-          the volume better take part, as CSC's beside the filter bank's (default pipeline, 44
-          synthetic cases: mean Dice +0.011); on a few features (under about 30) it is worse.
+          the volume better take part, as CSC's shape features beside the filter bank's: on the
+          default pipeline's features it raised mean Dice on structures of equal intensity
+          (BallsAndRods +0.013, Tubes +0.009, OverlappingAlphabet +0.021) and lowered it on
+          textures (-0.012) and two real volumes (-0.005, -0.007); on a few features (under about
+          30) it is worse.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BalanceClasses"

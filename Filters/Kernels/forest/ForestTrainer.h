@@ -61,15 +61,16 @@ SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
  * perfectly, so greedy trees on bank + CSC features use almost only the bank's (89% of the
  * importance on BallsAndRods), while CSC's shape features separate the seeds less well but the
  * rest of the volume better. Trees drawing 2 features use every family; trees drawing F/4 keep
- * the greedy choice. Measured with this forest (100 trees) on the default pipeline's features
- * (122: bank + CSC raw and pooled) of 44 synthetic cases (8 scenes, noise 0.25 / 0.4 / 0.6, 64^3,
- * 2 to 4 scene and stroke seeds each; the bank alone classified with the same draw): mean Dice
- * over the bank alone +0.044 with the mix against +0.035 with floor(sqrt(F)), cases more than 0.01
- * below the bank 5 against 7; on BallsAndRods the mix raised the chain in 6 of 6 cases (+0.005 to
- * +0.052); on the bank alone it changed mean Dice by +0.002. It is not the default because it
- * hurts small feature sets: on
- * 27 raw CSC responses alone (48^3, 30 trees) mean Dice over 5 scenes 0.672 against 0.689
- * (Alphabet 0.722 against 0.811).
+ * the greedy choice. Measured on the default pipeline's 125 features (bank, CSC raw and pooled,
+ * position), 100 trees, 48 synthetic cases (8 scenes x noise 0.25 / 0.4 / 0.6 x 2 scene and
+ * stroke seeds, 64^3) and em-membranes and flair-lesion (Testing/Benchmarks/ForestFeatureDraw.py):
+ * mean Dice 0.7256 against 0.7186 with floor(sqrt(F)); over the bank alone (sqrt) per scene
+ * BallsAndRods +0.042 against +0.029, Tubes +0.012 against +0.003, Helix +0.027 against +0.006,
+ * OverlappingAlphabet +0.137 against +0.116, but Textures +0.056 against +0.068 and the two real
+ * volumes 0.005 and 0.007 lower. It is not the default: it helps where structures share their
+ * intensity and differ in shape, costs a little elsewhere, and hurts small feature sets (27 raw
+ * CSC responses alone, 48^3, 30 trees: mean Dice over 5 scenes 0.672 against 0.689). Training
+ * time is the same (0.99x on 3 cases at 64^3).
  */
 constexpr int MixedFeaturesPerSplit = -1;
 int featuresPerSplitOfTree(int featuresPerSplit, int numberOfFeatures, int treeIndex);
