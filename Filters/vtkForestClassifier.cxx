@@ -23,6 +23,7 @@
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -186,6 +187,11 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   {
     names = vtkSparseVRParallel::FirstNonEmpty(comm, vtkForestHelpers::MarkedFeatureNames(input));
   }
+  // Trees draw features by column index, so the column order is part of the forest: one order
+  // (by name) whatever the order of FeatureArrays or of the input's arrays. Before, the same
+  // pipeline gave mean Dice 0.561 or 0.621 (BallsAndRods 64^3, bank features, 100 trees)
+  // depending on whether the script let ParaView fill FeatureArrays (sorted) or left it empty.
+  std::sort(names.begin(), names.end());
   in.classNames = vtkSparseVRParallel::FirstNonEmpty(comm, vtkSparseVRDataUtilities::GetLabelNames(seedsImage->GetFieldData()));
   if (in.classNames.empty())
   {

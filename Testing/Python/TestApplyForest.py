@@ -88,7 +88,7 @@ def refused(proxy, *expected):
 # mismatched features: Kniss3 instead of Tzeng11
 kniss = IntensityFeatures(Input=scene, Method="Kniss3")
 text = refused(ApplyForest(Input=kniss, ModelFileName=model),
-               "trained on 11 features but the input offers 3", "Missing (11): Tzeng11_Intensity",
+               "trained on 11 features but the input offers 3", "Missing (11): Position_X, Position_Y, Position_Z, Tzeng11_GradientMagnitude, Tzeng11_Intensity",
                "Not in the model (3): Kniss3_Intensity")
 print("mismatch refused: " + [line for line in text.splitlines() if "trained on" in line][0].split("): ", 1)[-1])
 # the same features minus the positions

@@ -70,7 +70,8 @@ tzeng = ["Tzeng11_Intensity", "Tzeng11_GradientMagnitude", "Tzeng11_NeighborXMin
          "Tzeng11_NeighborYMinus", "Tzeng11_NeighborYPlus", "Tzeng11_NeighborZMinus", "Tzeng11_NeighborZPlus",
          "Position_X", "Position_Y", "Position_Z"]
 feature_names = T.field_array(data, "FeatureNames")
-T.check(feature_names == tzeng, "by default every marked feature array, and nothing else: %s" % feature_names)
+T.check(feature_names == sorted(tzeng), "by default every marked feature array (sorted by name), and nothing else: %s"
+        % feature_names)
 importance = T.field_array(data, "FeatureImportance")
 T.check(len(importance) == 11 and abs(importance.sum() - 1.0) < 1e-9 and importance.min() >= 0.0,
         "importance %s" % importance)
@@ -119,7 +120,7 @@ T.check(np.array_equal(vtk_to_numpy(data3.GetPointData().GetArray("Probability_a
 forest.FeatureArrays = ["Tzeng11_Intensity", "Position_Z"]
 forest.UpdatePipeline()
 data4 = servermanager.Fetch(forest)
-T.check(T.field_array(data4, "FeatureNames") == ["Tzeng11_Intensity", "Position_Z"], "explicit selection")
+T.check(T.field_array(data4, "FeatureNames") == ["Position_Z", "Tzeng11_Intensity"], "explicit selection, sorted by name")
 T.check(list(T.field_array(data4, "Recomputed")) == [1, 1, 1], "other features: %s" % T.field_array(data4, "Recomputed"))
 forest.FeatureArrays = []
 
@@ -152,4 +153,18 @@ forest2.UpdatePipeline()
 keys = forest2.PointData.keys()
 for n in ["Probability_back_ground", "Probability_a_1", "Probability_c", "Probability_g_h", "Probability_h"]:
     T.check(n in keys, "%s missing from %s" % (n, keys))
+# the column order is the forest's own: FeatureArrays in any order, or left empty (the marked
+# features in the input's array order), give the same forest
+bank = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])
+bank.UpdatePipeline()
+bank_names = [n for n in bank.PointData.keys() if n.startswith("FB_")]
+labels = []
+for listed in ([], sorted(bank_names), list(reversed(sorted(bank_names)))):
+    ordered = ForestClassifier(Input=bank, Seeds=seeds, NumberOfTrees=10, FeatureArrays=listed)
+    labels.append(T.point_array(ordered, "Uncertainty"))
+    used = T.field_array(ordered.GetClientSideObject().GetOutputDataObject(0), "FeatureNames")
+    T.check(list(used) == sorted(bank_names), "the forest's columns are sorted by name: %r" % (list(used)[:4],))
+    Delete(ordered)
+for other in labels[1:]:
+    T.check(np.array_equal(labels[0], other), "the same forest whatever the order of FeatureArrays")
 print("Forest Classifier: arrays, field data, caches and selection checked")
