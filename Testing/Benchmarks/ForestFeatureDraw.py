@@ -5,6 +5,7 @@ filter bank's alone.
     pvbatch ForestFeatureDraw.py --plugin build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so \
         [--scenes NAME,...] [--noises 0.25,0.4,0.6] [--scene-seeds 0,1] [--size 64] [--trees 100]
         [--data-dir DIR]  (adds em-membranes.vti and flair-lesion.vti of DIR with their own Seeds)
+        [--draws sqrt,mixed] [--forest-seeds 0,1,2,3,4]
 
 Per case (Synthetic Scene x noise x scene seed; Seeds From Labels with 3 slices, erosion 2, at
 most 300 seeds per class and slice, its RandomSeed = the scene seed) it computes the default
@@ -12,7 +13,9 @@ pipeline once (Filter Bank Features, then Hierarchical CSC Features with their d
 trains four forests on the same seeds: the bank's arrays alone and all arrays, each with both
 draws. It prints one line per case, the mean Dice (Classification Accuracy) of each, and the
 differences that matter: the pipeline over the bank, per draw, and how many cases fall more than
-0.01 below the bank.
+0.01 below the bank. With several --forest-seeds every forest is trained once per seed and the
+Dice values are averaged; the line per case then also gives the spread (std over the forest
+seeds) of the pipeline's gain over the bank, which is what one run of a case can tell apart.
 """
 
 import argparse
@@ -31,15 +34,23 @@ parser.add_argument("--scene-seeds", default="0")
 parser.add_argument("--size", type=int, default=64)
 parser.add_argument("--trees", type=int, default=100)
 parser.add_argument("--data-dir", default="")
+parser.add_argument("--draws", default="sqrt,mixed")
+parser.add_argument("--forest-seeds", default="0")
 args = parser.parse_args()
+FOREST_SEEDS = [int(s) for s in args.forest_seeds.split(",")]
 LoadPlugin(args.plugin, remote=False, ns=globals())  # the SparseVR proxies
 
-DRAWS = {"sqrt": 0, "mixed": -1}
+
+def mean(values):
+    return sum(values) / len(values)
 
 
-def mean_dice(features, seeds, arrays, draw):
+DRAWS = {k: v for k, v in (("sqrt", 0), ("mixed", -1)) if k in args.draws.split(",")}
+
+
+def mean_dice(features, seeds, arrays, draw, forest_seed):
     forest = ForestClassifier(Input=features, Seeds=seeds, FeatureArrays=arrays, NumberOfTrees=args.trees,
-                              FeaturesPerSplit=draw)
+                              FeaturesPerSplit=draw, RandomSeed=forest_seed)
     accuracy = ClassificationAccuracy(Input=forest)
     table = servermanager.Fetch(accuracy)
     value = table.GetFieldData().GetArray("MeanDice").GetValue(0)
@@ -73,19 +84,21 @@ for name, volume, seeds in cases():
     bank = [a for a in arrays if a.startswith("FB_")]
     chain = [a for a in arrays if a.startswith(("FB_", "CSC_", "Position_"))]
     row = {"case": name}
+    spread = {}
     for draw, value in DRAWS.items():
-        row["bank " + draw] = mean_dice(pipeline, seeds, bank, value)
-        row["pipeline " + draw] = mean_dice(pipeline, seeds, chain, value)
+        per_seed = [(mean_dice(pipeline, seeds, bank, value, f), mean_dice(pipeline, seeds, chain, value, f))
+                    for f in FOREST_SEEDS]
+        row["bank " + draw] = mean([b for b, _ in per_seed])
+        row["pipeline " + draw] = mean([p for _, p in per_seed])
+        gains = [p - b for b, p in per_seed]
+        spread[draw] = (sum((g - mean(gains)) ** 2 for g in gains) / max(1, len(gains) - 1)) ** 0.5
     rows.append(row)
-    print("%-28s %3d features  bank sqrt %.3f mixed %.3f   pipeline sqrt %.3f mixed %.3f" % (
-        name, len(chain), row["bank sqrt"], row["bank mixed"], row["pipeline sqrt"], row["pipeline mixed"]),
-        flush=True)
+    print("%-28s %3d features  " % (name, len(chain)) + "   ".join(
+        "%s: bank %.3f pipeline %.3f%s" % (draw, row["bank " + draw], row["pipeline " + draw],
+                                          " (gain std %.3f)" % spread[draw] if len(FOREST_SEEDS) > 1 else "")
+        for draw in DRAWS), flush=True)
     for proxy in list(servermanager.ProxyManager().GetProxiesInGroup("sources").values()):
         Delete(proxy)
-
-
-def mean(values):
-    return sum(values) / len(values)
 
 
 print("\n%d cases, mean Dice: %s" % (len(rows), ", ".join(
