@@ -138,9 +138,8 @@
           The mix lets features that separate the strokes less sharply than others but the rest of
           the volume better take part, as CSC's shape features beside the filter bank's: on the
           default pipeline's features it raised mean Dice on structures of equal intensity
-          (BallsAndRods +0.013, Tubes +0.009, OverlappingAlphabet +0.021) and lowered it on
-          textures (-0.012) and two real volumes (-0.005, -0.007); on a few features (under about
-          30) it is worse.
+          (BallsAndRods +0.026, Tubes +0.016, Helix +0.023) and lowered it on nested shells
+          (-0.019); on a few features (under about 30) it is worse.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BalanceClasses"

@@ -64,11 +64,11 @@ SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
  * the greedy choice. Measured on the default pipeline's 125 features (bank, CSC raw and pooled,
  * position), 100 trees, 48 synthetic cases (8 scenes x noise 0.25 / 0.4 / 0.6 x 2 scene and
  * stroke seeds, 64^3) and em-membranes and flair-lesion (Testing/Benchmarks/ForestFeatureDraw.py):
- * mean Dice 0.7256 against 0.7186 with floor(sqrt(F)); over the bank alone (sqrt) per scene
- * BallsAndRods +0.042 against +0.029, Tubes +0.012 against +0.003, Helix +0.027 against +0.006,
- * OverlappingAlphabet +0.137 against +0.116, but Textures +0.056 against +0.068 and the two real
- * volumes 0.005 and 0.007 lower. It is not the default: it helps where structures share their
- * intensity and differ in shape, costs a little elsewhere, and hurts small feature sets (27 raw
+ * mean Dice 0.7265 against 0.7187 with floor(sqrt(F)); per scene the mix against sqrt: BallsAndRods
+ * +0.026, Helix +0.023, Tubes +0.016, Alphabet +0.008, OverlappingAlphabet +0.007, NoisySpiral
+ * +0.005, Textures -0.001, Shells -0.019, em-membranes -0.002, flair-lesion +0.012. It is not the
+ * default: it helps where structures share their intensity and differ in shape, costs on nested
+ * shells, and hurts small feature sets (27 raw
  * CSC responses alone, 48^3, 30 trees: mean Dice over 5 scenes 0.672 against 0.689). Training
  * time is the same (0.99x on 3 cases at 64^3).
  */
