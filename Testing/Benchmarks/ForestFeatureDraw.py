@@ -60,7 +60,7 @@ def mean_dice(features, seeds, arrays, draw, forest_seed):
 
 
 def cases():
-    for scene in args.scenes.split(","):
+    for scene in [s for s in args.scenes.split(",") if s]:  # --scenes ,: the real volumes only
         for noise in [float(n) for n in args.noises.split(",")]:
             for seed in [int(s) for s in args.scene_seeds.split(",")]:
                 volume = SyntheticScene(Scene=scene, Dimensions=[args.size] * 3, NoiseLevel=noise, RandomSeed=seed)
