@@ -24,7 +24,8 @@ RunSpec (the JSON given to run_pipeline.py; a list of them runs in one process):
 Synthetic Scene name, or "file:<name>.vti" in --data-dir), size, noise, scene_seed, method
 (Tzeng11 | Kniss3 | FilterBank | CSC-single | CSC-multiscale | CSC-hierarchical | Bank+CSC |
 Auto), csc {levels, atoms, filter_sizes, blackout, hierarchical, responses, learning_iterations,
-coding_iterations, seed; absent keys keep the filter's defaults}, forest {trees, seed, ...},
+coding_iterations, seed; absent keys keep the filter's defaults}, forest {trees, seed, extra_seeds
+(more forests on the same features: Dice is their mean), ...},
 seeding {slices, max_per_class, erosion, seed, imbalance, given}, group (which experiment the
 run belongs to), memberships (the sweeps and values a stability run counts in).
 """
@@ -196,7 +197,7 @@ def batches(grid):
 CSV_COLUMNS = ["group", "scene", "noise", "method", "atoms", "levels", "filter_sizes", "blackout",
                "hierarchical", "learning_iterations", "coding_iterations", "trees", "trees_used",
                "seed", "sweep_value", "seed_count", "feature_count", "bank_s", "feature_s", "train_s", "predict_s", "total_s",
-               "peak_rss_mib", "mean_dice", "per_class_dice", "predicted_classes", "finite",
+               "peak_rss_mib", "mean_dice", "mean_dice_std", "forest_seeds", "per_class_dice", "predicted_classes", "finite",
                "oob_accuracy", "auto_features", "error"]
 
 
@@ -217,6 +218,7 @@ def csv_row(r):
         "train_s": r.get("train_s", ""), "predict_s": r.get("predict_s", ""),
         "total_s": r.get("total_s", ""), "peak_rss_mib": r.get("peak_rss_mib", ""),
         "mean_dice": r.get("mean_dice", ""),
+        "mean_dice_std": r.get("mean_dice_std", ""), "forest_seeds": r.get("forest_seeds", 1),
         "per_class_dice": ";".join("%s=%.4f" % (k, v) for k, v in dice.items() if v is not None),
         "predicted_classes": r.get("predicted_classes", ""), "finite": r.get("finite", ""),
         "oob_accuracy": r.get("oob_accuracy", ""),
@@ -360,8 +362,11 @@ def summary(results, output, quick):
     for r in failed:
         lines.append("- failed: %s %s: %s" % (r.get("scene"), label_of(r), r["error"]))
     lines.append("")
+    forest_seeds = max([r.get("forest_seeds", 1) for r in ok if r.get("group") == "main"] or [1])
     lines.append("Time: features + forest (train and predict) in seconds, one pvbatch process per run; "
-                 "Dice: mean over the classes (Classification Accuracy).")
+                 "Dice: mean over the classes (Classification Accuracy)" +
+                 (", averaged over %d forest seeds per run of the main grid (time: the first forest's)." % forest_seeds
+                  if forest_seeds > 1 else ", one forest per run."))
     lines.append("")
 
     def mean(values):
@@ -514,6 +519,9 @@ def main():
     parser.add_argument("--quick", action="store_true", help="a small grid that fits in a few minutes")
     parser.add_argument("--timeout", type=int, default=1800, help="seconds allowed per run")
     parser.add_argument("--only", default="", help="run only groups starting with this prefix")
+    parser.add_argument("--forest-seeds", type=int, default=1,
+                        help="forests per run of the main grid (RandomSeed 0..N-1 on the same features and "
+                             "seeds); its Dice is their mean, the CSV also gives their spread")
     parser.add_argument("--report", action="store_true",
                         help="no runs: redraw the charts and summary from <output>/results.json")
     args = parser.parse_args()
@@ -527,6 +535,10 @@ def main():
     os.makedirs(args.output, exist_ok=True)
     data_dir = os.path.abspath(args.data_dir)
     grid = [s for s in build_grid(args.quick, data_dir) if s["group"].startswith(args.only)]
+    if args.forest_seeds > 1:
+        for spec in grid:
+            if spec["group"] == "main":
+                spec["forest"]["extra_seeds"] = list(range(1, args.forest_seeds))
     print("evaluate: %d runs" % len(grid))
     results = []
     with open(os.path.join(args.output, "results.csv"), "w", newline="") as f:

@@ -192,6 +192,21 @@ def run(spec):
     result["class_names"] = names
     result["dice"] = {n: (None if math.isnan(d) else d) for n, d in zip(names, dice)}
     result["mean_dice"] = field_value(table, "MeanDice")
+    # more forests on the same features and seeds (spec forest.extra_seeds): one forest's Dice
+    # moves by 0.003-0.040 per case with its RandomSeed, more than the differences a 0.01 target
+    # asks about; the run then reports the mean over all its forests and their spread (the
+    # per-class Dice, the labels and the timings stay the first forest's)
+    extra = forest_spec.get("extra_seeds", [])
+    if extra:
+        values = [result["mean_dice"]]
+        for forest_seed in extra:
+            forest.RandomSeed = forest_seed
+            values.append(field_value(servermanager.Fetch(accuracy), "MeanDice"))
+        forest.RandomSeed = forest_spec.get("seed", 0)
+        result["mean_dice_first_forest"] = values[0]
+        result["mean_dice"] = sum(values) / len(values)
+        result["mean_dice_std"] = (sum((v - result["mean_dice"]) ** 2 for v in values) / (len(values) - 1)) ** 0.5
+        result["forest_seeds"] = len(values)
     labels = numpy_of(forest_data, "Label")
     result["predicted_classes"] = int(len(set(labels.tolist())))
     finite = True
