@@ -64,6 +64,8 @@
         <Documentation>
           The feature arrays to train on. The list shows the arrays marked as SparseVR features
           and all of them are selected by default; an empty selection also means all of them.
+          The forest uses them in the order of their names, whatever the order given, so the same
+          arrays always give the same forest (and FeatureNames lists them in that order).
         </Documentation>
         <Hints>
           <WidgetHeight number_of_rows="8" />

@@ -20,6 +20,7 @@ seeds) of the pipeline's gain over the bank, which is what one run of a case can
 
 import argparse
 import os
+import statistics
 import sys
 
 from paraview import servermanager
@@ -39,10 +40,6 @@ parser.add_argument("--forest-seeds", default="0")
 args = parser.parse_args()
 FOREST_SEEDS = [int(s) for s in args.forest_seeds.split(",")]
 LoadPlugin(args.plugin, remote=False, ns=globals())  # the SparseVR proxies
-
-
-def mean(values):
-    return sum(values) / len(values)
 
 
 DRAWS = {k: v for k, v in (("sqrt", 0), ("mixed", -1)) if k in args.draws.split(",")}
@@ -88,10 +85,10 @@ for name, volume, seeds in cases():
     for draw, value in DRAWS.items():
         per_seed = [(mean_dice(pipeline, seeds, bank, value, f), mean_dice(pipeline, seeds, chain, value, f))
                     for f in FOREST_SEEDS]
-        row["bank " + draw] = mean([b for b, _ in per_seed])
-        row["pipeline " + draw] = mean([p for _, p in per_seed])
+        row["bank " + draw] = statistics.mean([b for b, _ in per_seed])
+        row["pipeline " + draw] = statistics.mean([p for _, p in per_seed])
         gains = [p - b for b, p in per_seed]
-        spread[draw] = (sum((g - mean(gains)) ** 2 for g in gains) / max(1, len(gains) - 1)) ** 0.5
+        spread[draw] = statistics.stdev(gains) if len(gains) > 1 else 0.0
     rows.append(row)
     print("%-28s %3d features  " % (name, len(chain)) + "   ".join(
         "%s: bank %.3f pipeline %.3f%s" % (draw, row["bank " + draw], row["pipeline " + draw],
@@ -102,9 +99,9 @@ for name, volume, seeds in cases():
 
 
 print("\n%d cases, mean Dice: %s" % (len(rows), ", ".join(
-    "%s %.4f" % (k, mean([r[k] for r in rows])) for k in rows[0] if k != "case")))
+    "%s %.4f" % (k, statistics.mean([r[k] for r in rows])) for k in rows[0] if k != "case")))
 for draw in DRAWS:
     for base in DRAWS:
         gains = [r["pipeline " + draw] - r["bank " + base] for r in rows]
         print("pipeline %-5s - bank %-5s: mean %+.4f, worst %+.3f, cases below -0.01: %d" % (
-            draw, base, mean(gains), min(gains), sum(g < -0.01 for g in gains)))
+            draw, base, statistics.mean(gains), min(gains), sum(g < -0.01 for g in gains)))

@@ -11,6 +11,7 @@ import argparse
 import json
 import math
 import os
+import statistics
 import sys
 import time
 
@@ -204,8 +205,8 @@ def run(spec):
             values.append(field_value(servermanager.Fetch(accuracy), "MeanDice"))
         forest.RandomSeed = forest_spec.get("seed", 0)
         result["mean_dice_first_forest"] = values[0]
-        result["mean_dice"] = sum(values) / len(values)
-        result["mean_dice_std"] = (sum((v - result["mean_dice"]) ** 2 for v in values) / (len(values) - 1)) ** 0.5
+        result["mean_dice"] = statistics.mean(values)
+        result["mean_dice_std"] = statistics.stdev(values)
         result["forest_seeds"] = len(values)
     labels = numpy_of(forest_data, "Label")
     result["predicted_classes"] = int(len(set(labels.tolist())))
