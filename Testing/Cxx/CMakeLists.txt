@@ -24,3 +24,5 @@ sparsevr_add_unit_test(ReliabilityTest ReliabilityTest.cxx)
 sparsevr_add_unit_test(FilterBankTest FilterBankTest.cxx)
 
 sparsevr_add_unit_test(CSCBlockwiseTest CSCBlockwiseTest.cxx)
+
+sparsevr_add_unit_test(CSCSlabTest CSCSlabTest.cxx)

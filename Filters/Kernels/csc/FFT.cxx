@@ -16,13 +16,14 @@ namespace sparsevr
 {
 namespace csc
 {
-namespace
-{
 std::mutex& plannerMutex()
 {
   static std::mutex m;
   return m;
 }
+
+namespace
+{
 
 struct PlannerState
 {
@@ -228,9 +229,15 @@ void AlignedFloats::reset()
 }
 
 SpectrumStack::SpectrumStack(const Shape& shape, int count)
+  : SpectrumStack(shape, count, shape.bufferFloats())
+{
+}
+
+SpectrumStack::SpectrumStack(const Shape& shape, int count, std::size_t strideFloats)
   : Grid(shape)
   , Count(count)
-  , Storage(shape.bufferFloats() * static_cast<std::size_t>(count))
+  , Stride((strideFloats + 15) / 16 * 16)
+  , Storage(this->Stride * static_cast<std::size_t>(count))
 {
 }
 

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
 
 #include <fftw3.h>
 
@@ -78,6 +79,9 @@ const PlanPair& plansFor(const Shape& shape);
 void forward(const PlanPair& plans, float* buffer);
 void inverse(const PlanPair& plans, float* buffer);
 
+// FFTW's planner is not thread-safe: every module that makes plans holds this while it does.
+std::mutex& plannerMutex();
+
 // Planner choice for new plans: true = FFTW_MEASURE (default), false = FFTW_ESTIMATE.
 // Initialised from SPARSEVR_FFTW_PLANNER; plans already made are kept.
 void setMeasurePlanning(bool measure);
@@ -115,10 +119,13 @@ class SpectrumStack
 public:
   SpectrumStack() = default;
   SpectrumStack(const Shape& shape, int count);
+  // Buffers of `strideFloats` floats each (at least shape.bufferFloats() of the spectrum's shape
+  // is not required: a slab's real layout may be the larger one, see SlabFFT).
+  SpectrumStack(const Shape& shape, int count, std::size_t strideFloats);
 
   const Shape& shape() const { return this->Grid; }
   int count() const { return this->Count; }
-  std::size_t stride() const { return this->Grid.bufferFloats(); }
+  std::size_t stride() const { return this->Stride; }
   float* real(int k) { return this->Storage.data() + static_cast<std::size_t>(k) * this->stride(); }
   const float* real(int k) const
   {
@@ -133,6 +140,7 @@ public:
 private:
   Shape Grid;
   int Count = 0;
+  std::size_t Stride = 0;
   AlignedFloats Storage;
 };
 

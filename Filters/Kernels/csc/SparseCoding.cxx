@@ -134,10 +134,50 @@ std::size_t SparseCoder::bytes(const Shape& shape, int atoms, bool ownsCodes)
   return b;
 }
 
+std::size_t SparseCoder::slabBytes(const Shape& grid, int atoms, int ranks, bool ownsCodes)
+{
+  const std::size_t k = static_cast<std::size_t>(atoms);
+  const std::size_t hx = static_cast<std::size_t>(grid.halfX());
+  const std::size_t planes = static_cast<std::size_t>((grid.nz + ranks - 1) / ranks);
+  const std::size_t rows = static_cast<std::size_t>((grid.ny + ranks - 1) / ranks);
+  const std::size_t buffer = std::max(2 * hx * static_cast<std::size_t>(grid.ny) * planes, 2 * hx * rows * static_cast<std::size_t>(grid.nz)) * sizeof(float);
+  const std::size_t voxels = static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny) * planes;
+  std::size_t b = (2 * k + 1) * buffer + k * voxels * sizeof(std::int16_t) + SlabFFT::scratchBytes(grid, ranks);
+  if (ownsCodes)
+  {
+    b += k * voxels * sizeof(float);
+  }
+  return b;
+}
+
+SparseCoder::SparseCoder(SlabFFT& slab, int atoms, std::vector<float*> codes)
+  : Slab(&slab)
+  , Grid(slab.realShape())
+  , Spectral(slab.spectrumShape())
+  , K(atoms)
+  , N(slab.realShape().count())
+  , Total(static_cast<double>(slab.grid().count()))
+  , Parallel(false)
+  , Stride(slab.bufferFloats())
+  , Plans(nullptr)
+  , Df(slab.spectrumShape(), atoms, slab.bufferFloats())
+  , B(slab.spectrumShape(), atoms, slab.bufferFloats())
+  , Sf(slab.bufferFloats())
+  , U(static_cast<std::size_t>(atoms) * slab.realShape().count(), 0)
+  , Codes(std::move(codes))
+  , Energies(static_cast<std::size_t>(atoms), 0.0)
+{
+  this->adoptCodes();
+}
+
 SparseCoder::SparseCoder(const Shape& shape, int atoms, std::vector<float*> codes)
   : Grid(shape)
+  , Spectral(shape)
   , K(atoms)
   , N(shape.count())
+  , Total(static_cast<double>(shape.count()))
+  , Parallel(true)
+  , Stride(shape.bufferFloats())
   , Plans(&plansFor(shape))
   , Df(shape, atoms)
   , B(shape, atoms)
@@ -146,6 +186,44 @@ SparseCoder::SparseCoder(const Shape& shape, int atoms, std::vector<float*> code
   , Codes(std::move(codes))
   , Energies(static_cast<std::size_t>(atoms), 0.0)
 {
+  this->adoptCodes();
+}
+
+void SparseCoder::forwardTransform(float* buffer)
+{
+  if (this->Slab)
+  {
+    this->Slab->forward(buffer);
+  }
+  else
+  {
+    forward(*this->Plans, buffer);
+  }
+}
+
+void SparseCoder::inverseTransform(float* buffer)
+{
+  if (this->Slab)
+  {
+    this->Slab->inverse(buffer);
+  }
+  else
+  {
+    inverse(*this->Plans, buffer);
+  }
+}
+
+void SparseCoder::reduce(std::vector<double>& sums)
+{
+  if (this->Slab)
+  {
+    this->Slab->communicator().allReduceSum(sums);
+  }
+}
+
+void SparseCoder::adoptCodes()
+{
+  const int atoms = this->K;
   if (this->Codes.empty())
   {
     this->OwnedCodes.assign(static_cast<std::size_t>(atoms) * this->N, 0.0f);
@@ -173,7 +251,7 @@ void SparseCoder::setSignal(const float* signal)
 {
   this->Signal = signal;
   toPadded(this->Grid, signal, this->Sf.data());
-  forward(*this->Plans, this->Sf.data());
+  this->forwardTransform(this->Sf.data());
   this->LambdaMax = -1.0;
   this->ZeroSolution = false;
   this->ScreenPending = true;
@@ -185,20 +263,45 @@ void SparseCoder::setDictionary(const Dictionary& d)
   {
     throw std::invalid_argument("SparseCoder: dictionary has the wrong number of atoms");
   }
+  const Shape whole = this->Slab ? this->Slab->grid() : this->Grid;
   for (int a = 0; a < 3; ++a)
   {
-    if (d.support[static_cast<std::size_t>(a)] > this->Grid[a])
+    if (d.support[static_cast<std::size_t>(a)] > whole[a])
     {
       throw std::invalid_argument("SparseCoder: atoms larger than the signal");
     }
   }
-  const std::vector<std::size_t> offsets = supportOffsets(this->Grid, d.support);
   const std::size_t sc = d.supportCount();
-#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
-  for (int k = 0; k < this->K; ++k)
+  if (this->Slab)
   {
-    embedAtom(this->Grid, offsets, d.atom(k), sc, this->Df.real(k));
-    forward(*this->Plans, this->Df.real(k));
+    // the atom centred on the grid's origin (as supportOffsets places it), this rank's planes of it
+    const std::vector<std::size_t> offsets = supportOffsets(whole, d.support);
+    const std::size_t plane = static_cast<std::size_t>(whole.ny) * whole.paddedRow();
+    const std::size_t first = static_cast<std::size_t>(this->Slab->z0()) * plane;
+    const std::size_t end = first + static_cast<std::size_t>(this->Slab->planes()) * plane;
+    for (int k = 0; k < this->K; ++k)
+    {
+      float* b = this->Df.real(k);
+      std::fill(b, b + this->Stride, 0.0f);
+      for (std::size_t i = 0; i < sc; ++i)
+      {
+        if (offsets[i] >= first && offsets[i] < end)
+        {
+          b[offsets[i] - first] = d.atom(k)[i];
+        }
+      }
+      this->forwardTransform(b);
+    }
+  }
+  else
+  {
+    const std::vector<std::size_t> offsets = supportOffsets(this->Grid, d.support);
+#pragma omp parallel for schedule(dynamic, 1) if (this->Parallel && worthParallel(this->N * this->K))
+    for (int k = 0; k < this->K; ++k)
+    {
+      embedAtom(this->Grid, offsets, d.atom(k), sc, this->Df.real(k));
+      this->forwardTransform(this->Df.real(k));
+    }
   }
   this->HasDictionary = true;
   this->LambdaMax = -1.0;
@@ -212,14 +315,14 @@ double SparseCoder::lambdaMax()
   {
     return this->LambdaMax;
   }
-  const std::size_t m = this->Grid.complexCount();
+  const std::size_t m = this->Spectral.complexCount();
   const std::size_t row = this->Grid.paddedRow();
   const std::size_t rows = static_cast<std::size_t>(this->Grid.ny) * this->Grid.nz;
-  const float invN = 1.0f / static_cast<float>(this->N);
+  const float invN = 1.0f / static_cast<float>(this->Total);
   std::vector<double> best(static_cast<std::size_t>(this->K), 0.0);
-#pragma omp parallel if (worthParallel(this->N * this->K))
+#pragma omp parallel if (this->Parallel && worthParallel(this->N * this->K))
   {
-    AlignedFloats buffer(this->Grid.bufferFloats());
+    AlignedFloats buffer(this->Stride);
 #pragma omp for schedule(dynamic, 1)
     for (int k = 0; k < this->K; ++k)
     {
@@ -232,7 +335,7 @@ double SparseCoder::lambdaMax()
         b[2 * j] = (d[2 * j] * sf[2 * j] + d[2 * j + 1] * sf[2 * j + 1]) * invN;
         b[2 * j + 1] = (d[2 * j] * sf[2 * j + 1] - d[2 * j + 1] * sf[2 * j]) * invN;
       }
-      inverse(*this->Plans, b);
+      this->inverseTransform(b);
       float mx = 0.0f;
       for (std::size_t r = 0; r < rows; ++r)
       {
@@ -245,6 +348,10 @@ double SparseCoder::lambdaMax()
     }
   }
   this->LambdaMax = *std::max_element(best.begin(), best.end());
+  if (this->Slab)
+  {
+    this->LambdaMax = this->Slab->communicator().allReduceMax(this->LambdaMax);
+  }
   return this->LambdaMax;
 }
 
@@ -297,7 +404,7 @@ void SparseCoder::refreshWork()
   const std::size_t rows = static_cast<std::size_t>(g.ny) * g.nz;
   const std::size_t row = g.paddedRow();
   const std::size_t nx = static_cast<std::size_t>(g.nx);
-#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+#pragma omp parallel for schedule(dynamic, 1) if (this->Parallel && worthParallel(this->N * this->K))
   for (int k = 0; k < this->K; ++k)
   {
     float* b = this->B.real(k);
@@ -310,7 +417,7 @@ void SparseCoder::refreshWork()
         b[r * row + i] = y[r * nx + i] - q[r * nx + i] * unit;
       }
     }
-    forward(*this->Plans, b);
+    this->forwardTransform(b);
   }
   this->WorkValid = true;
 }
@@ -344,7 +451,9 @@ IterationRecord SparseCoder::iterate()
   {
     IterationRecord rec;
     const float* s = this->Signal;
-    rec.dataFidelity = 0.5 * deterministicSum(this->N, [s](std::size_t i) { return static_cast<double>(s[i]) * s[i]; });
+    std::vector<double> energy{ 0.5 * deterministicSum(this->N, [s](std::size_t i) { return static_cast<double>(s[i]) * s[i]; }) };
+    this->reduce(energy);
+    rec.dataFidelity = energy[0];
     rec.objective = rec.dataFidelity;
     rec.rho = this->Rho;
     std::fill(this->Energies.begin(), this->Energies.end(), 0.0);
@@ -376,20 +485,20 @@ IterationRecord SparseCoder::iterate()
   const float invUnit = thr > 0.0f ? DualLevels / thr : 0.0f;
   const float alpha = static_cast<float>(this->Options.relaxation);
   const float beta = 1.0f - alpha;
-  const float invN = 1.0f / static_cast<float>(this->N);
+  const float invN = 1.0f / static_cast<float>(this->Total);
   const Shape g = this->Grid;
   const std::size_t rows = static_cast<std::size_t>(g.ny) * g.nz;
   const std::size_t row = g.paddedRow();
   const std::size_t nx = static_cast<std::size_t>(g.nx);
   std::vector<std::array<double, SumCount>> sums(static_cast<std::size_t>(this->K));
 
-#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+#pragma omp parallel for schedule(dynamic, 1) if (this->Parallel && worthParallel(this->N * this->K))
   for (int k = 0; k < this->K; ++k)
   {
     float* b = this->B.real(k);
     float* y = this->Codes[static_cast<std::size_t>(k)];
     std::int16_t* q = this->U.data() + static_cast<std::size_t>(k) * this->N;
-    inverse(*this->Plans, b);
+    this->inverseTransform(b);
     std::array<double, SumCount> acc{};
     for (std::size_t r = 0; r < rows; ++r)
     {
@@ -408,7 +517,7 @@ IterationRecord SparseCoder::iterate()
       acc[L1X] += s1x;
       acc[L1Y] += s1y;
     }
-    forward(*this->Plans, b);
+    this->forwardTransform(b);
     sums[static_cast<std::size_t>(k)] = acc;
   }
 
@@ -422,8 +531,20 @@ IterationRecord SparseCoder::iterate()
     }
     this->Energies[static_cast<std::size_t>(k)] = sums[static_cast<std::size_t>(k)][YY];
   }
+  double fidelityTotal = fidelity2N;
+  if (this->Slab)
+  {
+    // one reduction per iteration: the sums, the atoms' energies and the x-step's residual
+    std::vector<double> all(total.begin(), total.end());
+    all.insert(all.end(), this->Energies.begin(), this->Energies.end());
+    all.push_back(fidelity2N);
+    this->reduce(all);
+    std::copy(all.begin(), all.begin() + SumCount, total.begin());
+    std::copy(all.begin() + SumCount, all.begin() + SumCount + this->K, this->Energies.begin());
+    fidelityTotal = all.back();
+  }
   IterationRecord rec;
-  rec.dataFidelity = fidelity2N / (2.0 * static_cast<double>(this->N));
+  rec.dataFidelity = fidelityTotal / (2.0 * this->Total);
   rec.regulariser = lambda * total[L1X];
   rec.objective = rec.dataFidelity + rec.regulariser;
   const double primalNorm = std::max(std::sqrt(total[XX]), std::sqrt(total[YY]));
@@ -459,11 +580,11 @@ double SparseCoder::responses(const std::vector<float*>& out, float* sum, double
   {
     throw std::invalid_argument("SparseCoder::responses: a cropped output cannot alias the codes");
   }
-  const std::size_t m = this->Grid.complexCount();
-  const float invN = 1.0f / static_cast<float>(this->N);
+  const std::size_t m = this->Spectral.complexCount();
+  const float invN = 1.0f / static_cast<float>(this->Total);
   std::vector<double> l1(static_cast<std::size_t>(this->K), 0.0);
   // spectra of the sparse maps
-#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+#pragma omp parallel for schedule(dynamic, 1) if (this->Parallel && worthParallel(this->N * this->K))
   for (int k = 0; k < this->K; ++k)
   {
     float* b = this->B.real(k);
@@ -475,13 +596,16 @@ double SparseCoder::responses(const std::vector<float*>& out, float* sum, double
     }
     l1[static_cast<std::size_t>(k)] = s1;
     toPadded(this->Grid, y, b);
-    forward(*this->Plans, b);
+    this->forwardTransform(b);
   }
   this->WorkValid = false;
   this->CodesConsumed = aliased; // then the sparse maps are gone: only a reset() can follow
-  const double fidelity = residualEnergy(this->Df, this->Sf.data(), this->B) / (2.0 * static_cast<double>(this->N));
+  l1.push_back(residualEnergy(this->Df, this->Sf.data(), this->B));
+  this->reduce(l1);
+  const double fidelity = l1.back() / (2.0 * this->Total);
+  l1.pop_back();
   const std::size_t row = this->Grid.paddedRow();
-#pragma omp parallel for schedule(dynamic, 1) if (worthParallel(this->N * this->K))
+#pragma omp parallel for schedule(dynamic, 1) if (this->Parallel && worthParallel(this->N * this->K))
   for (int k = 0; k < this->K; ++k)
   {
     float* b = this->B.real(k);
@@ -493,7 +617,7 @@ double SparseCoder::responses(const std::vector<float*>& out, float* sum, double
       b[2 * j] = (dr * br - di * bi) * invN;
       b[2 * j + 1] = (dr * bi + di * br) * invN;
     }
-    inverse(*this->Plans, b);
+    this->inverseTransform(b);
     float* o = out[static_cast<std::size_t>(k)];
     for (int z = 0; z < region.nz; ++z)
     {

@@ -26,6 +26,7 @@
 #include "csc/ADMM.h"
 #include "csc/Dictionary.h"
 #include "csc/FFT.h"
+#include "csc/SlabFFT.h"
 
 #include <cstdint>
 #include <vector>
@@ -62,11 +63,20 @@ public:
   // codes: K pointers to dense arrays of shape.count() floats that hold the sparse maps (e.g.
   // the caller's output arrays, later overwritten by responses()); empty = owned by the coder.
   SparseCoder(const Shape& shape, int atoms, std::vector<float*> codes = {});
+  // The same problem on the whole grid of `slab`, split over its communicator's ranks: signal,
+  // codes and responses are this rank's z-planes (slab.realShape(), dense), spectra its part of
+  // each spectrum. Every call that transforms or sums (setSignal, setDictionary, lambdaMax,
+  // iterate, responses) is a collective; sums are reduced, so every rank gets the same
+  // records, residuals and decisions. Atoms are transformed one after the other (the
+  // transposes are collectives in one order). The slab must outlive the coder.
+  SparseCoder(SlabFFT& slab, int atoms, std::vector<float*> codes = {});
   SparseCoder(const SparseCoder&) = delete;
   SparseCoder& operator=(const SparseCoder&) = delete;
 
   // Bytes this object allocates (codes included only when owned).
   static std::size_t bytes(const Shape& shape, int atoms, bool ownsCodes);
+  // The same for one rank of a slab-split grid (the slab's scratch included).
+  static std::size_t slabBytes(const Shape& grid, int atoms, int ranks, bool ownsCodes);
 
   const Shape& shape() const { return this->Grid; }
   int atoms() const { return this->K; }
@@ -134,10 +144,20 @@ public:
 
 private:
   void refreshWork();
+  void adoptCodes();
+  void forwardTransform(float* buffer);
+  void inverseTransform(float* buffer);
+  // sums of this rank's part, completed over the ranks of a slab
+  void reduce(std::vector<double>& sums);
 
-  Shape Grid;
+  SlabFFT* Slab = nullptr;
+  Shape Grid;     // the real arrays: the whole grid, or this rank's planes
+  Shape Spectral; // the spectra's entries: the whole half spectrum, or this rank's part
   int K;
-  std::size_t N;
+  std::size_t N;      // voxels of Grid
+  double Total;       // voxels of the whole grid (the transforms' scale)
+  bool Parallel;      // atoms on several threads (not with a slab: its transposes are collectives)
+  std::size_t Stride; // floats per FFT buffer
   const PlanPair* Plans;
   SpectrumStack Df;
   SpectrumStack B;
