@@ -439,3 +439,43 @@ TEST(BlockwiseCoding, BlockPlansTileThePieceWithinTheBudget)
   EXPECT_LE(BlockwiseCoding(p, o).blockBytes(whole, piece), budget);
   EXPECT_EQ(coding.blockVoxelsFor(whole, piece, std::size_t(1) << 20), 0u) << "1 MiB holds no block";
 }
+
+// Slabs: every level coded whole over the ranks' z-slabs gives one process's features on any
+// number of ranks, without halos: Circular and Padded, raw and pooled responses, pieces split
+// along x (the longest axis here) so that slabs and pieces cross, and a non-hierarchical run.
+// The transforms round differently from FFTW's 3D plan, so the features agree to float
+// rounding amplified by the ADMM's thresholding, far below blockwise coding's differences.
+TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
+{
+  const Extent whole = Extent::fromDimensions(22, 18, 16);
+  const auto v = scene(scenes::SceneKind::BallsAndRods, whole);
+  BlockwiseOptions slabs;
+  slabs.slabs = true;
+  HierarchicalParameters circular = small();
+  circular.responses = Responses::RawAndPooled;
+  HierarchicalParameters padded = small();
+  padded.boundary = Boundary::Padded;
+  HierarchicalParameters flat = small();
+  flat.hierarchical = false;
+  for (const HierarchicalParameters& p : { circular, padded, flat })
+  {
+    HierarchicalCSC reference(p);
+    Features expected(p.levels * reference.outputsPerLevel(), whole.count());
+    reference.run(v.data(), whole, expected.pointers, ProgressRange(nullptr));
+    for (int ranks : { 1, 2, 3 })
+    {
+      const auto got = codeOnRanks(ranks, p, v, whole, slabs);
+      EXPECT_LT(relativeDifference(expected.arrays, got), 1e-3)
+        << ranks << " ranks, boundary " << static_cast<int>(p.boundary) << ", responses " << static_cast<int>(p.responses)
+        << ", hierarchical " << p.hierarchical;
+    }
+  }
+  // more ranks than some axes have planes: a rank without a slab still takes part
+  HierarchicalParameters thin = small();
+  const Extent thinWhole = Extent::fromDimensions(12, 10, 2);
+  const auto tv = scene(scenes::SceneKind::Alphabet, thinWhole);
+  HierarchicalCSC reference(thin);
+  Features expected(thin.levels * thin.atoms, thinWhole.count());
+  reference.run(tv.data(), thinWhole, expected.pointers, ProgressRange(nullptr));
+  EXPECT_LT(relativeDifference(expected.arrays, codeOnRanks(3, thin, tv, thinWhole, slabs)), 1e-3);
+}

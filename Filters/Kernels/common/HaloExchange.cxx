@@ -102,7 +102,7 @@ HaloExchange::HaloExchange(const PieceLayout& layout, const Extent& computed, co
     ByteReader in(bytes);
     const Extent b = readExtent(in);
     const Extent c = readExtent(in);
-    this->Boxes.push_back(c.empty() ? Extent() : b);
+    this->Boxes.push_back(b); // a rank that computes nothing may still receive a box
     this->Computed.push_back(c);
   }
   for (int r = 0; r < layout.ranks(); ++r)

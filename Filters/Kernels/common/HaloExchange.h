@@ -45,7 +45,8 @@ class HaloExchange
 {
 public:
   /// Collective: every rank passes its halo box and the box it computes itself (inside the
-  /// halo box; empty when the rank holds nothing). `layout` tells who owns each voxel; every
+  /// halo box; empty when the rank holds nothing, whose halo box, when not empty, is then
+  /// filled wholly from the other ranks). `layout` tells who owns each voxel; every
   /// owned voxel must lie in its owner's computed box.
   HaloExchange(const PieceLayout& layout, const Extent& computed, const Extent& box, const std::array<int, 3>& periods,
     Communicator& comm);

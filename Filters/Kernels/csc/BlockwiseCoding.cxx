@@ -1,4 +1,5 @@
 #include "csc/BlockwiseCoding.h"
+#include "csc/SlabCoding.h"
 
 #include "common/Errors.h"
 #include "common/HaloExchange.h"
@@ -564,7 +565,8 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   };
 
   // the blocks of this piece, and the halo box that holds every block's grid at every level
-  const std::vector<Extent> blocks = this->planBlocks(piece);
+  const bool slabs = this->Options.slabs;
+  const std::vector<Extent> blocks = slabs ? std::vector<Extent>() : this->planBlocks(piece);
   this->BlockCount = static_cast<int>(blocks.size());
   std::vector<Dims> support(static_cast<std::size_t>(L)), halos(static_cast<std::size_t>(L));
   for (int m = 0; m < L; ++m)
@@ -573,6 +575,17 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     halos[static_cast<std::size_t>(m)] = this->halo(m, wholeDims);
   }
   Extent box = piece;
+  for (int m = 0; m < L && slabs; ++m)
+  {
+    // the rank's slab of every level's coding grid
+    const Extent slab = slabBox(levelCodingGrid(wholeDims, support[static_cast<std::size_t>(m)], p.boundary), whole,
+      comm.rank(), comm.size());
+    for (int a = 0; a < 3 && !slab.empty(); ++a)
+    {
+      box.e[2 * a] = box.empty() ? slab.e[2 * a] : std::min(box.e[2 * a], slab.e[2 * a]);
+      box.e[2 * a + 1] = box.empty() ? slab.e[2 * a + 1] : std::max(box.e[2 * a + 1], slab.e[2 * a + 1]);
+    }
+  }
   for (const Extent& block : blocks)
   {
     for (int m = 0; m < L; ++m)
@@ -590,6 +603,10 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   // beyond the volume's faces the halos show what whole-volume coding of level m sees there: the
   // periodic volume, or its mirror-padded grid repeated
   auto periodsOf = [&](int m) {
+    if (slabs)
+    {
+      return levelCodingGrid(wholeDims, support[static_cast<std::size_t>(m)], p.boundary);
+    }
     Dims periods = wholeDims;
     for (int a = 0; a < 3 && p.boundary == Boundary::Padded; ++a)
     {
@@ -603,11 +620,11 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     }
     return periods;
   };
-  const Extent haloBox = piece.empty() ? Extent() : box;
+  const Extent haloBox = piece.empty() && !slabs ? Extent() : box;
   std::unique_ptr<HaloExchange> exchange(new HaloExchange(layout, piece, haloBox, periodsOf(0), comm));
 
   HaloBox input, next;
-  input.box = next.box = piece.empty() ? Extent() : box;
+  input.box = next.box = haloBox;
   input.values.assign(input.box.count(), 0.0f);
   next.values.assign(next.box.count(), 0.0f);
   for (int k = piece.lo(2); k <= piece.hi(2); ++k)
@@ -753,130 +770,150 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
       getReport(r, report);
     }
 
-    // 3. every block of this rank, with its halo
+    // 3. the level coded whole over the ranks' slabs, or every block of this rank with its halo
+    if (slabs)
+    {
+      SlabLevel slab;
+      slab.parameters = &p;
+      slab.level = m;
+      slab.dictionary = dictionary;
+      slab.statistics = stats;
+      slab.input = &input;
+      slab.raw = p.responses != Responses::Pooled ? features.data() + m * P : nullptr;
+      slab.pooled = p.responses != Responses::Raw ? features.data() + m * P + (p.responses == Responses::RawAndPooled ? K : 0) : nullptr;
+      slab.next = &next;
+      codeLevelInSlabs(slab, piece, layout, comm, report, levelProgress.sub(0.3, 1.0), abortRequested);
+      if (this->Options.blockWritten)
+      {
+        this->Options.blockWritten();
+      }
+    }
     const auto codingStart = std::chrono::steady_clock::now();
-    double lambdaMax = 0.0;
-    int iterations = 0;
-    bool converged = true;
-    double objective = 0.0, fidelity = 0.0;
-    std::vector<std::vector<double>> objectives, primals, duals, rhos;
-    Dims largestGrid{ 0, 0, 0 };
-    std::string failed;
-    for (std::size_t b = 0; b < blocks.size() && failed.empty(); ++b)
+    if (!slabs)
     {
-      const Extent& block = blocks[b];
-      const BlockGrid g = blockGrid(block, whole, halos[static_cast<std::size_t>(m)], s, fs, p.boundary);
-      const Dims dims = g.dims();
-      if (countOf(dims) > countOf(largestGrid))
+      double lambdaMax = 0.0;
+      int iterations = 0;
+      bool converged = true;
+      double objective = 0.0, fidelity = 0.0;
+      std::vector<std::vector<double>> objectives, primals, duals, rhos;
+      Dims largestGrid{ 0, 0, 0 };
+      std::string failed;
+      for (std::size_t b = 0; b < blocks.size() && failed.empty(); ++b)
       {
-        largestGrid = dims;
-      }
-      std::vector<float> signal(countOf(dims));
-      std::size_t o = 0;
-      for (int z = 0; z < dims[2]; ++z)
-        for (int y = 0; y < dims[1]; ++y)
+        const Extent& block = blocks[b];
+        const BlockGrid g = blockGrid(block, whole, halos[static_cast<std::size_t>(m)], s, fs, p.boundary);
+        const Dims dims = g.dims();
+        if (countOf(dims) > countOf(largestGrid))
         {
-          const int vk = g.axes[2].virtualOf[static_cast<std::size_t>(z)];
-          const int vj = g.axes[1].virtualOf[static_cast<std::size_t>(y)];
-          for (int x = 0; x < dims[0]; ++x)
-          {
-            signal[o++] = input.at(g.axes[0].virtualOf[static_cast<std::size_t>(x)], vj, vk);
-          }
+          largestGrid = dims;
         }
-      try
-      {
-        HierarchicalParameters c = q;
-        c.boundary = Boundary::Circular; // the grid is already the block's periodic grid
-        c.responses = Responses::Raw;     // pooled below, in volume order (poolBlock)
-        HierarchicalCSC coder(c);
-        coder.setDictionaries({ dictionary });
-        coder.setLevelStatistics({ stats });
-        coder.setKeepReconstruction(true);
-        const Extent e = Extent::fromDimensions(dims[0], dims[1], dims[2]);
-        std::vector<std::vector<float>> maps(static_cast<std::size_t>(K), std::vector<float>(e.count()));
-        std::vector<float*> pointers;
-        for (auto& mp : maps)
-        {
-          pointers.push_back(mp.data());
-        }
-        const double b0 = 0.3 + 0.7 * static_cast<double>(b) / blocks.size();
-        const double b1 = 0.3 + 0.7 * static_cast<double>(b + 1) / blocks.size();
-        coder.run(signal.data(), e, pointers, levelProgress.sub(b0, b1));
-        const LevelReport& r = coder.reports()[0];
-        lambdaMax = std::max(lambdaMax, r.lambdaMax);
-        iterations = std::max(iterations, r.codingIterations);
-        converged = converged && (r.converged || r.lambdaMax <= p.lambda);
-        objective += r.finalObjective;
-        fidelity += r.finalDataFidelity;
-        objectives.push_back(r.codingObjective);
-        primals.push_back(r.codingPrimal);
-        duals.push_back(r.codingDual);
-        rhos.push_back(r.codingRho);
-        // the block sits at the grid's origin: crop it into the features and the next input
-        const std::vector<float>& reconstruction = coder.reconstruction();
-        const Dims bd = block.dims();
-        for (int z = 0; z < bd[2]; ++z)
-          for (int y = 0; y < bd[1]; ++y)
+        std::vector<float> signal(countOf(dims));
+        std::size_t o = 0;
+        for (int z = 0; z < dims[2]; ++z)
+          for (int y = 0; y < dims[1]; ++y)
           {
-            const std::size_t from = (static_cast<std::size_t>(z) * dims[1] + static_cast<std::size_t>(y)) * dims[0];
-            const std::size_t to = piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z);
-            for (int k = 0; k < K && p.responses != Responses::Pooled; ++k)
+            const int vk = g.axes[2].virtualOf[static_cast<std::size_t>(z)];
+            const int vj = g.axes[1].virtualOf[static_cast<std::size_t>(y)];
+            for (int x = 0; x < dims[0]; ++x)
             {
-              std::copy_n(maps[static_cast<std::size_t>(k)].data() + from, bd[0], features[static_cast<std::size_t>(m * P + k)] + to);
+              signal[o++] = input.at(g.axes[0].virtualOf[static_cast<std::size_t>(x)], vj, vk);
             }
-            std::copy_n(reconstruction.data() + from, bd[0], &next.at(block.lo(0), block.lo(1) + y, block.lo(2) + z));
           }
-        if (p.responses != Responses::Raw)
+        try
         {
-          const std::size_t first = static_cast<std::size_t>(m * P + (p.responses == Responses::RawAndPooled ? K : 0));
-          poolBlock(maps, g, block, whole, s, p.poolingScale, p.boundary, piece, features.data() + first);
+          HierarchicalParameters c = q;
+          c.boundary = Boundary::Circular; // the grid is already the block's periodic grid
+          c.responses = Responses::Raw;     // pooled below, in volume order (poolBlock)
+          HierarchicalCSC coder(c);
+          coder.setDictionaries({ dictionary });
+          coder.setLevelStatistics({ stats });
+          coder.setKeepReconstruction(true);
+          const Extent e = Extent::fromDimensions(dims[0], dims[1], dims[2]);
+          std::vector<std::vector<float>> maps(static_cast<std::size_t>(K), std::vector<float>(e.count()));
+          std::vector<float*> pointers;
+          for (auto& mp : maps)
+          {
+            pointers.push_back(mp.data());
+          }
+          const double b0 = 0.3 + 0.7 * static_cast<double>(b) / blocks.size();
+          const double b1 = 0.3 + 0.7 * static_cast<double>(b + 1) / blocks.size();
+          coder.run(signal.data(), e, pointers, levelProgress.sub(b0, b1));
+          const LevelReport& r = coder.reports()[0];
+          lambdaMax = std::max(lambdaMax, r.lambdaMax);
+          iterations = std::max(iterations, r.codingIterations);
+          converged = converged && (r.converged || r.lambdaMax <= p.lambda);
+          objective += r.finalObjective;
+          fidelity += r.finalDataFidelity;
+          objectives.push_back(r.codingObjective);
+          primals.push_back(r.codingPrimal);
+          duals.push_back(r.codingDual);
+          rhos.push_back(r.codingRho);
+          // the block sits at the grid's origin: crop it into the features and the next input
+          const std::vector<float>& reconstruction = coder.reconstruction();
+          const Dims bd = block.dims();
+          for (int z = 0; z < bd[2]; ++z)
+            for (int y = 0; y < bd[1]; ++y)
+            {
+              const std::size_t from = (static_cast<std::size_t>(z) * dims[1] + static_cast<std::size_t>(y)) * dims[0];
+              const std::size_t to = piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z);
+              for (int k = 0; k < K && p.responses != Responses::Pooled; ++k)
+              {
+                std::copy_n(maps[static_cast<std::size_t>(k)].data() + from, bd[0], features[static_cast<std::size_t>(m * P + k)] + to);
+              }
+              std::copy_n(reconstruction.data() + from, bd[0], &next.at(block.lo(0), block.lo(1) + y, block.lo(2) + z));
+            }
+          if (p.responses != Responses::Raw)
+          {
+            const std::size_t first = static_cast<std::size_t>(m * P + (p.responses == Responses::RawAndPooled ? K : 0));
+            poolBlock(maps, g, block, whole, s, p.poolingScale, p.boundary, piece, features.data() + first);
+          }
+          if (this->Options.blockWritten)
+          {
+            this->Options.blockWritten();
+          }
         }
-        if (this->Options.blockWritten)
+        catch (const Cancelled&)
         {
-          this->Options.blockWritten();
+          failed = "cancelled";
+        }
+        catch (const std::bad_alloc&)
+        {
+          failed = "Hierarchical CSC ran out of memory coding a block of " + std::to_string(dims[0]) + "x" +
+            std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " voxels.";
+        }
+        catch (const std::exception& e)
+        {
+          failed = e.what();
         }
       }
-      catch (const Cancelled&)
+      if (comm.anyTrue(failed == "cancelled"))
       {
-        failed = "cancelled";
+        throw Cancelled();
       }
-      catch (const std::bad_alloc&)
+      comm.raiseIfAny(failed);
+      report.lambdaMax = comm.allReduceMax(lambdaMax);
+      if (p.lambda >= report.lambdaMax)
       {
-        failed = "Hierarchical CSC ran out of memory coding a block of " + std::to_string(dims[0]) + "x" +
-          std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " voxels.";
+        std::ostringstream msg;
+        msg << "At level " << m + 1 << ", Lambda (" << p.lambda << ") is at least lambda_max (" << report.lambdaMax
+            << ") of the level's input for its atoms, so every sparse map is zero "
+            << "and the features would be empty: use a Lambda well below " << report.lambdaMax << ".";
+        throw InputError(msg.str());
       }
-      catch (const std::exception& e)
+      report.codingIterations = static_cast<int>(comm.allReduceMax(static_cast<double>(iterations)));
+      report.converged = comm.allTrue(converged);
+      report.finalObjective = comm.allReduceSum(objective);
+      report.finalDataFidelity = comm.allReduceSum(fidelity);
+      report.codingObjective = sumHistories(objectives, comm);
+      report.codingPrimal = sumHistories(primals, comm);
+      report.codingDual = sumHistories(duals, comm);
+      report.codingRho = sumHistories(rhos, comm);
+      for (int a = 0; a < 3; ++a)
       {
-        failed = e.what();
+        report.codingGrid[static_cast<std::size_t>(a)] = static_cast<int>(comm.allReduceMax(static_cast<double>(largestGrid[static_cast<std::size_t>(a)])));
       }
+      report.codingSeconds = comm.allReduceMax(secondsSince(codingStart));
     }
-    if (comm.anyTrue(failed == "cancelled"))
-    {
-      throw Cancelled();
-    }
-    comm.raiseIfAny(failed);
-    report.lambdaMax = comm.allReduceMax(lambdaMax);
-    if (p.lambda >= report.lambdaMax)
-    {
-      std::ostringstream msg;
-      msg << "At level " << m + 1 << ", Lambda (" << p.lambda << ") is at least lambda_max (" << report.lambdaMax
-          << ") of the level's input for its atoms, so every sparse map is zero "
-          << "and the features would be empty: use a Lambda well below " << report.lambdaMax << ".";
-      throw InputError(msg.str());
-    }
-    report.codingIterations = static_cast<int>(comm.allReduceMax(static_cast<double>(iterations)));
-    report.converged = comm.allTrue(converged);
-    report.finalObjective = comm.allReduceSum(objective);
-    report.finalDataFidelity = comm.allReduceSum(fidelity);
-    report.codingObjective = sumHistories(objectives, comm);
-    report.codingPrimal = sumHistories(primals, comm);
-    report.codingDual = sumHistories(duals, comm);
-    report.codingRho = sumHistories(rhos, comm);
-    for (int a = 0; a < 3; ++a)
-    {
-      report.codingGrid[static_cast<std::size_t>(a)] = static_cast<int>(comm.allReduceMax(static_cast<double>(largestGrid[static_cast<std::size_t>(a)])));
-    }
-    report.codingSeconds = comm.allReduceMax(secondsSince(codingStart));
     this->Dictionaries.push_back(dictionary);
     levelProgress.report(1.0);
 

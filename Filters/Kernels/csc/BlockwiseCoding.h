@@ -52,6 +52,10 @@ struct BlockwiseOptions
   std::size_t maxBlockVoxels = 0;
   // called after each block's features are written (e.g. to release file-backed pages)
   std::function<void()> blockWritten;
+  // code every level whole, its coding grid split in z-slabs over the ranks (csc/SlabCoding.h),
+  // instead of the pieces' blocks with halos: one process's features on any number of ranks,
+  // and 1/P of the coder's memory per rank; haloFactor and maxBlockVoxels are then unused
+  bool slabs = false;
 };
 
 class BlockwiseCoding

@@ -250,6 +250,7 @@ void SparseCoder::adoptCodes()
 void SparseCoder::setSignal(const float* signal)
 {
   this->Signal = signal;
+  this->HasSignal = true; // (a rank without planes has no signal values, and may pass null)
   toPadded(this->Grid, signal, this->Sf.data());
   this->forwardTransform(this->Sf.data());
   this->LambdaMax = -1.0;
@@ -424,7 +425,7 @@ void SparseCoder::refreshWork()
 
 IterationRecord SparseCoder::iterate()
 {
-  if (!this->HasDictionary || !this->Signal)
+  if (!this->HasDictionary || !this->HasSignal)
   {
     throw std::logic_error("SparseCoder: set the signal and the dictionary first");
   }

@@ -172,6 +172,7 @@ private:
   int Iterations = 0;
   bool WorkValid = true;
   bool HasDictionary = false;
+  bool HasSignal = false;
   bool CodesConsumed = false;
   bool Screening = false;
   bool ZeroSolution = false;
