@@ -29,6 +29,7 @@
 #include "common/MappedBuffer.h"
 #include "common/Memory.h"
 #include "csc/BlockwiseCoding.h"
+#include "csc/SlabCoding.h"
 #include "csc/HierarchicalCSC.h"
 #include "csc/ModelChoice.h"
 
@@ -205,6 +206,7 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LearningVoxels: " << this->LearningVoxels << "\n";
   os << indent << "BlockVoxels: " << this->BlockVoxels << "\n";
   os << indent << "BlockHalo: " << this->BlockHalo << "\n";
+  os << indent << "DistributedCoding: " << (this->DistributedCoding == SLABS ? "Slabs" : "Blocks") << "\n";
   os << indent << "FeatureFolder: " << this->FeatureFolder << "\n";
 }
 
@@ -808,8 +810,31 @@ int vtkHierarchicalCSCFeatures::RequestData(
   sparsevr::csc::BlockwiseOptions blockOptions;
   blockOptions.haloFactor = this->BlockHalo;
   blockOptions.maxBlockVoxels = static_cast<std::size_t>(this->BlockVoxels);
+  blockOptions.slabs = distributed && this->DistributedCoding == SLABS && this->BlockVoxels == 0;
   std::string notice;
-  if (blockwise)
+  if (blockOptions.slabs)
+  {
+    // the feature arrays and level inputs of the piece, and the rank's share of the largest
+    // level's coding; slabs cannot be made smaller than 1/N of the grid, so a shortfall is an error
+    const std::size_t arrays = onDisk ? 0 : features + positions;
+    std::size_t coding = 0;
+    for (int m = 0; m < p.levels; ++m)
+    {
+      coding = std::max(coding, sparsevr::csc::slabLevelBytes(p, m, whole, piece, comm->size()));
+    }
+    const std::size_t need = arrays + copy + sparsevr::csc::BlockwiseCoding(p, blockOptions).inputBytes(whole, piece) + coding;
+    if (available > 0 && need > available)
+    {
+      std::ostringstream msg;
+      msg << "Hierarchical CSC Features needs about " << sparsevr::formatBytes(static_cast<double>(need)) << " on rank "
+          << comm->rank() << " to code its share of this " << dimsText(whole) << " volume in slabs over " << comm->size()
+          << " ranks, but only " << sparsevr::formatBytes(static_cast<double>(available))
+          << " is available: use more ranks, or DistributedCoding Blocks with a BlockVoxels that fits"
+          << (onDisk ? "." : ", or a FeatureFolder for the feature arrays.");
+      error = msg.str();
+    }
+  }
+  else if (blockwise)
   {
     // the feature arrays, the level inputs, and rank 0's learning on at most LearningVoxels
     // voxels stay; the rest of the memory holds one block's coding

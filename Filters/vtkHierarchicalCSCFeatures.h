@@ -24,10 +24,12 @@
  * (voxels per axis), LearningCells (sub-volumes in the learning mosaic). CSC_Blocks: the
  * blocks this process coded its piece in (0 = the whole volume at once) and the number of ranks.
  *
- * On N MPI ranks every rank codes its piece with a halo (BlockHalo atom widths of each level,
- * exchanged with the neighbouring ranks between levels) and crops it back; the dictionary is
- * learned once on rank 0 and the statistics that standardise each level are the whole volume's
- * (csc/BlockwiseCoding.h). The same blockwise coding lets one process code a volume whose
+ * On N MPI ranks (DistributedCoding Slabs, the default) every level is coded whole, its coding
+ * grid split in z-slabs over the ranks (csc/SlabCoding.h): the features are one process's, and
+ * each rank holds 1/N of the coder's state. With DistributedCoding Blocks every rank codes its
+ * piece with a halo (BlockHalo atom widths of each level, exchanged with the neighbouring ranks
+ * between levels) and crops it back. Either way the dictionary is learned once on rank 0 and the
+ * statistics that standardise each level are the whole volume's (csc/BlockwiseCoding.h). The same blockwise coding lets one process code a volume whose
  * whole-volume coding does not fit in memory. The dictionary output holds the atoms on rank 0
  * (the other ranks' blocks are empty images), and a Dictionary input is taken from the first
  * rank that has it, so that a dictionary read on rank 0 only serves every rank.
@@ -223,6 +225,20 @@ public:
   ///@}
 
   ///@{
+  /// (advanced) How N MPI ranks code: SLABS (default) codes every level whole over the ranks'
+  /// z-slabs (one process's features, 1/N of the coder's memory per rank); BLOCKS codes each
+  /// rank's piece with a halo (BlockHalo), in blocks of BlockVoxels when set. One process
+  /// ignores it. BlockVoxels > 0 on N ranks also means blocks.
+  enum DistributedCodings
+  {
+    SLABS = 0,
+    BLOCKS = 1
+  };
+  vtkSetClampMacro(DistributedCoding, int, SLABS, BLOCKS);
+  vtkGetMacro(DistributedCoding, int);
+  ///@}
+
+  ///@{
   /// (advanced) Halo a block is coded with on every side, in atom widths of each level. Default 2:
   /// the solver's x-step couples voxels further than one atom (measured: 1 atom left block faces
   /// 7-10% of the features' spread off whole-volume coding, 2 atoms under 1%).
@@ -290,6 +306,7 @@ protected:
   int LearningVoxels = 64 * 64 * 64;
   vtkIdType BlockVoxels = 0;
   double BlockHalo = 2.0;
+  int DistributedCoding = SLABS;
   std::string FeatureFolder;
 
 private:

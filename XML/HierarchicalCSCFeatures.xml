@@ -381,6 +381,26 @@
           blocks' faces.
         </Documentation>
       </IdTypeVectorProperty>
+      <IntVectorProperty name="DistributedCoding"
+                         label="Distributed Coding"
+                         command="SetDistributedCoding"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Slabs" />
+          <Entry value="1" text="Blocks" />
+        </EnumerationDomain>
+        <Documentation>
+          How several MPI ranks code the volume (one process ignores it). Slabs (default): every
+          level is coded whole, its coding grid split in z-slabs over the ranks, so the features
+          are those one process computes and each rank holds its share of the coder's memory;
+          the Fourier transforms exchange data between all ranks at every iteration. Blocks:
+          each rank codes its piece with a halo of Block Halo atom widths and crops it back
+          (less communication, features that differ near the pieces' faces). A positive Block
+          Voxels also codes in blocks.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="BlockHalo"
                             label="Block Halo"
                             command="SetBlockHalo"

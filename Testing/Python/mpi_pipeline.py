@@ -81,6 +81,14 @@ def results(ns, model_path):
     arrays, _ = T.gather_point_arrays(csc_forest, ["Label", "CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled", "FB_Gaussian_3.5"])
     out.update({"csc_" + k: v for k, v in arrays.items()})
     out.update({"csc_table_" + k: v for k, v in _table(csc_accuracy).items()})
+    # the same coded in blocks with halos on N ranks (one rank codes the whole volume either way)
+    blocks = HierarchicalCSCFeatures(Input=bank, DistributedCoding=1, **CSC)
+    blocks_forest = ForestClassifier(Input=blocks, Seeds=seeds, NumberOfTrees=20)
+    blocks_accuracy = ClassificationAccuracy(Input=blocks_forest)
+    blocks_accuracy.UpdatePipeline()
+    arrays, _ = T.gather_point_arrays(blocks_forest, ["Label", "CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled"])
+    out.update({"csc_blocks_" + k: v for k, v in arrays.items()})
+    out.update({"csc_blocks_table_" + k: v for k, v in _table(blocks_accuracy).items()})
 
     strokes = [PolyLineSource(Points=[2.0, 5.0, 16.0, 29.0, 5.0, 16.0]),
                PolyLineSource(Points=[16.0, 2.0, 3.0, 16.0, 29.0, 28.0])]
@@ -114,18 +122,25 @@ def compare(got, reference):
         T.check(k in got, "missing result %r" % k)
         T.check(got[k].shape == reference[k].shape and np.array_equal(got[k], reference[k]),
                 "%s differs from one rank's (%d of %d values)" % (k, int(np.sum(got[k] != reference[k])), got[k].size))
-    # CSC: pieces coded with halos differ from whole-volume coding near their faces; on a 32^3
-    # volume with 20 trees a few hundred voxels changing class move the Dice by up to ~0.01 (the
-    # 0.005 target is measured at 128^3, README); the features stay within 2% of their spread
-    dice, one = got["csc_table_MeanDice"][0], reference["csc_table_MeanDice"][0]
-    agree = np.mean(got["csc_Label"] == reference["csc_Label"])
-    differences = {k: np.abs(got[k] - reference[k]).mean() / reference[k].std() for k in ["csc_CSC_L1_00", "csc_CSC_L2_05", "csc_CSC_L2_05_Pooled"]}
-    print("CSC + forest: mean Dice %.4f (one rank %.4f), labels agree on %.4f of the voxels, feature differences %s"
-          % (dice, one, agree, ", ".join("%s %.4f" % kv for kv in differences.items())))
-    T.check(abs(dice - one) <= 0.02, "CSC + forest mean Dice %.4f against one rank's %.4f" % (dice, one))
-    for k, difference in differences.items():
-        T.check(difference < 0.02, "%s: mean difference %.4f of its spread from one rank's" % (k, difference))
-    T.check(agree > 0.95, "CSC labels agree with one rank's on %.3f of the voxels" % agree)
+    # CSC in slabs (the default) is whole-volume coding: the features differ from one rank's by
+    # the transforms' float rounding only (measured: below 1e-4 of their spread), labels alike.
+    # In blocks, pieces coded with halos differ from whole-volume coding near their faces; on a
+    # 32^3 volume with 20 trees a few hundred voxels changing class move the Dice by up to ~0.01
+    # (the 0.005 target is measured at 128^3, README); the features stay within 2% of their spread
+    for prefix, dice_tolerance, feature_tolerance, label_agreement in [("csc_", 0.002, 1e-3, 0.998),
+                                                                         ("csc_blocks_", 0.02, 0.02, 0.95)]:
+        reference_prefix = "csc_"  # one rank codes the whole volume in both cases
+        dice, one = got[prefix + "table_MeanDice"][0], reference[reference_prefix + "table_MeanDice"][0]
+        agree = np.mean(got[prefix + "Label"] == reference[reference_prefix + "Label"])
+        differences = {k: np.abs(got[prefix + k] - reference[reference_prefix + k]).mean() / reference[reference_prefix + k].std()
+                       for k in ["CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled"]}
+        print("CSC (%s) + forest: mean Dice %.4f (one rank %.4f), labels agree on %.4f of the voxels, feature differences %s"
+              % ("blocks" if "blocks" in prefix else "slabs", dice, one, agree,
+                 ", ".join("%s %.5f" % kv for kv in differences.items())))
+        T.check(abs(dice - one) <= dice_tolerance, "%s + forest mean Dice %.4f against one rank's %.4f" % (prefix, dice, one))
+        for k, difference in differences.items():
+            T.check(difference < feature_tolerance, "%s%s: mean difference %.5f of its spread from one rank's" % (prefix, k, difference))
+        T.check(agree > label_agreement, "%s labels agree with one rank's on %.4f of the voxels" % (prefix, agree))
 
 
 def reference_path():
