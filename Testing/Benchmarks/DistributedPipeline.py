@@ -27,6 +27,8 @@ parser.add_argument("--scene", default="BallsAndRods")
 parser.add_argument("--noise", type=float, default=0.3)
 parser.add_argument("--block-voxels", type=int, default=0)
 parser.add_argument("--block-halo", type=float, default=2.0)
+parser.add_argument("--distributed-coding", choices=["slabs", "blocks"], default="slabs",
+                    help="how N ranks code (DistributedCoding); one process ignores it")
 parser.add_argument("--levels", type=int, default=3)
 parser.add_argument("--atoms", type=int, default=12)
 parser.add_argument("--filter-sizes", default="7,15,31")
@@ -53,6 +55,7 @@ sizes = [int(s) for s in args.filter_sizes.split(",")]
 scene = SyntheticScene(Scene=args.scene, Dimensions=[args.size] * 3, NoiseLevel=args.noise)
 features = HierarchicalCSCFeatures(Input=scene, Levels=args.levels, AtomsPerLevel=args.atoms,
                                    FilterSizes=sizes, BlockVoxels=args.block_voxels, BlockHalo=args.block_halo,
+                                   DistributedCoding=0 if args.distributed_coding == "slabs" else 1,
                                    FeatureFolder=args.feature_folder)
 start = time.time()
 features.UpdatePipeline()
@@ -77,6 +80,7 @@ print("RANK " + json.dumps(line), flush=True)
 if rank == 0:
     print("RESULT " + json.dumps(dict(size=args.size, scene=args.scene, noise=args.noise, ranks=ranks,
                                       block_voxels=args.block_voxels, block_halo=args.block_halo,
+                                      distributed_coding=args.distributed_coding,
                                       feature_folder=bool(args.feature_folder),
                                       levels=args.levels, atoms=args.atoms, filter_sizes=sizes,
                                       trees=args.trees, mean_dice=mean_dice)), flush=True)
