@@ -374,7 +374,7 @@
         <Documentation>
           Largest block, in voxels, the volume is coded in. 0 (default) = automatic: the whole
           volume at once when it fits in memory, else blocks as large as the memory allows (with
-          a warning); on N MPI ranks each rank codes its piece (in blocks if it does not fit).
+          a warning); on N MPI ranks see Distributed Coding.
           A positive value codes in blocks of at most this many voxels even when the whole would
           fit. Blocks are coded with halos and cropped, with one dictionary and the whole
           volume's statistics, so their features differ from whole-volume coding only near the
