@@ -58,6 +58,32 @@ public:
   void raiseIfAny(const std::string& localError);
 };
 
+/// Point-to-point exchanges with every other rank, safe with blocking sends: the pairs (a, b),
+/// a < b, are visited in one global order, and in each the lower rank sends first, so no two
+/// ranks ever wait for each other in a cycle. sendTo(other) and receiveFrom(other) are called
+/// once per other rank, in that order for the lower rank of a pair and the reverse for the other.
+template <class SendTo, class ReceiveFrom>
+void exchangeWithEveryRank(Communicator& comm, const SendTo& sendTo, const ReceiveFrom& receiveFrom)
+{
+  const int me = comm.rank();
+  for (int a = 0; a < comm.size(); ++a)
+  {
+    for (int b = a + 1; b < comm.size(); ++b)
+    {
+      if (me == a)
+      {
+        sendTo(b);
+        receiveFrom(b);
+      }
+      else if (me == b)
+      {
+        receiveFrom(a);
+        sendTo(a);
+      }
+    }
+  }
+}
+
 /// One process: rank 0 of 1.
 class SerialCommunicator final : public Communicator
 {

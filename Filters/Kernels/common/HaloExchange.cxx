@@ -149,7 +149,6 @@ void HaloExchange::forEachProvided(int sender, int receiver, const Visit& visit)
 void HaloExchange::exchange(HaloBox& mine, int tag) const
 {
   const int me = this->Comm.rank();
-  const int ranks = this->Comm.size();
   auto pack = [&](int receiver) {
     std::vector<float> out;
     this->forEachProvided(me, receiver, [&](int, int, int, int i, int j, int k) { out.push_back(mine.at(i, j, k)); });
@@ -166,43 +165,24 @@ void HaloExchange::exchange(HaloBox& mine, int tag) const
   };
   // my own piece's continuation first (it reads only voxels inside my computed box)
   unpack(me, pack(me));
-  for (int a = 0; a < ranks; ++a)
-  {
-    for (int b = a + 1; b < ranks; ++b)
-    {
-      if (me != a && me != b)
+  exchangeWithEveryRank(
+    this->Comm,
+    [&](int other) {
+      if (count(me, other) > 0)
       {
-        continue;
+        const std::vector<float> out = pack(other);
+        this->Comm.send(out.data(), out.size() * sizeof(float), other, tag);
       }
-      const int other = me == a ? b : a;
-      const std::size_t toOther = count(me, other), fromOther = count(other, me);
-      auto send = [&]() {
-        if (toOther > 0)
-        {
-          const std::vector<float> out = pack(other);
-          this->Comm.send(out.data(), out.size() * sizeof(float), other, tag);
-        }
-      };
-      auto receive = [&]() {
-        if (fromOther > 0)
-        {
-          std::vector<float> in(fromOther);
-          this->Comm.receive(in.data(), in.size() * sizeof(float), other, tag);
-          unpack(other, in);
-        }
-      };
-      if (me == a)
+    },
+    [&](int other) {
+      const std::size_t fromOther = count(other, me);
+      if (fromOther > 0)
       {
-        send();
-        receive();
+        std::vector<float> in(fromOther);
+        this->Comm.receive(in.data(), in.size() * sizeof(float), other, tag);
+        unpack(other, in);
       }
-      else
-      {
-        receive();
-        send();
-      }
-    }
-  }
+    });
 }
 
 std::vector<float> HaloExchange::gather(const HaloBox& mine, const Extent& region) const

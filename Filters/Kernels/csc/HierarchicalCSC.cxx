@@ -156,6 +156,27 @@ std::string levelName(int m)
 }
 } // namespace
 
+CodingOptions levelCodingOptions(const HierarchicalParameters& p, double spread, bool learning)
+{
+  CodingOptions o = learning ? CodingOptions::learningDefaults(p.lambda) : CodingOptions::codingDefaults(p.lambda);
+  o.rho = CodingOptions::initialRho(p.lambda / (spread > 0.0 ? spread : 1.0));
+  if (p.rho > 0.0)
+  {
+    o.rho = p.rho;
+    o.penalty.adaptive = false;
+  }
+  o.relaxation = p.relaxation;
+  return o;
+}
+
+void recordCodingIteration(LevelReport& report, const IterationRecord& r)
+{
+  report.codingObjective.push_back(r.objective);
+  report.codingPrimal.push_back(r.primalResidual);
+  report.codingDual.push_back(r.dualResidual);
+  report.codingRho.push_back(r.rho);
+}
+
 std::string featureName(int level, int atom)
 {
   char buffer[32];
@@ -626,20 +647,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
     }
 
-    CodingOptions learningCoding = CodingOptions::learningDefaults(p.lambda);
-    CodingOptions codingOptions = CodingOptions::codingDefaults(p.lambda);
     // the best initial penalty depends on lambda relative to the signal's spread
     const double spread = p.normalize ? 1.0 : std::sqrt(variance);
-    learningCoding.rho = codingOptions.rho = CodingOptions::initialRho(p.lambda / (spread > 0.0 ? spread : 1.0));
-    if (p.rho > 0.0)
-    {
-      learningCoding.rho = p.rho;
-      learningCoding.penalty.adaptive = false;
-      codingOptions.rho = p.rho;
-      codingOptions.penalty.adaptive = false;
-    }
-    learningCoding.relaxation = p.relaxation;
-    codingOptions.relaxation = p.relaxation;
+    const CodingOptions learningCoding = levelCodingOptions(p, spread, true);
+    const CodingOptions codingOptions = levelCodingOptions(p, spread, false);
 
     Dictionary dictionary;
     const double learningWeight = 1.0 - static_cast<double>(p.codingIterations + 2) * static_cast<double>(cs.count()) /
@@ -743,11 +754,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     for (int it = 0; it < p.codingIterations; ++it)
     {
       codingProgress.checkpoint();
-      const IterationRecord r = coder->iterate();
-      report.codingObjective.push_back(r.objective);
-      report.codingPrimal.push_back(r.primalResidual);
-      report.codingDual.push_back(r.dualResidual);
-      report.codingRho.push_back(r.rho);
+      recordCodingIteration(report, coder->iterate());
       report.codingIterations = it + 1;
       if (coder->zeroSolution() && givenStatistics)
       {

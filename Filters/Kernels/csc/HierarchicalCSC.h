@@ -32,6 +32,7 @@
 #include "common/Extent.h"
 #include "common/Progress.h"
 #include "csc/Dictionary.h"
+#include "csc/SparseCoding.h"
 
 #include <array>
 #include <cstddef>
@@ -183,6 +184,13 @@ private:
   std::vector<Dictionary> Dictionaries;
   std::vector<LevelReport> Reports;
 };
+
+// The ADMM settings of a level's coding (learning = inside dictionary learning): the initial
+// penalty 5 (lambda / spread)^0.7 for a level input of standard deviation `spread` (1 when
+// normalised), or the fixed Rho, and the relaxation; shared by whole-volume and slab coding.
+CodingOptions levelCodingOptions(const HierarchicalParameters& parameters, double spread, bool learning);
+// Appends one coding iteration's objective, residuals and penalty to the report's histories.
+void recordCodingIteration(LevelReport& report, const IterationRecord& record);
 
 // Feature array names: CSC_L<level from 1>_<atom, two digits>, and CSC_L<level>_<atom>_Pooled.
 std::string featureName(int level, int atom);

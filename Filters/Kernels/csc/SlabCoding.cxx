@@ -176,18 +176,9 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
     codes.push_back(mp.data());
   }
   coder.reset(new SparseCoder(*fft, K, codes));
-  CodingOptions options = CodingOptions::codingDefaults(p.lambda);
-  const double spread = p.normalize ? 1.0 : level.statistics.deviation;
-  options.rho = CodingOptions::initialRho(p.lambda / (spread > 0.0 ? spread : 1.0));
-  if (p.rho > 0.0)
-  {
-    options.rho = p.rho;
-    options.penalty.adaptive = false;
-  }
-  options.relaxation = p.relaxation;
   coder->setSignal(signal.data());
   coder->setDictionary(level.dictionary);
-  coder->setOptions(options);
+  coder->setOptions(levelCodingOptions(p, p.normalize ? 1.0 : level.statistics.deviation, false));
   coder->setScreening(true);
 
   report.codingGrid = g;
@@ -199,11 +190,7 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
   for (int it = 0; it < p.codingIterations; ++it)
   {
     stop();
-    const IterationRecord r = coder->iterate();
-    report.codingObjective.push_back(r.objective);
-    report.codingPrimal.push_back(r.primalResidual);
-    report.codingDual.push_back(r.dualResidual);
-    report.codingRho.push_back(r.rho);
+    recordCodingIteration(report, coder->iterate());
     report.codingIterations = it + 1;
     if (coder->zeroSolution())
     {

@@ -198,42 +198,23 @@ void SlabFFT::transpose(float* buffer, bool toSpectrum)
   std::memcpy(this->Scratch.data(), buffer, used * sizeof(float));
   sendBlock(me, this->Block.data());
   placeBlock(me, this->Block.data());
-  for (int a = 0; a < this->Ranks; ++a)
-  {
-    for (int b = a + 1; b < this->Ranks; ++b)
-    {
-      if (me != a && me != b)
+  exchangeWithEveryRank(
+    this->Comm,
+    [&](int other) {
+      const std::size_t n = sendBlock(other, this->Outgoing.data());
+      if (n > 0)
       {
-        continue;
+        this->Comm.send(this->Outgoing.data(), n * sizeof(float), other, 7101);
       }
-      const int other = me == a ? b : a;
-      auto sendTo = [&]() {
-        const std::size_t n = sendBlock(other, this->Outgoing.data());
-        if (n > 0)
-        {
-          this->Comm.send(this->Outgoing.data(), n * sizeof(float), other, 7101);
-        }
-      };
-      auto receiveFrom = [&]() {
-        const std::size_t n = expected(other);
-        if (n > 0)
-        {
-          this->Comm.receive(this->Block.data(), n * sizeof(float), other, 7101);
-          placeBlock(other, this->Block.data());
-        }
-      };
-      if (me == a)
+    },
+    [&](int other) {
+      const std::size_t n = expected(other);
+      if (n > 0)
       {
-        sendTo();
-        receiveFrom();
+        this->Comm.receive(this->Block.data(), n * sizeof(float), other, 7101);
+        placeBlock(other, this->Block.data());
       }
-      else
-      {
-        receiveFrom();
-        sendTo();
-      }
-    }
-  }
+    });
 }
 
 } // namespace csc
