@@ -661,6 +661,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   const sparsevr::ProgressRange range(&progress);
   // an abort leaves empty outputs and no error
   auto aborted = [&]() {
+    vtkSparseVRParallel::MarkAborted(*comm, this);
     output->Initialize();
     dictionaryOut->Initialize();
     return 1;

@@ -258,7 +258,25 @@ bool vtkSparseVRParallel::IsReportingRank()
 
 bool vtkSparseVRParallel::AbortRequested(sparsevr::Communicator& comm, vtkAlgorithm* algorithm)
 {
-  return comm.anyTrue(algorithm->GetAbortExecute() != 0);
+  const bool aborted = comm.anyTrue(algorithm->GetAbortExecute() != 0);
+  if (aborted)
+  {
+    MarkAborted(comm, algorithm);
+  }
+  return aborted;
+}
+
+void vtkSparseVRParallel::MarkAborted(sparsevr::Communicator& comm, vtkAlgorithm* algorithm)
+{
+  // An abort on one rank (the GUI's, on the rank it reaches) stops every rank; each marks itself
+  // aborted as that rank is, so that downstream filters see an aborted input on every rank (not
+  // an empty one they would run their collectives on) and the next update executes on every
+  // rank (the abort time), not only where the flag was set. Measured without it: after clearing
+  // the flag, rank 1 kept its empty output as up to date and rank 0 waited for it.
+  if (comm.size() > 1 && !algorithm->GetAbortExecute())
+  {
+    algorithm->SetAbortExecuteAndUpdateTime();
+  }
 }
 
 void vtkSparseVRParallel::Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning)

@@ -90,6 +90,9 @@ public:
 
   /// Collective: true on every rank when the user asked some rank's algorithm to abort.
   static bool AbortRequested(sparsevr::Communicator& comm, vtkAlgorithm* algorithm);
+  /// After an abort agreed over the ranks: sets this rank's abort flag and abort time as the
+  /// aborted rank's are (AbortRequested does it itself).
+  static void MarkAborted(sparsevr::Communicator& comm, vtkAlgorithm* algorithm);
 
   /// Collective: rank 0 reports the distinct warnings (empty = none) as warnings.
   static void Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning);

@@ -154,6 +154,7 @@ if (MPIEXEC_EXECUTABLE)
   sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 2)
   sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 3)
   sparsevr_add_mpi_test(Symmetric TestMPISymmetric.py RANKS 2 SYMMETRIC)
+  sparsevr_add_mpi_test(Abort TestMPIAbort.py RANKS 2 SYMMETRIC)
   sparsevr_add_mpi_test(ClientServer TestMPIClientServer.py RANKS 2 CLIENT pvpython)
   # the Probabilistic Volume of a volume split over ranks matches one rank's baseline image
   sparsevr_add_mpi_test(ProbabilisticVolumeForest TestProbabilisticVolumeForest.py RANKS 2)
