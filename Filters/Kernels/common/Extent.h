@@ -64,6 +64,42 @@ struct Extent
   bool operator!=(const Extent& o) const { return e != o.e; }
 };
 
+// `e` grown by by[a] voxels on both sides of every axis a (an empty box stays empty).
+inline Extent grown(const Extent& e, const std::array<int, 3>& by)
+{
+  if (e.empty())
+  {
+    return e;
+  }
+  Extent g = e;
+  for (int a = 0; a < 3; ++a)
+  {
+    g.e[2 * a] -= by[static_cast<std::size_t>(a)];
+    g.e[2 * a + 1] += by[static_cast<std::size_t>(a)];
+  }
+  return g;
+}
+
+// The smallest box holding both (an empty box holds nothing).
+inline Extent boundingBox(const Extent& a, const Extent& b)
+{
+  if (a.empty())
+  {
+    return b;
+  }
+  if (b.empty())
+  {
+    return a;
+  }
+  Extent r;
+  for (int i = 0; i < 3; ++i)
+  {
+    r.e[2 * i] = a.e[2 * i] < b.e[2 * i] ? a.e[2 * i] : b.e[2 * i];
+    r.e[2 * i + 1] = a.e[2 * i + 1] > b.e[2 * i + 1] ? a.e[2 * i + 1] : b.e[2 * i + 1];
+  }
+  return r;
+}
+
 // Where the whole grid sits in space; needed by kernels that work in world coordinates
 // (strokes, positions) rather than in indices.
 struct GridGeometry

@@ -110,17 +110,6 @@ AxisMap axisMap(int o0, int o1, int w0, int w1, int halo, int support, bool clam
   return m;
 }
 
-Extent grow(const Extent& e, const Dims& by)
-{
-  Extent g = e;
-  for (int a = 0; a < 3; ++a)
-  {
-    g.e[2 * a] -= by[static_cast<std::size_t>(a)];
-    g.e[2 * a + 1] += by[static_cast<std::size_t>(a)];
-  }
-  return g;
-}
-
 // ---------------------------------------------------------------------------------------------
 // The learning mosaic of HierarchicalCSC (csc/LearningMosaic.h), gathered from the ranks: the
 // same cells, candidates and order, so that the mosaic is the one a single process learns from.
@@ -513,7 +502,7 @@ std::size_t BlockwiseCoding::inputBytes(const Extent& whole, const Extent& piece
       most[static_cast<std::size_t>(a)] = std::max(most[static_cast<std::size_t>(a)], h[static_cast<std::size_t>(a)]);
     }
   }
-  const Extent box = grow(piece, most);
+  const Extent box = grown(piece, most);
   return 2 * box.count() * sizeof(float);
 }
 
@@ -578,13 +567,8 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   for (int m = 0; m < L && slabs; ++m)
   {
     // the rank's slab of every level's coding grid
-    const Extent slab = slabBox(levelCodingGrid(wholeDims, support[static_cast<std::size_t>(m)], p.boundary), whole,
-      comm.rank(), comm.size());
-    for (int a = 0; a < 3 && !slab.empty(); ++a)
-    {
-      box.e[2 * a] = box.empty() ? slab.e[2 * a] : std::min(box.e[2 * a], slab.e[2 * a]);
-      box.e[2 * a + 1] = box.empty() ? slab.e[2 * a + 1] : std::max(box.e[2 * a + 1], slab.e[2 * a + 1]);
-    }
+    box = boundingBox(box, slabBox(levelCodingGrid(wholeDims, support[static_cast<std::size_t>(m)], p.boundary),
+      whole, comm.rank(), comm.size()));
   }
   for (const Extent& block : blocks)
   {

@@ -23,26 +23,6 @@ namespace
 {
 using Dims = std::array<int, 3>;
 
-// The smallest box holding both (an empty box holds nothing).
-Extent boundingBox(const Extent& a, const Extent& b)
-{
-  if (a.empty())
-  {
-    return b;
-  }
-  if (b.empty())
-  {
-    return a;
-  }
-  Extent r;
-  for (int i = 0; i < 3; ++i)
-  {
-    r.e[2 * i] = std::min(a.e[2 * i], b.e[2 * i]);
-    r.e[2 * i + 1] = std::max(a.e[2 * i + 1], b.e[2 * i + 1]);
-  }
-  return r;
-}
-
 struct Pooling
 {
   std::array<double, 3> sigma{ 0.0, 0.0, 0.0 };
@@ -62,20 +42,6 @@ Pooling poolingOf(const HierarchicalParameters& p, const Dims& support, const Ex
   return g;
 }
 
-Extent grow(const Extent& e, const Dims& by)
-{
-  if (e.empty())
-  {
-    return e;
-  }
-  Extent r = e;
-  for (int a = 0; a < 3; ++a)
-  {
-    r.e[2 * a] -= by[static_cast<std::size_t>(a)];
-    r.e[2 * a + 1] += by[static_cast<std::size_t>(a)];
-  }
-  return r;
-}
 } // namespace
 
 std::array<int, 3> levelCodingGrid(const std::array<int, 3>& volume, const std::array<int, 3>& support, Boundary boundary)
@@ -113,7 +79,7 @@ std::size_t slabLevelBytes(const HierarchicalParameters& p, int level, const Ext
   const std::size_t slabVoxels = static_cast<std::size_t>(g[0]) * static_cast<std::size_t>(g[1]) *
     static_cast<std::size_t>((g[2] + ranks - 1) / ranks);
   const Pooling pool = poolingOf(p, support, whole);
-  const std::size_t box = grow(piece, pool.radius).count() + slabVoxels;
+  const std::size_t box = grown(piece, pool.radius).count() + slabVoxels;
   // the coder, its K sparse maps and the signal and reconstruction over the slab, the
   // exchange box and the pooling box
   return SparseCoder::slabBytes(grid, p.atoms, ranks, false) +
@@ -225,13 +191,13 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
   const Extent mine = slabs[static_cast<std::size_t>(comm.rank())];
   const Pooling pool = poolingOf(p, support, whole);
   const bool pooling = level.pooled != nullptr;
-  const Extent needed = pooling ? grow(piece, pool.radius).intersect(whole) : piece;
+  const Extent needed = pooling ? grown(piece, pool.radius).intersect(whole) : piece;
   const Extent box = boundingBox(needed, mine);
   const HaloExchange redistribute(slabLayout, mine, box, wd, comm);
   HaloBox values;
   values.box = box;
-  const Extent grown = pooling ? grow(piece, pool.radius) : Extent();
-  std::vector<float> smooth(grown.count()), work;
+  const Extent pooledBox = pooling ? grown(piece, pool.radius) : Extent();
+  std::vector<float> smooth(pooledBox.count()), work;
   auto moveToPiece = [&](const std::vector<float>& slab, int tag) {
     values.values.assign(box.count(), 0.0f);
     for (int k = mine.lo(2); k <= mine.hi(2); ++k)
@@ -265,24 +231,24 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
       // |r| over the piece and the radius, mirrored at the volume's faces ('reflect', as the
       // whole volume is pooled), smoothed, cropped to the piece
       std::size_t o = 0;
-      for (int k = grown.lo(2); k <= grown.hi(2); ++k)
+      for (int k = pooledBox.lo(2); k <= pooledBox.hi(2); ++k)
       {
         const int kk = features::reflectIndex(k, whole.lo(2), whole.hi(2));
-        for (int j = grown.lo(1); j <= grown.hi(1); ++j)
+        for (int j = pooledBox.lo(1); j <= pooledBox.hi(1); ++j)
         {
           const int jj = features::reflectIndex(j, whole.lo(1), whole.hi(1));
-          for (int i = grown.lo(0); i <= grown.hi(0); ++i)
+          for (int i = pooledBox.lo(0); i <= pooledBox.hi(0); ++i)
           {
             smooth[o++] = std::fabs(values.at(features::reflectIndex(i, whole.lo(0), whole.hi(0)), jj, kk));
           }
         }
       }
-      features::gaussianSmooth(smooth.data(), grown.dims(), pool.sigma, smooth.data(), work);
+      features::gaussianSmooth(smooth.data(), pooledBox.dims(), pool.sigma, smooth.data(), work);
       float* out = level.pooled[a];
       for (int k = piece.lo(2); k <= piece.hi(2); ++k)
         for (int j = piece.lo(1); j <= piece.hi(1); ++j)
         {
-          std::copy_n(smooth.data() + grown.index(piece.lo(0), j, k), piece.dim(0), out + piece.index(piece.lo(0), j, k));
+          std::copy_n(smooth.data() + pooledBox.index(piece.lo(0), j, k), piece.dim(0), out + piece.index(piece.lo(0), j, k));
         }
     }
     progress.report(0.9 + 0.1 * (a + 1) / K);
