@@ -326,6 +326,7 @@ int vtkFilterBankFeatures::RequestData(
     pd->RemoveArray(a->GetName());
     pd->AddArray(a);
   }
+  vtkSparseVRDataUtilities::ComputeAndCacheRanges(std::vector<vtkDataArray*>(arrays.begin(), arrays.end()));
   vtkNew<vtkDoubleArray> seconds;
   seconds->SetName("FilterBankSeconds");
   seconds->InsertNextValue(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -183,23 +183,7 @@ void vtkForestHelpers::Prediction::CacheRanges() const
   {
     arrays.push_back(p);
   }
-  std::vector<std::array<double, 4>> ranges(arrays.size());
-  std::vector<char> computed(arrays.size(), 0);
-  // the passes in parallel; VTK objects (the cache's information vectors) made on this thread
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int a = 0; a < static_cast<int>(arrays.size()); ++a)
-  {
-    auto& r = ranges[static_cast<std::size_t>(a)];
-    computed[static_cast<std::size_t>(a)] =
-      vtkSparseVRDataUtilities::ComputeRange(arrays[static_cast<std::size_t>(a)], r.data(), r.data() + 2);
-  }
-  for (std::size_t a = 0; a < arrays.size(); ++a)
-  {
-    if (computed[a])
-    {
-      vtkSparseVRDataUtilities::CacheRange(arrays[a], ranges[a].data(), ranges[a].data() + 2);
-    }
-  }
+  vtkSparseVRDataUtilities::ComputeAndCacheRanges(arrays);
 }
 
 void vtkForestHelpers::AddValue(vtkFieldData* fieldData, const char* name, double value)

@@ -1033,6 +1033,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
     output->Crop(piece.e.data());
   }
   vtkPointData* pd = output->GetPointData();
+  std::vector<vtkDataArray*> added(arrays.begin(), arrays.end());
   for (auto& a : arrays)
   {
     pd->RemoveArray(a->GetName());
@@ -1050,7 +1051,15 @@ int vtkHierarchicalCSCFeatures::RequestData(
       pd->RemoveArray(a->GetName());
       pd->AddArray(a);
       sparsevr::MappedBuffer::release(a->GetPointer(0));
+      added.push_back(a);
     }
+  }
+  if (this->FeatureFolder.empty())
+  {
+    // ParaView gathers every new array's range before the next filter can be added; VTK's own
+    // pass is serial and slow (vtkSparseVRDataUtilities.h). Arrays on disk are not read back
+    // here, so that the resident memory stays that of one block.
+    vtkSparseVRDataUtilities::ComputeAndCacheRanges(added);
   }
 
   vtkFieldData* fd = output->GetFieldData();

@@ -150,6 +150,7 @@ int vtkIntensityFeatures::RequestData(
     pd->RemoveArray(a->GetName());
     pd->AddArray(a);
   }
+  vtkSparseVRDataUtilities::ComputeAndCacheRanges(std::vector<vtkDataArray*>(arrays.begin(), arrays.end()));
   return 1;
 }
 

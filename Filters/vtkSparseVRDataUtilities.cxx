@@ -18,6 +18,7 @@
 #include "common/Memory.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -378,6 +379,26 @@ void vtkSparseVRDataUtilities::CacheRange(vtkDataArray* array, const double rang
 {
   cache(array, vtkAbstractArray::PER_COMPONENT(), range);
   cache(array, vtkAbstractArray::PER_FINITE_COMPONENT(), finite);
+}
+
+void vtkSparseVRDataUtilities::ComputeAndCacheRanges(const std::vector<vtkDataArray*>& arrays)
+{
+  std::vector<std::array<double, 4>> ranges(arrays.size());
+  std::vector<char> computed(arrays.size(), 0);
+  // the passes in parallel; the cache's VTK objects (information vectors) made on this thread
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long a = 0; a < static_cast<long long>(arrays.size()); ++a)
+  {
+    auto& r = ranges[static_cast<std::size_t>(a)];
+    computed[static_cast<std::size_t>(a)] = ComputeRange(arrays[static_cast<std::size_t>(a)], r.data(), r.data() + 2);
+  }
+  for (std::size_t a = 0; a < arrays.size(); ++a)
+  {
+    if (computed[a])
+    {
+      CacheRange(arrays[a], ranges[a].data(), ranges[a].data() + 2);
+    }
+  }
 }
 
 void vtkSparseVRDataUtilities::ComputeAndCacheRange(vtkDataArray* array)

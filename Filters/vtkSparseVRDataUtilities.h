@@ -54,6 +54,10 @@ public:
   /// The two halves of it: the pass (thread-safe, for different arrays at once) and the cache.
   static bool ComputeRange(vtkDataArray* array, double range[2], double finiteRange[2]);
   static void CacheRange(vtkDataArray* array, const double range[2], const double finiteRange[2]);
+  /// ComputeAndCacheRange for many arrays, the passes in parallel (OpenMP, one array per task).
+  /// Every filter that adds feature arrays calls it: ParaView gathers the range of each one
+  /// before the next filter can be set up (e.g. when a Forest Classifier is added).
+  static void ComputeAndCacheRanges(const std::vector<vtkDataArray*>& arrays);
 
   /// Names of the point arrays of `image`, for messages listing what is available.
   static std::string ListPointArrays(vtkImageData* image);
