@@ -24,8 +24,8 @@ RunSpec (the JSON given to run_pipeline.py; a list of them runs in one process):
 Synthetic Scene name, or "file:<name>.vti" in --data-dir), size, noise, scene_seed, method
 (Tzeng11 | Kniss3 | FilterBank | CSC-single | CSC-multiscale | CSC-hierarchical | Bank+CSC |
 Auto), csc {levels, atoms, filter_sizes, blackout, hierarchical, responses, learning_iterations,
-coding_iterations, seed; absent keys keep the filter's defaults}, forest {trees, seed, extra_seeds
-(more forests on the same features: Dice is their mean), ...},
+coding_iterations, learning_voxels, tolerance, seed; absent keys keep the filter's defaults},
+forest {trees, seed, extra_seeds (more forests on the same features: Dice is their mean), ...},
 seeding {slices, max_per_class, erosion, seed, imbalance, given}, group (which experiment the
 run belongs to), memberships (the sweeps and values a stability run counts in).
 """

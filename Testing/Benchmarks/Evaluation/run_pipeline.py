@@ -117,7 +117,8 @@ def run(spec):
         features = HierarchicalCSCFeatures(Input=upstream)
         for key, prop in (("levels", "Levels"), ("atoms", "AtomsPerLevel"), ("filter_sizes", "FilterSizes"),
                           ("blackout", "BlackoutFraction"), ("learning_iterations", "LearningIterations"),
-                          ("coding_iterations", "CodingIterations"), ("seed", "RandomSeed")):
+                          ("coding_iterations", "CodingIterations"), ("seed", "RandomSeed"),
+                          ("learning_voxels", "LearningVoxels"), ("tolerance", "Tolerance")):
             if key in csc:
                 setattr(features, prop, csc[key])
         if "responses" in csc:
