@@ -12,6 +12,7 @@ target_compile_options(SparseVRKernels PRIVATE $<$<CONFIG:Release>:-O3>)
 
 target_sources(SparseVRKernels PRIVATE
   common/Communicator.cxx
+  common/FloatSort.cxx
   common/HaloExchange.cxx
   common/MappedBuffer.cxx
   common/Memory.cxx

@@ -1,4 +1,5 @@
 #include "common/Errors.h"
+#include "common/FloatSort.h"
 #include "common/Parallel.h"
 #include "common/Random.h"
 #include "forest/DistributedForest.h"
@@ -158,6 +159,45 @@ std::string errorOf(F&& f)
   return "";
 }
 } // namespace
+
+TEST(FeatureQuantiser, RadixSortOrdersAsStdSort)
+{
+  // the quantiser's sample sort: every value class a feature can hold, against std::sort
+  Rng rng(7, 1);
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<std::vector<float>> cases;
+  std::vector<float> normal(70000), sparse(65536), small{ 3.0f, -1.0f, 2.0f }, empty, constant(5000, -2.5f);
+  for (float& x : normal)
+  {
+    x = static_cast<float>(rng.normal() * 1e3);
+  }
+  for (std::size_t i = 0; i < sparse.size(); ++i)
+  {
+    // sparse codes: mostly exact zeros (of both signs), a few responses, infinities, denormals
+    const double u = rng.uniform();
+    sparse[i] = u < 0.6 ? 0.0f : (u < 0.7 ? -0.0f : (u < 0.72 ? (u < 0.71 ? inf : -inf)
+      : (u < 0.74 ? 1e-42f * static_cast<float>(rng.normal()) : static_cast<float>(rng.normal()))));
+  }
+  cases = { normal, sparse, small, empty, constant };
+  for (std::vector<float> values : cases)
+  {
+    std::vector<float> expected = values;
+    std::sort(expected.begin(), expected.end());
+    sortFloats(values);
+    ASSERT_EQ(values.size(), expected.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      ASSERT_EQ(values[i], expected[i]) << "at " << i << " of " << values.size(); // -0 == +0
+    }
+    for (std::size_t i = 1; i < values.size(); ++i)
+    {
+      // equal values in a run: -0 before +0
+      const bool positiveZeroFirst = values[i - 1] == 0.0f && !std::signbit(values[i - 1]) && values[i] == 0.0f &&
+        std::signbit(values[i]);
+      ASSERT_FALSE(positiveZeroFirst) << "at " << i;
+    }
+  }
+}
 
 TEST(FeatureQuantiser, CodesAreRanksAndThresholdsHaveValues)
 {

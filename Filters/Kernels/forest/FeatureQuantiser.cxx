@@ -1,6 +1,7 @@
 #include "forest/FeatureQuantiser.h"
 
 #include "common/Errors.h"
+#include "common/FloatSort.h"
 #include "common/Parallel.h"
 #include "common/Random.h"
 
@@ -95,7 +96,7 @@ std::vector<float> edgesFromSample(std::vector<float>& sample)
   {
     return edges;
   }
-  std::sort(sample.begin(), sample.end());
+  sortFloats(sample);
   const std::size_t m = sample.size();
   // distinct values and their counts
   std::vector<float> distinct;
