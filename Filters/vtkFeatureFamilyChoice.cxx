@@ -59,7 +59,8 @@ bool vtkFeatureFamilyChoice::Prepare(
 
 void vtkFeatureFamilyChoice::ChooseBeforeCoding(const sparsevr::ProgressRange& progress)
 {
-  this->Result = sparsevr::csc::chooseBeforeCoding(this->Present.columns, this->Folds, this->Options, progress);
+  this->Result =
+    sparsevr::csc::chooseBeforeCoding(this->Present.columns, this->Present.voxels, this->Folds, this->Options, progress);
 }
 
 void vtkFeatureFamilyChoice::ChooseAfterCoding(const std::vector<float*>& csc, const sparsevr::ProgressRange& progress)
@@ -99,6 +100,11 @@ void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
   scores->InsertNextValue(this->Result.scoreWith);
   fd->RemoveArray("AutoFeatureScores");
   fd->AddArray(scores);
+  vtkNew<vtkDoubleArray> share;
+  share->SetName("AutoUncertainShare");
+  share->InsertNextValue(this->Result.uncertainShare);
+  fd->RemoveArray("AutoUncertainShare");
+  fd->AddArray(share);
   auto* reasons = vtkStringArray::SafeDownCast(fd->GetAbstractArray("AutoModel"));
   if (!reasons)
   {

@@ -520,12 +520,13 @@ TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
     return c;
   };
   FamilyChoiceOptions options;
-  const FamilyChoice good = chooseBeforeCoding({ column(signal) }, folds, options, ProgressRange(nullptr));
+  const FamilyChoice good = chooseBeforeCoding({ column(signal) }, e.count(), folds, options, ProgressRange(nullptr));
   EXPECT_EQ(good.decision, FamilyChoice::WithoutCSC);
   EXPECT_GE(good.scoreWithout, 0.99);
-  FamilyChoice weak = chooseBeforeCoding({ column(noise) }, folds, options, ProgressRange(nullptr));
+  FamilyChoice weak = chooseBeforeCoding({ column(noise) }, e.count(), folds, options, ProgressRange(nullptr));
   EXPECT_EQ(weak.decision, FamilyChoice::Undecided);
   EXPECT_LT(weak.scoreWithout, 0.7);
+  EXPECT_GT(weak.uncertainShare, 0.2); // a forest on noise is unsure of much of the volume
   FamilyChoice helped = weak;
   chooseAfterCoding(helped, { column(noise) }, { column(signal) }, folds, options, ProgressRange(nullptr));
   EXPECT_EQ(helped.decision, FamilyChoice::WithCSC);
@@ -538,14 +539,34 @@ TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
   EXPECT_EQ(worse.decision, FamilyChoice::WithoutCSC);
   EXPECT_LT(worse.scoreWith, 0.9);
   // nothing to validate with: no present features, or seeds on one slice
-  EXPECT_EQ(chooseBeforeCoding({}, folds, options, ProgressRange(nullptr)).decision, FamilyChoice::WithCSC);
+  EXPECT_EQ(chooseBeforeCoding({}, e.count(), folds, options, ProgressRange(nullptr)).decision, FamilyChoice::WithCSC);
   std::vector<int> oneSlice(e.count(), 0);
   for (int i = 0; i < 20; ++i)
   {
     oneSlice[e.index(i, 3, 5)] = 1 + i % 2;
   }
+  // seeds a forest cannot label perfectly on the slices left out (a tenth of their labels drawn
+  // at random), where the feature still leaves almost no voxel uncertain (it is far from the
+  // classes' boundary nearly everywhere): CSC is not computed either, and the reason says why
+  std::vector<float> bimodal(e.count());
+  std::vector<int> noisySeeds = seeds;
+  for (std::size_t v = 0; v < e.count(); ++v)
+  {
+    bimodal[v] = static_cast<float>((rng.uniform() < 0.5 ? -4.0 : 4.0) + rng.normal());
+    if (noisySeeds[v] > 0)
+    {
+      noisySeeds[v] = rng.uniform() < 0.1 ? 1 + static_cast<int>(rng.uniform() * 2.0) : (bimodal[v] < 0.0f ? 1 : 2);
+    }
+  }
+  const FamilyChoice sure =
+    chooseBeforeCoding({ column(bimodal) }, e.count(), forest::sliceFolds(noisySeeds.data(), e), options, ProgressRange(nullptr));
+  EXPECT_LT(sure.scoreWithout, 0.99);
+  EXPECT_EQ(sure.decision, FamilyChoice::WithoutCSC);
+  EXPECT_GE(sure.uncertainShare, 0.0);
+  EXPECT_LT(sure.uncertainShare, options.uncertainShare);
+  EXPECT_NE(sure.reasons.back().find("boundaries"), std::string::npos) << sure.reasons.back();
   const FamilyChoice blind =
-    chooseBeforeCoding({ column(signal) }, forest::sliceFolds(oneSlice.data(), e), options, ProgressRange(nullptr));
+    chooseBeforeCoding({ column(signal) }, e.count(), forest::sliceFolds(oneSlice.data(), e), options, ProgressRange(nullptr));
   EXPECT_EQ(blind.decision, FamilyChoice::WithCSC);
   EXPECT_NE(blind.reasons[0].find("one run of slices"), std::string::npos);
 }
