@@ -63,16 +63,6 @@ void vtkFeatureFamilyChoice::ChooseBeforeCoding(const sparsevr::ProgressRange& p
     sparsevr::csc::chooseBeforeCoding(this->Present.columns, this->Present.voxels, this->Folds, this->Options, progress);
 }
 
-void vtkFeatureFamilyChoice::ChooseAfterCoding(const std::vector<float*>& csc, const sparsevr::ProgressRange& progress)
-{
-  std::vector<sparsevr::forest::FeatureColumn> columns(csc.size());
-  for (std::size_t c = 0; c < csc.size(); ++c)
-  {
-    columns[c].f32 = csc[c];
-  }
-  sparsevr::csc::chooseAfterCoding(this->Result, this->Present.columns, columns, this->Folds, this->Options, progress);
-}
-
 void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
 {
   vtkNew<vtkStringArray> kept;
@@ -97,7 +87,6 @@ void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
   vtkNew<vtkDoubleArray> scores;
   scores->SetName("AutoFeatureScores");
   scores->InsertNextValue(this->Result.scoreWithout);
-  scores->InsertNextValue(this->Result.scoreWith);
   fd->RemoveArray("AutoFeatureScores");
   fd->AddArray(scores);
   vtkNew<vtkDoubleArray> share;

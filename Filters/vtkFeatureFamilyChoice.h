@@ -24,15 +24,15 @@ public:
   /// not fit.
   bool Prepare(vtkImageData* input, vtkImageData* seeds, const std::string& seedArray, std::string& error);
 
-  /// Step 1 (before coding) and step 2 (with the CSC arrays, one float per voxel each).
+  /// The choice, made before coding (csc/FamilyChoice.h).
   void ChooseBeforeCoding(const sparsevr::ProgressRange& progress);
-  void ChooseAfterCoding(const std::vector<float*>& csc, const sparsevr::ProgressRange& progress);
 
   const sparsevr::csc::FamilyChoice& Choice() const { return this->Result; }
   bool KeepsCSC() const { return this->Result.decision != sparsevr::csc::FamilyChoice::WithoutCSC; }
 
-  /// AutoFeatures ("FilterBank"-like names of the families kept), AutoFeatureScores (without,
-  /// with; -1 = not measured) and the reasons, appended to AutoModel.
+  /// AutoFeatures ("FilterBank"-like names of the families kept), AutoFeatureScores (the
+  /// input's features' validation score; -1 = not measured), AutoUncertainShare and the
+  /// reasons, appended to AutoModel.
   void AddFieldData(vtkFieldData* fieldData) const;
 
 private:

@@ -1006,22 +1006,6 @@ int vtkHierarchicalCSCFeatures::RequestData(
   std::vector<double> used = arraysInUse(pointers, n);
   comm->allReduceMax(used);
   vtkSparseVRParallel::Warn(*comm, this, unusedAtomsNotice(used, names, p));
-  if (choosingFamilies)
-  {
-    try
-    {
-      family.ChooseAfterCoding(pointers, range.sub(0.98, 1.0));
-    }
-    catch (const sparsevr::Cancelled&)
-    {
-      return aborted();
-    }
-    if (!family.KeepsCSC())
-    {
-      return withoutCSC();
-    }
-  }
-
   // 4. outputs: this rank's piece of the features, the dictionary on rank 0
   output->ShallowCopy(input);
   if (piece.empty())

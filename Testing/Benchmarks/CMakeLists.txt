@@ -8,6 +8,12 @@ target_compile_options(ForestBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)
 target_compile_definitions(ForestBenchmark PRIVATE
   SPARSEVR_SKLEARN_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/ForestBenchmarkSklearn.py")
 
+# Forest quantiser: fit and encode of a default pipeline's features, and its sample sort against
+# std::sort (README: "Forest benchmark").
+add_executable(QuantiserBenchmark QuantiserBenchmark.cxx)
+target_link_libraries(QuantiserBenchmark PRIVATE SparseVR::Kernels)
+target_compile_options(QuantiserBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)
+
 # Probabilistic Volume: recomposition after a transfer-function edit (README: "Probabilistic
 # Volume benchmark"); the frame-time comparison with the Volume representation is the pvbatch
 # script ProbabilisticVolumeFrameTime.py next to it.

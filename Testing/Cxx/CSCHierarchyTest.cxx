@@ -492,8 +492,8 @@ TEST(CSCHierarchy, PatchInitialisationDependsOnTheVolumeNotTheSeed)
   EXPECT_NEAR(dot / std::sqrt(norm), 1.0, 1e-5);
 }
 
-// Auto's choice of families: present features that label every left-out slice need no CSC;
-// weak ones wait for CSC, which stays unless it validates worse.
+// Auto's choice of families: present features that label every left-out slice need no CSC, nor
+// do features that leave almost no voxel uncertain; weak ones get CSC.
 TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
 {
   const Extent e = Extent::fromDimensions(20, 20, 12);
@@ -523,21 +523,11 @@ TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
   const FamilyChoice good = chooseBeforeCoding({ column(signal) }, e.count(), folds, options, ProgressRange(nullptr));
   EXPECT_EQ(good.decision, FamilyChoice::WithoutCSC);
   EXPECT_GE(good.scoreWithout, 0.99);
-  FamilyChoice weak = chooseBeforeCoding({ column(noise) }, e.count(), folds, options, ProgressRange(nullptr));
-  EXPECT_EQ(weak.decision, FamilyChoice::Undecided);
+  const FamilyChoice weak = chooseBeforeCoding({ column(noise) }, e.count(), folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(weak.decision, FamilyChoice::WithCSC);
   EXPECT_LT(weak.scoreWithout, 0.7);
   EXPECT_GT(weak.uncertainShare, 0.2); // a forest on noise is unsure of much of the volume
-  FamilyChoice helped = weak;
-  chooseAfterCoding(helped, { column(noise) }, { column(signal) }, folds, options, ProgressRange(nullptr));
-  EXPECT_EQ(helped.decision, FamilyChoice::WithCSC);
-  EXPECT_GT(helped.scoreWith, 0.95);
-  // CSC that validates worse than the present features by more than the margin is dropped (here
-  // against a perfect score for the present features, so that the comparison is certain)
-  FamilyChoice worse = weak;
-  worse.scoreWithout = 1.0;
-  chooseAfterCoding(worse, { column(noise) }, { column(other) }, folds, options, ProgressRange(nullptr));
-  EXPECT_EQ(worse.decision, FamilyChoice::WithoutCSC);
-  EXPECT_LT(worse.scoreWith, 0.9);
+  EXPECT_NE(weak.reasons.back().find("at least 0.025"), std::string::npos) << weak.reasons.back();
   // nothing to validate with: no present features, or seeds on one slice
   EXPECT_EQ(chooseBeforeCoding({}, e.count(), folds, options, ProgressRange(nullptr)).decision, FamilyChoice::WithCSC);
   std::vector<int> oneSlice(e.count(), 0);

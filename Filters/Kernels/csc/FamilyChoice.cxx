@@ -87,44 +87,19 @@ FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& presen
       fixed3(certainty.confidence) + " probability for their class, below " + fixed3(options.uncertainShare) +
       ", so what is left are the structures' boundaries, where CSC changes little.");
   }
-  else if (u.uncertainShare >= 0.0)
-  {
-    c.reasons.push_back("Features: CSC is computed: a forest on the input's features trained on every seed gives " +
-      fixed3(u.uncertainShare) + " of " + std::to_string(u.sampled) + " voxels spread over the volume less than " +
-      fixed3(certainty.confidence) + " probability for their class, at least " + fixed3(options.uncertainShare) + ".");
-  }
-  return c;
-}
-
-void chooseAfterCoding(FamilyChoice& c, const std::vector<forest::FeatureColumn>& present,
-  const std::vector<forest::FeatureColumn>& csc, const forest::SliceFolds& folds, const FamilyChoiceOptions& options,
-  const ProgressRange& progress)
-{
-  if (c.decision != FamilyChoice::Undecided)
-  {
-    return;
-  }
-  std::vector<forest::FeatureColumn> both = present;
-  both.insert(both.end(), csc.begin(), csc.end());
-  const forest::SliceValidation v = forest::validateAcrossSlices(both, folds, validationForest(options), progress);
-  c.scoreWith = v.score;
-  // Coding is done: dropping CSC now saves nothing but some prediction time, and a validation on
-  // interior seeds misses much of what CSC adds (OverlappingAlphabet 64^3, noise 0.25: mean F1
-  // 0.628 without CSC, 0.635 with, but mean Dice 0.52 without, 0.69 with), so CSC stays unless
-  // it validates worse by more than the margin.
-  if (v.valid && v.score < c.scoreWithout - options.margin)
-  {
-    c.decision = FamilyChoice::WithoutCSC;
-    c.reasons.push_back("Features: the input's alone: with CSC the seeds of the stroke slices left out get mean F1 " +
-      fixed3(v.score) + ", without " + fixed3(c.scoreWithout) + ", more than " + fixed3(options.margin) + " better.");
-  }
   else
   {
     c.decision = FamilyChoice::WithCSC;
-    c.reasons.push_back("Features: the input's and CSC: with CSC the seeds of the stroke slices left out get mean F1 " +
-      (v.valid ? fixed3(v.score) : std::string("(not validated)")) + ", without " + fixed3(c.scoreWithout) +
-      " (CSC is kept unless it validates worse by more than " + fixed3(options.margin) + ").");
+    c.reasons.push_back("Features: the input's and CSC: a forest on the input's features labels the seeds of " +
+      std::to_string(c.folds) + " stroke slices (along " + axisName(folds.axis) + ") left out with mean F1 " +
+      fixed3(v.score) +
+      (u.uncertainShare >= 0.0
+          ? ", and trained on every seed gives " + fixed3(u.uncertainShare) + " of " + std::to_string(u.sampled) +
+            " voxels spread over the volume less than " + fixed3(certainty.confidence) +
+            " probability for their class, at least " + fixed3(options.uncertainShare) + "."
+          : "; how much of the volume it leaves uncertain was not measured (fewer than two classes seeded).") );
   }
+  return c;
 }
 
 } // namespace csc

@@ -1,12 +1,15 @@
 #pragma once
 // Auto's choice between the features a volume already carries (e.g. the filter bank) and those
-// plus CSC features. CSC costs most of a pipeline's time, so the choice is made in two steps:
-// before coding, from the present features alone, by validation across stroke slices
-// (forest/SliceValidation.h: their score cannot be beaten by more than 1 - score, so a score
-// within `margin` of a perfect 1 makes them the cheapest choice within the margin of the best)
-// and by how much of the volume a forest on them leaves uncertain (forest/VolumeCertainty.h:
-// below `uncertainShare`, CSC has little left to change); after coding, from both validation
-// scores (CSC stays unless it validates worse).
+// plus CSC features. CSC costs most of a pipeline's time, so the choice is made before coding,
+// from the present features alone: by validation across stroke slices (forest/SliceValidation.h:
+// their score cannot be beaten by more than 1 - score, so a score within `margin` of a perfect 1
+// makes them the cheapest choice within the margin of the best), then by how much of the volume
+// a forest on them leaves uncertain (forest/VolumeCertainty.h: below `uncertainShare`, CSC has
+// little left to change). Once coded, CSC is kept: a second validation, with the CSC features,
+// dropped them on 3 of 34 cases at 64^3 (Textures noise 0.25, Shells noise 0.4 twice) and cost
+// 0.082, 0.007 and 0.003 mean Dice against keeping them; interior seeds miss much of what CSC
+// adds (OverlappingAlphabet, noise 0.25: mean F1 0.628 without, 0.623 with CSC, where the mean
+// Dice is 0.51 and 0.69).
 
 #include "common/Progress.h"
 #include "forest/FeatureQuantiser.h"
@@ -43,28 +46,21 @@ struct FamilyChoice
 {
   enum Decision
   {
-    Undecided = 0, // code, then chooseAfterCoding
     WithoutCSC = 1,
     WithCSC = 2
   };
-  Decision decision = Undecided;
+  Decision decision = WithCSC;
   double scoreWithout = -1.0; // slice-validation score of the present features; < 0: not measured
-  double scoreWith = -1.0;    // ... of the present features and the CSC features
   double uncertainShare = -1.0; // of the volume, by a forest on the present features; < 0: not measured
   int folds = 0;              // validated folds (stroke slices or groups of them)
   int axis = -1;
   std::vector<std::string> reasons; // one sentence per step, for the user
 };
 
-/// Step 1, before coding. `present` are the volume's feature columns (may be empty; each holds
+/// Before coding. `present` are the volume's feature columns (may be empty; each holds
 /// numberOfVoxels values), `folds` the seeds' slice folds (forest::sliceFolds).
 FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& present, std::size_t numberOfVoxels,
   const forest::SliceFolds& folds, const FamilyChoiceOptions& options, const ProgressRange& progress);
-
-/// Step 2, for an Undecided choice: scores the present features with the CSC columns.
-void chooseAfterCoding(FamilyChoice& choice, const std::vector<forest::FeatureColumn>& present,
-  const std::vector<forest::FeatureColumn>& csc, const forest::SliceFolds& folds, const FamilyChoiceOptions& options,
-  const ProgressRange& progress);
 
 } // namespace csc
 } // namespace sparsevr
