@@ -32,12 +32,12 @@ struct FamilyChoiceOptions
   std::uint64_t seed = 0;
   // CSC is computed only when a forest on the present features is uncertain (most probable class
   // below 0.6) about at least this share of the volume (forest/VolumeCertainty.h, a forest of
-  // certaintyTrees trees). Measured at 64^3 with 100 trees on the 8 Synthetic Scenes at noise
-  // 0.25 and 0.6 and, with other scene and stroke seeds, at noise 0.4: where CSC added 0.04-0.19
-  // mean Dice to the filter bank (the letters, the textures) the bank left 0.029-0.055 of the
-  // volume uncertain; where it added at most 0.027 (spiral, tubes, balls and rods, helix) at most
-  // 0.021; the threshold sits between. With 30 trees the share moved by up to a factor 2 with the
-  // forest's seed (OverlappingAlphabet 0.019-0.037), with 100 trees by 0.007.
+  // certaintyTrees trees). Measured at 64^3 on the 8 Synthetic Scenes at noise 0.25 and 0.6 and,
+  // with other scene and stroke seeds, at noise 0.4: where CSC added 0.04-0.19 mean Dice to the
+  // filter bank (the letters, the textures) the bank left 0.035-0.058 of the volume uncertain;
+  // where it added at most 0.027 (spiral, tubes, balls and rods, helix) at most 0.020. The
+  // threshold sits between. With 30 trees the share moved by up to a factor 2 with the forest's
+  // seed (OverlappingAlphabet 0.019-0.037), with 100 trees by at most 0.006.
   int certaintyTrees = 100;
   double uncertainShare = 0.025;
 };
