@@ -59,8 +59,7 @@ bool vtkFeatureFamilyChoice::Prepare(
 
 void vtkFeatureFamilyChoice::ChooseBeforeCoding(const sparsevr::ProgressRange& progress)
 {
-  this->Result =
-    sparsevr::csc::chooseBeforeCoding(this->Present.columns, this->Present.voxels, this->Folds, this->Options, progress);
+  this->Result = sparsevr::csc::chooseBeforeCoding(this->Present.columns, this->Folds, this->Options, progress);
 }
 
 void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
@@ -89,11 +88,6 @@ void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
   scores->InsertNextValue(this->Result.scoreWithout);
   fd->RemoveArray("AutoFeatureScores");
   fd->AddArray(scores);
-  vtkNew<vtkDoubleArray> share;
-  share->SetName("AutoUncertainShare");
-  share->InsertNextValue(this->Result.uncertainShare);
-  fd->RemoveArray("AutoUncertainShare");
-  fd->AddArray(share);
   auto* reasons = vtkStringArray::SafeDownCast(fd->GetAbstractArray("AutoModel"));
   if (!reasons)
   {

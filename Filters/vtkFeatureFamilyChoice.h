@@ -31,8 +31,8 @@ public:
   bool KeepsCSC() const { return this->Result.decision != sparsevr::csc::FamilyChoice::WithoutCSC; }
 
   /// AutoFeatures ("FilterBank"-like names of the families kept), AutoFeatureScores (the
-  /// input's features' validation score; -1 = not measured), AutoUncertainShare and the
-  /// reasons, appended to AutoModel.
+  /// input's features' validation score; -1 = not measured) and the reasons, appended to
+  /// AutoModel.
   void AddFieldData(vtkFieldData* fieldData) const;
 
 private:

@@ -108,13 +108,9 @@
           trained on the seeds of all stroke slices but one labels the seeds of the slice left
           out (mean F1 over the slices); when the input's features alone score within 0.01 of a
           perfect 1, CSC cannot be worth its time and the output is the input without CSC
-          arrays; nor is CSC computed when a 100-tree forest trained on every seed with the
-          input's features is sure (at least 0.6 probability for its class) of more than 97.5%
-          of 65536 voxels spread over the volume: what is left are the structures' boundaries,
-          where CSC changes little. Otherwise CSC is computed, and kept. The scores
-          (AutoFeatureScores: the input's features' validation score; AutoUncertainShare: the
-          share of uncertain voxels; -1 = not measured), the families kept (AutoFeatures) and the
-          reasons (AutoModel) are in the output's field data.
+          arrays; otherwise CSC is computed, and kept. The score (AutoFeatureScores: the input's
+          features' validation score; -1 = not measured), the families kept (AutoFeatures) and
+          the reasons (AutoModel) are in the output's field data.
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="SeedArray"

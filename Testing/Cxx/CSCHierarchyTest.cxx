@@ -492,8 +492,8 @@ TEST(CSCHierarchy, PatchInitialisationDependsOnTheVolumeNotTheSeed)
   EXPECT_NEAR(dot / std::sqrt(norm), 1.0, 1e-5);
 }
 
-// Auto's choice of families: present features that label every left-out slice need no CSC, nor
-// do features that leave almost no voxel uncertain; weak ones get CSC.
+// Auto's choice of families: present features that label every left-out slice need no CSC; weak
+// ones get CSC.
 TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
 {
   const Extent e = Extent::fromDimensions(20, 20, 12);
@@ -520,43 +520,22 @@ TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
     return c;
   };
   FamilyChoiceOptions options;
-  const FamilyChoice good = chooseBeforeCoding({ column(signal) }, e.count(), folds, options, ProgressRange(nullptr));
+  const FamilyChoice good = chooseBeforeCoding({ column(signal) }, folds, options, ProgressRange(nullptr));
   EXPECT_EQ(good.decision, FamilyChoice::WithoutCSC);
   EXPECT_GE(good.scoreWithout, 0.99);
-  const FamilyChoice weak = chooseBeforeCoding({ column(noise) }, e.count(), folds, options, ProgressRange(nullptr));
+  const FamilyChoice weak = chooseBeforeCoding({ column(noise) }, folds, options, ProgressRange(nullptr));
   EXPECT_EQ(weak.decision, FamilyChoice::WithCSC);
   EXPECT_LT(weak.scoreWithout, 0.7);
-  EXPECT_GT(weak.uncertainShare, 0.2); // a forest on noise is unsure of much of the volume
-  EXPECT_NE(weak.reasons.back().find("at least 0.025"), std::string::npos) << weak.reasons.back();
+  EXPECT_NE(weak.reasons.back().find("below a perfect 1"), std::string::npos) << weak.reasons.back();
   // nothing to validate with: no present features, or seeds on one slice
-  EXPECT_EQ(chooseBeforeCoding({}, e.count(), folds, options, ProgressRange(nullptr)).decision, FamilyChoice::WithCSC);
+  EXPECT_EQ(chooseBeforeCoding({}, folds, options, ProgressRange(nullptr)).decision, FamilyChoice::WithCSC);
   std::vector<int> oneSlice(e.count(), 0);
   for (int i = 0; i < 20; ++i)
   {
     oneSlice[e.index(i, 3, 5)] = 1 + i % 2;
   }
-  // seeds a forest cannot label perfectly on the slices left out (a tenth of their labels drawn
-  // at random), where the feature still leaves almost no voxel uncertain (it is far from the
-  // classes' boundary nearly everywhere): CSC is not computed either, and the reason says why
-  std::vector<float> bimodal(e.count());
-  std::vector<int> noisySeeds = seeds;
-  for (std::size_t v = 0; v < e.count(); ++v)
-  {
-    bimodal[v] = static_cast<float>((rng.uniform() < 0.5 ? -4.0 : 4.0) + rng.normal());
-    if (noisySeeds[v] > 0)
-    {
-      noisySeeds[v] = rng.uniform() < 0.1 ? 1 + static_cast<int>(rng.uniform() * 2.0) : (bimodal[v] < 0.0f ? 1 : 2);
-    }
-  }
-  const FamilyChoice sure =
-    chooseBeforeCoding({ column(bimodal) }, e.count(), forest::sliceFolds(noisySeeds.data(), e), options, ProgressRange(nullptr));
-  EXPECT_LT(sure.scoreWithout, 0.99);
-  EXPECT_EQ(sure.decision, FamilyChoice::WithoutCSC);
-  EXPECT_GE(sure.uncertainShare, 0.0);
-  EXPECT_LT(sure.uncertainShare, options.uncertainShare);
-  EXPECT_NE(sure.reasons.back().find("boundaries"), std::string::npos) << sure.reasons.back();
   const FamilyChoice blind =
-    chooseBeforeCoding({ column(signal) }, e.count(), forest::sliceFolds(oneSlice.data(), e), options, ProgressRange(nullptr));
+    chooseBeforeCoding({ column(signal) }, forest::sliceFolds(oneSlice.data(), e), options, ProgressRange(nullptr));
   EXPECT_EQ(blind.decision, FamilyChoice::WithCSC);
   EXPECT_NE(blind.reasons[0].find("one run of slices"), std::string::npos);
 }

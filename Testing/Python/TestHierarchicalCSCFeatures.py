@@ -199,23 +199,20 @@ def auto_with_seeds(scene_name):
     scores = list(T.field_array(out, "AutoFeatureScores"))
     kept = T.field_array(out, "AutoFeatures")
     reasons = T.field_array(out, "AutoModel")
-    share = list(T.field_array(out, "AutoUncertainShare"))[0]
-    return arrays, scores, kept, reasons, share
+    return arrays, scores, kept, reasons
 
 
-arrays, scores, kept, reasons, share = auto_with_seeds("NoisySpiral")
+arrays, scores, kept, reasons = auto_with_seeds("NoisySpiral")
 print("Auto on NoisySpiral: %s | %s" % (scores, reasons[-1]))
 # the bank alone labels every left-out stroke slice's seeds: no CSC is computed
 T.check(len(scores) == 1 and scores[0] >= 0.99, "NoisySpiral scores %s" % scores)
 T.check(kept == ["FB"] and not any(a.startswith("CSC_") for a in arrays), "NoisySpiral kept %s, arrays %s" % (kept, arrays))
 T.check("within 0.010 of a perfect 1" in reasons[-1], reasons[-1])
-T.check(share == -1.0, "NoisySpiral: no certainty measured after a perfect validation, %s" % share)
 T.check(any(a.startswith("FB_") for a in arrays), "the bank's arrays pass through")
-arrays, scores, kept, reasons, share = auto_with_seeds("Alphabet")
-print("Auto on Alphabet: %s, uncertain share %.3f | %s" % (scores, share, reasons[-1]))
+arrays, scores, kept, reasons = auto_with_seeds("Alphabet")
+print("Auto on Alphabet: %s | %s" % (scores, reasons[-1]))
 # the letters need more context than the bank's largest scale: CSC is computed and kept
 T.check(len(scores) == 1 and 0.0 <= scores[0] < 0.99, "Alphabet scores %s" % scores)
 T.check(kept == ["FB", "CSC"] and any(a.endswith("_Pooled") for a in arrays), "Alphabet kept %s" % kept)
 T.check(len(reasons) == 4 and reasons[-1].startswith("Features: the input's and CSC"), reasons)
-# the bank's forest leaves part of the letters uncertain: the reason says how much
-T.check(share >= 0.025 and ("gives %.3f of" % share) in reasons[-1], "Alphabet share %s: %s" % (share, reasons[-1]))
+T.check(("mean F1 %.3f" % scores[0]) in reasons[-1], reasons[-1])

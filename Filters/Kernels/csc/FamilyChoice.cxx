@@ -29,8 +29,8 @@ const char* axisName(int axis)
 }
 } // namespace
 
-FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& present, std::size_t numberOfVoxels,
-  const forest::SliceFolds& folds, const FamilyChoiceOptions& options, const ProgressRange& progress)
+FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& present, const forest::SliceFolds& folds,
+  const FamilyChoiceOptions& options, const ProgressRange& progress)
 {
   FamilyChoice c;
   c.axis = folds.axis;
@@ -48,8 +48,7 @@ FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& presen
                         "let Auto choose.");
     return c;
   }
-  const forest::SliceValidation v =
-    forest::validateAcrossSlices(present, folds, validationForest(options), progress.sub(0.0, 0.7));
+  const forest::SliceValidation v = forest::validateAcrossSlices(present, folds, validationForest(options), progress);
   c.folds = 0;
   for (double s : v.foldScores)
   {
@@ -73,32 +72,10 @@ FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& presen
       " of a perfect 1, so CSC could not be worth its time.");
     return c;
   }
-  forest::VolumeCertaintyOptions certainty;
-  certainty.forest = validationForest(options);
-  certainty.forest.numberOfTrees = options.certaintyTrees;
-  const forest::VolumeCertainty u =
-    forest::measureVolumeCertainty(present, numberOfVoxels, folds.seeds, folds.labels, certainty, progress.sub(0.7, 1.0));
-  c.uncertainShare = u.uncertainShare;
-  if (u.uncertainShare >= 0.0 && u.uncertainShare < options.uncertainShare)
-  {
-    c.decision = FamilyChoice::WithoutCSC;
-    c.reasons.push_back("Features: the input's alone, without CSC: a forest on them trained on every seed gives " +
-      fixed3(u.uncertainShare) + " of " + std::to_string(u.sampled) + " voxels spread over the volume less than " +
-      fixed3(certainty.confidence) + " probability for their class, below " + fixed3(options.uncertainShare) +
-      ", so what is left are the structures' boundaries, where CSC changes little.");
-  }
-  else
-  {
-    c.decision = FamilyChoice::WithCSC;
-    c.reasons.push_back("Features: the input's and CSC: a forest on the input's features labels the seeds of " +
-      std::to_string(c.folds) + " stroke slices (along " + axisName(folds.axis) + ") left out with mean F1 " +
-      fixed3(v.score) +
-      (u.uncertainShare >= 0.0
-          ? ", and trained on every seed gives " + fixed3(u.uncertainShare) + " of " + std::to_string(u.sampled) +
-            " voxels spread over the volume less than " + fixed3(certainty.confidence) +
-            " probability for their class, at least " + fixed3(options.uncertainShare) + "."
-          : "; how much of the volume it leaves uncertain was not measured (fewer than two classes seeded).") );
-  }
+  c.decision = FamilyChoice::WithCSC;
+  c.reasons.push_back("Features: the input's and CSC: a forest on the input's features labels the seeds of " +
+    std::to_string(c.folds) + " stroke slices (along " + axisName(folds.axis) + ") left out with mean F1 " +
+    fixed3(v.score) + ", more than " + fixed3(options.margin) + " below a perfect 1.");
   return c;
 }
 

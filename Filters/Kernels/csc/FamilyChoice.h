@@ -1,11 +1,9 @@
 #pragma once
 // Auto's choice between the features a volume already carries (e.g. the filter bank) and those
 // plus CSC features. CSC costs most of a pipeline's time, so the choice is made before coding,
-// from the present features alone: by validation across stroke slices (forest/SliceValidation.h:
+// from the present features alone, by validation across stroke slices (forest/SliceValidation.h:
 // their score cannot be beaten by more than 1 - score, so a score within `margin` of a perfect 1
-// makes them the cheapest choice within the margin of the best), then by how much of the volume
-// a forest on them leaves uncertain (forest/VolumeCertainty.h: below `uncertainShare`, CSC has
-// little left to change). Once coded, CSC is kept: a second validation, with the CSC features,
+// makes them the cheapest choice within the margin of the best). Once coded, CSC is kept: a second validation, with the CSC features,
 // dropped them on 3 of 34 cases at 64^3 (Textures noise 0.25, Shells noise 0.4 twice) and cost
 // 0.082, 0.007 and 0.003 mean Dice against keeping them; interior seeds miss much of what CSC
 // adds (OverlappingAlphabet, noise 0.25: mean F1 0.628 without, 0.623 with CSC, where the mean
@@ -15,7 +13,6 @@
 #include "forest/FeatureQuantiser.h"
 #include "forest/ForestModel.h"
 #include "forest/SliceValidation.h"
-#include "forest/VolumeCertainty.h"
 
 #include <string>
 #include <vector>
@@ -28,18 +25,8 @@ namespace csc
 struct FamilyChoiceOptions
 {
   double margin = 0.01; // of the slice-validation score (mean F1)
-  int trees = 30;       // per validation forest (and the certainty forest)
+  int trees = 30;       // per validation forest
   std::uint64_t seed = 0;
-  // CSC is computed only when a forest on the present features is uncertain (most probable class
-  // below 0.6) about at least this share of the volume (forest/VolumeCertainty.h, a forest of
-  // certaintyTrees trees). Measured at 64^3 on the 8 Synthetic Scenes at noise 0.25 and 0.6 and,
-  // with other scene and stroke seeds, at noise 0.4: where CSC added 0.04-0.19 mean Dice to the
-  // filter bank (the letters, the textures) the bank left 0.035-0.058 of the volume uncertain;
-  // where it added at most 0.027 (spiral, tubes, balls and rods, helix) at most 0.020. The
-  // threshold sits between. With 30 trees the share moved by up to a factor 2 with the forest's
-  // seed (OverlappingAlphabet 0.019-0.037), with 100 trees by at most 0.006.
-  int certaintyTrees = 100;
-  double uncertainShare = 0.025;
 };
 
 struct FamilyChoice
@@ -51,16 +38,15 @@ struct FamilyChoice
   };
   Decision decision = WithCSC;
   double scoreWithout = -1.0; // slice-validation score of the present features; < 0: not measured
-  double uncertainShare = -1.0; // of the volume, by a forest on the present features; < 0: not measured
   int folds = 0;              // validated folds (stroke slices or groups of them)
   int axis = -1;
   std::vector<std::string> reasons; // one sentence per step, for the user
 };
 
-/// Before coding. `present` are the volume's feature columns (may be empty; each holds
-/// numberOfVoxels values), `folds` the seeds' slice folds (forest::sliceFolds).
-FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& present, std::size_t numberOfVoxels,
-  const forest::SliceFolds& folds, const FamilyChoiceOptions& options, const ProgressRange& progress);
+/// Before coding. `present` are the volume's feature columns (may be empty), `folds` the
+/// seeds' slice folds (forest::sliceFolds).
+FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& present, const forest::SliceFolds& folds,
+  const FamilyChoiceOptions& options, const ProgressRange& progress);
 
 } // namespace csc
 } // namespace sparsevr

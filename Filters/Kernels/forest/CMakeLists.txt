@@ -4,5 +4,4 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestModel.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestTrainer.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestSerialisation.cxx
-  ${CMAKE_CURRENT_SOURCE_DIR}/SliceValidation.cxx
-  ${CMAKE_CURRENT_SOURCE_DIR}/VolumeCertainty.cxx)
+  ${CMAKE_CURRENT_SOURCE_DIR}/SliceValidation.cxx)
