@@ -3,11 +3,11 @@
 // plus CSC features. CSC costs most of a pipeline's time, so the choice is made before coding,
 // from the present features alone, by validation across stroke slices (forest/SliceValidation.h:
 // their score cannot be beaten by more than 1 - score, so a score within `margin` of a perfect 1
-// makes them the cheapest choice within the margin of the best). Once coded, CSC is kept: a second validation, with the CSC features,
-// dropped them on 3 of 34 cases at 64^3 (Textures noise 0.25, Shells noise 0.4 twice) and cost
-// 0.082, 0.007 and 0.003 mean Dice against keeping them; interior seeds miss much of what CSC
-// adds (OverlappingAlphabet, noise 0.25: mean F1 0.628 without, 0.623 with CSC, where the mean
-// Dice is 0.51 and 0.69).
+// makes them the cheapest choice within the margin of the best). Once coded, CSC is kept: a
+// second validation, with the CSC features, dropped them on 4 cases at 64^3 (Textures noise 0.25,
+// Shells noise 0.4 twice, flair-lesion) and changed their mean Dice by -0.082, -0.007, -0.003
+// and +0.018 against keeping them; interior seeds miss much of what CSC adds (OverlappingAlphabet,
+// noise 0.25: mean F1 0.628 without, 0.623 with CSC, where the mean Dice is 0.51 and 0.69).
 
 #include "common/Progress.h"
 #include "forest/FeatureQuantiser.h"
