@@ -1,6 +1,5 @@
 #include "vtkForestHelpers.h"
 
-#include <array>
 
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKeys.h"

@@ -498,13 +498,12 @@ TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
 {
   const Extent e = Extent::fromDimensions(20, 20, 12);
   Rng rng(9, 0);
-  std::vector<float> signal(e.count()), noise(e.count()), other(e.count());
+  std::vector<float> signal(e.count()), noise(e.count());
   std::vector<int> seeds(e.count(), 0);
   for (std::size_t v = 0; v < e.count(); ++v)
   {
     signal[v] = static_cast<float>(rng.normal());
     noise[v] = static_cast<float>(rng.normal());
-    other[v] = static_cast<float>(rng.normal());
   }
   for (int k : { 2, 6, 10 })
     for (int j = 0; j < 20; ++j)
