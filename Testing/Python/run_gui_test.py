@@ -8,9 +8,11 @@ typed, or one mouse drag in a view (press, moves and release together). Events o
 shell's console and the "Lock View Size" menu entry are the test harness, not actions. With
 --max-actions the test fails when the session takes more. The client runs with --dr (no saved
 settings, no welcome dialog) and must print every MARKER (by default the one the harness's
-checks print when they pass)."""
+checks print when they pass). A client that hangs is killed and the session played once more."""
 
 import argparse
+import os
+import signal
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -37,7 +39,8 @@ def main():
     parser.add_argument("--max-actions", type=int, default=0)
     parser.add_argument("--expect", action="append", default=[],
                         help="text the client must print (repeatable; default SPARSEVR-GUI-CHECKS-PASSED)")
-    parser.add_argument("--timeout", type=float, default=600)
+    parser.add_argument("--timeout", type=float, default=600,
+                        help="seconds for the whole test: two attempts of 0.4 of it each at most")
     args = parser.parse_args()
 
     actions = count_actions(args.events)
@@ -45,15 +48,35 @@ def main():
     for i, a in enumerate(actions, 1):
         print("  %2d. %s" % (i, a))
     sys.stdout.flush()
-    result = subprocess.run([args.paraview, "--dr", "--test-script=%s" % args.events, "--exit"],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=args.timeout)
-    output = result.stdout.decode("utf-8", "replace")
-    print(output)
+    # Each session takes 10-30 s. Once, on a loaded machine, the client stopped at the first event
+    # with the View menu open and never reached the Python shell (QtTesting's menu playback);
+    # a client that does not exit within 0.4 of the timeout is killed, its output printed, and
+    # the session played once more. A session that hangs twice fails.
+    attempt_timeout = 0.4 * args.timeout
+    for attempt in (1, 2):
+        client = subprocess.Popen([args.paraview, "--dr", "--test-script=%s" % args.events, "--exit"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            output, _ = client.communicate(timeout=attempt_timeout)
+            hung = False
+        except subprocess.TimeoutExpired:
+            os.killpg(client.pid, signal.SIGKILL)  # the client and anything it started
+            output, _ = client.communicate()
+            hung = True
+        output = output.decode("utf-8", "replace")
+        print(output)
+        if not hung:
+            break
+        print("GUI session attempt %d did not finish within %.0f s (its output is above)%s"
+              % (attempt, attempt_timeout, "; playing it once more" if attempt == 1 else ""))
+        sys.stdout.flush()
     failures = []
+    if hung:
+        failures.append("paraview did not finish the session within %.0f s, twice" % attempt_timeout)
     if args.max_actions and len(actions) > args.max_actions:
         failures.append("the session takes %d actions, more than %d" % (len(actions), args.max_actions))
-    if result.returncode != 0:
-        failures.append("paraview exited with status %d" % result.returncode)
+    if not hung and client.returncode != 0:
+        failures.append("paraview exited with status %d" % client.returncode)
     for marker in args.expect or ["SPARSEVR-GUI-CHECKS-PASSED"]:
         if marker not in output:
             failures.append("paraview did not print %r" % marker)
