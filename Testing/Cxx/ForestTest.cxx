@@ -210,7 +210,7 @@ TEST(FeatureQuantiser, CodesAreRanksAndThresholdsHaveValues)
   std::vector<FeatureColumn> c(1);
   c[0].f32 = x.data();
   const auto q = FeatureQuantiser::fit(c, { "x" }, n);
-  ASSERT_EQ(q.edges[0].size(), 255u);
+  ASSERT_EQ(q.edges[0].size(), 254u); // 127 at quantiles, 127 evenly spaced in value
   std::vector<std::uint8_t> codes(n);
   q.encode(c, 0, n, codes.data());
   std::vector<std::size_t> perCode(256, 0);
@@ -225,11 +225,42 @@ TEST(FeatureQuantiser, CodesAreRanksAndThresholdsHaveValues)
     ASSERT_EQ(codes[v] <= t, x[v] < q.edgeValue(0, t));
     ++perCode[codes[v]];
   }
-  // quantile bins: each holds about n / 256 voxels (the sample is 65536 >= n here: all voxels)
-  for (std::size_t b = 0; b < 256; ++b)
+  // the quantile edges split the voxels into 128 equal parts and the value edges split those
+  // further: no code holds more than n / 128 voxels (the sample is 65536 >= n here: all voxels)
+  for (std::size_t b = 0; b < 255; ++b)
   {
-    EXPECT_NEAR(static_cast<double>(perCode[b]), n / 256.0, 3.0) << "bin " << b;
+    EXPECT_LE(static_cast<double>(perCode[b]), n / 128.0 + 1.0) << "bin " << b;
   }
+}
+
+TEST(FeatureQuantiser, NoiseFreeVolumesKeepValueResolution)
+{
+  // A derivative of a volume without noise: 95% of the voxels hold rounding noise around 0, 5%
+  // (a thin structure and its edges) spread over [0, 1]. Quantile edges alone gave those 5% about
+  // 13 codes, so a threshold between two classes' strokes could fall 0.08 from the middle of
+  // their gap; every value step must be at most 1/128 of the range.
+  const std::size_t n = 60000;
+  std::vector<float> x(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    x[v] = v % 20 == 0 ? static_cast<float>((v / 20) % 1000) / 999.0f : static_cast<float>(1e-7 * hashNormal(9, v));
+  }
+  std::vector<FeatureColumn> c(1);
+  c[0].f32 = x.data();
+  const auto q = FeatureQuantiser::fit(c, { "derivative" }, n);
+  const std::vector<float>& e = q.edges[0];
+  ASSERT_GE(e.size(), 2u);
+  const float lo = *std::min_element(x.begin(), x.end());
+  const float hi = *std::max_element(x.begin(), x.end());
+  const double step = (static_cast<double>(hi) - lo) / 128.0 * (1.0 + 1e-5);
+  EXPECT_LE(e.front() - lo, step);
+  EXPECT_LE(hi - e.back(), step);
+  for (std::size_t k = 1; k < e.size(); ++k)
+  {
+    EXPECT_LE(e[k] - e[k - 1], step) << "between edges " << k - 1 << " and " << k;
+  }
+  // and the crowd around 0 still gets codes of its own (the quantile half)
+  EXPECT_GT(q.code(0, 1e-7), q.code(0, -1e-7));
 }
 
 TEST(FeatureQuantiser, EdgeValuesAndInfinitiesMapExactly)

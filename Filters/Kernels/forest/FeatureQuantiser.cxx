@@ -17,6 +17,8 @@ namespace forest
 namespace
 {
 constexpr int Bins = FeatureQuantiser::MaxEdges + 1;
+constexpr int QuantileBins = Bins / 2; // edges at quantiles of the sample
+constexpr int ValueBins = Bins / 2;    // edges evenly spaced in value
 
 
 // Code lookup through a uniform grid of cells over [first edge, last edge]: first[c] counts the
@@ -116,15 +118,34 @@ std::vector<float> edgesFromSample(std::vector<float>& sample)
     edges.assign(distinct.begin() + 1, distinct.end());
     return edges;
   }
-  // Quantile edges; a value heavier than one bin also closes its bin right after itself
-  // (edge = next distinct value), so it does not share a code with its neighbours.
+  // Half the edges at quantiles, half evenly spaced in value between the sample's extremes. A
+  // value heavier than one bin also closes its bin right after itself (edge = next distinct
+  // value), so it does not share a code with its neighbours.
+  // Why not quantiles alone: where most voxels lie in a narrow band of values (a derivative's
+  // rounding noise around 0 far from any structure, in a volume without noise), quantile edges
+  // crowd into it and the gap between two classes' strokes, which holds few voxels, gets few
+  // edges. A split can only fall on an edge, so its threshold landed far from the middle of the
+  // gap, where scikit-learn's forest on the same features puts it. Filter Bank Features at 96^3,
+  // 8 scenes at noise 0, 0.35 and 0.7, 3 forest seeds: mean Dice 0.740 with quantile edges, 0.741
+  // with these, scikit-learn 0.737; but per case the two forests differed by 0.022 on average
+  // (at most 0.107, Helix without noise: 0.812 against 0.919) and by 0.011 with these (at most
+  // 0.036).
   const double binMass = static_cast<double>(m) / Bins;
-  for (int k = 1; k < Bins; ++k)
+  for (int k = 1; k < QuantileBins; ++k)
   {
-    const float q = sample[static_cast<std::size_t>(static_cast<double>(k) * m / Bins)];
+    const float q = sample[static_cast<std::size_t>(static_cast<double>(k) * m / QuantileBins)];
     if (q > sample.front())
     {
       edges.push_back(q);
+    }
+  }
+  const double lo = sample.front(), hi = sample.back();
+  for (int k = 1; k < ValueBins; ++k)
+  {
+    const float v = static_cast<float>(lo + (hi - lo) * k / ValueBins);
+    if (v > sample.front() && v <= sample.back())
+    {
+      edges.push_back(v);
     }
   }
   for (std::size_t d = 0; d + 1 < distinct.size(); ++d)

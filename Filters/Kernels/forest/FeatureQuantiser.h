@@ -2,10 +2,13 @@
 // Per-feature 8-bit quantisation of a volume's feature vectors, computed once per volume.
 //
 // Why: a forest only ever compares a feature with thresholds, so what matters is the rank of a
-// value, not the value. Bin edges at quantiles of a sample of voxels keep ~1/256 of the voxels
-// per bin, which loses nothing a split on a few thousand seeds could resolve, and turn training
-// into histogram passes (no sorting per node) and prediction into byte compares on 75-byte rows
-// (a 256^3 volume with 75 features is 1.26 GB of codes instead of 5 GB of floats).
+// value, and where between two strokes' values a threshold can fall. Half the bin edges lie at
+// quantiles of a sample of voxels (at most ~1/128 of the voxels per bin, which loses nothing a
+// split on a few thousand seeds could resolve), half evenly spaced in value (a threshold can
+// fall within 1/128 of the value range of the middle of any gap, also of a gap that holds few
+// voxels, as between the strokes of a volume without noise). Codes turn training into histogram
+// passes (no sorting per node) and prediction into byte compares on 75-byte rows (a 256^3
+// volume with 75 features is 1.26 GB of codes instead of 5 GB of floats).
 //
 // code(v) = number of edges <= v, in [0, edges.size()]; "code <= t" is the same as
 // "v < edges[t]", so a node's threshold has a value in the feature's own units.
@@ -43,7 +46,8 @@ public:
 
   /**
    * Bin edges from up to `sampleSize` voxels (sampleVoxel(): one at a random place in each of
-   * sampleSize equal runs of voxel indices, deterministic). A value holding more than 1/256 of
+   * sampleSize equal runs of voxel indices, deterministic): 127 at quantiles, 127 evenly spaced
+   * between the sample's smallest and largest value. A value holding more than 1/256 of
    * the sample gets a bin of its own, so the exact zeros of sparse codes are separable from small
    * responses. Non-finite sample values are skipped here; encode() refuses them.
    */
