@@ -7,7 +7,8 @@ defaults), Bank+CSC (the default pipeline: the bank, then CSC chained) and Auto 
 CSC Auto with the seeds on its Seeds port, forest NumberOfTrees 0), on every Synthetic Scene at
 64^3 and noise 0.25 and 0.6 and on the team's labeled volumes with their own strokes; the
 paper's ablations (single-scale, multi-scale, hierarchical CSC, with and without blackout; Kniss3)
-on Alphabet and OverlappingAlphabet; CSC's RandomSeed alone on OverlappingAlphabet; and sweeps of
+on Alphabet and OverlappingAlphabet; the bank, the default pipeline and Auto at 96^3 and noise
+0, 0.35 and 0.7 (group size96); CSC's RandomSeed alone on OverlappingAlphabet; and sweeps of
 noise, seeded slices, seeds per class and class imbalance with 5 random seeds per point. Each
 main run has a pvbatch process of its own; the seed and stability runs share processes. Writes
 
@@ -69,6 +70,8 @@ FIXED = ["Tzeng11", "FilterBank", "CSC-hierarchical", "Bank+CSC"]
 SCENES = ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAndRods", "Textures",
           "Shells", "Helix"]
 ABLATION_SCENES = ["Alphabet", "OverlappingAlphabet"]
+LARGE_NOISES = [0.0, 0.35, 0.7]
+LARGE_SEED = 5
 
 
 def ablations():
@@ -112,6 +115,19 @@ def build_grid(quick, data_dir):
                     runs.append(spec)
             else:
                 print("evaluate: %s not found in %s, skipped" % (name, data_dir))
+
+    # The team's volumes are 96^3 and larger, with noise 0 to 0.7 of the contrast: the bank, the
+    # default pipeline and Auto on every scene at 96^3, noise 0, 0.35 and 0.7, scenes and strokes
+    # drawn with seed 5 (the main grid's are seed 0).
+    if not quick:
+        for scene in SCENES:
+            for noise in LARGE_NOISES:
+                for m in (BANK, DEFAULT, AUTO):
+                    spec = {"group": "size96", "scene": scene, "size": 96, "noise": noise,
+                            "scene_seed": LARGE_SEED, "seeding": {"seed": LARGE_SEED}}
+                    spec.update(json.loads(json.dumps(m)))
+                    spec["forest"] = {"trees": trees_of(m, 100)}
+                    runs.append(spec)
 
     # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
     for m in (DEFAULT, CSC_ALONE):
@@ -354,6 +370,40 @@ def chart_stability(results, output):
         plt.close(fig)
 
 
+def size96_section(ok):
+    """The 96^3 group: per scene and noise, the bank, the default pipeline and Auto."""
+    runs = [r for r in ok if r.get("group") == "size96"]
+    if not runs:
+        return []
+    methods = ["FilterBank", "Bank+CSC", "Auto"]
+    table = {(r["scene"], r["noise"], r["method"]): r for r in runs}
+    cases = [(s, n) for s in SCENES for n in LARGE_NOISES if all((s, n, m) in table for m in methods)]
+    lines = ["", "## At 96³, noise 0, 0.35 and 0.7 (scenes and strokes of seed %d; mean Dice / seconds)" % LARGE_SEED, "",
+             "| case | FilterBank | Bank+CSC | Auto | Bank+CSC − FilterBank | Auto − Bank+CSC | Auto chose |",
+             "|---|---|---|---|---|---|---|"]
+    for c in cases:
+        b, d, a = (table[c + (m,)] for m in methods)
+        chose = ("bank + CSC %dx%d" % (a["csc"]["levels"], a["csc"]["atoms"]) if a["csc"]["levels"]
+                 else "bank only") + ", %d trees" % int(a.get("trees_used", 0))
+        lines.append("| %s | %s | %+.3f | %+.3f | %s |" % (
+            case_name(*c), " | ".join("%.3f / %.1f" % (r["mean_dice"], r["total_s"]) for r in (b, d, a)),
+            d["mean_dice"] - b["mean_dice"], a["mean_dice"] - d["mean_dice"], chose))
+    if not cases:
+        return lines
+    means = {m: statistics.mean(table[c + (m,)]["mean_dice"] for c in cases) for m in methods}
+    times = {m: statistics.mean(table[c + (m,)]["total_s"] for c in cases) for m in methods}
+    lines.append("| **mean, %d cases** | %s | %+.3f | %+.3f | |" % (
+        len(cases), " | ".join("**%.3f** / %.1f" % (means[m], times[m]) for m in methods),
+        means["Bank+CSC"] - means["FilterBank"], means["Auto"] - means["Bank+CSC"]))
+    gains = [(c, table[c + ("Bank+CSC",)]["mean_dice"] - table[c + ("FilterBank",)]["mean_dice"]) for c in cases]
+    below = [case_name(*c) + " (%+.3f)" % g for c, g in gains if g < -0.01]
+    lines += ["", "Bank+CSC against FilterBank: mean %+.3f, %d cases below −0.01%s. Auto against Bank+CSC: %+.3f "
+              "in %.2f of its time." % (
+                  means["Bank+CSC"] - means["FilterBank"], len(below), (": " + ", ".join(below)) if below else "",
+                  means["Auto"] - means["Bank+CSC"], times["Auto"] / times["Bank+CSC"])]
+    return lines
+
+
 def summary(results, output, quick):
     ok = [r for r in results if "error" not in r]
     lines = ["# SparseVR evaluation%s" % (" (quick mode)" if quick else ""), ""]
@@ -362,10 +412,11 @@ def summary(results, output, quick):
     for r in failed:
         lines.append("- failed: %s %s: %s" % (r.get("scene"), label_of(r), r["error"]))
     lines.append("")
-    forest_seeds = max([r.get("forest_seeds", 1) for r in ok if r.get("group") == "main"] or [1])
+    forest_seeds = max([r.get("forest_seeds", 1) for r in ok if r.get("group") in ("main", "size96")] or [1])
     lines.append("Time: features + forest (train and predict) in seconds, one pvbatch process per run; "
                  "Dice: mean over the classes (Classification Accuracy)" +
-                 (", averaged over %d forest seeds per run of the main grid (time: the first forest's)." % forest_seeds
+                 (", averaged over %d forest seeds per run of the main grid and of size96 (time: the first forest's)."
+                  % forest_seeds
                   if forest_seeds > 1 else ", one forest per run."))
     lines.append("")
 
@@ -388,9 +439,10 @@ def summary(results, output, quick):
         return run_of(scene, noise, method, default_csc if method == "CSC-hierarchical" else None)
 
     table = {(c, m): pipeline_run(c[0], c[1], m) for c in cases for m in PIPELINES}
-    lines += ["## The pipelines, per scene and noise (mean Dice / seconds)", "",
-              "| case | " + " | ".join(PIPELINES) + " | Bank+CSC − FilterBank | Auto chose |",
-              "|---|" + "---|" * (len(PIPELINES) + 2)]
+    if cases:  # (a run of other groups only, e.g. --only size96, has none)
+        lines += ["## The pipelines, per scene and noise (mean Dice / seconds)", "",
+                  "| case | " + " | ".join(PIPELINES) + " | Bank+CSC − FilterBank | Auto chose |",
+                  "|---|" + "---|" * (len(PIPELINES) + 2)]
     for c in cases:
         cells = []
         for m in PIPELINES:
@@ -463,16 +515,19 @@ def summary(results, output, quick):
                 case_name(*c), a["mean_dice"], a["total_s"], h["method"], h["mean_dice"], h["total_s"],
                 a["mean_dice"] - h["mean_dice"], a["total_s"] / table[(c, best)]["total_s"]))
 
+    lines += size96_section(ok)
+
     # The paper's ablations (CSC alone, the CSC defaults but for what is ablated).
     ablation_cases = [c for c in cases if c[0] in ABLATION_SCENES]
     kinds = [("single-scale", "CSC-single"), ("multi-scale", "CSC-multiscale"), ("hierarchical", "CSC-hierarchical")]
-    lines += ["", "## The paper's ablations (paper, Alphabet: single-scale %.3f, multi-scale %.3f, hierarchical "
-              "%.3f; without / with blackout %.3f / %.3f)" % (
-                  PAPER_HIERARCHY["single-scale"], PAPER_HIERARCHY["multi-scale"], PAPER_HIERARCHY["hierarchical"],
-                  PAPER_BLACKOUT["without"], PAPER_BLACKOUT["with"]), "",
-              "CSC alone (no filter bank), defaults but for the dictionary type; Dice without / with blackout.", "",
-              "| case | single-scale | multi-scale | hierarchical | Tzeng11 | Kniss3 | FilterBank | Bank+CSC |",
-              "|---|---|---|---|---|---|---|---|"]
+    if ablation_cases:
+        lines += ["", "## The paper's ablations (paper, Alphabet: single-scale %.3f, multi-scale %.3f, hierarchical "
+                  "%.3f; without / with blackout %.3f / %.3f)" % (
+                      PAPER_HIERARCHY["single-scale"], PAPER_HIERARCHY["multi-scale"], PAPER_HIERARCHY["hierarchical"],
+                      PAPER_BLACKOUT["without"], PAPER_BLACKOUT["with"]), "",
+                  "CSC alone (no filter bank), defaults but for the dictionary type; Dice without / with blackout.", "",
+                  "| case | single-scale | multi-scale | hierarchical | Tzeng11 | Kniss3 | FilterBank | Bank+CSC |",
+                  "|---|---|---|---|---|---|---|---|"]
     for c in ablation_cases:
         cells = []
         for _, method in kinds:
@@ -499,8 +554,10 @@ def summary(results, output, quick):
 
     size = next((r["size"] for r in results if r.get("memberships")), 0)
     count = max([len(d) for d in stability_groups(results).values()] or [0])
-    lines += ["", "## Stability (BallsAndRods %d³, mean and std of mean Dice over %d seeds of scene noise, strokes, "
-              "CSC and forest)" % (size, count), "", "| sweep | value | method | mean | std | runs |", "|---|---|---|---|---|---|"]
+    if count:
+        lines += ["", "## Stability (BallsAndRods %d³, mean and std of mean Dice over %d seeds of scene noise, strokes, "
+                  "CSC and forest)" % (size, count), "", "| sweep | value | method | mean | std | runs |",
+                  "|---|---|---|---|---|---|"]
     order = {m: i for i, m in enumerate(PIPELINES)}
     for (group, method, value), dices in sorted(stability_groups(results).items(),
                                                 key=lambda kv: (kv[0][0], kv[0][2], order.get(kv[0][1], 9))):
@@ -520,7 +577,7 @@ def main():
     parser.add_argument("--timeout", type=int, default=1800, help="seconds allowed per run")
     parser.add_argument("--only", default="", help="run only groups starting with this prefix")
     parser.add_argument("--forest-seeds", type=int, default=1,
-                        help="forests per run of the main grid (RandomSeed 0..N-1 on the same features and "
+                        help="forests per run of the main grid and of size96 (RandomSeed 0..N-1 on the same features and "
                              "seeds); its Dice is their mean, the CSV also gives their spread")
     parser.add_argument("--report", action="store_true",
                         help="no runs: redraw the charts and summary from <output>/results.json")
@@ -537,7 +594,7 @@ def main():
     grid = [s for s in build_grid(args.quick, data_dir) if s["group"].startswith(args.only)]
     if args.forest_seeds > 1:
         for spec in grid:
-            if spec["group"] == "main":
+            if spec["group"] in ("main", "size96"):
                 spec["forest"]["extra_seeds"] = list(range(1, args.forest_seeds))
     print("evaluate: %d runs" % len(grid))
     results = []
