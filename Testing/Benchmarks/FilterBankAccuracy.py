@@ -8,8 +8,7 @@
 For every case (the five Synthetic Scenes at 64^3, noise 0.25 and 0.6, seeded by Seeds From Labels
 with its defaults, as Scripts/evaluate.sh seeds them, or those of --scenes, --noises, --size and
 --scene-seed; and the labeled volumes em-membranes.vti and flair-lesion.vti of DIR with their
-own Seeds) it computes mean Dice (Classification
-Accuracy's: classes that are not background) of
+own Seeds) it computes mean Dice (Classification Accuracy's: classes that are not background) of
   (a) Filter Bank Features (defaults: 50 features) + SparseVR's Forest Classifier, 100 trees;
   (b) the same feature arrays exported to numpy + scikit-learn's RandomForestClassifier(100,
       n_jobs=2), trained on the same seed voxels and predicting every voxel;
@@ -18,8 +17,9 @@ Accuracy's: classes that are not background) of
 and, with --variants, SparseVR's forest with other settings on the (a) features (MaxDepth 0 =
 unlimited, as scikit-learn grows its trees) and scikit-learn's forest on the features quantised
 to 8 bits as SparseVR's forest quantises them (b_q8: what the quantisation alone costs). Each
-forest runs once per --forest-seeds entry and the Dice values are averaged over them. scikit-learn's predictions go through the same
-Classification Accuracy filter as SparseVR's, so all columns use one definition of Dice.
+forest runs once per --forest-seeds entry and the Dice values are averaged over them.
+scikit-learn's predictions go through the same Classification Accuracy filter as SparseVR's, so
+all columns use one definition of Dice.
 Prints one line per case and the means; --csv writes the rows.
 """
 
