@@ -389,8 +389,8 @@ TEST(Forest, SeparableDataIsLearnedPerfectly)
   params.numberOfTrees = 20;
   const ForestModel model = trainOn(p, seeds, params);
   const Prediction r = predictAll(model, p);
-  // thresholds lie between quantile edges, so voxels within a bin of a class boundary may go
-  // either way; all others are right
+  // thresholds lie on bin edges, so voxels within a bin of a class boundary may go either way;
+  // all others are right
   std::size_t wrong = 0;
   for (std::size_t v = 0; v < p.n; ++v)
   {
@@ -467,8 +467,8 @@ TEST(Forest, ThresholdsSitAtTheMidpointOfValuesNotOfVoxelRanks)
   {
     wrong += r.label[v] != p.truth[v];
   }
-  // only the one quantile bin that straddles the empty range between the classes (0.4-0.6, it
-  // holds the background's top values) may go either way: at most 1/256 of the voxels, where a
+  // only the one bin that straddles the empty range between the classes (0.4-0.6, it holds the
+  // background's top values) may go either way: at most 1/256 of the voxels, where a
   // middle-code threshold gave about a quarter of the background (9,500 voxels) to the bright class
   EXPECT_LE(wrong, p.n / 256) << "voxels between the seeds given to the wrong side of the value midpoint";
 }
