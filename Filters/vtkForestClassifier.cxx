@@ -28,6 +28,7 @@
 #include <cmath>
 #include <sstream>
 #include <tuple>
+#include <vector>
 
 namespace
 {
@@ -270,6 +271,36 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   return std::string();
 }
 
+// The part of this rank's piece a consumer asks for when it asks for less than the piece (the
+// painting panel's overlay asks for the painted slice through Extract Subset), else empty.
+// Training needs every seed, so the inputs stay whole; only prediction is restricted: on
+// ct-tooth (103 x 94 x 161, 30 trees) a z slice is 1/161 of the voxels of a full prediction.
+sparsevr::Extent requestedPart(vtkInformation* outInfo, const sparsevr::Extent& piece, int ranks)
+{
+  if (ranks != 1 || !outInfo || !outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    return sparsevr::Extent();
+  }
+  const sparsevr::Extent asked =
+    sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(piece);
+  return asked.empty() || asked == piece ? sparsevr::Extent() : asked;
+}
+
+// The codes (voxel-major, F per voxel) of the voxels of `part`, from codes over `piece`.
+std::vector<std::uint8_t> codesOf(const std::uint8_t* codes, const sparsevr::Extent& piece, const sparsevr::Extent& part, std::size_t F)
+{
+  std::vector<std::uint8_t> out(part.count() * F);
+  std::uint8_t* o = out.data();
+  for (int k = part.lo(2); k <= part.hi(2); ++k)
+    for (int j = part.lo(1); j <= part.hi(1); ++j)
+    {
+      const std::size_t row = static_cast<std::size_t>(part.dim(0)) * F;
+      std::copy_n(codes + piece.index(part.lo(0), j, k) * F, row, o);
+      o += row;
+    }
+  return out;
+}
+
 } // namespace
 
 struct vtkForestClassifier::Cache
@@ -400,6 +431,8 @@ int vtkForestClassifier::RequestData(
   const sparsevr::ProgressRange range(&progress);
   int recomputed[3] = { 0, 0, 0 };
   std::vector<std::string> classNames;
+  sparsevr::Extent part; // not empty: only these voxels predicted, into partPrediction
+  vtkForestHelpers::Prediction partPrediction;
   // progress, and an abort on any rank stops every rank here
   auto stage = [&](double fraction) {
     range.reportAndCheck(fraction);
@@ -542,9 +575,23 @@ int vtkForestClassifier::RequestData(
     vtkSparseVRParallel::Warn(*comm, this, degenerate);
     stage(0.45);
 
-    // 3. every voxel of this rank's piece (kept while the forest and the codes are unchanged)
-    if (cache.predictionModel != cache.modelGeneration || cache.predictionCodes != cache.codes.generation ||
-      cache.predictionNames != classNames || cache.prediction.probability.empty())
+    // 3. every voxel of this rank's piece (kept while the forest and the codes are unchanged), or
+    //    only the part asked for while the whole piece's prediction is not at hand
+    const bool predicted = cache.predictionModel == cache.modelGeneration &&
+      cache.predictionCodes == cache.codes.generation && cache.predictionNames == classNames &&
+      !cache.prediction.probability.empty();
+    part = predicted ? sparsevr::Extent() : requestedPart(outputVector->GetInformationObject(0), in.dataExtent, comm->size());
+    if (!part.empty())
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<std::uint8_t> codes = codesOf(cache.codes.codes.data(), in.dataExtent, part, in.features.names.size());
+      const auto out = partPrediction.Allocate(part.count(), classNames);
+      sparsevr::forest::predict(*cache.model, codes.data(), part.count(), out, range.sub(0.45, 1.0));
+      partPrediction.CacheRanges();
+      partPrediction.seconds = secondsSince(start);
+      recomputed[2] = 1;
+    }
+    else if (!predicted)
     {
       cache.prediction = vtkForestHelpers::Prediction();
       const auto start = std::chrono::steady_clock::now();
@@ -580,7 +627,15 @@ int vtkForestClassifier::RequestData(
   }
 
   output->ShallowCopy(input);
-  cache.prediction.Attach(output);
+  if (part.empty())
+  {
+    cache.prediction.Attach(output);
+  }
+  else
+  {
+    output->Crop(part.e.data());
+    partPrediction.Attach(output);
+  }
   vtkFieldData* fd = output->GetFieldData();
   vtkSparseVRDataUtilities::SetLabelNames(fd, cache.model->classNames);
   // the painted classes' colours (Seed Editor), for the Probabilistic Volume's defaults
@@ -592,7 +647,7 @@ int vtkForestClassifier::RequestData(
   vtkForestHelpers::AddModelFieldData(fd, *cache.model);
   vtkForestHelpers::AddValue(fd, "QuantiseSeconds", cache.codes.seconds);
   vtkForestHelpers::AddValue(fd, "TrainSeconds", cache.trainSeconds);
-  vtkForestHelpers::AddValue(fd, "PredictSeconds", cache.prediction.seconds);
+  vtkForestHelpers::AddValue(fd, "PredictSeconds", part.empty() ? cache.prediction.seconds : partPrediction.seconds);
   vtkNew<vtkIntArray> recomputedArray;
   recomputedArray->SetName("Recomputed");
   for (int r : recomputed)
