@@ -12,6 +12,7 @@ set(sparsevr_gui_classes
   pqSparseVRPaintTool
   pqSparseVRPaintingPanel
   pqSparseVRPipelineBuilder
+  pqSparseVRSliceOverlay
   pqSparseVRSlicePlane)
 
 set(sparsevr_gui_sources pqSparseVRObserver.h)

@@ -66,8 +66,15 @@ QColor pqSparseVRClassColors::defaultColor(const QStringList& names, int index)
     classNames.push_back("class " + std::to_string(classNames.size() + 1));
   }
   const auto defaults = sparsevr::compositor::defaultClassTransferFunctions(classNames, true);
-  const auto& rgb = defaults[static_cast<std::size_t>(index)].color;
-  return QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
+  const auto& d = defaults[static_cast<std::size_t>(index)];
+  if (d.background)
+  {
+    // The Probabilistic Volume's background grey (transparent there) vanished on a grey CT
+    // slice under the background's seeds and overlay: a colour of none of its foreground
+    // classes instead (its palette has no cyan).
+    return QColor::fromRgbF(0.0, 0.85, 0.95);
+  }
+  return QColor::fromRgbF(d.color[0], d.color[1], d.color[2]);
 }
 
 std::vector<double> pqSparseVRClassColors::colorValues(const QList<QColor>& colors)
@@ -111,7 +118,7 @@ void pqSparseVRClassColors::showSeedsAsOverlay(
   {
     vtkSMPVRepresentationProxy::SetScalarColoring(display, "Seeds", vtkDataObject::POINT);
   }
-  configureSeedsLookupTable(display->GetSessionProxyManager(), names, colors);
+  configureClassLookupTable(display->GetSessionProxyManager(), "Seeds", names, colors);
   if (vtkSMPropertyHelper(display, "MapScalars", true).GetAsInt() != 1)
   {
     vtkSMPropertyHelper(display, "MapScalars", true).Set(1);
@@ -119,11 +126,11 @@ void pqSparseVRClassColors::showSeedsAsOverlay(
   }
 }
 
-void pqSparseVRClassColors::configureSeedsLookupTable(
-  vtkSMSessionProxyManager* pxm, const QStringList& names, const QList<QColor>& colors)
+void pqSparseVRClassColors::configureClassLookupTable(
+  vtkSMSessionProxyManager* pxm, const char* array, const QStringList& names, const QList<QColor>& colors)
 {
   vtkNew<vtkSMTransferFunctionManager> manager;
-  vtkSMProxy* lut = pxm ? manager->GetColorTransferFunction("Seeds", pxm) : nullptr;
+  vtkSMProxy* lut = pxm ? manager->GetColorTransferFunction(array, pxm) : nullptr;
   if (!lut)
   {
     return;

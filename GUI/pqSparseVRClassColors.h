@@ -26,11 +26,17 @@ class vtkSMSessionProxyManager;
 class pqSparseVRClassColors
 {
 public:
+  /// The Forest Classifier's most probable class per voxel, 1..L
+  /// (vtkSparseVRDataUtilities::LabelArrayName), which the prediction overlay shows.
+  static constexpr const char* PredictedClassArray = "Label";
+
   /// The classes of a Seed Editor proxy: its ClassNames, and ClassColors completed with defaults.
   static QStringList names(vtkSMProxy* editor);
   static QList<QColor> colors(vtkSMProxy* editor);
 
-  /// The Probabilistic Volume's default colour of class `index` (0-based) among `names`.
+  /// The Probabilistic Volume's default colour of class `index` (0-based) among `names`, but
+  /// cyan for a background class (grey there, where it is transparent): seeds and overlay of
+  /// the background must show on a grey slice.
   static QColor defaultColor(const QStringList& names, int index);
 
   /// ClassColors property values (3 per class) for these colours.
@@ -44,10 +50,11 @@ public:
   /// categorical "Seeds" lookup table: each class its colour, 0 (not labeled) transparent.
   static void showSeedsAsOverlay(vtkSMProxy* display, const QStringList& names, const QList<QColor>& colors);
 
-  /// The "Seeds" lookup table alone (ParaView shares it among all displays coloured by an
-  /// array named Seeds): categorical, the classes' colours, 0 transparent.
-  static void configureSeedsLookupTable(
-    vtkSMSessionProxyManager* pxm, const QStringList& names, const QList<QColor>& colors);
+  /// The lookup table of a class-label array alone (ParaView shares it among all displays
+  /// coloured by an array of that name: "Seeds", the forest's "Label"): categorical, the
+  /// classes' colours, 0 (not labeled) transparent.
+  static void configureClassLookupTable(
+    vtkSMSessionProxyManager* pxm, const char* array, const QStringList& names, const QList<QColor>& colors);
 
   /// Sets the constant colour of every class's Probability_<name> lookup table that exists
   /// (the Probabilistic Volume creates them, with its opacity defaults, when it first shows the

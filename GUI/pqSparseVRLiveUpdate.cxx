@@ -4,6 +4,7 @@
 #include "pqSparseVRClassColors.h"
 #include "pqSparseVRObserver.h"
 #include "pqSparseVRPipelineBuilder.h"
+#include "pqSparseVRSliceOverlay.h"
 
 #include "pqApplicationCore.h"
 #include "pqDataRepresentation.h"
@@ -17,12 +18,14 @@
 #include "vtkPVDataSetAttributesInformation.h"
 #include "vtkSMProxy.h"
 #include "vtkSmartPointer.h"
+#include "vtkLogger.h"
 #include "vtkWeakPointer.h"
 
 #include <QElapsedTimer>
 #include <QPointer>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstring>
 
 namespace
@@ -60,6 +63,8 @@ struct pqSparseVRLiveUpdate::Internals
   bool Enabled = true;
   bool Scheduled = false;
   bool Running = false;
+  bool Pending = false;
+  QPointer<pqSparseVRSliceOverlay> Overlay;
   QElapsedTimer SinceStroke;
   Timing Last;
 };
@@ -104,6 +109,11 @@ void pqSparseVRLiveUpdate::setClassificationView(pqRenderView* view)
   this->Internal->ClassificationView = view;
 }
 
+void pqSparseVRLiveUpdate::setOverlay(pqSparseVRSliceOverlay* overlay)
+{
+  this->Internal->Overlay = overlay;
+}
+
 void pqSparseVRLiveUpdate::setEnabled(bool enabled)
 {
   this->Internal->Enabled = enabled;
@@ -137,7 +147,12 @@ void pqSparseVRLiveUpdate::schedule()
   {
     d.SinceStroke.start();
   }
-  if (d.Scheduled || d.Running)
+  if (d.Running)
+  {
+    d.Pending = true; // run again once the current run (both steps) is over
+    return;
+  }
+  if (d.Scheduled)
   {
     return;
   }
@@ -157,6 +172,7 @@ void pqSparseVRLiveUpdate::run(bool classify)
     return;
   }
   d.Running = true;
+  d.Pending = false;
   // showing the classification and rendering are consequences of the edit, not edits to undo
   pqScopedUndoExclude notUndoable;
   if (!d.SinceStroke.isValid())
@@ -170,35 +186,10 @@ void pqSparseVRLiveUpdate::run(bool classify)
   t.Seeds = step.nsecsElapsed() * 1e-9;
   const int seeded = static_cast<int>(fieldValue(d.Editor, "SeededClasses", 0.0));
 
-  QList<pqPipelineSource*> shown = { d.Editor };
-  QString summary;
   const QList<pqPipelineSource*> forests = pqSparseVRPipelineBuilder::classifiersOf(d.Editor);
-  if (classify && seeded >= 2 && !forests.isEmpty())
-  {
-    step.start();
-    for (pqPipelineSource* forest : forests)
-    {
-      pqSparseVRAbortBehavior::clearAbort(forest); // a new stroke asks for a new run
-      forest->updatePipeline();
-      t.Train += fieldValue(forest, "TrainSeconds", 0.0);
-      t.Predict += fieldValue(forest, "PredictSeconds", 0.0);
-      bool visible = false;
-      for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
-      {
-        visible = visible || shows(view, { forest });
-      }
-      if (!visible && d.ClassificationView)
-      {
-        pqSparseVRPipelineBuilder::showClassification(forest, d.ClassificationView);
-        pqSparseVRClassColors::applyToProbabilityTables(forest->getServer(),
-          pqSparseVRClassColors::names(d.EditorProxy), pqSparseVRClassColors::colors(d.EditorProxy));
-      }
-      shown << forest;
-    }
-    t.Forest = step.nsecsElapsed() * 1e-9;
-    t.Classified = true;
-  }
-  else if (classify && !forests.isEmpty())
+  t.Classified = classify && seeded >= 2 && !forests.isEmpty();
+  QString summary;
+  if (classify && !t.Classified && !forests.isEmpty())
   {
     summary = seeded == 1 ? tr("One class has strokes: paint a second class to classify.")
                           : tr("Paint strokes of two classes to classify.");
@@ -207,29 +198,107 @@ void pqSparseVRLiveUpdate::run(bool classify)
   {
     summary = tr("Live update is off: press Update to classify.");
   }
+  for (pqPipelineSource* forest : t.Classified ? forests : QList<pqPipelineSource*>())
+  {
+    pqSparseVRAbortBehavior::clearAbort(forest); // a new stroke asks for a new run
+  }
+  QList<pqPipelineSource*> first = { d.Editor };
+  if (d.Overlay && d.Overlay->source())
+  {
+    // the overlay shows the classification or nothing: never a prediction of older strokes
+    t.Classified ? d.Overlay->update() : d.Overlay->hide();
+    first << d.Overlay->source();
+  }
 
+  // 1. the views of the seeds and the overlay: the forest trains and predicts the slice only
   step.start();
   for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
   {
-    if (shows(view, shown))
+    if (shows(view, first))
     {
       view->forceRender();
     }
   }
-  t.Render = step.nsecsElapsed() * 1e-9;
-  t.Total = d.SinceStroke.nsecsElapsed() * 1e-9;
-  d.SinceStroke.invalidate();
+  t.Slice = step.nsecsElapsed() * 1e-9;
+  t.Overlay = d.SinceStroke.nsecsElapsed() * 1e-9;
+  t.Waiting = std::max(0.0, t.Overlay - t.Seeds - t.Slice);
   d.Last = t;
-  if (t.Classified)
+  if (!t.Classified)
   {
-    summary = tr("Classified in %1 s (seeds %2 s, forest %3 s: train %4 s, predict %5 s; render %6 s).")
-                .arg(t.Total, 0, 'f', 2)
-                .arg(t.Seeds, 0, 'f', 2)
-                .arg(t.Forest, 0, 'f', 2)
-                .arg(t.Train, 0, 'f', 2)
-                .arg(t.Predict, 0, 'f', 2)
-                .arg(t.Render, 0, 'f', 2);
+    d.SinceStroke.invalidate();
+    d.Running = false;
+    Q_EMIT this->finished(summary);
+    this->runPending();
+    return;
   }
+  Q_EMIT this->finished(this->summary(false));
+  // 2. the whole volume, once the overlay is on screen
+  QTimer::singleShot(0, this, &pqSparseVRLiveUpdate::classifyVolume);
+}
+
+void pqSparseVRLiveUpdate::classifyVolume()
+{
+  Internals& d = *this->Internal;
+  pqScopedUndoExclude notUndoable;
+  QElapsedTimer step;
+  step.start();
+  const QList<pqPipelineSource*> forests = d.Editor ? pqSparseVRPipelineBuilder::classifiersOf(d.Editor) : QList<pqPipelineSource*>();
+  for (pqPipelineSource* forest : forests)
+  {
+    bool visible = false;
+    for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
+    {
+      visible = visible || shows(view, { forest });
+    }
+    if (!visible && d.ClassificationView)
+    {
+      pqSparseVRPipelineBuilder::showClassification(forest, d.ClassificationView);
+      pqSparseVRClassColors::applyToProbabilityTables(forest->getServer(),
+        pqSparseVRClassColors::names(d.EditorProxy), pqSparseVRClassColors::colors(d.EditorProxy));
+    }
+  }
+  // rendering a view updates its representations, which ask the forest for the whole volume
+  // (the forest proxy's own update would repeat the last request, the overlay's slice)
+  for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
+  {
+    if (shows(view, forests))
+    {
+      view->forceRender();
+    }
+  }
+  d.Last.Forest = step.nsecsElapsed() * 1e-9;
+  d.Last.Volume = d.SinceStroke.nsecsElapsed() * 1e-9;
+  d.SinceStroke.invalidate();
   d.Running = false;
-  Q_EMIT this->finished(summary);
+  Q_EMIT this->finished(this->summary(true));
+  this->runPending();
+}
+
+void pqSparseVRLiveUpdate::runPending()
+{
+  if (this->Internal->Pending)
+  {
+    this->Internal->Pending = false;
+    this->schedule();
+  }
+}
+
+QString pqSparseVRLiveUpdate::summary(bool volume) const
+{
+  const Timing& t = this->Internal->Last;
+  const auto s = [](double seconds) { return QString::number(seconds, 'f', 2); };
+  QString text = tr("Overlay %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s, waiting %4 s)")
+                   .arg(s(t.Overlay), s(t.Seeds), s(t.Slice), s(t.Waiting));
+  if (volume)
+  {
+    text += tr("; 3D view %1 s after it (the volume predicted and rendered %2 s, waiting %3 s).")
+              .arg(s(t.Volume), s(t.Forest), s(std::max(0.0, t.Volume - t.Overlay - t.Forest)));
+  }
+  else
+  {
+    text += tr("; the 3D view follows.");
+  }
+  // in the log as well, for scripts and tests that time the GUI (stderr at verbosity INFO)
+  vtkLogF(INFO, "SparseVR live update: %s", text.toUtf8().constData());
+  return text;
 }

@@ -5,6 +5,7 @@
 #include "pqSparseVRObserver.h"
 #include "pqSparseVRPaintTool.h"
 #include "pqSparseVRPipelineBuilder.h"
+#include "pqSparseVRSliceOverlay.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
@@ -94,6 +95,7 @@ struct pqSparseVRPaintingPanel::Internals
 
   pqSparseVRPaintTool* Tool = nullptr;
   pqSparseVRLiveUpdate* Live = nullptr;
+  pqSparseVRSliceOverlay* Overlay = nullptr;
 
   QPushButton* Classify = nullptr;
   QLabel* EditorLabel = nullptr;
@@ -110,6 +112,8 @@ struct pqSparseVRPaintingPanel::Internals
   QPushButton* Redo = nullptr;
   QCheckBox* LiveUpdate = nullptr;
   QPushButton* Update = nullptr;
+  QCheckBox* ShowPrediction = nullptr;
+  QDoubleSpinBox* PredictionOpacity = nullptr;
   QLabel* Status = nullptr;
 };
 
@@ -247,6 +251,24 @@ void pqSparseVRPaintingPanel::constructor()
   updateRow->addWidget(d.Update);
   layout->addLayout(updateRow);
 
+  auto overlayRow = new QHBoxLayout;
+  d.ShowPrediction = new QCheckBox(tr("Prediction on the slice"), body);
+  d.ShowPrediction->setObjectName("ShowPrediction");
+  d.ShowPrediction->setChecked(true);
+  d.ShowPrediction->setToolTip(tr("Show each voxel of the painted slice in the colour of its predicted class; "
+                                  "after a stroke this slice is classified first, the 3D view follows."));
+  d.PredictionOpacity = new QDoubleSpinBox(body);
+  d.PredictionOpacity->setObjectName("PredictionOpacity");
+  d.PredictionOpacity->setRange(0.0, 1.0);
+  d.PredictionOpacity->setSingleStep(0.1);
+  d.PredictionOpacity->setDecimals(2);
+  d.PredictionOpacity->setValue(pqSparseVRSliceOverlay::DefaultOpacity);
+  d.PredictionOpacity->setToolTip(tr("Opacity of the prediction over the grey slice."));
+  overlayRow->addWidget(d.ShowPrediction);
+  overlayRow->addWidget(new QLabel(tr("Opacity"), body));
+  overlayRow->addWidget(d.PredictionOpacity);
+  layout->addLayout(overlayRow);
+
   d.Status = new QLabel(body);
   d.Status->setObjectName("Status");
   d.Status->setWordWrap(true);
@@ -257,6 +279,8 @@ void pqSparseVRPaintingPanel::constructor()
 
   d.Tool = new pqSparseVRPaintTool(this);
   d.Live = new pqSparseVRLiveUpdate(this);
+  d.Overlay = new pqSparseVRSliceOverlay(this);
+  d.Live->setOverlay(d.Overlay);
   d.EditorObserver = vtkSmartPointer<pqSparseVRObserver>::New();
   d.EditorObserver->SetCallback([this](vtkObject*, unsigned long, vtkCommand*) {
     if (!this->Internal->RefreshScheduled)
@@ -278,6 +302,9 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, &pqSparseVRPaintingPanel::showStatus);
   QObject::connect(d.LiveUpdate, &QCheckBox::toggled, d.Live, &pqSparseVRLiveUpdate::setEnabled);
   QObject::connect(d.Update, &QPushButton::clicked, d.Live, &pqSparseVRLiveUpdate::classifyNow);
+  QObject::connect(d.ShowPrediction, &QCheckBox::toggled, d.Overlay, &pqSparseVRSliceOverlay::setEnabled);
+  QObject::connect(d.PredictionOpacity, QOverload<double>::of(&QDoubleSpinBox::valueChanged), d.Overlay,
+    &pqSparseVRSliceOverlay::setOpacity);
 
   pqUndoStack* stack = pqApplicationCore::instance()->getUndoStack();
   if (stack)
@@ -382,7 +409,7 @@ void pqSparseVRPaintingPanel::classify()
   Internals& d = *this->Internal;
   pqOutputPort* port = pqActiveObjects::instance().activePort();
   QString error;
-  const pqSparseVRPipelineBuilder::Pipeline pipeline = pqSparseVRPipelineBuilder::classify(port, error);
+  const pqSparseVRPipelineBuilder::Pipeline pipeline = pqSparseVRPipelineBuilder::classify(port, d.Overlay, error);
   if (!pipeline.Editor)
   {
     this->showStatus(error);
@@ -441,7 +468,9 @@ void pqSparseVRPaintingPanel::updateOverlays()
   const QStringList names = pqSparseVRClassColors::names(d.EditorProxy);
   const QList<QColor> colors = pqSparseVRClassColors::colors(d.EditorProxy);
   // every display coloured by Seeds shows them through this one lookup table
-  pqSparseVRClassColors::configureSeedsLookupTable(d.Editor->getServer()->proxyManager(), names, colors);
+  pqSparseVRClassColors::configureClassLookupTable(d.Editor->getServer()->proxyManager(), "Seeds", names, colors);
+  pqSparseVRClassColors::configureClassLookupTable(
+    d.Editor->getServer()->proxyManager(), pqSparseVRClassColors::PredictedClassArray, names, colors);
   pqSparseVRClassColors::applyToProbabilityTables(d.Editor->getServer(), names, colors);
 }
 

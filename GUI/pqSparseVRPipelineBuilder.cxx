@@ -1,6 +1,7 @@
 #include "pqSparseVRPipelineBuilder.h"
 
 #include "pqSparseVRClassColors.h"
+#include "pqSparseVRSliceOverlay.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
@@ -196,7 +197,8 @@ pqPipelineSource* pqSparseVRPipelineBuilder::createDefaultFeatures(pqPipelineSou
   return createFilter("HierarchicalCSCFeatures", cscInputs);
 }
 
-pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(pqOutputPort* volume, QString& error)
+pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(
+  pqOutputPort* volume, pqSparseVRSliceOverlay* overlay, QString& error)
 {
   Pipeline pipeline;
   vtkPVDataInformation* info = volume ? volume->getDataInformation() : nullptr;
@@ -257,16 +259,23 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(pqOutput
     return pipeline;
   }
   vtkSMProxy* slice = showSliceToPaintOn(volume, pipeline.PaintView);
-  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-  vtkSMProxy* overlay = controller->Show(pipeline.Editor->getSourceProxy(), 0, pipeline.PaintView->getViewProxy());
-  if (slice && overlay)
+  if (overlay)
   {
-    vtkSMRepresentationProxy::SetRepresentationType(overlay, "Slice");
-    vtkSMPropertyHelper(overlay, "SliceMode").Set(vtkSMPropertyHelper(slice, "SliceMode").GetAsInt());
-    vtkSMPropertyHelper(overlay, "Slice").Set(vtkSMPropertyHelper(slice, "Slice").GetAsInt());
-    pqSparseVRClassColors::showSeedsAsOverlay(overlay, names, colors);
-    linkProperty(slice, overlay, "Slice");
-    linkProperty(slice, overlay, "SliceMode");
+    // shown before the seeds, so that the seeds are drawn over the prediction
+    overlay->create(pipeline.Forest, slice, pipeline.PaintView);
+    pqSparseVRClassColors::configureClassLookupTable(
+      pipeline.Forest->getServer()->proxyManager(), pqSparseVRClassColors::PredictedClassArray, names, colors);
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMProxy* seeds = controller->Show(pipeline.Editor->getSourceProxy(), 0, pipeline.PaintView->getViewProxy());
+  if (slice && seeds)
+  {
+    vtkSMRepresentationProxy::SetRepresentationType(seeds, "Slice");
+    vtkSMPropertyHelper(seeds, "SliceMode").Set(vtkSMPropertyHelper(slice, "SliceMode").GetAsInt());
+    vtkSMPropertyHelper(seeds, "Slice").Set(vtkSMPropertyHelper(slice, "Slice").GetAsInt());
+    pqSparseVRClassColors::showSeedsAsOverlay(seeds, names, colors);
+    linkProperty(slice, seeds, "Slice");
+    linkProperty(slice, seeds, "SliceMode");
   }
   pipeline.ClassificationView = viewBeside(pipeline.PaintView);
   pqActiveObjects::instance().setActiveView(pipeline.PaintView);

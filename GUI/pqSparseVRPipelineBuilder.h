@@ -2,11 +2,13 @@
  * @class   pqSparseVRPipelineBuilder
  * @brief   The one-step "Classify": the default pipeline for a volume, laid out to paint on.
  *
- * classify() builds, for the active volume, features -> Seed Editor -> Forest Classifier, shows
- * the volume as a grey slice with the seeds over it (categorical, 0 transparent) in the active
- * render view, splits the layout for a render view where the Forest Classifier's output appears
- * as Probabilistic Volume once two classes have strokes, and computes the features (with
- * progress; the progress bar's abort button stops them). One undo step.
+ * classify() builds, for the active volume, features (Filter Bank Features -> Hierarchical CSC
+ * Features) and the Seed Editor -> Forest Classifier, shows the volume as a grey slice with the
+ * prediction overlay (pqSparseVRSliceOverlay, hidden until two classes have strokes) and the
+ * seeds over it (categorical, 0 transparent) in the active render view, splits the layout for a
+ * render view where the Forest Classifier's output appears as Probabilistic Volume once two
+ * classes have strokes, and computes the features (with progress; the progress bar's abort
+ * button stops them). One undo step.
  */
 
 #ifndef pqSparseVRPipelineBuilder_h
@@ -20,6 +22,7 @@ class pqDataRepresentation;
 class pqOutputPort;
 class pqPipelineSource;
 class pqRenderView;
+class pqSparseVRSliceOverlay;
 
 class pqSparseVRPipelineBuilder
 {
@@ -39,15 +42,14 @@ public:
   static constexpr int LivePaintingTrees = 30;
 
   /**
-   * The features Classify computes. THE one place that chooses them: Hierarchical CSC Features
-   * with its defaults. (When Filter Bank Features is part of the product, this becomes
-   * FilterBankFeatures followed by HierarchicalCSCFeatures.)
+   * The features Classify computes. THE one place that chooses them: Filter Bank Features, then
+   * Hierarchical CSC Features on its output, each with its defaults.
    */
   static pqPipelineSource* createDefaultFeatures(pqPipelineSource* volume, int port);
 
-  /// Builds and shows the pipeline for `volume`; on failure returns an empty Pipeline and says
-  /// why in `error`.
-  static Pipeline classify(pqOutputPort* volume, QString& error);
+  /// Builds and shows the pipeline for `volume`, the prediction overlay in `overlay`; on failure
+  /// returns an empty Pipeline and says why in `error`.
+  static Pipeline classify(pqOutputPort* volume, pqSparseVRSliceOverlay* overlay, QString& error);
 
   /// Shows `forest` as Probabilistic Volume in `view` (resetting its camera) and returns it.
   static pqDataRepresentation* showClassification(pqPipelineSource* forest, pqRenderView* view);

@@ -1,0 +1,104 @@
+"""Steps of the GUI test Testing/GUI/PredictionOverlay.xml (run in the ParaView GUI's Python
+shell by the event playback): after Classify and strokes of two classes, the painted slice shows
+the current classification (an Extract Subset of the forest, one voxel thick, on the slice shown,
+coloured by the forest's Label through the classes' colours), equal to the whole volume's
+prediction there; the panel's toggle hides and shows it, its opacity reaches it, and it follows
+the slice when the slice moves. The background class's colour shows on a grey slice."""
+
+import colorsys
+import sys
+
+from TestPaintingGUI import SLICE, VOLUME_SIZE, _report, open_volume  # noqa: F401 (the events call open_volume)
+
+
+def _overlay():
+    from paraview import simple
+    import sparsevr_testing as T
+
+    subset = simple.FindSource("Prediction on the slice")
+    T.check(subset is not None, "Classify made no prediction overlay: sources %s" % list(simple.GetSources().keys()))
+    paint = [v for v in simple.GetViews() if v.GetXMLName() == "RenderView" and
+             any(r.Input.SMProxy == subset.SMProxy for r in v.Representations if hasattr(r, "Input"))]
+    T.check(len(paint) == 1, "the overlay must be shown in one view (the painted slice's): %d" % len(paint))
+    view = paint[0]
+    display = simple.GetDisplayProperties(subset, view)
+    return subset, view, display
+
+
+@_report
+def check(slice_index, visible, opacity):
+    """The overlay on slice `slice_index` (normal z), shown or hidden, with this opacity; shown, it
+    equals the forest's whole-volume prediction on that slice."""
+    import numpy as np
+    from paraview import simple
+    import sparsevr_testing as T
+
+    subset, view, display = _overlay()
+    T.check(bool(display.Visibility) == visible, "overlay visibility %s, expected %s" % (display.Visibility, visible))
+    T.check(abs(display.Opacity - opacity) < 1e-9, "overlay opacity %s, expected %s" % (display.Opacity, opacity))
+    N = VOLUME_SIZE
+    T.check(list(subset.VOI) == [0, N - 1, 0, N - 1, slice_index, slice_index],
+            "the overlay must be the slice shown (z = %d): VOI %s" % (slice_index, list(subset.VOI)))
+    if not visible:
+        sys.__stdout__.write("overlay hidden on slice %d\n" % slice_index)
+        sys.__stdout__.flush()
+        return
+    T.check(display.Representation == "Slice" and display.ColorArrayName[1] == "Label",
+            "the overlay is a Slice coloured by Label: %s by %s" % (display.Representation, display.ColorArrayName))
+    lut = display.LookupTable
+    lut = getattr(lut, "SMProxy", lut)
+    values = lambda name: [lut.GetProperty(name).GetElement(i) for i in range(lut.GetProperty(name).GetNumberOfElements())]
+    editor = simple.FindSource("SeedEditor1")
+    T.check(values("IndexedLookup") == [1] and values("IndexedColors") == list(editor.ClassColors),
+            "the overlay's colours are the classes': %s against %s" % (values("IndexedColors"), list(editor.ClassColors)))
+    shown = T.point_array(subset, "Label")
+    forest = simple.FindSource("ForestClassifier1")
+    whole = T.point_array(forest, "Label").reshape(N, N, N)
+    T.check(shown.size == N * N and np.array_equal(shown, whole[slice_index].ravel()),
+            "the overlay must equal the forest's prediction on slice %d" % slice_index)
+    sys.__stdout__.write("overlay on slice %d: classes %s\n" % (slice_index, np.bincount(shown).tolist()))
+    sys.__stdout__.flush()
+
+
+@_report
+def background_colour():
+    """The background class's colour stands out on a grey slice (it was the grey of the
+    Probabilistic Volume's transparent background)."""
+    from paraview import simple
+    import sparsevr_testing as T
+
+    editor = simple.FindSource("SeedEditor1")
+    rgb = list(editor.ClassColors)[0:3]
+    _, saturation, _ = colorsys.rgb_to_hsv(*rgb)
+    T.check(saturation > 0.5, "the background's colour %s is too grey (saturation %.2f) to show on a grey slice" % (rgb, saturation))
+
+
+@_report
+def move_slice(index):
+    """The user moves the painted slice (the Properties panel's Slice of the grey slice)."""
+    from paraview import simple
+
+    subset, view, _ = _overlay()
+    scene = simple.FindSource("SyntheticScene1")
+    simple.GetDisplayProperties(scene, view).Slice = index
+    simple.Render(view)
+
+
+@_report
+def passed():
+    sys.__stdout__.write("SPARSEVR-GUI-CHECKS-PASSED\n")
+    sys.__stdout__.flush()
+
+
+@_report
+def screenshot(name):
+    """The painted slice's view as an image in the test's temporary folder (for review)."""
+    import os
+    from paraview import simple
+    import sparsevr_testing as T
+
+    _, view, _ = _overlay()
+    path = os.path.join(T.temp_dir(), name)
+    simple.SaveScreenshot(path, view, ImageResolution=[400, 400])
+    sys.__stdout__.write("painted slice saved to %s\n" % path)
+    sys.__stdout__.flush()
