@@ -4,6 +4,8 @@
 
 #include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
+#include "pqOutputPort.h"
+#include "pqPipelineFilter.h"
 #include "pqPipelineSource.h"
 #include "pqProgressManager.h"
 #include "pqProgressWidget.h"
@@ -130,6 +132,22 @@ void pqSparseVRAbortBehavior::clearAbort(pqPipelineSource* source)
       proxy->MarkDirty(proxy);
     }
   }
+}
+
+QString pqSparseVRAbortBehavior::abortedNotice(pqPipelineSource* source)
+{
+  for (pqPipelineSource* s = source; s;)
+  {
+    vtkSMProxy* proxy = s->getProxy();
+    auto algorithm = vtkAlgorithm::SafeDownCast(proxy->GetClientSideObject());
+    if (algorithm && algorithm->GetAbortExecute())
+    {
+      return tr("%1 was aborted: press Apply to run it again.").arg(s->getSMName());
+    }
+    auto filter = qobject_cast<pqPipelineFilter*>(s);
+    s = filter && filter->getInputCount() > 0 ? filter->getInput(0) : nullptr;
+  }
+  return QString();
 }
 
 void pqSparseVRAbortBehavior::startup()
@@ -340,8 +358,7 @@ void pqSparseVRAbortBehavior::updateEnded()
       this->Internal->Armed.push_back(source);
       if (auto main = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
       {
-        main->statusBar()->showMessage(
-          tr("%1 was aborted: press Apply to run it again.").arg(source->getSMName()), 10000);
+        main->statusBar()->showMessage(abortedNotice(source), 10000);
       }
     }
   });

@@ -23,6 +23,7 @@
 #define pqSparseVRAbortBehavior_h
 
 #include <QObject>
+#include <QString>
 
 #include <memory>
 
@@ -48,6 +49,10 @@ public:
 
   /// Clears a flag left by an abort (the panel calls it before re-running a classifier).
   static void clearAbort(pqPipelineSource* source);
+
+  /// "<name> was aborted: press Apply to run it again." for `source` or the first of its
+  /// upstream filters whose abort flag is still set; empty when none is.
+  static QString abortedNotice(pqPipelineSource* source);
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

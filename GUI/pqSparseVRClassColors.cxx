@@ -2,6 +2,9 @@
 
 #include "compositor/ClassDefaults.h"
 
+#include "pqDataRepresentation.h"
+#include "pqOutputPort.h"
+#include "pqPipelineSource.h"
 #include "pqServer.h"
 #include "vtkDataObject.h"
 #include "vtkSMCoreUtilities.h"
@@ -198,6 +201,43 @@ void pqSparseVRClassColors::applyToProbabilityTables(
     {
       vtkSMPropertyHelper(lut, "RGBPoints").Set(points.data(), 8);
       lut->UpdateVTKObjects();
+    }
+  }
+}
+
+void pqSparseVRClassColors::renameProbabilityArray(pqPipelineSource* forest, const QString& from, const QString& to)
+{
+  const std::string oldArray = probabilityArrayName(from).toStdString();
+  const std::string newArray = probabilityArrayName(to).toStdString();
+  if (!forest || oldArray == newArray)
+  {
+    return;
+  }
+  for (pqDataRepresentation* repr : forest->getOutputPort(0)->getRepresentations(nullptr))
+  {
+    vtkSMProxy* display = repr->getProxy();
+    bool changed = false;
+    if (display->GetProperty("ProbabilityArrays"))
+    {
+      vtkSMPropertyHelper chosen(display, "ProbabilityArrays");
+      for (unsigned int i = 0; i < chosen.GetNumberOfElements(); ++i)
+      {
+        if (oldArray == chosen.GetAsString(i))
+        {
+          chosen.Set(i, newArray.c_str());
+          changed = true;
+        }
+      }
+    }
+    const char* colorBy = vtkSMPropertyHelper(display, "ColorArrayName", true).GetInputArrayNameToProcess();
+    if (colorBy && oldArray == colorBy)
+    {
+      vtkSMPVRepresentationProxy::SetScalarColoring(display, newArray.c_str(), vtkDataObject::POINT);
+      changed = true;
+    }
+    if (changed)
+    {
+      display->UpdateVTKObjects();
     }
   }
 }

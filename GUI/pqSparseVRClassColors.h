@@ -19,6 +19,7 @@
 
 #include <vector>
 
+class pqPipelineSource;
 class pqServer;
 class vtkSMProxy;
 class vtkSMSessionProxyManager;
@@ -55,6 +56,11 @@ public:
   /// classes' colours, 0 (not labeled) transparent.
   static void configureClassLookupTable(
     vtkSMSessionProxyManager* pxm, const char* array, const QStringList& names, const QList<QColor>& colors);
+
+  /// A class renamed from `from` to `to`: the displays of `forest` that choose or colour by its
+  /// probability array (Probabilistic Volume's ProbabilityArrays, ColorArrayName) follow, so that
+  /// they do not ask for an array the forest no longer makes.
+  static void renameProbabilityArray(pqPipelineSource* forest, const QString& from, const QString& to);
 
   /// Sets the constant colour of every class's Probability_<name> lookup table that exists
   /// (the Probabilistic Volume creates them, with its opacity defaults, when it first shows the

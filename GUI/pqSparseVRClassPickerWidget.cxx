@@ -28,9 +28,16 @@ pqSparseVRClassPickerWidget::pqSparseVRClassPickerWidget(vtkSMProxy* proxy, vtkS
   this->Classes = new QComboBox(this);
   this->Classes->setObjectName("Classes");
   this->Classes->setToolTip(tr("The class whose colour and opacity over its probability to edit"));
+  // The combo box's width followed its longest entry (the class names, or the hint shown before
+  // any), and in the Properties panel's width the button was squeezed to "E": the combo box
+  // gives way instead, the button keeps its text.
+  this->Classes->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  this->Classes->setMinimumContentsLength(8);
+  this->Classes->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   auto editButton = new QPushButton(tr("Edit"), this);
   editButton->setObjectName("EditClass");
   editButton->setToolTip(tr("Open this class's colour and opacity curves in the Color Map Editor"));
+  editButton->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   layout->addWidget(this->Classes, 1);
   layout->addWidget(editButton);
   QObject::connect(editButton, &QPushButton::clicked, this, &pqSparseVRClassPickerWidget::edit);

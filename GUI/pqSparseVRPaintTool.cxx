@@ -24,6 +24,7 @@
 
 #include <cmath>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace
@@ -121,6 +122,11 @@ void pqSparseVRPaintTool::setGrid(const pqSparseVRGrid& grid)
   this->Internal->Grid = grid;
 }
 
+const pqSparseVRGrid& pqSparseVRPaintTool::grid() const
+{
+  return this->Internal->Grid;
+}
+
 void pqSparseVRPaintTool::setBrush(double radius, const QColor& color)
 {
   this->Internal->Radius = radius;
@@ -140,8 +146,9 @@ void pqSparseVRPaintTool::watchViews()
     }
     Internals::Watched w;
     w.Interactor = interactor;
-    for (unsigned long event :
-      { vtkCommand::LeftButtonPressEvent, vtkCommand::MouseMoveEvent, vtkCommand::LeftButtonReleaseEvent })
+    for (unsigned long event : { vtkCommand::LeftButtonPressEvent, vtkCommand::MouseMoveEvent,
+           vtkCommand::LeftButtonReleaseEvent, vtkCommand::MouseWheelForwardEvent,
+           vtkCommand::MouseWheelBackwardEvent, vtkCommand::KeyPressEvent })
     {
       w.Tags.push_back(interactor->AddObserver(event, this->Internal->Observer, Priority));
     }
@@ -183,6 +190,11 @@ void pqSparseVRPaintTool::onEvent(vtkObject* caller, unsigned long event, vtkCom
   }
   const int* position = interactor->GetEventPosition();
   const bool stroking = d.StrokeView == view && !d.Points.empty();
+  if (!stroking && this->onKeyOrWheel(caller, view, event))
+  {
+    command->AbortFlagOn();
+    return;
+  }
 
   if (event == vtkCommand::LeftButtonPressEvent)
   {
@@ -245,6 +257,60 @@ void pqSparseVRPaintTool::onEvent(vtkObject* caller, unsigned long event, vtkCom
     command->AbortFlagOn();
     Q_EMIT this->strokeFinished(axis, values);
   }
+}
+
+bool pqSparseVRPaintTool::onKeyOrWheel(vtkObject* caller, pqView* view, unsigned long event)
+{
+  Internals& d = *this->Internal;
+  auto interactor = vtkRenderWindowInteractor::SafeDownCast(caller);
+  if (d.Mode == Navigate || !d.Grid.Valid)
+  {
+    return false;
+  }
+  const int* position = interactor->GetEventPosition();
+  int slices = 0;
+  if (event == vtkCommand::MouseWheelForwardEvent || event == vtkCommand::MouseWheelBackwardEvent)
+  {
+    if (interactor->GetControlKey())
+    {
+      return false; // Ctrl+wheel zooms, as the wheel does in Navigate mode
+    }
+    slices = event == vtkCommand::MouseWheelForwardEvent ? 1 : -1;
+  }
+  else if (event == vtkCommand::KeyPressEvent)
+  {
+    const std::string key = interactor->GetKeySym() ? interactor->GetKeySym() : "";
+    if (key == "Prior" || key == "Next")
+    {
+      slices = key == "Prior" ? 1 : -1;
+    }
+    else if (key == "plus" || key == "equal" || key == "bracketright" || key == "KP_Add")
+    {
+      Q_EMIT this->brushStep(1);
+      return true;
+    }
+    else if (key == "minus" || key == "bracketleft" || key == "KP_Subtract")
+    {
+      Q_EMIT this->brushStep(-1);
+      return true;
+    }
+    else if (key == "o" || key == "O")
+    {
+      Q_EMIT this->overlayToggled();
+      return true;
+    }
+  }
+  if (slices == 0)
+  {
+    return false;
+  }
+  const pqSparseVRSlicePlane plane = pqSparseVRSlicePlane::find(view, d.Grid, position[0], position[1]);
+  if (!plane.Valid)
+  {
+    return false;
+  }
+  Q_EMIT this->sliceStep(view, plane, slices);
+  return true;
 }
 
 void pqSparseVRPaintTool::updateFeedback(bool visible)

@@ -8,6 +8,9 @@
  * stroke and the brush outline as it goes, and at release emits strokeFinished(). It writes
  * nothing itself: the painting panel turns a finished stroke into Seed Editor properties. Other
  * buttons, and the left button outside a slice or in Navigate mode, move the camera as usual.
+ * In a painting mode, as in ilastik and Slicer, the wheel over a slice and Page Up / Page Down
+ * ask for the next or previous slice (Ctrl+wheel still zooms), + / - (or ] / [) for a larger or
+ * smaller brush and O to show or hide the prediction overlay: the panel acts on them.
  */
 
 #ifndef pqSparseVRPaintTool_h
@@ -47,6 +50,7 @@ public:
 
   /// The grid of the volume being painted; strokes are only taken on slices of it.
   void setGrid(const pqSparseVRGrid& grid);
+  const pqSparseVRGrid& grid() const;
 
   /// How the outline of the brush is drawn (world radius; a 3D brush is drawn the same).
   void setBrush(double radius, const QColor& color);
@@ -56,6 +60,12 @@ Q_SIGNALS:
   void strokeFinished(int axis, const QVector<double>& points);
   /// A press that could not paint, explained.
   void message(const QString& text);
+  /// The wheel or Page Up / Page Down over the slice `plane` of `view`: `delta` slices on.
+  void sliceStep(pqView* view, const pqSparseVRSlicePlane& plane, int delta);
+  /// + / - : a brush `delta` steps larger (or smaller).
+  void brushStep(int delta);
+  /// O: show or hide the prediction overlay.
+  void overlayToggled();
 
 private Q_SLOTS:
   void watchViews();
@@ -63,6 +73,7 @@ private Q_SLOTS:
 
 private:
   void onEvent(vtkObject* interactor, unsigned long event, vtkCommand* command);
+  bool onKeyOrWheel(vtkObject* interactor, pqView* view, unsigned long event);
   void updateFeedback(bool visible);
 
   struct Internals;

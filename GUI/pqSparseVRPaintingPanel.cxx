@@ -1,5 +1,6 @@
 #include "pqSparseVRPaintingPanel.h"
 
+#include "pqSparseVRAbortBehavior.h"
 #include "pqSparseVRClassColors.h"
 #include "pqSparseVRLiveUpdate.h"
 #include "pqSparseVRObserver.h"
@@ -16,6 +17,7 @@
 #include "pqRenderView.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
+#include "pqView.h"
 #include "pqUndoStack.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
@@ -39,6 +41,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace
@@ -299,6 +303,9 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.Radius, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, &pqSparseVRPaintingPanel::brushChanged);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::strokeFinished, this, &pqSparseVRPaintingPanel::strokeFinished);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::message, this, &pqSparseVRPaintingPanel::showStatus);
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::sliceStep, this, &pqSparseVRPaintingPanel::stepSlice);
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::brushStep, this, &pqSparseVRPaintingPanel::stepBrush);
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::overlayToggled, d.ShowPrediction, &QCheckBox::toggle);
   QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, &pqSparseVRPaintingPanel::showStatus);
   QObject::connect(d.LiveUpdate, &QCheckBox::toggled, d.Live, &pqSparseVRLiveUpdate::setEnabled);
   QObject::connect(d.Update, &QPushButton::clicked, d.Live, &pqSparseVRLiveUpdate::classifyNow);
@@ -427,8 +434,10 @@ void pqSparseVRPaintingPanel::classify()
   }
   d.Tools->button(pqSparseVRPaintTool::Brush)->setChecked(true);
   this->toolChanged();
-  this->showStatus(tr("Paint a stroke of each class on the slice (left-drag); the classification appears on the "
-                      "right once two classes have strokes."));
+  const QString aborted = pqSparseVRAbortBehavior::abortedNotice(pipeline.Features);
+  this->showStatus(!aborted.isEmpty() ? aborted
+                                      : tr("Paint a stroke of each class on the slice (left-drag); the classification "
+                                           "appears on the right once two classes have strokes."));
 }
 
 void pqSparseVRPaintingPanel::refreshClasses()
@@ -550,8 +559,15 @@ void pqSparseVRPaintingPanel::classRenamed(QListWidgetItem* item)
     QTimer::singleShot(0, this, &pqSparseVRPaintingPanel::refreshClasses);
     return;
   }
+  const QString from = names[row];
   names[row] = name;
+  BEGIN_UNDO_SET(tr(RenameClassLabel));
   this->setClasses(names, pqSparseVRClassColors::colors(d.EditorProxy), tr(RenameClassLabel));
+  for (pqPipelineSource* forest : pqSparseVRPipelineBuilder::classifiersOf(d.Editor))
+  {
+    pqSparseVRClassColors::renameProbabilityArray(forest, from, name);
+  }
+  END_UNDO_SET();
 }
 
 void pqSparseVRPaintingPanel::selectedClassChanged()
@@ -615,6 +631,45 @@ void pqSparseVRPaintingPanel::strokeFinished(int axis, const QVector<double>& po
   vtkSMPropertyHelper(d.EditorProxy, "Strokes").Set(all.data(), static_cast<unsigned int>(all.size()));
   d.EditorProxy->UpdateVTKObjects();
   END_UNDO_SET();
+}
+
+void pqSparseVRPaintingPanel::stepSlice(pqView* view, const pqSparseVRSlicePlane& plane, int delta)
+{
+  const pqSparseVRGrid& grid = this->Internal->Tool->grid();
+  const int axis = plane.Axis;
+  const int last = grid.dimension(axis) - 1;
+  // a view change, not an edit: the strokes' undo stays on top of the stack
+  pqScopedUndoExclude notUndoable;
+  int index = 0;
+  if (plane.Representation)
+  {
+    vtkSMPropertyHelper slice(plane.Representation, "Slice");
+    index = std::max(0, std::min(last, slice.GetAsInt() + delta));
+    slice.Set(index);
+    plane.Representation->UpdateVTKObjects();
+  }
+  else
+  {
+    // a pane of the Orthographic Slice View: its slice position, one voxel on
+    vtkSMProxy* proxy = view->getProxy();
+    double position[3];
+    vtkSMPropertyHelper(proxy, "SlicePosition").Get(position, 3);
+    const double first = grid.Origin[axis] + grid.Extent[2 * axis] * grid.Spacing[axis];
+    index = std::max(0, std::min(last, static_cast<int>(std::lround((position[axis] - first) / grid.Spacing[axis])) + delta));
+    position[axis] = first + index * grid.Spacing[axis];
+    vtkSMPropertyHelper(proxy, "SlicePosition").Set(position, 3);
+    proxy->UpdateVTKObjects();
+  }
+  view->render();
+  this->showStatus(tr("Slice %1 of %2 (normal %3).").arg(index).arg(last).arg(QChar('x' + axis)));
+}
+
+void pqSparseVRPaintingPanel::stepBrush(int delta)
+{
+  Internals& d = *this->Internal;
+  // one voxel of the painted grid per key press
+  const double step = d.Tool->grid().Valid ? d.Tool->grid().smallestSpacing() : 1.0;
+  d.Radius->setValue(std::max(0.0, d.Radius->value() + delta * step));
 }
 
 void pqSparseVRPaintingPanel::refreshUndo()

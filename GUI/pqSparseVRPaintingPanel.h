@@ -22,6 +22,8 @@
 #include <memory>
 
 class pqPipelineSource;
+class pqSparseVRSlicePlane;
+class pqView;
 class QListWidgetItem;
 
 class pqSparseVRPaintingPanel : public QDockWidget
@@ -51,6 +53,8 @@ private Q_SLOTS:
   void toolChanged();
   void brushChanged();
   void strokeFinished(int axis, const QVector<double>& points);
+  void stepSlice(pqView* view, const pqSparseVRSlicePlane& plane, int delta);
+  void stepBrush(int delta);
   void refreshClasses();
   void refreshUndo();
   void showStatus(const QString& text);

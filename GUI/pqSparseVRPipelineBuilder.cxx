@@ -19,6 +19,7 @@
 #include "vtkPVDataInformation.h"
 #include "vtkPVDataSetAttributesInformation.h"
 #include "vtkSMPVRepresentationProxy.h"
+#include "vtkSMProperty.h"
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMPropertyLink.h"
@@ -192,6 +193,9 @@ pqPipelineSource* pqSparseVRPipelineBuilder::createDefaultFeatures(pqPipelineSou
   {
     return nullptr;
   }
+  // applied, not shown: left "not applied", Apply stayed green after Classify and, pressed,
+  // showed the bank as a new filter in place of its input, the grey slice painted on
+  applyWithoutShowing(bank);
   QMap<QString, QList<pqOutputPort*>> cscInputs;
   cscInputs["Input"] << bank->getOutputPort(0);
   return createFilter("HierarchicalCSCFeatures", cscInputs);
@@ -201,6 +205,13 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(
   pqOutputPort* volume, pqSparseVRSliceOverlay* overlay, QString& error)
 {
   Pipeline pipeline;
+  if (volume && volume->getSource()->modifiedState() == pqProxy::UNINITIALIZED)
+  {
+    // a reader not applied yet has no data, only a type: say what to do, not what is missing
+    error = QObject::tr("Press Apply first: %1 has no data until it is applied. Then press Classify.")
+              .arg(volume->getSource()->getSMName());
+    return pipeline;
+  }
   vtkPVDataInformation* info = volume ? volume->getDataInformation() : nullptr;
   const char* type = info ? info->GetDataSetTypeAsString() : nullptr;
   if (!type || std::strcmp(type, "vtkImageData") != 0 || info->GetNumberOfPoints() == 0)
@@ -284,6 +295,16 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(
 
   // the features now (progress bar, abortable), so that strokes only train and predict
   pipeline.Features->updatePipeline();
+  // The forest was made before the features existed, so its Feature Arrays list (the features'
+  // arrays) was empty: every feature was used, but the Properties panel showed every box
+  // unchecked. Now that the list is known, its default: all of them.
+  vtkSMProxy* forest = pipeline.Forest->getProxy();
+  if (vtkSMProperty* arrays = forest->GetProperty("FeatureArrays"))
+  {
+    arrays->ResetToDomainDefaults();
+    forest->UpdateVTKObjects();
+    pipeline.Forest->setModifiedState(pqProxy::UNMODIFIED);
+  }
   return pipeline;
 }
 

@@ -152,6 +152,7 @@ pqSparseVRSlicePlane pqSparseVRSlicePlane::find(pqView* view, const pqSparseVRGr
   }
   plane.Valid = true;
   plane.Renderer = proxy->GetRenderer();
+  plane.Representation = repr;
   plane.Axis = axis;
   plane.Coordinate = grid.Origin[axis] + (grid.Extent[2 * axis] + index) * grid.Spacing[axis];
   return plane;

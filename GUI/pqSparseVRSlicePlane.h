@@ -17,6 +17,7 @@
 class pqView;
 class vtkPVDataInformation;
 class vtkRenderer;
+class vtkSMProxy;
 
 /// A volume's grid, as the client knows it (from data information).
 struct pqSparseVRGrid
@@ -39,6 +40,7 @@ public:
   vtkRenderer* Renderer = nullptr;
   int Axis = -1;           // the slice normal (0, 1, 2)
   double Coordinate = 0.0; // the plane's world coordinate along Axis
+  vtkSMProxy* Representation = nullptr; // the Slice representation shown (render views only)
 
   /// The slice under display position (x, y) of `view` showing data on `grid`; invalid if none.
   static pqSparseVRSlicePlane find(pqView* view, const pqSparseVRGrid& grid, int x, int y);

@@ -31,8 +31,10 @@
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mouseMove" arguments="(0.8244,0.8422,1,1,0)" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mouseRelease" arguments="(0.8244,0.8422,1,0,0)" />
 
+  <!-- nothing to apply after Classify and the strokes (the bank was left "not applied") -->
+  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" property="enabled" arguments="false" />
   <!-- harness: the overlay shows the classification on the painted slice -->
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.background_colour(); G.check(15, True, 0.4); G.screenshot(&quot;PredictionOverlayGUI.png&quot;)" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.after_classify(); G.check(15, True, 0.4); G.screenshot(&quot;PredictionOverlayGUI.png&quot;)" />
   <!-- the toggle: hidden, then shown again -->
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="false" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(15, False, 0.4)" />

@@ -171,6 +171,7 @@ sparsevr_add_pvbatch_test(Demo TestDemo.py TIMEOUT 900)
 sparsevr_add_gui_events_test(PaintingGUI PaintThreeClasses.xml MAX_ACTIONS 12)
 sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)
 sparsevr_add_gui_events_test(PredictionOverlayGUI PredictionOverlay.xml)
+sparsevr_add_gui_events_test(ClassifyBeforeApplyGUI ClassifyBeforeApply.xml)
 sparsevr_add_gui_events_test(EditClassGUI EditClass.xml)
 sparsevr_add_gui_events_test(ClassesGUI EditClasses.xml)
 sparsevr_add_gui_events_test(AbortInGUI AbortInGUI.xml

@@ -54,5 +54,12 @@ def check_rerun():
     data = algorithm.GetOutputDataObject(0)
     T.check(data.GetNumberOfPoints() == SIZE ** 3 and data.GetPointData().GetArray("CSC_L1_00") is not None,
             "Apply must run the aborted features again in full")
+    # Apply re-ran the features only: it showed the filter bank (left "not applied" by Classify)
+    # as a new filter in place of its input, which hid the grey slice painted on
+    from paraview import simple
+    shown = lambda name: [r for v in simple.GetViews() for r in v.Representations
+                          if hasattr(r, "Input") and r.Input.SMProxy == simple.FindSource(name).SMProxy and r.Visibility]
+    T.check(not shown("FilterBankFeatures1"), "Apply must not show Filter Bank Features")
+    T.check([r.Representation for r in shown("SyntheticScene1")] == ["Slice"], "the painted slice must stay shown")
     sys.__stdout__.write("features computed after Apply\nSPARSEVR-GUI-CHECKS-PASSED\n")
     sys.__stdout__.flush()

@@ -55,6 +55,12 @@ def check(name, rgb):
     T.check(forest.PointData.GetArray(array) is not None, "the forest's class is renamed: %s" % array)
     display = simple.GetDisplayProperties(forest)
     T.check(array in list(display.ClassLookupTableArrays), "the Probabilistic Volume shows %s" % array)
+    # the display's own choices follow the rename (they named Probability_foreground, which the
+    # forest no longer makes: "... is not in the input; it is left out", a picker showing "(?)")
+    T.check(array in list(display.ProbabilityArrays) and "Probability_foreground" not in list(display.ProbabilityArrays),
+            "the Probabilistic Volume's Probability Arrays follow the rename: %s" % list(display.ProbabilityArrays))
+    T.check(display.ColorArrayName[1] != "Probability_foreground",
+            "the display no longer colours by the old name: %s" % display.ColorArrayName[1])
     points = list(simple.GetColorTransferFunction(array).RGBPoints)
     T.check(np.allclose(points[1:4], rgb, atol=1e-3), "%s's colour in the Probabilistic Volume: %s" % (name, points[1:4]))
     sys.__stdout__.write("class renamed to %s and recoloured\nSPARSEVR-GUI-CHECKS-PASSED\n" % name)

@@ -61,12 +61,19 @@ def check(slice_index, visible, opacity):
 
 
 @_report
-def background_colour():
-    """The background class's colour stands out on a grey slice (it was the grey of the
-    Probabilistic Volume's transparent background)."""
+def after_classify():
+    """What Classify set: the background class's colour stands out on a grey slice (it was the
+    grey of the Probabilistic Volume's transparent background); the forest's Feature Arrays list
+    every feature array, as the forest uses them all (it was empty: every box unchecked)."""
     from paraview import simple
     import sparsevr_testing as T
 
+    forest = simple.FindSource("ForestClassifier1")
+    features = simple.FindSource("HierarchicalCSCFeatures1")
+    chosen = list(forest.FeatureArrays)
+    arrays = [features.PointData.GetArray(i).GetName() for i in range(len(features.PointData))]
+    T.check(len(chosen) > 0 and set(chosen) <= set(arrays) and any(a.startswith("CSC_") for a in chosen),
+            "the forest's Feature Arrays must list the features it uses: %s (arrays %s)" % (chosen, arrays))
     editor = simple.FindSource("SeedEditor1")
     rgb = list(editor.ClassColors)[0:3]
     _, saturation, _ = colorsys.rgb_to_hsv(*rgb)
