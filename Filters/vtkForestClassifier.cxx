@@ -626,14 +626,22 @@ int vtkForestClassifier::RequestData(
     return vtkSparseVRParallel::Failed(*comm, { output });
   }
 
-  output->ShallowCopy(input);
   if (part.empty())
   {
+    output->ShallowCopy(input);
     cache.prediction.Attach(output);
   }
   else
   {
-    output->Crop(part.e.data());
+    // The part holds the prediction's arrays only: a part is asked for to be looked at (the
+    // overlay), and cropping ct-tooth's 131 feature arrays to the slice and gathering their
+    // information took longer than training and predicting it.
+    output->Initialize();
+    output->SetOrigin(input->GetOrigin());
+    output->SetSpacing(input->GetSpacing());
+    output->SetDirectionMatrix(input->GetDirectionMatrix());
+    output->SetExtent(part.e.data());
+    output->GetFieldData()->ShallowCopy(input->GetFieldData());
     partPrediction.Attach(output);
   }
   vtkFieldData* fd = output->GetFieldData();
