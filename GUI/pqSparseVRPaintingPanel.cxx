@@ -54,17 +54,23 @@ const char* const AddClassLabel = "Add class";
 const char* const RenameClassLabel = "Rename class";
 const char* const RecolorClassLabel = "Recolour class";
 
-bool isPanelEdit(const QString& label)
+// What one panel edit changes: the Seed Editor's strokes and classes; and the edit's name.
+struct PaintState
 {
-  for (const char* ours : { PaintLabel, EraseLabel, WandLabel, AddClassLabel, RenameClassLabel, RecolorClassLabel })
+  std::vector<double> Strokes, Colors;
+  QStringList Names;
+  QString Label;
+
+  static PaintState of(vtkSMProxy* editor, const QString& label)
   {
-    if (label == QObject::tr(ours))
-    {
-      return true;
-    }
+    PaintState state;
+    state.Strokes = vtkSMPropertyHelper(editor, "Strokes").GetDoubleArray();
+    state.Colors = vtkSMPropertyHelper(editor, "ClassColors").GetDoubleArray();
+    state.Names = pqSparseVRClassColors::names(editor);
+    state.Label = label;
+    return state;
   }
-  return false;
-}
+};
 
 QIcon swatch(const QColor& color)
 {
@@ -91,6 +97,11 @@ QToolButton* toolButton(const QString& name, const QString& text, const QString&
 
 struct pqSparseVRPaintingPanel::Internals
 {
+  // The panel's own undo and redo stacks (the state before each edit, and after each undo):
+  // ParaView's stack is one line, so any other property change (a slice moved in the
+  // Properties panel, a Python command, a colour map edit) buried the strokes under it.
+  std::vector<PaintState> Done, Undone;
+
   QPointer<pqPipelineSource> Editor;
   vtkWeakPointer<vtkSMProxy> EditorProxy;
   unsigned long EditorTag = 0;
@@ -313,13 +324,8 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.PredictionOpacity, QOverload<double>::of(&QDoubleSpinBox::valueChanged), d.Overlay,
     &pqSparseVRSliceOverlay::setOpacity);
 
-  pqUndoStack* stack = pqApplicationCore::instance()->getUndoStack();
-  if (stack)
-  {
-    QObject::connect(stack, &pqUndoStack::stackChanged, this, &pqSparseVRPaintingPanel::refreshUndo);
-    QObject::connect(d.Undo, &QPushButton::clicked, stack, &pqUndoStack::undo);
-    QObject::connect(d.Redo, &QPushButton::clicked, stack, &pqUndoStack::redo);
-  }
+  QObject::connect(d.Undo, &QPushButton::clicked, this, &pqSparseVRPaintingPanel::undo);
+  QObject::connect(d.Redo, &QPushButton::clicked, this, &pqSparseVRPaintingPanel::redo);
   QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
     &pqSparseVRPaintingPanel::activeSourceChanged);
   QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::portChanged, this,
@@ -343,6 +349,11 @@ void pqSparseVRPaintingPanel::setEditor(pqPipelineSource* editor)
     d.EditorProxy->RemoveObserver(d.EditorTag);
   }
   d.EditorTag = 0;
+  if (d.Editor != editor)
+  {
+    d.Done.clear();
+    d.Undone.clear();
+  }
   d.Editor = editor;
   d.EditorProxy = editor ? editor->getProxy() : nullptr;
   d.Live->setEditor(editor);
@@ -490,6 +501,7 @@ void pqSparseVRPaintingPanel::setClasses(const QStringList& names, const QList<Q
   {
     return;
   }
+  this->remember(undoLabel);
   BEGIN_UNDO_SET(undoLabel);
   vtkSMPropertyHelper nameHelper(d.EditorProxy, "ClassNames");
   nameHelper.SetNumberOfElements(static_cast<unsigned int>(names.size()));
@@ -627,7 +639,9 @@ void pqSparseVRPaintingPanel::strokeFinished(int axis, const QVector<double>& po
   }
   std::vector<double> all = vtkSMPropertyHelper(d.EditorProxy, "Strokes").GetDoubleArray();
   all.insert(all.end(), stroke.begin(), stroke.end());
-  BEGIN_UNDO_SET(kind == 0 ? tr(PaintLabel) : (kind == 1 ? tr(EraseLabel) : tr(WandLabel)));
+  const QString undoLabel = kind == 0 ? tr(PaintLabel) : (kind == 1 ? tr(EraseLabel) : tr(WandLabel));
+  this->remember(undoLabel);
+  BEGIN_UNDO_SET(undoLabel);
   vtkSMPropertyHelper(d.EditorProxy, "Strokes").Set(all.data(), static_cast<unsigned int>(all.size()));
   d.EditorProxy->UpdateVTKObjects();
   END_UNDO_SET();
@@ -672,16 +686,61 @@ void pqSparseVRPaintingPanel::stepBrush(int delta)
   d.Radius->setValue(std::max(0.0, d.Radius->value() + delta * step));
 }
 
+void pqSparseVRPaintingPanel::remember(const QString& label)
+{
+  Internals& d = *this->Internal;
+  d.Done.push_back(PaintState::of(d.EditorProxy, label));
+  d.Undone.clear();
+  this->refreshUndo();
+}
+
+void pqSparseVRPaintingPanel::undo()
+{
+  this->step(true);
+}
+
+void pqSparseVRPaintingPanel::redo()
+{
+  this->step(false);
+}
+
+void pqSparseVRPaintingPanel::step(bool back)
+{
+  Internals& d = *this->Internal;
+  auto& from = back ? d.Done : d.Undone;
+  auto& to = back ? d.Undone : d.Done;
+  if (!d.EditorProxy || from.empty())
+  {
+    return;
+  }
+  const PaintState target = from.back();
+  from.pop_back();
+  to.push_back(PaintState::of(d.EditorProxy, target.Label));
+  // one step of ParaView's stack too, so that Edit > Undo takes this step back
+  BEGIN_UNDO_SET((back ? tr("Undo %1") : tr("Redo %1")).arg(target.Label));
+  vtkSMPropertyHelper(d.EditorProxy, "Strokes").Set(target.Strokes.data(), static_cast<unsigned int>(target.Strokes.size()));
+  vtkSMPropertyHelper names(d.EditorProxy, "ClassNames");
+  names.SetNumberOfElements(static_cast<unsigned int>(target.Names.size()));
+  for (int c = 0; c < target.Names.size(); ++c)
+  {
+    names.Set(static_cast<unsigned int>(c), target.Names[c].toUtf8().constData());
+  }
+  vtkSMPropertyHelper(d.EditorProxy, "ClassColors").Set(target.Colors.data(), static_cast<unsigned int>(target.Colors.size()));
+  d.EditorProxy->UpdateVTKObjects();
+  END_UNDO_SET();
+  this->refreshClasses();
+  this->refreshUndo();
+}
+
 void pqSparseVRPaintingPanel::refreshUndo()
 {
   Internals& d = *this->Internal;
-  pqUndoStack* stack = pqApplicationCore::instance()->getUndoStack();
-  const bool undo = stack && stack->canUndo() && isPanelEdit(stack->undoLabel());
-  const bool redo = stack && stack->canRedo() && isPanelEdit(stack->redoLabel());
+  const bool undo = !d.Done.empty();
+  const bool redo = !d.Undone.empty();
   d.Undo->setEnabled(undo);
   d.Redo->setEnabled(redo);
-  d.Undo->setToolTip(undo ? tr("Undo %1").arg(stack->undoLabel()) : tr("Nothing painted to undo"));
-  d.Redo->setToolTip(redo ? tr("Redo %1").arg(stack->redoLabel()) : tr("Nothing painted to redo"));
+  d.Undo->setToolTip(undo ? tr("Undo %1").arg(d.Done.back().Label) : tr("Nothing painted to undo"));
+  d.Redo->setToolTip(redo ? tr("Redo %1").arg(d.Undone.back().Label) : tr("Nothing painted to redo"));
 }
 
 void pqSparseVRPaintingPanel::showStatus(const QString& text)

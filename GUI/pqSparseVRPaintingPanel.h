@@ -3,14 +3,15 @@
  * @brief   The "SparseVR Painting" dock: classes, brush, eraser, magic wand, live results.
  *
  * Edits the current Seed Editor (the active source when it is one, or the one Classify made)
- * and nothing else, through its properties, each edit one step of ParaView's undo stack:
+ * and nothing else, through its properties, each edit one step of ParaView's undo stack and of
+ * the panel's own (Undo / Redo: strokes and class edits only, whatever else was changed since):
  * - Classify: the default pipeline for the active volume (pqSparseVRPipelineBuilder);
  * - the class list: add, rename (double-click), recolour (ClassNames, ClassColors); the colours
  *   also go to the seeds overlay and the classes' Probability_<name> lookup tables;
  * - tools: Navigate, Brush, Erase, Magic Wand (region grow), with the radius, 3D (ball brush,
  *   3D grow), the wand's tolerance and reach; a left-drag on a slice paints (pqSparseVRPaintTool)
  *   and appends one stroke to Strokes;
- * - Undo / Redo of strokes and class edits (ParaView's own undo stack);
+ * - Undo / Redo of strokes and class edits (the panel's stack);
  * - Live Update (pqSparseVRLiveUpdate) and Update, with a status line saying where the time went.
  */
 
@@ -44,6 +45,8 @@ public Q_SLOTS:
   void classify();
   void addClass();
   void recolorSelectedClass();
+  void undo();
+  void redo();
 
 private Q_SLOTS:
   void activeSourceChanged(pqPipelineSource* source);
@@ -65,6 +68,8 @@ private:
   void setClasses(const QStringList& names, const QList<QColor>& colors, const QString& undoLabel);
   void updateOverlays();
   void updateGrid();
+  void remember(const QString& label);
+  void step(bool back);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -1,7 +1,8 @@
 <?xml version="1.0" ?>
 <!-- The prediction on the painted slice: Classify and strokes of two classes (as in
      PaintThreeClasses.xml), then the overlay is checked, hidden and shown with the panel's toggle,
-     made more opaque, and followed to another slice. Python shell events are the harness
+     made more opaque, followed to another slice, and moved with the wheel and Page Down; + grows
+     the brush and O hides the overlay. Python shell events are the harness
      (Testing/Python/TestPredictionOverlayGUI.py). -->
 <pqevents>
   <!-- harness: a fixed view size, the Python shell, the volume the user has opened -->
@@ -43,5 +44,24 @@
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/PredictionOpacity" command="set_double" arguments="0.7" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(15, True, 0.7)" />
   <!-- harness: the slice moves; the overlay follows -->
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.move_slice(9); G.check(9, True, 0.7); G.passed()" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.move_slice(9); G.check(9, True, 0.7)" />
+  <!-- the wheel over the slice: the next slice; Page Down: back; + : a larger brush; O: the overlay hidden -->
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mouseWheel" arguments="120,0,0,130,140" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(10, True, 0.7)" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:16777239:0::0:1" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:16777239:0::0:1" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(9, True, 0.7)" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:43:0:+:0:1" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:43:0:+:0:1" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ToolBox/Radius" property="value" arguments="3" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:79:0:o:0:1" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:79:0:o:0:1" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(9, False, 0.7)" />
+  <!-- the slice moves did not take the strokes' undo: undo the background stroke, redo it (bit-identical seeds) -->
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.remember_seeds(&quot;two strokes&quot;)" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Undo" property="enabled" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Undo" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;, False)" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;); G.passed()" />
 </pqevents>

@@ -13,6 +13,7 @@ import os
 import sys
 
 from TestPaintingGUI import _report, describe, where  # noqa: F401 (the events call them)
+from TestPredictionOverlayGUI import screenshot  # noqa: F401
 
 VOLUME = "ct-tooth.vti"
 

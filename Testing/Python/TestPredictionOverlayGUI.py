@@ -109,3 +109,29 @@ def screenshot(name):
     simple.SaveScreenshot(path, view, ImageResolution=[400, 400])
     sys.__stdout__.write("painted slice saved to %s\n" % path)
     sys.__stdout__.flush()
+
+
+_SEEDS = {}
+
+
+@_report
+def remember_seeds(name):
+    """Keeps the Seed Editor's strokes and seeds under `name` (to compare after undo and redo)."""
+    from paraview import simple
+    import sparsevr_testing as T
+
+    editor = simple.FindSource("SeedEditor1")
+    _SEEDS[name] = (list(editor.Strokes), T.point_array(editor, "Seeds").copy())
+
+
+@_report
+def same_seeds(name, same=True):
+    """The strokes and seeds equal (bit for bit) those kept under `name`, or differ."""
+    import numpy as np
+    from paraview import simple
+    import sparsevr_testing as T
+
+    editor = simple.FindSource("SeedEditor1")
+    strokes, seeds = _SEEDS[name]
+    equal = list(editor.Strokes) == strokes and np.array_equal(T.point_array(editor, "Seeds"), seeds)
+    T.check(equal == same, "the seeds must %s those kept as %s" % ("equal" if same else "differ from", name))
