@@ -72,6 +72,16 @@ struct PaintState
   }
 };
 
+// A check box that starts checked.
+QCheckBox* checkedBox(const QString& name, const QString& text, const QString& tip, QWidget* parent)
+{
+  auto box = new QCheckBox(text, parent);
+  box->setObjectName(name);
+  box->setChecked(true);
+  box->setToolTip(tip);
+  return box;
+}
+
 QIcon swatch(const QColor& color)
 {
   QPixmap pixmap(14, 14);
@@ -255,11 +265,9 @@ void pqSparseVRPaintingPanel::constructor()
   layout->addLayout(undoRow);
 
   auto updateRow = new QHBoxLayout;
-  d.LiveUpdate = new QCheckBox(tr("Live Update"), body);
-  d.LiveUpdate->setObjectName("LiveUpdate");
-  d.LiveUpdate->setChecked(true);
-  d.LiveUpdate->setToolTip(tr("Re-train the Forest Classifier and re-render at the end of every stroke "
-                              "(the features are not recomputed)."));
+  d.LiveUpdate = checkedBox("LiveUpdate", tr("Live Update"),
+    tr("Re-train the Forest Classifier and re-render at the end of every stroke (the features are not recomputed)."),
+    body);
   d.Update = new QPushButton(tr("Update"), body);
   d.Update->setObjectName("UpdateClassification");
   updateRow->addWidget(d.LiveUpdate);
@@ -267,11 +275,10 @@ void pqSparseVRPaintingPanel::constructor()
   layout->addLayout(updateRow);
 
   auto overlayRow = new QHBoxLayout;
-  d.ShowPrediction = new QCheckBox(tr("Prediction on the slice"), body);
-  d.ShowPrediction->setObjectName("ShowPrediction");
-  d.ShowPrediction->setChecked(true);
-  d.ShowPrediction->setToolTip(tr("Show each voxel of the painted slice in the colour of its predicted class; "
-                                  "after a stroke this slice is classified first, the 3D view follows."));
+  d.ShowPrediction = checkedBox("ShowPrediction", tr("Prediction on the slice"),
+    tr("Show each voxel of the painted slice in the colour of its predicted class; after a stroke this slice is "
+       "classified first, the 3D view follows (key O in the view)."),
+    body);
   d.PredictionOpacity = new QDoubleSpinBox(body);
   d.PredictionOpacity->setObjectName("PredictionOpacity");
   d.PredictionOpacity->setRange(0.0, 1.0);

@@ -16,8 +16,11 @@
         FeatureImportance), the trees grown (NumberOfTrees) and the seconds spent quantising,
         training and predicting; the seeds' class colours (ClassColors, from the Seed Editor)
         pass on to the Probabilistic Volume. The volume's features are quantised to 8 bits once and kept,
-        so drawing new strokes only re-trains and re-predicts. Set ModelFileName to save the
-        forest for Apply Forest.
+        so drawing new strokes only re-trains and re-predicts. A consumer asking for part of
+        the volume (Extract Subset of one slice, as the painting panel's prediction overlay)
+        gets that part only, with the prediction's arrays: the forest trains on every seed but
+        predicts only those voxels until the whole volume is asked for. Set ModelFileName to
+        save the forest for Apply Forest.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
