@@ -538,3 +538,35 @@ TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
   EXPECT_EQ(blind.decision, FamilyChoice::WithCSC);
   EXPECT_NE(blind.reasons[0].find("one run of slices"), std::string::npos);
 }
+
+// Seeds that cannot validate anything for a reason other than their slices: none at all, or one
+// class only. The reason names that, not the slices (which are fine here: three of them).
+TEST(CSCFamilyChoice, ReasonForSeedsOfOneClassOrNone)
+{
+  const Extent e = Extent::fromDimensions(12, 12, 12);
+  std::vector<float> values(e.count());
+  for (std::size_t v = 0; v < e.count(); ++v)
+  {
+    values[v] = static_cast<float>(v % 7);
+  }
+  forest::FeatureColumn column;
+  column.f32 = values.data();
+  std::vector<int> none(e.count(), 0), oneClass(e.count(), 0);
+  for (int k : { 2, 6, 10 })
+    for (int i = 0; i < 12; ++i)
+    {
+      oneClass[e.index(i, 4, k)] = 2;
+    }
+  const FamilyChoiceOptions options;
+  const FamilyChoice empty =
+    chooseBeforeCoding({ column }, forest::sliceFolds(none.data(), e), options, ProgressRange(nullptr));
+  EXPECT_EQ(empty.decision, FamilyChoice::WithCSC);
+  ASSERT_EQ(empty.reasons.size(), 1u);
+  EXPECT_NE(empty.reasons[0].find("label no voxel"), std::string::npos) << empty.reasons[0];
+  const FamilyChoice single =
+    chooseBeforeCoding({ column }, forest::sliceFolds(oneClass.data(), e), options, ProgressRange(nullptr));
+  EXPECT_EQ(single.decision, FamilyChoice::WithCSC);
+  ASSERT_EQ(single.reasons.size(), 1u);
+  EXPECT_NE(single.reasons[0].find("one class only (class 2, 36 voxels)"), std::string::npos) << single.reasons[0];
+  EXPECT_EQ(single.reasons[0].find("slices"), std::string::npos) << single.reasons[0];
+}

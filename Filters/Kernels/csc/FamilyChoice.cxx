@@ -1,6 +1,7 @@
 #include "csc/FamilyChoice.h"
 
 #include <cstdio>
+#include <map>
 
 namespace sparsevr
 {
@@ -38,6 +39,24 @@ FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& presen
   {
     c.decision = FamilyChoice::WithCSC;
     c.reasons.push_back("Features: CSC, because the input carries no other feature arrays to classify with.");
+    return c;
+  }
+  // seeds that cannot train a forest at all: their slices are beside the point
+  std::map<int, std::size_t> perClass;
+  for (int label : folds.labels)
+  {
+    ++perClass[label];
+  }
+  if (perClass.size() < 2)
+  {
+    c.decision = FamilyChoice::WithCSC;
+    c.reasons.push_back(perClass.empty()
+        ? std::string("Features: the input's and CSC, because the seeds label no voxel (no value above 0), so no "
+                      "choice can be validated: paint strokes of two or more classes to let Auto choose.")
+        : "Features: the input's and CSC, because the seeds hold one class only (class " +
+          std::to_string(perClass.begin()->first) + ", " + std::to_string(perClass.begin()->second) +
+          " voxels) and a forest needs two to tell apart, so no choice can be validated: paint strokes of a "
+          "second class to let Auto choose.");
     return c;
   }
   if (folds.axis < 0)
