@@ -67,6 +67,49 @@ TEST(Memory, GuardRefusesWithTheEstimateAndWhatIsAvailable)
   unsetenv("SPARSEVR_MEMORY_LIMIT");
 }
 
+// SPARSEVR_MEMORY_LIMIT as documented: bytes, or a number with K, M, G or T (powers of 1024),
+// spaces allowed before the unit; what is not a size is named in a warning, once, and ignored.
+TEST(Memory, LimitParsesUnitsAndNamesWhatItCannotRead)
+{
+  std::string problem;
+  EXPECT_EQ(parseMemoryLimit("1T", problem), std::size_t(1) << 40);
+  EXPECT_EQ(problem, "");
+  EXPECT_EQ(parseMemoryLimit("2 G", problem), std::size_t(2) << 30);
+  EXPECT_EQ(parseMemoryLimit("1.5G", problem), std::size_t(3) << 29);
+  EXPECT_EQ(parseMemoryLimit("512M", problem), std::size_t(512) << 20);
+  EXPECT_EQ(parseMemoryLimit("64k", problem), std::size_t(64) << 10);
+  EXPECT_EQ(parseMemoryLimit("2GiB", problem), std::size_t(2) << 30);
+  EXPECT_EQ(parseMemoryLimit("3 MB", problem), std::size_t(3) << 20);
+  EXPECT_EQ(parseMemoryLimit("2000000", problem), 2000000u);
+  EXPECT_EQ(parseMemoryLimit(" 100 B ", problem), 100u);
+  EXPECT_EQ(problem, "");
+  for (const char* bad : { "abc", "-5", "0", "5X", "1.5 GG", "inf", "nan", "1e999", "0.4" })
+  {
+    problem.clear();
+    EXPECT_EQ(parseMemoryLimit(bad, problem), 0u) << bad;
+    EXPECT_NE(problem, "") << bad;
+  }
+  EXPECT_EQ((parseMemoryLimit("abc", problem), problem), "it is not a number");
+  EXPECT_EQ((parseMemoryLimit("-5", problem), problem), "a limit must be at least 1 byte");
+  EXPECT_EQ((parseMemoryLimit("0", problem), problem), "a limit must be at least 1 byte");
+  EXPECT_EQ((parseMemoryLimit("5X", problem), problem), "'X' is not a unit (K, M, G or T)");
+
+  // the environment: "1T" limits nothing a test allocates, "abc" is ignored with one warning
+  setenv("SPARSEVR_MEMORY_LIMIT", "2 G", 1);
+  EXPECT_LE(availableMemoryBytes(), std::size_t(2) << 30);
+  EXPECT_GT(availableMemoryBytes(), std::size_t(1) << 20);
+  setenv("SPARSEVR_MEMORY_LIMIT", "abc", 1);
+  testing::internal::CaptureStderr();
+  const std::size_t ignored = availableMemoryBytes();
+  availableMemoryBytes();
+  const std::string warned = testing::internal::GetCapturedStderr();
+  unsetenv("SPARSEVR_MEMORY_LIMIT");
+  EXPECT_EQ(ignored, availableMemoryBytes());
+  EXPECT_EQ(warned,
+    "SparseVR warning: SPARSEVR_MEMORY_LIMIT=\"abc\" is ignored: it is not a number. Give bytes, or a number "
+    "with K, M, G or T (powers of 1024), e.g. 512M, 1.5G or \"2 T\".\n");
+}
+
 TEST(ClassNames, RepeatedAndMissingNamesBecomeUnique)
 {
   EXPECT_EQ(uniqueClassNames({ "bg", "same", "same" }, 3), (std::vector<std::string>{ "bg", "same", "same_3" }));

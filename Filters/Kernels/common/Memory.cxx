@@ -2,11 +2,17 @@
 
 #include "common/Errors.h"
 
-#include <cstdlib>
-#include <limits>
-
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iostream>
+#include <limits>
+#include <locale>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -56,7 +62,8 @@ std::size_t cgroupLimitBytes()
   return 0;
 }
 
-// SPARSEVR_MEMORY_LIMIT: "2000000", "512M", "1.5G"; 0 when unset or unreadable
+// SPARSEVR_MEMORY_LIMIT in bytes, 0 when unset or unreadable (then warned about, once per value:
+// the guards run several times per update, and a test may set several values in turn)
 std::size_t environmentLimitBytes()
 {
   const char* text = std::getenv("SPARSEVR_MEMORY_LIMIT");
@@ -64,22 +71,70 @@ std::size_t environmentLimitBytes()
   {
     return 0;
   }
-  char* end = nullptr;
-  double value = std::strtod(text, &end);
-  if (end == text || !(value > 0.0))
+  std::string problem;
+  const std::size_t bytes = parseMemoryLimit(text, problem);
+  if (!problem.empty())
   {
-    return 0;
+    static std::mutex guard;
+    static std::set<std::string> warned;
+    const std::lock_guard<std::mutex> lock(guard);
+    if (warned.insert(text).second)
+    {
+      std::cerr << "SparseVR warning: SPARSEVR_MEMORY_LIMIT=\"" << text << "\" is ignored: " << problem
+                << ". Give bytes, or a number with K, M, G or T (powers of 1024), e.g. 512M, 1.5G or \"2 T\"."
+                << std::endl;
+    }
   }
-  switch (*end)
-  {
-    case 'k': case 'K': value *= 1024.0; break;
-    case 'm': case 'M': value *= 1024.0 * 1024.0; break;
-    case 'g': case 'G': value *= 1024.0 * 1024.0 * 1024.0; break;
-    default: break;
-  }
-  return value >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(value);
+  return bytes;
 }
 } // namespace
+
+std::size_t parseMemoryLimit(const std::string& text, std::string& problem)
+{
+  // the classic locale: "1.5G" must not depend on the user's decimal separator
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  double value = 0.0;
+  if (!(in >> value) || !std::isfinite(value))
+  {
+    problem = "it is not a number";
+    return 0;
+  }
+  std::string unit;
+  in >> unit;
+  std::string rest;
+  if (in >> rest)
+  {
+    problem = "'" + rest + "' follows the size";
+    return 0;
+  }
+  std::string upper = unit;
+  for (char& ch : upper)
+  {
+    ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  }
+  static const char* const prefixes = "KMGT";
+  double scale = 1.0;
+  if (!upper.empty() && upper != "B")
+  {
+    const char* at = std::strchr(prefixes, upper[0]);
+    const std::string suffix = upper.substr(1);
+    if (!at || !(suffix.empty() || suffix == "B" || suffix == "IB"))
+    {
+      problem = "'" + unit + "' is not a unit (K, M, G or T)";
+      return 0;
+    }
+    scale = std::ldexp(1.0, 10 * static_cast<int>(at - prefixes + 1));
+  }
+  value *= scale;
+  if (!(value >= 1.0))
+  {
+    problem = "a limit must be at least 1 byte";
+    return 0;
+  }
+  problem.clear();
+  return value >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(value);
+}
 
 std::size_t availableMemoryBytes()
 {

@@ -9,10 +9,17 @@ namespace sparsevr
 {
 
 // Bytes the kernel may still allocate: MemAvailable from /proc/meminfo, bounded by a cgroup
-// limit if one applies and by the environment variable SPARSEVR_MEMORY_LIMIT (bytes, or with a
-// K, M or G suffix: what one filter may allocate on a shared machine, and how tests exercise the
-// guards). Returns 0 when unknown.
+// limit if one applies and by the environment variable SPARSEVR_MEMORY_LIMIT (see
+// parseMemoryLimit: what one filter may allocate on a shared machine, and how tests exercise the
+// guards). A value that is not a size is ignored with a warning on the standard error, once per
+// value. Returns 0 when unknown.
 std::size_t availableMemoryBytes();
+
+// A memory size as SPARSEVR_MEMORY_LIMIT gives it: a number of bytes, optionally followed (spaces
+// allowed) by a unit K, M, G or T, powers of 1024 (KB, KiB, ... and a lone B are accepted too):
+// "2000000", "512M", "1.5G", "2 T". Returns 0 and says why in `problem` when the text is not a
+// size of at least one byte.
+std::size_t parseMemoryLimit(const std::string& text, std::string& problem);
 
 // count * bytesEach, saturating at SIZE_MAX instead of wrapping around (estimates of absurd
 // requests must stay absurd, not become small).
