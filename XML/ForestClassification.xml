@@ -198,7 +198,9 @@
         name: e.g. the next time step or a second scan, processed by the same feature filters
         with the same settings. The features are quantised with the bin edges stored in the
         model, so the training volume gets the probabilities the Forest Classifier gave it.
-        A model whose features are not all in the input is refused with a message naming them.
+        A model whose features are not all in the input is refused with a message naming them,
+        and a damaged file (its length or CRC-32 checksum does not match) or one of format
+        version 1 (saved before models carried a checksum) is refused naming the file.
         The output arrays are those of the Forest Classifier.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">

@@ -1,8 +1,12 @@
 #pragma once
 // Saving and loading a trained forest with its quantiser, so "Apply Forest" classifies another
 // volume (the next time step, a second scan) exactly as the training volume was classified.
-// The file is a small binary format ("SPARSEVR-FOREST", version, little-endian fields); loading
-// checks every index it will follow, so a truncated or foreign file is refused, never crashed on.
+// The file is a small binary format, little-endian: the 16 bytes "SPARSEVR-FOREST\n", the format
+// version (uint32, 2), the payload's length (uint64), the payload, and the CRC-32 (zlib's, uint32)
+// of all the bytes before it. Loading refuses, naming the file, a file whose length or checksum
+// does not match (every single-bit flip, truncation and appended byte), a version-1 file (it had
+// no checksum: train and save again), and then checks every index it will follow, so a foreign or
+// damaged file is refused, never crashed on nor used.
 
 #include "forest/ForestModel.h"
 
