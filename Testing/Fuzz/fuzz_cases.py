@@ -7,7 +7,25 @@ import random
 SIZES = [1, 1, 2, 3, 4, 5, 7, 8, 12, 16, 20, 24, 31, 32, 40, 48]
 DTYPES = ["uint8", "int16", "uint16", "int32", "float32", "float64"]
 KINDS = [("scene", 8), ("seeds_from_labels", 11), ("scribble", 10), ("intensity", 15), ("csc", 14),
-         ("forest", 15), ("apply", 9), ("accuracy", 9), ("render", 9)]
+         ("forest", 15), ("apply", 9), ("accuracy", 9), ("render", 9),
+         # the second audit's generators (issue 24): oblique grids, colliding and non-ASCII class
+         # names, far and huge strokes, extreme values, thin volumes, damaged model files
+         ("oblique", 8), ("class_names", 8), ("far_strokes", 8), ("extreme", 7), ("thin", 6),
+         ("corrupt_model", 6)]
+KIND_NAMES = [k for k, _ in KINDS]
+# Kinds that find defects of issue 24 being fixed on other branches, with what they found there
+# (seed 1, 16-24 cases each): the CTest sample leaves them out (--without-known) until the fixes
+# are merged; delete a kind's entry once its fix is in.
+KNOWN_DEFECTS = {
+    "oblique": "item 1: Seed Editor and Scribble strokes land on the wrong voxel of an oblique grid (or "
+               "outside it); item 4: the Forest Classifier takes seeds without the input's direction matrix",
+    "class_names": "item 2: 'a_b_3', 'a b', 'a-b' give two Probability_ arrays; the Probabilistic Volume renames "
+                   "non-ASCII and sanitise-alike classes (class_array_name raises)",
+    "far_strokes": "item 7: a Seed Editor dab far outside takes 40+ s (a case hangs past 80 s), messages print "
+                   "2e+09 or 1.5e+09 for 3e9, a segment from inside to far outside paints nothing",
+    "extreme": "item 3: gradient magnitude (Filter Bank, Intensity Features) non-finite for values near 1e30",
+    "thin": "item 8: Filter Bank refuses 64x64x2-like volumes, and both remedies it proposes are refused",
+}
 
 
 def is_answer_name(name):
@@ -166,19 +184,24 @@ def forest_props(r, hostile):
     return p
 
 
-def generate(seed, index):
-    """Case `index` of the run with `seed`."""
+def generate(seed, index, kinds=None):
+    """Case `index` of the run with `seed`, of one of `kinds` (default: every kind), drawn by the
+    kinds' weights."""
     r = random.Random(seed * 1000003 + index)
-    total = sum(w for _, w in KINDS)
+    chosen = [(k, w) for k, w in KINDS if kinds is None or k in kinds]
+    total = sum(w for _, w in chosen)
     x = r.uniform(0, total)
-    kind = KINDS[-1][0]
-    for k, w in KINDS:
+    kind = chosen[-1][0]
+    for k, w in chosen:
         if x < w:
             kind = k
             break
         x -= w
     hostile = r.random() < 0.4
     case = {"id": index, "seed": seed, "kind": kind, "hostile": hostile}
+    if kind in SECOND_AUDIT:
+        SECOND_AUDIT[kind](r, case)
+        return case
     if kind == "scene":
         d = [pick(r, SIZES) for _ in range(3)]
         if hostile and r.random() < 0.5:
@@ -274,6 +297,154 @@ def generate(seed, index):
     return case
 
 
+# -- the second audit's kinds ---------------------------------------------------------------------
+
+def rotation(r):
+    """A direction matrix (row-major 3x3): 30 degrees about z as in the audit, or a random
+    rotation about a random axis (an oblique MRI or CT)."""
+    import math
+    if r.random() < 0.4:
+        axis, angle = [0.0, 0.0, 1.0], math.radians(30.0)
+    else:
+        axis = [r.gauss(0, 1) for _ in range(3)]
+        angle = r.uniform(-math.pi, math.pi)
+    n = math.sqrt(sum(a * a for a in axis)) or 1.0
+    x, y, z = (a / n for a in axis)
+    c, s, t = math.cos(angle), math.sin(angle), 1 - math.cos(angle)
+    return [t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+            t * x * y + s * z, t * y * y + c, t * y * z - s * x,
+            t * x * z - s * y, t * y * z + s * x, t * z * z + c]
+
+
+def plain_volume(r, d, classes=3, dtype="float32"):
+    """An intensity with structures and its TrueLabel 1..classes: a volume every filter takes."""
+    return {"dims": list(d), "arrays": [
+        {"name": "Intensity", "dtype": dtype, "pattern": "shapes", "seed": r.randrange(1 << 30), "components": 1,
+         "cell": False},
+        {"name": "TrueLabel", "dtype": "int32", "pattern": "labels", "seed": r.randrange(1 << 30), "components": 1,
+         "label_range": [1, classes], "cell": False}]}
+
+
+def gen_oblique(r, case):
+    """A grid with a direction matrix: a stroke at the world position of a voxel must paint that
+    voxel (Seed Editor, Scribble); features must equal those of the axis-aligned grid (a rigid
+    rotation moves no voxel relative to another) and keep the direction; seeds on the same grid
+    without the rotation are another grid. Refusing an oblique grid by name is allowed."""
+    d = [pick(r, [4, 6, 8, 12, 16, 20]) for _ in range(3)]
+    vol = plain_volume(r, d)
+    vol["direction"] = rotation(r)
+    if r.random() < 0.3:
+        vol["spacing"] = [pick(r, [0.5, 1.0, 2.0]) for _ in range(3)]
+    if r.random() < 0.3:
+        vol["origin"] = [r.uniform(-20, 20) for _ in range(3)]
+    case["volume"] = vol
+    case["target"] = pick(r, ["seed_editor", "scribble", "filter_bank", "intensity", "csc", "forest_seeds"])
+    case["voxel"] = [r.randrange(n) for n in d]
+    case["axis"] = pick(r, [0, 1, 2, 2, -1])
+    if case["target"] == "csc":
+        vol["dims"] = [min(n, 10) for n in d]
+        case["voxel"] = [min(v, n - 1) for v, n in zip(case["voxel"], vol["dims"])]
+        case["props"] = {"Levels": 1, "FilterSizes": [3], "AtomsPerLevel": 2, "LearningIterations": 1,
+                         "CodingIterations": 2}
+    elif case["target"] == "filter_bank":
+        case["props"] = {"Scales": [0.7], "ScaleUnits": pick(r, [0, 1])}
+    elif case["target"] == "forest_seeds":
+        case["seeds_direction"] = pick(r, ["same", "identity"])
+
+
+NAME_SETS = [["a_b_3", "a b", "a-b"], ["骨", "肉"], ["Zähne", "Zöhne"], ["a b", "a_b"], ["  ", "x"],
+             ["a/b", "a\\b", "a.b"], ["Probability_a", "a"], ["é", "e"], ["bg", "BG"], ["a" * 300, "b"],
+             ["tab\there", "tab here"], ["ñ", "n", "ｎ"], ["", "x"], ["same", "same"], ["класс", "клас"]]
+NAME_CHARS = ["a", "b", "_", " ", "-", ".", "ä", "骨", "é", "1", "/", "'", '"', "%", "Ω"]
+
+
+def gen_class_names(r, case):
+    """Class names that sanitise alike or are not ASCII, through the Seed Editor's ClassNames or a
+    volume's LabelNames, the Forest Classifier and the Probabilistic Volume: every class keeps its
+    own Probability_ array, the names map to distinct arrays everywhere, and a renamed class is
+    said so."""
+    if r.random() < 0.7:
+        names = list(pick(r, NAME_SETS))
+    else:
+        names = ["".join(pick(r, NAME_CHARS) for _ in range(pick(r, [1, 2, 3, 5]))) for _ in range(pick(r, [2, 3]))]
+    case["names"] = names
+    d = [pick(r, [8, 10, 12, 16]) for _ in range(3)]
+    vol = plain_volume(r, d, classes=len(names))
+    case["volume"] = vol
+    case["path"] = pick(r, ["seed_editor", "label_names"])
+    if case["path"] == "label_names":
+        vol["label_names"] = names
+    case["render"] = r.random() < 0.5
+
+
+FAR = [3e9, -3e9, 1e15, -1e15, 1e30, 1e300, -1e300, 2.5e9]
+
+
+def gen_far_strokes(r, case):
+    """Strokes far outside the volume or with huge or tiny radii (Seed Editor, Scribble), on grids
+    with x-spacing down to 1e-30: a stroke costs at most its footprint inside the volume, a stroke
+    from inside the volume paints there, and a message prints the numbers given, not overflowed
+    ones."""
+    d = [pick(r, [4, 8, 16]) for _ in range(3)]
+    vol = plain_volume(r, d)
+    if r.random() < 0.3:
+        vol["spacing"] = [pick(r, [1e-30, 1e-12, 1.0]), 1.0, 1.0]
+    case["volume"] = vol
+    case["target"] = pick(r, ["seed_editor", "scribble"])
+    sx = vol.get("spacing", [1.0, 1.0, 1.0])
+    strokes = []
+    for _ in range(pick(r, [1, 1, 2])):
+        inside = [r.uniform(0, (n - 1) * s) for n, s in zip(d, sx)]
+        far = list(inside)
+        for a in r.sample(range(3), pick(r, [1, 1, 2, 3])):
+            far[a] = pick(r, FAR)
+        points = pick(r, [[far], [inside, far], [far, inside], [far, [-v for v in far]]])
+        strokes.append({"points": points, "radius": pick(r, [0.0, 0.5, 2.0, 1e6, 1e300, 1e-300]),
+                        "axis": pick(r, [2, 2, 0, -1])})
+    case["strokes"] = strokes
+
+
+def gen_extreme(r, case):
+    """Finite floats near +-1e30 and +-3e38 (and tiny ones) into Filter Bank, Intensity and CSC
+    Features: features stay finite, or the input is refused naming its range."""
+    d = [pick(r, [6, 8, 12, 16]) for _ in range(3)]
+    vol = plain_volume(r, d, dtype=pick(r, ["float32", "float32", "float64"]))
+    a = vol["arrays"][0]
+    a["pattern"] = pick(r, ["shapes", "noise", "ramp"])
+    a["scale_to"] = pick(r, [1e30, -1e30, 3e38, -3e38, 1.9e30, 1e-30, 1e20])
+    a["extreme_mode"] = pick(r, ["whole", "spikes", "offset"])
+    case["volume"] = vol
+    case["target"] = pick(r, ["filter_bank", "intensity", "csc"])
+    if case["target"] == "csc":
+        vol["dims"] = [min(n, 10) for n in d]
+        case["props"] = {"Levels": 1, "FilterSizes": [3], "AtomsPerLevel": 2, "LearningIterations": 1,
+                         "CodingIterations": 2, "Normalize": pick(r, [0, 1])}
+    elif case["target"] == "filter_bank":
+        case["props"] = {"Scales": pick(r, [[0.7], [0.7, 1.6]])}
+
+
+def gen_thin(r, case):
+    """A few slices of a scan (64x64x2 and the like): features work, or the message proposes a
+    remedy that works."""
+    d = list(pick(r, [[64, 64, 2], [64, 64, 1], [32, 32, 3], [64, 2, 64], [2, 48, 48], [96, 96, 2]]))
+    case["volume"] = plain_volume(r, d)
+    case["target"] = pick(r, ["filter_bank", "filter_bank", "intensity", "csc"])
+    case["props"] = {"Levels": 1, "FilterSizes": [5], "AtomsPerLevel": 2, "LearningIterations": 1,
+                     "CodingIterations": 2} if case["target"] == "csc" else {}
+
+
+def gen_corrupt_model(r, case):
+    """A .svrf the Forest Classifier wrote, with bytes flipped or cut off, through Apply Forest:
+    refused naming the file, or (a byte provably irrelevant) the identical labels."""
+    case["method"] = pick(r, ["Tzeng11", "Kniss3"])
+    case["damage"] = pick(r, ["flip", "flip", "flips", "truncate", "append"])
+    case["damage_seed"] = r.randrange(1 << 30)
+
+
+SECOND_AUDIT = {"oblique": gen_oblique, "class_names": gen_class_names, "far_strokes": gen_far_strokes,
+                "extreme": gen_extreme, "thin": gen_thin, "corrupt_model": gen_corrupt_model}
+
+
 # -- worker side (numpy) --------------------------------------------------------------------------
 
 def array_values(spec, grid):
@@ -309,6 +480,18 @@ def array_values(spec, grid):
             v = v + g.normal(scale=10.0, size=n)
         if spec.get("const_region"):
             v[: n // 2] = v[0]
+    if spec.get("scale_to"):
+        # finite extremes: the whole volume scaled to the value, a few spikes of it, or a huge
+        # offset with ordinary variations on top (lost to rounding in float32)
+        peak = spec["scale_to"]
+        unit = v / max(float(np.max(np.abs(v))), 1e-300)
+        if spec["extreme_mode"] == "whole":
+            v = unit * peak
+        elif spec["extreme_mode"] == "spikes":
+            v = unit.copy()
+            v[g.random(n) < 0.02] = peak
+        else:
+            v = peak + unit * abs(peak) * 1e-3
     dtype = np.dtype(spec["dtype"])
     if dtype.kind in "iu":
         info = np.iinfo(dtype)

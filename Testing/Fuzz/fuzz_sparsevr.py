@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Fuzz harness of the SparseVR plugin: random volumes, seed volumes, property values inside and
-outside their domains, corrupt model and dictionary files, for every SparseVR proxy. Every case
+outside their domains, corrupt model and dictionary files, for every SparseVR proxy; oblique grids,
+colliding and non-ASCII class names, far and huge strokes, extreme values, thin volumes and damaged
+model files (the second audit's kinds, fuzz_cases.SECOND_AUDIT; choose with --kinds). Every case
 must end in a result or a clear error of SparseVR's own: never a crash, a hang, an unclear
 message or a result computed from a label array nobody named (see fuzz_worker.py).
 
@@ -73,10 +75,24 @@ def main():
     parser.add_argument("--case-timeout", type=float, default=60.0, help="seconds one case may take")
     parser.add_argument("--report", help="write every case's outcome here (JSON lines)")
     parser.add_argument("--only", type=int, nargs="*", help="run just these case indices")
+    parser.add_argument("--kinds", help="comma-separated kinds to draw cases from (default: all of %s); the same "
+                        "--kinds, --seed and index give the same case" % ",".join(fuzz_cases.KIND_NAMES))
+    parser.add_argument("--without-known", action="store_true",
+                        help="leave out the kinds of fuzz_cases.KNOWN_DEFECTS (defects being fixed elsewhere)")
+    parser.add_argument("--slow", type=float, default=10.0,
+                        help="a case that takes longer (seconds, as the worker measures it) fails as slow; 0: off")
     args = parser.parse_args()
 
+    kinds = None
+    if args.kinds:
+        kinds = [k.strip() for k in args.kinds.split(",") if k.strip()]
+        unknown = [k for k in kinds if k not in fuzz_cases.KIND_NAMES]
+        if unknown or not kinds:
+            parser.error("unknown kinds %s; the kinds are %s" % (unknown, ",".join(fuzz_cases.KIND_NAMES)))
+    if args.without_known:
+        kinds = [k for k in (kinds or fuzz_cases.KIND_NAMES) if k not in fuzz_cases.KNOWN_DEFECTS]
     indices = args.only if args.only else list(range(args.first, args.first + args.cases))
-    cases = [fuzz_cases.generate(args.seed, i) for i in indices]
+    cases = [fuzz_cases.generate(args.seed, i, kinds) for i in indices]
     batches = [cases[i:i + args.batch] for i in range(0, len(cases), args.batch)]
     scratch = tempfile.mkdtemp(prefix="sparsevr-fuzz-")
     start = time.time()
@@ -114,6 +130,11 @@ def main():
     by_id = {c["id"]: c for c in cases}
     for case_id, record in sorted(results.items()):
         outcome = record["outcome"]
+        if outcome in ("result", "error") and args.slow > 0 and record.get("seconds", 0.0) > args.slow:
+            outcome = "slow"
+            record = dict(record, outcome=outcome, detail="%.1f s (over --slow %g): %s" % (
+                record["seconds"], args.slow, record.get("detail", "")))
+            results[case_id] = record
         counts[outcome] += 1
         per_kind[by_id[case_id]["kind"]][outcome] += 1
         if outcome not in ("result", "error"):
@@ -127,9 +148,14 @@ def main():
                                                       ", ".join("%d %s" % (v, k) for k, v in sorted(counts.items()))))
     for kind, c in sorted(per_kind.items()):
         print("  %-18s %s" % (kind, ", ".join("%d %s" % (v, k) for k, v in sorted(c.items()))))
+    timed = sorted((r.get("seconds", 0.0), i) for i, r in results.items())
+    if timed:
+        print("slowest cases: %s" % ", ".join("%d (%s) %.1f s" % (i, by_id[i]["kind"], t) for t, i in timed[::-1][:3]))
     for case_id, kind, outcome, detail in failures:
-        print("FAILED case %d (%s, rerun: --seed %d --only %d): %s: %s" % (case_id, kind, args.seed, case_id, outcome,
-                                                                          detail[:500]))
+        rerun = "--seed %d%s --only %d" % (args.seed, " --kinds " + ",".join(kinds) if kinds else "", case_id)
+        known = fuzz_cases.KNOWN_DEFECTS.get(kind)
+        print("FAILED case %d (%s, rerun: %s): %s: %s%s" % (case_id, kind, rerun, outcome, detail[:500],
+                                                          " [known: issue 24 %s]" % known[:60] if known else ""))
     shutil.rmtree(scratch, ignore_errors=True)
     passed = len(results) - len(failures)
     print("%d passed, %d failed" % (passed, len(failures)))

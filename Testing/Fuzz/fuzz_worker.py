@@ -15,7 +15,9 @@ A case ends in one of
 
 import json
 import os
+import re
 import sys
+import time
 import traceback
 
 import numpy as np
@@ -37,7 +39,8 @@ if not os.environ.get("SPARSEVR_FUZZ_VERBOSE"):
     vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
 report = open(report_path, "a")
 
-SPARSEVR_CLASSES = ("vtkSyntheticSceneSource", "vtkSeedsFromLabels", "vtkScribbleSeeds", "vtkIntensityFeatures",
+SPARSEVR_CLASSES = ("vtkSyntheticSceneSource", "vtkSeedsFromLabels", "vtkScribbleSeeds", "vtkSeedEditor",
+                    "vtkIntensityFeatures", "vtkFilterBankFeatures",
                     "vtkHierarchicalCSCFeatures", "vtkForestClassifier", "vtkApplyForest", "vtkClassificationAccuracy",
                     "vtkProbabilisticVolumeCompositor", "vtkProbabilisticVolumeRepresentation")
 # what a message a user reads must never contain
@@ -57,6 +60,8 @@ def make_image(spec):
     image.SetDimensions(nx, ny, nz)
     image.SetSpacing(*spec.get("spacing", (1.0, 1.0, 1.0)))
     image.SetOrigin(*spec.get("origin", (0.0, 0.0, 0.0)))
+    if spec.get("direction"):
+        image.SetDirectionMatrix(*spec["direction"])
     for array in spec["arrays"]:
         values = C.array_values(array, spec["dims"])
         vtk_array = numpy_to_vtk(values, deep=1)
@@ -111,9 +116,12 @@ def classify(case, proxy, output, errors, warnings, checks):
         for bad in UNCLEAR:
             if bad in " ".join(errors):
                 return "violation", "an unclear message (%r): %s" % (bad, " | ".join(errors)[:400])
+        if checks.get("refusal_problems"):
+            # what a refusal of this case must say (the value, the file, the direction matrix)
+            return "violation", "; ".join(checks["refusal_problems"])[:300] + ": " + text[:300]
         display_only = case["kind"] == "render" and all(
             e.startswith(("vtkProbabilisticVolumeCompositor", "vtkProbabilisticVolumeRepresentation")) for e in own)
-        if output is not None and checks.get("has_results") and not display_only:
+        if output is not None and checks.get("has_results") and not display_only and not checks.get("partial"):
             # (a display setting the representation refuses leaves the forest's output as it is)
             return "violation", "output results despite the error: " + text[:300]
         return "error", text[:600]
@@ -280,6 +288,8 @@ def run_case(case):
         MADE.append(p)
         return p
 
+    if kind in C.SECOND_AUDIT:
+        return run_second_audit_case(case, checks)
     inputs = {}
     for key in ("volume", "seeds"):
         if key in case:
@@ -374,7 +384,7 @@ def check_output(case, output, inputs, checks, errors):
     if pd is None:
         return
     names = [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]
-    produced = [n for n in names if n and (n.startswith(("CSC_", "Tzeng11_", "Kniss3_", "Probability_")) or n in
+    produced = [n for n in names if n and (n.startswith(("CSC_", "FB_", "Tzeng11_", "Kniss3_", "Probability_")) or n in
                                            ("Seeds", case.get("seed_array_name", "Seeds"), "Label"))]
     checks["has_results"] = bool(produced) and output.GetNumberOfPoints() > 0
     if errors or not checks["has_results"]:
@@ -444,18 +454,371 @@ def check_source_array(case, output, data, problems):
         problems.append("features computed from the label array %s that nobody named" % used)
 
 
+# -- the second audit's kinds (fuzz_cases.SECOND_AUDIT) ---------------------------------------------
+
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def numbers_in(text):
+    out = []
+    for token in NUMBER.findall(text):
+        try:
+            out.append(float(token))
+        except ValueError:
+            pass
+    return out
+
+
+def names_value(text, value, rtol=0.01):
+    """True when `text` prints a number within rtol of `value`."""
+    return any(abs(n - value) <= rtol * abs(value) for n in numbers_in(text))
+
+
+def run_proxy(proxy):
+    """Updates a proxy; (output, errors, warnings) of this update alone."""
+    reset_messages()
+    proxy.UpdatePipeline()
+    output = servermanager.Fetch(proxy)
+    errors, warnings = messages()
+    return output, errors, warnings
+
+
+def point_arrays(data, skip=("Position_",)):
+    pd = data.GetPointData()
+    out = {}
+    for i in range(pd.GetNumberOfArrays()):
+        name = pd.GetArrayName(i)
+        if name and not name.startswith(skip):
+            out[name] = vtk_to_numpy(pd.GetArray(i)).astype(np.float64)
+    return out
+
+
+def seeds_at(data, voxel, name="Seeds"):
+    array = data.GetPointData().GetArray(name) if data is not None else None
+    if array is None:
+        return None
+    nx, ny, nz = data.GetDimensions()
+    values = vtk_to_numpy(array).reshape(nz, ny, nx)
+    return values, int(values[voxel[2], voxel[1], voxel[0]])
+
+
+def direction_of(data):
+    m = data.GetDirectionMatrix()
+    return [m.GetElement(i, j) for i in range(3) for j in range(3)]
+
+
+def feature_filter(target, source, props):
+    if target == "filter_bank":
+        proxy = FilterBankFeatures(Input=source)
+    elif target == "intensity":
+        proxy = IntensityFeatures(Input=source)
+    else:
+        proxy = HierarchicalCSCFeatures(Input=source)
+    set_properties(proxy, props)
+    return keep_made(proxy)
+
+
+def keep_made(proxy):
+    MADE.append(proxy)
+    return proxy
+
+
+def finish(case, output, errors, warnings, checks, inputs=()):
+    """The outcome, with the harness's checks of the output (non-finite values, modified input)."""
+    check_output(dict(case, kind="second_audit"), output, dict(inputs), checks, errors)
+    return classify(case, None, output, errors, warnings, checks)
+
+
+def run_second_audit_case(case, checks):
+    data = source = None
+    inputs = {}
+    if "volume" in case:
+        data = make_image(case["volume"])
+        source = keep_made(producer(data))
+        inputs["volume"] = (data, snapshot(data), source)
+    return SECOND_AUDIT_RUNNERS[case["kind"]](case, data, source, inputs, checks)
+
+
+def run_oblique(case, data, source, inputs, checks):
+    problems, refusal = checks["problems"], checks.setdefault("refusal_problems", [])
+    target, voxel = case["target"], case["voxel"]
+    # the Seed Editor reports bad strokes as an error and still applies the others (documented)
+    checks["partial"] = target == "seed_editor"
+    world = [0.0, 0.0, 0.0]
+    data.TransformIndexToPhysicalPoint(voxel[0], voxel[1], voxel[2], world)
+    if target in ("seed_editor", "scribble"):
+        if target == "seed_editor":
+            proxy = keep_made(SeedEditor(Input=source, ClassNames=["a", "b"],
+                                         Strokes=[0, 1, 0.0, case["axis"], 1] + world))
+        else:
+            line = keep_made(PolyLineSource(Points=world))
+            proxy = keep_made(Scribble(Input=source, Strokes=[line], BrushRadius=0.0, Label=1))
+        output, errors, warnings = run_proxy(proxy)
+        if errors:
+            if not re.search("direction|oblique", " ".join(errors), re.I):
+                refusal.append("an oblique grid refused without naming its direction matrix")
+        else:
+            painted = seeds_at(output, voxel)
+            if painted is None:
+                problems.append("no Seeds array in the output")
+            elif painted[1] != 1:
+                hit = np.argwhere(painted[0] > 0)[:, ::-1].tolist()[:4]
+                problems.append("a stroke at the world position of voxel %s of an oblique grid painted %s"
+                                % (voxel, hit or "nothing"))
+            if output is not None and not np.allclose(direction_of(output), case["volume"]["direction"]):
+                problems.append("the output lost the input's direction matrix")
+        return finish(case, output, errors, warnings, checks, inputs)
+    if target == "forest_seeds":
+        seeds_spec = {"dims": case["volume"]["dims"], "arrays": [
+            {"name": "Seeds", "dtype": "int32", "pattern": "labels", "seed": case["volume"]["arrays"][1]["seed"],
+             "components": 1, "label_range": [0, 3], "sparse": 0.3, "cell": False}]}
+        for key in ("spacing", "origin"):
+            if key in case["volume"]:
+                seeds_spec[key] = case["volume"][key]
+        if case["seeds_direction"] == "same":
+            seeds_spec["direction"] = case["volume"]["direction"]
+        seeds = keep_made(producer(make_image(seeds_spec)))
+        features = keep_made(IntensityFeatures(Input=source))
+        proxy = keep_made(ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=3))
+        output, errors, warnings = run_proxy(proxy)
+        if case["seeds_direction"] != "same" and not errors:
+            problems.append("seeds on the same extent, origin and spacing but without the input's direction matrix "
+                            "(another grid in the world) were used")
+        return finish(case, output, errors, warnings, checks, inputs)
+    # features: a rigid rotation moves no voxel relative to another, so the oblique grid's
+    # features are the axis-aligned grid's
+    aligned_spec = dict(case["volume"])
+    aligned_spec.pop("direction")
+    aligned = keep_made(producer(make_image(aligned_spec)))
+    reference, ref_errors, _ = run_proxy(feature_filter(target, aligned, case.get("props", {})))
+    output, errors, warnings = run_proxy(feature_filter(target, source, case.get("props", {})))
+    if errors and not ref_errors and not re.search("direction|oblique", " ".join(errors), re.I):
+        refusal.append("an oblique grid refused (the axis-aligned one is not) without naming its direction matrix")
+    if not errors and not ref_errors and output is not None and reference is not None:
+        got, want = point_arrays(output), point_arrays(reference)
+        differ = [n for n in want if n not in got or not np.allclose(got[n], want[n], rtol=1e-4, atol=1e-5,
+                                                                       equal_nan=True)]
+        if differ:
+            problems.append("features of the oblique grid differ from the axis-aligned grid's: %s" % differ[:4])
+        if not np.allclose(direction_of(output), case["volume"]["direction"]):
+            problems.append("the output lost the input's direction matrix")
+    return finish(case, output, errors, warnings, checks, inputs)
+
+
+def class_name_strokes(case):
+    """One brush stroke per class, class c on slice c (mod the z size), across x."""
+    nx, ny, nz = case["volume"]["dims"]
+    flat = []
+    for c in range(len(case["names"])):
+        z, y = float(c % nz), float((ny // 2 + 2 * c) % ny)
+        flat += [0, c + 1, 1.0, 2, 2, 0.0, y, z, float(nx - 1), y, z]
+    return flat
+
+
+def run_class_names(case, data, source, inputs, checks):
+    problems = checks["problems"]
+    names = case["names"]
+    checks["partial"] = case["path"] == "seed_editor"
+    if case["path"] == "seed_editor":
+        seeds = keep_made(SeedEditor(Input=source, ClassNames=names, Strokes=class_name_strokes(case)))
+    else:
+        seeds = keep_made(SeedsFromLabels(Input=source, NumberOfSlices=3))
+    features = keep_made(IntensityFeatures(Input=source))
+    forest = keep_made(ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=3))
+    output, errors, warnings = run_proxy(forest)
+    if errors or output is None:
+        return finish(case, output, errors, warnings, checks, inputs)
+    fd = output.GetFieldData().GetAbstractArray("LabelNames")
+    got = [fd.GetValue(i) for i in range(fd.GetNumberOfValues())] if fd else []
+    arrays = [n for n in point_arrays(output) if n.startswith("Probability_")]
+    if len(set(got)) != len(got):
+        problems.append("LabelNames %r are not distinct" % got)
+    if len(arrays) != len(got):
+        problems.append("%d classes %r but %d Probability_ arrays %r (one class's array replaced another's)"
+                        % (len(got), got, len(arrays), arrays))
+    # (a blank name becomes class<k> by default; any other renaming is said)
+    renamed = [(a, b) for a, b in zip(names, got) if a != b and a.strip()]
+    if renamed and not warnings:
+        problems.append("classes %r renamed %r without a warning" % (names, got))
+    if case["render"] and not problems:
+        import sparsevr_volume
+        view = CreateView("RenderView")
+        view.ViewSize = [64, 64]
+        try:
+            display = sparsevr_volume.show(forest, view)
+            classes = sparsevr_volume._classes(display)
+            shown = [c[1] for c in classes]
+            if shown != got:
+                problems.append("the Probabilistic Volume shows the classes %r, the forest's LabelNames are %r"
+                                % (shown, got))
+            by_label = [sparsevr_volume.class_array_name(display, k + 1) for k in range(len(got))]
+            if len(set(by_label)) != len(by_label):
+                problems.append("labels map to the same array in the Probabilistic Volume: %r" % by_label)
+            for k, name in enumerate(got):
+                if sparsevr_volume.class_array_name(display, name) != by_label[k]:
+                    problems.append("class %r maps to another array than label %d" % (name, k + 1))
+        except ValueError as e:
+            problems.append("sparsevr_volume: %s" % e)
+        finally:
+            Delete(view)
+    return finish(case, output, errors, warnings, checks, inputs)
+
+
+def run_far_strokes(case, data, source, inputs, checks):
+    problems, refusal = checks["problems"], checks.setdefault("refusal_problems", [])
+    strokes = case["strokes"]
+    checks["partial"] = case["target"] == "seed_editor"
+    if case["target"] == "seed_editor":
+        flat = []
+        for s in strokes:
+            flat += [0, 1, s["radius"], s["axis"], len(s["points"])] + [x for p in s["points"] for x in p]
+        proxy = keep_made(SeedEditor(Input=source, ClassNames=["a", "b"], Strokes=flat))
+    else:
+        lines = [keep_made(PolyLineSource(Points=[x for p in s["points"] for x in p])) for s in strokes]
+        proxy = keep_made(Scribble(Input=source, Strokes=lines, BrushRadius=strokes[0]["radius"], Label=1))
+    output, errors, warnings = run_proxy(proxy)
+    # every large number a message prints is one the user gave (a coordinate or radius, in world
+    # units or voxels), not an overflowed one
+    spacing = case["volume"].get("spacing", [1.0, 1.0, 1.0])
+    given = [x for s in strokes for p in s["points"] for x in p] + [s["radius"] for s in strokes]
+    candidates = given + [x / sp for x in given for sp in spacing]
+    for n in numbers_in(" ".join(errors + warnings)):
+        if abs(n) >= 1e9 and not any(abs(n - c) <= 0.01 * abs(c) + 1.0 for c in candidates):
+            (refusal if errors else problems).append("a message prints %g, which is none of the coordinates or radii "
+                                                     "given (overflowed?)" % n)
+            break
+    if not errors and output is not None:
+        nx, ny, nz = case["volume"]["dims"]
+        starts_inside = any(all(0 <= p[a] <= (n - 1) * sp for a, (n, sp) in enumerate(zip((nx, ny, nz), spacing)))
+                            for s in strokes for p in s["points"][:2] if len(s["points"]) == 2)
+        painted = seeds_at(output, [0, 0, 0])
+        if starts_inside and painted is not None and not np.any(painted[0] > 0):
+            problems.append("a stroke from inside the volume to far outside painted nothing")
+    return finish(case, output, errors, warnings, checks, inputs)
+
+
+def run_extreme(case, data, source, inputs, checks):
+    refusal = checks.setdefault("refusal_problems", [])
+    proxy = feature_filter(case["target"], source, case.get("props", {}))
+    output, errors, warnings = run_proxy(proxy)
+    if errors:
+        values = vtk_to_numpy(data.GetPointData().GetArray("Intensity")).astype(np.float64)
+        peak = float(np.max(np.abs(values)))
+        low, high = float(np.min(values)), float(np.max(values))
+        text = " ".join(errors)
+        if not (names_value(text, peak) or names_value(text, low) or names_value(text, high)):
+            refusal.append("extreme values (largest magnitude %g) refused without naming their range" % peak)
+    return finish(case, output, errors, warnings, checks, inputs)
+
+
+def remedies(text):
+    """The settings a Filter Bank refusal proposes: (description, properties) pairs."""
+    out = []
+    m = re.search(r"Scales below ([0-9.]+)", text)
+    if m:
+        below = float(m.group(1))
+        out.append(("Scales %g" % (0.95 * below), {"Scales": [round(0.95 * below, 3)]}))
+    if "ScaleUnits" in text or "Smallest Spacing" in text:
+        out.append(("ScaleUnits Smallest Spacing", {"ScaleUnits": 1}))
+    return out
+
+
+def run_thin(case, data, source, inputs, checks):
+    problems = checks["problems"]
+    proxy = feature_filter(case["target"], source, case.get("props", {}))
+    output, errors, warnings = run_proxy(proxy)
+    if errors and case["target"] == "filter_bank":
+        proposed = remedies(" ".join(errors))
+        tried = []
+        for what, props in proposed:
+            _, again, _ = run_proxy(feature_filter("filter_bank", source, dict(case.get("props", {}), **props)))
+            tried.append("%s: %s" % (what, "refused" if again else "works"))
+            if not again:
+                break
+        else:
+            if proposed:
+                problems.append("a %s volume is refused and none of the remedies the message proposes works (%s)"
+                                % ("x".join(map(str, case["volume"]["dims"])), "; ".join(tried)))
+        if problems:
+            return "violation", "; ".join(problems)[:300] + ": " + " ".join(errors)[:300]
+    return finish(case, output, errors, warnings, checks, inputs)
+
+
+_reference_labels = {}
+
+
+def reference_features(method):
+    """The training volume's features and the labels its valid model gives them (kept for the
+    process: every damaged copy of the model is applied to the same features)."""
+    if method not in _reference_labels:
+        good = valid_model(method)
+        path = os.path.join(scratch, "reference-%s-%d.svrf" % (method, os.getpid()))
+        open(path, "wb").write(good)
+        scene = SyntheticScene(Scene="Alphabet", Dimensions=[12, 12, 12])
+        features = IntensityFeatures(Input=scene, Method=method)
+        apply = ApplyForest(Input=features, ModelFileName=path)
+        output, errors, _ = run_proxy(apply)
+        labels = vtk_to_numpy(output.GetPointData().GetArray("Label")).copy()
+        Delete(apply)
+        _reference_labels[method] = (features, labels)
+    return _reference_labels[method]
+
+
+def run_corrupt_model(case, data, source, inputs, checks):
+    import random
+    problems, refusal = checks["problems"], checks.setdefault("refusal_problems", [])
+    features, labels = reference_features(case["method"])
+    r = random.Random(case["damage_seed"])
+    model = bytearray(valid_model(case["method"]))
+    damage = case["damage"]
+    if damage in ("flip", "flips"):
+        for _ in range(1 if damage == "flip" else r.randrange(2, 9)):
+            model[r.randrange(len(model))] ^= r.randrange(1, 256)
+        what = damage
+    elif damage == "truncate":
+        cut = r.randrange(len(model))
+        model = model[:cut]
+        what = "cut at byte %d" % cut
+    else:
+        model += bytes(r.getrandbits(8) for _ in range(r.choice([1, 100])))
+        what = "appended bytes"
+    path = os.path.join(scratch, "damaged-%d-%d.svrf" % (os.getpid(), case["id"]))
+    open(path, "wb").write(bytes(model))
+    proxy = keep_made(ApplyForest(Input=features, ModelFileName=path))
+    output, errors, warnings = run_proxy(proxy)
+    os.remove(path)
+    if errors:
+        if path not in " ".join(errors):
+            refusal.append("a damaged model (%s) refused without naming its file" % what)
+    elif output is not None:
+        got = output.GetPointData().GetArray("Label")
+        if got is None:
+            problems.append("a damaged model (%s) gave no labels and no error" % what)
+        else:
+            changed = int(np.sum(vtk_to_numpy(got) != labels))
+            if changed:
+                problems.append("a damaged model (%s) loaded and changed %d of %d labels" % (what, changed, labels.size))
+    return finish(case, output, errors, warnings, checks, {})
+
+
+SECOND_AUDIT_RUNNERS = {"oblique": run_oblique, "class_names": run_class_names, "far_strokes": run_far_strokes,
+                        "extreme": run_extreme, "thin": run_thin, "corrupt_model": run_corrupt_model}
+
+
 # -- main loop ----------------------------------------------------------------------------------
 
 cases = json.load(open(batch_path))
 for case in cases:
     emit({"id": case["id"], "state": "start"})
+    began = time.time()
     try:
         outcome, detail = run_case(case)
     except Refused as e:
         outcome, detail = "error", str(e)[:600]
     except Exception:
         outcome, detail = "violation", "Python exception: " + traceback.format_exc()[-800:]
+    seconds = time.time() - began
     delete_made()
-    emit({"id": case["id"], "state": "done", "outcome": outcome, "detail": detail})
+    emit({"id": case["id"], "state": "done", "outcome": outcome, "detail": detail, "seconds": round(seconds, 3)})
 report.close()
 os._exit(0)  # skip ParaView's slow clean-up of hundreds of proxies
