@@ -284,10 +284,7 @@ def run_case(case):
     checks = {"problems": []}
     kind = case["kind"]
 
-    def keep(p):
-        MADE.append(p)
-        return p
-
+    keep = keep_made
     if kind in C.SECOND_AUDIT:
         return run_second_audit_case(case, checks)
     inputs = {}
@@ -338,6 +335,12 @@ def run_case(case):
 
 
 MADE = []
+
+
+def keep_made(proxy):
+    """Keeps a proxy for deletion when the case ends."""
+    MADE.append(proxy)
+    return proxy
 
 
 def delete_made():
@@ -516,11 +519,6 @@ def feature_filter(target, source, props):
         proxy = HierarchicalCSCFeatures(Input=source)
     set_properties(proxy, props)
     return keep_made(proxy)
-
-
-def keep_made(proxy):
-    MADE.append(proxy)
-    return proxy
 
 
 def finish(case, output, errors, warnings, checks, inputs=()):
