@@ -11,8 +11,9 @@
  * voxel.
  *
  * Output: the input plus one float point array per class, Probability_<name> (name from
- * LabelNames, else class<c>, characters outside [A-Za-z0-9_] replaced by '_'; values in [0, 1]
- * summing to 1 per voxel), Label (int, most probable class; ties to the lower class),
+ * LabelNames, else class<c>, by sparsevr::classArrayNames: [A-Za-z0-9_] kept, other ASCII '_',
+ * other characters U<hex code point>, a name another class maps to as well gets _<c>; values in
+ * [0, 1] summing to 1 per voxel), Label (int, most probable class; ties to the lower class),
  * Confidence (its probability) and Uncertainty (1 - (p_first - p_second)). Field data:
  * LabelNames (the class names used), OOBAccuracy, FeatureNames and FeatureImportance (mean
  * decrease in impurity, sums to 1), NumberOfTrees (trees grown), OOBAccuracyCurve and

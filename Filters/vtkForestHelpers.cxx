@@ -15,8 +15,6 @@
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 
-#include <algorithm>
-
 #include "common/ClassNames.h"
 
 std::vector<std::string> vtkForestHelpers::MarkedFeatureNames(vtkImageData* image)
@@ -103,21 +101,6 @@ bool vtkForestHelpers::CollectFeatures(
   return true;
 }
 
-std::string vtkForestHelpers::ProbabilityArrayName(const std::string& className)
-{
-  std::string name = "Probability_" + className;
-  for (std::size_t i = 12; i < name.size(); ++i)
-  {
-    const char c = name[i];
-    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-    if (!ok)
-    {
-      name[i] = '_';
-    }
-  }
-  return name;
-}
-
 std::vector<std::string> vtkForestHelpers::CompleteClassNames(const std::vector<std::string>& names, int classes)
 {
   return sparsevr::uniqueClassNames(names, classes, "class");
@@ -128,16 +111,8 @@ sparsevr::forest::PredictionOutput vtkForestHelpers::Prediction::Allocate(
 {
   this->probability.clear();
   sparsevr::forest::PredictionOutput out;
-  std::vector<std::string> used;
-  for (std::size_t c = 0; c < classNames.size(); ++c)
+  for (const std::string& name : sparsevr::classArrayNames(classNames, static_cast<int>(classNames.size())))
   {
-    std::string name = vtkForestHelpers::ProbabilityArrayName(classNames[c]);
-    // two names that sanitise alike (e.g. "a b" and "a_b") keep distinct arrays
-    if (std::find(used.begin(), used.end(), name) != used.end())
-    {
-      name += "_" + std::to_string(c + 1);
-    }
-    used.push_back(name);
     vtkNew<vtkFloatArray> p;
     p->SetName(name.c_str());
     p->SetNumberOfTuples(static_cast<vtkIdType>(voxels));

@@ -64,9 +64,6 @@ public:
     return codes.voxels == features.voxels && codes.names == features.names && codes.key == features.key;
   }
 
-  /// "Probability_<name>" with characters outside [A-Za-z0-9_] replaced by '_'.
-  static std::string ProbabilityArrayName(const std::string& className);
-
   /// Class names 1..L for arrays and LabelNames (sparsevr::uniqueClassNames): the given names
   /// where present and not empty, else "class<c>", a repeated name made unique ("same_3").
   static std::vector<std::string> CompleteClassNames(const std::vector<std::string>& names, int classes);
@@ -81,7 +78,8 @@ public:
     vtkSmartPointer<vtkFloatArray> uncertainty;
     double seconds = 0.0;
 
-    /// Allocates the arrays (names from the class names) and returns where predict() writes.
+    /// Allocates the arrays (names from the class names by sparsevr::classArrayNames, the rule the
+    /// Probabilistic Volume finds them by) and returns where predict() writes.
     sparsevr::forest::PredictionOutput Allocate(std::size_t voxels, const std::vector<std::string>& classNames);
     /// Adds the arrays to the output's point data (replacing arrays of the same names).
     void Attach(vtkImageData* output) const;

@@ -1,5 +1,6 @@
 #include "pqSparseVRClassColors.h"
 
+#include "common/ClassNames.h"
 #include "compositor/ClassDefaults.h"
 
 #include "pqServer.h"
@@ -13,6 +14,19 @@
 
 #include <string>
 #include <vector>
+
+namespace
+{
+std::vector<std::string> utf8(const QStringList& names)
+{
+  std::vector<std::string> strings;
+  for (const QString& n : names)
+  {
+    strings.push_back(n.toStdString());
+  }
+  return strings;
+}
+} // namespace
 
 QStringList pqSparseVRClassColors::names(vtkSMProxy* editor)
 {
@@ -56,11 +70,7 @@ QList<QColor> pqSparseVRClassColors::colors(vtkSMProxy* editor)
 
 QColor pqSparseVRClassColors::defaultColor(const QStringList& names, int index)
 {
-  std::vector<std::string> classNames;
-  for (const QString& n : names)
-  {
-    classNames.push_back(n.toStdString());
-  }
+  std::vector<std::string> classNames = utf8(names);
   while (static_cast<int>(classNames.size()) <= index)
   {
     classNames.push_back("class " + std::to_string(classNames.size() + 1));
@@ -80,21 +90,6 @@ std::vector<double> pqSparseVRClassColors::colorValues(const QList<QColor>& colo
     values.push_back(c.blueF());
   }
   return values;
-}
-
-QString pqSparseVRClassColors::probabilityArrayName(const QString& className)
-{
-  QString name = className;
-  for (QChar& ch : name)
-  {
-    const ushort u = ch.unicode();
-    const bool ok = (u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || (u >= '0' && u <= '9') || u == '_';
-    if (!ok)
-    {
-      ch = QLatin1Char('_');
-    }
-  }
-  return QStringLiteral("Probability_") + name;
 }
 
 void pqSparseVRClassColors::showSeedsAsOverlay(
@@ -175,9 +170,11 @@ void pqSparseVRClassColors::applyToProbabilityTables(
   {
     return;
   }
+  // the forest's arrays, named by the one rule every component follows
+  const std::vector<std::string> arrays = sparsevr::classArrayNames(utf8(names), names.size());
   for (int c = 0; c < names.size() && c < colors.size(); ++c)
   {
-    const std::string array = probabilityArrayName(names[c]).toStdString();
+    const std::string& array = arrays[static_cast<std::size_t>(c)];
     const std::string registered = vtkSMCoreUtilities::SanitizeName(array) + ".PVLookupTable";
     vtkSMProxy* lut = pxm->GetProxy("lookup_tables", registered.c_str());
     if (!lut)

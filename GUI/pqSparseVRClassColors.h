@@ -36,10 +36,6 @@ public:
   /// ClassColors property values (3 per class) for these colours.
   static std::vector<double> colorValues(const QList<QColor>& colors);
 
-  /// The Forest Classifier's probability array of a class (Probability_<name>, characters
-  /// outside [A-Za-z0-9_] replaced by '_', as vtkForestHelpers::ProbabilityArrayName does).
-  static QString probabilityArrayName(const QString& className);
-
   /// Colours `display` (a representation of a seed volume) by its Seeds array through the
   /// categorical "Seeds" lookup table: each class its colour, 0 (not labeled) transparent.
   static void showSeedsAsOverlay(vtkSMProxy* display, const QStringList& names, const QList<QColor>& colors);

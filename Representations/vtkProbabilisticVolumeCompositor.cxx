@@ -21,6 +21,7 @@
 #include "compositor/ClassDefaults.h"
 #include "compositor/ProbabilisticCompositor.h"
 
+#include "common/ClassNames.h"
 #include "common/Errors.h"
 #include "common/Memory.h"
 
@@ -46,21 +47,10 @@ bool startsWith(const std::string& s, const std::string& prefix)
   return !prefix.empty() && s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
 }
 
-// Classes in label order: by LabelNames when the data names its classes, then any other array
-// with the prefix in point-data order (the Forest Classifier writes them in label order).
-// The array suffix the Forest Classifier makes of a class name (vtkForestHelpers::ProbabilityArrayName):
-// characters outside [A-Za-z0-9_] become '_'.
-std::string arraySuffix(const std::string& className)
-{
-  std::string s = className;
-  for (char& c : s)
-  {
-    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-    c = ok ? c : '_';
-  }
-  return s;
-}
-
+// Classes in label order: by LabelNames when the data names its classes, each paired with the
+// array sparsevr::classArrayNames gives it (the rule the Forest Classifier named it by), then
+// any other array with the prefix in point-data order (the Forest Classifier writes them in
+// label order).
 std::vector<ClassEntry> findClasses(vtkImageData* image, const std::string& prefix)
 {
   std::vector<std::string> arrays;
@@ -88,15 +78,21 @@ std::vector<ClassEntry> findClasses(vtkImageData* image, const std::string& pref
     {
       colors = nullptr;
     }
+    std::vector<std::string> givenNames;
     for (vtkIdType i = 0; i < labelNames->GetNumberOfValues(); ++i)
     {
-      const std::string name = labelNames->GetValue(i);
-      const std::string candidate = prefix + arraySuffix(name);
-      if (std::find(arrays.begin(), arrays.end(), candidate) != arrays.end() &&
-        std::find(ordered.begin(), ordered.end(), candidate) == ordered.end())
+      givenNames.push_back(labelNames->GetValue(i));
+    }
+    const int L = static_cast<int>(givenNames.size());
+    const std::vector<std::string> names = sparsevr::uniqueClassNames(givenNames, L);
+    const std::vector<std::string> candidates = sparsevr::classArrayNames(givenNames, L, prefix);
+    for (vtkIdType i = 0; i < labelNames->GetNumberOfValues(); ++i)
+    {
+      const std::string& candidate = candidates[static_cast<std::size_t>(i)];
+      if (std::find(arrays.begin(), arrays.end(), candidate) != arrays.end())
       {
         ordered.push_back(candidate);
-        classNames.push_back(name);
+        classNames.push_back(names[static_cast<std::size_t>(i)]);
         if (colors && i < colors->GetNumberOfTuples())
         {
           const double* rgb = colors->GetTuple3(i);

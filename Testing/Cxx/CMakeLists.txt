@@ -21,6 +21,7 @@ target_link_libraries(ProbabilisticCompositorTest PRIVATE SparseVR::RenderKernel
 sparsevr_add_unit_test(ForestTest ForestTest.cxx)
 sparsevr_add_unit_test(IntensityFeaturesTest IntensityFeaturesTest.cxx)
 sparsevr_add_unit_test(ReliabilityTest ReliabilityTest.cxx)
+sparsevr_add_unit_test(ClassNamesTest ClassNamesTest.cxx)
 sparsevr_add_unit_test(FilterBankTest FilterBankTest.cxx)
 
 sparsevr_add_unit_test(CSCBlockwiseTest CSCBlockwiseTest.cxx)
