@@ -18,6 +18,7 @@
 #include "pqUndoStack.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMTrace.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
@@ -453,6 +454,8 @@ void pqSparseVRPaintingPanel::setClasses(const QStringList& names, const QList<Q
     return;
   }
   BEGIN_UNDO_SET(undoLabel);
+  // traced like an Apply, so that a Python trace replays the classes (ClassColors included)
+  SM_SCOPED_TRACE(PropertiesModified).arg("proxy", d.EditorProxy);
   vtkSMPropertyHelper nameHelper(d.EditorProxy, "ClassNames");
   nameHelper.SetNumberOfElements(static_cast<unsigned int>(names.size()));
   for (int c = 0; c < names.size(); ++c)
@@ -583,6 +586,8 @@ void pqSparseVRPaintingPanel::strokeFinished(int axis, const QVector<double>& po
   std::vector<double> all = vtkSMPropertyHelper(d.EditorProxy, "Strokes").GetDoubleArray();
   all.insert(all.end(), stroke.begin(), stroke.end());
   BEGIN_UNDO_SET(kind == 0 ? tr(PaintLabel) : (kind == 1 ? tr(EraseLabel) : tr(WandLabel)));
+  // traced like an Apply (the whole Strokes list), so that a Python trace replays the strokes
+  SM_SCOPED_TRACE(PropertiesModified).arg("proxy", d.EditorProxy);
   vtkSMPropertyHelper(d.EditorProxy, "Strokes").Set(all.data(), static_cast<unsigned int>(all.size()));
   d.EditorProxy->UpdateVTKObjects();
   END_UNDO_SET();

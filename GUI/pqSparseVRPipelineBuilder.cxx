@@ -24,6 +24,7 @@
 #include "vtkSMRenderViewProxy.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
+#include "vtkSMTrace.h"
 #include "vtkSMTransferFunctionProxy.h"
 #include "vtkSMViewLayoutProxy.h"
 
@@ -235,7 +236,11 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(pqOutput
   // Live painting re-trains and predicts the whole volume after every stroke; prediction time
   // grows with the trees. 30 trees keep a stroke's update within half a second at 64^3 (the
   // forest's default, 100, is for a final classification: raise it in the Properties panel).
-  vtkSMPropertyHelper(pipeline.Forest->getProxy(), "NumberOfTrees").Set(pqSparseVRPipelineBuilder::LivePaintingTrees);
+  // Set as an Apply would, traced, so that a Python trace replays them.
+  {
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", pipeline.Forest->getProxy());
+    vtkSMPropertyHelper(pipeline.Forest->getProxy(), "NumberOfTrees").Set(pqSparseVRPipelineBuilder::LivePaintingTrees);
+  }
   vtkSMProxy* editor = pipeline.Editor->getProxy();
   const QStringList names = pqSparseVRClassColors::names(editor);
   QList<QColor> colors;
@@ -244,7 +249,10 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(pqOutput
     colors << pqSparseVRClassColors::defaultColor(names, c);
   }
   const std::vector<double> values = pqSparseVRClassColors::colorValues(colors);
-  vtkSMPropertyHelper(editor, "ClassColors").Set(values.data(), static_cast<unsigned int>(values.size()));
+  {
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", editor);
+    vtkSMPropertyHelper(editor, "ClassColors").Set(values.data(), static_cast<unsigned int>(values.size()));
+  }
   for (pqPipelineSource* s : { pipeline.Features.data(), pipeline.Editor.data(), pipeline.Forest.data() })
   {
     applyWithoutShowing(s);

@@ -9,8 +9,8 @@
         The output is image data on the Input's grid with an integer point array Seeds (0 = not
         labeled, 1..L = classes) and field data LabelNames, ClassColors, SeedsPerClass and
         SeededClasses; use it as the Seeds input of the Forest Classifier. Every edit is a
-        property (ClassNames, ClassColors, Strokes), so Edit > Undo, state files and Python
-        scripts replay it. In the GUI the SparseVR Painting panel paints with the mouse on the
+        property (ClassNames, ClassColors, Strokes), so Edit > Undo, state files (.pvsm and
+        Python states) and Python traces replay it. In the GUI the SparseVR Painting panel paints with the mouse on the
         slice shown in a render view and writes Strokes; from Python, append to Strokes.
         A brush or erase stroke on axis a paints only within the slice of voxels nearest to
         its points' coordinate on a: every voxel whose centre is within the radius of the
@@ -76,7 +76,7 @@
                             repeat_command="1"
                             number_of_elements_per_command="1"
                             number_of_elements="0"
-                            panel_visibility="never">
+                            panel_visibility="advanced">
         <Documentation>
           Red, green and blue in [0, 1] per class, in class order (3 values per class). A class
           without a colour gets the Probabilistic Volume's default one. Written to the output's
@@ -92,7 +92,7 @@
                             repeat_command="1"
                             number_of_elements_per_command="1"
                             number_of_elements="0"
-                            panel_visibility="never">
+                            panel_visibility="advanced">
         <Documentation>
           The painted strokes as one flat list, stroke after stroke: kind (0 brush, 1 erase, 2
           region grow), class (for erase: 0 = any class, c = only class c), radius (world
@@ -132,6 +132,12 @@
       </StringVectorProperty>
       <Hints>
         <ShowInMenu category="SparseVR" />
+        <!-- ClassColors and Strokes are edited by the painting panel, not as lists of numbers in
+             the Properties panel, which these hints keep them out of. They are not
+             panel_visibility="never": ParaView's Python state and trace (smstate, smtrace) skip
+             such properties, and a replayed script then had no strokes and no colours. -->
+        <Property name="ClassColors" show="0" />
+        <Property name="Strokes" show="0" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -2,7 +2,8 @@
 shows Hierarchical CSC Features' features but not its Dictionary output; Filter Sizes sits in a
 group that names it (the panel shows a repeatable list without its label); the Probabilistic
 Volume offers the Edit Class picker; the Seed Editor's stroke and
-colour lists are edited by the painting panel, not shown as number lists."""
+colour lists are edited by the painting panel, not shown as number lists (a proxy hint hides
+them, as panel_visibility="never" would keep them out of Python states and traces)."""
 
 from paraview import servermanager
 from paraview.simple import *
@@ -36,7 +37,12 @@ pv = display.SMProxy.GetProperty("ClassDefaults")
 T.check(pv is not None, "the Probabilistic Volume's properties are on the display")
 
 editor = SeedEditor(Input=scene)
+hints = editor.SMProxy.GetHints()
+hidden = [hints.GetNestedElement(i).GetAttribute("name") for i in range(hints.GetNumberOfNestedElements())
+          if hints.GetNestedElement(i).GetName() == "Property" and hints.GetNestedElement(i).GetAttribute("show") == "0"]
 for name in ("Strokes", "ClassColors"):
-    T.check(editor.SMProxy.GetProperty(name).GetPanelVisibility() == "never",
-            "%s is edited by the painting panel, not shown as a list of numbers" % name)
+    T.check(name in hidden, "%s is edited by the painting panel, not shown as a list of numbers: %s" % (name, hidden))
+    # not "never": ParaView's Python state and trace skip such properties
+    T.check(editor.SMProxy.GetProperty(name).GetPanelVisibility() != "never",
+            "%s must reach Python states and traces" % name)
 print("panel hints OK: groups %s" % groups)
