@@ -173,5 +173,6 @@ sparsevr_add_gui_events_test(PaintingGUI PaintThreeClasses.xml MAX_ACTIONS 12)
 sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)
 sparsevr_add_gui_events_test(EditClassGUI EditClass.xml)
 sparsevr_add_gui_events_test(ClassesGUI EditClasses.xml)
+sparsevr_add_gui_events_test(PaintAndSaveGUI PaintAndSave.xml)
 sparsevr_add_gui_events_test(AbortInGUI AbortInGUI.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "(button enabled)")

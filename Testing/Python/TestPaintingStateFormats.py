@@ -5,9 +5,7 @@ identical seeds and labels. Before, the Python state kept ClassNames but not Str
 ClassColors (panel_visibility="never", which smstate skips), so its replay said "The seed array
 labels no voxel" and classified nothing."""
 
-import json
 import os
-import subprocess
 
 import numpy as np
 from paraview import servermanager, smstate, smtrace
@@ -15,6 +13,7 @@ from paraview.simple import *
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import sparsevr_testing as T
+import state_replay
 
 plugin = T.load_plugin(globals())
 temp = T.temp_dir()
@@ -70,34 +69,7 @@ for text, what in ((trace, "trace"), (state, "Python state")):
         T.check(prop + " = " in text, "the %s lacks %s" % (what, prop))
 
 for kind, path in paths.items():
-    out = os.path.join(temp, "PaintingStateFormats-%s.npz" % kind)
-    replay = os.path.join(temp, "PaintingStateFormats-replay-%s.py" % kind)
-    open(replay, "w").write("""
-import numpy as np
-from paraview import servermanager
-from paraview.simple import *
-from vtkmodules.util.numpy_support import vtk_to_numpy
-LoadPlugin(%r, remote=False, ns=globals())
-if %r == "pvsm":
-    LoadState(%r)
-else:
-    exec(open(%r).read())
-editor = FindSource("Painted")
-forest = FindSource("Classified")
-np.savez(%r, seeds=vtk_to_numpy(servermanager.Fetch(editor).GetPointData().GetArray("Seeds")),
-         label=vtk_to_numpy(servermanager.Fetch(forest).GetPointData().GetArray("Label")),
-         colours=np.array(editor.ClassColors), trees=forest.NumberOfTrees)
-""" % (plugin, kind, path, path, out))
-    run = subprocess.run([os.environ["SPARSEVR_PVBATCH"], "--dr", replay], timeout=240,
-                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
-    T.check(run.returncode == 0 and os.path.exists(out), "the %s replay failed:\n%s" % (kind, run.stdout[-3000:]))
-    replayed = np.load(out)
-    T.check(np.array_equal(replayed["seeds"], seeds),
-            "%s: %d seeds differ" % (kind, int(np.count_nonzero(replayed["seeds"] != seeds))))
-    T.check(np.array_equal(replayed["label"], label),
-            "%s: %d labels differ" % (kind, int(np.count_nonzero(replayed["label"] != label))))
-    T.check(np.allclose(replayed["colours"], colours) and int(replayed["trees"]) == 12,
-            "%s: colours %s, trees %s" % (kind, replayed["colours"], replayed["trees"]))
-    os.remove(out)
+    replayed = state_replay.replay(plugin, kind, path, "Painted", "Classified", temp)
+    state_replay.check_identical(kind, replayed, seeds, label, colours, 12)
 print("the .pvsm, the Python state and the trace replay to identical seeds and labels (%d seeds)"
       % np.count_nonzero(seeds))
