@@ -9,7 +9,9 @@
         Trains a random forest on the feature vectors of the labeled seed voxels (Seeds input:
         0 = not labeled, 1..L = classes) and classifies every voxel of the Input. The output is
         the Input plus one array Probability_name per class (name from the seeds' LabelNames,
-        else classN; probabilities sum to 1 per voxel), Label (the most probable class),
+        else classN, with characters other than A-Z, a-z, 0-9 and _ written as _ (ASCII) or
+        U and the code point in hex, and _N added when another class has the name already;
+        probabilities sum to 1 per voxel), Label (the most probable class),
         Confidence (its probability) and Uncertainty (1 minus the gap between the two most
         probable classes: where the next stroke helps most). Field data report the out-of-bag
         accuracy (OOBAccuracy), the importance of each feature (FeatureNames,

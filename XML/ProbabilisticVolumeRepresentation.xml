@@ -35,7 +35,8 @@
         </ProbabilityArrayListDomain>
         <Documentation>
           The classes to show: point arrays named Probability_&lt;class&gt; (as the Forest
-          Classifier writes them). Default: all of them; a class that appears later is added. An
+          Classifier writes them; field data LabelNames pairs each class with its array by the
+          same rule, so classes keep their names, order and ClassColors). Default: all of them; a class that appears later is added. An
           unchecked class contributes neither colour nor opacity; with none checked nothing is
           shown.
         </Documentation>

@@ -65,7 +65,8 @@
         <Documentation>
           The classes, in label order: class k+1 is the k-th name (a class named background,
           outside or other starts transparent in the Probabilistic Volume). Every class needs a
-          name; it names the Forest Classifier's Probability_&lt;name&gt; array.
+          name; it names the Forest Classifier's Probability_&lt;name&gt; array (any name works:
+          characters other than A-Z, a-z, 0-9 and _ are written as _ or U and the code point).
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="ClassColors"
