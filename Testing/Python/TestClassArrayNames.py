@@ -46,20 +46,6 @@ _, reference_forest = classify(["p", "q", "r"])
 reference = servermanager.Fetch(reference_forest)
 reference_p = [vtk_to_numpy(reference.GetPointData().GetArray("Probability_" + n)) for n in "pqr"]
 
-# LabelNames with a blank class 2
-BLANK_NAME_SCRIPT = """
-from vtkmodules.vtkCommonCore import vtkStringArray
-out = self.GetOutput()
-out.ShallowCopy(self.GetInput())
-names = vtkStringArray()
-names.SetName("LabelNames")
-for n in ("bg", "  ", "c"):
-    names.InsertNextValue(n)
-out.GetFieldData().RemoveArray("LabelNames")
-out.GetFieldData().AddArray(names)
-"""
-
-
 def main(catcher):
     cases = [
         (["a_b_3", "a b", "a-b"], ["a_b_3", "a_b", "a_b_3_1"]),
@@ -106,14 +92,14 @@ def main(catcher):
         Hide(forest, view)
 
     # a blank name is no name: class 2 is class2, and nothing says two classes share a name
-    blank = ProgrammableFilter(Input=start, Script=BLANK_NAME_SCRIPT)
+    blank = T.with_label_names(start, ("bg", "  ", "c"))
     catcher.clear()
     blank_forest = ForestClassifier(Input=features, Seeds=blank, NumberOfTrees=10)
     blank_forest.UpdatePipeline()
     out = servermanager.Fetch(blank_forest)
     T.check(arrays_of(out) == ["Probability_bg", "Probability_class2", "Probability_c"], arrays_of(out))
     T.check("same name" not in catcher.text(), "a blank name warned: %s" % catcher.text())
-    accuracy = ClassificationAccuracy(Input=ProgrammableFilter(Input=blank_forest, Script=BLANK_NAME_SCRIPT))
+    accuracy = ClassificationAccuracy(Input=T.with_label_names(blank_forest, ("bg", "  ", "c")))
     catcher.clear()
     accuracy.UpdatePipeline()
     T.check("same name" not in catcher.text(), "Classification Accuracy warned on a blank name: %s" % catcher.text())

@@ -13,17 +13,8 @@ T.load_plugin(globals())
 catcher = T.ErrorCatcher()
 scene = SyntheticScene(Scene="Tubes", Dimensions=[24, 24, 24])
 seeds = SeedsFromLabels(Input=scene, NumberOfSlices=3, MaxSeedsPerClassAndSlice=100)
-named = ProgrammableFilter(Input=seeds, Script="""
-from vtkmodules.vtkCommonCore import vtkStringArray
-out = self.GetOutput()
-out.ShallowCopy(self.GetInput())
-names = vtkStringArray()
-names.SetName("LabelNames")
-for n in ("bg", "same", "same"):
-    names.InsertNextValue(n)
-out.GetFieldData().RemoveArray("LabelNames")
-out.GetFieldData().AddArray(names)
-""")
+named = T.with_label_names(seeds, ("bg", "same", "same"))
+
 features = IntensityFeatures(Input=scene)
 forest = ForestClassifier(Input=features, Seeds=named, NumberOfTrees=10)
 catcher.clear()
@@ -36,7 +27,7 @@ for a in ("Probability_bg", "Probability_same", "Probability_same_3"):
 T.check(T.field_array(out, "LabelNames") == ["bg", "same", "same_3"], T.field_array(out, "LabelNames"))
 
 # the accuracy of a volume that still says "same" twice (its own LabelNames) keeps every column
-truth_named = ProgrammableFilter(Input=forest, Script=named.Script.replace("seeds", "x"))
+truth_named = T.with_label_names(forest, ("bg", "same", "same"))
 accuracy = ClassificationAccuracy(Input=truth_named)
 catcher.clear()
 accuracy.UpdatePipeline()

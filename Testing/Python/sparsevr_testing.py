@@ -72,6 +72,23 @@ def field_array(data_object, name):
     return vtk_to_numpy(array)
 
 
+
+def with_label_names(source, names):
+    """A Programmable Filter passing `source` through with field data LabelNames = `names`."""
+    from paraview.simple import ProgrammableFilter
+
+    return ProgrammableFilter(Input=source, Script="""
+from vtkmodules.vtkCommonCore import vtkStringArray
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+names = vtkStringArray()
+names.SetName("LabelNames")
+for n in %r:
+    names.InsertNextValue(n)
+out.GetFieldData().RemoveArray("LabelNames")
+out.GetFieldData().AddArray(names)
+""" % (list(names),))
+
 class ErrorCatcher:
     """Collects VTK error and warning messages instead of printing them, so that a test of bad
     input can assert the message (the test driver fails on any printed error line)."""
