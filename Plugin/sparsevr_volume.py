@@ -17,9 +17,10 @@ A class is named by its class name ("lesion"), its probability array ("Probabili
 its label (an int, 1..L in label order). The pairing of names, labels and arrays is the one the
 representation reports (its ClassDefaults), made on the data server by the rule the Forest
 Classifier names its arrays by (sparsevr::classArrayNames in common/ClassNames.h): this module
-has no rule of its own, so any name works ("肉" is "Probability_U8089"). Its transfer function is ParaView's lookup table and
-opacity function of its probability array, the same objects the Color Map Editor edits and state
-files save, so ``GetColorTransferFunction("Probability_lesion")`` works as well.
+has no rule of its own, so any name works ("肉" is "Probability_U8089"). Its transfer function
+is ParaView's lookup table and opacity function of its probability array, the same objects the
+Color Map Editor edits and state files save, so ``GetColorTransferFunction("Probability_lesion")``
+works as well.
 """
 
 from paraview import simple
