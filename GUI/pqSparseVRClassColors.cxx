@@ -92,6 +92,21 @@ std::vector<double> pqSparseVRClassColors::colorValues(const QList<QColor>& colo
   return values;
 }
 
+QStringList pqSparseVRClassColors::probabilityArrayNames(const QStringList& classNames)
+{
+  QStringList arrays;
+  for (const std::string& a : sparsevr::classArrayNames(utf8(classNames), classNames.size()))
+  {
+    arrays << QString::fromStdString(a);
+  }
+  return arrays;
+}
+
+QString pqSparseVRClassColors::probabilityArrayName(const QString& className)
+{
+  return probabilityArrayNames(QStringList{ className }).front();
+}
+
 void pqSparseVRClassColors::showSeedsAsOverlay(
   vtkSMProxy* display, const QStringList& names, const QList<QColor>& colors)
 {
@@ -170,11 +185,10 @@ void pqSparseVRClassColors::applyToProbabilityTables(
   {
     return;
   }
-  // the forest's arrays, named by the one rule every component follows
-  const std::vector<std::string> arrays = sparsevr::classArrayNames(utf8(names), names.size());
+  const QStringList arrays = probabilityArrayNames(names);
   for (int c = 0; c < names.size() && c < colors.size(); ++c)
   {
-    const std::string& array = arrays[static_cast<std::size_t>(c)];
+    const std::string array = arrays[c].toStdString();
     const std::string registered = vtkSMCoreUtilities::SanitizeName(array) + ".PVLookupTable";
     vtkSMProxy* lut = pxm->GetProxy("lookup_tables", registered.c_str());
     if (!lut)

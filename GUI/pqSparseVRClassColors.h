@@ -36,6 +36,13 @@ public:
   /// ClassColors property values (3 per class) for these colours.
   static std::vector<double> colorValues(const QList<QColor>& colors);
 
+  /// The Forest Classifier's probability array of each class, in class order
+  /// (sparsevr::classArrayNames: the rule the forest and the Probabilistic Volume follow).
+  static QStringList probabilityArrayNames(const QStringList& classNames);
+  /// The array of a class whose name no lower class's name maps alike (then it is
+  /// probabilityArrayNames({ className })[0]); for a whole class list use probabilityArrayNames.
+  static QString probabilityArrayName(const QString& className);
+
   /// Colours `display` (a representation of a seed volume) by its Seeds array through the
   /// categorical "Seeds" lookup table: each class its colour, 0 (not labeled) transparent.
   static void showSeedsAsOverlay(vtkSMProxy* display, const QStringList& names, const QList<QColor>& colors);
