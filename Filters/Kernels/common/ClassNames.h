@@ -1,7 +1,9 @@
 #pragma once
-// Which classes are "background": the class users do not want to see or score. A class is
-// background when it is named "background", "outside" or "other" (case and surrounding blanks
-// ignored); when the data names no class, class 1 is (SparseVR's convention, and the scenes').
+// How classes are named (uniqueClassNames), how their probability arrays are named
+// (classArrayNames), and which classes are "background": the class users do not want to see or
+// score. A class is background when it is named "background", "outside" or "other" (case and
+// surrounding blanks ignored); when the data names no class, class 1 is (SparseVR's convention,
+// and the scenes').
 
 #include <algorithm>
 #include <cctype>
@@ -96,7 +98,9 @@ inline std::string classArraySuffix(const std::string& name)
     const unsigned char b = static_cast<unsigned char>(name[i]);
     if (b < 0x80)
     {
-      out += std::isalnum(b) || b == '_' ? static_cast<char>(b) : '_';
+      // explicit ranges, not std::isalnum: the GUI's locale must not change an array's name
+      const bool kept = (b >= 'A' && b <= 'Z') || (b >= 'a' && b <= 'z') || (b >= '0' && b <= '9') || b == '_';
+      out += kept ? static_cast<char>(b) : '_';
       ++i;
       continue;
     }
