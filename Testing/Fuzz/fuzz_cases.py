@@ -20,8 +20,6 @@ KIND_NAMES = [k for k, _ in KINDS]
 KNOWN_DEFECTS = {
     "oblique": "item 1: Seed Editor and Scribble strokes land on the wrong voxel of an oblique grid (or "
                "outside it); item 4: the Forest Classifier takes seeds without the input's direction matrix",
-    "class_names": "item 2: 'a_b_3', 'a b', 'a-b' give two Probability_ arrays; the Probabilistic Volume renames "
-                   "non-ASCII and sanitise-alike classes (class_array_name raises)",
     "far_strokes": "item 7: a stroke far outside takes 30-56 s or hangs past 35 s, messages print 2e+09 for 3e9 "
                    "or 1e30, a segment from inside to far outside paints nothing",
     "extreme": "item 3: gradient magnitude (Filter Bank, Intensity Features) non-finite for values near 1e30, "
