@@ -883,6 +883,20 @@ TEST(Forest, DamagedModelFilesAreRefused)
   EXPECT_NE(truncated.find("truncated"), std::string::npos) << truncated;
   EXPECT_EQ(errorOf([&] { modelFromBytes(bytes, origin); }), "");
 
+  // and from a file: the header is checked before the rest is read, the checksum after
+  const std::string file = testing::TempDir() + "forest-damaged.svrf";
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x10);
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(flipped.data(), static_cast<std::streamsize>(flipped.size()));
+  const std::string damaged = errorOf([&] { loadModel(file); });
+  EXPECT_NE(damaged.find("'" + file + "' is not a valid SparseVR forest model (its CRC-32 checksum does not match"),
+    std::string::npos) << damaged;
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size() - 9));
+  EXPECT_NE(errorOf([&] { loadModel(file); }).find("truncated"), std::string::npos);
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  EXPECT_EQ(errorOf([&] { loadModel(file); }), "");
+  std::remove(file.c_str());
+
   // version 1 was this layout without the length and the checksum
   std::string v1 = bytes.substr(0, 16) + std::string("\x01\0\0\0", 4) + bytes.substr(28, bytes.size() - 32);
   const std::string old = errorOf([&] { modelFromBytes(v1, "old.svrf"); });

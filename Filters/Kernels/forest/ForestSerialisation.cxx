@@ -212,6 +212,7 @@ std::string fileBytes(const ForestModel& model)
   return bytes;
 }
 
+std::uint64_t checkHeader(const std::string& head, std::uint64_t fileSize, const std::string& fileName);
 ForestModel readModel(const std::string& bytes, const std::string& fileName);
 } // namespace
 
@@ -240,12 +241,21 @@ ForestModel loadModel(const std::string& fileName)
     throw InputError("Cannot open the forest model '" + fileName +
       "'. Give the file a Forest Classifier saved (its ModelFileName).");
   }
-  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
   in.seekg(0);
-  if (!in.read(&bytes[0], static_cast<std::streamsize>(bytes.size())))
-  {
-    throw InputError("Reading the forest model '" + fileName + "' failed: check that it is a readable file.");
-  }
+  std::string bytes;
+  auto readUpTo = [&](std::uint64_t end) {
+    const std::size_t begin = bytes.size();
+    bytes.resize(static_cast<std::size_t>(end));
+    if (end > begin && !in.read(&bytes[begin], static_cast<std::streamsize>(end - begin)))
+    {
+      throw InputError("Reading the forest model '" + fileName + "' failed: check that it is a readable file.");
+    }
+  };
+  // the header first: a foreign file (a 10 GB volume named by mistake) is refused unread
+  readUpTo(std::min<std::uint64_t>(size, HeaderBytes));
+  checkHeader(bytes, size, fileName);
+  readUpTo(size);
   return readModel(bytes, fileName);
 }
 
@@ -261,17 +271,16 @@ ForestModel modelFromBytes(const std::string& bytes, const std::string& origin)
 
 namespace
 {
-// The header, length and checksum, then the payload's structure: a file that passes the checksum
-// was written as it is, the structural checks keep a file written by a faulty writer from being
-// followed out of its arrays.
-ForestModel readModel(const std::string& bytes, const std::string& fileName)
+// The magic, version and payload length of a file of `fileSize` bytes from its first bytes
+// (`head`, up to HeaderBytes): throws InputError naming what does not fit, returns the length.
+std::uint64_t checkHeader(const std::string& head, std::uint64_t fileSize, const std::string& fileName)
 {
-  std::istringstream header(bytes.substr(0, HeaderBytes), std::ios::binary);
-  Reader h(header, fileName, std::min<std::uint64_t>(bytes.size(), HeaderBytes));
-  if (bytes.size() < sizeof(Magic) || std::memcmp(bytes.data(), Magic, sizeof(Magic)) != 0)
+  std::istringstream header(head.substr(0, HeaderBytes), std::ios::binary);
+  Reader h(header, fileName, std::min<std::uint64_t>(head.size(), HeaderBytes));
+  if (head.size() < sizeof(Magic) || std::memcmp(head.data(), Magic, sizeof(Magic)) != 0)
   {
-    h.fail(bytes.size() < sizeof(Magic) ? "too short for a header: " + std::to_string(bytes.size()) + " bytes"
-                                        : std::string("no SPARSEVR-FOREST header"));
+    h.fail(head.size() < sizeof(Magic) ? "too short for a header: " + std::to_string(fileSize) + " bytes"
+                                       : std::string("no SPARSEVR-FOREST header"));
   }
   char magic[sizeof(Magic)];
   h.bytes(magic, sizeof(magic));
@@ -288,26 +297,35 @@ ForestModel readModel(const std::string& bytes, const std::string& fileName)
       "reads version " + std::to_string(Version));
   }
   const auto payload = h.get<std::uint64_t>();
-  const std::uint64_t expected = payload > bytes.size() ? std::numeric_limits<std::uint64_t>::max()
-                                                        : HeaderBytes + payload + ChecksumBytes;
-  if (bytes.size() < expected)
+  const std::uint64_t expected =
+    payload > fileSize ? std::numeric_limits<std::uint64_t>::max() : HeaderBytes + payload + ChecksumBytes;
+  if (fileSize < expected)
   {
-    h.fail("the file is truncated: " + std::to_string(bytes.size()) + " bytes, its header announces " +
+    h.fail("the file is truncated: " + std::to_string(fileSize) + " bytes, its header announces " +
       (expected == std::numeric_limits<std::uint64_t>::max() ? "more than that" : std::to_string(expected)));
   }
-  if (bytes.size() > expected)
+  if (fileSize > expected)
   {
-    const std::uint64_t extra = bytes.size() - expected;
+    const std::uint64_t extra = fileSize - expected;
     h.fail(std::to_string(extra) + (extra == 1 ? " byte" : " bytes") + " after the model's end");
   }
+  return payload;
+}
+
+// The header, length and checksum, then the payload's structure: a file that passes the checksum
+// was written as it is, the structural checks keep a file written by a faulty writer from being
+// followed out of its arrays.
+ForestModel readModel(const std::string& bytes, const std::string& fileName)
+{
+  const std::uint64_t payload = checkHeader(bytes.substr(0, HeaderBytes), bytes.size(), fileName);
+  std::istringstream in(bytes.substr(HeaderBytes, static_cast<std::size_t>(payload)), std::ios::binary);
+  Reader r(in, fileName, payload);
   std::uint32_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - ChecksumBytes, ChecksumBytes);
   if (stored != checksumOf(bytes.data(), bytes.size() - ChecksumBytes))
   {
-    h.fail("its CRC-32 checksum does not match its contents: the file is damaged");
+    r.fail("its CRC-32 checksum does not match its contents: the file is damaged");
   }
-  std::istringstream in(bytes.substr(HeaderBytes, static_cast<std::size_t>(payload)), std::ios::binary);
-  Reader r(in, fileName, payload);
   ForestModel m;
   const auto F = r.get<std::uint32_t>();
   if (F == 0 || F > 65535)
