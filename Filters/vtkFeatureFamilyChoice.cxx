@@ -16,21 +16,11 @@
 bool vtkFeatureFamilyChoice::Prepare(
   vtkImageData* input, vtkImageData* seeds, const std::string& seedArray, std::string& error)
 {
-  int a[6], b[6];
-  input->GetExtent(a);
-  seeds->GetExtent(b);
-  for (int i = 0; i < 6; ++i)
+  if (!vtkSparseVRDataUtilities::CheckSameGrid(nullptr, input, "Input", nullptr, seeds, "Seeds input",
+        "Auto validates features on the seed voxels: give it the seeds the Forest Classifier uses, made on this volume.",
+        error))
   {
-    if (a[i] != b[i])
-    {
-      std::ostringstream msg;
-      msg << "The Seeds input (extent " << b[0] << ".." << b[1] << " " << b[2] << ".." << b[3] << " " << b[4] << ".."
-          << b[5] << ") is not on the Input's grid (extent " << a[0] << ".." << a[1] << " " << a[2] << ".." << a[3]
-          << " " << a[4] << ".." << a[5] << "): Auto validates features on the seed voxels, so give it the seeds "
-          << "the Forest Classifier uses.";
-      error = msg.str();
-      return false;
-    }
+    return false;
   }
   vtkDataArray* labels = vtkSparseVRDataUtilities::GetNamedPointArray(
     seeds, seedArray, "SeedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, error);
@@ -39,11 +29,11 @@ bool vtkFeatureFamilyChoice::Prepare(
     return false;
   }
   std::vector<int> values;
-  if (!vtkSparseVRDataUtilities::ExtractLabels(labels, "The seed array", values, error))
+  if (!vtkSparseVRDataUtilities::ExtractSeedLabels(labels, "The seed array", values, error))
   {
     return false;
   }
-  this->Folds = sparsevr::forest::sliceFolds(values.data(), sparsevr::Extent::fromArray(a));
+  this->Folds = sparsevr::forest::sliceFolds(values.data(), sparsevr::Extent::fromArray(input->GetExtent()));
   std::vector<std::string> names;
   for (const std::string& name : vtkForestHelpers::MarkedFeatureNames(input))
   {

@@ -51,63 +51,10 @@ struct TrainingKey
   }
 };
 
-// Spacing and origin from the pipeline information (a rank with an empty piece may have an
-// image without them), else from the image.
-struct Geometry
-{
-  double spacing[3];
-  double origin[3];
-  Geometry(vtkInformation* info, vtkImageData* image)
-  {
-    image->GetSpacing(this->spacing);
-    image->GetOrigin(this->origin);
-    if (info && info->Has(vtkDataObject::SPACING()))
-    {
-      info->Get(vtkDataObject::SPACING(), this->spacing);
-    }
-    if (info && info->Has(vtkDataObject::ORIGIN()))
-    {
-      info->Get(vtkDataObject::ORIGIN(), this->origin);
-    }
-  }
-};
-
-// the same whole grid: whole extent, spacing and origin (pieces may differ)
-bool sameGrid(const Geometry& a, const sparsevr::Extent& wholeA, const Geometry& b, const sparsevr::Extent& wholeB)
-{
-  if (wholeA != wholeB)
-  {
-    return false;
-  }
-  const double* sa = a.spacing;
-  const double* sb = b.spacing;
-  const double* oa = a.origin;
-  const double* ob = b.origin;
-  for (int i = 0; i < 3; ++i)
-  {
-    const double tolerance = 1e-6 * std::max(std::fabs(sa[i]), std::fabs(sb[i]));
-    if (std::fabs(sa[i] - sb[i]) > tolerance || std::fabs(oa[i] - ob[i]) > tolerance)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 std::string describeExtent(const sparsevr::Extent& e)
 {
   std::ostringstream out;
   out << e.lo(0) << ".." << e.hi(0) << " " << e.lo(1) << ".." << e.hi(1) << " " << e.lo(2) << ".." << e.hi(2);
-  return out.str();
-}
-
-std::string describeGrid(const Geometry& g, const sparsevr::Extent& whole)
-{
-  const double* s = g.spacing;
-  const double* o = g.origin;
-  std::ostringstream out;
-  out << "extent " << describeExtent(whole) << ", spacing " << s[0] << " " << s[1] << " " << s[2] << ", origin "
-      << o[0] << " " << o[1] << " " << o[2];
   return out.str();
 }
 
@@ -201,16 +148,14 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   {
     return "The Input volume is empty.";
   }
-  const sparsevr::Extent whole = vtkSparseVRParallel::WholeExtent(inInfo, input);
-  const sparsevr::Extent seedsWhole = vtkSparseVRParallel::WholeExtent(seedsInfo, seedsImage);
   in.dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
-  const Geometry inputGrid(inInfo, input), seedsGrid(seedsInfo, seedsImage);
-  if (!sameGrid(inputGrid, whole, seedsGrid, seedsWhole))
+  std::string gridError;
+  if (!vtkSparseVRDataUtilities::CheckSameGrid(inInfo, input, "Input", seedsInfo, seedsImage, "Seeds dataset",
+        "Make the seeds on the feature volume (e.g. Scribble or Seeds From Labels with it, or with the volume the "
+        "features were computed from, as input) or resample them onto it (Resample To Image).",
+        gridError))
   {
-    return "The Seeds dataset is not on the Input's grid (Input: " + describeGrid(inputGrid, whole) + "; Seeds: " +
-      describeGrid(seedsGrid, seedsWhole) +
-      "). Make the seeds on the feature volume (e.g. Scribble or Seeds From Labels with it, or with the volume the "
-      "features were computed from, as input) or resample them onto it (Resample To Image).";
+    return gridError;
   }
   if (names.empty())
   {

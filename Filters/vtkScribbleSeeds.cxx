@@ -17,6 +17,7 @@
 
 #include "common/Errors.h"
 #include "common/Memory.h"
+#include "seeds/GridGeometry.h"
 #include "seeds/SeedSampling.h"
 
 #include <algorithm>
@@ -174,7 +175,7 @@ int vtkScribbleSeeds::RequestData(
   if (error.empty() && existing && !piece.empty())
   {
     std::vector<int> previous;
-    if (vtkSparseVRDataUtilities::ExtractLabels(existing, "The reference's seed array", previous, error))
+    if (vtkSparseVRDataUtilities::ExtractSeedLabels(existing, "The reference's seed array", previous, error))
     {
       std::size_t o = 0;
       for (int k = piece.lo(2); k <= piece.hi(2); ++k)
@@ -188,12 +189,11 @@ int vtkScribbleSeeds::RequestData(
   std::size_t covered = 0;
   if (error.empty() && !piece.empty())
   {
-    sparsevr::GridGeometry grid;
-    reference->GetOrigin(grid.origin.data());
-    reference->GetSpacing(grid.spacing.data());
-    grid.whole = vtkSparseVRParallel::WholeExtent(inputVector[0]->GetInformationObject(0), reference);
     try
     {
+      // world coordinates to voxels through origin, spacing and direction matrix
+      const sparsevr::seeds::GridGeometry grid = vtkSparseVRDataUtilities::GetGridGeometry(
+        inputVector[0]->GetInformationObject(0), reference, "The reference volume");
       const auto written = sparsevr::seeds::rasterizeStrokes(strokes, this->BrushRadius, grid, piece, seeds->GetPointer(0));
       for (std::size_t w : written)
       {

@@ -26,51 +26,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace
 {
 namespace ss = sparsevr::seeds;
 
-std::string describeGrid(const int extent[6], const double origin[3], const double spacing[3])
-{
-  std::ostringstream out;
-  out << "extent " << extent[0] << ".." << extent[1] << " " << extent[2] << ".." << extent[3] << " "
-      << extent[4] << ".." << extent[5] << ", origin " << origin[0] << " " << origin[1] << " " << origin[2]
-      << ", spacing " << spacing[0] << " " << spacing[1] << " " << spacing[2];
-  return out.str();
-}
-
-bool sameGrid(vtkInformation* a, vtkInformation* b)
-{
-  int ea[6], eb[6];
-  a->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ea);
-  b->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), eb);
-  const double* oa = a->Get(vtkDataObject::ORIGIN());
-  const double* ob = b->Get(vtkDataObject::ORIGIN());
-  const double* sa = a->Get(vtkDataObject::SPACING());
-  const double* sb = b->Get(vtkDataObject::SPACING());
-  if (!std::equal(ea, ea + 6, eb) || !oa || !ob || !sa || !sb)
-  {
-    return false;
-  }
-  for (int d = 0; d < 3; ++d)
-  {
-    // the tolerance the Forest Classifier's same-grid check uses
-    const double tolerance = 1e-6 * std::max(std::fabs(sa[d]), std::fabs(sb[d]));
-    if (std::fabs(sa[d] - sb[d]) > tolerance || std::fabs(oa[d] - ob[d]) > tolerance)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 // Copies the seed array of `image` over `box` (which its extent must contain) into `seeds`.
 bool copySeeds(vtkImageData* image, vtkDataArray* array, const sparsevr::Extent& box, int* seeds, std::string& error)
 {
   std::vector<int> labels;
-  if (!vtkSparseVRDataUtilities::ExtractLabels(array, "The Seeds input's seed array", labels, error))
+  if (!vtkSparseVRDataUtilities::ExtractSeedLabels(array, "The Seeds input's seed array", labels, error))
   {
     return false;
   }
@@ -378,7 +345,9 @@ int vtkSeedEditor::RequestUpdateExtent(
     // seeds on another grid are refused in RequestData, naming both grids: ask for all of them,
     // so that their producer is not asked for a piece of a grid that is not the volume's
     vtkInformation* volumeInfo = inputVector[0]->GetInformationObject(0);
-    const bool otherGrid = port == 1 && volumeInfo && !sameGrid(volumeInfo, inInfo);
+    const bool otherGrid = port == 1 && volumeInfo &&
+      !vtkSparseVRDataUtilities::SameGrid(
+        vtkSparseVRDataUtilities::GridOf(volumeInfo, nullptr), vtkSparseVRDataUtilities::GridOf(inInfo, nullptr));
     if ((whole || otherGrid) && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
     {
       inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
@@ -412,27 +381,30 @@ int vtkSeedEditor::RequestData(
     vtkErrorMacro("The seed array needs a name (SeedArrayName).");
     return 0;
   }
-  if (seedsInfo && !sameGrid(inInfo, seedsInfo))
+  std::string gridError;
+  if (startingSeeds &&
+    !vtkSparseVRDataUtilities::CheckSameGrid(inInfo, input, "Input volume", seedsInfo, startingSeeds, "Seeds input",
+      "Start from seeds made on this volume, or resample them onto it (Resample To Image).", gridError))
   {
-    int ea[6], eb[6];
-    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ea);
-    seedsInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), eb);
-    vtkErrorMacro("The Seeds input is not on the Input volume's grid (Input: "
-      << describeGrid(ea, inInfo->Get(vtkDataObject::ORIGIN()), inInfo->Get(vtkDataObject::SPACING()))
-      << "; Seeds: "
-      << describeGrid(eb, seedsInfo->Get(vtkDataObject::ORIGIN()), seedsInfo->Get(vtkDataObject::SPACING()))
-      << "). Start from seeds made on this volume, or resample them onto it (Resample To Image).");
+    vtkErrorMacro(<< gridError);
     return 0;
   }
 
-  sparsevr::GridGeometry grid;
-  int whole[6], requested[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  // the map from world coordinates to voxels (origin, spacing and direction matrix)
+  std::unique_ptr<ss::GridGeometry> geometry;
+  try
+  {
+    geometry.reset(new ss::GridGeometry(vtkSparseVRDataUtilities::GetGridGeometry(inInfo, input, "The Input volume")));
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  const ss::GridGeometry& grid = *geometry;
+  int requested[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
-  input->GetOrigin(grid.origin.data());
-  input->GetSpacing(grid.spacing.data());
-  grid.whole = sparsevr::Extent::fromArray(whole);
-  const sparsevr::Extent outputExtent = sparsevr::Extent::fromArray(requested).intersect(grid.whole);
+  const sparsevr::Extent outputExtent = sparsevr::Extent::fromArray(requested).intersect(grid.whole());
   if (outputExtent.empty())
   {
     output->Initialize();
@@ -446,7 +418,7 @@ int vtkSeedEditor::RequestData(
   const std::vector<ss::StrokeProblem> colorProblems = checkClassColors(this->ClassColors);
   problems.insert(problems.end(), colorProblems.begin(), colorProblems.end());
   const bool regionGrows = strokes.hasRegionGrow();
-  const sparsevr::Extent work = regionGrows ? grid.whole : outputExtent;
+  const sparsevr::Extent work = regionGrows ? grid.whole() : outputExtent;
 
   // 2. memory, before allocating
   const std::string memory = memoryShortage(work.count(), regionGrows);
@@ -494,7 +466,7 @@ int vtkSeedEditor::RequestData(
     }
     else
     {
-      intensityStd = ss::standardDeviation(intensity, grid.whole.count());
+      intensityStd = ss::standardDeviation(intensity, grid.whole().count());
     }
   }
   std::size_t applied = 0;
@@ -517,8 +489,8 @@ int vtkSeedEditor::RequestData(
   // 5. the output: the requested extent of the painted seeds, on the volume's grid
   output->Initialize();
   output->SetExtent(const_cast<int*>(outputExtent.e.data()));
-  output->SetOrigin(grid.origin.data());
-  output->SetSpacing(grid.spacing.data());
+  output->SetOrigin(input->GetOrigin());
+  output->SetSpacing(input->GetSpacing());
   output->SetDirectionMatrix(input->GetDirectionMatrix());
   vtkSmartPointer<vtkIntArray> out = cutSeeds(seeds, work, outputExtent, this->SeedArrayName);
   output->GetPointData()->AddArray(out);

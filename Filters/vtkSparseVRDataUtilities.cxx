@@ -9,13 +9,17 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
 #include "common/ArrayRoles.h"
 #include "common/Errors.h"
 #include "common/Memory.h"
+#include "seeds/GridGeometry.h"
 
 #include <algorithm>
 #include <array>
@@ -112,6 +116,26 @@ bool vtkSparseVRDataUtilities::ExtractLabels(
       return false;
     }
     labels[static_cast<std::size_t>(i++)] = static_cast<int>(v);
+  }
+  return true;
+}
+
+bool vtkSparseVRDataUtilities::ExtractSeedLabels(
+  vtkDataArray* array, const std::string& what, std::vector<int>& labels, std::string& error)
+{
+  if (!ExtractLabels(array, what, labels, error))
+  {
+    return false;
+  }
+  const auto negative = std::find_if(labels.begin(), labels.end(), [](int v) { return v < 0; });
+  if (negative != labels.end())
+  {
+    error = what + " '" + (array->GetName() ? array->GetName() : "") + "' holds the label " +
+      std::to_string(*negative) + " at point " + std::to_string(negative - labels.begin()) + " (and " +
+      std::to_string(std::count_if(labels.begin(), labels.end(), [](int v) { return v < 0; })) +
+      " negative values in all): seed labels are 0 (not labeled) or classes 1, 2, ... Replace the negative values "
+      "(e.g. with a Calculator: max(Seeds, 0) to make them unlabeled).";
+    return false;
   }
   return true;
 }
@@ -301,6 +325,121 @@ bool vtkSparseVRDataUtilities::CheckMemory(std::size_t bytes, const std::string&
     return false;
   }
   return true;
+}
+
+vtkSparseVRDataUtilities::ImageGrid vtkSparseVRDataUtilities::GridOf(vtkInformation* info, vtkImageData* image)
+{
+  ImageGrid grid;
+  if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), grid.whole);
+  }
+  else if (image)
+  {
+    image->GetExtent(grid.whole);
+  }
+  if (image && image->GetNumberOfPoints() > 0)
+  {
+    image->GetOrigin(grid.origin);
+    image->GetSpacing(grid.spacing);
+    std::copy_n(image->GetDirectionMatrix()->GetData(), 9, grid.direction);
+    return grid;
+  }
+  if (image)
+  {
+    image->GetOrigin(grid.origin);
+    image->GetSpacing(grid.spacing);
+    std::copy_n(image->GetDirectionMatrix()->GetData(), 9, grid.direction);
+  }
+  if (info && info->Has(vtkDataObject::ORIGIN()))
+  {
+    info->Get(vtkDataObject::ORIGIN(), grid.origin);
+  }
+  if (info && info->Has(vtkDataObject::SPACING()))
+  {
+    info->Get(vtkDataObject::SPACING(), grid.spacing);
+  }
+  if (info && info->Has(vtkDataObject::DIRECTION()))
+  {
+    info->Get(vtkDataObject::DIRECTION(), grid.direction);
+  }
+  return grid;
+}
+
+bool vtkSparseVRDataUtilities::SameGrid(const ImageGrid& a, const ImageGrid& b)
+{
+  if (!std::equal(a.whole, a.whole + 6, b.whole))
+  {
+    return false;
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    const double tolerance = 1e-6 * std::max(std::fabs(a.spacing[d]), std::fabs(b.spacing[d]));
+    if (!(std::fabs(a.spacing[d] - b.spacing[d]) <= tolerance) || !(std::fabs(a.origin[d] - b.origin[d]) <= tolerance))
+    {
+      return false;
+    }
+  }
+  for (int e = 0; e < 9; ++e)
+  {
+    if (!(std::fabs(a.direction[e] - b.direction[e]) <= 1e-6))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string vtkSparseVRDataUtilities::DescribeGrid(const ImageGrid& g)
+{
+  std::ostringstream out;
+  const int* e = g.whole;
+  out << "dims " << e[1] - e[0] + 1 << " x " << e[3] - e[2] + 1 << " x " << e[5] - e[4] + 1 << " (extent " << e[0]
+      << ".." << e[1] << " " << e[2] << ".." << e[3] << " " << e[4] << ".." << e[5] << "), origin " << g.origin[0]
+      << " " << g.origin[1] << " " << g.origin[2] << ", spacing " << g.spacing[0] << " " << g.spacing[1] << " "
+      << g.spacing[2] << ", direction ";
+  const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  if (std::equal(g.direction, g.direction + 9, identity))
+  {
+    out << "identity";
+  }
+  else
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      out << (r ? "; " : "") << g.direction[3 * r] << " " << g.direction[3 * r + 1] << " " << g.direction[3 * r + 2];
+    }
+  }
+  return out.str();
+}
+
+bool vtkSparseVRDataUtilities::CheckSameGrid(vtkInformation* volumeInfo, vtkImageData* volume,
+  const std::string& volumeName, vtkInformation* otherInfo, vtkImageData* other, const std::string& otherName,
+  const std::string& remedy, std::string& error)
+{
+  const ImageGrid a = GridOf(volumeInfo, volume), b = GridOf(otherInfo, other);
+  if (SameGrid(a, b))
+  {
+    return true;
+  }
+  error = "The " + otherName + " is not on the " + volumeName + "'s grid (" + volumeName + ": " + DescribeGrid(a) +
+    "; " + otherName + ": " + DescribeGrid(b) + "), so its voxels are not the " + volumeName + "'s. " + remedy;
+  return false;
+}
+
+sparsevr::seeds::GridGeometry vtkSparseVRDataUtilities::GetGridGeometry(
+  vtkInformation* info, vtkImageData* image, const std::string& what)
+{
+  const ImageGrid g = GridOf(info, image);
+  double toWorld[16], toIndex[16];
+  vtkImageData::ComputeIndexToPhysicalMatrix(g.origin, g.spacing, g.direction, toWorld);
+  // vtkMatrix4x4::Invert leaves a singular matrix's inverse unwritten: NaN then fails the check
+  std::fill_n(toIndex, 16, std::numeric_limits<double>::quiet_NaN());
+  vtkMatrix4x4::Invert(toWorld, toIndex);
+  std::array<double, 12> forward, inverse;
+  std::copy_n(toWorld, 12, forward.begin());
+  std::copy_n(toIndex, 12, inverse.begin());
+  return sparsevr::seeds::GridGeometry::fromMaps(sparsevr::Extent::fromArray(g.whole), forward, inverse, what);
 }
 
 bool vtkSparseVRDataUtilities::CheckedVoxelCount(

@@ -1,6 +1,7 @@
 // Conversions shared by SparseVR's VTK adapters: label arrays to plain integer vectors with the
-// checks a user's file deserves, and the "LabelNames" field array that names classes 1..L.
-// Not wrapped: the adapters use it, users do not.
+// checks a user's file deserves, the "LabelNames" field array that names classes 1..L, and the
+// image grids (the map from world coordinates to voxels, and the one same-grid check of every
+// filter that takes seeds). Not wrapped: the adapters use it, users do not.
 #ifndef vtkSparseVRDataUtilities_h
 #define vtkSparseVRDataUtilities_h
 
@@ -13,6 +14,15 @@ class vtkDataObject;
 class vtkDataSet;
 class vtkFieldData;
 class vtkImageData;
+class vtkInformation;
+
+namespace sparsevr
+{
+namespace seeds
+{
+class GridGeometry;
+}
+}
 
 class vtkSparseVRDataUtilities
 {
@@ -37,6 +47,15 @@ public:
    * naming the array as `what`.
    */
   static bool ExtractLabels(vtkDataArray* array, const std::string& what, std::vector<int>& labels,
+    std::string& error);
+
+  /**
+   * ExtractLabels for a seed array: also refuses a negative value (seeds are 0 = not labeled or
+   * classes 1, 2, ...), as the Forest Classifier does, naming the value and its point. Every
+   * filter that reads seeds (Seed Editor, Scribble, Hierarchical CSC Features' Auto) uses it, so
+   * that a -3 is refused where it enters rather than passed on.
+   */
+  static bool ExtractSeedLabels(vtkDataArray* array, const std::string& what, std::vector<int>& labels,
     std::string& error);
 
   /// True when every value of a one-component array is finite; `firstBad` gets the first index
@@ -88,6 +107,45 @@ public:
    */
   static bool CheckMemory(std::size_t bytes, const std::string& what, const std::string& detail,
     const std::string& advice, std::string& error);
+
+  /**
+   * An image's whole grid: whole extent (from the pipeline information when it has one, else the
+   * image's extent), origin, spacing and direction matrix (row-major). These come from the image
+   * when it holds points, else from the pipeline information (a rank with an empty piece, or a
+   * request before any data): VTK 9.2's executive does not pass DIRECTION on to the outputs'
+   * information, so the data is the more reliable source.
+   */
+  struct ImageGrid
+  {
+    int whole[6] = { 0, -1, 0, -1, 0, -1 };
+    double origin[3] = { 0.0, 0.0, 0.0 };
+    double spacing[3] = { 1.0, 1.0, 1.0 };
+    double direction[9] = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
+  };
+  static ImageGrid GridOf(vtkInformation* info, vtkImageData* image);
+  /// The same whole extent, and origin, spacing (relative tolerance 1e-6 of the spacing) and
+  /// direction matrix (1e-6): seeds on grids that differ land on other voxels.
+  static bool SameGrid(const ImageGrid& a, const ImageGrid& b);
+  /// "dims 20 x 16 x 8 (extent 0..19 0..15 0..7), origin ..., spacing ..., direction ...".
+  static std::string DescribeGrid(const ImageGrid& grid);
+  /**
+   * The one same-grid check of the filters that take seeds (Forest Classifier, Seed Editor,
+   * Hierarchical CSC Features' Auto): false with `error` naming both grids when `other` (e.g. the
+   * Seeds input, named `otherName`) is not on `volume`'s grid. `remedy` says what would work.
+   * `volumeInfo` and `otherInfo` may be null (the images' own grids are used).
+   */
+  static bool CheckSameGrid(vtkInformation* volumeInfo, vtkImageData* volume, const std::string& volumeName,
+    vtkInformation* otherInfo, vtkImageData* other, const std::string& otherName, const std::string& remedy,
+    std::string& error);
+
+  /**
+   * The map between world coordinates and voxels of `image`'s whole grid (see GridOf), for the
+   * kernels that take world coordinates (strokes): VTK's IndexToPhysical matrix
+   * (vtkImageData::ComputeIndexToPhysicalMatrix, which honours the direction matrix) and its
+   * inverse (vtkMatrix4x4::Invert). Throws sparsevr::InputError, naming `what`, when the grid has
+   * no such map (spacing 0 or not finite, a singular direction matrix).
+   */
+  static sparsevr::seeds::GridGeometry GetGridGeometry(vtkInformation* info, vtkImageData* image, const std::string& what);
 
   /// The voxel count of `image`, or false with `error` set when its extent is empty or the
   /// count overflows the indices.

@@ -1,4 +1,7 @@
+#include "common/Errors.h"
 #include "seeds/PaintStrokes.h"
+
+#include "ObliqueGrid.h"
 
 #include <gtest/gtest.h>
 
@@ -17,11 +20,7 @@ const std::vector<std::string> ThreeClasses = { "background", "cell", "membrane"
 GridGeometry makeGrid(int nx, int ny, int nz, std::array<double, 3> spacing = { 1, 1, 1 },
   std::array<double, 3> origin = { 0, 0, 0 })
 {
-  GridGeometry g;
-  g.origin = origin;
-  g.spacing = spacing;
-  g.whole = Extent::fromDimensions(nx, ny, nz);
-  return g;
+  return GridGeometry(Extent::fromDimensions(nx, ny, nz), origin, spacing);
 }
 
 // kind, class, radius, axis, points...
@@ -59,8 +58,8 @@ std::vector<int> paint(const std::vector<double>& list, const GridGeometry& g, P
 {
   const StrokeList parsed = parseStrokes(list, ThreeClasses);
   EXPECT_TRUE(parsed.problems.empty()) << (parsed.problems.empty() ? "" : parsed.problems[0].message);
-  std::vector<int> seeds(g.whole.count(), 0);
-  PaintResult r = paintStrokes(parsed.strokes, g, g.whole, seeds.data(), intensity, sd);
+  std::vector<int> seeds(g.whole().count(), 0);
+  PaintResult r = paintStrokes(parsed.strokes, g, g.whole(), seeds.data(), intensity, sd);
   if (result)
   {
     *result = r;
@@ -82,10 +81,10 @@ std::vector<std::array<int, 3>> voxelsOf(const std::vector<int>& seeds, const Ex
   return out;
 }
 
-// index of the voxel whose cell holds coordinate x along axis d
+// index of the voxel whose cell holds coordinate x along axis d (of an axis-aligned grid)
 int cellOf(const GridGeometry& g, int d, double x)
 {
-  return static_cast<int>(std::floor((x - g.origin[d]) / g.spacing[d] + 0.5));
+  return static_cast<int>(std::floor(static_cast<double>(g.toIndex({ x, x, x })[d]) + 0.5));
 }
 
 // True when the voxels form one 8-connected set in their (single) slice normal to `axis`.
@@ -130,7 +129,7 @@ TEST(PaintStrokes, BrushPaintsOnlyTheNearestSliceAtSeveralPositions)
   for (double z : { 0.0, 3.2, 7.49, 7.51, 11.0, 15.4 })
   {
     const auto seeds = paint(stroke(0, 2, 1.5, 2, { { 3, 4, z }, { 15, 12, z } }), g);
-    const auto voxels = voxelsOf(seeds, g.whole, 2);
+    const auto voxels = voxelsOf(seeds, g.whole(), 2);
     ASSERT_FALSE(voxels.empty()) << "z " << z;
     const int expected = static_cast<int>(std::lround(z));
     for (const auto& v : voxels)
@@ -168,7 +167,7 @@ TEST(PaintStrokes, DiscIsTheInPlaneDistanceOrTheCellUnderThePoint)
           }
           const bool in = ijk[axis] == slice && (d2 <= r * r || under);
           expected += in;
-          EXPECT_EQ(seeds[g.whole.index(i, j, k)] == 3, in) << i << " " << j << " " << k << " axis " << axis;
+          EXPECT_EQ(seeds[g.whole().index(i, j, k)] == 3, in) << i << " " << j << " " << k << " axis " << axis;
         }
     EXPECT_GT(expected, 25u);
   }
@@ -182,13 +181,13 @@ TEST(PaintStrokes, RadiusZeroCoversTheVoxelsUnderTheStrokeOnAnAnisotropicGrid)
   {
     for (double offset : { 0.0, 0.3, 0.49, 0.51, 0.9 }) // fraction of a spacing past slice 7's plane
     {
-      const double plane = g.origin[axis] + (7 + offset) * g.spacing[axis];
+      const double plane = g.point(7, 7, 7)[axis] + offset * g.voxelSize(axis);
       std::array<double, 3> a = { 2.0, 6.0, 17.0 }, b = { 38.0, 36.0, 55.0 }, m = { 20.0, 20.0, 30.0 };
       a[axis] = b[axis] = m[axis] = plane;
       for (double radius : { 0.0, 0.2 })
       {
         const auto seeds = paint(stroke(0, 1, radius, axis, { a, m, b }), g);
-        const auto voxels = voxelsOf(seeds, g.whole, 1);
+        const auto voxels = voxelsOf(seeds, g.whole(), 1);
         ASSERT_FALSE(voxels.empty());
         const int slice = offset < 0.5 ? 7 : 8;
         for (const auto& v : voxels)
@@ -208,9 +207,9 @@ TEST(PaintStrokes, RadiusZeroCoversTheVoxelsUnderTheStrokeOnAnAnisotropicGrid)
           {
             ijk[d] = d == axis ? slice : cellOf(g, d, p0[d] + u * (p1[d] - p0[d]));
           }
-          if (g.whole.contains(ijk[0], ijk[1], ijk[2]))
+          if (g.whole().contains(ijk[0], ijk[1], ijk[2]))
           {
-            EXPECT_EQ(seeds[g.whole.index(ijk[0], ijk[1], ijk[2])], 1) << "axis " << axis << " t " << t;
+            EXPECT_EQ(seeds[g.whole().index(ijk[0], ijk[1], ijk[2])], 1) << "axis " << axis << " t " << t;
           }
         }
       }
@@ -234,10 +233,10 @@ TEST(PaintStrokes, ThreeDimensionalStrokeIsABallAroundThePolyline)
         const bool under = i == cellOf(g, 0, c[0]) && j == cellOf(g, 1, c[1]) && k == cellOf(g, 2, c[2]);
         const bool in = d2 <= r * r || under;
         expected += in;
-        EXPECT_EQ(seeds[g.whole.index(i, j, k)] == 2, in);
+        EXPECT_EQ(seeds[g.whole().index(i, j, k)] == 2, in);
       }
   std::set<int> slices;
-  for (const auto& v : voxelsOf(seeds, g.whole, 2))
+  for (const auto& v : voxelsOf(seeds, g.whole(), 2))
   {
     slices.insert(v[2]);
   }
@@ -251,17 +250,17 @@ TEST(PaintStrokes, LaterStrokesWinAndEraseClearsAllOrOneClass)
   const auto a = stroke(0, 2, 2.0, 2, { { 3, 10, 2 }, { 16, 10, 2 } });
   const auto b = stroke(0, 3, 2.0, 2, { { 10, 3, 2 }, { 10, 16, 2 } });
   const auto both = paint(concat({ a, b }), g);
-  EXPECT_EQ(both[g.whole.index(10, 10, 2)], 3);
-  EXPECT_EQ(both[g.whole.index(4, 10, 2)], 2);
+  EXPECT_EQ(both[g.whole().index(10, 10, 2)], 3);
+  EXPECT_EQ(both[g.whole().index(4, 10, 2)], 2);
 
   const auto eraseAll = paint(concat({ a, b, stroke(1, 0, 3.0, 2, { { 10, 10, 2 } }) }), g);
-  EXPECT_EQ(eraseAll[g.whole.index(10, 10, 2)], 0);
-  EXPECT_EQ(eraseAll[g.whole.index(8, 10, 2)], 0);
-  EXPECT_EQ(eraseAll[g.whole.index(4, 10, 2)], 2);
+  EXPECT_EQ(eraseAll[g.whole().index(10, 10, 2)], 0);
+  EXPECT_EQ(eraseAll[g.whole().index(8, 10, 2)], 0);
+  EXPECT_EQ(eraseAll[g.whole().index(4, 10, 2)], 2);
 
   const auto eraseCells = paint(concat({ a, b, stroke(1, 2, 20.0, 2, { { 10, 10, 2 } }) }), g);
-  EXPECT_TRUE(voxelsOf(eraseCells, g.whole, 2).empty());
-  EXPECT_EQ(voxelsOf(eraseCells, g.whole, 3).size(), voxelsOf(both, g.whole, 3).size());
+  EXPECT_TRUE(voxelsOf(eraseCells, g.whole(), 2).empty());
+  EXPECT_EQ(voxelsOf(eraseCells, g.whole(), 3).size(), voxelsOf(both, g.whole(), 3).size());
 
   // erasing on another slice changes nothing
   const auto elsewhere = paint(concat({ a, b, stroke(1, 0, 20.0, 2, { { 10, 10, 3 } }) }), g);
@@ -271,7 +270,7 @@ TEST(PaintStrokes, LaterStrokesWinAndEraseClearsAllOrOneClass)
 TEST(PaintStrokes, RegionGrowStaysInItsSliceOrGrowsIn3D)
 {
   const GridGeometry g = makeGrid(20, 20, 10);
-  std::vector<float> intensity(g.whole.count(), 0.0f);
+  std::vector<float> intensity(g.whole().count(), 0.0f);
   // a bright box 5..12 x 5..12 x 2..7, a bright bar elsewhere not connected to it
   for (int k = 0; k < 10; ++k)
     for (int j = 0; j < 20; ++j)
@@ -279,13 +278,13 @@ TEST(PaintStrokes, RegionGrowStaysInItsSliceOrGrowsIn3D)
       {
         const bool box = i >= 5 && i <= 12 && j >= 5 && j <= 12 && k >= 2 && k <= 7;
         const bool bar = i >= 16 && j >= 2 && j <= 17;
-        intensity[g.whole.index(i, j, k)] = (box || bar) ? 1.0f : 0.02f * ((i + j + k) % 3);
+        intensity[g.whole().index(i, j, k)] = (box || bar) ? 1.0f : 0.02f * ((i + j + k) % 3);
       }
   const double sd = standardDeviation(intensity.data(), intensity.size());
   ASSERT_GT(sd, 0.3);
 
   const auto slice = paint(grow(2, 2, { 8.2, 9.0, 4.1 }, 0.2, 0.0), g, nullptr, intensity.data(), sd);
-  const auto inSlice = voxelsOf(slice, g.whole, 2);
+  const auto inSlice = voxelsOf(slice, g.whole(), 2);
   EXPECT_EQ(inSlice.size(), 64u);
   for (const auto& v : inSlice)
   {
@@ -294,23 +293,23 @@ TEST(PaintStrokes, RegionGrowStaysInItsSliceOrGrowsIn3D)
   }
 
   const auto volume = paint(grow(3, -1, { 8.2, 9.0, 4.1 }, 0.2, 0.0), g, nullptr, intensity.data(), sd);
-  EXPECT_EQ(voxelsOf(volume, g.whole, 3).size(), 8u * 8u * 6u);
+  EXPECT_EQ(voxelsOf(volume, g.whole(), 3).size(), 8u * 8u * 6u);
 
   // maxRadius bounds the grow (world distance from the point, in the slice)
   const auto bounded = paint(grow(2, 2, { 8.0, 8.0, 4.0 }, 0.2, 2.0), g, nullptr, intensity.data(), sd);
-  for (const auto& v : voxelsOf(bounded, g.whole, 2))
+  for (const auto& v : voxelsOf(bounded, g.whole(), 2))
   {
     EXPECT_LE((v[0] - 8) * (v[0] - 8) + (v[1] - 8) * (v[1] - 8), 4);
   }
-  EXPECT_EQ(voxelsOf(bounded, g.whole, 2).size(), 13u);
+  EXPECT_EQ(voxelsOf(bounded, g.whole(), 2).size(), 13u);
 
   // a large tolerance takes the dark background too, but not across another slice
   const auto loose = paint(grow(1, 2, { 1.0, 1.0, 0.0 }, 0.5, 0.0), g, nullptr, intensity.data(), sd);
-  for (const auto& v : voxelsOf(loose, g.whole, 1))
+  for (const auto& v : voxelsOf(loose, g.whole(), 1))
   {
     EXPECT_EQ(v[2], 0);
   }
-  EXPECT_EQ(voxelsOf(loose, g.whole, 1).size(), 20u * 20u - 4u * 16u);
+  EXPECT_EQ(voxelsOf(loose, g.whole(), 1).size(), 20u * 20u - 4u * 16u);
 }
 
 TEST(PaintStrokes, PiecesPaintTheirPartOfTheWhole)
@@ -329,7 +328,7 @@ TEST(PaintStrokes, PiecesPaintTheirPartOfTheWhole)
     for (int k = piece.lo(2); k <= piece.hi(2); ++k)
       for (int j = piece.lo(1); j <= piece.hi(1); ++j)
         for (int i = piece.lo(0); i <= piece.hi(0); ++i)
-          ASSERT_EQ(seeds[piece.index(i, j, k)], whole[g.whole.index(i, j, k)]);
+          ASSERT_EQ(seeds[piece.index(i, j, k)], whole[g.whole().index(i, j, k)]);
   }
 }
 
@@ -340,8 +339,8 @@ TEST(PaintStrokes, StrokesOutsideTheVolumeAreReportedByIndexAndChangeNothing)
     stroke(0, 3, 1.0, -1, { { 40, 40, 40 }, { 60, 40, 40 } }), stroke(0, 3, 1.0, 2, { { 8, 12, 9 } }) });
   const StrokeList parsed = parseStrokes(list, ThreeClasses);
   ASSERT_EQ(parsed.strokes.size(), 4u);
-  std::vector<int> seeds(g.whole.count(), 0);
-  const PaintResult r = paintStrokes(parsed.strokes, g, g.whole, seeds.data());
+  std::vector<int> seeds(g.whole().count(), 0);
+  const PaintResult r = paintStrokes(parsed.strokes, g, g.whole(), seeds.data());
   ASSERT_EQ(r.problems.size(), 2u);
   EXPECT_EQ(r.problems[0].stroke, 1u);
   EXPECT_NE(r.problems[0].message.find("stroke 1 (brush) lies outside the volume: it is on slice 25 along z"),
@@ -349,8 +348,8 @@ TEST(PaintStrokes, StrokesOutsideTheVolumeAreReportedByIndexAndChangeNothing)
     << r.problems[0].message;
   EXPECT_EQ(r.problems[1].stroke, 2u);
   EXPECT_NE(r.problems[1].message.find("bounds 5..14"), std::string::npos) << r.problems[1].message;
-  EXPECT_EQ(seeds[g.whole.index(3, 3, 4)], 2);
-  EXPECT_EQ(seeds[g.whole.index(3, 7, 4)], 3);
+  EXPECT_EQ(seeds[g.whole().index(3, 3, 4)], 2);
+  EXPECT_EQ(seeds[g.whole().index(3, 7, 4)], 3);
 
   // a piece that misses a stroke inside the volume reports nothing
   const Extent piece(0, 9, 0, 9, 0, 1);
@@ -359,10 +358,10 @@ TEST(PaintStrokes, StrokesOutsideTheVolumeAreReportedByIndexAndChangeNothing)
   EXPECT_TRUE(rp.problems.empty());
 
   // region grow outside
-  std::vector<float> intensity(g.whole.count(), 1.0f);
+  std::vector<float> intensity(g.whole().count(), 1.0f);
   const StrokeList outside = parseStrokes(grow(2, 2, { 0, 0, 9 }, 1, 0), ThreeClasses);
-  std::vector<int> s2(g.whole.count(), 0);
-  const PaintResult rg = paintStrokes(outside.strokes, g, g.whole, s2.data(), intensity.data(), 0.0);
+  std::vector<int> s2(g.whole().count(), 0);
+  const PaintResult rg = paintStrokes(outside.strokes, g, g.whole(), s2.data(), intensity.data(), 0.0);
   ASSERT_EQ(rg.problems.size(), 1u);
   EXPECT_NE(rg.problems[0].message.find("stroke 0 (region grow) starts at"), std::string::npos);
 }
@@ -435,4 +434,122 @@ TEST(PaintStrokes, StandardDeviationIgnoresNonFiniteValues)
   std::vector<float> v = { 1, 2, 3, 4, std::numeric_limits<float>::quiet_NaN(), 5 };
   EXPECT_NEAR(standardDeviation(v.data(), v.size()), std::sqrt(2.0), 1e-12);
   EXPECT_EQ(standardDeviation(v.data(), 0), 0.0);
+}
+
+// ---- the second audit: oblique grids, far and huge strokes -------------------------------------
+
+// Issue 24, item 1: on a volume rotated 30 degrees about z a stroke at the world position of
+// voxel (10, 5, 4) painted voxel (6, 8, 4): origin and spacing were read, the direction not.
+TEST(PaintStrokes, ObliqueGridPaintsTheVoxelsUnderTheStroke)
+{
+  const GridGeometry g = obliqueGrid(Extent::fromDimensions(20, 16, 8), { 1.0, 2.0, 3.0 }, { 1.0, 1.2, 1.5 }, 30.0);
+  const auto at = g.point(10, 5, 4);
+  for (int axis : { 2, 0, -1 })
+  {
+    const auto seeds = paint(stroke(0, 1, 0.0, axis, { at }), g);
+    const auto voxels = voxelsOf(seeds, g.whole(), 1);
+    ASSERT_EQ(voxels.size(), 1u) << "axis " << axis;
+    EXPECT_EQ(voxels[0], (std::array<int, 3>{ 10, 5, 4 })) << "axis " << axis;
+  }
+  // a slice stroke along the image's x axis paints that row of voxels, on the image's slice
+  const auto row = voxelsOf(paint(stroke(0, 2, 0.0, 2, { g.point(3, 7, 2), g.point(15, 7, 2) }), g), g.whole(), 2);
+  ASSERT_EQ(row.size(), 13u);
+  for (const auto& v : row)
+  {
+    EXPECT_TRUE(v[1] == 7 && v[2] == 2 && v[0] >= 3 && v[0] <= 15) << v[0] << " " << v[1] << " " << v[2];
+  }
+}
+
+// The radius is in world units whatever the direction: a 3D dab and a slice stroke on the oblique
+// grid paint the voxels they paint on the same grid without the rotation.
+TEST(PaintStrokes, ObliqueGridKeepsWorldRadii)
+{
+  const Extent whole = Extent::fromDimensions(20, 16, 8);
+  const GridGeometry oblique = obliqueGrid(whole, { 1.0, 2.0, 3.0 }, { 1.0, 1.2, 1.5 }, 30.0);
+  const GridGeometry straight = makeGrid(20, 16, 8, { 1.0, 1.2, 1.5 }, { 1.0, 2.0, 3.0 });
+  for (int axis : { -1, 2, 1 })
+  {
+    const auto a = voxelsOf(paint(stroke(0, 1, 2.6, axis, { oblique.point(9, 8, 4), oblique.point(12, 6, 4) }), oblique),
+      whole, 1);
+    const auto b = voxelsOf(
+      paint(stroke(0, 1, 2.6, axis, { straight.point(9, 8, 4), straight.point(12, 6, 4) }), straight), whole, 1);
+    EXPECT_GT(a.size(), 20u) << "axis " << axis;
+    EXPECT_EQ(a, b) << "axis " << axis;
+  }
+}
+
+// Item 7: a dab at x = 3e9 on a 16^3 volume ran 45-48 s (a 3D dab of radius 2 > 120 s) before it
+// was reported, and the report printed overflowed numbers.
+TEST(PaintStrokes, FarStrokesAreReportedWithTheirRealCoordinates)
+{
+  const GridGeometry g = makeGrid(16, 16, 16);
+  for (int axis : { 2, -1 })
+  {
+    PaintResult r;
+    const auto seeds = paint(stroke(0, 1, 2.0, axis, { { 3e9, 5, 5 } }), g, &r);
+    EXPECT_TRUE(voxelsOf(seeds, g.whole(), 1).empty());
+    ASSERT_EQ(r.problems.size(), 1u) << "axis " << axis;
+    const std::string& m = r.problems[0].message;
+    EXPECT_NE(m.find("lies outside the volume"), std::string::npos) << m;
+    EXPECT_NE(m.find("3e+09"), std::string::npos) << m;
+    EXPECT_EQ(m.find("-1294967296"), std::string::npos) << m;
+    EXPECT_EQ(m.find("2e+09"), std::string::npos) << m;
+  }
+  // a slice stroke on a slice far away: the slice as it is, not clamped to 2e9
+  PaintResult r;
+  paint(stroke(0, 1, 1.0, 2, { { 5, 5, 3e9 } }), g, &r);
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_NE(r.problems[0].message.find("it is on slice 3e+09 along z, but the volume has slices 0..15"),
+    std::string::npos)
+    << r.problems[0].message;
+  // a region grow far away
+  std::vector<float> intensity(g.whole().count(), 1.0f);
+  const StrokeList grows = parseStrokes(grow(2, -1, { 3e9, 5, 5 }, 1, 0), ThreeClasses);
+  std::vector<int> seeds(g.whole().count(), 0);
+  const PaintResult rg = paintStrokes(grows.strokes, g, g.whole(), seeds.data(), intensity.data(), 1.0);
+  ASSERT_EQ(rg.problems.size(), 1u);
+  EXPECT_NE(rg.problems[0].message.find("voxel (3e+09, 5, 5)"), std::string::npos) << rg.problems[0].message;
+}
+
+// Item 7: a segment from inside the volume to x = 3e9 painted nothing; item 6: a 3D stroke with
+// ends at +-1e300 lost its radius (only the voxels its line crosses). Both paint what their
+// part inside the volume paints.
+TEST(PaintStrokes, StrokesReachingFarOutsidePaintTheirPartInside)
+{
+  const GridGeometry g = makeGrid(16, 16, 16);
+  const auto half = voxelsOf(paint(stroke(0, 1, 0.0, 2, { { 8, 8, 8 }, { 3e9, 8, 8 } }), g), g.whole(), 1);
+  EXPECT_EQ(half.size(), 8u);
+  const auto inside = voxelsOf(paint(stroke(0, 1, 0.0, 2, { { 8, 8, 8 }, { 40, 8, 8 } }), g), g.whole(), 1);
+  EXPECT_EQ(half, inside);
+
+  const auto huge = voxelsOf(paint(stroke(0, 1, 3.0, -1, { { -1e300, 8, 8 }, { 1e300, 8, 8 } }), g), g.whole(), 1);
+  const auto tube = voxelsOf(paint(stroke(0, 1, 3.0, -1, { { -40, 8, 8 }, { 40, 8, 8 } }), g), g.whole(), 1);
+  EXPECT_EQ(tube.size(), 16u * 29u) << "a tube of radius 3 covers 29 voxel centres per cross-section";
+  EXPECT_EQ(huge, tube);
+}
+
+// Item 7: an x-spacing of 1e-30 ran 41 s; it now paints the voxels under the stroke.
+TEST(PaintStrokes, TinySpacingPaintsTheVoxelsUnderTheStroke)
+{
+  const GridGeometry g = makeGrid(16, 16, 16, { 1e-30, 1.0, 1.0 });
+  const auto voxels = voxelsOf(paint(stroke(0, 1, 0.0, 2, { { 3e-30, 4, 5 } }), g), g.whole(), 1);
+  ASSERT_EQ(voxels.size(), 1u);
+  EXPECT_EQ(voxels[0], (std::array<int, 3>{ 3, 4, 5 }));
+}
+
+// A grid without a map between world and voxels is refused, naming it.
+TEST(PaintStrokes, GridsWithoutAWorldToVoxelMapAreRefused)
+{
+  EXPECT_THROW(makeGrid(4, 4, 4, { 0.0, 1.0, 1.0 }), InputError);
+  const std::array<double, 12> singular{ 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0 };
+  const std::array<double, 12> none{ 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
+  try
+  {
+    GridGeometry::fromMaps(Extent::fromDimensions(4, 4, 4), singular, none, "The Input volume");
+    ADD_FAILURE() << "a singular map was accepted";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("The Input volume's grid has no usable map"), std::string::npos) << e.what();
+  }
 }

@@ -1,6 +1,7 @@
 #include "common/Errors.h"
 #include "seeds/SeedSampling.h"
 
+#include "ObliqueGrid.h"
 #include "PieceSplit.h"
 #include "ThreadCommunicator.h"
 
@@ -307,16 +308,13 @@ TEST(PieceLayout, EveryVoxelHasOneOwnerWhateverTheOverlap)
 
 TEST(RasterizeStrokes, ThinLineMarksExactlyTheVoxelsAlongIt)
 {
-  GridGeometry g;
-  g.whole = Extent(0, 19, 0, 9, 0, 9);
-  g.origin = { -1.0, 0.0, 0.0 };
-  g.spacing = { 0.5, 1.0, 1.0 };
-  std::vector<int> seeds(g.whole.count(), 0);
+  const GridGeometry g(Extent(0, 19, 0, 9, 0, 9), { -1.0, 0.0, 0.0 }, { 0.5, 1.0, 1.0 });
+  std::vector<int> seeds(g.whole().count(), 0);
   Stroke s;
   s.label = 2;
   // from x = 0 (i = 2) to x = 4 (i = 10) along row j = 3, k = 4
   s.points = { { 0.0, 3.0, 4.0 }, { 4.0, 3.0, 4.0 } };
-  const auto covered = rasterizeStrokes({ s }, 0.0, g, g.whole, seeds.data());
+  const auto covered = rasterizeStrokes({ s }, 0.0, g, g.whole(), seeds.data());
   ASSERT_EQ(covered.size(), 1u);
   // radius 0 becomes half the smallest spacing (0.25): only the row itself
   EXPECT_EQ(covered[0], 9u);
@@ -325,22 +323,21 @@ TEST(RasterizeStrokes, ThinLineMarksExactlyTheVoxelsAlongIt)
       for (int i = 0; i < 20; ++i)
       {
         const bool onLine = j == 3 && k == 4 && i >= 2 && i <= 10;
-        EXPECT_EQ(seeds[g.whole.index(i, j, k)], onLine ? 2 : 0) << i << " " << j << " " << k;
+        EXPECT_EQ(seeds[g.whole().index(i, j, k)], onLine ? 2 : 0) << i << " " << j << " " << k;
       }
 }
 
 TEST(RasterizeStrokes, BallBrushLaterStrokesWinAndZeroErases)
 {
-  GridGeometry g;
-  g.whole = Extent(0, 20, 0, 20, 0, 20);
-  std::vector<int> seeds(g.whole.count(), 0);
+  const GridGeometry g(Extent(0, 20, 0, 20, 0, 20), { 0.0, 0.0, 0.0 }, { 1.0, 1.0, 1.0 });
+  std::vector<int> seeds(g.whole().count(), 0);
   Stroke dot;
   dot.label = 3;
   dot.points = { { 10.0, 10.0, 10.0 } };
   Stroke line;
   line.label = 4;
   line.points = { { 12.0, 0.0, 10.0 }, { 12.0, 20.0, 10.0 } };
-  const auto covered = rasterizeStrokes({ dot, line }, 2.0, g, g.whole, seeds.data());
+  const auto covered = rasterizeStrokes({ dot, line }, 2.0, g, g.whole(), seeds.data());
   int ballOutsideLine = 0;
   for (int dz = -2; dz <= 2; ++dz)
     for (int dy = -2; dy <= 2; ++dy)
@@ -351,27 +348,50 @@ TEST(RasterizeStrokes, BallBrushLaterStrokesWinAndZeroErases)
   EXPECT_EQ(covered[0], 33u);
   // a cylinder of radius 2 along y: 13 voxels per cross-section, 21 cross-sections
   EXPECT_EQ(covered[1], 21u * 13u);
-  EXPECT_EQ(seeds[g.whole.index(10, 10, 10)], 4) << "the later stroke wins";
-  EXPECT_EQ(seeds[g.whole.index(9, 10, 10)], 3);
+  EXPECT_EQ(seeds[g.whole().index(10, 10, 10)], 4) << "the later stroke wins";
+  EXPECT_EQ(seeds[g.whole().index(9, 10, 10)], 3);
   EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 3), ballOutsideLine);
   EXPECT_GT(ballOutsideLine, 10);
 
   Stroke eraser;
   eraser.label = 0;
   eraser.points = { { 11.0, 0.0, 10.0 }, { 11.0, 20.0, 10.0 } };
-  rasterizeStrokes({ eraser }, 5.0, g, g.whole, seeds.data());
-  EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 0), static_cast<long>(g.whole.count()));
+  rasterizeStrokes({ eraser }, 5.0, g, g.whole(), seeds.data());
+  EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 0), static_cast<long>(g.whole().count()));
 }
 
 TEST(RasterizeStrokes, StrokesOutsideThePieceTouchNothing)
 {
-  GridGeometry g;
-  g.whole = Extent(0, 9, 0, 9, 0, 9);
-  std::vector<int> seeds(g.whole.count(), 0);
+  const GridGeometry g(Extent(0, 9, 0, 9, 0, 9), { 0.0, 0.0, 0.0 }, { 1.0, 1.0, 1.0 });
+  std::vector<int> seeds(g.whole().count(), 0);
   Stroke far;
   far.points = { { 50, 50, 50 }, { 60, 50, 50 } };
-  const auto covered = rasterizeStrokes({ far }, 1.0, g, g.whole, seeds.data());
+  const auto covered = rasterizeStrokes({ far }, 1.0, g, g.whole(), seeds.data());
   EXPECT_EQ(covered[0], 0u);
   EXPECT_EQ(std::count(seeds.begin(), seeds.end(), 0), 1000);
-  EXPECT_THROW(rasterizeStrokes({ far }, -1.0, g, g.whole, seeds.data()), InputError);
+  EXPECT_THROW(rasterizeStrokes({ far }, -1.0, g, g.whole(), seeds.data()), InputError);
+}
+
+// Issue 24, item 1: Scribble on a volume rotated 30 degrees about z painted beside the stroke (it
+// read origin and spacing, not the direction); item 7: a segment from inside the volume to
+// x = 3e9 painted nothing (its voxel range overflowed an int).
+TEST(RasterizeStrokes, ObliqueGridsAndFarSegments)
+{
+  const GridGeometry g = obliqueGrid(Extent::fromDimensions(20, 16, 8), { 1.0, 2.0, 3.0 }, { 1.0, 1.2, 1.5 }, 30.0);
+  std::vector<int> seeds(g.whole().count(), 0);
+  Stroke dot;
+  dot.points = { g.point(10, 5, 4) };
+  const auto covered = rasterizeStrokes({ dot }, 0.0, g, g.whole(), seeds.data());
+  EXPECT_EQ(covered[0], 1u);
+  EXPECT_EQ(seeds[g.whole().index(10, 5, 4)], 1);
+
+  const GridGeometry cube(Extent::fromDimensions(16, 16, 16), { 0.0, 0.0, 0.0 }, { 1.0, 1.0, 1.0 });
+  std::vector<int> far(cube.whole().count(), 0), near(cube.whole().count(), 0);
+  Stroke outwards, inside;
+  outwards.points = { { 8.0, 8.0, 8.0 }, { 3e9, 8.0, 8.0 } };
+  inside.points = { { 8.0, 8.0, 8.0 }, { 40.0, 8.0, 8.0 } };
+  // a tube of radius 1 (5 voxel centres per cross-section) from i = 8 to 15, and voxel 7 at its cap
+  EXPECT_EQ(rasterizeStrokes({ outwards }, 1.0, cube, cube.whole(), far.data())[0], 8u * 5u + 1u);
+  rasterizeStrokes({ inside }, 1.0, cube, cube.whole(), near.data());
+  EXPECT_EQ(far, near);
 }

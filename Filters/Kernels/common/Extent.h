@@ -100,18 +100,4 @@ inline Extent boundingBox(const Extent& a, const Extent& b)
   return r;
 }
 
-// Where the whole grid sits in space; needed by kernels that work in world coordinates
-// (strokes, positions) rather than in indices.
-struct GridGeometry
-{
-  std::array<double, 3> origin{ 0.0, 0.0, 0.0 };
-  std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
-  Extent whole;
-
-  std::array<double, 3> point(int i, int j, int k) const
-  {
-    return { origin[0] + i * spacing[0], origin[1] + j * spacing[1], origin[2] + k * spacing[2] };
-  }
-};
-
 } // namespace sparsevr

@@ -1,5 +1,7 @@
 #include "seeds/PaintStrokes.h"
 
+#include "seeds/StrokeFootprint.h"
+
 #include "common/Errors.h"
 #include "common/Parallel.h"
 
@@ -70,163 +72,77 @@ std::string classList(const std::vector<std::string>& names)
   return list.empty() ? std::string("none") : list;
 }
 
-// The axes a slice stroke measures distances in: all three for a 3D stroke, else the two in-plane.
-std::vector<int> measuredAxes(int axis)
-{
-  std::vector<int> axes;
-  for (int d = 0; d < 3; ++d)
-  {
-    if (d != axis)
-    {
-      axes.push_back(d);
-    }
-  }
-  return axes;
-}
-
-// Does the segment [a, b] meet the closed box [lo, hi] (in the measured axes)? Liang-Barsky.
-bool segmentMeetsBox(const std::array<double, 3>& a, const std::array<double, 3>& b,
-  const double lo[3], const double hi[3], const std::vector<int>& axes)
-{
-  double t0 = 0.0, t1 = 1.0;
-  for (int d : axes)
-  {
-    const double dir = b[d] - a[d];
-    if (std::fabs(dir) < 1e-300)
-    {
-      if (a[d] < lo[d] || a[d] > hi[d])
-      {
-        return false;
-      }
-      continue;
-    }
-    double enter = (lo[d] - a[d]) / dir, exit = (hi[d] - a[d]) / dir;
-    if (enter > exit)
-    {
-      std::swap(enter, exit);
-    }
-    t0 = std::max(t0, enter);
-    t1 = std::min(t1, exit);
-    if (t0 > t1)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-double squaredDistanceToSegment(const std::array<double, 3>& x, const std::array<double, 3>& a,
-  const std::array<double, 3>& b, const std::vector<int>& axes)
-{
-  double ab2 = 0.0, apab = 0.0;
-  for (int d : axes)
-  {
-    ab2 += (b[d] - a[d]) * (b[d] - a[d]);
-    apab += (x[d] - a[d]) * (b[d] - a[d]);
-  }
-  const double t = ab2 > 0.0 ? std::min(1.0, std::max(0.0, apab / ab2)) : 0.0;
-  double d2 = 0.0;
-  for (int d : axes)
-  {
-    const double q = x[d] - (a[d] + t * (b[d] - a[d]));
-    d2 += q * q;
-  }
-  return d2;
-}
-
 // Calls f(i, j, k) for every voxel of `box` in the footprint of a brush or erase stroke (a voxel
 // may come more than once, from neighbouring segments); stops when f returns false.
 template <class F>
 void forEachFootprintVoxel(const PaintStroke& stroke, const GridGeometry& grid, const Extent& box, F&& f)
 {
-  if (box.empty())
+  SegmentBrush brush;
+  brush.radius = stroke.radius;
+  brush.fixedAxis = stroke.axis;
+  brush.slice = stroke.axis >= 0 ? strokeSlice(stroke, grid) : 0.0;
+  brush.crossedCells = true;
+  const std::size_t np = stroke.points.size();
+  for (std::size_t q = 0; q < (np > 1 ? np - 1 : np); ++q)
   {
-    return;
-  }
-  const std::vector<int> axes = measuredAxes(stroke.axis);
-  int slice = 0;
-  if (stroke.axis >= 0)
-  {
-    slice = strokeSlice(stroke, grid);
-    if (slice < box.lo(stroke.axis) || slice > box.hi(stroke.axis))
+    const auto a = grid.toIndex(stroke.points[q]);
+    const auto b = np > 1 ? grid.toIndex(stroke.points[q + 1]) : a;
+    if (!forEachSegmentVoxel(grid, box, a, b, brush, f))
     {
       return;
     }
   }
-  const double r2 = stroke.radius * stroke.radius * (1.0 + 1e-12);
-  const std::size_t np = stroke.points.size();
-  for (std::size_t q = 0; q < (np > 1 ? np - 1 : np); ++q)
-  {
-    std::array<double, 3> a = stroke.points[q];
-    std::array<double, 3> b = np > 1 ? stroke.points[q + 1] : stroke.points[q];
-    int lo[3], hi[3];
-    for (int d = 0; d < 3; ++d)
-    {
-      if (d == stroke.axis)
-      {
-        lo[d] = hi[d] = slice;
-        a[d] = b[d] = grid.origin[d] + slice * grid.spacing[d];
-        continue;
-      }
-      const double reach = std::max(stroke.radius, 0.5 * grid.spacing[d]);
-      const double mn = std::min(a[d], b[d]) - reach, mx = std::max(a[d], b[d]) + reach;
-      const double flo = std::ceil((mn - grid.origin[d]) / grid.spacing[d] - 1e-9);
-      const double fhi = std::floor((mx - grid.origin[d]) / grid.spacing[d] + 1e-9);
-      lo[d] = static_cast<int>(std::max(static_cast<double>(box.lo(d)), flo));
-      hi[d] = static_cast<int>(std::min(static_cast<double>(box.hi(d)), fhi));
-    }
-    for (int k = lo[2]; k <= hi[2]; ++k)
-      for (int j = lo[1]; j <= hi[1]; ++j)
-        for (int i = lo[0]; i <= hi[0]; ++i)
-        {
-          const auto x = grid.point(i, j, k);
-          bool inside = squaredDistanceToSegment(x, a, b, axes) <= r2;
-          if (!inside)
-          {
-            double cellLo[3], cellHi[3];
-            for (int d = 0; d < 3; ++d)
-            {
-              const double half = 0.5 * grid.spacing[d] * (1.0 + 1e-9);
-              cellLo[d] = x[d] - half;
-              cellHi[d] = x[d] + half;
-            }
-            inside = segmentMeetsBox(a, b, cellLo, cellHi, axes);
-          }
-          if (inside && !f(i, j, k))
-          {
-            return;
-          }
-        }
-  }
 }
 
-// The voxel nearest to a region grow's point (on its slice for a slice stroke); false if outside.
-bool startVoxel(const PaintStroke& stroke, const GridGeometry& grid, int ijk[3])
+// "(x, y, z)" of a point or index, printed as it is (never after a conversion to int).
+template <class T>
+std::string triple(const std::array<T, 3>& v)
 {
+  std::ostringstream s;
+  s << "(" << static_cast<double>(v[0]) << ", " << static_cast<double>(v[1]) << ", " << static_cast<double>(v[2])
+    << ")";
+  return s.str();
+}
+
+std::string voxelRanges(const Extent& whole)
+{
+  std::ostringstream s;
+  s << whole.lo(0) << ".." << whole.hi(0) << " x " << whole.lo(1) << ".." << whole.hi(1) << " x " << whole.lo(2)
+    << ".." << whole.hi(2);
+  return s.str();
+}
+
+// The voxel nearest to a region grow's point (on its slice for a slice stroke), as doubles so
+// that a point far outside is reported as it is; false if outside the volume.
+bool startVoxel(const PaintStroke& stroke, const GridGeometry& grid, std::array<double, 3>& nearest, int ijk[3])
+{
+  const auto index = grid.toIndex(stroke.points[0]);
+  bool inside = true;
   for (int d = 0; d < 3; ++d)
   {
-    ijk[d] = d == stroke.axis
-      ? strokeSlice(stroke, grid)
-      : static_cast<int>(std::lround((stroke.points[0][d] - grid.origin[d]) / grid.spacing[d]));
+    nearest[d] = d == stroke.axis ? strokeSlice(stroke, grid) : static_cast<double>(std::floor(index[d] + 0.5L));
+    inside = inside && nearest[d] >= grid.whole().lo(d) && nearest[d] <= grid.whole().hi(d);
   }
-  return grid.whole.contains(ijk[0], ijk[1], ijk[2]);
+  for (int d = 0; d < 3 && inside; ++d)
+  {
+    ijk[d] = static_cast<int>(nearest[d]);
+  }
+  return inside;
 }
 
 std::size_t regionGrow(const PaintStroke& stroke, const GridGeometry& grid, int* seeds,
   const float* intensity, double intensityStd, std::vector<std::uint8_t>& visited,
   std::vector<StrokeProblem>& problems)
 {
-  const Extent& whole = grid.whole;
+  const Extent& whole = grid.whole();
   int start[3];
-  if (!startVoxel(stroke, grid, start))
+  std::array<double, 3> nearest;
+  if (!startVoxel(stroke, grid, nearest, start))
   {
-    std::ostringstream msg;
-    msg << "stroke " << stroke.index << " (region grow) starts at (" << stroke.points[0][0] << ", "
-        << stroke.points[0][1] << ", " << stroke.points[0][2] << "), voxel (" << start[0] << ", "
-        << start[1] << ", " << start[2] << "), outside the volume's voxels " << whole.lo(0) << ".."
-        << whole.hi(0) << " x " << whole.lo(1) << ".." << whole.hi(1) << " x " << whole.lo(2) << ".."
-        << whole.hi(2) << "; it was not applied.";
-    problems.push_back({ stroke.index, msg.str() });
+    problems.push_back({ stroke.index,
+      "stroke " + std::to_string(stroke.index) + " (region grow) starts at " + triple(stroke.points[0]) +
+        ", voxel " + triple(nearest) + ", outside the volume's voxels " + voxelRanges(whole) +
+        "; it was not applied." });
     return 0;
   }
   const float reference = intensity[whole.index(start[0], start[1], start[2])];
@@ -239,7 +155,7 @@ std::size_t regionGrow(const PaintStroke& stroke, const GridGeometry& grid, int*
   }
   const double band = stroke.tolerance * intensityStd * (1.0 + 1e-12);
   const double reach2 = stroke.maxRadius * stroke.maxRadius * (1.0 + 1e-12);
-  const auto& p = stroke.points[0];
+  const auto p = grid.toIndex(stroke.points[0]);
   auto accept = [&](int i, int j, int k) {
     const float v = intensity[whole.index(i, j, k)];
     if (!std::isfinite(v) || std::fabs(static_cast<double>(v) - reference) > band)
@@ -248,16 +164,14 @@ std::size_t regionGrow(const PaintStroke& stroke, const GridGeometry& grid, int*
     }
     if (stroke.maxRadius > 0.0)
     {
-      const auto x = grid.point(i, j, k);
-      double d2 = 0.0;
+      // the world distance to the point within the slice (from its projection onto the slice)
+      const int v[3] = { i, j, k };
+      std::array<double, 3> step;
       for (int d = 0; d < 3; ++d)
       {
-        if (d != stroke.axis)
-        {
-          d2 += (x[d] - p[d]) * (x[d] - p[d]);
-        }
+        step[d] = d == stroke.axis ? 0.0 : static_cast<double>(v[d] - p[d]);
       }
-      if (d2 > reach2)
+      if (grid.squaredWorldLength(step) > reach2)
       {
         return false;
       }
@@ -462,22 +376,22 @@ StrokeList parseStrokes(const std::vector<double>& values, const std::vector<std
   return list;
 }
 
-int strokeSlice(const PaintStroke& stroke, const GridGeometry& grid)
+double strokeSlice(const PaintStroke& stroke, const GridGeometry& grid)
 {
   const int a = stroke.axis;
   if (a < 0 || a > 2 || stroke.points.empty())
   {
-    return 0;
+    return 0.0;
   }
-  double mean = 0.0;
+  long double mean = 0.0L;
   for (const auto& p : stroke.points)
   {
-    mean += p[a];
+    mean += grid.toIndex(p)[a];
   }
-  mean /= static_cast<double>(stroke.points.size());
-  const double index = std::floor((mean - grid.origin[a]) / grid.spacing[a] + 0.5);
-  // far outside the grid: any index beyond it says "outside" without overflowing an int
-  return static_cast<int>(std::max(-2e9, std::min(2e9, index)));
+  mean /= static_cast<long double>(stroke.points.size());
+  // (a slice beyond a double's range, 1e330 voxels away, is as far outside as DBL_MAX)
+  const long double slice = std::floor(mean + 0.5L);
+  return static_cast<double>(std::max<long double>(-1.7e308L, std::min<long double>(1.7e308L, slice)));
 }
 
 double standardDeviation(const float* values, std::size_t count)
@@ -503,22 +417,14 @@ double standardDeviation(const float* values, std::size_t count)
 PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeometry& grid,
   const Extent& piece, int* seeds, const float* intensity, double intensityStd)
 {
-  if (!seeds || piece.empty() || !grid.whole.contains(piece))
+  if (!seeds || piece.empty() || !grid.whole().contains(piece))
   {
     throw InputError("The Seed Editor needs a non-empty piece inside the volume's extent.");
-  }
-  for (int d = 0; d < 3; ++d)
-  {
-    if (!(grid.spacing[d] > 0.0) || !std::isfinite(grid.spacing[d]))
-    {
-      throw InputError("The volume must have positive spacing on every axis (it has " +
-        number(grid.spacing[0]) + " " + number(grid.spacing[1]) + " " + number(grid.spacing[2]) + ").");
-    }
   }
   PaintResult result;
   result.painted.assign(strokes.size(), 0);
   std::vector<std::uint8_t> visited;
-  const Extent& whole = grid.whole;
+  const Extent& whole = grid.whole();
   for (std::size_t s = 0; s < strokes.size(); ++s)
   {
     const PaintStroke& stroke = strokes[s];
@@ -561,21 +467,20 @@ PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeom
     {
       std::ostringstream msg;
       msg << "stroke " << stroke.index << " (" << kindName(stroke.kind) << ") lies outside the volume";
-      if (stroke.axis >= 0)
+      const double slice = stroke.axis >= 0 ? strokeSlice(stroke, grid) : 0.0;
+      if (stroke.axis >= 0 && (slice < whole.lo(stroke.axis) || slice > whole.hi(stroke.axis)))
       {
-        const int slice = strokeSlice(stroke, grid);
-        const char axisName = static_cast<char>('x' + stroke.axis);
-        if (slice < whole.lo(stroke.axis) || slice > whole.hi(stroke.axis))
-        {
-          msg << ": it is on slice " << slice << " along " << axisName << " (coordinate "
-              << grid.origin[stroke.axis] + slice * grid.spacing[stroke.axis] << "), but the volume has slices "
-              << whole.lo(stroke.axis) << ".." << whole.hi(stroke.axis);
-        }
+        msg << ": it is on slice " << slice << " along " << static_cast<char>('x' + stroke.axis)
+            << ", but the volume has slices " << whole.lo(stroke.axis) << ".." << whole.hi(stroke.axis);
       }
-      const auto lo = grid.point(whole.lo(0), whole.lo(1), whole.lo(2));
-      const auto hi = grid.point(whole.hi(0), whole.hi(1), whole.hi(2));
-      msg << " (bounds " << lo[0] << ".." << hi[0] << " x " << lo[1] << ".." << hi[1] << " x " << lo[2]
-          << ".." << hi[2] << "); it changed nothing.";
+      else
+      {
+        msg << ": its first point " << triple(stroke.points[0]) << " is at voxel "
+            << triple(grid.toIndex(stroke.points[0])) << ", and the volume has voxels " << voxelRanges(whole);
+      }
+      const auto b = grid.bounds();
+      msg << " (bounds " << b[0] << ".." << b[1] << " x " << b[2] << ".." << b[3] << " x " << b[4] << ".." << b[5]
+          << "); it changed nothing.";
       result.problems.push_back({ stroke.index, msg.str() });
     }
   }

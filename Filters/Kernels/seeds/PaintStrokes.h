@@ -18,8 +18,15 @@
 // that slice (axis >= 0) or the 6-connected voxels (axis -1) whose intensity differs from the
 // start voxel's by at most tolerance x the volume's standard deviation, within maxRadius of the
 // point. Strokes apply in order; later strokes win.
+//
+// Axes, slices and voxels are the grid's own (its index axes): on a volume with a direction
+// matrix (an oblique scan) a slice stroke on axis a lies on a slice of voxels normal to the
+// image's axis a, and world coordinates are mapped to voxels by the grid's map
+// (seeds/GridGeometry.h). Every stroke is clipped to the volume before it is rasterised
+// (seeds/StrokeFootprint.h), so that a stroke costs about its footprint inside the volume.
 
 #include "common/Extent.h"
+#include "seeds/GridGeometry.h"
 
 #include <array>
 #include <cstddef>
@@ -75,8 +82,10 @@ StrokeList parseStrokes(const std::vector<double>& values, const std::vector<std
 // Problems of the class list itself: blank names and repeated names.
 std::vector<StrokeProblem> checkClassNames(const std::vector<std::string>& classNames);
 
-// The slice (global index along stroke.axis) a slice stroke paints or grows on.
-int strokeSlice(const PaintStroke& stroke, const GridGeometry& grid);
+// The slice (global index along stroke.axis) a slice stroke paints or grows on: the voxel index
+// nearest to the mean of its points' continuous index on that axis, as a double (a stroke far
+// outside the volume is on a slice beyond any int).
+double strokeSlice(const PaintStroke& stroke, const GridGeometry& grid);
 
 // Standard deviation of the finite values (double accumulation, the same for any thread count).
 double standardDeviation(const float* values, std::size_t count);
@@ -87,11 +96,11 @@ struct PaintResult
   std::vector<StrokeProblem> problems; // strokes that touch no voxel of the whole grid
 };
 
-// Applies `strokes` in order to `seeds`, laid out over `piece` (inside grid.whole). Brush and
+// Applies `strokes` in order to `seeds`, laid out over `piece` (inside grid.whole()). Brush and
 // erase strokes need nothing else and work on any piece. Region grows are a whole-volume
-// operation: they need `intensity` laid out over grid.whole, `piece` == grid.whole, and the
+// operation: they need `intensity` laid out over grid.whole(), `piece` == grid.whole(), and the
 // standard deviation of the whole volume (`intensityStd`); a caller with region grows must
-// therefore work on the whole extent. A stroke that touches no voxel of grid.whole is reported
+// therefore work on the whole extent. A stroke that touches no voxel of grid.whole() is reported
 // (wherever the piece is) and changes nothing.
 PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeometry& grid,
   const Extent& piece, int* seeds, const float* intensity = nullptr, double intensityStd = 0.0);

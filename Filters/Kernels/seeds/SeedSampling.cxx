@@ -1,5 +1,7 @@
 #include "seeds/SeedSampling.h"
 
+#include "seeds/StrokeFootprint.h"
+
 #include "common/Errors.h"
 #include "common/Random.h"
 
@@ -305,16 +307,9 @@ std::vector<std::size_t> rasterizeStrokes(const std::vector<Stroke>& strokes, do
   {
     throw InputError("The brush radius must be a finite number >= 0.");
   }
-  for (int a = 0; a < 3; ++a)
-  {
-    if (!(grid.spacing[a] > 0.0))
-    {
-      throw InputError("The reference grid must have positive spacing on every axis.");
-    }
-  }
-  const double hmin = std::min(grid.spacing[0], std::min(grid.spacing[1], grid.spacing[2]));
-  const double radius = std::max(brushRadius, 0.5 * hmin);
-  const double r2 = radius * radius;
+  const double hmin = std::min(grid.voxelSize(0), std::min(grid.voxelSize(1), grid.voxelSize(2)));
+  SegmentBrush brush;
+  brush.radius = std::max(brushRadius, 0.5 * hmin);
   std::vector<std::size_t> written(strokes.size(), 0);
 
   for (std::size_t s = 0; s < strokes.size(); ++s)
@@ -328,33 +323,14 @@ std::vector<std::size_t> rasterizeStrokes(const std::vector<Stroke>& strokes, do
     std::vector<std::size_t> covered;
     for (std::size_t q = 0; q < (np > 1 ? np - 1 : np); ++q)
     {
-      const auto& a = stroke.points[q];
-      const auto& b = np > 1 ? stroke.points[q + 1] : stroke.points[q];
-      int lo[3], hi[3];
-      for (int ax = 0; ax < 3; ++ax)
-      {
-        const double mn = std::min(a[ax], b[ax]) - radius, mx = std::max(a[ax], b[ax]) + radius;
-        lo[ax] = std::max(piece.lo(ax), static_cast<int>(std::ceil((mn - grid.origin[ax]) / grid.spacing[ax] - 1e-9)));
-        hi[ax] = std::min(piece.hi(ax), static_cast<int>(std::floor((mx - grid.origin[ax]) / grid.spacing[ax] + 1e-9)));
-      }
-      const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
-      for (int k = lo[2]; k <= hi[2]; ++k)
-        for (int j = lo[1]; j <= hi[1]; ++j)
-          for (int i = lo[0]; i <= hi[0]; ++i)
-          {
-            const auto x = grid.point(i, j, k);
-            const double ap[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
-            double t = len2 > 0 ? (ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / len2 : 0.0;
-            t = std::min(1.0, std::max(0.0, t));
-            const double d[3] = { ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2] };
-            if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2 * (1 + 1e-12))
-            {
-              const std::size_t o = piece.index(i, j, k);
-              seeds[o] = stroke.label;
-              covered.push_back(o);
-            }
-          }
+      const auto a = grid.toIndex(stroke.points[q]);
+      const auto b = np > 1 ? grid.toIndex(stroke.points[q + 1]) : a;
+      forEachSegmentVoxel(grid, piece, a, b, brush, [&](int i, int j, int k) {
+        const std::size_t o = piece.index(i, j, k);
+        seeds[o] = stroke.label;
+        covered.push_back(o);
+        return true;
+      });
     }
     std::sort(covered.begin(), covered.end());
     written[s] = static_cast<std::size_t>(std::unique(covered.begin(), covered.end()) - covered.begin());

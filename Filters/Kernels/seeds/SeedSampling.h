@@ -7,6 +7,7 @@
 #include "common/Communicator.h"
 #include "common/Extent.h"
 #include "common/PieceLayout.h"
+#include "seeds/GridGeometry.h"
 
 #include <array>
 #include <cstddef>
@@ -60,10 +61,12 @@ struct Stroke
 };
 
 // Rasterises strokes with a ball brush into `seeds` (laid out over `piece`, a piece of
-// grid.whole): every voxel whose centre is within brushRadius of a stroke's polyline gets the
-// stroke's label; later strokes overwrite earlier ones. A radius below half the smallest spacing
-// is raised to it, so that a line always marks a connected path of voxels. Returns, per stroke,
-// the number of distinct voxels of `piece` it covers.
+// grid.whole()): every voxel whose centre is within brushRadius of a stroke's polyline (world
+// distance, through the grid's map: any direction matrix is honoured) gets the stroke's label;
+// later strokes overwrite earlier ones. A radius below half the smallest voxel size is raised to
+// it, so that a line always marks a connected path of voxels. Segments are clipped to the piece
+// first (seeds/StrokeFootprint.h), so a segment reaching far outside paints its part inside.
+// Returns, per stroke, the number of distinct voxels of `piece` it covers.
 std::vector<std::size_t> rasterizeStrokes(const std::vector<Stroke>& strokes, double brushRadius,
   const GridGeometry& grid, const Extent& piece, int* seeds);
 
