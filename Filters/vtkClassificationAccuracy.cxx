@@ -221,9 +221,23 @@ int vtkClassificationAccuracy::RequestData(
   }
 
   auto meanDice = makeDouble("MeanDice");
-  meanDice->InsertNextValue(
-    sparsevr::accuracy::meanForegroundDice(scores, sparsevr::backgroundClasses(givenNames, L)));
+  const double mean = sparsevr::accuracy::meanForegroundDice(scores, sparsevr::backgroundClasses(givenNames, L));
+  meanDice->InsertNextValue(mean);
   output->GetFieldData()->AddArray(meanDice);
+  // every NaN and every voxel left out explained: in the field data, and the essential ones warned
+  vtkNew<vtkStringArray> notes;
+  notes->SetName("AccuracyNotes");
+  std::string warning;
+  for (const auto& note : sparsevr::accuracy::scoreNotes(matrix, scores, names, mean))
+  {
+    notes->InsertNextValue(note.text);
+    if (note.warn)
+    {
+      warning += (warning.empty() ? "" : "\n") + note.text;
+    }
+  }
+  output->GetFieldData()->AddArray(notes);
+  vtkSparseVRParallel::Warn(*comm, this, warning);
   std::uint64_t evaluated = 0;
   for (auto count : matrix.counts)
   {

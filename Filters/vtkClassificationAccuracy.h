@@ -10,7 +10,11 @@
  * holding the confusion matrix (row = true class, column = predicted class). Field data:
  * "MeanDice" (mean Dice over the classes that are not background: classes named "background",
  * "outside" or "other", or class 1 when the input names no class), "EvaluatedVoxels",
- * "IgnoredVoxels" and "UnclassifiedVoxels" (prediction outside 1..L). Undefined ratios are NaN.
+ * "IgnoredVoxels" (truth 0 or less) and "UnclassifiedVoxels" (prediction outside 1..L), and
+ * "AccuracyNotes", one sentence per thing a reader must know: negative true labels (left out like
+ * 0, and warned), a truth that labels no voxel (nothing to score: every score NaN, warned), the
+ * classes whose Dice, Precision or Recall is NaN and why, and why MeanDice is NaN (warned).
+ * Undefined ratios are NaN, never without a note.
  */
 
 #ifndef vtkClassificationAccuracy_h

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace sparsevr
 {
@@ -43,6 +44,11 @@ ConfusionMatrix confusionMatrix(const int* truth, const int* predicted, std::siz
     if (t <= 0)
     {
       ++m.ignored;
+      if (t < 0)
+      {
+        ++m.negativeTruth;
+        m.lowestTruth = std::min(m.lowestTruth, t);
+      }
       continue;
     }
     const int p = predicted[v];
@@ -70,6 +76,7 @@ void allReduce(ConfusionMatrix& m, Communicator& comm)
   all.push_back(static_cast<double>(m.numberOfClasses));
   all.push_back(static_cast<double>(m.ignored));
   all.push_back(static_cast<double>(m.unclassified));
+  all.push_back(static_cast<double>(m.negativeTruth));
   for (std::uint64_t c : m.counts)
   {
     all.push_back(static_cast<double>(c));
@@ -87,6 +94,7 @@ void allReduce(ConfusionMatrix& m, Communicator& comm)
   std::size_t i = 1;
   m.ignored = static_cast<std::uint64_t>(all[i++]);
   m.unclassified = static_cast<std::uint64_t>(all[i++]);
+  m.negativeTruth = static_cast<std::uint64_t>(all[i++]);
   for (auto& c : m.counts)
   {
     c = static_cast<std::uint64_t>(all[i++]);
@@ -95,6 +103,7 @@ void allReduce(ConfusionMatrix& m, Communicator& comm)
   {
     c = static_cast<std::uint64_t>(all[i++]);
   }
+  m.lowestTruth = static_cast<int>(comm.allReduceMin(static_cast<double>(m.lowestTruth)));
 }
 
 std::vector<ClassScore> classScores(const ConfusionMatrix& m)
@@ -142,6 +151,74 @@ double meanForegroundDice(const std::vector<ClassScore>& scores, const std::vect
     }
   }
   return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<ScoreNote> scoreNotes(const ConfusionMatrix& m, const std::vector<ClassScore>& scores,
+  const std::vector<std::string>& names, double meanDice)
+{
+  std::vector<ScoreNote> notes;
+  auto name = [&](std::size_t c) {
+    return c < names.size() && !names[c].empty() ? "'" + names[c] + "'" : "class " + std::to_string(c + 1);
+  };
+  if (m.negativeTruth > 0)
+  {
+    std::ostringstream msg;
+    msg << m.negativeTruth << " voxel(s) have a negative true label (the lowest is " << m.lowestTruth
+        << "): they are not counted, like the voxels whose truth is 0 (not labeled); they are part of IgnoredVoxels. "
+           "If a negative value marks a class, relabel it to a class 1, 2, ...";
+    notes.push_back({ true, msg.str() });
+  }
+  std::uint64_t scored = m.unclassified;
+  for (std::uint64_t c : m.counts)
+  {
+    scored += c;
+  }
+  if (scored == 0)
+  {
+    notes.push_back({ true, "The true label array labels no voxel (all " + std::to_string(m.ignored) +
+      " voxels have truth 0 or less): there is nothing to score, so Dice, Precision, Recall and MeanDice are NaN. "
+      "Check TrueArray: it must hold the classes 1..L of the ground truth." });
+    return notes;
+  }
+  std::string absent, neverPredicted, noTruth;
+  auto add = [&](std::string& list, std::size_t c) { list += (list.empty() ? "" : ", ") + name(c); };
+  for (std::size_t c = 0; c < scores.size(); ++c)
+  {
+    const ClassScore& s = scores[c];
+    if (s.trueVoxels == 0 && s.predictedVoxels == 0)
+    {
+      add(absent, c);
+    }
+    else if (s.predictedVoxels == 0)
+    {
+      add(neverPredicted, c);
+    }
+    else if (s.trueVoxels == 0)
+    {
+      add(noTruth, c);
+    }
+  }
+  if (!absent.empty())
+  {
+    notes.push_back({ false, "Occurring in neither the truth nor the prediction: " + absent +
+      ". Their Dice, Precision and Recall are NaN (undefined) and they are left out of MeanDice." });
+  }
+  if (!neverPredicted.empty())
+  {
+    notes.push_back({ false, "Never predicted: " + neverPredicted +
+        ". Their Precision is NaN (no predicted voxel to divide by); their Dice and Recall are 0." });
+  }
+  if (!noTruth.empty())
+  {
+    notes.push_back({ false, "Predicted but absent from the truth: " + noTruth +
+        ". Their Recall is NaN (no true voxel to divide by); their Dice and Precision are 0." });
+  }
+  if (std::isnan(meanDice))
+  {
+    notes.push_back({ true, "MeanDice is NaN: none of the classes it averages (those not named like a background) "
+                            "occurs in the truth or the prediction." });
+  }
+  return notes;
 }
 
 } // namespace accuracy

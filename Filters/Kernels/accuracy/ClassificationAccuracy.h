@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace sparsevr
@@ -18,6 +19,8 @@ struct ConfusionMatrix
   int numberOfClasses = 0;            // L; classes are 1..L
   std::vector<std::uint64_t> counts;  // counts[(truth-1) * L + (predicted-1)]
   std::uint64_t ignored = 0;          // voxels whose truth is <= 0 (not labeled)
+  std::uint64_t negativeTruth = 0;    // of those, the voxels whose truth is < 0
+  int lowestTruth = 0;                // the most negative truth (0 when none is negative)
   std::uint64_t unclassified = 0;     // labeled voxels whose prediction is outside 1..L
   std::vector<std::uint64_t> unclassifiedByTruth; // the same, entry c-1 for truth class c
 
@@ -54,6 +57,19 @@ void allReduce(ConfusionMatrix& m, Communicator& comm);
 // common/ClassNames.h) and occur in the truth or the prediction; over all classes when every
 // class is background. NaN when no class qualifies.
 double meanForegroundDice(const std::vector<ClassScore>& scores, const std::vector<bool>& background);
+
+// What a reader of the scores must know, so that no NaN and no left-out voxel goes unexplained:
+// negative true labels (left out like 0), no labeled truth at all (nothing to score), classes
+// whose Dice, precision or recall is NaN and why, and why the mean is NaN. `warn` marks the notes
+// a user must see (negative truth, nothing scored, MeanDice NaN); the others explain per-class
+// NaN. `names[c-1]` names class c; `meanDice` is meanForegroundDice's result.
+struct ScoreNote
+{
+  bool warn = false;
+  std::string text;
+};
+std::vector<ScoreNote> scoreNotes(const ConfusionMatrix& m, const std::vector<ClassScore>& scores,
+  const std::vector<std::string>& names, double meanDice);
 
 } // namespace accuracy
 } // namespace sparsevr
