@@ -215,6 +215,10 @@ int vtkFilterBankFeatures::RequestData(
     {
       error = e.what();
     }
+    if (error.empty())
+    {
+      vtkSparseVRDataUtilities::CheckVoxelAxes(inInfo, input, "Filter Bank Features", error);
+    }
     if (error.empty() && input->GetNumberOfPoints() > 0)
     {
       // the named array or an error naming what would work: never another array in its place

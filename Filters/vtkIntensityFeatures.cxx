@@ -182,6 +182,11 @@ std::string vtkIntensityFeatures::CheckInput(
         << "; features need finite intensities (replace the NaN or infinite values first).";
     return msg.str();
   }
+  std::string axesError;
+  if (!vtkSparseVRDataUtilities::CheckVoxelAxes(inInfo, input, "Intensity Features", axesError))
+  {
+    return axesError;
+  }
   {
     // memory guard: one float array per feature, plus a float copy of a non-float intensity
     std::string error;

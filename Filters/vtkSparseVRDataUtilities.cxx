@@ -427,6 +427,33 @@ bool vtkSparseVRDataUtilities::CheckSameGrid(vtkInformation* volumeInfo, vtkImag
   return false;
 }
 
+bool vtkSparseVRDataUtilities::CheckVoxelAxes(
+  vtkInformation* info, vtkImageData* image, const std::string& what, std::string& error)
+{
+  const ImageGrid g = GridOf(info, image);
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      // columns a and b of the direction matrix: unit length, at right angles
+      double dot = 0.0;
+      for (int r = 0; r < 3; ++r)
+      {
+        dot += g.direction[3 * r + a] * g.direction[3 * r + b];
+      }
+      if (!(std::fabs(dot - (a == b ? 1.0 : 0.0)) <= 1e-6))
+      {
+        error = what + " filters along the image's axes with its spacing, but the volume's direction matrix (" +
+          DescribeGrid(g) + ") is not a rotation: it scales or shears the axes, so a voxel's world size is not the "
+          "spacing. Resample the volume onto an image without that scaling (Resample To Image), or fold the "
+          "scaling into the spacing.";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 sparsevr::seeds::GridGeometry vtkSparseVRDataUtilities::GetGridGeometry(
   vtkInformation* info, vtkImageData* image, const std::string& what)
 {

@@ -139,6 +139,17 @@ public:
     std::string& error);
 
   /**
+   * The features (Filter Bank, Intensity Features) filter in voxel space with the spacing along
+   * each image axis. That is exact for any direction matrix that is a rotation or reflection (an
+   * oblique scan): the spacing is measured along the image's axes, and every feature is a
+   * rotation invariant (Gaussians, gradient magnitude, Laplacian, sorted eigenvalues) or taken
+   * along the image's own axes. A direction matrix that also scales or shears (VTK allows it)
+   * makes a voxel's world size differ from the spacing: false with `error` naming the matrix and
+   * `what` (the filter) then, rather than features at the wrong scale.
+   */
+  static bool CheckVoxelAxes(vtkInformation* info, vtkImageData* image, const std::string& what, std::string& error);
+
+  /**
    * The map between world coordinates and voxels of `image`'s whole grid (see GridOf), for the
    * kernels that take world coordinates (strokes): VTK's IndexToPhysical matrix
    * (vtkImageData::ComputeIndexToPhysicalMatrix, which honours the direction matrix) and its

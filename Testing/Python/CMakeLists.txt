@@ -147,6 +147,7 @@ sparsevr_add_pvbatch_test(SilentClamps TestSilentClamps.py)
 sparsevr_add_pvbatch_test(ClearMessages TestClearMessages.py)
 sparsevr_add_pvbatch_test(FilterBankFeatures TestFilterBankFeatures.py)
 sparsevr_add_pvbatch_test(FeatureRanges TestFeatureRanges.py)
+sparsevr_add_pvbatch_test(ObliqueAndFarStrokes TestObliqueAndFarStrokes.py)
 
 # the whole pipeline on several ranks, compared with one rank
 sparsevr_add_pvbatch_test(MPIReference TestMPIReference.py)
