@@ -5,7 +5,8 @@
  * Input 0 is the reference image: the seed volume is made on its grid. Input 1 ("Strokes") takes
  * one or more vtkPolyData, e.g. drawn with ParaView's Poly Line Source widget on a slice: every
  * line, polyline and vertex is a stroke, drawn with a ball brush of BrushRadius (world units;
- * at least half a voxel). Strokes are drawn in order (connections in order, cells in order) and
+ * at least half a voxel), mapped to voxels through the reference's origin, spacing and
+ * direction matrix and clipped to the volume first. Strokes are drawn in order (connections in order, cells in order) and
  * later strokes win where they overlap. A stroke's label is Label, unless its polydata has an
  * integer cell array named "Label", which then gives each cell's label. Label 0 erases.
  *

@@ -2,14 +2,15 @@
  * @class   vtkSeedEditor
  * @brief   Painted strokes to a seed volume ("Seed Editor").
  *
- * Input 0 is the volume: its grid (extent, origin, spacing) is the seed volume's, and its
- * Scalars array is what region grows compare. The optional input 1 ("Seeds") is a seed volume
- * on the same grid to start from (another Seed Editor, Seeds From Labels, a label volume read
- * from disk); a seed volume on another grid is refused. Output: image data on the volume's grid
- * with one int point array, SeedArrayName (default "Seeds": 0 = not labeled, 1..L = classes),
- * and field data LabelNames (ClassNames), ClassColors (RGB per class), SeedsPerClass (seed
- * voxels of classes 1..L in the output's extent) and SeededClasses (how many classes have
- * seeds). The inputs are never modified.
+ * Input 0 is the volume: its grid (extent, origin, spacing, direction matrix) is the seed
+ * volume's (strokes are mapped to voxels through all of them), and its Scalars array is what
+ * region grows compare. The optional input 1 ("Seeds") is a seed volume on the same grid to
+ * start from (another Seed Editor, Seeds From Labels, a label volume read from disk); a seed
+ * volume on another grid or with negative values is refused. Output: image data on the
+ * volume's grid with one int point array, SeedArrayName (default "Seeds": 0 = not labeled,
+ * 1..L = classes), and field data LabelNames (ClassNames), ClassColors (RGB per class),
+ * SeedsPerClass (seed voxels of classes 1..L in the output's extent) and SeededClasses (how
+ * many classes have seeds). The inputs are never modified.
  *
  * Every edit is a property, so undo, state files and scripts replay it: ClassNames (class k+1 is
  * the k-th name), ClassColors (3 values per class; classes without one get the Probabilistic

@@ -10,8 +10,11 @@
         TruePositives, PredictedVoxels, TrueVoxels) followed by the confusion matrix, one column
         "Predicted name" per class (rows are true classes). Field data: MeanDice, the mean Dice
         over the classes that are not background (classes named background, outside or other;
-        class 1 when the input names no class), and the numbers of evaluated, ignored
-        (true label 0 or less) and unclassified voxels. Open it in a Spreadsheet View. Both
+        class 1 when the input names no class), the numbers of evaluated, ignored (true label 0
+        or less) and unclassified voxels, and AccuracyNotes: a sentence for each thing to know
+        (negative true labels, left out like 0; a truth that labels no voxel, so that every
+        score is NaN; the classes whose Dice, Precision or Recall is NaN and why; why MeanDice is
+        NaN), the first kinds also given as warnings. Open it in a Spreadsheet View. Both
         arrays must be on the input; to compare two datasets on the same grid, merge them first
         with Append Attributes.
       </Documentation>

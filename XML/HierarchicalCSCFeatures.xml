@@ -67,7 +67,8 @@
         </Hints>
         <Documentation>
           Optional, for Auto: the seeds the Forest Classifier will train on (Seed Editor, Seeds
-          From Labels, ...), on the Input's grid, with strokes on at least two slices. Auto then
+          From Labels, ...), on the Input's grid (seeds on another extent, origin, spacing or
+          direction are refused), with strokes on at least two slices. Auto then
           also decides whether CSC features are worth computing on top of the Input's features.
           Without Auto the seeds are not read.
         </Documentation>

@@ -125,7 +125,10 @@
         win where they overlap. A stroke dataset with an integer cell array named Label gives
         each of its cells that label instead of the Label property. Label 0 erases seeds. The
         output is the input image plus the seed array; use it as the Seeds input of the Forest
-        Classifier.
+        Classifier. Strokes are mapped to voxels through the Input's origin, spacing and
+        direction matrix (an oblique scan), the radius in world units, and each segment is
+        clipped to the volume first, so a line reaching far outside paints its part inside. A
+        seed array already on the Input with negative values is refused.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">

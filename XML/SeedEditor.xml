@@ -15,10 +15,14 @@
         A brush or erase stroke on axis a paints only within the slice of voxels nearest to
         its points' coordinate on a: every voxel whose centre is within the radius of the
         stroke (measured in that slice) and every voxel the stroke crosses, so radius 0 still
-        marks the voxels under the stroke on any grid, anisotropic ones included. Bad strokes
-        (malformed values, classes without a name, strokes outside the volume) are reported in
-        one message naming each stroke's index, counted from 0; the other strokes still apply.
-        The inputs are never modified.
+        marks the voxels under the stroke on any grid, anisotropic ones included. Axes and
+        slices are the volume's own: on a volume with a direction matrix (an oblique scan)
+        world coordinates are mapped to voxels through origin, spacing and direction, and axis
+        a is the image's axis a. Every stroke is clipped to the volume before it is painted, so
+        a stroke reaching far outside paints its part inside and costs no more than that. Bad
+        strokes (malformed values, classes without a name, strokes outside the volume, with
+        their real coordinates) are reported in one message naming each stroke's index,
+        counted from 0; the other strokes still apply. The inputs are never modified.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -48,8 +52,9 @@
         <Documentation>
           Optional: a seed volume to start from, on the same grid as Input (another Seed Editor,
           Seeds From Labels, a label volume read from disk) with the integer array named by
-          Seed Array Name; the strokes are painted on top of it. Seeds on another grid are
-          refused.
+          Seed Array Name; the strokes are painted on top of it. Seeds on another grid (whole
+          extent, origin, spacing or direction matrix) are refused, naming both grids, and so
+          are negative seed values (seeds are 0 or classes 1, 2, ...).
         </Documentation>
       </InputProperty>
       <StringVectorProperty name="ClassNames"
