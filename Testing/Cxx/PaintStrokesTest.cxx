@@ -460,8 +460,8 @@ TEST(PaintStrokes, ObliqueGridPaintsTheVoxelsUnderTheStroke)
   }
 }
 
-// The radius is in world units whatever the direction: a 3D dab and a slice stroke on the oblique
-// grid paint the voxels they paint on the same grid without the rotation.
+// The radius is in world units whatever the direction: a 3D dab, a slice stroke and a region grow
+// on the oblique grid paint the voxels they paint on the same grid without the rotation.
 TEST(PaintStrokes, ObliqueGridKeepsWorldRadii)
 {
   const Extent whole = Extent::fromDimensions(20, 16, 8);
@@ -475,6 +475,14 @@ TEST(PaintStrokes, ObliqueGridKeepsWorldRadii)
       paint(stroke(0, 1, 2.6, axis, { straight.point(9, 8, 4), straight.point(12, 6, 4) }), straight), whole, 1);
     EXPECT_GT(a.size(), 20u) << "axis " << axis;
     EXPECT_EQ(a, b) << "axis " << axis;
+    // the wand (a region grow) starts at the voxel under its point and keeps maxRadius in world units
+    const std::vector<float> flat(whole.count(), 1.0f);
+    const auto ga = voxelsOf(paint(grow(1, axis, oblique.point(10, 8, 4), 1.0, 3.1), oblique, nullptr, flat.data(), 1.0),
+      whole, 1);
+    const auto gb = voxelsOf(
+      paint(grow(1, axis, straight.point(10, 8, 4), 1.0, 3.1), straight, nullptr, flat.data(), 1.0), whole, 1);
+    EXPECT_GT(ga.size(), 10u) << "axis " << axis;
+    EXPECT_EQ(ga, gb) << "axis " << axis;
   }
 }
 
