@@ -23,6 +23,7 @@
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "features/FilterBank.h"
+#include "features/ValueRange.h"
 
 #include <algorithm>
 #include <array>
@@ -75,9 +76,10 @@ std::string firstNonFinite(vtkDataArray* scalars, const sparsevr::Extent& extent
 
 // Empty, or why the computation would not fit in memory (before anything is allocated).
 std::string memoryError(const FilterBankSettings& s, const sparsevr::Extent& whole, const sparsevr::Extent& out,
-  std::size_t conversionBytes)
+  std::size_t conversionBytes, bool rangeScaling)
 {
-  const sparsevr::features::FilterBankMemory need = sparsevr::features::estimateFilterBankMemory(s, whole, out);
+  const sparsevr::features::FilterBankMemory need =
+    sparsevr::features::estimateFilterBankMemory(s, whole, out, rangeScaling);
   const std::size_t total = need.total() + conversionBytes;
   const std::size_t available = sparsevr::availableMemoryBytes();
   if (available == 0 || total <= available)
@@ -224,10 +226,20 @@ int vtkFilterBankFeatures::RequestData(
       {
         error = firstNonFinite(scalars, dataExtent, wholeExtent);
       }
+      double largest = 0.0;
+      if (error.empty())
+      {
+        const double* range = scalars->GetRange(0);
+        largest = std::max(std::fabs(range[0]), std::fabs(range[1]));
+        // (a double array beyond float's range would become infinite in the float copy)
+        error = sparsevr::features::floatInputRangeError(
+          "the filter bank", scalars->GetName() ? scalars->GetName() : "", "Scalars", largest);
+      }
       if (error.empty())
       {
         const bool converting = scalars->GetDataType() != VTK_FLOAT;
-        error = memoryError(settings, wholeExtent, outExtent, converting ? dataExtent.count() * sizeof(float) : 0);
+        error = memoryError(settings, wholeExtent, outExtent, converting ? dataExtent.count() * sizeof(float) : 0,
+          sparsevr::features::needsRangeScaling(largest));
       }
       if (error.empty() && comm->size() == 1)
       {

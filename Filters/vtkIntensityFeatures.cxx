@@ -17,8 +17,10 @@
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "features/IntensityFeatures.h"
+#include "features/ValueRange.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkIntensityFeatures);
@@ -181,6 +183,16 @@ std::string vtkIntensityFeatures::CheckInput(
         << vtkSparseVRParallel::WholeVoxel(input, firstBad, vtkSparseVRParallel::WholeExtent(inInfo, input))
         << "; features need finite intensities (replace the NaN or infinite values first).";
     return msg.str();
+  }
+  {
+    // a double array beyond float's range would become infinite in the float copy
+    const double* range = intensity->GetRange(0);
+    const std::string rangeError = sparsevr::features::floatInputRangeError("Intensity Features",
+      intensity->GetName() ? intensity->GetName() : "", "IntensityArray", std::max(std::fabs(range[0]), std::fabs(range[1])));
+    if (!rangeError.empty())
+    {
+      return rangeError;
+    }
   }
   {
     // memory guard: one float array per feature, plus a float copy of a non-float intensity

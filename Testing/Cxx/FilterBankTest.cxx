@@ -12,6 +12,7 @@
 #include "features/GaussianSmoothing.h"
 #include "features/SeparableConvolution.h"
 #include "features/SymmetricEigenvalues.h"
+#include "features/ValueRange.h"
 
 #include <gtest/gtest.h>
 
@@ -765,6 +766,147 @@ TEST(FilterBank, MemoryEstimateCoversTheOutputsAndWork)
   EXPECT_LT(m.work, 7u * whole.count() * sizeof(float));
   s.families = { { true, false, false, false, false, false } };
   EXPECT_LT(estimateFilterBankMemory(s, whole, whole).work, whole.count() * sizeof(float) / 2);
+}
+
+namespace
+{
+Volume times(const Volume& v, double factor)
+{
+  Volume r(v.size());
+  std::transform(v.begin(), v.end(), r.begin(), [&](float x) { return static_cast<float>(x * factor); });
+  return r;
+}
+
+std::string failure(const FilterBankSettings& s, const Volume& v, const Extent& whole)
+{
+  try
+  {
+    run(s, v, whole, whole, whole);
+  }
+  catch (const InputError& e)
+  {
+    return e.what();
+  }
+  return std::string();
+}
+
+// the factor a range message proposes ("multiply the Scalars by 1e-16 or less")
+double proposedFactor(const std::string& message)
+{
+  const std::string key = "multiply the Scalars by ";
+  std::size_t at = message.find(key);
+  if (at == std::string::npos)
+  {
+    at = message.find("Multiply the Scalars by ");
+  }
+  return at == std::string::npos ? 0.0 : std::stod(message.substr(at + key.size()));
+}
+
+bool allFinite(const std::vector<std::vector<float>>& arrays)
+{
+  for (const auto& a : arrays)
+  {
+    for (float x : a)
+    {
+      if (!std::isfinite(x))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+} // namespace
+
+TEST(FilterBank, HugeInputsGiveTheScaledFeaturesOrARefusalNamingTheRange)
+{
+  // issue 24 item 3: values near 1e30 (here up to 6e30) made the gradient magnitude and the
+  // structure tensor inf/NaN at every voxel; 2^100 is exact, so the features must be those of
+  // the unscaled volume times 2^100, bit for bit
+  const Extent whole = Extent::fromDimensions(20, 18, 16);
+  const Volume v = noiseVolume(whole, 11, 1.0);
+  const Volume big = times(v, std::ldexp(1.0, 100));
+  FilterBankSettings s;
+  s.scales = { 0.7, 1.6 };
+  s.families[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)] = false;
+  const auto reference = run(s, v, whole, whole, whole);
+  const auto got = run(s, big, whole, whole, whole);
+  const auto names = featureNames(s);
+  for (std::size_t f = 0; f < names.size(); ++f)
+  {
+    bool equal = true;
+    for (std::size_t i = 0; i < got[f].size(); ++i)
+    {
+      equal = equal && got[f][i] == std::ldexp(reference[f][i], 100);
+    }
+    EXPECT_TRUE(equal) << names[f] << " is not the features of the unscaled volume times 2^100";
+  }
+  // the structure tensor grows as the square: 1e61 does not fit a float; refused by name, with
+  // remedies that work
+  s = FilterBankSettings();
+  s.scales = { 0.7, 1.6 };
+  const std::string message = failure(s, big, whole);
+  EXPECT_NE(message.find("FB_StructureTensorEigenvalues_"), std::string::npos) << message;
+  EXPECT_NE(message.find("more feature arrays) reaches "), std::string::npos) << message;
+  EXPECT_NE(message.find("beyond the largest float (3.4e+38) a feature array holds: the Scalars reach 5.62e+30"),
+    std::string::npos)
+    << message;
+  EXPECT_NE(message.find("Turn off StructureTensorEigenvalues, or multiply the Scalars by 1e-"), std::string::npos)
+    << message;
+  const double factor = proposedFactor(message);
+  ASSERT_GT(factor, 0.0) << message;
+  const auto remedied = run(s, times(big, factor), whole, whole, whole);
+  EXPECT_TRUE(allFinite(remedied));
+  s.families[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)] = false;
+  EXPECT_EQ(failure(s, big, whole), "");
+  // near float's largest value even the linear features overflow (a checkerboard of +-3.3e38: its
+  // Laplacian reaches 1.13 times that at scale 0.7): the message proposes only the factor, and the
+  // factor works
+  Volume huge(whole.count());
+  for (int k = 0; k < whole.dim(2); ++k)
+    for (int j = 0; j < whole.dim(1); ++j)
+      for (int i = 0; i < whole.dim(0); ++i)
+        huge[whole.index(i, j, k)] = (i + j + k) % 2 == 0 ? 3.3e38f : -3.3e38f;
+  const std::string linear = failure(s, huge, whole);
+  EXPECT_NE(linear.find(". Multiply the Scalars by "), std::string::npos) << linear;
+  EXPECT_EQ(linear.find("Turn off"), std::string::npos) << linear;
+  EXPECT_TRUE(allFinite(run(s, times(huge, proposedFactor(linear)), whole, whole, whole)));
+  // tiny inputs: the tensor's products (1e-60 here) underflowed float; scaled, they keep the
+  // features of the unscaled volume times 2^-100 (2^-200 for the tensor, which float then
+  // rounds to 0: no float is that small)
+  s = FilterBankSettings();
+  s.scales = { 0.7 };
+  const auto unit = run(s, v, whole, whole, whole);
+  const auto tiny = run(s, times(v, std::ldexp(1.0, -60)), whole, whole, whole);
+  const auto tinyNames = featureNames(s);
+  for (std::size_t f = 0; f < tinyNames.size(); ++f)
+  {
+    const int degree = tinyNames[f].rfind("FB_StructureTensorEigenvalues_", 0) == 0 ? 2 : 1;
+    double worst = 0.0, span = 0.0;
+    for (std::size_t i = 0; i < unit[f].size(); ++i)
+    {
+      worst = std::max(worst, std::fabs(std::ldexp(static_cast<double>(tiny[f][i]), 60 * degree) - unit[f][i]));
+      span = std::max(span, std::fabs(static_cast<double>(unit[f][i])));
+    }
+    EXPECT_LT(worst, 1e-6 * span) << tinyNames[f];
+  }
+}
+
+TEST(FilterBank, InputsInRangeAreNotCopied)
+{
+  FilterBankSettings s;
+  const Extent whole = Extent::fromDimensions(32, 32, 32);
+  EXPECT_FALSE(needsRangeScaling(0.0));
+  EXPECT_FALSE(needsRangeScaling(4096.0));
+  EXPECT_FALSE(needsRangeScaling(1e-9));
+  EXPECT_TRUE(needsRangeScaling(1.9e30));
+  EXPECT_TRUE(needsRangeScaling(1e-20));
+  // the scaled copy is in the estimate
+  EXPECT_EQ(estimateFilterBankMemory(s, whole, whole, true).work - estimateFilterBankMemory(s, whole, whole).work,
+    whole.count() * sizeof(float));
+  EXPECT_EQ(formatFactor(1e-16), "1e-16");
+  EXPECT_EQ(formatFactor(1000.0), "1e3");
+  EXPECT_EQ(formatFactor(1.0), "1");
 }
 
 TEST(GaussianSmoothing, EqualsBruteForceConvolutionPerAxis)

@@ -208,3 +208,50 @@ TEST(IntensityFeatures, BadExtentsAndSpacingAreRefused)
   EXPECT_THROW(computeIntensityFeatures(IntensityMethod::Tzeng11, field.values.data(), whole, whole, whole, { 1, 1, 1 }, outputs),
     InputError);
 }
+
+TEST(IntensityFeatures, HugeValuesGiveFiniteFeaturesOrARefusalNamingTheRange)
+{
+  // issue 24 item 3, for this filter: values near 1e30 keep finite features (derivatives are
+  // computed in double); with a spacing of 1e-10 the gradient (1e40) is beyond float: refused,
+  // naming it, and the proposed factor works
+  const Extent whole(0, 9, 0, 8, 0, 7);
+  auto features = [&](const std::array<double, 3>& spacing, double scale, IntensityMethod method) {
+    Field field = sample(whole, spacing, [&](double x, double y, double z) {
+      return scale * (std::sin(x / spacing[0]) + 0.5 * std::cos(y / spacing[1] + z / spacing[2]));
+    });
+    return compute(method, field, whole);
+  };
+  auto finite = [](const std::vector<std::vector<float>>& arrays) {
+    for (const auto& a : arrays)
+      for (float x : a)
+        if (!std::isfinite(x))
+          return false;
+    return true;
+  };
+  for (IntensityMethod method : { IntensityMethod::Tzeng11, IntensityMethod::Kniss3 })
+  {
+    EXPECT_TRUE(finite(features({ 1, 1, 1 }, 1.9e30, method)));
+    std::string message;
+    try
+    {
+      features({ 1e-10, 1e-10, 1e-10 }, 1.9e30, method);
+    }
+    catch (const InputError& e)
+    {
+      message = e.what();
+    }
+    // Kniss3: the second derivative grows as 1 / spacing^2, the larger of the two
+    const std::string gradient =
+      std::string(methodName(method)) + (method == IntensityMethod::Kniss3 ? "_SecondDerivative" : "_GradientMagnitude") + " reaches ";
+    EXPECT_EQ(message.rfind(gradient, 0), 0u) << message;
+    EXPECT_NE(message.find("beyond the largest float (3.4e+38) a feature array holds (derivatives are per world unit; "
+                           "the spacing is 1e-10 1e-10 1e-10). Multiply the intensities (IntensityArray) by 1e-"),
+      std::string::npos)
+      << message;
+    const std::string key = "Multiply the intensities (IntensityArray) by ";
+    const std::size_t at = message.find(key);
+    ASSERT_NE(at, std::string::npos);
+    const double factor = std::stod(message.substr(at + key.size()));
+    EXPECT_TRUE(finite(features({ 1e-10, 1e-10, 1e-10 }, 1.9e30 * factor, method)));
+  }
+}

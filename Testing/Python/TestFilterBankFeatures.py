@@ -250,6 +250,43 @@ refused(FilterBankFeatures(Input=scene, Scales=[1, 1.0001]), "are the same scale
 refused(FilterBankFeatures(Input=scene, GaussianSmoothing=0, LaplacianOfGaussian=0, GradientMagnitude=0,
                            DifferenceOfGaussians=0, StructureTensorEigenvalues=0, HessianEigenvalues=0),
         "every feature family turned off")
+# range (issue 24 item 3): the scene times 2^100 (up to about 1e30; exact in float) gives the
+# features times 2^100 bit for bit, where they were infinite before; the structure tensor (about
+# 1e60) does not fit a float and is refused by name, with remedies that are accepted; a double
+# array beyond float's range is refused before it would become infinite in the float copy
+ranged = ProgrammableFilter(Input=scene)
+ranged.Script = """
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+v = vtk_to_numpy(self.GetInput().GetPointData().GetArray("Intensity"))
+for name, values in (("Huge", np.ldexp(v, 100).astype(np.float32)), ("Remedied", (np.ldexp(v, 100) * FACTOR).astype(np.float32)),
+                     ("Beyond", v.astype(np.float64) * 1e300)):
+    a = numpy_to_vtk(values, deep=1)
+    a.SetName(name)
+    out.GetPointData().AddArray(a)
+"""
+ranged.Script = ranged.Script.replace("FACTOR", "1.0")
+no_tensor = dict(Scales=[0.7, 1.6, 3.5], StructureTensorEigenvalues=0)
+huge = servermanager.Fetch(FilterBankFeatures(Input=ranged, Scalars="Huge", **no_tensor))
+for name in expected_names([0.7, 1.6, 3.5], [f for f in families if f != "StructureTensorEigenvalues"]):
+    T.check(np.array_equal(as_volume(huge, name), np.ldexp(as_volume(out, name), 100)),
+            "%s of the input times 2^100 is not the features times 2^100" % name)
+with T.ErrorCatcher() as catcher:
+    FilterBankFeatures(Input=ranged, Scalars="Huge", Scales=[0.7, 1.6, 3.5]).UpdatePipeline()
+    range_error = catcher.text()
+for e in ["FB_StructureTensorEigenvalues_", "reaches", "beyond the largest float (3.4e+38) a feature array holds",
+          "Turn off StructureTensorEigenvalues, or multiply the Scalars by "]:
+    T.check(e in range_error, "expected %r in the error, got %r" % (e, range_error))
+factor = float(range_error.split("multiply the Scalars by ")[1].split()[0])
+ranged.Script = ranged.Script.replace("* 1.0)", "* %r)" % factor)
+remedied = servermanager.Fetch(FilterBankFeatures(Input=ranged, Scalars="Remedied", Scales=[0.7, 1.6, 3.5]))
+T.check(builtins.all(np.isfinite(as_volume(remedied, n)).all() for n in expected_names([0.7, 1.6, 3.5])),
+        "the proposed factor %g must give finite features" % factor)
+refused(FilterBankFeatures(Input=ranged, Scalars="Beyond", **no_tensor), "The Scalars array 'Beyond' reaches",
+        "beyond the largest float (3.4e+38) the filter bank computes in: multiply it by 1e-")
+
 # memory guard: 5000 scales x 10 arrays of this volume would need tens of GiB; refused before
 # allocating, naming the estimate
 many = [round(0.7 + 0.001 * i, 3) for i in range(5000)]

@@ -7,6 +7,8 @@ with ghost layers equal to the same voxels of the whole volume, and bad input re
 from paraview.simple import *
 from paraview import servermanager
 
+import builtins
+
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkDataObject
@@ -98,6 +100,8 @@ refused(IntensityFeatures(Input=scene, IntensityArray="Nope"), "has no array 'No
         "Intensity, TrueLabel")
 broken = ProgrammableFilter(Input=scene)
 broken.Script = """
+import builtins
+
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk
 out = self.GetOutput()
@@ -113,4 +117,40 @@ out.GetPointData().AddArray(v)
 """
 refused(IntensityFeatures(Input=broken, IntensityArray="Infinite"), "is not finite at voxel 77")
 refused(IntensityFeatures(Input=broken, IntensityArray="TwoComponents"), "has 2 components")
+# range (issue 24 item 3): values near 1e30 give finite features; a double array beyond float's
+# range is refused before it would become infinite in the float copy; derivatives beyond float's
+# range (a spacing of 1e-10) are refused naming the feature and a factor that is accepted
+ranged = ProgrammableFilter(Input=scene)
+ranged.Script = """
+import builtins
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+v = vtk_to_numpy(self.GetInput().GetPointData().GetArray("Intensity")).astype(np.float64)
+for name, values in (("Huge", (v * 1.9e30).astype(np.float32)), ("Beyond", v * 1e300)):
+    a = numpy_to_vtk(values, deep=1)
+    a.SetName(name)
+    out.GetPointData().AddArray(a)
+"""
+for method, names in [("Tzeng11", tzeng_names), ("Kniss3", kniss_names)]:
+    h = servermanager.Fetch(IntensityFeatures(Input=ranged, IntensityArray="Huge", Method=method))
+    T.check(builtins.all(np.isfinite(vtk_to_numpy(h.GetPointData().GetArray(n))).all() for n in names), "%s features of values near 1e30" % method)
+refused(IntensityFeatures(Input=ranged, IntensityArray="Beyond"), "The IntensityArray array 'Beyond' reaches",
+        "beyond the largest float (3.4e+38) Intensity Features computes in: multiply it by 1e-")
+fine = SyntheticScene(Scene="Tubes", Dimensions=dims, NoiseLevel=0.3, Spacing=[1e-10, 1e-10, 1e-10])
+scaled = Calculator(Input=fine, ResultArrayName="Scaled", ResultArrayType="Float", Function="Intensity*1.9e30")
+catcher = T.ErrorCatcher()
+IntensityFeatures(Input=scaled, IntensityArray="Scaled").UpdatePipeline()
+text = catcher.text()
+catcher.restore()
+T.check("Tzeng11_GradientMagnitude reaches" in text and "Multiply the intensities (IntensityArray) by " in text,
+        "expected the gradient's range in the error, got %r" % text)
+factor = text.split("Multiply the intensities (IntensityArray) by ")[1].split()[0]
+scaled.Function = "Intensity*1.9e30*%s" % factor
+h = servermanager.Fetch(IntensityFeatures(Input=scaled, IntensityArray="Scaled"))
+T.check(np.isfinite(vtk_to_numpy(h.GetPointData().GetArray("Tzeng11_GradientMagnitude"))).all(),
+        "the proposed factor %s must give finite features" % factor)
+
 print("Intensity Features: arrays, values, sub-extents and bad input checked")

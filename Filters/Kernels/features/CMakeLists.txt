@@ -6,6 +6,7 @@ set(sparsevr_filter_bank_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/SymmetricEigenvalues.cxx)
 target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/IntensityFeatures.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/ValueRange.cxx
   ${sparsevr_filter_bank_sources})
 # The filter bank's loops vectorise only without errno from sqrt (-fno-math-errno; no caller reads
 # errno), and multiply-adds are fused where the processor has FMA (the x86-64-v3/v4 clones):

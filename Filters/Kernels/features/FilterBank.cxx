@@ -5,6 +5,7 @@
 #include "features/GaussianKernel.h"
 #include "features/SeparableConvolution.h"
 #include "features/SymmetricEigenvalues.h"
+#include "features/ValueRange.h"
 
 #include <algorithm>
 #include <cmath>
@@ -635,6 +636,109 @@ std::size_t productVoxels(const FilterBankSettings& s, const Extent& whole, cons
   return most;
 }
 
+// Range scaling (header: Range). Inputs whose largest magnitude is within 2^+-40 are filtered as
+// they are: the largest intermediate, the tensor's products, is then below about 2^90 (gradients
+// reach about twice the input at sigma 0.7) and the largest product above 2^-82, both far from
+// float's 2^128 and 2^-126.
+constexpr int RangeScalingExponent = 40;
+
+float largestMagnitude(const float* input, const Extent& data, const Extent& region)
+{
+  float most = 0.0f;
+#pragma omp parallel for reduction(max : most) schedule(static)
+  for (int k = region.lo(2); k <= region.hi(2); ++k)
+  {
+    for (int j = region.lo(1); j <= region.hi(1); ++j)
+    {
+      const float* line = input + data.index(region.lo(0), j, k);
+      for (int i = 0; i < region.dim(0); ++i)
+      {
+        most = std::max(most, std::fabs(line[i]));
+      }
+    }
+  }
+  return most;
+}
+
+// The input over `region`, times 2^-exponent (exact: a power of two).
+std::vector<float> scaledCopy(const float* input, const Extent& data, const Extent& region, int exponent)
+{
+  std::vector<float> copy(region.count());
+#pragma omp parallel for schedule(static)
+  for (int k = region.lo(2); k <= region.hi(2); ++k)
+  {
+    for (int j = region.lo(1); j <= region.hi(1); ++j)
+    {
+      const float* from = input + data.index(region.lo(0), j, k);
+      float* to = copy.data() + region.index(region.lo(0), j, k);
+      for (int i = 0; i < region.dim(0); ++i)
+      {
+        to[i] = std::ldexp(from[i], -exponent);
+      }
+    }
+  }
+  return copy;
+}
+
+// The features of an input scaled by 2^-exponent, scaled back: by 2^exponent, the structure
+// tensor's (quadratic in the input) by 2^(2 exponent). Throws InputError naming the features that
+// float cannot hold, with the factor that would bring them into range.
+void restoreRange(const FilterBankSettings& s, const std::vector<float*>& outputs, std::size_t count, int exponent,
+  double inputMagnitude)
+{
+  const std::vector<std::string> names = featureNames(s);
+  std::vector<int> degree(names.size(), 1);
+  const std::vector<OutputIndex> index = outputIndices(s);
+  const auto tensor = static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues);
+  for (const OutputIndex& scale : index)
+  {
+    for (int c = 0; scale.first[tensor] >= 0 && c < 3; ++c)
+    {
+      degree[static_cast<std::size_t>(scale.first[tensor] + c)] = 2;
+    }
+  }
+  std::vector<double> peak(names.size(), 0.0);
+  const int n = static_cast<int>(names.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int f = 0; f < n; ++f)
+  {
+    float* a = outputs[static_cast<std::size_t>(f)];
+    const int e = degree[static_cast<std::size_t>(f)] * exponent;
+    float most = 0.0f;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      most = std::max(most, std::fabs(a[i]));
+      a[i] = std::ldexp(a[i], e);
+    }
+    peak[static_cast<std::size_t>(f)] = std::ldexp(static_cast<double>(most), e);
+  }
+  std::size_t worst = names.size(), beyond = 0;
+  bool onlyTensor = true;
+  double factor = 1.0;
+  for (std::size_t f = 0; f < names.size(); ++f)
+  {
+    if (peak[f] > largestFloat())
+    {
+      ++beyond;
+      onlyTensor = onlyTensor && degree[f] == 2;
+      factor = std::min(factor, remedyFactor(peak[f], degree[f]));
+      worst = worst == names.size() || peak[f] > peak[worst] ? f : worst;
+    }
+  }
+  if (beyond == 0)
+  {
+    return;
+  }
+  std::ostringstream msg;
+  msg << names[worst] << (beyond > 1 ? " (and " + std::to_string(beyond - 1) + " more feature arrays)" : std::string())
+      << " reaches " << formatMagnitude(peak[worst]) << " on this input, beyond the largest float ("
+      << formatMagnitude(largestFloat()) << ") a feature array holds: the Scalars reach " << formatMagnitude(inputMagnitude)
+      << (onlyTensor ? ", and the structure tensor grows as their square. Turn off StructureTensorEigenvalues, or multiply"
+                     : ". Multiply")
+      << " the Scalars by " << formatFactor(factor) << " or less first (e.g. with the Calculator).";
+  throw InputError(msg.str());
+}
+
 // Per-thread planes of the largest (R1x, R1y) any scale needs.
 std::size_t planeVoxels(const FilterBankSettings& s, const Extent& whole, const Extent& out)
 {
@@ -849,7 +953,14 @@ std::array<int, 3> ghostLayers(const FilterBankSettings& s, const Extent& whole)
   return g;
 }
 
-FilterBankMemory estimateFilterBankMemory(const FilterBankSettings& s, const Extent& whole, const Extent& out)
+bool needsRangeScaling(double largestMagnitude)
+{
+  return largestMagnitude > std::ldexp(1.0, RangeScalingExponent) ||
+    (largestMagnitude > 0.0 && largestMagnitude < std::ldexp(1.0, -RangeScalingExponent));
+}
+
+FilterBankMemory estimateFilterBankMemory(
+  const FilterBankSettings& s, const Extent& whole, const Extent& out, bool rangeScaling)
 {
   FilterBankMemory m;
   m.outputs = featureNames(s).size() * out.count() * sizeof(float);
@@ -860,6 +971,10 @@ FilterBankMemory estimateFilterBankMemory(const FilterBankSettings& s, const Ext
   const std::size_t line = static_cast<std::size_t>(out.dim(0) + 2 * g[0] + 8);
   m.work = (6 * productVoxels(s, whole, out) +
              static_cast<std::size_t>(maxThreads()) * (planes + (LineCount + 8) * line)) * sizeof(float);
+  if (rangeScaling)
+  {
+    m.work += grow(out, g, whole).count() * sizeof(float); // the scaled copy of what is read
+  }
   return m;
 }
 
@@ -891,6 +1006,19 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
     throw InputError("internal: the input block must cover the output extent plus the filter bank's ghost layers "
                      "inside the whole extent");
   }
+  // range (header: Range): a scaled copy of what is read when the input is far from 1
+  const float largest = largestMagnitude(input, dataExtent, needed);
+  const bool rescale = needsRangeScaling(largest);
+  const int exponent = rescale ? std::ilogb(largest) : 0;
+  std::vector<float> scaled;
+  const float* values = input;
+  Extent valuesExtent = dataExtent;
+  if (rescale)
+  {
+    scaled = scaledCopy(input, dataExtent, needed, exponent);
+    values = scaled.data();
+    valuesExtent = needed;
+  }
   double total = 0.0;
   for (double sigma : settings.scales)
   {
@@ -917,14 +1045,14 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
     if (settings.enabled(FilterFamily::DifferenceOfGaussians))
     {
       const ScaleKernels inner = kernelsAt(DoGInnerRatio * sigma, 0, settings, wholeExtent);
-      const InnerGaussian stage{ input, dataExtent, wholeExtent, outExtent, inner,
+      const InnerGaussian stage{ values, valuesExtent, wholeExtent, outExtent, inner,
         grow(outExtent, inner.radius, wholeExtent),
         outputs[static_cast<std::size_t>(index[i].first[static_cast<std::size_t>(FilterFamily::DifferenceOfGaussians)])] };
       forSlices(outExtent.lo(2), outExtent.hi(2), cost.inner / outExtent.dim(2), passes, stage);
     }
     const ScaleKernels k = kernelsAt(sigma, 2, settings, wholeExtent);
     const ScaleRegions regions = regionsAt(k, outerRadius(sigma, settings, wholeExtent), wholeExtent, outExtent);
-    const DerivativeFeatures stage(settings, input, dataExtent, wholeExtent, k, regions, index[i], outputs,
+    const DerivativeFeatures stage(settings, values, valuesExtent, wholeExtent, k, regions, index[i], outputs,
       tensor ? products : nullptr);
     forSlices(regions.r2.lo(2), regions.r2.hi(2), cost.derivatives / regions.r2.dim(2), passes, stage);
     if (tensor)
@@ -936,6 +1064,10 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
           outputs[static_cast<std::size_t>(first + 2)] } };
       forSlices(outExtent.lo(2), outExtent.hi(2), cost.tensor / outExtent.dim(2), passes, smoothing);
     }
+  }
+  if (rescale)
+  {
+    restoreRange(settings, outputs, outExtent.count(), exponent, largest);
   }
 }
 

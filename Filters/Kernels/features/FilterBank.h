@@ -22,6 +22,14 @@
 // tensor's six product volumes of the computed region plus its ghost layers, and a few planes
 // per thread.
 //
+// Range: features are float, and the structure tensor grows as the square of the input. An input
+// whose largest magnitude lies outside [2^-40, 2^40] is filtered as a copy scaled by a power of
+// two into [1, 2) and its features scaled back: power-of-two scaling is exact in floating point,
+// so these are the features of the input itself, bit for bit, as long as they are floats; a
+// feature that float cannot hold (the tensor of an input near 1e30 reaches 1e60) is refused,
+// naming it, its magnitude and the factor that would fit. Inputs inside that range are filtered as
+// they are: their largest intermediate, the tensor's products, stays below 2^90.
+//
 // Pieces: the input block may be a piece of a larger volume plus ghost layers. Mirroring applies
 // only at the faces of the whole extent; inside it the ghost voxels are used, so a piece equals the
 // same voxels of the whole computation bit for bit (ghostLayers() says how many layers to read).
@@ -110,15 +118,21 @@ struct FilterBankMemory
   std::size_t total() const { return outputs + work; }
 };
 
-/// Bytes computeFilterBank needs for this output extent (before it allocates anything).
+/// Whether an input whose values reach `largestMagnitude` (the largest |value|) is filtered as a
+/// scaled copy (see Range above).
+bool needsRangeScaling(double largestMagnitude);
+
+/// Bytes computeFilterBank needs for this output extent (before it allocates anything);
+/// `rangeScaling`: the input needs a scaled copy (needsRangeScaling).
 FilterBankMemory estimateFilterBankMemory(
-  const FilterBankSettings& settings, const Extent& whole, const Extent& outExtent);
+  const FilterBankSettings& settings, const Extent& whole, const Extent& outExtent, bool rangeScaling = false);
 
 /**
  * Computes the features for the voxels of `outExtent`. `input` is laid out over `dataExtent`,
  * which must contain outExtent grown by ghostLayers() (clipped to `wholeExtent`). outputs[f] (one
  * per featureNames() entry) is laid out over outExtent. Parallel (OpenMP); results are the same
- * for any thread count. Throws InputError on invalid settings or extents, Cancelled on abort.
+ * for any thread count. Throws InputError on invalid settings or extents and on features beyond
+ * float's range (see Range above), Cancelled on abort.
  */
 void computeFilterBank(const FilterBankSettings& settings, const float* input, const Extent& dataExtent,
   const Extent& wholeExtent, const Extent& outExtent, const std::vector<float*>& outputs,

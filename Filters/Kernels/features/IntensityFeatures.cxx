@@ -2,9 +2,11 @@
 
 #include "common/Errors.h"
 #include "common/Parallel.h"
+#include "features/ValueRange.h"
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace sparsevr
 {
@@ -118,12 +120,15 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
     return n > 0 ? static_cast<float>(static_cast<double>(v - wholeExtent.lo(a)) / n) : 0.0f;
   };
   const int slices = k1 - k0 + 1;
+  // the largest squared gradient and second derivative, in double: derivatives in world units
+  // grow as 1 / spacing, and a float feature array holds at most 3.4e38
+  double steepest = 0.0, curviest = 0.0;
   // progress checkpoints between parallel regions, each with a few slices per thread
   const int stages = std::max(1, std::min(16, slices / (4 * maxThreads())));
   for (int stage = 0; stage < stages; ++stage)
   {
     const int s0 = k0 + slices * stage / stages, s1 = k0 + slices * (stage + 1) / stages;
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : steepest, curviest)
     for (int k = s0; k < s1; ++k)
     {
       const AxisStencil sz = axisStencil(k, wholeExtent.lo(2), wholeExtent.hi(2), spacing[2]);
@@ -143,6 +148,7 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
           for (int a = 0; a < sz.count; ++a)
             g[2] += sz.first[a] * at(i, j, k + sz.offset[a]);
           const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+          steepest = std::max(steepest, g2);
           outputs[0][o] = static_cast<float>(f);
           outputs[1][o] = static_cast<float>(std::sqrt(g2));
           if (kniss)
@@ -169,7 +175,9 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
             for (int r = 0; r < 3; ++r)
               for (int c = 0; c < 3; ++c)
                 gHg += g[r] * h[r][c] * g[c];
-            outputs[2][o] = g2 > 0.0 ? static_cast<float>(gHg / g2) : 0.0f;
+            const double second = g2 > 0.0 ? gHg / g2 : 0.0;
+            curviest = std::max(curviest, std::fabs(second));
+            outputs[2][o] = static_cast<float>(second);
           }
           else
           {
@@ -187,6 +195,28 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
       }
     }
     progress.reportAndCheck(static_cast<double>(stage + 1) / stages);
+  }
+  // the gradient magnitude and the second derivative (the other features copy the input)
+  const double peaks[2] = { std::sqrt(steepest), curviest };
+  int worst = -1;
+  double factor = 1.0;
+  for (int f = 0; f < (kniss ? 2 : 1); ++f)
+  {
+    if (peaks[f] > largestFloat())
+    {
+      worst = worst < 0 || peaks[f] > peaks[worst] ? f : worst;
+      factor = std::min(factor, remedyFactor(peaks[f], 1));
+    }
+  }
+  if (worst >= 0)
+  {
+    std::ostringstream msg;
+    msg << names[static_cast<std::size_t>(worst + 1)] << " reaches " << formatMagnitude(peaks[worst])
+        << " on this input, beyond the largest float (" << formatMagnitude(largestFloat())
+        << ") a feature array holds (derivatives are per world unit; the spacing is " << spacing[0] << " " << spacing[1]
+        << " " << spacing[2] << "). Multiply the intensities (IntensityArray) by " << formatFactor(factor)
+        << " or less first (e.g. with the Calculator), or give the image its real spacing if it is larger.";
+    throw InputError(msg.str());
   }
 }
 
