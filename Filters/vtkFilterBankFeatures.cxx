@@ -39,7 +39,9 @@ namespace
 using sparsevr::features::FilterBankSettings;
 using sparsevr::features::FilterFamily;
 
-FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[3])
+// The kernel's settings; `error` says why they cannot be made (a spacing Smallest Spacing cannot
+// use), and the scales are then in voxels.
+FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[3], std::string& error)
 {
   FilterBankSettings s;
   s.scales = self->GetScales();
@@ -48,7 +50,14 @@ FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[
     self->GetStructureTensorEigenvalues() != 0, self->GetHessianEigenvalues() != 0 } };
   if (self->GetScaleUnits() == vtkFilterBankFeatures::SMALLEST_SPACING && spacing)
   {
-    s.axisScale = sparsevr::features::axisScalesForSpacing({ { spacing[0], spacing[1], spacing[2] } });
+    try
+    {
+      s.axisScale = sparsevr::features::axisScalesForSpacing({ { spacing[0], spacing[1], spacing[2] } });
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      error = e.what();
+    }
   }
   return s;
 }
@@ -161,8 +170,9 @@ int vtkFilterBankFeatures::RequestUpdateExtent(
   {
     inInfo->Get(vtkDataObject::SPACING(), spacing);
   }
+  std::string refused; // (RequestData reports it)
   const std::array<int, 3> ghost =
-    sparsevr::features::ghostLayers(settingsOf(this, spacing), sparsevr::Extent::fromArray(whole));
+    sparsevr::features::ghostLayers(settingsOf(this, spacing, refused), sparsevr::Extent::fromArray(whole));
   for (int a = 0; a < 3; ++a)
   {
     extent[2 * a] = std::max(whole[2 * a], extent[2 * a] - ghost[static_cast<std::size_t>(a)]);
@@ -208,10 +218,13 @@ int vtkFilterBankFeatures::RequestData(
     {
       input->GetSpacing(spacing);
     }
-    settings = settingsOf(this, spacing);
+    settings = settingsOf(this, spacing, error);
     try
     {
-      sparsevr::features::validateFilterBank(settings, wholeExtent);
+      if (error.empty())
+      {
+        sparsevr::features::validateFilterBank(settings, wholeExtent);
+      }
     }
     catch (const sparsevr::InputError& e)
     {

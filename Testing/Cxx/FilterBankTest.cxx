@@ -595,6 +595,29 @@ TEST(FilterBank, ScalesInUnitsOfTheSmallestSpacing)
   expectMatchesReference(s, { 12, 10, 9 }, 6, 2e-6);
 }
 
+TEST(FilterBank, SmallestSpacingRefusesSpacingsThatAreNotPositive)
+{
+  // issue 24 item 6: spacing 0 or -1 gave the voxel-units result without a word
+  auto message = [](const std::array<double, 3>& spacing) {
+    try
+    {
+      axisScalesForSpacing(spacing);
+    }
+    catch (const InputError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message({ { 1.0, 1.0, 0.0 } }),
+    "ScaleUnits Smallest Spacing needs a positive spacing on every axis, and this volume's spacing is 1 1 0 (Z: 0). "
+    "Give the image its real spacing where it is read or made, or use ScaleUnits Voxels (scales in voxels; the "
+    "spacing is not used).");
+  EXPECT_NE(message({ { 1.0, -1.0, 2.0 } }).find("spacing is 1 -1 2 (Y: -1)"), std::string::npos);
+  EXPECT_NE(message({ { std::nan(""), 1.0, 2.0 } }).find("(X: nan)"), std::string::npos);
+  EXPECT_EQ(message({ { 0.5, 1.0, 2.0 } }), "");
+}
+
 TEST(FilterBank, GaussianBlobHasClosedFormFeatures)
 {
   // v = exp(-|x - c|^2 / (2 s0^2)); G_sigma * v = (s0^2 / s^2)^(3/2) exp(-|x - c|^2 / (2 s^2)),

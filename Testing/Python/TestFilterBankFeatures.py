@@ -146,6 +146,35 @@ g = as_volume(servermanager.Fetch(aniso), "FB_Gaussian_3")
 expected = ndi.gaussian_filter(v, [1.5, 3.0, 3.0])
 T.check(np.abs(g - expected).max() < 1e-5 * (expected.max() - expected.min()), "Smallest Spacing scales")
 
+def refused(proxy, *expected):
+    with T.ErrorCatcher() as catcher:
+        proxy.UpdatePipeline()
+        text = catcher.text()
+    for e in expected:
+        T.check(e in text, "expected %r in the error, got %r" % (e, text))
+
+
+# Smallest Spacing on a spacing that is not positive (issue 24 item 6): refused naming the spacing,
+# and the remedy it proposes (ScaleUnits Voxels) is accepted
+for bad in ([1.0, 1.0, 0.0], [1.0, -1.0, 2.0]):
+    unspaced = ProgrammableFilter(Input=scene)
+    unspaced.RequestInformationScript = """
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+self.GetOutputInformation(0).Set(vtkDataObject.SPACING(), %r, %r, %r)
+""" % tuple(bad)
+    unspaced.Script = """
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+out.SetSpacing(%r, %r, %r)
+""" % tuple(bad)
+    spaced = FilterBankFeatures(Input=unspaced, Scales=[1.0], ScaleUnits="Smallest Spacing")
+    refused(spaced, "ScaleUnits Smallest Spacing needs a positive spacing on every axis, and this volume's spacing is "
+            "%g %g %g" % tuple(bad), "or use ScaleUnits Voxels")
+    spaced.ScaleUnits = "Voxels"
+    with T.ErrorCatcher() as catcher:
+        T.check(servermanager.Fetch(spaced).GetPointData().GetArray("FB_Gaussian_1") is not None and catcher.text() == "",
+                "ScaleUnits Voxels, the remedy proposed, must be accepted on spacing %s: %r" % (bad, catcher.text()))
+
 # a piece: a downstream filter asks for a sub-extent; the filter must read only the piece plus its
 # ghost layers (recorded upstream) and return exactly the piece, equal to the whole's voxels
 recorder = ProgrammableFilter(Input=scene)
@@ -201,14 +230,6 @@ algorithm.RemoveObserver(observer)
 aborting.Scales = [0.7, 1.6, 3.6]
 aborting.UpdatePipeline()
 T.check(servermanager.Fetch(aborting).GetPointData().GetArray("FB_Gaussian_3.6") is not None, "run after an abort")
-
-
-def refused(proxy, *expected):
-    with T.ErrorCatcher() as catcher:
-        proxy.UpdatePipeline()
-        text = catcher.text()
-    for e in expected:
-        T.check(e in text, "expected %r in the error, got %r" % (e, text))
 
 
 # the named array is missing: an error naming the arrays present, never another array (TrueLabel

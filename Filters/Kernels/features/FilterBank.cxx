@@ -774,11 +774,23 @@ int familyComponents(FilterFamily family)
 
 std::array<double, 3> axisScalesForSpacing(const std::array<double, 3>& spacing)
 {
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    if (!(std::isfinite(spacing[a]) && spacing[a] > 0.0))
+    {
+      std::ostringstream msg;
+      msg << "ScaleUnits Smallest Spacing needs a positive spacing on every axis, and this volume's spacing is "
+          << spacing[0] << " " << spacing[1] << " " << spacing[2] << " (" << AxisNames[a] << ": " << spacing[a]
+          << "). Give the image its real spacing where it is read or made, or use ScaleUnits Voxels (scales in voxels; "
+             "the spacing is not used).";
+      throw InputError(msg.str());
+    }
+  }
   const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
   std::array<double, 3> f{ { 1.0, 1.0, 1.0 } };
   for (std::size_t a = 0; a < 3; ++a)
   {
-    f[a] = smallest > 0.0 && spacing[a] > 0.0 ? smallest / spacing[a] : 1.0;
+    f[a] = smallest / spacing[a];
   }
   return f;
 }

@@ -88,7 +88,8 @@ struct FilterBankSettings
   bool anisotropic() const { return axisScale[0] != 1.0 || axisScale[1] != 1.0 || axisScale[2] != 1.0; }
 };
 
-/// {s_min / s_x, s_min / s_y, s_min / s_z}: scales in units of the smallest spacing.
+/// {s_min / s_x, s_min / s_y, s_min / s_z}: scales in units of the smallest spacing. Throws
+/// InputError, naming the spacing and what would work, when an axis's spacing is not positive.
 std::array<double, 3> axisScalesForSpacing(const std::array<double, 3>& spacing);
 
 /// "0.7", "1", "1.6", "12.25": the scale as array names show it (at most 3 decimals, trailing
