@@ -266,6 +266,8 @@ int vtkFilterBankFeatures::RequestData(
   {
     return vtkSparseVRParallel::Failed(*comm, { output });
   }
+  // scales computed per slice across a thin axis (a few slices of a scan) are said, not silent
+  vtkSparseVRParallel::Warn(*comm, this, sparsevr::features::thinAxesNote(settings, wholeExtent));
 
   // the kernel reads float; other types are converted into a copy (the input is never modified)
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(scalars);

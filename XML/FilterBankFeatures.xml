@@ -20,9 +20,14 @@
         at 4 sigma, borders mirrored with the border voxel repeated), the reference the team
         compares with; ilastik (VIGRA) differs in its DoG and structure-tensor scales, kernel
         normalisation, border mirroring and eigenvalue order (see the README). A volume one voxel
-        thick along an axis is filtered in 2D (derivatives along that axis are 0); a scale whose
-        Gaussian (4 sigma) is longer than another axis is refused, naming the scales that fit.
-        The output is the input with all its arrays plus the features, and field data
+        thick along an axis is filtered in 2D (derivatives along that axis are 0); so is, at one
+        scale, an axis shorter than that scale's Gaussian (4 sigma): its features are those of
+        each slice across that axis, as ilastik computes volumes too thin for a scale (a 512 x 512
+        x 2 volume gets 2D features at every scale), and a warning names the scales; a scale
+        longer than every axis is refused, naming the scales that fit. Values far from 1 (largest
+        magnitude above 2^40 or below 2^-40) are filtered as a copy scaled by a power of two,
+        which is exact; a feature beyond float's range (the structure tensor of values near
+        1e30 reaches 1e60) is refused, naming it and a factor that fits. The output is the input with all its arrays plus the features, and field data
         FilterBankSeconds. The filter works on pieces: it reads the ghost layers its kernels need
         (4 sigma, plus 8 sigma with the structure tensor, for the largest scale) and computes only
         the requested extent. It refuses, before allocating, a computation that would not fit in
@@ -70,9 +75,10 @@
           Gaussian standard deviations sigma, in voxels (see Scale Units); every scale adds one
           array per family (10 with all families). At least 0.7 (0.3 with only Gaussian Smoothing
           and Difference Of Gaussians): below it the sampled derivative kernels are inaccurate.
-          At most what the volume holds: the Gaussian reaches 4 sigma voxels, which must not
-          exceed an axis longer than one voxel (sigma below (n + 0.5) / 4 for n voxels). Each scale
-          once (scales equal to three decimals would give the same array names).
+          The Gaussian reaches 4 sigma voxels: across an axis shorter than that (n voxels with
+          sigma at least (n + 0.5) / 4) the scale's features are computed per slice (2D), with a
+          warning; a scale longer than every axis is refused. Each scale once (scales equal to
+          three decimals would give the same array names).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="GaussianSmoothing"
@@ -149,6 +155,7 @@
           coarser axis is smoothed over proportionally fewer voxels, not at all where that would
           be under 0.7 voxels (the features there are 2D), and derivatives are per smallest spacing.
           For stacks much coarser along one axis (serial-section EM) this gives per-slice features.
+          Needs a positive spacing on every axis: a spacing of 0 or below is refused, naming it.
         </Documentation>
       </IntVectorProperty>
       <Hints>

@@ -58,6 +58,51 @@ Volume noiseVolume(const Extent& whole, std::uint64_t seed, double smooth = 0.0)
   return v;
 }
 
+// The features of `out` computed from a block of `v` holding only `out` and its ghost layers.
+std::vector<std::vector<float>> runPiece(const FilterBankSettings& s, const Volume& v, const Extent& whole, const Extent& out)
+{
+  const std::array<int, 3> ghost = ghostLayers(s, whole);
+  Extent data = out;
+  for (int a = 0; a < 3; ++a)
+  {
+    data.e[static_cast<std::size_t>(2 * a)] -= ghost[static_cast<std::size_t>(a)];
+    data.e[static_cast<std::size_t>(2 * a + 1)] += ghost[static_cast<std::size_t>(a)];
+  }
+  data = data.intersect(whole);
+  Volume block(data.count());
+  for (int k = data.lo(2); k <= data.hi(2); ++k)
+    for (int j = data.lo(1); j <= data.hi(1); ++j)
+      for (int i = data.lo(0); i <= data.hi(0); ++i)
+        block[data.index(i, j, k)] = v[whole.index(i, j, k)];
+  return run(s, block, data, whole, out);
+}
+
+// Whether a piece's feature equals the whole computation's at the piece's voxels, bit for bit.
+bool equalOnPiece(const std::vector<float>& piece, const Extent& out, const std::vector<float>& full, const Extent& whole)
+{
+  bool equal = true;
+  for (int k = out.lo(2); k <= out.hi(2); ++k)
+    for (int j = out.lo(1); j <= out.hi(1); ++j)
+      for (int i = out.lo(0); i <= out.hi(0); ++i)
+        equal = equal && piece[out.index(i, j, k)] == full[whole.index(i, j, k)];
+  return equal;
+}
+
+bool allFinite(const std::vector<std::vector<float>>& arrays)
+{
+  for (const auto& a : arrays)
+  {
+    for (float x : a)
+    {
+      if (!std::isfinite(x))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 // --- an independent reference: scipy's kernel formula in double, brute-force 3D convolution ---
 
 // scipy.ndimage._gaussian_kernel1d(sigma, order, radius), k(x) for x = -r..r
@@ -528,12 +573,18 @@ TEST(FilterBank, RefusesWhatTheVolumeCannotTake)
   s.scales = { 0.2 };
   EXPECT_NE(message(s).find("below 0.3"), std::string::npos) << message(s);
   s = FilterBankSettings();
-  // 4 * 5 = 20 voxels along z, which has 16: scales below (16 + 0.5) / 4 = 4.125 fit
-  const std::string tooLarge = message(s);
-  EXPECT_NE(tooLarge.find("Scale 5 is too large for this volume: its Gaussian reaches 20 voxels (4 sigma) along Z, which "
-                          "has only 16. Scales below 4.125 fit every axis"),
-    std::string::npos)
-    << tooLarge;
+  // 4 * 5 = 20 voxels along z, which has 16: z is filtered per slice at that scale, not refused
+  EXPECT_EQ(message(s), "");
+  EXPECT_EQ(thinAxesNote(s, whole), "At scale 5 the Gaussian (4 sigma) reaches further than Z has voxels (16): across Z "
+                                    "that scale's features are computed per slice (2D), as ilastik does for volumes too "
+                                    "thin for a scale.");
+  // a scale longer than every axis would filter none: refused, naming the scales that fit
+  s.scales = { 17.0 };
+  EXPECT_EQ(message(s), "Scale 17 is too large for this volume: its Gaussian reaches 68 voxels (4 sigma) along X, "
+                        "which has only 64, and further along the other axes, so it would filter none. Scales below "
+                        "16.125 fit X.");
+  s.scales = { 16.1 };
+  EXPECT_EQ(message(s), "");
   s.scales = { 1.0, 1.0004 };
   EXPECT_NE(message(s).find("are the same scale (1)"), std::string::npos) << message(s);
   s.scales = {};
@@ -544,6 +595,137 @@ TEST(FilterBank, RefusesWhatTheVolumeCannotTake)
   // a one-slice volume is 2D: any scale that fits x and y
   s = FilterBankSettings();
   EXPECT_NO_THROW(validateFilterBank(s, Extent::fromDimensions(64, 48, 1)));
+}
+
+namespace
+{
+// The features of slice k of `v` (over `whole`) computed as a one-slice volume.
+std::vector<std::vector<float>> sliceAlone(const FilterBankSettings& s, const Volume& v, const Extent& whole, int k)
+{
+  const Extent slice = Extent::fromDimensions(whole.dim(0), whole.dim(1), 1);
+  const Volume plane(v.begin() + static_cast<std::ptrdiff_t>(whole.index(whole.lo(0), whole.lo(1), k)),
+    v.begin() + static_cast<std::ptrdiff_t>(whole.index(whole.lo(0), whole.lo(1), k) + slice.count()));
+  return run(s, plane, slice, slice, slice);
+}
+} // namespace
+
+TEST(FilterBank, ThinVolumesAreFilteredPerSliceAtTheScalesTooLargeForThem)
+{
+  // issue 24 item 8: a 512 x 512 x 2 volume was refused, and both remedies the message proposed
+  // (a scale of 0.6, below the minimum 0.7; Smallest Spacing, which changes nothing on an
+  // isotropic grid) were refused too. Now every scale is filtered per slice across the thin
+  // axis: each slice's features are those of the slice alone, bit for bit
+  FilterBankSettings s; // the defaults, 0.7 .. 5
+  const Extent thin = Extent::fromDimensions(44, 40, 2);
+  const Volume v = noiseVolume(thin, 31, 1.0);
+  ASSERT_NO_THROW(validateFilterBank(s, thin));
+  EXPECT_EQ(ghostLayers(s, thin)[2], 0);
+  EXPECT_NE(thinAxesNote(s, thin).find("At scales 0.7, 1, 1.6, 3.5 and 5 the Gaussian (4 sigma) reaches further than Z "
+                                       "has voxels (2): across Z those scales' features"),
+    std::string::npos)
+    << thinAxesNote(s, thin);
+  const auto got = run(s, v, thin, thin, thin);
+  const auto names = featureNames(s);
+  const std::size_t plane = static_cast<std::size_t>(44 * 40);
+  for (int k = 0; k < 2; ++k)
+  {
+    const auto alone = sliceAlone(s, v, thin, k);
+    for (std::size_t f = 0; f < names.size(); ++f)
+    {
+      EXPECT_TRUE(std::equal(alone[f].begin(), alone[f].end(), got[f].begin() + static_cast<std::ptrdiff_t>(k * plane)))
+        << names[f] << " of slice " << k;
+    }
+  }
+  // 12 slices: scales 0.7 .. 1.6 (Gaussians of 3 to 6 voxels) stay 3D and unchanged; 3.5 and 5
+  // (14 and 20 voxels) are per slice, each slice's features those of the slice alone
+  const Extent some = Extent::fromDimensions(44, 40, 12);
+  const Volume w = noiseVolume(some, 32, 1.0);
+  const auto mixed = run(s, w, some, some, some);
+  FilterBankSettings small;
+  small.scales = { 0.7, 1.0, 1.6 };
+  const auto threeD = run(small, w, some, some, some);
+  for (std::size_t f = 0; f < threeD.size(); ++f)
+  {
+    EXPECT_TRUE(mixed[f] == threeD[f]) << names[f];
+  }
+  FilterBankSettings large;
+  large.scales = { 3.5, 5.0 };
+  for (int k : { 0, 5, 11 })
+  {
+    const auto alone = sliceAlone(large, w, some, k);
+    for (std::size_t f = 0; f < alone.size(); ++f)
+    {
+      const std::size_t at = threeD.size() + f;
+      EXPECT_TRUE(std::equal(alone[f].begin(), alone[f].end(), mixed[at].begin() + static_cast<std::ptrdiff_t>(k * plane)))
+        << names[at] << " of slice " << k;
+    }
+  }
+  // a piece of a thin volume still equals the whole's voxels (the thin axis reads no ghost layers)
+  const Extent piece(10, 20, 5, 9, 1, 1);
+  const auto part = runPiece(s, v, thin, piece);
+  for (std::size_t f = 0; f < names.size(); ++f)
+  {
+    EXPECT_TRUE(equalOnPiece(part[f], piece, got[f], thin)) << names[f];
+  }
+}
+
+TEST(FilterBank, EveryRemedyARefusalProposesIsAccepted)
+{
+  // volumes too small on every axis for the scales asked: the message names what fits, and that
+  // is accepted (and computes)
+  auto refusal = [](const FilterBankSettings& s, const Extent& whole) {
+    try
+    {
+      validateFilterBank(s, whole);
+    }
+    catch (const InputError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto number = [](const std::string& text, const std::string& key) {
+    const std::size_t at = text.find(key);
+    return at == std::string::npos ? -1.0 : std::stod(text.substr(at + key.size()));
+  };
+  auto accepted = [&](const FilterBankSettings& s, const Extent& whole) {
+    if (refusal(s, whole) != "")
+    {
+      return false;
+    }
+    const auto f = run(s, noiseVolume(whole, 40, 1.0), whole, whole, whole);
+    return allFinite(f);
+  };
+  for (const std::array<int, 3>& dims : { std::array<int, 3>{ 3, 3, 2 }, std::array<int, 3>{ 2, 2, 2 },
+         std::array<int, 3>{ 9, 2, 1 }, std::array<int, 3>{ 15, 7, 5 } })
+  {
+    const Extent whole = Extent::fromDimensions(dims[0], dims[1], dims[2]);
+    FilterBankSettings s; // the defaults
+    const std::string message = refusal(s, whole);
+    ASSERT_NE(message, "") << dims[0] << "x" << dims[1] << "x" << dims[2];
+    const double below = number(message, "Scales below ");
+    const double smoothingBelow = number(message, "with scales from 0.3 to below ");
+    ASSERT_TRUE(below > 0.0 || smoothingBelow > 0.0) << message;
+    FilterBankSettings remedy;
+    if (below > 0.0)
+    {
+      remedy.scales = { 0.7, std::floor(below * 1000.0 - 1.0) / 1000.0 };
+      if (remedy.scales[1] <= 0.7)
+      {
+        remedy.scales.pop_back();
+      }
+    }
+    else
+    {
+      EXPECT_NE(message.find("No scale of the derivative families (0.7 at least) fits X: keep only GaussianSmoothing "
+                             "and DifferenceOfGaussians"),
+        std::string::npos)
+        << message;
+      remedy.families = { { true, false, false, true, false, false } };
+      remedy.scales = { 0.3, std::floor(smoothingBelow * 1000.0 - 1.0) / 1000.0 };
+    }
+    EXPECT_TRUE(accepted(remedy, whole)) << message << " -> " << refusal(remedy, whole);
+  }
 }
 
 TEST(FilterBank, EqualsBruteForceConvolutionWithMirroredBorders)
@@ -718,31 +900,14 @@ TEST(FilterBank, PieceWithGhostLayersEqualsTheWholeCropped)
   s.scales = { 0.7, 1.6, 3.0 };
   const auto names = featureNames(s);
   const auto full = run(s, v, whole, whole, whole);
-  const std::array<int, 3> ghost = ghostLayers(s, whole);
   const Extent pieces[] = { Extent(5, 20, 2, 36, 10, 12), Extent(-3, 0, 2, 5, 0, 27), Extent(30, 41, 20, 36, 25, 27),
     Extent(7, 7, 9, 9, 14, 14) };
   for (const Extent& out : pieces)
   {
-    Extent data = out;
-    for (int a = 0; a < 3; ++a)
-    {
-      data.e[static_cast<std::size_t>(2 * a)] -= ghost[static_cast<std::size_t>(a)];
-      data.e[static_cast<std::size_t>(2 * a + 1)] += ghost[static_cast<std::size_t>(a)];
-    }
-    data = data.intersect(whole);
-    Volume block(data.count());
-    for (int k = data.lo(2); k <= data.hi(2); ++k)
-      for (int j = data.lo(1); j <= data.hi(1); ++j)
-        for (int i = data.lo(0); i <= data.hi(0); ++i)
-          block[data.index(i, j, k)] = v[whole.index(i, j, k)];
-    const auto piece = run(s, block, data, whole, out);
+    const auto piece = runPiece(s, v, whole, out);
     for (std::size_t f = 0; f < names.size(); ++f)
     {
-      bool equal = true;
-      for (int k = out.lo(2); k <= out.hi(2); ++k)
-        for (int j = out.lo(1); j <= out.hi(1); ++j)
-          for (int i = out.lo(0); i <= out.hi(0); ++i)
-            equal = equal && piece[f][out.index(i, j, k)] == full[f][whole.index(i, j, k)];
+      const bool equal = equalOnPiece(piece[f], out, full[f], whole);
       EXPECT_TRUE(equal) << names[f] << " differs in piece " << out.e[0] << ".." << out.e[1] << ", " << out.e[2] << ".."
                          << out.e[3] << ", " << out.e[4] << ".." << out.e[5];
     }
@@ -825,20 +990,6 @@ double proposedFactor(const std::string& message)
   return at == std::string::npos ? 0.0 : std::stod(message.substr(at + key.size()));
 }
 
-bool allFinite(const std::vector<std::vector<float>>& arrays)
-{
-  for (const auto& a : arrays)
-  {
-    for (float x : a)
-    {
-      if (!std::isfinite(x))
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
 } // namespace
 
 TEST(FilterBank, HugeInputsGiveTheScaledFeaturesOrARefusalNamingTheRange)

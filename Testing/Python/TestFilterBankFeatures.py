@@ -264,9 +264,40 @@ refused(FilterBankFeatures(Input=broken, Scalars="CellOnly"), "'CellOnly' (Scala
         "Cell Data to Point Data")
 refused(FilterBankFeatures(Input=scene, Scales=[1, 0]), "Scale 0 (entry 2 of Scales) is not a positive number")
 refused(FilterBankFeatures(Input=scene, Scales=[0.5]), "Scale 0.5 is below 0.7")
-refused(FilterBankFeatures(Input=scene, Scales=[6]),
-        "Scale 6 is too large for this volume: its Gaussian reaches 24 voxels (4 sigma) along Z, which has only 22. "
-        "Scales below 5.625 fit every axis")
+# thin volumes (issue 24 item 8): a scale whose Gaussian is longer than an axis is computed per
+# slice across it, with a warning; the features are scipy's of each slice alone (2D)
+with T.ErrorCatcher() as catcher:
+    per_slice = servermanager.Fetch(FilterBankFeatures(Input=scene, Scales=[6]))
+    warning = catcher.text()
+T.check("At scale 6 the Gaussian (4 sigma) reaches further than Z has voxels (22): across Z that scale's features "
+        "are computed per slice (2D)" in warning and "ERR" not in warning, "thin-axis warning: %r" % warning)
+for name, f in (("FB_Gaussian_6", lambda p: ndi.gaussian_filter(p, 6)),
+                ("FB_LaplacianOfGaussian_6", lambda p: ndi.gaussian_laplace(p, 6)),
+                ("FB_GradientMagnitude_6", lambda p: ndi.gaussian_gradient_magnitude(p, 6)),
+                ("FB_DifferenceOfGaussians_6", lambda p: ndi.gaussian_filter(p, 6) - ndi.gaussian_filter(p, 0.66 * 6))):
+    r = np.stack([f(p.astype(np.float64)) for p in v])
+    d = np.abs(as_volume(per_slice, name) - r).max() / (r.max() - r.min())
+    T.check(d < 1e-5, "%s differs from scipy's per-slice 2D features by %.2e of its range" % (name, d))
+# the issue's case: 512 x 512 x 2 with the defaults is accepted (every scale per slice); every
+# remedy a refusal proposes is accepted
+two = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 2], NoiseLevel=0.3)
+with T.ErrorCatcher() as catcher:
+    thin = servermanager.Fetch(FilterBankFeatures(Input=two))
+    warning = catcher.text()
+T.check(thin.GetPointData().GetArray("FB_HessianEigenvalues_5_2") is not None and "ERR" not in warning
+        and "At scales 0.7, 1, 1.6, 3.5 and 5" in warning, "512x512x2 with the defaults: %r" % warning)
+tiny = SyntheticScene(Scene="Tubes", Dimensions=[3, 3, 2])
+with T.ErrorCatcher() as catcher:
+    FilterBankFeatures(Input=tiny).UpdatePipeline()
+    text = catcher.text()
+T.check("Scale 0.7 is too large for this volume" not in text and "Scale 1 is too large for this volume: its Gaussian "
+        "reaches 4 voxels (4 sigma) along X, which has only 3, and further along the other axes, so it would filter "
+        "none. Scales below 0.875 fit X." in text, "3x3x2 with the defaults: %r" % text)
+with T.ErrorCatcher() as catcher:
+    remedied = servermanager.Fetch(FilterBankFeatures(Input=tiny, Scales=[0.7, 0.874]))
+    text = catcher.text()
+T.check(remedied.GetPointData().GetArray("FB_Gaussian_0.874") is not None and "ERR" not in text,
+        "the remedy (scales below 0.875) must be accepted: %r" % text)
 refused(FilterBankFeatures(Input=scene, Scales=[1, 1.0001]), "are the same scale (1)")
 refused(FilterBankFeatures(Input=scene, GaussianSmoothing=0, LaplacianOfGaussian=0, GradientMagnitude=0,
                            DifferenceOfGaussians=0, StructureTensorEigenvalues=0, HessianEigenvalues=0),

@@ -82,11 +82,28 @@ bool sourceNeeded(const YSource& y, const std::array<bool, LineCount>& need)
   return false;
 }
 
-bool trivialAxis(const FilterBankSettings& s, const Extent& whole, int axis, double sigmaOnAxis)
+// An axis of more than one voxel that the Gaussian at `scale` reaches beyond (radius int(4 sigma +
+// 0.5) longer than the axis): at that scale every kernel leaves it unfiltered, so the features
+// are those of each slice across it (2D), as ilastik computes volumes too thin for a scale.
+// Mirroring it instead would reflect the volume onto itself more than once (at 2 slices and
+// sigma 5 each slice's features become the mean of both); the threshold is the one at which this
+// filter refused such scales before, so nothing it accepted then changes.
+bool thinAxis(const FilterBankSettings& s, const Extent& whole, int axis, double scale)
 {
-  // a one-voxel axis is not filtered (2D features); with scales in units of the smallest
-  // spacing, neither is a coarser axis on which the kernel would be narrower than 0.7 voxels
-  return whole.dim(axis) <= 1 || (s.axisScale[static_cast<std::size_t>(axis)] < 1.0 && sigmaOnAxis < MinimumDerivativeScale);
+  return whole.dim(axis) > 1 &&
+    GaussianKernel::radiusFor(scale * s.axisScale[static_cast<std::size_t>(axis)]) > whole.dim(axis);
+}
+
+// Whether the kernel of standard deviation ratio * scale (ratio 1: the scale's own, DoG's inner
+// or the tensor's outer ratio) leaves `axis` unfiltered.
+bool trivialAxis(const FilterBankSettings& s, const Extent& whole, int axis, double scale, double ratio)
+{
+  // a one-voxel axis is not filtered (2D features), nor a thin one (above); with scales in units
+  // of the smallest spacing, neither is a coarser axis on which the kernel would be narrower
+  // than 0.7 voxels
+  const double f = s.axisScale[static_cast<std::size_t>(axis)];
+  return whole.dim(axis) <= 1 || thinAxis(s, whole, axis, scale) ||
+    (f < 1.0 && ratio * scale * f < MinimumDerivativeScale);
 }
 
 // Kernels of orders 0..maxOrder at sigma along each axis ([axis][order]).
@@ -96,14 +113,15 @@ struct ScaleKernels
   std::array<int, 3> radius{ { 0, 0, 0 } };
 };
 
-ScaleKernels kernelsAt(double sigma, int maxOrder, const FilterBankSettings& s, const Extent& whole)
+// The kernels of standard deviation ratio * scale (see trivialAxis).
+ScaleKernels kernelsAt(double scale, double ratio, int maxOrder, const FilterBankSettings& s, const Extent& whole)
 {
   ScaleKernels r;
   for (int a = 0; a < 3; ++a)
   {
     const double f = s.axisScale[static_cast<std::size_t>(a)];
-    const double sa = sigma * f;
-    const bool trivial = trivialAxis(s, whole, a, sa);
+    const double sa = ratio * scale * f;
+    const bool trivial = trivialAxis(s, whole, a, scale, ratio);
     for (int o = 0; o <= maxOrder; ++o)
     {
       r.k[static_cast<std::size_t>(a)][static_cast<std::size_t>(o)] = GaussianKernel(sa, o, f, trivial);
@@ -113,10 +131,10 @@ ScaleKernels kernelsAt(double sigma, int maxOrder, const FilterBankSettings& s, 
   return r;
 }
 
-int radiusOnAxis(double sigma, const FilterBankSettings& s, const Extent& whole, int axis)
+int radiusOnAxis(double scale, double ratio, const FilterBankSettings& s, const Extent& whole, int axis)
 {
-  const double sa = sigma * s.axisScale[static_cast<std::size_t>(axis)];
-  return trivialAxis(s, whole, axis, sa) ? 0 : GaussianKernel::radiusFor(sa);
+  const double sa = ratio * scale * s.axisScale[static_cast<std::size_t>(axis)];
+  return trivialAxis(s, whole, axis, scale, ratio) ? 0 : GaussianKernel::radiusFor(sa);
 }
 
 Extent grow(const Extent& e, const std::array<int, 3>& g, const Extent& whole)
@@ -163,7 +181,7 @@ std::array<int, 3> outerRadius(double sigma, const FilterBankSettings& s, const 
   {
     for (int a = 0; a < 3; ++a)
     {
-      r[static_cast<std::size_t>(a)] = radiusOnAxis(StructureTensorOuterRatio * sigma, s, whole, a);
+      r[static_cast<std::size_t>(a)] = radiusOnAxis(sigma, StructureTensorOuterRatio, s, whole, a);
     }
   }
   return r;
@@ -602,19 +620,19 @@ struct ScaleCost
 ScaleCost scaleCost(double sigma, const FilterBankSettings& s, const Extent& whole, const Extent& out)
 {
   ScaleCost c;
-  const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+  const ScaleKernels k = kernelsAt(sigma, 1.0, 0, s, whole);
   const ScaleRegions r = regionsAt(k, outerRadius(sigma, s, whole), whole, out);
   c.derivatives = passCost(k.radius, 2, r.zFiltered().count(), 3) + passCost(k.radius, 1, r.yFiltered().count(), 6) +
     passCost(k.radius, 0, r.r2.count(), 10);
   if (s.enabled(FilterFamily::DifferenceOfGaussians))
   {
-    const ScaleKernels d = kernelsAt(DoGInnerRatio * sigma, 0, s, whole);
+    const ScaleKernels d = kernelsAt(sigma, DoGInnerRatio, 0, s, whole);
     c.inner = passCost(d.radius, 2, out.count(), 1) + passCost(d.radius, 1, out.count(), 1) +
       passCost(d.radius, 0, out.count(), 1);
   }
   if (s.enabled(FilterFamily::StructureTensorEigenvalues))
   {
-    const ScaleKernels t = kernelsAt(StructureTensorOuterRatio * sigma, 0, s, whole);
+    const ScaleKernels t = kernelsAt(sigma, StructureTensorOuterRatio, 0, s, whole);
     c.tensor = passCost(t.radius, 2, r.r2.count(), 6) + passCost(t.radius, 1, r.r2.count(), 6) +
       passCost(t.radius, 0, out.count(), 6);
   }
@@ -629,7 +647,7 @@ std::size_t productVoxels(const FilterBankSettings& s, const Extent& whole, cons
   {
     for (double sigma : s.scales)
     {
-      const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+      const ScaleKernels k = kernelsAt(sigma, 1.0, 0, s, whole);
       most = std::max(most, regionsAt(k, outerRadius(sigma, s, whole), whole, out).r2.count());
     }
   }
@@ -745,7 +763,7 @@ std::size_t planeVoxels(const FilterBankSettings& s, const Extent& whole, const 
   std::size_t most = 0;
   for (double sigma : s.scales)
   {
-    const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+    const ScaleKernels k = kernelsAt(sigma, 1.0, 0, s, whole);
     const Extent r1 = regionsAt(k, outerRadius(sigma, s, whole), whole, out).r1;
     most = std::max(most, static_cast<std::size_t>(r1.dim(0)) * static_cast<std::size_t>(r1.dim(1)));
   }
@@ -875,19 +893,18 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
   const bool derivatives = s.enabled(FilterFamily::LaplacianOfGaussian) || s.enabled(FilterFamily::GradientMagnitude) ||
     s.enabled(FilterFamily::StructureTensorEigenvalues) || s.enabled(FilterFamily::HessianEigenvalues);
   const double minimum = derivatives ? MinimumDerivativeScale : MinimumSmoothingScale;
-  // the largest scale every axis takes: int(4 sigma + 0.5) <= n on axes of more than one voxel
-  double largest = 1e300;
-  int limitingAxis = -1;
+  // the largest scale some axis of more than one voxel takes whole: int(4 sigma + 0.5) <= n
+  double largest = 0.0;
+  int widestAxis = -1;
   for (int a = 0; a < 3; ++a)
   {
     if (whole.dim(a) > 1)
     {
-      const double f = s.axisScale[static_cast<std::size_t>(a)];
-      const double bound = (whole.dim(a) + 0.5) / GaussianKernel::Truncate / f;
-      if (bound < largest)
+      const double bound = (whole.dim(a) + 0.5) / GaussianKernel::Truncate / s.axisScale[static_cast<std::size_t>(a)];
+      if (bound > largest)
       {
         largest = bound;
-        limitingAxis = a;
+        widestAxis = a;
       }
     }
   }
@@ -918,23 +935,26 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
       }
       throw InputError(msg.str());
     }
-    for (int a = 0; a < 3; ++a)
+    // a scale too large for every axis would filter none (an axis shorter than a scale's
+    // Gaussian is filtered per slice at that scale: thinAxis)
+    if (widestAxis >= 0 && thinAxis(s, whole, widestAxis, sigma))
     {
-      if (whole.dim(a) <= 1)
+      const std::string below = formatScale(std::floor(largest * 1000.0) / 1000.0);
+      msg << "Scale " << sigma << " is too large for this volume: its Gaussian reaches "
+          << GaussianKernel::radiusFor(sigma * s.axisScale[static_cast<std::size_t>(widestAxis)]) << " voxels (4 sigma) along "
+          << AxisNames[widestAxis] << ", which has only " << whole.dim(widestAxis)
+          << ", and further along the other axes, so it would filter none. ";
+      if (largest > minimum)
       {
-        continue;
+        msg << "Scales below " << below << " fit " << AxisNames[widestAxis] << ".";
       }
-      const int r = radiusOnAxis(sigma, s, whole, a);
-      if (r > whole.dim(a))
+      else
       {
-        msg << "Scale " << sigma << " is too large for this volume: its Gaussian reaches " << r
-            << " voxels (4 sigma) along " << AxisNames[a] << ", which has only " << whole.dim(a) << ". Scales below "
-            << formatScale(std::floor(largest * 1000.0) / 1000.0) << " fit every axis (the limit is set by "
-            << AxisNames[limitingAxis] << ", " << whole.dim(limitingAxis) << " voxels)"
-            << (s.anisotropic() ? "." : "; or give the scales in units of the smallest spacing (ScaleUnits) if this "
-                                         "axis is the coarse one.");
-        throw InputError(msg.str());
+        msg << "No scale of the derivative families (" << MinimumDerivativeScale << " at least) fits "
+            << AxisNames[widestAxis] << ": keep only GaussianSmoothing and DifferenceOfGaussians, with scales from "
+            << MinimumSmoothingScale << " to below " << below << ".";
       }
+      throw InputError(msg.str());
     }
     const auto seen = formatted.emplace(formatScale(sigma), sigma);
     if (!seen.second)
@@ -944,6 +964,36 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
       throw InputError(msg.str());
     }
   }
+}
+
+std::string thinAxesNote(const FilterBankSettings& s, const Extent& whole)
+{
+  std::ostringstream note;
+  for (int a = 0; a < 3; ++a)
+  {
+    std::vector<std::string> thin;
+    for (double sigma : s.scales)
+    {
+      if (std::isfinite(sigma) && sigma > 0.0 && thinAxis(s, whole, a, sigma))
+      {
+        thin.push_back(formatScale(sigma));
+      }
+    }
+    if (thin.empty())
+    {
+      continue;
+    }
+    std::string list;
+    for (std::size_t i = 0; i < thin.size(); ++i)
+    {
+      list += (i == 0 ? "" : (i + 1 == thin.size() ? " and " : ", ")) + thin[i];
+    }
+    note << (note.tellp() > 0 ? " " : "") << (thin.size() == 1 ? "At scale " : "At scales ") << list
+         << " the Gaussian (4 sigma) reaches further than " << AxisNames[a] << " has voxels (" << whole.dim(a)
+         << "): across " << AxisNames[a] << (thin.size() == 1 ? " that scale's" : " those scales'")
+         << " features are computed per slice (2D), as ilastik does for volumes too thin for a scale.";
+  }
+  return note.str();
 }
 
 std::array<int, 3> ghostLayers(const FilterBankSettings& s, const Extent& whole)
@@ -958,7 +1008,7 @@ std::array<int, 3> ghostLayers(const FilterBankSettings& s, const Extent& whole)
     const std::array<int, 3> outer = outerRadius(sigma, s, whole);
     for (int a = 0; a < 3; ++a)
     {
-      const int r = radiusOnAxis(sigma, s, whole, a) + outer[static_cast<std::size_t>(a)];
+      const int r = radiusOnAxis(sigma, 1.0, s, whole, a) + outer[static_cast<std::size_t>(a)];
       g[static_cast<std::size_t>(a)] = std::max(g[static_cast<std::size_t>(a)], std::min(r, 1 << 20));
     }
   }
@@ -1056,20 +1106,20 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
     const ScaleCost cost = scaleCost(sigma, settings, wholeExtent, outExtent);
     if (settings.enabled(FilterFamily::DifferenceOfGaussians))
     {
-      const ScaleKernels inner = kernelsAt(DoGInnerRatio * sigma, 0, settings, wholeExtent);
+      const ScaleKernels inner = kernelsAt(sigma, DoGInnerRatio, 0, settings, wholeExtent);
       const InnerGaussian stage{ values, valuesExtent, wholeExtent, outExtent, inner,
         grow(outExtent, inner.radius, wholeExtent),
         outputs[static_cast<std::size_t>(index[i].first[static_cast<std::size_t>(FilterFamily::DifferenceOfGaussians)])] };
       forSlices(outExtent.lo(2), outExtent.hi(2), cost.inner / outExtent.dim(2), passes, stage);
     }
-    const ScaleKernels k = kernelsAt(sigma, 2, settings, wholeExtent);
+    const ScaleKernels k = kernelsAt(sigma, 1.0, 2, settings, wholeExtent);
     const ScaleRegions regions = regionsAt(k, outerRadius(sigma, settings, wholeExtent), wholeExtent, outExtent);
     const DerivativeFeatures stage(settings, values, valuesExtent, wholeExtent, k, regions, index[i], outputs,
       tensor ? products : nullptr);
     forSlices(regions.r2.lo(2), regions.r2.hi(2), cost.derivatives / regions.r2.dim(2), passes, stage);
     if (tensor)
     {
-      const ScaleKernels outer = kernelsAt(StructureTensorOuterRatio * sigma, 0, settings, wholeExtent);
+      const ScaleKernels outer = kernelsAt(sigma, StructureTensorOuterRatio, 0, settings, wholeExtent);
       const int first = index[i].first[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)];
       const StructureTensor smoothing{ wholeExtent, outer, regions, products,
         { outputs[static_cast<std::size_t>(first)], outputs[static_cast<std::size_t>(first + 1)],

@@ -85,7 +85,6 @@ struct FilterBankSettings
   std::array<double, 3> axisScale{ { 1.0, 1.0, 1.0 } };
 
   bool enabled(FilterFamily f) const { return this->families[static_cast<std::size_t>(f)]; }
-  bool anisotropic() const { return axisScale[0] != 1.0 || axisScale[1] != 1.0 || axisScale[2] != 1.0; }
 };
 
 /// {s_min / s_x, s_min / s_y, s_min / s_z}: scales in units of the smallest spacing. Throws
@@ -102,9 +101,15 @@ std::vector<std::string> featureNames(const FilterBankSettings& settings);
 
 /// Throws InputError, naming the value and what would work, for settings the volume (its whole
 /// extent) cannot take: no scale or family, scales that are not finite, not positive, below the
-/// minimum, equal once formatted, or whose Gaussian (radius int(4 sigma + 0.5)) is longer than an
-/// axis of more than one voxel; a one-voxel axis is not filtered (2D features).
+/// minimum, equal once formatted, or whose Gaussian (radius int(4 sigma + 0.5)) is longer than
+/// every axis of more than one voxel. A one-voxel axis is not filtered (2D features), and neither
+/// is, at one scale, an axis of more voxels that the scale's Gaussian is longer than: that
+/// scale's features are computed per slice across it (thinAxesNote names them).
 void validateFilterBank(const FilterBankSettings& settings, const Extent& whole);
+
+/// Empty, or the sentences naming the scales whose features are computed per slice across an
+/// axis too thin for their Gaussian (for a warning).
+std::string thinAxesNote(const FilterBankSettings& settings, const Extent& whole);
 
 /// Voxels the computation reads beyond the output extent along each axis (inside the whole
 /// extent): the Gaussian radius at sigma plus, with the structure tensor, the radius of its outer
