@@ -359,5 +359,6 @@ int vtkFilterBankFeatures::RequestData(
   seconds->InsertNextValue(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   output->GetFieldData()->RemoveArray(seconds->GetName());
   output->GetFieldData()->AddArray(seconds);
+  vtkSparseVRParallel::RecordExtents(output, "FilterBank", outExtent, needed);
   return 1;
 }

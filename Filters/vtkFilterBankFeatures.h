@@ -12,8 +12,9 @@
  * reference pipeline's (scipy.ndimage, mirrored borders); the README says where ilastik's differ.
  * Each family can be turned off. Scales are in voxels on every axis (ScaleUnits VOXELS, as ilastik
  * and scipy) or in units of the smallest spacing (SMALLEST_SPACING). The output is the input with
- * all its arrays plus the features; field data FilterBankSeconds. Works on pieces: it asks for
- * the ghost layers its kernels need and computes only the requested extent.
+ * all its arrays plus the features; field data FilterBankSeconds. Works on pieces and requested
+ * extents: it asks for the ghost layers its kernels need and computes only the requested extent
+ * (field data FilterBankComputedVoxels and FilterBankReadVoxels count what it computed and read).
  */
 
 #ifndef vtkFilterBankFeatures_h

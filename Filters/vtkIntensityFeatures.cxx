@@ -153,6 +153,7 @@ int vtkIntensityFeatures::RequestData(
     pd->AddArray(a);
   }
   vtkSparseVRDataUtilities::ComputeAndCacheRanges(std::vector<vtkDataArray*>(arrays.begin(), arrays.end()));
+  vtkSparseVRParallel::RecordExtents(output, "IntensityFeatures", outPiece, needed);
   return 1;
 }
 
@@ -195,12 +196,14 @@ std::string vtkIntensityFeatures::CheckInput(
     }
   }
   {
-    // memory guard: one float array per feature, plus a float copy of a non-float intensity
+    // memory guard: one float array per feature over the requested extent, plus a float copy of
+    // a non-float intensity over what the input holds
     std::string error;
     const std::size_t names = sparsevr::features::featureNames(static_cast<sparsevr::features::IntensityMethod>(this->Method)).size();
-    const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
-    const std::size_t perVoxel = 4 * (names + (vtkFloatArray::SafeDownCast(intensity) ? 0 : 1));
-    if (!vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, perVoxel), "Intensity Features",
+    const std::size_t voxels = vtkSparseVRParallel::OutputExtent(input, outInfo, true).count();
+    const std::size_t copied = vtkFloatArray::SafeDownCast(intensity) ? 0 : static_cast<std::size_t>(input->GetNumberOfPoints());
+    if (!vtkSparseVRDataUtilities::CheckMemory(
+          sparsevr::addBytes(sparsevr::bytesFor(voxels, 4 * names), sparsevr::bytesFor(copied, 4)), "Intensity Features",
           std::to_string(voxels) + " voxels, " + std::to_string(names) + " float feature arrays",
           "Use a smaller volume (Extract Subset) or free memory.", error))
     {

@@ -15,8 +15,10 @@
  *   Kniss3_GradientMagnitude and Kniss3_SecondDerivative (along the gradient, g^T H g / |g|^2;
  *   0 where the gradient vanishes).
  * Derivatives are in world units (the spacing), central inside and second-order one-sided at
- * the borders. All outputs are float. The filter works on pieces (it asks for two ghost layers),
- * so on N MPI ranks each computes its piece and the result equals one rank's.
+ * the borders. All outputs are float. The filter works on pieces and requested extents (it asks
+ * for two ghost layers), so on N MPI ranks each computes its piece and the result equals one
+ * rank's, and an Extract Subset of one slice computes that slice (field data
+ * IntensityFeaturesComputedVoxels and IntensityFeaturesReadVoxels count what it computed and read).
  */
 
 #ifndef vtkIntensityFeatures_h

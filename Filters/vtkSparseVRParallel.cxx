@@ -7,9 +7,12 @@
 #include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -17,6 +20,7 @@
 
 #include <algorithm>
 #include <map>
+#include <utility>
 #include <sstream>
 #include <vector>
 
@@ -248,6 +252,19 @@ int vtkSparseVRParallel::Failed(sparsevr::Communicator& comm, std::initializer_l
     }
   }
   return comm.rank() == 0 ? 0 : 1;
+}
+
+void vtkSparseVRParallel::RecordExtents(
+  vtkDataObject* output, const std::string& prefix, const sparsevr::Extent& computed, const sparsevr::Extent& read)
+{
+  for (const auto& entry : { std::make_pair(std::string("ComputedVoxels"), &computed), std::make_pair(std::string("ReadVoxels"), &read) })
+  {
+    vtkNew<vtkIdTypeArray> count;
+    count->SetName((prefix + entry.first).c_str());
+    count->InsertNextValue(entry.second->empty() ? 0 : static_cast<vtkIdType>(entry.second->count()));
+    output->GetFieldData()->RemoveArray(count->GetName());
+    output->GetFieldData()->AddArray(count);
+  }
 }
 
 bool vtkSparseVRParallel::IsReportingRank()

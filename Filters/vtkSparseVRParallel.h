@@ -94,6 +94,13 @@ public:
   /// aborted rank's are (AbortRequested does it itself).
   static void MarkAborted(sparsevr::Communicator& comm, vtkAlgorithm* algorithm);
 
+  /// Records in `output`'s field data what an execution cost on this rank: `<prefix>ComputedVoxels`,
+  /// the voxels of `computed` (the requested piece or extent, whose results it computed), and
+  /// `<prefix>ReadVoxels`, those of `read` (what it read: that extent plus its halo), replacing
+  /// earlier values. Requests for one slice can so be checked to cost one slice plus its halo.
+  static void RecordExtents(vtkDataObject* output, const std::string& prefix, const sparsevr::Extent& computed,
+    const sparsevr::Extent& read);
+
   /// Collective: rank 0 reports the distinct warnings (empty = none) as warnings.
   static void Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning);
 };

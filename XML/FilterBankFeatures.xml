@@ -27,11 +27,15 @@
         longer than every axis is refused, naming the scales that fit. Values far from 1 (largest
         magnitude above 2^40 or below 2^-40) are filtered as a copy scaled by a power of two,
         which is exact; a feature beyond float's range (the structure tensor of values near
-        1e30 reaches 1e60) is refused, naming it and a factor that fits. The output is the input with all its arrays plus the features, and field data
-        FilterBankSeconds. The filter works on pieces: it reads the ghost layers its kernels need
-        (4 sigma, plus 8 sigma with the structure tensor, for the largest scale) and computes only
-        the requested extent. It refuses, before allocating, a computation that would not fit in
-        memory, and NaN or infinite voxels.
+        1e30 reaches 1e60) is refused, naming it and a factor that fits. The output is the input
+        with all its arrays plus the features, and field data FilterBankSeconds. The filter works
+        on pieces and on requested extents (an Extract Subset of one slice, an MPI rank's piece):
+        it reads the ghost layers its kernels need (4 sigma, plus 8 sigma with the structure
+        tensor, for the largest scale) and computes only the requested extent, bit for bit the
+        whole volume's values there; field data FilterBankComputedVoxels and FilterBankReadVoxels
+        count the voxels it computed and read. It refuses, before allocating, a computation that
+        would not fit in memory (the requested extent's, not the whole volume's), and NaN or
+        infinite voxels.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

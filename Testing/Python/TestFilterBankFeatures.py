@@ -10,6 +10,7 @@ from paraview.simple import *
 from paraview import servermanager
 
 import builtins
+import os
 
 import numpy as np
 from scipy import ndimage as ndi
@@ -216,6 +217,46 @@ for name in expected_names([0.7, 1.6]):
 subset = servermanager.Fetch(ExtractSubset(Input=bank, VOI=[0, 5, 20, 23, 0, 21]))
 T.check(np.array_equal(as_volume(subset, "FB_HessianEigenvalues_3.5_0"),
                        as_volume(out, "FB_HessianEigenvalues_3.5_0")[:, 20:24, 0:6]), "Extract Subset at a corner")
+
+# features on demand (issue 21 step 1): an Extract Subset of one z slice gets only that slice
+# computed, from the slice plus its halo (ghost layers of 0.7 and 1.6: 19 voxels), as the field
+# data counts say, and its features are the whole volume's at those voxels, bit for bit
+tall_dims = [20, 16, 80]
+tall = SyntheticScene(Scene="Tubes", Dimensions=tall_dims, NoiseLevel=0.3)
+tall_bank = FilterBankFeatures(Input=tall, Scales=[0.7, 1.6])
+one_slice = servermanager.Fetch(ExtractSubset(Input=tall_bank, VOI=[0, 19, 0, 15, 40, 40]))
+plane_voxels = tall_dims[0] * tall_dims[1]
+T.check(list(T.field_array(one_slice, "FilterBankComputedVoxels")) == [plane_voxels],
+        "one slice computed %s voxels, expected %d" % (T.field_array(one_slice, "FilterBankComputedVoxels"), plane_voxels))
+T.check(list(T.field_array(one_slice, "FilterBankReadVoxels")) == [plane_voxels * (2 * ghost + 1)],
+        "one slice read %s voxels, expected the slice and %d slices either side: %d"
+        % (T.field_array(one_slice, "FilterBankReadVoxels"), ghost, plane_voxels * (2 * ghost + 1)))
+tall_whole = servermanager.Fetch(tall_bank)
+T.check(list(T.field_array(tall_whole, "FilterBankComputedVoxels")) == [plane_voxels * tall_dims[2]],
+        "the whole volume computed %s voxels" % T.field_array(tall_whole, "FilterBankComputedVoxels"))
+for name in expected_names([0.7, 1.6]):
+    T.check(np.array_equal(as_volume(one_slice, name), as_volume(tall_whole, name)[40:41]),
+            "%s of slice 40 differs from the whole volume's" % name)
+# a request outside the whole extent is refused, naming both extents (VTK's executive does it,
+# before the filter runs)
+with T.ErrorCatcher() as catcher:
+    T.check(tall_bank.GetClientSideObject().UpdateExtent([0, 5, 0, 5, 70, 90]) == 0, "an outside request must fail")
+    text = catcher.text()
+T.check("on algorithm vtkFilterBankFeatures" in text and "is 0 5 0 5 70 90, which is outside the whole extent 0 19 0 15 0 79"
+        in text, "outside request: %r" % text)
+# the memory guard applies to the request: one slice of a 512^3 volume is computed under a budget
+# that the whole volume's 10 arrays (5 GiB) exceed
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "1500000000"
+large = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 512], NoiseLevel=0.3)
+large_bank = FilterBankFeatures(Input=large, Scales=[0.7])
+with T.ErrorCatcher() as catcher:
+    large_slice = servermanager.Fetch(ExtractSubset(Input=large_bank, VOI=[0, 511, 0, 511, 256, 256]))
+    text = catcher.text()
+T.check(text == "" and list(T.field_array(large_slice, "FilterBankComputedVoxels")) == [512 * 512],
+        "one slice of 512^3 under a 1.5 GB budget: %r, computed %s" % (text, T.field_array(large_slice, "FilterBankComputedVoxels")))
+del os.environ["SPARSEVR_MEMORY_LIMIT"]
+Delete(large_bank)
+Delete(large)
 
 # abort: an empty output and no error; the next update computes again
 aborting = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])

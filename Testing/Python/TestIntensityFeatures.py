@@ -8,6 +8,7 @@ from paraview.simple import *
 from paraview import servermanager
 
 import builtins
+import os
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -85,6 +86,36 @@ for name in kniss_names:
     whole = volume(k, name)[voi[4]:voi[5] + 1, voi[2]:voi[3] + 1, voi[0]:voi[1] + 1]
     piece = vtk_to_numpy(s.GetPointData().GetArray(name)).reshape(whole.shape)
     T.check(np.array_equal(piece, whole), "%s of the sub-extent differs from the whole volume's" % name)
+# features on demand (issue 21 step 1): the filter computed only the requested voxels, from them
+# and two ghost layers (clipped to the volume), as its field data counts say
+voi_voxels = (voi[1] - voi[0] + 1) * (voi[3] - voi[2] + 1) * (voi[5] - voi[4] + 1)
+read = 1
+for a in range(3):
+    read *= builtins.min(dims[a] - 1, voi[2 * a + 1] + 2) - builtins.max(0, voi[2 * a] - 2) + 1
+T.check(list(T.field_array(s, "IntensityFeaturesComputedVoxels")) == [voi_voxels]
+        and list(T.field_array(s, "IntensityFeaturesReadVoxels")) == [read],
+        "the sub-extent computed %s and read %s voxels, expected %d and %d"
+        % (T.field_array(s, "IntensityFeaturesComputedVoxels"), T.field_array(s, "IntensityFeaturesReadVoxels"),
+           voi_voxels, read))
+T.check(list(T.field_array(k, "IntensityFeaturesComputedVoxels")) == [dims[0] * dims[1] * dims[2]], "whole volume count")
+# one slice of a 512^3 volume under a memory budget the whole volume's 11 arrays (5.5 GiB) exceed
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "1500000000"
+large = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 512], NoiseLevel=0.3)
+catcher = T.ErrorCatcher()
+large_slice = servermanager.Fetch(ExtractSubset(Input=IntensityFeatures(Input=large), VOI=[0, 511, 0, 511, 256, 256]))
+text = catcher.text()
+catcher.restore()
+T.check(text == "" and list(T.field_array(large_slice, "IntensityFeaturesComputedVoxels")) == [512 * 512]
+        and list(T.field_array(large_slice, "IntensityFeaturesReadVoxels")) == [512 * 512 * 5],
+        "one slice of 512^3 under a 1.5 GB budget: %r" % text)
+del os.environ["SPARSEVR_MEMORY_LIMIT"]
+# a request outside the whole extent is refused, naming both extents (VTK's executive does it)
+catcher = T.ErrorCatcher()
+T.check(kniss.GetClientSideObject().UpdateExtent([0, 5, 0, 5, 8, 30]) == 0, "an outside request must fail")
+text = catcher.text()
+catcher.restore()
+T.check("on algorithm vtkIntensityFeatures" in text and "is 0 5 0 5 8 30, which is outside the whole extent 0 19 0 15 0 11"
+        in text, "outside request: %r" % text)
 
 
 def refused(proxy, *expected):
