@@ -1068,8 +1068,9 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
     throw InputError("internal: the input block must cover the output extent plus the filter bank's ghost layers "
                      "inside the whole extent");
   }
-  // range (header: Range): a scaled copy of what is read when the input is far from 1
-  const float largest = largestMagnitude(input, dataExtent, needed);
+  // range (header: Range): a scaled copy of what is read when the input block is far from 1
+  // (decided on the whole block, as the caller's memory estimate sees it)
+  const float largest = largestMagnitude(input, dataExtent, dataExtent);
   const bool rescale = needsRangeScaling(largest);
   const int exponent = rescale ? std::ilogb(largest) : 0;
   std::vector<float> scaled;

@@ -23,7 +23,7 @@
 // per thread.
 //
 // Range: features are float, and the structure tensor grows as the square of the input. An input
-// whose largest magnitude lies outside [2^-40, 2^40] is filtered as a copy scaled by a power of
+// block whose largest magnitude lies outside [2^-40, 2^40] is filtered as a copy scaled by a power of
 // two into [1, 2) and its features scaled back: power-of-two scaling is exact in floating point,
 // so these are the features of the input itself, bit for bit, as long as they are floats; a
 // feature that float cannot hold (the tensor of an input near 1e30 reaches 1e60) is refused,
