@@ -95,6 +95,18 @@ std::string memoryError(const FilterBankSettings& s, const sparsevr::Extent& who
   {
     return std::string();
   }
+  // the request itself can be smaller: what one z slice of it would need, read with its halo
+  sparsevr::Extent slice = out;
+  slice.e[5] = slice.e[4];
+  const std::array<int, 3> ghost = sparsevr::features::ghostLayers(s, whole);
+  sparsevr::Extent read = slice;
+  for (int a = 0; a < 3; ++a)
+  {
+    read.e[2 * a] -= ghost[static_cast<std::size_t>(a)];
+    read.e[2 * a + 1] += ghost[static_cast<std::size_t>(a)];
+  }
+  const std::size_t sliceTotal = sparsevr::features::estimateFilterBankMemory(s, whole, slice, rangeScaling).total() +
+    (conversionBytes > 0 ? read.intersect(whole).count() * sizeof(float) : 0);
   const std::size_t arrays = sparsevr::features::featureNames(s).size();
   std::ostringstream msg;
   msg << "Filter Bank Features needs about " << sparsevr::formatBytes(static_cast<double>(total)) << " for this "
@@ -103,7 +115,15 @@ std::string memoryError(const FilterBankSettings& s, const sparsevr::Extent& who
       << sparsevr::formatBytes(static_cast<double>(need.work + conversionBytes)) << " of working memory) but only "
       << sparsevr::formatBytes(static_cast<double>(available))
       << " is available. Use fewer Scales or feature families (each array takes "
-      << sparsevr::formatBytes(static_cast<double>(out.count() * sizeof(float))) << "), or a smaller volume.";
+      << sparsevr::formatBytes(static_cast<double>(out.count() * sizeof(float))) << "), or a smaller volume";
+  if (out.dim(2) > 1 && sliceTotal <= available)
+  {
+    msg << ", or ask for less of it: an Extract Subset after this filter computes only the extent it asks for (one z "
+           "slice, "
+        << slice.dim(0) << "x" << slice.dim(1) << "x1, needs about " << sparsevr::formatBytes(static_cast<double>(sliceTotal))
+        << ")";
+  }
+  msg << ".";
   return msg.str();
 }
 } // namespace
@@ -264,7 +284,7 @@ int vtkFilterBankFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
   // scales computed per slice across a thin axis (a few slices of a scan) are said, not silent
   vtkSparseVRParallel::Warn(*comm, this, sparsevr::features::thinAxesNote(settings, wholeExtent));
@@ -332,7 +352,7 @@ int vtkFilterBankFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
   if (outExtent.empty())
   {

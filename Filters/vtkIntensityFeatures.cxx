@@ -65,7 +65,7 @@ int vtkIntensityFeatures::RequestData(
                                             : "Intensity Features needs image data (vtkImageData) as input.";
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
   sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
   const sparsevr::Extent outPiece = vtkSparseVRParallel::OutputExtent(input, outInfo, true);
@@ -131,7 +131,7 @@ int vtkIntensityFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, failure))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
   if (outPiece.empty())
   {

@@ -7,10 +7,12 @@
 #include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationExecutivePortVectorKey.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
@@ -20,8 +22,8 @@
 
 #include <algorithm>
 #include <map>
-#include <utility>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace
@@ -41,6 +43,24 @@ std::vector<std::string> linesOnRankZero(sparsevr::Communicator& comm, const std
     lines.push_back(line);
   }
   return lines;
+}
+
+// Removes COMBINED_UPDATE_EXTENT from `outInfo` and from every output downstream of it (the
+// consumers' outputs, recursively: a pipeline is acyclic).
+void forgetCombinedExtents(vtkInformation* outInfo)
+{
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::COMBINED_UPDATE_EXTENT());
+  vtkInformationExecutivePortVectorKey* key = vtkExecutive::CONSUMERS();
+  const int consumers = key->Length(outInfo);
+  vtkExecutive** executives = key->GetExecutives(outInfo);
+  for (int c = 0; c < consumers; ++c)
+  {
+    vtkExecutive* consumer = executives ? executives[c] : nullptr;
+    for (int p = 0; consumer && p < consumer->GetNumberOfOutputPorts(); ++p)
+    {
+      forgetCombinedExtents(consumer->GetOutputInformation(p));
+    }
+  }
 }
 } // namespace
 
@@ -242,7 +262,8 @@ bool vtkSparseVRParallel::Agree(sparsevr::Communicator& comm, vtkObject* reporte
   return text.empty();
 }
 
-int vtkSparseVRParallel::Failed(sparsevr::Communicator& comm, std::initializer_list<vtkDataObject*> outputs)
+int vtkSparseVRParallel::Failed(
+  sparsevr::Communicator& comm, std::initializer_list<vtkDataObject*> outputs, vtkInformation* outInfo)
 {
   for (vtkDataObject* output : outputs)
   {
@@ -250,6 +271,10 @@ int vtkSparseVRParallel::Failed(sparsevr::Communicator& comm, std::initializer_l
     {
       output->Initialize();
     }
+  }
+  if (outInfo)
+  {
+    forgetCombinedExtents(outInfo);
   }
   return comm.rank() == 0 ? 0 : 1;
 }

@@ -254,9 +254,22 @@ with T.ErrorCatcher() as catcher:
     text = catcher.text()
 T.check(text == "" and list(T.field_array(large_slice, "FilterBankComputedVoxels")) == [512 * 512],
         "one slice of 512^3 under a 1.5 GB budget: %r, computed %s" % (text, T.field_array(large_slice, "FilterBankComputedVoxels")))
+# the whole of a volume that does not fit is refused with the remedies that work, one z slice
+# through Extract Subset among them (512 x 512 x 64 under a 300 MB budget: 670 MB of arrays)
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "300000000"
+slab = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 64], NoiseLevel=0.3)
+slab_bank = FilterBankFeatures(Input=slab, Scales=[0.7])
+refused(slab_bank, "Filter Bank Features needs about ", "for this 512x512x64 extent", "Use fewer Scales or feature families",
+        "or ask for less of it: an Extract Subset after this filter computes only the extent it asks for (one z slice, "
+        "512x512x1, needs about ")
+with T.ErrorCatcher() as catcher:
+    slab_slice = servermanager.Fetch(ExtractSubset(Input=slab_bank, VOI=[0, 511, 0, 511, 32, 32]))
+    text = catcher.text()
+T.check(text == "" and list(T.field_array(slab_slice, "FilterBankComputedVoxels")) == [512 * 512],
+        "the remedy proposed, one slice through Extract Subset, must be accepted: %r" % text)
 del os.environ["SPARSEVR_MEMORY_LIMIT"]
-Delete(large_bank)
-Delete(large)
+for proxy in (slab_bank, slab, large_bank, large):
+    Delete(proxy)
 
 # abort: an empty output and no error; the next update computes again
 aborting = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])
