@@ -23,6 +23,7 @@
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "features/FilterBank.h"
+#include "features/ValueRange.h"
 
 #include <algorithm>
 #include <array>
@@ -38,7 +39,9 @@ namespace
 using sparsevr::features::FilterBankSettings;
 using sparsevr::features::FilterFamily;
 
-FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[3])
+// The kernel's settings; `error` says why they cannot be made (a spacing Smallest Spacing cannot
+// use), and the scales are then in voxels.
+FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[3], std::string& error)
 {
   FilterBankSettings s;
   s.scales = self->GetScales();
@@ -47,7 +50,14 @@ FilterBankSettings settingsOf(vtkFilterBankFeatures* self, const double spacing[
     self->GetStructureTensorEigenvalues() != 0, self->GetHessianEigenvalues() != 0 } };
   if (self->GetScaleUnits() == vtkFilterBankFeatures::SMALLEST_SPACING && spacing)
   {
-    s.axisScale = sparsevr::features::axisScalesForSpacing({ { spacing[0], spacing[1], spacing[2] } });
+    try
+    {
+      s.axisScale = sparsevr::features::axisScalesForSpacing({ { spacing[0], spacing[1], spacing[2] } });
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      error = e.what();
+    }
   }
   return s;
 }
@@ -75,15 +85,28 @@ std::string firstNonFinite(vtkDataArray* scalars, const sparsevr::Extent& extent
 
 // Empty, or why the computation would not fit in memory (before anything is allocated).
 std::string memoryError(const FilterBankSettings& s, const sparsevr::Extent& whole, const sparsevr::Extent& out,
-  std::size_t conversionBytes)
+  std::size_t conversionBytes, bool rangeScaling)
 {
-  const sparsevr::features::FilterBankMemory need = sparsevr::features::estimateFilterBankMemory(s, whole, out);
+  const sparsevr::features::FilterBankMemory need =
+    sparsevr::features::estimateFilterBankMemory(s, whole, out, rangeScaling);
   const std::size_t total = need.total() + conversionBytes;
   const std::size_t available = sparsevr::availableMemoryBytes();
   if (available == 0 || total <= available)
   {
     return std::string();
   }
+  // the request itself can be smaller: what one z slice of it would need, read with its halo
+  sparsevr::Extent slice = out;
+  slice.e[5] = slice.e[4];
+  const std::array<int, 3> ghost = sparsevr::features::ghostLayers(s, whole);
+  sparsevr::Extent read = slice;
+  for (int a = 0; a < 3; ++a)
+  {
+    read.e[2 * a] -= ghost[static_cast<std::size_t>(a)];
+    read.e[2 * a + 1] += ghost[static_cast<std::size_t>(a)];
+  }
+  const std::size_t sliceTotal = sparsevr::features::estimateFilterBankMemory(s, whole, slice, rangeScaling).total() +
+    (conversionBytes > 0 ? read.intersect(whole).count() * sizeof(float) : 0);
   const std::size_t arrays = sparsevr::features::featureNames(s).size();
   std::ostringstream msg;
   msg << "Filter Bank Features needs about " << sparsevr::formatBytes(static_cast<double>(total)) << " for this "
@@ -92,7 +115,15 @@ std::string memoryError(const FilterBankSettings& s, const sparsevr::Extent& who
       << sparsevr::formatBytes(static_cast<double>(need.work + conversionBytes)) << " of working memory) but only "
       << sparsevr::formatBytes(static_cast<double>(available))
       << " is available. Use fewer Scales or feature families (each array takes "
-      << sparsevr::formatBytes(static_cast<double>(out.count() * sizeof(float))) << "), or a smaller volume.";
+      << sparsevr::formatBytes(static_cast<double>(out.count() * sizeof(float))) << "), or a smaller volume";
+  if (out.dim(2) > 1 && sliceTotal <= available)
+  {
+    msg << ", or ask for less of it: an Extract Subset after this filter computes only the extent it asks for (one z "
+           "slice, "
+        << slice.dim(0) << "x" << slice.dim(1) << "x1, needs about " << sparsevr::formatBytes(static_cast<double>(sliceTotal))
+        << ")";
+  }
+  msg << ".";
   return msg.str();
 }
 } // namespace
@@ -159,8 +190,9 @@ int vtkFilterBankFeatures::RequestUpdateExtent(
   {
     inInfo->Get(vtkDataObject::SPACING(), spacing);
   }
+  std::string refused; // (RequestData reports it)
   const std::array<int, 3> ghost =
-    sparsevr::features::ghostLayers(settingsOf(this, spacing), sparsevr::Extent::fromArray(whole));
+    sparsevr::features::ghostLayers(settingsOf(this, spacing, refused), sparsevr::Extent::fromArray(whole));
   for (int a = 0; a < 3; ++a)
   {
     extent[2 * a] = std::max(whole[2 * a], extent[2 * a] - ghost[static_cast<std::size_t>(a)]);
@@ -206,10 +238,13 @@ int vtkFilterBankFeatures::RequestData(
     {
       input->GetSpacing(spacing);
     }
-    settings = settingsOf(this, spacing);
+    settings = settingsOf(this, spacing, error);
     try
     {
-      sparsevr::features::validateFilterBank(settings, wholeExtent);
+      if (error.empty())
+      {
+        sparsevr::features::validateFilterBank(settings, wholeExtent);
+      }
     }
     catch (const sparsevr::InputError& e)
     {
@@ -228,10 +263,20 @@ int vtkFilterBankFeatures::RequestData(
       {
         error = firstNonFinite(scalars, dataExtent, wholeExtent);
       }
+      double largest = 0.0;
+      if (error.empty())
+      {
+        const double* range = scalars->GetRange(0);
+        largest = std::max(std::fabs(range[0]), std::fabs(range[1]));
+        // (a double array beyond float's range would become infinite in the float copy)
+        error = sparsevr::features::floatInputRangeError(
+          "the filter bank", scalars->GetName() ? scalars->GetName() : "", "Scalars", largest);
+      }
       if (error.empty())
       {
         const bool converting = scalars->GetDataType() != VTK_FLOAT;
-        error = memoryError(settings, wholeExtent, outExtent, converting ? dataExtent.count() * sizeof(float) : 0);
+        error = memoryError(settings, wholeExtent, outExtent, converting ? dataExtent.count() * sizeof(float) : 0,
+          sparsevr::features::needsRangeScaling(largest));
       }
       if (error.empty() && comm->size() == 1)
       {
@@ -243,8 +288,10 @@ int vtkFilterBankFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
+  // scales computed per slice across a thin axis (a few slices of a scan) are said, not silent
+  vtkSparseVRParallel::Warn(*comm, this, sparsevr::features::thinAxesNote(settings, wholeExtent));
 
   // the kernel reads float; other types are converted into a copy (the input is never modified)
   vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::SafeDownCast(scalars);
@@ -309,7 +356,7 @@ int vtkFilterBankFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
   if (outExtent.empty())
   {
@@ -336,5 +383,6 @@ int vtkFilterBankFeatures::RequestData(
   seconds->InsertNextValue(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   output->GetFieldData()->RemoveArray(seconds->GetName());
   output->GetFieldData()->AddArray(seconds);
+  vtkSparseVRParallel::RecordExtents(output, "FilterBank", outExtent, needed);
   return 1;
 }

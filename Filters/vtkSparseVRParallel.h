@@ -82,7 +82,12 @@ public:
 
   /// After a failed Agree(): empties the outputs and returns what RequestData returns, 0 on rank
   /// 0 and 1 elsewhere, so that VTK's executive reports the failure once, not once per rank.
-  static int Failed(sparsevr::Communicator& comm, std::initializer_list<vtkDataObject*> outputs);
+  /// With `outInfo` (the output's request), also forgets the failed request's extent here and
+  /// downstream: VTK 9.2 keeps it as COMBINED_UPDATE_EXTENT on every output of the failed chain
+  /// (ParaView's post filter included) and unites the next request with it, so that one z slice
+  /// asked for through Extract Subset after a refused whole volume was the whole volume again.
+  static int Failed(
+    sparsevr::Communicator& comm, std::initializer_list<vtkDataObject*> outputs, vtkInformation* outInfo = nullptr);
 
   /// False on the ranks other than 0 of an MPI run: for messages every rank would give alike
   /// where no request tells whether the execution is distributed (RequestInformation).
@@ -93,6 +98,13 @@ public:
   /// After an abort agreed over the ranks: sets this rank's abort flag and abort time as the
   /// aborted rank's are (AbortRequested does it itself).
   static void MarkAborted(sparsevr::Communicator& comm, vtkAlgorithm* algorithm);
+
+  /// Records in `output`'s field data what an execution cost on this rank: `<prefix>ComputedVoxels`,
+  /// the voxels of `computed` (the requested piece or extent, whose results it computed), and
+  /// `<prefix>ReadVoxels`, those of `read` (what it read: that extent plus its halo), replacing
+  /// earlier values. Requests for one slice can so be checked to cost one slice plus its halo.
+  static void RecordExtents(vtkDataObject* output, const std::string& prefix, const sparsevr::Extent& computed,
+    const sparsevr::Extent& read);
 
   /// Collective: rank 0 reports the distinct warnings (empty = none) as warnings.
   static void Warn(sparsevr::Communicator& comm, vtkObject* reporter, const std::string& localWarning);

@@ -10,6 +10,7 @@ from paraview.simple import *
 from paraview import servermanager
 
 import builtins
+import os
 
 import numpy as np
 from scipy import ndimage as ndi
@@ -146,6 +147,35 @@ g = as_volume(servermanager.Fetch(aniso), "FB_Gaussian_3")
 expected = ndi.gaussian_filter(v, [1.5, 3.0, 3.0])
 T.check(np.abs(g - expected).max() < 1e-5 * (expected.max() - expected.min()), "Smallest Spacing scales")
 
+def refused(proxy, *expected):
+    with T.ErrorCatcher() as catcher:
+        proxy.UpdatePipeline()
+        text = catcher.text()
+    for e in expected:
+        T.check(e in text, "expected %r in the error, got %r" % (e, text))
+
+
+# Smallest Spacing on a spacing that is not positive (issue 24 item 6): refused naming the spacing,
+# and the remedy it proposes (ScaleUnits Voxels) is accepted
+for bad in ([1.0, 1.0, 0.0], [1.0, -1.0, 2.0]):
+    unspaced = ProgrammableFilter(Input=scene)
+    unspaced.RequestInformationScript = """
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+self.GetOutputInformation(0).Set(vtkDataObject.SPACING(), %r, %r, %r)
+""" % tuple(bad)
+    unspaced.Script = """
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+out.SetSpacing(%r, %r, %r)
+""" % tuple(bad)
+    spaced = FilterBankFeatures(Input=unspaced, Scales=[1.0], ScaleUnits="Smallest Spacing")
+    refused(spaced, "ScaleUnits Smallest Spacing needs a positive spacing on every axis, and this volume's spacing is "
+            "%g %g %g" % tuple(bad), "or use ScaleUnits Voxels")
+    spaced.ScaleUnits = "Voxels"
+    with T.ErrorCatcher() as catcher:
+        T.check(servermanager.Fetch(spaced).GetPointData().GetArray("FB_Gaussian_1") is not None and catcher.text() == "",
+                "ScaleUnits Voxels, the remedy proposed, must be accepted on spacing %s: %r" % (bad, catcher.text()))
+
 # a piece: a downstream filter asks for a sub-extent; the filter must read only the piece plus its
 # ghost layers (recorded upstream) and return exactly the piece, equal to the whole's voxels
 recorder = ProgrammableFilter(Input=scene)
@@ -188,6 +218,59 @@ subset = servermanager.Fetch(ExtractSubset(Input=bank, VOI=[0, 5, 20, 23, 0, 21]
 T.check(np.array_equal(as_volume(subset, "FB_HessianEigenvalues_3.5_0"),
                        as_volume(out, "FB_HessianEigenvalues_3.5_0")[:, 20:24, 0:6]), "Extract Subset at a corner")
 
+# features on demand (issue 21 step 1): an Extract Subset of one z slice gets only that slice
+# computed, from the slice plus its halo (ghost layers of 0.7 and 1.6: 19 voxels), as the field
+# data counts say, and its features are the whole volume's at those voxels, bit for bit
+tall_dims = [20, 16, 80]
+tall = SyntheticScene(Scene="Tubes", Dimensions=tall_dims, NoiseLevel=0.3)
+tall_bank = FilterBankFeatures(Input=tall, Scales=[0.7, 1.6])
+one_slice = servermanager.Fetch(ExtractSubset(Input=tall_bank, VOI=[0, 19, 0, 15, 40, 40]))
+plane_voxels = tall_dims[0] * tall_dims[1]
+T.check(list(T.field_array(one_slice, "FilterBankComputedVoxels")) == [plane_voxels],
+        "one slice computed %s voxels, expected %d" % (T.field_array(one_slice, "FilterBankComputedVoxels"), plane_voxels))
+T.check(list(T.field_array(one_slice, "FilterBankReadVoxels")) == [plane_voxels * (2 * ghost + 1)],
+        "one slice read %s voxels, expected the slice and %d slices either side: %d"
+        % (T.field_array(one_slice, "FilterBankReadVoxels"), ghost, plane_voxels * (2 * ghost + 1)))
+tall_whole = servermanager.Fetch(tall_bank)
+T.check(list(T.field_array(tall_whole, "FilterBankComputedVoxels")) == [plane_voxels * tall_dims[2]],
+        "the whole volume computed %s voxels" % T.field_array(tall_whole, "FilterBankComputedVoxels"))
+for name in expected_names([0.7, 1.6]):
+    T.check(np.array_equal(as_volume(one_slice, name), as_volume(tall_whole, name)[40:41]),
+            "%s of slice 40 differs from the whole volume's" % name)
+# a request outside the whole extent is refused, naming both extents (VTK's executive does it,
+# before the filter runs)
+with T.ErrorCatcher() as catcher:
+    T.check(tall_bank.GetClientSideObject().UpdateExtent([0, 5, 0, 5, 70, 90]) == 0, "an outside request must fail")
+    text = catcher.text()
+T.check("on algorithm vtkFilterBankFeatures" in text and "is 0 5 0 5 70 90, which is outside the whole extent 0 19 0 15 0 79"
+        in text, "outside request: %r" % text)
+# the memory guard applies to the request: one slice of a 512^3 volume is computed under a budget
+# that the whole volume's 10 arrays (5 GiB) exceed
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "1500000000"
+large = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 512], NoiseLevel=0.3)
+large_bank = FilterBankFeatures(Input=large, Scales=[0.7])
+with T.ErrorCatcher() as catcher:
+    large_slice = servermanager.Fetch(ExtractSubset(Input=large_bank, VOI=[0, 511, 0, 511, 256, 256]))
+    text = catcher.text()
+T.check(text == "" and list(T.field_array(large_slice, "FilterBankComputedVoxels")) == [512 * 512],
+        "one slice of 512^3 under a 1.5 GB budget: %r, computed %s" % (text, T.field_array(large_slice, "FilterBankComputedVoxels")))
+# the whole of a volume that does not fit is refused with the remedies that work, one z slice
+# through Extract Subset among them (512 x 512 x 64 under a 300 MB budget: 670 MB of arrays)
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "300000000"
+slab = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 64], NoiseLevel=0.3)
+slab_bank = FilterBankFeatures(Input=slab, Scales=[0.7])
+refused(slab_bank, "Filter Bank Features needs about ", "for this 512x512x64 extent", "Use fewer Scales or feature families",
+        "or ask for less of it: an Extract Subset after this filter computes only the extent it asks for (one z slice, "
+        "512x512x1, needs about ")
+with T.ErrorCatcher() as catcher:
+    slab_slice = servermanager.Fetch(ExtractSubset(Input=slab_bank, VOI=[0, 511, 0, 511, 32, 32]))
+    text = catcher.text()
+T.check(text == "" and list(T.field_array(slab_slice, "FilterBankComputedVoxels")) == [512 * 512],
+        "the remedy proposed, one slice through Extract Subset, must be accepted: %r" % text)
+del os.environ["SPARSEVR_MEMORY_LIMIT"]
+for proxy in (slab_bank, slab, large_bank, large):
+    Delete(proxy)
+
 # abort: an empty output and no error; the next update computes again
 aborting = FilterBankFeatures(Input=scene, Scales=[0.7, 1.6, 3.5])
 algorithm = aborting.GetClientSideObject()
@@ -201,14 +284,6 @@ algorithm.RemoveObserver(observer)
 aborting.Scales = [0.7, 1.6, 3.6]
 aborting.UpdatePipeline()
 T.check(servermanager.Fetch(aborting).GetPointData().GetArray("FB_Gaussian_3.6") is not None, "run after an abort")
-
-
-def refused(proxy, *expected):
-    with T.ErrorCatcher() as catcher:
-        proxy.UpdatePipeline()
-        text = catcher.text()
-    for e in expected:
-        T.check(e in text, "expected %r in the error, got %r" % (e, text))
 
 
 # the named array is missing: an error naming the arrays present, never another array (TrueLabel
@@ -243,13 +318,81 @@ refused(FilterBankFeatures(Input=broken, Scalars="CellOnly"), "'CellOnly' (Scala
         "Cell Data to Point Data")
 refused(FilterBankFeatures(Input=scene, Scales=[1, 0]), "Scale 0 (entry 2 of Scales) is not a positive number")
 refused(FilterBankFeatures(Input=scene, Scales=[0.5]), "Scale 0.5 is below 0.7")
-refused(FilterBankFeatures(Input=scene, Scales=[6]),
-        "Scale 6 is too large for this volume: its Gaussian reaches 24 voxels (4 sigma) along Z, which has only 22. "
-        "Scales below 5.625 fit every axis")
+# thin volumes (issue 24 item 8): a scale whose Gaussian is longer than an axis is computed per
+# slice across it, with a warning; the features are scipy's of each slice alone (2D)
+with T.ErrorCatcher() as catcher:
+    per_slice = servermanager.Fetch(FilterBankFeatures(Input=scene, Scales=[6]))
+    warning = catcher.text()
+T.check("At scale 6 the Gaussian (4 sigma) reaches further than Z has voxels (22): across Z that scale's features "
+        "are computed per slice (2D)" in warning and "ERR" not in warning, "thin-axis warning: %r" % warning)
+for name, f in (("FB_Gaussian_6", lambda p: ndi.gaussian_filter(p, 6)),
+                ("FB_LaplacianOfGaussian_6", lambda p: ndi.gaussian_laplace(p, 6)),
+                ("FB_GradientMagnitude_6", lambda p: ndi.gaussian_gradient_magnitude(p, 6)),
+                ("FB_DifferenceOfGaussians_6", lambda p: ndi.gaussian_filter(p, 6) - ndi.gaussian_filter(p, 0.66 * 6))):
+    r = np.stack([f(p.astype(np.float64)) for p in v])
+    d = np.abs(as_volume(per_slice, name) - r).max() / (r.max() - r.min())
+    T.check(d < 1e-5, "%s differs from scipy's per-slice 2D features by %.2e of its range" % (name, d))
+# the issue's case: 512 x 512 x 2 with the defaults is accepted (every scale per slice); every
+# remedy a refusal proposes is accepted
+two = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 2], NoiseLevel=0.3)
+with T.ErrorCatcher() as catcher:
+    thin = servermanager.Fetch(FilterBankFeatures(Input=two))
+    warning = catcher.text()
+T.check(thin.GetPointData().GetArray("FB_HessianEigenvalues_5_2") is not None and "ERR" not in warning
+        and "At scales 0.7, 1, 1.6, 3.5 and 5" in warning, "512x512x2 with the defaults: %r" % warning)
+tiny = SyntheticScene(Scene="Tubes", Dimensions=[3, 3, 2])
+with T.ErrorCatcher() as catcher:
+    FilterBankFeatures(Input=tiny).UpdatePipeline()
+    text = catcher.text()
+T.check("Scale 0.7 is too large for this volume" not in text and "Scale 1 is too large for this volume: its Gaussian "
+        "reaches 4 voxels (4 sigma) along X, which has only 3, and further along the other axes, so it would filter "
+        "none. Scales below 0.875 fit X." in text, "3x3x2 with the defaults: %r" % text)
+with T.ErrorCatcher() as catcher:
+    remedied = servermanager.Fetch(FilterBankFeatures(Input=tiny, Scales=[0.7, 0.874]))
+    text = catcher.text()
+T.check(remedied.GetPointData().GetArray("FB_Gaussian_0.874") is not None and "ERR" not in text,
+        "the remedy (scales below 0.875) must be accepted: %r" % text)
 refused(FilterBankFeatures(Input=scene, Scales=[1, 1.0001]), "are the same scale (1)")
 refused(FilterBankFeatures(Input=scene, GaussianSmoothing=0, LaplacianOfGaussian=0, GradientMagnitude=0,
                            DifferenceOfGaussians=0, StructureTensorEigenvalues=0, HessianEigenvalues=0),
         "every feature family turned off")
+# range (issue 24 item 3): the scene times 2^100 (up to about 1e30; exact in float) gives the
+# features times 2^100 bit for bit, where they were infinite before; the structure tensor (about
+# 1e60) does not fit a float and is refused by name, with remedies that are accepted; a double
+# array beyond float's range is refused before it would become infinite in the float copy
+ranged = ProgrammableFilter(Input=scene)
+ranged.Script = """
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+v = vtk_to_numpy(self.GetInput().GetPointData().GetArray("Intensity"))
+for name, values in (("Huge", np.ldexp(v, 100).astype(np.float32)), ("Remedied", (np.ldexp(v, 100) * FACTOR).astype(np.float32)),
+                     ("Beyond", v.astype(np.float64) * 1e300)):
+    a = numpy_to_vtk(values, deep=1)
+    a.SetName(name)
+    out.GetPointData().AddArray(a)
+"""
+ranged.Script = ranged.Script.replace("FACTOR", "1.0")
+no_tensor = dict(Scales=[0.7, 1.6, 3.5], StructureTensorEigenvalues=0)
+huge = servermanager.Fetch(FilterBankFeatures(Input=ranged, Scalars="Huge", **no_tensor))
+for name in expected_names([0.7, 1.6, 3.5], [f for f in families if f != "StructureTensorEigenvalues"]):
+    T.check(np.array_equal(as_volume(huge, name), np.ldexp(as_volume(out, name), 100)),
+            "%s of the input times 2^100 is not the features times 2^100" % name)
+with T.ErrorCatcher() as catcher:
+    FilterBankFeatures(Input=ranged, Scalars="Huge", Scales=[0.7, 1.6, 3.5]).UpdatePipeline()
+    range_error = catcher.text()
+for e in ["FB_StructureTensorEigenvalues_", "reaches", "beyond the largest float (3.4e+38) a feature array holds",
+          "Turn off StructureTensorEigenvalues, or multiply the Scalars by "]:
+    T.check(e in range_error, "expected %r in the error, got %r" % (e, range_error))
+factor = float(range_error.split("multiply the Scalars by ")[1].split()[0])
+ranged.Script = ranged.Script.replace("* 1.0)", "* %r)" % factor)
+remedied = servermanager.Fetch(FilterBankFeatures(Input=ranged, Scalars="Remedied", Scales=[0.7, 1.6, 3.5]))
+T.check(builtins.all(np.isfinite(as_volume(remedied, n)).all() for n in expected_names([0.7, 1.6, 3.5])),
+        "the proposed factor %g must give finite features" % factor)
+refused(FilterBankFeatures(Input=ranged, Scalars="Beyond", **no_tensor), "The Scalars array 'Beyond' reaches",
+        "beyond the largest float (3.4e+38) the filter bank computes in: multiply it by 1e-")
+
 # memory guard: 5000 scales x 10 arrays of this volume would need tens of GiB; refused before
 # allocating, naming the estimate
 many = [round(0.7 + 0.001 * i, 3) for i in range(5000)]

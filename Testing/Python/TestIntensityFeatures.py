@@ -7,6 +7,9 @@ with ghost layers equal to the same voxels of the whole volume, and bad input re
 from paraview.simple import *
 from paraview import servermanager
 
+import builtins
+import os
+
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkDataObject
@@ -83,6 +86,36 @@ for name in kniss_names:
     whole = volume(k, name)[voi[4]:voi[5] + 1, voi[2]:voi[3] + 1, voi[0]:voi[1] + 1]
     piece = vtk_to_numpy(s.GetPointData().GetArray(name)).reshape(whole.shape)
     T.check(np.array_equal(piece, whole), "%s of the sub-extent differs from the whole volume's" % name)
+# features on demand (issue 21 step 1): the filter computed only the requested voxels, from them
+# and two ghost layers (clipped to the volume), as its field data counts say
+voi_voxels = (voi[1] - voi[0] + 1) * (voi[3] - voi[2] + 1) * (voi[5] - voi[4] + 1)
+read = 1
+for a in range(3):
+    read *= builtins.min(dims[a] - 1, voi[2 * a + 1] + 2) - builtins.max(0, voi[2 * a] - 2) + 1
+T.check(list(T.field_array(s, "IntensityFeaturesComputedVoxels")) == [voi_voxels]
+        and list(T.field_array(s, "IntensityFeaturesReadVoxels")) == [read],
+        "the sub-extent computed %s and read %s voxels, expected %d and %d"
+        % (T.field_array(s, "IntensityFeaturesComputedVoxels"), T.field_array(s, "IntensityFeaturesReadVoxels"),
+           voi_voxels, read))
+T.check(list(T.field_array(k, "IntensityFeaturesComputedVoxels")) == [dims[0] * dims[1] * dims[2]], "whole volume count")
+# one slice of a 512^3 volume under a memory budget the whole volume's 11 arrays (5.5 GiB) exceed
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "1500000000"
+large = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 512], NoiseLevel=0.3)
+catcher = T.ErrorCatcher()
+large_slice = servermanager.Fetch(ExtractSubset(Input=IntensityFeatures(Input=large), VOI=[0, 511, 0, 511, 256, 256]))
+text = catcher.text()
+catcher.restore()
+T.check(text == "" and list(T.field_array(large_slice, "IntensityFeaturesComputedVoxels")) == [512 * 512]
+        and list(T.field_array(large_slice, "IntensityFeaturesReadVoxels")) == [512 * 512 * 5],
+        "one slice of 512^3 under a 1.5 GB budget: %r" % text)
+del os.environ["SPARSEVR_MEMORY_LIMIT"]
+# a request outside the whole extent is refused, naming both extents (VTK's executive does it)
+catcher = T.ErrorCatcher()
+T.check(kniss.GetClientSideObject().UpdateExtent([0, 5, 0, 5, 8, 30]) == 0, "an outside request must fail")
+text = catcher.text()
+catcher.restore()
+T.check("on algorithm vtkIntensityFeatures" in text and "is 0 5 0 5 8 30, which is outside the whole extent 0 19 0 15 0 11"
+        in text, "outside request: %r" % text)
 
 
 def refused(proxy, *expected):
@@ -98,6 +131,8 @@ refused(IntensityFeatures(Input=scene, IntensityArray="Nope"), "has no array 'No
         "Intensity, TrueLabel")
 broken = ProgrammableFilter(Input=scene)
 broken.Script = """
+import builtins
+
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk
 out = self.GetOutput()
@@ -113,4 +148,40 @@ out.GetPointData().AddArray(v)
 """
 refused(IntensityFeatures(Input=broken, IntensityArray="Infinite"), "is not finite at voxel 77")
 refused(IntensityFeatures(Input=broken, IntensityArray="TwoComponents"), "has 2 components")
+# range (issue 24 item 3): values near 1e30 give finite features; a double array beyond float's
+# range is refused before it would become infinite in the float copy; derivatives beyond float's
+# range (a spacing of 1e-10) are refused naming the feature and a factor that is accepted
+ranged = ProgrammableFilter(Input=scene)
+ranged.Script = """
+import builtins
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+out = self.GetOutput()
+out.ShallowCopy(self.GetInput())
+v = vtk_to_numpy(self.GetInput().GetPointData().GetArray("Intensity")).astype(np.float64)
+for name, values in (("Huge", (v * 1.9e30).astype(np.float32)), ("Beyond", v * 1e300)):
+    a = numpy_to_vtk(values, deep=1)
+    a.SetName(name)
+    out.GetPointData().AddArray(a)
+"""
+for method, names in [("Tzeng11", tzeng_names), ("Kniss3", kniss_names)]:
+    h = servermanager.Fetch(IntensityFeatures(Input=ranged, IntensityArray="Huge", Method=method))
+    T.check(builtins.all(np.isfinite(vtk_to_numpy(h.GetPointData().GetArray(n))).all() for n in names), "%s features of values near 1e30" % method)
+refused(IntensityFeatures(Input=ranged, IntensityArray="Beyond"), "The IntensityArray array 'Beyond' reaches",
+        "beyond the largest float (3.4e+38) Intensity Features computes in: multiply it by 1e-")
+fine = SyntheticScene(Scene="Tubes", Dimensions=dims, NoiseLevel=0.3, Spacing=[1e-10, 1e-10, 1e-10])
+scaled = Calculator(Input=fine, ResultArrayName="Scaled", ResultArrayType="Float", Function="Intensity*1.9e30")
+catcher = T.ErrorCatcher()
+IntensityFeatures(Input=scaled, IntensityArray="Scaled").UpdatePipeline()
+text = catcher.text()
+catcher.restore()
+T.check("Tzeng11_GradientMagnitude reaches" in text and "Multiply the intensities (IntensityArray) by " in text,
+        "expected the gradient's range in the error, got %r" % text)
+factor = text.split("Multiply the intensities (IntensityArray) by ")[1].split()[0]
+scaled.Function = "Intensity*1.9e30*%s" % factor
+h = servermanager.Fetch(IntensityFeatures(Input=scaled, IntensityArray="Scaled"))
+T.check(np.isfinite(vtk_to_numpy(h.GetPointData().GetArray("Tzeng11_GradientMagnitude"))).all(),
+        "the proposed factor %s must give finite features" % factor)
+
 print("Intensity Features: arrays, values, sub-extents and bad input checked")
