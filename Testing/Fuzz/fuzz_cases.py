@@ -13,19 +13,6 @@ KINDS = [("scene", 8), ("seeds_from_labels", 11), ("scribble", 10), ("intensity"
          ("oblique", 8), ("class_names", 8), ("far_strokes", 8), ("extreme", 7), ("thin", 6),
          ("corrupt_model", 6)]
 KIND_NAMES = [k for k, _ in KINDS]
-# Kinds that find defects of issue 24 being fixed on other branches, with what they found on this
-# one (README, "Testing": --seed 7, 250 cases of the five fast kinds and 40 of far_strokes): the
-# CTest sample leaves them out (--without-known) until the fixes are merged; delete a kind's entry
-# once its fix is in.
-KNOWN_DEFECTS = {
-    "oblique": "item 1: Seed Editor and Scribble strokes land on the wrong voxel of an oblique grid (or "
-               "outside it); item 4: the Forest Classifier takes seeds without the input's direction matrix",
-    "far_strokes": "item 7: a stroke far outside takes 30-56 s or hangs past 35 s, messages print 2e+09 for 3e9 "
-                   "or 1e30, a segment from inside to far outside paints nothing",
-    "extreme": "item 3: gradient magnitude (Filter Bank, Intensity Features) non-finite for values near 1e30, "
-               "Filter Bank's Gaussian too near 3e38",
-    "thin": "item 8: Filter Bank refuses 64x64x2-like volumes, and both remedies it proposes are refused",
-}
 
 
 def is_answer_name(name):

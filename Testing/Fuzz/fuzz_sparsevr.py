@@ -77,8 +77,6 @@ def main():
     parser.add_argument("--only", type=int, nargs="*", help="run just these case indices")
     parser.add_argument("--kinds", help="comma-separated kinds to draw cases from (default: all of %s); the same "
                         "--kinds, --seed and index give the same case" % ",".join(fuzz_cases.KIND_NAMES))
-    parser.add_argument("--without-known", action="store_true",
-                        help="leave out the kinds of fuzz_cases.KNOWN_DEFECTS (defects being fixed elsewhere)")
     parser.add_argument("--slow", type=float, default=10.0,
                         help="a case that takes longer (seconds, as the worker measures it) fails as slow; 0: off")
     args = parser.parse_args()
@@ -89,8 +87,6 @@ def main():
         unknown = [k for k in kinds if k not in fuzz_cases.KIND_NAMES]
         if unknown or not kinds:
             parser.error("unknown kinds %s; the kinds are %s" % (unknown, ",".join(fuzz_cases.KIND_NAMES)))
-    if args.without_known:
-        kinds = [k for k in (kinds or fuzz_cases.KIND_NAMES) if k not in fuzz_cases.KNOWN_DEFECTS]
     indices = args.only if args.only else list(range(args.first, args.first + args.cases))
     cases = [fuzz_cases.generate(args.seed, i, kinds) for i in indices]
     batches = [cases[i:i + args.batch] for i in range(0, len(cases), args.batch)]
@@ -153,9 +149,7 @@ def main():
         print("slowest cases: %s" % ", ".join("%d (%s) %.1f s" % (i, by_id[i]["kind"], t) for t, i in timed[::-1][:3]))
     for case_id, kind, outcome, detail in failures:
         rerun = "--seed %d%s --only %d" % (args.seed, " --kinds " + ",".join(kinds) if kinds else "", case_id)
-        known = fuzz_cases.KNOWN_DEFECTS.get(kind)
-        print("FAILED case %d (%s, rerun: %s): %s: %s%s" % (case_id, kind, rerun, outcome, detail[:500],
-                                                          " [known: issue 24 %s]" % known[:60] if known else ""))
+        print("FAILED case %d (%s, rerun: %s): %s: %s" % (case_id, kind, rerun, outcome, detail[:500]))
     shutil.rmtree(scratch, ignore_errors=True)
     passed = len(results) - len(failures)
     print("%d passed, %d failed" % (passed, len(failures)))
