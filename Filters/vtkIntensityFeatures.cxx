@@ -17,8 +17,10 @@
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "features/IntensityFeatures.h"
+#include "features/ValueRange.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkIntensityFeatures);
@@ -63,7 +65,7 @@ int vtkIntensityFeatures::RequestData(
                                             : "Intensity Features needs image data (vtkImageData) as input.";
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
   sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
   const sparsevr::Extent outPiece = vtkSparseVRParallel::OutputExtent(input, outInfo, true);
@@ -129,7 +131,7 @@ int vtkIntensityFeatures::RequestData(
   }
   if (!vtkSparseVRParallel::Agree(*comm, this, failure))
   {
-    return vtkSparseVRParallel::Failed(*comm, { output });
+    return vtkSparseVRParallel::Failed(*comm, { output }, outInfo);
   }
   if (outPiece.empty())
   {
@@ -151,6 +153,7 @@ int vtkIntensityFeatures::RequestData(
     pd->AddArray(a);
   }
   vtkSparseVRDataUtilities::ComputeAndCacheRanges(std::vector<vtkDataArray*>(arrays.begin(), arrays.end()));
+  vtkSparseVRParallel::RecordExtents(output, "IntensityFeatures", outPiece, needed);
   return 1;
 }
 
@@ -182,13 +185,30 @@ std::string vtkIntensityFeatures::CheckInput(
         << "; features need finite intensities (replace the NaN or infinite values first).";
     return msg.str();
   }
+  std::string axesError;
+  if (!vtkSparseVRDataUtilities::CheckVoxelAxes(inInfo, input, "Intensity Features", axesError))
   {
-    // memory guard: one float array per feature, plus a float copy of a non-float intensity
+    return axesError;
+  }
+  {
+    // a double array beyond float's range would become infinite in the float copy
+    const double* range = intensity->GetRange(0);
+    const std::string rangeError = sparsevr::features::floatInputRangeError("Intensity Features",
+      intensity->GetName() ? intensity->GetName() : "", "IntensityArray", std::max(std::fabs(range[0]), std::fabs(range[1])));
+    if (!rangeError.empty())
+    {
+      return rangeError;
+    }
+  }
+  {
+    // memory guard: one float array per feature over the requested extent, plus a float copy of
+    // a non-float intensity over what the input holds
     std::string error;
     const std::size_t names = sparsevr::features::featureNames(static_cast<sparsevr::features::IntensityMethod>(this->Method)).size();
-    const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
-    const std::size_t perVoxel = 4 * (names + (vtkFloatArray::SafeDownCast(intensity) ? 0 : 1));
-    if (!vtkSparseVRDataUtilities::CheckMemory(sparsevr::bytesFor(voxels, perVoxel), "Intensity Features",
+    const std::size_t voxels = vtkSparseVRParallel::OutputExtent(input, outInfo, true).count();
+    const std::size_t copied = vtkFloatArray::SafeDownCast(intensity) ? 0 : static_cast<std::size_t>(input->GetNumberOfPoints());
+    if (!vtkSparseVRDataUtilities::CheckMemory(
+          sparsevr::addBytes(sparsevr::bytesFor(voxels, 4 * names), sparsevr::bytesFor(copied, 4)), "Intensity Features",
           std::to_string(voxels) + " voxels, " + std::to_string(names) + " float feature arrays",
           "Use a smaller volume (Extract Subset) or free memory.", error))
     {

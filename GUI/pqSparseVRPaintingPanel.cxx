@@ -21,6 +21,7 @@
 #include "pqUndoStack.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMTrace.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
@@ -510,6 +511,8 @@ void pqSparseVRPaintingPanel::setClasses(const QStringList& names, const QList<Q
   }
   this->remember(undoLabel);
   BEGIN_UNDO_SET(undoLabel);
+  // traced like an Apply, so that a Python trace replays the classes (ClassColors included)
+  SM_SCOPED_TRACE(PropertiesModified).arg("proxy", d.EditorProxy);
   vtkSMPropertyHelper nameHelper(d.EditorProxy, "ClassNames");
   nameHelper.SetNumberOfElements(static_cast<unsigned int>(names.size()));
   for (int c = 0; c < names.size(); ++c)
@@ -649,6 +652,8 @@ void pqSparseVRPaintingPanel::strokeFinished(int axis, const QVector<double>& po
   const QString undoLabel = kind == 0 ? tr(PaintLabel) : (kind == 1 ? tr(EraseLabel) : tr(WandLabel));
   this->remember(undoLabel);
   BEGIN_UNDO_SET(undoLabel);
+  // traced like an Apply (the whole Strokes list), so that a Python trace replays the strokes
+  SM_SCOPED_TRACE(PropertiesModified).arg("proxy", d.EditorProxy);
   vtkSMPropertyHelper(d.EditorProxy, "Strokes").Set(all.data(), static_cast<unsigned int>(all.size()));
   d.EditorProxy->UpdateVTKObjects();
   END_UNDO_SET();
@@ -725,6 +730,7 @@ void pqSparseVRPaintingPanel::step(bool back)
   to.push_back(PaintState::of(d.EditorProxy, target.Label));
   // one step of ParaView's stack too, so that Edit > Undo takes this step back
   BEGIN_UNDO_SET((back ? tr("Undo %1") : tr("Redo %1")).arg(target.Label));
+  SM_SCOPED_TRACE(PropertiesModified).arg("proxy", d.EditorProxy);
   vtkSMPropertyHelper(d.EditorProxy, "Strokes").Set(target.Strokes.data(), static_cast<unsigned int>(target.Strokes.size()));
   vtkSMPropertyHelper names(d.EditorProxy, "ClassNames");
   names.SetNumberOfElements(static_cast<unsigned int>(target.Names.size()));

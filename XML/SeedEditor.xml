@@ -9,16 +9,20 @@
         The output is image data on the Input's grid with an integer point array Seeds (0 = not
         labeled, 1..L = classes) and field data LabelNames, ClassColors, SeedsPerClass and
         SeededClasses; use it as the Seeds input of the Forest Classifier. Every edit is a
-        property (ClassNames, ClassColors, Strokes), so Edit > Undo, state files and Python
-        scripts replay it. In the GUI the SparseVR Painting panel paints with the mouse on the
+        property (ClassNames, ClassColors, Strokes), so Edit > Undo, state files (.pvsm and
+        Python states) and Python traces replay it. In the GUI the SparseVR Painting panel paints with the mouse on the
         slice shown in a render view and writes Strokes; from Python, append to Strokes.
         A brush or erase stroke on axis a paints only within the slice of voxels nearest to
         its points' coordinate on a: every voxel whose centre is within the radius of the
         stroke (measured in that slice) and every voxel the stroke crosses, so radius 0 still
-        marks the voxels under the stroke on any grid, anisotropic ones included. Bad strokes
-        (malformed values, classes without a name, strokes outside the volume) are reported in
-        one message naming each stroke's index, counted from 0; the other strokes still apply.
-        The inputs are never modified.
+        marks the voxels under the stroke on any grid, anisotropic ones included. Axes and
+        slices are the volume's own: on a volume with a direction matrix (an oblique scan)
+        world coordinates are mapped to voxels through origin, spacing and direction, and axis
+        a is the image's axis a. Every stroke is clipped to the volume before it is painted, so
+        a stroke reaching far outside paints its part inside and costs no more than that. Bad
+        strokes (malformed values, classes without a name, strokes outside the volume, with
+        their real coordinates) are reported in one message naming each stroke's index,
+        counted from 0; the other strokes still apply. The inputs are never modified.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -48,8 +52,9 @@
         <Documentation>
           Optional: a seed volume to start from, on the same grid as Input (another Seed Editor,
           Seeds From Labels, a label volume read from disk) with the integer array named by
-          Seed Array Name; the strokes are painted on top of it. Seeds on another grid are
-          refused.
+          Seed Array Name; the strokes are painted on top of it. Seeds on another grid (whole
+          extent, origin, spacing or direction matrix) are refused, naming both grids, and so
+          are negative seed values (seeds are 0 or classes 1, 2, ...).
         </Documentation>
       </InputProperty>
       <StringVectorProperty name="ClassNames"
@@ -65,7 +70,8 @@
         <Documentation>
           The classes, in label order: class k+1 is the k-th name (a class named background,
           outside or other starts transparent in the Probabilistic Volume). Every class needs a
-          name; it names the Forest Classifier's Probability_&lt;name&gt; array.
+          name; it names the Forest Classifier's Probability_&lt;name&gt; array (any name works:
+          characters other than A-Z, a-z, 0-9 and _ are written as _ or U and the code point).
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="ClassColors"
@@ -76,7 +82,7 @@
                             repeat_command="1"
                             number_of_elements_per_command="1"
                             number_of_elements="0"
-                            panel_visibility="never">
+                            panel_visibility="advanced">
         <Documentation>
           Red, green and blue in [0, 1] per class, in class order (3 values per class). A class
           without a colour gets the Probabilistic Volume's default one. Written to the output's
@@ -92,7 +98,7 @@
                             repeat_command="1"
                             number_of_elements_per_command="1"
                             number_of_elements="0"
-                            panel_visibility="never">
+                            panel_visibility="advanced">
         <Documentation>
           The painted strokes as one flat list, stroke after stroke: kind (0 brush, 1 erase, 2
           region grow), class (for erase: 0 = any class, c = only class c), radius (world
@@ -132,6 +138,12 @@
       </StringVectorProperty>
       <Hints>
         <ShowInMenu category="SparseVR" />
+        <!-- ClassColors and Strokes are edited by the painting panel, not as lists of numbers in
+             the Properties panel, which these hints keep them out of. They are not
+             panel_visibility="never": ParaView's Python state and trace (smstate, smtrace) skip
+             such properties, and a replayed script then had no strokes and no colours. -->
+        <Property name="ClassColors" show="0" />
+        <Property name="Strokes" show="0" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -5,6 +5,7 @@
 #include "features/GaussianKernel.h"
 #include "features/SeparableConvolution.h"
 #include "features/SymmetricEigenvalues.h"
+#include "features/ValueRange.h"
 
 #include <algorithm>
 #include <cmath>
@@ -81,11 +82,28 @@ bool sourceNeeded(const YSource& y, const std::array<bool, LineCount>& need)
   return false;
 }
 
-bool trivialAxis(const FilterBankSettings& s, const Extent& whole, int axis, double sigmaOnAxis)
+// An axis of more than one voxel that the Gaussian at `scale` reaches beyond (radius int(4 sigma +
+// 0.5) longer than the axis): at that scale every kernel leaves it unfiltered, so the features
+// are those of each slice across it (2D), as ilastik computes volumes too thin for a scale.
+// Mirroring it instead would reflect the volume onto itself more than once (at 2 slices and
+// sigma 5 each slice's features become the mean of both); the threshold is the one at which this
+// filter refused such scales before, so nothing it accepted then changes.
+bool thinAxis(const FilterBankSettings& s, const Extent& whole, int axis, double scale)
 {
-  // a one-voxel axis is not filtered (2D features); with scales in units of the smallest
-  // spacing, neither is a coarser axis on which the kernel would be narrower than 0.7 voxels
-  return whole.dim(axis) <= 1 || (s.axisScale[static_cast<std::size_t>(axis)] < 1.0 && sigmaOnAxis < MinimumDerivativeScale);
+  return whole.dim(axis) > 1 &&
+    GaussianKernel::radiusFor(scale * s.axisScale[static_cast<std::size_t>(axis)]) > whole.dim(axis);
+}
+
+// Whether the kernel of standard deviation ratio * scale (ratio 1: the scale's own, DoG's inner
+// or the tensor's outer ratio) leaves `axis` unfiltered.
+bool trivialAxis(const FilterBankSettings& s, const Extent& whole, int axis, double scale, double ratio)
+{
+  // a one-voxel axis is not filtered (2D features), nor a thin one (above); with scales in units
+  // of the smallest spacing, neither is a coarser axis on which the kernel would be narrower
+  // than 0.7 voxels
+  const double f = s.axisScale[static_cast<std::size_t>(axis)];
+  return whole.dim(axis) <= 1 || thinAxis(s, whole, axis, scale) ||
+    (f < 1.0 && ratio * scale * f < MinimumDerivativeScale);
 }
 
 // Kernels of orders 0..maxOrder at sigma along each axis ([axis][order]).
@@ -95,14 +113,15 @@ struct ScaleKernels
   std::array<int, 3> radius{ { 0, 0, 0 } };
 };
 
-ScaleKernels kernelsAt(double sigma, int maxOrder, const FilterBankSettings& s, const Extent& whole)
+// The kernels of standard deviation ratio * scale (see trivialAxis).
+ScaleKernels kernelsAt(double scale, double ratio, int maxOrder, const FilterBankSettings& s, const Extent& whole)
 {
   ScaleKernels r;
   for (int a = 0; a < 3; ++a)
   {
     const double f = s.axisScale[static_cast<std::size_t>(a)];
-    const double sa = sigma * f;
-    const bool trivial = trivialAxis(s, whole, a, sa);
+    const double sa = ratio * scale * f;
+    const bool trivial = trivialAxis(s, whole, a, scale, ratio);
     for (int o = 0; o <= maxOrder; ++o)
     {
       r.k[static_cast<std::size_t>(a)][static_cast<std::size_t>(o)] = GaussianKernel(sa, o, f, trivial);
@@ -112,10 +131,10 @@ ScaleKernels kernelsAt(double sigma, int maxOrder, const FilterBankSettings& s, 
   return r;
 }
 
-int radiusOnAxis(double sigma, const FilterBankSettings& s, const Extent& whole, int axis)
+int radiusOnAxis(double scale, double ratio, const FilterBankSettings& s, const Extent& whole, int axis)
 {
-  const double sa = sigma * s.axisScale[static_cast<std::size_t>(axis)];
-  return trivialAxis(s, whole, axis, sa) ? 0 : GaussianKernel::radiusFor(sa);
+  const double sa = ratio * scale * s.axisScale[static_cast<std::size_t>(axis)];
+  return trivialAxis(s, whole, axis, scale, ratio) ? 0 : GaussianKernel::radiusFor(sa);
 }
 
 Extent grow(const Extent& e, const std::array<int, 3>& g, const Extent& whole)
@@ -162,7 +181,7 @@ std::array<int, 3> outerRadius(double sigma, const FilterBankSettings& s, const 
   {
     for (int a = 0; a < 3; ++a)
     {
-      r[static_cast<std::size_t>(a)] = radiusOnAxis(StructureTensorOuterRatio * sigma, s, whole, a);
+      r[static_cast<std::size_t>(a)] = radiusOnAxis(sigma, StructureTensorOuterRatio, s, whole, a);
     }
   }
   return r;
@@ -601,19 +620,19 @@ struct ScaleCost
 ScaleCost scaleCost(double sigma, const FilterBankSettings& s, const Extent& whole, const Extent& out)
 {
   ScaleCost c;
-  const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+  const ScaleKernels k = kernelsAt(sigma, 1.0, 0, s, whole);
   const ScaleRegions r = regionsAt(k, outerRadius(sigma, s, whole), whole, out);
   c.derivatives = passCost(k.radius, 2, r.zFiltered().count(), 3) + passCost(k.radius, 1, r.yFiltered().count(), 6) +
     passCost(k.radius, 0, r.r2.count(), 10);
   if (s.enabled(FilterFamily::DifferenceOfGaussians))
   {
-    const ScaleKernels d = kernelsAt(DoGInnerRatio * sigma, 0, s, whole);
+    const ScaleKernels d = kernelsAt(sigma, DoGInnerRatio, 0, s, whole);
     c.inner = passCost(d.radius, 2, out.count(), 1) + passCost(d.radius, 1, out.count(), 1) +
       passCost(d.radius, 0, out.count(), 1);
   }
   if (s.enabled(FilterFamily::StructureTensorEigenvalues))
   {
-    const ScaleKernels t = kernelsAt(StructureTensorOuterRatio * sigma, 0, s, whole);
+    const ScaleKernels t = kernelsAt(sigma, StructureTensorOuterRatio, 0, s, whole);
     c.tensor = passCost(t.radius, 2, r.r2.count(), 6) + passCost(t.radius, 1, r.r2.count(), 6) +
       passCost(t.radius, 0, out.count(), 6);
   }
@@ -628,11 +647,114 @@ std::size_t productVoxels(const FilterBankSettings& s, const Extent& whole, cons
   {
     for (double sigma : s.scales)
     {
-      const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+      const ScaleKernels k = kernelsAt(sigma, 1.0, 0, s, whole);
       most = std::max(most, regionsAt(k, outerRadius(sigma, s, whole), whole, out).r2.count());
     }
   }
   return most;
+}
+
+// Range scaling (header: Range). Inputs whose largest magnitude is within 2^+-40 are filtered as
+// they are: the largest intermediate, the tensor's products, is then below about 2^90 (gradients
+// reach about twice the input at sigma 0.7) and the largest product above 2^-82, both far from
+// float's 2^128 and 2^-126.
+constexpr int RangeScalingExponent = 40;
+
+float largestMagnitude(const float* input, const Extent& data, const Extent& region)
+{
+  float most = 0.0f;
+#pragma omp parallel for reduction(max : most) schedule(static)
+  for (int k = region.lo(2); k <= region.hi(2); ++k)
+  {
+    for (int j = region.lo(1); j <= region.hi(1); ++j)
+    {
+      const float* line = input + data.index(region.lo(0), j, k);
+      for (int i = 0; i < region.dim(0); ++i)
+      {
+        most = std::max(most, std::fabs(line[i]));
+      }
+    }
+  }
+  return most;
+}
+
+// The input over `region`, times 2^-exponent (exact: a power of two).
+std::vector<float> scaledCopy(const float* input, const Extent& data, const Extent& region, int exponent)
+{
+  std::vector<float> copy(region.count());
+#pragma omp parallel for schedule(static)
+  for (int k = region.lo(2); k <= region.hi(2); ++k)
+  {
+    for (int j = region.lo(1); j <= region.hi(1); ++j)
+    {
+      const float* from = input + data.index(region.lo(0), j, k);
+      float* to = copy.data() + region.index(region.lo(0), j, k);
+      for (int i = 0; i < region.dim(0); ++i)
+      {
+        to[i] = std::ldexp(from[i], -exponent);
+      }
+    }
+  }
+  return copy;
+}
+
+// The features of an input scaled by 2^-exponent, scaled back: by 2^exponent, the structure
+// tensor's (quadratic in the input) by 2^(2 exponent). Throws InputError naming the features that
+// float cannot hold, with the factor that would bring them into range.
+void restoreRange(const FilterBankSettings& s, const std::vector<float*>& outputs, std::size_t count, int exponent,
+  double inputMagnitude)
+{
+  const std::vector<std::string> names = featureNames(s);
+  std::vector<int> degree(names.size(), 1);
+  const std::vector<OutputIndex> index = outputIndices(s);
+  const auto tensor = static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues);
+  for (const OutputIndex& scale : index)
+  {
+    for (int c = 0; scale.first[tensor] >= 0 && c < 3; ++c)
+    {
+      degree[static_cast<std::size_t>(scale.first[tensor] + c)] = 2;
+    }
+  }
+  std::vector<double> peak(names.size(), 0.0);
+  const int n = static_cast<int>(names.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int f = 0; f < n; ++f)
+  {
+    float* a = outputs[static_cast<std::size_t>(f)];
+    const int e = degree[static_cast<std::size_t>(f)] * exponent;
+    float most = 0.0f;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      most = std::max(most, std::fabs(a[i]));
+      a[i] = std::ldexp(a[i], e);
+    }
+    peak[static_cast<std::size_t>(f)] = std::ldexp(static_cast<double>(most), e);
+  }
+  std::size_t worst = names.size(), beyond = 0;
+  bool onlyTensor = true;
+  double factor = 1.0;
+  for (std::size_t f = 0; f < names.size(); ++f)
+  {
+    if (peak[f] > largestFloat())
+    {
+      ++beyond;
+      onlyTensor = onlyTensor && degree[f] == 2;
+      factor = std::min(factor, remedyFactor(peak[f], degree[f]));
+      worst = worst == names.size() || peak[f] > peak[worst] ? f : worst;
+    }
+  }
+  if (beyond == 0)
+  {
+    return;
+  }
+  std::ostringstream msg;
+  msg << names[worst] << (beyond > 1 ? " (and " + std::to_string(beyond - 1) + " more feature arrays)" : std::string())
+      << " reaches " << formatMagnitude(peak[worst]) << " on this input, beyond the largest float ("
+      << formatMagnitude(largestFloat()) << ") a feature array holds: the Scalars reach " << formatMagnitude(inputMagnitude)
+      << (onlyTensor ? ", and the structure tensor grows as their square. Turn off StructureTensorEigenvalues, or multiply"
+                     : ". Multiply")
+      << " the Scalars by " << formatFactor(factor) << " or less first (e.g. with the Calculator).";
+  throw InputError(msg.str());
 }
 
 // Per-thread planes of the largest (R1x, R1y) any scale needs.
@@ -641,7 +763,7 @@ std::size_t planeVoxels(const FilterBankSettings& s, const Extent& whole, const 
   std::size_t most = 0;
   for (double sigma : s.scales)
   {
-    const ScaleKernels k = kernelsAt(sigma, 0, s, whole);
+    const ScaleKernels k = kernelsAt(sigma, 1.0, 0, s, whole);
     const Extent r1 = regionsAt(k, outerRadius(sigma, s, whole), whole, out).r1;
     most = std::max(most, static_cast<std::size_t>(r1.dim(0)) * static_cast<std::size_t>(r1.dim(1)));
   }
@@ -670,11 +792,23 @@ int familyComponents(FilterFamily family)
 
 std::array<double, 3> axisScalesForSpacing(const std::array<double, 3>& spacing)
 {
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    if (!(std::isfinite(spacing[a]) && spacing[a] > 0.0))
+    {
+      std::ostringstream msg;
+      msg << "ScaleUnits Smallest Spacing needs a positive spacing on every axis, and this volume's spacing is "
+          << spacing[0] << " " << spacing[1] << " " << spacing[2] << " (" << AxisNames[a] << ": " << spacing[a]
+          << "). Give the image its real spacing where it is read or made, or use ScaleUnits Voxels (scales in voxels; "
+             "the spacing is not used).";
+      throw InputError(msg.str());
+    }
+  }
   const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
   std::array<double, 3> f{ { 1.0, 1.0, 1.0 } };
   for (std::size_t a = 0; a < 3; ++a)
   {
-    f[a] = smallest > 0.0 && spacing[a] > 0.0 ? smallest / spacing[a] : 1.0;
+    f[a] = smallest / spacing[a];
   }
   return f;
 }
@@ -759,19 +893,18 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
   const bool derivatives = s.enabled(FilterFamily::LaplacianOfGaussian) || s.enabled(FilterFamily::GradientMagnitude) ||
     s.enabled(FilterFamily::StructureTensorEigenvalues) || s.enabled(FilterFamily::HessianEigenvalues);
   const double minimum = derivatives ? MinimumDerivativeScale : MinimumSmoothingScale;
-  // the largest scale every axis takes: int(4 sigma + 0.5) <= n on axes of more than one voxel
-  double largest = 1e300;
-  int limitingAxis = -1;
+  // the largest scale some axis of more than one voxel takes whole: int(4 sigma + 0.5) <= n
+  double largest = 0.0;
+  int widestAxis = -1;
   for (int a = 0; a < 3; ++a)
   {
     if (whole.dim(a) > 1)
     {
-      const double f = s.axisScale[static_cast<std::size_t>(a)];
-      const double bound = (whole.dim(a) + 0.5) / GaussianKernel::Truncate / f;
-      if (bound < largest)
+      const double bound = (whole.dim(a) + 0.5) / GaussianKernel::Truncate / s.axisScale[static_cast<std::size_t>(a)];
+      if (bound > largest)
       {
         largest = bound;
-        limitingAxis = a;
+        widestAxis = a;
       }
     }
   }
@@ -802,23 +935,26 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
       }
       throw InputError(msg.str());
     }
-    for (int a = 0; a < 3; ++a)
+    // a scale too large for every axis would filter none (an axis shorter than a scale's
+    // Gaussian is filtered per slice at that scale: thinAxis)
+    if (widestAxis >= 0 && thinAxis(s, whole, widestAxis, sigma))
     {
-      if (whole.dim(a) <= 1)
+      const std::string below = formatScale(std::floor(largest * 1000.0) / 1000.0);
+      msg << "Scale " << sigma << " is too large for this volume: its Gaussian reaches "
+          << GaussianKernel::radiusFor(sigma * s.axisScale[static_cast<std::size_t>(widestAxis)]) << " voxels (4 sigma) along "
+          << AxisNames[widestAxis] << ", which has only " << whole.dim(widestAxis)
+          << ", and further along the other axes, so it would filter none. ";
+      if (largest > minimum)
       {
-        continue;
+        msg << "Scales below " << below << " fit " << AxisNames[widestAxis] << ".";
       }
-      const int r = radiusOnAxis(sigma, s, whole, a);
-      if (r > whole.dim(a))
+      else
       {
-        msg << "Scale " << sigma << " is too large for this volume: its Gaussian reaches " << r
-            << " voxels (4 sigma) along " << AxisNames[a] << ", which has only " << whole.dim(a) << ". Scales below "
-            << formatScale(std::floor(largest * 1000.0) / 1000.0) << " fit every axis (the limit is set by "
-            << AxisNames[limitingAxis] << ", " << whole.dim(limitingAxis) << " voxels)"
-            << (s.anisotropic() ? "." : "; or give the scales in units of the smallest spacing (ScaleUnits) if this "
-                                         "axis is the coarse one.");
-        throw InputError(msg.str());
+        msg << "No scale of the derivative families (" << MinimumDerivativeScale << " at least) fits "
+            << AxisNames[widestAxis] << ": keep only GaussianSmoothing and DifferenceOfGaussians, with scales from "
+            << MinimumSmoothingScale << " to below " << below << ".";
       }
+      throw InputError(msg.str());
     }
     const auto seen = formatted.emplace(formatScale(sigma), sigma);
     if (!seen.second)
@@ -828,6 +964,36 @@ void validateFilterBank(const FilterBankSettings& s, const Extent& whole)
       throw InputError(msg.str());
     }
   }
+}
+
+std::string thinAxesNote(const FilterBankSettings& s, const Extent& whole)
+{
+  std::ostringstream note;
+  for (int a = 0; a < 3; ++a)
+  {
+    std::vector<std::string> thin;
+    for (double sigma : s.scales)
+    {
+      if (std::isfinite(sigma) && sigma > 0.0 && thinAxis(s, whole, a, sigma))
+      {
+        thin.push_back(formatScale(sigma));
+      }
+    }
+    if (thin.empty())
+    {
+      continue;
+    }
+    std::string list;
+    for (std::size_t i = 0; i < thin.size(); ++i)
+    {
+      list += (i == 0 ? "" : (i + 1 == thin.size() ? " and " : ", ")) + thin[i];
+    }
+    note << (note.tellp() > 0 ? " " : "") << (thin.size() == 1 ? "At scale " : "At scales ") << list
+         << " the Gaussian (4 sigma) reaches further than " << AxisNames[a] << " has voxels (" << whole.dim(a)
+         << "): across " << AxisNames[a] << (thin.size() == 1 ? " that scale's" : " those scales'")
+         << " features are computed per slice (2D), as ilastik does for volumes too thin for a scale.";
+  }
+  return note.str();
 }
 
 std::array<int, 3> ghostLayers(const FilterBankSettings& s, const Extent& whole)
@@ -842,14 +1008,21 @@ std::array<int, 3> ghostLayers(const FilterBankSettings& s, const Extent& whole)
     const std::array<int, 3> outer = outerRadius(sigma, s, whole);
     for (int a = 0; a < 3; ++a)
     {
-      const int r = radiusOnAxis(sigma, s, whole, a) + outer[static_cast<std::size_t>(a)];
+      const int r = radiusOnAxis(sigma, 1.0, s, whole, a) + outer[static_cast<std::size_t>(a)];
       g[static_cast<std::size_t>(a)] = std::max(g[static_cast<std::size_t>(a)], std::min(r, 1 << 20));
     }
   }
   return g;
 }
 
-FilterBankMemory estimateFilterBankMemory(const FilterBankSettings& s, const Extent& whole, const Extent& out)
+bool needsRangeScaling(double largestMagnitude)
+{
+  return largestMagnitude > std::ldexp(1.0, RangeScalingExponent) ||
+    (largestMagnitude > 0.0 && largestMagnitude < std::ldexp(1.0, -RangeScalingExponent));
+}
+
+FilterBankMemory estimateFilterBankMemory(
+  const FilterBankSettings& s, const Extent& whole, const Extent& out, bool rangeScaling)
 {
   FilterBankMemory m;
   m.outputs = featureNames(s).size() * out.count() * sizeof(float);
@@ -860,6 +1033,10 @@ FilterBankMemory estimateFilterBankMemory(const FilterBankSettings& s, const Ext
   const std::size_t line = static_cast<std::size_t>(out.dim(0) + 2 * g[0] + 8);
   m.work = (6 * productVoxels(s, whole, out) +
              static_cast<std::size_t>(maxThreads()) * (planes + (LineCount + 8) * line)) * sizeof(float);
+  if (rangeScaling)
+  {
+    m.work += grow(out, g, whole).count() * sizeof(float); // the scaled copy of what is read
+  }
   return m;
 }
 
@@ -891,6 +1068,20 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
     throw InputError("internal: the input block must cover the output extent plus the filter bank's ghost layers "
                      "inside the whole extent");
   }
+  // range (header: Range): a scaled copy of what is read when the input block is far from 1
+  // (decided on the whole block, as the caller's memory estimate sees it)
+  const float largest = largestMagnitude(input, dataExtent, dataExtent);
+  const bool rescale = needsRangeScaling(largest);
+  const int exponent = rescale ? std::ilogb(largest) : 0;
+  std::vector<float> scaled;
+  const float* values = input;
+  Extent valuesExtent = dataExtent;
+  if (rescale)
+  {
+    scaled = scaledCopy(input, dataExtent, needed, exponent);
+    values = scaled.data();
+    valuesExtent = needed;
+  }
   double total = 0.0;
   for (double sigma : settings.scales)
   {
@@ -916,26 +1107,30 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
     const ScaleCost cost = scaleCost(sigma, settings, wholeExtent, outExtent);
     if (settings.enabled(FilterFamily::DifferenceOfGaussians))
     {
-      const ScaleKernels inner = kernelsAt(DoGInnerRatio * sigma, 0, settings, wholeExtent);
-      const InnerGaussian stage{ input, dataExtent, wholeExtent, outExtent, inner,
+      const ScaleKernels inner = kernelsAt(sigma, DoGInnerRatio, 0, settings, wholeExtent);
+      const InnerGaussian stage{ values, valuesExtent, wholeExtent, outExtent, inner,
         grow(outExtent, inner.radius, wholeExtent),
         outputs[static_cast<std::size_t>(index[i].first[static_cast<std::size_t>(FilterFamily::DifferenceOfGaussians)])] };
       forSlices(outExtent.lo(2), outExtent.hi(2), cost.inner / outExtent.dim(2), passes, stage);
     }
-    const ScaleKernels k = kernelsAt(sigma, 2, settings, wholeExtent);
+    const ScaleKernels k = kernelsAt(sigma, 1.0, 2, settings, wholeExtent);
     const ScaleRegions regions = regionsAt(k, outerRadius(sigma, settings, wholeExtent), wholeExtent, outExtent);
-    const DerivativeFeatures stage(settings, input, dataExtent, wholeExtent, k, regions, index[i], outputs,
+    const DerivativeFeatures stage(settings, values, valuesExtent, wholeExtent, k, regions, index[i], outputs,
       tensor ? products : nullptr);
     forSlices(regions.r2.lo(2), regions.r2.hi(2), cost.derivatives / regions.r2.dim(2), passes, stage);
     if (tensor)
     {
-      const ScaleKernels outer = kernelsAt(StructureTensorOuterRatio * sigma, 0, settings, wholeExtent);
+      const ScaleKernels outer = kernelsAt(sigma, StructureTensorOuterRatio, 0, settings, wholeExtent);
       const int first = index[i].first[static_cast<std::size_t>(FilterFamily::StructureTensorEigenvalues)];
       const StructureTensor smoothing{ wholeExtent, outer, regions, products,
         { outputs[static_cast<std::size_t>(first)], outputs[static_cast<std::size_t>(first + 1)],
           outputs[static_cast<std::size_t>(first + 2)] } };
       forSlices(outExtent.lo(2), outExtent.hi(2), cost.tensor / outExtent.dim(2), passes, smoothing);
     }
+  }
+  if (rescale)
+  {
+    restoreRange(settings, outputs, outExtent.count(), exponent, largest);
   }
 }
 

@@ -22,6 +22,14 @@
 // tensor's six product volumes of the computed region plus its ghost layers, and a few planes
 // per thread.
 //
+// Range: features are float, and the structure tensor grows as the square of the input. An input
+// block whose largest magnitude lies outside [2^-40, 2^40] is filtered as a copy scaled by a power of
+// two into [1, 2) and its features scaled back: power-of-two scaling is exact in floating point,
+// so these are the features of the input itself, bit for bit, as long as they are floats; a
+// feature that float cannot hold (the tensor of an input near 1e30 reaches 1e60) is refused,
+// naming it, its magnitude and the factor that would fit. Inputs inside that range are filtered as
+// they are: their largest intermediate, the tensor's products, stays below 2^90.
+//
 // Pieces: the input block may be a piece of a larger volume plus ghost layers. Mirroring applies
 // only at the faces of the whole extent; inside it the ghost voxels are used, so a piece equals the
 // same voxels of the whole computation bit for bit (ghostLayers() says how many layers to read).
@@ -77,10 +85,10 @@ struct FilterBankSettings
   std::array<double, 3> axisScale{ { 1.0, 1.0, 1.0 } };
 
   bool enabled(FilterFamily f) const { return this->families[static_cast<std::size_t>(f)]; }
-  bool anisotropic() const { return axisScale[0] != 1.0 || axisScale[1] != 1.0 || axisScale[2] != 1.0; }
 };
 
-/// {s_min / s_x, s_min / s_y, s_min / s_z}: scales in units of the smallest spacing.
+/// {s_min / s_x, s_min / s_y, s_min / s_z}: scales in units of the smallest spacing. Throws
+/// InputError, naming the spacing and what would work, when an axis's spacing is not positive.
 std::array<double, 3> axisScalesForSpacing(const std::array<double, 3>& spacing);
 
 /// "0.7", "1", "1.6", "12.25": the scale as array names show it (at most 3 decimals, trailing
@@ -93,9 +101,15 @@ std::vector<std::string> featureNames(const FilterBankSettings& settings);
 
 /// Throws InputError, naming the value and what would work, for settings the volume (its whole
 /// extent) cannot take: no scale or family, scales that are not finite, not positive, below the
-/// minimum, equal once formatted, or whose Gaussian (radius int(4 sigma + 0.5)) is longer than an
-/// axis of more than one voxel; a one-voxel axis is not filtered (2D features).
+/// minimum, equal once formatted, or whose Gaussian (radius int(4 sigma + 0.5)) is longer than
+/// every axis of more than one voxel. A one-voxel axis is not filtered (2D features), and neither
+/// is, at one scale, an axis of more voxels that the scale's Gaussian is longer than: that
+/// scale's features are computed per slice across it (thinAxesNote names them).
 void validateFilterBank(const FilterBankSettings& settings, const Extent& whole);
+
+/// Empty, or the sentences naming the scales whose features are computed per slice across an
+/// axis too thin for their Gaussian (for a warning).
+std::string thinAxesNote(const FilterBankSettings& settings, const Extent& whole);
 
 /// Voxels the computation reads beyond the output extent along each axis (inside the whole
 /// extent): the Gaussian radius at sigma plus, with the structure tensor, the radius of its outer
@@ -110,15 +124,21 @@ struct FilterBankMemory
   std::size_t total() const { return outputs + work; }
 };
 
-/// Bytes computeFilterBank needs for this output extent (before it allocates anything).
+/// Whether an input whose values reach `largestMagnitude` (the largest |value|) is filtered as a
+/// scaled copy (see Range above).
+bool needsRangeScaling(double largestMagnitude);
+
+/// Bytes computeFilterBank needs for this output extent (before it allocates anything);
+/// `rangeScaling`: the input needs a scaled copy (needsRangeScaling).
 FilterBankMemory estimateFilterBankMemory(
-  const FilterBankSettings& settings, const Extent& whole, const Extent& outExtent);
+  const FilterBankSettings& settings, const Extent& whole, const Extent& outExtent, bool rangeScaling = false);
 
 /**
  * Computes the features for the voxels of `outExtent`. `input` is laid out over `dataExtent`,
  * which must contain outExtent grown by ghostLayers() (clipped to `wholeExtent`). outputs[f] (one
  * per featureNames() entry) is laid out over outExtent. Parallel (OpenMP); results are the same
- * for any thread count. Throws InputError on invalid settings or extents, Cancelled on abort.
+ * for any thread count. Throws InputError on invalid settings or extents and on features beyond
+ * float's range (see Range above), Cancelled on abort.
  */
 void computeFilterBank(const FilterBankSettings& settings, const float* input, const Extent& dataExtent,
   const Extent& wholeExtent, const Extent& outExtent, const std::vector<float*>& outputs,
