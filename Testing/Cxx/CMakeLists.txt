@@ -15,6 +15,7 @@ sparsevr_add_unit_test(ClassificationAccuracyTest ClassificationAccuracyTest.cxx
 sparsevr_add_unit_test(CSCSolverTest CSCSolverTest.cxx)
 sparsevr_add_unit_test(CSCLearningTest CSCLearningTest.cxx)
 sparsevr_add_unit_test(CSCHierarchyTest CSCHierarchyTest.cxx)
+sparsevr_add_unit_test(CSCPyramidTest CSCPyramidTest.cxx)
 sparsevr_add_unit_test(CSCModelChoiceTest CSCModelChoiceTest.cxx)
 sparsevr_add_unit_test(ProbabilisticCompositorTest ProbabilisticCompositorTest.cxx)
 target_link_libraries(ProbabilisticCompositorTest PRIVATE SparseVR::RenderKernels)

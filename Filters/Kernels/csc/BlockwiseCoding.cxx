@@ -530,6 +530,14 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   const int L = p.levels, K = p.atoms;
   // feature arrays per level: the raw and/or pooled responses (HierarchicalCSC::run's layout)
   const int P = HierarchicalCSC(p).outputsPerLevel();
+  if (p.levelResolution == LevelResolution::Pyramid)
+  {
+    // the blocks' halos and the slabs' transforms are planned on the volume's grid at every level
+    throw InputError(std::string("LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded ") +
+      (this->Options.slabs ? "in slabs over several MPI ranks" : "in blocks (several MPI ranks, BlockVoxels, a FeatureFolder, "
+                                                                 "or a volume whose whole-volume coding does not fit in memory)") +
+      ": set LevelResolution Full.");
+  }
   {
     HierarchicalCSC check(p);
     if (!this->Given.empty())

@@ -6,6 +6,7 @@
 #include "common/Random.h"
 #include "csc/DictionaryLearning.h"
 #include "csc/LearningMosaic.h"
+#include "csc/Pyramid.h"
 #include "csc/SparseCoding.h"
 #include "features/GaussianSmoothing.h"
 
@@ -244,6 +245,25 @@ std::array<int, 3> HierarchicalCSC::supportFor(const std::array<int, 3>& dims, i
   return { std::min(filterSize, dims[0]), std::min(filterSize, dims[1]), std::min(filterSize, dims[2]) };
 }
 
+int HierarchicalCSC::levelShift(int level) const
+{
+  return this->Parameters.levelResolution == LevelResolution::Pyramid ? level : 0;
+}
+
+std::array<int, 3> HierarchicalCSC::levelGrid(const std::array<int, 3>& dims, int level) const
+{
+  return reducedDims(dims, this->levelShift(level));
+}
+
+std::array<int, 3> HierarchicalCSC::levelSupport(const std::array<int, 3>& dims, int level) const
+{
+  const int fs = level < static_cast<int>(this->Parameters.filterSizes.size())
+    ? this->Parameters.filterSizes[static_cast<std::size_t>(level)]
+    : 1;
+  const int factor = 1 << this->levelShift(level);
+  return supportFor(this->levelGrid(dims, level), (fs + factor - 1) / factor);
+}
+
 void HierarchicalCSC::setDictionaries(std::vector<Dictionary> dictionaries)
 {
   this->Given = std::move(dictionaries);
@@ -317,7 +337,7 @@ void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
   }
   for (int m = 0; m < p.levels; ++m)
   {
-    const Dims support = supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)]);
+    const Dims support = this->levelSupport(dims, m);
     if (!this->Given.empty())
     {
       const Dictionary& d = this->Given[static_cast<std::size_t>(m)];
@@ -325,6 +345,19 @@ void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
       {
         msg << "Dictionary level " << m + 1 << " has " << d.count << " atoms but AtomsPerLevel is " << p.atoms
             << ": set AtomsPerLevel to " << d.count << ".";
+        throw InputError(msg.str());
+      }
+      HierarchicalParameters other = p;
+      other.levelResolution =
+        p.levelResolution == LevelResolution::Full ? LevelResolution::Pyramid : LevelResolution::Full;
+      if (d.support != support && d.support == HierarchicalCSC(other).levelSupport(dims, m))
+      {
+        const char* names[] = { "Full", "Pyramid" };
+        msg << "Dictionary level " << m + 1 << " has atoms of " << dimsText(d.support) << " voxels, the size LevelResolution "
+            << names[static_cast<int>(other.levelResolution)] << " codes that level with, but LevelResolution is "
+            << names[static_cast<int>(p.levelResolution)] << " (atoms of " << dimsText(support)
+            << "): set LevelResolution " << names[static_cast<int>(other.levelResolution)]
+            << " to code with this dictionary.";
         throw InputError(msg.str());
       }
       if (d.support != support && (d.support[0] > dims[0] || d.support[1] > dims[1] || d.support[2] > dims[2]))
@@ -369,8 +402,7 @@ void HierarchicalCSC::validate(const std::array<int, 3>& dims) const
   Dims smallestSupport = dims;
   for (int m = 0; m < p.levels; ++m)
   {
-    const Dims support = this->Given.empty() ? supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)])
-                                             : this->Given[static_cast<std::size_t>(m)].support;
+    const Dims support = this->Given.empty() ? this->levelSupport(dims, m) : this->Given[static_cast<std::size_t>(m)].support;
     const std::size_t count = countOf(support);
     if (count < smallest)
     {
@@ -405,20 +437,23 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
   const int K = p.atoms;
   const std::size_t perLevel = static_cast<std::size_t>(K) * (p.responses == Responses::RawAndPooled ? 2 : 1);
   e.features = static_cast<std::size_t>(p.levels) * perLevel * n * sizeof(float);
-  // Pooled alone: the raw responses of a level in the kernel's own arrays; pooling: two volumes
-  const std::size_t pooling = p.responses == Responses::Raw
-    ? 0
-    : 2 * n * sizeof(float) + (p.responses == Responses::Pooled ? static_cast<std::size_t>(K) * n * sizeof(float) : 0);
   std::size_t peak = 0;
   for (int m = 0; m < p.levels; ++m)
   {
-    const int fs = m < static_cast<int>(p.filterSizes.size()) ? p.filterSizes[static_cast<std::size_t>(m)] : 1;
-    const Dims support = supportFor(dims, fs);
-    const Dims coding = codingDims(dims, support, p.boundary);
+    const Dims grid = this->levelGrid(dims, m);
+    const std::size_t ln = countOf(grid);
+    const bool coarse = this->levelShift(m) > 0;
+    const Dims support = this->levelSupport(dims, m);
+    const Dims coding = codingDims(grid, support, p.boundary);
     const Shape cs = shapeOf(coding);
-    const bool padded = coding != dims;
-    // level input + reconstruction + padded signal
-    std::size_t base = 2 * n * sizeof(float) + (padded ? cs.count() * sizeof(float) : 0);
+    const bool padded = coding != grid;
+    // Pooled alone: the raw responses of a level in the kernel's own arrays; pooling: two
+    // volumes; a coarse level's responses are made in the kernel's arrays, then expanded
+    const std::size_t pooling = (p.responses == Responses::Raw ? 0 : 2 * ln * sizeof(float)) +
+      (p.responses == Responses::Pooled || coarse ? static_cast<std::size_t>(K) * ln * sizeof(float) : 0) +
+      (coarse && p.responses == Responses::RawAndPooled ? static_cast<std::size_t>(K) * ln * sizeof(float) : 0);
+    // level input + reconstruction (+ the reduced volume beside them) + padded signal
+    std::size_t base = (coarse ? 3 : 2) * ln * sizeof(float) + (padded ? cs.count() * sizeof(float) : 0);
     // per-thread buffers (lambda_max) and the planner's scratch
     base += static_cast<std::size_t>(maxThreads() + 1) * bufferBytes(cs);
     const std::size_t coder = SparseCoder::bytes(cs, K, padded);
@@ -432,7 +467,7 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
       }
       else
       {
-        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels);
+        const MosaicPlan plan = planMosaic(grid, support, p.learningVoxels);
         const Shape ms = shapeOf(plan.shape);
         learn = ms.count() * sizeof(float) + SparseCoder::bytes(ms, K, true) + DictionaryUpdater::bytes(ms, K) +
           static_cast<std::size_t>(maxThreads() + 1) * bufferBytes(ms);
@@ -535,12 +570,13 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
   std::vector<double> weight(static_cast<std::size_t>(L), 0.0);
   for (int m = 0; m < L; ++m)
   {
-    const Dims support = supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)]);
-    const Shape cs = shapeOf(codingDims(dims, support, p.boundary));
+    const Dims grid = this->levelGrid(dims, m);
+    const Dims support = this->levelSupport(dims, m);
+    const Shape cs = shapeOf(codingDims(grid, support, p.boundary));
     double w = static_cast<double>(p.codingIterations + 2) * static_cast<double>(cs.count());
     if (this->Given.empty())
     {
-      const std::size_t lc = cs.count() <= p.learningVoxels ? cs.count() : countOf(planMosaic(dims, support, p.learningVoxels).shape);
+      const std::size_t lc = cs.count() <= p.learningVoxels ? cs.count() : countOf(planMosaic(grid, support, p.learningVoxels).shape);
       w += 3.0 * p.learningIterations * static_cast<double>(lc);
     }
     weight[static_cast<std::size_t>(m)] = w;
@@ -551,7 +587,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
   this->Dictionaries.clear();
   this->Reports.assign(static_cast<std::size_t>(L), LevelReport());
   std::vector<float> input(data, data + n);
-  std::vector<float> reconstruction(n, 0.0f);
+  std::vector<float> reconstruction;
+  // with Pyramid and not hierarchical: the volume on the previous level's grid
+  std::vector<float> volume;
+  Dims inputGrid = dims;
 
   for (int m = 0; m < L; ++m)
   {
@@ -560,8 +599,25 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     done += weight[static_cast<std::size_t>(m)];
     levelProgress.checkpoint();
 
+    // the level's grid: with Pyramid its input, on the previous level's grid, reduced once
+    const Dims grid = this->levelGrid(dims, m);
+    if (this->levelShift(m) > (m > 0 ? this->levelShift(m - 1) : 0))
+    {
+      std::vector<float> reduced(countOf(grid));
+      reduce(input.data(), inputGrid, reduced.data());
+      input.swap(reduced);
+      inputGrid = grid;
+      if (!p.hierarchical)
+      {
+        volume = input;
+      }
+    }
+    const std::size_t ln = countOf(grid);
+    const bool coarse = this->levelShift(m) > 0;
+    reconstruction.assign(ln, 0.0f);
+
     // the level's input: standardised (or as is), never constant
-    const auto moments = deterministicSums<3>(n, [&](std::size_t i, std::array<double, 3>& acc) {
+    const auto moments = deterministicSums<3>(ln, [&](std::size_t i, std::array<double, 3>& acc) {
       acc[0] += input[i];
       acc[1] += static_cast<double>(input[i]) * input[i];
       acc[2] += input[i] != input[0] ? 1.0 : 0.0;
@@ -590,10 +646,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
       throw InputError(msg.str());
     }
-    const double mean = givenStatistics ? this->Statistics[static_cast<std::size_t>(m)].mean : moments[0] / static_cast<double>(n);
+    const double mean = givenStatistics ? this->Statistics[static_cast<std::size_t>(m)].mean : moments[0] / static_cast<double>(ln);
     const double variance = givenStatistics
       ? this->Statistics[static_cast<std::size_t>(m)].deviation * this->Statistics[static_cast<std::size_t>(m)].deviation
-      : std::max(0.0, moments[1] / static_cast<double>(n) - mean * mean);
+      : std::max(0.0, moments[1] / static_cast<double>(ln) - mean * mean);
     report.inputMean = 0.0;
     report.inputScale = 1.0;
     if (p.normalize)
@@ -604,16 +660,16 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       const float fm = static_cast<float>(mean);
       const float fi = static_cast<float>(1.0 / scale);
 #pragma omp parallel for schedule(static)
-      for (long long i = 0; i < static_cast<long long>(n); ++i)
+      for (long long i = 0; i < static_cast<long long>(ln); ++i)
       {
         input[static_cast<std::size_t>(i)] = (input[static_cast<std::size_t>(i)] - fm) * fi;
       }
     }
 
-    const Dims support = supportFor(dims, p.filterSizes[static_cast<std::size_t>(m)]);
-    const Dims coding = codingDims(dims, support, p.boundary);
+    const Dims support = this->levelSupport(dims, m);
+    const Dims coding = codingDims(grid, support, p.boundary);
     const Shape cs = shapeOf(coding);
-    const bool padded = coding != dims;
+    const bool padded = coding != grid;
     report.support = support;
     report.codingGrid = coding;
     std::vector<float> paddedSignal;
@@ -621,30 +677,43 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     if (padded)
     {
       paddedSignal.resize(cs.count());
-      mirrorPad(input.data(), dims, coding, paddedSignal.data());
+      mirrorPad(input.data(), grid, coding, paddedSignal.data());
       codingSignal = paddedSignal.data();
     }
-    // the level's raw responses: the caller's arrays, or the kernel's own when only pooled ones are asked for
-    std::vector<float> ownRaw;
+    // the level's responses on its grid: the caller's arrays, or the kernel's own when only
+    // pooled ones are asked for or the grid is coarse (they are expanded into the caller's)
+    const auto first = features.begin() + m * perLevel;
+    const std::vector<float*> callerRaw =
+      p.responses == Responses::Pooled ? std::vector<float*>() : std::vector<float*>(first, first + K);
+    const std::vector<float*> callerPooled = p.responses == Responses::Pooled ? std::vector<float*>(first, first + K)
+      : p.responses == Responses::RawAndPooled                                ? std::vector<float*>(first + K, first + 2 * K)
+                                                                              : std::vector<float*>();
+    std::vector<float> ownRaw, ownPooled;
     std::vector<float*> levelFeatures;
     std::vector<float*> levelPooled;
-    const auto first = features.begin() + m * perLevel;
-    if (p.responses == Responses::Pooled)
+    if (callerRaw.empty() || coarse)
     {
-      ownRaw.resize(static_cast<std::size_t>(K) * n);
+      ownRaw.resize(static_cast<std::size_t>(K) * ln);
       for (int k = 0; k < K; ++k)
       {
-        levelFeatures.push_back(ownRaw.data() + static_cast<std::size_t>(k) * n);
+        levelFeatures.push_back(ownRaw.data() + static_cast<std::size_t>(k) * ln);
       }
-      levelPooled.assign(first, first + K);
     }
     else
     {
-      levelFeatures.assign(first, first + K);
-      if (p.responses == Responses::RawAndPooled)
+      levelFeatures = callerRaw;
+    }
+    if (!callerPooled.empty() && coarse)
+    {
+      ownPooled.resize(static_cast<std::size_t>(K) * ln);
+      for (int k = 0; k < K; ++k)
       {
-        levelPooled.assign(first + K, first + 2 * K);
+        levelPooled.push_back(ownPooled.data() + static_cast<std::size_t>(k) * ln);
       }
+    }
+    else
+    {
+      levelPooled = callerPooled;
     }
 
     // the best initial penalty depends on lambda relative to the signal's spread
@@ -712,8 +781,8 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
       else
       {
-        const MosaicPlan plan = planMosaic(dims, support, p.learningVoxels);
-        const std::vector<float> mosaic = buildMosaic(plan, input.data(), dims, p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
+        const MosaicPlan plan = planMosaic(grid, support, p.learningVoxels);
+        const std::vector<float> mosaic = buildMosaic(plan, input.data(), grid, p.seed, static_cast<std::uint64_t>(p.firstLevel + m));
         SparseCoder learner(shapeOf(plan.shape), K);
         learner.setSignal(mosaic.data());
         if (p.patchInitialisation)
@@ -777,7 +846,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     }
     report.lambdaMax = coder->lambdaMax();
     codingProgress.checkpoint();
-    const Shape crop = shapeOf(dims);
+    const Shape crop = shapeOf(grid);
     report.finalObjective = coder->responses(levelFeatures, reconstruction.data(), &report.finalDataFidelity,
       padded ? &crop : nullptr);
     coder.reset();
@@ -796,12 +865,29 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
         codingProgress.checkpoint();
         const float* r = levelFeatures[static_cast<std::size_t>(k)];
         float* out = levelPooled[static_cast<std::size_t>(k)];
-#pragma omp parallel for schedule(static) if (worthParallel(n))
-        for (long long i = 0; i < static_cast<long long>(n); ++i)
+#pragma omp parallel for schedule(static) if (worthParallel(ln))
+        for (long long i = 0; i < static_cast<long long>(ln); ++i)
         {
           out[static_cast<std::size_t>(i)] = std::fabs(r[static_cast<std::size_t>(i)]);
         }
-        features::gaussianSmooth(out, dims, sigma, out, work);
+        features::gaussianSmooth(out, grid, sigma, out, work);
+      }
+    }
+    if (coarse)
+    {
+      // back to the volume's grid: the caller's arrays are written only here
+      const int factor = 1 << this->levelShift(m);
+      for (int k = 0; k < K; ++k)
+      {
+        codingProgress.checkpoint();
+        if (!callerRaw.empty())
+        {
+          expand(levelFeatures[static_cast<std::size_t>(k)], grid, factor, dims, callerRaw[static_cast<std::size_t>(k)]);
+        }
+        if (!callerPooled.empty())
+        {
+          expand(levelPooled[static_cast<std::size_t>(k)], grid, factor, dims, callerPooled[static_cast<std::size_t>(k)]);
+        }
       }
     }
     if (this->KeepReconstruction && m == L - 1)
@@ -814,6 +900,10 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     if (p.hierarchical)
     {
       input.swap(reconstruction);
+    }
+    else if (coarse)
+    {
+      input = volume;
     }
     else
     {

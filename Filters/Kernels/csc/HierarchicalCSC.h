@@ -65,6 +65,18 @@ enum class Responses : int
   RawAndPooled = 2,
 };
 
+// The grid a level is coded on. Full: the volume's, at every level (the paper's). Pyramid: level m
+// (from 1) codes its input reduced by 2^(m-1) per axis (binomial prefilter, then every other
+// voxel; csc/Pyramid.h), with atoms of FilterSizes[m] / 2^(m-1) voxels (rounded up), and its
+// responses are interpolated back (trilinearly) to the volume's grid: the coarse levels' atoms
+// describe large structures, which the reduced grid still holds, at 1/8 and 1/64 of the voxels.
+// Hierarchical: level m+1's input is level m's reconstruction on level m's grid, reduced once.
+enum class LevelResolution : int
+{
+  Full = 0,
+  Pyramid = 1,
+};
+
 struct HierarchicalParameters
 {
   int levels = 3;
@@ -80,6 +92,7 @@ struct HierarchicalParameters
   bool patchInitialisation = false; // initial atoms from the signal's peaks of local energy, not random
   Boundary boundary = Boundary::Circular;
   Responses responses = Responses::Raw;
+  LevelResolution levelResolution = LevelResolution::Full;
   double poolingScale = 0.25; // pooling sigma per axis, in units of the atom's size along it
   bool normalize = true;
   bool hierarchical = true; // false: every level codes the volume, not the previous approximation
@@ -137,6 +150,12 @@ public:
 
   // Atoms per level, clamped to the grid.
   static std::array<int, 3> supportFor(const std::array<int, 3>& dims, int filterSize);
+  // The grid level m (from 0) of a volume of `dims` voxels is coded on: dims, or with Pyramid
+  // dims reduced m times (csc/Pyramid.h); 1 << levelShift(m) is its voxels' size in the volume's.
+  std::array<int, 3> levelGrid(const std::array<int, 3>& dims, int level) const;
+  int levelShift(int level) const;
+  // Level m's atoms: FilterSizes[m] (with Pyramid divided by 2^m, rounded up), clamped to levelGrid.
+  std::array<int, 3> levelSupport(const std::array<int, 3>& dims, int level) const;
 
   // Dictionaries to code with instead of learning: one per level, each with `atoms` atoms of the
   // support supportFor(dims, filterSizes[m]) (checked by validate()).
@@ -147,8 +166,8 @@ public:
   // codes come out zero (lambda >= lambda_max of this block) is a result, not an error; the
   // caller checks the whole volume's constancy and lambda_max.
   void setLevelStatistics(std::vector<LevelStatistics> statistics);
-  // Keep the last level's reconstruction (sum of its responses, in its standardised units), the
-  // next level's input, for reconstruction() after run().
+  // Keep the last level's reconstruction (sum of its responses, in its standardised units, on
+  // the level's grid), the next level's input, for reconstruction() after run().
   void setKeepReconstruction(bool keep) { this->KeepReconstruction = keep; }
   const std::vector<float>& reconstruction() const { return this->Reconstruction; }
 
