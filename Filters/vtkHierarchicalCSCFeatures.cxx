@@ -194,6 +194,7 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "BlackoutFraction: " << this->BlackoutFraction << "\n";
   os << indent << "Boundary: " << (this->Boundary == PADDED ? "Padded" : "Circular") << "\n";
+  os << indent << "LevelResolution: " << (this->LevelResolution == PYRAMID ? "Pyramid" : "Full") << "\n";
   os << indent << "InitialAtoms: " << (this->InitialAtoms == PATCHES ? "Patches" : "Random") << "\n";
   os << indent << "Responses: " << (this->Responses == RAW ? "Raw" : (this->Responses == POOLED ? "Pooled" : "Raw and Pooled"))
      << "\n";
@@ -588,6 +589,10 @@ int vtkHierarchicalCSCFeatures::RequestData(
   {
     error = "Boundary must be 0 (Circular) or 1 (Padded); got " + std::to_string(this->Boundary) + ".";
   }
+  else if (this->LevelResolution != FULL && this->LevelResolution != PYRAMID)
+  {
+    error = "LevelResolution must be 0 (Full) or 1 (Pyramid); got " + std::to_string(this->LevelResolution) + ".";
+  }
   else if (this->LearningVoxels < 4096)
   {
     error = "LearningVoxels must be at least 4096 (a 16x16x16 block); got " + std::to_string(this->LearningVoxels) + ".";
@@ -628,6 +633,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.blackoutFraction = this->BlackoutFraction;
   p.boundary = this->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
   p.responses = static_cast<sparsevr::csc::Responses>(this->Responses);
+  p.levelResolution = static_cast<sparsevr::csc::LevelResolution>(this->LevelResolution);
   p.patchInitialisation = this->InitialAtoms == PATCHES;
   p.normalize = this->Normalize;
   p.hierarchical = this->Hierarchical;
@@ -813,7 +819,11 @@ int vtkHierarchicalCSCFeatures::RequestData(
   blockOptions.maxBlockVoxels = static_cast<std::size_t>(this->BlockVoxels);
   blockOptions.slabs = distributed && this->DistributedCoding == SLABS && this->BlockVoxels == 0;
   std::string notice;
-  if (blockOptions.slabs)
+  if (blockwise)
+  {
+    error = sparsevr::csc::BlockwiseCoding(p, blockOptions).unsupported();
+  }
+  if (error.empty() && blockOptions.slabs)
   {
     // the feature arrays and level inputs of the piece, and the rank's share of the largest
     // level's coding; slabs cannot be made smaller than 1/N of the grid, so a shortfall is an error
@@ -835,7 +845,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
       error = msg.str();
     }
   }
-  else if (blockwise)
+  else if (error.empty() && blockwise)
   {
     // the feature arrays, the level inputs, and rank 0's learning on at most LearningVoxels
     // voxels stay; the rest of the memory holds one block's coding

@@ -137,6 +137,19 @@ public:
   vtkGetMacro(Boundary, int);
   ///@}
 
+  enum LevelResolutions
+  {
+    FULL = 0,
+    PYRAMID = 1
+  };
+  ///@{
+  /// LevelResolution: FULL codes every level on the volume's grid (the paper's); PYRAMID codes
+  /// level m on its input reduced by 2^(m-1) with atoms of FilterSizes[m] / 2^(m-1) voxels and
+  /// interpolates its responses back (csc/HierarchicalCSC.h). Pyramid codes whole volumes only.
+  vtkSetMacro(LevelResolution, int);
+  vtkGetMacro(LevelResolution, int);
+  ///@}
+
   enum InitialAtomsModes
   {
     RANDOM = 0,
@@ -295,6 +308,7 @@ protected:
   double Tolerance = 0.01;
   double BlackoutFraction = 0.125;
   int Boundary = CIRCULAR;
+  int LevelResolution = FULL;
   int Responses = RAW_AND_POOLED;
   int InitialAtoms = PATCHES;
   bool Normalize = true;

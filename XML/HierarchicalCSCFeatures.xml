@@ -178,6 +178,24 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="LevelResolution"
+                         label="Level Resolution"
+                         command="SetLevelResolution"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Full" />
+          <Entry value="1" text="Pyramid" />
+        </EnumerationDomain>
+        <Documentation>
+          The grid each level is coded on. Full: the volume's, at every level (the paper's).
+          Pyramid: level m is coded on its input reduced by 2^(m-1) per axis (binomial
+          prefilter, then every other voxel), with atoms of Filter Sizes / 2^(m-1) voxels, and
+          its responses are interpolated back to the volume's grid: the large atoms' levels
+          cost 1/8 and 1/64 of their voxels. Pyramid codes whole volumes only, so far: blockwise
+          and distributed coding refuse it.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="InitialAtoms"
                          label="Initial Atoms"
                          command="SetInitialAtoms"

@@ -520,6 +520,20 @@ std::size_t BlockwiseCoding::blockVoxelsFor(const Extent& whole, const Extent& p
   return 0;
 }
 
+std::string BlockwiseCoding::unsupported() const
+{
+  if (this->Parameters.levelResolution != LevelResolution::Pyramid)
+  {
+    return "";
+  }
+  // the blocks' halos and the slabs' transforms are planned on the volume's grid at every level
+  return std::string("LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded ") +
+    (this->Options.slabs ? "in slabs over several MPI ranks"
+                         : "in blocks (several MPI ranks, BlockVoxels, a FeatureFolder, or a volume whose whole-volume "
+                           "coding does not fit in memory)") +
+    ": set LevelResolution Full.";
+}
+
 void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Extent& piece, const PieceLayout& layout,
   Communicator& comm, const std::vector<float*>& features, const ProgressRange& progress,
   const std::function<bool()>& abortRequested)
@@ -530,13 +544,9 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   const int L = p.levels, K = p.atoms;
   // feature arrays per level: the raw and/or pooled responses (HierarchicalCSC::run's layout)
   const int P = HierarchicalCSC(p).outputsPerLevel();
-  if (p.levelResolution == LevelResolution::Pyramid)
+  if (!this->unsupported().empty())
   {
-    // the blocks' halos and the slabs' transforms are planned on the volume's grid at every level
-    throw InputError(std::string("LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded ") +
-      (this->Options.slabs ? "in slabs over several MPI ranks" : "in blocks (several MPI ranks, BlockVoxels, a FeatureFolder, "
-                                                                 "or a volume whose whole-volume coding does not fit in memory)") +
-      ": set LevelResolution Full.");
+    throw InputError(this->unsupported());
   }
   {
     HierarchicalCSC check(p);

@@ -65,6 +65,10 @@ public:
 
   void setDictionaries(std::vector<Dictionary> dictionaries) { this->Given = std::move(dictionaries); }
 
+  // Why these settings cannot be coded in blocks or slabs (run() throws it as an InputError),
+  // empty when they can.
+  std::string unsupported() const;
+
   // The blocks `piece` is cut into (at most maxBlockVoxels voxels each, as cubic as the axes
   // allow), tiling it.
   std::vector<Extent> planBlocks(const Extent& piece) const;

@@ -25,7 +25,8 @@ RunSpec (the JSON given to run_pipeline.py; a list of them runs in one process):
 Synthetic Scene name, or "file:<name>.vti" in --data-dir), size, noise, scene_seed, method
 (Tzeng11 | Kniss3 | FilterBank | CSC-single | CSC-multiscale | CSC-hierarchical | Bank+CSC |
 Auto), csc {levels, atoms, filter_sizes, blackout, hierarchical, responses, learning_iterations,
-coding_iterations, learning_voxels, tolerance, seed; absent keys keep the filter's defaults},
+coding_iterations, learning_voxels, tolerance, seed, level_resolution (0 Full, 1 Pyramid); absent
+keys keep the filter's defaults},
 forest {trees, seed, extra_seeds (more forests on the same features: Dice is their mean), ...},
 seeding {slices, max_per_class, erosion, seed, imbalance, given}, group (which experiment the
 run belongs to), memberships (the sweeps and values a stability run counts in).
@@ -72,6 +73,8 @@ SCENES = ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAndRo
 ABLATION_SCENES = ["Alphabet", "OverlappingAlphabet"]
 LARGE_NOISES = [0.0, 0.35, 0.7]
 LARGE_SEED = 5
+RESOLUTIONS = ["Full", "Pyramid"]
+RESOLUTION_MEAN, RESOLUTION_CASE = 0.005, 0.02
 
 
 def ablations():
@@ -128,6 +131,26 @@ def build_grid(quick, data_dir):
                     spec.update(json.loads(json.dumps(m)))
                     spec["forest"] = {"trees": trees_of(m, 100)}
                     runs.append(spec)
+
+    # LevelResolution A/B (group resolution): the default pipeline with Full and with Pyramid on
+    # every case of the main grid and of size96, the two runs of a case one after the other so
+    # that they share the machine's load; the default becomes Pyramid only if its mean Dice is
+    # within RESOLUTION_MEAN of Full's and no case is worse by more than RESOLUTION_CASE.
+    if not quick:
+        cases = [(scene, size, noise, 0) for scene in SCENES for noise in noises]
+        cases += [("file:" + name, None, None, 0) for name in ("em-membranes.vti", "flair-lesion.vti")
+                  if os.path.exists(os.path.join(data_dir, name))]
+        cases += [(scene, 96, noise, LARGE_SEED) for scene in SCENES for noise in LARGE_NOISES]
+        for scene, case_size, noise, seed in cases:
+            for resolution in RESOLUTIONS:
+                spec = {"group": "resolution", "scene": scene, "noise": noise, "resolution": resolution}
+                if scene.startswith("file:"):
+                    spec["seeding"] = {"given": True}
+                else:
+                    spec.update({"size": case_size, "scene_seed": seed, "seeding": {"seed": seed}})
+                spec.update(json.loads(json.dumps(csc_method("Bank+CSC", level_resolution=RESOLUTIONS.index(resolution)))))
+                spec["forest"] = {"trees": trees}
+                runs.append(spec)
 
     # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
     for m in (DEFAULT, CSC_ALONE):
@@ -214,7 +237,7 @@ CSV_COLUMNS = ["group", "scene", "noise", "method", "atoms", "levels", "filter_s
                "hierarchical", "learning_iterations", "coding_iterations", "trees", "trees_used",
                "seed", "sweep_value", "seed_count", "feature_count", "bank_s", "feature_s", "train_s", "predict_s", "total_s",
                "peak_rss_mib", "mean_dice", "mean_dice_std", "forest_seeds", "per_class_dice", "predicted_classes", "finite",
-               "oob_accuracy", "auto_features", "error"]
+               "oob_accuracy", "auto_features", "resolution", "error"]
 
 
 def csv_row(r):
@@ -238,7 +261,8 @@ def csv_row(r):
         "per_class_dice": ";".join("%s=%.4f" % (k, v) for k, v in dice.items() if v is not None),
         "predicted_classes": r.get("predicted_classes", ""), "finite": r.get("finite", ""),
         "oob_accuracy": r.get("oob_accuracy", ""),
-        "auto_features": " ".join(r.get("auto_features", [])), "error": r.get("error", ""),
+        "auto_features": " ".join(r.get("auto_features", [])), "resolution": r.get("resolution", ""),
+        "error": r.get("error", ""),
     }
 
 
@@ -404,6 +428,55 @@ def size96_section(ok):
     return lines
 
 
+def resolution_section(ok):
+    """The LevelResolution A/B: the default pipeline with Full and Pyramid per case, side by side."""
+    runs = [r for r in ok if r.get("group") == "resolution"]
+    table = {}
+    for r in runs:
+        table[((r["scene"], r.get("size"), r["noise"]), r["resolution"])] = r
+    cases = sorted(set(c for c, _ in table if all((c, m) in table for m in RESOLUTIONS)),
+                   key=lambda c: (c[1] or 64, c[0].startswith("file:"), SCENES.index(c[0]) if c[0] in SCENES else 99,
+                                  str(c[2])))
+    if not cases:
+        return []
+    seeds = max(r.get("forest_seeds", 1) for r in runs)
+    lines = ["", "## LevelResolution Full against Pyramid (Bank+CSC; mean Dice over %d forest seeds / seconds, "
+             "features + forest; a case's two runs one after the other)" % seeds, "",
+             "| case | Full | Pyramid | Pyramid − Full (Dice) | Pyramid / Full (time) | Pyramid / Full (CSC time) |",
+             "|---|---|---|---|---|---|"]
+
+    def csc_s(r):
+        return r["feature_s"] - r.get("bank_s", 0.0)
+
+    for c in cases:
+        f, p = table[(c, "Full")], table[(c, "Pyramid")]
+        name = case_name(c[0], c[2]) + ("" if c[1] in (None, 64) else " (%d³)" % c[1])
+        lines.append("| %s | %.3f / %.1f | %.3f / %.1f | %+.3f | %.2f | %.2f |" % (
+            name, f["mean_dice"], f["total_s"], p["mean_dice"], p["total_s"], p["mean_dice"] - f["mean_dice"],
+            p["total_s"] / f["total_s"], csc_s(p) / csc_s(f)))
+    verdicts = []
+    for label, subset in (("64³ and real", [c for c in cases if c[1] != 96]), ("96³", [c for c in cases if c[1] == 96]),
+                          ("all", cases)):
+        if not subset:
+            continue
+        full = statistics.mean(table[(c, "Full")]["mean_dice"] for c in subset)
+        pyramid = statistics.mean(table[(c, "Pyramid")]["mean_dice"] for c in subset)
+        time_ratio = (sum(table[(c, "Pyramid")]["total_s"] for c in subset) /
+                      sum(table[(c, "Full")]["total_s"] for c in subset))
+        csc_ratio = sum(csc_s(table[(c, "Pyramid")]) for c in subset) / sum(csc_s(table[(c, "Full")]) for c in subset)
+        lines.append("| **mean, %s (%d)** | **%.3f** | **%.3f** | %+.3f | %.2f | %.2f |" % (
+            label, len(subset), full, pyramid, pyramid - full, time_ratio, csc_ratio))
+        if label == "all":
+            worst = min(subset, key=lambda c: table[(c, "Pyramid")]["mean_dice"] - table[(c, "Full")]["mean_dice"])
+            drop = table[(worst, "Pyramid")]["mean_dice"] - table[(worst, "Full")]["mean_dice"]
+            passes = pyramid - full >= -RESOLUTION_MEAN and drop >= -RESOLUTION_CASE
+            verdicts.append("Rule (Pyramid becomes the default if its mean Dice is within %.3f of Full's and no case "
+                            "is worse by more than %.2f): mean %+.4f, worst case %s %+.3f: %s." % (
+                                RESOLUTION_MEAN, RESOLUTION_CASE, pyramid - full, case_name(worst[0], worst[2]), drop,
+                                "passes" if passes else "fails"))
+    return lines + [""] + verdicts
+
+
 def summary(results, output, quick):
     ok = [r for r in results if "error" not in r]
     lines = ["# SparseVR evaluation%s" % (" (quick mode)" if quick else ""), ""]
@@ -516,6 +589,7 @@ def summary(results, output, quick):
                 a["mean_dice"] - h["mean_dice"], a["total_s"] / table[(c, best)]["total_s"]))
 
     lines += size96_section(ok)
+    lines += resolution_section(ok)
 
     # The paper's ablations (CSC alone, the CSC defaults but for what is ablated).
     ablation_cases = [c for c in cases if c[0] in ABLATION_SCENES]
@@ -594,7 +668,7 @@ def main():
     grid = [s for s in build_grid(args.quick, data_dir) if s["group"].startswith(args.only)]
     if args.forest_seeds > 1:
         for spec in grid:
-            if spec["group"] in ("main", "size96"):
+            if spec["group"] in ("main", "size96", "resolution"):
                 spec["forest"]["extra_seeds"] = list(range(1, args.forest_seeds))
     print("evaluate: %d runs" % len(grid))
     results = []

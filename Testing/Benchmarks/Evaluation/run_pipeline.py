@@ -118,7 +118,8 @@ def run(spec):
         for key, prop in (("levels", "Levels"), ("atoms", "AtomsPerLevel"), ("filter_sizes", "FilterSizes"),
                           ("blackout", "BlackoutFraction"), ("learning_iterations", "LearningIterations"),
                           ("coding_iterations", "CodingIterations"), ("seed", "RandomSeed"),
-                          ("learning_voxels", "LearningVoxels"), ("tolerance", "Tolerance")):
+                          ("learning_voxels", "LearningVoxels"), ("tolerance", "Tolerance"),
+                          ("level_resolution", "LevelResolution")):
             if key in csc:
                 setattr(features, prop, csc[key])
         if "responses" in csc:
