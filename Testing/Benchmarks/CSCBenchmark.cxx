@@ -8,8 +8,13 @@
 //   CSCBenchmark features <n> [name=value ...]
 //                                        full hierarchical features (defaults unless overridden:
 //                                        levels, atoms, sizes=7,15,31, lambda, learn, code, tol,
-//                                        boundary=circular|padded, blackout, learnvoxels, scene)
-//                                        with wall time, peak RSS (VmHWM) and iterations per level;
+//                                        boundary=circular|padded, blackout, learnvoxels, scene,
+//                                        responses=raw|pooled|both, init=random|patches,
+//                                        resolution=full|pyramid|both) with wall time, peak RSS
+//                                        (VmHWM) and iterations per level; resolution=both codes
+//                                        the volume with Full, then Pyramid, in this process and
+//                                        prints Pyramid's time over Full's (a ratio measured side
+//                                        by side, under the same load);
 //                                        dump=<file> writes intensity, labels and features for
 //                                        CSCFeatureQuality.py (random-forest Dice of the features)
 //   CSCBenchmark boundary <n>            feature error near the faces, Circular vs Padded, on a
@@ -200,6 +205,7 @@ int featuresBenchmark(int n, int argc, char** argv)
   HierarchicalParameters p;
   int kind = 1;
   std::string dump;
+  std::vector<LevelResolution> resolutions{ LevelResolution::Full };
   for (int i = 0; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -228,6 +234,14 @@ int featuresBenchmark(int n, int argc, char** argv)
       dump = v;
     else if (option(a, "boundary", v))
       p.boundary = v == "padded" ? Boundary::Padded : Boundary::Circular;
+    else if (option(a, "responses", v))
+      p.responses = v == "pooled" ? Responses::Pooled : v == "both" ? Responses::RawAndPooled : Responses::Raw;
+    else if (option(a, "init", v))
+      p.patchInitialisation = v == "patches";
+    else if (option(a, "resolution", v))
+      resolutions = v == "both" ? std::vector<LevelResolution>{ LevelResolution::Full, LevelResolution::Pyramid }
+        : v == "pyramid"        ? std::vector<LevelResolution>{ LevelResolution::Pyramid }
+                                : std::vector<LevelResolution>{ LevelResolution::Full };
     else if (option(a, "sizes", v))
     {
       p.filterSizes.clear();
@@ -251,54 +265,69 @@ int featuresBenchmark(int n, int argc, char** argv)
   std::printf("features at %d^3: %d levels x %d atoms, sizes", n, p.levels, p.atoms);
   for (int s : p.filterSizes)
     std::printf(" %d", s);
-  std::printf(", lambda %g, learn %d, code %d, tol %g, %s, blackout %g, learning voxels %zu, %d threads, load %s\n",
+  const char* responseNames[] = { "raw", "pooled", "raw and pooled" };
+  std::printf(", lambda %g, learn %d, code %d, tol %g, %s, blackout %g, learning voxels %zu, %s responses, %s "
+              "initial atoms, %d threads, load %s\n",
     p.lambda, p.learningIterations, p.codingIterations, p.tolerance,
-    p.boundary == Boundary::Padded ? "padded" : "circular", p.blackoutFraction, p.learningVoxels, maxThreads(),
+    p.boundary == Boundary::Padded ? "padded" : "circular", p.blackoutFraction, p.learningVoxels,
+    responseNames[static_cast<int>(p.responses)], p.patchInitialisation ? "patch" : "random", maxThreads(),
     loadAverage().c_str());
   std::vector<int> labels;
   const std::vector<float> volume = scene(kind, n, n, n, &labels);
   const Extent e = Extent::fromDimensions(n, n, n);
-  HierarchicalCSC h(p);
-  const MemoryEstimate m = h.estimateMemory({ n, n, n });
-  std::printf("  estimate: features %s + work %s\n", formatBytes(static_cast<double>(m.features)).c_str(),
-    formatBytes(static_cast<double>(m.work)).c_str());
-  const std::size_t before = peakResidentBytes();
-  std::vector<std::vector<float>> storage(static_cast<std::size_t>(p.levels * p.atoms));
-  std::vector<float*> features;
-  for (auto& f : storage)
+  std::vector<double> seconds;
+  for (LevelResolution resolution : resolutions)
   {
-    f.assign(e.count(), 0.0f); // touched, as VTK arrays would be
-    features.push_back(f.data());
-  }
-  const double t0 = now();
-  h.run(volume.data(), e, features, ProgressRange(nullptr));
-  const double total = now() - t0;
-  std::printf("  wall %.1f s, peak RSS %s (before the run: %s)\n", total,
-    formatBytes(static_cast<double>(peakResidentBytes())).c_str(), formatBytes(static_cast<double>(before)).c_str());
-  for (std::size_t l = 0; l < h.reports().size(); ++l)
-  {
-    const LevelReport& r = h.reports()[l];
-    std::printf("  level %zu: atoms %dx%dx%d, learning on %dx%dx%d (%d cells) %d it %.1f s; coding on %dx%dx%d %d it "
-                "%s %.1f s (r %.1e s %.1e); objective %.4g\n",
-      l + 1, r.support[0], r.support[1], r.support[2], r.learningGrid[0], r.learningGrid[1], r.learningGrid[2],
-      r.learningCells, r.learningIterations, r.learningSeconds, r.codingGrid[0], r.codingGrid[1], r.codingGrid[2],
-      r.codingIterations, r.converged ? "converged" : "(cap)", r.codingSeconds, r.codingPrimal.back(),
-      r.codingDual.back(), r.finalObjective);
-  }
-  if (!dump.empty())
-  {
-    // raw little-endian: int32 n, levels, atoms; float32 intensity[n^3]; int32 labels[n^3];
-    // float32 features[levels * atoms][n^3]
-    std::ofstream out(dump, std::ios::binary);
-    const int header[3] = { n, p.levels, p.atoms };
-    out.write(reinterpret_cast<const char*>(header), sizeof(header));
-    out.write(reinterpret_cast<const char*>(volume.data()), static_cast<std::streamsize>(volume.size() * sizeof(float)));
-    out.write(reinterpret_cast<const char*>(labels.data()), static_cast<std::streamsize>(labels.size() * sizeof(int)));
-    for (const auto& f : storage)
+    p.levelResolution = resolution;
+    std::printf(" LevelResolution %s:\n", resolution == LevelResolution::Pyramid ? "Pyramid" : "Full");
+    HierarchicalCSC h(p);
+    const MemoryEstimate m = h.estimateMemory({ n, n, n });
+    std::printf("  estimate: features %s + work %s\n", formatBytes(static_cast<double>(m.features)).c_str(),
+      formatBytes(static_cast<double>(m.work)).c_str());
+    const std::size_t before = peakResidentBytes();
+    std::vector<std::vector<float>> storage(static_cast<std::size_t>(p.levels * h.outputsPerLevel()));
+    std::vector<float*> features;
+    for (auto& f : storage)
     {
-      out.write(reinterpret_cast<const char*>(f.data()), static_cast<std::streamsize>(f.size() * sizeof(float)));
+      f.assign(e.count(), 0.0f); // touched, as VTK arrays would be
+      features.push_back(f.data());
     }
-    std::printf("  features written to %s\n", dump.c_str());
+    const double t0 = now();
+    h.run(volume.data(), e, features, ProgressRange(nullptr));
+    const double total = now() - t0;
+    seconds.push_back(total);
+    std::printf("  wall %.1f s, peak RSS %s (the process's; before the run: %s)\n", total,
+      formatBytes(static_cast<double>(peakResidentBytes())).c_str(), formatBytes(static_cast<double>(before)).c_str());
+    for (std::size_t l = 0; l < h.reports().size(); ++l)
+    {
+      const LevelReport& r = h.reports()[l];
+      std::printf("  level %zu: atoms %dx%dx%d, learning on %dx%dx%d (%d cells) %d it %.1f s; coding on %dx%dx%d %d it "
+                  "%s %.1f s (r %.1e s %.1e); objective %.4g\n",
+        l + 1, r.support[0], r.support[1], r.support[2], r.learningGrid[0], r.learningGrid[1], r.learningGrid[2],
+        r.learningCells, r.learningIterations, r.learningSeconds, r.codingGrid[0], r.codingGrid[1], r.codingGrid[2],
+        r.codingIterations, r.converged ? "converged" : "(cap)", r.codingSeconds, r.codingPrimal.back(),
+        r.codingDual.back(), r.finalObjective);
+    }
+    if (!dump.empty())
+    {
+      // raw little-endian: int32 n, levels, atoms; float32 intensity[n^3]; int32 labels[n^3];
+      // float32 features[levels * atoms][n^3]
+      std::ofstream out(dump, std::ios::binary);
+      const int header[3] = { n, p.levels, p.atoms };
+      out.write(reinterpret_cast<const char*>(header), sizeof(header));
+      out.write(reinterpret_cast<const char*>(volume.data()), static_cast<std::streamsize>(volume.size() * sizeof(float)));
+      out.write(reinterpret_cast<const char*>(labels.data()), static_cast<std::streamsize>(labels.size() * sizeof(int)));
+      for (const auto& f : storage)
+      {
+        out.write(reinterpret_cast<const char*>(f.data()), static_cast<std::streamsize>(f.size() * sizeof(float)));
+      }
+      std::printf("  features written to %s\n", dump.c_str());
+    }
+  }
+  if (seconds.size() == 2)
+  {
+    std::printf("  Pyramid / Full wall time: %.3f (%.1f s / %.1f s, load %s)\n", seconds[1] / seconds[0], seconds[1],
+      seconds[0], loadAverage().c_str());
   }
   return 0;
 }

@@ -442,11 +442,12 @@ def resolution_section(ok):
     seeds = max(r.get("forest_seeds", 1) for r in runs)
     lines = ["", "## LevelResolution Full against Pyramid (Bank+CSC; mean Dice over %d forest seeds / seconds, "
              "features + forest; a case's two runs one after the other)" % seeds, "",
-             "| case | Full | Pyramid | Pyramid − Full (Dice) | Pyramid / Full (time) | Pyramid / Full (CSC time) |",
+             "| case | Full | Pyramid | Pyramid − Full (Dice) | Pyramid / Full (time) | Pyramid / Full (CSC CPU time) |",
              "|---|---|---|---|---|---|"]
 
     def csc_s(r):
-        return r["feature_s"] - r.get("bank_s", 0.0)
+        # the CSC stage's CPU seconds (all threads): the wall time follows the machine's load
+        return r["feature_cpu_s"] - r["bank_cpu_s"]
 
     for c in cases:
         f, p = table[(c, "Full")], table[(c, "Pyramid")]

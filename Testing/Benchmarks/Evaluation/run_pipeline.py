@@ -133,6 +133,9 @@ def run(spec):
 
 
     start = time.perf_counter()
+    # the process's CPU time (all threads) beside the wall time: on a machine shared with other
+    # jobs the wall time of a run follows their load, its CPU time much less
+    cpu_start = time.process_time()
     if method in ("Tzeng11", "Kniss3"):
         features = IntensityFeatures(Input=volume, Method=method)
     elif method == "FilterBank":
@@ -141,11 +144,13 @@ def run(spec):
         bank = FilterBankFeatures(Input=volume)
         bank.UpdatePipeline()
         timings["bank_s"] = time.perf_counter() - start
+        timings["bank_cpu_s"] = time.process_time() - cpu_start
         features = csc_filter(bank)
     else:
         features = csc_filter(volume)
     features.UpdatePipeline()
     timings["feature_s"] = time.perf_counter() - start
+    timings["feature_cpu_s"] = time.process_time() - cpu_start
     if "csc" in spec or method in ("Bank+CSC", "Auto"):
         # the model actually used (Auto's choice, or the filter's defaults), so that the run is
         # charted and listed with its model size
