@@ -172,6 +172,25 @@ vtkHierarchicalCSCFeatures::vtkHierarchicalCSCFeatures()
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
   this->ScalarsName = vtkSparseVRDataUtilities::IntensityArrayName();
+  const sparsevr::csc::HierarchicalParameters d = sparsevr::csc::filterDefaults();
+  this->Levels = d.levels;
+  this->AtomsPerLevel = d.atoms;
+  this->FilterSizes = d.filterSizes;
+  this->Lambda = d.lambda;
+  this->Rho = d.rho;
+  this->Relaxation = d.relaxation;
+  this->LearningIterations = d.learningIterations;
+  this->CodingIterations = d.codingIterations;
+  this->Tolerance = d.tolerance;
+  this->BlackoutFraction = d.blackoutFraction;
+  this->Boundary = d.boundary == sparsevr::csc::Boundary::Padded ? PADDED : CIRCULAR;
+  this->LevelResolution = d.levelResolution == sparsevr::csc::LevelResolution::Pyramid ? PYRAMID : FULL;
+  this->Responses = static_cast<int>(d.responses);
+  this->InitialAtoms = d.patchInitialisation ? PATCHES : RANDOM;
+  this->Normalize = d.normalize;
+  this->Hierarchical = d.hierarchical;
+  this->RandomSeed = static_cast<int>(d.seed);
+  this->LearningVoxels = static_cast<int>(d.learningVoxels);
 }
 
 void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)

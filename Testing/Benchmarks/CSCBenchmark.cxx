@@ -36,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -275,7 +276,7 @@ int featuresBenchmark(int n, int argc, char** argv)
   std::vector<int> labels;
   const std::vector<float> volume = scene(kind, n, n, n, &labels);
   const Extent e = Extent::fromDimensions(n, n, n);
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpuSeconds;
   for (LevelResolution resolution : resolutions)
   {
     p.levelResolution = resolution;
@@ -293,10 +294,12 @@ int featuresBenchmark(int n, int argc, char** argv)
       features.push_back(f.data());
     }
     const double t0 = now();
+    const std::clock_t c0 = std::clock(); // the process's CPU time, all threads: less moved by other jobs
     h.run(volume.data(), e, features, ProgressRange(nullptr));
     const double total = now() - t0;
     seconds.push_back(total);
-    std::printf("  wall %.1f s, peak RSS %s (the process's; before the run: %s)\n", total,
+    cpuSeconds.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+    std::printf("  wall %.1f s, CPU %.1f s, peak RSS %s (the process's; before the run: %s)\n", total, cpuSeconds.back(),
       formatBytes(static_cast<double>(peakResidentBytes())).c_str(), formatBytes(static_cast<double>(before)).c_str());
     for (std::size_t l = 0; l < h.reports().size(); ++l)
     {
@@ -326,8 +329,9 @@ int featuresBenchmark(int n, int argc, char** argv)
   }
   if (seconds.size() == 2)
   {
-    std::printf("  Pyramid / Full wall time: %.3f (%.1f s / %.1f s, load %s)\n", seconds[1] / seconds[0], seconds[1],
-      seconds[0], loadAverage().c_str());
+    std::printf("  Pyramid / Full: wall time %.3f (%.1f s / %.1f s), CPU time %.3f (%.1f s / %.1f s), load %s\n",
+      seconds[1] / seconds[0], seconds[1], seconds[0], cpuSeconds[1] / cpuSeconds[0], cpuSeconds[1], cpuSeconds[0],
+      loadAverage().c_str());
   }
   return 0;
 }

@@ -9,6 +9,7 @@
 #include "csc/HierarchicalCSC.h"
 #include "scenes/SyntheticScenes.h"
 
+#include "CSCTestData.h"
 #include "PieceSplit.h"
 #include "ThreadCommunicator.h"
 
@@ -25,29 +26,8 @@ using namespace sparsevr::csc;
 
 namespace
 {
-std::vector<float> scene(scenes::SceneKind kind, const Extent& e, double noise = 0.25)
-{
-  scenes::SceneParameters p;
-  p.kind = kind;
-  p.dims = e.dims();
-  p.noise = noise;
-  std::vector<float> v(e.count());
-  std::vector<int> labels(e.count());
-  scenes::generateScene(p, e, v.data(), labels.data());
-  return v;
-}
-
-struct Features
-{
-  std::vector<std::vector<float>> arrays;
-  std::vector<float*> pointers;
-  Features(int count, std::size_t n)
-    : arrays(static_cast<std::size_t>(count), std::vector<float>(n, 0.0f))
-  {
-    for (auto& a : arrays)
-      pointers.push_back(a.data());
-  }
-};
+using csctest::Features;
+using csctest::scene;
 
 HierarchicalParameters small()
 {

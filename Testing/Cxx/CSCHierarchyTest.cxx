@@ -8,6 +8,8 @@
 #include "forest/SliceValidation.h"
 #include "scenes/SyntheticScenes.h"
 
+#include "CSCTestData.h"
+
 #include "common/Errors.h"
 #include "common/Parallel.h"
 #include "common/Progress.h"
@@ -26,28 +28,10 @@ namespace
 {
 std::vector<float> scene(scenes::SceneKind kind, int nx, int ny, int nz)
 {
-  scenes::SceneParameters p;
-  p.kind = kind;
-  p.dims = { nx, ny, nz };
-  p.noise = 0.25;
-  const Extent e = Extent::fromDimensions(nx, ny, nz);
-  std::vector<float> v(e.count());
-  std::vector<int> labels(e.count());
-  scenes::generateScene(p, e, v.data(), labels.data());
-  return v;
+  return csctest::scene(kind, Extent::fromDimensions(nx, ny, nz));
 }
 
-struct Features
-{
-  std::vector<std::vector<float>> arrays;
-  std::vector<float*> pointers;
-  Features(int count, std::size_t n)
-    : arrays(static_cast<std::size_t>(count), std::vector<float>(n, 0.0f))
-  {
-    for (auto& a : arrays)
-      pointers.push_back(a.data());
-  }
-};
+using csctest::Features;
 
 HierarchicalParameters small()
 {

@@ -11,6 +11,8 @@
 #include "csc/Pyramid.h"
 #include "scenes/SyntheticScenes.h"
 
+#include "CSCTestData.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,28 +78,27 @@ double largestDifference(const std::vector<float>& a, const std::vector<float>& 
 
 std::vector<float> scene(scenes::SceneKind kind, int n)
 {
-  scenes::SceneParameters p;
-  p.kind = kind;
-  p.dims = { n, n, n };
-  p.noise = 0.25;
-  const Extent e = Extent::fromDimensions(n, n, n);
-  std::vector<float> v(e.count());
-  std::vector<int> labels(e.count());
-  scenes::generateScene(p, e, v.data(), labels.data());
-  return v;
+  return csctest::scene(kind, Extent::fromDimensions(n, n, n));
 }
 
-struct Features
+using csctest::Features;
+
+// `run` throws an InputError whose text holds every fragment
+void expectInputError(const std::function<void()>& run, const std::vector<std::string>& fragments)
 {
-  std::vector<std::vector<float>> arrays;
-  std::vector<float*> pointers;
-  Features(int count, std::size_t n)
-    : arrays(static_cast<std::size_t>(count), std::vector<float>(n, 0.0f))
+  try
   {
-    for (auto& a : arrays)
-      pointers.push_back(a.data());
+    run();
+    ADD_FAILURE() << "no InputError";
   }
-};
+  catch (const InputError& error)
+  {
+    for (const std::string& fragment : fragments)
+    {
+      EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
+    }
+  }
+}
 
 HierarchicalParameters pyramid()
 {
@@ -108,6 +109,14 @@ HierarchicalParameters pyramid()
   p.learningIterations = 6;
   p.codingIterations = 8;
   p.levelResolution = LevelResolution::Pyramid;
+  return p;
+}
+
+HierarchicalParameters twoLevels()
+{
+  HierarchicalParameters p = pyramid();
+  p.levels = 2;
+  p.filterSizes = { 5, 9 };
   return p;
 }
 } // namespace
@@ -252,9 +261,7 @@ TEST(CSCPyramid, NonHierarchicalCoarseLevelIsTheReducedVolumeCodedAndExpanded)
   const int n = 32;
   const std::vector<float> v = scene(scenes::SceneKind::Tubes, n);
   const Extent e = Extent::fromDimensions(n, n, n);
-  HierarchicalParameters p = pyramid();
-  p.levels = 2;
-  p.filterSizes = { 5, 9 };
+  HierarchicalParameters p = twoLevels();
   p.hierarchical = false;
   HierarchicalCSC two(p);
   Features multi(p.levels * p.atoms, e.count());
@@ -315,9 +322,7 @@ TEST(CSCPyramid, DictionaryOfTheOtherResolutionIsRefusedByName)
   const int n = 32;
   const std::vector<float> v = scene(scenes::SceneKind::Tubes, n);
   const Extent e = Extent::fromDimensions(n, n, n);
-  HierarchicalParameters full = pyramid();
-  full.levels = 2;
-  full.filterSizes = { 5, 9 };
+  HierarchicalParameters full = twoLevels();
   full.levelResolution = LevelResolution::Full;
   HierarchicalCSC learn(full);
   Features f(full.levels * full.atoms, e.count());
@@ -326,19 +331,10 @@ TEST(CSCPyramid, DictionaryOfTheOtherResolutionIsRefusedByName)
   p.levelResolution = LevelResolution::Pyramid;
   HierarchicalCSC reuse(p);
   reuse.setDictionaries(learn.dictionaries());
-  try
-  {
-    reuse.validate(e.dims());
-    FAIL() << "a Full dictionary was accepted for Pyramid coding";
-  }
-  catch (const InputError& error)
-  {
-    EXPECT_NE(std::string(error.what()).find("Dictionary level 2 has atoms of 9x9x9 voxels, the size LevelResolution "
-                                             "Full codes that level with, but LevelResolution is Pyramid (atoms of 5x5x5)"),
-      std::string::npos)
-      << error.what();
-    EXPECT_NE(std::string(error.what()).find("set LevelResolution Full"), std::string::npos) << error.what();
-  }
+  expectInputError([&]() { reuse.validate(e.dims()); },
+    { "Dictionary level 2 has atoms of 9x9x9 voxels, the size LevelResolution Full codes that level with, but "
+      "LevelResolution is Pyramid (atoms of 5x5x5)",
+      "set LevelResolution Full" });
 }
 
 // Blocks and slabs plan their halos and transforms on the volume's grid at every level: they
@@ -348,25 +344,14 @@ TEST(CSCPyramid, BlockwiseCodingRefusesPyramidByName)
   const int n = 24;
   const std::vector<float> v = scene(scenes::SceneKind::Tubes, n);
   const Extent whole = Extent::fromDimensions(n, n, n);
-  HierarchicalParameters p = pyramid();
-  p.levels = 2;
-  p.filterSizes = { 5, 9 };
+  HierarchicalParameters p = twoLevels();
   BlockwiseOptions blocks;
   blocks.maxBlockVoxels = whole.count() / 4;
   SerialCommunicator serial;
   BlockwiseCoding coding(p, blocks);
   Features got(p.levels * p.atoms, whole.count());
-  try
-  {
-    coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr));
-    FAIL() << "blockwise coding accepted LevelResolution Pyramid";
-  }
-  catch (const InputError& error)
-  {
-    EXPECT_NE(std::string(error.what()).find("LevelResolution Pyramid codes whole volumes only, so far, and this volume "
-                                             "is coded in blocks"),
-      std::string::npos)
-      << error.what();
-    EXPECT_NE(std::string(error.what()).find("set LevelResolution Full"), std::string::npos) << error.what();
-  }
+  expectInputError(
+    [&]() { coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr)); },
+    { "LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded in blocks",
+      "set LevelResolution Full" });
 }

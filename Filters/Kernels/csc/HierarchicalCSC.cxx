@@ -245,6 +245,15 @@ std::array<int, 3> HierarchicalCSC::supportFor(const std::array<int, 3>& dims, i
   return { std::min(filterSize, dims[0]), std::min(filterSize, dims[1]), std::min(filterSize, dims[2]) };
 }
 
+HierarchicalParameters filterDefaults()
+{
+  HierarchicalParameters p;
+  p.atoms = 12;
+  p.responses = Responses::RawAndPooled;
+  p.patchInitialisation = true;
+  return p;
+}
+
 int HierarchicalCSC::levelShift(int level) const
 {
   return this->Parameters.levelResolution == LevelResolution::Pyramid ? level : 0;

@@ -103,6 +103,12 @@ struct HierarchicalParameters
   int firstLevel = 0;
 };
 
+// The Hierarchical CSC Features filter's defaults, in this one place: its properties start from
+// them and its XML's default_values match them (CSCDefaultsTest). The kernel's own (above, the
+// paper's) but for 12 atoms per level (24 took twice the time for the same Dice once the filter
+// bank carries the small scales), raw and pooled responses and patch initial atoms (README).
+HierarchicalParameters filterDefaults();
+
 struct LevelReport
 {
   std::array<int, 3> support{ 0, 0, 0 };

@@ -1,5 +1,6 @@
 #include "csc/Pyramid.h"
 
+#include "common/Extent.h"
 #include "csc/FFT.h"
 
 #include <algorithm>
@@ -16,7 +17,7 @@ using Dims = std::array<int, 3>;
 
 std::size_t countOf(const Dims& d)
 {
-  return static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1]) * static_cast<std::size_t>(d[2]);
+  return Extent::fromDimensions(d[0], d[1], d[2]).count();
 }
 
 std::size_t strideOf(const Dims& d, int axis)
