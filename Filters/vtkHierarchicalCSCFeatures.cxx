@@ -579,6 +579,88 @@ vtkSmartPointer<vtkFloatArray> featureArray(const std::string& name, std::size_t
   return a;
 }
 
+// Field data per level (prefix CSC_L<m>_): the histories and figures of its report; the
+// penalty's histories only when it was adaptive.
+void addLevelReports(vtkFieldData* fd, const std::vector<sparsevr::csc::LevelReport>& reports, bool adaptive)
+{
+  for (std::size_t m = 0; m < reports.size(); ++m)
+  {
+    const sparsevr::csc::LevelReport& r = reports[m];
+    const std::string prefix = "CSC_L" + std::to_string(m + 1) + "_";
+    std::vector<vtkSmartPointer<vtkAbstractArray>> level = {
+      doubles(prefix + "LearningObjective", r.learningObjective),
+      doubles(prefix + "LearningPrimalResidual", r.learningPrimal),
+      doubles(prefix + "LearningDualResidual", r.learningDual),
+      doubles(prefix + "UpdateDataFidelity", r.updateFidelity),
+      doubles(prefix + "UpdatePrimalResidual", r.updatePrimal),
+      doubles(prefix + "UpdateDualResidual", r.updateDual),
+      doubles(prefix + "CodingObjective", r.codingObjective),
+      doubles(prefix + "CodingPrimalResidual", r.codingPrimal),
+      doubles(prefix + "CodingDualResidual", r.codingDual),
+      ints(prefix + "Iterations", { r.learningIterations, r.codingIterations }),
+      doubles(prefix + "Seconds", { r.learningSeconds, r.codingSeconds }),
+      doubles(prefix + "FinalObjective", { r.finalObjective }),
+      doubles(prefix + "LambdaMax", { r.lambdaMax }),
+      ints(prefix + "Converged", { r.converged ? 1 : 0 }),
+      doubles(prefix + "InputScale", { r.inputMean, r.inputScale }),
+      ints(prefix + "LearningGrid", { r.learningGrid[0], r.learningGrid[1], r.learningGrid[2] }),
+      ints(prefix + "CodingGrid", { r.codingGrid[0], r.codingGrid[1], r.codingGrid[2] }),
+      ints(prefix + "LearningCells", { r.learningCells }),
+    };
+    if (adaptive)
+    {
+      level.push_back(doubles(prefix + "LearningRho", r.learningRho));
+      level.push_back(doubles(prefix + "UpdateRho", r.updateRho));
+      level.push_back(doubles(prefix + "CodingRho", r.codingRho));
+    }
+    for (auto& a : level)
+    {
+      fd->RemoveArray(a->GetName());
+      fd->AddArray(a);
+    }
+  }
+}
+
+// The dictionary output: one image block per level (Level1, ...) with the atoms centred on the
+// origin, their voxels of the size they were coded at (the volume's spacing times 2^(m-1) for a
+// Pyramid level m); a rank that does not hold the atoms (on N ranks, all but rank 0) leaves its
+// blocks empty, so gathering the ranks' outputs shows them once.
+void writeDictionary(vtkMultiBlockDataSet* dictionaryOut, const std::vector<sparsevr::csc::Dictionary>& dictionaries,
+  const sparsevr::csc::HierarchicalCSC& csc, const double volumeSpacing[3], bool holdsAtoms)
+{
+  dictionaryOut->Initialize();
+  dictionaryOut->SetNumberOfBlocks(static_cast<unsigned int>(dictionaries.size()));
+  for (std::size_t m = 0; m < dictionaries.size(); ++m)
+  {
+    const sparsevr::csc::Dictionary& d = dictionaries[m];
+    vtkNew<vtkImageData> block;
+    const double factor = static_cast<double>(1 << csc.levelShift(static_cast<int>(m)));
+    const double spacing[3] = { volumeSpacing[0] * factor, volumeSpacing[1] * factor, volumeSpacing[2] * factor };
+    if (holdsAtoms)
+    {
+      block->SetDimensions(d.support[0], d.support[1], d.support[2]);
+      block->SetSpacing(spacing);
+      block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
+        -(d.support[2] / 2) * spacing[2]);
+      for (int k = 0; k < d.count; ++k)
+      {
+        vtkNew<vtkFloatArray> atom;
+        atom->SetName(("Atom_" + std::to_string(k)).c_str());
+        atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
+        std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
+        block->GetPointData()->AddArray(atom);
+        if (k == 0)
+        {
+          block->GetPointData()->SetActiveScalars(atom->GetName());
+        }
+      }
+    }
+    dictionaryOut->SetBlock(static_cast<unsigned int>(m), block);
+    dictionaryOut->GetMetaData(static_cast<unsigned int>(m))
+      ->Set(vtkCompositeDataSet::NAME(), ("Level" + std::to_string(m + 1)).c_str());
+  }
+}
+
 std::string dimsText(const sparsevr::Extent& e)
 {
   return std::to_string(e.dim(0)) + "x" + std::to_string(e.dim(1)) + "x" + std::to_string(e.dim(2));
@@ -1091,78 +1173,12 @@ int vtkHierarchicalCSCFeatures::RequestData(
       family.AddFieldData(fd);
     }
   }
-  const bool adaptive = this->Rho <= 0.0;
-  for (std::size_t m = 0; m < reports.size(); ++m)
-  {
-    const sparsevr::csc::LevelReport& r = reports[m];
-    const std::string prefix = "CSC_L" + std::to_string(m + 1) + "_";
-    std::vector<vtkSmartPointer<vtkAbstractArray>> level = {
-      doubles(prefix + "LearningObjective", r.learningObjective),
-      doubles(prefix + "LearningPrimalResidual", r.learningPrimal),
-      doubles(prefix + "LearningDualResidual", r.learningDual),
-      doubles(prefix + "UpdateDataFidelity", r.updateFidelity),
-      doubles(prefix + "UpdatePrimalResidual", r.updatePrimal),
-      doubles(prefix + "UpdateDualResidual", r.updateDual),
-      doubles(prefix + "CodingObjective", r.codingObjective),
-      doubles(prefix + "CodingPrimalResidual", r.codingPrimal),
-      doubles(prefix + "CodingDualResidual", r.codingDual),
-      ints(prefix + "Iterations", { r.learningIterations, r.codingIterations }),
-      doubles(prefix + "Seconds", { r.learningSeconds, r.codingSeconds }),
-      doubles(prefix + "FinalObjective", { r.finalObjective }),
-      doubles(prefix + "LambdaMax", { r.lambdaMax }),
-      ints(prefix + "Converged", { r.converged ? 1 : 0 }),
-      doubles(prefix + "InputScale", { r.inputMean, r.inputScale }),
-      ints(prefix + "LearningGrid", { r.learningGrid[0], r.learningGrid[1], r.learningGrid[2] }),
-      ints(prefix + "CodingGrid", { r.codingGrid[0], r.codingGrid[1], r.codingGrid[2] }),
-      ints(prefix + "LearningCells", { r.learningCells }),
-    };
-    if (adaptive)
-    {
-      level.push_back(doubles(prefix + "LearningRho", r.learningRho));
-      level.push_back(doubles(prefix + "UpdateRho", r.updateRho));
-      level.push_back(doubles(prefix + "CodingRho", r.codingRho));
-    }
-    for (auto& a : level)
-    {
-      fd->RemoveArray(a->GetName());
-      fd->AddArray(a);
-    }
-  }
+  addLevelReports(fd, reports, this->Rho <= 0.0);
   fd->RemoveArray("CSC_Blocks");
   fd->AddArray(ints("CSC_Blocks", { blocks, comm->size() }));
 
-  // the dictionary: one image block per level, atoms centred on the origin; on N ranks the
-  // atoms are on rank 0 and the other ranks' blocks are empty, so gathering shows them once
-  dictionaryOut->Initialize();
   double spacing[3];
   input->GetSpacing(spacing);
-  dictionaryOut->SetNumberOfBlocks(static_cast<unsigned int>(dictionaries.size()));
-  for (std::size_t m = 0; m < dictionaries.size(); ++m)
-  {
-    const sparsevr::csc::Dictionary& d = dictionaries[m];
-    vtkNew<vtkImageData> block;
-    if (comm->rank() == 0)
-    {
-      block->SetDimensions(d.support[0], d.support[1], d.support[2]);
-      block->SetSpacing(spacing);
-      block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
-        -(d.support[2] / 2) * spacing[2]);
-      for (int k = 0; k < d.count; ++k)
-      {
-        vtkNew<vtkFloatArray> atom;
-        atom->SetName(("Atom_" + std::to_string(k)).c_str());
-        atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
-        std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
-        block->GetPointData()->AddArray(atom);
-        if (k == 0)
-        {
-          block->GetPointData()->SetActiveScalars(atom->GetName());
-        }
-      }
-    }
-    dictionaryOut->SetBlock(static_cast<unsigned int>(m), block);
-    dictionaryOut->GetMetaData(static_cast<unsigned int>(m))
-      ->Set(vtkCompositeDataSet::NAME(), ("Level" + std::to_string(m + 1)).c_str());
-  }
+  writeDictionary(dictionaryOut, dictionaries, csc, spacing, comm->rank() == 0);
   return 1;
 }
