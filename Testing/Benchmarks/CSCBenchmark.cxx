@@ -10,6 +10,7 @@
 //                                        levels, atoms, sizes=7,15,31, lambda, learn, code, tol,
 //                                        boundary=circular|padded, blackout, learnvoxels, scene,
 //                                        responses=raw|pooled|both, init=random|patches,
+//                                        defaults=filter (Hierarchical CSC Features' defaults),
 //                                        resolution=full|pyramid|both) with wall time, peak RSS
 //                                        (VmHWM) and iterations per level; resolution=both codes
 //                                        the volume with Full, then Pyramid, in this process and
@@ -211,7 +212,9 @@ int featuresBenchmark(int n, int argc, char** argv)
   {
     const std::string a = argv[i];
     std::string v;
-    if (option(a, "levels", v))
+    if (a == "defaults=filter")
+      p = filterDefaults(); // the filter's defaults (12 atoms, raw and pooled, patches); options after it override
+    else if (option(a, "levels", v))
       p.levels = std::atoi(v.c_str());
     else if (option(a, "atoms", v))
       p.atoms = std::atoi(v.c_str());

@@ -17,3 +17,7 @@ done
 for n in "${sizes[@]}"; do
   "$bench" features "$n"
 done
+# the filter's default CSC features with LevelResolution Full, then Pyramid, in one process
+for n in "${sizes[@]}"; do
+  "$bench" features "$n" defaults=filter resolution=both
+done
