@@ -486,10 +486,10 @@ def summary(results, output, quick):
     for r in failed:
         lines.append("- failed: %s %s: %s" % (r.get("scene"), label_of(r), r["error"]))
     lines.append("")
-    forest_seeds = max([r.get("forest_seeds", 1) for r in ok if r.get("group") in ("main", "size96")] or [1])
+    forest_seeds = max([r.get("forest_seeds", 1) for r in ok if r.get("group") in ("main", "size96", "resolution")] or [1])
     lines.append("Time: features + forest (train and predict) in seconds, one pvbatch process per run; "
                  "Dice: mean over the classes (Classification Accuracy)" +
-                 (", averaged over %d forest seeds per run of the main grid and of size96 (time: the first forest's)."
+                 (", averaged over %d forest seeds per run of the main grid, size96 and resolution (time: the first forest's)."
                   % forest_seeds
                   if forest_seeds > 1 else ", one forest per run."))
     lines.append("")
