@@ -8,7 +8,8 @@ CSC Auto with the seeds on its Seeds port, forest NumberOfTrees 0), on every Syn
 64^3 and noise 0.25 and 0.6 and on the team's labeled volumes with their own strokes; the
 paper's ablations (single-scale, multi-scale, hierarchical CSC, with and without blackout; Kniss3)
 on Alphabet and OverlappingAlphabet; the bank, the default pipeline and Auto at 96^3 and noise
-0, 0.35 and 0.7 (group size96); CSC's RandomSeed alone on OverlappingAlphabet; and sweeps of
+0, 0.35 and 0.7 (group size96); the default pipeline with LevelResolution Full and Pyramid on
+every case of those two (group resolution); CSC's RandomSeed alone on OverlappingAlphabet; and sweeps of
 noise, seeded slices, seeds per class and class imbalance with 5 random seeds per point. Each
 main run has a pvbatch process of its own; the seed and stability runs share processes. Writes
 
