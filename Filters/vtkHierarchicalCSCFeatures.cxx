@@ -172,6 +172,25 @@ vtkHierarchicalCSCFeatures::vtkHierarchicalCSCFeatures()
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
   this->ScalarsName = vtkSparseVRDataUtilities::IntensityArrayName();
+  const sparsevr::csc::HierarchicalParameters d = sparsevr::csc::filterDefaults();
+  this->Levels = d.levels;
+  this->AtomsPerLevel = d.atoms;
+  this->FilterSizes = d.filterSizes;
+  this->Lambda = d.lambda;
+  this->Rho = d.rho;
+  this->Relaxation = d.relaxation;
+  this->LearningIterations = d.learningIterations;
+  this->CodingIterations = d.codingIterations;
+  this->Tolerance = d.tolerance;
+  this->BlackoutFraction = d.blackoutFraction;
+  this->Boundary = d.boundary == sparsevr::csc::Boundary::Padded ? PADDED : CIRCULAR;
+  this->LevelResolution = d.levelResolution == sparsevr::csc::LevelResolution::Pyramid ? PYRAMID : FULL;
+  this->Responses = static_cast<int>(d.responses);
+  this->InitialAtoms = d.patchInitialisation ? PATCHES : RANDOM;
+  this->Normalize = d.normalize;
+  this->Hierarchical = d.hierarchical;
+  this->RandomSeed = static_cast<int>(d.seed);
+  this->LearningVoxels = static_cast<int>(d.learningVoxels);
 }
 
 void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
@@ -194,6 +213,7 @@ void vtkHierarchicalCSCFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "BlackoutFraction: " << this->BlackoutFraction << "\n";
   os << indent << "Boundary: " << (this->Boundary == PADDED ? "Padded" : "Circular") << "\n";
+  os << indent << "LevelResolution: " << (this->LevelResolution == PYRAMID ? "Pyramid" : "Full") << "\n";
   os << indent << "InitialAtoms: " << (this->InitialAtoms == PATCHES ? "Patches" : "Random") << "\n";
   os << indent << "Responses: " << (this->Responses == RAW ? "Raw" : (this->Responses == POOLED ? "Pooled" : "Raw and Pooled"))
      << "\n";
@@ -559,6 +579,88 @@ vtkSmartPointer<vtkFloatArray> featureArray(const std::string& name, std::size_t
   return a;
 }
 
+// Field data per level (prefix CSC_L<m>_): the histories and figures of its report; the
+// penalty's histories only when it was adaptive.
+void addLevelReports(vtkFieldData* fd, const std::vector<sparsevr::csc::LevelReport>& reports, bool adaptive)
+{
+  for (std::size_t m = 0; m < reports.size(); ++m)
+  {
+    const sparsevr::csc::LevelReport& r = reports[m];
+    const std::string prefix = "CSC_L" + std::to_string(m + 1) + "_";
+    std::vector<vtkSmartPointer<vtkAbstractArray>> level = {
+      doubles(prefix + "LearningObjective", r.learningObjective),
+      doubles(prefix + "LearningPrimalResidual", r.learningPrimal),
+      doubles(prefix + "LearningDualResidual", r.learningDual),
+      doubles(prefix + "UpdateDataFidelity", r.updateFidelity),
+      doubles(prefix + "UpdatePrimalResidual", r.updatePrimal),
+      doubles(prefix + "UpdateDualResidual", r.updateDual),
+      doubles(prefix + "CodingObjective", r.codingObjective),
+      doubles(prefix + "CodingPrimalResidual", r.codingPrimal),
+      doubles(prefix + "CodingDualResidual", r.codingDual),
+      ints(prefix + "Iterations", { r.learningIterations, r.codingIterations }),
+      doubles(prefix + "Seconds", { r.learningSeconds, r.codingSeconds }),
+      doubles(prefix + "FinalObjective", { r.finalObjective }),
+      doubles(prefix + "LambdaMax", { r.lambdaMax }),
+      ints(prefix + "Converged", { r.converged ? 1 : 0 }),
+      doubles(prefix + "InputScale", { r.inputMean, r.inputScale }),
+      ints(prefix + "LearningGrid", { r.learningGrid[0], r.learningGrid[1], r.learningGrid[2] }),
+      ints(prefix + "CodingGrid", { r.codingGrid[0], r.codingGrid[1], r.codingGrid[2] }),
+      ints(prefix + "LearningCells", { r.learningCells }),
+    };
+    if (adaptive)
+    {
+      level.push_back(doubles(prefix + "LearningRho", r.learningRho));
+      level.push_back(doubles(prefix + "UpdateRho", r.updateRho));
+      level.push_back(doubles(prefix + "CodingRho", r.codingRho));
+    }
+    for (auto& a : level)
+    {
+      fd->RemoveArray(a->GetName());
+      fd->AddArray(a);
+    }
+  }
+}
+
+// The dictionary output: one image block per level (Level1, ...) with the atoms centred on the
+// origin, their voxels of the size they were coded at (the volume's spacing times 2^(m-1) for a
+// Pyramid level m); a rank that does not hold the atoms (on N ranks, all but rank 0) leaves its
+// blocks empty, so gathering the ranks' outputs shows them once.
+void writeDictionary(vtkMultiBlockDataSet* dictionaryOut, const std::vector<sparsevr::csc::Dictionary>& dictionaries,
+  const sparsevr::csc::HierarchicalCSC& csc, const double volumeSpacing[3], bool holdsAtoms)
+{
+  dictionaryOut->Initialize();
+  dictionaryOut->SetNumberOfBlocks(static_cast<unsigned int>(dictionaries.size()));
+  for (std::size_t m = 0; m < dictionaries.size(); ++m)
+  {
+    const sparsevr::csc::Dictionary& d = dictionaries[m];
+    vtkNew<vtkImageData> block;
+    const double factor = static_cast<double>(1 << csc.levelShift(static_cast<int>(m)));
+    const double spacing[3] = { volumeSpacing[0] * factor, volumeSpacing[1] * factor, volumeSpacing[2] * factor };
+    if (holdsAtoms)
+    {
+      block->SetDimensions(d.support[0], d.support[1], d.support[2]);
+      block->SetSpacing(spacing);
+      block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
+        -(d.support[2] / 2) * spacing[2]);
+      for (int k = 0; k < d.count; ++k)
+      {
+        vtkNew<vtkFloatArray> atom;
+        atom->SetName(("Atom_" + std::to_string(k)).c_str());
+        atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
+        std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
+        block->GetPointData()->AddArray(atom);
+        if (k == 0)
+        {
+          block->GetPointData()->SetActiveScalars(atom->GetName());
+        }
+      }
+    }
+    dictionaryOut->SetBlock(static_cast<unsigned int>(m), block);
+    dictionaryOut->GetMetaData(static_cast<unsigned int>(m))
+      ->Set(vtkCompositeDataSet::NAME(), ("Level" + std::to_string(m + 1)).c_str());
+  }
+}
+
 std::string dimsText(const sparsevr::Extent& e)
 {
   return std::to_string(e.dim(0)) + "x" + std::to_string(e.dim(1)) + "x" + std::to_string(e.dim(2));
@@ -587,6 +689,10 @@ int vtkHierarchicalCSCFeatures::RequestData(
   else if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
   {
     error = "Boundary must be 0 (Circular) or 1 (Padded); got " + std::to_string(this->Boundary) + ".";
+  }
+  else if (this->LevelResolution != FULL && this->LevelResolution != PYRAMID)
+  {
+    error = "LevelResolution must be 0 (Full) or 1 (Pyramid); got " + std::to_string(this->LevelResolution) + ".";
   }
   else if (this->LearningVoxels < 4096)
   {
@@ -628,6 +734,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   p.blackoutFraction = this->BlackoutFraction;
   p.boundary = this->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
   p.responses = static_cast<sparsevr::csc::Responses>(this->Responses);
+  p.levelResolution = static_cast<sparsevr::csc::LevelResolution>(this->LevelResolution);
   p.patchInitialisation = this->InitialAtoms == PATCHES;
   p.normalize = this->Normalize;
   p.hierarchical = this->Hierarchical;
@@ -813,7 +920,11 @@ int vtkHierarchicalCSCFeatures::RequestData(
   blockOptions.maxBlockVoxels = static_cast<std::size_t>(this->BlockVoxels);
   blockOptions.slabs = distributed && this->DistributedCoding == SLABS && this->BlockVoxels == 0;
   std::string notice;
-  if (blockOptions.slabs)
+  if (blockwise)
+  {
+    error = sparsevr::csc::BlockwiseCoding(p, blockOptions).unsupported();
+  }
+  if (error.empty() && blockOptions.slabs)
   {
     // the feature arrays and level inputs of the piece, and the rank's share of the largest
     // level's coding; slabs cannot be made smaller than 1/N of the grid, so a shortfall is an error
@@ -835,7 +946,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
       error = msg.str();
     }
   }
-  else if (blockwise)
+  else if (error.empty() && blockwise)
   {
     // the feature arrays, the level inputs, and rank 0's learning on at most LearningVoxels
     // voxels stay; the rest of the memory holds one block's coding
@@ -1062,78 +1173,12 @@ int vtkHierarchicalCSCFeatures::RequestData(
       family.AddFieldData(fd);
     }
   }
-  const bool adaptive = this->Rho <= 0.0;
-  for (std::size_t m = 0; m < reports.size(); ++m)
-  {
-    const sparsevr::csc::LevelReport& r = reports[m];
-    const std::string prefix = "CSC_L" + std::to_string(m + 1) + "_";
-    std::vector<vtkSmartPointer<vtkAbstractArray>> level = {
-      doubles(prefix + "LearningObjective", r.learningObjective),
-      doubles(prefix + "LearningPrimalResidual", r.learningPrimal),
-      doubles(prefix + "LearningDualResidual", r.learningDual),
-      doubles(prefix + "UpdateDataFidelity", r.updateFidelity),
-      doubles(prefix + "UpdatePrimalResidual", r.updatePrimal),
-      doubles(prefix + "UpdateDualResidual", r.updateDual),
-      doubles(prefix + "CodingObjective", r.codingObjective),
-      doubles(prefix + "CodingPrimalResidual", r.codingPrimal),
-      doubles(prefix + "CodingDualResidual", r.codingDual),
-      ints(prefix + "Iterations", { r.learningIterations, r.codingIterations }),
-      doubles(prefix + "Seconds", { r.learningSeconds, r.codingSeconds }),
-      doubles(prefix + "FinalObjective", { r.finalObjective }),
-      doubles(prefix + "LambdaMax", { r.lambdaMax }),
-      ints(prefix + "Converged", { r.converged ? 1 : 0 }),
-      doubles(prefix + "InputScale", { r.inputMean, r.inputScale }),
-      ints(prefix + "LearningGrid", { r.learningGrid[0], r.learningGrid[1], r.learningGrid[2] }),
-      ints(prefix + "CodingGrid", { r.codingGrid[0], r.codingGrid[1], r.codingGrid[2] }),
-      ints(prefix + "LearningCells", { r.learningCells }),
-    };
-    if (adaptive)
-    {
-      level.push_back(doubles(prefix + "LearningRho", r.learningRho));
-      level.push_back(doubles(prefix + "UpdateRho", r.updateRho));
-      level.push_back(doubles(prefix + "CodingRho", r.codingRho));
-    }
-    for (auto& a : level)
-    {
-      fd->RemoveArray(a->GetName());
-      fd->AddArray(a);
-    }
-  }
+  addLevelReports(fd, reports, this->Rho <= 0.0);
   fd->RemoveArray("CSC_Blocks");
   fd->AddArray(ints("CSC_Blocks", { blocks, comm->size() }));
 
-  // the dictionary: one image block per level, atoms centred on the origin; on N ranks the
-  // atoms are on rank 0 and the other ranks' blocks are empty, so gathering shows them once
-  dictionaryOut->Initialize();
   double spacing[3];
   input->GetSpacing(spacing);
-  dictionaryOut->SetNumberOfBlocks(static_cast<unsigned int>(dictionaries.size()));
-  for (std::size_t m = 0; m < dictionaries.size(); ++m)
-  {
-    const sparsevr::csc::Dictionary& d = dictionaries[m];
-    vtkNew<vtkImageData> block;
-    if (comm->rank() == 0)
-    {
-      block->SetDimensions(d.support[0], d.support[1], d.support[2]);
-      block->SetSpacing(spacing);
-      block->SetOrigin(-(d.support[0] / 2) * spacing[0], -(d.support[1] / 2) * spacing[1],
-        -(d.support[2] / 2) * spacing[2]);
-      for (int k = 0; k < d.count; ++k)
-      {
-        vtkNew<vtkFloatArray> atom;
-        atom->SetName(("Atom_" + std::to_string(k)).c_str());
-        atom->SetNumberOfTuples(static_cast<vtkIdType>(d.supportCount()));
-        std::copy(d.atom(k), d.atom(k) + d.supportCount(), atom->GetPointer(0));
-        block->GetPointData()->AddArray(atom);
-        if (k == 0)
-        {
-          block->GetPointData()->SetActiveScalars(atom->GetName());
-        }
-      }
-    }
-    dictionaryOut->SetBlock(static_cast<unsigned int>(m), block);
-    dictionaryOut->GetMetaData(static_cast<unsigned int>(m))
-      ->Set(vtkCompositeDataSet::NAME(), ("Level" + std::to_string(m + 1)).c_str());
-  }
+  writeDictionary(dictionaryOut, dictionaries, csc, spacing, comm->rank() == 0);
   return 1;
 }

@@ -137,6 +137,19 @@ public:
   vtkGetMacro(Boundary, int);
   ///@}
 
+  enum LevelResolutions
+  {
+    FULL = 0,
+    PYRAMID = 1
+  };
+  ///@{
+  /// LevelResolution: FULL codes every level on the volume's grid (the paper's); PYRAMID codes
+  /// level m on its input reduced by 2^(m-1) with atoms of FilterSizes[m] / 2^(m-1) voxels and
+  /// interpolates its responses back (csc/HierarchicalCSC.h). Pyramid codes whole volumes only.
+  vtkSetMacro(LevelResolution, int);
+  vtkGetMacro(LevelResolution, int);
+  ///@}
+
   enum InitialAtomsModes
   {
     RANDOM = 0,
@@ -284,26 +297,28 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   std::string ScalarsName = "Intensity";
-  int Levels = 3;
-  int AtomsPerLevel = 12;
-  std::vector<int> FilterSizes{ 7, 15, 31 };
-  double Lambda = 1.0;
-  double Rho = 0.0;
-  double Relaxation = 1.8;
-  int LearningIterations = 20;
-  int CodingIterations = 20;
-  double Tolerance = 0.01;
-  double BlackoutFraction = 0.125;
-  int Boundary = CIRCULAR;
-  int Responses = RAW_AND_POOLED;
-  int InitialAtoms = PATCHES;
-  bool Normalize = true;
-  bool Hierarchical = true;
+  // the coding's settings: csc::filterDefaults() in the constructor
+  int Levels;
+  int AtomsPerLevel;
+  std::vector<int> FilterSizes;
+  double Lambda;
+  double Rho;
+  double Relaxation;
+  int LearningIterations;
+  int CodingIterations;
+  double Tolerance;
+  double BlackoutFraction;
+  int Boundary;
+  int LevelResolution;
+  int Responses;
+  int InitialAtoms;
+  bool Normalize;
+  bool Hierarchical;
+  int RandomSeed;
+  int LearningVoxels;
   bool Auto = false;
   bool AppendPosition = true;
   std::string SeedArray = "Seeds";
-  int RandomSeed = 0;
-  int LearningVoxels = 64 * 64 * 64;
   vtkIdType BlockVoxels = 0;
   double BlockHalo = 2.0;
   int DistributedCoding = SLABS;
