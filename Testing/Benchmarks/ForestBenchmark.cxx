@@ -1,6 +1,18 @@
 // SparseVR's forest against scikit-learn's RandomForestClassifier on the same data, in one run.
 //
 //   ForestBenchmark --case a|b [--trees 100] [--out DIR] [--no-sklearn] [--sklearn-trees N]
+//   ForestBenchmark --case a|b|p --predict-only [--repeat 3] [--predict-voxels N] [--out DIR]
+//
+// --predict-only times prediction alone on the SAME trees: SparseVR trains its forest (the
+// filter's defaults, 100 trees, depth 16), predicts (probabilities, label, confidence and
+// uncertainty, as the filter writes them) best of --repeat, then exports the trees and the
+// 8-bit codes, and ForestBenchmarkSklearn.py --same-trees rebuilds those trees as scikit-learn
+// trees (threshold t becomes t + 0.5 on the codes as float32) and times predict_proba (n_jobs=2)
+// on the same codes, best of --repeat, checking that both give the same labels. Both walk the
+// same nodes, so the ratio is one of throughput per node visited. Case (p) is painting: a
+// BallsAndRods scene at 96^3 (noise 0.25), the default Filter Bank Features (50), the seeds
+// Seeds From Labels makes by default (3 slices, at most 300 per class and slice), so a few
+// thousand seeds and shallow trees. --predict-voxels limits the voxels predicted (the first N).
 //
 // Cases (the issue's): (a) 20,000 seeds x 75 features x 6 classes, predicting 128^3 voxels;
 // (b) 168,000 seeds, predicting 256^3 voxels. SparseVR runs at --trees (default 100) with
@@ -28,7 +40,10 @@
 #include "common/Random.h"
 #include "forest/FeatureQuantiser.h"
 #include "forest/ForestModel.h"
+#include "features/FilterBank.h"
 #include "forest/ForestTrainer.h"
+#include "scenes/SyntheticScenes.h"
+#include "seeds/SeedSampling.h"
 
 #include <algorithm>
 #include <array>
@@ -189,13 +204,129 @@ void writeFile(const std::string& path, const void* data, std::size_t bytes)
     std::exit(2);
   }
 }
+// Internal nodes evaluated when every voxel walks every tree (the same for any predictor that
+// walks these trees, scikit-learn's included).
+double nodeVisits(const ForestModel& model, const std::uint8_t* codes, std::size_t n)
+{
+  const std::size_t F = static_cast<std::size_t>(model.numberOfFeatures());
+  double visits = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : visits)
+  for (long long v = 0; v < static_cast<long long>(n); ++v)
+  {
+    const std::uint8_t* row = codes + static_cast<std::size_t>(v) * F;
+    std::size_t steps = 0;
+    for (int t = 0; t < model.numberOfTrees(); ++t)
+    {
+      const FlatNode* tree = model.nodes.data() + model.treeBegin[static_cast<std::size_t>(t)];
+      for (std::uint32_t i = 0; !tree[i].leaf; ++steps)
+      {
+        i = tree[i].child + (row[tree[i].feature] > tree[i].threshold ? 1u : 0u);
+      }
+    }
+    visits += static_cast<double>(steps);
+  }
+  return visits;
+}
+
+// Prediction alone, ours then scikit-learn's on the same trees and codes (see the header).
+int comparePrediction(const ForestModel& model, const std::uint8_t* codes, std::size_t n, int repeat,
+  bool sklearn, const std::string& out)
+{
+  const int L = model.numberOfClasses;
+  const int T = model.numberOfTrees();
+  const std::size_t F = static_cast<std::size_t>(model.numberOfFeatures());
+  std::vector<std::vector<float>> probability(static_cast<std::size_t>(L), std::vector<float>(n));
+  std::vector<std::int32_t> label(n);
+  std::vector<float> confidence(n), uncertainty(n);
+  PredictionOutput output;
+  for (auto& p : probability)
+    output.probability.push_back(p.data());
+  output.label = label.data();
+  output.confidence = confidence.data();
+  output.uncertainty = uncertainty.data();
+  double best = 1e300;
+  for (int r = 0; r < repeat; ++r)
+  {
+    const double t0 = now();
+    predict(model, codes, n, output);
+    best = std::min(best, now() - t0);
+  }
+  const double visits = nodeVisits(model, codes, n);
+  const double voxelTrees = static_cast<double>(n) * T;
+  std::printf("prediction alone, %zu voxels x %d trees (mean depth %.1f, %zu leaves/tree, %.2f node visits per "
+              "voxel and tree, %s of nodes):\n",
+    n, T, model.meanDepth(), model.numberOfLeaves() / static_cast<std::size_t>(T), visits / voxelTrees,
+    formatBytes(static_cast<double>(model.nodes.size() * sizeof(FlatNode))).c_str());
+  std::fflush(stdout);
+  std::printf("  %-34s %7.3f s (best of %d)  %6.2f ns per voxel and tree  %6.2f ns per node visit  "
+              "load average %s\n",
+    "SparseVR", best, repeat, best * 1e9 / voxelTrees, best * 1e9 / visits, loadAverage().c_str());
+  std::fflush(stdout);
+  if (!sklearn)
+  {
+    return 0;
+  }
+  writeFile(out + "/model_nodes.bin", model.nodes.data(), model.nodes.size() * sizeof(FlatNode));
+  writeFile(out + "/model_tree_begin.u32", model.treeBegin.data(), model.treeBegin.size() * sizeof(std::uint32_t));
+  writeFile(out + "/model_leaf_value.u32", model.leafValue.data(), model.leafValue.size() * sizeof(std::uint32_t));
+  writeFile(out + "/model_leaf_values.f32", model.leafValues.data(), model.leafValues.size() * sizeof(float));
+  writeFile(out + "/model_depth.u16", model.treeDepth.data(), model.treeDepth.size() * sizeof(std::uint16_t));
+  writeFile(out + "/codes.u8", codes, n * F);
+  writeFile(out + "/labels.i32", label.data(), n * sizeof(std::int32_t));
+  {
+    std::ofstream meta(out + "/prediction.txt");
+    meta << n << " " << F << " " << L << " " << T << " " << repeat << " " << best << " " << visits << "\n";
+  }
+  const std::string command = "/usr/bin/python3 '" SPARSEVR_SKLEARN_SCRIPT "' --same-trees '" + out + "'";
+  std::printf("scikit-learn: %s\n", command.c_str());
+  std::fflush(stdout);
+  return std::system(command.c_str()) == 0 ? 0 : 3;
+}
+
+// Case (p): the default Filter Bank Features of a synthetic scene, seeded as Seeds From Labels
+// does by default, and the filter's default forest.
+int paintingCase(const scenes::SceneParameters& scene, int trees, int repeat, std::size_t predictVoxels,
+  bool sklearn, const std::string& out)
+{
+  const int n = scene.dims[0];
+  const Extent whole = Extent::fromDimensions(n, n, n);
+  const std::size_t N = whole.count();
+  std::vector<float> volume(N);
+  std::vector<int> labels(N), seedLabel(N);
+  scenes::generateScene(scene, whole, volume.data(), labels.data());
+  const features::FilterBankSettings settings; // the default set
+  const auto names = features::featureNames(settings);
+  std::vector<std::vector<float>> arrays(names.size(), std::vector<float>(N));
+  std::vector<float*> outputs;
+  for (auto& a : arrays)
+    outputs.push_back(a.data());
+  features::computeFilterBank(settings, volume.data(), whole, whole, whole, outputs);
+  std::vector<FeatureColumn> columns(names.size());
+  for (std::size_t f = 0; f < names.size(); ++f)
+    columns[f].f32 = arrays[f].data();
+  const FeatureQuantiser quantiser = FeatureQuantiser::fit(columns, names, N);
+  std::vector<std::uint8_t> codes(N * names.size());
+  quantiser.encode(columns, 0, N, codes.data());
+  const seeds::SeedSamplingResult sampled = seeds::seedsFromLabels(labels.data(), whole, {}, seedLabel.data());
+  const SeedSet seedSet = gatherSeeds(codes.data(), N, static_cast<int>(names.size()), seedLabel.data());
+  ForestParameters defaults; // the Forest Classifier's defaults (vtkForestClassifier.h)
+  defaults.numberOfTrees = trees;
+  defaults.maxDepth = 16;
+  const ForestModel model = train(quantiser, seedSet, defaults, {});
+  std::printf("case (p): %s %d^3, noise %.2f, %zu bank features, %zu seeds in %zu classes (Seeds From "
+              "Labels' defaults), %d trees of depth <= 16; %d threads\n",
+    scenes::sceneName(scene.kind), n, scene.noise, names.size(), seedSet.n, sampled.seedsPerClass.size(), trees, maxThreads());
+  return comparePrediction(model, codes.data(), std::min(predictVoxels, N), repeat, sklearn, out);
+}
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string which = "a", out = "forest-benchmark-data";
-  int trees = 100, sklearnTrees = -1;
-  bool sklearn = true;
+  std::string which = "a", out = "forest-benchmark-data", sceneName = "Alphabet";
+  double noise = 0.6;
+  int trees = 100, sklearnTrees = -1, repeat = 3;
+  std::size_t predictVoxels = static_cast<std::size_t>(-1);
+  bool sklearn = true, predictOnly = false;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -209,11 +340,36 @@ int main(int argc, char** argv)
       out = argv[++a];
     else if (arg == "--no-sklearn")
       sklearn = false;
+    else if (arg == "--scene" && a + 1 < argc)
+      sceneName = argv[++a];
+    else if (arg == "--noise" && a + 1 < argc)
+      noise = std::atof(argv[++a]);
+    else if (arg == "--predict-only")
+      predictOnly = true;
+    else if (arg == "--repeat" && a + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++a]));
+    else if (arg == "--predict-voxels" && a + 1 < argc)
+      predictVoxels = static_cast<std::size_t>(std::atoll(argv[++a]));
     else
     {
-      std::printf("usage: %s --case a|b [--trees 100] [--sklearn-trees N] [--out DIR] [--no-sklearn]\n", argv[0]);
+      std::printf("usage: %s --case a|b [--trees 100] [--sklearn-trees N] [--out DIR] [--no-sklearn]\n"
+                  "       %s --case a|b|p --predict-only [--trees 100] [--repeat 3] [--predict-voxels N] [--out DIR]\n"
+                  "                      [--scene Alphabet] [--noise 0.6] (case p)\n",
+        argv[0], argv[0]);
       return 1;
     }
+  }
+  if (which == "p")
+  {
+    if (std::system(("mkdir -p '" + out + "'").c_str()) != 0)
+    {
+      return 2;
+    }
+    scenes::SceneParameters scene;
+    scene.kind = scenes::sceneFromName(sceneName);
+    scene.dims = { 96, 96, 96 };
+    scene.noise = noise;
+    return paintingCase(scene, trees, repeat, predictVoxels, sklearn, out);
   }
   if (sklearnTrees < 0)
   {
@@ -280,7 +436,10 @@ int main(int argc, char** argv)
   std::vector<std::uint8_t> truth(N);
   double encodeSeconds = 0.0;
   {
-    std::ofstream volumeFile(out + "/volume_X.f32", std::ios::binary);
+    // prediction alone exports the codes instead (comparePrediction)
+    std::ofstream volumeFile;
+    if (!predictOnly)
+      volumeFile.open(out + "/volume_X.f32", std::ios::binary);
     constexpr std::size_t Chunk = 1 << 16;
     std::vector<float> rows(Chunk * F), columnsData(Chunk * F);
     std::vector<FeatureColumn> columns(F);
@@ -297,7 +456,8 @@ int main(int argc, char** argv)
         for (int f = 0; f < F; ++f)
           columnsData[static_cast<std::size_t>(f) * Chunk + static_cast<std::size_t>(j)] = r[f];
       }
-      volumeFile.write(reinterpret_cast<const char*>(rows.data()), static_cast<std::streamsize>(m * F * sizeof(float)));
+      if (!predictOnly)
+        volumeFile.write(reinterpret_cast<const char*>(rows.data()), static_cast<std::streamsize>(m * F * sizeof(float)));
       const double e0 = now();
       quantiser.encode(columns, 0, m, codes.data() + v0 * F);
       encodeSeconds += now() - e0;
@@ -342,6 +502,15 @@ int main(int argc, char** argv)
   output.label = label.data();
   output.confidence = confidence.data();
   output.uncertainty = uncertainty.data();
+
+  if (predictOnly)
+  {
+    ForestParameters defaults; // the Forest Classifier's defaults (vtkForestClassifier.h)
+    defaults.numberOfTrees = trees;
+    defaults.maxDepth = 16;
+    const ForestModel model = train(quantiser, seeds, defaults, {});
+    return comparePrediction(model, codes.data(), std::min(predictVoxels, N), repeat, sklearn, out);
+  }
 
   auto runForest = [&](const std::string& name, const ForestParameters& p) {
     Run r;
