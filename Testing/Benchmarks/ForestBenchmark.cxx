@@ -52,6 +52,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -204,6 +205,32 @@ void writeFile(const std::string& path, const void* data, std::size_t bytes)
     std::exit(2);
   }
 }
+// Every output the Forest Classifier writes, for n voxels and L classes.
+struct PredictionArrays
+{
+  std::vector<std::vector<float>> probability;
+  std::vector<int> label;
+  std::vector<float> confidence, uncertainty;
+
+  PredictionArrays(std::size_t n, int L)
+    : probability(static_cast<std::size_t>(L), std::vector<float>(n))
+    , label(n)
+    , confidence(n)
+    , uncertainty(n)
+  {
+  }
+  PredictionOutput output()
+  {
+    PredictionOutput out;
+    for (auto& p : this->probability)
+      out.probability.push_back(p.data());
+    out.label = this->label.data();
+    out.confidence = this->confidence.data();
+    out.uncertainty = this->uncertainty.data();
+    return out;
+  }
+};
+
 // Internal nodes evaluated when every voxel walks every tree (the same for any predictor that
 // walks these trees, scikit-learn's included).
 double nodeVisits(const ForestModel& model, const std::uint8_t* codes, std::size_t n)
@@ -235,21 +262,18 @@ int comparePrediction(const ForestModel& model, const std::uint8_t* codes, std::
   const int L = model.numberOfClasses;
   const int T = model.numberOfTrees();
   const std::size_t F = static_cast<std::size_t>(model.numberOfFeatures());
-  std::vector<std::vector<float>> probability(static_cast<std::size_t>(L), std::vector<float>(n));
-  std::vector<std::int32_t> label(n);
-  std::vector<float> confidence(n), uncertainty(n);
-  PredictionOutput output;
-  for (auto& p : probability)
-    output.probability.push_back(p.data());
-  output.label = label.data();
-  output.confidence = confidence.data();
-  output.uncertainty = uncertainty.data();
-  double best = 1e300;
+  PredictionArrays arrays(n, L);
+  const PredictionOutput output = arrays.output();
+  // wall seconds, and the process's CPU seconds (all threads): on a shared machine the CPU time
+  // of one thread varies less than its wall time
+  double best = 1e300, bestCpu = 1e300;
   for (int r = 0; r < repeat; ++r)
   {
     const double t0 = now();
+    const std::clock_t c0 = std::clock();
     predict(model, codes, n, output);
     best = std::min(best, now() - t0);
+    bestCpu = std::min(bestCpu, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
   }
   const double visits = nodeVisits(model, codes, n);
   const double voxelTrees = static_cast<double>(n) * T;
@@ -259,8 +283,8 @@ int comparePrediction(const ForestModel& model, const std::uint8_t* codes, std::
     formatBytes(static_cast<double>(model.nodes.size() * sizeof(FlatNode))).c_str());
   std::fflush(stdout);
   std::printf("  %-34s %7.3f s (best of %d)  %6.2f ns per voxel and tree  %6.2f ns per node visit  "
-              "load average %s\n",
-    "SparseVR", best, repeat, best * 1e9 / voxelTrees, best * 1e9 / visits, loadAverage().c_str());
+              "load average %s  (CPU %.3f s)\n",
+    "SparseVR", best, repeat, best * 1e9 / voxelTrees, best * 1e9 / visits, loadAverage().c_str(), bestCpu);
   std::fflush(stdout);
   if (!sklearn)
   {
@@ -272,10 +296,10 @@ int comparePrediction(const ForestModel& model, const std::uint8_t* codes, std::
   writeFile(out + "/model_leaf_values.f32", model.leafValues.data(), model.leafValues.size() * sizeof(float));
   writeFile(out + "/model_depth.u16", model.treeDepth.data(), model.treeDepth.size() * sizeof(std::uint16_t));
   writeFile(out + "/codes.u8", codes, n * F);
-  writeFile(out + "/labels.i32", label.data(), n * sizeof(std::int32_t));
+  writeFile(out + "/labels.i32", arrays.label.data(), n * sizeof(std::int32_t));
   {
     std::ofstream meta(out + "/prediction.txt");
-    meta << n << " " << F << " " << L << " " << T << " " << repeat << " " << best << " " << visits << "\n";
+    meta << n << " " << F << " " << L << " " << T << " " << repeat << " " << best << " " << visits << " " << bestCpu << "\n";
   }
   const std::string command = "/usr/bin/python3 '" SPARSEVR_SKLEARN_SCRIPT "' --same-trees '" + out + "'";
   std::printf("scikit-learn: %s\n", command.c_str());
@@ -493,15 +517,9 @@ int main(int argc, char** argv)
 
   // SparseVR
   const SeedSet seeds = gatherSeeds(codes.data(), N, F, seedLabel.data());
-  std::vector<std::vector<float>> probability(L, std::vector<float>(N));
-  std::vector<int> label(N);
-  std::vector<float> confidence(N), uncertainty(N);
-  PredictionOutput output;
-  for (auto& p : probability)
-    output.probability.push_back(p.data());
-  output.label = label.data();
-  output.confidence = confidence.data();
-  output.uncertainty = uncertainty.data();
+  PredictionArrays arrays(N, L);
+  const PredictionOutput output = arrays.output();
+  const std::vector<int>& label = arrays.label;
 
   if (predictOnly)
   {
@@ -571,7 +589,7 @@ int main(int argc, char** argv)
   {
     // free what scikit-learn's process does not need, so both fit in memory
     std::vector<std::uint8_t>().swap(codes);
-    for (auto& p : probability)
+    for (auto& p : arrays.probability)
       std::vector<float>().swap(p);
     const std::string command = "/usr/bin/python3 '" SPARSEVR_SKLEARN_SCRIPT "' '" + out + "' " +
       std::to_string(sklearnTrees);

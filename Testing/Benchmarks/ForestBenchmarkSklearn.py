@@ -80,24 +80,26 @@ def same_trees(folder):
     with open(os.path.join(folder, "prediction.txt")) as f:
         fields = f.read().split()
     voxels, features, classes, trees, repeat = (int(x) for x in fields[:5])
-    ours, visits = float(fields[5]), float(fields[6])
+    ours, visits, ours_cpu = float(fields[5]), float(fields[6]), float(fields[7])
     forest = same_trees_forest(folder, features, classes)
     X = np.fromfile(os.path.join(folder, "codes.u8"), dtype=np.uint8).reshape(voxels, features).astype(np.float32)
     ours_labels = np.fromfile(os.path.join(folder, "labels.i32"), dtype=np.int32)
-    best = float("inf")
+    best = best_cpu = float("inf")
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         proba = forest.predict_proba(X)
         best = min(best, time.perf_counter() - t0)
+        best_cpu = min(best_cpu, time.process_time() - c0)
     labels = forest.classes_[np.argmax(proba, axis=1)]
     disagree = int(np.count_nonzero(labels != ours_labels))
     per = voxels * trees
     print("  %-34s %7.3f s (best of %d)  %6.2f ns per voxel and tree  %6.2f ns per node visit  "
-          "load average %s" % ("scikit-learn %s, n_jobs=2" % __import__("sklearn").__version__, best, repeat,
-                               best * 1e9 / per, best * 1e9 / visits,
-                               " ".join(open("/proc/loadavg").read().split()[:3])))
-    print("  SparseVR is %.2fx faster on the same trees and codes; labels differ on %d of %d voxels%s" %
-          (best / ours, disagree, voxels, " (ties in float64 vs float32 sums)" if disagree else ""))
+          "load average %s  (CPU %.3f s)" % ("scikit-learn %s, n_jobs=2" % __import__("sklearn").__version__, best,
+                                             repeat, best * 1e9 / per, best * 1e9 / visits,
+                                             " ".join(open("/proc/loadavg").read().split()[:3]), best_cpu))
+    print("  SparseVR is %.2fx faster on the same trees and codes (wall; %.2fx in CPU time); labels differ on %d of "
+          "%d voxels%s" % (best / ours, best_cpu / ours_cpu, disagree, voxels,
+                           " (ties in float64 vs float32 sums)" if disagree else ""))
     return 0 if disagree <= voxels // 10000 else 1
 
 

@@ -593,6 +593,46 @@ TEST(Forest, ProbabilitiesAreDistributionsAndSummariesAgree)
   }
 }
 
+TEST(Forest, PiecesPredictExactlyAsTheWholeVolume)
+{
+  // The block size and stages follow the voxel count and thread count; a streamed piece (any
+  // offset, any length, one voxel included) must still give the whole volume's bits.
+  const Problem p = gaussianProblem(70001, 8, 3, 3, 1.0, 43);
+  ForestParameters params;
+  params.numberOfTrees = 12;
+  const ForestModel model = trainOn(p, p.seeds(7), params);
+  const Prediction whole = predictAll(model, p);
+  const std::size_t F = static_cast<std::size_t>(p.F);
+  for (int threads : { 1, 2 })
+  {
+    ScopedThreadCount scoped(threads);
+    for (const auto& piece : std::vector<std::pair<std::size_t, std::size_t>>{ { 0, 1 }, { 5, 7 }, { 13, 4099 }, { 4112, 65889 } })
+    {
+      const std::size_t begin = piece.first, count = piece.second;
+      std::vector<std::vector<float>> probability(static_cast<std::size_t>(p.L), std::vector<float>(count));
+      std::vector<int> label(count);
+      std::vector<float> uncertainty(count);
+      PredictionOutput out;
+      for (auto& a : probability)
+      {
+        out.probability.push_back(a.data());
+      }
+      out.label = label.data();
+      out.uncertainty = uncertainty.data();
+      predict(model, p.codes.data() + begin * F, count, out);
+      for (std::size_t v = 0; v < count; ++v)
+      {
+        ASSERT_EQ(label[v], whole.label[begin + v]) << "piece at " << begin << ", voxel " << v;
+        ASSERT_EQ(uncertainty[v], whole.uncertainty[begin + v]) << "piece at " << begin << ", voxel " << v;
+        for (int c = 0; c < p.L; ++c)
+        {
+          ASSERT_EQ(probability[static_cast<std::size_t>(c)][v], whole.probability[static_cast<std::size_t>(c)][begin + v]);
+        }
+      }
+    }
+  }
+}
+
 TEST(Forest, IdenticalForAnyThreadCount)
 {
   const Problem p = gaussianProblem(30000, 10, 3, 3, 1.0, 41);

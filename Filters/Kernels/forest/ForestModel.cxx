@@ -133,9 +133,17 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   // so larger blocks amortise them (a 256^3 forest of 50 depth-16 trees is 5 MB of nodes and
   // 8 MB of leaves, beyond L2), while the block's codes stream. Measured on 2M voxels of that
   // forest, one thread: 512 / 2048 / 8192 / 32768 / 65536 voxels per block gave 42 / 27 / 23 /
-  // 21 / 19 ns per voxel and tree. Small volumes still get a few blocks per thread.
+  // 21 / 19 ns per voxel and tree. Small volumes get smaller blocks, enough for two stages.
   const std::size_t threads = static_cast<std::size_t>(maxThreads());
-  const std::size_t Block = std::max<std::size_t>(2048, std::min<std::size_t>(65536, (n / (4 * threads) + 7) / 8 * 8));
+  // Blocks per thread in each parallel region (a stage, below): on a shared machine a thread is
+  // often descheduled, and with one block per thread per region the other waited for it at the
+  // region's end. ForestBenchmark --case p --predict-only (96^3, 100 shallow trees, 2 threads,
+  // load average 8 on the 2 cores) took 1.43 s of wall time for 0.41 s of CPU time; with 4
+  // blocks per thread and stage, scheduled dynamically, a running thread takes the blocks of
+  // a descheduled one.
+  constexpr std::size_t BlocksPerThreadAndStage = 4;
+  const std::size_t Block = std::max<std::size_t>(
+    2048, std::min<std::size_t>(65536, (n / (2 * BlocksPerThreadAndStage * threads) + 7) / 8 * 8));
   // Voxels walked in lock-step (unrolled, kept in registers): independent chains hide the
   // latency of the node -> code -> node loads. A lane waits for its deepest voxel, so wider
   // lanes waste steps on deep trees. Measured on 128^3 x 75 codes, 100 full-depth trees (one
@@ -143,8 +151,9 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   // 33 / 22 / 24 / 22 ns per voxel and tree; 8 keeps the waste lowest on deep trees.
   constexpr std::size_t Lane = 8;
   const std::size_t blocks = (n + Block - 1) / Block;
-  // progress checkpoints between parallel regions, each with a block for every thread
-  const std::size_t stages = std::max<std::size_t>(1, std::min<std::size_t>(64, blocks / threads));
+  // progress checkpoints between parallel regions
+  const std::size_t stages =
+    std::max<std::size_t>(1, std::min<std::size_t>(64, blocks / (BlocksPerThreadAndStage * threads)));
   const FlatNode* nodes = model.nodes.data();
   const std::uint32_t* leafValue = model.leafValue.data();
   const float* leafValues = model.leafValues.data();
