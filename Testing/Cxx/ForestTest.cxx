@@ -106,13 +106,14 @@ struct Prediction
   std::vector<float> confidence, uncertainty;
 };
 
-Prediction predictAll(const ForestModel& model, const Problem& p)
+// Every output of n voxels whose codes start at `codes`.
+Prediction predictCodes(const ForestModel& model, const std::uint8_t* codes, std::size_t n)
 {
   Prediction r;
-  r.probability.assign(static_cast<std::size_t>(model.numberOfClasses), std::vector<float>(p.n));
-  r.label.resize(p.n);
-  r.confidence.resize(p.n);
-  r.uncertainty.resize(p.n);
+  r.probability.assign(static_cast<std::size_t>(model.numberOfClasses), std::vector<float>(n));
+  r.label.resize(n);
+  r.confidence.resize(n);
+  r.uncertainty.resize(n);
   PredictionOutput out;
   for (auto& a : r.probability)
   {
@@ -121,8 +122,13 @@ Prediction predictAll(const ForestModel& model, const Problem& p)
   out.label = r.label.data();
   out.confidence = r.confidence.data();
   out.uncertainty = r.uncertainty.data();
-  predict(model, p.codes.data(), p.n, out);
+  predict(model, codes, n, out);
   return r;
+}
+
+Prediction predictAll(const ForestModel& model, const Problem& p)
+{
+  return predictCodes(model, p.codes.data(), p.n);
 }
 
 double accuracy(const Prediction& r, const Problem& p, const std::vector<int>& seeds, bool onSeeds)
@@ -609,24 +615,15 @@ TEST(Forest, PiecesPredictExactlyAsTheWholeVolume)
     for (const auto& piece : std::vector<std::pair<std::size_t, std::size_t>>{ { 0, 1 }, { 5, 7 }, { 13, 4099 }, { 4112, 65889 } })
     {
       const std::size_t begin = piece.first, count = piece.second;
-      std::vector<std::vector<float>> probability(static_cast<std::size_t>(p.L), std::vector<float>(count));
-      std::vector<int> label(count);
-      std::vector<float> uncertainty(count);
-      PredictionOutput out;
-      for (auto& a : probability)
-      {
-        out.probability.push_back(a.data());
-      }
-      out.label = label.data();
-      out.uncertainty = uncertainty.data();
-      predict(model, p.codes.data() + begin * F, count, out);
+      const Prediction r = predictCodes(model, p.codes.data() + begin * F, count);
       for (std::size_t v = 0; v < count; ++v)
       {
-        ASSERT_EQ(label[v], whole.label[begin + v]) << "piece at " << begin << ", voxel " << v;
-        ASSERT_EQ(uncertainty[v], whole.uncertainty[begin + v]) << "piece at " << begin << ", voxel " << v;
+        ASSERT_EQ(r.label[v], whole.label[begin + v]) << "piece at " << begin << ", voxel " << v;
+        ASSERT_EQ(r.confidence[v], whole.confidence[begin + v]) << "piece at " << begin << ", voxel " << v;
+        ASSERT_EQ(r.uncertainty[v], whole.uncertainty[begin + v]) << "piece at " << begin << ", voxel " << v;
         for (int c = 0; c < p.L; ++c)
         {
-          ASSERT_EQ(probability[static_cast<std::size_t>(c)][v], whole.probability[static_cast<std::size_t>(c)][begin + v]);
+          ASSERT_EQ(r.probability[static_cast<std::size_t>(c)][v], whole.probability[static_cast<std::size_t>(c)][begin + v]);
         }
       }
     }
