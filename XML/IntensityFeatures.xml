@@ -17,7 +17,8 @@
         Kniss3_SecondDerivative (the second derivative along the gradient direction, 0 where the
         gradient vanishes). Derivatives are finite differences in world units, central inside and
         second-order one-sided at the border, in double; a feature beyond float's range (values
-        near 1e30 on a spacing of 1e-10) is refused, naming it and a factor that fits. The filter
+        near 1e30 on a spacing of 1e-10) is refused, naming it, the intensities' largest magnitude
+        and a factor that fits. The filter
         computes only the requested extent (an Extract Subset of one slice, an MPI rank's piece)
         from it and two ghost layers; field data IntensityFeaturesComputedVoxels and
         IntensityFeaturesReadVoxels count the voxels it computed and read. Feed the output to the Forest Classifier to compare

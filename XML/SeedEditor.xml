@@ -13,7 +13,8 @@
         Python states) and Python traces replay it. In the GUI the SparseVR Painting panel paints with the mouse on the
         slice shown in a render view and writes Strokes; from Python, append to Strokes.
         A brush or erase stroke on axis a paints only within the slice of voxels nearest to
-        its points' coordinate on a: every voxel whose centre is within the radius of the
+        its points' coordinate on a (to their mean, if a script gives points on several
+        slices; such a stroke outside the volume is reported naming their slices): every voxel whose centre is within the radius of the
         stroke (measured in that slice) and every voxel the stroke crosses, so radius 0 still
         marks the voxels under the stroke on any grid, anisotropic ones included. Axes and
         slices are the volume's own: on a volume with a direction matrix (an oblique scan)

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <vector>
 
@@ -215,11 +217,13 @@ TEST(IntensityFeatures, HugeValuesGiveFiniteFeaturesOrARefusalNamingTheRange)
   // computed in double); with a spacing of 1e-10 the gradient (1e40) is beyond float: refused,
   // naming it, and the proposed factor works
   const Extent whole(0, 9, 0, 8, 0, 7);
-  auto features = [&](const std::array<double, 3>& spacing, double scale, IntensityMethod method) {
-    Field field = sample(whole, spacing, [&](double x, double y, double z) {
+  auto input = [&](const std::array<double, 3>& spacing, double scale) {
+    return sample(whole, spacing, [&](double x, double y, double z) {
       return scale * (std::sin(x / spacing[0]) + 0.5 * std::cos(y / spacing[1] + z / spacing[2]));
     });
-    return compute(method, field, whole);
+  };
+  auto features = [&](const std::array<double, 3>& spacing, double scale, IntensityMethod method) {
+    return compute(method, input(spacing, scale), whole);
   };
   auto finite = [](const std::vector<std::vector<float>>& arrays) {
     for (const auto& a : arrays)
@@ -244,8 +248,16 @@ TEST(IntensityFeatures, HugeValuesGiveFiniteFeaturesOrARefusalNamingTheRange)
     const std::string gradient =
       std::string(methodName(method)) + (method == IntensityMethod::Kniss3 ? "_SecondDerivative" : "_GradientMagnitude") + " reaches ";
     EXPECT_EQ(message.rfind(gradient, 0), 0u) << message;
-    EXPECT_NE(message.find("beyond the largest float (3.4e+38) a feature array holds (derivatives are per world unit; "
-                           "the spacing is 1e-10 1e-10 1e-10). Multiply the intensities (IntensityArray) by 1e-"),
+    // the message names the input's range too (the user knows the input, not the feature): the
+    // largest magnitude of the intensities, as the fuzz harness's extreme kind checks
+    float loudest = 0.0f;
+    for (float v : input({ 1e-10, 1e-10, 1e-10 }, 1.9e30).values)
+      loudest = std::max(loudest, std::fabs(v));
+    char range[32];
+    std::snprintf(range, sizeof(range), "%.3g", static_cast<double>(loudest));
+    EXPECT_NE(message.find(std::string("beyond the largest float (3.4e+38) a feature array holds: the intensities reach ") +
+                range + " and derivatives are per world unit (the spacing is 1e-10 1e-10 1e-10). Multiply the "
+                        "intensities (IntensityArray) by 1e-"),
       std::string::npos)
       << message;
     const std::string key = "Multiply the intensities (IntensityArray) by ";

@@ -519,6 +519,33 @@ TEST(PaintStrokes, FarStrokesAreReportedWithTheirRealCoordinates)
   EXPECT_NE(rg.problems[0].message.find("voxel (3e+09, 5, 5)"), std::string::npos) << rg.problems[0].message;
 }
 
+// A script's slice stroke whose points are not on one slice (the fuzz harness's far_strokes, seed
+// 3 case 239: a z stroke from z 5.79 to z 2.5e9) is painted on the slice nearest to their mean,
+// 1.25e9: the message printed "on slice 1.25e+09", a number nobody gave. It now names the
+// points' slices, where the slice comes from and what would work.
+TEST(PaintStrokes, SliceStrokeOffItsPointsSlicesNamesThemAndTheMean)
+{
+  const GridGeometry g = makeGrid(8, 16, 8);
+  PaintResult r;
+  const auto seeds = paint(stroke(0, 1, 1.0, 2, { { 3, 4, 5.79 }, { 3, 4, 2.5e9 } }), g, &r);
+  EXPECT_TRUE(voxelsOf(seeds, g.whole(), 1).empty());
+  ASSERT_EQ(r.problems.size(), 1u);
+  const std::string& m = r.problems[0].message;
+  EXPECT_NE(m.find("stroke 0 (brush) lies outside the volume: its points are on slices 6..2.5e+09 along z, and a "
+                   "stroke on axis 2 paints the one slice nearest to their mean, 1.25e+09, but the volume has "
+                   "slices 0..7 (bounds 0..7 x 0..15 x 0..7); it changed nothing: give its points one z inside "
+                   "the volume, or axis -1 for a 3D stroke."),
+    std::string::npos)
+    << m;
+  // points on one slice keep the short form
+  PaintResult one;
+  paint(stroke(0, 1, 1.0, 2, { { 3, 4, 30 }, { 5, 6, 30.2 } }), g, &one);
+  ASSERT_EQ(one.problems.size(), 1u);
+  EXPECT_NE(one.problems[0].message.find("it is on slice 30 along z, but the volume has slices 0..7 (bounds"),
+    std::string::npos)
+    << one.problems[0].message;
+}
+
 // Item 7: a segment from inside the volume to x = 3e9 painted nothing; item 6: a 3D stroke with
 // ends at +-1e300 lost its radius (only the voxels its line crosses). Both paint what their
 // part inside the volume paints.

@@ -462,9 +462,16 @@ def check_source_array(case, output, data, problems):
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
+# an object's address, "vtkSeedEditor (0x563fb9e71480)", which NUMBER would read as numbers
+# (9e71480, i.e. inf: seed 3's case 239 was flagged for it)
+ADDRESS = re.compile(r"0x[0-9a-fA-F]+")
+
+
 def numbers_in(text):
+    """The numbers a message prints; a range "1..1e+30" is two numbers (NUMBER alone reads "1."
+    and ".1e+30"), an address none."""
     out = []
-    for token in NUMBER.findall(text):
+    for token in NUMBER.findall(ADDRESS.sub(" ", text).replace("..", " ")):
         try:
             out.append(float(token))
         except ValueError:
@@ -679,7 +686,11 @@ def run_far_strokes(case, data, source, inputs, checks):
     # units or voxels), not an overflowed one
     spacing = case["volume"].get("spacing", [1.0, 1.0, 1.0])
     given = [x for s in strokes for p in s["points"] for x in p] + [s["radius"] for s in strokes]
-    candidates = given + [x / sp for x in given for sp in spacing]
+    # and the slice a slice stroke paints, the one nearest to the mean of its points' index on its
+    # axis, which the message names as such when the points are on several slices
+    means = [sum(p[s["axis"]] for p in s["points"]) / len(s["points"]) / spacing[s["axis"]]
+             for s in strokes if s["axis"] >= 0 and case["target"] == "seed_editor"]
+    candidates = given + [x / sp for x in given for sp in spacing] + means
     for n in numbers_in(" ".join(errors + warnings)):
         if abs(n) >= 1e9 and not any(abs(n - c) <= 0.01 * abs(c) + 1.0 for c in candidates):
             (refusal if errors else problems).append("a message prints %g, which is none of the coordinates or radii "

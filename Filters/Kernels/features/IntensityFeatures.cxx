@@ -121,14 +121,16 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
   };
   const int slices = k1 - k0 + 1;
   // the largest squared gradient and second derivative, in double: derivatives in world units
-  // grow as 1 / spacing, and a float feature array holds at most 3.4e38
-  double steepest = 0.0, curviest = 0.0;
+  // grow as 1 / spacing, and a float feature array holds at most 3.4e38; and the input's largest
+  // finite magnitude, which a refusal names beside the feature's (the user sees the input, not
+  // the feature)
+  double steepest = 0.0, curviest = 0.0, loudest = 0.0;
   // progress checkpoints between parallel regions, each with a few slices per thread
   const int stages = std::max(1, std::min(16, slices / (4 * maxThreads())));
   for (int stage = 0; stage < stages; ++stage)
   {
     const int s0 = k0 + slices * stage / stages, s1 = k0 + slices * (stage + 1) / stages;
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : steepest, curviest)
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : steepest, curviest, loudest)
     for (int k = s0; k < s1; ++k)
     {
       const AxisStencil sz = axisStencil(k, wholeExtent.lo(2), wholeExtent.hi(2), spacing[2]);
@@ -140,6 +142,7 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
           const AxisStencil sx = axisStencil(i, wholeExtent.lo(0), wholeExtent.hi(0), spacing[0]);
           const std::size_t o = outExtent.index(i, j, k);
           const double f = at(i, j, k);
+          loudest = std::isfinite(f) ? std::max(loudest, std::fabs(f)) : loudest;
           double g[3] = { 0, 0, 0 };
           for (int a = 0; a < sx.count; ++a)
             g[0] += sx.first[a] * at(i + sx.offset[a], j, k);
@@ -213,8 +216,9 @@ void computeIntensityFeatures(IntensityMethod method, const float* intensity, co
     std::ostringstream msg;
     msg << names[static_cast<std::size_t>(worst + 1)] << " reaches " << formatMagnitude(peaks[worst])
         << " on this input, beyond the largest float (" << formatMagnitude(largestFloat())
-        << ") a feature array holds (derivatives are per world unit; the spacing is " << spacing[0] << " " << spacing[1]
-        << " " << spacing[2] << "). Multiply the intensities (IntensityArray) by " << formatFactor(factor)
+        << ") a feature array holds: the intensities reach " << formatMagnitude(loudest)
+        << " and derivatives are per world unit (the spacing is " << spacing[0] << " " << spacing[1] << " "
+        << spacing[2] << "). Multiply the intensities (IntensityArray) by " << formatFactor(factor)
         << " or less first (e.g. with the Calculator), or give the image its real spacing if it is larger.";
     throw InputError(msg.str());
   }

@@ -72,6 +72,46 @@ std::string classList(const std::vector<std::string>& names)
   return list.empty() ? std::string("none") : list;
 }
 
+// The slice nearest to a continuous index (a slice beyond a double's range, 1e330 voxels away,
+// is as far outside as DBL_MAX).
+double nearestSlice(long double index)
+{
+  const long double slice = std::floor(index + 0.5L);
+  return static_cast<double>(std::max<long double>(-1.7e308L, std::min<long double>(1.7e308L, slice)));
+}
+
+// Where a slice stroke outside the volume lies, for its message: its slice, and when its points
+// are not all on that slice (a script may give any coordinates on the axis) the slices they are
+// on, so that the message does not print a slice nobody gave without saying where it comes from.
+// `remedy` gets what would work when the points are on several slices.
+std::string outsideSlice(const PaintStroke& stroke, const GridGeometry& grid, double slice, std::string& remedy)
+{
+  const int a = stroke.axis;
+  double first = slice, last = slice;
+  for (const auto& p : stroke.points)
+  {
+    const double s = nearestSlice(grid.toIndex(p)[a]);
+    first = std::min(first, s);
+    last = std::max(last, s);
+  }
+  const char axis = static_cast<char>('x' + a);
+  const Extent& whole = grid.whole();
+  std::ostringstream msg;
+  if (first == last)
+  {
+    msg << "it is on slice " << slice << " along " << axis;
+  }
+  else
+  {
+    msg << "its points are on slices " << first << ".." << last << " along " << axis
+        << ", and a stroke on axis " << a << " paints the one slice nearest to their mean, " << slice;
+  }
+  msg << ", but the volume has slices " << whole.lo(a) << ".." << whole.hi(a);
+  remedy = first == last ? std::string()
+                         : std::string(": give its points one ") + axis + " inside the volume, or axis -1 for a 3D stroke";
+  return msg.str();
+}
+
 // Calls f(i, j, k) for every voxel of `box` in the footprint of a brush or erase stroke (a voxel
 // may come more than once, from neighbouring segments); stops when f returns false.
 template <class F>
@@ -389,9 +429,7 @@ double strokeSlice(const PaintStroke& stroke, const GridGeometry& grid)
     mean += grid.toIndex(p)[a];
   }
   mean /= static_cast<long double>(stroke.points.size());
-  // (a slice beyond a double's range, 1e330 voxels away, is as far outside as DBL_MAX)
-  const long double slice = std::floor(mean + 0.5L);
-  return static_cast<double>(std::max<long double>(-1.7e308L, std::min<long double>(1.7e308L, slice)));
+  return nearestSlice(mean);
 }
 
 double standardDeviation(const float* values, std::size_t count)
@@ -468,10 +506,10 @@ PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeom
       std::ostringstream msg;
       msg << "stroke " << stroke.index << " (" << kindName(stroke.kind) << ") lies outside the volume";
       const double slice = stroke.axis >= 0 ? strokeSlice(stroke, grid) : 0.0;
+      std::string remedy;
       if (stroke.axis >= 0 && (slice < whole.lo(stroke.axis) || slice > whole.hi(stroke.axis)))
       {
-        msg << ": it is on slice " << slice << " along " << static_cast<char>('x' + stroke.axis)
-            << ", but the volume has slices " << whole.lo(stroke.axis) << ".." << whole.hi(stroke.axis);
+        msg << ": " << outsideSlice(stroke, grid, slice, remedy);
       }
       else
       {
@@ -480,7 +518,7 @@ PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeom
       }
       const auto b = grid.bounds();
       msg << " (bounds " << b[0] << ".." << b[1] << " x " << b[2] << ".." << b[3] << " x " << b[4] << ".." << b[5]
-          << "); it changed nothing.";
+          << "); it changed nothing" << remedy << ".";
       result.problems.push_back({ stroke.index, msg.str() });
     }
   }
