@@ -45,8 +45,12 @@ std::vector<std::string> linesOnRankZero(sparsevr::Communicator& comm, const std
   return lines;
 }
 
-// Removes COMBINED_UPDATE_EXTENT from `outInfo` and from every output downstream of it (the
-// consumers' outputs, recursively: a pipeline is acyclic).
+// Removes COMBINED_UPDATE_EXTENT from `outInfo` and from the outputs of its direct consumers (in
+// ParaView the source proxy's own post filter, whose output every downstream filter and view
+// reads). No further: the CONSUMERS list holds executives without a reference, and ParaView
+// leaves a deleted representation's executive in it (a view shown and deleted, then a feature
+// filter upstream refused: the fuzz harness's render kind, seed 11 cases 200, 484, 487, 587 and
+// 1356, crashed walking it).
 void forgetCombinedExtents(vtkInformation* outInfo)
 {
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::COMBINED_UPDATE_EXTENT());
@@ -58,7 +62,7 @@ void forgetCombinedExtents(vtkInformation* outInfo)
     vtkExecutive* consumer = executives ? executives[c] : nullptr;
     for (int p = 0; consumer && p < consumer->GetNumberOfOutputPorts(); ++p)
     {
-      forgetCombinedExtents(consumer->GetOutputInformation(p));
+      consumer->GetOutputInformation(p)->Remove(vtkStreamingDemandDrivenPipeline::COMBINED_UPDATE_EXTENT());
     }
   }
 }

@@ -83,9 +83,10 @@ public:
   /// After a failed Agree(): empties the outputs and returns what RequestData returns, 0 on rank
   /// 0 and 1 elsewhere, so that VTK's executive reports the failure once, not once per rank.
   /// With `outInfo` (the output's request), also forgets the failed request's extent here and
-  /// downstream: VTK 9.2 keeps it as COMBINED_UPDATE_EXTENT on every output of the failed chain
-  /// (ParaView's post filter included) and unites the next request with it, so that one z slice
-  /// asked for through Extract Subset after a refused whole volume was the whole volume again.
+  /// on the outputs of the direct consumers (ParaView's post filter): VTK 9.2 keeps it as
+  /// COMBINED_UPDATE_EXTENT on the outputs of the failed chain and unites the next request with
+  /// it, so that one z slice asked for through Extract Subset after a refused whole volume was
+  /// the whole volume again.
   static int Failed(
     sparsevr::Communicator& comm, std::initializer_list<vtkDataObject*> outputs, vtkInformation* outInfo = nullptr);
 

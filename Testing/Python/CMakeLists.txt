@@ -130,6 +130,9 @@ sparsevr_add_python_test(ProbabilisticVolumeGUI TestProbabilisticVolumeGUI.py CL
 sparsevr_add_pvbatch_test(ProbabilisticVolumeCTTooth TestProbabilisticVolumeCTTooth.py)
 sparsevr_add_pvbatch_test(ProbabilisticVolumeForest TestProbabilisticVolumeForest.py)
 sparsevr_add_pvbatch_test(IntensityFeatures TestIntensityFeatures.py)
+# glibc fills freed memory, so that a walk into a deleted executive (the refused filter upstream
+# of a shown Probabilistic Volume) crashes instead of reading memory that still looks valid
+set_property(TEST pvbatch.IntensityFeatures APPEND PROPERTY ENVIRONMENT "MALLOC_PERTURB_=165")
 sparsevr_add_pvbatch_test(ForestClassifier TestForestClassifier.py)
 sparsevr_add_pvbatch_test(ApplyForest TestApplyForest.py)
 sparsevr_add_pvbatch_test(ForestBadInput TestForestBadInput.py)

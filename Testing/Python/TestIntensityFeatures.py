@@ -184,4 +184,24 @@ h = servermanager.Fetch(IntensityFeatures(Input=scaled, IntensityArray="Scaled")
 T.check(np.isfinite(vtk_to_numpy(h.GetPointData().GetArray("Tzeng11_GradientMagnitude"))).all(),
         "the proposed factor %s must give finite features" % factor)
 
+# a refused filter upstream of a Probabilistic Volume being shown: forgetting the refused
+# request's extent walked every consumer downstream, and ParaView leaves a replaced
+# representation's executive in that list (a crash in the view's render, the fuzz harness's
+# render kind, seed 11); only the direct consumers (the post filter) are visited now
+import sparsevr_volume
+refused_features = IntensityFeatures(Input=scene, IntensityArray="Nope")
+classified = ForestClassifier(Input=refused_features, Seeds=SeedsFromLabels(Input=scene), NumberOfTrees=2)
+catcher = T.ErrorCatcher()
+view = CreateView("RenderView")
+view.ViewSize = [64, 64]
+sparsevr_volume.show(classified, view)
+view.StillRender()
+Delete(view)
+del view
+refused_features.Method = "Kniss3"
+classified.UpdatePipeline()
+text = catcher.text()
+catcher.restore()
+T.check("'Nope'" in text, "expected a refusal naming the missing array 'Nope', got %r" % text)
+
 print("Intensity Features: arrays, values, sub-extents and bad input checked")
