@@ -176,7 +176,8 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           Radius of the ball brush in world units. Values below half the smallest voxel spacing
-          are raised to it, so a stroke always marks a connected path of voxels.
+          are raised to it, and every voxel whose cell a stroke crosses is marked too, so a
+          stroke always marks a connected path of voxels (on anisotropic grids as well).
         </Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="SeedArrayName"

@@ -395,3 +395,36 @@ TEST(RasterizeStrokes, ObliqueGridsAndFarSegments)
   rasterizeStrokes({ inside }, 1.0, cube, cube.whole(), near.data());
   EXPECT_EQ(far, near);
 }
+
+// The fuzz harness's far_strokes (seed 11): Scribble segments from inside the volume to a point
+// far outside along several axes at once painted nothing.
+TEST(RasterizeStrokes, SegmentsFromInsideToFarOnSeveralAxesPaintTheirPartInside)
+{
+  struct Case
+  {
+    std::array<int, 3> dims;
+    std::array<double, 3> spacing;
+    std::array<double, 3> inside, far;
+    double radius;
+  };
+  const Case cases[] = {
+    { { 16, 8, 16 }, { 1.0, 1.0, 1.0 }, { 9.42672692134989, 2.300952274489647, 9.513821515245361 },
+      { 1e30, 2.5e9, -3e9 }, 0.0 }, // case 376
+    { { 16, 16, 16 }, { 1e-12, 1.0, 1.0 }, { 1.2629481659844771e-11, 6.7484189278968625, 2.8134286703692797 },
+      { -1e300, 1e300, 3e9 }, 1e-300 }, // case 539
+    { { 8, 8, 4 }, { 1e-12, 1.0, 1.0 }, { 3.592844587642405e-12, 0.1440208284670187, 1.66638565604578 },
+      { 1e300, 0.1440208284670187, 1.66638565604578 }, 1e-300 }, // case 27, first stroke
+    { { 16, 4, 8 }, { 1e-12, 1.0, 1.0 }, { 1.1949054961925179e-11, 0.37212527999579637, 1.1886185699120078 },
+      { 1.1949054961925179e-11, 0.37212527999579637, 1e30 }, 0.0 }, // case 474, first stroke
+  };
+  for (const Case& c : cases)
+  {
+    const GridGeometry g(Extent::fromDimensions(c.dims[0], c.dims[1], c.dims[2]), { 0.0, 0.0, 0.0 }, c.spacing);
+    std::vector<int> seeds(g.whole().count(), 0);
+    Stroke s;
+    s.points = { c.inside, c.far };
+    const auto covered = rasterizeStrokes({ s }, c.radius, g, g.whole(), seeds.data());
+    EXPECT_GT(covered[0], 0u) << "from (" << c.inside[0] << ", " << c.inside[1] << ", " << c.inside[2] << ") to ("
+                              << c.far[0] << ", " << c.far[1] << ", " << c.far[2] << ")";
+  }
+}

@@ -310,6 +310,11 @@ std::vector<std::size_t> rasterizeStrokes(const std::vector<Stroke>& strokes, do
   const double hmin = std::min(grid.voxelSize(0), std::min(grid.voxelSize(1), grid.voxelSize(2)));
   SegmentBrush brush;
   brush.radius = std::max(brushRadius, 0.5 * hmin);
+  // and every voxel whose cell the line crosses: a ball of half a voxel misses every voxel centre
+  // of a line between them (y 2.3, z 9.51 on a unit grid: the nearest centre is 0.57 away), and
+  // on an anisotropic grid half the smallest spacing is far less than the others (the fuzz
+  // harness's far_strokes, seed 11: such lines painted nothing)
+  brush.crossedCells = true;
   std::vector<std::size_t> written(strokes.size(), 0);
 
   for (std::size_t s = 0; s < strokes.size(); ++s)

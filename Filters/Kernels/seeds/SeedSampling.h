@@ -62,9 +62,10 @@ struct Stroke
 
 // Rasterises strokes with a ball brush into `seeds` (laid out over `piece`, a piece of
 // grid.whole()): every voxel whose centre is within brushRadius of a stroke's polyline (world
-// distance, through the grid's map: any direction matrix is honoured) gets the stroke's label;
-// later strokes overwrite earlier ones. A radius below half the smallest voxel size is raised to
-// it, so that a line always marks a connected path of voxels. Segments are clipped to the piece
+// distance, through the grid's map: any direction matrix is honoured), and every voxel whose cell
+// the polyline crosses, gets the stroke's label (so that a line always marks a connected path of
+// voxels, on any grid); later strokes overwrite earlier ones. A radius below half the smallest
+// voxel size is raised to it. Segments are clipped to the piece
 // first (seeds/StrokeFootprint.h), so a segment reaching far outside paints its part inside.
 // Returns, per stroke, the number of distinct voxels of `piece` it covers.
 std::vector<std::size_t> rasterizeStrokes(const std::vector<Stroke>& strokes, double brushRadius,
