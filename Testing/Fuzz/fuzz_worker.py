@@ -715,7 +715,17 @@ def run_extreme(case, data, source, inputs, checks):
         peak = float(np.max(np.abs(values)))
         low, high = float(np.min(values)), float(np.max(values))
         text = " ".join(errors)
-        if not (names_value(text, peak) or names_value(text, low) or names_value(text, high)):
+        # CSC with Normalize off refuses a Lambda at least the input's lambda_max, naming it: a
+        # number derived from the range that says what works (a Lambda below it), accepted when
+        # that Lambda is (a lambda_max of 0 or beyond float is no remedy and stays flagged)
+        lambda_max = re.search(r"lambda_max \(([^)]*)\) of the level's input", text)
+        bound = float(lambda_max.group(1)) if lambda_max else 0.0
+        if case["target"] == "csc" and 0.0 < bound < 3.4e38:
+            _, again, _ = run_proxy(feature_filter("csc", source, dict(case.get("props", {}), Lambda=0.1 * bound)))
+            if again:
+                refusal.append("the Lambda below lambda_max (%g) the message proposes is refused too: %s"
+                               % (bound, " ".join(again)[:200]))
+        elif not (names_value(text, peak) or names_value(text, low) or names_value(text, high)):
             refusal.append("extreme values (largest magnitude %g) refused without naming their range" % peak)
     return finish(case, output, errors, warnings, checks, inputs)
 
