@@ -462,9 +462,16 @@ def check_source_array(case, output, data, problems):
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
+# an object's address, "vtkSeedEditor (0x563fb9e71480)", which NUMBER would read as numbers
+# (9e71480, i.e. inf: seed 3's case 239 was flagged for it)
+ADDRESS = re.compile(r"0x[0-9a-fA-F]+")
+
+
 def numbers_in(text):
+    """The numbers a message prints; a range "1..1e+30" is two numbers (NUMBER alone reads "1."
+    and ".1e+30"), an address none."""
     out = []
-    for token in NUMBER.findall(text):
+    for token in NUMBER.findall(ADDRESS.sub(" ", text).replace("..", " ")):
         try:
             out.append(float(token))
         except ValueError:
@@ -679,7 +686,11 @@ def run_far_strokes(case, data, source, inputs, checks):
     # units or voxels), not an overflowed one
     spacing = case["volume"].get("spacing", [1.0, 1.0, 1.0])
     given = [x for s in strokes for p in s["points"] for x in p] + [s["radius"] for s in strokes]
-    candidates = given + [x / sp for x in given for sp in spacing]
+    # and the slice a slice stroke paints, the one nearest to the mean of its points' index on its
+    # axis, which the message names as such when the points are on several slices
+    means = [sum(p[s["axis"]] for p in s["points"]) / len(s["points"]) / spacing[s["axis"]]
+             for s in strokes if s["axis"] >= 0 and case["target"] == "seed_editor"]
+    candidates = given + [x / sp for x in given for sp in spacing] + means
     for n in numbers_in(" ".join(errors + warnings)):
         if abs(n) >= 1e9 and not any(abs(n - c) <= 0.01 * abs(c) + 1.0 for c in candidates):
             (refusal if errors else problems).append("a message prints %g, which is none of the coordinates or radii "
@@ -704,7 +715,17 @@ def run_extreme(case, data, source, inputs, checks):
         peak = float(np.max(np.abs(values)))
         low, high = float(np.min(values)), float(np.max(values))
         text = " ".join(errors)
-        if not (names_value(text, peak) or names_value(text, low) or names_value(text, high)):
+        # CSC with Normalize off refuses a Lambda at least the input's lambda_max, naming it: a
+        # number derived from the range that says what works (a Lambda below it), accepted when
+        # that Lambda is (a lambda_max of 0 or beyond float is no remedy and stays flagged)
+        lambda_max = re.search(r"lambda_max \(([^)]*)\) of the level's input", text)
+        bound = float(lambda_max.group(1)) if lambda_max else 0.0
+        if case["target"] == "csc" and 0.0 < bound < 3.4e38:
+            _, again, _ = run_proxy(feature_filter("csc", source, dict(case.get("props", {}), Lambda=0.1 * bound)))
+            if again:
+                refusal.append("the Lambda below lambda_max (%g) the message proposes is refused too: %s"
+                               % (bound, " ".join(again)[:200]))
+        elif not (names_value(text, peak) or names_value(text, low) or names_value(text, high)):
             refusal.append("extreme values (largest magnitude %g) refused without naming their range" % peak)
     return finish(case, output, errors, warnings, checks, inputs)
 
