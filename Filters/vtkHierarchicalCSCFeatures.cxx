@@ -29,12 +29,11 @@
 #include "common/MappedBuffer.h"
 #include "common/Memory.h"
 #include "csc/BlockwiseCoding.h"
-#include "csc/SlabCoding.h"
+#include "csc/CodingPlan.h"
 #include "csc/HierarchicalCSC.h"
 #include "csc/ModelChoice.h"
 
 #include <algorithm>
-#include <cmath>
 #include <new>
 #include <sstream>
 #include <string>
@@ -661,10 +660,6 @@ void writeDictionary(vtkMultiBlockDataSet* dictionaryOut, const std::vector<spar
   }
 }
 
-std::string dimsText(const sparsevr::Extent& e)
-{
-  return std::to_string(e.dim(0)) + "x" + std::to_string(e.dim(1)) + "x" + std::to_string(e.dim(2));
-}
 } // namespace
 
 int vtkHierarchicalCSCFeatures::RequestData(
@@ -898,156 +893,33 @@ int vtkHierarchicalCSCFeatures::RequestData(
 
   // 3. whole-volume coding when one process can hold it, else blocks (or this rank's piece)
   const std::size_t n = piece.count();
-  // feature arrays per level: the raw and/or pooled responses of every atom
-  auto outputsOf = [](const sparsevr::csc::HierarchicalParameters& t) {
-    return static_cast<std::size_t>(std::max(1, sparsevr::csc::HierarchicalCSC(t).outputsPerLevel()));
-  };
-  const std::size_t features = static_cast<std::size_t>(p.levels) * outputsOf(p) * n * sizeof(float);
-  const std::size_t positions = this->AppendPosition ? 3 * n * sizeof(float) : 0;
-  const std::size_t copy = scalars && scalars->GetDataType() != VTK_FLOAT ? voxels * sizeof(float) : 0;
-  const std::size_t available = sparsevr::availableMemoryBytes();
-  const sparsevr::csc::MemoryEstimate need = csc.estimateMemory(whole.dims());
-  // the feature arrays alone, saturating: the kernel's sum could wrap around for absurd sizes
-  const std::size_t featureBytes = sparsevr::bytesFor(
-    sparsevr::bytesFor(whole.count(), static_cast<std::size_t>(std::max(1, p.levels)) * outputsOf(p)),
-    sizeof(float));
-  const std::size_t total =
-    std::max(featureBytes, sparsevr::addBytes(sparsevr::addBytes(need.total(), positions), copy));
   const bool onDisk = !this->FeatureFolder.empty();
-  const bool blockwise = distributed || onDisk || this->BlockVoxels > 0 || (available > 0 && total > available);
-  sparsevr::csc::BlockwiseOptions blockOptions;
-  blockOptions.haloFactor = this->BlockHalo;
-  blockOptions.maxBlockVoxels = static_cast<std::size_t>(this->BlockVoxels);
-  blockOptions.slabs = distributed && this->DistributedCoding == SLABS && this->BlockVoxels == 0;
-  std::string notice;
-  if (blockwise)
-  {
-    error = sparsevr::csc::BlockwiseCoding(p, blockOptions).unsupported();
-  }
-  if (error.empty() && blockOptions.slabs)
-  {
-    // the feature arrays and level inputs of the piece, and the rank's share of the largest
-    // level's coding; slabs cannot be made smaller than 1/N of the grid, so a shortfall is an error
-    const std::size_t arrays = onDisk ? 0 : features + positions;
-    std::size_t coding = 0;
-    for (int m = 0; m < p.levels; ++m)
-    {
-      coding = std::max(coding, sparsevr::csc::slabLevelBytes(p, m, whole, piece, comm->size()));
-    }
-    const std::size_t need = arrays + copy + sparsevr::csc::BlockwiseCoding(p, blockOptions).inputBytes(whole, piece) + coding;
-    if (available > 0 && need > available)
-    {
-      std::ostringstream msg;
-      msg << "Hierarchical CSC Features needs about " << sparsevr::formatBytes(static_cast<double>(need)) << " on rank "
-          << comm->rank() << " to code its share of this " << dimsText(whole) << " volume in slabs over " << comm->size()
-          << " ranks, but only " << sparsevr::formatBytes(static_cast<double>(available))
-          << " is available: use more ranks, or DistributedCoding Blocks with a BlockVoxels that fits"
-          << (onDisk ? "." : ", or a FeatureFolder for the feature arrays.");
-      error = msg.str();
-    }
-  }
-  else if (error.empty() && blockwise)
-  {
-    // the feature arrays, the level inputs, and rank 0's learning on at most LearningVoxels
-    // voxels stay; the rest of the memory holds one block's coding
-    auto fixedBytes = [&](const sparsevr::csc::HierarchicalParameters& t) {
-      const std::size_t side = static_cast<std::size_t>(std::cbrt(static_cast<double>(t.learningVoxels))) + 1;
-      sparsevr::csc::HierarchicalParameters learning = t;
-      learning.levels = 1;
-      learning.filterSizes = { *std::max_element(t.filterSizes.begin(), t.filterSizes.end()) };
-      const std::size_t learn = comm->rank() == 0 && givenLevels.empty()
-        ? sparsevr::csc::HierarchicalCSC(learning)
-            .estimateMemory({ static_cast<int>(side), static_cast<int>(side), static_cast<int>(side) })
-            .total()
-        : 0;
-      const std::size_t arrays =
-        onDisk ? 0 : static_cast<std::size_t>(t.levels) * outputsOf(t) * n * sizeof(float) + positions;
-      return arrays + copy + sparsevr::csc::BlockwiseCoding(t, blockOptions).inputBytes(whole, piece) + learn;
-    };
-    auto fits = [&](const sparsevr::csc::HierarchicalParameters& t) {
-      const std::size_t fixed = fixedBytes(t);
-      return fixed < available &&
-        sparsevr::csc::BlockwiseCoding(t, blockOptions).blockVoxelsFor(whole, piece, available - fixed) > 0;
-    };
-    const std::size_t fixed = fixedBytes(p);
-    sparsevr::csc::BlockwiseCoding plan(p, blockOptions);
-    if (available > 0 && this->BlockVoxels == 0)
-    {
-      const std::size_t budget = available > fixed ? available - fixed : 0;
-      const bool oneBlock = plan.blockBytes(whole, piece) <= budget;
-      blockOptions.maxBlockVoxels = oneBlock ? 0 : plan.blockVoxelsFor(whole, piece, budget);
-      if (!oneBlock && blockOptions.maxBlockVoxels == 0)
-      {
-        std::vector<std::string> options;
-        for (int k = p.atoms - 1; k >= 1 && options.empty(); --k)
-        {
-          sparsevr::csc::HierarchicalParameters t = p;
-          t.atoms = k;
-          if (fits(t))
-          {
-            options.push_back("AtomsPerLevel " + std::to_string(k));
-          }
-        }
-        for (int l = p.levels - 1; l >= 1; --l)
-        {
-          sparsevr::csc::HierarchicalParameters t = p;
-          t.levels = l;
-          t.filterSizes.resize(static_cast<std::size_t>(l));
-          if (fits(t))
-          {
-            options.push_back("Levels " + std::to_string(l));
-            break;
-          }
-        }
-        std::ostringstream msg;
-        msg << "Hierarchical CSC Features needs about " << sparsevr::formatBytes(static_cast<double>(fixed))
-            << " for the feature arrays (" << sparsevr::formatBytes(static_cast<double>(features))
-            << ") and level inputs of this " << dimsText(piece) << " " << (distributed ? "piece" : "volume")
-            << " and more to code its smallest block, but only " << sparsevr::formatBytes(static_cast<double>(available))
-            << " is available.";
-        if (!options.empty())
-        {
-          msg << " Settings that would fit: " << options[0] << (options.size() > 1 ? ", or " + options[1] : "") << ".";
-        }
-        else
-        {
-          msg << " Use a smaller volume (Extract Subset)" << (distributed ? " or more ranks." : " or several MPI ranks.");
-        }
-        if (!onDisk && features + positions > available / 2)
-        {
-          msg << " Or keep the feature arrays on disk: set FeatureFolder to a folder with "
-              << sparsevr::formatBytes(static_cast<double>(features + positions)) << " free.";
-        }
-        error = msg.str();
-      }
-    }
-    if (error.empty() && onDisk)
-    {
-      const std::size_t space = sparsevr::MappedBuffer::freeBytes(this->FeatureFolder);
-      if (space > 0 && space < features + positions)
-      {
-        error = "The FeatureFolder '" + this->FeatureFolder + "' has " + sparsevr::formatBytes(static_cast<double>(space)) +
-          " free but the feature arrays need " + sparsevr::formatBytes(static_cast<double>(features + positions)) +
-          ": give a folder on a larger disk.";
-      }
-    }
-    if (error.empty() && !distributed && !onDisk && this->BlockVoxels == 0)
-    {
-      sparsevr::csc::BlockwiseCoding blocks(p, blockOptions);
-      std::ostringstream msg;
-      msg << "Coding this " << dimsText(whole) << " volume in " << blocks.planBlocks(piece).size()
-          << " blocks (halos of " << this->BlockHalo << " atom widths): whole-volume coding would need about "
-          << sparsevr::formatBytes(static_cast<double>(total)) << " but only "
-          << sparsevr::formatBytes(static_cast<double>(available))
-          << " is available. Features near the blocks' faces differ slightly from whole-volume coding.";
-      notice = msg.str();
-    }
-  }
+  sparsevr::csc::CodingRequest request;
+  request.parameters = p;
+  request.whole = whole;
+  request.piece = piece;
+  request.inputVoxels = voxels;
+  request.convertsInput = scalars && scalars->GetDataType() != VTK_FLOAT;
+  request.appendPosition = this->AppendPosition;
+  request.distributed = distributed;
+  request.rank = comm->rank();
+  request.ranks = comm->size();
+  request.slabs = this->DistributedCoding == SLABS;
+  request.blockHalo = this->BlockHalo;
+  request.blockVoxels = static_cast<std::size_t>(this->BlockVoxels);
+  request.featureFolder = this->FeatureFolder;
+  request.given = givenLevels;
+  request.availableBytes = sparsevr::availableMemoryBytes();
+  request.folderFreeBytes = onDisk ? sparsevr::MappedBuffer::freeBytes(this->FeatureFolder) : 0;
+  const sparsevr::csc::CodingPlan plan = sparsevr::csc::planCoding(request);
+  error = plan.error;
   if (!vtkSparseVRParallel::Agree(*comm, this, error))
   {
     return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
-  vtkSparseVRParallel::Warn(*comm, this, notice);
+  const bool blockwise = plan.blockwise();
+  sparsevr::csc::BlockwiseOptions blockOptions = plan.options;
+  vtkSparseVRParallel::Warn(*comm, this, plan.notice);
 
   std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
   std::vector<float*> pointers;
@@ -1102,7 +974,7 @@ int vtkHierarchicalCSCFeatures::RequestData(
   catch (const std::bad_alloc&)
   {
     error = "Hierarchical CSC Features ran out of memory (its estimate was " +
-      sparsevr::formatBytes(static_cast<double>(blockwise ? features : total)) +
+      sparsevr::formatBytes(static_cast<double>(plan.estimateBytes())) +
       "): close other programs, or use fewer AtomsPerLevel, fewer Levels or Boundary Circular.";
   }
   catch (const std::exception& e)

@@ -1,6 +1,7 @@
 target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ADMM.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/BlockwiseCoding.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/CodingPlan.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/Dictionary.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/DictionaryLearning.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/DictionaryUpdate.cxx

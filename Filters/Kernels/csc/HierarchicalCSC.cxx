@@ -491,12 +491,14 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
 
 std::string HierarchicalCSC::settingsThatFit(const std::array<int, 3>& dims, std::size_t available) const
 {
+  return csc::settingsThatFit(this->Parameters,
+    [&](const HierarchicalParameters& t) { return HierarchicalCSC(t).estimateMemory(dims).total() <= available; });
+}
+
+std::string settingsThatFit(
+  const HierarchicalParameters& q, const std::function<bool(const HierarchicalParameters&)>& fits)
+{
   std::vector<std::string> options;
-  HierarchicalParameters q = this->Parameters;
-  auto fits = [&](const HierarchicalParameters& t) {
-    HierarchicalCSC probe(t);
-    return probe.estimateMemory(dims).total() <= available;
-  };
   if (q.boundary == Boundary::Padded)
   {
     HierarchicalParameters t = q;

@@ -37,6 +37,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -226,6 +227,13 @@ std::vector<std::string> featureNames(const HierarchicalParameters& parameters);
 // Voxel indices normalised to [0, 1] over `whole` (0 on an axis of one voxel), for the voxels of
 // `piece`, x fastest.
 void writePositions(const Extent& piece, const Extent& whole, float* x, float* y, float* z);
+
+// The smaller settings that pass `fits`, tried in one order (Boundary Circular for Padded, the
+// most AtomsPerLevel below the current, the most Levels below the current), as "Boundary
+// Circular, or AtomsPerLevel 12, or Levels 2"; empty when none does. Whole-volume coding and
+// the coding plan (csc/CodingPlan.h) each give their own fit test.
+std::string settingsThatFit(
+  const HierarchicalParameters& parameters, const std::function<bool(const HierarchicalParameters&)>& fits);
 
 } // namespace csc
 } // namespace sparsevr

@@ -1,0 +1,176 @@
+// The coding plan (csc/CodingPlan.h): whole-volume coding when it fits, blocks when it does
+// not, a refusal that names the settings that would fit, Pyramid refused in blocks, and the
+// estimate the filter quotes.
+
+#include "common/Memory.h"
+#include "csc/CodingPlan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+using namespace sparsevr;
+using namespace sparsevr::csc;
+
+namespace
+{
+CodingRequest requestFor(int side)
+{
+  CodingRequest r;
+  r.parameters = filterDefaults();
+  r.whole = Extent::fromDimensions(side, side, side);
+  r.piece = r.whole;
+  r.inputVoxels = r.whole.count();
+  return r;
+}
+
+// What the filter computed before the plan existed (vtkHierarchicalCSCFeatures::RequestData):
+// the feature arrays of the whole volume, saturating, or the kernel's estimate plus the
+// positions and the float copy of the input, whichever is larger.
+std::size_t formerWholeBytes(const CodingRequest& r)
+{
+  HierarchicalCSC csc(r.parameters);
+  if (!r.given.empty())
+  {
+    csc.setDictionaries(r.given);
+  }
+  const std::size_t outputs = static_cast<std::size_t>(std::max(1, csc.outputsPerLevel()));
+  const std::size_t positions = r.appendPosition ? 3 * r.piece.count() * sizeof(float) : 0;
+  const std::size_t copy = r.convertsInput ? r.inputVoxels * sizeof(float) : 0;
+  const std::size_t features = bytesFor(
+    bytesFor(r.whole.count(), static_cast<std::size_t>(std::max(1, r.parameters.levels)) * outputs), sizeof(float));
+  return std::max(features, addBytes(addBytes(csc.estimateMemory(r.whole.dims()).total(), positions), copy));
+}
+} // namespace
+
+TEST(CodingPlan, WholeVolumeWhenItFits)
+{
+  CodingRequest r = requestFor(48);
+  r.availableBytes = std::size_t(64) << 30;
+  const CodingPlan plan = planCoding(r);
+  EXPECT_EQ(plan.mode, CodingMode::Whole);
+  EXPECT_TRUE(plan.error.empty()) << plan.error;
+  EXPECT_TRUE(plan.notice.empty()) << plan.notice;
+  EXPECT_FALSE(plan.blockwise());
+  EXPECT_EQ(plan.estimateBytes(), plan.wholeBytes);
+  // an unknown memory (0) is no limit
+  r.availableBytes = 0;
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Whole);
+}
+
+TEST(CodingPlan, BlocksWhenTheWholeVolumeDoesNotFit)
+{
+  // at 96^3 or 128^3 the smallest block with the third level's halo (62 voxels a side) is as
+  // large as the volume; at 256^3 blocks fit in 90% of what whole coding needs
+  CodingRequest r = requestFor(256);
+  const std::size_t whole = planCoding(r).wholeBytes;
+  r.availableBytes = whole / 10 * 9;
+  const CodingPlan plan = planCoding(r);
+  ASSERT_EQ(plan.mode, CodingMode::Blocks) << plan.error;
+  EXPECT_GT(plan.options.maxBlockVoxels, 0u);
+  EXPECT_LT(plan.options.maxBlockVoxels, r.piece.count());
+  EXPECT_EQ(plan.notice.find("Coding this 256x256x256 volume in "), 0u) << plan.notice;
+  EXPECT_NE(plan.notice.find("whole-volume coding would need about " + formatBytes(static_cast<double>(whole))),
+    std::string::npos)
+    << plan.notice;
+  EXPECT_EQ(plan.estimateBytes(), plan.featureBytes);
+}
+
+TEST(CodingPlan, UserBlocksAndFoldersAreBlockwiseWithoutNotice)
+{
+  CodingRequest r = requestFor(48);
+  r.blockVoxels = 32768;
+  CodingPlan plan = planCoding(r);
+  EXPECT_EQ(plan.mode, CodingMode::Blocks);
+  EXPECT_EQ(plan.options.maxBlockVoxels, 32768u);
+  EXPECT_TRUE(plan.notice.empty()) << plan.notice;
+
+  r.blockVoxels = 0;
+  r.featureFolder = "features";
+  r.folderFreeBytes = 1024;
+  plan = planCoding(r);
+  EXPECT_EQ(plan.mode, CodingMode::Refused);
+  EXPECT_EQ(plan.error.find(std::string("The FeatureFolder 'features' has ") + formatBytes(1024.0) + " free but the feature arrays need"), 0u)
+    << plan.error;
+}
+
+TEST(CodingPlan, RefusedNamesTheSettingsThatFit)
+{
+  CodingRequest r = requestFor(256);
+  // 70% of whole coding: the feature arrays and level inputs leave no room for a block of the
+  // defaults, fewer atoms do
+  r.availableBytes = planCoding(r).wholeBytes / 10 * 7;
+  const CodingPlan plan = planCoding(r);
+  ASSERT_EQ(plan.mode, CodingMode::Refused);
+  EXPECT_EQ(plan.error.find("Hierarchical CSC Features needs about "), 0u) << plan.error;
+  EXPECT_NE(plan.error.find("of this 256x256x256 volume and more to code its smallest block"), std::string::npos)
+    << plan.error;
+  EXPECT_NE(plan.error.find(" Settings that would fit: AtomsPerLevel "), std::string::npos) << plan.error;
+  EXPECT_NE(plan.error.find("set FeatureFolder to a folder with"), std::string::npos) << plan.error;
+  // the settings named do fit: planned with them, the volume is coded in blocks
+  const std::size_t at = plan.error.find("AtomsPerLevel ") + 14;
+  r.parameters.atoms = std::stoi(plan.error.substr(at));
+  EXPECT_LT(r.parameters.atoms, filterDefaults().atoms);
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Blocks) << planCoding(r).error;
+}
+
+TEST(CodingPlan, RefusesPyramidInBlocks)
+{
+  CodingRequest r = requestFor(48);
+  r.parameters.levelResolution = LevelResolution::Pyramid;
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Whole);
+  r.blockVoxels = 32768;
+  const CodingPlan plan = planCoding(r);
+  EXPECT_EQ(plan.mode, CodingMode::Refused);
+  EXPECT_EQ(plan.error.find("LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded in "
+                            "blocks"),
+    0u)
+    << plan.error;
+  EXPECT_NE(plan.error.find("set LevelResolution Full."), std::string::npos) << plan.error;
+  // in slabs over ranks, named as such
+  r.blockVoxels = 0;
+  r.distributed = true;
+  r.ranks = 2;
+  r.slabs = true;
+  EXPECT_NE(planCoding(r).error.find("in slabs over several MPI ranks"), std::string::npos) << planCoding(r).error;
+}
+
+TEST(CodingPlan, SlabsOnRanksAndRefusedWhenTheShareDoesNotFit)
+{
+  CodingRequest r = requestFor(48);
+  r.distributed = true;
+  r.ranks = 2;
+  r.slabs = true;
+  r.piece = Extent(0, 47, 0, 47, 0, 23);
+  r.inputVoxels = r.piece.count();
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Slabs);
+  r.availableBytes = 1 << 20;
+  const CodingPlan plan = planCoding(r);
+  EXPECT_EQ(plan.mode, CodingMode::Refused);
+  EXPECT_NE(plan.error.find("on rank 0 to code its share of this 48x48x48 volume in slabs over 2 ranks"),
+    std::string::npos)
+    << plan.error;
+}
+
+TEST(CodingPlan, EstimateIsTheFiltersFormer)
+{
+  for (int side : { 16, 48, 80 })
+  {
+    for (bool positions : { false, true })
+    {
+      for (bool converts : { false, true })
+      {
+        CodingRequest r = requestFor(side);
+        r.appendPosition = positions;
+        r.convertsInput = converts;
+        r.parameters.boundary = side == 48 ? Boundary::Padded : Boundary::Circular;
+        r.parameters.responses = side == 80 ? Responses::RawAndPooled : Responses::Raw;
+        EXPECT_EQ(planCoding(r).wholeBytes, formerWholeBytes(r)) << side << " " << positions << " " << converts;
+        EXPECT_EQ(planCoding(r).featureBytes,
+          static_cast<std::size_t>(r.parameters.levels) * HierarchicalCSC(r.parameters).outputsPerLevel() *
+            r.piece.count() * sizeof(float));
+      }
+    }
+  }
+}
