@@ -34,6 +34,7 @@
 #include "csc/ModelChoice.h"
 
 #include <algorithm>
+#include <memory>
 #include <new>
 #include <sstream>
 #include <string>
@@ -662,395 +663,494 @@ void writeDictionary(vtkMultiBlockDataSet* dictionaryOut, const std::vector<spar
 
 } // namespace
 
-int vtkHierarchicalCSCFeatures::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// One execution of RequestData: what its steps share. Each step returns false when the
+// request ends there, with what RequestData returns in Status (a failure agreed by every rank,
+// an abort, or the input alone when Auto finds CSC not worth computing).
+struct vtkHierarchicalCSCFeatures::Run
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkMultiBlockDataSet* dictionaryOut = vtkMultiBlockDataSet::GetData(outputVector, 1);
-  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
-  const bool distributed = comm->size() > 1;
-
-  // 0. the input: every rank checks its piece, the volume must not be empty
-  std::string error;
-  vtkDataArray* scalars = nullptr;
-  if (!input || !output || !dictionaryOut)
+  Run(vtkHierarchicalCSCFeatures* filter, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+    : F(filter)
+    , InputVector(inputVector)
+    , InInfo(inputVector[0]->GetInformationObject(0))
+    , OutInfo(outputVector->GetInformationObject(0))
+    , Input(vtkImageData::GetData(inputVector[0]))
+    , Output(vtkImageData::GetData(outputVector, 0))
+    , DictionaryOut(vtkMultiBlockDataSet::GetData(outputVector, 1))
+    , Comm(vtkSparseVRParallel::ForRequest(OutInfo))
+    , Distributed(Comm->size() > 1)
+    , Progress(filter, !Distributed)
+    , Range(&Progress)
   {
-    error = "Hierarchical CSC Features needs image data (vtkImageData) as input; resample other data onto an image "
-            "first (e.g. with Resample To Image).";
-  }
-  else if (this->Boundary != CIRCULAR && this->Boundary != PADDED)
-  {
-    error = "Boundary must be 0 (Circular) or 1 (Padded); got " + std::to_string(this->Boundary) + ".";
-  }
-  else if (this->LevelResolution != FULL && this->LevelResolution != PYRAMID)
-  {
-    error = "LevelResolution must be 0 (Full) or 1 (Pyramid); got " + std::to_string(this->LevelResolution) + ".";
-  }
-  else if (this->LearningVoxels < 4096)
-  {
-    error = "LearningVoxels must be at least 4096 (a 16x16x16 block); got " + std::to_string(this->LearningVoxels) + ".";
-  }
-  else if (this->Responses < RAW || this->Responses > RAW_AND_POOLED)
-  {
-    error = "Responses must be 0 (Raw), 1 (Pooled) or 2 (Raw and Pooled); got " + std::to_string(this->Responses) + ".";
-  }
-  else if (this->InitialAtoms != RANDOM && this->InitialAtoms != PATCHES)
-  {
-    error = "InitialAtoms must be 0 (Random) or 1 (Patches); got " + std::to_string(this->InitialAtoms) + ".";
-  }
-  else if (input->GetNumberOfPoints() > 0)
-  {
-    error = checkScalars(input, vtkSparseVRParallel::WholeExtent(inInfo, input), this->ScalarsName, scalars);
-  }
-  if (!vtkSparseVRParallel::Agree(*comm, this, error))
-  {
-    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
-  }
-  const sparsevr::PieceLayout layout = vtkSparseVRParallel::Layout(*comm, inInfo, input);
-  if (!vtkSparseVRParallel::Agree(*comm, this,
-        comm->allReduceSum(layout.ownedCount()) == 0 ? "The input image is empty." : ""))
-  {
-    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
   }
 
-  sparsevr::csc::HierarchicalParameters p;
-  p.levels = this->Levels;
-  p.atoms = this->AtomsPerLevel;
-  p.filterSizes = this->FilterSizes;
-  p.lambda = this->Lambda;
-  p.rho = this->Rho;
-  p.relaxation = this->Relaxation;
-  p.learningIterations = this->LearningIterations;
-  p.codingIterations = this->CodingIterations;
-  p.tolerance = this->Tolerance;
-  p.blackoutFraction = this->BlackoutFraction;
-  p.boundary = this->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
-  p.responses = static_cast<sparsevr::csc::Responses>(this->Responses);
-  p.levelResolution = static_cast<sparsevr::csc::LevelResolution>(this->LevelResolution);
-  p.patchInitialisation = this->InitialAtoms == PATCHES;
-  p.normalize = this->Normalize;
-  p.hierarchical = this->Hierarchical;
-  p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
-  p.learningVoxels = static_cast<std::size_t>(this->LearningVoxels);
+  vtkHierarchicalCSCFeatures* F;
+  vtkInformationVector** InputVector;
+  vtkInformation* InInfo;
+  vtkInformation* OutInfo;
+  vtkImageData* Input;
+  vtkImageData* Output;
+  vtkMultiBlockDataSet* DictionaryOut;
+  std::unique_ptr<sparsevr::Communicator> Comm;
+  const bool Distributed;
+  vtkSparseVRKernelProgress Progress;
+  const sparsevr::ProgressRange Range;
+  int Status = 1;
 
-  // what this rank holds (dataExtent), codes (piece) and the volume it is a piece of (whole)
-  const sparsevr::Extent dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
-  const sparsevr::Extent piece = distributed ? vtkSparseVRParallel::OutputExtent(input, outInfo) : dataExtent;
-  const sparsevr::Extent whole = distributed ? layout.whole() : dataExtent;
-  const std::size_t voxels = static_cast<std::size_t>(input->GetNumberOfPoints());
-  std::vector<float> converted;
-  const float* data = nullptr;
-  if (scalars && scalars->GetDataType() == VTK_FLOAT)
+  std::string Error;
+  vtkDataArray* Scalars = nullptr;
+  sparsevr::PieceLayout Layout;
+  sparsevr::csc::HierarchicalParameters P;
+  // what this rank holds (DataExtent), codes (Piece) and the volume it is a piece of (Whole)
+  sparsevr::Extent DataExtent, Piece, Whole;
+  std::vector<float> Converted;
+  const float* Data = nullptr;
+  vtkDataObject* Given = nullptr;
+  vtkFeatureFamilyChoice Family;
+  bool ChoosingFamilies = false;
+  double Choosing = 0.0;
+  std::vector<std::string> AutoReasons;
+  std::unique_ptr<sparsevr::csc::HierarchicalCSC> CSC;
+  std::vector<sparsevr::csc::Dictionary> GivenLevels;
+  sparsevr::csc::CodingPlan Plan;
+  std::vector<vtkSmartPointer<vtkFloatArray>> Arrays;
+  std::vector<float*> Pointers;
+  std::vector<std::string> Names;
+  std::vector<sparsevr::csc::Dictionary> Dictionaries;
+  std::vector<sparsevr::csc::LevelReport> Reports;
+  int Blocks = 0;
+
+  // every rank learns whether any failed; false (the request ends) when one did
+  bool agree(const std::string& error)
   {
-    data = static_cast<const float*>(scalars->GetVoidPointer(0));
-  }
-  else if (scalars)
-  {
-    converted.resize(voxels);
-    for (std::size_t i = 0; i < converted.size(); ++i)
+    if (vtkSparseVRParallel::Agree(*this->Comm, this->F, error))
     {
-      converted[i] = static_cast<float>(scalars->GetComponent(static_cast<vtkIdType>(i), 0));
+      return true;
     }
-    data = converted.data();
+    this->Status = vtkSparseVRParallel::Failed(*this->Comm, { this->Output, this->DictionaryOut });
+    return false;
   }
 
-  vtkDataObject* given =
-    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0) : nullptr;
-  vtkSparseVRKernelProgress progress(this, !distributed);
-  const sparsevr::ProgressRange range(&progress);
   // an abort leaves empty outputs and no error
-  auto aborted = [&]() {
-    vtkSparseVRParallel::MarkAborted(*comm, this);
-    output->Initialize();
-    dictionaryOut->Initialize();
-    return 1;
-  };
-  auto abortRequested = [&]() { return this->GetAbortExecute() != 0; };
-  if (comm->anyTrue(this->CheckAbort()))
+  bool aborted()
   {
-    return aborted(); // an upstream filter was aborted: nothing to code
+    vtkSparseVRParallel::MarkAborted(*this->Comm, this->F);
+    this->Output->Initialize();
+    this->DictionaryOut->Initialize();
+    this->Status = 1;
+    return false;
   }
 
-  // 1. Auto: one choice for the whole volume
-  double choosing = 0.0;
-  std::vector<std::string> autoReasons;
-  // Auto with seeds: first whether CSC can add anything to the input's features at all
-  vtkImageData* seedsImage = vtkImageData::GetData(inputVector[2]);
-  vtkFeatureFamilyChoice family;
-  // On several ranks the seeds and the features under them lie on different ranks, and the
-  // validation needs them all on one: not made there (yet), and said so, rather than each rank
-  // validating its own piece's seeds
-  const bool choosingFamilies = this->Auto && seedsImage && !distributed;
-  if (this->Auto && seedsImage && distributed)
+  // every rank checks its piece, the volume must not be empty
+  bool checkInput()
   {
-    const std::string notChosen = "On " + std::to_string(comm->size()) +
-      " ranks Auto does not choose between the input's features alone and them with CSC (the validation across "
-      "stroke slices needs every seed's features on one rank): the CSC features are computed.";
-    autoReasons.push_back(notChosen);
-    vtkSparseVRParallel::Warn(*comm, this, notChosen);
-  }
-  // the input alone, with the reasons why (CSC was not worth computing)
-  auto withoutCSC = [&]() {
-    output->ShallowCopy(input);
-    output->GetFieldData()->RemoveArray("AutoModel");
-    family.AddFieldData(output->GetFieldData());
-    dictionaryOut->Initialize();
-    return 1;
-  };
-  if (choosingFamilies)
-  {
-    family.Prepare(input, seedsImage, this->SeedArray, error);
-    if (!vtkSparseVRParallel::Agree(*comm, this, error))
+    std::string& error = this->Error;
+    if (!this->Input || !this->Output || !this->DictionaryOut)
     {
-      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+      error = "Hierarchical CSC Features needs image data (vtkImageData) as input; resample other data onto an image "
+              "first (e.g. with Resample To Image).";
+    }
+    else if (F->Boundary != CIRCULAR && F->Boundary != PADDED)
+    {
+      error = "Boundary must be 0 (Circular) or 1 (Padded); got " + std::to_string(F->Boundary) + ".";
+    }
+    else if (F->LevelResolution != FULL && F->LevelResolution != PYRAMID)
+    {
+      error = "LevelResolution must be 0 (Full) or 1 (Pyramid); got " + std::to_string(F->LevelResolution) + ".";
+    }
+    else if (F->LearningVoxels < 4096)
+    {
+      error = "LearningVoxels must be at least 4096 (a 16x16x16 block); got " + std::to_string(F->LearningVoxels) + ".";
+    }
+    else if (F->Responses < RAW || F->Responses > RAW_AND_POOLED)
+    {
+      error = "Responses must be 0 (Raw), 1 (Pooled) or 2 (Raw and Pooled); got " + std::to_string(F->Responses) + ".";
+    }
+    else if (F->InitialAtoms != RANDOM && F->InitialAtoms != PATCHES)
+    {
+      error = "InitialAtoms must be 0 (Random) or 1 (Patches); got " + std::to_string(F->InitialAtoms) + ".";
+    }
+    else if (this->Input->GetNumberOfPoints() > 0)
+    {
+      error = checkScalars(this->Input, vtkSparseVRParallel::WholeExtent(this->InInfo, this->Input), F->ScalarsName,
+        this->Scalars);
+    }
+    if (!this->agree(error))
+    {
+      return false;
+    }
+    this->Layout = vtkSparseVRParallel::Layout(*this->Comm, this->InInfo, this->Input);
+    return this->agree(this->Comm->allReduceSum(this->Layout.ownedCount()) == 0 ? "The input image is empty." : "");
+  }
+
+  // the properties as the kernel's parameters, the extents and the scalars as floats
+  bool readParameters()
+  {
+    sparsevr::csc::HierarchicalParameters& p = this->P;
+    p.levels = F->Levels;
+    p.atoms = F->AtomsPerLevel;
+    p.filterSizes = F->FilterSizes;
+    p.lambda = F->Lambda;
+    p.rho = F->Rho;
+    p.relaxation = F->Relaxation;
+    p.learningIterations = F->LearningIterations;
+    p.codingIterations = F->CodingIterations;
+    p.tolerance = F->Tolerance;
+    p.blackoutFraction = F->BlackoutFraction;
+    p.boundary = F->Boundary == PADDED ? sparsevr::csc::Boundary::Padded : sparsevr::csc::Boundary::Circular;
+    p.responses = static_cast<sparsevr::csc::Responses>(F->Responses);
+    p.levelResolution = static_cast<sparsevr::csc::LevelResolution>(F->LevelResolution);
+    p.patchInitialisation = F->InitialAtoms == PATCHES;
+    p.normalize = F->Normalize;
+    p.hierarchical = F->Hierarchical;
+    p.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(F->RandomSeed));
+    p.learningVoxels = static_cast<std::size_t>(F->LearningVoxels);
+
+    this->DataExtent = sparsevr::Extent::fromArray(this->Input->GetExtent());
+    this->Piece =
+      this->Distributed ? vtkSparseVRParallel::OutputExtent(this->Input, this->OutInfo) : this->DataExtent;
+    this->Whole = this->Distributed ? this->Layout.whole() : this->DataExtent;
+    const std::size_t voxels = static_cast<std::size_t>(this->Input->GetNumberOfPoints());
+    if (this->Scalars && this->Scalars->GetDataType() == VTK_FLOAT)
+    {
+      this->Data = static_cast<const float*>(this->Scalars->GetVoidPointer(0));
+    }
+    else if (this->Scalars)
+    {
+      this->Converted.resize(voxels);
+      for (std::size_t i = 0; i < this->Converted.size(); ++i)
+      {
+        this->Converted[i] = static_cast<float>(this->Scalars->GetComponent(static_cast<vtkIdType>(i), 0));
+      }
+      this->Data = this->Converted.data();
+    }
+    this->Given = this->InputVector[1]->GetNumberOfInformationObjects() > 0
+      ? vtkDataObject::GetData(this->InputVector[1], 0)
+      : nullptr;
+    if (this->Comm->anyTrue(F->CheckAbort()))
+    {
+      return this->aborted(); // an upstream filter was aborted: nothing to code
+    }
+    return true;
+  }
+
+  // Auto with seeds: first whether CSC can add anything to the input's features at all
+  bool chooseFamilies()
+  {
+    vtkImageData* seedsImage = vtkImageData::GetData(this->InputVector[2]);
+    // On several ranks the seeds and the features under them lie on different ranks, and the
+    // validation needs them all on one: not made there (yet), and said so, rather than each rank
+    // validating its own piece's seeds
+    this->ChoosingFamilies = F->Auto && seedsImage && !this->Distributed;
+    if (F->Auto && seedsImage && this->Distributed)
+    {
+      const std::string notChosen = "On " + std::to_string(this->Comm->size()) +
+        " ranks Auto does not choose between the input's features alone and them with CSC (the validation across "
+        "stroke slices needs every seed's features on one rank): the CSC features are computed.";
+      this->AutoReasons.push_back(notChosen);
+      vtkSparseVRParallel::Warn(*this->Comm, this->F, notChosen);
+    }
+    if (!this->ChoosingFamilies)
+    {
+      return true;
+    }
+    this->Family.Prepare(this->Input, seedsImage, F->SeedArray, this->Error);
+    if (!this->agree(this->Error))
+    {
+      return false;
     }
     bool cancelled = false;
     try
     {
-      family.ChooseBeforeCoding(range.sub(0.0, 0.02));
+      this->Family.ChooseBeforeCoding(this->Range.sub(0.0, 0.02));
     }
     catch (const sparsevr::Cancelled&)
     {
       cancelled = true;
     }
-    if (comm->anyTrue(cancelled))
+    if (this->Comm->anyTrue(cancelled))
     {
-      return aborted();
+      return this->aborted();
     }
-    if (!comm->anyTrue(family.KeepsCSC()))
+    if (!this->Comm->anyTrue(this->Family.KeepsCSC()))
     {
-      return withoutCSC();
+      // the input alone, with the reasons why (CSC was not worth computing)
+      this->Output->ShallowCopy(this->Input);
+      this->Output->GetFieldData()->RemoveArray("AutoModel");
+      this->Family.AddFieldData(this->Output->GetFieldData());
+      this->DictionaryOut->Initialize();
+      this->Status = 1;
+      return false;
     }
+    return true;
   }
-  if (this->Auto)
+
+  // Auto: one choice of levels, atoms and filter sizes for the whole volume
+  bool chooseModel()
   {
-    if (given)
+    if (!F->Auto)
     {
-      vtkSparseVRParallel::Agree(*comm, this,
-        "Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn Auto off to code "
-        "with the given dictionary.");
-      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+      return true;
     }
-    choosing = 0.05;
+    if (this->Given)
+    {
+      return this->agree("Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn "
+                         "Auto off to code with the given dictionary.");
+    }
+    this->Choosing = 0.05;
     try
     {
-      const sparsevr::csc::ModelChoice choice = distributed
+      const sparsevr::csc::ModelChoiceOptions options;
+      const sparsevr::csc::ModelChoice choice = this->Distributed
         ? sparsevr::csc::chooseModelAcrossRanks(
-            data, dataExtent, layout, p, sparsevr::csc::ModelChoiceOptions(), *comm, range.sub(0.02, choosing))
-        : sparsevr::csc::chooseModel(data, piece, p, sparsevr::csc::ModelChoiceOptions(), range.sub(0.02, choosing));
-      p = choice.parameters;
-      autoReasons.insert(autoReasons.end(), choice.reasons.begin(), choice.reasons.end());
+            this->Data, this->DataExtent, this->Layout, this->P, options, *this->Comm, this->Range.sub(0.02, this->Choosing))
+        : sparsevr::csc::chooseModel(this->Data, this->Piece, this->P, options, this->Range.sub(0.02, this->Choosing));
+      this->P = choice.parameters;
+      this->AutoReasons.insert(this->AutoReasons.end(), choice.reasons.begin(), choice.reasons.end());
     }
     catch (const sparsevr::InputError& e)
     {
-      error = e.what();
+      this->Error = e.what();
     }
     catch (const sparsevr::Cancelled&)
     {
-      return aborted();
+      return this->aborted();
     }
-    if (!vtkSparseVRParallel::Agree(*comm, this, error))
-    {
-      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
-    }
-  }
-  sparsevr::csc::HierarchicalCSC csc(p);
-
-  // 2. the optional dictionary input, from the first rank that holds it
-  std::vector<sparsevr::csc::Dictionary> givenLevels;
-  if (given)
-  {
-    givenLevels = readDictionaryInput(given, error);
-    if (!vtkSparseVRParallel::Agree(*comm, this, error))
-    {
-      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
-    }
-    givenLevels = shareDictionary(*comm, givenLevels);
-    if (!vtkSparseVRParallel::Agree(*comm, this,
-          givenLevels.empty()
-            ? "The Dictionary input has no blocks: give the Dictionary output of a Hierarchical CSC Features filter."
-            : ""))
-    {
-      return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
-    }
-    csc.setDictionaries(givenLevels);
-  }
-  try
-  {
-    csc.validate(whole.dims());
-  }
-  catch (const sparsevr::InputError& e)
-  {
-    error = e.what();
-  }
-  if (!vtkSparseVRParallel::Agree(*comm, this, error))
-  {
-    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+    return this->agree(this->Error);
   }
 
-  // 3. whole-volume coding when one process can hold it, else blocks (or this rank's piece)
-  const std::size_t n = piece.count();
-  const bool onDisk = !this->FeatureFolder.empty();
-  sparsevr::csc::CodingRequest request;
-  request.parameters = p;
-  request.whole = whole;
-  request.piece = piece;
-  request.inputVoxels = voxels;
-  request.convertsInput = scalars && scalars->GetDataType() != VTK_FLOAT;
-  request.appendPosition = this->AppendPosition;
-  request.distributed = distributed;
-  request.rank = comm->rank();
-  request.ranks = comm->size();
-  request.slabs = this->DistributedCoding == SLABS;
-  request.blockHalo = this->BlockHalo;
-  request.blockVoxels = static_cast<std::size_t>(this->BlockVoxels);
-  request.featureFolder = this->FeatureFolder;
-  request.given = givenLevels;
-  request.availableBytes = sparsevr::availableMemoryBytes();
-  request.folderFreeBytes = onDisk ? sparsevr::MappedBuffer::freeBytes(this->FeatureFolder) : 0;
-  const sparsevr::csc::CodingPlan plan = sparsevr::csc::planCoding(request);
-  error = plan.error;
-  if (!vtkSparseVRParallel::Agree(*comm, this, error))
+  // the optional dictionary input, from the first rank that holds it, checked against the settings
+  bool readDictionary()
   {
-    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
-  }
-  const bool blockwise = plan.blockwise();
-  sparsevr::csc::BlockwiseOptions blockOptions = plan.options;
-  vtkSparseVRParallel::Warn(*comm, this, plan.notice);
-
-  std::vector<vtkSmartPointer<vtkFloatArray>> arrays;
-  std::vector<float*> pointers;
-  std::vector<sparsevr::csc::Dictionary> dictionaries;
-  std::vector<sparsevr::csc::LevelReport> reports;
-  int blocks = 0;
-  const std::vector<std::string> names = sparsevr::csc::featureNames(p);
-  try
-  {
-    for (const std::string& name : names)
+    this->CSC.reset(new sparsevr::csc::HierarchicalCSC(this->P));
+    if (this->Given)
     {
-      auto a = featureArray(name, n, this->FeatureFolder);
-      pointers.push_back(a->GetPointer(0));
-      arrays.push_back(a);
+      this->GivenLevels = readDictionaryInput(this->Given, this->Error);
+      if (!this->agree(this->Error))
+      {
+        return false;
+      }
+      this->GivenLevels = shareDictionary(*this->Comm, this->GivenLevels);
+      if (!this->agree(this->GivenLevels.empty() ? "The Dictionary input has no blocks: give the Dictionary output "
+                                                   "of a Hierarchical CSC Features filter."
+                                                 : ""))
+      {
+        return false;
+      }
+      this->CSC->setDictionaries(this->GivenLevels);
     }
-    if (onDisk)
+    try
     {
-      // what a block wrote goes to the files, so that memory holds one block's coding
-      blockOptions.blockWritten = [&pointers]() {
-        for (float* p : pointers)
+      this->CSC->validate(this->Whole.dims());
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      this->Error = e.what();
+    }
+    return this->agree(this->Error);
+  }
+
+  // whole-volume coding when one process can hold it, else blocks (or this rank's piece)
+  bool plan()
+  {
+    sparsevr::csc::CodingRequest request;
+    request.parameters = this->P;
+    request.whole = this->Whole;
+    request.piece = this->Piece;
+    request.inputVoxels = static_cast<std::size_t>(this->Input->GetNumberOfPoints());
+    request.convertsInput = this->Scalars && this->Scalars->GetDataType() != VTK_FLOAT;
+    request.appendPosition = F->AppendPosition;
+    request.distributed = this->Distributed;
+    request.rank = this->Comm->rank();
+    request.ranks = this->Comm->size();
+    request.slabs = F->DistributedCoding == SLABS;
+    request.blockHalo = F->BlockHalo;
+    request.blockVoxels = static_cast<std::size_t>(F->BlockVoxels);
+    request.featureFolder = F->FeatureFolder;
+    request.given = this->GivenLevels;
+    request.availableBytes = sparsevr::availableMemoryBytes();
+    request.folderFreeBytes = F->FeatureFolder.empty() ? 0 : sparsevr::MappedBuffer::freeBytes(F->FeatureFolder);
+    this->Plan = sparsevr::csc::planCoding(request);
+    if (!this->agree(this->Plan.error))
+    {
+      return false;
+    }
+    vtkSparseVRParallel::Warn(*this->Comm, this->F, this->Plan.notice);
+    return true;
+  }
+
+  // the feature arrays, filled by the plan's coder
+  bool code()
+  {
+    const std::size_t n = this->Piece.count();
+    const sparsevr::ProgressRange progress = this->Range.sub(this->Choosing, this->ChoosingFamilies ? 0.98 : 1.0);
+    this->Names = sparsevr::csc::featureNames(this->P);
+    try
+    {
+      for (const std::string& name : this->Names)
+      {
+        auto a = featureArray(name, n, F->FeatureFolder);
+        this->Pointers.push_back(a->GetPointer(0));
+        this->Arrays.push_back(a);
+      }
+      if (this->Plan.blockwise())
+      {
+        sparsevr::csc::BlockwiseOptions options = this->Plan.options;
+        if (!F->FeatureFolder.empty())
         {
-          sparsevr::MappedBuffer::release(p);
+          // what a block wrote goes to the files, so that memory holds one block's coding
+          options.blockWritten = [this]() {
+            for (float* p : this->Pointers)
+            {
+              sparsevr::MappedBuffer::release(p);
+            }
+          };
         }
-      };
+        sparsevr::csc::BlockwiseCoding coding(this->P, options);
+        coding.setDictionaries(this->GivenLevels);
+        // one process codes its input as the whole volume, as whole-volume coding does
+        const sparsevr::PieceLayout codingLayout =
+          this->Distributed ? this->Layout : sparsevr::PieceLayout(this->DataExtent);
+        coding.run(this->Data, this->DataExtent, this->Piece, codingLayout, *this->Comm, this->Pointers, progress,
+          [this]() { return this->F->GetAbortExecute() != 0; });
+        this->Dictionaries = coding.dictionaries();
+        this->Reports = coding.reports();
+        this->Blocks = coding.blocks();
+      }
+      else
+      {
+        this->CSC->run(this->Data, this->Piece, this->Pointers, progress);
+        this->Dictionaries = this->CSC->dictionaries();
+        this->Reports = this->CSC->reports();
+      }
     }
-    if (blockwise)
+    catch (const sparsevr::InputError& e)
     {
-      sparsevr::csc::BlockwiseCoding coding(p, blockOptions);
-      coding.setDictionaries(givenLevels);
-      // one process codes its input as the whole volume, as whole-volume coding does
-      const sparsevr::PieceLayout codingLayout = distributed ? layout : sparsevr::PieceLayout(dataExtent);
-      coding.run(data, dataExtent, piece, codingLayout, *comm, pointers, range.sub(choosing, choosingFamilies ? 0.98 : 1.0), abortRequested);
-      dictionaries = coding.dictionaries();
-      reports = coding.reports();
-      blocks = coding.blocks();
+      this->Error = e.what();
     }
-    else
+    catch (const sparsevr::Cancelled&)
     {
-      csc.run(data, piece, pointers, range.sub(choosing, choosingFamilies ? 0.98 : 1.0));
-      dictionaries = csc.dictionaries();
-      reports = csc.reports();
+      return this->aborted();
     }
-  }
-  catch (const sparsevr::InputError& e)
-  {
-    error = e.what();
-  }
-  catch (const sparsevr::Cancelled&)
-  {
-    return aborted();
-  }
-  catch (const std::bad_alloc&)
-  {
-    error = "Hierarchical CSC Features ran out of memory (its estimate was " +
-      sparsevr::formatBytes(static_cast<double>(plan.estimateBytes())) +
-      "): close other programs, or use fewer AtomsPerLevel, fewer Levels or Boundary Circular.";
-  }
-  catch (const std::exception& e)
-  {
-    error = std::string("Hierarchical CSC Features failed: ") + e.what();
-  }
-  if (!vtkSparseVRParallel::Agree(*comm, this, error))
-  {
-    return vtkSparseVRParallel::Failed(*comm, { output, dictionaryOut });
+    catch (const std::bad_alloc&)
+    {
+      this->Error = "Hierarchical CSC Features ran out of memory (its estimate was " +
+        sparsevr::formatBytes(static_cast<double>(this->Plan.estimateBytes())) +
+        "): close other programs, or use fewer AtomsPerLevel, fewer Levels or Boundary Circular.";
+    }
+    catch (const std::exception& e)
+    {
+      this->Error = std::string("Hierarchical CSC Features failed: ") + e.what();
+    }
+    return this->agree(this->Error);
   }
 
-  std::vector<double> used = arraysInUse(pointers, n);
-  comm->allReduceMax(used);
-  vtkSparseVRParallel::Warn(*comm, this, unusedAtomsNotice(used, names, p));
-  // 4. outputs: this rank's piece of the features, the dictionary on rank 0
-  output->ShallowCopy(input);
-  if (piece.empty())
+  // this rank's piece of the input with the feature arrays (and positions) added
+  void attachFeatures()
   {
-    output->Initialize();
-  }
-  else if (piece != dataExtent)
-  {
-    output->Crop(piece.e.data());
-  }
-  vtkPointData* pd = output->GetPointData();
-  std::vector<vtkDataArray*> added(arrays.begin(), arrays.end());
-  for (auto& a : arrays)
-  {
-    pd->RemoveArray(a->GetName());
-    pd->AddArray(a);
-  }
-  if (this->AppendPosition)
-  {
-    auto px = featureArray("Position_X", n, this->FeatureFolder);
-    auto py = featureArray("Position_Y", n, this->FeatureFolder);
-    auto pz = featureArray("Position_Z", n, this->FeatureFolder);
-    sparsevr::csc::writePositions(piece, vtkSparseVRParallel::WholeExtent(inInfo, input), px->GetPointer(0),
-      py->GetPointer(0), pz->GetPointer(0));
-    for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
+    const std::size_t n = this->Piece.count();
+    std::vector<double> used = arraysInUse(this->Pointers, n);
+    this->Comm->allReduceMax(used);
+    vtkSparseVRParallel::Warn(*this->Comm, this->F, unusedAtomsNotice(used, this->Names, this->P));
+    this->Output->ShallowCopy(this->Input);
+    if (this->Piece.empty())
+    {
+      this->Output->Initialize();
+    }
+    else if (this->Piece != this->DataExtent)
+    {
+      this->Output->Crop(this->Piece.e.data());
+    }
+    vtkPointData* pd = this->Output->GetPointData();
+    std::vector<vtkDataArray*> added(this->Arrays.begin(), this->Arrays.end());
+    for (auto& a : this->Arrays)
     {
       pd->RemoveArray(a->GetName());
       pd->AddArray(a);
-      sparsevr::MappedBuffer::release(a->GetPointer(0));
-      added.push_back(a);
     }
-  }
-  if (this->FeatureFolder.empty())
-  {
-    // ParaView gathers every new array's range before the next filter can be added; VTK's own
-    // pass is serial and slow (vtkSparseVRDataUtilities.h). Arrays on disk are not read back
-    // here, so that the resident memory stays that of one block.
-    vtkSparseVRDataUtilities::ComputeAndCacheRanges(added);
+    if (F->AppendPosition)
+    {
+      auto px = featureArray("Position_X", n, F->FeatureFolder);
+      auto py = featureArray("Position_Y", n, F->FeatureFolder);
+      auto pz = featureArray("Position_Z", n, F->FeatureFolder);
+      sparsevr::csc::writePositions(this->Piece, vtkSparseVRParallel::WholeExtent(this->InInfo, this->Input),
+        px->GetPointer(0), py->GetPointer(0), pz->GetPointer(0));
+      for (vtkFloatArray* a : { px.GetPointer(), py.GetPointer(), pz.GetPointer() })
+      {
+        pd->RemoveArray(a->GetName());
+        pd->AddArray(a);
+        sparsevr::MappedBuffer::release(a->GetPointer(0));
+        added.push_back(a);
+      }
+    }
+    if (F->FeatureFolder.empty())
+    {
+      // ParaView gathers every new array's range before the next filter can be added; VTK's own
+      // pass is serial and slow (vtkSparseVRDataUtilities.h). Arrays on disk are not read back
+      // here, so that the resident memory stays that of one block.
+      vtkSparseVRDataUtilities::ComputeAndCacheRanges(added);
+    }
   }
 
-  vtkFieldData* fd = output->GetFieldData();
-  fd->RemoveArray("AutoModel");
-  if (this->Auto)
+  // field data: Auto's reasons, the levels' reports, the blocks coded
+  void writeReports()
   {
-    vtkNew<vtkStringArray> reasons;
-    reasons->SetName("AutoModel");
-    for (const std::string& reason : autoReasons)
+    vtkFieldData* fd = this->Output->GetFieldData();
+    fd->RemoveArray("AutoModel");
+    if (F->Auto)
     {
-      reasons->InsertNextValue(reason);
+      vtkNew<vtkStringArray> reasons;
+      reasons->SetName("AutoModel");
+      for (const std::string& reason : this->AutoReasons)
+      {
+        reasons->InsertNextValue(reason);
+      }
+      fd->AddArray(reasons);
+      if (this->ChoosingFamilies)
+      {
+        this->Family.AddFieldData(fd);
+      }
     }
-    fd->AddArray(reasons);
-    if (choosingFamilies)
-    {
-      family.AddFieldData(fd);
-    }
+    addLevelReports(fd, this->Reports, F->Rho <= 0.0);
+    fd->RemoveArray("CSC_Blocks");
+    fd->AddArray(ints("CSC_Blocks", { this->Blocks, this->Comm->size() }));
   }
-  addLevelReports(fd, reports, this->Rho <= 0.0);
-  fd->RemoveArray("CSC_Blocks");
-  fd->AddArray(ints("CSC_Blocks", { blocks, comm->size() }));
 
-  double spacing[3];
-  input->GetSpacing(spacing);
-  writeDictionary(dictionaryOut, dictionaries, csc, spacing, comm->rank() == 0);
+  // the dictionary on rank 0
+  void writeDictionaryOutput()
+  {
+    double spacing[3];
+    this->Input->GetSpacing(spacing);
+    writeDictionary(this->DictionaryOut, this->Dictionaries, *this->CSC, spacing, this->Comm->rank() == 0);
+  }
+};
+
+int vtkHierarchicalCSCFeatures::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Run run(this, inputVector, outputVector);
+  // 0. the input and the settings
+  if (!run.checkInput() || !run.readParameters())
+  {
+    return run.Status;
+  }
+  // 1. Auto: whether CSC is worth computing, and its model
+  if (!run.chooseFamilies() || !run.chooseModel())
+  {
+    return run.Status;
+  }
+  // 2. the dictionary input
+  if (!run.readDictionary())
+  {
+    return run.Status;
+  }
+  // 3. the coding plan and 4. the coding
+  if (!run.plan() || !run.code())
+  {
+    return run.Status;
+  }
+  // 5. outputs: this rank's piece of the features, its reports, the dictionary on rank 0
+  run.attachFeatures();
+  run.writeReports();
+  run.writeDictionaryOutput();
   return 1;
 }

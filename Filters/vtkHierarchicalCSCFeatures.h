@@ -295,6 +295,8 @@ protected:
   // any ghost-level request is met by the dictionary, which every rank holds whole
   static constexpr int AllGhostLevels = 1 << 20;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  // one execution of RequestData: its steps and what they share (defined in the .cxx)
+  struct Run;
 
   std::string ScalarsName = "Intensity";
   // the coding's settings: csc::filterDefaults() in the constructor
