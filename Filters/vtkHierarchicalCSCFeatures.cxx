@@ -34,6 +34,7 @@
 #include "csc/ModelChoice.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -969,6 +970,16 @@ struct vtkHierarchicalCSCFeatures::Run
     request.given = this->GivenLevels;
     request.availableBytes = sparsevr::availableMemoryBytes();
     request.folderFreeBytes = F->FeatureFolder.empty() ? 0 : sparsevr::MappedBuffer::freeBytes(F->FeatureFolder);
+    if (!F->Normalize)
+    {
+      double magnitude = 0.0;
+      if (this->Scalars)
+      {
+        const double* range = this->Scalars->GetRange(0);
+        magnitude = std::max(std::fabs(range[0]), std::fabs(range[1]));
+      }
+      request.inputMagnitude = this->Comm->allReduceMax(magnitude);
+    }
     this->Plan = sparsevr::csc::planCoding(request);
     if (!this->agree(this->Plan.error))
     {

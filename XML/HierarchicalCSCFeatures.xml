@@ -333,7 +333,9 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Standardise every level's input to zero mean and unit variance before coding, so that
-          Lambda means the same at every level and for any intensity range.
+          Lambda means the same at every level and for any intensity range. Off, the values are
+          coded as they are, in single precision: a volume whose voxel count times largest
+          magnitude exceeds 1e36 is refused, naming the range and a factor that fits.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Hierarchical"

@@ -174,3 +174,33 @@ TEST(CodingPlan, EstimateIsTheFiltersFormer)
     }
   }
 }
+
+// With Normalize off the coder takes the values as they are: values near 3e38 gave lambda_max 0
+// and a "use a Lambda well below 0" refusal; the plan refuses them naming the range and a remedy
+// that the plan itself accepts.
+TEST(CodingPlan, UnnormalisedValuesBeyondFloatSumsAreRefusedNamingTheRange)
+{
+  CodingRequest r = requestFor(16);
+  r.parameters.normalize = false;
+  r.inputMagnitude = 3e38;
+  const CodingPlan refused = planCoding(r);
+  EXPECT_EQ(refused.mode, CodingMode::Refused);
+  EXPECT_NE(refused.error.find("reach 3e+38"), std::string::npos) << refused.error;
+  EXPECT_NE(refused.error.find("Turn Normalize on"), std::string::npos) << refused.error;
+  EXPECT_NE(refused.error.find("16x16x16"), std::string::npos) << refused.error;
+  // the factor it proposes brings the values into range
+  const std::string key = "multiply them by ";
+  const std::size_t at = refused.error.find(key);
+  ASSERT_NE(at, std::string::npos) << refused.error;
+  const double factor = std::stod(refused.error.substr(at + key.size()));
+  r.inputMagnitude = 3e38 * factor;
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Whole) << planCoding(r).error;
+  // Normalize on standardises the values first (in double), whatever their range
+  r.parameters.normalize = true;
+  r.inputMagnitude = 3e38;
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Whole);
+  // ordinary values with Normalize off are coded
+  r.parameters.normalize = false;
+  r.inputMagnitude = 255.0;
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Whole);
+}

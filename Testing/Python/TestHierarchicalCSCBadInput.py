@@ -2,7 +2,8 @@
 do, and never outputs features then: non-image input, a missing or multi-component scalar array,
 non-finite values, a constant volume, Levels/FilterSizes mismatch, more atoms than voxels, a
 Lambda above lambda_max, a Dictionary input that does not match, LevelResolution Pyramid in
-blocks, and settings needing more memory than the machine has."""
+blocks, values whose sums a float cannot hold with Normalize off, and settings needing more memory
+than the machine has."""
 
 from paraview.simple import *
 from paraview import servermanager
@@ -88,6 +89,13 @@ expect_error(not_atoms, ["has no point arrays Atom_0"], "dictionary without atom
 expect_error(HierarchicalCSCFeatures(Input=scene, LevelResolution="Pyramid", BlockVoxels=32768, **small),
              ["LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded in blocks",
               "BlockVoxels", "set LevelResolution Full."], "Pyramid in blocks")
+
+# Normalize off on values near float's limit: the coder's sums would overflow (lambda_max came out
+# as 0 and the refusal asked for "a Lambda well below 0"); refused naming the range and a remedy
+huge = Calculator(Input=scene, ResultArrayName="Huge", Function="Intensity*1e38")
+expect_error(HierarchicalCSCFeatures(Input=huge, Scalars="Huge", Normalize=0, **small),
+             ["With Normalize off, CSC codes the scalars as they are", "would overflow", "Turn Normalize on",
+              "multiply them by"], "Normalize off on huge values")
 
 # far more than this machine has: refused before allocating, with settings that would fit
 big = SyntheticScene(Scene="BallsAndRods", Dimensions=[256, 256, 128], NoiseLevel=0.0)

@@ -33,6 +33,27 @@ std::size_t featureBytesOf(const HierarchicalParameters& t, std::size_t voxels)
 class Planner
 {
 public:
+  // Normalize off on values whose sums a float cannot hold: refused naming the range
+  std::string rangeError() const
+  {
+    const double voxels = static_cast<double>(this->R.whole.count());
+    const double magnitude = this->R.inputMagnitude;
+    if (this->R.parameters.normalize || !(magnitude * voxels > MaximumUnnormalisedSum))
+    {
+      return std::string();
+    }
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "With Normalize off, CSC codes the scalars as they are, in single precision, and they reach "
+        << magnitude << " over the " << dimsText(this->R.whole)
+        << " volume: its Fourier sums (up to voxels x largest magnitude = " << magnitude * voxels
+        << ") would overflow. Turn Normalize on (the default), or scale the scalars so that their "
+           "largest magnitude stays below "
+        << MaximumUnnormalisedSum / voxels << " (e.g. multiply them by " << std::pow(10.0, std::floor(std::log10(MaximumUnnormalisedSum / voxels / magnitude)))
+        << " with the Calculator).";
+    return msg.str();
+  }
+
   explicit Planner(const CodingRequest& r)
     : R(r)
     , N(r.piece.count())
@@ -47,6 +68,12 @@ public:
     const HierarchicalParameters& p = this->R.parameters;
     const std::size_t available = this->R.availableBytes;
     CodingPlan plan;
+    plan.error = this->rangeError();
+    if (!plan.error.empty())
+    {
+      plan.mode = CodingMode::Refused;
+      return plan;
+    }
     plan.featureBytes = featureBytesOf(p, this->N);
     HierarchicalCSC csc(p);
     if (!this->R.given.empty())

@@ -42,7 +42,18 @@ struct CodingRequest
   // bytes of memory available (0 = unknown, no limit) and free in the FeatureFolder (0 = unknown)
   std::size_t availableBytes = 0;
   std::size_t folderFreeBytes = 0;
+  // the largest magnitude of the scalars over every rank (0 = not known): with Normalize off the
+  // coder works on these values as they are, in single precision
+  double inputMagnitude = 0.0;
 };
+
+// The largest sum of magnitudes (voxels x largest magnitude) that the coder may take without
+// normalising: the transforms add up every voxel of the coding grid, and the atoms' spectra scale
+// those sums by up to their L1 norm (at most sqrt(atom voxels) for unit atoms: 172 for 31^3).
+// 1e36 leaves that factor and a margin of 2 below float's 3.4e38. With values near 3e38 and
+// Normalize off, the coder's lambda_max came out as 0 and the "use a Lambda well below 0"
+// refusal followed.
+constexpr double MaximumUnnormalisedSum = 1e36;
 
 enum class CodingMode
 {
