@@ -248,7 +248,8 @@ void pqSparseVRLiveUpdate::classifyVolume()
     bool visible = false;
     for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
     {
-      visible = visible || shows(view, { forest });
+      // an Orthographic Slice View shows the forest as the slice overlay, not as the classification
+      visible = visible || (!pqSparseVRSliceOverlay::isOrthographicSliceView(view->getProxy()) && shows(view, { forest }));
     }
     if (!visible && d.ClassificationView)
     {

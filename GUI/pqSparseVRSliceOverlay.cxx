@@ -4,11 +4,13 @@
 #include "pqSparseVRObserver.h"
 
 #include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
+#include "pqView.h"
 #include "vtkDataObject.h"
 #include "vtkNew.h"
 #include "vtkPVDataInformation.h"
@@ -21,7 +23,10 @@
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
+#include <QTimer>
+
 #include <algorithm>
+#include <cstring>
 #include <array>
 #include <vector>
 
@@ -51,11 +56,21 @@ std::array<int, 6> sliceExtent(vtkSMProxy* slice)
   voi[2 * axis] = voi[2 * axis + 1] = whole[2 * axis] + index;
   return voi;
 }
+
+// A display of the forest's output in the classes' colours (its Label through the classes'
+// lookup table), translucent over the grey slice.
+void colourByPrediction(vtkSMProxy* display, double opacity)
+{
+  vtkSMPVRepresentationProxy::SetScalarColoring(display, pqSparseVRClassColors::PredictedClassArray, vtkDataObject::POINT);
+  vtkSMPropertyHelper(display, "MapScalars", true).Set(1);
+  vtkSMPropertyHelper(display, "Opacity").Set(opacity);
+}
 } // namespace
 
 struct pqSparseVRSliceOverlay::Internals
 {
   QPointer<pqPipelineSource> Subset;
+  QPointer<pqPipelineSource> Forest;
   QPointer<pqRenderView> View;
   vtkWeakPointer<vtkSMProxy> Slice;
   vtkWeakPointer<vtkSMProxy> Display;
@@ -84,6 +99,14 @@ pqSparseVRSliceOverlay::pqSparseVRSliceOverlay(QObject* parent)
 {
   this->Internal->Observer = vtkSmartPointer<pqSparseVRObserver>::New();
   this->Internal->Observer->SetCallback([this](vtkObject*, unsigned long, vtkCommand*) { this->followSlice(); });
+  // the volume shown in an Orthographic Slice View after the classification: its panes too
+  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(), &pqServerManagerModel::representationAdded,
+    this, [this]() { QTimer::singleShot(0, this, &pqSparseVRSliceOverlay::followOrthographicViews); });
+}
+
+bool pqSparseVRSliceOverlay::isOrthographicSliceView(vtkSMProxy* view)
+{
+  return view && std::strcmp(view->GetXMLName(), "OrthographicSliceView") == 0;
 }
 
 pqSparseVRSliceOverlay::~pqSparseVRSliceOverlay()
@@ -123,6 +146,7 @@ void pqSparseVRSliceOverlay::create(pqPipelineSource* forest, vtkSMProxy* slice,
     return;
   }
   d.Subset->setModifiedState(pqProxy::UNMODIFIED);
+  d.Forest = forest;
   d.Slice = slice;
   d.View = view;
   // Not through the controller's Show, which updates the source to choose a representation:
@@ -142,9 +166,7 @@ void pqSparseVRSliceOverlay::create(pqPipelineSource* forest, vtkSMProxy* slice,
   view->getProxy()->UpdateVTKObjects();
   d.Display = display;
   vtkSMPropertyHelper(d.Display, "Representation").Set("Slice");
-  vtkSMPVRepresentationProxy::SetScalarColoring(d.Display, pqSparseVRClassColors::PredictedClassArray, vtkDataObject::POINT);
-  vtkSMPropertyHelper(d.Display, "MapScalars", true).Set(1);
-  vtkSMPropertyHelper(d.Display, "Opacity").Set(d.Opacity);
+  colourByPrediction(d.Display, d.Opacity);
   vtkSMPropertyHelper(d.Display, "Visibility").Set(0);
   d.Display->UpdateVTKObjects();
   for (const char* name : { "Slice", "SliceMode" })
@@ -197,6 +219,64 @@ void pqSparseVRSliceOverlay::followSlice()
   }
 }
 
+void pqSparseVRSliceOverlay::followOrthographicViews()
+{
+  Internals& d = *this->Internal;
+  if (!d.Forest || !d.Slice)
+  {
+    return;
+  }
+  vtkSMProxy* volume = vtkSMPropertyHelper(d.Slice, "Input").GetAsProxy(0);
+  const bool shown = d.Enabled && d.Classified;
+  pqScopedUndoExclude notUndoable;
+  for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
+  {
+    if (!isOrthographicSliceView(view->getProxy()))
+    {
+      continue;
+    }
+    bool showsVolume = false;
+    vtkSMProxy* display = nullptr;
+    for (pqRepresentation* r : view->getRepresentations())
+    {
+      auto repr = qobject_cast<pqDataRepresentation*>(r);
+      pqPipelineSource* input = repr ? repr->getInput() : nullptr;
+      showsVolume = showsVolume || (input && input->getProxy() == volume && repr->isVisible());
+      display = input == d.Forest ? repr->getProxy() : display;
+    }
+    if (!display && !(showsVolume && shown))
+    {
+      continue;
+    }
+    bool changed = false;
+    if (!display)
+    {
+      // only once the forest can classify: showing asks it for its output
+      vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+      display = controller->Show(vtkSMSourceProxy::SafeDownCast(d.Forest->getProxy()), 0, view->getViewProxy());
+      if (!display)
+      {
+        continue;
+      }
+      colourByPrediction(display, d.Opacity);
+      changed = true;
+    }
+    const int visibility = showsVolume && shown ? 1 : 0;
+    if (vtkSMPropertyHelper(display, "Visibility").GetAsInt() != visibility ||
+      vtkSMPropertyHelper(display, "Opacity").GetAsDouble() != d.Opacity)
+    {
+      vtkSMPropertyHelper(display, "Visibility").Set(visibility);
+      vtkSMPropertyHelper(display, "Opacity").Set(d.Opacity);
+      changed = true;
+    }
+    if (changed)
+    {
+      display->UpdateVTKObjects();
+      view->render();
+    }
+  }
+}
+
 void pqSparseVRSliceOverlay::setShown(bool shown)
 {
   Internals& d = *this->Internal;
@@ -214,6 +294,7 @@ void pqSparseVRSliceOverlay::setEnabled(bool enabled)
   Internals& d = *this->Internal;
   d.Enabled = enabled;
   this->setShown(d.Enabled && d.Classified);
+  this->followOrthographicViews();
   if (d.View)
   {
     d.View->render();
@@ -229,6 +310,7 @@ void pqSparseVRSliceOverlay::setOpacity(double opacity)
 {
   Internals& d = *this->Internal;
   d.Opacity = opacity;
+  this->followOrthographicViews();
   if (d.Display && vtkSMPropertyHelper(d.Display, "Opacity").GetAsDouble() != opacity)
   {
     pqScopedUndoExclude notUndoable;
@@ -252,10 +334,12 @@ void pqSparseVRSliceOverlay::update()
   d.Classified = true;
   this->followSlice();
   this->setShown(d.Enabled);
+  this->followOrthographicViews();
 }
 
 void pqSparseVRSliceOverlay::hide()
 {
   this->Internal->Classified = false;
   this->setShown(false);
+  this->followOrthographicViews();
 }

@@ -9,6 +9,12 @@
  * predicts only its voxels (vtkForestClassifier), so the overlay is up to date long before the
  * whole volume is: the live update shows it first. Hidden until two classes have strokes (the
  * forest cannot classify before), and whenever the toggle is off.
+ *
+ * Each Orthographic Slice View that shows the volume gets the forest's output too, shown as its
+ * slices (each 2D pane the prediction on its own slice) with the same colours, toggle and
+ * opacity. Its panes cut the whole volume's prediction: an Extract Subset one voxel thick cannot
+ * be shown there (the view's slices cut a flat image edge-on), so with that view open the
+ * forest predicts every voxel before the panes are drawn, as it does for the 3D view.
  */
 
 #ifndef pqSparseVRSliceOverlay_h
@@ -31,6 +37,9 @@ class pqSparseVRSliceOverlay : public QObject
 public:
   /// The opacity of a new overlay: the grey slice stays readable under the class colours.
   static constexpr double DefaultOpacity = 0.4;
+
+  /// The view whose 2D panes show the overlay as slices of the forest's output.
+  static bool isOrthographicSliceView(vtkSMProxy* view);
 
   explicit pqSparseVRSliceOverlay(QObject* parent = nullptr);
   ~pqSparseVRSliceOverlay() override;
@@ -61,6 +70,8 @@ public:
 
 private:
   void followSlice();
+  /// Shows (or hides) the forest's prediction in every Orthographic Slice View showing the volume.
+  void followOrthographicViews();
   void setShown(bool shown);
 
   struct Internals;

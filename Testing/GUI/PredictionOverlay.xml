@@ -2,7 +2,8 @@
 <!-- The prediction on the painted slice: Classify and strokes of two classes (as in
      PaintThreeClasses.xml), then the overlay is checked, hidden and shown with the panel's toggle,
      made more opaque, followed to another slice, and moved with the wheel and Page Down; + grows
-     the brush and O hides the overlay. Python shell events are the harness
+     the brush and O hides the overlay; then an Orthographic Slice View shows it in each pane, with the same
+     toggle and opacity. Python shell events are the harness
      (Testing/Python/TestPredictionOverlayGUI.py). -->
 <pqevents>
   <!-- harness: a fixed view size, the Python shell, the volume the user has opened -->
@@ -63,5 +64,13 @@
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Undo" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;, False)" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;); G.passed()" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;)" />
+  <!-- the Orthographic Slice View: each pane shows the prediction on its slice, with the panel's toggle (off since O) and opacity -->
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.show_ortho(); G.check_ortho(False, 0.7)" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.7)" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/PredictionOpacity" command="set_double" arguments="0.5" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.5)" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="false" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(False, 0.5); G.passed()" />
 </pqevents>

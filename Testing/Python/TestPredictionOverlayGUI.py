@@ -135,3 +135,85 @@ def same_seeds(name, same=True):
     strokes, seeds = _SEEDS[name]
     equal = list(editor.Strokes) == strokes and np.array_equal(T.point_array(editor, "Seeds"), seeds)
     T.check(equal == same, "the seeds must %s those kept as %s" % ("equal" if same else "differ from", name))
+
+
+def _ortho():
+    from paraview import simple
+
+    views = [v for v in simple.GetViews() if v.GetXMLName() == "OrthographicSliceView"]
+    return views[0] if views else None
+
+
+@_report
+def show_ortho():
+    """The user opens an Orthographic Slice View (a layout of its own) and shows the volume in it."""
+    from paraview import simple
+
+    layout = simple.CreateLayout("Orthographic")
+    ortho = simple.CreateView("OrthographicSliceView")
+    simple.AssignViewToLayout(view=ortho, layout=layout, hint=0)
+    ortho.ViewSize = [400, 400]
+    simple.Show(simple.FindSource("SyntheticScene1"), ortho)
+    ortho.ResetCamera()
+    simple.Render(ortho)
+
+
+def _quadrant_differences(view, display):
+    """The mean absolute difference (0-255) between the view's image with `display` shown and
+    hidden, in each quarter of the view (the Orthographic Slice View's four panes)."""
+    import os
+    import numpy as np
+    from paraview import simple
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    import sparsevr_testing as T
+
+    images = []
+    for visibility in (1, 0):
+        display.Visibility = visibility
+        simple.Render(view)
+        path = os.path.join(T.temp_dir(), "OrthoOverlay%d.png" % visibility)
+        simple.SaveScreenshot(path, view, ImageResolution=[400, 400])
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        image = reader.GetOutput()
+        w, h, _ = image.GetDimensions()
+        images.append(vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float))
+    display.Visibility = 1
+    simple.Render(view)
+    shown, hidden = images
+    h, w = shown.shape[0] // 2, shown.shape[1] // 2
+    return [float(np.abs(shown[r:r + h, c:c + w] - hidden[r:r + h, c:c + w]).mean()) for r in (0, h) for c in (0, w)]
+
+
+@_report
+def check_ortho(visible, opacity):
+    """The Orthographic Slice View shows the forest's prediction (coloured by Label through the
+    classes' colours, at the overlay's opacity) in each of its panes, or nothing when hidden."""
+    from paraview import simple
+    import sparsevr_testing as T
+
+    ortho = _ortho()
+    T.check(ortho is not None, "no Orthographic Slice View")
+    forest = simple.FindSource("ForestClassifier1")
+    displays = [r for r in ortho.Representations if hasattr(r, "Input") and r.Input.SMProxy == forest.SMProxy]
+    if not visible:
+        T.check(all(not d.Visibility for d in displays), "the Orthographic Slice View's overlay must be hidden")
+        sys.__stdout__.write("orthographic overlay hidden\n")
+        sys.__stdout__.flush()
+        return
+    T.check(len(displays) == 1 and displays[0].Visibility,
+            "the Orthographic Slice View must show the prediction once: %d displays" % len(displays))
+    display = displays[0]
+    T.check(display.ColorArrayName[1] == "Label", "the panes' overlay is coloured by %s, not Label" % (display.ColorArrayName,))
+    T.check(abs(display.Opacity - opacity) < 1e-9, "the panes' overlay opacity %s, expected %s" % (display.Opacity, opacity))
+    lut = display.LookupTable
+    lut = getattr(lut, "SMProxy", lut)
+    colors = [lut.GetProperty("IndexedColors").GetElement(i) for i in range(lut.GetProperty("IndexedColors").GetNumberOfElements())]
+    T.check(colors == list(simple.FindSource("SeedEditor1").ClassColors), "the panes' colours %s are not the classes'" % colors)
+    differences = _quadrant_differences(ortho, display)
+    sys.__stdout__.write("orthographic overlay at opacity %s: mean difference per pane %s\n"
+                         % (opacity, ["%.1f" % d for d in differences]))
+    sys.__stdout__.flush()
+    T.check(min(differences) > 1.0, "every pane must show the prediction: image differences %s" % differences)
