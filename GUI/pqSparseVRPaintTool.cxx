@@ -1,5 +1,9 @@
 #include "pqSparseVRPaintTool.h"
 
+#include <QEvent>
+#include <QKeyEvent>
+#include <QWidget>
+
 #include "pqSparseVRObserver.h"
 
 #include "pqApplicationCore.h"
@@ -146,6 +150,15 @@ void pqSparseVRPaintTool::watchViews()
     }
     Internals::Watched w;
     w.Interactor = interactor;
+    if (QWidget* widget = view->widget())
+    {
+      // the view's widget takes the keys' focus; its children in case it is a container
+      widget->installEventFilter(this);
+      for (QWidget* child : widget->findChildren<QWidget*>())
+      {
+        child->installEventFilter(this);
+      }
+    }
     for (unsigned long event : { vtkCommand::LeftButtonPressEvent, vtkCommand::MouseMoveEvent,
            vtkCommand::LeftButtonReleaseEvent, vtkCommand::MouseWheelForwardEvent,
            vtkCommand::MouseWheelBackwardEvent, vtkCommand::KeyPressEvent })
@@ -154,6 +167,29 @@ void pqSparseVRPaintTool::watchViews()
     }
     this->Internal->Views[view] = w;
   }
+}
+
+bool pqSparseVRPaintTool::eventFilter(QObject* watched, QEvent* event)
+{
+  const QEvent::Type type = event->type();
+  if (this->Internal->Mode == Navigate || (type != QEvent::ShortcutOverride && type != QEvent::KeyPress))
+  {
+    return Superclass::eventFilter(watched, event);
+  }
+  auto key = static_cast<QKeyEvent*>(event);
+  if (key->key() != Qt::Key_Z || !(key->modifiers() & Qt::ControlModifier))
+  {
+    return Superclass::eventFilter(watched, event);
+  }
+  if (type == QEvent::ShortcutOverride)
+  {
+    // claimed by the view, so that Edit > Undo's shortcut (the same keys) does not take it and
+    // Qt delivers the key press here
+    event->accept();
+    return true;
+  }
+  Q_EMIT this->undoRequested((key->modifiers() & Qt::ShiftModifier) != 0);
+  return true;
 }
 
 void pqSparseVRPaintTool::unwatchView(pqView* view)

@@ -66,6 +66,12 @@ Q_SIGNALS:
   void brushStep(int delta);
   /// O: show or hide the prediction overlay.
   void overlayToggled();
+  /// Ctrl+Z (redo false) or Ctrl+Shift+Z (redo true) over a view while a painting tool is active.
+  void undoRequested(bool redo);
+
+protected:
+  /// Ctrl+Z and Ctrl+Shift+Z over a view in a painting mode: the strokes' undo, not Edit > Undo.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private Q_SLOTS:
   void watchViews();

@@ -325,6 +325,7 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.Tool, &pqSparseVRPaintTool::sliceStep, this, &pqSparseVRPaintingPanel::stepSlice);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::brushStep, this, &pqSparseVRPaintingPanel::stepBrush);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::overlayToggled, d.ShowPrediction, &QCheckBox::toggle);
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::undoRequested, this, [this](bool redo) { redo ? this->redo() : this->undo(); });
   QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, &pqSparseVRPaintingPanel::showStatus);
   QObject::connect(d.LiveUpdate, &QCheckBox::toggled, d.Live, &pqSparseVRLiveUpdate::setEnabled);
   QObject::connect(d.Update, &QPushButton::clicked, d.Live, &pqSparseVRLiveUpdate::classifyNow);

@@ -3,7 +3,7 @@
      PaintThreeClasses.xml), then the overlay is checked, hidden and shown with the panel's toggle,
      made more opaque, followed to another slice, and moved with the wheel and Page Down; + grows
      the brush and O hides the overlay; then an Orthographic Slice View shows it in each pane, with the same
-     toggle and opacity. Python shell events are the harness
+     toggle and opacity; Ctrl+Z and Ctrl+Shift+Z over the view undo and redo a stroke. Python shell events are the harness
      (Testing/Python/TestPredictionOverlayGUI.py). -->
 <pqevents>
   <!-- harness: a fixed view size, the Python shell, the volume the user has opened -->
@@ -64,6 +64,15 @@
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Undo" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;, False)" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;)" />
+  <!-- Ctrl+Z over the view (the brush active): the panel's Undo (its Redo then enabled); Ctrl+Shift+Z: its Redo -->
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:90:67108864::0:1" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:90:67108864::0:1" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" property="enabled" arguments="true" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;, False)" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:90:100663296::0:1" />
+  <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:90:100663296::0:1" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" property="enabled" arguments="false" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;)" />
   <!-- the Orthographic Slice View: each pane shows the prediction on its slice, with the panel's toggle (off since O) and opacity -->
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.show_ortho(); G.check_ortho(False, 0.7)" />
