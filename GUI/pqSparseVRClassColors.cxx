@@ -7,6 +7,9 @@
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqServer.h"
+#include "vtkPVArrayInformation.h"
+#include "vtkPVDataInformation.h"
+#include "vtkPVDataSetAttributesInformation.h"
 #include "vtkDataObject.h"
 #include "vtkSMCoreUtilities.h"
 #include "vtkSMPVRepresentationProxy.h"
@@ -249,6 +252,86 @@ void pqSparseVRClassColors::renameProbabilityArray(pqPipelineSource* forest, con
     if (changed)
     {
       display->UpdateVTKObjects();
+    }
+  }
+}
+
+void pqSparseVRClassColors::applyClassVisibility(pqServer* server, const QList<pqPipelineSource*>& forests,
+  const QStringList& names, const QList<bool>& shown, const QList<double>& opacities)
+{
+  vtkSMSessionProxyManager* pxm = server ? server->proxyManager() : nullptr;
+  if (!pxm || shown.size() != names.size() || opacities.size() != names.size())
+  {
+    return;
+  }
+  vtkNew<vtkSMTransferFunctionManager> manager;
+  // 1. the overlay: a per-class opacity in the Label lookup table (in annotation order)
+  if (vtkSMProxy* lut = manager->GetColorTransferFunction(PredictedClassArray, pxm))
+  {
+    std::vector<double> alpha;
+    bool all = true;
+    for (int c = 0; c < names.size(); ++c)
+    {
+      alpha.push_back(shown[c] ? opacities[c] : 0.0);
+      all = all && alpha.back() == 1.0;
+    }
+    vtkSMPropertyHelper(lut, "IndexedOpacities").Set(alpha.data(), static_cast<unsigned int>(alpha.size()));
+    vtkSMPropertyHelper(lut, "EnableOpacityMapping").Set(all ? 0 : 1);
+    lut->UpdateVTKObjects();
+  }
+  // 2. the Probabilistic Volume: each class's opacity ramp, its default scaled
+  const QStringList arrays = probabilityArrayNames(names);
+  const auto defaults = sparsevr::compositor::defaultClassTransferFunctions(utf8(names), true);
+  for (int c = 0; c < names.size(); ++c)
+  {
+    const std::string array = arrays[c].toStdString();
+    const std::string registered = vtkSMCoreUtilities::SanitizeName(array) + ".PiecewiseFunction";
+    if (vtkSMProxy* pwf = pxm->GetProxy("piecewise_functions", registered.c_str()))
+    {
+      const double top = opacities[c] * defaults[static_cast<std::size_t>(c)].maxOpacity;
+      const std::vector<double> points = { 0.0, 0.0, 0.5, 0.0, 1.0, top, 0.5, 0.0 };
+      if (vtkSMPropertyHelper(pwf, "Points").GetDoubleArray() != points)
+      {
+        vtkSMPropertyHelper(pwf, "Points").Set(points.data(), 8);
+        pwf->UpdateVTKObjects();
+      }
+    }
+  }
+  // 3. the Probabilistic Volume: the shown classes whose arrays the forest makes
+  for (pqPipelineSource* forest : forests)
+  {
+    vtkPVDataInformation* info = forest ? forest->getOutputPort(0)->getDataInformation() : nullptr;
+    std::vector<std::string> chosen;
+    for (int c = 0; c < names.size(); ++c)
+    {
+      const std::string array = arrays[c].toStdString();
+      if (shown[c] && info && info->GetPointDataInformation()->GetArrayInformation(array.c_str()))
+      {
+        chosen.push_back(array);
+      }
+    }
+    for (pqDataRepresentation* repr : forest ? forest->getOutputPort(0)->getRepresentations(nullptr) : QList<pqDataRepresentation*>())
+    {
+      vtkSMProxy* display = repr->getProxy();
+      if (!display->GetProperty("ProbabilityArrays"))
+      {
+        continue;
+      }
+      vtkSMPropertyHelper helper(display, "ProbabilityArrays");
+      std::vector<std::string> current;
+      for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+      {
+        current.emplace_back(helper.GetAsString(i));
+      }
+      if (current != chosen)
+      {
+        helper.SetNumberOfElements(static_cast<unsigned int>(chosen.size()));
+        for (std::size_t i = 0; i < chosen.size(); ++i)
+        {
+          helper.Set(static_cast<unsigned int>(i), chosen[i].c_str());
+        }
+        display->UpdateVTKObjects();
+      }
     }
   }
 }

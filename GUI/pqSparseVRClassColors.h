@@ -69,6 +69,16 @@ public:
   /// (the Probabilistic Volume creates them, with its opacity defaults, when it first shows the
   /// class; the forest passes ClassColors on, so those defaults are these colours already).
   static void applyToProbabilityTables(pqServer* server, const QStringList& names, const QList<QColor>& colors);
+
+  /**
+   * Each class shown or hidden (the class list's check box) and its opacity in [0, 1] (as
+   * Slicer's segment list): the prediction overlay's Label lookup table takes them as its
+   * per-class opacities (0 when hidden); every Probabilistic Volume of `forests` leaves a hidden
+   * class out of its Probability Arrays (no colour, no opacity) and the class's opacity curve
+   * becomes its default ramp scaled by the opacity (opacity x default maximum x p).
+   */
+  static void applyClassVisibility(pqServer* server, const QList<pqPipelineSource*>& forests,
+    const QStringList& names, const QList<bool>& shown, const QList<double>& opacities);
 };
 
 #endif

@@ -38,6 +38,8 @@
 #include <QPixmap>
 #include <QPointer>
 #include <QPushButton>
+#include <QMap>
+#include <QSet>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -128,6 +130,10 @@ struct pqSparseVRPaintingPanel::Internals
   QListWidget* Classes = nullptr;
   QPushButton* AddClass = nullptr;
   QPushButton* Recolor = nullptr;
+  QDoubleSpinBox* ClassOpacity = nullptr;
+  // per class name: hidden classes and opacities other than 1 (a view setting, not an undo step)
+  QSet<QString> HiddenClasses;
+  QMap<QString, double> ClassOpacities;
   QButtonGroup* Tools = nullptr;
   QDoubleSpinBox* Radius = nullptr;
   QCheckBox* In3D = nullptr;
@@ -196,6 +202,18 @@ void pqSparseVRPaintingPanel::constructor()
   classButtons->addWidget(d.AddClass);
   classButtons->addWidget(d.Recolor);
   classLayout->addLayout(classButtons);
+  auto opacityRow = new QHBoxLayout;
+  d.ClassOpacity = new QDoubleSpinBox(classBox);
+  d.ClassOpacity->setObjectName("ClassOpacity");
+  d.ClassOpacity->setRange(0.0, 1.0);
+  d.ClassOpacity->setSingleStep(0.1);
+  d.ClassOpacity->setDecimals(2);
+  d.ClassOpacity->setValue(1.0);
+  d.ClassOpacity->setToolTip(tr("Opacity of the selected class in the prediction overlay and the Probabilistic Volume "
+                                "(its opacity curve scaled); its check box in the list shows or hides it."));
+  opacityRow->addWidget(new QLabel(tr("Class opacity"), classBox));
+  opacityRow->addWidget(d.ClassOpacity);
+  classLayout->addLayout(opacityRow);
   layout->addWidget(classBox);
 
   auto toolBox = new QGroupBox(tr("Tool"), body);
@@ -318,6 +336,8 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.Recolor, &QPushButton::clicked, this, &pqSparseVRPaintingPanel::recolorSelectedClass);
   QObject::connect(d.Classes, &QListWidget::itemChanged, this, &pqSparseVRPaintingPanel::classRenamed);
   QObject::connect(d.Classes, &QListWidget::currentRowChanged, this, &pqSparseVRPaintingPanel::selectedClassChanged);
+  QObject::connect(d.ClassOpacity, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    &pqSparseVRPaintingPanel::classOpacityChanged);
   QObject::connect(d.Tools, &QButtonGroup::idClicked, this, &pqSparseVRPaintingPanel::toolChanged);
   QObject::connect(d.Radius, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, &pqSparseVRPaintingPanel::brushChanged);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::strokeFinished, this, &pqSparseVRPaintingPanel::strokeFinished);
@@ -473,7 +493,8 @@ void pqSparseVRPaintingPanel::refreshClasses()
     for (int c = 0; c < names.size(); ++c)
     {
       auto item = new QListWidgetItem(swatch(colors[c]), names[c], d.Classes);
-      item->setFlags(item->flags() | Qt::ItemIsEditable);
+      item->setFlags(item->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
+      item->setCheckState(d.HiddenClasses.contains(names[c]) ? Qt::Unchecked : Qt::Checked);
       item->setToolTip(tr("Class %1 (label %1 in the seeds)").arg(c + 1));
     }
     if (row >= 0 && row < d.Classes->count())
@@ -576,6 +597,17 @@ void pqSparseVRPaintingPanel::classRenamed(QListWidgetItem* item)
     return;
   }
   const QString name = item->text().trimmed();
+  if (name == names[row])
+  {
+    // not renamed: its check box (shown or hidden)
+    const bool hidden = item->checkState() == Qt::Unchecked;
+    if (hidden != d.HiddenClasses.contains(name))
+    {
+      hidden ? (void)d.HiddenClasses.insert(name) : (void)d.HiddenClasses.remove(name);
+      this->applyClassVisibility();
+    }
+    return;
+  }
   if (name.isEmpty() || (names.contains(name) && names.indexOf(name) != row))
   {
     this->showStatus(name.isEmpty() ? tr("A class needs a name.") : tr("Another class is named %1.").arg(name));
@@ -584,6 +616,14 @@ void pqSparseVRPaintingPanel::classRenamed(QListWidgetItem* item)
   }
   const QString from = names[row];
   names[row] = name;
+  if (d.HiddenClasses.remove(from))
+  {
+    d.HiddenClasses.insert(name);
+  }
+  if (d.ClassOpacities.contains(from))
+  {
+    d.ClassOpacities.insert(name, d.ClassOpacities.take(from));
+  }
   BEGIN_UNDO_SET(tr(RenameClassLabel));
   this->setClasses(names, pqSparseVRClassColors::colors(d.EditorProxy), tr(RenameClassLabel));
   for (pqPipelineSource* forest : pqSparseVRPipelineBuilder::classifiersOf(d.Editor))
@@ -595,7 +635,45 @@ void pqSparseVRPaintingPanel::classRenamed(QListWidgetItem* item)
 
 void pqSparseVRPaintingPanel::selectedClassChanged()
 {
+  Internals& d = *this->Internal;
+  const QListWidgetItem* item = d.Classes->currentItem();
+  const QSignalBlocker blocker(d.ClassOpacity);
+  d.ClassOpacity->setValue(item ? d.ClassOpacities.value(item->text(), 1.0) : 1.0);
   this->brushChanged();
+}
+
+void pqSparseVRPaintingPanel::classOpacityChanged(double opacity)
+{
+  Internals& d = *this->Internal;
+  const QListWidgetItem* item = d.Classes->currentItem();
+  if (!item)
+  {
+    return;
+  }
+  d.ClassOpacities.insert(item->text(), opacity);
+  this->applyClassVisibility();
+}
+
+void pqSparseVRPaintingPanel::applyClassVisibility()
+{
+  Internals& d = *this->Internal;
+  if (!d.Editor)
+  {
+    return;
+  }
+  // a view setting, as the colour map editor's: not one of the strokes' undo steps
+  pqScopedUndoExclude notUndoable;
+  const QStringList names = pqSparseVRClassColors::names(d.EditorProxy);
+  QList<bool> shown;
+  QList<double> opacities;
+  for (const QString& name : names)
+  {
+    shown << !d.HiddenClasses.contains(name);
+    opacities << d.ClassOpacities.value(name, 1.0);
+  }
+  pqSparseVRClassColors::applyClassVisibility(
+    d.Editor->getServer(), pqSparseVRPipelineBuilder::classifiersOf(d.Editor), names, shown, opacities);
+  pqApplicationCore::instance()->render();
 }
 
 void pqSparseVRPaintingPanel::toolChanged()

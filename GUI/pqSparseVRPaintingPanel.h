@@ -67,6 +67,9 @@ private:
   void constructor();
   void setClasses(const QStringList& names, const QList<QColor>& colors, const QString& undoLabel);
   void updateOverlays();
+  /// The class list's check boxes and class opacities to the overlay and Probabilistic Volume.
+  void applyClassVisibility();
+  void classOpacityChanged(double opacity);
   void updateGrid();
   void remember(const QString& label);
   void step(bool back);

@@ -3,7 +3,8 @@
      PaintThreeClasses.xml), then the overlay is checked, hidden and shown with the panel's toggle,
      made more opaque, followed to another slice, and moved with the wheel and Page Down; + grows
      the brush and O hides the overlay; then an Orthographic Slice View shows it in each pane, with the same
-     toggle and opacity; Ctrl+Z and Ctrl+Shift+Z over the view undo and redo a stroke. Python shell events are the harness
+     toggle and opacity; Ctrl+Z and Ctrl+Shift+Z over the view undo and redo a stroke; a class hidden and shown with its check box
+     in the class list, and its opacity lowered. Python shell events are the harness
      (Testing/Python/TestPredictionOverlayGUI.py). -->
 <pqevents>
   <!-- harness: a fixed view size, the Python shell, the volume the user has opened -->
@@ -81,5 +82,15 @@
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/PredictionOpacity" command="set_double" arguments="0.5" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.5)" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="false" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(False, 0.5); G.passed()" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(False, 0.5)" />
+  <!-- per-class visibility and opacity in the class list: foreground hidden, shown, then at opacity 0.3 -->
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.move_slice(15); G.remember_images(&quot;all&quot;)" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCheckState" arguments="1.0,0" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 0.0], &quot;all&quot;, True)" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCheckState" arguments="1.0,2" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 1.0], &quot;all&quot;, False)" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCurrent" arguments="1.0" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/ClassOpacity" command="set_double" arguments="0.3" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 0.3], &quot;all&quot;, True); G.passed()" />
 </pqevents>

@@ -217,3 +217,83 @@ def check_ortho(visible, opacity):
                          % (opacity, ["%.1f" % d for d in differences]))
     sys.__stdout__.flush()
     T.check(min(differences) > 1.0, "every pane must show the prediction: image differences %s" % differences)
+
+
+def _grab(view, name):
+    import os
+    from paraview import simple
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    import sparsevr_testing as T
+
+    path = os.path.join(T.temp_dir(), name)
+    simple.Render(view)
+    simple.SaveScreenshot(path, view, ImageResolution=[400, 400])
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+
+
+def _volume_display():
+    from paraview import simple
+
+    forest = simple.FindSource("ForestClassifier1")
+    for view in simple.GetViews():
+        for r in view.Representations:
+            if hasattr(r, "Input") and r.Input.SMProxy == forest.SMProxy and hasattr(r, "ProbabilityArrays") \
+                    and r.Representation == "Probabilistic Volume" and r.Visibility:
+                return view, r
+    return None, None
+
+
+_IMAGES = {}
+
+
+@_report
+def remember_images(name):
+    """Keeps the painted slice's view and the 3D view (Probabilistic Volume) as images."""
+    import sparsevr_testing as T
+
+    _, paint, _ = _overlay()
+    volume_view, _ = _volume_display()
+    T.check(volume_view is not None, "no view shows the Probabilistic Volume")
+    _IMAGES[name] = (_grab(paint, "Classes-%s-slice.png" % name), _grab(volume_view, "Classes-%s-volume.png" % name))
+
+
+@_report
+def check_classes(opacities, than, changed):
+    """The classes' opacities (0: hidden) reach the overlay's Label lookup table, the
+    Probabilistic Volume's Probability Arrays (hidden classes left out) and its opacity curves;
+    the painted slice and the 3D view differ from the images kept as `than` (or equal them)."""
+    import numpy as np
+    from paraview import simple
+    import sparsevr_testing as T
+
+    editor = simple.FindSource("SeedEditor1")
+    names = list(editor.ClassNames)
+    lut = simple.GetColorTransferFunction("Label")
+    T.check([round(a, 6) for a in lut.IndexedOpacities] == [round(a, 6) for a in opacities],
+            "the overlay's class opacities %s, expected %s" % (list(lut.IndexedOpacities), opacities))
+    volume_view, display = _volume_display()
+    shown = ["Probability_%s" % n for n, a in zip(names, opacities) if a > 0]
+    T.check(list(display.ProbabilityArrays) == shown,
+            "the Probabilistic Volume's Probability Arrays %s, expected %s" % (list(display.ProbabilityArrays), shown))
+    for n, a in zip(names, opacities):
+        if a > 0 and n != "background":
+            points = list(simple.GetOpacityTransferFunction("Probability_%s" % n).Points)
+            T.check(abs(points[-3] - a) < 1e-9, "class %s's opacity curve ends at %s, expected %s" % (n, points[-3], a))
+    _, paint, _ = _overlay()
+    slice_before, volume_before = _IMAGES[than]
+    slice_now, volume_now = _grab(paint, "Classes-now-slice.png"), _grab(volume_view, "Classes-now-volume.png")
+    d_slice = float(np.abs(slice_now - slice_before).mean())
+    d_volume = float(np.abs(volume_now - volume_before).mean())
+    sys.__stdout__.write("classes %s: mean difference from %s: painted slice %.2f, 3D view %.2f\n"
+                         % (opacities, than, d_slice, d_volume))
+    sys.__stdout__.flush()
+    if changed:
+        T.check(d_slice > 0.5 and d_volume > 0.5, "the class edit must change both views: %.2f, %.2f" % (d_slice, d_volume))
+    else:
+        T.check(d_slice < 0.05 and d_volume < 0.05, "the views must be as before: %.2f, %.2f" % (d_slice, d_volume))
