@@ -163,25 +163,14 @@ def _quadrant_differences(view, display):
     hidden, in each quarter of the view (the Orthographic Slice View's four panes)."""
     import os
     import numpy as np
-    from paraview import simple
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
+    import probabilistic_volume_testing as P
     import sparsevr_testing as T
 
     images = []
     for visibility in (1, 0):
         display.Visibility = visibility
-        simple.Render(view)
-        path = os.path.join(T.temp_dir(), "OrthoOverlay%d.png" % visibility)
-        simple.SaveScreenshot(path, view, ImageResolution=[400, 400])
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        image = reader.GetOutput()
-        w, h, _ = image.GetDimensions()
-        images.append(vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float))
+        images.append(P.grab(view, os.path.join(T.temp_dir(), "OrthoOverlay%d.png" % visibility)))
     display.Visibility = 1
-    simple.Render(view)
     shown, hidden = images
     h, w = shown.shape[0] // 2, shown.shape[1] // 2
     return [float(np.abs(shown[r:r + h, c:c + w] - hidden[r:r + h, c:c + w]).mean()) for r in (0, h) for c in (0, w)]
@@ -221,20 +210,10 @@ def check_ortho(visible, opacity):
 
 def _grab(view, name):
     import os
-    from paraview import simple
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
+    import probabilistic_volume_testing as P
     import sparsevr_testing as T
 
-    path = os.path.join(T.temp_dir(), name)
-    simple.Render(view)
-    simple.SaveScreenshot(path, view, ImageResolution=[400, 400])
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+    return P.grab(view, os.path.join(T.temp_dir(), name))
 
 
 def _volume_display():
