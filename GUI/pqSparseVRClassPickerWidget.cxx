@@ -14,6 +14,8 @@
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QMainWindow>
+#include <QTimer>
 #include <QHBoxLayout>
 #include <QPushButton>
 #include <QTimer>
@@ -104,6 +106,20 @@ void pqSparseVRClassPickerWidget::refresh()
   }
 }
 
+void pqSparseVRClassPickerWidget::giveRoom(QDockWidget* dock)
+{
+  auto window = qobject_cast<QMainWindow*>(dock->parentWidget());
+  if (!window || dock->isFloating() || !dock->isVisible())
+  {
+    return;
+  }
+  const int wanted = window->height() * 2 / 3;
+  if (dock->height() < wanted)
+  {
+    window->resizeDocks({ dock }, { wanted }, Qt::Vertical);
+  }
+}
+
 void pqSparseVRClassPickerWidget::edit()
 {
   const QString array = this->Classes->currentData().toString();
@@ -127,6 +143,10 @@ void pqSparseVRClassPickerWidget::edit()
         {
           dock->show();
           dock->raise();
+          // Docked on the right above the painting panel it opened 160 px high, its curves
+          // squeezed out of sight (EditClassGUI under Xvfb): two thirds of the window's height
+          // asked for, as much as the docks beside it leave (318 px there)
+          QTimer::singleShot(0, dock, [dock]() { pqSparseVRClassPickerWidget::giveRoom(dock); });
           break;
         }
       }

@@ -17,6 +17,8 @@
 class QComboBox;
 class vtkSMProperty;
 
+class QDockWidget;
+
 class pqSparseVRClassPickerWidget : public pqPropertyWidget
 {
   Q_OBJECT
@@ -32,6 +34,8 @@ private Q_SLOTS:
 
 private:
   vtkSMProperty* classDefaults() const;
+  /// A docked Color Map Editor at least half the main window's height.
+  static void giveRoom(QDockWidget* dock);
 
   QComboBox* Classes = nullptr;
   unsigned long Tag = 0;

@@ -39,6 +39,7 @@
 #include <QPointer>
 #include <QPushButton>
 #include <QMap>
+#include <QScrollArea>
 #include <QSet>
 #include <QTimer>
 #include <QToolButton>
@@ -316,7 +317,14 @@ void pqSparseVRPaintingPanel::constructor()
   d.Status->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(d.Status);
   layout->addStretch(1);
-  this->setWidget(body);
+  // In a scroll area: laid out in full the panel needs 612 px of height, and docked on the right
+  // it left the Color Map Editor below it 160 px (Edit Class showed no curve)
+  auto scroll = new QScrollArea(this);
+  scroll->setObjectName("Scroll");
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(body);
+  this->setWidget(scroll);
 
   d.Tool = new pqSparseVRPaintTool(this);
   d.Live = new pqSparseVRLiveUpdate(this);

@@ -8,9 +8,9 @@
   <pqevent object="pqClientMainWindow/menubar/menuTools" command="activate" arguments="actionTesting_Window_Size" />
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import TestAbortGUI as A; A.setup()" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Classify" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Classify" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="A.check_aborted()" />
-  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Status" property="text" arguments="HierarchicalCSCFeatures1 was aborted: press Apply to run it again." />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Status" property="text" arguments="HierarchicalCSCFeatures1 was aborted: press Apply to run it again." />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="A.check_rerun()" />
 </pqevents>

@@ -5,10 +5,10 @@
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import TestClassesGUI as C; C.setup()" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="edit" arguments="1.0" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="editAccepted" arguments="1.0,letter a" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCurrent" arguments="1.0" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/RecolorClass" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="edit" arguments="1.0" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="editAccepted" arguments="1.0,letter a" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="setCurrent" arguments="1.0" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/RecolorClass" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/ClassColorDialog" command="setChosenColor" arguments="0,204,51" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/ClassColorDialog" command="done" arguments="1" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="C.check('letter a', (0.0, 0.8, 0.2))" />

@@ -9,7 +9,7 @@
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import TestPaintingGUI as G; G.open_volume()" />
 
   <!-- action 1: Classify (features, Seed Editor, forest; the slice to paint on; features computed) -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Classify" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Classify" command="activate" arguments="" />
 
   <!-- action 2: a stroke of the selected class (foreground) along the letter a's bar -->
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mousePress" arguments="(0.4039,0.4700,1,1,0)" />
@@ -20,7 +20,7 @@
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mouseRelease" arguments="(0.4039,0.3000,1,0,0)" />
 
   <!-- action 3: select the class background -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCurrent" arguments="0.0" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="setCurrent" arguments="0.0" />
 
   <!-- action 4: a stroke of background along the empty bottom row -->
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mousePress" arguments="(0.1758,0.8422,1,1,0)" />
@@ -31,7 +31,7 @@
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mouseRelease" arguments="(0.8244,0.8422,1,0,0)" />
 
   <!-- action 5: add a third class (it becomes the selected class) -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/AddClass" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/AddClass" command="activate" arguments="" />
 
   <!-- action 6: a stroke of class 3 along the letter c's bar; live update shows three classes -->
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mousePress" arguments="(0.5961,0.4200,1,1,0)" />

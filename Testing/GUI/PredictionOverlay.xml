@@ -13,7 +13,7 @@
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import TestPredictionOverlayGUI as G; G.open_volume()" />
 
   <!-- action 1: Classify (features, Seed Editor, forest; the slice to paint on; features computed) -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Classify" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Classify" command="activate" arguments="" />
 
   <!-- action 2: a stroke of the selected class (foreground) along the letter a's bar -->
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mousePress" arguments="(0.4039,0.4700,1,1,0)" />
@@ -24,7 +24,7 @@
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mouseRelease" arguments="(0.4039,0.3000,1,0,0)" />
 
   <!-- action 3: select the class background -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCurrent" arguments="0.0" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="setCurrent" arguments="0.0" />
 
   <!-- action 4: a stroke of background along the empty bottom row -->
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mousePress" arguments="(0.1758,0.8422,1,1,0)" />
@@ -39,11 +39,11 @@
   <!-- harness: the overlay shows the classification on the painted slice -->
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.after_classify(); G.check(15, True, 0.4); G.screenshot(&quot;PredictionOverlayGUI.png&quot;)" />
   <!-- the toggle: hidden, then shown again -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="false" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ShowPrediction" command="set_boolean" arguments="false" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(15, False, 0.4)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ShowPrediction" command="set_boolean" arguments="true" />
   <!-- the opacity -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/PredictionOpacity" command="set_double" arguments="0.7" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/PredictionOpacity" command="set_double" arguments="0.7" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(15, True, 0.7)" />
   <!-- harness: the slice moves; the overlay follows -->
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.move_slice(9); G.check(9, True, 0.7)" />
@@ -55,42 +55,42 @@
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(9, True, 0.7)" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:43:0:+:0:1" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:43:0:+:0:1" />
-  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ToolBox/Radius" property="value" arguments="3" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ToolBox/Radius" property="value" arguments="3" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:79:0:o:0:1" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:79:0:o:0:1" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check(9, False, 0.7)" />
   <!-- the slice moves did not take the strokes' undo: undo the background stroke, redo it (bit-identical seeds) -->
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.remember_seeds(&quot;two strokes&quot;)" />
-  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Undo" property="enabled" arguments="true" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Undo" command="activate" arguments="" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Undo" property="enabled" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Undo" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;, False)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Redo" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;)" />
   <!-- Ctrl+Z over the view (the brush active): the panel's Undo (its Redo then enabled); Ctrl+Shift+Z: its Redo -->
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:90:67108864::0:1" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:90:67108864::0:1" />
-  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" property="enabled" arguments="true" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Redo" property="enabled" arguments="true" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;, False)" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:90:100663296::0:1" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="7:90:100663296::0:1" />
-  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/Redo" property="enabled" arguments="false" />
+  <pqcheck object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/Redo" property="enabled" arguments="false" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.same_seeds(&quot;two strokes&quot;)" />
   <!-- the Orthographic Slice View: each pane shows the prediction on its slice, with the panel's toggle (off since O) and opacity -->
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.show_ortho(); G.check_ortho(False, 0.7)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ShowPrediction" command="set_boolean" arguments="true" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.7)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/PredictionOpacity" command="set_double" arguments="0.5" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/PredictionOpacity" command="set_double" arguments="0.5" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.5)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="false" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ShowPrediction" command="set_boolean" arguments="false" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(False, 0.5)" />
   <!-- per-class visibility and opacity in the class list: foreground hidden, shown, then at opacity 0.3 -->
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ShowPrediction" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ShowPrediction" command="set_boolean" arguments="true" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.move_slice(15); G.remember_images(&quot;all&quot;)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCheckState" arguments="1.0,0" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="setCheckState" arguments="1.0,0" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 0.0], &quot;all&quot;, True)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCheckState" arguments="1.0,2" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="setCheckState" arguments="1.0,2" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 1.0], &quot;all&quot;, False)" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/Classes" command="setCurrent" arguments="1.0" />
-  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Body/ClassBox/ClassOpacity" command="set_double" arguments="0.3" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="setCurrent" arguments="1.0" />
+  <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/ClassOpacity" command="set_double" arguments="0.3" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 0.3], &quot;all&quot;, True); G.passed()" />
 </pqevents>
