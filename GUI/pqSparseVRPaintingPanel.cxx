@@ -355,6 +355,13 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.Tool, &pqSparseVRPaintTool::overlayToggled, d.ShowPrediction, &QCheckBox::toggle);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::undoRequested, this, [this](bool redo) { redo ? this->redo() : this->undo(); });
   QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, &pqSparseVRPaintingPanel::showStatus);
+  // a Probabilistic Volume shown, or a class's array made, since the classes were hidden or faded
+  QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, [this]() {
+    if (!this->Internal->HiddenClasses.isEmpty() || !this->Internal->ClassOpacities.isEmpty())
+    {
+      this->applyClassVisibility();
+    }
+  });
   QObject::connect(d.LiveUpdate, &QCheckBox::toggled, d.Live, &pqSparseVRLiveUpdate::setEnabled);
   QObject::connect(d.Update, &QPushButton::clicked, d.Live, &pqSparseVRLiveUpdate::classifyNow);
   QObject::connect(d.ShowPrediction, &QCheckBox::toggled, d.Overlay, &pqSparseVRSliceOverlay::setEnabled);
