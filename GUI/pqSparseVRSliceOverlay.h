@@ -12,9 +12,10 @@
  *
  * Each Orthographic Slice View that shows the volume gets the forest's output too, shown as its
  * slices (each 2D pane the prediction on its own slice) with the same colours, toggle and
- * opacity. Its panes cut the whole volume's prediction: an Extract Subset one voxel thick cannot
- * be shown there (the view's slices cut a flat image edge-on), so with that view open the
- * forest predicts every voxel before the panes are drawn, as it does for the 3D view.
+ * opacity. Its panes cut the whole volume's prediction at the view's slice positions (a subset
+ * per pane, kept at those positions, is not done), so the panes need every voxel predicted, as
+ * the 3D view does; a view that also shows the seeds is drawn in the live update's first step,
+ * which then waits for that prediction.
  */
 
 #ifndef pqSparseVRSliceOverlay_h
