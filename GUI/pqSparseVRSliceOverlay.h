@@ -9,6 +9,13 @@
  * predicts only its voxels (vtkForestClassifier), so the overlay is up to date long before the
  * whole volume is: the live update shows it first. Hidden until two classes have strokes (the
  * forest cannot classify before), and whenever the toggle is off.
+ *
+ * Each Orthographic Slice View that shows the volume gets the forest's output too, shown as its
+ * slices (each 2D pane the prediction on its own slice) with the same colours, toggle and
+ * opacity. Its panes cut the whole volume's prediction at the view's slice positions (a subset
+ * per pane, kept at those positions, is not done), so the panes need every voxel predicted, as
+ * the 3D view does; a view that also shows the seeds is drawn in the live update's first step,
+ * which then waits for that prediction.
  */
 
 #ifndef pqSparseVRSliceOverlay_h
@@ -31,6 +38,9 @@ class pqSparseVRSliceOverlay : public QObject
 public:
   /// The opacity of a new overlay: the grey slice stays readable under the class colours.
   static constexpr double DefaultOpacity = 0.4;
+
+  /// The view whose 2D panes show the overlay as slices of the forest's output.
+  static bool isOrthographicSliceView(vtkSMProxy* view);
 
   explicit pqSparseVRSliceOverlay(QObject* parent = nullptr);
   ~pqSparseVRSliceOverlay() override;
@@ -61,6 +71,8 @@ public:
 
 private:
   void followSlice();
+  /// Shows (or hides) the forest's prediction in every Orthographic Slice View showing the volume.
+  void followOrthographicViews();
   void setShown(bool shown);
 
   struct Internals;

@@ -135,3 +135,144 @@ def same_seeds(name, same=True):
     strokes, seeds = _SEEDS[name]
     equal = list(editor.Strokes) == strokes and np.array_equal(T.point_array(editor, "Seeds"), seeds)
     T.check(equal == same, "the seeds must %s those kept as %s" % ("equal" if same else "differ from", name))
+
+
+def _ortho():
+    from paraview import simple
+
+    views = [v for v in simple.GetViews() if v.GetXMLName() == "OrthographicSliceView"]
+    return views[0] if views else None
+
+
+@_report
+def show_ortho():
+    """The user opens an Orthographic Slice View (a layout of its own) and shows the volume in it."""
+    from paraview import simple
+
+    layout = simple.CreateLayout("Orthographic")
+    ortho = simple.CreateView("OrthographicSliceView")
+    simple.AssignViewToLayout(view=ortho, layout=layout, hint=0)
+    ortho.ViewSize = [400, 400]
+    simple.Show(simple.FindSource("SyntheticScene1"), ortho)
+    ortho.ResetCamera()
+    simple.Render(ortho)
+
+
+def _quadrant_differences(view, display):
+    """The mean absolute difference (0-255) between the view's image with `display` shown and
+    hidden, in each quarter of the view (the Orthographic Slice View's four panes)."""
+    import os
+    import numpy as np
+    import probabilistic_volume_testing as P
+    import sparsevr_testing as T
+
+    images = []
+    for visibility in (1, 0):
+        display.Visibility = visibility
+        images.append(P.grab(view, os.path.join(T.temp_dir(), "OrthoOverlay%d.png" % visibility)))
+    display.Visibility = 1
+    shown, hidden = images
+    h, w = shown.shape[0] // 2, shown.shape[1] // 2
+    return [float(np.abs(shown[r:r + h, c:c + w] - hidden[r:r + h, c:c + w]).mean()) for r in (0, h) for c in (0, w)]
+
+
+@_report
+def check_ortho(visible, opacity):
+    """The Orthographic Slice View shows the forest's prediction (coloured by Label through the
+    classes' colours, at the overlay's opacity) in each of its panes, or nothing when hidden."""
+    from paraview import simple
+    import sparsevr_testing as T
+
+    ortho = _ortho()
+    T.check(ortho is not None, "no Orthographic Slice View")
+    forest = simple.FindSource("ForestClassifier1")
+    displays = [r for r in ortho.Representations if hasattr(r, "Input") and r.Input.SMProxy == forest.SMProxy]
+    if not visible:
+        T.check(all(not d.Visibility for d in displays), "the Orthographic Slice View's overlay must be hidden")
+        sys.__stdout__.write("orthographic overlay hidden\n")
+        sys.__stdout__.flush()
+        return
+    T.check(len(displays) == 1 and displays[0].Visibility,
+            "the Orthographic Slice View must show the prediction once: %d displays" % len(displays))
+    display = displays[0]
+    T.check(display.ColorArrayName[1] == "Label", "the panes' overlay is coloured by %s, not Label" % (display.ColorArrayName,))
+    T.check(abs(display.Opacity - opacity) < 1e-9, "the panes' overlay opacity %s, expected %s" % (display.Opacity, opacity))
+    lut = display.LookupTable
+    lut = getattr(lut, "SMProxy", lut)
+    colors = [lut.GetProperty("IndexedColors").GetElement(i) for i in range(lut.GetProperty("IndexedColors").GetNumberOfElements())]
+    T.check(colors == list(simple.FindSource("SeedEditor1").ClassColors), "the panes' colours %s are not the classes'" % colors)
+    differences = _quadrant_differences(ortho, display)
+    sys.__stdout__.write("orthographic overlay at opacity %s: mean difference per pane %s\n"
+                         % (opacity, ["%.1f" % d for d in differences]))
+    sys.__stdout__.flush()
+    T.check(min(differences) > 1.0, "every pane must show the prediction: image differences %s" % differences)
+
+
+def _grab(view, name):
+    import os
+    import probabilistic_volume_testing as P
+    import sparsevr_testing as T
+
+    return P.grab(view, os.path.join(T.temp_dir(), name))
+
+
+def _volume_display():
+    from paraview import simple
+
+    forest = simple.FindSource("ForestClassifier1")
+    for view in simple.GetViews():
+        for r in view.Representations:
+            if hasattr(r, "Input") and r.Input.SMProxy == forest.SMProxy and hasattr(r, "ProbabilityArrays") \
+                    and r.Representation == "Probabilistic Volume" and r.Visibility:
+                return view, r
+    return None, None
+
+
+_IMAGES = {}
+
+
+@_report
+def remember_images(name):
+    """Keeps the painted slice's view and the 3D view (Probabilistic Volume) as images."""
+    import sparsevr_testing as T
+
+    _, paint, _ = _overlay()
+    volume_view, _ = _volume_display()
+    T.check(volume_view is not None, "no view shows the Probabilistic Volume")
+    _IMAGES[name] = (_grab(paint, "Classes-%s-slice.png" % name), _grab(volume_view, "Classes-%s-volume.png" % name))
+
+
+@_report
+def check_classes(opacities, than, changed):
+    """The classes' opacities (0: hidden) reach the overlay's Label lookup table, the
+    Probabilistic Volume's Probability Arrays (hidden classes left out) and its opacity curves;
+    the painted slice and the 3D view differ from the images kept as `than` (or equal them)."""
+    import numpy as np
+    from paraview import simple
+    import sparsevr_testing as T
+
+    editor = simple.FindSource("SeedEditor1")
+    names = list(editor.ClassNames)
+    lut = simple.GetColorTransferFunction("Label")
+    T.check([round(a, 6) for a in lut.IndexedOpacities] == [round(a, 6) for a in opacities],
+            "the overlay's class opacities %s, expected %s" % (list(lut.IndexedOpacities), opacities))
+    volume_view, display = _volume_display()
+    shown = ["Probability_%s" % n for n, a in zip(names, opacities) if a > 0]
+    T.check(list(display.ProbabilityArrays) == shown,
+            "the Probabilistic Volume's Probability Arrays %s, expected %s" % (list(display.ProbabilityArrays), shown))
+    for n, a in zip(names, opacities):
+        if a > 0 and n != "background":
+            points = list(simple.GetOpacityTransferFunction("Probability_%s" % n).Points)
+            T.check(abs(points[-3] - a) < 1e-9, "class %s's opacity curve ends at %s, expected %s" % (n, points[-3], a))
+    _, paint, _ = _overlay()
+    slice_before, volume_before = _IMAGES[than]
+    slice_now, volume_now = _grab(paint, "Classes-now-slice.png"), _grab(volume_view, "Classes-now-volume.png")
+    d_slice = float(np.abs(slice_now - slice_before).mean())
+    d_volume = float(np.abs(volume_now - volume_before).mean())
+    sys.__stdout__.write("classes %s: mean difference from %s: painted slice %.2f, 3D view %.2f\n"
+                         % (opacities, than, d_slice, d_volume))
+    sys.__stdout__.flush()
+    if changed:
+        T.check(d_slice > 0.5 and d_volume > 0.5, "the class edit must change both views: %.2f, %.2f" % (d_slice, d_volume))
+    else:
+        T.check(d_slice < 0.05 and d_volume < 0.05, "the views must be as before: %.2f, %.2f" % (d_slice, d_volume))
