@@ -134,7 +134,12 @@ def classify(case, proxy, output, errors, warnings, checks):
 def messages():
     """(errors, warnings) captured since the case began, each "vtkClass (0x...): text"."""
     errors, warnings = [], []
-    for block in window.GetOutput().split("\n\n"):
+    text = window.GetOutput()
+    if isinstance(text, bytes):
+        # VTK's wrapping hands over a message that is not UTF-8 as bytes: VTK's legacy reader
+        # echoes the bytes of a damaged dictionary file (seed 7, case 658)
+        text = text.decode("utf-8", errors="replace")
+    for block in text.split("\n\n"):
         lines = block.strip().split("\n", 1)
         if len(lines) < 2:
             continue
