@@ -376,6 +376,7 @@ int vtkSeedEditor::RequestData(
     vtkErrorMacro("The Seed Editor needs image data (vtkImageData) as its Input: the volume to paint on.");
     return 0;
   }
+  std::copy_n(input->GetDirectionMatrix()->GetData(), 9, this->InputDirection);
   if (this->SeedArrayName.empty())
   {
     vtkErrorMacro("The seed array needs a name (SeedArrayName).");

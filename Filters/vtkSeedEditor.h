@@ -78,6 +78,12 @@ public:
   vtkGetCharFromStdStringMacro(SeedArrayName);
   ///@}
 
+  /// The Input's direction matrix (3 × 3, row-major) as of the last RequestData; the identity
+  /// before one. The InputDirection information property: ParaView 5.11's data information
+  /// carries no direction matrix, and the GUI's painting panel, which picks strokes on world-axis
+  /// planes, must refuse an oblique volume instead of painting the wrong voxels.
+  vtkGetVectorMacro(InputDirection, double, 9);
+
 protected:
   vtkSeedEditor();
   ~vtkSeedEditor() override = default;
@@ -91,6 +97,7 @@ protected:
   std::vector<double> Strokes;
   std::string ScalarsName; // empty: the active point scalars
   std::string SeedArrayName = "Seeds";
+  double InputDirection[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
 
 private:
   vtkSeedEditor(const vtkSeedEditor&) = delete;

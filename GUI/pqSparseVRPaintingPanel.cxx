@@ -19,8 +19,10 @@
 #include "pqServerManagerModel.h"
 #include "pqView.h"
 #include "pqUndoStack.h"
+#include "vtkOutputWindow.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMSourceProxy.h"
 #include "vtkSMTrace.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
@@ -28,6 +30,7 @@
 #include <QButtonGroup>
 #include <QCheckBox>
 #include <QColorDialog>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -96,6 +99,39 @@ QIcon swatch(const QColor& color)
   return QIcon(pixmap);
 }
 
+// Why `editor` cannot be painted in the GUI, or empty: its Input has a direction matrix. The
+// paint tool picks strokes on world-axis planes and takes the grid from data information, which
+// in ParaView 5.11 carries no direction matrix, so on an oblique volume every stroke would land
+// on other voxels. The Seed Editor reports its Input's direction (InputDirection, filled when it
+// runs), in built-in and client-server sessions alike. An editor not applied yet has not run,
+// and is not asked (it paints nothing before Apply).
+QString obliqueRefusal(pqPipelineSource* editor, const QString& volumeName)
+{
+  auto proxy = vtkSMSourceProxy::SafeDownCast(editor->getProxy());
+  if (!proxy || !proxy->GetProperty("InputDirection") || editor->modifiedState() == pqProxy::UNINITIALIZED)
+  {
+    return QString();
+  }
+  editor->updatePipeline(); // at the animation time, as the live update does; nothing if up to date
+  proxy->UpdatePropertyInformation(proxy->GetProperty("InputDirection"));
+  const std::vector<double> direction = vtkSMPropertyHelper(proxy, "InputDirection").GetDoubleArray();
+  bool identity = direction.size() == 9;
+  for (std::size_t i = 0; identity && i < 9; ++i)
+  {
+    // the tolerance of vtkSparseVRDataUtilities::CheckSameGrid's direction comparison
+    identity = std::fabs(direction[i] - (i % 4 == 0 ? 1.0 : 0.0)) <= 1e-6;
+  }
+  if (identity)
+  {
+    return QString();
+  }
+  return QCoreApplication::translate("pqSparseVRPaintingPanel",
+    "%1 has a direction matrix (an oblique volume): painting on its slices in the GUI needs an axis-aligned "
+    "volume; resample it first (e.g. Resample To Image) or paint it from Python (Seed Editor Strokes honour "
+    "the direction).")
+    .arg(volumeName);
+}
+
 QToolButton* toolButton(const QString& name, const QString& text, const QString& tip, QWidget* parent)
 {
   auto button = new QToolButton(parent);
@@ -148,6 +184,10 @@ struct pqSparseVRPaintingPanel::Internals
   QCheckBox* ShowPrediction = nullptr;
   QDoubleSpinBox* PredictionOpacity = nullptr;
   QLabel* Status = nullptr;
+  // why the editor's volume cannot be painted (an oblique volume), or empty; the status line shows
+  // it, and the Output Messages once per editor (WarnedEditor)
+  QString Refusal;
+  QPointer<pqPipelineSource> WarnedEditor;
 };
 
 pqSparseVRPaintingPanel::pqSparseVRPaintingPanel(const QString& title, QWidget* parent, Qt::WindowFlags flags)
@@ -451,6 +491,7 @@ void pqSparseVRPaintingPanel::updateGrid()
 {
   Internals& d = *this->Internal;
   pqSparseVRGrid grid;
+  QString refusal;
   if (auto filter = qobject_cast<pqPipelineFilter*>(d.Editor.data()))
   {
     const QList<pqOutputPort*> inputs = filter->getInputs("Input");
@@ -462,7 +503,21 @@ void pqSparseVRPaintingPanel::updateGrid()
     {
       grid = pqSparseVRGrid::fromDataInformation(filter->getOutputPort(0)->getDataInformation());
     }
+    refusal = grid.Valid
+      ? obliqueRefusal(filter, inputs.isEmpty() ? filter->getSMName() : inputs.first()->getSource()->getSMName())
+      : QString();
+    if (!refusal.isEmpty())
+    {
+      grid = pqSparseVRGrid(); // the tool paints nothing on an invalid grid
+      if (d.WarnedEditor != filter)
+      {
+        vtkOutputWindowDisplayWarningText(qPrintable(refusal));
+        d.WarnedEditor = filter;
+      }
+      this->showStatus(refusal);
+    }
   }
+  d.Refusal = refusal;
   d.Tool->setGrid(grid);
 }
 
@@ -490,8 +545,9 @@ void pqSparseVRPaintingPanel::classify()
   d.Tools->button(pqSparseVRPaintTool::Brush)->setChecked(true);
   this->toolChanged();
   const QString aborted = pqSparseVRAbortBehavior::abortedNotice(pipeline.Features);
-  this->showStatus(!aborted.isEmpty() ? aborted
-                                      : tr("Paint a stroke of each class on the slice (left-drag); the classification "
+  this->showStatus(!d.Refusal.isEmpty() ? d.Refusal
+      : !aborted.isEmpty()               ? aborted
+                                         : tr("Paint a stroke of each class on the slice (left-drag); the classification "
                                            "appears on the right once two classes have strokes."));
 }
 

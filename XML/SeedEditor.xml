@@ -19,7 +19,8 @@
         marks the voxels under the stroke on any grid, anisotropic ones included. Axes and
         slices are the volume's own: on a volume with a direction matrix (an oblique scan)
         world coordinates are mapped to voxels through origin, spacing and direction, and axis
-        a is the image's axis a. Every stroke is clipped to the volume before it is painted, so
+        a is the image's axis a (the SparseVR Painting panel refuses such a volume by name:
+        resample it first, or give its Strokes from Python). Every stroke is clipped to the volume before it is painted, so
         a stroke reaching far outside paints its part inside and costs no more than that. Bad
         strokes (malformed values, classes without a name, strokes outside the volume, with
         their real coordinates) are reported in one message naming each stroke's index,
@@ -137,6 +138,19 @@
                             panel_visibility="advanced">
         <Documentation>Name of the seed array read from the Seeds input and written.</Documentation>
       </StringVectorProperty>
+      <DoubleVectorProperty name="InputDirection"
+                            command="GetInputDirection"
+                            information_only="1"
+                            number_of_elements="9"
+                            default_values="1 0 0 0 1 0 0 0 1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The Input's direction matrix (3 × 3, row-major) when the Seed Editor last ran; the
+          identity before. Read only: ParaView's data information carries no direction matrix,
+          and the SparseVR Painting panel reads this to refuse painting an oblique volume (it
+          picks strokes on world-axis planes); Strokes given from Python honour the direction.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="SparseVR" />
         <!-- ClassColors and Strokes are edited by the painting panel, not as lists of numbers in
