@@ -58,12 +58,12 @@ def check_nothing_painted():
 
     editor = simple.FindSource("SeedEditor1")
     T.check(editor is not None, "Classify must still build the pipeline: %s" % sorted(simple.GetSources().keys()))
+    strokes = list(editor.Strokes)
+    T.check(strokes == [], "a drag on an oblique volume must paint nothing, got strokes %s" % strokes)
     direction = list(editor.GetProperty("InputDirection"))
     c, s = math.cos(ANGLE), math.sin(ANGLE)
     expected = [c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0]
     T.check(all(abs(a - b) < 1e-9 for a, b in zip(direction, expected)) and len(direction) == 9,
             "InputDirection %s, expected %s" % (direction, expected))
-    strokes = list(editor.Strokes)
-    T.check(strokes == [], "a drag on an oblique volume must paint nothing, got strokes %s" % strokes)
     sys.__stdout__.write("SPARSEVR-GUI-CHECKS-PASSED\n")
     sys.__stdout__.flush()
