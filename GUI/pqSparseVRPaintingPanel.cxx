@@ -103,16 +103,16 @@ QIcon swatch(const QColor& color)
 // paint tool picks strokes on world-axis planes and takes the grid from data information, which
 // in ParaView 5.11 carries no direction matrix, so on an oblique volume every stroke would land
 // on other voxels. The Seed Editor reports its Input's direction (InputDirection, filled when it
-// runs), in built-in and client-server sessions alike. An editor not applied yet has not run,
-// and is not asked (it paints nothing before Apply).
+// runs), in built-in and client-server sessions alike. It is asked, not run: a Seed Editor added
+// from the Filters menu must not execute before Apply; until it first runs it reports the
+// identity, and the panel asks again each time it has run (dataUpdated).
 QString obliqueRefusal(pqPipelineSource* editor, const QString& volumeName)
 {
   auto proxy = vtkSMSourceProxy::SafeDownCast(editor->getProxy());
-  if (!proxy || !proxy->GetProperty("InputDirection") || editor->modifiedState() == pqProxy::UNINITIALIZED)
+  if (!proxy || !proxy->GetProperty("InputDirection"))
   {
     return QString();
   }
-  editor->updatePipeline(); // at the animation time, as the live update does; nothing if up to date
   proxy->UpdatePropertyInformation(proxy->GetProperty("InputDirection"));
   const std::vector<double> direction = vtkSMPropertyHelper(proxy, "InputDirection").GetDoubleArray();
   bool identity = direction.size() == 9;
@@ -188,6 +188,8 @@ struct pqSparseVRPaintingPanel::Internals
   // it, and the Output Messages once per editor (WarnedEditor)
   QString Refusal;
   QPointer<pqPipelineSource> WarnedEditor;
+  // each run of the editor: its Input's direction is known, or may have changed, only then
+  QMetaObject::Connection EditorRan;
 };
 
 pqSparseVRPaintingPanel::pqSparseVRPaintingPanel(const QString& title, QWidget* parent, Qt::WindowFlags flags)
@@ -437,6 +439,12 @@ void pqSparseVRPaintingPanel::setEditor(pqPipelineSource* editor)
   {
     d.Done.clear();
     d.Undone.clear();
+  }
+  QObject::disconnect(d.EditorRan);
+  if (editor)
+  {
+    d.EditorRan = QObject::connect(editor, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
+      [this](pqPipelineSource*) { this->updateGrid(); });
   }
   d.Editor = editor;
   d.EditorProxy = editor ? editor->getProxy() : nullptr;

@@ -1,7 +1,8 @@
 """Harness of the GUI test Testing/GUI/PaintObliqueVolume.xml: Classify on a volume with a direction
 matrix (an oblique scan, 30 degrees about z) builds the pipeline, but the painting panel refuses to
 paint it, by name (the status line, checked by the events), and a drag on its slice paints no stroke:
-the panel picks strokes on world-axis planes, and ParaView's data information has no direction."""
+the panel picks strokes on world-axis planes, and ParaView's data information has no direction.
+A Seed Editor added from the Filters menu has not run before Apply: the panel asks it on Apply."""
 
 import math
 import os
@@ -51,12 +52,21 @@ def open_oblique_volume():
 
 
 @_report
-def check_nothing_painted():
-    """Classify built the Seed Editor, which knows the direction; the drag added no stroke."""
+def select_volume():
+    """The volume active, for a Seed Editor from the Filters menu."""
+    from paraview import simple
+
+    simple.SetActiveSource(simple.FindSource("oblique.vti"))
+
+
+@_report
+def check_nothing_painted(name, last=False):
+    """The Seed Editor `name` (Classify's, or one applied from the menu) knows the direction; the
+    drag added no stroke to it."""
     from paraview import simple
     import sparsevr_testing as T
 
-    editor = simple.FindSource("SeedEditor1")
+    editor = simple.FindSource(name)
     T.check(editor is not None, "Classify must still build the pipeline: %s" % sorted(simple.GetSources().keys()))
     strokes = list(editor.Strokes)
     T.check(strokes == [], "a drag on an oblique volume must paint nothing, got strokes %s" % strokes)
@@ -65,5 +75,7 @@ def check_nothing_painted():
     expected = [c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0]
     T.check(all(abs(a - b) < 1e-9 for a, b in zip(direction, expected)) and len(direction) == 9,
             "InputDirection %s, expected %s" % (direction, expected))
-    sys.__stdout__.write("SPARSEVR-GUI-CHECKS-PASSED\n")
+    sys.__stdout__.write("%s: no stroke\n" % name)
+    if last:
+        sys.__stdout__.write("SPARSEVR-GUI-CHECKS-PASSED\n")
     sys.__stdout__.flush()
