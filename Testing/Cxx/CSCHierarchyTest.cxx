@@ -4,6 +4,7 @@
 #include "csc/DictionaryLearning.h"
 #include "csc/FamilyChoice.h"
 #include "csc/HierarchicalCSC.h"
+#include "csc/LevelMessages.h"
 #include "features/GaussianSmoothing.h"
 #include "forest/SliceValidation.h"
 #include "scenes/SyntheticScenes.h"
@@ -329,6 +330,30 @@ TEST(CSCHierarchy, BadInputIsRejectedWithClearMessages)
     h.setDictionaries({ Dictionary(12, { 5, 5, 5 }), Dictionary(12, { 9, 9, 9 }) });
     EXPECT_NE(messageOf(h, v, e).find("atom 0 is zero everywhere"), std::string::npos);
   }
+}
+
+// The refusals of a level with nothing to code, worded once for the whole-volume, blockwise and
+// slab coders: each names the level, the values, and what to change.
+TEST(CSCHierarchy, LevelRefusalsNameTheValuesAndTheRemedy)
+{
+  EXPECT_EQ(zeroSolutionMessage(1, 3.0, 0.5),
+    "At level 2, Lambda (3) is at least lambda_max (0.5) of the level's input for its atoms, so every sparse map is zero "
+    "and the features would be empty: use a Lambda well below 0.5.");
+  HierarchicalParameters p = small();
+  p.lambda = 0.2;
+  p.rho = 0.0;
+  EXPECT_EQ(constantInputMessage(0, 3.0, p, 0.0),
+    "The volume is constant (every voxel is 3): CSC features describe structure, and there is none to describe.");
+  EXPECT_EQ(constantInputMessage(1, 0.0, p, 0.15),
+    "Level 1's reconstruction is constant, so level 2 has nothing to code: its sparse maps stayed zero. Either Lambda (0.2) "
+    "is too large for this volume (level 1's lambda_max was 0.15); try a smaller Lambda, fewer Levels, or Hierarchical off.");
+  p.rho = 50.0;
+  p.codingIterations = 30;
+  EXPECT_EQ(constantInputMessage(1, 0.0, p, 0.15),
+    "Level 1's reconstruction is constant, so level 2 has nothing to code: its sparse maps stayed zero. Either Lambda (0.2) "
+    "is too large for this volume (level 1's lambda_max was 0.15) or the fixed Rho (50) is too far from the problem's scale "
+    "for 30 coding iterations to move the maps (set Rho to 0 for the adaptive penalty); try a smaller Lambda, fewer Levels, "
+    "or Hierarchical off.");
 }
 
 TEST(CSCHierarchy, MemoryEstimateMeetsTheTargetsAndSuggestsWhatFits)

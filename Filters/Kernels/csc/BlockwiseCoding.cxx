@@ -6,6 +6,7 @@
 #include "common/Random.h"
 #include "csc/FFT.h"
 #include "csc/LearningMosaic.h"
+#include "csc/LevelMessages.h"
 #include "features/GaussianKernel.h"
 #include "features/GaussianSmoothing.h"
 #include "features/SeparableConvolution.h"
@@ -682,19 +683,7 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     hi = comm.allReduceMax(hi);
     if (!(hi > lo))
     {
-      std::ostringstream msg;
-      if (m == 0)
-      {
-        msg << "The volume is constant (every voxel is " << lo << "): CSC features describe structure, and there is none to describe.";
-      }
-      else
-      {
-        msg << "Level " << m << "'s reconstruction is constant, so level " << m + 1
-            << " has nothing to code: its sparse maps stayed zero. Either Lambda (" << p.lambda
-            << ") is too large for this volume (level " << m << "'s lambda_max was "
-            << this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax << "); try a smaller Lambda, fewer Levels, or Hierarchical off.";
-      }
-      throw InputError(msg.str());
+      throw InputError(constantInputMessage(m, lo, p, m > 0 ? this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax : 0.0));
     }
     LevelStatistics stats;
     stats.mean = moments[0] / moments[2];
@@ -896,11 +885,7 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
       report.lambdaMax = comm.allReduceMax(lambdaMax);
       if (p.lambda >= report.lambdaMax)
       {
-        std::ostringstream msg;
-        msg << "At level " << m + 1 << ", Lambda (" << p.lambda << ") is at least lambda_max (" << report.lambdaMax
-            << ") of the level's input for its atoms, so every sparse map is zero "
-            << "and the features would be empty: use a Lambda well below " << report.lambdaMax << ".";
-        throw InputError(msg.str());
+        throw InputError(zeroSolutionMessage(m, p.lambda, report.lambdaMax));
       }
       report.codingIterations = static_cast<int>(comm.allReduceMax(static_cast<double>(iterations)));
       report.converged = comm.allTrue(converged);

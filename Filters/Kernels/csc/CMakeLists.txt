@@ -9,6 +9,7 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/FFT.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/HierarchicalCSC.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/LearningMosaic.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/LevelMessages.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ModelChoice.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/Pyramid.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SlabCoding.cxx

@@ -6,6 +6,7 @@
 #include "common/Random.h"
 #include "csc/DictionaryLearning.h"
 #include "csc/LearningMosaic.h"
+#include "csc/LevelMessages.h"
 #include "csc/Pyramid.h"
 #include "csc/SparseCoding.h"
 #include "features/GaussianSmoothing.h"
@@ -151,10 +152,6 @@ double elapsedSince(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string levelName(int m)
-{
-  return "level " + std::to_string(m + 1);
-}
 } // namespace
 
 CodingOptions levelCodingOptions(const HierarchicalParameters& p, double spread, bool learning)
@@ -636,26 +633,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     const bool givenStatistics = m < static_cast<int>(this->Statistics.size());
     if (moments[2] == 0.0 && !givenStatistics)
     {
-      std::ostringstream msg;
-      if (m == 0)
-      {
-        msg << "The volume is constant (every voxel is " << input[0]
-            << "): CSC features describe structure, and there is none to describe.";
-      }
-      else
-      {
-        msg << "Level " << m << "'s reconstruction is constant, so " << levelName(m)
-            << " has nothing to code: its sparse maps stayed zero. Either Lambda (" << p.lambda
-            << ") is too large for this volume (level " << m << "'s lambda_max was "
-            << this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax << ")";
-        if (p.rho > 0.0)
-        {
-          msg << " or the fixed Rho (" << p.rho << ") is too far from the problem's scale for "
-              << p.codingIterations << " coding iterations to move the maps (set Rho to 0 for the adaptive penalty)";
-        }
-        msg << "; try a smaller Lambda, fewer Levels, or Hierarchical off.";
-      }
-      throw InputError(msg.str());
+      throw InputError(constantInputMessage(m, input[0], p, m > 0 ? this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax : 0.0));
     }
     const double mean = givenStatistics ? this->Statistics[static_cast<std::size_t>(m)].mean : moments[0] / static_cast<double>(ln);
     const double variance = givenStatistics
@@ -842,11 +820,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
       }
       if (coder->zeroSolution())
       {
-        std::ostringstream msg;
-        msg << "At " << levelName(m) << ", Lambda (" << p.lambda << ") is at least lambda_max ("
-            << coder->lambdaMax() << ") of the level's input for its atoms, so every sparse map is zero "
-            << "and the features would be empty: use a Lambda well below " << coder->lambdaMax() << ".";
-        throw InputError(msg.str());
+        throw InputError(zeroSolutionMessage(m, p.lambda, coder->lambdaMax()));
       }
       if (coder->converged(p.tolerance))
       {

@@ -1,6 +1,7 @@
 #include "csc/SlabCoding.h"
 
 #include "common/Errors.h"
+#include "csc/LevelMessages.h"
 #include "csc/SlabFFT.h"
 #include "csc/SparseCoding.h"
 #include "features/GaussianKernel.h"
@@ -160,11 +161,7 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
     report.codingIterations = it + 1;
     if (coder->zeroSolution())
     {
-      std::ostringstream msg;
-      msg << "At level " << m + 1 << ", Lambda (" << p.lambda << ") is at least lambda_max (" << coder->lambdaMax()
-          << ") of the level's input for its atoms, so every sparse map is zero "
-          << "and the features would be empty: use a Lambda well below " << coder->lambdaMax() << ".";
-      throw InputError(msg.str());
+      throw InputError(zeroSolutionMessage(m, p.lambda, coder->lambdaMax()));
     }
     if (coder->converged(p.tolerance))
     {
