@@ -3,6 +3,7 @@
 // reconstruction of synthesised signals.
 
 #include "csc/ADMM.h"
+#include "csc/ADMMSolve.h"
 #include "csc/DictionaryLearning.h"
 #include "csc/FFT.h"
 #include "csc/SparseCoding.h"
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <vector>
 
@@ -258,6 +260,59 @@ double spatialLambdaMax(const Shape& g, const Dictionary& d, const std::vector<f
   return best;
 }
 } // namespace
+
+// The ADMM driver: a step's statistics are recorded before the stopping tests, a zero solution
+// is tested before convergence, progress is reported only for steps that did not stop the run,
+// and the checkpoint runs before every step (its exception ends the run).
+TEST(CSCSolver, ADMMDriverOwnsTheIterationsAndWhatStoppedThem)
+{
+  int steps = 0;
+  int zeroAt = 0, convergedAt = 0;
+  ADMMSolver solver;
+  solver.step = [&]() {
+    IterationRecord r;
+    r.objective = ++steps;
+    return r;
+  };
+  solver.zeroSolution = [&]() { return steps == zeroAt; };
+  solver.converged = [&]() { return steps >= convergedAt; };
+  std::vector<double> recorded;
+  std::vector<int> progress;
+  auto record = [&](const IterationRecord& r, int n) {
+    recorded.push_back(r.objective);
+    EXPECT_EQ(n, static_cast<int>(recorded.size()));
+  };
+  auto report = [&](int n) { progress.push_back(n); };
+
+  convergedAt = 3;
+  ADMMOutcome o = solveADMM(solver, 10, nullptr, record, report);
+  EXPECT_EQ(o.stop, ADMMStop::Converged);
+  EXPECT_EQ(o.iterations, 3);
+  EXPECT_EQ(recorded, (std::vector<double>{ 1, 2, 3 }));
+  EXPECT_EQ(progress, (std::vector<int>{ 1, 2 }));
+
+  steps = 0, zeroAt = 2, convergedAt = 2, recorded.clear(), progress.clear();
+  o = solveADMM(solver, 10, nullptr, record, report);
+  EXPECT_EQ(o.stop, ADMMStop::ZeroSolution);
+  EXPECT_EQ(o.iterations, 2);
+
+  steps = 0, zeroAt = 0, convergedAt = 100, recorded.clear(), progress.clear();
+  o = solveADMM(solver, 4, nullptr, record, report);
+  EXPECT_EQ(o.stop, ADMMStop::IterationLimit);
+  EXPECT_EQ(o.iterations, 4);
+  EXPECT_EQ(progress, (std::vector<int>{ 1, 2, 3, 4 }));
+
+  steps = 0, recorded.clear();
+  int checks = 0;
+  auto abortAtThird = [&]() {
+    if (++checks == 3)
+    {
+      throw std::runtime_error("abort");
+    }
+  };
+  EXPECT_THROW(solveADMM(solver, 10, abortAtThird, record, report), std::runtime_error);
+  EXPECT_EQ(steps, 2);
+}
 
 TEST(CSCSolver, CodeIsZeroFromLambdaMaxOnAndNotBelow)
 {

@@ -1,5 +1,6 @@
 target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ADMM.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/ADMMSolve.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/BlockwiseCoding.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/CodingPlan.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/Dictionary.cxx

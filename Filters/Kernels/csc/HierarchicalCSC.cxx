@@ -4,6 +4,7 @@
 #include "common/Memory.h"
 #include "common/Parallel.h"
 #include "common/Random.h"
+#include "csc/ADMMSolve.h"
 #include "csc/DictionaryLearning.h"
 #include "csc/LearningMosaic.h"
 #include "csc/LevelMessages.h"
@@ -173,6 +174,30 @@ void recordCodingIteration(LevelReport& report, const IterationRecord& r)
   report.codingPrimal.push_back(r.primalResidual);
   report.codingDual.push_back(r.dualResidual);
   report.codingRho.push_back(r.rho);
+}
+
+void codeToTolerance(SparseCoder& coder, const HierarchicalParameters& p, int m, bool acceptZero, LevelReport& report,
+  const std::function<void()>& checkpoint, const std::function<void(int)>& progress)
+{
+  ADMMSolver solver;
+  solver.step = [&]() { return coder.iterate(); };
+  solver.zeroSolution = [&]() { return coder.zeroSolution(); };
+  solver.converged = [&]() { return coder.converged(p.tolerance); };
+  const ADMMOutcome outcome = solveADMM(
+    solver, p.codingIterations, checkpoint,
+    [&](const IterationRecord& r, int iterations) {
+      recordCodingIteration(report, r);
+      report.codingIterations = iterations;
+    },
+    progress);
+  if (outcome.stop == ADMMStop::ZeroSolution && !acceptZero)
+  {
+    throw InputError(zeroSolutionMessage(m, p.lambda, coder.lambdaMax()));
+  }
+  if (outcome.stop == ADMMStop::Converged)
+  {
+    report.converged = true;
+  }
 }
 
 std::string featureName(int level, int atom)
@@ -809,26 +834,9 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     coder->setDictionary(dictionary);
     coder->setOptions(codingOptions);
     coder->setScreening(true);
-    for (int it = 0; it < p.codingIterations; ++it)
-    {
-      codingProgress.checkpoint();
-      recordCodingIteration(report, coder->iterate());
-      report.codingIterations = it + 1;
-      if (coder->zeroSolution() && givenStatistics)
-      {
-        break; // a block without structure above lambda: its codes are zero
-      }
-      if (coder->zeroSolution())
-      {
-        throw InputError(zeroSolutionMessage(m, p.lambda, coder->lambdaMax()));
-      }
-      if (coder->converged(p.tolerance))
-      {
-        report.converged = true;
-        break;
-      }
-      codingProgress.report(static_cast<double>(it + 1) / (p.codingIterations + 2));
-    }
+    // given statistics: a block of blockwise coding, which may have no structure above lambda
+    codeToTolerance(*coder, p, m, givenStatistics, report, [&]() { codingProgress.checkpoint(); },
+      [&](int done) { codingProgress.report(static_cast<double>(done) / (p.codingIterations + 2)); });
     report.lambdaMax = coder->lambdaMax();
     codingProgress.checkpoint();
     const Shape crop = shapeOf(grid);

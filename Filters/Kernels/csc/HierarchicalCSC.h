@@ -217,6 +217,14 @@ private:
 CodingOptions levelCodingOptions(const HierarchicalParameters& parameters, double spread, bool learning);
 // Appends one coding iteration's objective, residuals and penalty to the report's histories.
 void recordCodingIteration(LevelReport& report, const IterationRecord& record);
+// Codes level m (0-based) with `coder`, whose signal, dictionary and options are set, to
+// p.tolerance in at most p.codingIterations iterations (solveADMM, csc/ADMMSolve.h): each
+// iteration goes to the report's histories and codingIterations, convergence sets converged.
+// A zero solution is refused (InputError, zeroSolutionMessage) unless `acceptZero`: a block of
+// blockwise coding without structure above lambda, whose codes are then zero. `checkpoint`
+// runs before every iteration, `progress` after every one that did not stop the coding.
+void codeToTolerance(SparseCoder& coder, const HierarchicalParameters& p, int m, bool acceptZero, LevelReport& report,
+  const std::function<void()>& checkpoint, const std::function<void(int)>& progress);
 
 // Feature array names: CSC_L<level from 1>_<atom, two digits>, and CSC_L<level>_<atom>_Pooled.
 std::string featureName(int level, int atom);

@@ -1,7 +1,6 @@
 #include "csc/SlabCoding.h"
 
 #include "common/Errors.h"
-#include "csc/LevelMessages.h"
 #include "csc/SlabFFT.h"
 #include "csc/SparseCoding.h"
 #include "features/GaussianKernel.h"
@@ -154,22 +153,7 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
   report.codingDual.clear();
   report.codingRho.clear();
   report.converged = false;
-  for (int it = 0; it < p.codingIterations; ++it)
-  {
-    stop();
-    recordCodingIteration(report, coder->iterate());
-    report.codingIterations = it + 1;
-    if (coder->zeroSolution())
-    {
-      throw InputError(zeroSolutionMessage(m, p.lambda, coder->lambdaMax()));
-    }
-    if (coder->converged(p.tolerance))
-    {
-      report.converged = true;
-      break;
-    }
-    progress.report(0.9 * (it + 1) / p.codingIterations);
-  }
+  codeToTolerance(*coder, p, m, false, report, stop, [&](int done) { progress.report(0.9 * done / p.codingIterations); });
   stop();
   report.lambdaMax = coder->lambdaMax();
   std::vector<float> sum(fft->realShape().count());
