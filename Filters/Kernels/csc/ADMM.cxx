@@ -1,5 +1,6 @@
 #include "csc/ADMM.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace sparsevr
@@ -66,6 +67,17 @@ __attribute__((target_clones("avx2", "default"))) double solveBlock(const Spectr
   return residual;
 }
 } // namespace
+
+void setResiduals(IterationRecord& record, const ResidualSums& sums, double rho)
+{
+  const double primalNorm = std::max(std::sqrt(sums.xx), std::sqrt(sums.yy));
+  const double dualNorm = std::sqrt(sums.uu);
+  const double primal = std::sqrt(sums.xMinusY);
+  const double dual = std::sqrt(sums.yChange);
+  record.primalResidual = primalNorm > 0.0 ? primal / primalNorm : primal;
+  record.dualResidual = dualNorm > 0.0 ? dual / dualNorm : rho * dual;
+  record.rho = rho;
+}
 
 double solveRankOne(const SpectrumStack& a, const float* s, SpectrumStack& b, double rho,
   const std::vector<char>* active)

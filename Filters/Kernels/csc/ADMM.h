@@ -14,7 +14,9 @@
 
 #include "csc/FFT.h"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace sparsevr
@@ -77,6 +79,38 @@ struct IterationRecord
   double dualResidual = 0.0;
   double rho = 0.0; // penalty used by this iteration's y-step
 };
+
+// The squared norms one iteration sums for its residuals, in the notation above (x the
+// variable of the linear step, y the one of the proximal step, u the scaled dual).
+struct ResidualSums
+{
+  double xx = 0.0;        // ||x||^2
+  double yy = 0.0;        // ||y||^2
+  double xMinusY = 0.0;   // ||x - y||^2
+  double yChange = 0.0;   // ||y - y_prev||^2
+  double uu = 0.0;        // ||u||^2
+};
+
+// Sets the normalised residuals and the penalty of `record` from the sums, for penalty `rho`:
+// r = ||x - y|| / max(||x||, ||y||) (||x - y|| when both are zero), s = ||y - y_prev|| / ||u||
+// (rho ||y - y_prev|| when u is zero).
+void setResiduals(IterationRecord& record, const ResidualSums& sums, double rho);
+
+// The per-atom partial sums of an iteration added up in atom order (the same total for any
+// thread count).
+template <std::size_t Count>
+std::array<double, Count> sumOverAtoms(const std::vector<std::array<double, Count>>& perAtom)
+{
+  std::array<double, Count> total{};
+  for (const std::array<double, Count>& sums : perAtom)
+  {
+    for (std::size_t m = 0; m < Count; ++m)
+    {
+      total[m] += sums[m];
+    }
+  }
+  return total;
+}
 
 // Per-frequency Sherman-Morrison solve of (conj(a) a^T + rho I) x = conj(a) s + rho b for every
 // half-spectrum frequency, in place on b:

@@ -242,24 +242,11 @@ IterationRecord DictionaryUpdater::iterate()
     forward(*this->Plans, b);
     sums[static_cast<std::size_t>(k)] = acc;
   }
-  std::array<double, SumCount> total{};
-  for (int k = 0; k < this->K; ++k)
-  {
-    for (int m = 0; m < SumCount; ++m)
-    {
-      total[static_cast<std::size_t>(m)] += sums[static_cast<std::size_t>(k)][static_cast<std::size_t>(m)];
-    }
-  }
+  const std::array<double, SumCount> total = sumOverAtoms(sums);
   IterationRecord rec;
   rec.dataFidelity = fidelity2N / (2.0 * static_cast<double>(this->N));
   rec.objective = rec.dataFidelity;
-  const double primalNorm = std::max(std::sqrt(total[DD]), std::sqrt(total[GG]));
-  const double dualNorm = std::sqrt(total[HH]);
-  const double primal = std::sqrt(total[DmG]);
-  const double dual = std::sqrt(total[GmGold]);
-  rec.primalResidual = primalNorm > 0.0 ? primal / primalNorm : primal;
-  rec.dualResidual = dualNorm > 0.0 ? dual / dualNorm : this->Sigma * dual;
-  rec.rho = this->Sigma;
+  setResiduals(rec, { total[DD], total[GG], total[DmG], total[GmGold], total[HH] }, this->Sigma);
   this->PendingFactor = this->Options.penalty.factor(this->Iterations, rec.primalResidual, rec.dualResidual);
   ++this->Iterations;
   return rec;

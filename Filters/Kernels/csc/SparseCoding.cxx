@@ -523,13 +523,9 @@ IterationRecord SparseCoder::iterate()
   }
 
   this->Times.atomPass += secondsSince(t0);
-  std::array<double, SumCount> total{};
+  std::array<double, SumCount> total = sumOverAtoms(sums);
   for (int k = 0; k < this->K; ++k)
   {
-    for (int m = 0; m < SumCount; ++m)
-    {
-      total[static_cast<std::size_t>(m)] += sums[static_cast<std::size_t>(k)][static_cast<std::size_t>(m)];
-    }
     this->Energies[static_cast<std::size_t>(k)] = sums[static_cast<std::size_t>(k)][YY];
   }
   double fidelityTotal = fidelity2N;
@@ -548,13 +544,7 @@ IterationRecord SparseCoder::iterate()
   rec.dataFidelity = fidelityTotal / (2.0 * this->Total);
   rec.regulariser = lambda * total[L1X];
   rec.objective = rec.dataFidelity + rec.regulariser;
-  const double primalNorm = std::max(std::sqrt(total[XX]), std::sqrt(total[YY]));
-  const double dualNorm = std::sqrt(total[UU]);
-  const double primal = std::sqrt(total[XmY]);
-  const double dual = std::sqrt(total[YmYold]);
-  rec.primalResidual = primalNorm > 0.0 ? primal / primalNorm : primal;
-  rec.dualResidual = dualNorm > 0.0 ? dual / dualNorm : this->Rho * dual;
-  rec.rho = this->Rho;
+  setResiduals(rec, { total[XX], total[YY], total[XmY], total[YmYold], total[UU] }, this->Rho);
   this->PendingFactor = this->Options.penalty.factor(this->Iterations, rec.primalResidual, rec.dualResidual);
   ++this->Iterations;
   this->Last = rec;
