@@ -33,6 +33,20 @@ struct PenaltyPolicy
   double target = 1.0;   // xi
   bool autoScaling = true;
 
+  // The balancing both solvers use by default (sparse coding and dictionary update alike):
+  // every 10 iterations, rho times or divided by 2 when r and s are more than 10 apart.
+  static PenaltyPolicy balancedEveryTenIterations()
+  {
+    PenaltyPolicy p;
+    p.adaptive = true;
+    p.period = 10;
+    p.autoScaling = false;
+    p.scaling = 2.0;
+    p.ratio = 10.0;
+    p.target = 1.0;
+    return p;
+  }
+
   // Factor to multiply rho by after iteration `iteration` (0-based) with residuals r and s.
   double factor(int iteration, double r, double s) const
   {

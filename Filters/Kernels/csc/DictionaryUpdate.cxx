@@ -38,12 +38,7 @@ UpdateOptions UpdateOptions::learningDefaults()
   UpdateOptions o;
   o.sigma = 0.0;
   o.relaxation = 1.8;
-  o.penalty.adaptive = true;
-  o.penalty.period = 10;
-  o.penalty.autoScaling = false;
-  o.penalty.scaling = 2.0;
-  o.penalty.ratio = 10.0;
-  o.penalty.target = 1.0;
+  o.penalty = PenaltyPolicy::balancedEveryTenIterations();
   return o;
 }
 

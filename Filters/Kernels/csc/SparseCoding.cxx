@@ -109,12 +109,7 @@ CodingOptions CodingOptions::codingDefaults(double lambda)
   o.lambda = lambda;
   o.rho = 0.0; // defaultInitialRho(lambda)
   o.relaxation = 1.8;
-  o.penalty.adaptive = true;
-  o.penalty.period = 10;
-  o.penalty.autoScaling = false;
-  o.penalty.scaling = 2.0;
-  o.penalty.ratio = 10.0;
-  o.penalty.target = 1.0;
+  o.penalty = PenaltyPolicy::balancedEveryTenIterations();
   return o;
 }
 
