@@ -66,6 +66,29 @@ __attribute__((target_clones("avx2", "default"))) double solveBlock(const Spectr
   }
   return residual;
 }
+
+// The sum of blockSum(j0, n) over the blocks [j0, j0 + n) of FrequencyBlock of the m frequencies,
+// the blocks in parallel (when `work` is worth it) and their sums added in block order, so the
+// total is the same for any thread count.
+template <typename BlockSum>
+double sumOverFrequencyBlocks(std::size_t m, std::size_t work, const BlockSum& blockSum)
+{
+  const std::size_t blocks = (m + FrequencyBlock - 1) / FrequencyBlock;
+  std::vector<double> partial(blocks, 0.0);
+#pragma omp parallel for schedule(static) if (worthParallel(work))
+  for (long long blk = 0; blk < static_cast<long long>(blocks); ++blk)
+  {
+    const std::size_t j0 = static_cast<std::size_t>(blk) * FrequencyBlock;
+    const std::size_t n = j0 + FrequencyBlock < m ? FrequencyBlock : m - j0;
+    partial[static_cast<std::size_t>(blk)] = blockSum(j0, n);
+  }
+  double total = 0.0;
+  for (double p : partial)
+  {
+    total += p;
+  }
+  return total;
+}
 } // namespace
 
 void setResiduals(IterationRecord& record, const ResidualSums& sums, double rho)
@@ -86,8 +109,6 @@ double solveRankOne(const SpectrumStack& a, const float* s, SpectrumStack& b, do
   const std::size_t m = shape.complexCount();
   const int K = a.count();
   const int halfX = shape.halfX();
-  const std::size_t blocks = (m + FrequencyBlock - 1) / FrequencyBlock;
-  std::vector<double> partial(blocks, 0.0);
   std::vector<int> atoms;
   for (int k = 0; k < K; ++k)
   {
@@ -97,20 +118,9 @@ double solveRankOne(const SpectrumStack& a, const float* s, SpectrumStack& b, do
     }
   }
   const float frho = static_cast<float>(rho);
-
-#pragma omp parallel for schedule(static) if (worthParallel(m * static_cast<std::size_t>(K)))
-  for (long long blk = 0; blk < static_cast<long long>(blocks); ++blk)
-  {
-    const std::size_t j0 = static_cast<std::size_t>(blk) * FrequencyBlock;
-    const std::size_t n = j0 + FrequencyBlock < m ? FrequencyBlock : m - j0;
-    partial[static_cast<std::size_t>(blk)] = solveBlock(a, s, b, atoms, frho, j0, n, halfX, shape.nx) * rho * rho;
-  }
-  double total = 0.0;
-  for (double p : partial)
-  {
-    total += p;
-  }
-  return total;
+  return sumOverFrequencyBlocks(m, m * static_cast<std::size_t>(K), [&](std::size_t j0, std::size_t n) {
+    return solveBlock(a, s, b, atoms, frho, j0, n, halfX, shape.nx) * rho * rho;
+  });
 }
 
 double residualEnergy(const SpectrumStack& a, const float* s, const SpectrumStack& b)
@@ -119,13 +129,7 @@ double residualEnergy(const SpectrumStack& a, const float* s, const SpectrumStac
   const std::size_t m = shape.complexCount();
   const int K = a.count();
   const int halfX = shape.halfX();
-  const std::size_t blocks = (m + FrequencyBlock - 1) / FrequencyBlock;
-  std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static) if (worthParallel(m * static_cast<std::size_t>(K)))
-  for (long long blk = 0; blk < static_cast<long long>(blocks); ++blk)
-  {
-    const std::size_t j0 = static_cast<std::size_t>(blk) * FrequencyBlock;
-    const std::size_t n = j0 + FrequencyBlock < m ? FrequencyBlock : m - j0;
+  return sumOverFrequencyBlocks(m, m * static_cast<std::size_t>(K), [&](std::size_t j0, std::size_t n) {
     float accR[FrequencyBlock], accI[FrequencyBlock];
     for (std::size_t j = 0; j < n; ++j)
     {
@@ -150,14 +154,8 @@ double residualEnergy(const SpectrumStack& a, const float* s, const SpectrumStac
         (static_cast<double>(accR[j]) * accR[j] + static_cast<double>(accI[j]) * accI[j]);
       kx = kx + 1 == halfX ? 0 : kx + 1;
     }
-    partial[static_cast<std::size_t>(blk)] = e;
-  }
-  double total = 0.0;
-  for (double p : partial)
-  {
-    total += p;
-  }
-  return total;
+    return e;
+  });
 }
 
 double rankOneRelativeResidual(const SpectrumStack& a, const float* s, const SpectrumStack& b,
