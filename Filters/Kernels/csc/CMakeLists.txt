@@ -1,5 +1,6 @@
 target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ADMM.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/ADMMSolve.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/BlockwiseCoding.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/CodingPlan.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/Dictionary.cxx
@@ -9,6 +10,7 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/FFT.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/HierarchicalCSC.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/LearningMosaic.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/LevelMessages.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ModelChoice.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/Pyramid.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SlabCoding.cxx

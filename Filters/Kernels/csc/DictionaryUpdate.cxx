@@ -38,12 +38,7 @@ UpdateOptions UpdateOptions::learningDefaults()
   UpdateOptions o;
   o.sigma = 0.0;
   o.relaxation = 1.8;
-  o.penalty.adaptive = true;
-  o.penalty.period = 10;
-  o.penalty.autoScaling = false;
-  o.penalty.scaling = 2.0;
-  o.penalty.ratio = 10.0;
-  o.penalty.target = 1.0;
+  o.penalty = PenaltyPolicy::balancedEveryTenIterations();
   return o;
 }
 
@@ -242,24 +237,11 @@ IterationRecord DictionaryUpdater::iterate()
     forward(*this->Plans, b);
     sums[static_cast<std::size_t>(k)] = acc;
   }
-  std::array<double, SumCount> total{};
-  for (int k = 0; k < this->K; ++k)
-  {
-    for (int m = 0; m < SumCount; ++m)
-    {
-      total[static_cast<std::size_t>(m)] += sums[static_cast<std::size_t>(k)][static_cast<std::size_t>(m)];
-    }
-  }
+  const std::array<double, SumCount> total = sumOverAtoms(sums);
   IterationRecord rec;
   rec.dataFidelity = fidelity2N / (2.0 * static_cast<double>(this->N));
   rec.objective = rec.dataFidelity;
-  const double primalNorm = std::max(std::sqrt(total[DD]), std::sqrt(total[GG]));
-  const double dualNorm = std::sqrt(total[HH]);
-  const double primal = std::sqrt(total[DmG]);
-  const double dual = std::sqrt(total[GmGold]);
-  rec.primalResidual = primalNorm > 0.0 ? primal / primalNorm : primal;
-  rec.dualResidual = dualNorm > 0.0 ? dual / dualNorm : this->Sigma * dual;
-  rec.rho = this->Sigma;
+  setResiduals(rec, { total[DD], total[GG], total[DmG], total[GmGold], total[HH] }, this->Sigma);
   this->PendingFactor = this->Options.penalty.factor(this->Iterations, rec.primalResidual, rec.dualResidual);
   ++this->Iterations;
   return rec;

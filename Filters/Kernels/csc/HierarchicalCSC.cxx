@@ -4,8 +4,10 @@
 #include "common/Memory.h"
 #include "common/Parallel.h"
 #include "common/Random.h"
+#include "csc/ADMMSolve.h"
 #include "csc/DictionaryLearning.h"
 #include "csc/LearningMosaic.h"
+#include "csc/LevelMessages.h"
 #include "csc/Pyramid.h"
 #include "csc/SparseCoding.h"
 #include "features/GaussianSmoothing.h"
@@ -151,10 +153,6 @@ double elapsedSince(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string levelName(int m)
-{
-  return "level " + std::to_string(m + 1);
-}
 } // namespace
 
 CodingOptions levelCodingOptions(const HierarchicalParameters& p, double spread, bool learning)
@@ -176,6 +174,30 @@ void recordCodingIteration(LevelReport& report, const IterationRecord& r)
   report.codingPrimal.push_back(r.primalResidual);
   report.codingDual.push_back(r.dualResidual);
   report.codingRho.push_back(r.rho);
+}
+
+void codeToTolerance(SparseCoder& coder, const HierarchicalParameters& p, int m, bool acceptZero, LevelReport& report,
+  const std::function<void()>& checkpoint, const std::function<void(int)>& progress)
+{
+  ADMMSolver solver;
+  solver.step = [&]() { return coder.iterate(); };
+  solver.zeroSolution = [&]() { return coder.zeroSolution(); };
+  solver.converged = [&]() { return coder.converged(p.tolerance); };
+  const ADMMOutcome outcome = solveADMM(
+    solver, p.codingIterations, checkpoint,
+    [&](const IterationRecord& r, int iterations) {
+      recordCodingIteration(report, r);
+      report.codingIterations = iterations;
+    },
+    progress);
+  if (outcome.stop == ADMMStop::ZeroSolution && !acceptZero)
+  {
+    throw InputError(zeroSolutionMessage(m, p.lambda, coder.lambdaMax()));
+  }
+  if (outcome.stop == ADMMStop::Converged)
+  {
+    report.converged = true;
+  }
 }
 
 std::string featureName(int level, int atom)
@@ -636,26 +658,7 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     const bool givenStatistics = m < static_cast<int>(this->Statistics.size());
     if (moments[2] == 0.0 && !givenStatistics)
     {
-      std::ostringstream msg;
-      if (m == 0)
-      {
-        msg << "The volume is constant (every voxel is " << input[0]
-            << "): CSC features describe structure, and there is none to describe.";
-      }
-      else
-      {
-        msg << "Level " << m << "'s reconstruction is constant, so " << levelName(m)
-            << " has nothing to code: its sparse maps stayed zero. Either Lambda (" << p.lambda
-            << ") is too large for this volume (level " << m << "'s lambda_max was "
-            << this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax << ")";
-        if (p.rho > 0.0)
-        {
-          msg << " or the fixed Rho (" << p.rho << ") is too far from the problem's scale for "
-              << p.codingIterations << " coding iterations to move the maps (set Rho to 0 for the adaptive penalty)";
-        }
-        msg << "; try a smaller Lambda, fewer Levels, or Hierarchical off.";
-      }
-      throw InputError(msg.str());
+      throw InputError(constantInputMessage(m, input[0], p, m > 0 ? this->Reports[static_cast<std::size_t>(m - 1)].lambdaMax : 0.0));
     }
     const double mean = givenStatistics ? this->Statistics[static_cast<std::size_t>(m)].mean : moments[0] / static_cast<double>(ln);
     const double variance = givenStatistics
@@ -831,30 +834,9 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     coder->setDictionary(dictionary);
     coder->setOptions(codingOptions);
     coder->setScreening(true);
-    for (int it = 0; it < p.codingIterations; ++it)
-    {
-      codingProgress.checkpoint();
-      recordCodingIteration(report, coder->iterate());
-      report.codingIterations = it + 1;
-      if (coder->zeroSolution() && givenStatistics)
-      {
-        break; // a block without structure above lambda: its codes are zero
-      }
-      if (coder->zeroSolution())
-      {
-        std::ostringstream msg;
-        msg << "At " << levelName(m) << ", Lambda (" << p.lambda << ") is at least lambda_max ("
-            << coder->lambdaMax() << ") of the level's input for its atoms, so every sparse map is zero "
-            << "and the features would be empty: use a Lambda well below " << coder->lambdaMax() << ".";
-        throw InputError(msg.str());
-      }
-      if (coder->converged(p.tolerance))
-      {
-        report.converged = true;
-        break;
-      }
-      codingProgress.report(static_cast<double>(it + 1) / (p.codingIterations + 2));
-    }
+    // given statistics: a block of blockwise coding, which may have no structure above lambda
+    codeToTolerance(*coder, p, m, givenStatistics, report, [&]() { codingProgress.checkpoint(); },
+      [&](int done) { codingProgress.report(static_cast<double>(done) / (p.codingIterations + 2)); });
     report.lambdaMax = coder->lambdaMax();
     codingProgress.checkpoint();
     const Shape crop = shapeOf(grid);

@@ -153,26 +153,7 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
   report.codingDual.clear();
   report.codingRho.clear();
   report.converged = false;
-  for (int it = 0; it < p.codingIterations; ++it)
-  {
-    stop();
-    recordCodingIteration(report, coder->iterate());
-    report.codingIterations = it + 1;
-    if (coder->zeroSolution())
-    {
-      std::ostringstream msg;
-      msg << "At level " << m + 1 << ", Lambda (" << p.lambda << ") is at least lambda_max (" << coder->lambdaMax()
-          << ") of the level's input for its atoms, so every sparse map is zero "
-          << "and the features would be empty: use a Lambda well below " << coder->lambdaMax() << ".";
-      throw InputError(msg.str());
-    }
-    if (coder->converged(p.tolerance))
-    {
-      report.converged = true;
-      break;
-    }
-    progress.report(0.9 * (it + 1) / p.codingIterations);
-  }
+  codeToTolerance(*coder, p, m, false, report, stop, [&](int done) { progress.report(0.9 * done / p.codingIterations); });
   stop();
   report.lambdaMax = coder->lambdaMax();
   std::vector<float> sum(fft->realShape().count());

@@ -109,12 +109,7 @@ CodingOptions CodingOptions::codingDefaults(double lambda)
   o.lambda = lambda;
   o.rho = 0.0; // defaultInitialRho(lambda)
   o.relaxation = 1.8;
-  o.penalty.adaptive = true;
-  o.penalty.period = 10;
-  o.penalty.autoScaling = false;
-  o.penalty.scaling = 2.0;
-  o.penalty.ratio = 10.0;
-  o.penalty.target = 1.0;
+  o.penalty = PenaltyPolicy::balancedEveryTenIterations();
   return o;
 }
 
@@ -523,13 +518,9 @@ IterationRecord SparseCoder::iterate()
   }
 
   this->Times.atomPass += secondsSince(t0);
-  std::array<double, SumCount> total{};
+  std::array<double, SumCount> total = sumOverAtoms(sums);
   for (int k = 0; k < this->K; ++k)
   {
-    for (int m = 0; m < SumCount; ++m)
-    {
-      total[static_cast<std::size_t>(m)] += sums[static_cast<std::size_t>(k)][static_cast<std::size_t>(m)];
-    }
     this->Energies[static_cast<std::size_t>(k)] = sums[static_cast<std::size_t>(k)][YY];
   }
   double fidelityTotal = fidelity2N;
@@ -548,13 +539,7 @@ IterationRecord SparseCoder::iterate()
   rec.dataFidelity = fidelityTotal / (2.0 * this->Total);
   rec.regulariser = lambda * total[L1X];
   rec.objective = rec.dataFidelity + rec.regulariser;
-  const double primalNorm = std::max(std::sqrt(total[XX]), std::sqrt(total[YY]));
-  const double dualNorm = std::sqrt(total[UU]);
-  const double primal = std::sqrt(total[XmY]);
-  const double dual = std::sqrt(total[YmYold]);
-  rec.primalResidual = primalNorm > 0.0 ? primal / primalNorm : primal;
-  rec.dualResidual = dualNorm > 0.0 ? dual / dualNorm : this->Rho * dual;
-  rec.rho = this->Rho;
+  setResiduals(rec, { total[XX], total[YY], total[XmY], total[YmYold], total[UU] }, this->Rho);
   this->PendingFactor = this->Options.penalty.factor(this->Iterations, rec.primalResidual, rec.dualResidual);
   ++this->Iterations;
   this->Last = rec;
