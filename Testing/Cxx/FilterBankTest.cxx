@@ -611,7 +611,7 @@ std::vector<std::vector<float>> sliceAlone(const FilterBankSettings& s, const Vo
 
 TEST(FilterBank, ThinVolumesAreFilteredPerSliceAtTheScalesTooLargeForThem)
 {
-  // issue 24 item 8: a 512 x 512 x 2 volume was refused, and both remedies the message proposed
+  // a 512 x 512 x 2 volume was refused, and both remedies the message proposed
   // (a scale of 0.6, below the minimum 0.7; Smallest Spacing, which changes nothing on an
   // isotropic grid) were refused too. Now every scale is filtered per slice across the thin
   // axis: each slice's features are those of the slice alone, bit for bit
@@ -779,7 +779,7 @@ TEST(FilterBank, ScalesInUnitsOfTheSmallestSpacing)
 
 TEST(FilterBank, SmallestSpacingRefusesSpacingsThatAreNotPositive)
 {
-  // issue 24 item 6: spacing 0 or -1 gave the voxel-units result without a word
+  // spacing 0 or -1 gave the voxel-units result without a word
   auto message = [](const std::array<double, 3>& spacing) {
     try
     {
@@ -994,7 +994,7 @@ double proposedFactor(const std::string& message)
 
 TEST(FilterBank, HugeInputsGiveTheScaledFeaturesOrARefusalNamingTheRange)
 {
-  // issue 24 item 3: values near 1e30 (here up to 6e30) made the gradient magnitude and the
+  // values near 1e30 (here up to 6e30) made the gradient magnitude and the
   // structure tensor inf/NaN at every voxel; 2^100 is exact, so the features must be those of
   // the unscaled volume times 2^100, bit for bit
   const Extent whole = Extent::fromDimensions(20, 18, 16);

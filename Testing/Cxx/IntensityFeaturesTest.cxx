@@ -213,7 +213,7 @@ TEST(IntensityFeatures, BadExtentsAndSpacingAreRefused)
 
 TEST(IntensityFeatures, HugeValuesGiveFiniteFeaturesOrARefusalNamingTheRange)
 {
-  // issue 24 item 3, for this filter: values near 1e30 keep finite features (derivatives are
+  // values near 1e30 keep finite features (derivatives are
   // computed in double); with a spacing of 1e-10 the gradient (1e40) is beyond float: refused,
   // naming it, and the proposed factor works
   const Extent whole(0, 9, 0, 8, 0, 7);

@@ -438,7 +438,7 @@ TEST(PaintStrokes, StandardDeviationIgnoresNonFiniteValues)
 
 // ---- the second audit: oblique grids, far and huge strokes -------------------------------------
 
-// Issue 24, item 1: on a volume rotated 30 degrees about z a stroke at the world position of
+// On a volume rotated 30 degrees about z a stroke at the world position of
 // voxel (10, 5, 4) painted voxel (6, 8, 4): origin and spacing were read, the direction not.
 TEST(PaintStrokes, ObliqueGridPaintsTheVoxelsUnderTheStroke)
 {

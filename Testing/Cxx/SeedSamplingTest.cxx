@@ -372,7 +372,7 @@ TEST(RasterizeStrokes, StrokesOutsideThePieceTouchNothing)
   EXPECT_THROW(rasterizeStrokes({ far }, -1.0, g, g.whole(), seeds.data()), InputError);
 }
 
-// Issue 24, item 1: Scribble on a volume rotated 30 degrees about z painted beside the stroke (it
+// Scribble on a volume rotated 30 degrees about z painted beside the stroke (it
 // read origin and spacing, not the direction); item 7: a segment from inside the volume to
 // x = 3e9 painted nothing (its voxel range overflowed an int).
 TEST(RasterizeStrokes, ObliqueGridsAndFarSegments)

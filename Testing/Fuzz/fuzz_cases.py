@@ -8,7 +8,7 @@ SIZES = [1, 1, 2, 3, 4, 5, 7, 8, 12, 16, 20, 24, 31, 32, 40, 48]
 DTYPES = ["uint8", "int16", "uint16", "int32", "float32", "float64"]
 KINDS = [("scene", 8), ("seeds_from_labels", 11), ("scribble", 10), ("intensity", 15), ("csc", 14),
          ("forest", 15), ("apply", 9), ("accuracy", 9), ("render", 9),
-         # the second audit's generators (issue 24): oblique grids, colliding and non-ASCII class
+         # the second audit's generators: oblique grids, colliding and non-ASCII class
          # names, far and huge strokes, extreme values, thin volumes, damaged model files
          ("oblique", 8), ("class_names", 8), ("far_strokes", 8), ("extreme", 7), ("thin", 6),
          ("corrupt_model", 6)]

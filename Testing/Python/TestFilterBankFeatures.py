@@ -155,7 +155,7 @@ def refused(proxy, *expected):
         T.check(e in text, "expected %r in the error, got %r" % (e, text))
 
 
-# Smallest Spacing on a spacing that is not positive (issue 24 item 6): refused naming the spacing,
+# Smallest Spacing on a spacing that is not positive: refused naming the spacing,
 # and the remedy it proposes (ScaleUnits Voxels) is accepted
 for bad in ([1.0, 1.0, 0.0], [1.0, -1.0, 2.0]):
     unspaced = ProgrammableFilter(Input=scene)
@@ -218,7 +218,7 @@ subset = servermanager.Fetch(ExtractSubset(Input=bank, VOI=[0, 5, 20, 23, 0, 21]
 T.check(np.array_equal(as_volume(subset, "FB_HessianEigenvalues_3.5_0"),
                        as_volume(out, "FB_HessianEigenvalues_3.5_0")[:, 20:24, 0:6]), "Extract Subset at a corner")
 
-# features on demand (issue 21 step 1): an Extract Subset of one z slice gets only that slice
+# features on demand: an Extract Subset of one z slice gets only that slice
 # computed, from the slice plus its halo (ghost layers of 0.7 and 1.6: 19 voxels), as the field
 # data counts say, and its features are the whole volume's at those voxels, bit for bit
 tall_dims = [20, 16, 80]
@@ -318,7 +318,7 @@ refused(FilterBankFeatures(Input=broken, Scalars="CellOnly"), "'CellOnly' (Scala
         "Cell Data to Point Data")
 refused(FilterBankFeatures(Input=scene, Scales=[1, 0]), "Scale 0 (entry 2 of Scales) is not a positive number")
 refused(FilterBankFeatures(Input=scene, Scales=[0.5]), "Scale 0.5 is below 0.7")
-# thin volumes (issue 24 item 8): a scale whose Gaussian is longer than an axis is computed per
+# thin volumes: a scale whose Gaussian is longer than an axis is computed per
 # slice across it, with a warning; the features are scipy's of each slice alone (2D)
 with T.ErrorCatcher() as catcher:
     per_slice = servermanager.Fetch(FilterBankFeatures(Input=scene, Scales=[6]))
@@ -332,7 +332,7 @@ for name, f in (("FB_Gaussian_6", lambda p: ndi.gaussian_filter(p, 6)),
     r = np.stack([f(p.astype(np.float64)) for p in v])
     d = np.abs(as_volume(per_slice, name) - r).max() / (r.max() - r.min())
     T.check(d < 1e-5, "%s differs from scipy's per-slice 2D features by %.2e of its range" % (name, d))
-# the issue's case: 512 x 512 x 2 with the defaults is accepted (every scale per slice); every
+# 512 x 512 x 2 with the defaults is accepted (every scale per slice); every
 # remedy a refusal proposes is accepted
 two = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 2], NoiseLevel=0.3)
 with T.ErrorCatcher() as catcher:
@@ -356,7 +356,7 @@ refused(FilterBankFeatures(Input=scene, Scales=[1, 1.0001]), "are the same scale
 refused(FilterBankFeatures(Input=scene, GaussianSmoothing=0, LaplacianOfGaussian=0, GradientMagnitude=0,
                            DifferenceOfGaussians=0, StructureTensorEigenvalues=0, HessianEigenvalues=0),
         "every feature family turned off")
-# range (issue 24 item 3): the scene times 2^100 (up to about 1e30; exact in float) gives the
+# range: the scene times 2^100 (up to about 1e30; exact in float) gives the
 # features times 2^100 bit for bit, where they were infinite before; the structure tensor (about
 # 1e60) does not fit a float and is refused by name, with remedies that are accepted; a double
 # array beyond float's range is refused before it would become infinite in the float copy

@@ -86,7 +86,7 @@ for name in kniss_names:
     whole = volume(k, name)[voi[4]:voi[5] + 1, voi[2]:voi[3] + 1, voi[0]:voi[1] + 1]
     piece = vtk_to_numpy(s.GetPointData().GetArray(name)).reshape(whole.shape)
     T.check(np.array_equal(piece, whole), "%s of the sub-extent differs from the whole volume's" % name)
-# features on demand (issue 21 step 1): the filter computed only the requested voxels, from them
+# features on demand: the filter computed only the requested voxels, from them
 # and two ghost layers (clipped to the volume), as its field data counts say
 voi_voxels = (voi[1] - voi[0] + 1) * (voi[3] - voi[2] + 1) * (voi[5] - voi[4] + 1)
 read = 1
@@ -148,7 +148,7 @@ out.GetPointData().AddArray(v)
 """
 refused(IntensityFeatures(Input=broken, IntensityArray="Infinite"), "is not finite at voxel 77")
 refused(IntensityFeatures(Input=broken, IntensityArray="TwoComponents"), "has 2 components")
-# range (issue 24 item 3): values near 1e30 give finite features; a double array beyond float's
+# range: values near 1e30 give finite features; a double array beyond float's
 # range is refused before it would become infinite in the float copy; derivatives beyond float's
 # range (a spacing of 1e-10) are refused naming the feature and a factor that is accepted
 ranged = ProgrammableFilter(Input=scene)

@@ -1,4 +1,4 @@
-"""Issue 24, items 1, 4, 6 and 7 in pvbatch: strokes on an oblique volume (a direction matrix,
+"""In pvbatch: strokes on an oblique volume (a direction matrix,
 30 degrees about z) land on the voxels under them in the Seed Editor and Scribble; seeds on
 another grid (origin 10 voxels off, or another direction) are refused by the Seed Editor, the
 Forest Classifier and Hierarchical CSC Features' Auto with one message naming both grids; a Seeds
