@@ -338,18 +338,15 @@ vtkSparseVRDataUtilities::ImageGrid vtkSparseVRDataUtilities::GridOf(vtkInformat
   {
     image->GetExtent(grid.whole);
   }
-  if (image && image->GetNumberOfPoints() > 0)
-  {
-    image->GetOrigin(grid.origin);
-    image->GetSpacing(grid.spacing);
-    std::copy_n(image->GetDirectionMatrix()->GetData(), 9, grid.direction);
-    return grid;
-  }
   if (image)
   {
     image->GetOrigin(grid.origin);
     image->GetSpacing(grid.spacing);
     std::copy_n(image->GetDirectionMatrix()->GetData(), 9, grid.direction);
+    if (image->GetNumberOfPoints() > 0)
+    {
+      return grid; // the data's own geometry; the pipeline information only stands in for an empty one
+    }
   }
   if (info && info->Has(vtkDataObject::ORIGIN()))
   {

@@ -18,6 +18,7 @@
 #include "vtkSMTransferFunctionManager.h"
 #include "vtkNew.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -113,11 +114,6 @@ QStringList pqSparseVRClassColors::probabilityArrayNames(const QStringList& clas
     arrays << QString::fromStdString(a);
   }
   return arrays;
-}
-
-QString pqSparseVRClassColors::probabilityArrayName(const QString& className)
-{
-  return probabilityArrayNames(QStringList{ className }).front();
 }
 
 void pqSparseVRClassColors::showSeedsAsOverlay(
@@ -219,11 +215,22 @@ void pqSparseVRClassColors::applyToProbabilityTables(
   }
 }
 
-void pqSparseVRClassColors::renameProbabilityArray(pqPipelineSource* forest, const QString& from, const QString& to)
+void pqSparseVRClassColors::renameProbabilityArrays(
+  pqPipelineSource* forest, const QStringList& before, const QStringList& after)
 {
-  const std::string oldArray = probabilityArrayName(from).toStdString();
-  const std::string newArray = probabilityArrayName(to).toStdString();
-  if (!forest || oldArray == newArray)
+  // the whole lists: a rename can move other classes' arrays too (a name that a lower class's
+  // now collides with gets "_<c>", one that no longer collides loses it)
+  const QStringList oldArrays = probabilityArrayNames(before);
+  const QStringList newArrays = probabilityArrayNames(after);
+  std::map<std::string, std::string> renamed;
+  for (int c = 0; c < oldArrays.size() && c < newArrays.size(); ++c)
+  {
+    if (oldArrays[c] != newArrays[c])
+    {
+      renamed[oldArrays[c].toStdString()] = newArrays[c].toStdString();
+    }
+  }
+  if (!forest || renamed.empty())
   {
     return;
   }
@@ -234,19 +241,26 @@ void pqSparseVRClassColors::renameProbabilityArray(pqPipelineSource* forest, con
     if (display->GetProperty("ProbabilityArrays"))
     {
       vtkSMPropertyHelper chosen(display, "ProbabilityArrays");
+      std::vector<std::string> arrays;
       for (unsigned int i = 0; i < chosen.GetNumberOfElements(); ++i)
       {
-        if (oldArray == chosen.GetAsString(i))
+        arrays.emplace_back(chosen.GetAsString(i));
+      }
+      for (unsigned int i = 0; i < arrays.size(); ++i)
+      {
+        const auto to = renamed.find(arrays[i]);
+        if (to != renamed.end())
         {
-          chosen.Set(i, newArray.c_str());
+          chosen.Set(i, to->second.c_str());
           changed = true;
         }
       }
     }
     const char* colorBy = vtkSMPropertyHelper(display, "ColorArrayName", true).GetInputArrayNameToProcess();
-    if (colorBy && oldArray == colorBy)
+    const auto to = colorBy ? renamed.find(colorBy) : renamed.end();
+    if (to != renamed.end())
     {
-      vtkSMPVRepresentationProxy::SetScalarColoring(display, newArray.c_str(), vtkDataObject::POINT);
+      vtkSMPVRepresentationProxy::SetScalarColoring(display, to->second.c_str(), vtkDataObject::POINT);
       changed = true;
     }
     if (changed)

@@ -46,9 +46,6 @@ public:
   /// The Forest Classifier's probability array of each class, in class order
   /// (sparsevr::classArrayNames: the rule the forest and the Probabilistic Volume follow).
   static QStringList probabilityArrayNames(const QStringList& classNames);
-  /// The array of a class whose name no lower class's name maps alike (then it is
-  /// probabilityArrayNames({ className })[0]); for a whole class list use probabilityArrayNames.
-  static QString probabilityArrayName(const QString& className);
 
   /// Colours `display` (a representation of a seed volume) by its Seeds array through the
   /// categorical "Seeds" lookup table: each class its colour, 0 (not labeled) transparent.
@@ -60,10 +57,11 @@ public:
   static void configureClassLookupTable(
     vtkSMSessionProxyManager* pxm, const char* array, const QStringList& names, const QList<QColor>& colors);
 
-  /// A class renamed from `from` to `to`: the displays of `forest` that choose or colour by its
-  /// probability array (Probabilistic Volume's ProbabilityArrays, ColorArrayName) follow, so that
-  /// they do not ask for an array the forest no longer makes.
-  static void renameProbabilityArray(pqPipelineSource* forest, const QString& from, const QString& to);
+  /// Classes renamed from `before` to `after` (the whole lists): the displays of `forest` that
+  /// choose or colour by a probability array that changed (Probabilistic Volume's
+  /// ProbabilityArrays, ColorArrayName) follow, so that they do not ask for an array the forest
+  /// no longer makes nor take another class's.
+  static void renameProbabilityArrays(pqPipelineSource* forest, const QStringList& before, const QStringList& after);
 
   /// Sets the constant colour of every class's Probability_<name> lookup table that exists
   /// (the Probabilistic Volume creates them, with its opacity defaults, when it first shows the

@@ -694,6 +694,7 @@ void pqSparseVRPaintingPanel::classRenamed(QListWidgetItem* item)
     return;
   }
   const QString from = names[row];
+  const QStringList before = names;
   names[row] = name;
   if (d.HiddenClasses.remove(from))
   {
@@ -707,7 +708,7 @@ void pqSparseVRPaintingPanel::classRenamed(QListWidgetItem* item)
   this->setClasses(names, pqSparseVRClassColors::colors(d.EditorProxy), tr(RenameClassLabel));
   for (pqPipelineSource* forest : pqSparseVRPipelineBuilder::classifiersOf(d.Editor))
   {
-    pqSparseVRClassColors::renameProbabilityArray(forest, from, name);
+    pqSparseVRClassColors::renameProbabilityArrays(forest, before, names);
   }
   END_UNDO_SET();
 }

@@ -20,8 +20,10 @@
         pass on to the Probabilistic Volume. The volume's features are quantised to 8 bits once and kept,
         so drawing new strokes only re-trains and re-predicts. A consumer asking for part of
         the volume (Extract Subset of one slice, as the painting panel's prediction overlay)
-        gets that part only, with the prediction's arrays: the forest trains on every seed but
-        predicts only those voxels until the whole volume is asked for. Set ModelFileName to
+        before the whole volume is predicted gets that part only, with the prediction's arrays:
+        the forest trains on every seed but predicts only those voxels. Once the whole volume
+        is predicted (for the same forest), a part request gets the whole output, with every
+        input array, for the consumer to crop. Set ModelFileName to
         save the forest for Apply Forest.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">

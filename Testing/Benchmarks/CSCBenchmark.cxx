@@ -316,10 +316,10 @@ int featuresBenchmark(int n, int argc, char** argv)
     }
     if (!dump.empty())
     {
-      // raw little-endian: int32 n, levels, atoms; float32 intensity[n^3]; int32 labels[n^3];
-      // float32 features[levels * atoms][n^3]
+      // raw little-endian: int32 n, levels, arrays per level; float32 intensity[n^3];
+      // int32 labels[n^3]; float32 features[levels * arrays per level][n^3] (raw and/or pooled)
       std::ofstream out(dump, std::ios::binary);
-      const int header[3] = { n, p.levels, p.atoms };
+      const int header[3] = { n, p.levels, static_cast<int>(storage.size()) / std::max(1, p.levels) };
       out.write(reinterpret_cast<const char*>(header), sizeof(header));
       out.write(reinterpret_cast<const char*>(volume.data()), static_cast<std::streamsize>(volume.size() * sizeof(float)));
       out.write(reinterpret_cast<const char*>(labels.data()), static_cast<std::streamsize>(labels.size() * sizeof(int)));

@@ -261,9 +261,6 @@ double spatialLambdaMax(const Shape& g, const Dictionary& d, const std::vector<f
 }
 } // namespace
 
-// The ADMM driver: a step's statistics are recorded before the stopping tests, a zero solution
-// is tested before convergence, progress is reported only for steps that did not stop the run,
-// and the checkpoint runs before every step (its exception ends the run).
 // Residuals shared by both solvers: normalised by the larger primal norm and by ||u||, and the
 // unnormalised values (the dual's times rho) when a normaliser is zero.
 TEST(CSCSolver, ResidualsAreNormalisedUnlessTheirNormaliserIsZero)
@@ -279,6 +276,9 @@ TEST(CSCSolver, ResidualsAreNormalisedUnlessTheirNormaliserIsZero)
   EXPECT_EQ(sumOverAtoms(std::vector<std::array<double, 2>>{ { 1.0, 2.0 }, { 3.0, 4.0 } }), (std::array<double, 2>{ 4.0, 6.0 }));
 }
 
+// The ADMM driver: a step's statistics are recorded before the stopping tests, a zero solution
+// is tested before convergence, progress is reported only for steps that did not stop the run,
+// and the checkpoint runs before every step (its exception ends the run).
 TEST(CSCSolver, ADMMDriverOwnsTheIterationsAndWhatStoppedThem)
 {
   int steps = 0;

@@ -1066,7 +1066,7 @@ TEST(FilterBank, HugeInputsGiveTheScaledFeaturesOrARefusalNamingTheRange)
   }
 }
 
-TEST(FilterBank, InputsInRangeAreNotCopied)
+TEST(FilterBank, RangeScalingThresholdAndItsMemory)
 {
   FilterBankSettings s;
   const Extent whole = Extent::fromDimensions(32, 32, 32);

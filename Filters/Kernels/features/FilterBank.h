@@ -25,7 +25,8 @@
 // Range: features are float, and the structure tensor grows as the square of the input. An input
 // block whose largest magnitude lies outside [2^-40, 2^40] is filtered as a copy scaled by a power of
 // two into [1, 2) and its features scaled back: power-of-two scaling is exact in floating point,
-// so these are the features of the input itself, bit for bit, as long as they are floats; a
+// so these are the features of the input itself, bit for bit, as long as they are normal floats
+// (values more than 2^126 below the block's largest become denormal or zero in the copy); a
 // feature that float cannot hold (the tensor of an input near 1e30 reaches 1e60) is refused,
 // naming it, its magnitude and the factor that would fit. Inputs inside that range are filtered as
 // they are: their largest intermediate, the tensor's products, stays below 2^90.

@@ -153,6 +153,16 @@ bool forEachSegmentVoxel(const GridGeometry& grid, const Extent& box, footprint:
   };
   auto dot = [](const Point& u, const Point& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
   const long double r2 = static_cast<long double>(brush.radius) * brush.radius * (1.0L + 1e-12L);
+  // a segment can cross a voxel's cell only within the cell's circumradius (in world units, for
+  // any map) of its centre: farther voxels skip the cell clip, which most of a wide brush's box is
+  long double cellRadius2 = 0.0L;
+  for (const Point& corner : { Point{ 0.5L, 0.5L, 0.5L }, Point{ -0.5L, 0.5L, 0.5L }, Point{ 0.5L, -0.5L, 0.5L },
+         Point{ 0.5L, 0.5L, -0.5L } })
+  {
+    const Point w = world(corner);
+    cellRadius2 = std::max(cellRadius2, dot(w, w));
+  }
+  cellRadius2 *= 1.0L + 1e-9L;
   for (long long q = 0; q < pieces; ++q)
   {
     Point pa, pb;
@@ -186,7 +196,7 @@ bool forEachSegmentVoxel(const GridGeometry& grid, const Extent& box, footprint:
           const long double t = ab2 > 0.0L ? std::min(1.0L, std::max(0.0L, dot(wap, wab) / ab2)) : 0.0L;
           const Point off{ wap[0] - t * wab[0], wap[1] - t * wab[1], wap[2] - t * wab[2] };
           bool inside = dot(off, off) <= r2;
-          if (!inside && brush.crossedCells)
+          if (!inside && brush.crossedCells && dot(off, off) <= cellRadius2)
           {
             long double cellLo[3], cellHi[3];
             for (int d = 0; d < 3; ++d)
