@@ -8,6 +8,7 @@
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
 #include "forest/SliceValidation.h"
+#include "forest/TrainingSample.h"
 
 #include "PieceSplit.h"
 #include "ThreadCommunicator.h"
@@ -1126,6 +1127,78 @@ TEST(DistributedForest, RanksReproduceTheSingleProcessForest)
       EXPECT_EQ(label, multirank::cropTo(reference.label, whole, data)) << ranks << " ranks, rank " << comm.rank();
     });
   }
+}
+
+TEST(TrainingSample, SlabsInAnyOrderGiveTheWholeVolumesBinsAndSeeds)
+{
+  const Extent whole(0, 23, 0, 17, 0, 20);
+  Problem p = gaussianProblem(whole.count(), 5, 3, 3, 1.5, 23);
+  // one feature held as doubles that a float would round: the codes must come from the doubles
+  std::vector<double> doubles(p.n);
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    doubles[v] = static_cast<double>(p.columns[4][v]) + 1e-9 * static_cast<double>(v % 7);
+  }
+  std::vector<FeatureColumn> columns = p.featureColumns();
+  columns[4] = FeatureColumn();
+  columns[4].f64 = doubles.data();
+  const std::size_t sampleSize = 1000; // fewer than the voxels: the stratified sample's positions count
+  const FeatureQuantiser q = FeatureQuantiser::fit(columns, p.names, p.n, sampleSize);
+  std::vector<std::uint8_t> codes(p.n * static_cast<std::size_t>(p.F));
+  q.encode(columns, 0, p.n, codes.data());
+  std::vector<int> seeds = p.seeds(37, 5);
+  const SeedSet expected = gatherSeeds(codes.data(), p.n, p.F, seeds.data(), 300);
+  ASSERT_GT(expected.probeCount, 0u);
+
+  // z-slabs of 1 to 5 planes, overlapping by one plane where the thickness is odd, in a shuffled order
+  std::vector<Extent> slabs;
+  for (int z = 0; z <= whole.hi(2);)
+  {
+    const int thick = 1 + static_cast<int>(slabs.size() % 5);
+    slabs.emplace_back(0, whole.hi(0), 0, whole.hi(1), std::max(0, z - thick % 2), std::min(whole.hi(2), z + thick - 1));
+    z += thick;
+  }
+  std::reverse(slabs.begin(), slabs.end());
+  std::swap(slabs[0], slabs[slabs.size() / 2]);
+  TrainingSample sample(seeds.data(), whole, p.names, sampleSize, 300);
+  EXPECT_EQ(sample.seedVoxels().voxels, expected.voxels);
+  for (const Extent& slab : slabs)
+  {
+    EXPECT_FALSE(sample.complete());
+    std::vector<std::vector<float>> cropped;
+    std::vector<double> croppedDoubles;
+    for (int f = 0; f < 4; ++f)
+    {
+      cropped.push_back(multirank::cropTo(p.columns[static_cast<std::size_t>(f)], whole, slab));
+    }
+    croppedDoubles = multirank::cropTo(doubles, whole, slab);
+    std::vector<FeatureColumn> local(5);
+    for (int f = 0; f < 4; ++f)
+    {
+      local[static_cast<std::size_t>(f)].f32 = cropped[static_cast<std::size_t>(f)].data();
+    }
+    local[4].f64 = croppedDoubles.data();
+    sample.add(local, slab);
+    EXPECT_FALSE(sample.wants(slab));
+  }
+  ASSERT_TRUE(sample.complete());
+  const FeatureQuantiser streamed = sample.quantiser();
+  EXPECT_EQ(streamed.edges, q.edges);
+  const SeedSet s = sample.seeds(streamed);
+  EXPECT_EQ(s.n, expected.n);
+  EXPECT_EQ(s.voxels, expected.voxels);
+  EXPECT_EQ(s.labels, expected.labels);
+  EXPECT_EQ(s.perClass, expected.perClass);
+  EXPECT_EQ(s.numberOfClasses, expected.numberOfClasses);
+  EXPECT_EQ(s.codes, expected.codes);
+  EXPECT_EQ(s.probeCount, expected.probeCount);
+  EXPECT_EQ(s.probeRows, expected.probeRows);
+
+  // bad seeds are refused before any feature is read, with gatherSeeds' words
+  std::vector<int> oneClass(p.n, 0);
+  oneClass[3] = oneClass[9] = 2;
+  EXPECT_NE(errorOf([&] { TrainingSample(oneClass.data(), whole, p.names); }).find("only one class (2, 2 voxels)"),
+    std::string::npos);
 }
 
 TEST(DistributedForest, SeedErrorsReachEveryRank)

@@ -4,4 +4,5 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestModel.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestTrainer.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/ForestSerialisation.cxx
-  ${CMAKE_CURRENT_SOURCE_DIR}/SliceValidation.cxx)
+  ${CMAKE_CURRENT_SOURCE_DIR}/SliceValidation.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/TrainingSample.cxx)

@@ -93,37 +93,6 @@ FeatureQuantiser fitAcrossRanks(const std::vector<FeatureColumn>& columns, const
   return q;
 }
 
-std::vector<std::size_t> probeVoxels(
-  const std::vector<std::size_t>& sortedSeedVoxels, std::size_t numberOfVoxels, std::size_t maxProbes)
-{
-  // gatherSeeds takes the unlabeled voxel of rank u = q stride + stride / 2 (in voxel order) as
-  // probe q: step through the seeds to find the voxel of each rank
-  std::vector<std::size_t> probes;
-  const std::size_t unlabeled = numberOfVoxels - sortedSeedVoxels.size();
-  if (maxProbes == 0 || unlabeled == 0)
-  {
-    return probes;
-  }
-  const std::size_t stride = std::max<std::size_t>(1, unlabeled / maxProbes);
-  std::size_t seedsBefore = 0;
-  for (std::size_t q = 0; q < maxProbes; ++q)
-  {
-    const std::size_t u = q * stride + stride / 2;
-    if (u >= unlabeled)
-    {
-      break;
-    }
-    std::size_t v = u + seedsBefore;
-    while (seedsBefore < sortedSeedVoxels.size() && sortedSeedVoxels[seedsBefore] <= v)
-    {
-      ++seedsBefore;
-      v = u + seedsBefore;
-    }
-    probes.push_back(v);
-  }
-  return probes;
-}
-
 SeedSet gatherSeedsAcrossRanks(const std::uint8_t* codes, const int* seedLabels, const Extent& dataExtent,
   const PieceLayout& layout, int numberOfFeatures, Communicator& comm, std::size_t maxProbes)
 {

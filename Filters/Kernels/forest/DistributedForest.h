@@ -34,10 +34,6 @@ FeatureQuantiser fitAcrossRanks(const std::vector<FeatureColumn>& columns, const
 SeedSet gatherSeedsAcrossRanks(const std::uint8_t* codes, const int* seedLabels, const Extent& dataExtent,
   const PieceLayout& layout, int numberOfFeatures, Communicator& comm, std::size_t maxProbes = 4096);
 
-/// The unlabeled voxels gatherSeeds draws as probes, from the sorted seed voxel indices.
-std::vector<std::size_t> probeVoxels(const std::vector<std::size_t>& sortedSeedVoxels, std::size_t numberOfVoxels,
-  std::size_t maxProbes);
-
 /// `model` of `root` on every rank, complete (also what the model file does not keep).
 void broadcastModel(ForestModel& model, Communicator& comm, int root = 0);
 

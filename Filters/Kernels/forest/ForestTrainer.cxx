@@ -15,8 +15,7 @@ namespace sparsevr
 namespace forest
 {
 
-SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
-  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes)
+SeedSet seedVoxels(const int* seedLabels, std::size_t numberOfVoxels, int numberOfFeatures)
 {
   SeedSet s;
   s.numberOfFeatures = numberOfFeatures;
@@ -63,9 +62,51 @@ SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
     throw InputError(msg.str());
   }
   s.n = s.voxels.size();
+  s.labels.resize(s.n);
+  for (std::size_t i = 0; i < s.n; ++i)
+  {
+    s.labels[i] = static_cast<std::uint8_t>(seedLabels[s.voxels[i]] - 1);
+  }
+  return s;
+}
+
+std::vector<std::size_t> probeVoxels(
+  const std::vector<std::size_t>& sortedSeedVoxels, std::size_t numberOfVoxels, std::size_t maxProbes)
+{
+  // probe q is the unlabeled voxel of rank u = q stride + stride / 2 (in voxel order): step
+  // through the seeds to find the voxel of each rank
+  std::vector<std::size_t> probes;
+  const std::size_t unlabeled = numberOfVoxels - sortedSeedVoxels.size();
+  if (maxProbes == 0 || unlabeled == 0)
+  {
+    return probes;
+  }
+  const std::size_t stride = std::max<std::size_t>(1, unlabeled / maxProbes);
+  std::size_t seedsBefore = 0;
+  for (std::size_t q = 0; q < maxProbes; ++q)
+  {
+    const std::size_t u = q * stride + stride / 2;
+    if (u >= unlabeled)
+    {
+      break;
+    }
+    std::size_t v = u + seedsBefore;
+    while (seedsBefore < sortedSeedVoxels.size() && sortedSeedVoxels[seedsBefore] <= v)
+    {
+      ++seedsBefore;
+      v = u + seedsBefore;
+    }
+    probes.push_back(v);
+  }
+  return probes;
+}
+
+SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
+  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes)
+{
+  SeedSet s = seedVoxels(seedLabels, numberOfVoxels, numberOfFeatures);
   const std::size_t F = static_cast<std::size_t>(numberOfFeatures);
   s.codes.resize(s.n * F);
-  s.labels.resize(s.n);
   for (std::size_t i = 0; i < s.n; ++i)
   {
     const std::uint8_t* row = volumeCodes + s.voxels[i] * F;
@@ -73,26 +114,12 @@ SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
     {
       s.codes[f * s.n + i] = row[f];
     }
-    s.labels[i] = static_cast<std::uint8_t>(seedLabels[s.voxels[i]] - 1);
   }
-  // probes: every k-th unlabeled voxel, so that they cover the whole volume
-  const std::size_t unlabeled = numberOfVoxels - s.n;
-  if (maxProbes > 0 && unlabeled > 0)
+  // probes spread over the whole volume
+  for (std::size_t v : probeVoxels(s.voxels, numberOfVoxels, maxProbes))
   {
-    const std::size_t stride = std::max<std::size_t>(1, unlabeled / maxProbes);
-    std::size_t seen = 0;
-    for (std::size_t v = 0; v < numberOfVoxels && s.probeCount < maxProbes; ++v)
-    {
-      if (seedLabels[v] != 0)
-      {
-        continue;
-      }
-      if (seen++ % stride == stride / 2)
-      {
-        s.probeRows.insert(s.probeRows.end(), volumeCodes + v * F, volumeCodes + (v + 1) * F);
-        ++s.probeCount;
-      }
-    }
+    s.probeRows.insert(s.probeRows.end(), volumeCodes + v * F, volumeCodes + (v + 1) * F);
+    ++s.probeCount;
   }
   return s;
 }

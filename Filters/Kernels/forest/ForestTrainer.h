@@ -52,6 +52,15 @@ struct SeedSet
 SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
   int numberOfFeatures, const int* seedLabels, std::size_t maxProbes = 4096);
 
+/// The seeds of a label volume without their codes: voxels (ascending), labels, per-class
+/// counts and n; codes and probes empty. Throws the InputErrors gatherSeeds throws.
+SeedSet seedVoxels(const int* seedLabels, std::size_t numberOfVoxels, int numberOfFeatures);
+
+/// The unlabeled voxels gatherSeeds draws as probes (up to maxProbes, evenly spread over the
+/// unlabeled voxels in voxel order), from the ascending seed voxel indices.
+std::vector<std::size_t> probeVoxels(const std::vector<std::size_t>& sortedSeedVoxels, std::size_t numberOfVoxels,
+  std::size_t maxProbes);
+
 /**
  * Features drawn per split in tree `treeIndex`: `featuresPerSplit` when positive (at most F);
  * 0 (the default): floor(sqrt(F)); MixedFeaturesPerSplit (-1) mixes two kinds of trees: even
