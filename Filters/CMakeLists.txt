@@ -16,6 +16,7 @@ set(classes
 set(private_classes
   vtkFeatureFamilyChoice
   vtkForestHelpers
+  vtkForestStream
   vtkSparseVRCommunicator
   vtkSparseVRDataUtilities
   vtkSparseVRParallel)

@@ -175,6 +175,26 @@ void vtkFilterBankFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScaleUnits: " << (this->ScaleUnits == SMALLEST_SPACING ? "SmallestSpacing" : "Voxels") << "\n";
 }
 
+int vtkFilterBankFeatures::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestInformation(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // what a request costs per voxel, for a Forest Classifier below that chooses to stream
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  std::string refused; // (RequestData reports it)
+  const double arrays = static_cast<double>(sparsevr::features::featureNames(settingsOf(this, spacing, refused)).size());
+  vtkSparseVRKeys::SetExtentBytesPerVoxel(inInfo, outputVector->GetInformationObject(0), arrays * sizeof(float));
+  return 1;
+}
+
 int vtkFilterBankFeatures::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

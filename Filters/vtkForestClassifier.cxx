@@ -1,8 +1,10 @@
 #include "vtkForestClassifier.h"
 
 #include "vtkForestHelpers.h"
+#include "vtkForestStream.h"
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
+#include "vtkSparseVRKeys.h"
 #include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
@@ -71,35 +73,6 @@ std::uint64_t hashSeeds(const sparsevr::forest::SeedSet& seeds)
   return h;
 }
 
-std::string seedWarnings(const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames)
-{
-  std::ostringstream unseeded, single;
-  const int L = seeds.numberOfClasses;
-  for (int c = 1; c <= L; ++c)
-  {
-    const std::size_t count = seeds.perClass[static_cast<std::size_t>(c - 1)];
-    if (count == 0)
-    {
-      unseeded << " " << classNames[static_cast<std::size_t>(c - 1)];
-    }
-    else if (count == 1)
-    {
-      single << " " << classNames[static_cast<std::size_t>(c - 1)];
-    }
-  }
-  std::string text;
-  if (!unseeded.str().empty())
-  {
-    text = "No seeds for class(es)" + unseeded.str() + " (labels below the largest seeded label " + std::to_string(L) +
-      "): their probability is 0 everywhere.";
-  }
-  if (!single.str().empty())
-  {
-    text += (text.empty() ? "" : "\n") + std::string("Only one seed voxel for class(es)") + single.str() +
-      ": their probabilities rest on that voxel alone; add strokes.";
-  }
-  return text;
-}
 struct Inputs
 {
   vtkForestHelpers::Features features;
@@ -268,6 +241,7 @@ vtkStandardNewMacro(vtkForestClassifier);
 
 vtkForestClassifier::vtkForestClassifier()
   : Cached(new Cache)
+  , Stream(new vtkForestStream)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -301,6 +275,7 @@ const char* vtkForestClassifier::GetFeatureArray(int i) const
 void vtkForestClassifier::ReleaseCaches()
 {
   this->Cached.reset(new Cache);
+  this->Stream->Release();
   this->Modified();
 }
 
@@ -321,6 +296,7 @@ void vtkForestClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BalanceClasses: " << this->BalanceClasses << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "ModelFileName: " << this->ModelFileName << "\n";
+  os << indent << "StreamVoxels: " << this->StreamVoxels << "\n";
 }
 
 int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info)
@@ -330,26 +306,163 @@ int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info
   return 1;
 }
 
-int vtkForestClassifier::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo)
 {
-  // training needs every seed and the features under them: the whole volume
-  for (int port = 0; port < 2; ++port)
+  if (this->StreamVoxels < 0 || vtkSparseVRParallel::ForRequest(outInfo)->size() > 1 ||
+    !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
-    vtkInformation* in = inputVector[port]->GetInformationObject(0);
-    if (in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    return 0;
+  }
+  const sparsevr::Extent whole =
+    sparsevr::Extent::fromArray(featuresInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+  if (whole.empty())
+  {
+    return 0;
+  }
+  if (this->StreamVoxels > 0)
+  {
+    return vtkForestStream::PlanesFor(whole, 1.0, static_cast<double>(this->StreamVoxels));
+  }
+  if (!featuresInfo->Has(vtkSparseVRKeys::EXTENT_BYTES_PER_VOXEL()))
+  {
+    return 0; // a producer that computes the whole volume whatever it is asked: nothing to gain
+  }
+  // the whole-volume path holds the features, their 8-bit codes (a quarter of their floats) and
+  // the classification arrays (about 8 classes and 3 summaries, as the classifier's own guard)
+  const double perVoxel = featuresInfo->Get(vtkSparseVRKeys::EXTENT_BYTES_PER_VOXEL());
+  const double whole_bytes = static_cast<double>(whole.count()) * (perVoxel * 1.25 + 4.0 * 11.0);
+  const double available = static_cast<double>(sparsevr::availableMemoryBytes());
+  if (available <= 0.0 || whole_bytes <= available)
+  {
+    return 0;
+  }
+  return vtkForestStream::PlanesFor(whole, perVoxel * 1.25, available / 4.0);
+}
+
+int vtkForestClassifier::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* featuresInfo = inputVector[0]->GetInformationObject(0);
+  // training needs every seed: the seeds whole
+  vtkInformation* seedsInfo = inputVector[1]->GetInformationObject(0);
+  if (seedsInfo && seedsInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    seedsInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      seedsInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    seedsInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  }
+  if (!featuresInfo || !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return 1;
+  }
+  const sparsevr::Extent whole =
+    sparsevr::Extent::fromArray(featuresInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+  if (!this->Stream->Running())
+  {
+    const int planes = this->StreamPlanes(featuresInfo, outInfo);
+    if (planes == 0)
     {
-      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-      in->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+      // the whole volume's features, for training and for every voxel's prediction
+      featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole.e.data(), 6);
+      featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+      return 1;
     }
+    sparsevr::Extent target = whole;
+    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+    {
+      const sparsevr::Extent asked =
+        sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
+      target = asked.empty() ? whole : asked;
+    }
+    vtkImageData* held = vtkImageData::SafeDownCast(featuresInfo->Get(vtkDataObject::DATA_OBJECT()));
+    sparsevr::Extent heldExtent;
+    if (held && held->GetNumberOfPoints() > 0)
+    {
+      heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
+    }
+    this->Stream->Start(target, whole, planes, heldExtent);
+  }
+  featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), this->Stream->InputExtent().e.data(), 6);
+  featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  return 1;
+}
+
+void vtkForestClassifier::WarnNotice(const std::string& text)
+{
+  if (!text.empty())
+  {
+    vtkWarningMacro(<< text);
+  }
+}
+
+void vtkForestClassifier::CheckStreamAbort(double fraction)
+{
+  this->UpdateProgress(fraction);
+  if (this->CheckAbort())
+  {
+    throw sparsevr::Cancelled();
+  }
+}
+
+int vtkForestClassifier::RequestStreamedData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* features = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  // the features' identity: anything modified above the features input
+  vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
+  const std::uint64_t featuresKey = producer ? static_cast<std::uint64_t>(producer->GetPipelineMTime()) : 0;
+  std::string error;
+  bool more = false;
+  try
+  {
+    more = this->Stream->Execute(this, features, inputVector[0]->GetInformationObject(0), seedsImage,
+      inputVector[1]->GetInformationObject(0), output, featuresKey, error);
+  }
+  catch (const sparsevr::Cancelled&)
+  {
+    this->Stream->Stop();
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    output->Initialize();
+    return 1;
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    error = e.what();
+  }
+  catch (const std::bad_alloc&)
+  {
+    error = "The Forest Classifier ran out of memory while streaming. Use fewer features, a smaller StreamVoxels or "
+            "a smaller volume.";
+  }
+  if (!error.empty())
+  {
+    this->Stream->Stop();
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    vtkErrorMacro(<< error);
+    output->Initialize();
+    return 0;
+  }
+  if (more)
+  {
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+  }
+  else
+  {
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   }
   return 1;
 }
 
 int vtkForestClassifier::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (this->Stream->Running())
+  {
+    return this->RequestStreamedData(request, inputVector, outputVector);
+  }
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
@@ -451,19 +564,13 @@ int vtkForestClassifier::RequestData(
     const int L = seeds.numberOfClasses;
     classNames = vtkForestHelpers::CompleteClassNames(in.classNames, L);
     vtkSparseVRParallel::Warn(*comm, this, sparsevr::renamedClassesNotice(in.classNames, classNames));
-    vtkSparseVRParallel::Warn(*comm, this, seedWarnings(seeds, classNames));
+    vtkSparseVRParallel::Warn(*comm, this, vtkForestHelpers::SeedWarnings(seeds, classNames));
     const bool retrain = comm->anyTrue(!cache.model || !(cache.modelKey == key));
     if (retrain)
     {
       cache.model.reset();
       cache.prediction = vtkForestHelpers::Prediction();
-      sparsevr::forest::ForestParameters params;
-      params.numberOfTrees = this->NumberOfTrees;
-      params.maxDepth = this->MaxDepth;
-      params.minSamplesLeaf = this->MinSamplesLeaf;
-      params.featuresPerSplit = this->FeaturesPerSplit;
-      params.balanceClasses = this->BalanceClasses;
-      params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->RandomSeed));
+      const sparsevr::forest::ForestParameters params = vtkForestHelpers::ParametersOf(this);
       const auto start = std::chrono::steady_clock::now();
       auto model = std::make_shared<sparsevr::forest::ForestModel>();
       std::string failed;
@@ -502,22 +609,11 @@ int vtkForestClassifier::RequestData(
       recomputed[1] = 1;
     }
     cache.model->classNames = classNames;
-    std::string degenerate;
-    if (recomputed[1] && cache.model->meanDepth() == 0.0)
+    if (recomputed[1])
     {
-      degenerate = "No tree found a split (MeanTreeDepth 0), so every voxel gets the seeds' class shares and the "
-                   "same class. The feature arrays do not tell the seeded classes apart" +
-        (this->MinSamplesLeaf > 1 ? " with MinSamplesLeaf " + std::to_string(this->MinSamplesLeaf) + " (try 1, the default)"
-                                  : std::string()) +
-        ": use other features (e.g. Hierarchical CSC Features), or strokes on the structures themselves.";
+      vtkSparseVRParallel::Warn(
+        *comm, this, vtkForestHelpers::DegenerateForestNotice(*cache.model, this, in.features.names.size()));
     }
-    if (recomputed[1] && this->FeaturesPerSplit > static_cast<int>(in.features.names.size()))
-    {
-      degenerate += (degenerate.empty() ? "" : "\n") + std::string("FeaturesPerSplit ") +
-        std::to_string(this->FeaturesPerSplit) + " is more than the " + std::to_string(in.features.names.size()) +
-        " feature arrays: every split tries all " + std::to_string(in.features.names.size()) + ".";
-    }
-    vtkSparseVRParallel::Warn(*comm, this, degenerate);
     stage(0.45);
 
     // 3. every voxel of this rank's piece (kept while the forest and the codes are unchanged), or
@@ -589,26 +685,8 @@ int vtkForestClassifier::RequestData(
     output->GetFieldData()->ShallowCopy(input->GetFieldData());
     partPrediction.Attach(output);
   }
-  vtkFieldData* fd = output->GetFieldData();
-  vtkSparseVRDataUtilities::SetLabelNames(fd, cache.model->classNames);
-  // the painted classes' colours (Seed Editor), for the Probabilistic Volume's defaults
-  fd->RemoveArray("ClassColors");
-  if (vtkDataArray* colors = seedsImage->GetFieldData()->GetArray("ClassColors"))
-  {
-    fd->AddArray(colors);
-  }
-  vtkForestHelpers::AddModelFieldData(fd, *cache.model);
-  vtkForestHelpers::AddValue(fd, "QuantiseSeconds", cache.codes.seconds);
-  vtkForestHelpers::AddValue(fd, "TrainSeconds", cache.trainSeconds);
-  vtkForestHelpers::AddValue(fd, "PredictSeconds", part.empty() ? cache.prediction.seconds : partPrediction.seconds);
-  vtkNew<vtkIntArray> recomputedArray;
-  recomputedArray->SetName("Recomputed");
-  for (int r : recomputed)
-  {
-    recomputedArray->InsertNextValue(r);
-  }
-  fd->RemoveArray("Recomputed");
-  fd->AddArray(recomputedArray);
+  vtkForestHelpers::AddClassificationFieldData(output->GetFieldData(), *cache.model, seedsImage->GetFieldData(),
+    cache.codes.seconds, cache.trainSeconds, part.empty() ? cache.prediction.seconds : partPrediction.seconds, recomputed);
 
   // 4. save for Apply Forest (rank 0 writes the one file)
   if (!this->ModelFileName.empty() &&

@@ -44,6 +44,8 @@
 #include <string>
 #include <vector>
 
+class vtkForestStream;
+
 class SPARSEVRFILTERS_EXPORT vtkForestClassifier : public vtkImageAlgorithm
 {
 public:
@@ -114,6 +116,19 @@ public:
   vtkGetCharFromStdStringMacro(ModelFileName);
   ///@}
 
+  ///@{
+  /// How the features are read. 0 (default): the whole volume at once when it fits in memory, else
+  /// streamed in z-slabs as thick as a quarter of the available memory allows (decided from what
+  /// the producers above say a voxel costs: Filter Bank Features and Intensity Features compute
+  /// only what they are asked for); a positive value streams in slabs of at most that many voxels
+  /// (at least one z plane); -1 never streams. Streaming gives the labels and probabilities of the
+  /// whole-volume path bit for bit; its output holds the classification arrays only (not the
+  /// input's arrays), on the requested extent. One process only (on several ranks each rank
+  /// reads its piece whole).
+  vtkSetMacro(StreamVoxels, vtkIdType);
+  vtkGetMacro(StreamVoxels, vtkIdType);
+  ///@}
+
   /// Drops the cached codes, forest and prediction (they are rebuilt on the next update).
   void ReleaseCaches();
 
@@ -124,6 +139,15 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestStreamedData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  /// The slab thickness when this update is streamed, else 0.
+  int StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo);
+
+  friend class vtkForestStream;
+  /// A warning (nothing when empty), for the stream.
+  void WarnNotice(const std::string& text);
+  /// Progress of a stream; throws sparsevr::Cancelled when the user aborted.
+  void CheckStreamAbort(double fraction);
 
   std::vector<std::string> FeatureArrays;
   std::string SeedArray = "Seeds";
@@ -133,6 +157,7 @@ protected:
   int FeaturesPerSplit = 0;
   bool BalanceClasses = false;
   int RandomSeed = 0;
+  vtkIdType StreamVoxels = 0;
   std::string ModelFileName;
 
 private:
@@ -141,6 +166,7 @@ private:
 
   struct Cache;
   std::unique_ptr<Cache> Cached;
+  std::unique_ptr<vtkForestStream> Stream;
 };
 
 #endif

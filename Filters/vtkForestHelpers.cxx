@@ -1,6 +1,6 @@
 #include "vtkForestHelpers.h"
 
-
+#include "vtkForestClassifier.h"
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKeys.h"
 
@@ -12,10 +12,14 @@
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 
 #include "common/ClassNames.h"
+#include "forest/ForestTrainer.h"
+
+#include <sstream>
 
 std::vector<std::string> vtkForestHelpers::MarkedFeatureNames(vtkImageData* image)
 {
@@ -215,4 +219,100 @@ void vtkForestHelpers::AddModelFieldData(vtkFieldData* fd, const sparsevr::fores
   };
   addCurve("OOBAccuracyCurve", model.oobCurve);
   addCurve("LabelChangeCurve", model.probeChangeCurve);
+}
+
+void vtkForestHelpers::AddClassificationFieldData(vtkFieldData* fd, const sparsevr::forest::ForestModel& model,
+  vtkFieldData* seedsFieldData, double quantiseSeconds, double trainSeconds, double predictSeconds,
+  const int recomputed[3])
+{
+  vtkSparseVRDataUtilities::SetLabelNames(fd, model.classNames);
+  fd->RemoveArray("ClassColors");
+  if (vtkDataArray* colors = seedsFieldData ? seedsFieldData->GetArray("ClassColors") : nullptr)
+  {
+    fd->AddArray(colors);
+  }
+  vtkForestHelpers::AddModelFieldData(fd, model);
+  vtkForestHelpers::AddValue(fd, "QuantiseSeconds", quantiseSeconds);
+  vtkForestHelpers::AddValue(fd, "TrainSeconds", trainSeconds);
+  vtkForestHelpers::AddValue(fd, "PredictSeconds", predictSeconds);
+  vtkNew<vtkIntArray> recomputedArray;
+  recomputedArray->SetName("Recomputed");
+  for (int r = 0; r < 3; ++r)
+  {
+    recomputedArray->InsertNextValue(recomputed[r]);
+  }
+  fd->RemoveArray("Recomputed");
+  fd->AddArray(recomputedArray);
+}
+
+sparsevr::forest::ForestParameters vtkForestHelpers::ParametersOf(vtkForestClassifier* self)
+{
+  sparsevr::forest::ForestParameters params;
+  params.numberOfTrees = self->GetNumberOfTrees();
+  params.maxDepth = self->GetMaxDepth();
+  params.minSamplesLeaf = self->GetMinSamplesLeaf();
+  params.featuresPerSplit = self->GetFeaturesPerSplit();
+  params.balanceClasses = self->GetBalanceClasses();
+  params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(self->GetRandomSeed()));
+  return params;
+}
+
+std::string vtkForestHelpers::DescribeParameters(const sparsevr::forest::ForestParameters& p)
+{
+  std::ostringstream out;
+  out << "trees " << p.numberOfTrees << " depth " << p.maxDepth << " leaf " << p.minSamplesLeaf << " split "
+      << p.featuresPerSplit << " balance " << p.balanceClasses << " seed " << p.seed;
+  return out.str();
+}
+
+std::string vtkForestHelpers::SeedWarnings(
+  const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames)
+{
+  std::ostringstream unseeded, single;
+  const int L = seeds.numberOfClasses;
+  for (int c = 1; c <= L; ++c)
+  {
+    const std::size_t count = seeds.perClass[static_cast<std::size_t>(c - 1)];
+    if (count == 0)
+    {
+      unseeded << " " << classNames[static_cast<std::size_t>(c - 1)];
+    }
+    else if (count == 1)
+    {
+      single << " " << classNames[static_cast<std::size_t>(c - 1)];
+    }
+  }
+  std::string text;
+  if (!unseeded.str().empty())
+  {
+    text = "No seeds for class(es)" + unseeded.str() + " (labels below the largest seeded label " + std::to_string(L) +
+      "): their probability is 0 everywhere.";
+  }
+  if (!single.str().empty())
+  {
+    text += (text.empty() ? "" : "\n") + std::string("Only one seed voxel for class(es)") + single.str() +
+      ": their probabilities rest on that voxel alone; add strokes.";
+  }
+  return text;
+}
+
+std::string vtkForestHelpers::DegenerateForestNotice(
+  const sparsevr::forest::ForestModel& model, vtkForestClassifier* self, std::size_t numberOfFeatures)
+{
+  std::string degenerate;
+  const int minLeaf = self->GetMinSamplesLeaf(), perSplit = self->GetFeaturesPerSplit();
+  if (model.meanDepth() == 0.0)
+  {
+    degenerate = "No tree found a split (MeanTreeDepth 0), so every voxel gets the seeds' class shares and the "
+                 "same class. The feature arrays do not tell the seeded classes apart" +
+      (minLeaf > 1 ? " with MinSamplesLeaf " + std::to_string(minLeaf) + " (try 1, the default)" : std::string()) +
+      ": use other features (e.g. Hierarchical CSC Features), or strokes on the structures themselves.";
+  }
+  if (perSplit > static_cast<int>(numberOfFeatures))
+  {
+    degenerate += (degenerate.empty() ? "" : "\n") + std::string("FeaturesPerSplit ") + std::to_string(perSplit) +
+      " is more than the " + std::to_string(numberOfFeatures) + " feature arrays: every split tries all " +
+      std::to_string(numberOfFeatures) + ".";
+  }
+  return degenerate;
 }

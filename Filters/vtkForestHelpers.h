@@ -19,7 +19,17 @@
 #include <vector>
 
 class vtkFieldData;
+class vtkForestClassifier;
 class vtkImageData;
+
+namespace sparsevr
+{
+namespace forest
+{
+struct ForestParameters;
+struct SeedSet;
+}
+}
 
 class vtkForestHelpers
 {
@@ -91,6 +101,24 @@ public:
   /// Field-data arrays describing a model: importance, OOB accuracy, trees, depth.
   static void AddModelFieldData(vtkFieldData* fieldData, const sparsevr::forest::ForestModel& model);
   static void AddValue(vtkFieldData* fieldData, const char* name, double value);
+
+  /// What a classification's output carries in its field data: LabelNames, the seeds'
+  /// ClassColors (for the Probabilistic Volume's defaults), the model's summaries, the seconds of
+  /// its stages and Recomputed (quantise, train, predict: 1 where this execution did it).
+  static void AddClassificationFieldData(vtkFieldData* fieldData, const sparsevr::forest::ForestModel& model,
+    vtkFieldData* seedsFieldData, double quantiseSeconds, double trainSeconds, double predictSeconds,
+    const int recomputed[3]);
+
+  /// The classifier's training parameters.
+  static sparsevr::forest::ForestParameters ParametersOf(vtkForestClassifier* classifier);
+  /// The parameters as text (for a cache key).
+  static std::string DescribeParameters(const sparsevr::forest::ForestParameters& parameters);
+
+  /// Warnings about classes without seeds or with a single seed voxel (empty when none).
+  static std::string SeedWarnings(const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames);
+  /// Warnings about a forest that found no split, or a FeaturesPerSplit above the feature count.
+  static std::string DegenerateForestNotice(
+    const sparsevr::forest::ForestModel& model, vtkForestClassifier* classifier, std::size_t numberOfFeatures);
 };
 
 #endif

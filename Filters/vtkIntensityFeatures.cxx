@@ -33,6 +33,21 @@ void vtkIntensityFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntensityArrayName: " << this->IntensityArrayName << "\n";
 }
 
+int vtkIntensityFeatures::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestInformation(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // what a request costs per voxel, for a Forest Classifier below that chooses to stream
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  const double arrays = static_cast<double>(
+    sparsevr::features::featureNames(static_cast<sparsevr::features::IntensityMethod>(this->Method)).size());
+  vtkSparseVRKeys::SetExtentBytesPerVoxel(inInfo, outputVector->GetInformationObject(0), arrays * sizeof(float));
+  return 1;
+}
+
 int vtkIntensityFeatures::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -2,11 +2,19 @@
 
 #include "vtkAbstractArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
 #include "vtkInformationIntegerKey.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkSparseVRKeys);
 vtkInformationKeyMacro(vtkSparseVRKeys, FEATURE_ARRAY, Integer);
+vtkInformationKeyMacro(vtkSparseVRKeys, EXTENT_BYTES_PER_VOXEL, Double);
+
+void vtkSparseVRKeys::SetExtentBytesPerVoxel(vtkInformation* inInfo, vtkInformation* outInfo, double own)
+{
+  const double upstream = inInfo && inInfo->Has(EXTENT_BYTES_PER_VOXEL()) ? inInfo->Get(EXTENT_BYTES_PER_VOXEL()) : 0.0;
+  outInfo->Set(EXTENT_BYTES_PER_VOXEL(), own + upstream);
+}
 
 void vtkSparseVRKeys::PrintSelf(ostream& os, vtkIndent indent)
 {

@@ -15,6 +15,8 @@
 #include "vtkObject.h"
 
 class vtkAbstractArray;
+class vtkInformation;
+class vtkInformationDoubleKey;
 class vtkInformationIntegerKey;
 
 class SPARSEVRFILTERS_EXPORT vtkSparseVRKeys : public vtkObject
@@ -25,6 +27,10 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   static vtkInformationIntegerKey* FEATURE_ARRAY();
+  static vtkInformationDoubleKey* EXTENT_BYTES_PER_VOXEL();
+
+  /// Sets EXTENT_BYTES_PER_VOXEL on `outInfo`: `own` plus the input's (when it has one).
+  static void SetExtentBytesPerVoxel(vtkInformation* inInfo, vtkInformation* outInfo, double own);
 
   /// Marks an array as a feature array.
   static void MarkAsFeature(vtkAbstractArray* array);

@@ -175,6 +175,22 @@
           number of threads.
         </Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="StreamVoxels"
+                            label="Stream Voxels"
+                            command="SetStreamVoxels"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>
+          How the features are read. 0 (default): the whole volume at once when it fits in
+          memory, else streamed in z-slabs as thick as a quarter of the available memory allows
+          (Filter Bank Features and Intensity Features then compute one slab at a time, so a
+          volume whose features do not fit in memory is classified all the same). A positive
+          value streams in slabs of at most that many voxels (at least one z plane); -1 never
+          streams. A streamed classification is the whole-volume one bit for bit; its output
+          holds the classification arrays only, on the extent asked for. One process only.
+        </Documentation>
+      </IdTypeVectorProperty>
       <StringVectorProperty name="ModelFileName"
                             label="Model File Name"
                             command="SetModelFileName"

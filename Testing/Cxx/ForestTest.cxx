@@ -1194,6 +1194,45 @@ TEST(TrainingSample, SlabsInAnyOrderGiveTheWholeVolumesBinsAndSeeds)
   EXPECT_EQ(s.probeCount, expected.probeCount);
   EXPECT_EQ(s.probeRows, expected.probeRows);
 
+  // one more seed voxel: carried over, only the slab holding it and the moved probes are wanted
+  std::vector<int> more = seeds;
+  const int z = 7;
+  more[whole.index(5, 6, z)] = more[whole.index(5, 6, z)] == 0 ? 2 : 0;
+  TrainingSample next(more.data(), whole, p.names, sampleSize, 300);
+  next.carryOver(sample);
+  EXPECT_FALSE(next.complete());
+  EXPECT_TRUE(next.wants(Extent(0, whole.hi(0), 0, whole.hi(1), z, z)));
+  {
+    std::vector<int> moreCodesLabels = more;
+    const SeedSet nextExpected = gatherSeeds(codes.data(), p.n, p.F, moreCodesLabels.data(), 300);
+    for (int k = 0; k <= whole.hi(2); ++k)
+    {
+      const Extent plane(0, whole.hi(0), 0, whole.hi(1), k, k);
+      if (!next.wants(plane))
+      {
+        continue;
+      }
+      std::vector<std::vector<float>> cropped;
+      std::vector<FeatureColumn> local(5);
+      for (int f = 0; f < 4; ++f)
+      {
+        cropped.push_back(multirank::cropTo(p.columns[static_cast<std::size_t>(f)], whole, plane));
+      }
+      const std::vector<double> croppedDoubles = multirank::cropTo(doubles, whole, plane);
+      for (int f = 0; f < 4; ++f)
+      {
+        local[static_cast<std::size_t>(f)].f32 = cropped[static_cast<std::size_t>(f)].data();
+      }
+      local[4].f64 = croppedDoubles.data();
+      next.add(local, plane);
+    }
+    ASSERT_TRUE(next.complete());
+    const SeedSet n2 = next.seeds(next.quantiser());
+    EXPECT_EQ(n2.voxels, nextExpected.voxels);
+    EXPECT_EQ(n2.codes, nextExpected.codes);
+    EXPECT_EQ(n2.probeRows, nextExpected.probeRows);
+  }
+
   // bad seeds are refused before any feature is read, with gatherSeeds' words
   std::vector<int> oneClass(p.n, 0);
   oneClass[3] = oneClass[9] = 2;

@@ -26,13 +26,13 @@ namespace forest
 /// whole extent's voxel count), each read on the rank that owns it; `columns` are laid out over
 /// `dataExtent`. Every rank gets identical bins.
 FeatureQuantiser fitAcrossRanks(const std::vector<FeatureColumn>& columns, const std::vector<std::string>& names,
-  const Extent& dataExtent, const PieceLayout& layout, Communicator& comm, std::size_t sampleSize = 65536);
+  const Extent& dataExtent, const PieceLayout& layout, Communicator& comm, std::size_t sampleSize = QuantiserSampleSize);
 
 /// gatherSeeds over the whole volume: `codes` (voxel-major, F per voxel) and `seedLabels` are
 /// laid out over `dataExtent`. Rank 0 gets the SeedSet one process would (seeds in voxel order,
 /// the same probes); the other ranks get its counts (n, numberOfClasses, perClass) only.
 SeedSet gatherSeedsAcrossRanks(const std::uint8_t* codes, const int* seedLabels, const Extent& dataExtent,
-  const PieceLayout& layout, int numberOfFeatures, Communicator& comm, std::size_t maxProbes = 4096);
+  const PieceLayout& layout, int numberOfFeatures, Communicator& comm, std::size_t maxProbes = MaxProbes);
 
 /// `model` of `root` on every rank, complete (also what the model file does not keep).
 void broadcastModel(ForestModel& model, Communicator& comm, int root = 0);

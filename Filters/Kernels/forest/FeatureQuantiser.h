@@ -34,6 +34,9 @@ struct FeatureColumn
   double at(std::size_t i) const { return this->f32 ? static_cast<double>(this->f32[i]) : this->f64[i]; }
 };
 
+/// Voxels whose values the bin edges are fitted to (FeatureQuantiser::fit).
+constexpr std::size_t QuantiserSampleSize = 65536;
+
 class FeatureQuantiser
 {
 public:
@@ -53,7 +56,7 @@ public:
    */
   static FeatureQuantiser fit(const std::vector<FeatureColumn>& columns,
     const std::vector<std::string>& names, std::size_t numberOfVoxels,
-    std::size_t sampleSize = 65536);
+    std::size_t sampleSize = QuantiserSampleSize);
 
   /// The bins fit() makes from the same samples, given per feature (any order; non-finite
   /// values are skipped): for samples gathered from the ranks of a distributed volume.

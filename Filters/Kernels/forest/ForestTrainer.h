@@ -24,6 +24,8 @@ namespace forest
 {
 
 constexpr int MaxClasses = 255;
+/// Unlabeled voxels an automatic forest size watches (SeedSet::probeRows); a fixed size uses none.
+constexpr std::size_t MaxProbes = 4096;
 
 // Seeds gathered from a volume's codes: feature-major codes (codes[f * n + i]), classes 0..L-1.
 struct SeedSet
@@ -50,7 +52,7 @@ struct SeedSet
  * unlabeled voxels, evenly spread, for the automatic forest size (SeedSet::probeRows).
  */
 SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
-  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes = 4096);
+  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes = MaxProbes);
 
 /// The seeds of a label volume without their codes: voxels (ascending), labels, per-class
 /// counts and n; codes and probes empty. Throws the InputErrors gatherSeeds throws.

@@ -97,6 +97,30 @@ void TrainingSample::add(const std::vector<FeatureColumn>& columns, const Extent
     }
 }
 
+void TrainingSample::carryOver(const TrainingSample& earlier)
+{
+  const std::size_t F = this->Names.size();
+  if (earlier.Names != this->Names || earlier.Whole != this->Whole)
+  {
+    return;
+  }
+  std::size_t o = 0;
+  for (std::size_t w = 0; w < this->Wanted.size(); ++w)
+  {
+    while (o < earlier.Wanted.size() && earlier.Wanted[o] < this->Wanted[w])
+    {
+      ++o;
+    }
+    if (o < earlier.Wanted.size() && earlier.Wanted[o] == this->Wanted[w] && earlier.Filled[o] && !this->Filled[w])
+    {
+      std::copy_n(earlier.Values.begin() + static_cast<std::ptrdiff_t>(o * F), F,
+        this->Values.begin() + static_cast<std::ptrdiff_t>(w * F));
+      this->Filled[w] = 1;
+      --this->Missing;
+    }
+  }
+}
+
 FeatureQuantiser TrainingSample::quantiser() const
 {
   if (!this->complete())

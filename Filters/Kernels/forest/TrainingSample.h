@@ -26,12 +26,17 @@ public:
   /// `seedLabels` over `whole` (x fastest). Throws the InputErrors of gatherSeeds (no seed, one
   /// class, a label out of range) before any feature is read.
   TrainingSample(const int* seedLabels, const Extent& whole, std::vector<std::string> names,
-    std::size_t sampleSize = 65536, std::size_t maxProbes = 4096);
+    std::size_t sampleSize = QuantiserSampleSize, std::size_t maxProbes = MaxProbes);
 
   /// The features of the voxels of `extent` (columns laid out over `extent`, in the order of
   /// the names); voxels already added are skipped. Non-finite values of seeds and probes are
   /// kept, so that seeds() refuses them as encode() does.
   void add(const std::vector<FeatureColumn>& columns, const Extent& extent);
+
+  /// Takes the values of every voxel `earlier` holds that this sample wants: a new stroke
+  /// (other seeds, the same features) then needs only the slabs of its new voxels (and, as the
+  /// probes move with the seeds, of the probes it does not share).
+  void carryOver(const TrainingSample& earlier);
 
   /// True when `extent` holds a voxel still wanted.
   bool wants(const Extent& extent) const;

@@ -1,0 +1,88 @@
+// The Forest Classifier's streamed execution: its features asked for slab by slab through VTK's
+// streaming loop (CONTINUE_EXECUTING, as vtkImageDataStreamer does), so that no more than one
+// slab's features is ever held. A stream has three kinds of step, each one REQUEST_DATA:
+//   plan     reads the seeds (their input is asked for whole) and decides which slabs training
+//            still needs; the features input is asked for what it already holds, so that this
+//            step computes nothing upstream;
+//   train    adds a slab's features to the training sample (the quantiser's sample voxels, the
+//            seeds, the probes: forest/TrainingSample), and after the last one trains the forest;
+//   predict  codes and classifies a slab of the requested extent into the output's arrays.
+// The training sample is kept between executions: another stroke needs only the slabs holding
+// its voxels (and the probes that moved, with an automatic forest size). Not wrapped: the
+// classifier uses it, users do not.
+#ifndef vtkForestStream_h
+#define vtkForestStream_h
+
+#include "vtkForestHelpers.h"
+
+#include "common/Extent.h"
+#include "forest/ForestModel.h"
+#include "forest/TrainingSample.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkForestClassifier;
+class vtkImageData;
+class vtkInformation;
+
+class vtkForestStream
+{
+public:
+  /// Slab thickness (z planes) for `bytesPerVoxel` of features under a budget of `bytes`.
+  static int PlanesFor(const sparsevr::Extent& whole, double bytesPerVoxel, double bytes);
+
+  bool Running() const { return this->Step != Steps::Idle; }
+  /// The first REQUEST_UPDATE_EXTENT of a stream: the extent to classify, the whole extent,
+  /// the slab thickness, and the extent the features input holds now (may be empty).
+  void Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes, const sparsevr::Extent& held);
+  /// What the current step asks of the features input.
+  sparsevr::Extent InputExtent() const;
+  /// One REQUEST_DATA. Returns true when the stream goes on (the caller sets
+  /// CONTINUE_EXECUTING), false when it is done (the output is complete) or failed (`error`).
+  /// Throws sparsevr::Cancelled on an abort (the stream is then stopped).
+  bool Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
+    vtkInformation* seedsInfo, vtkImageData* output, std::uint64_t featuresKey, std::string& error);
+  /// Ends a stream (after an error or an abort); the training sample and forest are kept.
+  void Stop();
+  /// Drops everything kept between executions.
+  void Release();
+
+  /// What the last execution did, for the field data and the notice.
+  int Slabs() const { return static_cast<int>(this->TrainSlabs.size() + this->PredictSlabs.size()); }
+  int TrainedSlabs() const { return static_cast<int>(this->TrainSlabs.size()); }
+
+private:
+  enum class Steps { Idle, Plan, Train, Predict };
+  Steps Step = Steps::Idle;
+  sparsevr::Extent Target, Whole, Held;
+  int Planes = 1;
+  std::vector<sparsevr::Extent> TrainSlabs, PredictSlabs;
+  std::size_t Next = 0; // index of the current slab in its list
+  double StepsDone = 0.0;
+
+  // read by the plan step
+  std::vector<int> SeedLabels;
+  std::vector<std::string> FeatureNames, ClassNames;
+  std::uint64_t SeedHash = 0;
+
+  // kept between executions
+  std::unique_ptr<sparsevr::forest::TrainingSample> Sample;
+  std::uint64_t SampleFeatures = 0; // features key the sample's values belong to
+  std::shared_ptr<sparsevr::forest::ForestModel> Model;
+  std::string ModelKey;
+  double QuantiseSeconds = 0.0, TrainSeconds = 0.0, PredictSeconds = 0.0;
+  int Recomputed[3] = { 0, 0, 0 };
+
+  vtkForestHelpers::Prediction Out;
+
+  bool Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
+    vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error);
+  void Train(vtkForestClassifier* self);
+  void Predict(vtkImageData* features, const sparsevr::Extent& slab);
+  void Finish(vtkForestClassifier* self, vtkImageData* features, vtkImageData* seeds, vtkImageData* output);
+};
+
+#endif

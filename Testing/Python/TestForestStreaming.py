@@ -1,0 +1,127 @@
+"""Forest Classifier streamed in z-slabs (StreamVoxels): the features above it (Filter Bank
+Features, Intensity Features) compute one slab at a time, and the labels and probabilities are
+the whole-volume path's bit for bit, for the whole volume and for a slice asked through Extract
+Subset; another stroke trains from the slab that holds it only; an automatic forest size
+(probes) streams too."""
+
+from paraview.simple import *
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import sparsevr_testing as T
+
+T.load_plugin(globals())
+
+NX, NY, NZ = 28, 24, 30
+PLANE = NX * NY
+
+
+def arrays_of(data):
+    pd = data.GetPointData()
+    names = sorted(pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())
+                   if pd.GetArrayName(i).startswith("Probability_") or pd.GetArrayName(i) in ("Label", "Uncertainty", "Confidence"))
+    return {n: vtk_to_numpy(pd.GetArray(n)).copy() for n in names}
+
+
+def field(data, name):
+    a = data.GetFieldData().GetArray(name)
+    return a.GetValue(0) if a else None
+
+
+def recomputed(data):
+    return [data.GetFieldData().GetArray("Recomputed").GetValue(i) for i in range(3)]
+
+
+def same(got, reference, what):
+    T.check(sorted(got) == sorted(reference), "%s: arrays %s, expected %s" % (what, sorted(got), sorted(reference)))
+    for name in reference:
+        T.check(np.array_equal(got[name], reference[name]),
+                "%s: %s differs from the whole-volume path at %d voxels" % (what, name, int(np.sum(got[name] != reference[name]))))
+
+
+scene = SyntheticScene(Scene="BallsAndRods", Dimensions=[NX, NY, NZ], NoiseLevel=0.3)
+seeds = SeedsFromLabels(Input=scene)
+for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
+                     ("Tzeng11", lambda: IntensityFeatures(Input=scene, Method="Tzeng11"))):
+    features = make()
+    whole = ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=12, StreamVoxels=-1)
+    whole.UpdatePipeline()
+    reference = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
+    T.check(len(reference) >= 5, "%s: the whole-volume path gives %s" % (family, sorted(reference)))
+
+    for planes in (1, 4, 7):
+        features_s = make()
+        streamed = ForestClassifier(Input=features_s, Seeds=seeds, NumberOfTrees=12, StreamVoxels=planes * PLANE + 5)
+        streamed.UpdatePipeline()
+        out = streamed.GetClientSideObject().GetOutputDataObject(0)
+        T.check(list(out.GetExtent()) == [0, NX - 1, 0, NY - 1, 0, NZ - 1], "%s: streamed extent %s" % (family, list(out.GetExtent())))
+        same(arrays_of(out), reference, "%s, slabs of %d planes" % (family, planes))
+        slabs = -(-NZ // planes)
+        T.check(field(out, "StreamedSlabs") == 2 * slabs and field(out, "TrainedSlabs") == slabs,
+                "%s: %d slabs to train and %d to predict; StreamedSlabs %s, TrainedSlabs %s"
+                % (family, slabs, slabs, field(out, "StreamedSlabs"), field(out, "TrainedSlabs")))
+        # the features were computed one slab at a time: their last output is one slab
+        ext = list(features_s.GetClientSideObject().GetOutputDataObject(0).GetExtent())
+        T.check(ext[5] - ext[4] + 1 <= planes and ext[0:4] == [0, NX - 1, 0, NY - 1],
+                "%s: the features' last extent %s is not one slab of %d planes" % (family, ext, planes))
+
+        if planes == 4:
+            # another forest (RandomSeed) asked for one slice through Extract Subset: the training
+            # sample is kept (no slab read for it), the slice's slab alone is computed and predicted
+            whole.RandomSeed = streamed.RandomSeed = 3
+            whole.UpdatePipeline()
+            reseeded = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
+            subset = ExtractSubset(Input=streamed, VOI=[0, NX - 1, 0, NY - 1, 13, 13])
+            subset.UpdatePipeline()
+            part = streamed.GetClientSideObject().GetOutputDataObject(0)
+            T.check(list(part.GetExtent()) == [0, NX - 1, 0, NY - 1, 13, 13], "slice extent %s" % list(part.GetExtent()))
+            T.check(field(part, "TrainedSlabs") == 0 and field(part, "StreamedSlabs") == 1,
+                    "%s: the slice needs no slab for training and one to predict: TrainedSlabs %s, StreamedSlabs %s"
+                    % (family, field(part, "TrainedSlabs"), field(part, "StreamedSlabs")))
+            ext = list(features_s.GetClientSideObject().GetOutputDataObject(0).GetExtent())
+            T.check(ext == [0, NX - 1, 0, NY - 1, 13, 13], "%s: the features computed for the slice: %s" % (family, ext))
+            sliced = {n: v.reshape(NZ, NY, NX)[13].ravel() for n, v in reseeded.items()}
+            same(arrays_of(part), sliced, "%s, the slice z = 13" % family)
+            Delete(subset)
+            whole.RandomSeed = 0
+            whole.UpdatePipeline()
+        Delete(streamed)
+        Delete(features_s)
+    Delete(whole)
+    Delete(features)
+
+# another stroke: training reads the slab of its voxels only, and the forest equals the whole path's
+# (a volume of more voxels than the quantiser samples, 65536, so that not every voxel is held)
+NX, NY, NZ = 64, 64, 40
+PLANE = NX * NY
+scene = SyntheticScene(Scene="BallsAndRods", Dimensions=[NX, NY, NZ], NoiseLevel=0.3)
+strokes = [0, 1, 1.5, 2, 2, 3, 3, 5, 50, 3, 5,
+           0, 2, 1.5, 2, 2, 4, 40, 12, 52, 48, 12]
+more = strokes + [0, 3, 1.5, 2, 2, 6, 6, 22, 50, 6, 22]
+painted = SeedEditor(Input=scene, ClassNames=["background", "balls", "rods"], Strokes=strokes)
+features = FilterBankFeatures(Input=scene)
+streamed = ForestClassifier(Input=features, Seeds=painted, NumberOfTrees=12, StreamVoxels=4 * PLANE)
+whole = ForestClassifier(Input=FilterBankFeatures(Input=scene), Seeds=painted, NumberOfTrees=12, StreamVoxels=-1)
+streamed.UpdatePipeline()
+first = streamed.GetClientSideObject().GetOutputDataObject(0)
+T.check(field(first, "TrainedSlabs") == 10, "the first training reads all 10 slabs (the quantiser's sample): %s" % field(first, "TrainedSlabs"))
+painted.Strokes = more
+streamed.UpdatePipeline()
+whole.UpdatePipeline()
+second = streamed.GetClientSideObject().GetOutputDataObject(0)
+T.check(field(second, "TrainedSlabs") == 1, "the stroke on z = 22 needs its slab only: TrainedSlabs %s" % field(second, "TrainedSlabs"))
+T.check(recomputed(second)[1] == 1, "re-trained after the stroke: Recomputed %s" % recomputed(second))
+same(arrays_of(second), arrays_of(whole.GetClientSideObject().GetOutputDataObject(0)), "after another stroke")
+
+# an automatic forest size watches probes spread over the volume: streamed too, the same forest
+streamed.NumberOfTrees = 0
+whole.NumberOfTrees = 0
+streamed.UpdatePipeline()
+whole.UpdatePipeline()
+auto_s = streamed.GetClientSideObject().GetOutputDataObject(0)
+auto_w = whole.GetClientSideObject().GetOutputDataObject(0)
+T.check(field(auto_s, "NumberOfTrees") == field(auto_w, "NumberOfTrees"),
+        "automatic size: %s trees streamed, %s whole" % (field(auto_s, "NumberOfTrees"), field(auto_w, "NumberOfTrees")))
+same(arrays_of(auto_s), arrays_of(auto_w), "automatic forest size")
+print("streaming checks passed")
