@@ -297,6 +297,7 @@ void vtkForestClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "ModelFileName: " << this->ModelFileName << "\n";
   os << indent << "StreamVoxels: " << this->StreamVoxels << "\n";
+  os << indent << "KeepStreamedCodes: " << this->KeepStreamedCodes << "\n";
 }
 
 int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info)

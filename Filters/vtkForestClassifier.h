@@ -129,6 +129,16 @@ public:
   vtkGetMacro(StreamVoxels, vtkIdType);
   ///@}
 
+  ///@{
+  /// Keep the 8-bit codes of a streamed classification's slabs when a third of the available
+  /// memory holds the whole volume's (a quarter of its features' floats): once every plane is
+  /// coded, another stroke or forest trains and predicts from them and computes no features.
+  /// Off: memory holds one slab's features and the outputs only. Default on.
+  vtkSetMacro(KeepStreamedCodes, bool);
+  vtkGetMacro(KeepStreamedCodes, bool);
+  vtkBooleanMacro(KeepStreamedCodes, bool);
+  ///@}
+
   /// Drops the cached codes, forest and prediction (they are rebuilt on the next update).
   void ReleaseCaches();
 
@@ -158,6 +168,7 @@ protected:
   bool BalanceClasses = false;
   int RandomSeed = 0;
   vtkIdType StreamVoxels = 0;
+  bool KeepStreamedCodes = true;
   std::string ModelFileName;
 
 private:

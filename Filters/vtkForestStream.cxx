@@ -11,6 +11,7 @@
 
 #include "common/ClassNames.h"
 #include "common/Errors.h"
+#include "common/Memory.h"
 #include "common/Random.h"
 #include "forest/ForestTrainer.h"
 
@@ -66,6 +67,8 @@ void vtkForestStream::Start(
   this->Next = 0;
   this->StepsDone = 0.0;
   this->Step = Steps::Plan;
+  this->FromKeptCodes = false;
+  this->ComputedSlabs = 0;
   this->Recomputed[0] = this->Recomputed[1] = this->Recomputed[2] = 0;
 }
 
@@ -97,6 +100,71 @@ void vtkForestStream::Release()
   this->Sample.reset();
   this->Model.reset();
   this->ModelKey.clear();
+  this->Kept = Codes();
+}
+
+bool vtkForestStream::Codes::holds(const sparsevr::Extent& whole, const sparsevr::Extent& slab) const
+{
+  if (!this->codes || slab.dim(0) != whole.dim(0) || slab.dim(1) != whole.dim(1))
+  {
+    return false;
+  }
+  for (int k = slab.lo(2); k <= slab.hi(2); ++k)
+  {
+    if (!this->planeCoded[static_cast<std::size_t>(k - whole.lo(2))])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool vtkForestStream::KeptCodesValid(std::uint64_t featuresKey) const
+{
+  return this->Kept.complete() && this->Kept.features == featuresKey && this->Kept.names == this->FeatureNames;
+}
+
+void vtkForestStream::KeepCodesFor(const sparsevr::forest::FeatureQuantiser& quantiser, std::uint64_t featuresKey)
+{
+  if (this->Kept.features != featuresKey || this->Kept.names != this->FeatureNames || this->Kept.edges != quantiser.edges)
+  {
+    this->Kept = Codes();
+    this->Kept.features = featuresKey;
+    this->Kept.names = this->FeatureNames;
+    this->Kept.edges = quantiser.edges;
+  }
+  if (this->Kept.codes)
+  {
+    return;
+  }
+  // a quarter of the features' floats: kept when a third of the available memory holds them
+  const double bytes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
+  const double available = static_cast<double>(sparsevr::availableMemoryBytes());
+  if (available > 0.0 && bytes <= available / 3.0)
+  {
+    this->Kept.codes.reset(new std::uint8_t[static_cast<std::size_t>(bytes)]);
+    this->Kept.planeCoded.assign(static_cast<std::size_t>(this->Whole.dim(2)), 0);
+    this->Kept.planesCoded = 0;
+  }
+}
+
+void vtkForestStream::PlanSample(
+  vtkForestClassifier* self, const std::vector<std::string>& given, std::uint64_t featuresKey)
+{
+  // the training sample: bad seeds are refused here, before any slab is computed
+  // probes only for an automatic forest size (a fixed size does not read them): another stroke
+  // then needs only the slabs of its own voxels
+  auto sample = std::make_unique<sparsevr::forest::TrainingSample>(this->SeedLabels.data(), this->Whole,
+    this->FeatureNames, sparsevr::forest::QuantiserSampleSize, self->GetNumberOfTrees() <= 0 ? sparsevr::forest::MaxProbes : 0);
+  if (this->Sample && this->SampleFeatures == featuresKey)
+  {
+    sample->carryOver(*this->Sample);
+  }
+  this->Sample = std::move(sample);
+  this->SampleFeatures = featuresKey;
+  this->ClassNames = vtkForestHelpers::CompleteClassNames(given, this->Sample->seedVoxels().numberOfClasses);
+  self->WarnNotice(sparsevr::renamedClassesNotice(given, this->ClassNames));
+  self->WarnNotice(vtkForestHelpers::SeedWarnings(this->Sample->seedVoxels(), this->ClassNames));
 }
 
 bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
@@ -156,20 +224,25 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
     given = vtkSparseVRDataUtilities::GetLabelNames(features->GetFieldData());
   }
 
-  // the training sample: bad seeds are refused here, before any slab is computed
-  // probes only for an automatic forest size (a fixed size does not read them): another stroke
-  // then needs only the slabs of its own voxels
-  auto sample = std::make_unique<sparsevr::forest::TrainingSample>(this->SeedLabels.data(), this->Whole,
-    this->FeatureNames, sparsevr::forest::QuantiserSampleSize, self->GetNumberOfTrees() <= 0 ? sparsevr::forest::MaxProbes : 0);
-  if (this->Sample && this->SampleFeatures == featuresKey)
+  // the kept codes of every plane when there are (the features unchanged): the whole-volume
+  // path's training, from codes
+  if (!self->GetKeepStreamedCodes())
   {
-    sample->carryOver(*this->Sample);
+    this->Kept = Codes();
   }
-  this->Sample = std::move(sample);
-  this->SampleFeatures = featuresKey;
-  this->ClassNames = vtkForestHelpers::CompleteClassNames(given, this->Sample->seedVoxels().numberOfClasses);
-  self->WarnNotice(sparsevr::renamedClassesNotice(given, this->ClassNames));
-  self->WarnNotice(vtkForestHelpers::SeedWarnings(this->Sample->seedVoxels(), this->ClassNames));
+  if (this->KeptCodesValid(featuresKey))
+  {
+    this->FromKeptCodes = true;
+    const sparsevr::forest::SeedSet counts = sparsevr::forest::seedVoxels(
+      this->SeedLabels.data(), this->Whole.count(), static_cast<int>(this->FeatureNames.size()));
+    this->ClassNames = vtkForestHelpers::CompleteClassNames(given, counts.numberOfClasses);
+    self->WarnNotice(sparsevr::renamedClassesNotice(given, this->ClassNames));
+    self->WarnNotice(vtkForestHelpers::SeedWarnings(counts, this->ClassNames));
+  }
+  else
+  {
+    this->PlanSample(self, given, featuresKey);
+  }
 
   std::uint64_t h = 0x9E3779B97F4A7C15ull;
   for (std::size_t v = 0; v < this->SeedLabels.size(); ++v)
@@ -192,9 +265,14 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
   {
     this->Model->classNames = this->ClassNames;
     this->SeedLabels.clear();
+    this->FromKeptCodes = false;
     return true;
   }
   this->Model.reset();
+  if (this->FromKeptCodes)
+  {
+    return true; // Train() reads the seeds' codes from the kept codes
+  }
   for (const sparsevr::Extent& slab : slabsOf(this->Whole, this->Planes))
   {
     if (this->Sample->wants(slab))
@@ -209,15 +287,38 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
 void vtkForestStream::Train(vtkForestClassifier* self)
 {
   auto start = std::chrono::steady_clock::now();
-  const sparsevr::forest::FeatureQuantiser quantiser = this->Sample->quantiser();
-  const sparsevr::forest::SeedSet seeds = this->Sample->seeds(quantiser);
+  sparsevr::forest::FeatureQuantiser quantiser;
+  sparsevr::forest::SeedSet seeds;
+  const std::size_t probes = self->GetNumberOfTrees() <= 0 ? sparsevr::forest::MaxProbes : 0;
+  if (this->FromKeptCodes)
+  {
+    quantiser.names = this->FeatureNames;
+    quantiser.edges = this->Kept.edges;
+    seeds = sparsevr::forest::gatherSeeds(this->Kept.codes.get(), this->Whole.count(),
+      static_cast<int>(this->FeatureNames.size()), this->SeedLabels.data(), probes);
+    this->SeedLabels.clear();
+  }
+  else
+  {
+    quantiser = this->Sample->quantiser();
+    seeds = this->Sample->seeds(quantiser);
+    if (self->GetKeepStreamedCodes())
+    {
+      this->KeepCodesFor(quantiser, this->SampleFeatures);
+    }
+    else
+    {
+      this->Kept = Codes();
+    }
+  }
   this->QuantiseSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
   auto model = std::make_shared<sparsevr::forest::ForestModel>(
     sparsevr::forest::train(quantiser, seeds, vtkForestHelpers::ParametersOf(self), this->ClassNames));
   this->TrainSeconds = secondsSince(start);
   this->Model = model;
-  this->Recomputed[0] = this->Recomputed[1] = 1;
+  this->Recomputed[0] = this->FromKeptCodes ? 0 : 1;
+  this->Recomputed[1] = 1;
   self->WarnNotice(vtkForestHelpers::DegenerateForestNotice(*model, self, this->FeatureNames.size()));
 }
 
@@ -232,12 +333,25 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
   }
   const sparsevr::Extent data = sparsevr::Extent::fromArray(features->GetExtent());
   const std::size_t F = this->FeatureNames.size();
-  std::vector<std::uint8_t> codes(slab.count() * F);
   const sparsevr::forest::FeatureQuantiser& q = this->Model->quantiser;
+  // whole planes go to the kept codes (when kept), anything else to a buffer of its own
+  const bool keep = this->Kept.codes && this->Kept.edges == q.edges && slab.dim(0) == this->Whole.dim(0) &&
+    slab.dim(1) == this->Whole.dim(1);
+  std::vector<std::uint8_t> buffer;
+  std::uint8_t* codes = nullptr;
+  if (keep)
+  {
+    codes = this->Kept.codes.get() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F;
+  }
+  else
+  {
+    buffer.resize(slab.count() * F);
+    codes = buffer.data();
+  }
   if (data.dim(0) == slab.dim(0) && data.dim(1) == slab.dim(1))
   {
     const std::size_t begin = data.index(slab.lo(0), slab.lo(1), slab.lo(2));
-    q.encode(in.columns, begin, begin + slab.count(), codes.data());
+    q.encode(in.columns, begin, begin + slab.count(), codes);
   }
   else
   {
@@ -246,10 +360,26 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
       for (int j = slab.lo(1); j <= slab.hi(1); ++j)
       {
         const std::size_t begin = data.index(slab.lo(0), j, k);
-        q.encode(in.columns, begin, begin + static_cast<std::size_t>(slab.dim(0)), codes.data() + o * F);
+        q.encode(in.columns, begin, begin + static_cast<std::size_t>(slab.dim(0)), codes + o * F);
         o += static_cast<std::size_t>(slab.dim(0));
       }
   }
+  if (keep)
+  {
+    for (int k = slab.lo(2); k <= slab.hi(2); ++k)
+    {
+      std::uint8_t& coded = this->Kept.planeCoded[static_cast<std::size_t>(k - this->Whole.lo(2))];
+      this->Kept.planesCoded += coded ? 0 : 1;
+      coded = 1;
+    }
+  }
+  this->PredictSeconds += secondsSince(start);
+  this->PredictCodes(codes, slab);
+}
+
+void vtkForestStream::PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& slab)
+{
+  const auto start = std::chrono::steady_clock::now();
   sparsevr::forest::PredictionOutput out;
   const std::size_t at = this->Target.index(slab.lo(0), slab.lo(1), slab.lo(2));
   for (const auto& p : this->Out.probability)
@@ -259,7 +389,7 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
   out.label = this->Out.label->GetPointer(0) + at;
   out.confidence = this->Out.confidence->GetPointer(0) + at;
   out.uncertainty = this->Out.uncertainty->GetPointer(0) + at;
-  sparsevr::forest::predict(*this->Model, codes.data(), slab.count(), out);
+  sparsevr::forest::predict(*this->Model, codes, slab.count(), out);
   this->PredictSeconds += secondsSince(start);
   this->Recomputed[2] = 1;
 }
@@ -279,6 +409,8 @@ void vtkForestStream::Finish(vtkForestClassifier* self, vtkImageData* features, 
     this->QuantiseSeconds, this->TrainSeconds, this->PredictSeconds, this->Recomputed);
   vtkForestHelpers::AddValue(output->GetFieldData(), "StreamedSlabs", static_cast<double>(this->Slabs()));
   vtkForestHelpers::AddValue(output->GetFieldData(), "TrainedSlabs", static_cast<double>(this->TrainSlabs.size()));
+  vtkForestHelpers::AddValue(output->GetFieldData(), "ComputedSlabs", static_cast<double>(this->ComputedSlabs));
+  vtkForestHelpers::AddValue(output->GetFieldData(), "KeptCodePlanes", static_cast<double>(this->Kept.planesCoded));
   this->Out = vtkForestHelpers::Prediction();
   this->Step = Steps::Idle;
   (void)self;
@@ -288,6 +420,8 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
   vtkImageData* seeds, vtkInformation* seedsInfo, vtkImageData* output, std::uint64_t featuresKey, std::string& error)
 {
   const double total = 1.0 + static_cast<double>(this->PredictSlabs.size()) + static_cast<double>(this->TrainSlabs.size());
+  // the features input computed what this step asked (the plan step asks for what it holds)
+  this->ComputedSlabs += this->Step != Steps::Plan || this->Held.empty() ? 1 : 0;
   if (this->Step == Steps::Plan)
   {
     this->PredictSeconds = 0.0;
@@ -309,7 +443,7 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
     self->CheckStreamAbort(this->StepsDone / total);
     if (this->Step == Steps::Train)
     {
-      if (!haveColumns && !data.empty())
+      if (!haveColumns && !data.empty() && this->Sample && !this->FromKeptCodes)
       {
         if (!columnsOf(features, this->FeatureNames, columns, error))
         {
@@ -348,11 +482,19 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
         return false;
       }
       const sparsevr::Extent& slab = this->PredictSlabs[this->Next];
-      if (!data.contains(slab))
+      if (this->Kept.holds(this->Whole, slab) && this->Kept.edges == this->Model->quantiser.edges)
+      {
+        const std::size_t F = this->FeatureNames.size();
+        this->PredictCodes(this->Kept.codes.get() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F, slab);
+      }
+      else if (!data.contains(slab))
       {
         return true; // ask for it
       }
-      this->Predict(features, slab);
+      else
+      {
+        this->Predict(features, slab);
+      }
       ++this->Next;
       this->StepsDone += 1.0;
     }

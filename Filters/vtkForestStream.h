@@ -8,8 +8,12 @@
 //            seeds, the probes: forest/TrainingSample), and after the last one trains the forest;
 //   predict  codes and classifies a slab of the requested extent into the output's arrays.
 // The training sample is kept between executions: another stroke needs only the slabs holding
-// its voxels (and the probes that moved, with an automatic forest size). Not wrapped: the
-// classifier uses it, users do not.
+// its voxels (and the probes that moved, with an automatic forest size). The 8-bit codes of the
+// slabs predicted are kept too when the whole volume's codes fit in a third of the available
+// memory (a quarter of the features' floats): once every plane is coded, another stroke or
+// another forest trains and predicts from them, exactly as the whole-volume path does from its
+// codes, and asks nothing of the features input. Not wrapped: the classifier uses it, users do
+// not.
 #ifndef vtkForestStream_h
 #define vtkForestStream_h
 
@@ -62,6 +66,7 @@ private:
   std::vector<sparsevr::Extent> TrainSlabs, PredictSlabs;
   std::size_t Next = 0; // index of the current slab in its list
   double StepsDone = 0.0;
+  int ComputedSlabs = 0; // slabs the features input computed for this execution
 
   // read by the plan step
   std::vector<int> SeedLabels;
@@ -73,15 +78,34 @@ private:
   std::uint64_t SampleFeatures = 0; // features key the sample's values belong to
   std::shared_ptr<sparsevr::forest::ForestModel> Model;
   std::string ModelKey;
+
+  // the codes of the whole volume, plane by plane as slabs are predicted (empty when not kept)
+  struct Codes
+  {
+    std::uint64_t features = 0;
+    std::vector<std::string> names;
+    std::vector<std::vector<float>> edges; // the quantiser that made them
+    std::unique_ptr<std::uint8_t[]> codes; // voxel-major over Whole (pages touched as planes are coded)
+    std::vector<std::uint8_t> planeCoded;  // per z plane of Whole
+    std::size_t planesCoded = 0;
+    bool complete() const { return this->codes && this->planesCoded == this->planeCoded.size(); }
+    bool holds(const sparsevr::Extent& whole, const sparsevr::Extent& slab) const;
+  };
+  Codes Kept;
+  bool FromKeptCodes = false; // this execution trains from the kept codes
+  bool KeptCodesValid(std::uint64_t featuresKey) const;
+  void KeepCodesFor(const sparsevr::forest::FeatureQuantiser& quantiser, std::uint64_t featuresKey);
   double QuantiseSeconds = 0.0, TrainSeconds = 0.0, PredictSeconds = 0.0;
   int Recomputed[3] = { 0, 0, 0 };
 
   vtkForestHelpers::Prediction Out;
 
+  void PlanSample(vtkForestClassifier* self, const std::vector<std::string>& given, std::uint64_t featuresKey);
   bool Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
     vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error);
   void Train(vtkForestClassifier* self);
   void Predict(vtkImageData* features, const sparsevr::Extent& slab);
+  void PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& slab);
   void Finish(vtkForestClassifier* self, vtkImageData* features, vtkImageData* seeds, vtkImageData* output);
 };
 

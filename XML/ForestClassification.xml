@@ -191,6 +191,20 @@
           holds the classification arrays only, on the extent asked for. One process only.
         </Documentation>
       </IdTypeVectorProperty>
+      <IntVectorProperty name="KeepStreamedCodes"
+                         label="Keep Streamed Codes"
+                         command="SetKeepStreamedCodes"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the 8-bit codes of a streamed classification's slabs when a third of the available
+          memory holds the whole volume's (a quarter of its features' floats): once every plane
+          is coded, another stroke or another forest trains and predicts from them and computes
+          no features. Off: memory holds one slab's features and the outputs only.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="ModelFileName"
                             label="Model File Name"
                             command="SetModelFileName"

@@ -58,9 +58,10 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
         T.check(list(out.GetExtent()) == [0, NX - 1, 0, NY - 1, 0, NZ - 1], "%s: streamed extent %s" % (family, list(out.GetExtent())))
         same(arrays_of(out), reference, "%s, slabs of %d planes" % (family, planes))
         slabs = -(-NZ // planes)
-        T.check(field(out, "StreamedSlabs") == 2 * slabs and field(out, "TrainedSlabs") == slabs,
-                "%s: %d slabs to train and %d to predict; StreamedSlabs %s, TrainedSlabs %s"
-                % (family, slabs, slabs, field(out, "StreamedSlabs"), field(out, "TrainedSlabs")))
+        T.check(field(out, "ComputedSlabs") == 2 * slabs and field(out, "TrainedSlabs") == slabs,
+                "%s: %d slabs to train and %d to predict; ComputedSlabs %s, TrainedSlabs %s"
+                % (family, slabs, slabs, field(out, "ComputedSlabs"), field(out, "TrainedSlabs")))
+        T.check(field(out, "KeptCodePlanes") == NZ, "%s: every plane's codes kept: %s" % (family, field(out, "KeptCodePlanes")))
         # the features were computed one slab at a time: their last output is one slab
         ext = list(features_s.GetClientSideObject().GetOutputDataObject(0).GetExtent())
         T.check(ext[5] - ext[4] + 1 <= planes and ext[0:4] == [0, NX - 1, 0, NY - 1],
@@ -76,9 +77,24 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
             subset.UpdatePipeline()
             part = streamed.GetClientSideObject().GetOutputDataObject(0)
             T.check(list(part.GetExtent()) == [0, NX - 1, 0, NY - 1, 13, 13], "slice extent %s" % list(part.GetExtent()))
-            T.check(field(part, "TrainedSlabs") == 0 and field(part, "StreamedSlabs") == 1,
-                    "%s: the slice needs no slab for training and one to predict: TrainedSlabs %s, StreamedSlabs %s"
-                    % (family, field(part, "TrainedSlabs"), field(part, "StreamedSlabs")))
+            T.check(field(part, "TrainedSlabs") == 0 and field(part, "ComputedSlabs") == 0,
+                    "%s: the kept codes train and predict the slice: TrainedSlabs %s, ComputedSlabs %s"
+                    % (family, field(part, "TrainedSlabs"), field(part, "ComputedSlabs")))
+            sliced = {n: v.reshape(NZ, NY, NX)[13].ravel() for n, v in reseeded.items()}
+            same(arrays_of(part), sliced, "%s, the slice z = 13 from the kept codes" % family)
+            # without kept codes: the training sample is kept (no slab read for it), the slice's
+            # slab alone is computed and predicted
+            streamed.KeepStreamedCodes = 0
+            streamed.RandomSeed = 0
+            streamed.UpdatePipeline()
+            T.check(field(streamed.GetClientSideObject().GetOutputDataObject(0), "KeptCodePlanes") == 0, "codes not kept")
+            whole.RandomSeed = streamed.RandomSeed = 3
+            subset.UpdatePipeline()
+            part = streamed.GetClientSideObject().GetOutputDataObject(0)
+            T.check(list(part.GetExtent()) == [0, NX - 1, 0, NY - 1, 13, 13], "slice extent %s" % list(part.GetExtent()))
+            T.check(field(part, "TrainedSlabs") == 0 and field(part, "ComputedSlabs") == 1,
+                    "%s: the slice needs no slab for training and one to predict: TrainedSlabs %s, ComputedSlabs %s"
+                    % (family, field(part, "TrainedSlabs"), field(part, "ComputedSlabs")))
             ext = list(features_s.GetClientSideObject().GetOutputDataObject(0).GetExtent())
             T.check(ext == [0, NX - 1, 0, NY - 1, 13, 13], "%s: the features computed for the slice: %s" % (family, ext))
             sliced = {n: v.reshape(NZ, NY, NX)[13].ravel() for n, v in reseeded.items()}
@@ -107,12 +123,25 @@ streamed.UpdatePipeline()
 first = streamed.GetClientSideObject().GetOutputDataObject(0)
 T.check(field(first, "TrainedSlabs") == 10, "the first training reads all 10 slabs (the quantiser's sample): %s" % field(first, "TrainedSlabs"))
 painted.Strokes = more
-streamed.UpdatePipeline()
 whole.UpdatePipeline()
+reference = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
+streamed.UpdatePipeline()
+second = streamed.GetClientSideObject().GetOutputDataObject(0)
+T.check(field(second, "ComputedSlabs") == 0 and recomputed(second) == [0, 1, 1],
+        "after the stroke the kept codes train and predict: ComputedSlabs %s, Recomputed %s"
+        % (field(second, "ComputedSlabs"), recomputed(second)))
+same(arrays_of(second), reference, "after another stroke, from the kept codes")
+# without kept codes: the training sample's slab of the new stroke only, then every slab predicted
+streamed.KeepStreamedCodes = 0
+painted.Strokes = strokes
+streamed.UpdatePipeline()
+painted.Strokes = more
+streamed.UpdatePipeline()
 second = streamed.GetClientSideObject().GetOutputDataObject(0)
 T.check(field(second, "TrainedSlabs") == 1, "the stroke on z = 22 needs its slab only: TrainedSlabs %s" % field(second, "TrainedSlabs"))
 T.check(recomputed(second)[1] == 1, "re-trained after the stroke: Recomputed %s" % recomputed(second))
-same(arrays_of(second), arrays_of(whole.GetClientSideObject().GetOutputDataObject(0)), "after another stroke")
+same(arrays_of(second), reference, "after another stroke")
+streamed.KeepStreamedCodes = 1
 
 # an automatic forest size watches probes spread over the volume: streamed too, the same forest
 streamed.NumberOfTrees = 0

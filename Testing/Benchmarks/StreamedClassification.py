@@ -1,0 +1,83 @@
+"""Filter Bank Features (defaults, 50 arrays) and a Forest Classifier on a Synthetic Scene too
+large for the whole volume's features: the forest streams them in z-slabs (StreamVoxels 0, the
+default, chooses it). Prints the wall time of each stage, the slabs, the process's peak RSS and
+the Dice of each class against the scene's truth; then one more stroke (the seeds change), and
+one z slice through Extract Subset after it. One size per process. Prints figures; not a test.
+
+    Scripts/with-xvfb.sh pvbatch Testing/Benchmarks/StreamedClassification.py \\
+        --plugin build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so --size 512
+"""
+
+import argparse
+import resource
+import time
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+from paraview.simple import *
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--size", default="512", help="n (an n^3 cube) or nx x ny x nz, e.g. 1024x1024x256")
+parser.add_argument("--scene", default="BallsAndRods")
+parser.add_argument("--noise", type=float, default=0.3)
+parser.add_argument("--trees", type=int, default=100)
+parser.add_argument("--stream-voxels", type=int, default=0, help="the forest's StreamVoxels (0: its automatic choice)")
+args = parser.parse_args()
+LoadPlugin(args.plugin, remote=False, ns=globals())
+
+
+def peak_rss_gib():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0 ** 2  # KiB on Linux
+
+
+def field(data, name):
+    a = data.GetFieldData().GetArray(name)
+    return a.GetValue(0) if a else float("nan")
+
+
+def timed(what, proxy):
+    start = time.perf_counter()
+    proxy.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    print("  %-44s %8.1f s   peak RSS %.2f GiB" % (what, seconds, peak_rss_gib()))
+    return seconds
+
+
+dims = [int(v) for v in args.size.split("x")] if "x" in args.size else [int(args.size)] * 3
+print("Filter Bank Features + Forest Classifier (%d trees), %s %s, noise %s, StreamVoxels %d"
+      % (args.trees, args.scene, "x".join(map(str, dims)), args.noise, args.stream_voxels))
+scene = SyntheticScene(Scene=args.scene, Dimensions=dims, NoiseLevel=args.noise)
+seeds = SeedsFromLabels(Input=scene)
+timed("scene and seeds (whole volume)", seeds)
+bank = FilterBankFeatures(Input=scene)
+forest = ForestClassifier(Input=bank, Seeds=seeds, NumberOfTrees=args.trees, StreamVoxels=args.stream_voxels)
+total = timed("bank and forest, whole volume", forest)
+out = forest.GetClientSideObject().GetOutputDataObject(0)
+print("  slabs: %g to train, %g computed, %g planes of codes kept; quantise %.2f s, train %.2f s, predict %.2f s"
+      % (field(out, "TrainedSlabs"), field(out, "ComputedSlabs"), field(out, "KeptCodePlanes"), field(out, "QuantiseSeconds"),
+         field(out, "TrainSeconds"), field(out, "PredictSeconds")))
+label = vtk_to_numpy(out.GetPointData().GetArray("Label"))
+truth = vtk_to_numpy(scene.GetClientSideObject().GetOutputDataObject(0).GetPointData().GetArray("TrueLabel"))
+dice = []
+for c in np.unique(truth):
+    if c == 0:
+        continue
+    a, b = label == c, truth == c
+    dice.append(2.0 * np.sum(a & b) / max(1, np.sum(a) + np.sum(b)))
+print("  Dice per class %s, mean %.4f" % (" ".join("%.4f" % d for d in dice), float(np.mean(dice))))
+del label, truth
+
+# one more stroke: other seeds (one more slice of the label volume)
+seeds.NumberOfSlices = seeds.GetPropertyValue("NumberOfSlices") + 1
+timed("one more slice of seeds, whole volume again", forest)
+out = forest.GetClientSideObject().GetOutputDataObject(0)
+print("  slabs: %g to train, %g computed" % (field(out, "TrainedSlabs"), field(out, "ComputedSlabs")))
+z = dims[2] // 2
+forest.RandomSeed = 1  # another forest, so that the slice is predicted, not cut from the volume
+subset = ExtractSubset(Input=forest, VOI=[0, dims[0] - 1, 0, dims[1] - 1, z, z])
+timed("another forest, one z slice (Extract Subset)", subset)
+out = forest.GetClientSideObject().GetOutputDataObject(0)
+print("  slabs: %g to train, %g computed; output extent %s" % (field(out, "TrainedSlabs"), field(out, "ComputedSlabs"),
+                                                               list(out.GetExtent())))
