@@ -309,6 +309,7 @@ int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info
 
 int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo)
 {
+  this->StreamNotice.clear();
   if (this->StreamVoxels < 0 || vtkSparseVRParallel::ForRequest(outInfo)->size() > 1 ||
     !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
@@ -324,20 +325,27 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return vtkForestStream::PlanesFor(whole, 1.0, static_cast<double>(this->StreamVoxels));
   }
-  if (!featuresInfo->Has(vtkSparseVRKeys::EXTENT_BYTES_PER_VOXEL()))
+  double perVoxel = 0.0;
+  if (!vtkSparseVRKeys::GetExtentBytesPerVoxel(featuresInfo, perVoxel))
   {
     return 0; // a producer that computes the whole volume whatever it is asked: nothing to gain
   }
   // the whole-volume path holds the features, their 8-bit codes (a quarter of their floats) and
   // the classification arrays (about 8 classes and 3 summaries, as the classifier's own guard)
-  const double perVoxel = featuresInfo->Get(vtkSparseVRKeys::EXTENT_BYTES_PER_VOXEL());
   const double whole_bytes = static_cast<double>(whole.count()) * (perVoxel * 1.25 + 4.0 * 11.0);
   const double available = static_cast<double>(sparsevr::availableMemoryBytes());
   if (available <= 0.0 || whole_bytes <= available)
   {
     return 0;
   }
-  return vtkForestStream::PlanesFor(whole, perVoxel * 1.25, available / 4.0);
+  const int planes = vtkForestStream::PlanesFor(whole, perVoxel * 1.25, available / 4.0);
+  std::ostringstream notice;
+  notice << "The whole volume's features, their codes and the classification need about "
+         << sparsevr::formatBytes(whole_bytes) << " but " << sparsevr::formatBytes(available)
+         << " is available: the Forest Classifier streams them in z-slabs of " << planes << " planes ("
+         << (whole.dim(2) + planes - 1) / planes << " slabs, chosen by StreamVoxels 0; -1 reads the whole volume at once).";
+  this->StreamNotice = notice.str();
+  return planes;
 }
 
 int vtkForestClassifier::RequestUpdateExtent(
@@ -383,6 +391,8 @@ int vtkForestClassifier::RequestUpdateExtent(
       heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
     }
     this->Stream->Start(target, whole, planes, heldExtent);
+    this->WarnNotice(this->StreamNotice);
+    this->StreamNotice.clear();
   }
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), this->Stream->InputExtent().e.data(), 6);
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
@@ -412,6 +422,14 @@ int vtkForestClassifier::RequestStreamedData(
   vtkImageData* features = vtkImageData::GetData(inputVector[0]);
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (this->CheckAbort())
+  {
+    // this filter or the features above it were aborted: the stream ends, an empty output
+    this->Stream->Stop();
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    output->Initialize();
+    return 1;
+  }
   // the features' identity: anything modified above the features input
   vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
   const std::uint64_t featuresKey = producer ? static_cast<std::uint64_t>(producer->GetPipelineMTime()) : 0;
@@ -473,6 +491,12 @@ int vtkForestClassifier::RequestData(
     // an upstream filter (the features) was aborted: an empty output, no error
     output->Initialize();
     return 1;
+  }
+
+  if (comm->size() > 1 && this->StreamVoxels > 0 && comm->rank() == 0)
+  {
+    vtkWarningMacro(<< "StreamVoxels " << this->StreamVoxels << " is not used on " << comm->size()
+                    << " ranks: each rank reads its piece of the features whole (streaming runs on one process).");
   }
 
   // 0. inputs: every rank checks its piece; no rank goes on unless all can

@@ -178,6 +178,7 @@ private:
   struct Cache;
   std::unique_ptr<Cache> Cached;
   std::unique_ptr<vtkForestStream> Stream;
+  std::string StreamNotice; // why this update streams, when StreamVoxels 0 chose it
 };
 
 #endif

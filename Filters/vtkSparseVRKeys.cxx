@@ -1,7 +1,10 @@
 #include "vtkSparseVRKeys.h"
 
 #include "vtkAbstractArray.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
+#include "vtkAlgorithm.h"
+#include "vtkInformationExecutivePortKey.h"
 #include "vtkInformationDoubleKey.h"
 #include "vtkInformationIntegerKey.h"
 #include "vtkObjectFactory.h"
@@ -14,6 +17,28 @@ void vtkSparseVRKeys::SetExtentBytesPerVoxel(vtkInformation* inInfo, vtkInformat
 {
   const double upstream = inInfo && inInfo->Has(EXTENT_BYTES_PER_VOXEL()) ? inInfo->Get(EXTENT_BYTES_PER_VOXEL()) : 0.0;
   outInfo->Set(EXTENT_BYTES_PER_VOXEL(), own + upstream);
+}
+
+bool vtkSparseVRKeys::GetExtentBytesPerVoxel(vtkInformation* info, double& bytes)
+{
+  for (int hop = 0; info && hop < 4; ++hop)
+  {
+    if (info->Has(EXTENT_BYTES_PER_VOXEL()))
+    {
+      bytes = info->Get(EXTENT_BYTES_PER_VOXEL());
+      return true;
+    }
+    vtkExecutive* producer = nullptr;
+    int port = 0;
+    vtkExecutive::PRODUCER()->Get(info, producer, port);
+    vtkAlgorithm* algorithm = producer ? producer->GetAlgorithm() : nullptr;
+    if (!algorithm || !algorithm->IsA("vtkPVPostFilter") || algorithm->GetNumberOfInputConnections(0) < 1)
+    {
+      return false;
+    }
+    info = algorithm->GetInputInformation(0, 0);
+  }
+  return false;
 }
 
 void vtkSparseVRKeys::PrintSelf(ostream& os, vtkIndent indent)

@@ -29,8 +29,13 @@ public:
   static vtkInformationIntegerKey* FEATURE_ARRAY();
   static vtkInformationDoubleKey* EXTENT_BYTES_PER_VOXEL();
 
-  /// Sets EXTENT_BYTES_PER_VOXEL on `outInfo`: `own` plus the input's (when it has one).
+  /// Sets EXTENT_BYTES_PER_VOXEL on `outInfo` (in RequestInformation): `own` plus the input's
+  /// (when it has one).
   static void SetExtentBytesPerVoxel(vtkInformation* inInfo, vtkInformation* outInfo, double own);
+  /// EXTENT_BYTES_PER_VOXEL of an input, read through the post filter ParaView puts after every
+  /// source's output (it passes the data on and does not copy this key); false when the
+  /// producer does not say (it computes the whole volume whatever it is asked).
+  static bool GetExtentBytesPerVoxel(vtkInformation* inInfo, double& bytes);
 
   /// Marks an array as a feature array.
   static void MarkAsFeature(vtkAbstractArray* array);

@@ -137,6 +137,8 @@ set_property(TEST pvbatch.IntensityFeatures APPEND PROPERTY ENVIRONMENT "MALLOC_
 sparsevr_add_pvbatch_test(ForestClassifier TestForestClassifier.py)
 sparsevr_add_pvbatch_test(ForestSlicePrediction TestForestSlicePrediction.py)
 sparsevr_add_pvbatch_test(ForestStreaming TestForestStreaming.py)
+sparsevr_add_pvbatch_test(ForestStreamingAuto TestForestStreamingAuto.py)
+set_property(TEST pvbatch.ForestStreamingAuto APPEND PROPERTY ENVIRONMENT "SPARSEVR_MEMORY_LIMIT=40M")
 sparsevr_add_pvbatch_test(ApplyForest TestApplyForest.py)
 sparsevr_add_pvbatch_test(ForestBadInput TestForestBadInput.py)
 sparsevr_add_pvbatch_test(ForestDice TestForestDice.py)

@@ -153,4 +153,35 @@ auto_w = whole.GetClientSideObject().GetOutputDataObject(0)
 T.check(field(auto_s, "NumberOfTrees") == field(auto_w, "NumberOfTrees"),
         "automatic size: %s trees streamed, %s whole" % (field(auto_s, "NumberOfTrees"), field(auto_w, "NumberOfTrees")))
 same(arrays_of(auto_s), arrays_of(auto_w), "automatic forest size")
+
+# an abort mid-stream: an empty output, no error; once the flag is cleared the next update completes
+streamed.NumberOfTrees = 12
+streamed.KeepStreamedCodes = 0
+streamed.RandomSeed = 7
+whole.NumberOfTrees = 12
+whole.RandomSeed = 7
+whole.UpdatePipeline()
+reference = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
+algorithm = streamed.GetClientSideObject()
+progress = []
+
+
+def abort_halfway(obj, event):
+    progress.append(obj.GetProgress())
+    if 0.3 <= obj.GetProgress() < 1.0 and not obj.GetAbortExecute():
+        obj.SetAbortExecuteAndUpdateTime()
+
+
+tag = algorithm.AddObserver("ProgressEvent", abort_halfway)
+with T.ErrorCatcher() as errors:
+    streamed.UpdatePipeline()
+    T.check(errors.text() == "", "an abort is not an error: %s" % errors.text())
+algorithm.RemoveObserver(tag)
+T.check(algorithm.GetOutputDataObject(0).GetNumberOfPoints() == 0,
+        "aborted mid-stream: an empty output, not %d points" % algorithm.GetOutputDataObject(0).GetNumberOfPoints())
+T.check(any(0.3 <= p < 1.0 for p in progress), "progress was reported mid-stream: %s" % progress[:20])
+algorithm.SetAbortExecute(0)
+streamed.SMProxy.MarkDirty(streamed.SMProxy)
+streamed.UpdatePipeline()
+same(arrays_of(algorithm.GetOutputDataObject(0)), reference, "the update after an abort")
 print("streaming checks passed")

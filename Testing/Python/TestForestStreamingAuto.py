@@ -1,0 +1,56 @@
+"""Forest Classifier with StreamVoxels 0 (the default) under a memory limit
+(SPARSEVR_MEMORY_LIMIT, set by the test): the whole volume's bank features would not fit, so it
+streams them in slabs on its own and says so; the result is the explicitly streamed one (which
+TestForestStreaming.py proves equal to the whole-volume path). With enough memory it does not
+stream; Hierarchical CSC Features (which codes the whole volume whatever it is asked) is never
+streamed from."""
+
+import os
+
+from paraview.simple import *
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import sparsevr_testing as T
+
+T.load_plugin(globals())
+
+T.check(os.environ.get("SPARSEVR_MEMORY_LIMIT") == "40M", "the test runs under SPARSEVR_MEMORY_LIMIT=40M")
+N = 64
+scene = SyntheticScene(Scene="BallsAndRods", Dimensions=[N, N, N], NoiseLevel=0.3)
+seeds = SeedsFromLabels(Input=scene)
+auto = ForestClassifier(Input=FilterBankFeatures(Input=scene), Seeds=seeds, NumberOfTrees=10)
+with T.ErrorCatcher() as errors:
+    auto.UpdatePipeline()
+    text = errors.text()
+T.check("streams them in z-slabs of" in text and "is available" in text, "the automatic choice says so: %r" % text)
+out = auto.GetClientSideObject().GetOutputDataObject(0)
+slabs = out.GetFieldData().GetArray("StreamedSlabs")
+T.check(slabs is not None and out.GetNumberOfPoints() == N ** 3, "streamed on its own: %s slabs, %d points"
+        % (slabs and slabs.GetValue(0), out.GetNumberOfPoints()))
+planes = int(text.split("z-slabs of ")[1].split(" ")[0])
+explicit = ForestClassifier(Input=FilterBankFeatures(Input=scene), Seeds=seeds, NumberOfTrees=10, StreamVoxels=planes * N * N)
+with T.ErrorCatcher():
+    explicit.UpdatePipeline()
+ref = explicit.GetClientSideObject().GetOutputDataObject(0)
+for name in ("Label", "Uncertainty"):
+    T.check(np.array_equal(vtk_to_numpy(out.GetPointData().GetArray(name)), vtk_to_numpy(ref.GetPointData().GetArray(name))),
+            "automatic and explicit streaming agree on %s" % name)
+
+# a small volume fits: the whole-volume path, no notice
+small = SyntheticScene(Scene="BallsAndRods", Dimensions=[24, 24, 24], NoiseLevel=0.3)
+fits = ForestClassifier(Input=FilterBankFeatures(Input=small), Seeds=SeedsFromLabels(Input=small), NumberOfTrees=10)
+with T.ErrorCatcher() as errors:
+    fits.UpdatePipeline()
+    T.check(errors.text() == "", "nothing to say when it fits: %r" % errors.text())
+T.check(fits.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("StreamedSlabs") is None, "not streamed")
+
+# CSC codes the whole volume whatever it is asked: no streaming from it (its own memory guard speaks)
+csc = HierarchicalCSCFeatures(Input=small, Levels=1, AtomsPerLevel=4, FilterSizes=[5])
+through = ForestClassifier(Input=csc, Seeds=SeedsFromLabels(Input=small), NumberOfTrees=10)
+with T.ErrorCatcher() as errors:
+    through.UpdatePipeline()
+T.check(through.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("StreamedSlabs") is None,
+        "never streamed from CSC")
+print("automatic streaming checks passed")
