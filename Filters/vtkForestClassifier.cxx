@@ -321,6 +321,7 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return 0;
   }
+  this->StreamCodesBudget = this->KeepStreamedCodes ? -1.0 : 0.0;
   if (this->StreamVoxels > 0)
   {
     return vtkForestStream::PlanesFor(whole, 1.0, static_cast<double>(this->StreamVoxels));
@@ -338,12 +339,21 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return 0;
   }
-  const int planes = vtkForestStream::PlanesFor(whole, perVoxel * 1.25, available / 4.0);
+  // Memory for the stream, planned before anything is allocated: the classification arrays, the
+  // kept codes (when a third of the memory holds them) and then slabs of at most a third of the
+  // rest (at most a quarter of all), so that the codes are not crowded out by thick slabs
+  const double voxels = static_cast<double>(whole.count());
+  const double outputs = voxels * 4.0 * 11.0, codes = voxels * perVoxel / 4.0;
+  const bool keep = this->KeepStreamedCodes && codes <= available / 3.0;
+  this->StreamCodesBudget = keep ? codes : 0.0;
+  const double slabBudget = std::min(available / 4.0, (available - outputs - (keep ? codes : 0.0)) / 3.0);
+  const int planes = vtkForestStream::PlanesFor(whole, perVoxel * 1.25, slabBudget);
   std::ostringstream notice;
   notice << "The whole volume's features, their codes and the classification need about "
          << sparsevr::formatBytes(whole_bytes) << " but " << sparsevr::formatBytes(available)
          << " is available: the Forest Classifier streams them in z-slabs of " << planes << " planes ("
-         << (whole.dim(2) + planes - 1) / planes << " slabs, chosen by StreamVoxels 0; -1 reads the whole volume at once).";
+         << (whole.dim(2) + planes - 1) / planes << " slabs, chosen by StreamVoxels 0; -1 reads the whole volume at once)"
+         << (keep ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(codes) + ") for the next strokes." : ".");
   this->StreamNotice = notice.str();
   return planes;
 }
@@ -390,7 +400,7 @@ int vtkForestClassifier::RequestUpdateExtent(
     {
       heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
     }
-    this->Stream->Start(target, whole, planes, heldExtent);
+    this->Stream->Start(target, whole, planes, heldExtent, this->StreamCodesBudget);
     this->WarnNotice(this->StreamNotice);
     this->StreamNotice.clear();
   }

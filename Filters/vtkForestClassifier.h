@@ -178,7 +178,8 @@ private:
   struct Cache;
   std::unique_ptr<Cache> Cached;
   std::unique_ptr<vtkForestStream> Stream;
-  std::string StreamNotice; // why this update streams, when StreamVoxels 0 chose it
+  std::string StreamNotice;        // why this update streams, when StreamVoxels 0 chose it
+  double StreamCodesBudget = -1.0; // bytes the stream's kept codes may take (vtkForestStream::Start)
 };
 
 #endif

@@ -55,9 +55,10 @@ int vtkForestStream::PlanesFor(const sparsevr::Extent& whole, double bytesPerVox
   return static_cast<int>(std::max(1.0, std::min(static_cast<double>(whole.dim(2)), std::floor(bytes / plane))));
 }
 
-void vtkForestStream::Start(
-  const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes, const sparsevr::Extent& held)
+void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes,
+  const sparsevr::Extent& held, double codesBudget)
 {
+  this->CodesBudget = codesBudget;
   this->Target = target;
   this->Whole = whole;
   this->Planes = std::max(1, planes);
@@ -137,10 +138,11 @@ void vtkForestStream::KeepCodesFor(const sparsevr::forest::FeatureQuantiser& qua
   {
     return;
   }
-  // a quarter of the features' floats: kept when a third of the available memory holds them
+  // a quarter of the features' floats, kept when the budget holds them
   const double bytes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
-  const double available = static_cast<double>(sparsevr::availableMemoryBytes());
-  if (available > 0.0 && bytes <= available / 3.0)
+  const double budget =
+    this->CodesBudget < 0.0 ? static_cast<double>(sparsevr::availableMemoryBytes()) / 3.0 : this->CodesBudget;
+  if (bytes <= budget)
   {
     this->Kept.codes.reset(new std::uint8_t[static_cast<std::size_t>(bytes)]);
     this->Kept.planeCoded.assign(static_cast<std::size_t>(this->Whole.dim(2)), 0);

@@ -41,7 +41,10 @@ public:
   bool Running() const { return this->Step != Steps::Idle; }
   /// The first REQUEST_UPDATE_EXTENT of a stream: the extent to classify, the whole extent,
   /// the slab thickness, and the extent the features input holds now (may be empty).
-  void Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes, const sparsevr::Extent& held);
+  /// `codesBudget`: bytes the kept codes may take (0: not kept; negative: a third of the memory
+  /// available when the forest is trained).
+  void Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes, const sparsevr::Extent& held,
+    double codesBudget);
   /// What the current step asks of the features input.
   sparsevr::Extent InputExtent() const;
   /// One REQUEST_DATA. Returns true when the stream goes on (the caller sets
@@ -63,6 +66,7 @@ private:
   Steps Step = Steps::Idle;
   sparsevr::Extent Target, Whole, Held;
   int Planes = 1;
+  double CodesBudget = -1.0;
   std::vector<sparsevr::Extent> TrainSlabs, PredictSlabs;
   std::size_t Next = 0; // index of the current slab in its list
   double StepsDone = 0.0;

@@ -23,7 +23,10 @@
         before the whole volume is predicted gets that part only, with the prediction's arrays:
         the forest trains on every seed but predicts only those voxels. Once the whole volume
         is predicted (for the same forest), a part request gets the whole output, with every
-        input array, for the consumer to crop. Set ModelFileName to
+        input array, for the consumer to crop. A volume whose features would not fit in memory
+        is streamed (StreamVoxels): Filter Bank Features and Intensity Features compute one
+        z-slab at a time, the forest and its labels are the whole-volume path's bit for bit,
+        and the output then holds the classification arrays only. Set ModelFileName to
         save the forest for Apply Forest.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">

@@ -24,6 +24,7 @@ parser.add_argument("--scene", default="BallsAndRods")
 parser.add_argument("--noise", type=float, default=0.3)
 parser.add_argument("--trees", type=int, default=100)
 parser.add_argument("--stream-voxels", type=int, default=0, help="the forest's StreamVoxels (0: its automatic choice)")
+parser.add_argument("--keep-codes", type=int, default=1, help="the forest's KeepStreamedCodes")
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -46,13 +47,14 @@ def timed(what, proxy):
 
 
 dims = [int(v) for v in args.size.split("x")] if "x" in args.size else [int(args.size)] * 3
-print("Filter Bank Features + Forest Classifier (%d trees), %s %s, noise %s, StreamVoxels %d"
-      % (args.trees, args.scene, "x".join(map(str, dims)), args.noise, args.stream_voxels))
+print("Filter Bank Features + Forest Classifier (%d trees), %s %s, noise %s, StreamVoxels %d, KeepStreamedCodes %d"
+      % (args.trees, args.scene, "x".join(map(str, dims)), args.noise, args.stream_voxels, args.keep_codes))
 scene = SyntheticScene(Scene=args.scene, Dimensions=dims, NoiseLevel=args.noise)
 seeds = SeedsFromLabels(Input=scene)
 timed("scene and seeds (whole volume)", seeds)
 bank = FilterBankFeatures(Input=scene)
-forest = ForestClassifier(Input=bank, Seeds=seeds, NumberOfTrees=args.trees, StreamVoxels=args.stream_voxels)
+forest = ForestClassifier(Input=bank, Seeds=seeds, NumberOfTrees=args.trees, StreamVoxels=args.stream_voxels,
+                          KeepStreamedCodes=args.keep_codes)
 total = timed("bank and forest, whole volume", forest)
 out = forest.GetClientSideObject().GetOutputDataObject(0)
 print("  slabs: %g to train, %g computed, %g planes of codes kept; quantise %.2f s, train %.2f s, predict %.2f s"
