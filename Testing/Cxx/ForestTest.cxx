@@ -382,6 +382,237 @@ TEST(FeatureQuantiser, NaNIsRefusedWithItsVoxel)
   EXPECT_NE(error.find("'broken' is NaN at voxel 3210"), std::string::npos) << error;
 }
 
+namespace
+{
+// Values a lookup table could get wrong for edges e: every edge, its float neighbours, the
+// extremes of float, signed zeros, denormals, infinities, and values drawn around the edges.
+std::vector<float> adversarialValues(const std::vector<float>& e, std::uint64_t seed)
+{
+  const float inf = std::numeric_limits<float>::infinity();
+  const float special[] = { -inf, inf, 0.0f, -0.0f, std::numeric_limits<float>::denorm_min(),
+    -std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min(),
+    -std::numeric_limits<float>::min(), std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
+    1.0f, -1.0f, 1e-30f, -1e-30f, 1e30f, -1e30f };
+  std::vector<float> x(std::begin(special), std::end(special));
+  for (float edge : e)
+  {
+    x.push_back(edge);
+    x.push_back(std::nextafter(edge, -inf));
+    x.push_back(std::nextafter(edge, inf));
+    x.push_back(std::nextafter(std::nextafter(edge, -inf), -inf));
+    x.push_back(-edge);
+  }
+  const double lo = e.empty() ? -1.0 : std::max<double>(e.front(), -1e30);
+  const double hi = e.empty() ? 1.0 : std::min<double>(e.back(), 1e30);
+  for (std::uint64_t i = 0; i < 3000; ++i)
+  {
+    const double u = hashUniform(seed, i);
+    const float between = static_cast<float>(lo + (hi - lo) * (1.2 * u - 0.1));
+    const float nearEdge = e.empty() ? between : e[static_cast<std::size_t>(i % e.size())] * static_cast<float>(1.0 + 1e-6 * hashNormal(seed + 1, i));
+    x.push_back(i % 2 ? between : nearEdge);
+  }
+  return x;
+}
+
+// encode() of every feature's values, as float and as double columns, whole and over a part
+// [begin, end) that starts and ends inside blocks, on 1 and 2 threads, against code().
+void expectEncodeAsCode(const FeatureQuantiser& q, std::vector<std::vector<float>> values)
+{
+  const std::size_t F = values.size();
+  std::size_t n = 0;
+  for (const auto& v : values)
+  {
+    n = std::max(n, v.size());
+  }
+  n = std::max<std::size_t>(n, 2100); // more than two blocks
+  std::vector<std::vector<double>> wide(F);
+  for (std::size_t f = 0; f < F; ++f)
+  {
+    const std::size_t own = values[f].size();
+    for (std::size_t v = own; v < n; ++v)
+    {
+      values[f].push_back(values[f][(v * 7919) % own]);
+    }
+    wide[f].assign(values[f].begin(), values[f].end());
+    // doubles between floats (they round to an edge or its neighbour) and beyond float's range
+    for (std::size_t v = 0; v < n; v += 3)
+    {
+      wide[f][v] = static_cast<double>(values[f][v]) * (1.0 + (v % 2 ? 3e-8 : -3e-8));
+    }
+    wide[f][1] = 1e300;
+    wide[f][4] = -1e300;
+    wide[f][7] = 1e-300;
+  }
+  for (int asDouble = 0; asDouble < 2; ++asDouble)
+  {
+    std::vector<FeatureColumn> c(F);
+    for (std::size_t f = 0; f < F; ++f)
+    {
+      if (asDouble)
+        c[f].f64 = wide[f].data();
+      else
+        c[f].f32 = values[f].data();
+    }
+    for (int threads = 1; threads <= 2; ++threads)
+    {
+      const ScopedThreadCount scoped(threads);
+      const std::size_t parts[2][2] = { { 0, n }, { 13, n - 5 } };
+      for (const auto& part : parts)
+      {
+        const std::size_t begin = part[0], end = part[1];
+        std::vector<std::uint8_t> codes((end - begin) * F, 0xAB);
+        q.encode(c, begin, end, codes.data());
+        for (std::size_t v = begin; v < end; ++v)
+        {
+          for (std::size_t f = 0; f < F; ++f)
+          {
+            ASSERT_EQ(codes[(v - begin) * F + f], q.code(static_cast<int>(f), c[f].at(v)))
+              << q.names[f] << " value " << c[f].at(v) << " at voxel " << v << (asDouble ? " (double)" : " (float)")
+              << ", " << threads << " threads, from voxel " << begin;
+          }
+        }
+      }
+    }
+  }
+}
+} // namespace
+
+TEST(FeatureQuantiser, EncodeEqualsCodeOnFittedFeatures)
+{
+  // the distributions of filter responses, fitted as the classifier does; 11 features, so that
+  // the voxel rows are not a whole number of 8-byte words
+  const std::size_t n = 70000;
+  std::vector<std::vector<float>> x(11, std::vector<float>(n));
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const double a = hashNormal(21, v), b = hashNormal(22, v);
+    x[0][v] = static_cast<float>(a);                           // Gaussian around 0
+    x[1][v] = static_cast<float>(1000.0 + 0.01 * a);           // narrow, far from 0
+    x[2][v] = static_cast<float>(a > 0.8 ? a - 0.8 : 0.0);     // 79% exact zeros
+    x[3][v] = static_cast<float>(std::exp(4.0 * a));           // log-normal
+    x[4][v] = static_cast<float>(a * std::exp(1.5 * b));       // heavy symmetric tails
+    x[5][v] = static_cast<float>(a / (std::fabs(b) + 1e-3));   // Cauchy-like
+    x[6][v] = static_cast<float>(v % 7);                       // 6 edges
+    x[7][v] = -2.5f;                                           // no edges
+    x[8][v] = static_cast<float>(a * 1e-39);                   // denormals
+    x[9][v] = static_cast<float>(a > 0.0 ? a * 1e37 : -1e-37 * a); // spans 77 decades
+    x[10][v] = static_cast<float>(std::floor(a * 3.0) / 3.0 + 1e-4 * b); // clusters
+  }
+  std::vector<FeatureColumn> c(x.size());
+  std::vector<std::string> names;
+  for (std::size_t f = 0; f < x.size(); ++f)
+  {
+    c[f].f32 = x[f].data();
+    names.push_back("f" + std::to_string(f));
+  }
+  const auto q = FeatureQuantiser::fit(c, names, n);
+  EXPECT_EQ(q.edges[6].size(), 6u);
+  EXPECT_TRUE(q.edges[7].empty());
+  std::vector<std::vector<float>> values;
+  for (std::size_t f = 0; f < x.size(); ++f)
+  {
+    values.push_back(adversarialValues(q.edges[f], 30 + f));
+    values.back().insert(values.back().end(), x[f].begin(), x[f].begin() + 5000);
+  }
+  expectEncodeAsCode(q, values);
+}
+
+TEST(FeatureQuantiser, EncodeEqualsCodeOnHandMadeEdges)
+{
+  // edges no fit produces but a saved model could hold, each defeating one grid: most of them
+  // closer than any cell of a span of 1e40, signed zeros and denormals as edges, a span that
+  // overflows float, infinities, a single edge
+  const float inf = std::numeric_limits<float>::infinity();
+  const float tiny = std::numeric_limits<float>::denorm_min();
+  std::vector<float> clustered;
+  float x = 1.0f;
+  for (int i = 0; i < 200; ++i)
+  {
+    clustered.push_back(x);
+    x = std::nextafter(x, inf);
+  }
+  for (int i = 0; i < 55; ++i)
+  {
+    clustered.push_back(static_cast<float>((i % 2 ? 1.0 : -1.0) * std::pow(10.0, -20.0 + 40.0 * i / 54.0)));
+  }
+  std::sort(clustered.begin(), clustered.end());
+  clustered.erase(std::unique(clustered.begin(), clustered.end()), clustered.end());
+  // a logarithmic grid whose cell boundary falls between -0 and +0 if the two had different keys
+  // (the first edge's key 3 * 2^22 below +0's, 2^22 per cell), a denormal edge between them
+  const std::uint32_t belowZeroBits = 0x80BFFFFFu;
+  float belowZero;
+  std::memcpy(&belowZero, &belowZeroBits, sizeof belowZero);
+  FeatureQuantiser q;
+  q.edges = { clustered, { belowZero, -tiny, 0.0f, 1.0f, 3e38f },
+    { -std::numeric_limits<float>::min(), -tiny, -0.0f, tiny, 3 * tiny, std::numeric_limits<float>::min(), 1.0f },
+    { -tiny, 0.0f, 1e-3f },
+    { -std::numeric_limits<float>::max(), -1.0f, 0.0f, 1.0f, std::numeric_limits<float>::max() },
+    { -inf, 0.0f, inf },
+    { 0.5f } };
+  for (std::size_t f = 0; f < q.edges.size(); ++f)
+  {
+    ASSERT_TRUE(std::is_sorted(q.edges[f].begin(), q.edges[f].end()));
+    ASSERT_LE(q.edges[f].size(), static_cast<std::size_t>(FeatureQuantiser::MaxEdges));
+    q.names.push_back("edges" + std::to_string(f));
+  }
+  std::vector<std::vector<float>> values;
+  for (std::size_t f = 0; f < q.edges.size(); ++f)
+  {
+    values.push_back(adversarialValues(q.edges[f], 50 + f));
+  }
+  expectEncodeAsCode(q, values);
+}
+
+TEST(FeatureQuantiser, NaNIsRefusedAtTheFirstVoxelThenFeature)
+{
+  // several NaNs in several blocks, of float and double columns: the first voxel wins, then the
+  // first feature at that voxel, whatever the thread count or the part encoded
+  const std::size_t n = 9000, F = 10;
+  std::vector<std::vector<float>> x(F, std::vector<float>(n));
+  std::vector<double> wide(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    for (std::size_t f = 0; f < F; ++f)
+    {
+      x[f][v] = static_cast<float>(hashNormal(40 + f, v));
+    }
+    wide[v] = hashNormal(60, v);
+  }
+  std::vector<FeatureColumn> c(F + 1);
+  std::vector<std::string> names;
+  for (std::size_t f = 0; f < F; ++f)
+  {
+    c[f].f32 = x[f].data();
+    names.push_back("f" + std::to_string(f));
+  }
+  c[F].f64 = wide.data();
+  names.push_back("wide");
+  const auto q = FeatureQuantiser::fit(c, names, n);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  x[9][8999] = nan;
+  x[2][6000] = -nan;
+  x[7][4321] = nan;
+  wide[4321] = std::numeric_limits<double>::quiet_NaN();
+  x[8][4321] = nan;
+  x[4][4322] = nan;
+  std::vector<std::uint8_t> codes(n * (F + 1));
+  for (int threads = 1; threads <= 2; ++threads)
+  {
+    const ScopedThreadCount scoped(threads);
+    std::string error = errorOf([&] { q.encode(c, 0, n, codes.data()); });
+    EXPECT_NE(error.find("'f7' is NaN at voxel 4321."), std::string::npos) << error;
+    error = errorOf([&] { q.encode(c, 4322, n, codes.data()); });
+    EXPECT_NE(error.find("'f4' is NaN at voxel 4322."), std::string::npos) << error;
+    error = errorOf([&] { q.encode(c, 6001, n, codes.data()); });
+    EXPECT_NE(error.find("'f9' is NaN at voxel 8999."), std::string::npos) << error;
+    x[7][4321] = x[8][4321] = 0.5f;
+    error = errorOf([&] { q.encode(c, 0, n, codes.data()); });
+    EXPECT_NE(error.find("'wide' is NaN at voxel 4321."), std::string::npos) << error;
+    EXPECT_EQ(errorOf([&] { q.encode(c, 0, 4321, codes.data()); }), "");
+    x[7][4321] = x[8][4321] = nan;
+  }
+}
+
 TEST(Forest, SeparableDataIsLearnedPerfectly)
 {
   // class = which of 3 intervals feature 0 falls in; 4 noise features

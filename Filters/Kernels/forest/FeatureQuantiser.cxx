@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -21,75 +22,324 @@ constexpr int QuantileBins = Bins / 2; // edges at quantiles of the sample
 constexpr int ValueBins = Bins / 2;    // edges evenly spaced in value
 
 
-// Code lookup through a uniform grid of cells over [first edge, last edge]: first[c] counts the
-// edges that fall in cells before c, so a value in cell c has at least that code and only the
-// edges of its own cell remain to compare (usually none or one). Cells are computed with the
-// same float arithmetic for edges and values, and that map is monotone, hence exact.
-// Measured on 2M x 75 Gaussian values: 35 ns per value with a branchy binary search, 9 ns
-// branch-free, about 2 ns with the grid.
+// Order-preserving integer of a float: for non-NaN values, a <= b implies key(a) <= key(b).
+// -0 and the denormals count as 0 (so -0 and +0, which compare equal, share a key; and a
+// thread that treats denormals as zero compares them as their keys say).
+inline std::uint32_t orderedKey(float v)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits = (bits & 0x7FFFFFFFu) < 0x00800000u ? 0u : bits;
+  return bits ^ (static_cast<std::uint32_t>(static_cast<std::int32_t>(bits) >> 31) | 0x80000000u);
+}
+
+// Code lookup of one feature: a value's cell in a grid over [first edge, last edge] gives the
+// edges below it (first[cell], the edges of the cells before), and only the few edges of its own
+// cell remain to compare. Any non-decreasing map of values to cells is exact: an edge <= v lies
+// in v's cell or before it, an edge in a later cell is > v. Two maps are tried, the cell count
+// grown from MinCells until the fullest cell holds few edges, and the cheaper one kept:
+// - Linear: cells evenly spaced in value (float arithmetic, the same for edges and values).
+//   Suits Gaussian-like features, whose edges are spread evenly.
+// - Key: cells evenly spaced in orderedKey(), i.e. in the float's exponent and leading mantissa
+//   bits, a logarithmic grid. Suits heavy tails (a structure tensor's eigenvalues, a
+//   Laplacian's responses), whose quantile edges crowd into a few linear cells: on a log-normal
+//   feature 56 edges shared one of 4096 linear cells (the previous table searched them one by
+//   one: 34 ns a value), at most 2 a key cell.
 struct CodeTable
 {
-  static constexpr int Cells = 2048;
-  float lo = 0.0f;
-  float scale = 0.0f;
-  float top = 0.0f; // largest cell index, as float
-  std::vector<float> e; // the edges, then +inf
-  std::vector<std::uint8_t> first; // Cells + 1 entries
+  static constexpr int MinCells = 1024;
+  static constexpr int MaxCells = 16384; // 16 KB of first[]: stays in L1/L2 over a block
+
+  enum class Map
+  {
+    Linear,
+    Key
+  };
+  Map map = Map::Linear;
+  float lo = 0.0f, scale = 0.0f, top = 0.0f;               // Linear
+  std::uint32_t keyLo = 0, keyHi = 0, shift = 0;           // Key
+  int perCell = 0;                // most edges in one cell: compares a value needs (<= 3)
+  int steps = 0;                  // or binary-search steps over 2^steps - 1 edges (more)
+  std::vector<std::uint8_t> first; // per cell: edges in the cells before it
+  std::vector<float> e;           // the edges, then NaN (never <= a value) as padding
 
   explicit CodeTable(const std::vector<float>& edges)
-    : e(edges)
   {
     const int k = static_cast<int>(edges.size());
-    int cells = 1;
-    if (k >= 2 && edges.back() > edges.front())
+    int bestCost = std::numeric_limits<int>::max();
+    for (int cells = MinCells; cells <= MaxCells && bestCost > 1; cells *= 2)
     {
-      const float s = static_cast<float>(Cells) / (edges.back() - edges.front());
-      if (std::isfinite(s) && s > 0.0f)
+      for (Map m : { Map::Linear, Map::Key })
       {
-        this->lo = edges.front();
-        this->scale = s;
-        cells = Cells;
+        CodeTable t;
+        if (!t.configure(m, edges, cells))
+        {
+          continue;
+        }
+        // edges are ascending, so one cell's edges are consecutive
+        int most = k > 0 ? 1 : 0;
+        for (int i = 1, run = 1; i < k; ++i)
+        {
+          run = t.cell(edges[static_cast<std::size_t>(i)]) == t.cell(edges[static_cast<std::size_t>(i - 1)]) ? run + 1 : 1;
+          most = std::max(most, run);
+        }
+        const int cost = most <= 3 ? most : stepsFor(most);
+        if (cost < bestCost)
+        {
+          bestCost = cost;
+          *this = t;
+          this->perCell = most <= 3 ? most : 0;
+          this->steps = most <= 3 ? 0 : cost;
+        }
       }
     }
-    this->top = static_cast<float>(cells - 1);
-    this->e.push_back(std::numeric_limits<float>::infinity());
-    this->first.assign(static_cast<std::size_t>(cells + 1), 0);
-    std::vector<int> perCell(static_cast<std::size_t>(cells), 0);
+    const int cellCount = this->cellCount();
+    this->first.assign(static_cast<std::size_t>(cellCount), 0);
     for (float edge : edges)
     {
-      ++perCell[static_cast<std::size_t>(this->cell(edge))];
+      const int c = this->cell(edge);
+      if (c + 1 < cellCount)
+      {
+        ++this->first[static_cast<std::size_t>(c + 1)];
+      }
     }
-    for (int c = 0; c < cells; ++c)
+    for (int c = 1; c < cellCount; ++c)
     {
-      this->first[static_cast<std::size_t>(c + 1)] =
-        static_cast<std::uint8_t>(this->first[static_cast<std::size_t>(c)] + perCell[static_cast<std::size_t>(c)]);
+      this->first[static_cast<std::size_t>(c)] =
+        static_cast<std::uint8_t>(this->first[static_cast<std::size_t>(c)] + this->first[static_cast<std::size_t>(c - 1)]);
     }
+    this->e = edges;
+    this->e.resize(edges.size() + static_cast<std::size_t>(std::max(this->perCell, 1 << this->steps)),
+      std::numeric_limits<float>::quiet_NaN());
+  }
+
+  // cells 1 when the map cannot spread the edges (fewer than two distinct, or an infinite span)
+  bool configure(Map m, const std::vector<float>& edges, int cells)
+  {
+    this->map = m;
+    if (edges.empty())
+    {
+      return m == Map::Linear; // one cell, no edges
+    }
+    if (m == Map::Linear)
+    {
+      if (edges.size() >= 2 && edges.back() > edges.front())
+      {
+        const float s = static_cast<float>(cells) / (edges.back() - edges.front());
+        if (std::isfinite(s) && s > 0.0f)
+        {
+          this->lo = edges.front();
+          this->scale = s;
+          this->top = static_cast<float>(cells - 1);
+          return true;
+        }
+      }
+      this->top = 0.0f; // one cell
+      return true;
+    }
+    this->keyLo = orderedKey(edges.front());
+    this->keyHi = orderedKey(edges.back());
+    this->shift = 0;
+    while (((this->keyHi - this->keyLo) >> this->shift) >= static_cast<std::uint32_t>(cells))
+    {
+      ++this->shift;
+    }
+    return true;
+  }
+
+  static int stepsFor(int edgesInCell)
+  {
+    int s = 0;
+    while ((1 << s) - 1 < edgesInCell)
+    {
+      ++s;
+    }
+    return s;
+  }
+
+  int cellCount() const
+  {
+    return this->map == Map::Linear ? static_cast<int>(this->top) + 1
+                                    : static_cast<int>((this->keyHi - this->keyLo) >> this->shift) + 1;
+  }
+
+  static int linearCell(float v, float lo, float scale, float top)
+  {
+    float x = (v - lo) * scale;
+    x = x >= 0.0f ? x : 0.0f; // also NaN (encode refuses NaN separately)
+    x = x <= top ? x : top;
+    return static_cast<int>(x);
+  }
+
+  static int keyCell(float v, std::uint32_t keyLo, std::uint32_t keyHi, std::uint32_t shift)
+  {
+    std::uint32_t k = orderedKey(v);
+    k = k < keyLo ? keyLo : k;
+    k = k > keyHi ? keyHi : k;
+    return static_cast<int>((k - keyLo) >> shift);
   }
 
   int cell(float v) const
   {
-    float x = (v - this->lo) * this->scale;
-    x = x >= 0.0f ? x : 0.0f; // also NaN (encode refuses NaN separately)
-    x = x <= this->top ? x : this->top;
-    return static_cast<int>(x);
+    return this->map == Map::Linear ? linearCell(v, this->lo, this->scale, this->top)
+                                    : keyCell(v, this->keyLo, this->keyHi, this->shift);
   }
 
-  std::uint8_t code(float v) const
+  /// Cells of x[0, n) (a loop per map, which the compiler vectorises); true if any x is NaN.
+  bool cells(const float* x, int n, std::int32_t* cell) const
   {
-    const int c = this->cell(v);
-    unsigned pos = this->first[static_cast<std::size_t>(c)];
-    const unsigned stop = this->first[static_cast<std::size_t>(c) + 1];
-    if (stop - pos <= 1)
+    int nan = 0;
+    if (this->map == Map::Linear)
     {
-      return static_cast<std::uint8_t>(pos + static_cast<unsigned>((pos < stop) & (this->e[pos] <= v)));
+      const float lo = this->lo, scale = this->scale, top = this->top;
+      for (int i = 0; i < n; ++i)
+      {
+        nan |= x[i] != x[i];
+        cell[i] = linearCell(x[i], lo, scale, top);
+      }
     }
-    while (pos < stop && this->e[pos] <= v)
+    else
     {
-      ++pos;
+      const std::uint32_t keyLo = this->keyLo, keyHi = this->keyHi, shift = this->shift;
+      for (int i = 0; i < n; ++i)
+      {
+        nan |= x[i] != x[i];
+        cell[i] = keyCell(x[i], keyLo, keyHi, shift);
+      }
     }
-    return static_cast<std::uint8_t>(pos);
+    return nan != 0;
   }
+
+  /// Codes of x[0, n) from their cells.
+  void codes(const float* x, const std::int32_t* cell, int n, std::uint8_t* out) const
+  {
+    switch (this->perCell > 0 || this->steps == 0 ? this->perCell : 3 + this->steps)
+    {
+      case 0: return this->compared<0>(x, cell, n, out);
+      case 1: return this->compared<1>(x, cell, n, out);
+      case 2: return this->compared<2>(x, cell, n, out);
+      case 3: return this->compared<3>(x, cell, n, out);
+      case 6: return this->searched<3>(x, cell, n, out);
+      case 7: return this->searched<4>(x, cell, n, out);
+      case 8: return this->searched<5>(x, cell, n, out);
+      case 9: return this->searched<6>(x, cell, n, out);
+      case 10: return this->searched<7>(x, cell, n, out);
+      default: return this->searched<8>(x, cell, n, out);
+    }
+  }
+
+  // The next Compares edges from the cell's first compared at once: the window may reach into
+  // later cells' edges, which are > the value, or into the NaN padding.
+  template <int Compares>
+  void compared(const float* x, const std::int32_t* cell, int n, std::uint8_t* out) const
+  {
+    const std::uint8_t* f = this->first.data();
+    const float* e = this->e.data();
+    for (int i = 0; i < n; ++i)
+    {
+      const unsigned pos = f[cell[i]];
+      unsigned code = pos;
+      for (int j = 0; j < Compares; ++j)
+      {
+        code += static_cast<unsigned>(e[pos + static_cast<unsigned>(j)] <= x[i]);
+      }
+      out[i] = static_cast<std::uint8_t>(code);
+    }
+  }
+
+  // Branch-free binary search over the 2^Steps - 1 edges from the cell's first (the edges <= a
+  // value are a prefix of them).
+  template <int Steps>
+  void searched(const float* x, const std::int32_t* cell, int n, std::uint8_t* out) const
+  {
+    const std::uint8_t* f = this->first.data();
+    const float* e = this->e.data();
+    for (int i = 0; i < n; ++i)
+    {
+      unsigned pos = f[cell[i]];
+      for (unsigned h = 1u << (Steps - 1); h; h >>= 1)
+      {
+        pos += static_cast<unsigned>(e[pos + h - 1] <= x[i]) * h;
+      }
+      out[i] = static_cast<std::uint8_t>(pos);
+    }
+  }
+
+private:
+  CodeTable() = default;
 };
+
+// Voxels per block of encode(): each feature's codes of a block go to a tile, feature-major
+// (contiguous writes, the cells computed by a vectorised loop), and the tile is transposed into
+// the block's voxel-major rows (writing each code straight to its row, stride F, missed L1 once a
+// block's rows outgrew it). The time goes mostly into waiting for the feature values: one thread
+// at 128^3 x 50 Gaussian features encoded 548, 597 and 437 M values/s with blocks of 512, 1024
+// and 2048 voxels (prefetching the next block's values by hand did not help).
+constexpr std::size_t EncodeBlock = 1024;
+
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "transpose8x8 assumes that byte j of a loaded 64-bit word is the byte at address j"
+#endif
+
+// 8x8 bytes: r[i] byte j becomes r[j] byte i (2x2 block swaps of 1, 2 and 4 bytes).
+inline void transpose8x8(std::uint64_t r[8])
+{
+  for (int i = 0; i < 8; i += 2)
+  {
+    const std::uint64_t a = r[i], b = r[i + 1];
+    r[i] = (a & 0x00FF00FF00FF00FFull) | ((b << 8) & 0xFF00FF00FF00FF00ull);
+    r[i + 1] = ((a >> 8) & 0x00FF00FF00FF00FFull) | (b & 0xFF00FF00FF00FF00ull);
+  }
+  for (int i : { 0, 1, 4, 5 })
+  {
+    const std::uint64_t a = r[i], b = r[i + 2];
+    r[i] = (a & 0x0000FFFF0000FFFFull) | ((b << 16) & 0xFFFF0000FFFF0000ull);
+    r[i + 2] = ((a >> 16) & 0x0000FFFF0000FFFFull) | (b & 0xFFFF0000FFFF0000ull);
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    const std::uint64_t a = r[i], b = r[i + 4];
+    r[i] = (a & 0x00000000FFFFFFFFull) | (b << 32);
+    r[i + 4] = (a >> 32) | (b & 0xFFFFFFFF00000000ull);
+  }
+}
+
+// tile[f * stride + i] (features x m voxels) into rows[i * F + f]
+void transposeTile(const std::uint8_t* tile, std::size_t stride, std::size_t F, int m, std::uint8_t* rows)
+{
+  const std::size_t voxels = static_cast<std::size_t>(m);
+  const std::size_t v8 = voxels / 8 * 8, f8 = F / 8 * 8;
+  for (std::size_t i0 = 0; i0 < v8; i0 += 8)
+  {
+    for (std::size_t f0 = 0; f0 < f8; f0 += 8)
+    {
+      std::uint64_t r[8];
+      for (std::size_t k = 0; k < 8; ++k)
+      {
+        std::memcpy(&r[k], tile + (f0 + k) * stride + i0, 8);
+      }
+      transpose8x8(r);
+      for (std::size_t k = 0; k < 8; ++k)
+      {
+        std::memcpy(rows + (i0 + k) * F + f0, &r[k], 8);
+      }
+    }
+    for (std::size_t f = f8; f < F; ++f)
+    {
+      for (std::size_t i = i0; i < i0 + 8; ++i)
+      {
+        rows[i * F + f] = tile[f * stride + i];
+      }
+    }
+  }
+  for (std::size_t i = v8; i < voxels; ++i)
+  {
+    for (std::size_t f = 0; f < F; ++f)
+    {
+      rows[i * F + f] = tile[f * stride + i];
+    }
+  }
+}
 
 std::vector<float> edgesFromSample(std::vector<float>& sample)
 {
@@ -191,6 +441,13 @@ FeatureQuantiser FeatureQuantiser::fit(const std::vector<FeatureColumn>& columns
     return q;
   }
   const std::size_t m = std::min(sampleSize < 1 ? std::size_t(1) : sampleSize, numberOfVoxels);
+  // the same voxels for every feature: sampleVoxel's 128-bit divisions once, not per feature
+  std::vector<std::size_t> voxels(m);
+#pragma omp parallel for schedule(static)
+  for (long long s = 0; s < static_cast<long long>(m); ++s)
+  {
+    voxels[static_cast<std::size_t>(s)] = sampleVoxel(static_cast<std::size_t>(s), m, numberOfVoxels);
+  }
   const long long F = static_cast<long long>(columns.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (long long f = 0; f < F; ++f)
@@ -198,9 +455,8 @@ FeatureQuantiser FeatureQuantiser::fit(const std::vector<FeatureColumn>& columns
     const FeatureColumn& column = columns[static_cast<std::size_t>(f)];
     std::vector<float> sample;
     sample.reserve(m);
-    for (std::size_t s = 0; s < m; ++s)
+    for (std::size_t v : voxels)
     {
-      const std::size_t v = sampleVoxel(s, m, numberOfVoxels);
       const float x = static_cast<float>(column.at(v));
       if (std::isfinite(x))
       {
@@ -254,67 +510,60 @@ void FeatureQuantiser::encode(const std::vector<FeatureColumn>& columns, std::si
   {
     tables.emplace_back(this->edges[f]);
   }
-  // 1024 voxels: the block's codes (75 KB for 75 features) stay in L1/L2 while every feature
-  // writes its byte of each row (4096 measured 2x slower: strided writes missed L1)
-  constexpr std::size_t Block = 1024;
   const std::size_t n = end - begin;
-  const std::size_t blocks = (n + Block - 1) / Block;
-  // a few progress checkpoints, each a parallel region over blocks
+  const std::size_t blocks = (n + EncodeBlock - 1) / EncodeBlock;
   // progress checkpoints between parallel regions, each with enough blocks for every thread
   const std::size_t stages =
-    std::max<std::size_t>(1, std::min<std::size_t>(32, blocks / (8 * static_cast<std::size_t>(maxThreads()))));
+    std::max<std::size_t>(1, std::min<std::size_t>(32, blocks / (64 * static_cast<std::size_t>(maxThreads()))));
   std::size_t firstNaNVoxel = std::numeric_limits<std::size_t>::max();
   std::size_t firstNaNFeature = 0;
   for (std::size_t stage = 0; stage < stages; ++stage)
   {
     const long long b0 = static_cast<long long>(blocks * stage / stages);
     const long long b1 = static_cast<long long>(blocks * (stage + 1) / stages);
-#pragma omp parallel for schedule(dynamic, 4)
-    for (long long b = b0; b < b1; ++b)
+#pragma omp parallel
     {
-      const std::size_t v0 = begin + static_cast<std::size_t>(b) * Block;
-      const std::size_t v1 = std::min(v0 + Block, end);
-      std::uint8_t* out = codes + (v0 - begin) * F;
-      bool nan = false;
-      for (std::size_t f = 0; f < F; ++f)
+      std::vector<std::uint8_t> tile(F * EncodeBlock); // tile[f * EncodeBlock + i]
+      std::vector<std::int32_t> cell(EncodeBlock);
+      std::vector<float> narrowed(EncodeBlock); // a double column's values as float
+#pragma omp for schedule(dynamic, 16)
+      for (long long b = b0; b < b1; ++b)
       {
-        const CodeTable& table = tables[f];
-        const FeatureColumn& c = columns[f];
-        if (c.f32)
+        const std::size_t v0 = begin + static_cast<std::size_t>(b) * EncodeBlock;
+        const int m = static_cast<int>(std::min(v0 + EncodeBlock, end) - v0);
+        bool nan = false;
+        for (std::size_t f = 0; f < F; ++f)
         {
-          const float* x = c.f32;
-          for (std::size_t v = v0; v < v1; ++v)
+          const float* x = columns[f].f32 ? columns[f].f32 + v0 : narrowed.data();
+          if (!columns[f].f32)
           {
-            nan |= x[v] != x[v];
-            out[(v - v0) * F + f] = table.code(x[v]);
-          }
-        }
-        else
-        {
-          const double* x = c.f64;
-          for (std::size_t v = v0; v < v1; ++v)
-          {
-            nan |= x[v] != x[v];
-            out[(v - v0) * F + f] = table.code(static_cast<float>(x[v]));
-          }
-        }
-      }
-      if (nan)
-      {
-        // find the first NaN of this block (voxel order, then feature order)
-        bool found = false;
-        for (std::size_t v = v0; v < v1 && !found; ++v)
-        {
-          for (std::size_t f = 0; f < F && !found; ++f)
-          {
-            if (std::isnan(columns[f].at(v)))
+            const double* wide = columns[f].f64 + v0;
+            for (int i = 0; i < m; ++i)
             {
-              found = true;
-#pragma omp critical(sparsevr_quantiser_nan)
-              if (v < firstNaNVoxel)
+              narrowed[static_cast<std::size_t>(i)] = static_cast<float>(wide[i]); // NaN stays NaN
+            }
+          }
+          nan |= tables[f].cells(x, m, cell.data());
+          tables[f].codes(x, cell.data(), m, tile.data() + f * EncodeBlock);
+        }
+        transposeTile(tile.data(), EncodeBlock, F, m, codes + (v0 - begin) * F);
+        if (nan)
+        {
+          // find the first NaN of this block (voxel order, then feature order)
+          bool found = false;
+          for (std::size_t v = v0; v < v0 + static_cast<std::size_t>(m) && !found; ++v)
+          {
+            for (std::size_t f = 0; f < F && !found; ++f)
+            {
+              if (std::isnan(columns[f].at(v)))
               {
-                firstNaNVoxel = v;
-                firstNaNFeature = f;
+                found = true;
+#pragma omp critical(sparsevr_quantiser_nan)
+                if (v < firstNaNVoxel)
+                {
+                  firstNaNVoxel = v;
+                  firstNaNFeature = f;
+                }
               }
             }
           }
