@@ -4,9 +4,10 @@
 //   QuantiserBenchmark [--size 128] [--features 50,125] [--threads 2,1] [--repeats 3]
 //                      [--distributions gaussian,sparse,heavy,bank] [--double]
 //
-// Per distribution and feature count: seconds of fit() (sampling, sorting, edges) and of encode()
-// (every voxel's codes, best of the repeats) per thread count, as values per second, against a
-// floor measured in the same run (reading every feature value once and writing every code once).
+// Per distribution and feature count: seconds of fit() (sampling, sorting, edges), of allocating
+// the codes as the Forest Classifier does (and on huge pages), and of encode() (every voxel's codes, best of the
+// repeats) per thread count, as values per second, against a floor measured in the same run
+// (reading every float feature value once and writing every code once).
 // Every 61st voxel's codes are checked against the one-value reference FeatureQuantiser::code(),
 // and a hash of all codes is printed, so that two builds can be compared bit for bit.
 //
@@ -31,6 +32,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 using namespace sparsevr;
 using namespace sparsevr::forest;
@@ -108,6 +113,28 @@ std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes)
     h = (h ^ b) * 0x100000001b3ull;
   }
   return h;
+}
+
+// Seconds to map and first touch `bytes` on transparent huge pages (Linux; -1 elsewhere): what the
+// page faults of a 4 KB-page allocation cost, by difference.
+double hugePageTouchSeconds(std::size_t bytes)
+{
+#ifdef __linux__
+  const double t = now();
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED)
+  {
+    return -1.0;
+  }
+  madvise(p, bytes, MADV_HUGEPAGE);
+  std::memset(p, 0, bytes);
+  const double seconds = now() - t;
+  munmap(p, bytes);
+  return seconds;
+#else
+  (void)bytes;
+  return -1.0;
+#endif
 }
 
 // Reads every value once and writes every code once, in the voxel blocks encode() uses: what no
@@ -206,7 +233,11 @@ int main(int argc, char** argv)
         }
         names[f] = "f" + std::to_string(f);
       }
+      // as the Forest Classifier allocates them (zero-filled on one thread: every page touched)
+      const double t0 = now();
       std::vector<std::uint8_t> codes(n * F);
+      const double allocate = now() - t0;
+      const double allocateHuge = hugePageTouchSeconds(n * F);
       double fit = 1e30;
       FeatureQuantiser q;
       for (int r = 0; r < repeats; ++r)
@@ -215,8 +246,8 @@ int main(int argc, char** argv)
         q = FeatureQuantiser::fit(columns, names, n);
         fit = std::min(fit, now() - t);
       }
-      std::printf("%s, %zu features (%.0f M values): fit %.3f s\n", distribution.c_str(), F,
-        static_cast<double>(n * F) * 1e-6, fit);
+      std::printf("%s, %zu features (%.0f M values): fit %.3f s; allocating the codes %.3f s (on 2 MB pages %.3f s)\n",
+        distribution.c_str(), F, static_cast<double>(n * F) * 1e-6, fit, allocate, allocateHuge);
       std::uint64_t hash = 0;
       for (const std::string& ts : splitList(threadList))
       {

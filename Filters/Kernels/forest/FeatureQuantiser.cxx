@@ -43,8 +43,10 @@ inline std::uint32_t orderedKey(float v)
 // - Key: cells evenly spaced in orderedKey(), i.e. in the float's exponent and leading mantissa
 //   bits, a logarithmic grid. Suits heavy tails (a structure tensor's eigenvalues, a
 //   Laplacian's responses), whose quantile edges crowd into a few linear cells: on a log-normal
-//   feature 56 edges shared one of 4096 linear cells (the previous table searched them one by
-//   one: 34 ns a value), at most 2 a key cell.
+//   feature 50 of its 254 edges shared one of 4096 linear cells (searching them one by one took
+//   34 ns a value), at most 2 a key cell.
+// The lookups are scalar: AVX2 gathers from the same tables were no faster on this machine (an
+// 8-lane gather took 4 ns, as long as 8 scalar loads).
 struct CodeTable
 {
   static constexpr int MinCells = 1024;
@@ -272,9 +274,10 @@ private:
 // Voxels per block of encode(): each feature's codes of a block go to a tile, feature-major
 // (contiguous writes, the cells computed by a vectorised loop), and the tile is transposed into
 // the block's voxel-major rows (writing each code straight to its row, stride F, missed L1 once a
-// block's rows outgrew it). The time goes mostly into waiting for the feature values: one thread
-// at 128^3 x 50 Gaussian features encoded 548, 597 and 437 M values/s with blocks of 512, 1024
-// and 2048 voxels (prefetching the next block's values by hand did not help).
+// block's rows outgrew it). A third of the time goes into waiting for the feature values (perf),
+// a third into the lookups: one thread at 128^3 x 50 Gaussian features encoded 548, 597 and 437 M
+// values/s with blocks of 512, 1024 and 2048 voxels (prefetching by hand the next block's values,
+// or the next feature's, did not help).
 constexpr std::size_t EncodeBlock = 1024;
 
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
