@@ -2,12 +2,13 @@
 // have, and its sample sort (sortFloats) against std::sort on the same samples, in one run.
 //
 //   QuantiserBenchmark [--size 128] [--features 50,125] [--threads 2,1] [--repeats 3]
-//                      [--distributions gaussian,sparse,heavy,bank] [--double]
+//                      [--distributions gaussian,sparse,heavy,bank] [--double] [--row 512]
 //
 // Per distribution and feature count: seconds of fit() (sampling, sorting, edges), of allocating
 // the codes as the Forest Classifier does (and on huge pages), and of encode() (every voxel's codes, best of the
 // repeats) per thread count, as values per second, against a floor measured in the same run
-// (reading every float feature value once and writing every code once).
+// (reading every float feature value once and writing every code once), and of encode() called
+// row by row (rows of --row voxels, 512 unless given).
 // Every 61st voxel's codes are checked against the one-value reference FeatureQuantiser::code(),
 // and a hash of all codes is printed, so that two builds can be compared bit for bit.
 //
@@ -171,7 +172,7 @@ double floorSeconds(const std::vector<std::vector<float>>& data, std::vector<std
 
 int main(int argc, char** argv)
 {
-  int size = 128, repeats = 3;
+  int size = 128, repeats = 3, row = 512;
   std::string featureList = "50,125", threadList = "2,1", distributionList = "gaussian,sparse,heavy,bank";
   bool asDouble = false;
   for (int a = 1; a < argc; ++a)
@@ -187,6 +188,8 @@ int main(int argc, char** argv)
       repeats = std::atoi(argv[++a]);
     else if (!std::strcmp(argv[a], "--distributions") && hasValue)
       distributionList = argv[++a];
+    else if (!std::strcmp(argv[a], "--row") && hasValue)
+      row = std::atoi(argv[++a]);
     else if (!std::strcmp(argv[a], "--double"))
       asDouble = true;
     else
@@ -196,6 +199,7 @@ int main(int argc, char** argv)
     }
   }
   const std::size_t n = static_cast<std::size_t>(size) * size * size;
+  const std::size_t rowVoxels = static_cast<std::size_t>(std::max(1, row));
   std::printf("%d^3 voxels, %s columns, best of %d; Mvalues/s = million feature values encoded per second\n",
     size, asDouble ? "double" : "float", repeats);
   std::vector<std::vector<float>> samples; // of the last case, for the sort comparison
@@ -268,9 +272,18 @@ int main(int argc, char** argv)
           hash = h;
           floor = std::min(floor, floorSeconds(data, codes));
         }
+        // row by row, as a streamed prediction encodes an extent narrower than its features'
+        const std::size_t rows = std::min<std::size_t>(2000, n / rowVoxels);
+        double t = now();
+        for (std::size_t r = 0; r < rows; ++r)
+        {
+          const std::size_t v0 = r * rowVoxels;
+          q.encode(columns, v0, v0 + rowVoxels, codes.data() + v0 * F);
+        }
+        const double perRow = (now() - t) / static_cast<double>(rows);
         const double values = static_cast<double>(n * F);
-        std::printf("  %d threads: encode %.3f s, %.0f Mvalues/s; floor %.3f s, %.0f Mvalues/s\n", threads, encode,
-          values / encode * 1e-6, floor, values / floor * 1e-6);
+        std::printf("  %d threads: encode %.3f s, %.0f Mvalues/s; floor %.3f s, %.0f Mvalues/s; rows of %d voxels %.1f us each\n",
+          threads, encode, values / encode * 1e-6, floor, values / floor * 1e-6, static_cast<int>(rowVoxels), perRow * 1e6);
       }
       q.encode(columns, 0, n, codes.data());
       std::size_t wrong = 0;

@@ -561,6 +561,14 @@ TEST(FeatureQuantiser, EncodeEqualsCodeOnHandMadeEdges)
     values.push_back(adversarialValues(q.edges[f], 50 + f));
   }
   expectEncodeAsCode(q, values);
+  // encode() keeps its tables between calls: edges changed afterwards, in the quantiser or in a
+  // copy, must be used (here each feature takes another's edges, and -0 becomes +0)
+  FeatureQuantiser copy = q;
+  std::rotate(copy.edges.begin(), copy.edges.begin() + 1, copy.edges.end());
+  expectEncodeAsCode(copy, values);
+  expectEncodeAsCode(q, values);
+  q.edges[1][2] = 0.0f;
+  expectEncodeAsCode(q, values);
 }
 
 TEST(FeatureQuantiser, NaNIsRefusedAtTheFirstVoxelThenFeature)

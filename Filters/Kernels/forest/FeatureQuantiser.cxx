@@ -492,6 +492,35 @@ FeatureQuantiser FeatureQuantiser::fromSamples(
   return q;
 }
 
+struct FeatureQuantiser::Lookup
+{
+  std::vector<std::vector<float>> edges; // what the tables were built from
+  std::vector<CodeTable> tables;
+};
+
+std::shared_ptr<const FeatureQuantiser::Lookup> FeatureQuantiser::lookup() const
+{
+  std::shared_ptr<const Lookup> kept = std::atomic_load(&this->Tables);
+  const auto sameBits = [](const std::vector<float>& a, const std::vector<float>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+  };
+  if (kept && kept->edges.size() == this->edges.size() &&
+    std::equal(kept->edges.begin(), kept->edges.end(), this->edges.begin(), sameBits))
+  {
+    return kept;
+  }
+  auto built = std::make_shared<Lookup>();
+  built->edges = this->edges;
+  built->tables.reserve(this->edges.size());
+  for (const std::vector<float>& e : this->edges)
+  {
+    built->tables.emplace_back(e);
+  }
+  kept = built;
+  std::atomic_store(&this->Tables, kept); // a concurrent encode() may build the same; either will do
+  return kept;
+}
+
 void FeatureQuantiser::encode(const std::vector<FeatureColumn>& columns, std::size_t begin,
   std::size_t end, std::uint8_t* codes, const ProgressRange& progress) const
 {
@@ -507,12 +536,8 @@ void FeatureQuantiser::encode(const std::vector<FeatureColumn>& columns, std::si
   {
     return;
   }
-  std::vector<CodeTable> tables;
-  tables.reserve(F);
-  for (std::size_t f = 0; f < F; ++f)
-  {
-    tables.emplace_back(this->edges[f]);
-  }
+  const std::shared_ptr<const Lookup> lookup = this->lookup();
+  const std::vector<CodeTable>& tables = lookup->tables;
   const std::size_t n = end - begin;
   const std::size_t blocks = (n + EncodeBlock - 1) / EncodeBlock;
   // progress checkpoints between parallel regions, each with enough blocks for every thread
@@ -524,7 +549,9 @@ void FeatureQuantiser::encode(const std::vector<FeatureColumn>& columns, std::si
   {
     const long long b0 = static_cast<long long>(blocks * stage / stages);
     const long long b1 = static_cast<long long>(blocks * (stage + 1) / stages);
-#pragma omp parallel
+    // one block (a row of a streamed extent) on the calling thread: waking the other thread cost
+    // 5x the encoding of a 512-voxel row of 50 features on the loaded machine
+#pragma omp parallel if (b1 - b0 > 1)
     {
       std::vector<std::uint8_t> tile(F * EncodeBlock); // tile[f * EncodeBlock + i]
       std::vector<std::int32_t> cell(EncodeBlock);

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,14 @@ public:
 
   /// Threshold t of feature f in the feature's units: code <= t  <=>  value < edgeValue(f, t).
   double edgeValue(int f, int t) const;
+
+private:
+  // encode()'s lookup tables, built from `edges` on first use and kept while the edges are the
+  // same bit for bit: a streamed prediction encodes an extent row by row, and building the tables
+  // for each row of 512 voxels took longer than encoding it. Shared by copies (it is immutable).
+  struct Lookup;
+  std::shared_ptr<const Lookup> lookup() const;
+  mutable std::shared_ptr<const Lookup> Tables;
 };
 
 } // namespace forest
