@@ -115,7 +115,8 @@ struct CodeTable
       std::numeric_limits<float>::quiet_NaN());
   }
 
-  // cells 1 when the map cannot spread the edges (fewer than two distinct, or an infinite span)
+  // The map for `cells` cells. Linear falls back to a single cell where it cannot spread the
+  // edges (fewer than two distinct, or a span beyond float's range); false: Key for no edges.
   bool configure(Map m, const std::vector<float>& edges, int cells)
   {
     this->map = m;
