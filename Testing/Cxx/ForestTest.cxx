@@ -21,6 +21,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace sparsevr;
@@ -596,6 +597,118 @@ TEST(Forest, ProbabilitiesAreDistributionsAndSummariesAgree)
     for (int c = 0; c < p.L; ++c)
     {
       ASSERT_EQ(one[static_cast<std::size_t>(c)], r.probability[static_cast<std::size_t>(c)][v]);
+    }
+  }
+}
+
+// A forest built by hand, of shapes training rarely grows: every tree has a spine of splits to
+// depth `depth` (its side drawn at each level) whose other children split on with probability
+// `branching`; tree 0 is a single leaf. Leaf distributions are arbitrary positive floats, so
+// the order of the additions shows in the last bits.
+namespace
+{
+ForestModel handBuiltForest(int F, int L, int trees, int depth, double branching, std::uint64_t seed)
+{
+  ForestModel model;
+  model.numberOfClasses = L;
+  for (int f = 0; f < F; ++f)
+  {
+    model.quantiser.names.push_back("feature" + std::to_string(f));
+  }
+  Rng rng(seed, 7);
+  model.treeBegin.push_back(0);
+  for (int t = 0; t < trees; ++t)
+  {
+    std::vector<FlatNode> nodes(1);
+    int deepest = 0;
+    // (node, depth, on the spine)
+    std::vector<std::tuple<std::uint32_t, int, bool>> open{ { 0u, 0, t > 0 } };
+    while (!open.empty())
+    {
+      const auto [k, d, spine] = open.back();
+      open.pop_back();
+      deepest = std::max(deepest, d);
+      const bool split = d < depth && (spine || rng.uniform() < branching);
+      if (!split)
+      {
+        nodes[k] = FlatNode{ 0, 255, 1, k };
+        continue;
+      }
+      const std::uint32_t child = static_cast<std::uint32_t>(nodes.size());
+      nodes[k] = FlatNode{ static_cast<std::uint16_t>(rng.below(static_cast<std::uint64_t>(F))),
+        static_cast<std::uint8_t>(rng.below(255)), 0, child };
+      nodes.resize(nodes.size() + 2);
+      const bool spineRight = rng.uniform() < 0.5;
+      open.emplace_back(child, d + 1, spine && !spineRight);
+      open.emplace_back(child + 1, d + 1, spine && spineRight);
+    }
+    for (std::uint32_t k = 0; k < nodes.size(); ++k)
+    {
+      model.nodes.push_back(nodes[k]);
+      model.leafValue.push_back(static_cast<std::uint32_t>(model.leafValues.size()));
+      if (nodes[k].leaf)
+      {
+        for (int c = 0; c < L; ++c)
+        {
+          model.leafValues.push_back(static_cast<float>(rng.uniform() * (c + 1)));
+        }
+      }
+    }
+    model.treeBegin.push_back(static_cast<std::uint32_t>(model.nodes.size()));
+    model.treeDepth.push_back(static_cast<std::uint16_t>(deepest));
+  }
+  return model;
+}
+} // namespace
+
+TEST(Forest, PredictorMatchesThePlainWalkOnAnyForestShape)
+{
+  // The predictor walks its own copy of the nodes, eight voxels in lock-step, on codes repacked
+  // in rows of F rounded up to 16 bytes (compiled per stride up to 256 features, at run time
+  // beyond), adds leaves padded to 4 or 8 classes (any number beyond) and learns from each
+  // group of eight voxels how many steps the next may take untested. Every feature count,
+  // class count, depth and voxel count here must give predictOne's bits: 1 class, 9 and 12
+  // classes, 16 / 17 / 256 / 300 features, trees 1 to 40 deep, voxel counts that are not a
+  // multiple of 8 nor of the block.
+  struct Case
+  {
+    int F, L, trees, depth;
+    double branching;
+    std::size_t n;
+  };
+  const std::vector<Case> cases = { { 1, 1, 3, 4, 0.5, 1 }, { 3, 2, 5, 40, 0.1, 9 }, { 16, 4, 12, 6, 0.9, 2049 },
+    { 17, 5, 12, 25, 0.3, 4103 }, { 75, 6, 20, 16, 0.6, 70001 }, { 50, 8, 8, 12, 0.5, 1023 },
+    { 256, 9, 6, 30, 0.2, 3001 }, { 300, 12, 6, 20, 0.4, 2500 }, { 40, 3, 30, 3, 1.0, 777 } };
+  for (const Case& c : cases)
+  {
+    const ForestModel model = handBuiltForest(c.F, c.L, c.trees, c.depth, c.branching, 1000u + static_cast<std::uint64_t>(c.F));
+    const std::size_t F = static_cast<std::size_t>(c.F);
+    std::vector<std::uint8_t> codes(c.n * F);
+    for (std::size_t v = 0; v < c.n; ++v)
+    {
+      for (std::size_t f = 0; f < F; ++f)
+      {
+        // runs of equal rows (the voxels of a run take one path, so the untested steps are
+        // learnt) of 1 to 64 voxels, between which paths change
+        const std::size_t run = v / (1 + (v / 64) % 64);
+        codes[v * F + f] = static_cast<std::uint8_t>(hashUniform(c.F * 31u + f, (v / 64) * 4096 + run % 4096) * 256.0);
+      }
+    }
+    for (int threads : { 1, 2 })
+    {
+      ScopedThreadCount scoped(threads);
+      const Prediction r = predictCodes(model, codes.data(), c.n);
+      for (std::size_t v = 0; v < c.n; ++v)
+      {
+        const auto one = predictOne(model, codes.data() + v * F);
+        for (int k = 0; k < c.L; ++k)
+        {
+          ASSERT_EQ(one[static_cast<std::size_t>(k)], r.probability[static_cast<std::size_t>(k)][v])
+            << c.F << " features, " << c.L << " classes, depth " << c.depth << ", " << threads << " threads: voxel " << v << " of " << c.n
+            << ", class " << k;
+        }
+        ASSERT_EQ(r.confidence[v], *std::max_element(one.begin(), one.end()));
+      }
     }
   }
 }

@@ -4,6 +4,10 @@
 #include "common/Parallel.h"
 
 #include <algorithm>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+#include <utility>
 #include <sstream>
 
 namespace sparsevr
@@ -115,6 +119,255 @@ std::vector<float> predictOne(const ForestModel& model, const std::uint8_t* row)
   return acc;
 }
 
+namespace
+{
+// The predictor's copy of a tree's nodes (rebuilt per call, 13 ms for the 1.3M nodes of the
+// benchmark's case b): FlatNode with `leaf` replaced by flags, bit 0 / bit 1 set when child /
+// child + 1 is a split, bit 2 when the node itself is one; a leaf is a self-loop with no flag.
+// Bits 0-1 let a lane know it arrived when it steps onto its leaf rather than one step later:
+// that extra step was 1 of the 4.4 node evaluations per voxel and tree on the Textures case.
+struct WalkNode
+{
+  std::uint16_t feature;
+  std::uint8_t threshold;
+  std::uint8_t flags;
+  std::uint32_t child;
+};
+static_assert(sizeof(WalkNode) == 8, "WalkNode must stay 8 bytes");
+constexpr unsigned IsSplit = 4u;
+
+std::vector<WalkNode> walkNodes(const ForestModel& model)
+{
+  std::vector<WalkNode> walk(model.nodes.size());
+  const long long T = model.numberOfTrees();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long t = 0; t < T; ++t)
+  {
+    const std::uint32_t b = model.treeBegin[static_cast<std::size_t>(t)];
+    const std::uint32_t e = model.treeBegin[static_cast<std::size_t>(t) + 1];
+    for (std::uint32_t k = b; k < e; ++k)
+    {
+      const FlatNode& node = model.nodes[k];
+      WalkNode& w = walk[k];
+      if (node.leaf)
+      {
+        w = { 0, 255, 0, k - b }; // code > 255 never holds: the lane stays
+        continue;
+      }
+      w.feature = node.feature;
+      w.threshold = node.threshold;
+      w.child = node.child;
+      w.flags = static_cast<std::uint8_t>(IsSplit | (model.nodes[b + node.child].leaf ^ 1u) |
+        ((model.nodes[b + node.child + 1].leaf ^ 1u) << 1));
+    }
+  }
+  return walk;
+}
+
+// Leaf distributions padded to W floats (L rounded up to a multiple of 4, zeros after the L
+// classes), so that adding a leaf to a voxel's sums is W / 4 SSE additions: each lane is the
+// same single float addition in the same tree order as predictOne's, so the sums are
+// bit-identical. Scalar adds of L classes took a third of the Textures case's time.
+struct PaddedLeaves
+{
+  std::size_t width = 4;
+  std::vector<std::uint32_t> offset; // per node: offset of its leaf's W values (0 for a split)
+  std::vector<float> values;
+};
+
+PaddedLeaves paddedLeaves(const ForestModel& model)
+{
+  PaddedLeaves padded;
+  const std::size_t L = static_cast<std::size_t>(model.numberOfClasses);
+  const std::size_t W = (L + 3) / 4 * 4;
+  const std::size_t T = static_cast<std::size_t>(model.numberOfTrees());
+  padded.width = W;
+  padded.offset.assign(model.nodes.size(), 0u);
+  // leaves before each tree, so that trees fill their slots in parallel
+  std::vector<std::size_t> firstLeaf(T + 1, 0);
+  for (std::size_t t = 0; t < T; ++t)
+  {
+    std::size_t leaves = 0;
+    for (std::uint32_t k = model.treeBegin[t]; k < model.treeBegin[t + 1]; ++k)
+    {
+      leaves += model.nodes[k].leaf;
+    }
+    firstLeaf[t + 1] = firstLeaf[t] + leaves;
+  }
+  padded.values.assign(firstLeaf[T] * W, 0.0f);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long t = 0; t < static_cast<long long>(T); ++t)
+  {
+    std::size_t slot = firstLeaf[static_cast<std::size_t>(t)] * W;
+    for (std::uint32_t k = model.treeBegin[static_cast<std::size_t>(t)]; k < model.treeBegin[static_cast<std::size_t>(t) + 1]; ++k)
+    {
+      if (model.nodes[k].leaf)
+      {
+        padded.offset[k] = static_cast<std::uint32_t>(slot);
+        std::copy_n(model.leafValues.data() + model.leafValue[k], L, padded.values.data() + slot);
+        slot += W;
+      }
+    }
+  }
+  return padded;
+}
+
+// Voxels walked in lock-step (unrolled, kept in registers): independent chains hide the
+// latency of the node -> code -> node loads. A lane waits for its deepest voxel, but
+// neighbouring voxels mostly take the same paths: on the benchmark's forests lanes of 8
+// evaluate 1.0-1.6 nodes per voxel and tree more than the voxels' own paths (13.6 and 15.3 on
+// the deep forests, 1.2 and 3.2 on the shallow ones). Lanes of 6, 7 or 10 instead of 8 were
+// 3-20% slower (one thread): fewer chains, or (10) lanes spilled to the stack. (The plain walk
+// per voxel was 6.2 ns per step on 128^3 x 75 codes and 100 full-depth trees, 3x the lanes.)
+constexpr std::size_t Lane = 8;
+// Steps that test each lane's arrival (bits 0-1) before any untested ones: shallow trees
+// finish within them, deep ones pay the dearer test on these steps only. Without untested
+// steps, 1 / 2 / 3 / 4 / all arrival-tested steps and then steps testing bit 2 only (one step
+// late) ran Textures 1.28 / 1.34 / 1.26 / 1.30 / 1.35x and case b 1.21 / 1.21 / 1.18 / 1.19 /
+// 1.17x as fast as the old predictor (CPU time, one thread).
+constexpr int ArrivalSteps = 2;
+
+// One step of every lane of a group: at[j] moves to its child; ACTIVE (a statement on `node`,
+// `right` and `active`) records whether the lane goes on. A macro, not a lambda: with a
+// lambda GCC kept more of the lanes on the stack (Textures 4% slower).
+#if defined(__GNUC__)
+// r is made opaque at each step, so GCC addresses each lane's code as r + feature + j * S
+// instead of hoisting eight row pointers out of the loop (and spilling them)
+#define SPARSEVR_OPAQUE(r) asm("" : "+r"(r))
+#else
+#define SPARSEVR_OPAQUE(r)
+#endif
+#define SPARSEVR_STEP(ACTIVE)                                                                      \
+  SPARSEVR_OPAQUE(r);                                                                              \
+  _Pragma("GCC unroll 8") for (std::size_t j = 0; j < Lane; ++j)                                   \
+  {                                                                                                \
+    const WalkNode node = tree[at[j]];                                                             \
+    const unsigned right = r[j * St + node.feature] > node.threshold ? 1u : 0u;                    \
+    at[j] = node.child + right;                                                                    \
+    ACTIVE;                                                                                        \
+  }
+
+// Walks one tree for nb voxels (a multiple of Lane) whose codes lie S bytes apart and writes
+// each voxel's leaf offset (in PaddedLeaves::values). S is a compile-time constant (0: the
+// run-time `stride`) so a lane's code is at r + feature + j * S, one register for all lanes:
+// with a run-time stride GCC kept eight row pointers and spilled them.
+template <std::size_t S>
+void walkTree(const WalkNode* tree, const std::uint32_t* leafOffset, const std::uint8_t* block,
+  std::size_t stride, std::size_t nb, std::uint32_t* leafOf)
+{
+  const std::size_t St = S > 0 ? S : stride;
+  // Steps each lane group of this tree takes after the first ArrivalSteps without any test,
+  // learnt from the groups before (neighbouring voxels take paths of similar lengths): on the
+  // deep forests the OR of eight lanes' flags per step was a seventh of the instructions.
+  // After untested steps the walk tests bit 2 (a lane on a split) until no lane is, one step
+  // late; with none it goes on testing arrival (exact, as the shallow trees need). The count
+  // grows by at most one step per group and probes one step below the last group's need, so
+  // it follows groups that need fewer (an untested step too many is a step for nothing).
+  // Against the walk with ArrivalSteps only: case a 1.22 -> 1.28x, b 1.21 -> 1.25x the old
+  // predictor, Textures 1.34 -> 1.31x (within noise); probing two steps below: the same.
+  unsigned untested = 0;
+  for (std::size_t s = 0; s < nb; s += Lane)
+  {
+    const std::uint8_t* r = block + s * St;
+    std::size_t at[Lane] = {};
+    unsigned active = 0;
+    for (int k = 0; k < ArrivalSteps; ++k)
+    {
+      active = 0;
+      SPARSEVR_STEP(active |= node.flags & (1u + right))
+      if (!active)
+      {
+        break;
+      }
+    }
+    if (active)
+    {
+      unsigned needed = 0; // steps after the first ArrivalSteps
+      if (untested == 0)
+      {
+        while (active)
+        {
+          active = 0;
+          SPARSEVR_STEP(active |= node.flags & (1u + right))
+          ++needed;
+        }
+      }
+      else
+      {
+        for (unsigned k = 0; k < untested; ++k)
+        {
+          SPARSEVR_STEP((void)right)
+        }
+        unsigned tested = 0;
+        while (active)
+        {
+          active = 0;
+          SPARSEVR_STEP(active |= node.flags)
+          active &= IsSplit;
+          ++tested;
+        }
+        // the last tested step found every lane on its leaf
+        needed = untested + tested - 1;
+      }
+      untested = std::min(untested + 1, needed > 0 ? needed - 1 : 0u);
+    }
+#pragma GCC unroll 8
+    for (std::size_t j = 0; j < Lane; ++j)
+    {
+      leafOf[s + j] = leafOffset[at[j]];
+    }
+  }
+}
+
+#undef SPARSEVR_STEP
+#undef SPARSEVR_OPAQUE
+
+using WalkTree = void (*)(const WalkNode*, const std::uint32_t*, const std::uint8_t*, std::size_t,
+  std::size_t, std::uint32_t*);
+
+// Block rows are F codes padded to a multiple of StrideStep bytes; walkTree is compiled for
+// each such stride up to MaxFixedStride features, beyond that with the stride at run time.
+constexpr std::size_t StrideStep = 16;
+constexpr std::size_t MaxFixedStride = 256;
+
+template <std::size_t... I>
+WalkTree walkTreeFor(std::size_t stride, std::index_sequence<I...>)
+{
+  static constexpr WalkTree fixed[] = { walkTree<(I + 1) * StrideStep>... };
+  return stride <= MaxFixedStride ? fixed[stride / StrideStep - 1] : walkTree<0>;
+}
+
+// acc[j * W .. + W) += values[leafOf[j] .. + W) for nb voxels; WC = W when 4 or 8, 0 for any.
+template <std::size_t WC>
+void addLeaves(const float* values, const std::uint32_t* leafOf, std::size_t nb, std::size_t Wruntime, float* acc)
+{
+  const std::size_t W = WC > 0 ? WC : Wruntime;
+  for (std::size_t j = 0; j < nb; ++j)
+  {
+    const float* p = values + leafOf[j];
+    float* a = acc + j * W;
+    for (std::size_t c = 0; c < W; c += 4)
+    {
+#ifdef __SSE2__
+      _mm_storeu_ps(a + c, _mm_add_ps(_mm_loadu_ps(a + c), _mm_loadu_ps(p + c)));
+#else
+      for (std::size_t i = c; i < c + 4; ++i)
+      {
+        a[i] += p[i];
+      }
+#endif
+    }
+  }
+}
+
+using AddLeaves = void (*)(const float*, const std::uint32_t*, std::size_t, std::size_t, float*);
+
+AddLeaves addLeavesFor(std::size_t W)
+{
+  return W == 4 ? addLeaves<4> : W == 8 ? addLeaves<8> : addLeaves<0>;
+}
+} // namespace
+
 void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   const PredictionOutput& out, const ProgressRange& progress)
 {
@@ -133,7 +386,9 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   // so larger blocks amortise them (a 256^3 forest of 50 depth-16 trees is 5 MB of nodes and
   // 8 MB of leaves, beyond L2), while the block's codes stream. Measured on 2M voxels of that
   // forest, one thread: 512 / 2048 / 8192 / 32768 / 65536 voxels per block gave 42 / 27 / 23 /
-  // 21 / 19 ns per voxel and tree. Small volumes get smaller blocks, enough for two stages.
+  // 21 / 19 ns per voxel and tree. With this walker, case b (one thread): 8192 / 16384 / 65536 /
+  // 131072 voxels 4.46 / 4.25 / 3.06 / 3.01 s; the shallow forests do not care (Textures within
+  // 3% from 1024 to 55296). Small volumes get smaller blocks, enough for two stages.
   const std::size_t threads = static_cast<std::size_t>(maxThreads());
   // Blocks per thread in each parallel region (a stage, below): on a shared machine a thread is
   // often descheduled, and with one block per thread per region the other waited for it at the
@@ -144,84 +399,48 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   constexpr std::size_t BlocksPerThreadAndStage = 4;
   const std::size_t Block = std::max<std::size_t>(
     2048, std::min<std::size_t>(65536, (n / (2 * BlocksPerThreadAndStage * threads) + 7) / 8 * 8));
-  // Voxels walked in lock-step (unrolled, kept in registers): independent chains hide the
-  // latency of the node -> code -> node loads. A lane waits for its deepest voxel, so wider
-  // lanes waste steps on deep trees. Measured on 128^3 x 75 codes, 100 full-depth trees (one
-  // thread): a plain walk per voxel 6.2 ns per step; lock-step lanes of 4 / 8 / 12 / 16:
-  // 33 / 22 / 24 / 22 ns per voxel and tree; 8 keeps the waste lowest on deep trees.
-  constexpr std::size_t Lane = 8;
   const std::size_t blocks = (n + Block - 1) / Block;
   // progress checkpoints between parallel regions
   const std::size_t stages =
     std::max<std::size_t>(1, std::min<std::size_t>(64, blocks / (BlocksPerThreadAndStage * threads)));
-  const FlatNode* nodes = model.nodes.data();
-  const std::uint32_t* leafValue = model.leafValue.data();
-  const float* leafValues = model.leafValues.data();
-  const std::size_t Lz = static_cast<std::size_t>(L);
+  const std::vector<WalkNode> walk = walkNodes(model);
+  const PaddedLeaves leaves = paddedLeaves(model);
+  const std::size_t W = leaves.width;
+  const AddLeaves add = addLeavesFor(W);
+  const std::size_t stride = (F + StrideStep - 1) / StrideStep * StrideStep;
+  const WalkTree walkOne = walkTreeFor(stride, std::make_index_sequence<MaxFixedStride / StrideStep>());
+  const std::size_t paddedBlock = (Block + Lane - 1) / Lane * Lane;
   for (std::size_t stage = 0; stage < stages; ++stage)
   {
     const long long b0 = static_cast<long long>(blocks * stage / stages);
     const long long b1 = static_cast<long long>(blocks * (stage + 1) / stages);
 #pragma omp parallel
     {
-      std::vector<float> acc(Block * Lz);
+      // per thread: the block's codes in rows of `stride` bytes (5 MB for 75 features), the
+      // voxels' sums and their leaves in the tree at hand
+      std::vector<std::uint8_t> rows(paddedBlock * stride, 0);
+      std::vector<float> acc(Block * W);
+      std::vector<std::uint32_t> leafOf(paddedBlock);
 #pragma omp for schedule(dynamic, 1)
       for (long long b = b0; b < b1; ++b)
       {
         const std::size_t v0 = static_cast<std::size_t>(b) * Block;
         const std::size_t nb = std::min(Block, n - v0);
+        const std::size_t lanes = (nb + Lane - 1) / Lane * Lane; // the rows after nb walk for nothing
+        for (std::size_t j = 0; j < nb; ++j)
+        {
+          std::copy_n(codes + (v0 + j) * F, F, rows.data() + j * stride);
+        }
         std::fill(acc.begin(), acc.end(), 0.0f);
         for (int t = 0; t < T; ++t)
         {
           const std::uint32_t base = model.treeBegin[static_cast<std::size_t>(t)];
-          const FlatNode* tree = nodes + base;
-          const std::uint32_t* treeLeafValue = leafValue + base;
-          std::size_t s = 0;
-          for (; s + Lane <= nb; s += Lane)
-          {
-            const std::uint8_t* rows = codes + (v0 + s) * F;
-            std::uint32_t at[Lane] = {};
-            unsigned active;
-            do
-            {
-              active = 0;
-#pragma GCC unroll 8
-              for (std::size_t j = 0; j < Lane; ++j)
-              {
-                const FlatNode node = tree[at[j]];
-                at[j] = node.child + (rows[j * F + node.feature] > node.threshold ? 1u : 0u);
-                active |= node.leaf ^ 1u;
-              }
-            } while (active);
-            float* a = acc.data() + s * Lz;
-            for (std::size_t j = 0; j < Lane; ++j)
-            {
-              const float* p = leafValues + treeLeafValue[at[j]];
-              for (std::size_t c = 0; c < Lz; ++c)
-              {
-                a[j * Lz + c] += p[c];
-              }
-            }
-          }
-          for (; s < nb; ++s)
-          {
-            const std::uint8_t* row = codes + (v0 + s) * F;
-            std::uint32_t i = 0;
-            while (!tree[i].leaf)
-            {
-              i = tree[i].child + (row[tree[i].feature] > tree[i].threshold ? 1u : 0u);
-            }
-            float* a = acc.data() + s * Lz;
-            const float* p = leafValues + treeLeafValue[i];
-            for (std::size_t c = 0; c < Lz; ++c)
-            {
-              a[c] += p[c];
-            }
-          }
+          walkOne(walk.data() + base, leaves.offset.data() + base, rows.data(), stride, lanes, leafOf.data());
+          add(leaves.values.data(), leafOf.data(), nb, W, acc.data());
         }
         for (std::size_t j = 0; j < nb; ++j)
         {
-          float* a = acc.data() + j * static_cast<std::size_t>(L);
+          float* a = acc.data() + j * W;
           float total = 0.0f;
           for (int c = 0; c < L; ++c)
           {
