@@ -122,19 +122,16 @@ std::vector<float> predictOne(const ForestModel& model, const std::uint8_t* row)
 namespace
 {
 // The predictor's copy of a tree's nodes (rebuilt per call, 13 ms for the 1.3M nodes of the
-// benchmark's case b): FlatNode with `leaf` replaced by flags, bit 0 / bit 1 set when child /
-// child + 1 is a split, bit 2 when the node itself is one; a leaf is a self-loop with no flag.
-// Bits 0-1 let a lane know it arrived when it steps onto its leaf rather than one step later:
-// that extra step was 1 of the 4.4 node evaluations per voxel and tree on the Textures case.
+// benchmark's case b): FlatNode with every leaf made a self-loop that no code leaves, so a lane
+// that reached its leaf may go on stepping while the others finish.
 struct WalkNode
 {
   std::uint16_t feature;
   std::uint8_t threshold;
-  std::uint8_t flags;
+  std::uint8_t isSplit; // 1 for a split, 0 for a leaf
   std::uint32_t child;
 };
 static_assert(sizeof(WalkNode) == 8, "WalkNode must stay 8 bytes");
-constexpr unsigned IsSplit = 4u;
 
 std::vector<WalkNode> walkNodes(const ForestModel& model)
 {
@@ -148,17 +145,8 @@ std::vector<WalkNode> walkNodes(const ForestModel& model)
     for (std::uint32_t k = b; k < e; ++k)
     {
       const FlatNode& node = model.nodes[k];
-      WalkNode& w = walk[k];
-      if (node.leaf)
-      {
-        w = { 0, 255, 0, k - b }; // code > 255 never holds: the lane stays
-        continue;
-      }
-      w.feature = node.feature;
-      w.threshold = node.threshold;
-      w.child = node.child;
-      w.flags = static_cast<std::uint8_t>(IsSplit | (model.nodes[b + node.child].leaf ^ 1u) |
-        ((model.nodes[b + node.child + 1].leaf ^ 1u) << 1));
+      // code > 255 never holds: a lane on a leaf stays
+      walk[k] = node.leaf ? WalkNode{ 0, 255, 0, k - b } : WalkNode{ node.feature, node.threshold, 1, node.child };
     }
   }
   return walk;
@@ -220,11 +208,15 @@ PaddedLeaves paddedLeaves(const ForestModel& model)
 // 3-20% slower (one thread): fewer chains, or (10) lanes spilled to the stack. (The plain walk
 // per voxel was 6.2 ns per step on 128^3 x 75 codes and 100 full-depth trees, 3x the lanes.)
 constexpr std::size_t Lane = 8;
-// Steps that test each lane's arrival (bits 0-1) before any untested ones: shallow trees
-// finish within them, deep ones pay the dearer test on these steps only. Without untested
-// steps, 1 / 2 / 3 / 4 / all arrival-tested steps and then steps testing bit 2 only (one step
-// late) ran Textures 1.28 / 1.34 / 1.26 / 1.30 / 1.35x and case b 1.21 / 1.21 / 1.18 / 1.19 /
-// 1.17x as fast as the old predictor (CPU time, one thread).
+// Steps that test each lane's arrival (the node it stepped to is a leaf: a byte of that node,
+// fetched again at the next step anyway) before any untested ones: shallow trees finish within
+// them, deep ones pay the test on these steps only. The old walk tested the node it stepped
+// from, so a lane knew it had arrived one step later: that step was 1 of the 4.4 node
+// evaluations per voxel and tree of the Textures case, 1 of 2.2 on Alphabet. 1 / 2 / 3 / 4 /
+// all arrival-tested steps, then steps testing the node stepped from: Textures 1.28 / 1.34 /
+// 1.26 / 1.30 / 1.35x and case b 1.21 / 1.21 / 1.18 / 1.19 / 1.17x as fast as the old walk
+// (CPU time, one thread; with two flag bits per split for the arrival test, which testing the
+// node stepped to beat by 5% on Textures).
 constexpr int ArrivalSteps = 2;
 
 // One step of every lane of a group: at[j] moves to its child; ACTIVE (a statement on `node`,
@@ -259,8 +251,9 @@ void walkTree(const WalkNode* tree, const std::uint32_t* leafOffset, const std::
   // Steps each lane group of this tree takes after the first ArrivalSteps without any test,
   // learnt from the groups before (neighbouring voxels take paths of similar lengths): on the
   // deep forests the OR of eight lanes' flags per step was a seventh of the instructions.
-  // After untested steps the walk tests bit 2 (a lane on a split) until no lane is, one step
-  // late; with none it goes on testing arrival (exact, as the shallow trees need). The count
+  // After untested steps the walk tests the node each lane steps from until no lane is on a
+  // split (one step late, one load fewer); with none it goes on testing arrival (exact, as
+  // the shallow trees need). The count
   // grows by at most one step per group and probes one step below the last group's need, so
   // it follows groups that need fewer (an untested step too many is a step for nothing).
   // Against the walk with ArrivalSteps only: case a 1.22 -> 1.28x, b 1.21 -> 1.25x the old
@@ -274,7 +267,7 @@ void walkTree(const WalkNode* tree, const std::uint32_t* leafOffset, const std::
     for (int k = 0; k < ArrivalSteps; ++k)
     {
       active = 0;
-      SPARSEVR_STEP(active |= node.flags & (1u + right))
+      SPARSEVR_STEP(active |= tree[at[j]].isSplit)
       if (!active)
       {
         break;
@@ -288,7 +281,7 @@ void walkTree(const WalkNode* tree, const std::uint32_t* leafOffset, const std::
         while (active)
         {
           active = 0;
-          SPARSEVR_STEP(active |= node.flags & (1u + right))
+          SPARSEVR_STEP(active |= tree[at[j]].isSplit)
           ++needed;
         }
       }
@@ -302,8 +295,7 @@ void walkTree(const WalkNode* tree, const std::uint32_t* leafOffset, const std::
         while (active)
         {
           active = 0;
-          SPARSEVR_STEP(active |= node.flags)
-          active &= IsSplit;
+          SPARSEVR_STEP(active |= node.isSplit)
           ++tested;
         }
         // the last tested step found every lane on its leaf
