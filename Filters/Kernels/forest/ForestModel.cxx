@@ -250,7 +250,7 @@ void walkTree(const WalkNode* tree, const std::uint32_t* leafOffset, const std::
   const std::size_t St = S > 0 ? S : stride;
   // Steps each lane group of this tree takes after the first ArrivalSteps without any test,
   // learnt from the groups before (neighbouring voxels take paths of similar lengths): on the
-  // deep forests the OR of eight lanes' flags per step was a seventh of the instructions.
+  // deep forests the OR of eight lanes' tests per step was a seventh of the instructions.
   // After untested steps the walk tests the node each lane steps from until no lane is on a
   // split (one step late, one load fewer); with none it goes on testing arrival (exact, as
   // the shallow trees need). The count

@@ -7,8 +7,8 @@
 // are adjacent; a leaf is a self-loop (feature 0, threshold 255, child = itself), so a block of
 // voxels can be walked in lock-step without a branch per voxel: the walk ends when every voxel
 // of the block sits on a leaf. predict() walks its own copy of these nodes (ForestModel.cxx:
-// each split also says which of its children are splits), so this layout, which files and
-// the trainer use, stays as it is.
+// every leaf made such a self-loop, whatever a file holds) and of the leaf distributions
+// (padded for SSE), so this layout, which files and the trainer use, stays as it is.
 
 #include "forest/FeatureQuantiser.h"
 
