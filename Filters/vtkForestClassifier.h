@@ -117,10 +117,11 @@ public:
   ///@}
 
   ///@{
-  /// How the features are read. 0 (default): the whole volume at once when it fits in memory, else
-  /// streamed in z-slabs as thick as a quarter of the available memory allows (decided from what
-  /// the producers above say a voxel costs: Filter Bank Features and Intensity Features compute
-  /// only what they are asked for); a positive value streams in slabs of at most that many voxels
+  /// How the features are read. 0 (default): the whole volume at once when it fits in memory,
+  /// else streamed in z-slabs as thick as a third of the memory the classification arrays and
+  /// the kept codes leave (at most a quarter of all), decided from what the producers above say
+  /// a voxel costs (Filter Bank Features and Intensity Features compute only what they are
+  /// asked for); a positive value streams in slabs of at most that many voxels
   /// (at least one z plane); -1 never streams. Streaming gives the labels and probabilities of the
   /// whole-volume path bit for bit; its output holds the classification arrays only (not the
   /// input's arrays), on the requested extent. One process only (on several ranks each rank

@@ -186,7 +186,8 @@
                             panel_visibility="advanced">
         <Documentation>
           How the features are read. 0 (default): the whole volume at once when it fits in
-          memory, else streamed in z-slabs as thick as a quarter of the available memory allows
+          memory, else streamed in z-slabs as thick as a third of the memory the classification
+          arrays and the kept codes leave (at most a quarter of all), with a warning saying so
           (Filter Bank Features and Intensity Features then compute one slab at a time, so a
           volume whose features do not fit in memory is classified all the same). A positive
           value streams in slabs of at most that many voxels (at least one z plane); -1 never
