@@ -377,6 +377,14 @@ int vtkForestClassifier::RequestUpdateExtent(
   }
   const sparsevr::Extent whole =
     sparsevr::Extent::fromArray(featuresInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+  // a stream left unfinished (an upstream filter failed mid-stream) is continued only for what
+  // it was started for: the same features, this filter unchanged
+  const std::string streamKey = this->StreamKey(outInfo);
+  if (this->Stream->Running() && streamKey != this->RunningStreamKey)
+  {
+    this->Stream->Stop();
+  }
+  this->RunningStreamKey = streamKey;
   if (!this->Stream->Running())
   {
     const int planes = this->StreamPlanes(featuresInfo, outInfo);
@@ -407,6 +415,22 @@ int vtkForestClassifier::RequestUpdateExtent(
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), this->Stream->InputExtent().e.data(), 6);
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
   return 1;
+}
+
+std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
+{
+  vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
+  std::ostringstream key;
+  key << (producer ? producer->GetPipelineMTime() : 0) << " " << this->GetMTime();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    const int* e = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT());
+    for (int i = 0; i < 6; ++i)
+    {
+      key << " " << e[i];
+    }
+  }
+  return key.str();
 }
 
 void vtkForestClassifier::WarnNotice(const std::string& text)

@@ -153,6 +153,9 @@ protected:
   int RequestStreamedData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   /// The slab thickness when this update is streamed, else 0.
   int StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo);
+  /// What a running stream was started for (the features' pipeline time, this filter's time,
+  /// the requested extent): a stream is continued only for the same.
+  std::string StreamKey(vtkInformation* outInfo);
 
   friend class vtkForestStream;
   /// A warning (nothing when empty), for the stream.
@@ -181,6 +184,7 @@ private:
   std::unique_ptr<vtkForestStream> Stream;
   std::string StreamNotice;        // why this update streams, when StreamVoxels 0 chose it
   double StreamCodesBudget = -1.0; // bytes the stream's kept codes may take (vtkForestStream::Start)
+  std::string RunningStreamKey;
 };
 
 #endif

@@ -422,7 +422,21 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
   vtkImageData* seeds, vtkInformation* seedsInfo, vtkImageData* output, std::uint64_t featuresKey, std::string& error)
 {
   const double total = 1.0 + static_cast<double>(this->PredictSlabs.size()) + static_cast<double>(this->TrainSlabs.size());
-  // the features input computed what this step asked (the plan step asks for what it holds)
+  // the features input computed what this step asked (the plan step asks for what it holds);
+  // less than that (an aborted or failed producer gives an empty output) ends the stream, or it
+  // would ask for the same slab for ever
+  const sparsevr::Extent asked = this->InputExtent();
+  const sparsevr::Extent given = features ? sparsevr::Extent::fromArray(features->GetExtent()) : sparsevr::Extent();
+  if (!given.contains(asked) || (features && features->GetNumberOfPoints() == 0))
+  {
+    std::ostringstream msg;
+    msg << "The features input gave extent " << given.lo(0) << ".." << given.hi(0) << " " << given.lo(1) << ".."
+        << given.hi(1) << " " << given.lo(2) << ".." << given.hi(2) << " for the slab " << asked.lo(2) << ".."
+        << asked.hi(2) << " the Forest Classifier asked for; the stream stops (see the producer's messages).";
+    error = msg.str();
+    this->Stop();
+    return false;
+  }
   this->ComputedSlabs += this->Step != Steps::Plan || this->Held.empty() ? 1 : 0;
   if (this->Step == Steps::Plan)
   {

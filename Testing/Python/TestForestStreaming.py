@@ -184,4 +184,36 @@ algorithm.SetAbortExecute(0)
 streamed.SMProxy.MarkDirty(streamed.SMProxy)
 streamed.UpdatePipeline()
 same(arrays_of(algorithm.GetOutputDataObject(0)), reference, "the update after an abort")
+
+# the bank above aborted mid-stream: the stream stops with an empty output (no endless requests);
+# the next update completes
+bank_algorithm = features.GetClientSideObject()
+streamed.RandomSeed = 8
+whole.RandomSeed = 8
+whole.UpdatePipeline()
+reference = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
+calls = []
+
+
+def abort_bank(obj, event):
+    calls.append(obj.GetProgress())
+    if len(calls) == 40 and not obj.GetAbortExecute():
+        obj.SetAbortExecuteAndUpdateTime()
+
+
+tag = bank_algorithm.AddObserver("ProgressEvent", abort_bank)
+with T.ErrorCatcher() as errors:
+    streamed.UpdatePipeline()
+    text = errors.text()
+bank_algorithm.RemoveObserver(tag)
+T.check(len(calls) >= 40, "the bank reported progress %d times" % len(calls))
+T.check("asked for" not in text, "an abort above is not an error of the stream: %r" % text)
+T.check(algorithm.GetOutputDataObject(0).GetNumberOfPoints() == 0,
+        "the bank aborted mid-stream: an empty output, not %d points (%r)" % (algorithm.GetOutputDataObject(0).GetNumberOfPoints(), text))
+bank_algorithm.SetAbortExecute(0)
+features.SMProxy.MarkDirty(features.SMProxy)
+with T.ErrorCatcher() as errors:
+    streamed.UpdatePipeline()
+T.check(errors.text() == "", "the update after the bank's abort: %r" % errors.text())
+same(arrays_of(algorithm.GetOutputDataObject(0)), reference, "the update after the bank's abort")
 print("streaming checks passed")
