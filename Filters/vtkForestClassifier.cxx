@@ -527,6 +527,13 @@ int vtkForestClassifier::RequestData(
     return 1;
   }
 
+  if (this->StreamVoxels < -1)
+  {
+    vtkErrorMacro(<< "StreamVoxels " << this->StreamVoxels
+                  << " is not valid: 0 (stream when the whole volume's features do not fit), -1 (never stream) or a "
+                     "number of voxels per slab.");
+    return vtkSparseVRParallel::Failed(*comm, { output });
+  }
   if (comm->size() > 1 && this->StreamVoxels > 0 && comm->rank() == 0)
   {
     vtkWarningMacro(<< "StreamVoxels " << this->StreamVoxels << " is not used on " << comm->size()

@@ -164,6 +164,10 @@ def forest_props(r, hostile):
     p["FeaturesPerSplit"] = choose(r, [0, 0, 1, 3, -1], [-2, 100], hostile)
     p["BalanceClasses"] = choose(r, [0, 1], [], hostile)
     p["RandomSeed"] = choose(r, [0, 3], [-1], hostile)
+    if r.random() < 0.4:
+        # streamed in slabs of a random thickness (a voxel count below, at or above a plane's)
+        p["StreamVoxels"] = choose(r, [0, -1, 1, 7, 50, 400, 5000], [-2, -1000], hostile)
+        p["KeepStreamedCodes"] = pick(r, [0, 1])
     if hostile and r.random() < 0.3:
         p["SeedArray"] = pick(r, ["Seeds", "Strokes", "Nope", "Intensity", ""])
     if hostile and r.random() < 0.3:

@@ -335,6 +335,20 @@ def run_case(case):
     if kind == "render":
         extra["render"] = render(proxy, case)
     errors, warnings = messages()
+    if kind == "forest" and case["props"].get("StreamVoxels", 0) > 0 and not errors and output is not None:
+        # a streamed classification is the whole-volume one bit for bit
+        whole = keep(ForestClassifier(Input=features, Seeds=seeds))
+        set_properties(whole, dict(case["props"], StreamVoxels=-1))
+        whole.UpdatePipeline()
+        reference = servermanager.Fetch(whole)
+        more_errors, _ = messages()
+        got = output.GetPointData().GetArray("Label")
+        want = reference.GetPointData().GetArray("Label") if reference is not None else None
+        if not more_errors and (got is None) != (want is None):
+            checks["problems"].append("streamed and whole-volume outputs differ in having labels")
+        elif not more_errors and got is not None and not np.array_equal(vtk_to_numpy(got), vtk_to_numpy(want)):
+            checks["problems"].append("streamed labels differ from the whole-volume path's at %d voxels"
+                                      % int(np.sum(vtk_to_numpy(got) != vtk_to_numpy(want))))
     check_output(case, output, inputs, checks, errors)
     return classify(case, proxy, output, errors, warnings, checks)
 
