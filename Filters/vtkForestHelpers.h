@@ -10,6 +10,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include "common/CodeBuffer.h"
 #include "forest/FeatureQuantiser.h"
 #include "forest/ForestModel.h"
 
@@ -64,7 +65,7 @@ public:
     std::size_t voxels = 0;
     std::uint64_t quantiserOwner = 0; // Apply Forest: the model whose quantiser made the codes
     sparsevr::forest::FeatureQuantiser quantiser;
-    std::vector<std::uint8_t> codes;
+    sparsevr::CodeBuffer codes; // voxel-major, F per voxel
     double seconds = 0.0;
     std::uint64_t generation = 0;
   };

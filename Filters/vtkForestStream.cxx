@@ -106,7 +106,7 @@ void vtkForestStream::Release()
 
 bool vtkForestStream::Codes::holds(const sparsevr::Extent& whole, const sparsevr::Extent& slab) const
 {
-  if (!this->codes || slab.dim(0) != whole.dim(0) || slab.dim(1) != whole.dim(1))
+  if (this->codes.empty() || slab.dim(0) != whole.dim(0) || slab.dim(1) != whole.dim(1))
   {
     return false;
   }
@@ -134,7 +134,7 @@ void vtkForestStream::KeepCodesFor(const sparsevr::forest::FeatureQuantiser& qua
     this->Kept.names = this->FeatureNames;
     this->Kept.edges = quantiser.edges;
   }
-  if (this->Kept.codes)
+  if (!this->Kept.codes.empty())
   {
     return;
   }
@@ -144,7 +144,7 @@ void vtkForestStream::KeepCodesFor(const sparsevr::forest::FeatureQuantiser& qua
     this->CodesBudget < 0.0 ? static_cast<double>(sparsevr::availableMemoryBytes()) / 3.0 : this->CodesBudget;
   if (bytes <= budget)
   {
-    this->Kept.codes.reset(new std::uint8_t[static_cast<std::size_t>(bytes)]);
+    this->Kept.codes.resize(static_cast<std::size_t>(bytes));
     this->Kept.planeCoded.assign(static_cast<std::size_t>(this->Whole.dim(2)), 0);
     this->Kept.planesCoded = 0;
   }
@@ -296,7 +296,7 @@ void vtkForestStream::Train(vtkForestClassifier* self)
   {
     quantiser.names = this->FeatureNames;
     quantiser.edges = this->Kept.edges;
-    seeds = sparsevr::forest::gatherSeeds(this->Kept.codes.get(), this->Whole.count(),
+    seeds = sparsevr::forest::gatherSeeds(this->Kept.codes.data(), this->Whole.count(),
       static_cast<int>(this->FeatureNames.size()), this->SeedLabels.data(), probes);
     this->SeedLabels.clear();
   }
@@ -337,13 +337,13 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
   const std::size_t F = this->FeatureNames.size();
   const sparsevr::forest::FeatureQuantiser& q = this->Model->quantiser;
   // whole planes go to the kept codes (when kept), anything else to a buffer of its own
-  const bool keep = this->Kept.codes && this->Kept.edges == q.edges && slab.dim(0) == this->Whole.dim(0) &&
+  const bool keep = !this->Kept.codes.empty() && this->Kept.edges == q.edges && slab.dim(0) == this->Whole.dim(0) &&
     slab.dim(1) == this->Whole.dim(1);
   std::vector<std::uint8_t> buffer;
   std::uint8_t* codes = nullptr;
   if (keep)
   {
-    codes = this->Kept.codes.get() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F;
+    codes = this->Kept.codes.data() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F;
   }
   else
   {
@@ -501,7 +501,7 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
       if (this->Kept.holds(this->Whole, slab) && this->Kept.edges == this->Model->quantiser.edges)
       {
         const std::size_t F = this->FeatureNames.size();
-        this->PredictCodes(this->Kept.codes.get() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F, slab);
+        this->PredictCodes(this->Kept.codes.data() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F, slab);
       }
       else if (!data.contains(slab))
       {

@@ -89,10 +89,10 @@ private:
     std::uint64_t features = 0;
     std::vector<std::string> names;
     std::vector<std::vector<float>> edges; // the quantiser that made them
-    std::unique_ptr<std::uint8_t[]> codes; // voxel-major over Whole (pages touched as planes are coded)
+    sparsevr::CodeBuffer codes; // voxel-major over Whole (pages touched as planes are coded)
     std::vector<std::uint8_t> planeCoded;  // per z plane of Whole
     std::size_t planesCoded = 0;
-    bool complete() const { return this->codes && this->planesCoded == this->planeCoded.size(); }
+    bool complete() const { return !this->codes.empty() && this->planesCoded == this->planeCoded.size(); }
     bool holds(const sparsevr::Extent& whole, const sparsevr::Extent& slab) const;
   };
   Codes Kept;

@@ -14,6 +14,7 @@ set_target_properties(SparseVRKernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(SparseVRKernels PRIVATE $<$<CONFIG:Release>:-O3>)
 
 target_sources(SparseVRKernels PRIVATE
+  common/CodeBuffer.cxx
   common/Communicator.cxx
   common/FloatSort.cxx
   common/HaloExchange.cxx
