@@ -5,7 +5,8 @@
 //                      [--distributions gaussian,sparse,heavy,bank] [--double] [--row 512]
 //
 // Per distribution and feature count: seconds of fit() (sampling, sorting, edges), of allocating
-// the codes as the Forest Classifier does (and on huge pages), and of encode() (every voxel's codes, best of the
+// and first touching the codes as a zero-filled std::vector and as the Forest Classifier's
+// CodeBuffer (on transparent huge pages), and of encode() (every voxel's codes, best of the
 // repeats) per thread count, as values per second, against a floor measured in the same run
 // (reading every float feature value once and writing every code once), and of encode() called
 // row by row (rows of --row voxels, 512 unless given).
@@ -22,6 +23,7 @@
 #include "common/FloatSort.h"
 #include "common/Parallel.h"
 #include "common/Random.h"
+#include "common/CodeBuffer.h"
 #include "forest/FeatureQuantiser.h"
 
 #include <algorithm>
@@ -114,28 +116,6 @@ std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes)
     h = (h ^ b) * 0x100000001b3ull;
   }
   return h;
-}
-
-// Seconds to map and first touch `bytes` on transparent huge pages (Linux; -1 elsewhere): what the
-// page faults of a 4 KB-page allocation cost, by difference.
-double hugePageTouchSeconds(std::size_t bytes)
-{
-#ifdef __linux__
-  const double t = now();
-  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (p == MAP_FAILED)
-  {
-    return -1.0;
-  }
-  madvise(p, bytes, MADV_HUGEPAGE);
-  std::memset(p, 0, bytes);
-  const double seconds = now() - t;
-  munmap(p, bytes);
-  return seconds;
-#else
-  (void)bytes;
-  return -1.0;
-#endif
 }
 
 // Reads every value once and writes every code once, in the voxel blocks encode() uses: what no
@@ -237,11 +217,18 @@ int main(int argc, char** argv)
         }
         names[f] = "f" + std::to_string(f);
       }
-      // as the Forest Classifier allocates them (zero-filled on one thread: every page touched)
-      const double t0 = now();
+      // a zero-filled vector (every page touched on one thread), against the classifier's
+      // CodeBuffer touched once (encode() touches its pages as it writes them)
+      double t0 = now();
       std::vector<std::uint8_t> codes(n * F);
       const double allocate = now() - t0;
-      const double allocateHuge = hugePageTouchSeconds(n * F);
+      t0 = now();
+      {
+        sparsevr::CodeBuffer buffer;
+        buffer.resize(n * F);
+        std::memset(buffer.data(), 0, n * F);
+      }
+      const double allocateHuge = now() - t0;
       double fit = 1e30;
       FeatureQuantiser q;
       for (int r = 0; r < repeats; ++r)
@@ -250,7 +237,8 @@ int main(int argc, char** argv)
         q = FeatureQuantiser::fit(columns, names, n);
         fit = std::min(fit, now() - t);
       }
-      std::printf("%s, %zu features (%.0f M values): fit %.3f s; allocating the codes %.3f s (on 2 MB pages %.3f s)\n",
+      std::printf("%s, %zu features (%.0f M values): fit %.3f s; codes allocated and touched: zero-filled vector %.3f s, "
+                  "CodeBuffer %.3f s\n",
         distribution.c_str(), F, static_cast<double>(n * F) * 1e-6, fit, allocate, allocateHuge);
       std::uint64_t hash = 0;
       for (const std::string& ts : splitList(threadList))
