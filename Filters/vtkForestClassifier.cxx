@@ -124,19 +124,13 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   }
   in.dataExtent = sparsevr::Extent::fromArray(input->GetExtent());
   std::string gridError;
-  if (!vtkSparseVRDataUtilities::CheckSameGrid(inInfo, input, "Input", seedsInfo, seedsImage, "Seeds dataset",
-        "Make the seeds on the feature volume (e.g. Scribble or Seeds From Labels with it, or with the volume the "
-        "features were computed from, as input) or resample them onto it (Resample To Image).",
-        gridError))
+  if (!vtkForestHelpers::CheckSeedsGrid(inInfo, input, seedsInfo, seedsImage, gridError))
   {
     return gridError;
   }
   if (names.empty())
   {
-    return "The Input has no feature arrays (none is marked as a SparseVR feature). Compute features first "
-           "(Intensity Features or Hierarchical CSC Features), or name the arrays to use in FeatureArrays. Point "
-           "arrays: " +
-      vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
+    return vtkForestHelpers::NoFeaturesError(input);
   }
   std::string error;
   if (!vtkForestHelpers::CollectFeatures(input, names, in.features, error) && input->GetNumberOfPoints() > 0)

@@ -316,3 +316,20 @@ std::string vtkForestHelpers::DegenerateForestNotice(
   }
   return degenerate;
 }
+
+bool vtkForestHelpers::CheckSeedsGrid(
+  vtkInformation* inputInfo, vtkImageData* input, vtkInformation* seedsInfo, vtkImageData* seeds, std::string& error)
+{
+  return vtkSparseVRDataUtilities::CheckSameGrid(inputInfo, input, "Input", seedsInfo, seeds, "Seeds dataset",
+    "Make the seeds on the feature volume (e.g. Scribble or Seeds From Labels with it, or with the volume the "
+    "features were computed from, as input) or resample them onto it (Resample To Image).",
+    error);
+}
+
+std::string vtkForestHelpers::NoFeaturesError(vtkImageData* input)
+{
+  return "The Input has no feature arrays (none is marked as a SparseVR feature). Compute features first "
+         "(Filter Bank Features, Intensity Features or Hierarchical CSC Features), or name the arrays to use in "
+         "FeatureArrays. Point arrays: " +
+    vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
+}

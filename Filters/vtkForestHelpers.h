@@ -22,6 +22,7 @@
 class vtkFieldData;
 class vtkForestClassifier;
 class vtkImageData;
+class vtkInformation;
 
 namespace sparsevr
 {
@@ -114,6 +115,12 @@ public:
   static sparsevr::forest::ForestParameters ParametersOf(vtkForestClassifier* classifier);
   /// The parameters as text (for a cache key).
   static std::string DescribeParameters(const sparsevr::forest::ForestParameters& parameters);
+
+  /// The seeds on the features' grid (vtkSparseVRDataUtilities::CheckSameGrid, with what to do).
+  static bool CheckSeedsGrid(vtkInformation* inputInfo, vtkImageData* input, vtkInformation* seedsInfo,
+    vtkImageData* seeds, std::string& error);
+  /// Why an input without feature arrays cannot be classified, listing its point arrays.
+  static std::string NoFeaturesError(vtkImageData* input);
 
   /// Warnings about classes without seeds or with a single seed voxel (empty when none).
   static std::string SeedWarnings(const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames);

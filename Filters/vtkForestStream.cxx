@@ -179,10 +179,7 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
                         "Labels on the same grid).";
     return false;
   }
-  if (!vtkSparseVRDataUtilities::CheckSameGrid(featuresInfo, features, "Input", seedsInfo, seeds, "Seeds dataset",
-        "Make the seeds on the feature volume (e.g. Scribble or Seeds From Labels with it, or with the volume the "
-        "features were computed from, as input) or resample them onto it (Resample To Image).",
-        error))
+  if (!vtkForestHelpers::CheckSeedsGrid(featuresInfo, features, seedsInfo, seeds, error))
   {
     return false;
   }
@@ -215,9 +212,7 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
   std::sort(this->FeatureNames.begin(), this->FeatureNames.end());
   if (this->FeatureNames.empty())
   {
-    error = "The Input has no feature arrays (none is marked as a SparseVR feature). Compute features first "
-            "(Intensity Features or Filter Bank Features), or name the arrays to use in FeatureArrays. Point arrays: " +
-      vtkSparseVRDataUtilities::ListPointArrays(features) + ".";
+    error = vtkForestHelpers::NoFeaturesError(features);
     return false;
   }
   std::vector<std::string> given = vtkSparseVRDataUtilities::GetLabelNames(seeds->GetFieldData());
