@@ -338,6 +338,11 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   // rest (at most a quarter of all), so that the codes are not crowded out by thick slabs
   const double voxels = static_cast<double>(whole.count());
   const double outputs = voxels * 4.0 * 11.0, codes = voxels * perVoxel / 4.0;
+  const double plane = static_cast<double>(whole.dim(0)) * static_cast<double>(whole.dim(1)) * perVoxel * 1.25;
+  if (outputs + plane > available)
+  {
+    return 0; // not even one plane beside the classification: the whole-volume path's guard refuses
+  }
   const bool keep = this->KeepStreamedCodes && codes <= available / 3.0;
   this->StreamCodesBudget = keep ? codes : 0.0;
   const double slabBudget = std::min(available / 4.0, (available - outputs - (keep ? codes : 0.0)) / 3.0);
