@@ -45,12 +45,10 @@ struct TrainingKey
   std::uint64_t codes = 0;
   std::uint64_t seedHash = 0;
   std::size_t seeds = 0;
-  int trees = -1, maxDepth = -1, minLeaf = -1, perSplit = -1, seed = 0;
-  bool balance = false;
+  std::string parameters; // vtkForestHelpers::DescribeParameters
   bool operator==(const TrainingKey& o) const
   {
-    return std::tie(codes, seedHash, seeds, trees, maxDepth, minLeaf, perSplit, seed, balance) ==
-      std::tie(o.codes, o.seedHash, o.seeds, o.trees, o.maxDepth, o.minLeaf, o.perSplit, o.seed, o.balance);
+    return std::tie(codes, seedHash, seeds, parameters) == std::tie(o.codes, o.seedHash, o.seeds, o.parameters);
   }
 };
 
@@ -59,18 +57,6 @@ std::string describeExtent(const sparsevr::Extent& e)
   std::ostringstream out;
   out << e.lo(0) << ".." << e.hi(0) << " " << e.lo(1) << ".." << e.hi(1) << " " << e.lo(2) << ".." << e.hi(2);
   return out.str();
-}
-
-// the seeds' identity: their voxels (in the whole volume) and labels, in voxel order
-std::uint64_t hashSeeds(const sparsevr::forest::SeedSet& seeds)
-{
-  std::uint64_t h = 0x9E3779B97F4A7C15ull;
-  for (std::size_t i = 0; i < seeds.voxels.size(); ++i)
-  {
-    h = sparsevr::splitmix64(h ^ (static_cast<std::uint64_t>(seeds.voxels[i]) * 0x100000001B3ull) ^
-      static_cast<std::uint64_t>(seeds.labels[i] + 1));
-  }
-  return h;
 }
 
 struct Inputs
@@ -618,13 +604,8 @@ int vtkForestClassifier::RequestData(
       : sparsevr::forest::gatherSeeds(cache.codes.codes.data(), voxels, F, in.seedLabels.data());
     TrainingKey key;
     key.codes = cache.codes.generation;
-    key.seedHash = comm->rank() == 0 ? hashSeeds(seeds) : 0;
-    key.trees = this->NumberOfTrees;
-    key.maxDepth = this->MaxDepth;
-    key.minLeaf = this->MinSamplesLeaf;
-    key.perSplit = this->FeaturesPerSplit;
-    key.seed = this->RandomSeed;
-    key.balance = this->BalanceClasses;
+    key.seedHash = comm->rank() == 0 ? vtkForestHelpers::HashSeeds(seeds) : 0;
+    key.parameters = vtkForestHelpers::DescribeParameters(vtkForestHelpers::ParametersOf(this));
     key.seeds = seeds.n;
     const int L = seeds.numberOfClasses;
     classNames = vtkForestHelpers::CompleteClassNames(in.classNames, L);

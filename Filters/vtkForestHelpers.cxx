@@ -17,6 +17,7 @@
 #include "vtkStringArray.h"
 
 #include "common/ClassNames.h"
+#include "common/Random.h"
 #include "forest/ForestTrainer.h"
 
 #include <sstream>
@@ -255,6 +256,17 @@ sparsevr::forest::ForestParameters vtkForestHelpers::ParametersOf(vtkForestClass
   params.balanceClasses = self->GetBalanceClasses();
   params.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(self->GetRandomSeed()));
   return params;
+}
+
+std::uint64_t vtkForestHelpers::HashSeeds(const sparsevr::forest::SeedSet& seeds)
+{
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (std::size_t i = 0; i < seeds.voxels.size(); ++i)
+  {
+    h = sparsevr::splitmix64(h ^ (static_cast<std::uint64_t>(seeds.voxels[i]) * 0x100000001B3ull) ^
+      static_cast<std::uint64_t>(seeds.labels[i] + 1));
+  }
+  return h;
 }
 
 std::string vtkForestHelpers::DescribeParameters(const sparsevr::forest::ForestParameters& p)

@@ -113,6 +113,8 @@ public:
 
   /// The classifier's training parameters.
   static sparsevr::forest::ForestParameters ParametersOf(vtkForestClassifier* classifier);
+  /// The seeds' identity (for a cache key): their voxels (in the whole volume) and labels.
+  static std::uint64_t HashSeeds(const sparsevr::forest::SeedSet& seeds);
   /// The parameters as text (for a cache key).
   static std::string DescribeParameters(const sparsevr::forest::ForestParameters& parameters);
 

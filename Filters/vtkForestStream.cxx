@@ -41,12 +41,6 @@ std::vector<sparsevr::Extent> slabsOf(const sparsevr::Extent& e, int planes)
   return slabs;
 }
 
-// Kernel columns over the features image's extent; false with a message when an array is missing.
-bool columnsOf(vtkImageData* features, const std::vector<std::string>& names, vtkForestHelpers::Features& out,
-  std::string& error)
-{
-  return vtkForestHelpers::CollectFeatures(features, names, out, error);
-}
 } // namespace
 
 int vtkForestStream::PlanesFor(const sparsevr::Extent& whole, double bytesPerVoxel, double bytes)
@@ -150,23 +144,19 @@ void vtkForestStream::KeepCodesFor(const sparsevr::forest::FeatureQuantiser& qua
   }
 }
 
-void vtkForestStream::PlanSample(
-  vtkForestClassifier* self, const std::vector<std::string>& given, std::uint64_t featuresKey)
+void vtkForestStream::PlanSample(std::uint64_t featuresKey, bool probes)
 {
-  // the training sample: bad seeds are refused here, before any slab is computed
-  // probes only for an automatic forest size (a fixed size does not read them): another stroke
-  // then needs only the slabs of its own voxels
+  // the training sample: bad seeds are refused here, before any slab is computed; probes only
+  // for an automatic forest size (a fixed size does not read them), so that another stroke then
+  // needs only the slabs of its own voxels
   auto sample = std::make_unique<sparsevr::forest::TrainingSample>(this->SeedLabels.data(), this->Whole,
-    this->FeatureNames, sparsevr::forest::QuantiserSampleSize, self->GetNumberOfTrees() <= 0 ? sparsevr::forest::MaxProbes : 0);
+    this->FeatureNames, sparsevr::forest::QuantiserSampleSize, probes ? sparsevr::forest::MaxProbes : 0);
   if (this->Sample && this->SampleFeatures == featuresKey)
   {
     sample->carryOver(*this->Sample);
   }
   this->Sample = std::move(sample);
   this->SampleFeatures = featuresKey;
-  this->ClassNames = vtkForestHelpers::CompleteClassNames(given, this->Sample->seedVoxels().numberOfClasses);
-  self->WarnNotice(sparsevr::renamedClassesNotice(given, this->ClassNames));
-  self->WarnNotice(vtkForestHelpers::SeedWarnings(this->Sample->seedVoxels(), this->ClassNames));
 }
 
 bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
@@ -227,31 +217,24 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
   {
     this->Kept = Codes();
   }
+  sparsevr::forest::SeedSet kept;
   if (this->KeptCodesValid(featuresKey))
   {
     this->FromKeptCodes = true;
-    const sparsevr::forest::SeedSet counts = sparsevr::forest::seedVoxels(
+    kept = sparsevr::forest::seedVoxels(
       this->SeedLabels.data(), this->Whole.count(), static_cast<int>(this->FeatureNames.size()));
-    this->ClassNames = vtkForestHelpers::CompleteClassNames(given, counts.numberOfClasses);
-    self->WarnNotice(sparsevr::renamedClassesNotice(given, this->ClassNames));
-    self->WarnNotice(vtkForestHelpers::SeedWarnings(counts, this->ClassNames));
   }
   else
   {
-    this->PlanSample(self, given, featuresKey);
+    this->PlanSample(featuresKey, self->GetNumberOfTrees() <= 0);
   }
+  const sparsevr::forest::SeedSet& seedSet = this->FromKeptCodes ? kept : this->Sample->seedVoxels();
+  this->ClassNames = vtkForestHelpers::CompleteClassNames(given, seedSet.numberOfClasses);
+  self->WarnNotice(sparsevr::renamedClassesNotice(given, this->ClassNames));
+  self->WarnNotice(vtkForestHelpers::SeedWarnings(seedSet, this->ClassNames));
 
-  std::uint64_t h = 0x9E3779B97F4A7C15ull;
-  for (std::size_t v = 0; v < this->SeedLabels.size(); ++v)
-  {
-    if (this->SeedLabels[v] != 0)
-    {
-      h = sparsevr::splitmix64(h ^ (static_cast<std::uint64_t>(v) * 0x100000001B3ull) ^
-        static_cast<std::uint64_t>(this->SeedLabels[v] + 1));
-    }
-  }
   std::ostringstream key;
-  key << featuresKey << " " << h << " " << vtkForestHelpers::DescribeParameters(vtkForestHelpers::ParametersOf(self));
+  key << featuresKey << " " << vtkForestHelpers::HashSeeds(seedSet) << " " << vtkForestHelpers::DescribeParameters(vtkForestHelpers::ParametersOf(self));
   for (const auto& n : this->FeatureNames)
   {
     key << " " << n;
@@ -324,7 +307,7 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
   const auto start = std::chrono::steady_clock::now();
   vtkForestHelpers::Features in;
   std::string error;
-  if (!columnsOf(features, this->FeatureNames, in, error))
+  if (!vtkForestHelpers::CollectFeatures(features, this->FeatureNames, in, error))
   {
     throw sparsevr::InputError(error);
   }
@@ -391,7 +374,7 @@ void vtkForestStream::PredictCodes(const std::uint8_t* codes, const sparsevr::Ex
   this->Recomputed[2] = 1;
 }
 
-void vtkForestStream::Finish(vtkForestClassifier* self, vtkImageData* features, vtkImageData* seeds, vtkImageData* output)
+void vtkForestStream::Finish(vtkImageData* features, vtkImageData* seeds, vtkImageData* output)
 {
   this->Out.CacheRanges();
   this->Out.seconds = this->PredictSeconds;
@@ -404,13 +387,12 @@ void vtkForestStream::Finish(vtkForestClassifier* self, vtkImageData* features, 
   this->Out.Attach(output);
   vtkForestHelpers::AddClassificationFieldData(output->GetFieldData(), *this->Model, seeds->GetFieldData(),
     this->QuantiseSeconds, this->TrainSeconds, this->PredictSeconds, this->Recomputed);
-  vtkForestHelpers::AddValue(output->GetFieldData(), "StreamedSlabs", static_cast<double>(this->Slabs()));
+  vtkForestHelpers::AddValue(output->GetFieldData(), "StreamedSlabs", static_cast<double>(this->TrainSlabs.size() + this->PredictSlabs.size()));
   vtkForestHelpers::AddValue(output->GetFieldData(), "TrainedSlabs", static_cast<double>(this->TrainSlabs.size()));
   vtkForestHelpers::AddValue(output->GetFieldData(), "ComputedSlabs", static_cast<double>(this->ComputedSlabs));
   vtkForestHelpers::AddValue(output->GetFieldData(), "KeptCodePlanes", static_cast<double>(this->Kept.planesCoded));
   this->Out = vtkForestHelpers::Prediction();
   this->Step = Steps::Idle;
-  (void)self;
 }
 
 bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
@@ -441,6 +423,9 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
       this->Stop();
       return false;
     }
+    sparsevr::requireMemory(sparsevr::bytesFor(this->Target.count(), 4 * (this->ClassNames.size() + 3)),
+      "The Forest Classifier", "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
+      "Ask for less of the volume (Extract Subset) or free memory.");
     this->Out.Allocate(this->Target.count(), this->ClassNames);
     this->Step = Steps::Train;
     this->Next = 0;
@@ -456,7 +441,7 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
     {
       if (!haveColumns && !data.empty() && this->Sample && !this->FromKeptCodes)
       {
-        if (!columnsOf(features, this->FeatureNames, columns, error))
+        if (!vtkForestHelpers::CollectFeatures(features, this->FeatureNames, columns, error))
         {
           this->Stop();
           return false;
@@ -489,7 +474,7 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
     {
       if (this->Next >= this->PredictSlabs.size())
       {
-        this->Finish(self, features, seeds, output);
+        this->Finish(features, seeds, output);
         return false;
       }
       const sparsevr::Extent& slab = this->PredictSlabs[this->Next];

@@ -57,9 +57,6 @@ public:
   /// Drops everything kept between executions.
   void Release();
 
-  /// What the last execution did, for the field data and the notice.
-  int Slabs() const { return static_cast<int>(this->TrainSlabs.size() + this->PredictSlabs.size()); }
-  int TrainedSlabs() const { return static_cast<int>(this->TrainSlabs.size()); }
 
 private:
   enum class Steps { Idle, Plan, Train, Predict };
@@ -104,13 +101,13 @@ private:
 
   vtkForestHelpers::Prediction Out;
 
-  void PlanSample(vtkForestClassifier* self, const std::vector<std::string>& given, std::uint64_t featuresKey);
+  void PlanSample(std::uint64_t featuresKey, bool probes);
   bool Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
     vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error);
   void Train(vtkForestClassifier* self);
   void Predict(vtkImageData* features, const sparsevr::Extent& slab);
   void PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& slab);
-  void Finish(vtkForestClassifier* self, vtkImageData* features, vtkImageData* seeds, vtkImageData* output);
+  void Finish(vtkImageData* features, vtkImageData* seeds, vtkImageData* output);
 };
 
 #endif

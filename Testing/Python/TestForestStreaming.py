@@ -216,4 +216,17 @@ with T.ErrorCatcher() as errors:
     streamed.UpdatePipeline()
 T.check(errors.text() == "", "the update after the bank's abort: %r" % errors.text())
 same(arrays_of(algorithm.GetOutputDataObject(0)), reference, "the update after the bank's abort")
+
+# a StreamVoxels outside its domain is refused, naming the values that work
+bad = ForestClassifier(Input=features, Seeds=painted, NumberOfTrees=3, StreamVoxels=-2)
+with T.ErrorCatcher() as errors:
+    bad.UpdatePipeline()
+    T.check("StreamVoxels -2 is not valid" in errors.text() and "-1 (never stream)" in errors.text(),
+            "the refusal of StreamVoxels -2: %r" % errors.text())
+
+# an extent outside the whole extent is refused by the executive, naming both
+with T.ErrorCatcher() as errors:
+    streamed.GetClientSideObject().UpdateExtent([0, NX - 1, 0, NY - 1, NZ + 2, NZ + 5])
+    T.check("is outside the whole extent" in errors.text() and "%d %d" % (NZ + 2, NZ + 5) in errors.text(),
+            "a request outside the volume: %r" % errors.text())
 print("streaming checks passed")
