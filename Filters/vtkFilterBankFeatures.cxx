@@ -347,9 +347,7 @@ int vtkFilterBankFeatures::RequestData(
   {
     for (const auto& name : names)
     {
-      auto a = vtkSmartPointer<vtkFloatArray>::New();
-      a->SetName(name.c_str());
-      a->SetNumberOfTuples(static_cast<vtkIdType>(outExtent.count()));
+      auto a = vtkSparseVRDataUtilities::NewFloatArray(name, outExtent.count());
       vtkSparseVRKeys::MarkAsFeature(a);
       pointers.push_back(a->GetPointer(0));
       arrays.push_back(a);
@@ -389,7 +387,7 @@ int vtkFilterBankFeatures::RequestData(
   if (outExtent != dataExtent)
   {
     // drop the ghost layers read for the kernels (and those another consumer asked for)
-    output->Crop(outExtent.e.data());
+    vtkSparseVRDataUtilities::CropImage(output, outExtent.e.data());
   }
   vtkPointData* pd = output->GetPointData();
   for (auto& a : arrays)

@@ -118,21 +118,15 @@ sparsevr::forest::PredictionOutput vtkForestHelpers::Prediction::Allocate(
   sparsevr::forest::PredictionOutput out;
   for (const std::string& name : sparsevr::classArrayNames(classNames, static_cast<int>(classNames.size())))
   {
-    vtkNew<vtkFloatArray> p;
-    p->SetName(name.c_str());
-    p->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+    vtkSmartPointer<vtkFloatArray> p = vtkSparseVRDataUtilities::NewFloatArray(name, voxels);
     out.probability.push_back(p->GetPointer(0));
     this->probability.emplace_back(p);
   }
   this->label = vtkSmartPointer<vtkIntArray>::New();
   this->label->SetName(vtkSparseVRDataUtilities::LabelArrayName());
   this->label->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
-  this->confidence = vtkSmartPointer<vtkFloatArray>::New();
-  this->confidence->SetName("Confidence");
-  this->confidence->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
-  this->uncertainty = vtkSmartPointer<vtkFloatArray>::New();
-  this->uncertainty->SetName("Uncertainty");
-  this->uncertainty->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  this->confidence = vtkSparseVRDataUtilities::NewFloatArray("Confidence", voxels);
+  this->uncertainty = vtkSparseVRDataUtilities::NewFloatArray("Uncertainty", voxels);
   out.label = this->label->GetPointer(0);
   out.confidence = this->confidence->GetPointer(0);
   out.uncertainty = this->uncertainty->GetPointer(0);

@@ -1069,7 +1069,7 @@ struct vtkHierarchicalCSCFeatures::Run
     }
     else if (this->Piece != this->DataExtent)
     {
-      this->Output->Crop(this->Piece.e.data());
+      vtkSparseVRDataUtilities::CropImage(this->Output, this->Piece.e.data());
     }
     vtkPointData* pd = this->Output->GetPointData();
     std::vector<vtkDataArray*> added(this->Arrays.begin(), this->Arrays.end());

@@ -117,9 +117,7 @@ int vtkIntensityFeatures::RequestData(
   std::vector<float*> outputs;
   for (const auto& name : names)
   {
-    auto a = vtkSmartPointer<vtkFloatArray>::New();
-    a->SetName(name.c_str());
-    a->SetNumberOfTuples(static_cast<vtkIdType>(outPiece.count()));
+    auto a = vtkSparseVRDataUtilities::NewFloatArray(name, outPiece.count());
     vtkSparseVRKeys::MarkAsFeature(a);
     outputs.push_back(a->GetPointer(0));
     arrays.push_back(a);
@@ -159,7 +157,7 @@ int vtkIntensityFeatures::RequestData(
   if (outPiece != sparsevr::Extent::fromArray(input->GetExtent()))
   {
     // drop the ghost layers read for the stencils
-    output->Crop(outPiece.e.data());
+    vtkSparseVRDataUtilities::CropImage(output, outPiece.e.data());
   }
   vtkPointData* pd = output->GetPointData();
   for (auto& a : arrays)

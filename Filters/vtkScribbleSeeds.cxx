@@ -223,7 +223,7 @@ int vtkScribbleSeeds::RequestData(
   }
   else if (piece != dataExtent)
   {
-    output->Crop(piece.e.data());
+    vtkSparseVRDataUtilities::CropImage(output, piece.e.data());
   }
   output->GetPointData()->RemoveArray(this->SeedArrayName.c_str());
   output->GetPointData()->AddArray(seeds);

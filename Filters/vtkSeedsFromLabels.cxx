@@ -191,7 +191,7 @@ int vtkSeedsFromLabels::RequestData(
   else if (outExtent != sparsevr::Extent::fromArray(input->GetExtent()))
   {
     // drop the ghost layers read for the erosion
-    output->Crop(outExtent.e.data());
+    vtkSparseVRDataUtilities::CropImage(output, outExtent.e.data());
   }
   output->GetPointData()->RemoveArray(this->SeedArrayName.c_str());
   output->GetPointData()->AddArray(seeds);

@@ -18,12 +18,14 @@
 
 #include "common/ArrayRoles.h"
 #include "common/Errors.h"
+#include "common/HugePages.h"
 #include "common/Memory.h"
 #include "seeds/GridGeometry.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -512,6 +514,57 @@ bool plainRange(const T* v, vtkIdType n, double range[2], double finite[2])
   return n > 0;
 }
 
+// Floats, the features' type: one branch-free vector pass for the range and whether a NaN is
+// there (2.5 ns a value became about 0.2 in a streamed classification, where every slab's 50
+// arrays are new); the finite range needs a second pass only when the range is infinite.
+bool plainRange(const float* v, vtkIdType n, double range[2], double finite[2])
+{
+  if (n <= 0)
+  {
+    return false;
+  }
+  constexpr int Lanes = 8;
+  float lo[Lanes], hi[Lanes];
+  bool nan = false;
+  for (int l = 0; l < Lanes; ++l)
+  {
+    lo[l] = std::numeric_limits<float>::infinity();
+    hi[l] = -std::numeric_limits<float>::infinity();
+  }
+  vtkIdType i = 0;
+  for (; i + Lanes <= n; i += Lanes)
+  {
+    for (int l = 0; l < Lanes; ++l)
+    {
+      const float x = v[i + l];
+      nan |= x != x;
+      lo[l] = x < lo[l] ? x : lo[l];
+      hi[l] = x > hi[l] ? x : hi[l];
+    }
+  }
+  for (; i < n; ++i)
+  {
+    const float x = v[i];
+    nan |= x != x;
+    lo[0] = x < lo[0] ? x : lo[0];
+    hi[0] = x > hi[0] ? x : hi[0];
+  }
+  if (nan)
+  {
+    return false; // NaN: leave it to VTK, which defines the range with NaN
+  }
+  range[0] = *std::min_element(lo, lo + Lanes);
+  range[1] = *std::max_element(hi, hi + Lanes);
+  if (std::isfinite(range[0]) && std::isfinite(range[1]))
+  {
+    finite[0] = range[0];
+    finite[1] = range[1];
+    return true;
+  }
+  double r[2];
+  return plainRange<float>(v, n, r, finite);
+}
+
 void cache(vtkDataArray* array, vtkInformationInformationVectorKey* key, const double range[2])
 {
   vtkNew<vtkInformationVector> components;
@@ -529,11 +582,11 @@ bool vtkSparseVRDataUtilities::ComputeRange(vtkDataArray* array, double range[2]
   }
   if (auto f = vtkFloatArray::SafeDownCast(array))
   {
-    return plainRange(f->GetPointer(0), f->GetNumberOfTuples(), range, finite);
+    return plainRange(static_cast<const float*>(f->GetPointer(0)), f->GetNumberOfTuples(), range, finite);
   }
   if (auto i = vtkIntArray::SafeDownCast(array))
   {
-    return plainRange(i->GetPointer(0), i->GetNumberOfTuples(), range, finite);
+    return plainRange<int>(i->GetPointer(0), i->GetNumberOfTuples(), range, finite);
   }
   return false;
 }
@@ -571,4 +624,74 @@ void vtkSparseVRDataUtilities::ComputeAndCacheRange(vtkDataArray* array)
   {
     CacheRange(array, range, finite);
   }
+}
+
+vtkSmartPointer<vtkFloatArray> vtkSparseVRDataUtilities::NewFloatArray(const std::string& name, std::size_t tuples)
+{
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name.c_str());
+  if (tuples > 0)
+  {
+    float* values = static_cast<float*>(sparsevr::allocateOnHugePages(tuples * sizeof(float)));
+    a->SetArray(values, static_cast<vtkIdType>(tuples), 0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+    a->SetArrayFreeFunction(&sparsevr::releaseHugePages);
+  }
+  return a;
+}
+
+void vtkSparseVRDataUtilities::CropImage(vtkImageData* image, const int extent[6])
+{
+  const sparsevr::Extent from = sparsevr::Extent::fromArray(image->GetExtent());
+  const sparsevr::Extent to = sparsevr::Extent::fromArray(extent).intersect(from);
+  if (from.empty() || to.empty() || to == from)
+  {
+    image->Crop(extent); // VTK's answers for these (nothing to do, or an empty image)
+    return;
+  }
+  vtkPointData* pd = image->GetPointData();
+  bool rows = image->GetCellData()->GetNumberOfArrays() == 0;
+  for (int i = 0; rows && i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = pd->GetArray(i);
+    rows = a && a->HasStandardMemoryLayout() && a->GetNumberOfTuples() == static_cast<vtkIdType>(from.count());
+  }
+  if (!rows)
+  {
+    image->Crop(extent);
+    return;
+  }
+  vtkNew<vtkPointData> cropped;
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = pd->GetArray(i);
+    vtkSmartPointer<vtkDataArray> c = vtkSmartPointer<vtkDataArray>::Take(a->NewInstance());
+    c->SetNumberOfComponents(a->GetNumberOfComponents());
+    c->SetName(a->GetName());
+    c->CopyComponentNames(a);
+    if (a->HasInformation())
+    {
+      c->CopyInformation(a->GetInformation(), 1); // without the cached ranges (VTK drops them)
+    }
+    c->SetNumberOfTuples(static_cast<vtkIdType>(to.count()));
+    const std::size_t tuple = static_cast<std::size_t>(a->GetDataTypeSize()) * a->GetNumberOfComponents();
+    const std::size_t row = tuple * static_cast<std::size_t>(to.dim(0));
+    const char* src = static_cast<const char*>(a->GetVoidPointer(0));
+    char* dst = static_cast<char*>(c->GetVoidPointer(0));
+    for (int k = to.lo(2); k <= to.hi(2); ++k)
+    {
+      for (int j = to.lo(1); j <= to.hi(1); ++j)
+      {
+        std::memcpy(dst + tuple * to.index(to.lo(0), j, k), src + tuple * from.index(to.lo(0), j, k), row);
+      }
+    }
+    const int added = cropped->AddArray(c);
+    const int attribute = pd->IsArrayAnAttribute(i);
+    if (attribute >= 0)
+    {
+      cropped->SetActiveAttribute(added, attribute);
+    }
+  }
+  int cut[6] = { to.e[0], to.e[1], to.e[2], to.e[3], to.e[4], to.e[5] };
+  image->SetExtent(cut);
+  pd->ShallowCopy(cropped);
 }

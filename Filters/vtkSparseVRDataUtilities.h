@@ -5,6 +5,8 @@
 #ifndef vtkSparseVRDataUtilities_h
 #define vtkSparseVRDataUtilities_h
 
+#include "vtkSmartPointer.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 class vtkDataArray;
 class vtkDataObject;
 class vtkDataSet;
+class vtkFloatArray;
 class vtkFieldData;
 class vtkImageData;
 class vtkInformation;
@@ -77,6 +80,22 @@ public:
   /// Every filter that adds feature arrays calls it: ParaView gathers the range of each one
   /// before the next filter can be set up (e.g. when a Forest Classifier is added).
   static void ComputeAndCacheRanges(const std::vector<vtkDataArray*>& arrays);
+
+  /**
+   * A float array of `tuples` uninitialised values on transparent huge pages
+   * (sparsevr::allocateOnHugePages, which it frees): for the arrays a filter fills completely. Through 4 KiB
+   * pages the first touch of a new array was a sixth of a streamed classification's time
+   * (perf, 256^3 in slabs), since every slab's arrays are new.
+   */
+  static vtkSmartPointer<vtkFloatArray> NewFloatArray(const std::string& name, std::size_t tuples);
+
+  /**
+   * vtkImageData::Crop, with each point array copied a row (an x run) at a time: VTK 9.2's
+   * Crop copies every voxel of every array through vtkDataSetAttributes::CopyData, 7% of a
+   * streamed classification (the input's arrays passed through each slab's features). Arrays
+   * whose memory is not one contiguous block of values, and cell data, go through VTK's Crop.
+   */
+  static void CropImage(vtkImageData* image, const int extent[6]);
 
   /// Names of the point arrays of `image`, for messages listing what is available.
   static std::string ListPointArrays(vtkImageData* image);

@@ -18,6 +18,7 @@ target_sources(SparseVRKernels PRIVATE
   common/Communicator.cxx
   common/FloatSort.cxx
   common/HaloExchange.cxx
+  common/HugePages.cxx
   common/MappedBuffer.cxx
   common/Memory.cxx
   common/PieceLayout.cxx)

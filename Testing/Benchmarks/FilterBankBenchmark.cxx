@@ -2,7 +2,7 @@
 // the same features, in one run.
 //
 //   FilterBankBenchmark [--sizes 96,128] [--repeat 3] [--scene BallsAndRods] [--noise 0.3]
-//                       [--out DIR] [--no-scipy]
+//                       [--out DIR] [--no-scipy] [--slab-planes N]
 //
 // For each size the volume is a Synthetic Scene (default BallsAndRods, noise 0.3). SparseVR's
 // kernel computes the default set (50 features, scales 0.7 1 1.6 3.5 5) with every thread and
@@ -12,6 +12,9 @@
 // pipeline's definitions) in the same run, prints its time, the ratio, and per family the largest
 // difference relative to the feature's value range; then VIGRA's (ilastik's library) timing if
 // python3-vigra is installed. Timings are wall seconds on whatever else runs: note the load.
+// --slab-planes N also computes the volume as z-slabs of N planes, each from its own call (as a
+// stream asks for them), prints that time against the whole volume's and checks that the slabs'
+// features equal the whole volume's bit for bit.
 
 #include "common/Memory.h"
 #include "common/Parallel.h"
@@ -61,6 +64,36 @@ double timeBank(const features::FilterBankSettings& settings, const std::vector<
   }
   return best;
 }
+
+// The volume's features computed slab by slab, each slab's call writing into slab-sized buffers
+// that are then compared with the whole volume's features; returns the seconds of the calls.
+double timeSlabs(const features::FilterBankSettings& settings, const std::vector<float>& volume, const Extent& whole,
+  const std::vector<std::vector<float>>& wholeFeatures, int planes, bool& identical)
+{
+  identical = true;
+  double seconds = 0.0;
+  for (int z0 = whole.lo(2); z0 <= whole.hi(2); z0 += planes)
+  {
+    Extent slab = whole;
+    slab.e[4] = z0;
+    slab.e[5] = std::min(whole.hi(2), z0 + planes - 1);
+    std::vector<std::vector<float>> arrays(wholeFeatures.size(), std::vector<float>(slab.count()));
+    std::vector<float*> outputs;
+    for (auto& a : arrays)
+    {
+      outputs.push_back(a.data());
+    }
+    const double t0 = now();
+    features::computeFilterBank(settings, volume.data(), whole, whole, slab, outputs);
+    seconds += now() - t0;
+    const std::size_t at = whole.index(slab.lo(0), slab.lo(1), slab.lo(2));
+    for (std::size_t f = 0; f < arrays.size(); ++f)
+    {
+      identical = identical && std::equal(arrays[f].begin(), arrays[f].end(), wholeFeatures[f].begin() + at);
+    }
+  }
+  return seconds;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -70,6 +103,7 @@ int main(int argc, char** argv)
   std::string sceneName = "BallsAndRods", out = "filter-bank-benchmark-data";
   double noise = 0.3;
   bool scipy = true;
+  int slabPlanes = 0;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -91,12 +125,14 @@ int main(int argc, char** argv)
       noise = std::atof(argv[++a]);
     else if (arg == "--out" && a + 1 < argc)
       out = argv[++a];
+    else if (arg == "--slab-planes" && a + 1 < argc)
+      slabPlanes = std::max(0, std::atoi(argv[++a]));
     else if (arg == "--no-scipy")
       scipy = false;
     else
     {
       std::printf("usage: %s [--sizes 96,128] [--repeat 3] [--scene BallsAndRods] [--noise 0.3] [--out DIR] "
-                  "[--no-scipy]\n",
+                  "[--no-scipy] [--slab-planes N]\n",
         argv[0]);
       return 1;
     }
@@ -136,6 +172,15 @@ int main(int argc, char** argv)
       formatBytes(static_cast<double>(memory.work)).c_str(), formatBytes(static_cast<double>(peakResidentBytes())).c_str(),
       formatBytes(static_cast<double>(before)).c_str());
     std::fflush(stdout);
+    if (slabPlanes > 0)
+    {
+      ScopedThreadCount scoped(0);
+      bool identical = false;
+      const double slabs = timeSlabs(settings, volume, whole, arrays, slabPlanes, identical);
+      std::printf("  in z-slabs of %d planes (%d calls): %.3f s, %.2fx the whole volume's; features %s\n", slabPlanes,
+        (n + slabPlanes - 1) / slabPlanes, slabs, slabs / all, identical ? "bit-identical" : "DIFFERENT");
+      std::fflush(stdout);
+    }
     if (!scipy)
     {
       continue;

@@ -188,6 +188,18 @@ e.SetName("ComputedExtent")
 for x in self.GetInput().GetExtent():
     e.InsertNextValue(x)
 out.GetFieldData().AddArray(e)
+# arrays of other types and component counts, valued by the global voxel index, to be passed through
+import numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk
+x0, x1, y0, y1, z0, z1 = self.GetInput().GetExtent()
+k, j, i = numpy.meshgrid(numpy.arange(z0, z1 + 1), numpy.arange(y0, y1 + 1), numpy.arange(x0, x1 + 1), indexing="ij")
+position = numpy_to_vtk(numpy.stack([i.ravel(), j.ravel(), k.ravel()], axis=1).astype(numpy.float64), deep=1)
+position.SetName("Position")
+position.SetComponentName(2, "depth")
+out.GetPointData().AddArray(position)
+mask = numpy_to_vtk(((i + 2 * j + 3 * k) % 251).ravel().astype(numpy.uint8), deep=1)
+mask.SetName("Mask")
+out.GetPointData().AddArray(mask)
 """
 piece_bank = FilterBankFeatures(Input=recorder, Scales=[0.7, 1.6])
 voi = [3, 15, 4, 9, 10, 12]
@@ -214,6 +226,23 @@ sl = (slice(voi[4], voi[5] + 1), slice(voi[2], voi[3] + 1), slice(voi[0], voi[1]
 for name in expected_names([0.7, 1.6]):
     T.check(np.array_equal(as_volume(piece, name), as_volume(out, name)[sl]),
             "%s of the piece differs from the whole volume's" % name)
+# the input's arrays are passed through cropped to the piece: values, types, components, their
+# names and the active scalars as VTK's Crop leaves them (the filter crops them a row at a time)
+recorded = servermanager.Fetch(recorder)
+for name in ["Intensity", "TrueLabel", "Position", "Mask"]:
+    mine, theirs = piece.GetPointData().GetArray(name), recorded.GetPointData().GetArray(name)
+    T.check(mine is not None and mine.GetDataType() == theirs.GetDataType()
+            and mine.GetNumberOfComponents() == theirs.GetNumberOfComponents(),
+            "%s passed through as %s, its input is %s" % (name, mine and mine.GetDataTypeAsString(),
+                                                          theirs.GetDataTypeAsString()))
+    c = theirs.GetNumberOfComponents()
+    whole_values = vtk_to_numpy(theirs).reshape(tuple(reversed(dims)) + ((c,) if c > 1 else ()))
+    T.check(np.array_equal(vtk_to_numpy(mine), whole_values[sl].reshape(vtk_to_numpy(mine).shape)),
+            "%s of the piece differs from its input's voxels" % name)
+T.check(piece.GetPointData().GetArray("Position").GetComponentName(2) == "depth", "a component name was lost")
+T.check(piece.GetPointData().GetScalars() is not None
+        and piece.GetPointData().GetScalars().GetName() == recorded.GetPointData().GetScalars().GetName(),
+        "the active scalars were not kept")
 subset = servermanager.Fetch(ExtractSubset(Input=bank, VOI=[0, 5, 20, 23, 0, 21]))
 T.check(np.array_equal(as_volume(subset, "FB_HessianEigenvalues_3.5_0"),
                        as_volume(out, "FB_HessianEigenvalues_3.5_0")[:, 20:24, 0:6]), "Extract Subset at a corner")

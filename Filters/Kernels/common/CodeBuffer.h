@@ -1,9 +1,8 @@
 #pragma once
-// An uninitialised byte buffer on transparent huge pages, for the 8-bit feature codes of a whole
-// volume: encode() writes every byte, so zero-filling first is wasted, and through 4 KiB pages
-// the first touch of 839 MB (256^3 voxels, 50 features) took 2.9-3.1 s on this project's
-// machine, more than coding them (1.8 s); on huge pages (madvise, the kernel's default policy
-// here) 0.4-1.4 s (QuantiserBenchmark prints both).
+// An uninitialised byte buffer on transparent huge pages (common/HugePages.h), for the 8-bit
+// feature codes of a whole volume: encode() writes every byte, so zero-filling first is wasted,
+// and through 4 KiB pages the first touch of 839 MB (256^3 voxels, 50 features) took longer
+// than coding them (1.8 s).
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,7 @@
 #include "features/FilterBank.h"
 
 #include "common/Errors.h"
+#include "common/HugePages.h"
 #include "common/Parallel.h"
 #include "features/GaussianKernel.h"
 #include "features/SeparableConvolution.h"
@@ -13,6 +14,7 @@
 #include <exception>
 #include <type_traits>
 #include <map>
+#include <memory>
 #include <sstream>
 
 namespace sparsevr
@@ -1089,15 +1091,15 @@ void computeFilterBank(const FilterBankSettings& settings, const float* input, c
   }
   PassProgress passes(progress, total);
   const bool tensor = settings.enabled(FilterFamily::StructureTensorEigenvalues);
-  std::vector<std::vector<float>> productVolumes(tensor ? 6 : 0);
-  for (auto& v : productVolumes)
-  {
-    v.resize(productVoxels(settings, wholeExtent, outExtent));
-  }
+  // uninitialised (each scale writes its products over R2 before smoothing reads them) and on
+  // huge pages: zero-filling and faulting in these volumes cost more than the products
+  std::vector<std::unique_ptr<float, FreeMemory>> productVolumes;
   float* products[6] = { nullptr, nullptr, nullptr, nullptr, nullptr, nullptr };
-  for (std::size_t p = 0; p < productVolumes.size(); ++p)
+  for (int p = 0; p < (tensor ? 6 : 0); ++p)
   {
-    products[p] = productVolumes[p].data();
+    productVolumes.emplace_back(
+      static_cast<float*>(allocateOnHugePages(productVoxels(settings, wholeExtent, outExtent) * sizeof(float))));
+    products[p] = productVolumes.back().get();
   }
   const std::vector<OutputIndex> index = outputIndices(settings);
   progress.checkpoint();

@@ -1,0 +1,31 @@
+#pragma once
+// Large buffers on transparent huge pages. A freshly allocated buffer is faulted in page by page
+// at its first touch; through 4 KiB pages that cost more than the work that fills it: the first
+// touch of 839 MB took 2.9-3.1 s on this project's machine against 0.4-1.4 s on huge pages
+// (QuantiserBenchmark prints both), and in a streamed classification page faults were 17% of
+// the time (perf, 256^3 in slabs) because every slab's feature arrays are new. The kernel's
+// policy here (and Debian's default) is "madvise": huge pages only where asked for. Buffers of
+// 2 MiB or more are mapped on their own and unmapped when released, so their memory goes back to
+// the system at once (from the heap, freed slabs stayed resident: peak RSS +40% at 256^3).
+
+#include <cstddef>
+
+namespace sparsevr
+{
+
+/// `bytes` uninitialised bytes (64-byte aligned) for releaseHugePages to free; buffers of at
+/// least 2 MiB are advised onto huge pages. Throws std::bad_alloc when the memory cannot be had;
+/// 0 bytes gives nullptr.
+void* allocateOnHugePages(std::size_t bytes);
+
+/// Frees a buffer of allocateOnHugePages (nullptr is ignored). Its signature is the one VTK's
+/// arrays take for user-defined memory (vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED).
+void releaseHugePages(void* buffer);
+
+/// The deleter of allocateOnHugePages' buffers held by a std::unique_ptr.
+struct FreeMemory
+{
+  void operator()(void* p) const noexcept { releaseHugePages(p); }
+};
+
+} // namespace sparsevr
