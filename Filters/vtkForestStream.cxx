@@ -62,6 +62,7 @@ void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Exte
   this->Next = 0;
   this->StepsDone = 0.0;
   this->Step = Steps::Plan;
+  this->Reuse = std::make_unique<sparsevr::HugePageReuse>();
   this->FromKeptCodes = false;
   this->ComputedSlabs = 0;
   this->Recomputed[0] = this->Recomputed[1] = this->Recomputed[2] = 0;
@@ -87,6 +88,7 @@ void vtkForestStream::Stop()
 {
   this->Step = Steps::Idle;
   this->Out = vtkForestHelpers::Prediction();
+  this->Reuse.reset();
 }
 
 void vtkForestStream::Release()
@@ -393,6 +395,7 @@ void vtkForestStream::Finish(vtkImageData* features, vtkImageData* seeds, vtkIma
   vtkForestHelpers::AddValue(output->GetFieldData(), "KeptCodePlanes", static_cast<double>(this->Kept.planesCoded));
   this->Out = vtkForestHelpers::Prediction();
   this->Step = Steps::Idle;
+  this->Reuse.reset();
 }
 
 bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,

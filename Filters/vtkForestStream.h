@@ -20,6 +20,7 @@
 #include "vtkForestHelpers.h"
 
 #include "common/Extent.h"
+#include "common/HugePages.h"
 #include "forest/ForestModel.h"
 #include "forest/TrainingSample.h"
 
@@ -100,6 +101,8 @@ private:
   int Recomputed[3] = { 0, 0, 0 };
 
   vtkForestHelpers::Prediction Out;
+  // while the stream runs, each slab's arrays reuse the pages of the slab before
+  std::unique_ptr<sparsevr::HugePageReuse> Reuse;
 
   void PlanSample(std::uint64_t featuresKey, bool probes);
   bool Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,

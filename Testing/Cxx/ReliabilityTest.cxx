@@ -5,6 +5,7 @@
 #include "common/ArrayRoles.h"
 #include "common/ClassNames.h"
 #include "common/Errors.h"
+#include "common/HugePages.h"
 #include "common/Memory.h"
 #include "csc/HierarchicalCSC.h"
 #include "forest/FeatureQuantiser.h"
@@ -12,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -35,6 +38,49 @@ std::string errorOf(F&& f)
   return "";
 }
 } // namespace
+
+TEST(Memory, HugePageBuffersAreReusedOnlyWhileAReuseScopeLives)
+{
+  const std::size_t big = std::size_t(4) << 20;
+  // small and large buffers are writable over their whole size and 64-byte aligned
+  for (std::size_t bytes : { std::size_t(1), std::size_t(100), big })
+  {
+    void* p = sparsevr::allocateOnHugePages(bytes);
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % 64, 0u);
+    std::memset(p, 0xab, bytes);
+    sparsevr::releaseHugePages(p);
+  }
+  EXPECT_EQ(sparsevr::allocateOnHugePages(0), nullptr);
+  sparsevr::releaseHugePages(nullptr);
+  // without a scope a released mapping is not kept
+  sparsevr::releaseHugePages(sparsevr::allocateOnHugePages(big));
+  EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), 0u);
+  {
+    sparsevr::HugePageReuse outer;
+    void* first = sparsevr::allocateOnHugePages(big);
+    static_cast<char*>(first)[big - 1] = 7;
+    sparsevr::releaseHugePages(first);
+    EXPECT_GE(sparsevr::HugePageReuse::keptBytes(), big);
+    {
+      sparsevr::HugePageReuse inner; // nested scopes: only the last one's end unmaps
+    }
+    EXPECT_GE(sparsevr::HugePageReuse::keptBytes(), big);
+    // a buffer of nearly the same size gets the kept mapping
+    void* again = sparsevr::allocateOnHugePages(big - 1000);
+    EXPECT_EQ(again, first);
+    EXPECT_EQ(static_cast<char*>(again)[big - 1], 7); // the same pages, not a fresh mapping
+    EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), 0u);
+    sparsevr::releaseHugePages(again);
+    EXPECT_GE(sparsevr::HugePageReuse::keptBytes(), big);
+    // one that no kept mapping fits gets a new mapping, and what was kept is unmapped
+    void* twice = sparsevr::allocateOnHugePages(2 * big);
+    EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), 0u);
+    sparsevr::releaseHugePages(twice);
+    EXPECT_GE(sparsevr::HugePageReuse::keptBytes(), 2 * big);
+  }
+  EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), 0u);
+}
 
 TEST(Memory, EstimatesSaturateInsteadOfWrapping)
 {

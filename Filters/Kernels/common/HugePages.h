@@ -22,6 +22,27 @@ void* allocateOnHugePages(std::size_t bytes);
 /// arrays take for user-defined memory (vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED).
 void releaseHugePages(void* buffer);
 
+/**
+ * While one of these lives, released buffers of 2 MiB or more are kept and handed out again to
+ * allocations of nearly their size (within 1/8), instead of unmapped: a stream of equal slabs
+ * then reuses the previous slab's pages. An allocation that no kept buffer fits unmaps them all
+ * (the pattern changed, and they would only add to the peak). A fresh mapping is zeroed by the kernel at its first
+ * touch, and on this project's (virtual) machine that was 16% of a 512^3 streamed
+ * classification's CPU time (perf: clear_page under the bank's first writes). At most half of
+ * the available memory is kept; when the last one is destroyed, everything kept is unmapped.
+ */
+class HugePageReuse
+{
+public:
+  HugePageReuse();
+  ~HugePageReuse();
+  HugePageReuse(const HugePageReuse&) = delete;
+  HugePageReuse& operator=(const HugePageReuse&) = delete;
+
+  /// Bytes kept for reuse now (for tests and reports).
+  static std::size_t keptBytes();
+};
+
 /// The deleter of allocateOnHugePages' buffers held by a std::unique_ptr.
 struct FreeMemory
 {
