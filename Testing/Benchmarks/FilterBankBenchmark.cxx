@@ -12,10 +12,11 @@
 // pipeline's definitions) in the same run, prints its time, the ratio, and per family the largest
 // difference relative to the feature's value range; then VIGRA's (ilastik's library) timing if
 // python3-vigra is installed. Timings are wall seconds on whatever else runs: note the load.
-// --slab-planes N also computes the volume as z-slabs of N planes, each from its own call (as a
-// stream asks for them), prints that time against the whole volume's and checks that the slabs'
-// features equal the whole volume's bit for bit.
+// --slab-planes N also computes the volume as z-slabs of N planes, each from its own call into
+// new arrays (as a stream asks for them), without and with page reuse between slabs, prints those
+// times against the whole volume's and checks that the slabs' features equal the whole volume's.
 
+#include "common/HugePages.h"
 #include "common/Memory.h"
 #include "common/Parallel.h"
 #include "features/FilterBank.h"
@@ -26,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,31 +67,38 @@ double timeBank(const features::FilterBankSettings& settings, const std::vector<
   return best;
 }
 
-// The volume's features computed slab by slab, each slab's call writing into slab-sized buffers
-// that are then compared with the whole volume's features; returns the seconds of the calls.
+// The volume's features computed slab by slab, each slab's call writing into new slab-sized
+// buffers on huge pages, as the filter's arrays are (released when the next slab is done, as a
+// stream releases them), then compared with the whole volume's features; returns the seconds of
+// the calls. `reuse`: inside a HugePageReuse scope, as the Forest Classifier's stream runs.
 double timeSlabs(const features::FilterBankSettings& settings, const std::vector<float>& volume, const Extent& whole,
-  const std::vector<std::vector<float>>& wholeFeatures, int planes, bool& identical)
+  const std::vector<std::vector<float>>& wholeFeatures, int planes, bool reuse, bool& identical)
 {
+  using Buffer = std::unique_ptr<float, FreeMemory>;
+  std::unique_ptr<HugePageReuse> scope(reuse ? new HugePageReuse() : nullptr);
   identical = true;
   double seconds = 0.0;
+  std::vector<Buffer> previous;
   for (int z0 = whole.lo(2); z0 <= whole.hi(2); z0 += planes)
   {
     Extent slab = whole;
     slab.e[4] = z0;
     slab.e[5] = std::min(whole.hi(2), z0 + planes - 1);
-    std::vector<std::vector<float>> arrays(wholeFeatures.size(), std::vector<float>(slab.count()));
-    std::vector<float*> outputs;
-    for (auto& a : arrays)
-    {
-      outputs.push_back(a.data());
-    }
     const double t0 = now();
+    std::vector<Buffer> arrays;
+    std::vector<float*> outputs;
+    for (std::size_t f = 0; f < wholeFeatures.size(); ++f)
+    {
+      arrays.emplace_back(static_cast<float*>(allocateOnHugePages(slab.count() * sizeof(float))));
+      outputs.push_back(arrays.back().get());
+    }
     features::computeFilterBank(settings, volume.data(), whole, whole, slab, outputs);
+    previous = std::move(arrays);
     seconds += now() - t0;
     const std::size_t at = whole.index(slab.lo(0), slab.lo(1), slab.lo(2));
-    for (std::size_t f = 0; f < arrays.size(); ++f)
+    for (std::size_t f = 0; f < previous.size(); ++f)
     {
-      identical = identical && std::equal(arrays[f].begin(), arrays[f].end(), wholeFeatures[f].begin() + at);
+      identical = identical && std::equal(previous[f].get(), previous[f].get() + slab.count(), wholeFeatures[f].begin() + at);
     }
   }
   return seconds;
@@ -175,11 +184,16 @@ int main(int argc, char** argv)
     if (slabPlanes > 0)
     {
       ScopedThreadCount scoped(0);
-      bool identical = false;
-      const double slabs = timeSlabs(settings, volume, whole, arrays, slabPlanes, identical);
-      std::printf("  in z-slabs of %d planes (%d calls): %.3f s, %.2fx the whole volume's; features %s\n", slabPlanes,
-        (n + slabPlanes - 1) / slabPlanes, slabs, slabs / all, identical ? "bit-identical" : "DIFFERENT");
-      std::fflush(stdout);
+      for (bool reuse : { false, true })
+      {
+        bool identical = false;
+        const double slabs = timeSlabs(settings, volume, whole, arrays, slabPlanes, reuse, identical);
+        std::printf("  in z-slabs of %d planes (%d calls), %s: %.3f s, %.2fx the whole volume's; features %s\n",
+          slabPlanes, (n + slabPlanes - 1) / slabPlanes,
+          reuse ? "each slab reusing the pages of the slab before (HugePageReuse)" : "each slab's arrays newly mapped",
+          slabs, slabs / all, identical ? "bit-identical" : "DIFFERENT");
+        std::fflush(stdout);
+      }
     }
     if (!scipy)
     {
