@@ -227,13 +227,16 @@ void forSlices(int k0, int k1, double costPerSlice, PassProgress& progress, Body
 {
   const int slices = k1 - k0 + 1;
   const int chunk = std::max(4, std::min(slices, static_cast<int>(std::ceil(4e8 / std::max(costPerSlice, 1.0)))));
+  // each thread's planes live across the chunks: made per chunk, a 512^2 stage re-allocated and
+  // zero-filled its megabyte planes every few slices (4-5% of a 512^3 streamed classification)
+  std::vector<typename std::decay<Body>::type::Scratch> scratches(static_cast<std::size_t>(maxThreads()));
   for (int c0 = k0; c0 <= k1; c0 += chunk)
   {
     const int c1 = std::min(k1, c0 + chunk - 1);
     std::exception_ptr failure;
-#pragma omp parallel
+#pragma omp parallel num_threads(static_cast<int>(scratches.size()))
     {
-      typename std::decay<Body>::type::Scratch scratch;
+      auto& scratch = scratches[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 1)
       for (int k = c0; k <= c1; ++k)
       {
