@@ -149,6 +149,21 @@ bool vtkSparseVRDataUtilities::AllFinite(vtkDataArray* array, long long& firstBa
   {
     return true;
   }
+  if (auto f = vtkFloatArray::SafeDownCast(array))
+  {
+    // the common case, read directly (the generic range reads a value through a virtual call)
+    const float* v = f->GetPointer(0);
+    const long long n = static_cast<long long>(f->GetNumberOfValues());
+    bool finite = true;
+    for (long long i = 0; i < n; ++i)
+    {
+      finite &= std::isfinite(v[i]);
+    }
+    if (finite)
+    {
+      return true;
+    }
+  }
   const auto values = vtk::DataArrayValueRange(array);
   long long i = 0;
   for (const double v : values)
