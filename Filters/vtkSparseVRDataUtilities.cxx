@@ -26,8 +26,10 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 std::vector<std::string> vtkSparseVRDataUtilities::GetLabelNames(vtkFieldData* fieldData)
 {
@@ -78,6 +80,46 @@ std::string vtkSparseVRDataUtilities::ClassName(const std::vector<std::string>& 
   return "class " + std::to_string(c);
 }
 
+namespace
+{
+struct LabelFault
+{
+  long long at = -1; // the first point whose value is not a label, or -1
+  double value = 0.0;
+  bool fractional = false; // not a whole number (else outside int's range)
+};
+
+// values[0..n) into labels as ints, or the first that is not a whole number in int's range
+template <class Iterator>
+LabelFault copyLabels(Iterator values, vtkIdType n, int* labels)
+{
+  using Value = typename std::iterator_traits<Iterator>::value_type;
+  // types whose every value is an int (the Seed Editor's int, 8- and 16-bit labels) need no test
+  constexpr bool checked = std::is_floating_point<Value>::value ||
+    static_cast<double>(std::numeric_limits<Value>::max()) > static_cast<double>(std::numeric_limits<int>::max()) ||
+    static_cast<double>(std::numeric_limits<Value>::lowest()) < static_cast<double>(std::numeric_limits<int>::min());
+  LabelFault fault;
+  for (vtkIdType i = 0; i < n; ++i, ++values)
+  {
+    const Value v = *values;
+    if (checked)
+    {
+      const double d = static_cast<double>(v);
+      const bool fractional = !std::isfinite(d) || d != std::floor(d);
+      if (fractional || d < std::numeric_limits<int>::min() || d > std::numeric_limits<int>::max())
+      {
+        fault.at = i;
+        fault.value = d;
+        fault.fractional = fractional;
+        return fault;
+      }
+    }
+    labels[i] = static_cast<int>(v);
+  }
+  return fault;
+}
+}
+
 bool vtkSparseVRDataUtilities::ExtractLabels(
   vtkDataArray* array, const std::string& what, std::vector<int>& labels, std::string& error)
 {
@@ -95,29 +137,37 @@ bool vtkSparseVRDataUtilities::ExtractLabels(
   }
   const vtkIdType n = array->GetNumberOfTuples();
   labels.resize(static_cast<std::size_t>(n));
-  const bool integral = array->GetDataType() != VTK_FLOAT && array->GetDataType() != VTK_DOUBLE;
-  const auto values = vtk::DataArrayValueRange<1>(array);
-  vtkIdType i = 0;
-  for (const double v : values)
+  // the values read through their own type where the memory is one block (a generic read was
+  // half of a slice's prediction from kept codes at 256^3: every stroke converts the seeds)
+  LabelFault fault;
+  if (array->HasStandardMemoryLayout())
   {
-    if (!integral && (!std::isfinite(v) || v != std::floor(v)))
+    switch (array->GetDataType())
     {
-      std::ostringstream msg;
-      msg << what << " '" << array->GetName() << "' holds the value " << v << " at point " << i
-          << ": labels must be whole numbers (0 = not labeled, 1..L = classes). Convert the array "
+      vtkTemplateMacro(fault = copyLabels(static_cast<const VTK_TT*>(array->GetVoidPointer(0)), n, labels.data()));
+      default:
+        fault = copyLabels(vtk::DataArrayValueRange<1>(array).begin(), n, labels.data());
+    }
+  }
+  else
+  {
+    fault = copyLabels(vtk::DataArrayValueRange<1>(array).begin(), n, labels.data());
+  }
+  if (fault.at >= 0)
+  {
+    std::ostringstream msg;
+    msg << what << " '" << array->GetName() << "' holds the value " << fault.value << " at point " << fault.at;
+    if (fault.fractional)
+    {
+      msg << ": labels must be whole numbers (0 = not labeled, 1..L = classes). Convert the array "
              "to an integer type, or round it (e.g. with the Calculator filter's floor()).";
-      error = msg.str();
-      return false;
     }
-    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    else
     {
-      std::ostringstream msg;
-      msg << what << " '" << array->GetName() << "' holds the value " << v << " at point " << i
-          << ", outside the range of class labels.";
-      error = msg.str();
-      return false;
+      msg << ", outside the range of class labels.";
     }
-    labels[static_cast<std::size_t>(i++)] = static_cast<int>(v);
+    error = msg.str();
+    return false;
   }
   return true;
 }
