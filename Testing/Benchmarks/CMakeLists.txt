@@ -26,6 +26,8 @@ target_compile_options(ProbabilisticCompositorBenchmark PRIVATE $<$<CONFIG:Relea
 # size in its own process.
 add_executable(CSCBenchmark CSCBenchmark.cxx)
 target_link_libraries(CSCBenchmark PRIVATE SparseVR::Kernels)
+# the CSC tests' scenes and feature comparison (CSCTestData.h)
+target_include_directories(CSCBenchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Cxx)
 target_compile_options(CSCBenchmark PRIVATE $<$<CONFIG:Release>:-O3>)
 
 # Filter Bank Features: the kernel against scipy.ndimage (and VIGRA when importable) on the same

@@ -17,19 +17,31 @@
 //                                        prints Pyramid's time over Full's (a ratio measured side
 //                                        by side, under the same load);
 //                                        dump=<file> writes intensity, labels and features for
-//                                        CSCFeatureQuality.py (random-forest Dice of the features)
+//                                        CSCFeatureQuality.py (random-forest Dice of the features);
+//                                        blocks=<b> [halo=<factor>] [dictionaries=learned|whole|both]
+//                                        then codes the volume again in b blocks in this process
+//                                        (csc/BlockwiseCoding.h; dictionaries learned as the filter
+//                                        learns them, or the whole run's, or one run of each) and
+//                                        prints its time over the whole coding's and each level's
+//                                        mean |difference| from the whole coding's features,
+//                                        relative to their spread (learned blockwise, levels 2 up
+//                                        learn from blockwise reconstructions: other atoms)
 //   CSCBenchmark boundary <n>            feature error near the faces, Circular vs Padded, on a
 //                                        crop of a larger volume coded with the same atoms
 // Run each size in its own process so that peak RSS figures do not mix.
 
+#include "common/Communicator.h"
 #include "common/Memory.h"
 #include "common/Parallel.h"
 #include "common/Progress.h"
+#include "csc/BlockwiseCoding.h"
 #include "csc/DictionaryLearning.h"
 #include "csc/FFT.h"
 #include "csc/HierarchicalCSC.h"
 #include "csc/SparseCoding.h"
 #include "scenes/SyntheticScenes.h"
+
+#include "CSCTestData.h"
 
 #include <algorithm>
 #include <chrono>
@@ -202,12 +214,54 @@ bool option(const std::string& arg, const char* name, std::string& value)
   return false;
 }
 
+// The volume coded again in `blocks` blocks of one process, timed against the whole coding
+// (wholeSeconds, wholeCpu) of the features `whole`.
+void blockwiseAgainstWhole(const HierarchicalParameters& p, BlockwiseOptions options, int blocks,
+  const std::vector<Dictionary>& given, const std::vector<float>& volume, const Extent& e,
+  const std::vector<std::vector<float>>& whole, double wholeSeconds, double wholeCpu)
+{
+  options.maxBlockVoxels = (e.count() + static_cast<std::size_t>(blocks) - 1) / static_cast<std::size_t>(blocks);
+  BlockwiseCoding coding(p, options);
+  if (!given.empty())
+  {
+    coding.setDictionaries(given);
+  }
+  std::vector<std::vector<float>> storage(whole.size(), std::vector<float>(e.count(), 0.0f));
+  std::vector<float*> features;
+  for (auto& f : storage)
+  {
+    features.push_back(f.data());
+  }
+  SerialCommunicator serial;
+  const double t0 = now();
+  const std::clock_t c0 = std::clock();
+  coding.run(volume.data(), e, e, PieceLayout(e), serial, features, ProgressRange(nullptr));
+  const double seconds = now() - t0;
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf("  in %d blocks (halo %g atoms, %s): wall %.1f s, CPU %.1f s, peak RSS %s; blockwise / whole: wall "
+              "%.3f, CPU %.3f, load %s\n",
+    coding.blocks(), options.haloFactor, given.empty() ? "dictionaries learned blockwise" : "the whole run's dictionaries",
+    seconds, cpu, formatBytes(static_cast<double>(peakResidentBytes())).c_str(), seconds / wholeSeconds, cpu / wholeCpu,
+    loadAverage().c_str());
+  const std::size_t perLevel = whole.size() / static_cast<std::size_t>(p.levels);
+  for (int m = 0; m < p.levels; ++m)
+  {
+    const LevelReport& r = coding.reports()[static_cast<std::size_t>(m)];
+    std::printf("  level %d in blocks: grids up to %dx%dx%d, %d it, %.1f s; mean |blockwise - whole| / spread %.4f\n",
+      m + 1, r.codingGrid[0], r.codingGrid[1], r.codingGrid[2], r.codingIterations, r.codingSeconds,
+      csctest::meanRelativeDifference(whole, storage, static_cast<std::size_t>(m) * perLevel, static_cast<std::size_t>(m + 1) * perLevel));
+  }
+}
+
 int featuresBenchmark(int n, int argc, char** argv)
 {
   HierarchicalParameters p;
   int kind = 1;
   std::string dump;
   std::vector<LevelResolution> resolutions{ LevelResolution::Full };
+  int blockCount = 0;
+  std::vector<bool> wholeDictionaries{ false };
+  BlockwiseOptions blockOptions;
   for (int i = 0; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -236,6 +290,12 @@ int featuresBenchmark(int n, int argc, char** argv)
       kind = std::atoi(v.c_str());
     else if (option(a, "dump", v))
       dump = v;
+    else if (option(a, "blocks", v))
+      blockCount = std::atoi(v.c_str());
+    else if (option(a, "halo", v))
+      blockOptions.haloFactor = std::atof(v.c_str());
+    else if (option(a, "dictionaries", v))
+      wholeDictionaries = v == "both" ? std::vector<bool>{ false, true } : std::vector<bool>{ v == "whole" };
     else if (option(a, "boundary", v))
       p.boundary = v == "padded" ? Boundary::Padded : Boundary::Circular;
     else if (option(a, "responses", v))
@@ -313,6 +373,14 @@ int featuresBenchmark(int n, int argc, char** argv)
         r.learningCells, r.learningIterations, r.learningSeconds, r.codingGrid[0], r.codingGrid[1], r.codingGrid[2],
         r.codingIterations, r.converged ? "converged" : "(cap)", r.codingSeconds, r.codingPrimal.back(),
         r.codingDual.back(), r.finalObjective);
+    }
+    for (bool given : wholeDictionaries)
+    {
+      if (blockCount > 0)
+      {
+        blockwiseAgainstWhole(p, blockOptions, blockCount, given ? h.dictionaries() : std::vector<Dictionary>(), volume, e,
+          storage, total, cpuSeconds.back());
+      }
     }
     if (!dump.empty())
     {

@@ -27,6 +27,7 @@ using namespace sparsevr::csc;
 namespace
 {
 using csctest::Features;
+using csctest::meanRelativeDifference;
 using csctest::scene;
 
 HierarchicalParameters small()
@@ -60,23 +61,18 @@ double relativeDifference(const std::vector<std::vector<float>>& a, const std::v
   return worst;
 }
 
-// mean |a - b| relative to the standard deviation of a, averaged over the features
-double meanRelativeDifference(const std::vector<std::vector<float>>& a, const std::vector<std::vector<float>>& b)
+// The features of one process coding `whole` in blocks with the given dictionaries (the blocks'
+// count in *blocks).
+std::vector<std::vector<float>> codeInBlocks(const HierarchicalParameters& p, const std::vector<float>& v,
+  const Extent& whole, const BlockwiseOptions& options, const std::vector<Dictionary>& dictionaries, int* blocks)
 {
-  double total = 0.0;
-  for (std::size_t f = 0; f < a.size(); ++f)
-  {
-    double s = 0.0, s2 = 0.0, d = 0.0;
-    for (std::size_t i = 0; i < a[f].size(); ++i)
-    {
-      s += a[f][i];
-      s2 += static_cast<double>(a[f][i]) * a[f][i];
-      d += std::fabs(a[f][i] - b[f][i]);
-    }
-    const double n = static_cast<double>(a[f].size());
-    total += (d / n) / std::sqrt(std::max(1e-30, s2 / n - (s / n) * (s / n)));
-  }
-  return total / static_cast<double>(a.size());
+  SerialCommunicator serial;
+  BlockwiseCoding coding(p, options);
+  coding.setDictionaries(dictionaries);
+  Features got(p.levels * HierarchicalCSC(p).outputsPerLevel(), whole.count());
+  coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr));
+  *blocks = coding.blocks();
+  return std::move(got.arrays);
 }
 
 // The features of every rank's piece, assembled over the whole volume (lowest rank wins).
@@ -237,22 +233,14 @@ TEST(BlockwiseCoding, BlocksWithHalosStayCloseToWholeVolumeCoding)
   blocks.maxBlockVoxels = whole.count() / 5;
   blocks.haloFactor = 2.0;
   {
-    SerialCommunicator serial;
-    BlockwiseCoding coding(q, blocks);
-    coding.setDictionaries(reference.dictionaries());
-    Features got(p.levels * p.atoms, whole.count());
-    coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr));
-    EXPECT_GT(coding.blocks(), 4);
-    const double mean = meanRelativeDifference(expected.arrays, got.arrays);
+    int count = 0;
+    const double mean = meanRelativeDifference(expected.arrays, codeInBlocks(q, v, whole, blocks, reference.dictionaries(), &count));
+    EXPECT_GT(count, 4);
     EXPECT_LT(mean, 0.02) << "mean difference relative to the features' spread";
     // halos of half an atom leave the blocks' faces less well coded
     BlockwiseOptions thin = blocks;
     thin.haloFactor = 0.5;
-    BlockwiseCoding worse(q, thin);
-    worse.setDictionaries(reference.dictionaries());
-    Features poorer(p.levels * p.atoms, whole.count());
-    worse.run(v.data(), whole, whole, PieceLayout(whole), serial, poorer.pointers, ProgressRange(nullptr));
-    EXPECT_GT(meanRelativeDifference(expected.arrays, poorer.arrays), 3.0 * mean);
+    EXPECT_GT(meanRelativeDifference(expected.arrays, codeInBlocks(q, v, whole, thin, reference.dictionaries(), &count)), 3.0 * mean);
   }
   // the ranks' pieces as blocks, the dictionary learned once for all
   BlockwiseOptions pieces;
@@ -310,6 +298,63 @@ TEST(BlockwiseCoding, PooledResponsesFollowWholeVolumeCoding)
   BlockwiseOptions pieces;
   pieces.haloFactor = 2.0;
   EXPECT_LT(meanRelativeDifference(expected.arrays, codeOnRanks(2, p, v, whole, pieces, 1)), 0.02);
+}
+
+// LevelResolution Pyramid in blocks: each level's blocks, halos (in coarse voxels, two coarse
+// atoms) and codes live on the level's reduced grid, whose voxels are those of the whole
+// volume's pyramid whatever the blocks' origins (odd here; and the ranks' pieces with their
+// shared layers), the reduction reading two voxels of the neighbours' and the expansion one
+// coarse voxel beyond the block. Every level's raw and pooled features stay as close to whole-
+// volume Pyramid coding as Full's blocks stay to Full's (0.02 of the features' spread).
+// Measured, levels 1-3: 0.0042, 0.0005, 0.0002 in 12 blocks and 0.0013, 0.0002, 0.0001 on 3
+// ranks; with the expansion aligned to each block's origin instead of the volume's (a block's
+// own pyramid), 0.004, 0.09, 0.24 and 0.001, 0.04, 0.14.
+TEST(BlockwiseCoding, PyramidBlocksFollowWholeVolumePyramidCoding)
+{
+  const Extent whole = Extent::fromDimensions(47, 41, 45);
+  const auto v = scene(scenes::SceneKind::Tubes, whole);
+  HierarchicalParameters p = small();
+  p.levels = 3;
+  p.filterSizes = { 5, 7, 9 };
+  p.levelResolution = LevelResolution::Pyramid;
+  p.responses = Responses::RawAndPooled;
+  HierarchicalCSC reference(p);
+  const int perLevel = reference.outputsPerLevel();
+  Features expected(p.levels * perLevel, whole.count());
+  reference.run(v.data(), whole, expected.pointers, ProgressRange(nullptr));
+  auto levelDifferences = [&](const std::vector<std::vector<float>>& got) {
+    std::vector<double> d;
+    for (int m = 0; m < p.levels; ++m)
+    {
+      const std::size_t first = static_cast<std::size_t>(m * perLevel);
+      d.push_back(meanRelativeDifference(expected.arrays, got, first, first + static_cast<std::size_t>(perLevel)));
+    }
+    return d;
+  };
+  BlockwiseOptions blocks;
+  blocks.maxBlockVoxels = whole.count() / 12;
+  blocks.haloFactor = 2.0;
+  int oddOrigins = 0;
+  for (const Extent& b : BlockwiseCoding(p, blocks).planBlocks(whole))
+  {
+    oddOrigins += b.lo(0) % 2 + b.lo(1) % 2 + b.lo(2) % 2;
+  }
+  EXPECT_GT(oddOrigins, 0) << "blocks starting at odd voxels, which a block's own pyramid would misalign";
+  int count = 0;
+  const std::vector<double> blockwise = levelDifferences(codeInBlocks(p, v, whole, blocks, reference.dictionaries(), &count));
+  EXPECT_GE(count, 12);
+  for (int m = 0; m < p.levels; ++m)
+  {
+    EXPECT_LT(blockwise[static_cast<std::size_t>(m)], 0.02) << "level " << m + 1;
+  }
+  // the ranks' pieces as blocks, the dictionaries learned once for all on the reduced grids
+  BlockwiseOptions pieces;
+  pieces.haloFactor = 2.0;
+  const std::vector<double> ranks = levelDifferences(codeOnRanks(3, p, v, whole, pieces, 1));
+  for (int m = 0; m < p.levels; ++m)
+  {
+    EXPECT_LT(ranks[static_cast<std::size_t>(m)], 0.02) << "level " << m + 1 << " on 3 ranks";
+  }
 }
 
 // One dictionary for all ranks: with the volume no larger than LearningVoxels it is learned

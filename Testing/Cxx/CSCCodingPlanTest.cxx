@@ -1,8 +1,9 @@
 // The coding plan (csc/CodingPlan.h): whole-volume coding when it fits, blocks when it does
-// not, a refusal that names the settings that would fit, Pyramid refused in blocks, and the
+// not, a refusal that names the settings that would fit, Pyramid in blocks and refused in slabs, and the
 // estimate the filter quotes.
 
 #include "common/Memory.h"
+#include "csc/BlockwiseCoding.h"
 #include "csc/CodingPlan.h"
 
 #include <gtest/gtest.h>
@@ -115,25 +116,44 @@ TEST(CodingPlan, RefusedNamesTheSettingsThatFit)
   EXPECT_EQ(planCoding(r).mode, CodingMode::Blocks) << planCoding(r).error;
 }
 
-TEST(CodingPlan, RefusesPyramidInBlocks)
+// Pyramid codes in blocks (its coarse levels' blocks and halos on their reduced grids, so its
+// blocks need less memory than Full's), and is refused in slabs by name.
+TEST(CodingPlan, PyramidInBlocksAndRefusedInSlabs)
 {
   CodingRequest r = requestFor(48);
   r.parameters.levelResolution = LevelResolution::Pyramid;
   EXPECT_EQ(planCoding(r).mode, CodingMode::Whole);
   r.blockVoxels = 32768;
   const CodingPlan plan = planCoding(r);
-  EXPECT_EQ(plan.mode, CodingMode::Refused);
-  EXPECT_EQ(plan.error.find("LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded in "
-                            "blocks"),
-    0u)
-    << plan.error;
-  EXPECT_NE(plan.error.find("set LevelResolution Full."), std::string::npos) << plan.error;
-  // in slabs over ranks, named as such
+  EXPECT_EQ(plan.mode, CodingMode::Blocks) << plan.error;
+  EXPECT_TRUE(plan.error.empty()) << plan.error;
+  // in slabs over ranks, refused by name
   r.blockVoxels = 0;
   r.distributed = true;
   r.ranks = 2;
   r.slabs = true;
-  EXPECT_NE(planCoding(r).error.find("in slabs over several MPI ranks"), std::string::npos) << planCoding(r).error;
+  const CodingPlan slabs = planCoding(r);
+  EXPECT_EQ(slabs.mode, CodingMode::Refused);
+  EXPECT_EQ(slabs.error, "LevelResolution Pyramid is coded whole or in blocks, not yet in slabs over several MPI ranks: "
+                         "set DistributedCoding Blocks, or LevelResolution Full.");
+  // 256^3 in 8 blocks: level 3's halo is 2 coarse atoms of 8 voxels on the grid reduced twice
+  // (16 coarse voxels) instead of 62 voxels, so a block's coding needs less than Full's
+  const Extent whole = Extent::fromDimensions(256, 256, 256);
+  BlockwiseOptions o;
+  o.maxBlockVoxels = whole.count() / 8;
+  o.haloFactor = 2.0;
+  HierarchicalParameters full = filterDefaults(), pyramid = filterDefaults();
+  pyramid.levelResolution = LevelResolution::Pyramid;
+  const std::size_t fullBytes = BlockwiseCoding(full, o).blockBytes(whole, whole);
+  const std::size_t pyramidBytes = BlockwiseCoding(pyramid, o).blockBytes(whole, whole);
+  EXPECT_LT(pyramidBytes, fullBytes / 2);
+  EXPECT_EQ(BlockwiseCoding(pyramid, o).halo(2, whole.dims()), (std::array<int, 3>{ 16, 16, 16 }));
+  // its first level is Full's: a block of it costs at least what Full's level 1 does
+  full.levels = 1;
+  full.filterSizes = { 7 };
+  EXPECT_GE(pyramidBytes, BlockwiseCoding(full, o).blockBytes(whole, whole));
+  // the level inputs: level 1's pair over the piece and its halo at least
+  EXPECT_GE(BlockwiseCoding(pyramid, o).inputBytes(whole, whole), 2 * grown(whole, { 14, 14, 14 }).count() * sizeof(float));
 }
 
 TEST(CodingPlan, SlabsOnRanksAndRefusedWhenTheShareDoesNotFit)

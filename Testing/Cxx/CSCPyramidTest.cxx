@@ -1,12 +1,11 @@
 // Unit tests of LevelResolution Pyramid: the resampling (csc/Pyramid.h) keeps a constant, a
 // linear ramp and a band-limited signal through the round trip and removes what the coarse grid
 // cannot hold; the hierarchy codes its coarse levels on the reduced grids with atoms of the
-// reduced size, expands their responses, and refuses what it cannot do yet.
+// reduced size and expands their responses; a window of the pyramid (blockwise coding's) is the
+// whole grid's at its voxels.
 
-#include "common/Communicator.h"
 #include "common/Errors.h"
 #include "common/Parallel.h"
-#include "csc/BlockwiseCoding.h"
 #include "csc/HierarchicalCSC.h"
 #include "csc/Pyramid.h"
 #include "scenes/SyntheticScenes.h"
@@ -337,21 +336,76 @@ TEST(CSCPyramid, DictionaryOfTheOtherResolutionIsRefusedByName)
       "set LevelResolution Full" });
 }
 
-// Blocks and slabs plan their halos and transforms on the volume's grid at every level: they
-// refuse Pyramid, by name, rather than code at Full resolution instead.
-TEST(CSCPyramid, BlockwiseCodingRefusesPyramidByName)
+// A window of the pyramid, as blockwise coding computes it (csc/Pyramid.h): the reduction of a
+// box of odd origin, given its filter support, and the expansion of a box, given its coarse
+// support, are the whole grid's at those voxels, bit for bit; the box reduced alone, as a volume
+// of its own, samples other voxels (every other one from ITS origin) and differs.
+TEST(CSCPyramid, WindowsOfOddOriginAreTheWholeGridsVoxels)
 {
-  const int n = 24;
-  const std::vector<float> v = scene(scenes::SceneKind::Tubes, n);
-  const Extent whole = Extent::fromDimensions(n, n, n);
-  HierarchicalParameters p = twoLevels();
-  BlockwiseOptions blocks;
-  blocks.maxBlockVoxels = whole.count() / 4;
-  SerialCommunicator serial;
-  BlockwiseCoding coding(p, blocks);
-  Features got(p.levels * p.atoms, whole.count());
-  expectInputError(
-    [&]() { coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr)); },
-    { "LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded in blocks",
-      "set LevelResolution Full" });
+  const Extent whole(3, 33, 0, 26, 5, 27); // 31 x 27 x 23, not at the origin
+  const Dims dims = whole.dims();
+  const std::vector<float> v = sampled(dims, [](int x, int y, int z) {
+    return std::sin(0.7 * x + 0.3 * y) + 0.5 * std::cos(0.9 * z - 0.4 * x) + 0.01 * x * y;
+  });
+  std::vector<float> reduced(countOf(reducedDims(dims)));
+  reduce(v.data(), dims, reduced.data());
+  const Extent coarseWhole = reducedExtent(whole, 1);
+  ASSERT_EQ(coarseWhole.dims(), reducedDims(dims));
+  ASSERT_EQ(coarseWhole.lo(0), whole.lo(0));
+  auto fineValues = [&](const Extent& box) {
+    std::vector<float> out;
+    for (int k = box.lo(2); k <= box.hi(2); ++k)
+      for (int j = box.lo(1); j <= box.hi(1); ++j)
+        for (int i = box.lo(0); i <= box.hi(0); ++i)
+          out.push_back(v[whole.index(i, j, k)]);
+    return out;
+  };
+  // blocks of odd and even origins, inside and at the faces
+  for (const Extent& block : { Extent(8, 18, 3, 11, 10, 20), Extent(3, 9, 0, 4, 21, 27), Extent(27, 33, 19, 26, 5, 5) })
+  {
+    const Extent coarse = coarseVoxelsOf(block, whole, 1);
+    const Extent support = reductionSupport(coarse, whole);
+    const std::vector<float> in = fineValues(support);
+    std::vector<float> out(coarse.count());
+    reduce(in.data(), support, whole, coarse, out.data());
+    std::size_t o = 0;
+    for (int k = coarse.lo(2); k <= coarse.hi(2); ++k)
+      for (int j = coarse.lo(1); j <= coarse.hi(1); ++j)
+        for (int i = coarse.lo(0); i <= coarse.hi(0); ++i, ++o)
+          ASSERT_EQ(out[o], reduced[coarseWhole.index(i, j, k)]) << "reduced at " << i << " " << j << " " << k;
+    // expanded: twice reduced, back onto the block's voxels
+    const Extent coarse2 = reducedExtent(whole, 2);
+    std::vector<float> twice(coarse2.count());
+    reduce(reduced.data(), coarseWhole.dims(), twice.data());
+    std::vector<float> fine(whole.count());
+    expand(twice.data(), coarse2.dims(), 4, dims, fine.data());
+    const Extent read = expansionSupport(block, whole, 2);
+    std::vector<float> window;
+    for (int k = read.lo(2); k <= read.hi(2); ++k)
+      for (int j = read.lo(1); j <= read.hi(1); ++j)
+        for (int i = read.lo(0); i <= read.hi(0); ++i)
+          window.push_back(twice[coarse2.index(i, j, k)]);
+    std::vector<float> blockFine(block.count()), expected;
+    expand(window.data(), read, coarse2, 4, block, blockFine.data());
+    for (int k = block.lo(2); k <= block.hi(2); ++k)
+      for (int j = block.lo(1); j <= block.hi(1); ++j)
+        for (int i = block.lo(0); i <= block.hi(0); ++i)
+          expected.push_back(fine[whole.index(i, j, k)]);
+    EXPECT_EQ(blockFine, expected) << "expanded block from " << block.lo(0) << " " << block.lo(1) << " " << block.lo(2);
+  }
+  // the coarse voxels of blocks that tile the volume tile the coarse grid
+  std::size_t covered = 0;
+  for (int x0 : { 3, 14, 15, 26 })
+  {
+    const int x1 = x0 == 3 ? 13 : x0 == 14 ? 14 : x0 == 15 ? 25 : 33;
+    covered += coarseVoxelsOf(Extent(x0, x1, 0, 26, 5, 27), whole, 2).count();
+  }
+  EXPECT_EQ(covered, reducedExtent(whole, 2).count());
+  // the odd-origin block reduced as a volume of its own samples its own every other voxel
+  const Extent block(8, 18, 3, 11, 10, 20);
+  const std::vector<float> alone = fineValues(block);
+  std::vector<float> aloneReduced(countOf(reducedDims(block.dims())));
+  reduce(alone.data(), block.dims(), aloneReduced.data());
+  const Extent coarse = coarseVoxelsOf(block, whole, 1);
+  EXPECT_NE(aloneReduced[0], reduced[coarseWhole.index(coarse.lo(0), coarse.lo(1), coarse.lo(2))]);
 }

@@ -1,5 +1,6 @@
 """Hierarchical CSC Features coded in blocks on one process (BlockVoxels): the features stay close
-to whole-volume coding and the forest's classification follows; with FeatureFolder the same
+to whole-volume coding (with LevelResolution Full and Pyramid) and the forest's classification
+follows; with FeatureFolder the same
 blockwise features are kept in files (deleted with the arrays), and a folder that cannot hold
 them is refused with a message naming it."""
 
@@ -32,15 +33,20 @@ def arrays(proxy, names):
     return {n: vtk_to_numpy(data.GetPointData().GetArray(n)).copy() for n in names}, data
 
 
+def check_close(reference, got, data, what):
+    """Four blocks, and every array within 5% of the reference's spread (but not equal to it)."""
+    T.check(list(T.field_array(data, "CSC_Blocks")) == [4, 1], "%s: blocks %s" % (what, list(T.field_array(data, "CSC_Blocks"))))
+    for n in names:
+        d = np.abs(reference[n] - got[n]).mean() / reference[n].std()
+        print("%s: %s mean difference %.4f of the spread" % (n, what, d))
+        T.check(0 < d < 0.05, "%s: %s features differ by %.4f of their spread" % (n, what, d))
+
+
 names = ["CSC_L1_00", "CSC_L1_05", "CSC_L2_02", "CSC_L2_07", "CSC_L2_02_Pooled"]
 w, _ = arrays(whole, names)
 b, data = arrays(blocks, names)
 s, _ = arrays(same, names)
-T.check(list(T.field_array(data, "CSC_Blocks")) == [4, 1], "blocks %s" % list(T.field_array(data, "CSC_Blocks")))
-for n in names:
-    d = np.abs(w[n] - s[n]).mean() / w[n].std()
-    print("%s: blockwise mean difference %.4f of the spread" % (n, d))
-    T.check(0 < d < 0.05, "%s: blockwise features differ by %.4f of their spread" % (n, d))
+check_close(w, s, data, "blockwise")
 
 seeds = SeedsFromLabels(Input=scene, NumberOfSlices=3)
 dice = []
@@ -50,6 +56,17 @@ for features in (whole, blocks):
     dice.append(servermanager.Fetch(accuracy).GetFieldData().GetArray("MeanDice").GetValue(0))
 print("mean Dice whole %.4f, blockwise %.4f" % tuple(dice))
 T.check(abs(dice[0] - dice[1]) < 0.05, "blockwise Dice %.4f against whole %.4f" % (dice[1], dice[0]))
+
+# LevelResolution Pyramid in the same blocks (level 2 coded on the grid reduced once, its blocks
+# and halos in coarse voxels), with the whole Pyramid run's dictionary: as close to whole-volume
+# Pyramid coding as Full's blocks are to Full's
+pyramid_whole = HierarchicalCSCFeatures(Input=scene, LevelResolution="Pyramid", **model)
+pyramid_blocks = HierarchicalCSCFeatures(Input=scene, LevelResolution="Pyramid", BlockVoxels=N * N * N // 4,
+                                         BlockHalo=1.5, **model)
+pyramid_blocks.Dictionary = OutputPort(pyramid_whole, 1)
+pw, _ = arrays(pyramid_whole, names)
+pb, data = arrays(pyramid_blocks, names)
+check_close(pw, pb, data, "Pyramid blockwise")
 
 folder = os.path.join(T.temp_dir(), "TestBlockwiseCSC-features")
 os.makedirs(folder, exist_ok=True)

@@ -1,8 +1,7 @@
 """Hierarchical CSC Features refuses bad input with messages that say what is wrong and what to
 do, and never outputs features then: non-image input, a missing or multi-component scalar array,
 non-finite values, a constant volume, Levels/FilterSizes mismatch, more atoms than voxels, a
-Lambda above lambda_max, a Dictionary input that does not match, LevelResolution Pyramid in
-blocks, values whose sums a float cannot hold with Normalize off, and settings needing more memory
+Lambda above lambda_max, a Dictionary input that does not match, values whose sums a float cannot hold with Normalize off, and settings needing more memory
 than the machine has."""
 
 from paraview.simple import *
@@ -84,11 +83,6 @@ two_levels = HierarchicalCSCFeatures(Input=scene, Dictionary=OutputPort(learned,
 expect_error(two_levels, ["Dictionary input has 1 level(s) but Levels is 2"], "dictionary levels")
 not_atoms = HierarchicalCSCFeatures(Input=scene, Dictionary=scene, **small)
 expect_error(not_atoms, ["has no point arrays Atom_0"], "dictionary without atoms")
-
-# LevelResolution Pyramid is coded whole only: BlockVoxels asks for blocks, refused by name
-expect_error(HierarchicalCSCFeatures(Input=scene, LevelResolution="Pyramid", BlockVoxels=32768, **small),
-             ["LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded in blocks",
-              "BlockVoxels", "set LevelResolution Full."], "Pyramid in blocks")
 
 # Normalize off on values near float's limit: the coder's sums would overflow (lambda_max came out
 # as 0 and the refusal asked for "a Lambda well below 0"); refused naming the range and a remedy

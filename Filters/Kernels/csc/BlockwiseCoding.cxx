@@ -7,6 +7,7 @@
 #include "csc/FFT.h"
 #include "csc/LearningMosaic.h"
 #include "csc/LevelMessages.h"
+#include "csc/Pyramid.h"
 #include "features/GaussianKernel.h"
 #include "features/GaussianSmoothing.h"
 #include "features/SeparableConvolution.h"
@@ -296,7 +297,8 @@ BlockwiseCoding::BlockwiseCoding(const HierarchicalParameters& parameters, const
 
 std::array<int, 3> BlockwiseCoding::halo(int level, const std::array<int, 3>& wholeDims) const
 {
-  const Dims support = HierarchicalCSC::supportFor(wholeDims, this->Parameters.filterSizes[static_cast<std::size_t>(level)]);
+  // in voxels of the level's grid: with Pyramid, coarse voxels around coarse atoms
+  const Dims support = HierarchicalCSC(this->Parameters).levelSupport(wholeDims, level);
   Dims h{ 0, 0, 0 };
   for (int a = 0; a < 3; ++a)
   {
@@ -465,46 +467,219 @@ void poolBlock(const std::vector<std::vector<float>>& raw, const BlockGrid& g, c
       }
   }
 }
+
+// Level m's grid in blockwise coding: the volume's, or with LevelResolution Pyramid the volume
+// reduced levelShift(m) times (csc/Pyramid.h), on which the level's blocks, halos and codes
+// live. Its voxels are those of the whole volume's pyramid (coarse voxel c stands for volume
+// voxel lo + 2^shift (c - lo)), so a block of any origin codes the voxels whole-volume coding
+// codes there.
+struct LevelGrid
+{
+  int shift = 0;
+  Extent whole;        // reducedExtent(volume, shift)
+  Dims support{};      // the level's atoms (HierarchicalCSC::levelSupport)
+  int filterSize = 1;  // FilterSizes[m] on this grid (divided by 2^shift, rounded up)
+  Dims halo{};         // per side, in this grid's voxels
+  // per block of the volume: the voxels of this grid its coding covers (the block itself at
+  // shift 0; else the coarse voxels the expansion of the block reads, one beyond its own), and
+  // those it gives the next level's input (the coarse voxels standing for the block's voxels,
+  // which tile the coarse piece as the blocks tile the piece)
+  std::vector<Extent> coded, owned;
+};
+
+LevelGrid levelGridOf(const BlockwiseCoding& coding, const HierarchicalParameters& p, int m, const Extent& volume,
+  const std::vector<Extent>& blocks)
+{
+  const HierarchicalCSC h(p);
+  LevelGrid g;
+  g.shift = h.levelShift(m);
+  g.whole = reducedExtent(volume, g.shift);
+  g.support = h.levelSupport(volume.dims(), m);
+  const int factor = 1 << g.shift;
+  g.filterSize = (p.filterSizes[static_cast<std::size_t>(m)] + factor - 1) / factor;
+  g.halo = coding.halo(m, volume.dims());
+  for (const Extent& block : blocks)
+  {
+    g.coded.push_back(g.shift == 0 ? block : expansionSupport(block, volume, g.shift));
+    g.owned.push_back(coarseVoxelsOf(block, volume, g.shift));
+  }
+  return g;
+}
+
+BlockGrid codingGridOf(const LevelGrid& g, std::size_t block, Boundary boundary)
+{
+  return blockGrid(g.coded[block], g.whole, g.halo, g.support, g.filterSize, boundary);
+}
+
+// `box` grown to hold every block's coding grid on level grid g (in its virtual coordinates).
+Extent withBlockGrids(Extent box, const LevelGrid& g, Boundary boundary)
+{
+  for (std::size_t b = 0; b < g.coded.size(); ++b)
+  {
+    const BlockGrid grid = codingGridOf(g, b, boundary);
+    Extent reach;
+    for (int a = 0; a < 3; ++a)
+    {
+      const auto& v = grid.axes[static_cast<std::size_t>(a)].virtualOf;
+      reach.e[2 * a] = *std::min_element(v.begin(), v.end());
+      reach.e[2 * a + 1] = *std::max_element(v.begin(), v.end());
+    }
+    box = boundingBox(box, reach);
+  }
+  return box;
+}
+
+// Scratch of writeBlock, kept between blocks.
+struct BlockScratch
+{
+  std::vector<float> window, fine;
+};
+
+// A level's values on its grid (`values`, rows of layout[0] voxels, layout[1] rows per plane,
+// the block's coded window of the grid at its origin) written into `out` (dense over `piece`)
+// for the voxels of `block`: copied at shift 0, else interpolated from the window onto the
+// block's voxels (csc/Pyramid.h expand).
+void writeBlock(const float* values, const Dims& layout, const LevelGrid& g, std::size_t b, const Extent& block,
+  const Extent& piece, float* out, BlockScratch& scratch)
+{
+  const Dims bd = block.dims();
+  auto rowOf = [](const Dims& l, int y, int z) {
+    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(l[1]) + static_cast<std::size_t>(y)) *
+      static_cast<std::size_t>(l[0]);
+  };
+  const float* source = values;
+  Dims sourceLayout = layout;
+  if (g.shift > 0)
+  {
+    const Extent& window = g.coded[b];
+    const Dims wd = window.dims();
+    scratch.window.resize(window.count());
+    for (int z = 0; z < wd[2]; ++z)
+      for (int y = 0; y < wd[1]; ++y)
+      {
+        std::copy_n(values + rowOf(layout, y, z), wd[0], scratch.window.data() + rowOf(wd, y, z));
+      }
+    scratch.fine.resize(block.count());
+    expand(scratch.window.data(), window, g.whole, 1 << g.shift, block, scratch.fine.data());
+    source = scratch.fine.data();
+    sourceLayout = bd;
+  }
+  for (int z = 0; z < bd[2]; ++z)
+    for (int y = 0; y < bd[1]; ++y)
+    {
+      std::copy_n(source + rowOf(sourceLayout, y, z), bd[0], out + piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z));
+    }
+}
+} // namespace
+
+namespace
+{
+// The box level m's input and reconstruction live in: this rank's voxels of the level's grid
+// and every block's coding grid, of every level on the same grid (with Full: all levels, so that
+// one box serves the whole hierarchy).
+Extent blocksBox(const std::vector<LevelGrid>& grids, int m, const Extent& levelPiece, Boundary boundary)
+{
+  Extent box = levelPiece;
+  for (const LevelGrid& g : grids)
+  {
+    if (g.shift == grids[static_cast<std::size_t>(m)].shift)
+    {
+      box = withBlockGrids(box, g, boundary);
+    }
+  }
+  return box;
+}
+
+// The fine voxels a reduction to the next level's grid reads: the level piece and two voxels of
+// the neighbours' on every side (the binomial filter's support), within the level's grid.
+Extent reductionBox(const Extent& levelPiece, const Extent& levelWhole)
+{
+  return grown(levelPiece, { 2, 2, 2 }).intersect(levelWhole);
+}
+
+std::vector<LevelGrid> levelGridsOf(const BlockwiseCoding& coding, const HierarchicalParameters& p, const Extent& whole,
+  const std::vector<Extent>& blocks)
+{
+  std::vector<LevelGrid> grids;
+  for (int m = 0; m < p.levels; ++m)
+  {
+    grids.push_back(levelGridOf(coding, p, m, whole, blocks));
+  }
+  return grids;
+}
 } // namespace
 
 std::size_t BlockwiseCoding::blockBytes(const Extent& whole, const Extent& piece) const
 {
   const HierarchicalParameters& p = this->Parameters;
+  const std::vector<Extent> blocks = this->planBlocks(piece);
   std::size_t peak = 0;
-  for (const Extent& block : this->planBlocks(piece))
+  for (const LevelGrid& g : levelGridsOf(*this, p, whole, blocks))
   {
-    for (int m = 0; m < p.levels; ++m)
+    HierarchicalParameters q = p;
+    q.levels = 1;
+    q.filterSizes = { g.filterSize };
+    q.boundary = Boundary::Circular;
+    q.levelResolution = LevelResolution::Full;
+    HierarchicalCSC level(q);
+    level.setDictionaries({ Dictionary(p.atoms, g.support) });
+    Dims largest{ 0, 0, 0 };
+    for (std::size_t b = 0; b < blocks.size(); ++b)
     {
-      const int fs = p.filterSizes[static_cast<std::size_t>(m)];
-      const Dims support = HierarchicalCSC::supportFor(whole.dims(), fs);
-      const Dims dims = blockGrid(block, whole, this->halo(m, whole.dims()), support, fs, p.boundary).dims();
-      HierarchicalParameters q = p;
-      q.levels = 1;
-      q.filterSizes = { fs };
-      q.boundary = Boundary::Circular;
-      HierarchicalCSC level(q);
-      level.setDictionaries({ Dictionary(p.atoms, support) });
+      // blocks differ by a voxel, their grids by an FFT-friendly rounding: the largest grid
+      const Dims dims = codingGridOf(g, b, p.boundary).dims();
+      if (countOf(dims) <= countOf(largest) && g.shift == 0)
+      {
+        continue;
+      }
+      largest = countOf(dims) > countOf(largest) ? dims : largest;
       // the coding, its response volumes, the assembled signal and the kept reconstruction
-      peak = std::max(peak, level.estimateMemory(dims).total() + 2 * countOf(dims) * sizeof(float));
+      std::size_t bytes = level.estimateMemory(dims).total() + 2 * countOf(dims) * sizeof(float);
+      if (g.shift > 0)
+      {
+        // writeBlock's coarse window and interpolated block, and the K pooled windows
+        const std::size_t pooled = p.responses != Responses::Raw ? static_cast<std::size_t>(p.atoms) : 0;
+        bytes += ((1 + pooled) * g.coded[b].count() + blocks[b].count()) * sizeof(float);
+      }
+      peak = std::max(peak, bytes);
     }
-    break; // the first block is the largest
   }
   return peak;
 }
 
 std::size_t BlockwiseCoding::inputBytes(const Extent& whole, const Extent& piece) const
 {
+  const HierarchicalParameters& p = this->Parameters;
+  const std::vector<Extent> blocks = this->Options.slabs ? std::vector<Extent>() : this->planBlocks(piece);
+  const std::vector<LevelGrid> grids = levelGridsOf(*this, p, whole, blocks);
   Dims most{ 0, 0, 0 };
-  for (int m = 0; m < this->Parameters.levels; ++m)
+  for (const LevelGrid& g : grids)
   {
-    const Dims h = this->halo(m, whole.dims());
     for (int a = 0; a < 3; ++a)
     {
-      most[static_cast<std::size_t>(a)] = std::max(most[static_cast<std::size_t>(a)], h[static_cast<std::size_t>(a)]);
+      most[static_cast<std::size_t>(a)] = std::max(most[static_cast<std::size_t>(a)], g.halo[static_cast<std::size_t>(a)]);
     }
   }
-  const Extent box = grown(piece, most);
-  return 2 * box.count() * sizeof(float);
+  // voxels held at once: the level input and reconstruction (and with Full, not hierarchical,
+  // the volume for every level); between grids, the reduction's box, then the next grid's pair
+  // and the reduced piece
+  std::size_t peak = 0;
+  for (int m = 0; m < p.levels; ++m)
+  {
+    const LevelGrid& g = grids[static_cast<std::size_t>(m)];
+    const Extent levelPiece = coarseVoxelsOf(piece, whole, g.shift);
+    const std::size_t box = this->Options.slabs ? grown(piece, most).count() : blocksBox(grids, m, levelPiece, p.boundary).count();
+    const std::size_t held = (p.hierarchical || g.shift > 0 ? 2 : 3) * box;
+    peak = std::max(peak, held);
+    if (m + 1 < p.levels && grids[static_cast<std::size_t>(m + 1)].shift > g.shift)
+    {
+      const std::size_t reduction = reductionBox(levelPiece, g.whole).count();
+      const Extent nextPiece = coarseVoxelsOf(piece, whole, g.shift + 1);
+      const std::size_t nextBox = blocksBox(grids, m + 1, nextPiece, p.boundary).count();
+      peak = std::max(peak, std::max(held + reduction, reduction + 2 * nextBox + nextPiece.count()));
+    }
+  }
+  return peak * sizeof(float);
 }
 
 std::size_t BlockwiseCoding::blockVoxelsFor(const Extent& whole, const Extent& piece, std::size_t budget) const
@@ -523,16 +698,13 @@ std::size_t BlockwiseCoding::blockVoxelsFor(const Extent& whole, const Extent& p
 
 std::string BlockwiseCoding::unsupported() const
 {
-  if (this->Parameters.levelResolution != LevelResolution::Pyramid)
+  if (this->Parameters.levelResolution != LevelResolution::Pyramid || !this->Options.slabs)
   {
     return "";
   }
-  // the blocks' halos and the slabs' transforms are planned on the volume's grid at every level
-  return std::string("LevelResolution Pyramid codes whole volumes only, so far, and this volume is coded ") +
-    (this->Options.slabs ? "in slabs over several MPI ranks"
-                         : "in blocks (several MPI ranks, BlockVoxels, a FeatureFolder, or a volume whose whole-volume "
-                           "coding does not fit in memory)") +
-    ": set LevelResolution Full.";
+  // the slabs' transforms are planned on the volume's grid at every level
+  return "LevelResolution Pyramid is coded whole or in blocks, not yet in slabs over several MPI ranks: set "
+         "DistributedCoding Blocks, or LevelResolution Full.";
 }
 
 void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Extent& piece, const PieceLayout& layout,
@@ -572,62 +744,62 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     }
   };
 
-  // the blocks of this piece, and the halo box that holds every block's grid at every level
+  // the blocks of this piece, and each level's grid (the volume's, or with Pyramid its reduced
+  // grid) with the piece's voxels on it and the box that holds every block's coding grid
   const bool slabs = this->Options.slabs;
   const std::vector<Extent> blocks = slabs ? std::vector<Extent>() : this->planBlocks(piece);
   this->BlockCount = static_cast<int>(blocks.size());
-  std::vector<Dims> support(static_cast<std::size_t>(L)), halos(static_cast<std::size_t>(L));
+  const std::vector<LevelGrid> grids = levelGridsOf(*this, p, whole, blocks);
+  std::vector<PieceLayout> layouts;
+  std::vector<Extent> levelPieces, boxes;
   for (int m = 0; m < L; ++m)
   {
-    support[static_cast<std::size_t>(m)] = HierarchicalCSC::supportFor(wholeDims, p.filterSizes[static_cast<std::size_t>(m)]);
-    halos[static_cast<std::size_t>(m)] = this->halo(m, wholeDims);
-  }
-  Extent box = piece;
-  for (int m = 0; m < L && slabs; ++m)
-  {
-    // the rank's slab of every level's coding grid
-    box = boundingBox(box, slabBox(levelCodingGrid(wholeDims, support[static_cast<std::size_t>(m)], p.boundary),
-      whole, comm.rank(), comm.size()));
-  }
-  for (const Extent& block : blocks)
-  {
-    for (int m = 0; m < L; ++m)
+    const LevelGrid& g = grids[static_cast<std::size_t>(m)];
+    std::vector<Extent> pieces;
+    for (int r = 0; r < layout.ranks(); ++r)
     {
-      const BlockGrid g = blockGrid(block, whole, halos[static_cast<std::size_t>(m)], support[static_cast<std::size_t>(m)],
-        p.filterSizes[static_cast<std::size_t>(m)], p.boundary);
-      for (int a = 0; a < 3; ++a)
-      {
-        const auto& v = g.axes[static_cast<std::size_t>(a)].virtualOf;
-        box.e[2 * a] = std::min(box.e[2 * a], *std::min_element(v.begin(), v.end()));
-        box.e[2 * a + 1] = std::max(box.e[2 * a + 1], *std::max_element(v.begin(), v.end()));
-      }
+      pieces.push_back(coarseVoxelsOf(layout.piece(r).intersect(whole), whole, g.shift));
     }
+    layouts.emplace_back(g.whole, pieces, layout.rank());
+    levelPieces.push_back(coarseVoxelsOf(piece, whole, g.shift));
+    Extent box = blocksBox(grids, m, levelPieces.back(), p.boundary);
+    for (int n = 0; n < L && slabs; ++n)
+    {
+      // the rank's slab of every level's coding grid (slabs code Full levels only)
+      box = boundingBox(box, slabBox(levelCodingGrid(wholeDims, grids[static_cast<std::size_t>(n)].support, p.boundary),
+        whole, comm.rank(), comm.size()));
+    }
+    boxes.push_back(piece.empty() && !slabs ? Extent() : box);
   }
-  // beyond the volume's faces the halos show what whole-volume coding of level m sees there: the
-  // periodic volume, or its mirror-padded grid repeated
+  // beyond the grid's faces the halos show what whole-volume coding of level m sees there: the
+  // periodic grid, or its mirror-padded grid repeated
   auto periodsOf = [&](int m) {
+    const LevelGrid& g = grids[static_cast<std::size_t>(m)];
     if (slabs)
     {
-      return levelCodingGrid(wholeDims, support[static_cast<std::size_t>(m)], p.boundary);
+      return levelCodingGrid(wholeDims, g.support, p.boundary);
     }
-    Dims periods = wholeDims;
+    Dims periods = g.whole.dims();
     for (int a = 0; a < 3 && p.boundary == Boundary::Padded; ++a)
     {
       const std::size_t ua = static_cast<std::size_t>(a);
-      const int s = support[static_cast<std::size_t>(m)][ua];
+      const int s = g.support[ua];
       // axes the atoms span whole are coded periodic (see axisMap)
-      if (s > 1 && wholeDims[ua] >= p.filterSizes[static_cast<std::size_t>(m)])
+      if (s > 1 && periods[ua] >= g.filterSize)
       {
-        periods[ua] = fftFriendlySize(wholeDims[ua] + s - 1);
+        periods[ua] = fftFriendlySize(periods[ua] + s - 1);
       }
     }
     return periods;
   };
-  const Extent haloBox = piece.empty() && !slabs ? Extent() : box;
-  std::unique_ptr<HaloExchange> exchange(new HaloExchange(layout, piece, haloBox, periodsOf(0), comm));
+  auto exchangeOf = [&](int m) {
+    return std::unique_ptr<HaloExchange>(new HaloExchange(layouts[static_cast<std::size_t>(m)],
+      levelPieces[static_cast<std::size_t>(m)], boxes[static_cast<std::size_t>(m)], periodsOf(m), comm));
+  };
+  std::unique_ptr<HaloExchange> exchange = exchangeOf(0);
 
   HaloBox input, next;
-  input.box = next.box = haloBox;
+  input.box = next.box = boxes[0];
   input.values.assign(input.box.count(), 0.0f);
   next.values.assign(next.box.count(), 0.0f);
   for (int k = piece.lo(2); k <= piece.hi(2); ++k)
@@ -648,7 +820,8 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   }
   comm.raiseIfAny(nonFinite);
   exchange->exchange(input, 0);
-  const HaloBox original = p.hierarchical ? HaloBox() : input;
+  // not hierarchical: every level codes the volume (with Pyramid, each level's input reduced)
+  const HaloBox original = p.hierarchical || grids.back().shift > 0 ? HaloBox() : input;
 
   this->Dictionaries.clear();
   this->Reports.assign(static_cast<std::size_t>(L), LevelReport());
@@ -656,15 +829,18 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   {
     LevelReport& report = this->Reports[static_cast<std::size_t>(m)];
     const ProgressRange levelProgress = progress.sub(static_cast<double>(m) / L, static_cast<double>(m + 1) / L);
-    const int fs = p.filterSizes[static_cast<std::size_t>(m)];
-    const Dims& s = support[static_cast<std::size_t>(m)];
+    const LevelGrid& g = grids[static_cast<std::size_t>(m)];
+    const PieceLayout& levelLayout = layouts[static_cast<std::size_t>(m)];
+    const Extent& levelWhole = g.whole;
+    const Dims levelDims = levelWhole.dims();
+    const Dims& s = g.support;
     report.support = s;
     stop();
 
-    // 1. the level input's statistics over the whole volume
+    // 1. the level input's statistics over the whole grid
     std::vector<double> moments{ 0.0, 0.0, 0.0 };
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    layout.forEachOwnedRun(whole, [&](int j, int k, int x0, int x1) {
+    levelLayout.forEachOwnedRun(levelWhole, [&](int j, int k, int x0, int x1) {
       double sum = 0.0, sum2 = 0.0;
       for (int x = x0; x <= x1; ++x)
       {
@@ -691,9 +867,11 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     report.inputMean = p.normalize ? stats.mean : 0.0;
     report.inputScale = p.normalize ? (stats.deviation > 0.0 ? stats.deviation : 1.0) : 1.0;
 
+    // one level on the level's grid, coded at its own resolution
     HierarchicalParameters q = p;
     q.levels = 1;
-    q.filterSizes = { fs };
+    q.filterSizes = { g.filterSize };
+    q.levelResolution = LevelResolution::Full;
     q.firstLevel = m;
 
     // 2. one dictionary for every block
@@ -711,27 +889,27 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
       Dims learningGrid{ 0, 0, 0 };
       int cells = 1;
       std::vector<float> signal;
-      Dims signalDims = wholeDims;
-      Dims codingGrid = wholeDims;
+      Dims signalDims = levelDims;
+      Dims codingGrid = levelDims;
       if (p.boundary == Boundary::Padded)
       {
         for (int a = 0; a < 3; ++a)
         {
           if (s[static_cast<std::size_t>(a)] > 1)
           {
-            codingGrid[static_cast<std::size_t>(a)] = fftFriendlySize(wholeDims[static_cast<std::size_t>(a)] + s[static_cast<std::size_t>(a)] - 1);
+            codingGrid[static_cast<std::size_t>(a)] = fftFriendlySize(levelDims[static_cast<std::size_t>(a)] + s[static_cast<std::size_t>(a)] - 1);
           }
         }
       }
       if (countOf(codingGrid) <= p.learningVoxels)
       {
-        signal = exchange->gather(input, whole);
+        signal = exchange->gather(input, levelWhole);
         learningGrid = codingGrid;
       }
       else
       {
-        const MosaicPlan plan = planMosaic(wholeDims, s, p.learningVoxels);
-        signal = gatherMosaic(plan, input, layout, *exchange, p.seed, static_cast<std::uint64_t>(m), comm);
+        const MosaicPlan plan = planMosaic(levelDims, s, p.learningVoxels);
+        signal = gatherMosaic(plan, input, levelLayout, *exchange, p.seed, static_cast<std::uint64_t>(m), comm);
         signalDims = learningGrid = plan.shape;
         cells = plan.cells();
         learn.boundary = Boundary::Circular;
@@ -789,11 +967,12 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
       std::vector<std::vector<double>> objectives, primals, duals, rhos;
       Dims largestGrid{ 0, 0, 0 };
       std::string failed;
+      BlockScratch scratch;
       for (std::size_t b = 0; b < blocks.size() && failed.empty(); ++b)
       {
         const Extent& block = blocks[b];
-        const BlockGrid g = blockGrid(block, whole, halos[static_cast<std::size_t>(m)], s, fs, p.boundary);
-        const Dims dims = g.dims();
+        const BlockGrid grid = codingGridOf(g, b, p.boundary);
+        const Dims dims = grid.dims();
         if (countOf(dims) > countOf(largestGrid))
         {
           largestGrid = dims;
@@ -803,11 +982,11 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
         for (int z = 0; z < dims[2]; ++z)
           for (int y = 0; y < dims[1]; ++y)
           {
-            const int vk = g.axes[2].virtualOf[static_cast<std::size_t>(z)];
-            const int vj = g.axes[1].virtualOf[static_cast<std::size_t>(y)];
+            const int vk = grid.axes[2].virtualOf[static_cast<std::size_t>(z)];
+            const int vj = grid.axes[1].virtualOf[static_cast<std::size_t>(y)];
             for (int x = 0; x < dims[0]; ++x)
             {
-              signal[o++] = input.at(g.axes[0].virtualOf[static_cast<std::size_t>(x)], vj, vk);
+              signal[o++] = input.at(grid.axes[0].virtualOf[static_cast<std::size_t>(x)], vj, vk);
             }
           }
         try
@@ -839,25 +1018,52 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
           primals.push_back(r.codingPrimal);
           duals.push_back(r.codingDual);
           rhos.push_back(r.codingRho);
-          // the block sits at the grid's origin: crop it into the features and the next input
-          const std::vector<float>& reconstruction = coder.reconstruction();
-          const Dims bd = block.dims();
-          for (int z = 0; z < bd[2]; ++z)
-            for (int y = 0; y < bd[1]; ++y)
+          // the block's window sits at the grid's origin: its responses go to the block's voxels
+          // (interpolated from a coarse grid), its reconstruction over the coarse voxels it owns
+          // to the next input
+          if (p.responses != Responses::Pooled)
+          {
+            for (int k = 0; k < K; ++k)
             {
-              const std::size_t from = (static_cast<std::size_t>(z) * dims[1] + static_cast<std::size_t>(y)) * dims[0];
-              const std::size_t to = piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z);
-              for (int k = 0; k < K && p.responses != Responses::Pooled; ++k)
-              {
-                std::copy_n(maps[static_cast<std::size_t>(k)].data() + from, bd[0], features[static_cast<std::size_t>(m * P + k)] + to);
-              }
-              std::copy_n(reconstruction.data() + from, bd[0], &next.at(block.lo(0), block.lo(1) + y, block.lo(2) + z));
+              writeBlock(maps[static_cast<std::size_t>(k)].data(), dims, g, b, block, piece,
+                features[static_cast<std::size_t>(m * P + k)], scratch);
             }
+          }
           if (p.responses != Responses::Raw)
           {
             const std::size_t first = static_cast<std::size_t>(m * P + (p.responses == Responses::RawAndPooled ? K : 0));
-            poolBlock(maps, g, block, whole, s, p.poolingScale, p.boundary, piece, features.data() + first);
+            const Extent& window = g.coded[b];
+            if (g.shift == 0)
+            {
+              poolBlock(maps, grid, window, levelWhole, s, p.poolingScale, p.boundary, piece, features.data() + first);
+            }
+            else
+            {
+              // pooled on the level's grid, as whole-volume coding pools, then interpolated
+              std::vector<std::vector<float>> pooled(static_cast<std::size_t>(K), std::vector<float>(window.count()));
+              std::vector<float*> pooledPointers;
+              for (auto& v : pooled)
+              {
+                pooledPointers.push_back(v.data());
+              }
+              poolBlock(maps, grid, window, levelWhole, s, p.poolingScale, p.boundary, window, pooledPointers.data());
+              for (int k = 0; k < K; ++k)
+              {
+                writeBlock(pooled[static_cast<std::size_t>(k)].data(), window.dims(), g, b, block, piece,
+                  features[first + static_cast<std::size_t>(k)], scratch);
+              }
+            }
           }
+          const std::vector<float>& reconstruction = coder.reconstruction();
+          const Extent& owned = g.owned[b];
+          const Extent& window = g.coded[b];
+          for (int z = owned.lo(2); z <= owned.hi(2) && !owned.empty(); ++z)
+            for (int y = owned.lo(1); y <= owned.hi(1); ++y)
+            {
+              const std::size_t from = (static_cast<std::size_t>(z - window.lo(2)) * dims[1] + static_cast<std::size_t>(y - window.lo(1))) *
+                dims[0] + static_cast<std::size_t>(owned.lo(0) - window.lo(0));
+              std::copy_n(reconstruction.data() + from, owned.dim(0), &next.at(owned.lo(0), y, z));
+            }
           if (this->Options.blockWritten)
           {
             this->Options.blockWritten();
@@ -904,21 +1110,53 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     this->Dictionaries.push_back(dictionary);
     levelProgress.report(1.0);
 
-    // 4. the next level's input, with its halos
+    // 4. the next level's input, with its halos: on the same grid the reconstruction (or the
+    // volume), on the next coarser one that reduced, from this rank's voxels and two of its
+    // neighbours' on every side
     if (m + 1 < L)
     {
-      if (p.hierarchical)
+      if (grids[static_cast<std::size_t>(m + 1)].shift == g.shift)
       {
-        input.values.swap(next.values);
-        exchange.reset(new HaloExchange(layout, piece, haloBox, periodsOf(m + 1), comm));
-        exchange->exchange(input, m + 1);
+        if (p.hierarchical)
+        {
+          input.values.swap(next.values);
+        }
+        else
+        {
+          input = original;
+        }
       }
       else
       {
-        input = original;
-        exchange.reset(new HaloExchange(layout, piece, haloBox, periodsOf(m + 1), comm));
-        exchange->exchange(input, m + 1);
+        const Extent& levelPiece = levelPieces[static_cast<std::size_t>(m)];
+        const HaloBox& source = p.hierarchical ? next : input;
+        HaloBox around;
+        around.box = piece.empty() ? Extent() : reductionBox(levelPiece, levelWhole);
+        around.values.assign(around.box.count(), 0.0f);
+        for (int k = levelPiece.lo(2); k <= levelPiece.hi(2); ++k)
+          for (int j = levelPiece.lo(1); j <= levelPiece.hi(1); ++j)
+            for (int i = levelPiece.lo(0); i <= levelPiece.hi(0); ++i)
+            {
+              around.at(i, j, k) = source.at(i, j, k);
+            }
+        HaloExchange(levelLayout, levelPiece, around.box, levelDims, comm).exchange(around, L + m);
+        const Extent& nextPiece = levelPieces[static_cast<std::size_t>(m + 1)];
+        std::vector<float> reduced(nextPiece.count());
+        reduce(around.values.data(), around.box, levelWhole, nextPiece, reduced.data());
+        around = HaloBox();
+        input.box = next.box = boxes[static_cast<std::size_t>(m + 1)];
+        input.values.assign(input.box.count(), 0.0f);
+        next.values.assign(next.box.count(), 0.0f);
+        std::size_t o = 0;
+        for (int k = nextPiece.lo(2); k <= nextPiece.hi(2); ++k)
+          for (int j = nextPiece.lo(1); j <= nextPiece.hi(1); ++j)
+            for (int i = nextPiece.lo(0); i <= nextPiece.hi(0); ++i)
+            {
+              input.at(i, j, k) = reduced[o++];
+            }
       }
+      exchange = exchangeOf(m + 1);
+      exchange->exchange(input, m + 1);
     }
   }
 }

@@ -25,57 +25,56 @@ std::size_t strideOf(const Dims& d, int axis)
   return axis == 0 ? 1 : axis == 1 ? static_cast<std::size_t>(d[0]) : static_cast<std::size_t>(d[0]) * d[1];
 }
 
-// The line `line` of n > 1 samples, continued by two samples beyond each end (point reflection;
-// a line of two samples continues as the straight line through them), into ext[0, n + 4).
-void extendLine(const float* line, int n, float* ext)
+// [1 4 6 4 1] / 16 along `axis` at every other sample of the volume's axis of n > 1 samples:
+// `in` (inDims) holds the fine samples from in0 on (positions along the volume's axis), `out`
+// (inDims with the axis made outLen long) receives the coarse samples [out0, out0 + outLen).
+// Beyond the axis's ends the line continues by point reflection; a line of two samples as the
+// straight line through them.
+void reduceAxis(const float* in, const Dims& inDims, int axis, int n, int in0, int out0, int outLen, float* out)
 {
-  std::copy(line, line + n, ext + 2);
-  if (n == 2)
-  {
-    const float step = line[1] - line[0];
-    ext[1] = line[0] - step;
-    ext[0] = line[0] - 2.0f * step;
-    ext[4] = line[1] + step;
-    ext[5] = line[1] + 2.0f * step;
-    return;
-  }
-  ext[1] = 2.0f * line[0] - line[1];
-  ext[0] = 2.0f * line[0] - line[2];
-  ext[n + 2] = 2.0f * line[n - 1] - line[n - 2];
-  ext[n + 3] = 2.0f * line[n - 1] - line[n - 3];
-}
-
-// [1 4 6 4 1] / 16 along `axis` at every other sample: in has dims, out dims with that axis reduced.
-void reduceAxis(const float* in, const Dims& dims, int axis, float* out)
-{
-  const int n = dims[static_cast<std::size_t>(axis)];
-  Dims od = dims;
-  od[static_cast<std::size_t>(axis)] = (n + 1) / 2;
-  const int m = od[static_cast<std::size_t>(axis)];
-  const std::size_t inStride = strideOf(dims, axis), outStride = strideOf(od, axis);
+  Dims od = inDims;
+  od[static_cast<std::size_t>(axis)] = outLen;
+  const std::size_t inStride = strideOf(inDims, axis), outStride = strideOf(od, axis);
   // lines: every combination of the other two axes
   const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-  const int n1 = dims[static_cast<std::size_t>(a1)], n2 = dims[static_cast<std::size_t>(a2)];
-  const std::size_t s1in = strideOf(dims, a1), s2in = strideOf(dims, a2);
+  const int n1 = inDims[static_cast<std::size_t>(a1)], n2 = inDims[static_cast<std::size_t>(a2)];
+  const std::size_t s1in = strideOf(inDims, a1), s2in = strideOf(inDims, a2);
   const std::size_t s1out = strideOf(od, a1), s2out = strideOf(od, a2);
   const long long lines = static_cast<long long>(n1) * n2;
-#pragma omp parallel if (worthParallel(countOf(dims)))
+  // the taps of the coarse samples: fine positions t0 .. t0 + 2 outLen + 2
+  const int t0 = 2 * out0 - 2;
+  const std::size_t taps = 2 * static_cast<std::size_t>(outLen) + 3;
+#pragma omp parallel if (worthParallel(countOf(inDims)))
   {
-    std::vector<float> line(static_cast<std::size_t>(n)), ext(static_cast<std::size_t>(n) + 4);
+    std::vector<float> ext(taps);
 #pragma omp for schedule(static)
     for (long long l = 0; l < lines; ++l)
     {
       const std::size_t i1 = static_cast<std::size_t>(l % n1), i2 = static_cast<std::size_t>(l / n1);
       const float* src = in + i1 * s1in + i2 * s2in;
       float* dst = out + i1 * s1out + i2 * s2out;
-      for (int i = 0; i < n; ++i)
+      auto v = [&](int t) { return src[static_cast<std::size_t>(t - in0) * inStride]; };
+      for (std::size_t e = 0; e < taps; ++e)
       {
-        line[static_cast<std::size_t>(i)] = src[static_cast<std::size_t>(i) * inStride];
+        const int t = t0 + static_cast<int>(e);
+        float value;
+        if (t < 0)
+        {
+          value = n == 2 ? v(0) + static_cast<float>(t) * (v(1) - v(0)) : 2.0f * v(0) - v(-t);
+        }
+        else if (t >= n)
+        {
+          value = n == 2 ? v(1) + static_cast<float>(t - 1) * (v(1) - v(0)) : 2.0f * v(n - 1) - v(2 * (n - 1) - t);
+        }
+        else
+        {
+          value = v(t);
+        }
+        ext[e] = value;
       }
-      extendLine(line.data(), n, ext.data());
-      for (int j = 0; j < m; ++j)
+      for (int j = 0; j < outLen; ++j)
       {
-        const float* e = ext.data() + 2 * j; // ext[2j + 2] is sample 2j
+        const float* e = ext.data() + 2 * j; // e[2] is the coarse sample's own fine sample
         dst[static_cast<std::size_t>(j) * outStride] =
           (e[0] + e[4] + 4.0f * (e[1] + e[3]) + 6.0f * e[2]) * (1.0f / 16.0f);
       }
@@ -83,30 +82,32 @@ void reduceAxis(const float* in, const Dims& dims, int axis, float* out)
   }
 }
 
-// Per fine voxel along an axis: the lower coarse sample and the weight of the next one (above 1
-// past the last coarse sample: linear extrapolation).
+// Per fine voxel of [fine0, fine0 + fine) along an axis of `coarse` coarse samples: the lower
+// coarse sample (counted from the window's first, coarse0) and the weight of the next one
+// (above 1 past the last coarse sample: linear extrapolation).
 struct AxisWeights
 {
   std::vector<int> index;
   std::vector<float> weight;
 };
 
-AxisWeights axisWeights(int coarse, int factor, int fine)
+AxisWeights axisWeights(int coarse, int factor, int fine0, int fine, int coarse0)
 {
   AxisWeights w;
   w.index.resize(static_cast<std::size_t>(fine));
   w.weight.resize(static_cast<std::size_t>(fine));
-  for (int x = 0; x < fine; ++x)
+  for (int f = 0; f < fine; ++f)
   {
+    const int x = fine0 + f;
     if (coarse == 1)
     {
-      w.index[static_cast<std::size_t>(x)] = 0;
-      w.weight[static_cast<std::size_t>(x)] = 0.0f;
+      w.index[static_cast<std::size_t>(f)] = 0;
+      w.weight[static_cast<std::size_t>(f)] = 0.0f;
       continue;
     }
     const int i = std::min(x / factor, coarse - 2);
-    w.index[static_cast<std::size_t>(x)] = i;
-    w.weight[static_cast<std::size_t>(x)] = static_cast<float>(x - factor * i) / static_cast<float>(factor);
+    w.index[static_cast<std::size_t>(f)] = i - coarse0;
+    w.weight[static_cast<std::size_t>(f)] = static_cast<float>(x - factor * i) / static_cast<float>(factor);
   }
   return w;
 }
@@ -127,29 +128,94 @@ std::array<int, 3> reducedDims(const std::array<int, 3>& dims, int times)
   return d;
 }
 
+Extent reducedExtent(const Extent& whole, int times)
+{
+  const Dims d = reducedDims(whole.dims(), times);
+  return Extent(whole.lo(0), whole.lo(0) + d[0] - 1, whole.lo(1), whole.lo(1) + d[1] - 1, whole.lo(2), whole.lo(2) + d[2] - 1);
+}
+
+Extent coarseVoxelsOf(const Extent& box, const Extent& whole, int times)
+{
+  if (box.empty())
+  {
+    return Extent();
+  }
+  const int factor = 1 << times;
+  Extent c;
+  for (int a = 0; a < 3; ++a)
+  {
+    c.e[2 * a] = whole.lo(a) + (box.lo(a) - whole.lo(a) + factor - 1) / factor;
+    c.e[2 * a + 1] = whole.lo(a) + (box.hi(a) - whole.lo(a)) / factor;
+  }
+  return c;
+}
+
+Extent expansionSupport(const Extent& box, const Extent& whole, int times)
+{
+  if (box.empty())
+  {
+    return Extent();
+  }
+  const int factor = 1 << times;
+  const Extent coarse = reducedExtent(whole, times);
+  Extent c;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int n = coarse.dim(a), w0 = whole.lo(a);
+    c.e[2 * a] = n == 1 ? w0 : w0 + std::min((box.lo(a) - w0) / factor, n - 2);
+    c.e[2 * a + 1] = n == 1 ? w0 : w0 + std::min((box.hi(a) - w0) / factor, n - 2) + 1;
+  }
+  return c;
+}
+
+Extent reductionSupport(const Extent& coarse, const Extent& whole)
+{
+  if (coarse.empty())
+  {
+    return Extent();
+  }
+  Extent f;
+  for (int a = 0; a < 3; ++a)
+  {
+    f.e[2 * a] = whole.lo(a) + 2 * (coarse.lo(a) - whole.lo(a)) - 2;
+    f.e[2 * a + 1] = whole.lo(a) + 2 * (coarse.hi(a) - whole.lo(a)) + 2;
+  }
+  return f.intersect(whole);
+}
+
 void reduce(const float* in, const std::array<int, 3>& dims, float* out)
 {
+  const Extent whole = Extent::fromDimensions(dims[0], dims[1], dims[2]);
+  reduce(in, whole, whole, reducedExtent(whole, 1), out);
+}
+
+void reduce(const float* in, const Extent& inBox, const Extent& whole, const Extent& outBox, float* out)
+{
+  if (outBox.empty())
+  {
+    return;
+  }
   std::vector<float> a, b;
   const float* current = in;
-  Dims d = dims;
+  Dims d = inBox.dims();
   int remaining = 0;
   for (int axis = 0; axis < 3; ++axis)
   {
-    remaining += dims[static_cast<std::size_t>(axis)] > 1 ? 1 : 0;
+    remaining += whole.dim(axis) > 1 ? 1 : 0;
   }
   if (remaining == 0)
   {
-    out[0] = in[0];
+    out[0] = in[inBox.index(outBox.lo(0), outBox.lo(1), outBox.lo(2))];
     return;
   }
   for (int axis = 0; axis < 3; ++axis)
   {
-    if (d[static_cast<std::size_t>(axis)] == 1)
+    if (whole.dim(axis) == 1)
     {
       continue;
     }
     Dims next = d;
-    next[static_cast<std::size_t>(axis)] = (d[static_cast<std::size_t>(axis)] + 1) / 2;
+    next[static_cast<std::size_t>(axis)] = outBox.dim(axis);
     --remaining;
     float* target = out;
     if (remaining > 0)
@@ -158,7 +224,8 @@ void reduce(const float* in, const std::array<int, 3>& dims, float* out)
       buffer.resize(countOf(next));
       target = buffer.data();
     }
-    reduceAxis(current, d, axis, target);
+    reduceAxis(current, d, axis, whole.dim(axis), inBox.lo(axis) - whole.lo(axis), outBox.lo(axis) - whole.lo(axis),
+      outBox.dim(axis), target);
     current = target;
     d = next;
   }
@@ -167,13 +234,25 @@ void reduce(const float* in, const std::array<int, 3>& dims, float* out)
 void expand(const float* coarse, const std::array<int, 3>& coarseDims, int factor, const std::array<int, 3>& fineDims,
   float* fine)
 {
-  const AxisWeights wx = axisWeights(coarseDims[0], factor, fineDims[0]);
-  const AxisWeights wy = axisWeights(coarseDims[1], factor, fineDims[1]);
-  const AxisWeights wz = axisWeights(coarseDims[2], factor, fineDims[2]);
+  const Extent coarseWhole = Extent::fromDimensions(coarseDims[0], coarseDims[1], coarseDims[2]);
+  expand(coarse, coarseWhole, coarseWhole, factor, Extent::fromDimensions(fineDims[0], fineDims[1], fineDims[2]), fine);
+}
+
+void expand(const float* coarse, const Extent& coarseBox, const Extent& coarseWhole, int factor, const Extent& fineBox,
+  float* fine)
+{
+  std::array<AxisWeights, 3> w;
+  for (int a = 0; a < 3; ++a)
+  {
+    w[static_cast<std::size_t>(a)] = axisWeights(coarseWhole.dim(a), factor, fineBox.lo(a) - coarseWhole.lo(a),
+      fineBox.dim(a), coarseBox.lo(a) - coarseWhole.lo(a));
+  }
+  const AxisWeights &wx = w[0], &wy = w[1], &wz = w[2];
+  const Dims coarseDims = coarseBox.dims(), fineDims = fineBox.dims();
   const std::size_t cx = static_cast<std::size_t>(coarseDims[0]), cy = static_cast<std::size_t>(coarseDims[1]);
   const std::size_t fx = static_cast<std::size_t>(fineDims[0]), fy = static_cast<std::size_t>(fineDims[1]);
-  const std::size_t nextY = coarseDims[1] > 1 ? cx : 0, nextZ = coarseDims[2] > 1 ? cx * cy : 0;
-  const int nextX = coarseDims[0] > 1 ? 1 : 0;
+  const std::size_t nextY = coarseWhole.dim(1) > 1 ? cx : 0, nextZ = coarseWhole.dim(2) > 1 ? cx * cy : 0;
+  const int nextX = coarseWhole.dim(0) > 1 ? 1 : 0;
   const long long rows = static_cast<long long>(fineDims[1]) * fineDims[2];
 #pragma omp parallel if (worthParallel(countOf(fineDims)))
   {
