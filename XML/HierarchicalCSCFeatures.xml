@@ -193,8 +193,10 @@
           Pyramid: level m is coded on its input reduced by 2^(m-1) per axis (binomial
           prefilter, then every other voxel), with atoms of Filter Sizes / 2^(m-1) voxels, and
           its responses are interpolated back to the volume's grid: the large atoms' levels
-          cost 1/8 and 1/64 of their voxels. Pyramid codes whole volumes only, so far: blockwise
-          and distributed coding refuse it.
+          cost 1/8 and 1/64 of their voxels. In blocks (Block Voxels, a Feature Folder, a
+          volume that does not fit, Distributed Coding Blocks) each level's blocks and halos
+          live on its reduced grid, so its halos shrink with it; Distributed Coding Slabs
+          refuses Pyramid, so far.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InitialAtoms"

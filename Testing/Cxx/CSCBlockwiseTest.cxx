@@ -306,9 +306,11 @@ TEST(BlockwiseCoding, PooledResponsesFollowWholeVolumeCoding)
 // shared layers), the reduction reading two voxels of the neighbours' and the expansion one
 // coarse voxel beyond the block. Every level's raw and pooled features stay as close to whole-
 // volume Pyramid coding as Full's blocks stay to Full's (0.02 of the features' spread).
-// Measured, levels 1-3: 0.0042, 0.0005, 0.0002 in 12 blocks and 0.0013, 0.0002, 0.0001 on 3
-// ranks; with the expansion aligned to each block's origin instead of the volume's (a block's
-// own pyramid), 0.004, 0.09, 0.24 and 0.001, 0.04, 0.14.
+// Measured, levels 1-3: 0.0042, 0.0005, 0.0002 in 12 blocks (the coarse levels coded as one
+// block: no larger than a level-1 block), 0.0016, 0.0017 for 2 levels in 64 small blocks
+// (level 2 in blocks), 0.0013, 0.0002, 0.0001 on 3 ranks; with the expansion aligned to each
+// block's origin instead of the volume's (a block's own pyramid), level 2 in small blocks 0.048,
+// on 3 ranks levels 2 and 3 0.04 and 0.14.
 TEST(BlockwiseCoding, PyramidBlocksFollowWholeVolumePyramidCoding)
 {
   const Extent whole = Extent::fromDimensions(47, 41, 45);
@@ -346,6 +348,30 @@ TEST(BlockwiseCoding, PyramidBlocksFollowWholeVolumePyramidCoding)
   for (int m = 0; m < p.levels; ++m)
   {
     EXPECT_LT(blockwise[static_cast<std::size_t>(m)], 0.02) << "level " << m + 1;
+  }
+  // small blocks of a larger volume, whose coarse level 2 is coded in blocks too (above, one
+  // level-1 block's grid held all of level 2's, which was then coded as one block)
+  {
+    const Extent larger = Extent::fromDimensions(51, 49, 50);
+    const auto lv = scene(scenes::SceneKind::Tubes, larger);
+    HierarchicalParameters q = p;
+    q.levels = 2;
+    q.filterSizes = { 3, 5 };
+    q.responses = Responses::Raw;
+    HierarchicalCSC whole2(q);
+    Features wholeFeatures(q.levels * q.atoms, larger.count());
+    whole2.run(lv.data(), larger, wholeFeatures.pointers, ProgressRange(nullptr));
+    BlockwiseOptions small;
+    small.maxBlockVoxels = larger.count() / 64;
+    small.haloFactor = 2.0;
+    const auto got = codeInBlocks(q, lv, larger, small, whole2.dictionaries(), &count);
+    EXPECT_GE(count, 64);
+    for (int m = 0; m < q.levels; ++m)
+    {
+      const std::size_t first = static_cast<std::size_t>(m * q.atoms);
+      const double d = meanRelativeDifference(wholeFeatures.arrays, got, first, first + static_cast<std::size_t>(q.atoms));
+      EXPECT_LT(d, 0.02) << "level " << m + 1 << " in small blocks";
+    }
   }
   // the ranks' pieces as blocks, the dictionaries learned once for all on the reduced grids
   BlockwiseOptions pieces;

@@ -14,11 +14,13 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 import sparsevr_testing as T
 
 T.load_plugin(globals())
-N = 40
+N = 50
 scene = SyntheticScene(Scene="Tubes", Dimensions=[N, N, N], NoiseLevel=0.25)
 model = dict(Levels=2, AtomsPerLevel=8, FilterSizes=[5, 7], LearningIterations=8, CodingIterations=10)
 whole = HierarchicalCSCFeatures(Input=scene, **model)
-# blocks of 40 x 40 x 10 with halos of 8 and 11 voxels: each block's grid is smaller than the volume
+# blocks of 50 x 25 x 25 with halos of 8 and 11 voxels: each block's grid is smaller than the
+# volume (at 40^3 level 2's would span it, and then every level codes the volume as one block,
+# no larger than one of level 2's)
 blocks = HierarchicalCSCFeatures(Input=scene, BlockVoxels=N * N * N // 4, BlockHalo=1.5, **model)
 # the same blocks coded with the whole run's dictionary: the coding's difference alone (a level
 # learned from blockwise reconstructions starts from other patches, so its atom k is another
@@ -33,20 +35,21 @@ def arrays(proxy, names):
     return {n: vtk_to_numpy(data.GetPointData().GetArray(n)).copy() for n in names}, data
 
 
-def check_close(reference, got, data, what):
-    """Four blocks, and every array within 5% of the reference's spread (but not equal to it)."""
+def check_close(reference, got, data, what, blockwise):
+    """Four blocks, every array within 5% of the reference's spread, and those of the levels coded
+    in blocks (`blockwise`, a name prefix) not equal to it."""
     T.check(list(T.field_array(data, "CSC_Blocks")) == [4, 1], "%s: blocks %s" % (what, list(T.field_array(data, "CSC_Blocks"))))
     for n in names:
         d = np.abs(reference[n] - got[n]).mean() / reference[n].std()
         print("%s: %s mean difference %.4f of the spread" % (n, what, d))
-        T.check(0 < d < 0.05, "%s: %s features differ by %.4f of their spread" % (n, what, d))
+        T.check(d < 0.05 and (d > 0 or not n.startswith(blockwise)), "%s: %s features differ by %.4f of their spread" % (n, what, d))
 
 
 names = ["CSC_L1_00", "CSC_L1_05", "CSC_L2_02", "CSC_L2_07", "CSC_L2_02_Pooled"]
 w, _ = arrays(whole, names)
 b, data = arrays(blocks, names)
 s, _ = arrays(same, names)
-check_close(w, s, data, "blockwise")
+check_close(w, s, data, "blockwise", "CSC_L")
 
 seeds = SeedsFromLabels(Input=scene, NumberOfSlices=3)
 dice = []
@@ -57,16 +60,16 @@ for features in (whole, blocks):
 print("mean Dice whole %.4f, blockwise %.4f" % tuple(dice))
 T.check(abs(dice[0] - dice[1]) < 0.05, "blockwise Dice %.4f against whole %.4f" % (dice[1], dice[0]))
 
-# LevelResolution Pyramid in the same blocks (level 2 coded on the grid reduced once, its blocks
-# and halos in coarse voxels), with the whole Pyramid run's dictionary: as close to whole-volume
-# Pyramid coding as Full's blocks are to Full's
+# LevelResolution Pyramid in the same blocks, with the whole Pyramid run's dictionary: as close to
+# whole-volume Pyramid coding as Full's blocks are to Full's (level 2, on the grid reduced once,
+# 25^3, is coded as one block: its halos of 1.5 coarse atoms span that grid)
 pyramid_whole = HierarchicalCSCFeatures(Input=scene, LevelResolution="Pyramid", **model)
 pyramid_blocks = HierarchicalCSCFeatures(Input=scene, LevelResolution="Pyramid", BlockVoxels=N * N * N // 4,
                                          BlockHalo=1.5, **model)
 pyramid_blocks.Dictionary = OutputPort(pyramid_whole, 1)
 pw, _ = arrays(pyramid_whole, names)
 pb, data = arrays(pyramid_blocks, names)
-check_close(pw, pb, data, "Pyramid blockwise")
+check_close(pw, pb, data, "Pyramid blockwise", "CSC_L1")
 
 folder = os.path.join(T.temp_dir(), "TestBlockwiseCSC-features")
 os.makedirs(folder, exist_ok=True)

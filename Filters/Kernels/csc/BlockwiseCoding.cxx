@@ -480,12 +480,28 @@ struct LevelGrid
   Dims support{};      // the level's atoms (HierarchicalCSC::levelSupport)
   int filterSize = 1;  // FilterSizes[m] on this grid (divided by 2^shift, rounded up)
   Dims halo{};         // per side, in this grid's voxels
-  // per block of the volume: the voxels of this grid its coding covers (the block itself at
+  // the blocks of the piece this level codes: the piece's, or the piece as one block (see
+  // levelGridsOf)
+  std::vector<Extent> blocks;
+  // per block: the voxels of this grid its coding covers (the block itself at
   // shift 0; else the coarse voxels the expansion of the block reads, one beyond its own), and
   // those it gives the next level's input (the coarse voxels standing for the block's voxels,
   // which tile the coarse piece as the blocks tile the piece)
   std::vector<Extent> coded, owned;
 };
+
+// g's blocks set to `blocks`, with the voxels of g's grid each codes and owns.
+void setBlocks(LevelGrid& g, const Extent& volume, const std::vector<Extent>& blocks)
+{
+  g.blocks = blocks;
+  g.coded.clear();
+  g.owned.clear();
+  for (const Extent& block : blocks)
+  {
+    g.coded.push_back(g.shift == 0 ? block : expansionSupport(block, volume, g.shift));
+    g.owned.push_back(coarseVoxelsOf(block, volume, g.shift));
+  }
+}
 
 LevelGrid levelGridOf(const BlockwiseCoding& coding, const HierarchicalParameters& p, int m, const Extent& volume,
   const std::vector<Extent>& blocks)
@@ -498,11 +514,7 @@ LevelGrid levelGridOf(const BlockwiseCoding& coding, const HierarchicalParameter
   const int factor = 1 << g.shift;
   g.filterSize = (p.filterSizes[static_cast<std::size_t>(m)] + factor - 1) / factor;
   g.halo = coding.halo(m, volume.dims());
-  for (const Extent& block : blocks)
-  {
-    g.coded.push_back(g.shift == 0 ? block : expansionSupport(block, volume, g.shift));
-    g.owned.push_back(coarseVoxelsOf(block, volume, g.shift));
-  }
+  setBlocks(g, volume, blocks);
   return g;
 }
 
@@ -597,13 +609,48 @@ Extent reductionBox(const Extent& levelPiece, const Extent& levelWhole)
   return grown(levelPiece, { 2, 2, 2 }).intersect(levelWhole);
 }
 
+// Every level's grid with the blocks it codes: the piece's blocks, or the piece as one block
+// where its coding grid is no larger than the largest block grid of any level (the memory the
+// blocks need anyway) and smaller than the level's block grids together. That is where the
+// halos grow to span most of a coarse level's grid: at 256^3 in 8 blocks with Pyramid, level
+// 3's eight blocks each coded the whole 64^3 grid (11.5 s against whole coding's 1.5 s) and
+// level 2's eight 98^3 grids held 3.6 times its 128^3 voxels (35.6 s against 8.4 s).
 std::vector<LevelGrid> levelGridsOf(const BlockwiseCoding& coding, const HierarchicalParameters& p, const Extent& whole,
   const std::vector<Extent>& blocks)
 {
   std::vector<LevelGrid> grids;
+  std::vector<std::size_t> together;
+  std::size_t largest = 0;
   for (int m = 0; m < p.levels; ++m)
   {
     grids.push_back(levelGridOf(coding, p, m, whole, blocks));
+    std::size_t sum = 0;
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      const std::size_t voxels = countOf(codingGridOf(grids.back(), b, p.boundary).dims());
+      largest = std::max(largest, voxels);
+      sum += voxels;
+    }
+    together.push_back(sum);
+  }
+  if (blocks.size() < 2)
+  {
+    return grids;
+  }
+  Extent piece;
+  for (const Extent& block : blocks)
+  {
+    piece = boundingBox(piece, block);
+  }
+  for (std::size_t m = 0; m < grids.size(); ++m)
+  {
+    LevelGrid one = grids[m];
+    setBlocks(one, whole, { piece });
+    const std::size_t voxels = countOf(codingGridOf(one, 0, p.boundary).dims());
+    if (voxels <= largest && voxels < together[m])
+    {
+      grids[m] = one;
+    }
   }
   return grids;
 }
@@ -624,7 +671,7 @@ std::size_t BlockwiseCoding::blockBytes(const Extent& whole, const Extent& piece
     HierarchicalCSC level(q);
     level.setDictionaries({ Dictionary(p.atoms, g.support) });
     Dims largest{ 0, 0, 0 };
-    for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (std::size_t b = 0; b < g.blocks.size(); ++b)
     {
       // blocks differ by a voxel, their grids by an FFT-friendly rounding: the largest grid
       const Dims dims = codingGridOf(g, b, p.boundary).dims();
@@ -639,7 +686,7 @@ std::size_t BlockwiseCoding::blockBytes(const Extent& whole, const Extent& piece
       {
         // writeBlock's coarse window and interpolated block, and the K pooled windows
         const std::size_t pooled = p.responses != Responses::Raw ? static_cast<std::size_t>(p.atoms) : 0;
-        bytes += ((1 + pooled) * g.coded[b].count() + blocks[b].count()) * sizeof(float);
+        bytes += ((1 + pooled) * g.coded[b].count() + g.blocks[b].count()) * sizeof(float);
       }
       peak = std::max(peak, bytes);
     }
@@ -968,9 +1015,9 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
       Dims largestGrid{ 0, 0, 0 };
       std::string failed;
       BlockScratch scratch;
-      for (std::size_t b = 0; b < blocks.size() && failed.empty(); ++b)
+      for (std::size_t b = 0; b < g.blocks.size() && failed.empty(); ++b)
       {
-        const Extent& block = blocks[b];
+        const Extent& block = g.blocks[b];
         const BlockGrid grid = codingGridOf(g, b, p.boundary);
         const Dims dims = grid.dims();
         if (countOf(dims) > countOf(largestGrid))
@@ -1005,8 +1052,8 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
           {
             pointers.push_back(mp.data());
           }
-          const double b0 = 0.3 + 0.7 * static_cast<double>(b) / blocks.size();
-          const double b1 = 0.3 + 0.7 * static_cast<double>(b + 1) / blocks.size();
+          const double b0 = 0.3 + 0.7 * static_cast<double>(b) / g.blocks.size();
+          const double b1 = 0.3 + 0.7 * static_cast<double>(b + 1) / g.blocks.size();
           coder.run(signal.data(), e, pointers, levelProgress.sub(b0, b1));
           const LevelReport& r = coder.reports()[0];
           lambdaMax = std::max(lambdaMax, r.lambdaMax);

@@ -21,9 +21,18 @@
 //   padded), so a volume smaller than about twice the halo gives the whole-volume features.
 // - reconstruction: each block's cropped reconstruction is the next level's input there, and
 //   the halos are exchanged again before the next level.
+// - LevelResolution Pyramid: level m's grid is the volume reduced levelShift(m) times
+//   (csc/Pyramid.h), and its statistics, dictionary, blocks' grids, halos (haloFactor coarse
+//   atoms, in coarse voxels) and codes live there. Its voxels are those of the whole volume's
+//   pyramid, whatever the blocks' origins: a block codes the coarse voxels its expansion reads
+//   (those standing for its voxels and one beyond), its responses are interpolated onto its
+//   voxels, and its reconstruction over the coarse voxels standing for its own is the next
+//   input there; between grids each rank reduces its voxels, reading two more of its
+//   neighbours' on every side (the binomial filter's support). Slabs refuse Pyramid, so far.
 // Memory per rank: the feature arrays of the rank's piece, two level inputs over the piece and
-// its halo, and one block's coding (HierarchicalCSC::estimateMemory of its grid, plus its K
-// response volumes and the assembled signal).
+// its halo (on each level's grid; between grids the reduction's box too), and one block's coding
+// (HierarchicalCSC::estimateMemory of its grid, plus its K response volumes, the assembled
+// signal and, on a coarse grid, its windows).
 
 #include "common/Communicator.h"
 #include "common/Extent.h"
@@ -45,7 +54,8 @@ namespace csc
 
 struct BlockwiseOptions
 {
-  // halo of level m per side, in units of its atom size (1 = one atom width); the tests and the
+  // halo of level m per side, in units of its atom size (1 = one atom width; with Pyramid in
+  // coarse voxels of the level's grid, around its coarse atoms); the tests and the
   // README's measurements give the trade-off between halo and agreement with whole coding
   double haloFactor = 1.0;
   // largest block, in voxels of the block itself (0 = the whole piece); see planBlocks()
@@ -73,10 +83,11 @@ public:
   // allow), tiling it.
   std::vector<Extent> planBlocks(const Extent& piece) const;
 
-  // Bytes one block's coding needs at level `level` (grid, coder, responses, signal), for the
-  // largest block of `piece` in a volume of extent `whole`.
+  // Bytes one block's coding needs at its costliest level (grid, coder, responses, signal,
+  // coarse windows), for the largest block grid of `piece` in a volume of extent `whole`.
   std::size_t blockBytes(const Extent& whole, const Extent& piece) const;
-  // Bytes of the rest: the two level inputs over the piece and its halo.
+  // Bytes of the rest: the two level inputs over the piece and its halo (every block's grid), at
+  // the level that holds most, the reduction between two Pyramid grids included.
   std::size_t inputBytes(const Extent& whole, const Extent& piece) const;
 
   // The largest maxBlockVoxels (a power of two times 4096, at least 32^3) whose blockBytes fit
@@ -100,7 +111,8 @@ public:
   // Blocks this rank coded (per level the same).
   int blocks() const { return this->BlockCount; }
 
-  // Halo of level m per side along axis a of a volume of `wholeDims` (0 where atoms are flat).
+  // Halo of level m per side along axis a of a volume of `wholeDims` (0 where atoms are flat), in
+  // voxels of the level's grid (HierarchicalCSC::levelGrid).
   std::array<int, 3> halo(int level, const std::array<int, 3>& wholeDims) const;
 
 private:
