@@ -145,8 +145,8 @@ public:
   ///@{
   /// LevelResolution: FULL codes every level on the volume's grid (the paper's); PYRAMID codes
   /// level m on its input reduced by 2^(m-1) with atoms of FilterSizes[m] / 2^(m-1) voxels and
-  /// interpolates its responses back (csc/HierarchicalCSC.h). Pyramid codes whole volumes and blocks
-  /// (csc/BlockwiseCoding.h), not yet slabs.
+  /// interpolates its responses back (csc/HierarchicalCSC.h). Pyramid codes whole volumes, blocks and
+  /// slabs (csc/BlockwiseCoding.h).
   vtkSetMacro(LevelResolution, int);
   vtkGetMacro(LevelResolution, int);
   ///@}

@@ -196,7 +196,7 @@
           cost 1/8 and 1/64 of their voxels. In blocks (Block Voxels, a Feature Folder, a
           volume that does not fit, Distributed Coding Blocks) each level's blocks and halos
           live on its reduced grid, so its halos shrink with it; Distributed Coding Slabs
-          refuses Pyramid, so far.
+          splits each level's reduced grid over the ranks.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InitialAtoms"

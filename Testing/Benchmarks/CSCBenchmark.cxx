@@ -232,6 +232,9 @@ void blockwiseAgainstWhole(const HierarchicalParameters& p, BlockwiseOptions opt
   {
     features.push_back(f.data());
   }
+  std::printf("  in blocks, estimate beside the feature arrays: block coding %s + level inputs %s\n",
+    formatBytes(static_cast<double>(coding.blockBytes(e, e))).c_str(),
+    formatBytes(static_cast<double>(coding.inputBytes(e, e))).c_str());
   SerialCommunicator serial;
   const double t0 = now();
   const std::clock_t c0 = std::clock();

@@ -493,7 +493,8 @@ TEST(BlockwiseCoding, BlockPlansTileThePieceWithinTheBudget)
 
 // Slabs: every level coded whole over the ranks' z-slabs gives one process's features on any
 // number of ranks, without halos: Circular and Padded, raw and pooled responses, pieces split
-// along x (the longest axis here) so that slabs and pieces cross, and a non-hierarchical run.
+// along x (the longest axis here) so that slabs and pieces cross, and a non-hierarchical run;
+// with LevelResolution Full and Pyramid.
 // The transforms round differently from FFTW's 3D plan, so the features agree to float
 // rounding amplified by the ADMM's thresholding, far below blockwise coding's differences.
 TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
@@ -508,7 +509,20 @@ TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
   padded.boundary = Boundary::Padded;
   HierarchicalParameters flat = small();
   flat.hierarchical = false;
-  for (const HierarchicalParameters& p : { circular, padded, flat })
+  // LevelResolution Pyramid: each level's reduced grid coded whole over the ranks' z-slabs of
+  // it, each rank given the coarse voxels its piece's expansion reads (one beyond its own, from
+  // the next slab) and reducing its voxels for the next level from two of its neighbours'
+  HierarchicalParameters pyramid = circular;
+  pyramid.levels = 3;
+  pyramid.filterSizes = { 5, 7, 9 };
+  pyramid.levelResolution = LevelResolution::Pyramid;
+  HierarchicalParameters paddedPyramid = pyramid;
+  paddedPyramid.responses = Responses::Raw;
+  paddedPyramid.boundary = Boundary::Padded;
+  HierarchicalParameters flatPyramid = pyramid;
+  flatPyramid.responses = Responses::Raw;
+  flatPyramid.hierarchical = false;
+  for (const HierarchicalParameters& p : { circular, padded, flat, pyramid, paddedPyramid, flatPyramid })
   {
     HierarchicalCSC reference(p);
     Features expected(p.levels * reference.outputsPerLevel(), whole.count());
@@ -518,7 +532,7 @@ TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
       const auto got = codeOnRanks(ranks, p, v, whole, slabs);
       EXPECT_LT(relativeDifference(expected.arrays, got), 1e-3)
         << ranks << " ranks, boundary " << static_cast<int>(p.boundary) << ", responses " << static_cast<int>(p.responses)
-        << ", hierarchical " << p.hierarchical;
+        << ", hierarchical " << p.hierarchical << ", resolution " << static_cast<int>(p.levelResolution);
     }
   }
   // more ranks than some axes have planes: a rank without a slab still takes part
@@ -530,3 +544,4 @@ TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
   reference.run(tv.data(), thinWhole, expected.pointers, ProgressRange(nullptr));
   EXPECT_LT(relativeDifference(expected.arrays, codeOnRanks(3, thin, tv, thinWhole, slabs)), 1e-3);
 }
+

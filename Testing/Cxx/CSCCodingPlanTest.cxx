@@ -1,10 +1,11 @@
 // The coding plan (csc/CodingPlan.h): whole-volume coding when it fits, blocks when it does
-// not, a refusal that names the settings that would fit, Pyramid in blocks and refused in slabs, and the
+// not, a refusal that names the settings that would fit, Pyramid in blocks and slabs, and the
 // estimate the filter quotes.
 
 #include "common/Memory.h"
 #include "csc/BlockwiseCoding.h"
 #include "csc/CodingPlan.h"
+#include "csc/SlabCoding.h"
 
 #include <gtest/gtest.h>
 
@@ -117,8 +118,9 @@ TEST(CodingPlan, RefusedNamesTheSettingsThatFit)
 }
 
 // Pyramid codes in blocks (its coarse levels' blocks and halos on their reduced grids, so its
-// blocks need less memory than Full's), and is refused in slabs by name.
-TEST(CodingPlan, PyramidInBlocksAndRefusedInSlabs)
+// blocks need less memory than Full's) and in slabs (its coarse levels' share of the coder
+// smaller than Full's).
+TEST(CodingPlan, PyramidInBlocksAndSlabs)
 {
   CodingRequest r = requestFor(48);
   r.parameters.levelResolution = LevelResolution::Pyramid;
@@ -127,15 +129,22 @@ TEST(CodingPlan, PyramidInBlocksAndRefusedInSlabs)
   const CodingPlan plan = planCoding(r);
   EXPECT_EQ(plan.mode, CodingMode::Blocks) << plan.error;
   EXPECT_TRUE(plan.error.empty()) << plan.error;
-  // in slabs over ranks, refused by name
+  // in slabs over ranks
   r.blockVoxels = 0;
   r.distributed = true;
   r.ranks = 2;
   r.slabs = true;
   const CodingPlan slabs = planCoding(r);
-  EXPECT_EQ(slabs.mode, CodingMode::Refused);
-  EXPECT_EQ(slabs.error, "LevelResolution Pyramid is coded whole or in blocks, not yet in slabs over several MPI ranks: "
-                         "set DistributedCoding Blocks, or LevelResolution Full.");
+  EXPECT_EQ(slabs.mode, CodingMode::Slabs) << slabs.error;
+  EXPECT_TRUE(slabs.error.empty()) << slabs.error;
+  {
+    const Extent whole = Extent::fromDimensions(256, 256, 256);
+    const Extent piece(0, 255, 0, 255, 0, 127);
+    HierarchicalParameters full = filterDefaults(), pyramid = filterDefaults();
+    pyramid.levelResolution = LevelResolution::Pyramid;
+    EXPECT_EQ(slabLevelBytes(pyramid, 0, whole, piece, 2), slabLevelBytes(full, 0, whole, piece, 2));
+    EXPECT_LT(slabLevelBytes(pyramid, 1, whole, piece, 2), slabLevelBytes(full, 1, whole, piece, 2) / 4);
+  }
   // 256^3 in 8 blocks: level 3's halo is 2 coarse atoms of 8 voxels on the grid reduced twice
   // (16 coarse voxels) instead of 62 voxels, so a block's coding needs less than Full's
   const Extent whole = Extent::fromDimensions(256, 256, 256);

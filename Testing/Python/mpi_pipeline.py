@@ -89,6 +89,11 @@ def results(ns, model_path):
     arrays, _ = T.gather_point_arrays(blocks_forest, ["Label", "CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled"])
     out.update({"csc_blocks_" + k: v for k, v in arrays.items()})
     out.update({"csc_blocks_table_" + k: v for k, v in _table(blocks_accuracy).items()})
+    # LevelResolution Pyramid in slabs and in blocks (its coarse levels on their reduced grids)
+    for prefix, coding in [("csc_pyramid_", 0), ("csc_pyramid_blocks_", 1)]:
+        pyramid = HierarchicalCSCFeatures(Input=bank, LevelResolution="Pyramid", DistributedCoding=coding, **CSC)
+        arrays, _ = T.gather_point_arrays(pyramid, ["CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled"])
+        out.update({prefix + k: v for k, v in arrays.items()})
 
     strokes = [PolyLineSource(Points=[2.0, 5.0, 16.0, 29.0, 5.0, 16.0]),
                PolyLineSource(Points=[16.0, 2.0, 3.0, 16.0, 29.0, 28.0])]
@@ -141,6 +146,13 @@ def compare(got, reference):
         for k, difference in differences.items():
             T.check(difference < feature_tolerance, "%s%s: mean difference %.5f of its spread from one rank's" % (prefix, k, difference))
         T.check(agree > label_agreement, "%s labels agree with one rank's on %.4f of the voxels" % (prefix, agree))
+    # Pyramid likewise, against one rank's whole-volume Pyramid coding
+    for prefix, feature_tolerance in [("csc_pyramid_", 1e-3), ("csc_pyramid_blocks_", 0.02)]:
+        for k in ["CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled"]:
+            difference = np.abs(got[prefix + k] - reference["csc_pyramid_" + k]).mean() / reference["csc_pyramid_" + k].std()
+            print("CSC Pyramid (%s) %s: mean difference %.5f of its spread from one rank's"
+                  % ("blocks" if "blocks" in prefix else "slabs", k, difference))
+            T.check(difference < feature_tolerance, "%s%s: mean difference %.5f of its spread from one rank's" % (prefix, k, difference))
 
 
 def reference_path():

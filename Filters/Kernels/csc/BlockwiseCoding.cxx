@@ -615,6 +615,13 @@ Extent reductionBox(const Extent& levelPiece, const Extent& levelWhole)
 // halos grow to span most of a coarse level's grid: at 256^3 in 8 blocks with Pyramid, level
 // 3's eight blocks each coded the whole 64^3 grid (11.5 s against whole coding's 1.5 s) and
 // level 2's eight 98^3 grids held 3.6 times its 128^3 voxels (35.6 s against 8.4 s).
+// The voxels of a level's grid (reduced `shift` times) slab coding gives a rank for `piece`: the
+// piece itself, or on a coarse grid the voxels its expansion reads.
+Extent slabWindow(const Extent& piece, const Extent& whole, int shift)
+{
+  return shift == 0 ? piece : expansionSupport(piece, whole, shift);
+}
+
 std::vector<LevelGrid> levelGridsOf(const BlockwiseCoding& coding, const HierarchicalParameters& p, const Extent& whole,
   const std::vector<Extent>& blocks)
 {
@@ -715,7 +722,8 @@ std::size_t BlockwiseCoding::inputBytes(const Extent& whole, const Extent& piece
   {
     const LevelGrid& g = grids[static_cast<std::size_t>(m)];
     const Extent levelPiece = coarseVoxelsOf(piece, whole, g.shift);
-    const std::size_t box = this->Options.slabs ? grown(piece, most).count() : blocksBox(grids, m, levelPiece, p.boundary).count();
+    const std::size_t box = this->Options.slabs ? grown(slabWindow(piece, whole, g.shift), most).count()
+                                                : blocksBox(grids, m, levelPiece, p.boundary).count();
     const std::size_t held = (p.hierarchical || g.shift > 0 ? 2 : 3) * box;
     peak = std::max(peak, held);
     if (m + 1 < p.levels && grids[static_cast<std::size_t>(m + 1)].shift > g.shift)
@@ -743,17 +751,6 @@ std::size_t BlockwiseCoding::blockVoxelsFor(const Extent& whole, const Extent& p
   return 0;
 }
 
-std::string BlockwiseCoding::unsupported() const
-{
-  if (this->Parameters.levelResolution != LevelResolution::Pyramid || !this->Options.slabs)
-  {
-    return "";
-  }
-  // the slabs' transforms are planned on the volume's grid at every level
-  return "LevelResolution Pyramid is coded whole or in blocks, not yet in slabs over several MPI ranks: set "
-         "DistributedCoding Blocks, or LevelResolution Full.";
-}
-
 void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Extent& piece, const PieceLayout& layout,
   Communicator& comm, const std::vector<float*>& features, const ProgressRange& progress,
   const std::function<bool()>& abortRequested)
@@ -764,10 +761,6 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
   const int L = p.levels, K = p.atoms;
   // feature arrays per level: the raw and/or pooled responses (HierarchicalCSC::run's layout)
   const int P = HierarchicalCSC(p).outputsPerLevel();
-  if (!this->unsupported().empty())
-  {
-    throw InputError(this->unsupported());
-  }
   {
     HierarchicalCSC check(p);
     if (!this->Given.empty())
@@ -812,9 +805,13 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     Extent box = blocksBox(grids, m, levelPieces.back(), p.boundary);
     for (int n = 0; n < L && slabs; ++n)
     {
-      // the rank's slab of every level's coding grid (slabs code Full levels only)
-      box = boundingBox(box, slabBox(levelCodingGrid(wholeDims, grids[static_cast<std::size_t>(n)].support, p.boundary),
-        whole, comm.rank(), comm.size()));
+      // the rank's slab of the coding grid of every level on this grid, and the outputs' window
+      const LevelGrid& other = grids[static_cast<std::size_t>(n)];
+      if (other.shift == g.shift)
+      {
+        box = boundingBox(box, slabBox(levelCodingGrid(g.whole.dims(), other.support, p.boundary), g.whole, comm.rank(), comm.size()));
+      }
+      box = boundingBox(box, slabWindow(piece, whole, g.shift));
     }
     boxes.push_back(piece.empty() && !slabs ? Extent() : box);
   }
@@ -824,7 +821,7 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     const LevelGrid& g = grids[static_cast<std::size_t>(m)];
     if (slabs)
     {
-      return levelCodingGrid(wholeDims, g.support, p.boundary);
+      return levelCodingGrid(g.whole.dims(), g.support, p.boundary);
     }
     Dims periods = g.whole.dims();
     for (int a = 0; a < 3 && p.boundary == Boundary::Padded; ++a)
@@ -989,16 +986,37 @@ void BlockwiseCoding::run(const float* data, const Extent& dataExtent, const Ext
     // 3. the level coded whole over the ranks' slabs, or every block of this rank with its halo
     if (slabs)
     {
+      // the level's outputs over the slab window of its grid: the caller's arrays, or with
+      // Pyramid coarse arrays, interpolated onto the piece after
+      const Extent window = slabWindow(piece, whole, g.shift);
+      std::vector<std::vector<float>> coarse(g.shift > 0 ? static_cast<std::size_t>(P) : 0, std::vector<float>(window.count()));
+      std::vector<float*> outputs(features.begin() + m * P, features.begin() + (m + 1) * P);
+      for (std::size_t j = 0; j < coarse.size(); ++j)
+      {
+        outputs[j] = coarse[j].data();
+      }
       SlabLevel slab;
       slab.parameters = &p;
       slab.level = m;
+      slab.support = s;
       slab.dictionary = dictionary;
       slab.statistics = stats;
       slab.input = &input;
-      slab.raw = p.responses != Responses::Pooled ? features.data() + m * P : nullptr;
-      slab.pooled = p.responses != Responses::Raw ? features.data() + m * P + (p.responses == Responses::RawAndPooled ? K : 0) : nullptr;
+      slab.raw = p.responses != Responses::Pooled ? outputs.data() : nullptr;
+      slab.pooled = p.responses != Responses::Raw ? outputs.data() + (p.responses == Responses::RawAndPooled ? K : 0) : nullptr;
       slab.next = &next;
-      codeLevelInSlabs(slab, piece, layout, comm, report, levelProgress.sub(0.3, 1.0), abortRequested);
+      codeLevelInSlabs(slab, window, levelLayout, comm, report, levelProgress.sub(0.3, 1.0), abortRequested);
+      if (g.shift > 0 && !piece.empty())
+      {
+        LevelGrid whole1 = g;
+        setBlocks(whole1, whole, { piece });
+        BlockScratch scratch;
+        for (int j = 0; j < P; ++j)
+        {
+          writeBlock(coarse[static_cast<std::size_t>(j)].data(), window.dims(), whole1, 0, piece, piece,
+            features[static_cast<std::size_t>(m * P + j)], scratch);
+        }
+      }
       if (this->Options.blockWritten)
       {
         this->Options.blockWritten();

@@ -28,7 +28,9 @@
 //   (those standing for its voxels and one beyond), its responses are interpolated onto its
 //   voxels, and its reconstruction over the coarse voxels standing for its own is the next
 //   input there; between grids each rank reduces its voxels, reading two more of its
-//   neighbours' on every side (the binomial filter's support). Slabs refuse Pyramid, so far.
+//   neighbours' on every side (the binomial filter's support). Slabs code the level's grid whole
+//   over the ranks (csc/SlabCoding.h) and give each rank the coarse voxels its piece's expansion
+//   reads.
 // Memory per rank: the feature arrays of the rank's piece, two level inputs over the piece and
 // its halo (on each level's grid; between grids the reduction's box too), and one block's coding
 // (HierarchicalCSC::estimateMemory of its grid, plus its K response volumes, the assembled
@@ -74,10 +76,6 @@ public:
   BlockwiseCoding(const HierarchicalParameters& parameters, const BlockwiseOptions& options = BlockwiseOptions());
 
   void setDictionaries(std::vector<Dictionary> dictionaries) { this->Given = std::move(dictionaries); }
-
-  // Why these settings cannot be coded in blocks or slabs (run() throws it as an InputError),
-  // empty when they can.
-  std::string unsupported() const;
 
   // The blocks `piece` is cut into (at most maxBlockVoxels voxels each, as cubic as the axes
   // allow), tiling it.

@@ -95,17 +95,13 @@ public:
     plan.options.maxBlockVoxels = this->R.blockVoxels;
     plan.options.slabs = this->R.distributed && this->R.slabs && this->R.blockVoxels == 0;
     plan.mode = plan.options.slabs ? CodingMode::Slabs : CodingMode::Blocks;
-    plan.error = BlockwiseCoding(p, plan.options).unsupported();
-    if (plan.error.empty())
+    if (plan.options.slabs)
     {
-      if (plan.options.slabs)
-      {
-        this->planSlabs(plan);
-      }
-      else
-      {
-        this->planBlocks(plan);
-      }
+      this->planSlabs(plan);
+    }
+    else
+    {
+      this->planBlocks(plan);
     }
     if (!plan.error.empty())
     {

@@ -1,6 +1,7 @@
 #include "csc/SlabCoding.h"
 
 #include "common/Errors.h"
+#include "csc/Pyramid.h"
 #include "csc/SlabFFT.h"
 #include "csc/SparseCoding.h"
 #include "features/GaussianKernel.h"
@@ -71,9 +72,20 @@ Extent slabBox(const std::array<int, 3>& grid, const Extent& whole, int rank, in
     whole.lo(2) + z0 + nz - 1);
 }
 
-std::size_t slabLevelBytes(const HierarchicalParameters& p, int level, const Extent& whole, const Extent& piece, int ranks)
+std::size_t slabLevelBytes(const HierarchicalParameters& p, int level, const Extent& volume, const Extent& volumePiece,
+  int ranks)
 {
-  const Dims support = HierarchicalCSC::supportFor(whole.dims(), p.filterSizes[static_cast<std::size_t>(level)]);
+  // the level's grid (with Pyramid reduced), and the voxels of it the piece's expansion reads
+  const HierarchicalCSC h(p);
+  const int shift = h.levelShift(level);
+  const Extent whole = reducedExtent(volume, shift);
+  const Extent piece = shift == 0 ? volumePiece : expansionSupport(volumePiece, volume, shift);
+  const Dims support = h.levelSupport(volume.dims(), level);
+  // with Pyramid: the level's raw and pooled outputs over that window, and the expansion's
+  // window and piece (BlockwiseCoding's writeBlock)
+  const std::size_t outputs = shift == 0 ? 0
+                                         : (static_cast<std::size_t>(h.outputsPerLevel()) + 1) * piece.count() +
+      volumePiece.count();
   const Dims g = levelCodingGrid(whole.dims(), support, p.boundary);
   const Shape grid(g[0], g[1], g[2]);
   const std::size_t slabVoxels = static_cast<std::size_t>(g[0]) * static_cast<std::size_t>(g[1]) *
@@ -83,7 +95,7 @@ std::size_t slabLevelBytes(const HierarchicalParameters& p, int level, const Ext
   // the coder, its K sparse maps and the signal and reconstruction over the slab, the
   // exchange box and the pooling box
   return SparseCoder::slabBytes(grid, p.atoms, ranks, false) +
-    (static_cast<std::size_t>(p.atoms) + 2) * slabVoxels * sizeof(float) + 2 * box * sizeof(float);
+    (static_cast<std::size_t>(p.atoms) + 2) * slabVoxels * sizeof(float) + (2 * box + outputs) * sizeof(float);
 }
 
 void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLayout& layout, Communicator& comm,
@@ -94,7 +106,7 @@ void codeLevelInSlabs(const SlabLevel& level, const Extent& piece, const PieceLa
   const int K = p.atoms;
   const Extent& whole = layout.whole();
   const Dims wd = whole.dims();
-  const Dims support = HierarchicalCSC::supportFor(wd, p.filterSizes[static_cast<std::size_t>(m)]);
+  const Dims support = level.support;
   const Dims g = levelCodingGrid(wd, support, p.boundary);
   auto stop = [&]() {
     if (comm.anyTrue(abortRequested && abortRequested()))

@@ -38,6 +38,9 @@ struct SlabLevel
 {
   const HierarchicalParameters* parameters = nullptr; // the hierarchy's settings
   int level = 0;
+  // the level's atoms on the grid it is coded on, layout.whole() (HierarchicalCSC::levelSupport:
+  // with Pyramid the reduced grid's)
+  std::array<int, 3> support{ 0, 0, 0 };
   Dictionary dictionary;
   LevelStatistics statistics;
   // the level input over a box holding this rank's slab box, filled by an exchange with the
