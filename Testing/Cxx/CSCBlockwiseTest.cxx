@@ -75,9 +75,11 @@ std::vector<std::vector<float>> codeInBlocks(const HierarchicalParameters& p, co
   return std::move(got.arrays);
 }
 
-// The features of every rank's piece, assembled over the whole volume (lowest rank wins).
+// The features of every rank's piece, assembled over the whole volume (lowest rank wins); the
+// pieces VTK's extent translator gives (`ghost` layers more for the output), or `pieces`.
 std::vector<std::vector<float>> codeOnRanks(int ranks, const HierarchicalParameters& p, const std::vector<float>& v,
-  const Extent& whole, const BlockwiseOptions& options = BlockwiseOptions(), int ghost = 0)
+  const Extent& whole, const BlockwiseOptions& options = BlockwiseOptions(), int ghost = 0,
+  const std::vector<Extent>& pieces = std::vector<Extent>())
 {
   const int F = p.levels * HierarchicalCSC(p).outputsPerLevel();
   std::vector<std::vector<float>> assembled(static_cast<std::size_t>(F), std::vector<float>(whole.count(), 0.0f));
@@ -85,8 +87,9 @@ std::vector<std::vector<float>> codeOnRanks(int ranks, const HierarchicalParamet
   std::mutex m;
   multirank::runRanks(ranks, [&](Communicator& comm) {
     ScopedThreadCount one(1);
-    const Extent piece = multirank::translatorPiece(whole, comm.rank(), ranks);
-    const Extent out = multirank::translatorPiece(whole, comm.rank(), ranks, ghost);
+    const Extent piece = pieces.empty() ? multirank::translatorPiece(whole, comm.rank(), ranks)
+                                        : pieces[static_cast<std::size_t>(comm.rank())];
+    const Extent out = pieces.empty() ? multirank::translatorPiece(whole, comm.rank(), ranks, ghost) : piece;
     const auto local = multirank::cropTo(v, whole, out);
     const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
     Features f(F, out.count());
@@ -543,5 +546,19 @@ TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
   Features expected(thin.levels * thin.atoms, thinWhole.count());
   reference.run(tv.data(), thinWhole, expected.pointers, ProgressRange(nullptr));
   EXPECT_LT(relativeDifference(expected.arrays, codeOnRanks(3, thin, tv, thinWhole, slabs)), 1e-3);
+  // with Pyramid, a piece of one odd plane has no voxel of its own on the reduced grid: it takes
+  // part in the reduction and the coding, and interpolates its voxels from its neighbour's
+  HierarchicalParameters thinPyramid = thin;
+  thinPyramid.levelResolution = LevelResolution::Pyramid;
+  const Extent planes = Extent::fromDimensions(14, 12, 7);
+  const auto pv = scene(scenes::SceneKind::Alphabet, planes);
+  HierarchicalCSC pyramidReference(thinPyramid);
+  Features pyramidExpected(thinPyramid.levels * thinPyramid.atoms, planes.count());
+  pyramidReference.run(pv.data(), planes, pyramidExpected.pointers, ProgressRange(nullptr));
+  const std::vector<Extent> oddPlane{ Extent(0, 13, 0, 11, 0, 2), Extent(0, 13, 0, 11, 3, 3), Extent(0, 13, 0, 11, 4, 6) };
+  EXPECT_LT(relativeDifference(pyramidExpected.arrays, codeOnRanks(3, thinPyramid, pv, planes, slabs, 0, oddPlane)), 1e-3);
+  BlockwiseOptions pieces;
+  pieces.haloFactor = 2.0;
+  EXPECT_LT(meanRelativeDifference(pyramidExpected.arrays, codeOnRanks(3, thinPyramid, pv, planes, pieces, 0, oddPlane)), 0.02);
 }
 
