@@ -582,10 +582,7 @@ void writeBlock(const float* values, const Dims& layout, const LevelGrid& g, std
       std::copy_n(source + rowOf(sourceLayout, y, z), bd[0], out + piece.index(block.lo(0), block.lo(1) + y, block.lo(2) + z));
     }
 }
-} // namespace
 
-namespace
-{
 // The box level m's input and reconstruction live in: this rank's voxels of the level's grid
 // and every block's coding grid, of every level on the same grid (with Full: all levels, so that
 // one box serves the whole hierarchy).
@@ -609,12 +606,6 @@ Extent reductionBox(const Extent& levelPiece, const Extent& levelWhole)
   return grown(levelPiece, { 2, 2, 2 }).intersect(levelWhole);
 }
 
-// Every level's grid with the blocks it codes: the piece's blocks, or the piece as one block
-// where its coding grid is no larger than the largest block grid of any level (the memory the
-// blocks need anyway) and smaller than the level's block grids together. That is where the
-// halos grow to span most of a coarse level's grid: at 256^3 in 8 blocks with Pyramid, level
-// 3's eight blocks each coded the whole 64^3 grid (11.5 s against whole coding's 1.5 s) and
-// level 2's eight 98^3 grids held 3.6 times its 128^3 voxels (35.6 s against 8.4 s).
 // The voxels of a level's grid (reduced `shift` times) slab coding gives a rank for `piece`: the
 // piece itself, or on a coarse grid the voxels its expansion reads.
 Extent slabWindow(const Extent& piece, const Extent& whole, int shift)
@@ -622,6 +613,12 @@ Extent slabWindow(const Extent& piece, const Extent& whole, int shift)
   return shift == 0 ? piece : expansionSupport(piece, whole, shift);
 }
 
+// Every level's grid with the blocks it codes: the piece's blocks, or the piece as one block
+// where its coding grid is no larger than the largest block grid of any level (the memory the
+// blocks need anyway) and smaller than the level's block grids together. That is where the
+// halos grow to span most of a coarse level's grid: at 256^3 in 8 blocks with Pyramid, level
+// 3's eight blocks each coded the whole 64^3 grid (11.5 s against whole coding's 1.5 s) and
+// level 2's eight 98^3 grids held 3.6 times its 128^3 voxels (35.6 s against 8.4 s).
 std::vector<LevelGrid> levelGridsOf(const BlockwiseCoding& coding, const HierarchicalParameters& p, const Extent& whole,
   const std::vector<Extent>& blocks)
 {

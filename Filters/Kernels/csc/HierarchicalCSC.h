@@ -72,6 +72,7 @@ enum class Responses : int
 // responses are interpolated back (trilinearly) to the volume's grid: the coarse levels' atoms
 // describe large structures, which the reduced grid still holds, at 1/8 and 1/64 of the voxels.
 // Hierarchical: level m+1's input is level m's reconstruction on level m's grid, reduced once.
+// Blocks and slabs (csc/BlockwiseCoding.h) code each level on the same reduced grid.
 enum class LevelResolution : int
 {
   Full = 0,
