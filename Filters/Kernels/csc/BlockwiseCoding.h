@@ -106,7 +106,8 @@ public:
 
   const std::vector<Dictionary>& dictionaries() const { return this->Dictionaries; }
   const std::vector<LevelReport>& reports() const { return this->Reports; }
-  // Blocks this rank coded (per level the same).
+  // Blocks this rank's piece is cut into (a level whose grid for the whole piece is no larger
+  // than the largest block grid of any level codes the piece as one block).
   int blocks() const { return this->BlockCount; }
 
   // Halo of level m per side along axis a of a volume of `wholeDims` (0 where atoms are flat), in
