@@ -19,6 +19,9 @@
 //   periodic continuation for Boundary Circular, the mirror image for Padded). An axis the block
 //   and its halos span whole is coded exactly as the whole volume is (periodically, or mirror
 //   padded), so a volume smaller than about twice the halo gives the whole-volume features.
+//   A level whose coding grid for the whole piece is no larger than the largest block grid of
+//   any level (the memory the blocks need anyway) and smaller than its blocks' grids together
+//   codes the piece as one block (halos that span most of a level's grid).
 // - reconstruction: each block's cropped reconstruction is the next level's input there, and
 //   the halos are exchanged again before the next level.
 // - LevelResolution Pyramid: level m's grid is the volume reduced levelShift(m) times
