@@ -27,6 +27,7 @@ using namespace sparsevr::csc;
 namespace
 {
 using csctest::Features;
+using csctest::meanRelativeDifference;
 using csctest::scene;
 
 HierarchicalParameters small()
@@ -60,28 +61,25 @@ double relativeDifference(const std::vector<std::vector<float>>& a, const std::v
   return worst;
 }
 
-// mean |a - b| relative to the standard deviation of a, averaged over the features
-double meanRelativeDifference(const std::vector<std::vector<float>>& a, const std::vector<std::vector<float>>& b)
+// The features of one process coding `whole` in blocks with the given dictionaries (the blocks'
+// count in *blocks).
+std::vector<std::vector<float>> codeInBlocks(const HierarchicalParameters& p, const std::vector<float>& v,
+  const Extent& whole, const BlockwiseOptions& options, const std::vector<Dictionary>& dictionaries, int* blocks)
 {
-  double total = 0.0;
-  for (std::size_t f = 0; f < a.size(); ++f)
-  {
-    double s = 0.0, s2 = 0.0, d = 0.0;
-    for (std::size_t i = 0; i < a[f].size(); ++i)
-    {
-      s += a[f][i];
-      s2 += static_cast<double>(a[f][i]) * a[f][i];
-      d += std::fabs(a[f][i] - b[f][i]);
-    }
-    const double n = static_cast<double>(a[f].size());
-    total += (d / n) / std::sqrt(std::max(1e-30, s2 / n - (s / n) * (s / n)));
-  }
-  return total / static_cast<double>(a.size());
+  SerialCommunicator serial;
+  BlockwiseCoding coding(p, options);
+  coding.setDictionaries(dictionaries);
+  Features got(p.levels * HierarchicalCSC(p).outputsPerLevel(), whole.count());
+  coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr));
+  *blocks = coding.blocks();
+  return std::move(got.arrays);
 }
 
-// The features of every rank's piece, assembled over the whole volume (lowest rank wins).
+// The features of every rank's piece, assembled over the whole volume (lowest rank wins); the
+// pieces VTK's extent translator gives (`ghost` layers more for the output), or `pieces`.
 std::vector<std::vector<float>> codeOnRanks(int ranks, const HierarchicalParameters& p, const std::vector<float>& v,
-  const Extent& whole, const BlockwiseOptions& options = BlockwiseOptions(), int ghost = 0)
+  const Extent& whole, const BlockwiseOptions& options = BlockwiseOptions(), int ghost = 0,
+  const std::vector<Extent>& pieces = std::vector<Extent>())
 {
   const int F = p.levels * HierarchicalCSC(p).outputsPerLevel();
   std::vector<std::vector<float>> assembled(static_cast<std::size_t>(F), std::vector<float>(whole.count(), 0.0f));
@@ -89,8 +87,9 @@ std::vector<std::vector<float>> codeOnRanks(int ranks, const HierarchicalParamet
   std::mutex m;
   multirank::runRanks(ranks, [&](Communicator& comm) {
     ScopedThreadCount one(1);
-    const Extent piece = multirank::translatorPiece(whole, comm.rank(), ranks);
-    const Extent out = multirank::translatorPiece(whole, comm.rank(), ranks, ghost);
+    const Extent piece = pieces.empty() ? multirank::translatorPiece(whole, comm.rank(), ranks)
+                                        : pieces[static_cast<std::size_t>(comm.rank())];
+    const Extent out = pieces.empty() ? multirank::translatorPiece(whole, comm.rank(), ranks, ghost) : piece;
     const auto local = multirank::cropTo(v, whole, out);
     const PieceLayout layout = PieceLayout::gather(comm, whole, piece);
     Features f(F, out.count());
@@ -237,22 +236,14 @@ TEST(BlockwiseCoding, BlocksWithHalosStayCloseToWholeVolumeCoding)
   blocks.maxBlockVoxels = whole.count() / 5;
   blocks.haloFactor = 2.0;
   {
-    SerialCommunicator serial;
-    BlockwiseCoding coding(q, blocks);
-    coding.setDictionaries(reference.dictionaries());
-    Features got(p.levels * p.atoms, whole.count());
-    coding.run(v.data(), whole, whole, PieceLayout(whole), serial, got.pointers, ProgressRange(nullptr));
-    EXPECT_GT(coding.blocks(), 4);
-    const double mean = meanRelativeDifference(expected.arrays, got.arrays);
+    int count = 0;
+    const double mean = meanRelativeDifference(expected.arrays, codeInBlocks(q, v, whole, blocks, reference.dictionaries(), &count));
+    EXPECT_GT(count, 4);
     EXPECT_LT(mean, 0.02) << "mean difference relative to the features' spread";
     // halos of half an atom leave the blocks' faces less well coded
     BlockwiseOptions thin = blocks;
     thin.haloFactor = 0.5;
-    BlockwiseCoding worse(q, thin);
-    worse.setDictionaries(reference.dictionaries());
-    Features poorer(p.levels * p.atoms, whole.count());
-    worse.run(v.data(), whole, whole, PieceLayout(whole), serial, poorer.pointers, ProgressRange(nullptr));
-    EXPECT_GT(meanRelativeDifference(expected.arrays, poorer.arrays), 3.0 * mean);
+    EXPECT_GT(meanRelativeDifference(expected.arrays, codeInBlocks(q, v, whole, thin, reference.dictionaries(), &count)), 3.0 * mean);
   }
   // the ranks' pieces as blocks, the dictionary learned once for all
   BlockwiseOptions pieces;
@@ -310,6 +301,89 @@ TEST(BlockwiseCoding, PooledResponsesFollowWholeVolumeCoding)
   BlockwiseOptions pieces;
   pieces.haloFactor = 2.0;
   EXPECT_LT(meanRelativeDifference(expected.arrays, codeOnRanks(2, p, v, whole, pieces, 1)), 0.02);
+}
+
+// LevelResolution Pyramid in blocks: each level's blocks, halos (in coarse voxels, two coarse
+// atoms) and codes live on the level's reduced grid, whose voxels are those of the whole
+// volume's pyramid whatever the blocks' origins (odd here; and the ranks' pieces with their
+// shared layers), the reduction reading two voxels of the neighbours' and the expansion one
+// coarse voxel beyond the block. Every level's raw and pooled features stay as close to whole-
+// volume Pyramid coding as Full's blocks stay to Full's (0.02 of the features' spread).
+// Measured, levels 1-3: 0.0042, 0.0005, 0.0002 in 12 blocks (the coarse levels coded as one
+// block: no larger than a level-1 block), 0.0016, 0.0017 for 2 levels in 64 small blocks
+// (level 2 in blocks), 0.0013, 0.0002, 0.0001 on 3 ranks; with the expansion aligned to each
+// block's origin instead of the volume's (a block's own pyramid), level 2 in small blocks 0.048,
+// on 3 ranks levels 2 and 3 0.04 and 0.14.
+TEST(BlockwiseCoding, PyramidBlocksFollowWholeVolumePyramidCoding)
+{
+  const Extent whole = Extent::fromDimensions(47, 41, 45);
+  const auto v = scene(scenes::SceneKind::Tubes, whole);
+  HierarchicalParameters p = small();
+  p.levels = 3;
+  p.filterSizes = { 5, 7, 9 };
+  p.levelResolution = LevelResolution::Pyramid;
+  p.responses = Responses::RawAndPooled;
+  HierarchicalCSC reference(p);
+  const int perLevel = reference.outputsPerLevel();
+  Features expected(p.levels * perLevel, whole.count());
+  reference.run(v.data(), whole, expected.pointers, ProgressRange(nullptr));
+  auto levelDifferences = [&](const std::vector<std::vector<float>>& got) {
+    std::vector<double> d;
+    for (int m = 0; m < p.levels; ++m)
+    {
+      const std::size_t first = static_cast<std::size_t>(m * perLevel);
+      d.push_back(meanRelativeDifference(expected.arrays, got, first, first + static_cast<std::size_t>(perLevel)));
+    }
+    return d;
+  };
+  BlockwiseOptions blocks;
+  blocks.maxBlockVoxels = whole.count() / 12;
+  blocks.haloFactor = 2.0;
+  int oddOrigins = 0;
+  for (const Extent& b : BlockwiseCoding(p, blocks).planBlocks(whole))
+  {
+    oddOrigins += b.lo(0) % 2 + b.lo(1) % 2 + b.lo(2) % 2;
+  }
+  EXPECT_GT(oddOrigins, 0) << "blocks starting at odd voxels, which a block's own pyramid would misalign";
+  int count = 0;
+  const std::vector<double> blockwise = levelDifferences(codeInBlocks(p, v, whole, blocks, reference.dictionaries(), &count));
+  EXPECT_GE(count, 12);
+  for (int m = 0; m < p.levels; ++m)
+  {
+    EXPECT_LT(blockwise[static_cast<std::size_t>(m)], 0.02) << "level " << m + 1;
+  }
+  // small blocks of a larger volume, whose coarse level 2 is coded in blocks too (above, one
+  // level-1 block's grid held all of level 2's, which was then coded as one block)
+  {
+    const Extent larger = Extent::fromDimensions(51, 49, 50);
+    const auto lv = scene(scenes::SceneKind::Tubes, larger);
+    HierarchicalParameters q = p;
+    q.levels = 2;
+    q.filterSizes = { 3, 5 };
+    q.responses = Responses::Raw;
+    HierarchicalCSC whole2(q);
+    Features wholeFeatures(q.levels * q.atoms, larger.count());
+    whole2.run(lv.data(), larger, wholeFeatures.pointers, ProgressRange(nullptr));
+    BlockwiseOptions small;
+    small.maxBlockVoxels = larger.count() / 64;
+    small.haloFactor = 2.0;
+    const auto got = codeInBlocks(q, lv, larger, small, whole2.dictionaries(), &count);
+    EXPECT_GE(count, 64);
+    for (int m = 0; m < q.levels; ++m)
+    {
+      const std::size_t first = static_cast<std::size_t>(m * q.atoms);
+      const double d = meanRelativeDifference(wholeFeatures.arrays, got, first, first + static_cast<std::size_t>(q.atoms));
+      EXPECT_LT(d, 0.02) << "level " << m + 1 << " in small blocks";
+    }
+  }
+  // the ranks' pieces as blocks, the dictionaries learned once for all on the reduced grids
+  BlockwiseOptions pieces;
+  pieces.haloFactor = 2.0;
+  const std::vector<double> ranks = levelDifferences(codeOnRanks(3, p, v, whole, pieces, 1));
+  for (int m = 0; m < p.levels; ++m)
+  {
+    EXPECT_LT(ranks[static_cast<std::size_t>(m)], 0.02) << "level " << m + 1 << " on 3 ranks";
+  }
 }
 
 // One dictionary for all ranks: with the volume no larger than LearningVoxels it is learned
@@ -422,7 +496,8 @@ TEST(BlockwiseCoding, BlockPlansTileThePieceWithinTheBudget)
 
 // Slabs: every level coded whole over the ranks' z-slabs gives one process's features on any
 // number of ranks, without halos: Circular and Padded, raw and pooled responses, pieces split
-// along x (the longest axis here) so that slabs and pieces cross, and a non-hierarchical run.
+// along x (the longest axis here) so that slabs and pieces cross, and a non-hierarchical run;
+// with LevelResolution Full and Pyramid.
 // The transforms round differently from FFTW's 3D plan, so the features agree to float
 // rounding amplified by the ADMM's thresholding, far below blockwise coding's differences.
 TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
@@ -437,7 +512,20 @@ TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
   padded.boundary = Boundary::Padded;
   HierarchicalParameters flat = small();
   flat.hierarchical = false;
-  for (const HierarchicalParameters& p : { circular, padded, flat })
+  // LevelResolution Pyramid: each level's reduced grid coded whole over the ranks' z-slabs of
+  // it, each rank given the coarse voxels its piece's expansion reads (one beyond its own, from
+  // the next slab) and reducing its voxels for the next level from two of its neighbours'
+  HierarchicalParameters pyramid = circular;
+  pyramid.levels = 3;
+  pyramid.filterSizes = { 5, 7, 9 };
+  pyramid.levelResolution = LevelResolution::Pyramid;
+  HierarchicalParameters paddedPyramid = pyramid;
+  paddedPyramid.responses = Responses::Raw;
+  paddedPyramid.boundary = Boundary::Padded;
+  HierarchicalParameters flatPyramid = pyramid;
+  flatPyramid.responses = Responses::Raw;
+  flatPyramid.hierarchical = false;
+  for (const HierarchicalParameters& p : { circular, padded, flat, pyramid, paddedPyramid, flatPyramid })
   {
     HierarchicalCSC reference(p);
     Features expected(p.levels * reference.outputsPerLevel(), whole.count());
@@ -447,7 +535,7 @@ TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
       const auto got = codeOnRanks(ranks, p, v, whole, slabs);
       EXPECT_LT(relativeDifference(expected.arrays, got), 1e-3)
         << ranks << " ranks, boundary " << static_cast<int>(p.boundary) << ", responses " << static_cast<int>(p.responses)
-        << ", hierarchical " << p.hierarchical;
+        << ", hierarchical " << p.hierarchical << ", resolution " << static_cast<int>(p.levelResolution);
     }
   }
   // more ranks than some axes have planes: a rank without a slab still takes part
@@ -458,4 +546,19 @@ TEST(BlockwiseCoding, SlabsGiveTheWholeVolumeFeaturesOnAnyNumberOfRanks)
   Features expected(thin.levels * thin.atoms, thinWhole.count());
   reference.run(tv.data(), thinWhole, expected.pointers, ProgressRange(nullptr));
   EXPECT_LT(relativeDifference(expected.arrays, codeOnRanks(3, thin, tv, thinWhole, slabs)), 1e-3);
+  // with Pyramid, a piece of one odd plane has no voxel of its own on the reduced grid: it takes
+  // part in the reduction and the coding, and interpolates its voxels from its neighbour's
+  HierarchicalParameters thinPyramid = thin;
+  thinPyramid.levelResolution = LevelResolution::Pyramid;
+  const Extent planes = Extent::fromDimensions(14, 12, 7);
+  const auto pv = scene(scenes::SceneKind::Alphabet, planes);
+  HierarchicalCSC pyramidReference(thinPyramid);
+  Features pyramidExpected(thinPyramid.levels * thinPyramid.atoms, planes.count());
+  pyramidReference.run(pv.data(), planes, pyramidExpected.pointers, ProgressRange(nullptr));
+  const std::vector<Extent> oddPlane{ Extent(0, 13, 0, 11, 0, 2), Extent(0, 13, 0, 11, 3, 3), Extent(0, 13, 0, 11, 4, 6) };
+  EXPECT_LT(relativeDifference(pyramidExpected.arrays, codeOnRanks(3, thinPyramid, pv, planes, slabs, 0, oddPlane)), 1e-3);
+  BlockwiseOptions pieces;
+  pieces.haloFactor = 2.0;
+  EXPECT_LT(meanRelativeDifference(pyramidExpected.arrays, codeOnRanks(3, thinPyramid, pv, planes, pieces, 0, oddPlane)), 0.02);
 }
+
