@@ -472,6 +472,10 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
       this->Step = Steps::Predict;
       this->Next = 0;
       this->TrainSlabs.shrink_to_fit();
+      // the slabs the input holds now first: the last slab read for training is predicted
+      // before any other is asked for, instead of computed again at the end of the pass
+      std::stable_partition(this->PredictSlabs.begin(), this->PredictSlabs.end(),
+        [&data](const sparsevr::Extent& slab) { return data.contains(slab); });
     }
     if (this->Step == Steps::Predict)
     {

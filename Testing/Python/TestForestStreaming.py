@@ -58,7 +58,8 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
         T.check(list(out.GetExtent()) == [0, NX - 1, 0, NY - 1, 0, NZ - 1], "%s: streamed extent %s" % (family, list(out.GetExtent())))
         same(arrays_of(out), reference, "%s, slabs of %d planes" % (family, planes))
         slabs = -(-NZ // planes)
-        T.check(field(out, "ComputedSlabs") == 2 * slabs and field(out, "TrainedSlabs") == slabs,
+        # the last slab read for training is predicted first, not computed again
+        T.check(field(out, "ComputedSlabs") == 2 * slabs - 1 and field(out, "TrainedSlabs") == slabs,
                 "%s: %d slabs to train and %d to predict; ComputedSlabs %s, TrainedSlabs %s"
                 % (family, slabs, slabs, field(out, "ComputedSlabs"), field(out, "TrainedSlabs")))
         T.check(field(out, "KeptCodePlanes") == NZ, "%s: every plane's codes kept: %s" % (family, field(out, "KeptCodePlanes")))
