@@ -67,6 +67,11 @@ struct pqSparseVRLiveUpdate::Internals
   QPointer<pqSparseVRSliceOverlay> Overlay;
   QElapsedTimer SinceStroke;
   Timing Last;
+  // the 3D update: waiting for a pause in painting, and the edits it will take in
+  QTimer* VolumeTimer = nullptr;
+  bool VolumePending = false;
+  int PendingEdits = 0;
+  double PendingOverlay = 0; // the last edit's overlay, for the 3D update's summary
 };
 
 pqSparseVRLiveUpdate::pqSparseVRLiveUpdate(QObject* parent)
@@ -75,6 +80,10 @@ pqSparseVRLiveUpdate::pqSparseVRLiveUpdate(QObject* parent)
 {
   this->Internal->Observer = vtkSmartPointer<pqSparseVRObserver>::New();
   this->Internal->Observer->SetCallback([this](vtkObject*, unsigned long, vtkCommand*) { this->schedule(); });
+  this->Internal->VolumeTimer = new QTimer(this);
+  this->Internal->VolumeTimer->setSingleShot(true);
+  this->Internal->VolumeTimer->setInterval(PauseMs);
+  QObject::connect(this->Internal->VolumeTimer, &QTimer::timeout, this, &pqSparseVRLiveUpdate::classifyVolume);
 }
 
 pqSparseVRLiveUpdate::~pqSparseVRLiveUpdate()
@@ -124,9 +133,32 @@ bool pqSparseVRLiveUpdate::isEnabled() const
   return this->Internal->Enabled;
 }
 
+void pqSparseVRLiveUpdate::strokeStarted()
+{
+  // painting goes on: the 3D update waits for the next pause
+  this->Internal->VolumeTimer->stop();
+}
+
 void pqSparseVRLiveUpdate::strokeEnded()
 {
   this->Internal->SinceStroke.start();
+  // a stroke that changed nothing (refused, or painting no new seed) starts no run: the pause
+  // counts from its end
+  this->waitForPause();
+}
+
+bool pqSparseVRLiveUpdate::isVolumePending() const
+{
+  return this->Internal->VolumePending;
+}
+
+void pqSparseVRLiveUpdate::waitForPause()
+{
+  Internals& d = *this->Internal;
+  if (d.VolumePending && !d.Running)
+  {
+    d.VolumeTimer->start();
+  }
 }
 
 pqSparseVRLiveUpdate::Timing pqSparseVRLiveUpdate::lastTiming() const
@@ -138,6 +170,12 @@ void pqSparseVRLiveUpdate::classifyNow()
 {
   this->Internal->SinceStroke.start();
   this->run(true);
+  // asked for: the 3D view too, without waiting for a pause
+  if (this->Internal->VolumeTimer->isActive())
+  {
+    this->Internal->VolumeTimer->stop();
+    this->classifyVolume();
+  }
 }
 
 void pqSparseVRLiveUpdate::schedule()
@@ -223,22 +261,35 @@ void pqSparseVRLiveUpdate::run(bool classify)
   t.Overlay = d.SinceStroke.nsecsElapsed() * 1e-9;
   t.Waiting = std::max(0.0, t.Overlay - t.Seeds - t.Slice);
   d.Last = t;
+  d.Running = false;
   if (!t.Classified)
   {
+    // nothing for the 3D view to follow (it keeps its last classification)
+    d.VolumeTimer->stop();
+    d.VolumePending = false;
+    d.PendingEdits = 0;
     d.SinceStroke.invalidate();
-    d.Running = false;
     Q_EMIT this->finished(summary);
     this->runPending();
     return;
   }
+  d.VolumePending = true;
+  d.PendingEdits += 1;
+  d.PendingOverlay = t.Overlay;
   Q_EMIT this->finished(this->summary(false));
-  // 2. the whole volume, once the overlay is on screen
-  QTimer::singleShot(0, this, &pqSparseVRLiveUpdate::classifyVolume);
+  // 2. the whole volume, once painting pauses (the overlay is on screen meanwhile)
+  this->waitForPause();
+  this->runPending();
 }
 
 void pqSparseVRLiveUpdate::classifyVolume()
 {
   Internals& d = *this->Internal;
+  if (!d.VolumePending || d.Running)
+  {
+    return;
+  }
+  d.Running = true;
   pqScopedUndoExclude notUndoable;
   QElapsedTimer step;
   step.start();
@@ -269,6 +320,10 @@ void pqSparseVRLiveUpdate::classifyVolume()
   }
   d.Last.Forest = step.nsecsElapsed() * 1e-9;
   d.Last.Volume = d.SinceStroke.nsecsElapsed() * 1e-9;
+  d.Last.Paused = std::max(0.0, d.Last.Volume - d.Last.Forest);
+  d.Last.Edits = d.PendingEdits;
+  d.VolumePending = false;
+  d.PendingEdits = 0;
   d.SinceStroke.invalidate();
   d.Running = false;
   Q_EMIT this->finished(this->summary(true));
@@ -286,18 +341,22 @@ void pqSparseVRLiveUpdate::runPending()
 
 QString pqSparseVRLiveUpdate::summary(bool volume) const
 {
-  const Timing& t = this->Internal->Last;
+  const Internals& d = *this->Internal;
+  const Timing& t = d.Last;
   const auto s = [](double seconds) { return QString::number(seconds, 'f', 2); };
-  QString text = tr("Overlay %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s, waiting %4 s)")
-                   .arg(s(t.Overlay), s(t.Seeds), s(t.Slice), s(t.Waiting));
+  QString text;
   if (volume)
   {
-    text += tr("; 3D view %1 s after it (the volume predicted and rendered %2 s, waiting %3 s).")
-              .arg(s(t.Volume), s(t.Forest), s(std::max(0.0, t.Volume - t.Overlay - t.Forest)));
+    text = tr("Overlay and 3D view current. 3D view %1 s after the last stroke (paused %2 s, the volume predicted "
+              "and rendered %3 s), %n edit(s) in one update; that edit's overlay %4 s after its stroke.", "", t.Edits)
+             .arg(s(t.Volume), s(t.Paused), s(t.Forest), s(d.PendingOverlay));
   }
   else
   {
-    text += tr("; the 3D view follows.");
+    text = tr("Overlay current, %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s, waiting %4 s); "
+              "the 3D view shows an older classification, %n edit(s) behind: it follows once painting pauses.", "",
+             d.PendingEdits)
+             .arg(s(t.Overlay), s(t.Seeds), s(t.Slice), s(t.Waiting));
   }
   // in the log as well, for scripts and tests that time the GUI (stderr at verbosity INFO)
   vtkLogF(INFO, "SparseVR live update: %s", text.toUtf8().constData());

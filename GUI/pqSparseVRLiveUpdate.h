@@ -7,12 +7,17 @@
  * have seeds, in two steps:
  * 1. the prediction overlay on the painted slice (pqSparseVRSliceOverlay): rendering the views
  *    that show the seeds or the overlay trains the forest and predicts that slice only;
- * 2. once control is back in the event loop (so the overlay is on screen first), every Forest
- *    Classifier whose Seeds input it is: its views render and it predicts the whole volume (a
- *    forest not shown anywhere appears as Probabilistic Volume in the classification view).
+ * 2. once painting pauses (PauseMs after the last edit's overlay, with no stroke begun since),
+ *    every Forest Classifier whose Seeds input it is: its views render and it predicts the whole
+ *    volume (a forest not shown anywhere appears as Probabilistic Volume in the classification
+ *    view). The whole volume's prediction and render (1.2-1.8 s on ct-tooth) ran right after
+ *    each stroke's overlay and held the next stroke back; now a stroke, undo or wand begun
+ *    before it runs postpones it, and the edits of a burst share one 3D update. Until then the
+ *    status line says that the 3D view shows an older classification.
  * The forest keeps the quantised features, so only training and prediction run. With Live
  * Update off only the seeds are redrawn (and the overlay hidden); classifyNow() classifies on
- * demand. Each step reports where its time went, in parts that add up to its total.
+ * demand, the 3D view at once. Each step reports where its time went, in parts that add up to
+ * its total.
  */
 
 #ifndef pqSparseVRLiveUpdate_h
@@ -48,14 +53,31 @@ public:
   void setEnabled(bool enabled);
   bool isEnabled() const;
 
-  /// The moment a stroke ended, from which the next run's latency is measured.
+  /**
+   * How long painting must pause before the 3D view follows: well above the gap between the
+   * strokes of a recorded burst (QtTesting plays its events about 55 ms apart: a stroke of six
+   * events every 0.33 s, overlay included), and short next to the whole-volume prediction and
+   * render it waits for (0.2-0.6 s on ct-tooth on the idle machine, 1.2-1.8 s under load).
+   */
+  static constexpr int PauseMs = 400;
+
+  /// A stroke (brush, eraser or wand) begins: the 3D update waits until painting pauses again.
+  void strokeStarted();
+
+  /// The moment a stroke ended, from which the next run's latency is measured; the pause before
+  /// the 3D update counts from here (or from the overlay of the edit it made).
   void strokeEnded();
 
+  /// The 3D view shows an older classification than the overlay: its update is still to run.
+  bool isVolumePending() const;
+
   /// Seconds of the last run, from the stroke's end: to the overlay on screen (Overlay =
-  /// Waiting + Seeds + Slice), then to the 3D view (Volume = Overlay + Forest).
+  /// Waiting + Seeds + Slice); from the last edit's stroke end to the 3D view (Volume = Paused +
+  /// Forest), with the number of edits that 3D update took in (Edits).
   struct Timing
   {
-    double Overlay = 0, Waiting = 0, Seeds = 0, Slice = 0, Volume = 0, Forest = 0;
+    double Overlay = 0, Waiting = 0, Seeds = 0, Slice = 0, Volume = 0, Paused = 0, Forest = 0;
+    int Edits = 0;
     bool Classified = false;
   };
   Timing lastTiming() const;
@@ -71,6 +93,8 @@ Q_SIGNALS:
 private:
   void schedule();
   void run(bool classify);
+  /// Starts (or restarts) the pause after which classifyVolume() runs.
+  void waitForPause();
   void classifyVolume();
   void runPending();
   QString summary(bool volume) const;

@@ -250,8 +250,9 @@ void pqSparseVRPaintTool::onEvent(vtkObject* caller, unsigned long event, vtkCom
     d.Plane = plane;
     d.Points.assign(1, { world[0], world[1], world[2] });
     d.Cursor = d.Points.back();
-    this->updateFeedback(true);
     command->AbortFlagOn();
+    Q_EMIT this->strokeStarted();
+    this->updateFeedback(true);
   }
   else if (event == vtkCommand::MouseMoveEvent && stroking)
   {

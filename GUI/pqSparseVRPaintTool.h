@@ -56,6 +56,8 @@ public:
   void setBrush(double radius, const QColor& color);
 
 Q_SIGNALS:
+  /// A stroke (or a wand click) began on a slice: strokeFinished() follows at the release.
+  void strokeStarted();
   /// A stroke ended: its slice normal, and its points (x, y, z, x, y, z, ...) on the slice.
   void strokeFinished(int axis, const QVector<double>& points);
   /// A press that could not paint, explained.

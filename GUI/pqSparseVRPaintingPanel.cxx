@@ -339,7 +339,7 @@ void pqSparseVRPaintingPanel::constructor()
   auto overlayRow = new QHBoxLayout;
   d.ShowPrediction = checkedBox("ShowPrediction", tr("Prediction on the slice"),
     tr("Show each voxel of the painted slice in the colour of its predicted class; after a stroke this slice is "
-       "classified first, the 3D view follows (key O in the view)."),
+       "classified first, the 3D view follows once painting pauses (key O in the view)."),
     body);
   d.PredictionOpacity = new QDoubleSpinBox(body);
   d.PredictionOpacity->setObjectName("PredictionOpacity");
@@ -390,6 +390,7 @@ void pqSparseVRPaintingPanel::constructor()
     &pqSparseVRPaintingPanel::classOpacityChanged);
   QObject::connect(d.Tools, &QButtonGroup::idClicked, this, &pqSparseVRPaintingPanel::toolChanged);
   QObject::connect(d.Radius, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, &pqSparseVRPaintingPanel::brushChanged);
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::strokeStarted, d.Live, &pqSparseVRLiveUpdate::strokeStarted);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::strokeFinished, this, &pqSparseVRPaintingPanel::strokeFinished);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::message, this, &pqSparseVRPaintingPanel::showStatus);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::sliceStep, this, &pqSparseVRPaintingPanel::stepSlice);
@@ -782,6 +783,8 @@ void pqSparseVRPaintingPanel::strokeFinished(int axis, const QVector<double>& po
   Internals& d = *this->Internal;
   const int mode = d.Tools->checkedId();
   const int selected = d.Classes->currentRow();
+  // from here the next run's latency counts, and the 3D update's pause
+  d.Live->strokeEnded();
   if (!d.EditorProxy || points.size() < 3 || mode == pqSparseVRPaintTool::Navigate)
   {
     return;
@@ -791,7 +794,6 @@ void pqSparseVRPaintingPanel::strokeFinished(int axis, const QVector<double>& po
     this->showStatus(tr("Select the class to paint."));
     return;
   }
-  d.Live->strokeEnded();
   const int kind = mode == pqSparseVRPaintTool::Brush ? 0 : (mode == pqSparseVRPaintTool::Erase ? 1 : 2);
   const int label = mode == pqSparseVRPaintTool::Erase && !d.EraseSelectedOnly->isChecked() ? 0 : selected + 1;
   const int count = kind == 2 ? 1 : points.size() / 3;

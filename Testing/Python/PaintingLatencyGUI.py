@@ -7,7 +7,12 @@ release) to the view's render returning; run_gui_test.py prints them. Run by han
     python3 Testing/Python/run_gui_test.py paraview Testing/GUI/PaintingLatencyCTTooth.xml --timeout 1500
 
 with SPARSEVR_SHARED_DATA naming the team's volumes and the plugin loaded (PYTHONPATH and
-SPARSEVR_PLUGIN as for the GUI tests)."""
+SPARSEVR_PLUGIN as for the GUI tests). Its output, piped into
+
+    python3 Testing/Python/PaintingLatencyGUI.py
+
+gives the burst's figures: each stroke's overlay, the time from the burst's first stroke end to its
+last overlay and to the 3D view current, and how many 3D updates the burst made."""
 
 import os
 import sys
@@ -55,3 +60,64 @@ def check():
     T.check(np.array_equal(shown, whole[80].ravel()), "the overlay must equal the forest's prediction on slice 80")
     sys.__stdout__.write("SPARSEVR-GUI-CHECKS-PASSED\n")
     sys.__stdout__.flush()
+
+
+def _log(text):
+    # through the panel's log, so that its figures and these marks share one clock
+    from vtkmodules.vtkCommonCore import vtkLogger
+
+    vtkLogger.Log(vtkLogger.VERBOSITY_INFO, __file__, 0, "SparseVR latency benchmark: %s" % text)
+
+
+@_report
+def burst_begins():
+    """Marks the log before the burst of quick strokes."""
+    _log("burst begins")
+
+
+@_report
+def burst_ended():
+    """Marks the log once the burst's events are played (the 3D view may still be pending)."""
+    _log("burst played")
+
+
+def _summarize(lines):
+    """The burst's figures from the log lines (their uptime stamps share one clock)."""
+    import re
+
+    stamp = re.compile(r"\(\s*([0-9.]+)s\)")
+    overlay = re.compile(r"Overlay(?: current,)? ([0-9.]+) s after the stroke")
+    volume = re.compile(r"3D view ([0-9.]+) s after (?:it|the last stroke)")
+    events, begun = [], False
+    for line in lines:
+        t = stamp.search(line)
+        if not t:
+            continue
+        t = float(t.group(1))
+        if "SparseVR latency benchmark: burst begins" in line:
+            begun = True
+            continue
+        if not begun or "SparseVR live update:" not in line:
+            continue
+        v, o = volume.search(line), overlay.search(line)
+        if v:
+            events.append(("3D", t, float(v.group(1))))
+        elif o:
+            events.append(("overlay", t, float(o.group(1))))
+    overlays = [e for e in events if e[0] == "overlay"]
+    if not overlays:
+        print("no burst in the log")
+        return
+    first_release = overlays[0][1] - overlays[0][2]
+    last = overlays[-1][1]
+    after = [e for e in events if e[0] == "3D" and e[1] >= last]
+    print("overlays after each stroke: %s s" % ", ".join("%.2f" % e[2] for e in overlays))
+    print("first stroke end -> last overlay: %.2f s" % (last - first_release))
+    if after:
+        print("first stroke end -> 3D view current: %.2f s (last stroke end -> 3D view: %.2f s)"
+              % (after[0][1] - first_release, after[0][2]))
+    print("3D updates during the burst: %d" % len([e for e in events if e[0] == "3D"]))
+
+
+if __name__ == "__main__":
+    _summarize(sys.stdin)
