@@ -245,21 +245,26 @@ void pqSparseVRLiveUpdate::run(bool classify)
   {
     // the overlay shows the classification or nothing: never a prediction of older strokes
     t.Classified ? d.Overlay->update() : d.Overlay->hide();
-    first << d.Overlay->source();
+    first << d.Overlay->sources();
   }
 
-  // 1. the views of the seeds and the overlay: the forest trains and predicts the slice only
-  step.start();
-  for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
+  // 1. the views of the seeds and the overlays, the painted slice's first, then the
+  //    Orthographic Slice Views' panes: the forest trains and predicts their slices only
+  const QList<pqView*> views = pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>();
+  for (bool panes : { false, true })
   {
-    if (shows(view, first))
+    step.start();
+    for (pqView* view : views)
     {
-      view->forceRender();
+      if (pqSparseVRSliceOverlay::isOrthographicSliceView(view->getProxy()) == panes && shows(view, first))
+      {
+        view->forceRender();
+      }
     }
+    (panes ? t.Panes : t.Slice) = step.nsecsElapsed() * 1e-9;
   }
-  t.Slice = step.nsecsElapsed() * 1e-9;
   t.Overlay = d.SinceStroke.nsecsElapsed() * 1e-9;
-  t.Waiting = std::max(0.0, t.Overlay - t.Seeds - t.Slice);
+  t.Waiting = std::max(0.0, t.Overlay - t.Seeds - t.Slice - t.Panes);
   d.Last = t;
   d.Running = false;
   if (!t.Classified)
@@ -353,10 +358,11 @@ QString pqSparseVRLiveUpdate::summary(bool volume) const
   }
   else
   {
-    text = tr("Overlay current, %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s, waiting %4 s); "
+    const QString panes = t.Panes > 0 ? tr(", the Orthographic Slice View's panes %1 s").arg(s(t.Panes)) : QString();
+    text = tr("Overlay current, %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s%4, waiting %5 s); "
               "the 3D view shows an older classification, %n edit(s) behind: it follows once painting pauses.", "",
              d.PendingEdits)
-             .arg(s(t.Overlay), s(t.Seeds), s(t.Slice), s(t.Waiting));
+             .arg(s(t.Overlay), s(t.Seeds), s(t.Slice), panes, s(t.Waiting));
   }
   // in the log as well, for scripts and tests that time the GUI (stderr at verbosity INFO)
   vtkLogF(INFO, "SparseVR live update: %s", text.toUtf8().constData());

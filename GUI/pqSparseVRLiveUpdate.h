@@ -5,8 +5,9 @@
  * Whenever the Seed Editor's strokes or classes reach the server (a painted stroke, undo, redo,
  * a script), this updates the Seed Editor and, when Live Update is on and at least two classes
  * have seeds, in two steps:
- * 1. the prediction overlay on the painted slice (pqSparseVRSliceOverlay): rendering the views
- *    that show the seeds or the overlay trains the forest and predicts that slice only;
+ * 1. the prediction overlay on the painted slice and on each Orthographic Slice View pane
+ *    (pqSparseVRSliceOverlay): rendering the views that show the seeds or an overlay trains the
+ *    forest and predicts those slices only;
  * 2. once painting pauses (PauseMs after the last edit's overlay, with no stroke begun since),
  *    every Forest Classifier whose Seeds input it is: its views render and it predicts the whole
  *    volume (a forest not shown anywhere appears as Probabilistic Volume in the classification
@@ -71,12 +72,13 @@ public:
   /// The 3D view shows an older classification than the overlay: its update is still to run.
   bool isVolumePending() const;
 
-  /// Seconds of the last run, from the stroke's end: to the overlay on screen (Overlay =
-  /// Waiting + Seeds + Slice); from the last edit's stroke end to the 3D view (Volume = Paused +
+  /// Seconds of the last run, from the stroke's end: to the overlays on screen (Overlay =
+  /// Waiting + Seeds + Slice + Panes: the painted slice's view, then the Orthographic Slice
+  /// Views' panes, each pane's overlay on screen at Overlay); from the last edit's stroke end to the 3D view (Volume = Paused +
   /// Forest), with the number of edits that 3D update took in (Edits).
   struct Timing
   {
-    double Overlay = 0, Waiting = 0, Seeds = 0, Slice = 0, Volume = 0, Paused = 0, Forest = 0;
+    double Overlay = 0, Waiting = 0, Seeds = 0, Slice = 0, Panes = 0, Volume = 0, Paused = 0, Forest = 0;
     int Edits = 0;
     bool Classified = false;
   };

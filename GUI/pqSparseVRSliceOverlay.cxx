@@ -26,6 +26,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <array>
 #include <vector>
@@ -36,6 +37,10 @@ namespace
 int normalOfSliceMode(int mode)
 {
   return mode == 6 ? 0 : (mode == 7 ? 1 : 2);
+}
+int sliceModeOfNormal(int axis)
+{
+  return axis == 0 ? 6 : (axis == 1 ? 7 : 5);
 }
 // The voxels a Slice representation shows of its input, as an extent one voxel thick.
 std::array<int, 6> sliceExtent(vtkSMProxy* slice)
@@ -57,6 +62,34 @@ std::array<int, 6> sliceExtent(vtkSMProxy* slice)
   return voi;
 }
 
+// The voxels an Orthographic Slice View's pane at `position` shows along its normal `axis`: the
+// voxel planes before and after the position, and one more on each side (clamped to the volume).
+// The view cuts each display with a plane at its slice position, interpolating between the
+// planes around it; a plane that is a face of the subset cuts nothing: a subset one voxel thick
+// left every pane empty, and one of the two planes around the position left the panes empty
+// whenever the position was on a voxel plane.
+std::array<int, 6> paneExtent(vtkSMProxy* volume, int port, const double position[3], int axis)
+{
+  auto source = vtkSMSourceProxy::SafeDownCast(volume);
+  vtkPVDataInformation* info = source ? source->GetDataInformation(port) : nullptr;
+  if (!info || info->GetNumberOfPoints() == 0)
+  {
+    return { 0, -1, 0, -1, 0, -1 };
+  }
+  const int* whole = info->GetExtent();
+  double bounds[6];
+  info->GetBounds(bounds);
+  const int count = whole[2 * axis + 1] - whole[2 * axis];
+  const double length = bounds[2 * axis + 1] - bounds[2 * axis];
+  const double spacing = count > 0 && length > 0 ? length / count : 1.0;
+  const double index = std::floor((position[axis] - bounds[2 * axis]) / spacing);
+  const int below = static_cast<int>(std::max(0.0, std::min(static_cast<double>(count), index)));
+  std::array<int, 6> voi{ whole[0], whole[1], whole[2], whole[3], whole[4], whole[5] };
+  voi[2 * axis] = whole[2 * axis] + std::max(0, below - 1);
+  voi[2 * axis + 1] = whole[2 * axis] + std::min(count, below + 2);
+  return voi;
+}
+
 // A display of the forest's output in the classes' colours (its Label through the classes'
 // lookup table), translucent over the grey slice.
 void colourByPrediction(vtkSMProxy* display, double opacity)
@@ -65,6 +98,107 @@ void colourByPrediction(vtkSMProxy* display, double opacity)
   vtkSMPropertyHelper(display, "MapScalars", true).Set(1);
   vtkSMPropertyHelper(display, "Opacity").Set(opacity);
 }
+
+// An Extract Subset of the forest on `voi`, registered as `name`: through it the pipeline asks
+// the forest for those voxels only (the VOI is set before the filter's first pipeline pass,
+// which would find its default VOI invalid).
+pqPipelineSource* makeSubset(pqPipelineSource* forest, const std::array<int, 6>& voi, const char* name)
+{
+  vtkSMSessionProxyManager* pxm = forest->proxyManager();
+  vtkSmartPointer<vtkSMProxy> subset;
+  subset.TakeReference(pxm->NewProxy("filters", "ExtractGrid"));
+  if (!subset)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  controller->PreInitializeProxy(subset);
+  vtkSMPropertyHelper(subset, "Input").Set(forest->getProxy(), 0);
+  vtkSMPropertyHelper(subset, "VOI").Set(voi.data(), 6);
+  controller->PostInitializeProxy(subset);
+  controller->RegisterPipelineProxy(subset, name);
+  auto source = pqApplicationCore::instance()->getServerManagerModel()->findItem<pqPipelineSource*>(subset);
+  if (source)
+  {
+    source->setModifiedState(pqProxy::UNMODIFIED);
+  }
+  return source;
+}
+
+// `subset` shown in `view` as a Slice in the classes' colours, hidden. Not through the
+// controller's Show, which updates the source to choose a representation: the forest cannot
+// classify before two classes have strokes, so nothing may ask it yet.
+vtkSmartPointer<vtkSMProxy> makeDisplay(pqPipelineSource* subset, pqView* view, double opacity, int normal)
+{
+  vtkSmartPointer<vtkSMProxy> display;
+  display.TakeReference(subset->proxyManager()->NewProxy("representations", "UniformGridRepresentation"));
+  if (!display)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  controller->PreInitializeProxy(display);
+  vtkSMPropertyHelper(display, "Input").Set(subset->getProxy(), 0);
+  vtkSMPropertyHelper(display, "Visibility").Set(0);
+  controller->PostInitializeProxy(display);
+  controller->RegisterRepresentationProxy(display);
+  vtkSMPropertyHelper(view->getProxy(), "Representations").Add(display);
+  view->getProxy()->UpdateVTKObjects();
+  vtkSMPropertyHelper(display, "Representation").Set("Slice");
+  vtkSMPropertyHelper(display, "SliceMode").Set(sliceModeOfNormal(normal));
+  colourByPrediction(display, opacity);
+  vtkSMPropertyHelper(display, "Visibility").Set(0);
+  display->UpdateVTKObjects();
+  return display;
+}
+
+// `subset` shown in the Orthographic Slice View `view`, through the controller: the view's own
+// representation (its panes cut it at the slice position; a plain UniformGridRepresentation added
+// by hand showed in no pane). Only once the forest can classify, as showing updates the subset.
+vtkSMProxy* showInPanes(pqPipelineSource* subset, pqView* view, double opacity)
+{
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMProxy* display = controller->Show(vtkSMSourceProxy::SafeDownCast(subset->getProxy()), 0, view->getViewProxy());
+  if (display)
+  {
+    colourByPrediction(display, opacity);
+    display->UpdateVTKObjects();
+  }
+  return display;
+}
+
+// Sets `voi` on `subset` when it differs; true if it did.
+bool setExtent(pqPipelineSource* subset, const std::array<int, 6>& voi)
+{
+  vtkSMProxy* proxy = subset->getProxy();
+  std::array<int, 6> current{};
+  vtkSMPropertyHelper(proxy, "VOI").Get(current.data(), 6);
+  if (current == voi || voi[1] < voi[0])
+  {
+    return false;
+  }
+  vtkSMPropertyHelper(proxy, "VOI").Set(voi.data(), 6);
+  proxy->UpdateVTKObjects();
+  subset->setModifiedState(pqProxy::UNMODIFIED);
+  return true;
+}
+
+// Shows or hides `display` at `opacity`; true if anything changed.
+bool setShownAndOpacity(vtkSMProxy* display, bool shown, double opacity)
+{
+  if (!display ||
+    (vtkSMPropertyHelper(display, "Visibility").GetAsInt() == (shown ? 1 : 0) &&
+      vtkSMPropertyHelper(display, "Opacity").GetAsDouble() == opacity))
+  {
+    return false;
+  }
+  vtkSMPropertyHelper(display, "Visibility").Set(shown ? 1 : 0);
+  vtkSMPropertyHelper(display, "Opacity").Set(opacity);
+  display->UpdateVTKObjects();
+  return true;
+}
+
+const char* const PaneNames[3] = { "Prediction on the YZ pane", "Prediction on the XZ pane", "Prediction on the XY pane" };
 } // namespace
 
 struct pqSparseVRSliceOverlay::Internals
@@ -76,6 +210,18 @@ struct pqSparseVRSliceOverlay::Internals
   vtkWeakPointer<vtkSMProxy> Display;
   std::vector<std::pair<vtkWeakPointer<vtkSMProperty>, unsigned long>> Tags;
   vtkSmartPointer<pqSparseVRObserver> Observer;
+  // per Orthographic Slice View: one subset per 2D pane (normal x, y, z) at the view's
+  // SlicePosition, and the observer of that position
+  struct Panes
+  {
+    QPointer<pqView> View;
+    std::array<QPointer<pqPipelineSource>, 3> Subsets;
+    std::array<vtkWeakPointer<vtkSMProxy>, 3> Displays;
+    vtkWeakPointer<vtkSMProperty> Position;
+    unsigned long Tag = 0;
+  };
+  std::vector<Panes> Orthographic;
+  vtkSmartPointer<pqSparseVRObserver> PaneObserver;
   bool Enabled = true;
   bool Classified = false;
   double Opacity = pqSparseVRSliceOverlay::DefaultOpacity;
@@ -90,6 +236,14 @@ struct pqSparseVRSliceOverlay::Internals
       }
     }
     this->Tags.clear();
+    for (auto& panes : this->Orthographic)
+    {
+      if (panes.Position)
+      {
+        panes.Position->RemoveObserver(panes.Tag);
+      }
+    }
+    this->Orthographic.clear();
   }
 };
 
@@ -99,6 +253,8 @@ pqSparseVRSliceOverlay::pqSparseVRSliceOverlay(QObject* parent)
 {
   this->Internal->Observer = vtkSmartPointer<pqSparseVRObserver>::New();
   this->Internal->Observer->SetCallback([this](vtkObject*, unsigned long, vtkCommand*) { this->followSlice(); });
+  this->Internal->PaneObserver = vtkSmartPointer<pqSparseVRObserver>::New();
+  this->Internal->PaneObserver->SetCallback([this](vtkObject*, unsigned long, vtkCommand*) { this->followPanes(); });
   // the volume shown in an Orthographic Slice View after the classification: its panes too
   QObject::connect(pqApplicationCore::instance()->getServerManagerModel(), &pqServerManagerModel::representationAdded,
     this, [this]() { QTimer::singleShot(0, this, &pqSparseVRSliceOverlay::followOrthographicViews); });
@@ -125,50 +281,19 @@ void pqSparseVRSliceOverlay::create(pqPipelineSource* forest, vtkSMProxy* slice,
   {
     return;
   }
-  // the VOI set before the filter's first pipeline pass, which would find its default VOI invalid
-  vtkSMSessionProxyManager* pxm = forest->proxyManager();
-  vtkSmartPointer<vtkSMProxy> subset;
-  subset.TakeReference(pxm->NewProxy("filters", "ExtractGrid"));
-  if (!subset)
-  {
-    return;
-  }
-  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-  controller->PreInitializeProxy(subset);
-  vtkSMPropertyHelper(subset, "Input").Set(forest->getProxy(), 0);
-  const std::array<int, 6> voi = sliceExtent(slice);
-  vtkSMPropertyHelper(subset, "VOI").Set(voi.data(), 6);
-  controller->PostInitializeProxy(subset);
-  controller->RegisterPipelineProxy(subset, "Prediction on the slice");
-  d.Subset = pqApplicationCore::instance()->getServerManagerModel()->findItem<pqPipelineSource*>(subset);
+  d.Subset = makeSubset(forest, sliceExtent(slice), "Prediction on the slice");
   if (!d.Subset)
   {
     return;
   }
-  d.Subset->setModifiedState(pqProxy::UNMODIFIED);
   d.Forest = forest;
   d.Slice = slice;
   d.View = view;
-  // Not through the controller's Show, which updates the source to choose a representation:
-  // the forest cannot classify before two classes have strokes, so nothing may ask it yet.
-  vtkSmartPointer<vtkSMProxy> display;
-  display.TakeReference(pxm->NewProxy("representations", "UniformGridRepresentation"));
-  if (!display)
+  d.Display = makeDisplay(d.Subset, view, d.Opacity, normalOfSliceMode(vtkSMPropertyHelper(slice, "SliceMode").GetAsInt()));
+  if (!d.Display)
   {
     return;
   }
-  controller->PreInitializeProxy(display);
-  vtkSMPropertyHelper(display, "Input").Set(d.Subset->getProxy(), 0);
-  vtkSMPropertyHelper(display, "Visibility").Set(0);
-  controller->PostInitializeProxy(display);
-  controller->RegisterRepresentationProxy(display);
-  vtkSMPropertyHelper(view->getProxy(), "Representations").Add(display);
-  view->getProxy()->UpdateVTKObjects();
-  d.Display = display;
-  vtkSMPropertyHelper(d.Display, "Representation").Set("Slice");
-  colourByPrediction(d.Display, d.Opacity);
-  vtkSMPropertyHelper(d.Display, "Visibility").Set(0);
-  d.Display->UpdateVTKObjects();
   for (const char* name : { "Slice", "SliceMode" })
   {
     if (vtkSMProperty* property = slice->GetProperty(name))
@@ -181,6 +306,26 @@ void pqSparseVRSliceOverlay::create(pqPipelineSource* forest, vtkSMProxy* slice,
 pqPipelineSource* pqSparseVRSliceOverlay::source() const
 {
   return this->Internal->Subset;
+}
+
+QList<pqPipelineSource*> pqSparseVRSliceOverlay::sources() const
+{
+  QList<pqPipelineSource*> sources;
+  if (this->Internal->Subset)
+  {
+    sources << this->Internal->Subset;
+  }
+  for (const auto& panes : this->Internal->Orthographic)
+  {
+    for (const auto& subset : panes.Subsets)
+    {
+      if (subset)
+      {
+        sources << subset;
+      }
+    }
+  }
+  return sources;
 }
 
 pqRenderView* pqSparseVRSliceOverlay::view() const
@@ -201,17 +346,9 @@ void pqSparseVRSliceOverlay::followSlice()
     return; // no volume (yet)
   }
   const int mode = vtkSMPropertyHelper(d.Slice, "SliceMode").GetAsInt();
-  vtkSMProxy* subset = d.Subset->getProxy();
-  std::array<int, 6> current{};
-  vtkSMPropertyHelper(subset, "VOI").Get(current.data(), 6);
   // a consequence of the slice shown, not an edit of its own
   pqScopedUndoExclude notUndoable;
-  if (current != voi)
-  {
-    vtkSMPropertyHelper(subset, "VOI").Set(voi.data(), 6);
-    subset->UpdateVTKObjects();
-    d.Subset->setModifiedState(pqProxy::UNMODIFIED);
-  }
+  setExtent(d.Subset, voi);
   if (d.Display && vtkSMPropertyHelper(d.Display, "SliceMode").GetAsInt() != mode)
   {
     vtkSMPropertyHelper(d.Display, "SliceMode").Set(mode);
@@ -229,6 +366,9 @@ void pqSparseVRSliceOverlay::followOrthographicViews()
   vtkSMProxy* volume = vtkSMPropertyHelper(d.Slice, "Input").GetAsProxy(0);
   const bool shown = d.Enabled && d.Classified;
   pqScopedUndoExclude notUndoable;
+  d.Orthographic.erase(std::remove_if(d.Orthographic.begin(), d.Orthographic.end(),
+                         [](const Internals::Panes& panes) { return !panes.View; }),
+    d.Orthographic.end());
   for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
   {
     if (!isOrthographicSliceView(view->getProxy()))
@@ -236,43 +376,72 @@ void pqSparseVRSliceOverlay::followOrthographicViews()
       continue;
     }
     bool showsVolume = false;
-    vtkSMProxy* display = nullptr;
     for (pqRepresentation* r : view->getRepresentations())
     {
       auto repr = qobject_cast<pqDataRepresentation*>(r);
       pqPipelineSource* input = repr ? repr->getInput() : nullptr;
       showsVolume = showsVolume || (input && input->getProxy() == volume && repr->isVisible());
-      display = input == d.Forest ? repr->getProxy() : display;
     }
-    if (!display && !(showsVolume && shown))
+    auto panes = std::find_if(d.Orthographic.begin(), d.Orthographic.end(),
+      [view](const Internals::Panes& p) { return p.View == view; });
+    if (panes == d.Orthographic.end())
     {
-      continue;
-    }
-    bool changed = false;
-    if (!display)
-    {
-      // only once the forest can classify: showing asks it for its output
-      vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-      display = controller->Show(vtkSMSourceProxy::SafeDownCast(d.Forest->getProxy()), 0, view->getViewProxy());
-      if (!display)
+      if (!(showsVolume && shown))
       {
         continue;
       }
-      colourByPrediction(display, d.Opacity);
-      changed = true;
+      // only once the forest can classify: the panes' first render asks it for their slices
+      Internals::Panes created;
+      created.View = view;
+      double position[3];
+      vtkSMPropertyHelper(view->getProxy(), "SlicePosition").Get(position, 3);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        created.Subsets[axis] = makeSubset(d.Forest, paneExtent(volume, vtkSMPropertyHelper(d.Slice, "Input").GetOutputPort(0), position, axis), PaneNames[axis]);
+        created.Displays[axis] = created.Subsets[axis] ? showInPanes(created.Subsets[axis], view, d.Opacity) : nullptr;
+      }
+      created.Position = view->getProxy()->GetProperty("SlicePosition");
+      created.Tag = created.Position ? created.Position->AddObserver(vtkCommand::ModifiedEvent, d.PaneObserver) : 0;
+      d.Orthographic.push_back(created);
+      panes = d.Orthographic.end() - 1;
     }
-    const int visibility = showsVolume && shown ? 1 : 0;
-    if (vtkSMPropertyHelper(display, "Visibility").GetAsInt() != visibility ||
-      vtkSMPropertyHelper(display, "Opacity").GetAsDouble() != d.Opacity)
+    bool changed = false;
+    for (const auto& display : panes->Displays)
     {
-      vtkSMPropertyHelper(display, "Visibility").Set(visibility);
-      vtkSMPropertyHelper(display, "Opacity").Set(d.Opacity);
-      changed = true;
+      changed = setShownAndOpacity(display, showsVolume && shown, d.Opacity) || changed;
     }
     if (changed)
     {
-      display->UpdateVTKObjects();
       view->render();
+    }
+  }
+  this->followPanes();
+}
+
+void pqSparseVRSliceOverlay::followPanes()
+{
+  Internals& d = *this->Internal;
+  if (!d.Slice)
+  {
+    return;
+  }
+  vtkSMPropertyHelper input(d.Slice, "Input");
+  // a consequence of the view's slice position, not an edit of its own
+  pqScopedUndoExclude notUndoable;
+  for (const auto& panes : d.Orthographic)
+  {
+    if (!panes.View)
+    {
+      continue;
+    }
+    double position[3];
+    vtkSMPropertyHelper(panes.View->getProxy(), "SlicePosition").Get(position, 3);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (panes.Subsets[axis])
+      {
+        setExtent(panes.Subsets[axis], paneExtent(input.GetAsProxy(0), input.GetOutputPort(0), position, axis));
+      }
     }
   }
 }

@@ -10,17 +10,21 @@
  * whole volume is: the live update shows it first. Hidden until two classes have strokes (the
  * forest cannot classify before), and whenever the toggle is off.
  *
- * Each Orthographic Slice View that shows the volume gets the forest's output too, shown as its
- * slices (each 2D pane the prediction on its own slice) with the same colours, toggle and
- * opacity. Its panes cut the whole volume's prediction at the view's slice positions (a subset
- * per pane, kept at those positions, is not done), so the panes need every voxel predicted, as
- * the 3D view does; a view that also shows the seeds is drawn in the live update's first step,
- * which then waits for that prediction.
+ * Each Orthographic Slice View that shows the volume gets three more subsets, one per 2D pane,
+ * kept on the view's SlicePosition (the voxel planes around it along the pane's normal, which the
+ * view's cut at that position interpolates, and one more on each side, so that the position is
+ * never on a face of the subset), with the same colours, toggle and opacity: each
+ * pane asks the forest for its own slice, and the live update draws the panes in its first step
+ * with the painted slice. Before, the panes showed the forest's whole output, cut at the slice
+ * positions, and so waited for every voxel to be predicted, as the 3D view does. A pane's subset
+ * is also cut by the other panes, where it shows as a thin strip of the same prediction, and the
+ * view's 3D pane shows the three thin slabs.
  */
 
 #ifndef pqSparseVRSliceOverlay_h
 #define pqSparseVRSliceOverlay_h
 
+#include <QList>
 #include <QObject>
 #include <QPointer>
 
@@ -52,8 +56,10 @@ public:
    */
   void create(pqPipelineSource* forest, vtkSMProxy* slice, pqRenderView* view);
 
-  /// The Extract Subset (nullptr until created, or once deleted).
+  /// The Extract Subset of the painted slice (nullptr until created, or once deleted).
   pqPipelineSource* source() const;
+  /// Every subset: the painted slice's and the Orthographic Slice Views' panes'.
+  QList<pqPipelineSource*> sources() const;
   pqRenderView* view() const;
 
   /// The toggle: off hides the overlay; on shows it once the classification exists.
@@ -71,8 +77,10 @@ public:
 
 private:
   void followSlice();
-  /// Shows (or hides) the forest's prediction in every Orthographic Slice View showing the volume.
+  /// Shows (or hides) the panes' predictions in every Orthographic Slice View showing the volume.
   void followOrthographicViews();
+  /// The panes' subsets to their views' slice positions.
+  void followPanes();
   void setShown(bool shown);
 
   struct Internals;

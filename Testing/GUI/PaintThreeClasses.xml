@@ -41,5 +41,7 @@
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.1/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="mouseRelease" arguments="(0.5961,0.3300,1,0,0)" />
 
   <!-- harness: seeds per class, the painted slice only, the live-updated view against its baseline -->
+  <!-- harness: painting pauses, and the 3D view follows (pqSparseVRLiveUpdate::PauseMs) -->
+  <pqevent object="pqClientMainWindow" command="process_events" arguments="1500" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check()" />
 </pqevents>

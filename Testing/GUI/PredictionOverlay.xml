@@ -2,8 +2,8 @@
 <!-- The prediction on the painted slice: Classify and strokes of two classes (as in
      PaintThreeClasses.xml), then the overlay is checked, hidden and shown with the panel's toggle,
      made more opaque, followed to another slice, and moved with the wheel and Page Down; + grows
-     the brush and O hides the overlay; then an Orthographic Slice View shows it in each pane, with the same
-     toggle and opacity; Ctrl+Z and Ctrl+Shift+Z over the view undo and redo a stroke; a class hidden and shown with its check box
+     the brush and O hides the overlay; then an Orthographic Slice View shows it in each pane (a subset per
+     pane, following the view's slice position), with the same toggle and opacity; Ctrl+Z and Ctrl+Shift+Z over the view undo and redo a stroke; a class hidden and shown with its check box
      in the class list, and its opacity lowered. Python shell events are the harness
      (Testing/Python/TestPredictionOverlayGUI.py). -->
 <pqevents>
@@ -78,7 +78,7 @@
   <!-- the Orthographic Slice View: each pane shows the prediction on its slice, with the panel's toggle (off since O) and opacity -->
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.show_ortho(); G.check_ortho(False, 0.7)" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ShowPrediction" command="set_boolean" arguments="true" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.7)" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.7); G.move_ortho(9); G.check_ortho(True, 0.7)" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/PredictionOpacity" command="set_double" arguments="0.5" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_ortho(True, 0.5)" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ShowPrediction" command="set_boolean" arguments="false" />

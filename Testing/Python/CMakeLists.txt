@@ -183,6 +183,8 @@ sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)
 sparsevr_add_gui_events_test(PredictionOverlayGUI PredictionOverlay.xml)
 sparsevr_add_gui_events_test(DeferredVolumeUpdateGUI DeferredVolumeUpdate.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "the 3D view shows an older classification, 4 edit(s) behind" "4 edit(s) in one update")
+sparsevr_add_gui_events_test(UndoKeyboardGUI UndoKeyboard.xml)
+sparsevr_add_gui_events_test(RenameCollisionGUI RenameCollision.xml)
 sparsevr_add_gui_events_test(ClassifyBeforeApplyGUI ClassifyBeforeApply.xml)
 sparsevr_add_gui_events_test(ObliquePaintingGUI PaintObliqueVolume.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "oblique.vti has a direction matrix")

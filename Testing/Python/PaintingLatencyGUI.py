@@ -62,6 +62,28 @@ def check():
     sys.__stdout__.flush()
 
 
+@_report
+def show_ortho():
+    """The user opens an Orthographic Slice View beside the classification view (the painted view
+    keeps its place and size) and shows the volume in it."""
+    from paraview import simple
+
+    paint = simple.GetActiveView()
+    layout = simple.GetLayout(paint)
+    classification = [v for v in simple.GetViews() if v is not paint and v.GetXMLName() == "RenderView"][0]
+    cell = layout.GetViewLocation(classification)
+    first = layout.SplitVertical(cell, 0.5)
+    layout.AssignView(first, classification)
+    ortho = simple.CreateView("OrthographicSliceView")
+    layout.AssignView(first + 1, ortho)
+    simple.Show(simple.FindSource(VOLUME), ortho)
+    ortho.ResetCamera()
+    simple.Render(ortho)
+    simple.SetActiveView(paint)
+    sys.__stdout__.write("orthographic slice view opened: %s\n" % list(ortho.ViewSize))
+    sys.__stdout__.flush()
+
+
 def _log(text):
     # through the panel's log, so that its figures and these marks share one clock
     from vtkmodules.vtkCommonCore import vtkLogger

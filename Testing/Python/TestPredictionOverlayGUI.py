@@ -158,8 +158,8 @@ def show_ortho():
     simple.Render(ortho)
 
 
-def _quadrant_differences(view, display):
-    """The mean absolute difference (0-255) between the view's image with `display` shown and
+def _quadrant_differences(view, displays):
+    """The mean absolute difference (0-255) between the view's image with `displays` shown and
     hidden, in each quarter of the view (the Orthographic Slice View's four panes)."""
     import os
     import numpy as np
@@ -168,42 +168,80 @@ def _quadrant_differences(view, display):
 
     images = []
     for visibility in (1, 0):
-        display.Visibility = visibility
+        for display in displays:
+            display.Visibility = visibility
         images.append(P.grab(view, os.path.join(T.temp_dir(), "OrthoOverlay%d.png" % visibility)))
-    display.Visibility = 1
+    for display in displays:
+        display.Visibility = 1
     shown, hidden = images
     h, w = shown.shape[0] // 2, shown.shape[1] // 2
     return [float(np.abs(shown[r:r + h, c:c + w] - hidden[r:r + h, c:c + w]).mean()) for r in (0, h) for c in (0, w)]
 
 
+PANES = ("Prediction on the YZ pane", "Prediction on the XZ pane", "Prediction on the XY pane")
+
+
+@_report
+def move_ortho(index):
+    """The user moves the Orthographic Slice View's slice position to voxel (index, index, index)."""
+    from paraview import simple
+
+    ortho = _ortho()
+    ortho.SlicePosition = [float(index)] * 3  # the scene's voxels are 1 apart from the origin
+    simple.Render(ortho)
+
+
 @_report
 def check_ortho(visible, opacity):
-    """The Orthographic Slice View shows the forest's prediction (coloured by Label through the
-    classes' colours, at the overlay's opacity) in each of its panes, or nothing when hidden."""
+    """Each 2D pane of the Orthographic Slice View shows the prediction on its own slice: an
+    Extract Subset of the forest, the voxel planes around the view's slice position along the
+    pane's normal and one more each side (so the forest predicts only those voxels), coloured by Label through the classes'
+    colours at the overlay's opacity, equal to the whole volume's prediction there; or nothing
+    when hidden. The view shows no whole-volume output of the forest."""
+    import numpy as np
     from paraview import simple
     import sparsevr_testing as T
 
     ortho = _ortho()
     T.check(ortho is not None, "no Orthographic Slice View")
     forest = simple.FindSource("ForestClassifier1")
-    displays = [r for r in ortho.Representations if hasattr(r, "Input") and r.Input.SMProxy == forest.SMProxy]
+    inputs = lambda r: r.Input.SMProxy if hasattr(r, "Input") else None
+    T.check(not [r for r in ortho.Representations if inputs(r) == forest.SMProxy and r.Visibility],
+            "the Orthographic Slice View must show the panes' subsets, not the forest's whole output")
+    subsets = [simple.FindSource(name) for name in PANES]
     if not visible:
+        # made once shown; hidden, none of them is visible
+        displays = [r for r in ortho.Representations if inputs(r) in [s.SMProxy for s in subsets if s]]
         T.check(all(not d.Visibility for d in displays), "the Orthographic Slice View's overlay must be hidden")
         sys.__stdout__.write("orthographic overlay hidden\n")
         sys.__stdout__.flush()
         return
-    T.check(len(displays) == 1 and displays[0].Visibility,
-            "the Orthographic Slice View must show the prediction once: %d displays" % len(displays))
-    display = displays[0]
-    T.check(display.ColorArrayName[1] == "Label", "the panes' overlay is coloured by %s, not Label" % (display.ColorArrayName,))
-    T.check(abs(display.Opacity - opacity) < 1e-9, "the panes' overlay opacity %s, expected %s" % (display.Opacity, opacity))
-    lut = display.LookupTable
-    lut = getattr(lut, "SMProxy", lut)
-    colors = [lut.GetProperty("IndexedColors").GetElement(i) for i in range(lut.GetProperty("IndexedColors").GetNumberOfElements())]
-    T.check(colors == list(simple.FindSource("SeedEditor1").ClassColors), "the panes' colours %s are not the classes'" % colors)
-    differences = _quadrant_differences(ortho, display)
-    sys.__stdout__.write("orthographic overlay at opacity %s: mean difference per pane %s\n"
-                         % (opacity, ["%.1f" % d for d in differences]))
+    T.check(all(subsets), "no subset per pane: sources %s" % list(simple.GetSources().keys()))
+    displays = [r for r in ortho.Representations if inputs(r) in [s.SMProxy for s in subsets]]
+    T.check(len(displays) == 3 and all(d.Visibility for d in displays),
+            "the Orthographic Slice View must show the three panes' subsets: %d displays" % len(displays))
+    for display in displays:
+        T.check(display.ColorArrayName[1] == "Label", "a pane's overlay is coloured by %s, not Label" % (display.ColorArrayName,))
+        T.check(abs(display.Opacity - opacity) < 1e-9, "a pane's overlay opacity %s, expected %s" % (display.Opacity, opacity))
+        lut = display.LookupTable
+        lut = getattr(lut, "SMProxy", lut)
+        colors = [lut.GetProperty("IndexedColors").GetElement(i) for i in range(lut.GetProperty("IndexedColors").GetNumberOfElements())]
+        T.check(colors == list(simple.FindSource("SeedEditor1").ClassColors), "the panes' colours %s are not the classes'" % colors)
+    N = VOLUME_SIZE
+    whole = T.point_array(forest, "Label").reshape(N, N, N)  # [z, y, x]
+    position = [int(p // 1) for p in ortho.SlicePosition]  # the scene's voxels are 1 apart from 0
+    for axis, subset in enumerate(subsets):
+        # the voxel planes around the position, which the view's cut interpolates, one more each side
+        voi = [0, N - 1] * 3
+        voi[2 * axis], voi[2 * axis + 1] = max(0, position[axis] - 1), min(N - 1, position[axis] + 2)
+        T.check(list(subset.VOI) == voi, "pane %s must be the slices at the view's position %s: VOI %s"
+                % (PANES[axis], position, list(subset.VOI)))
+        expected = np.take(whole, range(voi[2 * axis], voi[2 * axis + 1] + 1), axis=2 - axis).ravel()
+        T.check(np.array_equal(T.point_array(subset, "Label"), expected),
+                "%s must equal the forest's prediction on that slice" % PANES[axis])
+    differences = _quadrant_differences(ortho, displays)
+    sys.__stdout__.write("orthographic overlay at opacity %s, position %s: mean difference per pane %s\n"
+                         % (opacity, position, ["%.1f" % d for d in differences]))
     sys.__stdout__.flush()
     T.check(min(differences) > 1.0, "every pane must show the prediction: image differences %s" % differences)
 

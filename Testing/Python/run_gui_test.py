@@ -5,7 +5,8 @@ counts its user actions.
 
 A user action is one event a user makes: a click on a button, menu entry or list item, a value
 typed, or one mouse drag in a view (press, moves and release together). Events on the Python
-shell's console and the "Lock View Size" menu entry are the test harness, not actions. With
+shell's console, the "Lock View Size" menu entry and waits for the application (process_events,
+pause) are the test harness, not actions. With
 --max-actions the test fails when the session takes more. The client runs with --dr (no saved
 settings, no welcome dialog) and must print every MARKER (by default the one the harness's
 checks print when they pass). A client that hangs is killed and the session played once more."""
@@ -20,13 +21,14 @@ import xml.etree.ElementTree as ET
 HARNESS_OBJECTS = ("pythonShellDock/pythonShell/consoleWidget",)
 HARNESS_ARGUMENTS = ("actionTesting_Window_Size", "Python Shell")
 FOLLOW_UPS = ("mouseMove", "mouseRelease", "mouseWheel", "keyEvent")
+HARNESS_COMMANDS = ("process_events", "pause")
 
 
 def count_actions(path):
     actions = []
     for event in ET.parse(path).getroot().iter("pqevent"):
         obj, command, arguments = event.get("object", ""), event.get("command", ""), event.get("arguments", "")
-        if obj.endswith(HARNESS_OBJECTS) or arguments in HARNESS_ARGUMENTS or command in FOLLOW_UPS:
+        if obj.endswith(HARNESS_OBJECTS) or arguments in HARNESS_ARGUMENTS or command in FOLLOW_UPS + HARNESS_COMMANDS:
             continue
         actions.append("%s %s %s" % (obj.rsplit("/", 1)[-1], command, arguments))
     return actions
