@@ -147,11 +147,6 @@ void pqSparseVRLiveUpdate::strokeEnded()
   this->waitForPause();
 }
 
-bool pqSparseVRLiveUpdate::isVolumePending() const
-{
-  return this->Internal->VolumePending;
-}
-
 void pqSparseVRLiveUpdate::waitForPause()
 {
   Internals& d = *this->Internal;
@@ -259,6 +254,7 @@ void pqSparseVRLiveUpdate::run(bool classify)
       if (pqSparseVRSliceOverlay::isOrthographicSliceView(view->getProxy()) == panes && shows(view, first))
       {
         view->forceRender();
+        t.PaneViews += panes ? 1 : 0;
       }
     }
     (panes ? t.Panes : t.Slice) = step.nsecsElapsed() * 1e-9;
@@ -352,13 +348,14 @@ QString pqSparseVRLiveUpdate::summary(bool volume) const
   QString text;
   if (volume)
   {
-    text = tr("Overlay and 3D view current. 3D view %1 s after the last stroke (paused %2 s, the volume predicted "
-              "and rendered %3 s), %n edit(s) in one update; that edit's overlay %4 s after its stroke.", "", t.Edits)
+    text = tr("Overlay and 3D view current. 3D view %1 s after the last stroke (its overlay and the pause %2 s, the "
+              "volume predicted and rendered %3 s), %n edit(s) in one update; that edit's overlay %4 s after its stroke.",
+             "", t.Edits)
              .arg(s(t.Volume), s(t.Paused), s(t.Forest), s(d.PendingOverlay));
   }
   else
   {
-    const QString panes = t.Panes > 0 ? tr(", the Orthographic Slice View's panes %1 s").arg(s(t.Panes)) : QString();
+    const QString panes = t.PaneViews > 0 ? tr(", the Orthographic Slice View's panes %1 s").arg(s(t.Panes)) : QString();
     text = tr("Overlay current, %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s%4, waiting %5 s); "
               "the 3D view shows an older classification, %n edit(s) behind: it follows once painting pauses.", "",
              d.PendingEdits)

@@ -69,17 +69,15 @@ public:
   /// the 3D update counts from here (or from the overlay of the edit it made).
   void strokeEnded();
 
-  /// The 3D view shows an older classification than the overlay: its update is still to run.
-  bool isVolumePending() const;
-
   /// Seconds of the last run, from the stroke's end: to the overlays on screen (Overlay =
-  /// Waiting + Seeds + Slice + Panes: the painted slice's view, then the Orthographic Slice
-  /// Views' panes, each pane's overlay on screen at Overlay); from the last edit's stroke end to the 3D view (Volume = Paused +
-  /// Forest), with the number of edits that 3D update took in (Edits).
+  /// Waiting + Seeds + Slice + Panes: the painted slice's view, then the PaneViews Orthographic
+  /// Slice Views, each pane's overlay on screen at Overlay); from the last edit's stroke end to
+  /// the 3D view (Volume = Paused + Forest, Paused: that edit's overlay and the pause), with the
+  /// number of edits that 3D update took in (Edits).
   struct Timing
   {
     double Overlay = 0, Waiting = 0, Seeds = 0, Slice = 0, Panes = 0, Volume = 0, Paused = 0, Forest = 0;
-    int Edits = 0;
+    int PaneViews = 0, Edits = 0;
     bool Classified = false;
   };
   Timing lastTiming() const;

@@ -6,6 +6,9 @@ release) to the view's render returning; run_gui_test.py prints them. Run by han
 
     python3 Testing/Python/run_gui_test.py paraview Testing/GUI/PaintingLatencyCTTooth.xml --timeout 1500
 
+(PaintingLatencyOrthoCTTooth.xml: the same session with an Orthographic Slice View open, whose
+panes' time the log gives as "the Orthographic Slice View's panes ... s")
+
 with SPARSEVR_SHARED_DATA naming the team's volumes and the plugin loaded (PYTHONPATH and
 SPARSEVR_PLUGIN as for the GUI tests). Its output, piped into
 
