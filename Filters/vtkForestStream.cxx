@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
 
@@ -429,6 +430,8 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
     sparsevr::requireMemory(sparsevr::bytesFor(this->Target.count(), 4 * (this->ClassNames.size() + 3)),
       "The Forest Classifier", "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
       "Ask for less of the volume (Extract Subset) or free memory.");
+    // the previous classification's arrays go first (the plan counted them as available)
+    output->GetPointData()->Initialize();
     this->Out.Allocate(this->Target.count(), this->ClassNames);
     this->Step = Steps::Train;
     this->Next = 0;
