@@ -314,19 +314,11 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   // the whole-volume path holds the features, their 8-bit codes (a quarter of their floats) and
   // the classification arrays (about 8 classes and 3 summaries, as the classifier's own guard)
   const double whole_bytes = static_cast<double>(whole.count()) * (perVoxel * 1.25 + 4.0 * 11.0);
-  double available = static_cast<double>(sparsevr::availableMemoryBytes());
+  const double available = static_cast<double>(sparsevr::availableMemoryBytes());
   if (available <= 0.0 || whole_bytes <= available)
   {
     return 0;
   }
-  // The stream releases the previous classification's arrays before it allocates its own
-  // (vtkForestStream's plan step), so those only this output holds count as available to it:
-  // otherwise, at 1024x1024x256, the 6 GB of the first classification left no room for a
-  // second one, which then asked the bank for the whole volume (refused, naming 56 GiB)
-  const double available_now = available;
-  const double reclaimable =
-    static_cast<double>(vtkForestHelpers::SoleHeldBytes(vtkImageData::GetData(outInfo)));
-  available += reclaimable;
   // Memory for the stream, planned before anything is allocated: the classification arrays, the
   // kept codes (when a third of the memory holds them) and then slabs of at most a third of the
   // rest (at most a quarter of all), so that the codes are not crowded out by thick slabs
@@ -343,9 +335,8 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   const int planes = vtkForestStream::PlanesFor(whole, perVoxel * 1.25, slabBudget);
   std::ostringstream notice;
   notice << "The whole volume's features, their codes and the classification need about "
-         << sparsevr::formatBytes(whole_bytes) << " but " << sparsevr::formatBytes(available_now) << " is available"
-         << (reclaimable > 0.0 ? " (" + sparsevr::formatBytes(reclaimable) + " more once the previous classification is released)" : "")
-         << ": the Forest Classifier streams them in z-slabs of " << planes << " planes ("
+         << sparsevr::formatBytes(whole_bytes) << " but " << sparsevr::formatBytes(available)
+         << " is available: the Forest Classifier streams them in z-slabs of " << planes << " planes ("
          << (whole.dim(2) + planes - 1) / planes << " slabs, chosen by StreamVoxels 0; -1 reads the whole volume at once)"
          << (keep ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(codes) + ") for the next strokes." : ".");
   this->StreamNotice = notice.str();

@@ -106,21 +106,6 @@ bool vtkForestHelpers::CollectFeatures(
   return true;
 }
 
-std::size_t vtkForestHelpers::SoleHeldBytes(vtkImageData* image)
-{
-  std::size_t bytes = 0;
-  vtkPointData* pd = image ? image->GetPointData() : nullptr;
-  for (int a = 0; pd && a < pd->GetNumberOfArrays(); ++a)
-  {
-    vtkDataArray* array = pd->GetArray(a);
-    if (array && array->GetReferenceCount() == 1)
-    {
-      bytes += static_cast<std::size_t>(array->GetActualMemorySize()) * 1024;
-    }
-  }
-  return bytes;
-}
-
 std::vector<std::string> vtkForestHelpers::CompleteClassNames(const std::vector<std::string>& names, int classes)
 {
   return sparsevr::uniqueClassNames(names, classes, "class");

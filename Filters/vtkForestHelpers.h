@@ -36,10 +36,6 @@ struct SeedSet;
 class vtkForestHelpers
 {
 public:
-  /// Bytes of the point arrays of `image` that nothing else holds (their memory is freed when
-  /// `image` drops them); 0 for nullptr.
-  static std::size_t SoleHeldBytes(vtkImageData* image);
-
   /// Point arrays of `image` carrying vtkSparseVRKeys::FEATURE_ARRAY, in point-data order.
   static std::vector<std::string> MarkedFeatureNames(vtkImageData* image);
 

@@ -430,7 +430,7 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
     sparsevr::requireMemory(sparsevr::bytesFor(this->Target.count(), 4 * (this->ClassNames.size() + 3)),
       "The Forest Classifier", "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
       "Ask for less of the volume (Extract Subset) or free memory.");
-    // the previous classification's arrays go first (the plan counted them as available)
+    // this output's reference to the previous classification's arrays goes first
     output->GetPointData()->Initialize();
     this->Out.Allocate(this->Target.count(), this->ClassNames);
     this->Step = Steps::Train;
