@@ -290,6 +290,7 @@ int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info
 int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo)
 {
   this->StreamNotice.clear();
+  this->StreamRefusal.clear();
   if (this->StreamVoxels < 0 || vtkSparseVRParallel::ForRequest(outInfo)->size() > 1 ||
     !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
@@ -319,15 +320,37 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return 0;
   }
-  // Memory for the stream, planned before anything is allocated: the classification arrays, the
-  // kept codes (when a third of the memory holds them) and then slabs of at most a third of the
-  // rest (at most a quarter of all), so that the codes are not crowded out by thick slabs
+  // Memory for the stream, planned before anything is allocated: the classification arrays of
+  // the requested extent, the kept codes (when a third of the memory holds them) and then slabs
+  // of at most a third of the rest (at most a quarter of all), so that the codes are not crowded
+  // out by thick slabs
+  sparsevr::Extent target = whole;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    const sparsevr::Extent asked =
+      sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
+    target = asked.empty() ? whole : asked;
+  }
   const double voxels = static_cast<double>(whole.count());
-  const double outputs = voxels * 4.0 * 11.0, codes = voxels * perVoxel / 4.0;
+  const double outputs = static_cast<double>(target.count()) * 4.0 * 11.0, codes = voxels * perVoxel / 4.0;
   const double plane = static_cast<double>(whole.dim(0)) * static_cast<double>(whole.dim(1)) * perVoxel * 1.25;
   if (outputs + plane > available)
   {
-    return 0; // not even one plane beside the classification: the whole-volume path's guard refuses
+    // not even one plane of features beside the classification: the whole-volume path would not
+    // fit either, so the features are not asked for, and the refusal says what would fit
+    const double perPlane = static_cast<double>(target.dim(0)) * static_cast<double>(target.dim(1)) * 4.0 * 11.0;
+    const long long fit = static_cast<long long>(std::floor((available - plane) / perPlane));
+    std::ostringstream msg;
+    msg << "The Forest Classifier needs about " << sparsevr::formatBytes(outputs + plane) << " for this "
+        << target.dim(0) << "x" << target.dim(1) << "x" << target.dim(2) << " extent ("
+        << sparsevr::formatBytes(outputs) << " for its classification arrays, for up to 8 classes, and "
+        << sparsevr::formatBytes(plane) << " for one z plane of the features beside them, the least it can stream) but "
+        << "only " << sparsevr::formatBytes(available) << " is available. Free memory (close other pipelines, or "
+        << "delete a previous classification of this volume), or classify a part with Extract Subset: "
+        << (fit >= 1 ? "at most " + std::to_string(fit) + " z planes of this extent fit."
+                     : "fewer voxels in x and y, since not even one z plane fits.");
+    this->StreamRefusal = msg.str();
+    return -1;
   }
   const bool keep = this->KeepStreamedCodes && codes <= available / 3.0;
   this->StreamCodesBudget = keep ? codes : 0.0;
@@ -373,6 +396,14 @@ int vtkForestClassifier::RequestUpdateExtent(
   if (!this->Stream->Running())
   {
     const int planes = this->StreamPlanes(featuresInfo, outInfo);
+    if (planes < 0)
+    {
+      // nothing fits: ask for no features (RequestData refuses with StreamRefusal)
+      const int none[6] = { 0, -1, 0, -1, 0, -1 };
+      featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), none, 6);
+      featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+      return 1;
+    }
     if (planes == 0)
     {
       // the whole volume's features, for training and for every voxel's prediction
@@ -512,6 +543,13 @@ int vtkForestClassifier::RequestData(
     return 1;
   }
 
+  if (!this->StreamRefusal.empty())
+  {
+    vtkErrorMacro(<< this->StreamRefusal);
+    this->StreamRefusal.clear();
+    // (with the request, so that the part its message proposes is not merged with this one)
+    return vtkSparseVRParallel::Failed(*comm, { output }, outputVector->GetInformationObject(0));
+  }
   if (this->StreamVoxels < -1)
   {
     vtkErrorMacro(<< "StreamVoxels " << this->StreamVoxels

@@ -151,7 +151,8 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestStreamedData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
-  /// The slab thickness when this update is streamed, else 0.
+  /// The slab thickness when this update is streamed, 0 for the whole-volume path, -1 when not
+  /// even one plane of features fits beside the classification (StreamRefusal says why).
   int StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo);
   /// What a running stream was started for (the features' pipeline time, this filter's time,
   /// the requested extent): a stream is continued only for the same.
@@ -183,6 +184,7 @@ private:
   std::unique_ptr<Cache> Cached;
   std::unique_ptr<vtkForestStream> Stream;
   std::string StreamNotice;        // why this update streams, when StreamVoxels 0 chose it
+  std::string StreamRefusal;       // why this update cannot classify at all (not even one plane fits)
   double StreamCodesBudget = -1.0; // bytes the stream's kept codes may take (vtkForestStream::Start)
   std::string RunningStreamKey;
 };

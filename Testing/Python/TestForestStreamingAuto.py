@@ -53,4 +53,30 @@ with T.ErrorCatcher() as errors:
     through.UpdatePipeline()
 T.check(through.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("StreamedSlabs") is None,
         "never streamed from CSC")
+# the classification arrays of 100^3 (44 MB for up to 8 classes) leave no plane of features in
+# 40 MiB: the forest refuses, naming what would fit, without asking the bank for the whole volume
+# (whose refusal would only name the features); the remedy it names, an Extract Subset of that
+# many z planes, is then classified
+M = 100
+big = SyntheticScene(Scene="BallsAndRods", Dimensions=[M, M, M], NoiseLevel=0.3)
+big_bank = FilterBankFeatures(Input=big)
+crowded = ForestClassifier(Input=big_bank, Seeds=SeedsFromLabels(Input=big), NumberOfTrees=10)
+with T.ErrorCatcher() as errors:
+    crowded.UpdatePipeline()
+    text = errors.text()
+T.check("The Forest Classifier needs about" in text and "for this 100x100x100 extent" in text
+        and "classify a part with Extract Subset: at most " in text and "Filter Bank Features needs" not in text,
+        "the refusal names what would fit, and the bank was not asked for the whole volume: %r" % text)
+T.check(crowded.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints() == 0, "nothing classified")
+fit = int(text.split("at most ")[1].split(" ")[0])
+T.check(1 <= fit < M, "a number of planes that fits: %d" % fit)
+part = ExtractSubset(Input=crowded, VOI=[0, M - 1, 0, M - 1, 0, fit - 1])
+with T.ErrorCatcher() as errors:
+    part.UpdatePipeline()
+    text = errors.text()
+T.check("The Forest Classifier needs about" not in text and "streams them in z-slabs of" in text,
+        "the remedy is accepted: %r" % text)
+got = part.GetClientSideObject().GetOutputDataObject(0)
+T.check(list(got.GetExtent()) == [0, M - 1, 0, M - 1, 0, fit - 1] and got.GetPointData().GetArray("Label") is not None,
+        "the part is classified: extent %s" % list(got.GetExtent()))
 print("automatic streaming checks passed")
