@@ -192,7 +192,9 @@
           volume whose features do not fit in memory is classified all the same). A positive
           value streams in slabs of at most that many voxels (at least one z plane); -1 never
           streams. A streamed classification is the whole-volume one bit for bit; its output
-          holds the classification arrays only, on the extent asked for. One process only.
+          holds the classification arrays only, on the extent asked for. When not even one z
+          plane of features fits beside the classification arrays, the filter refuses, naming
+          what it needs and how many z planes an Extract Subset may have to fit. One process only.
         </Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="KeepStreamedCodes"

@@ -10,10 +10,14 @@ and prints the accuracy and the mean Dice coefficient of the non-background clas
 figures, asserts nothing.
 """
 
+import os
 import sys
 
 import numpy as np
 from sklearn.ensemble import RandomForestClassifier
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark_volume import dice_per_class  # noqa: E402
 
 
 def main(path):
@@ -40,12 +44,7 @@ def main(path):
         forest = RandomForestClassifier(n_estimators=60, n_jobs=2, random_state=0)
         forest.fit(values[seeds], labels[seeds])
         predicted = forest.predict(values)
-        dice = []
-        for c in np.unique(labels):
-            if c == 1:
-                continue
-            a, b = predicted == c, labels == c
-            dice.append(2.0 * np.sum(a & b) / max(1, np.sum(a) + np.sum(b)))
+        dice = dice_per_class(predicted, labels, background=1)
         print("%-16s accuracy %.4f  mean Dice (classes 2..L) %.4f" % (name, np.mean(predicted == labels), np.mean(dice)))
 
     print("%d^3, %d levels x %d atoms, %d seeds" % (n, levels, atoms, int(np.sum(seeds))))

@@ -7,26 +7,18 @@ per process, so the peak RSS is that size's. Prints figures; not a test.
         --plugin build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so --size 512
 """
 
-import argparse
-import resource
+import os
+import sys
 import time
 
 from paraview.simple import *
 
-parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-parser.add_argument("--plugin", required=True)
-parser.add_argument("--size", default="512", help="n (an n^3 cube) or nx x ny x nz, e.g. 1024x1024x256")
-parser.add_argument("--scene", default="BallsAndRods")
-parser.add_argument("--noise", type=float, default=0.3)
-args = parser.parse_args()
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark_volume import dimensions, peak_rss_gib, volume_arguments  # noqa: E402
+
+args = volume_arguments(__doc__).parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
-
-
-def peak_rss_gib():
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0 ** 2  # KiB on Linux
-
-
-dims = [int(v) for v in args.size.split("x")] if "x" in args.size else [int(args.size)] * 3
+dims = dimensions(args.size)
 z = dims[2] // 2
 before = peak_rss_gib()
 start = time.perf_counter()

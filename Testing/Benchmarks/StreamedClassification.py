@@ -8,8 +8,8 @@ one z slice through Extract Subset after it. One size per process. Prints figure
         --plugin build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so --size 512
 """
 
-import argparse
-import resource
+import os
+import sys
 import time
 
 import numpy as np
@@ -17,20 +17,15 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from paraview.simple import *
 
-parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-parser.add_argument("--plugin", required=True)
-parser.add_argument("--size", default="512", help="n (an n^3 cube) or nx x ny x nz, e.g. 1024x1024x256")
-parser.add_argument("--scene", default="BallsAndRods")
-parser.add_argument("--noise", type=float, default=0.3)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark_volume import dice_per_class, dimensions, peak_rss_gib, volume_arguments  # noqa: E402
+
+parser = volume_arguments(__doc__)
 parser.add_argument("--trees", type=int, default=100)
 parser.add_argument("--stream-voxels", type=int, default=0, help="the forest's StreamVoxels (0: its automatic choice)")
 parser.add_argument("--keep-codes", type=int, default=1, help="the forest's KeepStreamedCodes")
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
-
-
-def peak_rss_gib():
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0 ** 2  # KiB on Linux
 
 
 def field(data, name):
@@ -46,7 +41,7 @@ def timed(what, proxy):
     return seconds
 
 
-dims = [int(v) for v in args.size.split("x")] if "x" in args.size else [int(args.size)] * 3
+dims = dimensions(args.size)
 print("Filter Bank Features + Forest Classifier (%d trees), %s %s, noise %s, StreamVoxels %d, KeepStreamedCodes %d"
       % (args.trees, args.scene, "x".join(map(str, dims)), args.noise, args.stream_voxels, args.keep_codes))
 scene = SyntheticScene(Scene=args.scene, Dimensions=dims, NoiseLevel=args.noise)
@@ -62,12 +57,7 @@ print("  slabs: %g to train, %g computed, %g planes of codes kept; quantise %.2f
          field(out, "TrainSeconds"), field(out, "PredictSeconds")))
 label = vtk_to_numpy(out.GetPointData().GetArray("Label"))
 truth = vtk_to_numpy(scene.GetClientSideObject().GetOutputDataObject(0).GetPointData().GetArray("TrueLabel"))
-dice = []
-for c in np.unique(truth):
-    if c == 0:
-        continue
-    a, b = label == c, truth == c
-    dice.append(2.0 * np.sum(a & b) / max(1, np.sum(a) + np.sum(b)))
+dice = dice_per_class(label, truth, background=0)
 print("  Dice per class %s, mean %.4f" % (" ".join("%.4f" % d for d in dice), float(np.mean(dice))))
 del label, truth
 

@@ -12,40 +12,6 @@ import sparsevr_testing as T
 T.load_plugin(globals())
 
 
-class AbortAt:
-    """Observes a filter's progress and aborts it once the progress reaches `fraction`."""
-
-    def __init__(self, proxy, fraction):
-        self.algorithm = proxy.GetClientSideObject()
-        self.fraction = fraction
-        self.values = []
-        self.aborted_after = None
-        self.tag = self.algorithm.AddObserver("ProgressEvent", self.on_progress)
-
-    def on_progress(self, algorithm, event):
-        self.values.append(algorithm.GetProgress())
-        if self.fraction is not None and self.aborted_after is None and algorithm.GetProgress() >= self.fraction:
-            algorithm.SetAbortExecuteAndUpdateTime()
-            self.aborted_after = len(self.values)
-
-    def events_after_abort(self):
-        """Progress reports between 0 and 1 after the abort (the executive's own 0 and 1 at the
-        start and end of an execution do not count: the filter's other output port is updated in
-        the same request and starts, then stops at once)."""
-        return len([v for v in self.values[self.aborted_after:] if 0.0 < v < 1.0])
-
-    def remove(self):
-        self.algorithm.RemoveObserver(self.tag)
-
-
-def clear_abort(proxy):
-    """What the SparseVR GUI does once an aborted update has ended: clear the flag, and mark the
-    proxy (and so its consumers) as needing an update, which the server manager would otherwise
-    believe done."""
-    proxy.GetClientSideObject().SetAbortExecute(0)
-    proxy.SMProxy.MarkDirty(proxy.SMProxy)
-
-
 def update_quietly(proxy, port=None):
     with T.ErrorCatcher() as errors:
         proxy.UpdatePipeline()
@@ -63,14 +29,14 @@ def make_features():
 
 # --- a complete run, for comparison --------------------------------------------------------
 reference = make_features()
-complete = AbortAt(reference, None)
+complete = T.AbortAt(reference, None)
 T.check(update_quietly(reference) == "", "the reference run must not fail")
 complete.remove()
 T.check(reference.GetDataInformation().GetNumberOfPoints() == voxels, "the reference run produced features")
 
 # --- abort Hierarchical CSC Features at 33% ------------------------------------------------
 features = make_features()
-watch = AbortAt(features, 0.33)
+watch = T.AbortAt(features, 0.33)
 text = update_quietly(features)
 T.check(text == "", "an abort must not report an error:\n" + text)
 T.check(watch.aborted_after is not None, "the abort was never requested (progress %s)" % watch.values[-5:])
@@ -87,25 +53,25 @@ watch.remove()
 algorithm = features.GetClientSideObject()
 T.check(algorithm.GetAbortExecute(), "the abort flag stays set until the caller clears it")
 # while it is set, a new update stops at once
-watch = AbortAt(features, None)
+watch = T.AbortAt(features, None)
 features.AtomsPerLevel = 9
 T.check(update_quietly(features) == "", "an update with the abort flag set must stay quiet")
 T.check(features.GetDataInformation().GetNumberOfPoints() == 0 and len(watch.values) <= 4,
         "an update with the abort flag set must stop at once: %s" % watch.values)
 watch.remove()
-clear_abort(features)
+T.clear_abort(features)
 
 # --- the forest downstream of an aborted CSC: empty, no error; then everything runs -------
 seeds = SeedsFromLabels(Input=scene, NumberOfSlices=2, MaxSeedsPerClassAndSlice=100)
 forest = ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=20)
 features.AtomsPerLevel = 7  # re-run the features, aborting them again
-watch = AbortAt(features, 0.33)
+watch = T.AbortAt(features, 0.33)
 text = update_quietly(forest)
 T.check(text == "", "a forest whose features were aborted must stay quiet:\n" + text)
 T.check(watch.aborted_after is not None, "the features' abort was never requested")
 T.check(forest.GetDataInformation().GetNumberOfPoints() == 0, "the forest must be empty after an aborted input")
 watch.remove()
-clear_abort(features)
+T.clear_abort(features)
 T.check(update_quietly(forest) == "", "the run after an abort must not fail")
 features.UpdatePipeline()  # refreshes the proxy's data information (no execution: it is up to date)
 T.check(features.GetDataInformation().GetNumberOfPoints() == voxels, "features computed after the abort")
@@ -113,7 +79,7 @@ T.check(forest.GetDataInformation().GetNumberOfPoints() == voxels, "forest ran a
 
 # --- abort the Forest Classifier itself (in training or prediction) ------------------------
 forest.NumberOfTrees = 60  # new parameters: re-train
-watch = AbortAt(forest, 0.3)
+watch = T.AbortAt(forest, 0.3)
 text = update_quietly(forest)
 T.check(text == "", "an aborted forest must not report an error:\n" + text)
 T.check(watch.aborted_after is not None, "the forest's abort was never requested")
@@ -121,7 +87,7 @@ T.check(forest.GetDataInformation().GetNumberOfPoints() == 0, "an aborted forest
 T.check(watch.events_after_abort() <= 1, "the forest went on after the abort: %s" % watch.values[watch.aborted_after:])
 T.check(max(watch.values[:-1]) < 0.5, "the forest stopped early (progress reached %.2f)" % max(watch.values[:-1]))
 watch.remove()
-clear_abort(forest)
+T.clear_abort(forest)
 T.check(update_quietly(forest) == "", "the forest's run after an abort must not fail")
 T.check(forest.GetDataInformation().GetNumberOfPoints() == voxels, "the forest ran in full after its abort")
 print("abort OK: CSC stopped after %d of %d progress events" % (csc_stopped_after, len(complete.values)))

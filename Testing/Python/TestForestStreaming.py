@@ -75,14 +75,19 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
             whole.UpdatePipeline()
             reseeded = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
             subset = ExtractSubset(Input=streamed, VOI=[0, NX - 1, 0, NY - 1, 13, 13])
-            subset.UpdatePipeline()
-            part = streamed.GetClientSideObject().GetOutputDataObject(0)
-            T.check(list(part.GetExtent()) == [0, NX - 1, 0, NY - 1, 13, 13], "slice extent %s" % list(part.GetExtent()))
-            T.check(field(part, "TrainedSlabs") == 0 and field(part, "ComputedSlabs") == 0,
-                    "%s: the kept codes train and predict the slice: TrainedSlabs %s, ComputedSlabs %s"
-                    % (family, field(part, "TrainedSlabs"), field(part, "ComputedSlabs")))
             sliced = {n: v.reshape(NZ, NY, NX)[13].ravel() for n, v in reseeded.items()}
-            same(arrays_of(part), sliced, "%s, the slice z = 13 from the kept codes" % family)
+
+            def check_slice(computed, what):
+                # the slice z = 13: its extent, the slabs trained (none) and computed, its arrays
+                subset.UpdatePipeline()
+                part = streamed.GetClientSideObject().GetOutputDataObject(0)
+                T.check(list(part.GetExtent()) == [0, NX - 1, 0, NY - 1, 13, 13], "slice extent %s" % list(part.GetExtent()))
+                T.check(field(part, "TrainedSlabs") == 0 and field(part, "ComputedSlabs") == computed,
+                        "%s, %s: TrainedSlabs %s, ComputedSlabs %s (expected 0 and %d)"
+                        % (family, what, field(part, "TrainedSlabs"), field(part, "ComputedSlabs"), computed))
+                same(arrays_of(part), sliced, "%s, the slice z = 13 %s" % (family, what))
+
+            check_slice(0, "from the kept codes")
             # without kept codes: the training sample is kept (no slab read for it), the slice's
             # slab alone is computed and predicted
             streamed.KeepStreamedCodes = 0
@@ -90,16 +95,9 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
             streamed.UpdatePipeline()
             T.check(field(streamed.GetClientSideObject().GetOutputDataObject(0), "KeptCodePlanes") == 0, "codes not kept")
             whole.RandomSeed = streamed.RandomSeed = 3
-            subset.UpdatePipeline()
-            part = streamed.GetClientSideObject().GetOutputDataObject(0)
-            T.check(list(part.GetExtent()) == [0, NX - 1, 0, NY - 1, 13, 13], "slice extent %s" % list(part.GetExtent()))
-            T.check(field(part, "TrainedSlabs") == 0 and field(part, "ComputedSlabs") == 1,
-                    "%s: the slice needs no slab for training and one to predict: TrainedSlabs %s, ComputedSlabs %s"
-                    % (family, field(part, "TrainedSlabs"), field(part, "ComputedSlabs")))
+            check_slice(1, "without kept codes (one slab computed to predict it)")
             ext = list(features_s.GetClientSideObject().GetOutputDataObject(0).GetExtent())
             T.check(ext == [0, NX - 1, 0, NY - 1, 13, 13], "%s: the features computed for the slice: %s" % (family, ext))
-            sliced = {n: v.reshape(NZ, NY, NX)[13].ravel() for n, v in reseeded.items()}
-            same(arrays_of(part), sliced, "%s, the slice z = 13" % family)
             Delete(subset)
             whole.RandomSeed = 0
             whole.UpdatePipeline()
@@ -164,55 +162,35 @@ whole.RandomSeed = 7
 whole.UpdatePipeline()
 reference = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
 algorithm = streamed.GetClientSideObject()
-progress = []
-
-
-def abort_halfway(obj, event):
-    progress.append(obj.GetProgress())
-    if 0.3 <= obj.GetProgress() < 1.0 and not obj.GetAbortExecute():
-        obj.SetAbortExecuteAndUpdateTime()
-
-
-tag = algorithm.AddObserver("ProgressEvent", abort_halfway)
+watch = T.AbortAt(streamed, when=lambda values: 0.3 <= values[-1] < 1.0)
 with T.ErrorCatcher() as errors:
     streamed.UpdatePipeline()
     T.check(errors.text() == "", "an abort is not an error: %s" % errors.text())
-algorithm.RemoveObserver(tag)
+watch.remove()
 T.check(algorithm.GetOutputDataObject(0).GetNumberOfPoints() == 0,
         "aborted mid-stream: an empty output, not %d points" % algorithm.GetOutputDataObject(0).GetNumberOfPoints())
-T.check(any(0.3 <= p < 1.0 for p in progress), "progress was reported mid-stream: %s" % progress[:20])
-algorithm.SetAbortExecute(0)
-streamed.SMProxy.MarkDirty(streamed.SMProxy)
+T.check(watch.aborted_after is not None, "progress was reported mid-stream: %s" % watch.values[:20])
+T.clear_abort(streamed)
 streamed.UpdatePipeline()
 same(arrays_of(algorithm.GetOutputDataObject(0)), reference, "the update after an abort")
 
 # the bank above aborted mid-stream: the stream stops with an empty output (no endless requests);
 # the next update completes
-bank_algorithm = features.GetClientSideObject()
 streamed.RandomSeed = 8
 whole.RandomSeed = 8
 whole.UpdatePipeline()
 reference = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
-calls = []
-
-
-def abort_bank(obj, event):
-    calls.append(obj.GetProgress())
-    if len(calls) == 40 and not obj.GetAbortExecute():
-        obj.SetAbortExecuteAndUpdateTime()
-
-
-tag = bank_algorithm.AddObserver("ProgressEvent", abort_bank)
+# aborted at its 40th progress report, within the stream
+watch = T.AbortAt(features, when=lambda values: len(values) == 40)
 with T.ErrorCatcher() as errors:
     streamed.UpdatePipeline()
     text = errors.text()
-bank_algorithm.RemoveObserver(tag)
-T.check(len(calls) >= 40, "the bank reported progress %d times" % len(calls))
+watch.remove()
+T.check(watch.aborted_after == 40, "the bank reported progress %d times" % len(watch.values))
 T.check("asked for" not in text, "an abort above is not an error of the stream: %r" % text)
 T.check(algorithm.GetOutputDataObject(0).GetNumberOfPoints() == 0,
         "the bank aborted mid-stream: an empty output, not %d points (%r)" % (algorithm.GetOutputDataObject(0).GetNumberOfPoints(), text))
-bank_algorithm.SetAbortExecute(0)
-features.SMProxy.MarkDirty(features.SMProxy)
+T.clear_abort(features)
 with T.ErrorCatcher() as errors:
     streamed.UpdatePipeline()
 T.check(errors.text() == "", "the update after the bank's abort: %r" % errors.text())

@@ -16,29 +16,19 @@ scene = SyntheticScene(Scene="BallsAndRods", Dimensions=[32, 32, 32], NoiseLevel
 features = HierarchicalCSCFeatures(Input=scene, Levels=2, AtomsPerLevel=8, FilterSizes=[5, 9],
                                    LearningIterations=6, CodingIterations=40, Tolerance=1e-9)
 algorithm = features.GetClientSideObject()
-progress = []
-
-
-def on_progress(source, event):
-    progress.append(source.GetProgress())
-    if rank == 0 and source.GetProgress() >= 0.5 and not source.GetAbortExecute():
-        source.SetAbortExecuteAndUpdateTime()
-
-
-tag = algorithm.AddObserver("ProgressEvent", on_progress)
+watch = T.AbortAt(features, 0.5 if rank == 0 else None)
 with T.ErrorCatcher() as errors:
     features.UpdatePipeline()
     text = errors.text()
-algorithm.RemoveObserver(tag)
+watch.remove()
 T.check(text == "", "rank %d: an abort must not report an error:\n%s" % (rank, text))
 T.check(algorithm.GetOutputDataObject(0).GetNumberOfPoints() == 0,
         "rank %d: the aborted features must be empty on every rank" % rank)
-reached = [v for v in progress if 0.0 < v < 1.0]
+reached = [v for v in watch.values if 0.0 < v < 1.0]
 T.check(reached and max(reached) < 0.75,
         "rank %d: coding went on after rank 0's abort (progress reached %s)" % (rank, max(reached) if reached else None))
 
-algorithm.SetAbortExecute(0)
-features.SMProxy.MarkDirty(features.SMProxy)
+T.clear_abort(features)
 with T.ErrorCatcher() as errors:
     features.UpdatePipeline()
     text = errors.text()

@@ -142,6 +142,43 @@ def check(condition, message):
         raise AssertionError(message)
 
 
+class AbortAt:
+    """Observes a filter's progress (`values`) and aborts it once: when its progress reaches
+    `fraction` (None: never), or, given `when`, as soon as when(values) is true."""
+
+    def __init__(self, proxy, fraction=None, when=None):
+        self.algorithm = proxy.GetClientSideObject()
+        self.fraction = fraction
+        self.when = when
+        self.values = []
+        self.aborted_after = None
+        self.tag = self.algorithm.AddObserver("ProgressEvent", self.on_progress)
+
+    def on_progress(self, algorithm, event):
+        self.values.append(algorithm.GetProgress())
+        due = self.when(self.values) if self.when else self.fraction is not None and algorithm.GetProgress() >= self.fraction
+        if self.aborted_after is None and due and not algorithm.GetAbortExecute():
+            algorithm.SetAbortExecuteAndUpdateTime()
+            self.aborted_after = len(self.values)
+
+    def events_after_abort(self):
+        """Progress reports between 0 and 1 after the abort (the executive's own 0 and 1 at the
+        start and end of an execution do not count: the filter's other output port is updated in
+        the same request and starts, then stops at once)."""
+        return len([v for v in self.values[self.aborted_after:] if 0.0 < v < 1.0])
+
+    def remove(self):
+        self.algorithm.RemoveObserver(self.tag)
+
+
+def clear_abort(proxy):
+    """What the SparseVR GUI does once an aborted update has ended: clear the flag, and mark the
+    proxy (and so its consumers) as needing an update, which the server manager would otherwise
+    believe done."""
+    proxy.GetClientSideObject().SetAbortExecute(0)
+    proxy.SMProxy.MarkDirty(proxy.SMProxy)
+
+
 @contextlib.contextmanager
 def pvserver_session(name, namespace, ranks=1):
     """Starts a pvserver on a free port (on `ranks` MPI ranks through SPARSEVR_MPIEXEC when more
