@@ -150,7 +150,11 @@ TEST(Memory, LimitParsesUnitsAndNamesWhatItCannotRead)
   availableMemoryBytes();
   const std::string warned = testing::internal::GetCapturedStderr();
   unsetenv("SPARSEVR_MEMORY_LIMIT");
-  EXPECT_EQ(ignored, availableMemoryBytes());
+  // the system's available memory moves between two reads (other processes, the page cache), so the
+  // ignored limit must give the unlimited figure within what moves in a moment, not to the byte
+  const std::size_t unlimited = availableMemoryBytes();
+  const std::size_t moved = ignored > unlimited ? ignored - unlimited : unlimited - ignored;
+  EXPECT_LT(moved, std::size_t(256) << 20) << ignored << " with the ignored limit, " << unlimited << " without";
   EXPECT_EQ(warned,
     "SparseVR warning: SPARSEVR_MEMORY_LIMIT=\"abc\" is ignored: it is not a number. Give bytes, or a number "
     "with K, M, G or T (powers of 1024), e.g. 512M, 1.5G or \"2 T\".\n");
