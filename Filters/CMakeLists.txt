@@ -19,7 +19,8 @@ set(private_classes
   vtkForestStream
   vtkSparseVRCommunicator
   vtkSparseVRDataUtilities
-  vtkSparseVRParallel)
+  vtkSparseVRParallel
+  vtkSparseVRStreamingExecutive)
 
 set(private_headers
   vtkSparseVRKernelProgress.h)

@@ -2,6 +2,7 @@
 
 #include "vtkForestHelpers.h"
 #include "vtkForestStream.h"
+#include "vtkSparseVRStreamingExecutive.h"
 #include "vtkSparseVRDataUtilities.h"
 #include "vtkSparseVRKernelProgress.h"
 #include "vtkSparseVRKeys.h"
@@ -287,6 +288,11 @@ int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info
   return 1;
 }
 
+vtkExecutive* vtkForestClassifier::CreateDefaultExecutive()
+{
+  return vtkSparseVRStreamingExecutive::New();
+}
+
 int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo)
 {
   this->StreamNotice.clear();
@@ -435,9 +441,17 @@ int vtkForestClassifier::RequestUpdateExtent(
 
 std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
 {
-  vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
+  // the features, the seeds (a stroke restarts the stream: its forest would ignore the stroke)
+  // and this filter
   std::ostringstream key;
-  key << (producer ? producer->GetPipelineMTime() : 0) << " " << this->GetMTime();
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkDemandDrivenPipeline* producer = this->GetNumberOfInputConnections(port) > 0
+      ? vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(port, 0))
+      : nullptr;
+    key << (producer ? producer->GetPipelineMTime() : 0) << " ";
+  }
+  key << this->GetMTime();
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
     const int* e = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT());

@@ -148,6 +148,8 @@ protected:
   ~vtkForestClassifier() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// vtkSparseVRStreamingExecutive: a failed input ends the stream's loop instead of spinning.
+  vtkExecutive* CreateDefaultExecutive() override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestStreamedData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);

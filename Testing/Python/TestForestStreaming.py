@@ -208,4 +208,59 @@ with T.ErrorCatcher() as errors:
     streamed.GetClientSideObject().UpdateExtent([0, NX - 1, 0, NY - 1, NZ + 2, NZ + 5])
     T.check("is outside the whole extent" in errors.text() and "%d %d" % (NZ + 2, NZ + 5) in errors.text(),
             "a request outside the volume: %r" % errors.text())
+
+# the features' producer fails mid-stream, so the stream is left unfinished; the seeds change
+# (a stroke) before the next update: the stream starts again with the new seeds, never finishing
+# the old forest's output (which would ignore the stroke, or mix two forests in one output)
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
+
+
+class FailingPassThrough(VTKPythonAlgorithmBase):
+    """The features, passed on extent by extent; request number fail_at (from 1) fails."""
+
+    def __init__(self):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=1, inputType="vtkImageData", nOutputPorts=1,
+                                        outputType="vtkImageData")
+        self.fail_at = 0
+        self.requests = 0
+
+    def RequestUpdateExtent(self, request, inInfo, outInfo):
+        inInfo[0].GetInformationObject(0).Set(SDDP.UPDATE_EXTENT(), outInfo.GetInformationObject(0).Get(SDDP.UPDATE_EXTENT()), 6)
+        return 1
+
+    def RequestData(self, request, inInfo, outInfo):
+        self.requests += 1
+        if self.requests == self.fail_at:
+            return 0
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        vtkImageData.GetData(outInfo.GetInformationObject(0)).ShallowCopy(vtkImageData.GetData(inInfo[0].GetInformationObject(0)))
+        return 1
+
+
+painted.Strokes = strokes
+whole.RandomSeed = 0
+whole.UpdatePipeline()
+old_seeds = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
+painted.Strokes = more
+whole.UpdatePipeline()
+reference = arrays_of(whole.GetClientSideObject().GetOutputDataObject(0))
+T.check(any(not np.array_equal(reference[n], old_seeds[n]) for n in reference), "the stroke changes the classification")
+painted.Strokes = strokes
+failing = FailingPassThrough()
+failing.SetInputConnection(features.GetClientSideObject().GetOutputPort())
+restarted = ForestClassifier(Input=features, Seeds=painted, NumberOfTrees=12, StreamVoxels=4 * PLANE, KeepStreamedCodes=0)
+vtk_forest = restarted.GetClientSideObject()
+vtk_forest.SetInputConnection(0, failing.GetOutputPort())
+failing.fail_at = 3  # a training slab
+with T.ErrorCatcher() as errors:
+    vtk_forest.Update()
+T.check(errors.text() != "", "the failing producer reports its failure")
+painted.Strokes = more
+painted.UpdatePipeline()
+failing.fail_at = 0
+with T.ErrorCatcher() as errors:
+    vtk_forest.Update()
+T.check(errors.text() == "", "the update after the failure: %r" % errors.text())
+same(arrays_of(vtk_forest.GetOutputDataObject(0)), reference, "a stroke after a stream left unfinished")
 print("streaming checks passed")
