@@ -223,6 +223,7 @@ vtkStandardNewMacro(vtkForestClassifier);
 vtkForestClassifier::vtkForestClassifier()
   : Cached(new Cache)
   , Stream(new vtkForestStream)
+  , StreamBudget(new vtkForestStreamBudget)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -295,7 +296,7 @@ vtkExecutive* vtkForestClassifier::CreateDefaultExecutive()
 
 int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo)
 {
-  this->StreamNotice.clear();
+  this->AutomaticStream = false;
   this->StreamRefusal.clear();
   if (this->StreamVoxels < 0 || vtkSparseVRParallel::ForRequest(outInfo)->size() > 1 ||
     !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
@@ -326,10 +327,9 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return 0;
   }
-  // Memory for the stream, planned before anything is allocated: the classification arrays of
-  // the requested extent, the kept codes (when a third of the memory holds them) and then slabs
-  // of at most a third of the rest (at most a quarter of all), so that the codes are not crowded
-  // out by thick slabs
+  // Memory for the stream, planned before anything is allocated (vtkForestStream::AutomaticPlanes);
+  // the seeds are not read yet, so this plan is for up to 8 classes, and the stream's plan step
+  // sizes the slabs again for the seeds' classes
   sparsevr::Extent target = whole;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
@@ -337,39 +337,23 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
       sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
     target = asked.empty() ? whole : asked;
   }
-  const double voxels = static_cast<double>(whole.count());
-  const double outputs = static_cast<double>(target.count()) * 4.0 * 11.0, codes = voxels * perVoxel / 4.0;
-  const double plane = static_cast<double>(whole.dim(0)) * static_cast<double>(whole.dim(1)) * perVoxel * 1.25;
-  if (outputs + plane > available)
+  const double codes = static_cast<double>(whole.count()) * perVoxel / 4.0;
+  this->StreamBudget->featureBytesPerVoxel = perVoxel * 1.25;
+  this->StreamBudget->available = available;
+  this->StreamBudget->wholeBytes = whole_bytes;
+  // not even one plane of features beside the classification of the fewest classes: the
+  // whole-volume path would not fit either, so the features are not asked for, and the refusal
+  // says what would fit (the plan step refuses likewise for the seeds' classes)
+  this->StreamRefusal = vtkForestStream::MemoryRefusal(*this->StreamBudget, whole, target, 2, 8);
+  if (!this->StreamRefusal.empty())
   {
-    // not even one plane of features beside the classification: the whole-volume path would not
-    // fit either, so the features are not asked for, and the refusal says what would fit
-    const double perPlane = static_cast<double>(target.dim(0)) * static_cast<double>(target.dim(1)) * 4.0 * 11.0;
-    const long long fit = static_cast<long long>(std::floor((available - plane) / perPlane));
-    std::ostringstream msg;
-    msg << "The Forest Classifier needs about " << sparsevr::formatBytes(outputs + plane) << " for this "
-        << target.dim(0) << "x" << target.dim(1) << "x" << target.dim(2) << " extent ("
-        << sparsevr::formatBytes(outputs) << " for its classification arrays, for up to 8 classes, and "
-        << sparsevr::formatBytes(plane) << " for one z plane of the features beside them, the least it can stream) but "
-        << "only " << sparsevr::formatBytes(available) << " is available. Free memory (close other pipelines, or "
-        << "delete a previous classification of this volume), or classify a part with Extract Subset: "
-        << (fit >= 1 ? "at most " + std::to_string(fit) + " z planes of this extent fit."
-                     : "fewer voxels in x and y, since not even one z plane fits.");
-    this->StreamRefusal = msg.str();
     return -1;
   }
   const bool keep = this->KeepStreamedCodes && codes <= available / 3.0;
   this->StreamCodesBudget = keep ? codes : 0.0;
-  const double slabBudget = std::min(available / 4.0, (available - outputs - (keep ? codes : 0.0)) / 3.0);
-  const int planes = vtkForestStream::PlanesFor(whole, perVoxel * 1.25, slabBudget);
-  std::ostringstream notice;
-  notice << "The whole volume's features, their codes and the classification need about "
-         << sparsevr::formatBytes(whole_bytes) << " but " << sparsevr::formatBytes(available)
-         << " is available: the Forest Classifier streams them in z-slabs of " << planes << " planes ("
-         << (whole.dim(2) + planes - 1) / planes << " slabs, chosen by StreamVoxels 0; -1 reads the whole volume at once)"
-         << (keep ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(codes) + ") for the next strokes." : ".");
-  this->StreamNotice = notice.str();
-  return planes;
+  this->StreamBudget->codes = keep ? codes : 0.0;
+  this->AutomaticStream = true;
+  return vtkForestStream::AutomaticPlanes(*this->StreamBudget, whole, target, 8);
 }
 
 int vtkForestClassifier::RequestUpdateExtent(
@@ -430,9 +414,8 @@ int vtkForestClassifier::RequestUpdateExtent(
     {
       heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
     }
-    this->Stream->Start(target, whole, planes, heldExtent, this->StreamCodesBudget);
-    this->WarnNotice(this->StreamNotice);
-    this->StreamNotice.clear();
+    this->Stream->Start(
+      target, whole, planes, heldExtent, this->StreamCodesBudget, this->AutomaticStream ? this->StreamBudget.get() : nullptr);
   }
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), this->Stream->InputExtent().e.data(), 6);
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
@@ -525,8 +508,9 @@ int vtkForestClassifier::RequestStreamedData(
     this->Stream->Stop();
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     vtkErrorMacro(<< error);
-    output->Initialize();
-    return 0;
+    // (with the request, so that a part the message proposes is not merged with this one)
+    sparsevr::SerialCommunicator one;
+    return vtkSparseVRParallel::Failed(one, { output }, outputVector->GetInformationObject(0));
   }
   if (more)
   {

@@ -45,6 +45,7 @@
 #include <vector>
 
 class vtkForestStream;
+struct vtkForestStreamBudget;
 
 class SPARSEVRFILTERS_EXPORT vtkForestClassifier : public vtkImageAlgorithm
 {
@@ -185,7 +186,8 @@ private:
   struct Cache;
   std::unique_ptr<Cache> Cached;
   std::unique_ptr<vtkForestStream> Stream;
-  std::string StreamNotice;        // why this update streams, when StreamVoxels 0 chose it
+  bool AutomaticStream = false;    // StreamVoxels 0 chose to stream this update
+  std::unique_ptr<vtkForestStreamBudget> StreamBudget; // what that choice weighed
   std::string StreamRefusal;       // why this update cannot classify at all (not even one plane fits)
   double StreamCodesBudget = -1.0; // bytes the stream's kept codes may take (vtkForestStream::Start)
   std::string RunningStreamKey;

@@ -50,9 +50,48 @@ int vtkForestStream::PlanesFor(const sparsevr::Extent& whole, double bytesPerVox
   return static_cast<int>(std::max(1.0, std::min(static_cast<double>(whole.dim(2)), std::floor(bytes / plane))));
 }
 
-void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes,
-  const sparsevr::Extent& held, double codesBudget)
+double vtkForestStream::OutputBytes(std::size_t voxels, std::size_t classes)
 {
+  return static_cast<double>(voxels) * 4.0 * static_cast<double>(classes + 3);
+}
+
+int vtkForestStream::AutomaticPlanes(
+  const Budget& budget, const sparsevr::Extent& whole, const sparsevr::Extent& target, std::size_t classes)
+{
+  const double rest = budget.available - OutputBytes(target.count(), classes) - budget.codes;
+  return PlanesFor(whole, budget.featureBytesPerVoxel, std::min(budget.available / 4.0, rest / 3.0));
+}
+
+std::string vtkForestStream::MemoryRefusal(const Budget& budget, const sparsevr::Extent& whole,
+  const sparsevr::Extent& target, std::size_t classes, std::size_t fitClasses)
+{
+  const double outputs = OutputBytes(target.count(), classes);
+  const double plane = static_cast<double>(whole.dim(0)) * static_cast<double>(whole.dim(1)) * budget.featureBytesPerVoxel;
+  if (outputs + plane <= budget.available)
+  {
+    return std::string();
+  }
+  const double perPlane = OutputBytes(static_cast<std::size_t>(target.dim(0)) * static_cast<std::size_t>(target.dim(1)), fitClasses);
+  const long long fit = static_cast<long long>(std::floor((budget.available - plane) / perPlane));
+  std::ostringstream msg;
+  msg << "The Forest Classifier needs " << (classes == fitClasses ? "about " : "at least ")
+      << sparsevr::formatBytes(outputs + plane) << " for this " << target.dim(0) << "x" << target.dim(1) << "x"
+      << target.dim(2) << " extent (" << sparsevr::formatBytes(outputs) << " for its classification arrays, for "
+      << classes << " classes" << (classes == fitClasses ? "" : ", the fewest") << ", and "
+      << sparsevr::formatBytes(plane) << " for one z plane of the features beside them, the least it can stream) but "
+      << "only " << sparsevr::formatBytes(budget.available) << " is available. Free memory (close other pipelines, or "
+      << "delete a previous classification of this volume), or classify a part with Extract Subset: "
+      << (fit >= 1 ? "at most " + std::to_string(fit) + " z planes of this extent fit" +
+              (classes == fitClasses ? "." : " for up to " + std::to_string(fitClasses) + " classes.")
+                   : "fewer voxels in x and y, since not even one z plane fits.");
+  return msg.str();
+}
+
+void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes,
+  const sparsevr::Extent& held, double codesBudget, const Budget* automatic)
+{
+  this->Automatic = automatic != nullptr;
+  this->AutomaticBudget = automatic ? *automatic : Budget();
   this->CodesBudget = codesBudget;
   this->Target = target;
   this->Whole = whole;
@@ -235,6 +274,32 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
   this->ClassNames = vtkForestHelpers::CompleteClassNames(given, seedSet.numberOfClasses);
   self->WarnNotice(sparsevr::renamedClassesNotice(given, this->ClassNames));
   self->WarnNotice(vtkForestHelpers::SeedWarnings(seedSet, this->ClassNames));
+  if (this->Automatic)
+  {
+    // the slabs were sized for up to 8 classes before the seeds were read; nothing is predicted
+    // yet, so they are sized again for the seeds' classes (thicker slabs read fewer halo planes),
+    // and a request that fits for 2 classes but not for these is refused before any allocation
+    error = MemoryRefusal(this->AutomaticBudget, this->Whole, this->Target, this->ClassNames.size(), this->ClassNames.size());
+    if (!error.empty())
+    {
+      return false;
+    }
+    this->Planes = std::max(1, AutomaticPlanes(this->AutomaticBudget, this->Whole, this->Target, this->ClassNames.size()));
+    this->PredictSlabs = slabsOf(this->Target, this->Planes);
+    std::ostringstream notice;
+    notice << "The whole volume's features, their codes and the classification need about "
+           << sparsevr::formatBytes(this->AutomaticBudget.wholeBytes) << " but "
+           << sparsevr::formatBytes(this->AutomaticBudget.available)
+           << " is available: the Forest Classifier streams them in z-slabs of " << this->Planes << " planes ("
+           << (this->Whole.dim(2) + this->Planes - 1) / this->Planes
+           << " slabs, chosen by StreamVoxels 0 for " << this->ClassNames.size()
+           << " classes; -1 reads the whole volume at once)"
+           << (this->AutomaticBudget.codes > 0.0
+                  ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(this->AutomaticBudget.codes) +
+                    ") for the next strokes."
+                  : ".");
+    self->WarnNotice(notice.str());
+  }
 
   std::ostringstream key;
   key << featuresKey << " " << vtkForestHelpers::HashSeeds(seedSet) << " " << vtkForestHelpers::DescribeParameters(vtkForestHelpers::ParametersOf(self));

@@ -33,19 +33,46 @@ class vtkForestClassifier;
 class vtkImageData;
 class vtkInformation;
 
+/// What the automatic slab thickness (StreamVoxels 0) weighs, measured before anything is
+/// allocated: the features' bytes per voxel with their codes (a quarter of their floats), the
+/// memory available, the kept codes (0 when not kept) and the whole-volume path's need.
+struct vtkForestStreamBudget
+{
+  double featureBytesPerVoxel = 0.0;
+  double available = 0.0;
+  double codes = 0.0;
+  double wholeBytes = 0.0;
+};
+
 class vtkForestStream
 {
 public:
   /// Slab thickness (z planes) for `bytesPerVoxel` of features under a budget of `bytes`.
   static int PlanesFor(const sparsevr::Extent& whole, double bytesPerVoxel, double bytes);
 
+  using Budget = vtkForestStreamBudget;
+  /// The classification arrays of `target` for `classes` classes, then slabs of at most a
+  /// third of the rest (at most a quarter of all), so that the codes are not crowded out.
+  static int AutomaticPlanes(
+    const Budget& budget, const sparsevr::Extent& whole, const sparsevr::Extent& target, std::size_t classes);
+  /// Empty when the classification arrays of `target` for `classes` classes and one z plane of
+  /// features fit in the budget's memory; else the refusal, naming what would fit: how many z
+  /// planes of `target` fit for `fitClasses` classes (the seeds' classes when known, else 8).
+  static std::string MemoryRefusal(const Budget& budget, const sparsevr::Extent& whole, const sparsevr::Extent& target,
+    std::size_t classes, std::size_t fitClasses);
+  /// Bytes of the classification arrays (the classes' probabilities, label, confidence,
+  /// uncertainty) of `voxels`.
+  static double OutputBytes(std::size_t voxels, std::size_t classes);
+
   bool Running() const { return this->Step != Steps::Idle; }
   /// The first REQUEST_UPDATE_EXTENT of a stream: the extent to classify, the whole extent,
   /// the slab thickness, and the extent the features input holds now (may be empty).
   /// `codesBudget`: bytes the kept codes may take (0: not kept; negative: a third of the memory
   /// available when the forest is trained).
+  /// `automatic`: the budget of an automatic plan, which the plan step sizes again for the
+  /// seeds' classes (null: `planes` as given).
   void Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes, const sparsevr::Extent& held,
-    double codesBudget);
+    double codesBudget, const Budget* automatic = nullptr);
   /// What the current step asks of the features input.
   sparsevr::Extent InputExtent() const;
   /// One REQUEST_DATA. Returns true when the stream goes on (the caller sets
@@ -65,6 +92,8 @@ private:
   sparsevr::Extent Target, Whole, Held;
   int Planes = 1;
   double CodesBudget = -1.0;
+  bool Automatic = false;
+  Budget AutomaticBudget;
   std::vector<sparsevr::Extent> TrainSlabs, PredictSlabs;
   std::size_t Next = 0; // index of the current slab in its list
   double StepsDone = 0.0;

@@ -187,7 +187,8 @@
         <Documentation>
           How the features are read. 0 (default): the whole volume at once when it fits in
           memory, else streamed in z-slabs as thick as a third of the memory the classification
-          arrays and the kept codes leave (at most a quarter of all), with a warning saying so
+          arrays (of the seeds' classes) and the kept codes leave (at most a quarter of all), with
+          a warning saying so
           (Filter Bank Features and Intensity Features then compute one slab at a time, so a
           volume whose features do not fit in memory is classified all the same). A positive
           value streams in slabs of at most that many voxels (at least one z plane); -1 never

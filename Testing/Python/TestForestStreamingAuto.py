@@ -30,6 +30,10 @@ slabs = out.GetFieldData().GetArray("StreamedSlabs")
 T.check(slabs is not None and out.GetNumberOfPoints() == N ** 3, "streamed on its own: %s slabs, %d points"
         % (slabs and slabs.GetValue(0), out.GetNumberOfPoints()))
 planes = int(text.split("z-slabs of ")[1].split(" ")[0])
+# sized for the seeds' 3 classes once they are read (the request was planned for up to 8): the
+# slabs the notice names are the slabs streamed
+T.check("chosen by StreamVoxels 0 for 3 classes" in text, "the plan names the seeds' classes: %r" % text)
+T.check(slabs.GetValue(0) == 2 * -(-N // planes), "%s slabs streamed for slabs of %d planes" % (slabs.GetValue(0), planes))
 explicit = ForestClassifier(Input=FilterBankFeatures(Input=scene), Seeds=seeds, NumberOfTrees=10, StreamVoxels=planes * N * N)
 with T.ErrorCatcher():
     explicit.UpdatePipeline()
@@ -53,20 +57,22 @@ with T.ErrorCatcher() as errors:
     through.UpdatePipeline()
 T.check(through.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("StreamedSlabs") is None,
         "never streamed from CSC")
-# the classification arrays of 100^3 (44 MB for up to 8 classes) leave no plane of features in
-# 40 MiB: the forest refuses, naming what would fit, without asking the bank for the whole volume
-# (whose refusal would only name the features); the remedy it names, an Extract Subset of that
-# many z planes, is then classified
-M = 100
+# the classification arrays of 130^3 (44 MB for 2 classes, the fewest) leave no plane of
+# features in 40 MiB: the forest refuses before the seeds are read, naming what would fit (for up
+# to 8 classes), without asking the bank for the whole volume (whose refusal would only name the
+# features); the remedy it names, an Extract Subset of that many z planes, is then classified
+M = 130
 big = SyntheticScene(Scene="BallsAndRods", Dimensions=[M, M, M], NoiseLevel=0.3)
 big_bank = FilterBankFeatures(Input=big)
 crowded = ForestClassifier(Input=big_bank, Seeds=SeedsFromLabels(Input=big), NumberOfTrees=10)
 with T.ErrorCatcher() as errors:
     crowded.UpdatePipeline()
     text = errors.text()
-T.check("The Forest Classifier needs about" in text and "for this 100x100x100 extent" in text
+T.check("The Forest Classifier needs at least" in text and "for this 130x130x130 extent" in text
+        and "for 2 classes, the fewest" in text and "fit for up to 8 classes." in text
         and "classify a part with Extract Subset: at most " in text and "Filter Bank Features needs" not in text,
         "the refusal names what would fit, and the bank was not asked for the whole volume: %r" % text)
+T.check(big_bank.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints() == 0, "no features computed")
 T.check(crowded.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints() == 0, "nothing classified")
 fit = int(text.split("at most ")[1].split(" ")[0])
 T.check(1 <= fit < M, "a number of planes that fits: %d" % fit)
@@ -74,9 +80,32 @@ part = ExtractSubset(Input=crowded, VOI=[0, M - 1, 0, M - 1, 0, fit - 1])
 with T.ErrorCatcher() as errors:
     part.UpdatePipeline()
     text = errors.text()
-T.check("The Forest Classifier needs about" not in text and "streams them in z-slabs of" in text,
+T.check("The Forest Classifier needs" not in text and "streams them in z-slabs of" in text,
         "the remedy is accepted: %r" % text)
 got = part.GetClientSideObject().GetOutputDataObject(0)
 T.check(list(got.GetExtent()) == [0, M - 1, 0, M - 1, 0, fit - 1] and got.GetPointData().GetArray("Label") is not None,
         "the part is classified: extent %s" % list(got.GetExtent()))
+Delete(part)
+
+# 122^3 fits the arrays of 2 classes and one plane (40.0 MB), not those of the seeds' 3 (43.6 MB):
+# the plan step refuses once the seeds are read, before any classification array is allocated,
+# naming the seeds' classes and the planes that fit for them; that remedy is accepted too
+M = 122
+big.Dimensions = [M, M, M]
+with T.ErrorCatcher() as errors:
+    crowded.UpdatePipeline()
+    text = errors.text()
+T.check("The Forest Classifier needs about" in text and "for this 122x122x122 extent" in text
+        and "for 3 classes, and" in text and "at most " in text and "for up to" not in text,
+        "the refusal for the seeds' classes: %r" % text)
+T.check(crowded.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints() == 0, "nothing classified")
+fit = int(text.split("at most ")[1].split(" ")[0])
+part = ExtractSubset(Input=crowded, VOI=[0, M - 1, 0, M - 1, 0, fit - 1])
+with T.ErrorCatcher() as errors:
+    part.UpdatePipeline()
+    text = errors.text()
+T.check("The Forest Classifier needs" not in text, "that remedy is accepted: %r" % text)
+got = part.GetClientSideObject().GetOutputDataObject(0)
+T.check(list(got.GetExtent()) == [0, M - 1, 0, M - 1, 0, fit - 1] and got.GetPointData().GetArray("Label") is not None,
+        "that part is classified: extent %s" % list(got.GetExtent()))
 print("automatic streaming checks passed")
