@@ -485,7 +485,7 @@ int vtkForestClassifier::RequestStreamedData(
   try
   {
     more = this->Stream->Execute(this, features, inputVector[0]->GetInformationObject(0), seedsImage,
-      inputVector[1]->GetInformationObject(0), output, featuresKey, error);
+      inputVector[1]->GetInformationObject(0), output, outputVector->GetInformationObject(0), featuresKey, error);
   }
   catch (const sparsevr::Cancelled&)
   {

@@ -465,7 +465,8 @@ void vtkForestStream::Finish(vtkImageData* features, vtkImageData* seeds, vtkIma
 }
 
 bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
-  vtkImageData* seeds, vtkInformation* seedsInfo, vtkImageData* output, std::uint64_t featuresKey, std::string& error)
+  vtkImageData* seeds, vtkInformation* seedsInfo, vtkImageData* output, vtkInformation* outputInfo,
+  std::uint64_t featuresKey, std::string& error)
 {
   const double total = 1.0 + static_cast<double>(this->PredictSlabs.size()) + static_cast<double>(this->TrainSlabs.size());
   // the features input computed what this step asked (the plan step asks for what it holds);
@@ -495,8 +496,10 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
     sparsevr::requireMemory(sparsevr::bytesFor(this->Target.count(), 4 * (this->ClassNames.size() + 3)),
       "The Forest Classifier", "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
       "Ask for less of the volume (Extract Subset) or free memory.");
-    // this output's reference to the previous classification's arrays goes first
+    // the previous classification's arrays go first: this output's reference and the copies
+    // ParaView's post filter holds
     output->GetPointData()->Initialize();
+    vtkSparseVRDataUtilities::ReleasePostFilterCopies(outputInfo);
     this->Out.Allocate(this->Target.count(), this->ClassNames);
     this->Step = Steps::Train;
     this->Next = 0;

@@ -79,7 +79,8 @@ public:
   /// CONTINUE_EXECUTING), false when it is done (the output is complete) or failed (`error`).
   /// Throws sparsevr::Cancelled on an abort (the stream is then stopped).
   bool Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
-    vtkInformation* seedsInfo, vtkImageData* output, std::uint64_t featuresKey, std::string& error);
+    vtkInformation* seedsInfo, vtkImageData* output, vtkInformation* outputInfo, std::uint64_t featuresKey,
+    std::string& error);
   /// Ends a stream (after an error or an abort); the training sample and forest are kept.
   void Stop();
   /// Drops everything kept between executions.

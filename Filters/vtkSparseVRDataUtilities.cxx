@@ -3,6 +3,10 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkExecutive.h"
+#include "vtkInformationExecutivePortVectorKey.h"
+#include "vtkAlgorithm.h"
+#include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -702,6 +706,29 @@ vtkSmartPointer<vtkFloatArray> vtkSparseVRDataUtilities::NewFloatArray(const std
     a->SetArrayFreeFunction(&sparsevr::releaseHugePages);
   }
   return a;
+}
+
+void vtkSparseVRDataUtilities::ReleasePostFilterCopies(vtkInformation* outInfo)
+{
+  vtkInformationExecutivePortVectorKey* key = vtkExecutive::CONSUMERS();
+  const int consumers = outInfo ? key->Length(outInfo) : 0;
+  vtkExecutive** executives = consumers > 0 ? key->GetExecutives(outInfo) : nullptr;
+  for (int c = 0; executives && c < consumers; ++c)
+  {
+    vtkExecutive* consumer = executives[c];
+    vtkAlgorithm* algorithm = consumer ? consumer->GetAlgorithm() : nullptr;
+    if (!algorithm || !algorithm->IsA("vtkPVPostFilter"))
+    {
+      continue;
+    }
+    for (int p = 0; p < consumer->GetNumberOfOutputPorts(); ++p)
+    {
+      if (vtkDataObject* copy = consumer->GetOutputData(p))
+      {
+        copy->Initialize();
+      }
+    }
+  }
 }
 
 void vtkSparseVRDataUtilities::CropImage(vtkImageData* image, const int extent[6])

@@ -97,6 +97,16 @@ public:
    */
   static void CropImage(vtkImageData* image, const int extent[6]);
 
+  /**
+   * Empties the outputs of ParaView's post filters reading the output of `outInfo` (each a
+   * shallow copy of it), so that a filter about to replace its arrays does not hold the old ones
+   * beside the new: a re-classified 1024x1024x256 volume found its previous 6 GB of arrays still
+   * held, and no plane of features fitted beside a second set. They are filled again when they
+   * next execute, after this filter. Only direct consumers are visited (see forgetCombinedExtents
+   * in vtkSparseVRParallel: ParaView leaves deleted executives further down the list).
+   */
+  static void ReleasePostFilterCopies(vtkInformation* outInfo);
+
   /// Names of the point arrays of `image`, for messages listing what is available.
   static std::string ListPointArrays(vtkImageData* image);
 

@@ -196,6 +196,19 @@ with T.ErrorCatcher() as errors:
 T.check(errors.text() == "", "the update after the bank's abort: %r" % errors.text())
 same(arrays_of(algorithm.GetOutputDataObject(0)), reference, "the update after the bank's abort")
 
+# a classification replaces the previous one's arrays: once the stream has planned, neither this
+# output nor ParaView's post filter after it holds the old arrays (only this script's reference),
+# so that a large volume is not held twice
+old_label = algorithm.GetOutputDataObject(0).GetPointData().GetArray("Label")
+counts = []
+tag = algorithm.AddObserver("ProgressEvent", lambda o, e: counts.append(old_label.GetReferenceCount()))
+streamed.RandomSeed = 9
+streamed.UpdatePipeline()
+algorithm.RemoveObserver(tag)
+T.check(len(counts) > 0 and min(counts) == 1,
+        "the previous Label array is held by %s others while the next classification runs" % sorted(set(c - 1 for c in counts)))
+del old_label
+
 # a StreamVoxels outside its domain is refused, naming the values that work
 bad = ForestClassifier(Input=features, Seeds=painted, NumberOfTrees=3, StreamVoxels=-2)
 with T.ErrorCatcher() as errors:
