@@ -202,8 +202,7 @@ int vtkFilterBankFeatures::RequestUpdateExtent(
   // the whole extent
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int extent[6], whole[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  int whole[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   double spacing[3] = { 1.0, 1.0, 1.0 };
   if (inInfo->Has(vtkDataObject::SPACING()))
@@ -211,16 +210,8 @@ int vtkFilterBankFeatures::RequestUpdateExtent(
     inInfo->Get(vtkDataObject::SPACING(), spacing);
   }
   std::string refused; // (RequestData reports it)
-  const std::array<int, 3> ghost =
-    sparsevr::features::ghostLayers(settingsOf(this, spacing, refused), sparsevr::Extent::fromArray(whole));
-  for (int a = 0; a < 3; ++a)
-  {
-    extent[2 * a] = std::max(whole[2 * a], extent[2 * a] - ghost[static_cast<std::size_t>(a)]);
-    extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + ghost[static_cast<std::size_t>(a)]);
-  }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
-  // on MPI ranks: as ghost levels (the pieces' faces inside the volume)
-  vtkSparseVRParallel::RequestGhostLevels(inInfo, outInfo, *std::max_element(ghost.begin(), ghost.end()));
+  vtkSparseVRParallel::RequestStencilExtent(inInfo, outInfo,
+    sparsevr::features::ghostLayers(settingsOf(this, spacing, refused), sparsevr::Extent::fromArray(whole)));
   return 1;
 }
 

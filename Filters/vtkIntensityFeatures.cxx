@@ -55,16 +55,8 @@ int vtkIntensityFeatures::RequestUpdateExtent(
   // levels when the request is for a piece, as a larger extent when it is for an extent
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int extent[6], whole[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  for (int a = 0; a < 3; ++a)
-  {
-    extent[2 * a] = std::max(whole[2 * a], extent[2 * a] - sparsevr::features::GhostLayers);
-    extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + sparsevr::features::GhostLayers);
-  }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
-  vtkSparseVRParallel::RequestGhostLevels(inInfo, outInfo, sparsevr::features::GhostLayers);
+  const int g = sparsevr::features::GhostLayers;
+  vtkSparseVRParallel::RequestStencilExtent(inInfo, outInfo, { g, g, g });
   return 1;
 }
 

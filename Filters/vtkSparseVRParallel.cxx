@@ -93,6 +93,21 @@ void vtkSparseVRParallel::RequestGhostLevels(vtkInformation* inInfo, vtkInformat
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), requested + extra);
 }
 
+void vtkSparseVRParallel::RequestStencilExtent(
+  vtkInformation* inInfo, vtkInformation* outInfo, const std::array<int, 3>& halfWidths)
+{
+  int extent[6], whole[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  for (int a = 0; a < 3; ++a)
+  {
+    extent[2 * a] = std::max(whole[2 * a], extent[2 * a] - halfWidths[static_cast<std::size_t>(a)]);
+    extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + halfWidths[static_cast<std::size_t>(a)]);
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  RequestGhostLevels(inInfo, outInfo, *std::max_element(halfWidths.begin(), halfWidths.end()));
+}
+
 sparsevr::Extent vtkSparseVRParallel::NonGhostExtent(vtkImageData* image)
 {
   const sparsevr::Extent extent = sparsevr::Extent::fromArray(image->GetExtent());

@@ -20,6 +20,7 @@
 #include "common/Extent.h"
 #include "common/PieceLayout.h"
 
+#include <array>
 #include <initializer_list>
 #include <memory>
 #include <string>
@@ -39,6 +40,11 @@ public:
 
   /// Asks the input for the ghost levels the output was asked for plus `extra`.
   static void RequestGhostLevels(vtkInformation* inInfo, vtkInformation* outInfo, int extra);
+
+  /// A stencil filter's request, as vtkImageGradient makes it: the output's UPDATE_EXTENT grown
+  /// by the stencil's half-width along each axis, clipped to the input's whole extent, and on MPI
+  /// ranks the largest half-width as ghost levels (the pieces' faces inside the volume).
+  static void RequestStencilExtent(vtkInformation* inInfo, vtkInformation* outInfo, const std::array<int, 3>& halfWidths);
 
   /// Bounding box of the points that are not ghosts (DUPLICATEPOINT in vtkGhostType); the whole
   /// extent of the image when it has no ghost array; empty when every point is a ghost.
