@@ -50,6 +50,20 @@ int vtkForestStream::PlanesFor(const sparsevr::Extent& whole, double bytesPerVox
   return static_cast<int>(std::max(1.0, std::min(static_cast<double>(whole.dim(2)), std::floor(bytes / plane))));
 }
 
+double vtkForestStream::DeliveredBytesPerVoxel(vtkImageData* features)
+{
+  double bytes = 0.0;
+  vtkPointData* pd = features ? features->GetPointData() : nullptr;
+  for (int a = 0; pd && a < pd->GetNumberOfArrays(); ++a)
+  {
+    if (vtkAbstractArray* array = pd->GetAbstractArray(a))
+    {
+      bytes += static_cast<double>(array->GetDataTypeSize()) * static_cast<double>(array->GetNumberOfComponents());
+    }
+  }
+  return bytes;
+}
+
 double vtkForestStream::OutputBytes(std::size_t voxels, std::size_t classes)
 {
   return static_cast<double>(voxels) * 4.0 * static_cast<double>(classes + 3);
@@ -278,7 +292,17 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
   {
     // the slabs were sized for up to 8 classes before the seeds were read; nothing is predicted
     // yet, so they are sized again for the seeds' classes (thicker slabs read fewer halo planes),
-    // and a request that fits for 2 classes but not for these is refused before any allocation
+    // and a request that fits for 2 classes but not for these is refused before any allocation.
+    // The bytes per voxel too are those of the slab delivered, not the producer's estimate: the
+    // bank passes on its input's arrays, whose count no information key gives (Hierarchical CSC
+    // Features before the bank: 72 more floats per voxel by default)
+    const double measured = DeliveredBytesPerVoxel(features) + static_cast<double>(this->FeatureNames.size());
+    const double codes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
+    this->AutomaticBudget.featureBytesPerVoxel = measured;
+    this->AutomaticBudget.codes = self->GetKeepStreamedCodes() && codes <= this->AutomaticBudget.available / 3.0 ? codes : 0.0;
+    this->AutomaticBudget.wholeBytes =
+      static_cast<double>(this->Whole.count()) * measured + OutputBytes(this->Whole.count(), this->ClassNames.size());
+    this->CodesBudget = this->AutomaticBudget.codes;
     error = MemoryRefusal(this->AutomaticBudget, this->Whole, this->Target, this->ClassNames.size(), this->ClassNames.size());
     if (!error.empty())
     {
@@ -291,9 +315,9 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
            << sparsevr::formatBytes(this->AutomaticBudget.wholeBytes) << " but "
            << sparsevr::formatBytes(this->AutomaticBudget.available)
            << " is available: the Forest Classifier streams them in z-slabs of " << this->Planes << " planes ("
-           << (this->Whole.dim(2) + this->Planes - 1) / this->Planes
-           << " slabs, chosen by StreamVoxels 0 for " << this->ClassNames.size()
-           << " classes; -1 reads the whole volume at once)"
+           << (this->Whole.dim(2) + this->Planes - 1) / this->Planes << " slabs, chosen by StreamVoxels 0 for "
+           << this->ClassNames.size() << " classes and " << measured
+           << " bytes per voxel of arrays and codes; -1 reads the whole volume at once)"
            << (this->AutomaticBudget.codes > 0.0
                   ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(this->AutomaticBudget.codes) +
                     ") for the next strokes."

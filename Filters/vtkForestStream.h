@@ -60,6 +60,8 @@ public:
   /// planes of `target` fit for `fitClasses` classes (the seeds' classes when known, else 8).
   static std::string MemoryRefusal(const Budget& budget, const sparsevr::Extent& whole, const sparsevr::Extent& target,
     std::size_t classes, std::size_t fitClasses);
+  /// Bytes per voxel of the point arrays of `features` (every array, as a slab carries them).
+  static double DeliveredBytesPerVoxel(vtkImageData* features);
   /// Bytes of the classification arrays (the classes' probabilities, label, confidence,
   /// uncertainty) of `voxels`.
   static double OutputBytes(std::size_t voxels, std::size_t classes);

@@ -106,6 +106,23 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
     Delete(whole)
     Delete(features)
 
+# Hierarchical CSC Features before the bank (for volumes whose features do not fit: CSC codes the
+# whole volume once, the bank streams from it): the streamed classification is the default order's
+# (bank, then CSC) whole-volume one bit for bit, since each passes its input's arrays on and the
+# forest orders its features by name
+csc_settings = dict(Levels=1, AtomsPerLevel=4, FilterSizes=[5], LearningIterations=3, CodingIterations=3)
+default_order = ForestClassifier(Input=HierarchicalCSCFeatures(Input=FilterBankFeatures(Input=scene), **csc_settings),
+                                 Seeds=seeds, NumberOfTrees=12, StreamVoxels=-1)
+default_order.UpdatePipeline()
+csc_first = ForestClassifier(Input=FilterBankFeatures(Input=HierarchicalCSCFeatures(Input=scene, **csc_settings)),
+                             Seeds=seeds, NumberOfTrees=12, StreamVoxels=5 * PLANE)
+csc_first.UpdatePipeline()
+out = csc_first.GetClientSideObject().GetOutputDataObject(0)
+T.check(field(out, "StreamedSlabs") == 2 * -(-NZ // 5), "CSC, then the bank: streamed (%s slabs)" % field(out, "StreamedSlabs"))
+same(arrays_of(out), arrays_of(default_order.GetClientSideObject().GetOutputDataObject(0)), "CSC before the bank, streamed")
+Delete(csc_first)
+Delete(default_order)
+
 # another stroke: training reads the slab of its voxels only, and the forest equals the whole path's
 # (a volume of more voxels than the quantiser samples, 65536, so that not every voxel is held)
 NX, NY, NZ = 64, 64, 40

@@ -42,6 +42,36 @@ for name in ("Label", "Uncertainty"):
     T.check(np.array_equal(vtk_to_numpy(out.GetPointData().GetArray(name)), vtk_to_numpy(ref.GetPointData().GetArray(name))),
             "automatic and explicit streaming agree on %s" % name)
 
+# Hierarchical CSC Features before the bank: the bank streams from CSC's whole-volume output and
+# passes its arrays on cropped to each slab; the plan counts the bytes per voxel the slabs carry
+# (measured on the first slab: no information key counts CSC's arrays), so a CSC array adds its
+# float and its code byte
+def bytes_per_voxel(notice):
+    return float(notice.split(" bytes per voxel of arrays and codes")[0].split(" ")[-1])
+
+
+bank_only = bytes_per_voxel(text)
+csc_first = HierarchicalCSCFeatures(Input=scene, Levels=1, AtomsPerLevel=4, FilterSizes=[5], LearningIterations=3,
+                                    CodingIterations=3)
+# (CSC's own coding needs more than 40 MiB at 64^3: it runs once under a larger limit, then is not
+# asked again)
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "400M"
+csc_first.UpdatePipeline()
+os.environ["SPARSEVR_MEMORY_LIMIT"] = "40M"
+through_bank = ForestClassifier(Input=FilterBankFeatures(Input=csc_first), Seeds=seeds, NumberOfTrees=10)
+with T.ErrorCatcher() as errors:
+    through_bank.UpdatePipeline()
+    notice = errors.text()
+csc_data = csc_first.GetClientSideObject().GetOutputDataObject(0)
+scene_data = scene.GetClientSideObject().GetOutputDataObject(0)
+added = [csc_data.GetPointData().GetArrayName(i) for i in range(csc_data.GetPointData().GetNumberOfArrays())
+         if not scene_data.GetPointData().HasArray(csc_data.GetPointData().GetArrayName(i))]
+T.check(len(added) > 0 and "streams them in z-slabs of" in notice, "CSC adds %s; %r" % (added, notice))
+T.check(bytes_per_voxel(notice) == bank_only + 5 * len(added),
+        "the plan counts CSC's %d arrays: %s bytes per voxel, the bank alone %s" % (len(added), bytes_per_voxel(notice), bank_only))
+T.check(through_bank.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints() == N ** 3, "classified")
+Delete(through_bank)
+
 # a small volume fits: the whole-volume path, no notice
 small = SyntheticScene(Scene="BallsAndRods", Dimensions=[24, 24, 24], NoiseLevel=0.3)
 fits = ForestClassifier(Input=FilterBankFeatures(Input=small), Seeds=SeedsFromLabels(Input=small), NumberOfTrees=10)
