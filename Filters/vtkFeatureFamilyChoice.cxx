@@ -47,8 +47,9 @@ bool vtkFeatureFamilyChoice::Prepare(
   return names.empty() || vtkForestHelpers::CollectFeatures(input, names, this->Present, error);
 }
 
-void vtkFeatureFamilyChoice::ChooseBeforeCoding(const sparsevr::ProgressRange& progress)
+void vtkFeatureFamilyChoice::ChooseBeforeCoding(const sparsevr::ProgressRange& progress, bool chooseResolution)
 {
+  this->Options.chooseResolution = chooseResolution;
   this->Result = sparsevr::csc::chooseBeforeCoding(this->Present.columns, this->Folds, this->Options, progress);
 }
 
@@ -78,6 +79,15 @@ void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
   scores->InsertNextValue(this->Result.scoreWithout);
   fd->RemoveArray("AutoFeatureScores");
   fd->AddArray(scores);
+  fd->RemoveArray("AutoLevelResolution");
+  if (this->Options.chooseResolution && this->KeepsCSC())
+  {
+    vtkNew<vtkStringArray> resolution;
+    resolution->SetName("AutoLevelResolution");
+    resolution->InsertNextValue(
+      this->Result.resolution == sparsevr::csc::LevelResolution::Pyramid ? "Pyramid" : "Full");
+    fd->AddArray(resolution);
+  }
   auto* reasons = vtkStringArray::SafeDownCast(fd->GetAbstractArray("AutoModel"));
   if (!reasons)
   {

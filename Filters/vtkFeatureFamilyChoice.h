@@ -24,15 +24,16 @@ public:
   /// not fit.
   bool Prepare(vtkImageData* input, vtkImageData* seeds, const std::string& seedArray, std::string& error);
 
-  /// The choice, made before coding (csc/FamilyChoice.h).
-  void ChooseBeforeCoding(const sparsevr::ProgressRange& progress);
+  /// The choice, made before coding (csc/FamilyChoice.h); with `chooseResolution` also the
+  /// level resolution of the CSC computed (Auto's cheapest models).
+  void ChooseBeforeCoding(const sparsevr::ProgressRange& progress, bool chooseResolution);
 
   const sparsevr::csc::FamilyChoice& Choice() const { return this->Result; }
   bool KeepsCSC() const { return this->Result.decision != sparsevr::csc::FamilyChoice::WithoutCSC; }
 
   /// AutoFeatures ("FilterBank"-like names of the families kept), AutoFeatureScores (the
-  /// input's features' validation score; -1 = not measured) and the reasons, appended to
-  /// AutoModel.
+  /// input's features' validation score; -1 = not measured), AutoLevelResolution ("Full" or
+  /// "Pyramid", when chosen and CSC is computed) and the reasons, appended to AutoModel.
   void AddFieldData(vtkFieldData* fieldData) const;
 
 private:

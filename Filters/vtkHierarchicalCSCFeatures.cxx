@@ -754,6 +754,10 @@ struct vtkHierarchicalCSCFeatures::Run
     {
       error = "Boundary must be 0 (Circular) or 1 (Padded); got " + std::to_string(F->Boundary) + ".";
     }
+    else if (F->Auto < AUTO_OFF || F->Auto > AUTO_CHEAPEST_MODELS)
+    {
+      error = "Auto must be 0 (Off), 1 (Model size) or 2 (Cheapest models); got " + std::to_string(F->Auto) + ".";
+    }
     else if (F->LevelResolution != FULL && F->LevelResolution != PYRAMID)
     {
       error = "LevelResolution must be 0 (Full) or 1 (Pyramid); got " + std::to_string(F->LevelResolution) + ".";
@@ -838,6 +842,14 @@ struct vtkHierarchicalCSCFeatures::Run
   bool chooseFamilies()
   {
     vtkImageData* seedsImage = vtkImageData::GetData(this->InputVector[2]);
+    const bool cheapest = F->Auto == AUTO_CHEAPEST_MODELS;
+    if (cheapest && !seedsImage)
+    {
+      return this->agree("Auto 2 (Cheapest models) chooses between the input's features alone and them with CSC "
+                         "at LevelResolution Pyramid or Full from the strokes, and there is no Seeds input: connect "
+                         "the seeds the Forest Classifier trains on, or set Auto to 1 (Model size), which chooses "
+                         "the levels, atoms and filter sizes from the volume alone.");
+    }
     // On several ranks the seeds and the features under them lie on different ranks, and the
     // validation needs them all on one: not made there (yet), and said so, rather than each rank
     // validating its own piece's seeds
@@ -846,7 +858,10 @@ struct vtkHierarchicalCSCFeatures::Run
     {
       const std::string notChosen = "On " + std::to_string(this->Comm->size()) +
         " ranks Auto does not choose between the input's features alone and them with CSC (the validation across "
-        "stroke slices needs every seed's features on one rank): the CSC features are computed.";
+        "stroke slices needs every seed's features on one rank): the CSC features are computed" +
+        (cheapest ? std::string(" at LevelResolution ") + (F->LevelResolution == PYRAMID ? "Pyramid" : "Full") +
+              " (the property's)."
+                  : std::string("."));
       this->AutoReasons.push_back(notChosen);
       vtkSparseVRParallel::Warn(*this->Comm, this->F, notChosen);
     }
@@ -862,7 +877,7 @@ struct vtkHierarchicalCSCFeatures::Run
     bool cancelled = false;
     try
     {
-      this->Family.ChooseBeforeCoding(this->Range.sub(0.0, 0.02));
+      this->Family.ChooseBeforeCoding(this->Range.sub(0.0, 0.02), cheapest);
     }
     catch (const sparsevr::Cancelled&)
     {
@@ -882,6 +897,10 @@ struct vtkHierarchicalCSCFeatures::Run
       this->Status = 1;
       return false;
     }
+    if (cheapest)
+    {
+      this->P.levelResolution = this->Family.Choice().resolution;
+    }
     return true;
   }
 
@@ -894,8 +913,17 @@ struct vtkHierarchicalCSCFeatures::Run
     }
     if (this->Given)
     {
-      return this->agree("Auto chooses the levels, atoms and filter sizes, but a Dictionary input fixes them: turn "
-                         "Auto off to code with the given dictionary.");
+      return this->agree(std::string("Auto chooses ") +
+        (F->Auto == AUTO_MODEL_SIZE ? "the levels, atoms and filter sizes" : "the level resolution") +
+        ", but a Dictionary input fixes them: turn Auto off to code with the given dictionary.");
+    }
+    if (F->Auto != AUTO_MODEL_SIZE)
+    {
+      // Cheapest models codes with the properties' model: on the evaluation's cases where
+      // Model size coded, its probe's model took 0.97-1.00 of the default's CPU time and lost
+      // 0.11 and 0.16 Dice on overlapping letters with 10 atoms (README, "Auto with cheaper
+      // models")
+      return true;
     }
     this->Choosing = 0.05;
     try

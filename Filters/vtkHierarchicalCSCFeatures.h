@@ -193,13 +193,22 @@ public:
   vtkBooleanMacro(Hierarchical, bool);
   ///@}
 
+  enum AutoModes
+  {
+    AUTO_OFF = 0,
+    AUTO_MODEL_SIZE = 1,
+    AUTO_CHEAPEST_MODELS = 2
+  };
   ///@{
-  /// Choose Levels, AtomsPerLevel and FilterSizes for the volume (csc/ModelChoice.h: sizes from
-  /// the scale of the structures, atoms from a probe dictionary) instead of the properties; the
-  /// choice and its reasons are in the field data array AutoModel. Default off.
-  vtkSetMacro(Auto, bool);
-  vtkGetMacro(Auto, bool);
-  vtkBooleanMacro(Auto, bool);
+  /// Auto: AUTO_OFF (default) codes with the properties. AUTO_MODEL_SIZE chooses Levels,
+  /// AtomsPerLevel and FilterSizes for the volume (csc/ModelChoice.h: sizes from the scale of the
+  /// structures, atoms from a probe dictionary) and, with a Seeds input, whether CSC adds to the
+  /// input's features at all (csc/FamilyChoice.h). AUTO_CHEAPEST_MODELS needs the Seeds input and
+  /// chooses from the strokes among the input's features alone, them with CSC at LevelResolution
+  /// Pyramid, and them with CSC at Full, coding with the Levels, AtomsPerLevel and FilterSizes
+  /// properties. The choice and its reasons are in the field data array AutoModel.
+  vtkSetMacro(Auto, int);
+  vtkGetMacro(Auto, int);
   ///@}
 
   ///@{
@@ -319,7 +328,7 @@ protected:
   bool Hierarchical;
   int RandomSeed;
   int LearningVoxels;
-  bool Auto = false;
+  int Auto = AUTO_OFF;
   bool AppendPosition = true;
   std::string SeedArray = "Seeds";
   vtkIdType BlockVoxels = 0;

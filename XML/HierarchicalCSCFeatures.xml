@@ -97,9 +97,14 @@
                          command="SetAuto"
                          number_of_elements="1"
                          default_values="0">
-        <BooleanDomain name="bool" />
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="Model size" />
+          <Entry value="2" text="Cheapest models" />
+        </EnumerationDomain>
         <Documentation>
-          Choose Levels, Atoms Per Level and Filter Sizes for this volume instead: the largest
+          Off: code with the properties. Model size: choose Levels, Atoms Per Level and Filter
+          Sizes for this volume instead: the largest
           atoms span four times the lag at which the intensity autocorrelation falls below 10%
           (at most 31 voxels and half the shortest axis), each level below halves them down to 5
           voxels (at most 3 levels), and the atoms per level are those of a 16-atom probe
@@ -109,9 +114,14 @@
           trained on the seeds of all stroke slices but one labels the seeds of the slice left
           out (mean F1 over the slices); when the input's features alone score within 0.01 of a
           perfect 1, CSC cannot be worth its time and the output is the input without CSC
-          arrays; otherwise CSC is computed, and kept. The score (AutoFeatureScores: the input's
-          features' validation score; -1 = not measured), the families kept (AutoFeatures) and
-          the reasons (AutoModel) are in the output's field data.
+          arrays; otherwise CSC is computed, and kept. Cheapest models (needs the Seeds input):
+          the same validation chooses among the input's features alone (score within 0.01 of
+          1), them with CSC at Level Resolution Pyramid (a score from 0.7 up: the
+          input's features already tell most seeds apart) and them with CSC at Full (below it),
+          coding with Levels, Atoms Per Level and Filter Sizes as set. The score
+          (AutoFeatureScores: the input's features' validation score; -1 = not measured), the
+          families kept (AutoFeatures), the resolution chosen (AutoLevelResolution) and the
+          reasons (AutoModel) are in the output's field data.
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="SeedArray"
@@ -141,7 +151,7 @@
           per level.
         </Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="1" inverse="1" />
         </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="AtomsPerLevel"
@@ -158,7 +168,7 @@
           leaves unused (all-zero feature arrays) are counted in a warning.
         </Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="1" inverse="1" />
         </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="FilterSizes"
@@ -176,7 +186,7 @@
           axis are cut to it, so a one-slice image gets flat 2D atoms.
         </Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="0" />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Auto" value="1" inverse="1" />
         </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="LevelResolution"

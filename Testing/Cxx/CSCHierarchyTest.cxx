@@ -501,27 +501,54 @@ TEST(CSCHierarchy, PatchInitialisationDependsOnTheVolumeNotTheSeed)
   EXPECT_NEAR(dot / std::sqrt(norm), 1.0, 1e-5);
 }
 
+// Seeds of two classes on the z slices 2, 6 and 10 of a 20 x 20 x 12 volume, split by the sign of
+// a normal signal, and a second feature: independent noise (unrelated to the classes) or the
+// signal plus as much noise (related, imperfectly).
+struct SeedsBySign
+{
+  Extent e = Extent::fromDimensions(20, 20, 12);
+  std::vector<float> signal, other;
+  std::vector<int> seeds;
+  explicit SeedsBySign(bool related)
+    : signal(e.count())
+    , other(e.count())
+    , seeds(e.count(), 0)
+  {
+    Rng rng(9, 0);
+    for (std::size_t v = 0; v < e.count(); ++v)
+    {
+      signal[v] = static_cast<float>(rng.normal());
+      other[v] = (related ? signal[v] : 0.0f) + static_cast<float>(rng.normal());
+    }
+    for (int k : { 2, 6, 10 })
+      for (int j = 0; j < 20; ++j)
+        for (int i = 0; i < 20; ++i)
+        {
+          const std::size_t v = e.index(i, j, k);
+          seeds[v] = signal[v] < 0.0f ? 1 : 2;
+        }
+  }
+  // seeds of both classes on one row of one slice: nothing can be left out to validate
+  std::vector<int> oneSlice() const
+  {
+    std::vector<int> one(e.count(), 0);
+    for (int i = 0; i < 20; ++i)
+    {
+      one[e.index(i, 3, 5)] = 1 + i % 2;
+    }
+    return one;
+  }
+};
+
 // Auto's choice of families: present features that label every left-out slice need no CSC; weak
 // ones get CSC.
 TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
 {
-  const Extent e = Extent::fromDimensions(20, 20, 12);
-  Rng rng(9, 0);
-  std::vector<float> signal(e.count()), noise(e.count());
-  std::vector<int> seeds(e.count(), 0);
-  for (std::size_t v = 0; v < e.count(); ++v)
-  {
-    signal[v] = static_cast<float>(rng.normal());
-    noise[v] = static_cast<float>(rng.normal());
-  }
-  for (int k : { 2, 6, 10 })
-    for (int j = 0; j < 20; ++j)
-      for (int i = 0; i < 20; ++i)
-      {
-        const std::size_t v = e.index(i, j, k);
-        seeds[v] = signal[v] < 0.0f ? 1 : 2;
-      }
-  const forest::SliceFolds folds = forest::sliceFolds(seeds.data(), e);
+  const SeedsBySign data(false);
+  const Extent& e = data.e;
+  const std::vector<float>& signal = data.signal;
+  const std::vector<float>& noise = data.other;
+  const forest::SliceFolds folds = forest::sliceFolds(data.seeds.data(), e);
   auto column = [](const std::vector<float>& a) {
     forest::FeatureColumn c;
     c.f32 = a.data();
@@ -537,15 +564,61 @@ TEST(CSCFamilyChoice, CheapestChoiceWithinTheMargin)
   EXPECT_NE(weak.reasons.back().find("below a perfect 1"), std::string::npos) << weak.reasons.back();
   // nothing to validate with: no present features, or seeds on one slice
   EXPECT_EQ(chooseBeforeCoding({}, folds, options, ProgressRange(nullptr)).decision, FamilyChoice::WithCSC);
-  std::vector<int> oneSlice(e.count(), 0);
-  for (int i = 0; i < 20; ++i)
-  {
-    oneSlice[e.index(i, 3, 5)] = 1 + i % 2;
-  }
+  const std::vector<int> oneSlice = data.oneSlice();
   const FamilyChoice blind =
     chooseBeforeCoding({ column(signal) }, forest::sliceFolds(oneSlice.data(), e), options, ProgressRange(nullptr));
   EXPECT_EQ(blind.decision, FamilyChoice::WithCSC);
   EXPECT_NE(blind.reasons[0].find("one run of slices"), std::string::npos);
+}
+
+// Auto's cheapest models: the level resolution of the CSC computed follows the present features'
+// validation score (Full below options.fullBelow, Pyramid from it), Full when no score exists;
+// without chooseResolution the caller's resolution is left alone (Full, the field's default).
+TEST(CSCFamilyChoice, LevelResolutionFromTheValidationScore)
+{
+  FamilyChoiceOptions options;
+  std::string reason;
+  EXPECT_EQ(chooseResolution(options.fullBelow - 0.05, options, reason), LevelResolution::Full);
+  EXPECT_NE(reason.find("LevelResolution Full: the input's features score"), std::string::npos) << reason;
+  EXPECT_EQ(chooseResolution(options.fullBelow, options, reason), LevelResolution::Pyramid);
+  EXPECT_NE(reason.find("LevelResolution Pyramid"), std::string::npos) << reason;
+  EXPECT_EQ(chooseResolution(0.999, options, reason), LevelResolution::Pyramid);
+  EXPECT_EQ(chooseResolution(-1.0, options, reason), LevelResolution::Full);
+  EXPECT_NE(reason.find("no validation score"), std::string::npos) << reason;
+
+  // through the choice before coding: weak present features, the threshold on either side of
+  // their score
+  const SeedsBySign data(true);
+  const Extent& e = data.e;
+  const forest::SliceFolds folds = forest::sliceFolds(data.seeds.data(), e);
+  forest::FeatureColumn column;
+  column.f32 = data.other.data();
+  const FamilyChoice unchosen = chooseBeforeCoding({ column }, folds, options, ProgressRange(nullptr));
+  ASSERT_EQ(unchosen.decision, FamilyChoice::WithCSC);
+  EXPECT_EQ(unchosen.reasons.size(), 1u);
+  const double score = unchosen.scoreWithout;
+  ASSERT_GT(score, 0.55);
+  ASSERT_LT(score, 0.95);
+  options.chooseResolution = true;
+  options.fullBelow = score + 0.01;
+  const FamilyChoice full = chooseBeforeCoding({ column }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(full.decision, FamilyChoice::WithCSC);
+  EXPECT_EQ(full.resolution, LevelResolution::Full);
+  ASSERT_EQ(full.reasons.size(), 2u);
+  EXPECT_NE(full.reasons[1].find("LevelResolution Full"), std::string::npos) << full.reasons[1];
+  options.fullBelow = score - 0.01;
+  const FamilyChoice pyramid = chooseBeforeCoding({ column }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(pyramid.resolution, LevelResolution::Pyramid);
+  ASSERT_EQ(pyramid.reasons.size(), 2u);
+  EXPECT_NE(pyramid.reasons[1].find("LevelResolution Pyramid"), std::string::npos) << pyramid.reasons[1];
+  // seeds on one slice: nothing validated, so Full
+  const std::vector<int> oneSlice = data.oneSlice();
+  const FamilyChoice blind =
+    chooseBeforeCoding({ column }, forest::sliceFolds(oneSlice.data(), e), options, ProgressRange(nullptr));
+  EXPECT_EQ(blind.decision, FamilyChoice::WithCSC);
+  EXPECT_EQ(blind.resolution, LevelResolution::Full);
+  ASSERT_EQ(blind.reasons.size(), 2u);
+  EXPECT_NE(blind.reasons[1].find("no validation score"), std::string::npos) << blind.reasons[1];
 }
 
 // Seeds that cannot validate anything for a reason other than their slices: none at all, or one

@@ -22,7 +22,7 @@ expected_defaults = {
     "Scalars": "Intensity", "Levels": 3, "AtomsPerLevel": 12, "FilterSizes": [7, 15, 31],
     "Responses": "Raw and Pooled", "InitialAtoms": "Patches", "SeedArray": "Seeds",
     "Rho": 0.0, "Relaxation": 1.8, "BlackoutFraction": 0.125, "Boundary": "Circular",
-    "Normalize": 1, "Hierarchical": 1, "Auto": 0, "AppendPosition": 1, "RandomSeed": 0,
+    "Normalize": 1, "Hierarchical": 1, "Auto": "Off", "AppendPosition": 1, "RandomSeed": 0,
 }
 for name, value in expected_defaults.items():
     got = defaults.GetPropertyValue(name)
@@ -189,16 +189,18 @@ print("Hierarchical CSC Features: %d features, dictionary shapes, histories, reu
       % len(names + positions))
 
 # Auto with seeds: CSC only where the input's own features leave room for it
-def auto_with_seeds(scene_name):
+def auto_with_seeds(scene_name, auto="Model size"):
     volume = SyntheticScene(Scene=scene_name, Dimensions=[32, 32, 32], NoiseLevel=0.25)
     bank = FilterBankFeatures(Input=volume, Scales=[0.7, 1.6, 3.5])
-    chosen = HierarchicalCSCFeatures(Input=bank, Seeds=SeedsFromLabels(Input=volume), Auto=1,
+    chosen = HierarchicalCSCFeatures(Input=bank, Seeds=SeedsFromLabels(Input=volume), Auto=auto,
                                      LearningIterations=10, CodingIterations=10)
     out = servermanager.Fetch(chosen)
     arrays = [out.GetPointData().GetArrayName(i) for i in range(out.GetPointData().GetNumberOfArrays())]
     scores = list(T.field_array(out, "AutoFeatureScores"))
     kept = T.field_array(out, "AutoFeatures")
     reasons = T.field_array(out, "AutoModel")
+    if auto == "Cheapest models":
+        return arrays, scores, kept, reasons, out, servermanager.Fetch(chosen, idx=1)
     return arrays, scores, kept, reasons
 
 
@@ -216,3 +218,31 @@ T.check(len(scores) == 1 and 0.0 <= scores[0] < 0.99, "Alphabet scores %s" % sco
 T.check(kept == ["FB", "CSC"] and any(a.endswith("_Pooled") for a in arrays), "Alphabet kept %s" % kept)
 T.check(len(reasons) == 4 and reasons[-1].startswith("Features: the input's and CSC"), reasons)
 T.check(("mean F1 %.3f" % scores[0]) in reasons[-1], reasons[-1])
+
+# Auto Cheapest models: the same validation, then the level resolution from its score, coded with
+# the properties' model (3 x 12 atoms of 7 15 31)
+arrays, scores, kept, reasons, out, dictionary = auto_with_seeds("Alphabet", "Cheapest models")
+resolution = T.field_array(out, "AutoLevelResolution")
+print("Auto Cheapest models on Alphabet: %s | %s | %s" % (scores, resolution, reasons[-1]))
+# the sentence names the score and the threshold (csc/FamilyChoice.h, fullBelow) it was held against
+import re
+held = re.search(r"score ([0-9.]+), (below|at least) ([0-9.]+)", reasons[-1])
+T.check(held is not None and held.group(1) == "%.3f" % scores[0], reasons[-1])
+expected = "Pyramid" if scores[0] >= float(held.group(3)) else "Full"
+T.check(held.group(2) == ("at least" if expected == "Pyramid" else "below"), reasons[-1])
+T.check(kept == ["FB", "CSC"] and resolution == [expected], "Alphabet kept %s at %s" % (kept, resolution))
+T.check(len(reasons) == 2 and reasons[-1].startswith("LevelResolution " + expected), reasons)
+T.check(len([a for a in arrays if a.startswith("CSC_L1_") and not a.endswith("_Pooled")]) == 12 and
+        any(a.startswith("CSC_L3_") for a in arrays), "Cheapest models codes with the properties' model: %s" % arrays)
+# Pyramid's atoms at level 3 are FilterSizes / 4 (31 -> 8), Full's 31
+T.check(dictionary.GetBlock(2).GetDimensions()[0] == (8 if expected == "Pyramid" else 31),
+        "level 3 atoms %s at %s" % (dictionary.GetBlock(2).GetDimensions(), expected))
+arrays, scores, kept, reasons, out, _ = auto_with_seeds("NoisySpiral", "Cheapest models")
+T.check(kept == ["FB"] and out.GetFieldData().GetAbstractArray("AutoLevelResolution") is None,
+        "NoisySpiral: the bank alone, no resolution: %s %s" % (kept, reasons))
+with T.ErrorCatcher() as catcher:
+    unseeded = HierarchicalCSCFeatures(Input=FilterBankFeatures(Input=scene), Auto="Cheapest models")
+    unseeded.UpdatePipeline()
+T.check("there is no Seeds input: connect the seeds the Forest Classifier trains on, or set Auto to 1" in catcher.text(),
+        "Cheapest models without seeds should be refused: " + catcher.text())
+print("Auto Cheapest models: resolution from the validation score, the properties' model, refused without seeds")
