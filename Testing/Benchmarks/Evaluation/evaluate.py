@@ -9,7 +9,9 @@ CSC Auto with the seeds on its Seeds port, forest NumberOfTrees 0), on every Syn
 paper's ablations (single-scale, multi-scale, hierarchical CSC, with and without blackout; Kniss3)
 on Alphabet and OverlappingAlphabet; the bank, the default pipeline and Auto at 96^3 and noise
 0, 0.35 and 0.7 (group size96); the default pipeline with LevelResolution Full and Pyramid on
-every case of those two (group resolution); CSC's RandomSeed alone on OverlappingAlphabet; and sweeps of
+every case of those two (group resolution); the default pipeline, Auto Model size and Auto Cheapest
+models on the same cases (groups automodels-before and automodels-cheap); CSC's RandomSeed alone
+on OverlappingAlphabet; and sweeps of
 noise, seeded slices, seeds per class and class imbalance with 5 random seeds per point. Each
 main run has a pvbatch process of its own; the seed and stability runs share processes. Writes
 
@@ -26,7 +28,8 @@ RunSpec (the JSON given to run_pipeline.py; a list of them runs in one process):
 Synthetic Scene name, or "file:<name>.vti" in --data-dir), size, noise, scene_seed, method
 (Tzeng11 | Kniss3 | FilterBank | CSC-single | CSC-multiscale | CSC-hierarchical | Bank+CSC |
 Auto), csc {levels, atoms, filter_sizes, blackout, hierarchical, responses, learning_iterations,
-coding_iterations, learning_voxels, tolerance, seed, level_resolution (0 Full, 1 Pyramid); absent
+coding_iterations, learning_voxels, tolerance, seed, level_resolution (0 Full, 1 Pyramid), auto (the
+Auto mode of method Auto, AUTO_MODES; default 1); absent
 keys keep the filter's defaults},
 forest {trees, seed, extra_seeds (more forests on the same features: Dice is their mean), ...},
 seeding {slices, max_per_class, erosion, seed, imbalance, given}, group (which experiment the
@@ -67,6 +70,9 @@ BANK = {"method": "FilterBank"}
 CSC_ALONE = csc_method("CSC-hierarchical")
 DEFAULT = csc_method("Bank+CSC")
 AUTO = csc_method("Auto")
+# Hierarchical CSC Features' Auto values: 0 Off, 1 Model size, 2 Cheapest models
+AUTO_MODES = ["Off", "Model size", "Cheapest models"]
+AUTO_CHEAP = csc_method("Auto", auto=AUTO_MODES.index("Cheapest models"))
 PIPELINES = ["Tzeng11", "FilterBank", "CSC-hierarchical", "Bank+CSC", "Auto"]
 FIXED = ["Tzeng11", "FilterBank", "CSC-hierarchical", "Bank+CSC"]
 SCENES = ["NoisySpiral", "Alphabet", "OverlappingAlphabet", "Tubes", "BallsAndRods", "Textures",
@@ -76,6 +82,8 @@ LARGE_NOISES = [0.0, 0.35, 0.7]
 LARGE_SEED = 5
 RESOLUTIONS = ["Full", "Pyramid"]
 RESOLUTION_MEAN, RESOLUTION_CASE = 0.005, 0.02
+# the groups whose runs train --forest-seeds forests on the same features
+FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "automodels-cheap")
 
 
 def ablations():
@@ -137,6 +145,14 @@ def build_grid(quick, data_dir):
     # every case of the main grid and of size96, the two runs of a case one after the other so
     # that they share the machine's load; the default becomes Pyramid only if its mean Dice is
     # within RESOLUTION_MEAN of Full's and no case is worse by more than RESOLUTION_CASE.
+    def case_spec(group, scene, case_size, noise, seed):
+        spec = {"group": group, "scene": scene, "noise": noise}
+        if scene.startswith("file:"):
+            spec["seeding"] = {"given": True}
+        else:
+            spec.update({"size": case_size, "scene_seed": seed, "seeding": {"seed": seed}})
+        return spec
+
     if not quick:
         cases = [(scene, size, noise, 0) for scene in SCENES for noise in noises]
         cases += [("file:" + name, None, None, 0) for name in ("em-membranes.vti", "flair-lesion.vti")
@@ -144,14 +160,23 @@ def build_grid(quick, data_dir):
         cases += [(scene, 96, noise, LARGE_SEED) for scene in SCENES for noise in LARGE_NOISES]
         for scene, case_size, noise, seed in cases:
             for resolution in RESOLUTIONS:
-                spec = {"group": "resolution", "scene": scene, "noise": noise, "resolution": resolution}
-                if scene.startswith("file:"):
-                    spec["seeding"] = {"given": True}
-                else:
-                    spec.update({"size": case_size, "scene_seed": seed, "seeding": {"seed": seed}})
+                spec = case_spec("resolution", scene, case_size, noise, seed)
+                spec["resolution"] = resolution
                 spec.update(json.loads(json.dumps(csc_method("Bank+CSC", level_resolution=RESOLUTIONS.index(resolution)))))
                 spec["forest"] = {"trees": trees}
                 runs.append(spec)
+
+        # Auto with cheaper models (groups automodels-*), on the same cases: the default pipeline
+        # (the best fixed pipeline on average) and Auto as it was (AUTO_MODES[1]) in one run,
+        # Auto choosing among the cheaper models (AUTO_MODES[2]) in another, so that each can be
+        # run again alone (--only automodels-cheap); the summary compares them from results.json.
+        for scene, case_size, noise, seed in cases:
+            for group, entries in (("automodels-before", (DEFAULT, AUTO)), ("automodels-cheap", (AUTO_CHEAP,))):
+                for m in entries:
+                    spec = case_spec(group, scene, case_size, noise, seed)
+                    spec.update(json.loads(json.dumps(m)))
+                    spec["forest"] = {"trees": trees_of(m, trees)}
+                    runs.append(spec)
 
     # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
     for m in (DEFAULT, CSC_ALONE):
@@ -479,6 +504,70 @@ def resolution_section(ok):
     return lines + [""] + verdicts
 
 
+def auto_models_section(ok):
+    """Auto with cheaper models (groups automodels-*): per case the default pipeline (Full), Auto
+    Model size and Auto Cheapest models, and per group Auto against the default: mean Dice, the
+    worst case, the time ratio (wall, and CPU seconds of all threads, which other jobs' load moves
+    less). Target: within 0.01 mean Dice at no more than half the time."""
+    runs = [r for r in ok if r.get("group", "").startswith("automodels")]
+    columns = [("Bank+CSC", "Bank+CSC (Full)"), (AUTO_MODES[1], "Auto Model size"),
+               (AUTO_MODES[2], "Auto Cheapest models")]
+
+    def column_of(r):
+        if r["method"] == "Bank+CSC":
+            return "Bank+CSC"
+        return AUTO_MODES[r.get("csc", {}).get("auto", 1)]
+
+    table = {((r["scene"], r.get("size"), r["noise"]), column_of(r)): r for r in runs}
+    cases = sorted(set(c for c, _ in table if all((c, k) in table for k, _ in columns)),
+                   key=lambda c: (c[1] == 96, c[0].startswith("file:"), SCENES.index(c[0]) if c[0] in SCENES else 99,
+                                  str(c[2])))
+    if not cases:
+        return []
+
+    def chose(r):
+        if r["csc"]["levels"] == 0:
+            return "bank only"
+        resolution = r.get("auto_level_resolution")
+        return "%dx%d%s" % (r["csc"]["levels"], r["csc"]["atoms"], (" " + resolution[0]) if resolution else "")
+
+    def score(r):
+        values = r.get("auto_feature_scores") or [-1]
+        return "%.3f" % values[0] if values[0] >= 0 else "–"
+
+    lines = ["", "## Auto with cheaper models (mean Dice / seconds, features + forest; Auto's choice; the "
+             "bank's slice-validation score)", "",
+             "| case | %s | score | Model size chose | Cheapest chose | Cheapest − Full |" % " | ".join(l for _, l in columns),
+             "|---|---|---|---|---|---|---|---|"]
+    for c in cases:
+        f, a, b = (table[(c, k)] for k, _ in columns)
+        name = case_name(c[0], c[2]) + ("" if c[1] in (None, 64) else " (%d³)" % c[1])
+        lines.append("| %s | %s | %s | %s | %s | %+.3f |" % (
+            name, " | ".join("%.3f / %.1f" % (r["mean_dice"], r["total_s"]) for r in (f, a, b)), score(a),
+            chose(a), chose(b), b["mean_dice"] - f["mean_dice"]))
+    lines += ["", "| group | Full | Auto Model size | Auto Cheapest models | worst case, Cheapest − Full |",
+              "|---|---|---|---|---|"]
+    for label, subset in (("64³ and real", [c for c in cases if c[1] != 96]), ("96³", [c for c in cases if c[1] == 96]),
+                          ("all", cases)):
+        if not subset:
+            continue
+        full = [table[(c, "Bank+CSC")] for c in subset]
+        cells = ["%.3f" % statistics.mean(r["mean_dice"] for r in full)]
+        for key, _ in columns[1:]:
+            rows = [table[(c, key)] for c in subset]
+            wall = sum(r["total_s"] for r in rows) / sum(r["total_s"] for r in full)
+            cpu = (sum(r["total_cpu_s"] for r in rows) / sum(r["total_cpu_s"] for r in full)
+                   if all("total_cpu_s" in r for r in rows + full) else float("nan"))
+            dice = statistics.mean(r["mean_dice"] for r in rows)
+            cells.append("%.3f (%+.3f), time %.2f, CPU %.2f" % (
+                dice, dice - statistics.mean(r["mean_dice"] for r in full), wall, cpu))
+        worst = min(subset, key=lambda c: table[(c, AUTO_MODES[2])]["mean_dice"] - table[(c, "Bank+CSC")]["mean_dice"])
+        lines.append("| %s (%d) | %s | %s %+.3f |" % (
+            label, len(subset), " | ".join(cells), case_name(worst[0], worst[2]) + ("" if worst[1] != 96 else " (96³)"),
+            table[(worst, AUTO_MODES[2])]["mean_dice"] - table[(worst, "Bank+CSC")]["mean_dice"]))
+    return lines
+
+
 def summary(results, output, quick):
     ok = [r for r in results if "error" not in r]
     lines = ["# SparseVR evaluation%s" % (" (quick mode)" if quick else ""), ""]
@@ -487,10 +576,10 @@ def summary(results, output, quick):
     for r in failed:
         lines.append("- failed: %s %s: %s" % (r.get("scene"), label_of(r), r["error"]))
     lines.append("")
-    forest_seeds = max([r.get("forest_seeds", 1) for r in ok if r.get("group") in ("main", "size96", "resolution")] or [1])
+    forest_seeds = max([r.get("forest_seeds", 1) for r in ok if r.get("group") in FOREST_SEEDED_GROUPS] or [1])
     lines.append("Time: features + forest (train and predict) in seconds, one pvbatch process per run; "
                  "Dice: mean over the classes (Classification Accuracy)" +
-                 (", averaged over %d forest seeds per run of the main grid, size96 and resolution (time: the first forest's)."
+                 (", averaged over %d forest seeds per run of the main grid, size96, resolution and automodels (time: the first forest's)."
                   % forest_seeds
                   if forest_seeds > 1 else ", one forest per run."))
     lines.append("")
@@ -592,6 +681,7 @@ def summary(results, output, quick):
 
     lines += size96_section(ok)
     lines += resolution_section(ok)
+    lines += auto_models_section(ok)
 
     # The paper's ablations (CSC alone, the CSC defaults but for what is ablated).
     ablation_cases = [c for c in cases if c[0] in ABLATION_SCENES]
@@ -670,7 +760,7 @@ def main():
     grid = [s for s in build_grid(args.quick, data_dir) if s["group"].startswith(args.only)]
     if args.forest_seeds > 1:
         for spec in grid:
-            if spec["group"] in ("main", "size96", "resolution"):
+            if spec["group"] in FOREST_SEEDED_GROUPS:
                 spec["forest"]["extra_seeds"] = list(range(1, args.forest_seeds))
     print("evaluate: %d runs" % len(grid))
     results = []

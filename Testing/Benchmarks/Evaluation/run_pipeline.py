@@ -127,7 +127,7 @@ def run(spec):
         if not csc.get("hierarchical", True):
             features.Hierarchical = 0
         if method == "Auto":
-            features.Auto = 1
+            features.Auto = csc.get("auto", 1)  # Hierarchical CSC Features' Auto mode (evaluate.py, AUTO_MODES)
             features.Seeds = seeds
         return features
 
@@ -157,7 +157,8 @@ def run(spec):
         feature_data = features.GetClientSideObject().GetOutputDataObject(0)  # builtin session: no copy
         if method == "Auto":
             for key, name in (("auto_model", "AutoModel"), ("auto_features", "AutoFeatures"),
-                              ("auto_feature_scores", "AutoFeatureScores")):
+                              ("auto_feature_scores", "AutoFeatureScores"),
+                              ("auto_level_resolution", "AutoLevelResolution")):
                 array = feature_data.GetFieldData().GetAbstractArray(name)
                 if array is not None:
                     result[key] = [array.GetVariantValue(i).ToString() if array.IsA("vtkStringArray")
@@ -178,6 +179,7 @@ def run(spec):
     # --- forest -------------------------------------------------------------------------------------
     forest_spec = spec.get("forest", {})
     start = time.perf_counter()
+    cpu_forest = time.process_time()
     forest = ForestClassifier(Input=features, Seeds=seeds)
     forest.NumberOfTrees = forest_spec.get("trees", 100)
     forest.RandomSeed = forest_spec.get("seed", 0)
@@ -187,6 +189,7 @@ def run(spec):
         forest.MinSamplesLeaf = forest_spec["min_samples_leaf"]
     forest.UpdatePipeline()
     timings["forest_s"] = time.perf_counter() - start
+    timings["forest_cpu_s"] = time.process_time() - cpu_forest
     forest_data = servermanager.Fetch(forest)
     for key, name in (("train_s", "TrainSeconds"), ("predict_s", "PredictSeconds"),
                       ("oob_accuracy", "OOBAccuracy"), ("trees_used", "NumberOfTrees")):
@@ -227,6 +230,8 @@ def run(spec):
     result.update({k: round(v, 4) for k, v in timings.items()})
     # what a user waits for once the volume is loaded: features, then the forest (train + predict)
     result["total_s"] = round(timings["feature_s"] + timings["forest_s"], 4)
+    # the same in CPU seconds (all threads): what compares runs made while other jobs load the machine
+    result["total_cpu_s"] = round(timings["feature_cpu_s"] + timings["forest_cpu_s"], 4)
     result["peak_rss_mib"] = round(peak_rss_mib(), 1)
     return result
 
