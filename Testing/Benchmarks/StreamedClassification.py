@@ -1,6 +1,7 @@
 """Filter Bank Features (defaults, 50 arrays) and a Forest Classifier on a Synthetic Scene too
 large for the whole volume's features: the forest streams them in z-slabs (StreamVoxels 0, the
-default, chooses it). Prints the wall time of each stage, the slabs, the process's peak RSS and
+default, chooses it); with --csc-first, Hierarchical CSC Features (defaults) before the bank, which
+then streams from CSC's whole-volume output. Prints the wall time of each stage, the slabs, the process's peak RSS and
 the Dice of each class against the scene's truth; then one more stroke (the seeds change), and
 one z slice through Extract Subset after it. One size per process. Prints figures; not a test.
 
@@ -24,6 +25,9 @@ parser = volume_arguments(__doc__)
 parser.add_argument("--trees", type=int, default=100)
 parser.add_argument("--stream-voxels", type=int, default=0, help="the forest's StreamVoxels (0: its automatic choice)")
 parser.add_argument("--keep-codes", type=int, default=1, help="the forest's KeepStreamedCodes")
+parser.add_argument("--csc-first", action="store_true",
+                    help="Hierarchical CSC Features (defaults) before the bank: CSC codes the whole volume once, "
+                         "the bank streams from it")
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -42,12 +46,17 @@ def timed(what, proxy):
 
 
 dims = dimensions(args.size)
-print("Filter Bank Features + Forest Classifier (%d trees), %s %s, noise %s, StreamVoxels %d, KeepStreamedCodes %d"
-      % (args.trees, args.scene, "x".join(map(str, dims)), args.noise, args.stream_voxels, args.keep_codes))
+print("%sFilter Bank Features + Forest Classifier (%d trees), %s %s, noise %s, StreamVoxels %d, KeepStreamedCodes %d"
+      % ("Hierarchical CSC Features + " if args.csc_first else "", args.trees, args.scene, "x".join(map(str, dims)),
+         args.noise, args.stream_voxels, args.keep_codes))
 scene = SyntheticScene(Scene=args.scene, Dimensions=dims, NoiseLevel=args.noise)
 seeds = SeedsFromLabels(Input=scene)
 timed("scene and seeds (whole volume)", seeds)
-bank = FilterBankFeatures(Input=scene)
+volume = scene
+if args.csc_first:
+    volume = HierarchicalCSCFeatures(Input=scene)
+    timed("CSC features, whole volume", volume)
+bank = FilterBankFeatures(Input=volume)
 forest = ForestClassifier(Input=bank, Seeds=seeds, NumberOfTrees=args.trees, StreamVoxels=args.stream_voxels,
                           KeepStreamedCodes=args.keep_codes)
 total = timed("bank and forest, whole volume", forest)
