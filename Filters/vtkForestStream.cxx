@@ -297,6 +297,7 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
     // bank passes on its input's arrays, whose count no information key gives (Hierarchical CSC
     // Features before the bank: 72 more floats per voxel by default)
     const double measured = DeliveredBytesPerVoxel(features) + static_cast<double>(this->FeatureNames.size());
+    this->AutomaticBudget.available = static_cast<double>(sparsevr::availableMemoryBytes());
     const double codes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
     this->AutomaticBudget.featureBytesPerVoxel = measured;
     this->AutomaticBudget.codes = self->GetKeepStreamedCodes() && codes <= this->AutomaticBudget.available / 3.0 ? codes : 0.0;
@@ -512,6 +513,11 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
   if (this->Step == Steps::Plan)
   {
     this->PredictSeconds = 0.0;
+    // the previous classification's arrays go first, before the plan measures the memory: this
+    // output's reference and the copy ParaView's post filter holds (a re-classified
+    // 1024x1024x256 volume had 6 GB of them counted as taken, and was planned in 3-plane slabs)
+    output->GetPointData()->Initialize();
+    vtkSparseVRDataUtilities::ReleasePostFilterCopies(outputInfo);
     if (!this->Plan(self, features, featuresInfo, seeds, seedsInfo, featuresKey, error))
     {
       this->Stop();
@@ -520,10 +526,6 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
     sparsevr::requireMemory(sparsevr::bytesFor(this->Target.count(), 4 * (this->ClassNames.size() + 3)),
       "The Forest Classifier", "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
       "Ask for less of the volume (Extract Subset) or free memory.");
-    // the previous classification's arrays go first: this output's reference and the copies
-    // ParaView's post filter holds
-    output->GetPointData()->Initialize();
-    vtkSparseVRDataUtilities::ReleasePostFilterCopies(outputInfo);
     this->Out.Allocate(this->Target.count(), this->ClassNames);
     this->Step = Steps::Train;
     this->Next = 0;
