@@ -134,13 +134,18 @@ void pqSparseVRAbortBehavior::clearAbort(pqPipelineSource* source)
   }
 }
 
+bool pqSparseVRAbortBehavior::isAborted(pqPipelineSource* source)
+{
+  vtkSMProxy* proxy = source ? source->getProxy() : nullptr;
+  auto algorithm = vtkAlgorithm::SafeDownCast(proxy ? proxy->GetClientSideObject() : nullptr);
+  return algorithm && algorithm->GetAbortExecute();
+}
+
 QString pqSparseVRAbortBehavior::abortedNotice(pqPipelineSource* source)
 {
   for (pqPipelineSource* s = source; s;)
   {
-    vtkSMProxy* proxy = s->getProxy();
-    auto algorithm = vtkAlgorithm::SafeDownCast(proxy->GetClientSideObject());
-    if (algorithm && algorithm->GetAbortExecute())
+    if (isAborted(s))
     {
       return tr("%1 was aborted: press Apply to run it again.").arg(s->getSMName());
     }
@@ -269,7 +274,7 @@ void pqSparseVRAbortBehavior::ended(vtkObject* algorithm)
   }
 }
 
-bool pqSparseVRAbortBehavior::isAbortButtonEvent(QObject* watched) const
+bool pqSparseVRAbortBehavior::isLetThrough(QObject* watched) const
 {
   if (!this->Internal->AbortButton)
   {
@@ -277,9 +282,11 @@ bool pqSparseVRAbortBehavior::isAbortButtonEvent(QObject* watched) const
     pqProgressWidget* progress = main ? main->findChild<pqProgressWidget*>() : nullptr;
     this->Internal->AbortButton = progress ? progress->abortButton() : nullptr;
   }
+  const QList<QPointer<QObject>>& unblocked =
+    pqApplicationCore::instance()->getProgressManager()->nonBlockableObjects();
   for (QObject* o = watched; o; o = o->parent())
   {
-    if (o == this->Internal->AbortButton)
+    if (o == this->Internal->AbortButton || unblocked.contains(o))
     {
       return true;
     }
@@ -314,7 +321,7 @@ void pqSparseVRAbortBehavior::progressed(vtkObject*)
 bool pqSparseVRAbortBehavior::eventFilter(QObject* watched, QEvent* event)
 {
   if (this->Internal->Pumping && isUserInput(event->type()) && watched->isWidgetType() &&
-    !this->isAbortButtonEvent(watched))
+    !this->isLetThrough(watched))
   {
     return true;
   }
@@ -350,9 +357,9 @@ void pqSparseVRAbortBehavior::updateEnded()
   QTimer::singleShot(0, this, [this, aborted]() {
     for (const auto& source : aborted)
     {
-      if (!source)
+      if (!source || !isAborted(source))
       {
-        continue;
+        continue; // run again already (the live update's restart after a stroke interrupted it)
       }
       source->setModifiedState(pqProxy::MODIFIED);
       this->Internal->Armed.push_back(source);

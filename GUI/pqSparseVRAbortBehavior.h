@@ -7,15 +7,18 @@
  * filter runs, so a click would not even arrive. This behaviour, for SparseVR's sources and
  * filters in a built-in session (where the client holds the VTK algorithms):
  * - enables the button while one of them executes (its StartEvent to its EndEvent);
- * - while it reports progress, lets Qt deliver clicks to the abort button (and only to it:
- *   other input is swallowed, timers do not fire, so no render or second update can start in
- *   the middle of the pipeline), at most every 50 ms;
+ * - while it reports progress, lets Qt deliver clicks to the abort button and to the objects
+ *   pqProgressManager lists as non-blockable (and only to them: other input is swallowed,
+ *   timers do not fire, so no render or second update can start in the middle of the
+ *   pipeline), at most every 50 ms; the painting views are listed while the live update's 3D
+ *   update runs, where pqSparseVRPaintTool holds a press and asks for the abort;
  * - on a click, sets the running algorithm's abort flag: it stops at its next checkpoint with an
  *   empty output and no error, and so do the filters downstream;
  * - keeps the flag set until the user asks for a new run, so that the rest of the aborted update
  *   (other output ports, the views' updates) stops at once too; the aborted filter is then
  *   marked modified, and Apply clears the flag and runs it again (the live update clears it for
- *   the classifiers it re-runs).
+ *   the classifiers it re-runs; a filter whose flag is cleared before control is back in the
+ *   event loop, as after a stroke interrupted the 3D update, is running again and not marked).
  * Client-server sessions keep ParaView's behaviour (the algorithms live on the server).
  */
 
@@ -50,6 +53,9 @@ public:
   /// Clears a flag left by an abort (the panel calls it before re-running a classifier).
   static void clearAbort(pqPipelineSource* source);
 
+  /// Its abort flag is set (an abort that nobody has cleared yet).
+  static bool isAborted(pqPipelineSource* source);
+
   /// "<name> was aborted: press Apply to run it again." for `source` or the first of its
   /// upstream filters whose abort flag is still set; empty when none is.
   static QString abortedNotice(pqPipelineSource* source);
@@ -68,7 +74,8 @@ private:
   void started(vtkObject* algorithm);
   void progressed(vtkObject* algorithm);
   void ended(vtkObject* algorithm);
-  bool isAbortButtonEvent(QObject* watched) const;
+  /// The abort button, a non-blockable object of pqProgressManager, or inside one of them.
+  bool isLetThrough(QObject* watched) const;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -39,6 +39,14 @@ double fieldValue(pqPipelineSource* source, const char* name, double fallback)
   return array ? array->GetComponentRange(0)[0] : fallback;
 }
 
+// The status line's text, in the log as well, for scripts and tests that time the GUI (stderr at
+// verbosity INFO).
+QString logged(const QString& text)
+{
+  vtkLogF(INFO, "SparseVR live update: %s", text.toUtf8().constData());
+  return text;
+}
+
 bool shows(pqView* view, const QList<pqPipelineSource*>& sources)
 {
   for (pqRepresentation* r : view->getRepresentations())
@@ -72,6 +80,10 @@ struct pqSparseVRLiveUpdate::Internals
   bool VolumePending = false;
   int PendingEdits = 0;
   double PendingOverlay = 0; // the last edit's overlay, for the 3D update's summary
+  // a stroke asked to abort the running 3D update; the 3D updates stopped since the last one
+  // that completed (the 3D view shows no classification meanwhile: the forest's output is empty)
+  bool Interrupted = false;
+  int Interruptions = 0;
 };
 
 pqSparseVRLiveUpdate::pqSparseVRLiveUpdate(QObject* parent)
@@ -312,23 +324,52 @@ void pqSparseVRLiveUpdate::classifyVolume()
   }
   // rendering a view updates its representations, which ask the forest for the whole volume
   // (the forest proxy's own update would repeat the last request, the overlay's slice)
+  d.Interrupted = false;
+  Q_EMIT this->volumeUpdateStarted();
   for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
   {
-    if (shows(view, forests))
+    if (shows(view, forests) && !d.Interrupted)
     {
       view->forceRender();
     }
+  }
+  bool aborted = false;
+  for (pqPipelineSource* forest : d.Interrupted ? forests : QList<pqPipelineSource*>())
+  {
+    // stopped for the stroke, which re-runs it: no Apply to ask for (the abort behaviour marks
+    // only what is still aborted once control is back in the event loop)
+    aborted = pqSparseVRAbortBehavior::isAborted(forest) || aborted;
+    pqSparseVRAbortBehavior::clearAbort(forest);
+  }
+  d.Interrupted = false;
+  if (aborted)
+  {
+    // the edits stay pending: the stroke's end starts the pause again, then all of them in one update
+    d.Interruptions += 1;
+    d.Running = false;
+    Q_EMIT this->finished(this->interruptedSummary());
+    Q_EMIT this->volumeUpdateEnded();
+    this->runPending();
+    return;
   }
   d.Last.Forest = step.nsecsElapsed() * 1e-9;
   d.Last.Volume = d.SinceStroke.nsecsElapsed() * 1e-9;
   d.Last.Paused = std::max(0.0, d.Last.Volume - d.Last.Forest);
   d.Last.Edits = d.PendingEdits;
+  d.Last.Interrupted = d.Interruptions;
   d.VolumePending = false;
   d.PendingEdits = 0;
+  d.Interruptions = 0;
   d.SinceStroke.invalidate();
   d.Running = false;
   Q_EMIT this->finished(this->summary(true));
+  Q_EMIT this->volumeUpdateEnded();
   this->runPending();
+}
+
+void pqSparseVRLiveUpdate::volumeUpdateInterrupted()
+{
+  this->Internal->Interrupted = true;
 }
 
 void pqSparseVRLiveUpdate::runPending()
@@ -340,6 +381,12 @@ void pqSparseVRLiveUpdate::runPending()
   }
 }
 
+QString pqSparseVRLiveUpdate::interruptedSummary() const
+{
+  return logged(tr("The 3D view is out of date: a stroke stopped its update, %n edit(s) behind; it is computed "
+                   "again, with every stroke, once painting pauses.", "", this->Internal->PendingEdits));
+}
+
 QString pqSparseVRLiveUpdate::summary(bool volume) const
 {
   const Internals& d = *this->Internal;
@@ -348,20 +395,23 @@ QString pqSparseVRLiveUpdate::summary(bool volume) const
   QString text;
   if (volume)
   {
+    const QString restarted =
+      t.Interrupted > 0 ? tr(" (after %n update(s) stopped by a stroke)", "", t.Interrupted) : QString();
     text = tr("Overlay and 3D view current. 3D view %1 s after the last stroke (its overlay and the pause %2 s, the "
-              "volume predicted and rendered %3 s), %n edit(s) in one update; that edit's overlay %4 s after its stroke.",
+              "volume predicted and rendered %3 s), %n edit(s) in one update%5; that edit's overlay %4 s after its stroke.",
              "", t.Edits)
-             .arg(s(t.Volume), s(t.Paused), s(t.Forest), s(d.PendingOverlay));
+             .arg(s(t.Volume), s(t.Paused), s(t.Forest), s(d.PendingOverlay), restarted);
   }
   else
   {
     const QString panes = t.PaneViews > 0 ? tr(", the Orthographic Slice View's panes %1 s").arg(s(t.Panes)) : QString();
-    text = tr("Overlay current, %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s%4, waiting %5 s); "
-              "the 3D view shows an older classification, %n edit(s) behind: it follows once painting pauses.", "",
-             d.PendingEdits)
-             .arg(s(t.Overlay), s(t.Seeds), s(t.Slice), panes, s(t.Waiting));
+    const QString behind = d.Interruptions > 0
+      ? tr("the 3D view is out of date (its update was stopped by a stroke), %n edit(s) behind: it is computed again "
+           "once painting pauses.", "", d.PendingEdits)
+      : tr("the 3D view shows an older classification, %n edit(s) behind: it follows once painting pauses.", "",
+          d.PendingEdits);
+    text = tr("Overlay current, %1 s after the stroke (seeds %2 s, slice: train, predict, render %3 s%4, waiting %5 s); %6")
+             .arg(s(t.Overlay), s(t.Seeds), s(t.Slice), panes, s(t.Waiting), behind);
   }
-  // in the log as well, for scripts and tests that time the GUI (stderr at verbosity INFO)
-  vtkLogF(INFO, "SparseVR live update: %s", text.toUtf8().constData());
-  return text;
+  return logged(text);
 }

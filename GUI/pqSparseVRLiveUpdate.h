@@ -14,7 +14,11 @@
  *    view). The whole volume's prediction and render (1.2-1.8 s on ct-tooth) ran right after
  *    each stroke's overlay and held the next stroke back; now a stroke, undo or wand begun
  *    before it runs postpones it, and the edits of a burst share one 3D update. Until then the
- *    status line says that the 3D view shows an older classification.
+ *    status line says that the 3D view shows an older classification. A stroke begun while it
+ *    runs stops it (pqSparseVRPaintTool holds the press and asks for the abort between
+ *    volumeUpdateStarted() and volumeUpdateEnded()): the forest's output is left empty, the status
+ *    line says the 3D view is out of date, and the update runs again, with every stroke, once
+ *    painting pauses; it never shows a forest of older strokes over part of the volume.
  * The forest keeps the quantised features, so only training and prediction run. With Live
  * Update off only the seeds are redrawn (and the overlay hidden); classifyNow() classifies on
  * demand, the 3D view at once. Each step reports where its time went, in parts that add up to
@@ -78,6 +82,9 @@ public:
   {
     double Overlay = 0, Waiting = 0, Seeds = 0, Slice = 0, Panes = 0, Volume = 0, Paused = 0, Forest = 0;
     int PaneViews = 0, Edits = 0;
+    /// 3D updates stopped by a stroke before the one that completed (Volume counts from the
+    /// last edit's stroke end all the same).
+    int Interrupted = 0;
     bool Classified = false;
   };
   Timing lastTiming() const;
@@ -86,9 +93,17 @@ public Q_SLOTS:
   /// Runs the classifiers now, whether Live Update is on or not.
   void classifyNow();
 
+  /// A stroke began during the 3D update and asked for its abort: once it has unwound, the
+  /// classifiers' abort is cleared (not left for Apply) and the update waits for the next pause.
+  void volumeUpdateInterrupted();
+
 Q_SIGNALS:
   /// After each step of a run: a sentence for the user (timings, or what is missing).
   void finished(const QString& summary);
+  /// The 3D update begins rendering the views: a stroke from now on interrupts it.
+  void volumeUpdateStarted();
+  /// The 3D update has unwound (completed or aborted): the state is settled, a held stroke may begin.
+  void volumeUpdateEnded();
 
 private:
   void schedule();
@@ -98,6 +113,8 @@ private:
   void classifyVolume();
   void runPending();
   QString summary(bool volume) const;
+  /// The status line after a 3D update a stroke stopped.
+  QString interruptedSummary() const;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -1,12 +1,15 @@
 #include "pqSparseVRPaintTool.h"
 
+#include <QCoreApplication>
 #include <QEvent>
 #include <QKeyEvent>
+#include <QMouseEvent>
 #include <QWidget>
 
 #include "pqSparseVRObserver.h"
 
 #include "pqApplicationCore.h"
+#include "pqProgressManager.h"
 #include "pqRenderView.h"
 #include "pqServerManagerModel.h"
 #include "vtkActor.h"
@@ -28,6 +31,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,6 +64,27 @@ struct pqSparseVRPaintTool::Internals
   vtkNew<vtkPolyDataMapper> FeedbackMapper;
   vtkNew<vtkActor> FeedbackActor;
   vtkWeakPointer<vtkRenderer> FeedbackRenderer;
+
+  // while the 3D update runs: the press that interrupted it and the mouse events after it
+  bool Holding = false;
+  std::vector<std::pair<QPointer<QObject>, std::unique_ptr<QMouseEvent>>> Held;
+  std::vector<QPointer<QWidget>> Unblocked;
+
+  bool isViewWidget(QObject* object) const
+  {
+    for (const auto& v : this->Views)
+    {
+      QWidget* widget = v.first->widget();
+      for (QObject* o = object; widget && o; o = o->parent())
+      {
+        if (o == widget)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
 
   pqView* viewOf(vtkObject* interactor) const
   {
@@ -169,8 +194,84 @@ void pqSparseVRPaintTool::watchViews()
   }
 }
 
+void pqSparseVRPaintTool::setHoldingPresses(bool on)
+{
+  Internals& d = *this->Internal;
+  if (on == d.Holding)
+  {
+    return;
+  }
+  d.Holding = on;
+  pqProgressManager* progress = pqApplicationCore::instance()->getProgressManager();
+  if (on)
+  {
+    for (const auto& v : d.Views)
+    {
+      if (QWidget* widget = v.first->widget())
+      {
+        progress->addNonBlockableObject(widget);
+        d.Unblocked.emplace_back(widget);
+      }
+    }
+    return;
+  }
+  for (const auto& widget : d.Unblocked)
+  {
+    progress->removeNonBlockableObject(widget);
+  }
+  d.Unblocked.clear();
+  // the update has unwound: the held stroke begins now, its events in the order they came
+  auto held = std::move(d.Held);
+  d.Held.clear();
+  for (auto& e : held)
+  {
+    if (e.first)
+    {
+      QCoreApplication::sendEvent(e.first, e.second.get());
+    }
+  }
+}
+
+bool pqSparseVRPaintTool::holdOrDrop(QObject* watched, QEvent* event)
+{
+  Internals& d = *this->Internal;
+  const QEvent::Type type = event->type();
+  const bool mouse = type == QEvent::MouseButtonPress || type == QEvent::MouseButtonRelease ||
+    type == QEvent::MouseButtonDblClick || type == QEvent::MouseMove;
+  if (!d.Holding || !d.isViewWidget(watched))
+  {
+    return false;
+  }
+  if (!mouse)
+  {
+    // keys, the wheel, a context menu on a view would render it in the middle of the update
+    return dynamic_cast<QInputEvent*>(event) != nullptr;
+  }
+  auto m = static_cast<QMouseEvent*>(event);
+  const bool interrupting = d.Held.empty() && type == QEvent::MouseButtonPress && m->button() == Qt::LeftButton &&
+    d.Mode != Navigate && d.Grid.Valid;
+  if (!interrupting && d.Held.empty())
+  {
+    return true; // no stroke begun: the camera waits for the update, as any input does
+  }
+  d.Held.emplace_back(watched, std::unique_ptr<QMouseEvent>(new QMouseEvent(type, m->localPos(), m->windowPos(),
+                                 m->screenPos(), m->button(), m->buttons(), m->modifiers(), m->source())));
+  if (interrupting)
+  {
+    // only the flag is set here: the algorithm stops at its next checkpoint and the update
+    // unwinds; nothing of the pipeline runs inside this progress callback
+    pqApplicationCore::instance()->getProgressManager()->triggerAbort();
+    Q_EMIT this->updateInterrupted();
+  }
+  return true;
+}
+
 bool pqSparseVRPaintTool::eventFilter(QObject* watched, QEvent* event)
 {
+  if (this->holdOrDrop(watched, event))
+  {
+    return true;
+  }
   const QEvent::Type type = event->type();
   if (this->Internal->Mode == Navigate || (type != QEvent::ShortcutOverride && type != QEvent::KeyPress))
   {

@@ -11,6 +11,12 @@
  * In a painting mode, as in ilastik and Slicer, the wheel over a slice and Page Up / Page Down
  * ask for the next or previous slice (Ctrl+wheel still zooms), + / - (or ] / [) for a larger or
  * smaller brush and O to show or hide the prediction overlay: the panel acts on them.
+ *
+ * While the live update's 3D update runs (setHoldingPresses), a left press on a view in a
+ * painting mode stops that update instead of waiting for it: the tool asks ParaView to abort
+ * (pqProgressManager::triggerAbort, which pqSparseVRAbortBehavior acts on), and holds the press
+ * and the mouse events after it until the update has unwound, then delivers them, so the stroke
+ * starts outside the pipeline's progress callback, where the events arrived.
  */
 
 #ifndef pqSparseVRPaintTool_h
@@ -55,6 +61,15 @@ public:
   /// How the outline of the brush is drawn (world radius; a 3D brush is drawn the same).
   void setBrush(double radius, const QColor& color);
 
+  /**
+   * On while an update that a stroke should stop runs (the 3D update): the views' widgets are
+   * pqProgressManager's non-blockable objects, so that their input reaches this tool while the
+   * update reports progress; a left press there in a painting mode triggers the abort and is
+   * held with what follows (other input on the views is dropped, as during any update). Off:
+   * the held events are delivered, in order.
+   */
+  void setHoldingPresses(bool on);
+
 Q_SIGNALS:
   /// A stroke (or a wand click) began on a slice: strokeFinished() follows at the release.
   void strokeStarted();
@@ -70,6 +85,8 @@ Q_SIGNALS:
   void overlayToggled();
   /// Ctrl+Z (redo false) or Ctrl+Shift+Z (redo true) over a view while a painting tool is active.
   void undoRequested(bool redo);
+  /// A press held by setHoldingPresses() asked for the running update's abort.
+  void updateInterrupted();
 
 protected:
   /// Ctrl+Z and Ctrl+Shift+Z over a view in a painting mode: the strokes' undo, not Edit > Undo.
@@ -82,6 +99,8 @@ private Q_SLOTS:
 private:
   void onEvent(vtkObject* interactor, unsigned long event, vtkCommand* command);
   bool onKeyOrWheel(vtkObject* interactor, pqView* view, unsigned long event);
+  /// While holding presses: whether `event` on `watched` is held or dropped (true) or goes on.
+  bool holdOrDrop(QObject* watched, QEvent* event);
   void updateFeedback(bool visible);
 
   struct Internals;

@@ -398,6 +398,10 @@ void pqSparseVRPaintingPanel::constructor()
   QObject::connect(d.Tool, &pqSparseVRPaintTool::overlayToggled, d.ShowPrediction, &QCheckBox::toggle);
   QObject::connect(d.Tool, &pqSparseVRPaintTool::undoRequested, this, [this](bool redo) { redo ? this->redo() : this->undo(); });
   QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, &pqSparseVRPaintingPanel::showStatus);
+  // a stroke begun during the 3D update stops it, and begins once it has unwound
+  QObject::connect(d.Live, &pqSparseVRLiveUpdate::volumeUpdateStarted, d.Tool, [this]() { this->Internal->Tool->setHoldingPresses(true); });
+  QObject::connect(d.Live, &pqSparseVRLiveUpdate::volumeUpdateEnded, d.Tool, [this]() { this->Internal->Tool->setHoldingPresses(false); });
+  QObject::connect(d.Tool, &pqSparseVRPaintTool::updateInterrupted, d.Live, &pqSparseVRLiveUpdate::volumeUpdateInterrupted);
   // a Probabilistic Volume shown, or a class's array made, since the classes were hidden or faded
   QObject::connect(d.Live, &pqSparseVRLiveUpdate::finished, this, [this]() {
     if (!this->Internal->HiddenClasses.isEmpty() || !this->Internal->ClassOpacities.isEmpty())

@@ -183,6 +183,9 @@ sparsevr_add_gui_events_test(PaintingSlicesGUI PaintOnSlices.xml)
 sparsevr_add_gui_events_test(PredictionOverlayGUI PredictionOverlay.xml)
 sparsevr_add_gui_events_test(DeferredVolumeUpdateGUI DeferredVolumeUpdate.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "the 3D view shows an older classification, 4 edit(s) behind" "4 edit(s) in one update")
+sparsevr_add_gui_events_test(InterruptedVolumeUpdateGUI InterruptedVolumeUpdate.xml
+  EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "The 3D view is out of date: a stroke stopped its update"
+  "the 3D view is out of date (its update was stopped by a stroke)" "(after 1 update(s) stopped by a stroke)")
 sparsevr_add_gui_events_test(UndoKeyboardGUI UndoKeyboard.xml)
 sparsevr_add_gui_events_test(RenameCollisionGUI RenameCollision.xml)
 sparsevr_add_gui_events_test(ClassifyBeforeApplyGUI ClassifyBeforeApply.xml)

@@ -23,13 +23,13 @@ def _report(fn):
 
 
 @_report
-def open_volume():
+def open_volume(size=VOLUME_SIZE):
     """What a user starts from: a volume opened in the GUI."""
     from paraview import simple
     import sparsevr_testing as T
 
     T.load_plugin(simple.__dict__)
-    scene = simple.SyntheticScene(Scene="Alphabet", Dimensions=[VOLUME_SIZE] * 3, NoiseLevel=0.2)
+    scene = simple.SyntheticScene(Scene="Alphabet", Dimensions=[size] * 3, NoiseLevel=0.2)
     simple.Show(scene)
     simple.Render()
     sys.__stdout__.write("volume opened\n")

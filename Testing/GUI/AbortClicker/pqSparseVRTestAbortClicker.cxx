@@ -3,8 +3,12 @@
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
+#include "pqDataRepresentation.h"
+#include "pqPipelineSource.h"
 #include "pqProgressManager.h"
 #include "pqProgressWidget.h"
+#include "pqRenderView.h"
+#include "pqServerManagerModel.h"
 #include "pqView.h"
 
 #include <QApplication>
@@ -27,6 +31,10 @@ void pqSparseVRTestAbortClicker::startup()
   auto poll = new QTimer(this);
   QObject::connect(poll, &QTimer::timeout, this, &pqSparseVRTestAbortClicker::typeInView);
   poll->start(100);
+  QObject::connect(pqApplicationCore::instance()->getProgressManager(), &pqProgressManager::progress, this,
+    &pqSparseVRTestAbortClicker::progress);
+  QObject::connect(pqApplicationCore::instance()->getProgressManager(), &pqProgressManager::progress, this,
+    &pqSparseVRTestAbortClicker::strokeOnProgress);
   const QString spec = QString::fromLocal8Bit(std::getenv("SPARSEVR_TEST_CLICK_ABORT"));
   const int colon = spec.lastIndexOf(':');
   if (colon <= 0)
@@ -35,13 +43,54 @@ void pqSparseVRTestAbortClicker::startup()
   }
   this->Filter = spec.left(colon);
   this->Percent = spec.mid(colon + 1).toInt();
-  QObject::connect(pqApplicationCore::instance()->getProgressManager(), &pqProgressManager::progress, this,
-    &pqSparseVRTestAbortClicker::progress);
+}
+
+void pqSparseVRTestAbortClicker::strokeOnProgress(const QString& message, int value)
+{
+  const QStringList spec = QString::fromLocal8Bit(std::getenv("SPARSEVR_TEST_STROKE_ON_PROGRESS")).split(':');
+  if (this->Stroked || spec.size() != 4 || !message.contains(spec[0]) || value < spec[1].toInt())
+  {
+    return;
+  }
+  this->Stroked = true;
+  const QStringList at = spec[3].split(',');
+  pqPipelineSource* source = nullptr;
+  for (pqPipelineSource* s : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqPipelineSource*>())
+  {
+    source = s->getSMName() == spec[2] ? s : source;
+  }
+  QWidget* widget = nullptr;
+  for (pqRenderView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqRenderView*>())
+  {
+    for (pqRepresentation* r : view->getRepresentations())
+    {
+      auto repr = qobject_cast<pqDataRepresentation*>(r);
+      widget = !widget && repr && repr->isVisible() && repr->getInput() == source ? view->widget() : widget;
+    }
+  }
+  if (!widget || at.size() != 4)
+  {
+    std::printf("SPARSEVR-TEST no render view shows %s to stroke in\n", qPrintable(spec[2]));
+    std::fflush(stdout);
+    return;
+  }
+  const auto point = [&](int i) {
+    return widget->mapToGlobal(QPoint(static_cast<int>(at[i].toDouble() * widget->width()),
+      static_cast<int>(at[i + 1].toDouble() * widget->height())));
+  };
+  const QPoint from = point(0), to = point(2);
+  std::printf("SPARSEVR-TEST stroke at %s %d%% from %d %d to %d %d\n", qPrintable(message), value, from.x(), from.y(),
+    to.x(), to.y());
+  std::fflush(stdout);
+  QProcess::startDetached("xdotool",
+    { "mousemove", "--sync", QString::number(from.x()), QString::number(from.y()), "mousedown", "1", "mousemove",
+      QString::number((from.x() + to.x()) / 2), QString::number((from.y() + to.y()) / 2), "mousemove",
+      QString::number(to.x()), QString::number(to.y()), "mouseup", "1" });
 }
 
 void pqSparseVRTestAbortClicker::progress(const QString& message, int value)
 {
-  if (this->Clicked || !message.contains(this->Filter) || value < this->Percent)
+  if (this->Clicked || this->Filter.isEmpty() || !message.contains(this->Filter) || value < this->Percent)
   {
     return;
   }

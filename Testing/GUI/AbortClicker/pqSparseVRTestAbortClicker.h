@@ -15,6 +15,14 @@
  * real X events, which go through Qt's shortcut map as a user's keys do. QtTesting's recorded
  * events are sent straight to a widget: they neither give the focus (Qt gives it for spontaneous
  * presses only) nor pass the shortcut map.
+ *
+ * A stroke while a filter runs (paraview.InterruptedVolumeUpdateGUI): once
+ * SPARSEVR_TEST_STROKE_ON_PROGRESS is set to "<progress text>:<percent>:<source>:<x0>,<y0>,<x1>,<y1>"
+ * (looked for at every progress, so that a harness sets it when the run it aims at is next), the
+ * first time the progress bar shows that text at that percentage or more, it has xdotool press
+ * the left button at (x0, y0) in the render view that shows <source>, move to (x1, y1) and
+ * release: fractions of the view's width and height from its top left corner, as QtTesting's
+ * recorded mouse events. Recorded events cannot do this: their playback waits for the filter.
  */
 
 #ifndef pqSparseVRTestAbortClicker_h
@@ -38,7 +46,11 @@ private Q_SLOTS:
   void typeInView();
 
 private:
+  /// The stroke of SPARSEVR_TEST_STROKE_ON_PROGRESS, when it is due.
+  void strokeOnProgress(const QString& message, int value);
+
   QString Filter;
+  bool Stroked = false;
   int Percent = 101;
   bool Clicked = false;
 };
