@@ -5,6 +5,7 @@
 
 #include "pqApplicationCore.h"
 #include "pqDataRepresentation.h"
+#include "pqObjectBuilder.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
@@ -258,6 +259,35 @@ pqSparseVRSliceOverlay::pqSparseVRSliceOverlay(QObject* parent)
   // the volume shown in an Orthographic Slice View after the classification: its panes too
   QObject::connect(pqApplicationCore::instance()->getServerManagerModel(), &pqServerManagerModel::representationAdded,
     this, [this]() { QTimer::singleShot(0, this, &pqSparseVRSliceOverlay::followOrthographicViews); });
+  // closed (the frame's Close, or Delete from Python: both unregister the view)
+  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(), &pqServerManagerModel::preViewRemoved,
+    this, &pqSparseVRSliceOverlay::removePanes);
+}
+
+void pqSparseVRSliceOverlay::removePanes(pqView* view)
+{
+  Internals& d = *this->Internal;
+  auto panes = std::find_if(
+    d.Orthographic.begin(), d.Orthographic.end(), [view](const Internals::Panes& p) { return p.View == view; });
+  if (panes == d.Orthographic.end())
+  {
+    return;
+  }
+  if (panes->Position)
+  {
+    panes->Position->RemoveObserver(panes->Tag);
+  }
+  const auto subsets = panes->Subsets;
+  d.Orthographic.erase(panes);
+  // the subsets serve that view's panes only; part of the closing's undo set, if any, so that
+  // its Undo brings them back with the view's displays of them
+  for (const auto& subset : subsets)
+  {
+    if (subset)
+    {
+      pqApplicationCore::instance()->getObjectBuilder()->destroy(subset);
+    }
+  }
 }
 
 bool pqSparseVRSliceOverlay::isOrthographicSliceView(vtkSMProxy* view)

@@ -18,7 +18,8 @@
  * with the painted slice. Before, the panes showed the forest's whole output, cut at the slice
  * positions, and so waited for every voxel to be predicted, as the 3D view does. A pane's subset
  * is also cut by the other panes, where it shows as a thin strip of the same prediction, and the
- * view's 3D pane shows the three thin slabs.
+ * view's 3D pane shows the three thin slabs. Closing the view deletes its three subsets (they
+ * stayed in the pipeline browser, still fed by the forest).
  */
 
 #ifndef pqSparseVRSliceOverlay_h
@@ -32,6 +33,7 @@
 
 class pqPipelineSource;
 class pqRenderView;
+class pqView;
 class vtkSMProxy;
 
 class pqSparseVRSliceOverlay : public QObject
@@ -81,6 +83,8 @@ private:
   void followOrthographicViews();
   /// The panes' subsets to their views' slice positions.
   void followPanes();
+  /// `view` is closing: its panes' subsets are deleted.
+  void removePanes(pqView* view);
   void setShown(bool shown);
 
   struct Internals;

@@ -4,7 +4,8 @@
      made more opaque, followed to another slice, and moved with the wheel and Page Down; + grows
      the brush and O hides the overlay; then an Orthographic Slice View shows it in each pane (a subset per
      pane, following the view's slice position), with the same toggle and opacity; Ctrl+Z and Ctrl+Shift+Z over the view undo and redo a stroke; a class hidden and shown with its check box
-     in the class list, and its opacity lowered. Python shell events are the harness
+     in the class list, and its opacity lowered; the Orthographic Slice View closed, its panes' subsets
+     with it. Python shell events are the harness
      (Testing/Python/TestPredictionOverlayGUI.py). -->
 <pqevents>
   <!-- harness: a fixed view size, the Python shell, the volume the user has opened -->
@@ -92,5 +93,7 @@
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 1.0], &quot;all&quot;, False)" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/Classes" command="setCurrent" arguments="1.0" />
   <pqevent object="pqClientMainWindow/pqSparseVRPaintingPanel/Scroll/qt_scrollarea_viewport/Body/ClassBox/ClassOpacity" command="set_double" arguments="0.3" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 0.3], &quot;all&quot;, True); G.passed()" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.check_classes([1.0, 0.3], &quot;all&quot;, True)" />
+  <!-- the Orthographic Slice View closed: its panes' subsets go with it -->
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="G.close_ortho(); G.passed()" />
 </pqevents>

@@ -158,6 +158,28 @@ def show_ortho():
     simple.Render(ortho)
 
 
+@_report
+def close_ortho():
+    """The user closes the Orthographic Slice View: its panes' subsets leave the pipeline with it
+    (they stayed, fed by the forest, in the pipeline browser and the proxy manager); the painted
+    slice's overlay stays."""
+    from paraview import servermanager, simple
+    import sparsevr_testing as T
+
+    ortho = _ortho()
+    T.check(ortho is not None and all(simple.FindSource(name) for name in PANES),
+            "the Orthographic Slice View and its panes' subsets must be there before it closes")
+    simple.Delete(ortho)
+    left = [name for name in PANES if simple.FindSource(name)]
+    T.check(not left, "closing the Orthographic Slice View must delete its panes' subsets: %s remain" % left)
+    pxm = servermanager.ProxyManager()
+    grids = [name for name, proxy in pxm.GetProxiesInGroup("sources").items() if proxy.GetXMLName() == "ExtractGrid"]
+    T.check([name for name, _ in grids] == ["Prediction on the slice"],
+            "only the painted slice's subset must stay in the proxy manager: %s" % grids)
+    sys.__stdout__.write("orthographic view closed: its panes' subsets deleted\n")
+    sys.__stdout__.flush()
+
+
 def _quadrant_differences(view, displays):
     """The mean absolute difference (0-255) between the view's image with `displays` shown and
     hidden, in each quarter of the view (the Orthographic Slice View's four panes)."""
