@@ -344,10 +344,13 @@ void pqSparseVRLiveUpdate::classifyVolume()
   d.Interrupted = false;
   if (aborted)
   {
-    // the edits stay pending: the stroke's end starts the pause again, then all of them in one update
+    // the edits stay pending, all of them in one update once painting pauses: the pause starts
+    // now, and the held press, delivered next, stops it again if it begins a stroke (a press
+    // off the slices paints nothing, and the 3D update then follows after the pause)
     d.Interruptions += 1;
     d.Running = false;
     Q_EMIT this->finished(this->interruptedSummary());
+    this->waitForPause();
     Q_EMIT this->volumeUpdateEnded();
     this->runPending();
     return;
