@@ -10,6 +10,7 @@
 #include "pqRenderView.h"
 #include "pqServerManagerModel.h"
 #include "pqView.h"
+#include "vtkLogger.h"
 
 #include <QApplication>
 #include <QProcess>
@@ -79,9 +80,9 @@ void pqSparseVRTestAbortClicker::strokeOnProgress(const QString& message, int va
       static_cast<int>(at[i + 1].toDouble() * widget->height())));
   };
   const QPoint from = point(0), to = point(2);
-  std::printf("SPARSEVR-TEST stroke at %s %d%% from %d %d to %d %d\n", qPrintable(message), value, from.x(), from.y(),
+  // in the log, whose time stamps the live update's lines share: the press is made from here
+  vtkLogF(INFO, "SPARSEVR-TEST stroke at %s %d%% from %d %d to %d %d", qPrintable(message), value, from.x(), from.y(),
     to.x(), to.y());
-  std::fflush(stdout);
   QProcess::startDetached("xdotool",
     { "mousemove", "--sync", QString::number(from.x()), QString::number(from.y()), "mousedown", "1", "mousemove",
       QString::number((from.x() + to.x()) / 2), QString::number((from.y() + to.y()) / 2), "mousemove",
