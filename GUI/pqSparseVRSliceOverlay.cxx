@@ -64,13 +64,11 @@ std::array<int, 6> sliceExtent(vtkSMProxy* slice)
 }
 
 // The voxels an Orthographic Slice View's pane at `position` shows along its normal `axis`: the
-// voxel plane at or below the position and one plane on each side of it (clamped to the volume),
-// so that the position lies strictly inside. The view cuts each display with a plane at its
-// slice position, interpolating between the planes around it; a plane that is a face of the
-// subset cuts nothing: a subset one voxel thick left every pane empty, and the two planes around
-// the position left the panes empty whenever the position was on a voxel plane. Three planes,
-// not the four used before: the view's cut of each subset (vtkThreeSliceFilter, most of the
-// panes' time) scales with its points.
+// voxel planes before and after the position, and one more on each side (clamped to the volume).
+// The view cuts each display with a plane at its slice position, interpolating between the
+// planes around it; a plane that is a face of the subset cuts nothing: a subset one voxel thick
+// left every pane empty, and one of the two planes around the position left the panes empty
+// whenever the position was on a voxel plane.
 std::array<int, 6> paneExtent(vtkSMProxy* volume, int port, const double position[3], int axis)
 {
   auto source = vtkSMSourceProxy::SafeDownCast(volume);
@@ -89,7 +87,7 @@ std::array<int, 6> paneExtent(vtkSMProxy* volume, int port, const double positio
   const int below = static_cast<int>(std::max(0.0, std::min(static_cast<double>(count), index)));
   std::array<int, 6> voi{ whole[0], whole[1], whole[2], whole[3], whole[4], whole[5] };
   voi[2 * axis] = whole[2 * axis] + std::max(0, below - 1);
-  voi[2 * axis + 1] = whole[2 * axis] + std::min(count, below + 1);
+  voi[2 * axis + 1] = whole[2 * axis] + std::min(count, below + 2);
   return voi;
 }
 

@@ -11,10 +11,9 @@
  * forest cannot classify before), and whenever the toggle is off.
  *
  * Each Orthographic Slice View that shows the volume gets three more subsets, one per 2D pane,
- * kept on the view's SlicePosition (the voxel plane at or below it along the pane's normal and
- * one plane on each side, so that the view's cut at that position, which interpolates between
- * the planes around it, is never on a face of the subset), with the same colours, toggle and
- * opacity: each
+ * kept on the view's SlicePosition (the voxel planes around it along the pane's normal, which the
+ * view's cut at that position interpolates, and one more on each side, so that the position is
+ * never on a face of the subset), with the same colours, toggle and opacity: each
  * pane asks the forest for its own slice, and the live update draws the panes in its first step
  * with the painted slice. Before, the panes showed the forest's whole output, cut at the slice
  * positions, and so waited for every voxel to be predicted, as the 3D view does. A pane's subset
