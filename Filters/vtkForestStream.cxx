@@ -297,7 +297,11 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
     // bank passes on its input's arrays, whose count no information key gives (Hierarchical CSC
     // Features before the bank: 72 more floats per voxel by default)
     const double measured = DeliveredBytesPerVoxel(features) + static_cast<double>(this->FeatureNames.size());
-    this->AutomaticBudget.available = static_cast<double>(sparsevr::availableMemoryBytes());
+    // the memory available now, with the slab the features input holds counted as free: the next
+    // slab replaces it, and the thirds of the plan already allow for two slabs in flight (without
+    // it the first slab of a 1024x1024x256 stream, 2.8 GiB, made the slabs 12 planes, not 17)
+    this->AutomaticBudget.available = static_cast<double>(
+      sparsevr::availableMemoryBytes(static_cast<std::size_t>(features->GetActualMemorySize()) * 1024));
     const double codes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
     this->AutomaticBudget.featureBytesPerVoxel = measured;
     this->AutomaticBudget.codes = self->GetKeepStreamedCodes() && codes <= this->AutomaticBudget.available / 3.0 ? codes : 0.0;

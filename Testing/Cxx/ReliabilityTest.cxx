@@ -104,6 +104,8 @@ TEST(Memory, GuardRefusesWithTheEstimateAndWhatIsAvailable)
 {
   setenv("SPARSEVR_MEMORY_LIMIT", "1M", 1);
   EXPECT_EQ(availableMemoryBytes(), 1024u * 1024u);
+  // memory about to be freed does not raise the environment's limit ...
+  EXPECT_EQ(availableMemoryBytes(std::size_t(1) << 30), 1024u * 1024u);
   const std::string m = errorOf([] { requireMemory(3u << 20, "A filter", "what for", "Do less."); });
   EXPECT_EQ(m, "A filter needs about 3.00 MiB (what for) but only 1.00 MiB of memory is available. Do less.");
   EXPECT_EQ(errorOf([] { requireMemory(512u << 10, "A filter", "", ""); }), "");
@@ -155,6 +157,10 @@ TEST(Memory, LimitParsesUnitsAndNamesWhatItCannotRead)
   const std::size_t unlimited = availableMemoryBytes();
   const std::size_t moved = ignored > unlimited ? ignored - unlimited : unlimited - ignored;
   EXPECT_LT(moved, std::size_t(256) << 20) << ignored << " with the ignored limit, " << unlimited << " without";
+  // ... but counts as available beside the system's MemAvailable
+  const std::size_t freed = availableMemoryBytes(std::size_t(1) << 30) - availableMemoryBytes();
+  EXPECT_GT(freed, std::size_t(768) << 20);
+  EXPECT_LT(freed, std::size_t(1280) << 20);
   EXPECT_EQ(warned,
     "SparseVR warning: SPARSEVR_MEMORY_LIMIT=\"abc\" is ignored: it is not a number. Give bytes, or a number "
     "with K, M, G or T (powers of 1024), e.g. 512M, 1.5G or \"2 T\".\n");

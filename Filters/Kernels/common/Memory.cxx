@@ -136,9 +136,10 @@ std::size_t parseMemoryLimit(const std::string& text, std::string& problem)
   return value >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(value);
 }
 
-std::size_t availableMemoryBytes()
+std::size_t availableMemoryBytes(std::size_t reclaimable)
 {
   std::size_t available = readKiBField("/proc/meminfo", "MemAvailable:");
+  available = available == 0 ? 0 : addBytes(available, reclaimable);
   const std::size_t budget = environmentLimitBytes();
   if (budget > 0 && (available == 0 || budget < available))
   {
@@ -147,7 +148,8 @@ std::size_t availableMemoryBytes()
   const std::size_t limit = cgroupLimitBytes();
   if (limit > 0)
   {
-    const std::size_t used = currentResidentBytes();
+    const std::size_t resident = currentResidentBytes();
+    const std::size_t used = resident > reclaimable ? resident - reclaimable : 0;
     const std::size_t left = limit > used ? limit - used : 0;
     if (available == 0 || left < available)
     {

@@ -12,8 +12,10 @@ namespace sparsevr
 // limit if one applies and by the environment variable SPARSEVR_MEMORY_LIMIT (see
 // parseMemoryLimit: what one filter may allocate on a shared machine, and how tests exercise the
 // guards). A value that is not a size is ignored with a warning on the standard error, once per
-// value. Returns 0 when unknown.
-std::size_t availableMemoryBytes();
+// value. Returns 0 when unknown. `reclaimable`: bytes this process holds that the caller is
+// about to free (they count as available for MemAvailable and a cgroup limit, not beyond the
+// environment's limit, which bounds what a filter allocates whatever is in use).
+std::size_t availableMemoryBytes(std::size_t reclaimable = 0);
 
 // A memory size as SPARSEVR_MEMORY_LIMIT gives it: a number of bytes, optionally followed (spaces
 // allowed) by a unit K, M, G or T, powers of 1024 (KB, KiB, ... and a lone B are accepted too):
