@@ -48,7 +48,8 @@ refused(Scribble(Input=scene, Strokes=[Line()]), "Scribble needs about 256.00 Ki
 refused(IntensityFeatures(Input=scene), "Intensity Features needs about 1.38 MiB")
 refused(HierarchicalCSCFeatures(Input=scene, Levels=1, AtomsPerLevel=4, FilterSizes=[5]),
         "Hierarchical CSC Features needs about", "is available")
-refused(ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=3), "The Forest Classifier needs about")
+refused(ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=3), "The Forest Classifier needs at least",
+        "for 2 classes, the fewest")
 refused(ApplyForest(Input=features, ModelFileName=os.path.join(T.temp_dir(), "memory-guard.svrf")),
         "Apply Forest needs about")
 refused(ClassificationAccuracy(Input=forest), "Classification Accuracy needs about 256.00 KiB")
