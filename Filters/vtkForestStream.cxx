@@ -299,15 +299,20 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
     const double measured = DeliveredBytesPerVoxel(features) + static_cast<double>(this->FeatureNames.size());
     // the memory available now, with the slab the features input holds counted as free: the next
     // slab replaces it, and the thirds of the plan already allow for two slabs in flight (without
-    // it the first slab of a 1024x1024x256 stream, 2.8 GiB, made the slabs 12 planes, not 17)
+    // it the first slab of a 1024x1024x256 stream, 2.8 GiB, made the slabs 12 planes, not 17).
+    // Kept codes of these features are in use already (not counted again); those of other
+    // features are freed when this stream keeps its own
+    const bool codesHeld = !this->Kept.codes.empty() && this->Kept.features == featuresKey && this->Kept.names == this->FeatureNames;
+    const std::size_t staleCodes = !this->Kept.codes.empty() && !codesHeld ? this->Kept.codes.size() : 0;
     this->AutomaticBudget.available = static_cast<double>(
-      sparsevr::availableMemoryBytes(static_cast<std::size_t>(features->GetActualMemorySize()) * 1024));
+      sparsevr::availableMemoryBytes(static_cast<std::size_t>(features->GetActualMemorySize()) * 1024 + staleCodes));
     const double codes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
+    const bool keep = self->GetKeepStreamedCodes() && (codesHeld || codes <= this->AutomaticBudget.available / 3.0);
     this->AutomaticBudget.featureBytesPerVoxel = measured;
-    this->AutomaticBudget.codes = self->GetKeepStreamedCodes() && codes <= this->AutomaticBudget.available / 3.0 ? codes : 0.0;
+    this->AutomaticBudget.codes = keep && !codesHeld ? codes : 0.0;
     this->AutomaticBudget.wholeBytes =
       static_cast<double>(this->Whole.count()) * measured + OutputBytes(this->Whole.count(), this->ClassNames.size());
-    this->CodesBudget = this->AutomaticBudget.codes;
+    this->CodesBudget = keep ? codes : 0.0;
     error = MemoryRefusal(this->AutomaticBudget, this->Whole, this->Target, this->ClassNames.size(), this->ClassNames.size());
     if (!error.empty())
     {
@@ -323,8 +328,7 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
            << (this->Whole.dim(2) + this->Planes - 1) / this->Planes << " slabs, chosen by StreamVoxels 0 for "
            << this->ClassNames.size() << " classes and " << measured
            << " bytes per voxel of arrays and codes; -1 reads the whole volume at once)"
-           << (this->AutomaticBudget.codes > 0.0
-                  ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(this->AutomaticBudget.codes) +
+           << (keep ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(codes) +
                     ") for the next strokes."
                   : ".");
     self->WarnNotice(notice.str());

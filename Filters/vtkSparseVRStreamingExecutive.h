@@ -2,7 +2,8 @@
 // Classifier's slabs). VTK repeats an update while the algorithm leaves CONTINUE_EXECUTING set,
 // and only the algorithm's own REQUEST_DATA clears it; when an input fails mid-stream (a producer
 // refuses a slab, e.g. for memory), that REQUEST_DATA is never called again and the loop spins for
-// ever without asking anyone for anything (measured: pvbatch hung with no CPU spent upstream).
+// ever without asking anyone for anything (pvbatch.ForestStreaming, with a producer that fails
+// on one slab, hung until its 300 s timeout).
 // This executive ends the loop at the first failed iteration, so the update fails with the
 // producer's error and returns; the algorithm continues or restarts its stream at the next
 // update. A vtkPVCompositeDataPipeline, so that ParaView's server manager keeps it (it replaces
