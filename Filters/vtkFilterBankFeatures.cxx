@@ -123,7 +123,11 @@ std::string memoryError(const FilterBankSettings& s, const sparsevr::Extent& who
         << slice.dim(0) << "x" << slice.dim(1) << "x1, needs about " << sparsevr::formatBytes(static_cast<double>(sliceTotal))
         << ")";
   }
-  msg << ".";
+  // the 512^3 default pipeline (bank, then CSC) is refused here: CSC asks its input whole, and
+  // the forest's streaming cannot reach past it; the order that streams is the remedy
+  msg << ". To classify all of it, let a Forest Classifier ask for it: directly after this filter it asks for z-slabs "
+         "that fit (StreamVoxels 0); Hierarchical CSC Features asks for the whole extent, so put it before this filter "
+         "(volume, Hierarchical CSC Features, Filter Bank Features, Forest Classifier).";
   return msg.str();
 }
 } // namespace

@@ -290,7 +290,10 @@ slab = SyntheticScene(Scene="Tubes", Dimensions=[512, 512, 64], NoiseLevel=0.3)
 slab_bank = FilterBankFeatures(Input=slab, Scales=[0.7])
 refused(slab_bank, "Filter Bank Features needs about ", "for this 512x512x64 extent", "Use fewer Scales or feature families",
         "or ask for less of it: an Extract Subset after this filter computes only the extent it asks for (one z slice, "
-        "512x512x1, needs about ")
+        "512x512x1, needs about ",
+        "To classify all of it, let a Forest Classifier ask for it: directly after this filter it asks for z-slabs that "
+        "fit (StreamVoxels 0); Hierarchical CSC Features asks for the whole extent, so put it before this filter (volume, "
+        "Hierarchical CSC Features, Filter Bank Features, Forest Classifier).")
 with T.ErrorCatcher() as catcher:
     slab_slice = servermanager.Fetch(ExtractSubset(Input=slab_bank, VOI=[0, 511, 0, 511, 32, 32]))
     text = catcher.text()
