@@ -30,6 +30,7 @@
 #include "common/Memory.h"
 #include "csc/BlockwiseCoding.h"
 #include "csc/CodingPlan.h"
+#include "csc/FriendlyGrid.h"
 #include "csc/HierarchicalCSC.h"
 #include "csc/ModelChoice.h"
 
@@ -705,6 +706,10 @@ struct vtkHierarchicalCSCFeatures::Run
   sparsevr::Extent DataExtent, Piece, Whole;
   std::vector<float> Converted;
   const float* Data = nullptr;
+  // Boundary Circular on a length that is not FFT-friendly: what this rank codes and holds
+  // before the extension to the friendly grid (csc/FriendlyGrid.h), and the extended input
+  sparsevr::Extent OutputPiece, OutputDataExtent;
+  std::vector<float> Extended;
   vtkDataObject* Given = nullptr;
   vtkFeatureFamilyChoice Family;
   bool ChoosingFamilies = false;
@@ -978,6 +983,63 @@ struct vtkHierarchicalCSCFeatures::Run
     return this->agree(this->Error);
   }
 
+  // Boundary Circular codes periodically over the volume, and a length with a prime factor above
+  // 7 makes every Fourier transform slower (csc/FriendlyGrid.h): the volume is coded extended
+  // past its high faces by its mirror image to FFT-friendly lengths, on every rank alike, and
+  // cropped back in code()
+  bool extendToFriendlyGrid()
+  {
+    this->OutputPiece = this->Piece;
+    this->OutputDataExtent = this->DataExtent;
+    const sparsevr::Extent extended = sparsevr::csc::friendlyCodingExtent(this->Whole);
+    if (this->P.boundary != sparsevr::csc::Boundary::Circular || extended == this->Whole)
+    {
+      return true;
+    }
+    // a rank whose piece is thinner than the band cannot fill it from its own voxels (a few
+    // planes: only many ranks on a small volume); then no rank extends, and the lengths stay
+    if (this->Comm->anyTrue(!sparsevr::csc::holdsMirroredVoxels(this->DataExtent, this->Whole, extended)))
+    {
+      return true;
+    }
+    std::vector<sparsevr::Extent> pieces;
+    for (int r = 0; r < this->Layout.ranks(); ++r)
+    {
+      pieces.push_back(sparsevr::csc::extendAtHighFaces(this->Layout.piece(r), this->Whole, extended));
+    }
+    const sparsevr::Extent data = sparsevr::csc::extendAtHighFaces(this->DataExtent, this->Whole, extended);
+    this->Extended.resize(data.count());
+    sparsevr::csc::mirrorExtend(this->Data, this->DataExtent, this->Whole, extended, this->Extended.data());
+    std::vector<float>().swap(this->Converted);
+    this->Data = this->Extended.data();
+    this->Layout = sparsevr::PieceLayout(extended, pieces, this->Layout.rank());
+    this->Piece = sparsevr::csc::extendAtHighFaces(this->Piece, this->Whole, extended);
+    this->DataExtent = data;
+    this->Whole = extended;
+    return true;
+  }
+
+  // the feature arrays of the extended piece cropped to the output piece, one at a time (the
+  // plan counted one array more for it)
+  void cropToOutputPiece()
+  {
+    if (this->Piece == this->OutputPiece)
+    {
+      return;
+    }
+    for (std::size_t f = 0; f < this->Arrays.size(); ++f)
+    {
+      auto cropped = featureArray(this->Names[f], this->OutputPiece.count(), F->FeatureFolder);
+      sparsevr::csc::copyPart(this->Pointers[f], this->Piece, this->OutputPiece, cropped->GetPointer(0));
+      sparsevr::MappedBuffer::release(cropped->GetPointer(0));
+      this->Arrays[f] = cropped;
+      this->Pointers[f] = cropped->GetPointer(0);
+    }
+    std::vector<float>().swap(this->Extended);
+    this->Piece = this->OutputPiece;
+    this->DataExtent = this->OutputDataExtent;
+  }
+
   // whole-volume coding when one process can hold it, else blocks (or this rank's piece)
   bool plan()
   {
@@ -987,6 +1049,12 @@ struct vtkHierarchicalCSCFeatures::Run
     request.piece = this->Piece;
     request.inputVoxels = static_cast<std::size_t>(this->Input->GetNumberOfPoints());
     request.convertsInput = this->Scalars && this->Scalars->GetDataType() != VTK_FLOAT;
+    if (!this->Extended.empty())
+    {
+      // the extended float copy, and one feature array of the output piece while cropping
+      request.inputVoxels = this->Extended.size() + this->OutputPiece.count();
+      request.convertsInput = true;
+    }
     request.appendPosition = F->AppendPosition;
     request.distributed = this->Distributed;
     request.rank = this->Comm->rank();
@@ -1061,6 +1129,7 @@ struct vtkHierarchicalCSCFeatures::Run
         this->Dictionaries = this->CSC->dictionaries();
         this->Reports = this->CSC->reports();
       }
+      this->cropToOutputPiece();
     }
     catch (const sparsevr::InputError& e)
     {
@@ -1182,8 +1251,8 @@ int vtkHierarchicalCSCFeatures::RequestData(
   {
     return run.Status;
   }
-  // 3. the coding plan and 4. the coding
-  if (!run.plan() || !run.code())
+  // 3. the coding plan and 4. the coding (on FFT-friendly lengths)
+  if (!run.extendToFriendlyGrid() || !run.plan() || !run.code())
   {
     return run.Status;
   }

@@ -95,6 +95,14 @@ def results(ns, model_path):
         arrays, _ = T.gather_point_arrays(pyramid, ["CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled"])
         out.update({prefix + k: v for k, v in arrays.items()})
 
+    # lengths that are not FFT-friendly (26 = 2 x 13, 19, 22 = 2 x 11): every rank codes the
+    # volume extended to 27 x 20 x 24 as one rank does (csc/FriendlyGrid.h), in slabs and in blocks
+    odd = SyntheticScene(Scene="BallsAndRods", Dimensions=[26, 19, 22], NoiseLevel=0.3)
+    for prefix, coding in [("csc_odd_", 0), ("csc_odd_blocks_", 1)]:
+        arrays, _ = T.gather_point_arrays(HierarchicalCSCFeatures(Input=odd, DistributedCoding=coding, **CSC),
+                                          ["CSC_L1_00", "CSC_L2_05"])
+        out.update({prefix + k: v for k, v in arrays.items()})
+
     strokes = [PolyLineSource(Points=[2.0, 5.0, 16.0, 29.0, 5.0, 16.0]),
                PolyLineSource(Points=[16.0, 2.0, 3.0, 16.0, 29.0, 28.0])]
     first = Scribble(Input=scene, Strokes=[strokes[0]], Label=1, BrushRadius=1.5)
@@ -151,6 +159,13 @@ def compare(got, reference):
         for k in ["CSC_L1_00", "CSC_L2_05", "CSC_L2_05_Pooled"]:
             difference = np.abs(got[prefix + k] - reference["csc_pyramid_" + k]).mean() / reference["csc_pyramid_" + k].std()
             print("CSC Pyramid (%s) %s: mean difference %.5f of its spread from one rank's"
+                  % ("blocks" if "blocks" in prefix else "slabs", k, difference))
+            T.check(difference < feature_tolerance, "%s%s: mean difference %.5f of its spread from one rank's" % (prefix, k, difference))
+    # lengths that are not FFT-friendly: N ranks code the same extended volume as one rank
+    for prefix, feature_tolerance in [("csc_odd_", 1e-3), ("csc_odd_blocks_", 0.02)]:
+        for k in ["CSC_L1_00", "CSC_L2_05"]:
+            difference = np.abs(got[prefix + k] - reference["csc_odd_" + k]).mean() / reference["csc_odd_" + k].std()
+            print("CSC on 26x19x22 (%s) %s: mean difference %.5f of its spread from one rank's"
                   % ("blocks" if "blocks" in prefix else "slabs", k, difference))
             T.check(difference < feature_tolerance, "%s%s: mean difference %.5f of its spread from one rank's" % (prefix, k, difference))
 

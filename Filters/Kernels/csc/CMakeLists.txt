@@ -8,6 +8,7 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/DictionaryUpdate.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/FamilyChoice.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/FFT.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/FriendlyGrid.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/HierarchicalCSC.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/LearningMosaic.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/LevelMessages.cxx
