@@ -1,6 +1,7 @@
 #include "common/Errors.h"
 #include "common/FloatSort.h"
 #include "common/Parallel.h"
+#include "common/ProbabilityBytes.h"
 #include "common/Random.h"
 #include "forest/DistributedForest.h"
 #include "forest/FeatureQuantiser.h"
@@ -839,6 +840,50 @@ TEST(Forest, ProbabilitiesAreDistributionsAndSummariesAgree)
       ASSERT_EQ(one[static_cast<std::size_t>(c)], r.probability[static_cast<std::size_t>(c)][v]);
     }
   }
+}
+
+// 8-bit outputs (ProbabilityPrecision 8-bit): each byte is round(255 p) of the float value, and
+// the label, taken from the floats before rounding, is the float prediction's. Near-ties are
+// where a label taken from the bytes would differ: this problem's overlapping classes have many.
+TEST(Forest, ByteOutputsAreTheRoundedFloatsAndTheLabelIsTheFloatArgmax)
+{
+  const Problem p = gaussianProblem(20000, 12, 4, 4, 0.6, 37);
+  ForestParameters params;
+  params.numberOfTrees = 25;
+  const ForestModel model = trainOn(p, p.seeds(7), params);
+  const Prediction floats = predictAll(model, p);
+  std::vector<std::vector<std::uint8_t>> bytes(static_cast<std::size_t>(p.L), std::vector<std::uint8_t>(p.n));
+  std::vector<std::uint8_t> confidence(p.n), uncertainty(p.n);
+  std::vector<int> label(p.n);
+  PredictionOutput out;
+  for (auto& b : bytes)
+  {
+    out.probabilityBytes.push_back(b.data());
+  }
+  out.label = label.data();
+  out.confidenceBytes = confidence.data();
+  out.uncertaintyBytes = uncertainty.data();
+  predict(model, p.codes.data(), p.n, out);
+  std::size_t tiedBytes = 0; // voxels whose two largest bytes are equal
+  for (std::size_t v = 0; v < p.n; ++v)
+  {
+    ASSERT_EQ(label[v], floats.label[v]) << "voxel " << v;
+    std::uint8_t b1 = 0, b2 = 0;
+    for (int c = 0; c < p.L; ++c)
+    {
+      const float q = floats.probability[static_cast<std::size_t>(c)][v];
+      const std::uint8_t b = bytes[static_cast<std::size_t>(c)][v];
+      ASSERT_EQ(b, static_cast<std::uint8_t>(std::lrint(q * 255.0f))) << "voxel " << v << " class " << c;
+      ASSERT_LE(std::fabs(sparsevr::probabilityOfByte(b) - q), 0.5f / 255.0f + 1e-7f);
+      b2 = std::max(b2, std::min(b1, b));
+      b1 = std::max(b1, b);
+    }
+    tiedBytes += b1 == b2 ? 1 : 0;
+    ASSERT_EQ(confidence[v], static_cast<std::uint8_t>(std::lrint(floats.confidence[v] * 255.0f)));
+    ASSERT_EQ(uncertainty[v], static_cast<std::uint8_t>(std::lrint(floats.uncertainty[v] * 255.0f)));
+  }
+  // the case the label must not be taken from the bytes: it is present in this problem
+  EXPECT_GT(tiedBytes, 0u);
 }
 
 // A forest built by hand, of shapes training rarely grows: every tree has a spine of splits to

@@ -2,6 +2,7 @@
 
 #include "common/Errors.h"
 #include "common/Parallel.h"
+#include "common/ProbabilityBytes.h"
 
 #include <algorithm>
 #ifdef __SSE2__
@@ -370,7 +371,8 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
   {
     throw InputError("The forest has no trees or no classes; train it first.");
   }
-  if (!out.probability.empty() && out.probability.size() != static_cast<std::size_t>(L))
+  if ((!out.probability.empty() && out.probability.size() != static_cast<std::size_t>(L)) ||
+    (!out.probabilityBytes.empty() && out.probabilityBytes.size() != static_cast<std::size_t>(L)))
   {
     throw InputError("internal: one probability array per class is needed");
   }
@@ -471,17 +473,33 @@ void predict(const ForestModel& model, const std::uint8_t* codes, std::size_t n,
               }
             }
           }
+          for (std::size_t c = 0; c < out.probabilityBytes.size(); ++c)
+          {
+            if (std::uint8_t* dst = out.probabilityBytes[c])
+            {
+              dst[v] = probabilityByte(a[c]);
+            }
+          }
           if (out.label)
           {
             out.label[v] = first + 1;
           }
+          const float uncertainty = 1.0f - (p1 - p2);
           if (out.confidence)
           {
             out.confidence[v] = p1;
           }
           if (out.uncertainty)
           {
-            out.uncertainty[v] = 1.0f - (p1 - p2);
+            out.uncertainty[v] = uncertainty;
+          }
+          if (out.confidenceBytes)
+          {
+            out.confidenceBytes[v] = probabilityByte(p1);
+          }
+          if (out.uncertaintyBytes)
+          {
+            out.uncertaintyBytes[v] = probabilityByte(uncertainty);
           }
         }
       }

@@ -87,13 +87,18 @@ struct ForestModel
 };
 
 // Where prediction writes: one array of probabilities per class (may be null to skip), and the
-// per-voxel summaries; every pointer may be null.
+// per-voxel summaries; every pointer may be null. The probabilities, confidence and uncertainty
+// go to the float arrays or to the byte arrays (common/ProbabilityBytes.h: round(255 p)), or both;
+// the label is the float argmax in either case, taken before any value is rounded.
 struct PredictionOutput
 {
   std::vector<float*> probability;
   int* label = nullptr;         // most probable class, 1..L
   float* confidence = nullptr;  // its probability
   float* uncertainty = nullptr; // 1 - (p_first - p_second)
+  std::vector<std::uint8_t*> probabilityBytes;
+  std::uint8_t* confidenceBytes = nullptr;
+  std::uint8_t* uncertaintyBytes = nullptr;
 };
 
 /**
