@@ -5,6 +5,7 @@
 #include "common/Parallel.h"
 #include "common/Random.h"
 #include "common/ClassNames.h"
+#include "common/ProbabilityBytes.h"
 #include "compositor/ClassDefaults.h"
 #include "compositor/ProbabilisticCompositor.h"
 
@@ -270,6 +271,73 @@ TEST(ProbabilisticCompositor, SameBytesForAnyThreadCount)
     two = compose(vol, tables, nullptr, o);
   }
   EXPECT_EQ(one, two);
+}
+
+// The Forest Classifier's 8-bit probabilities (round(255 p)) composed in place give exactly the
+// bytes of composing the floats b / 255 they stand for: every option, computed and given
+// uncertainty, the SIMD groups and the scalar tail (a count not a multiple of 4), and the
+// returned range.
+TEST(ProbabilisticCompositor, BytesComposeAsTheFloatsTheyStandFor)
+{
+  Rng rng(29);
+  const std::size_t count = 20003;
+  const std::size_t classes = 5;
+  const Volume vol = randomProbabilities(classes, count, 21);
+  std::vector<std::vector<std::uint8_t>> bytes(classes, std::vector<std::uint8_t>(count));
+  Volume asFloats;
+  asFloats.probabilities.assign(classes, std::vector<float>(count));
+  for (std::size_t n = 0; n < classes; ++n)
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      bytes[n][i] = probabilityByte(vol.probabilities[n][i]);
+      asFloats.probabilities[n][i] = static_cast<float>(bytes[n][i]) / 255.0f;
+    }
+  std::vector<std::uint8_t> uncertaintyBytes(count);
+  std::vector<float> uncertaintyFloats(count);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    uncertaintyBytes[i] = static_cast<std::uint8_t>(rng.below(256));
+    uncertaintyFloats[i] = static_cast<float>(uncertaintyBytes[i]) / 255.0f;
+  }
+  std::vector<const std::uint8_t*> pointers;
+  for (const auto& b : bytes)
+    pointers.push_back(b.data());
+  std::vector<ClassTable> tables;
+  for (std::size_t n = 0; n < classes; ++n)
+    tables.push_back(randomTable(rng, n == 0 ? 2 : 1024));
+  std::size_t differentFromFloat = 0; // the quantisation shows against the unrounded floats
+  for (bool weighted : { false, true })
+    for (auto display : { UncertaintyDisplay::Off, UncertaintyDisplay::Fade, UncertaintyDisplay::Desaturate })
+      for (bool given : { false, true })
+      {
+        CompositionOptions o;
+        o.opacityWeightedColor = weighted;
+        o.uncertaintyDisplay = display;
+        o.uncertaintyStrength = 0.7f;
+        std::vector<std::uint8_t> fromBytes(4 * count), fromFloats(4 * count);
+        const ComposedRange byteRange = composeRGBA(
+          pointers, count, tables, given ? uncertaintyBytes.data() : nullptr, o, fromBytes.data());
+        const ComposedRange floatRange = composeRGBA(asFloats.pointers(), count, tables,
+          given ? uncertaintyFloats.data() : nullptr, o, fromFloats.data());
+        ASSERT_EQ(fromBytes, fromFloats) << "weighted " << weighted << " display " << static_cast<int>(display)
+                                         << (given ? " given" : " computed") << " uncertainty";
+        EXPECT_EQ(byteRange.min, floatRange.min);
+        EXPECT_EQ(byteRange.max, floatRange.max);
+        differentFromFloat += fromBytes != compose(vol, tables, nullptr, o) ? 1 : 0;
+      }
+  EXPECT_GT(differentFromFloat, 0u);
+}
+
+TEST(ProbabilityCheck, BytesAreCheckedAsTheFloatsTheyStandFor)
+{
+  // 3 classes of 1/3 each: 85 + 85 + 85 = 255, exact; 0.5/0.25/0.25 rounds to 128 + 64 + 64 = 256,
+  // off 1 by 1/255, inside 3 * 0.5/255
+  std::vector<std::uint8_t> a = { 85, 128, 0 }, b = { 85, 64, 0 }, c = { 85, 64, 100 };
+  const ProbabilityCheck check = checkProbabilities({ a.data(), b.data(), c.data() }, 3, 1.5 / 255.0);
+  EXPECT_TRUE(check.valuesInRange());
+  EXPECT_EQ(check.sumOff, 1u); // the third voxel sums to 100/255
+  EXPECT_EQ(check.worstSumVoxel, 2u);
+  EXPECT_NEAR(check.worstSum, 100.0 / 255.0, 1e-6);
 }
 
 TEST(ProbabilisticCompositor, ReturnsTheByteRangeOfEachComponent)

@@ -1,9 +1,11 @@
 #include "compositor/ProbabilisticCompositor.h"
 
 #include "common/Errors.h"
+#include "common/ProbabilityBytes.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #if defined(__SSE2__)
@@ -75,6 +77,43 @@ inline const float* entry(const PreparedTable& table, float p)
   return table.entries.data() + 8 * static_cast<std::size_t>(static_cast<int>(p * table.scale));
 }
 
+// Where the composition reads a voxel's probabilities and uncertainty: float arrays, or bytes
+// (common/ProbabilityBytes.h) turned into the float they stand for by the same expression for
+// one voxel and for four, so that both paths, and composing from bytes and from those floats,
+// give the same RGBA bytes. Nothing else of the composition depends on the source.
+struct FloatSource
+{
+  const std::vector<const float*>& probabilities;
+  const float* uncertainties;
+
+  float probability(std::size_t n, std::size_t v) const { return this->probabilities[n][v]; }
+  float uncertainty(std::size_t v) const { return this->uncertainties[v]; }
+#if defined(__SSE2__)
+  __m128 four(std::size_t n, std::size_t v) const { return _mm_loadu_ps(this->probabilities[n] + v); }
+#endif
+};
+
+struct ByteSource
+{
+  const std::vector<const std::uint8_t*>& probabilities;
+  const std::uint8_t* uncertainties;
+
+  float probability(std::size_t n, std::size_t v) const { return probabilityOfByte(this->probabilities[n][v]); }
+  float uncertainty(std::size_t v) const { return probabilityOfByte(this->uncertainties[v]); }
+#if defined(__SSE2__)
+  __m128 four(std::size_t n, std::size_t v) const
+  {
+    // 4 bytes widened to 4 ints, then float(b) / 255 as probabilityOfByte (division is
+    // correctly rounded in SSE as in scalar code)
+    std::int32_t word;
+    std::memcpy(&word, this->probabilities[n] + v, 4);
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i ints = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(word), zero), zero);
+    return _mm_div_ps(_mm_cvtepi32_ps(ints), _mm_set1_ps(255.0f));
+  }
+#endif
+};
+
 // Uncertainty display and 8-bit conversion of one voxel; shared by the SIMD and scalar paths so
 // that both round identically.
 inline void finishVoxel(float color[4], float u, const CompositionOptions& options,
@@ -104,17 +143,16 @@ inline void finishVoxel(float color[4], float u, const CompositionOptions& optio
 }
 
 // One voxel, plain C++: the reference path, also used for the last count % 4 voxels.
-template <bool OpacityWeighted, bool ComputedUncertainty>
-void composeVoxel(const std::vector<const float*>& probabilities,
-  const std::vector<PreparedTable>& tables, const float* uncertainty,
+template <bool OpacityWeighted, bool ComputedUncertainty, class Source>
+void composeVoxel(const Source& source, const std::vector<PreparedTable>& tables,
   const CompositionOptions& options, float strength, std::size_t v, std::uint8_t* out)
 {
   float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; // Eq. 8 colour and Eq. 9 alpha
   float weightedColor[3] = { 0.0f, 0.0f, 0.0f }; // sum TC * TA * p
   float first = 0.0f, second = 0.0f;
-  for (std::size_t n = 0; n < probabilities.size(); ++n)
+  for (std::size_t n = 0; n < tables.size(); ++n)
   {
-    const float p = clamp01(probabilities[n][v]);
+    const float p = clamp01(source.probability(n, v));
     if (ComputedUncertainty)
     {
       second = std::max(second, std::min(first, p));
@@ -150,7 +188,7 @@ void composeVoxel(const std::vector<const float*>& probabilities,
   float u = 0.0f;
   if (options.uncertaintyDisplay != UncertaintyDisplay::Off)
   {
-    u = ComputedUncertainty ? 1.0f - (first - second) : clamp01(uncertainty[v]);
+    u = ComputedUncertainty ? 1.0f - (first - second) : clamp01(source.uncertainty(v));
   }
   finishVoxel(color, u, options, strength, out);
 }
@@ -175,9 +213,8 @@ inline void accumulate(const float* e, __m128 p, __m128 acc[4], __m128 weighted[
 // fraction are computed 4-wide, and each voxel's RGBA is one 4-wide register. A class that is
 // exactly 0 in all four voxels (most classes, away from their own region) is skipped. The
 // arithmetic is the scalar path's, operation for operation, so both give the same bytes.
-template <bool OpacityWeighted, bool ComputedUncertainty>
-void composeFour(const std::vector<const float*>& probabilities,
-  const std::vector<PreparedTable>& tables, const float* uncertainty,
+template <bool OpacityWeighted, bool ComputedUncertainty, class Source>
+void composeFour(const Source& source, const std::vector<PreparedTable>& tables,
   const CompositionOptions& options, float strength, std::size_t v, std::uint8_t* out)
 {
   const __m128 zero = _mm_setzero_ps();
@@ -185,10 +222,10 @@ void composeFour(const std::vector<const float*>& probabilities,
   __m128 acc[4] = { zero, zero, zero, zero };
   __m128 weighted[4] = { zero, zero, zero, zero };
   __m128 first = zero, second = zero;
-  for (std::size_t n = 0; n < probabilities.size(); ++n)
+  for (std::size_t n = 0; n < tables.size(); ++n)
   {
     // max(NaN, 0) is 0 (SSE returns the second operand), as clamp01 does
-    const __m128 p = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(probabilities[n] + v), zero), one);
+    const __m128 p = _mm_min_ps(_mm_max_ps(source.four(n, v), zero), one);
     if (ComputedUncertainty)
     {
       second = _mm_max_ps(second, _mm_min_ps(first, p));
@@ -243,16 +280,15 @@ void composeFour(const std::vector<const float*>& probabilities,
     float u = us[k];
     if (!ComputedUncertainty && options.uncertaintyDisplay != UncertaintyDisplay::Off)
     {
-      u = clamp01(uncertainty[v + k]);
+      u = clamp01(source.uncertainty(v + k));
     }
     finishVoxel(color, u, options, strength, out + 4 * k);
   }
 }
 #endif
 
-template <bool OpacityWeighted, bool ComputedUncertainty>
-ComposedRange composeRange(const std::vector<const float*>& probabilities,
-  const std::vector<PreparedTable>& tables, const float* uncertainty,
+template <bool OpacityWeighted, bool ComputedUncertainty, class Source>
+ComposedRange composeRange(const Source& source, const std::vector<PreparedTable>& tables,
   const CompositionOptions& options, std::uint8_t* rgba, std::size_t count)
 {
   const float strength = clamp01(options.uncertaintyStrength);
@@ -277,8 +313,7 @@ ComposedRange composeRange(const std::vector<const float*>& probabilities,
     for (long long g = 0; g < static_cast<long long>(groups); ++g)
     {
       const std::size_t v = 4 * static_cast<std::size_t>(g);
-      composeFour<OpacityWeighted, ComputedUncertainty>(
-        probabilities, tables, uncertainty, options, strength, v, rgba + 4 * v);
+      composeFour<OpacityWeighted, ComputedUncertainty>(source, tables, options, strength, v, rgba + 4 * v);
       const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba + 4 * v));
       lo = _mm_min_epu8(lo, bytes);
       hi = _mm_max_epu8(hi, bytes);
@@ -312,8 +347,7 @@ ComposedRange composeRange(const std::vector<const float*>& probabilities,
     for (long long i = 0; i < remaining; ++i)
     {
       const std::size_t v = first + static_cast<std::size_t>(i);
-      composeVoxel<OpacityWeighted, ComputedUncertainty>(
-        probabilities, tables, uncertainty, options, strength, v, rgba + 4 * v);
+      composeVoxel<OpacityWeighted, ComputedUncertainty>(source, tables, options, strength, v, rgba + 4 * v);
       for (int c = 0; c < 4; ++c)
       {
         local.min[c] = std::min(local.min[c], rgba[4 * v + c]);
@@ -330,11 +364,10 @@ ComposedRange composeRange(const std::vector<const float*>& probabilities,
   return range;
 }
 
-} // namespace
-
-ComposedRange composeRGBA(const std::vector<const float*>& probabilities, std::size_t count,
-  const std::vector<ClassTable>& tables, const float* uncertainty,
-  const CompositionOptions& options, std::uint8_t* rgba)
+// The tables prepared for composition; throws InputError on what composeRGBA refuses.
+template <class T>
+std::vector<PreparedTable> prepareTables(
+  const std::vector<const T*>& probabilities, std::size_t count, const std::vector<ClassTable>& tables)
 {
   if (probabilities.size() != tables.size())
   {
@@ -361,27 +394,50 @@ ComposedRange composeRGBA(const std::vector<const float*>& probabilities, std::s
     }
     prepared.push_back(prepare(tables[n]));
   }
-  const bool computeUncertainty =
-    options.uncertaintyDisplay != UncertaintyDisplay::Off && uncertainty == nullptr;
-  if (options.opacityWeightedColor)
-  {
-    return computeUncertainty
-      ? composeRange<true, true>(probabilities, prepared, uncertainty, options, rgba, count)
-      : composeRange<true, false>(probabilities, prepared, uncertainty, options, rgba, count);
-  }
-  return computeUncertainty
-    ? composeRange<false, true>(probabilities, prepared, uncertainty, options, rgba, count)
-    : composeRange<false, false>(probabilities, prepared, uncertainty, options, rgba, count);
+  return prepared;
 }
 
-ProbabilityCheck checkProbabilities(
-  const std::vector<const float*>& probabilities, std::size_t count, double tolerance)
+template <class Source>
+ComposedRange composeFrom(const Source& source, bool haveUncertainty, std::size_t count,
+  const std::vector<PreparedTable>& prepared, const CompositionOptions& options, std::uint8_t* rgba)
+{
+  const bool computeUncertainty = options.uncertaintyDisplay != UncertaintyDisplay::Off && !haveUncertainty;
+  if (options.opacityWeightedColor)
+  {
+    return computeUncertainty ? composeRange<true, true>(source, prepared, options, rgba, count)
+                              : composeRange<true, false>(source, prepared, options, rgba, count);
+  }
+  return computeUncertainty ? composeRange<false, true>(source, prepared, options, rgba, count)
+                            : composeRange<false, false>(source, prepared, options, rgba, count);
+}
+
+} // namespace
+
+ComposedRange composeRGBA(const std::vector<const float*>& probabilities, std::size_t count,
+  const std::vector<ClassTable>& tables, const float* uncertainty,
+  const CompositionOptions& options, std::uint8_t* rgba)
+{
+  const std::vector<PreparedTable> prepared = prepareTables(probabilities, count, tables);
+  return composeFrom(FloatSource{ probabilities, uncertainty }, uncertainty != nullptr, count, prepared, options, rgba);
+}
+
+ComposedRange composeRGBA(const std::vector<const std::uint8_t*>& probabilities, std::size_t count,
+  const std::vector<ClassTable>& tables, const std::uint8_t* uncertainty,
+  const CompositionOptions& options, std::uint8_t* rgba)
+{
+  const std::vector<PreparedTable> prepared = prepareTables(probabilities, count, tables);
+  return composeFrom(ByteSource{ probabilities, uncertainty }, uncertainty != nullptr, count, prepared, options, rgba);
+}
+
+namespace
+{
+template <class Source>
+ProbabilityCheck checkFrom(const Source& source, std::size_t classes, std::size_t count, double tolerance)
 {
   // Fixed chunks merged in chunk order keep "first" and "worst" independent of the thread count.
   constexpr std::size_t chunk = 1 << 15;
   const std::size_t chunks = (count + chunk - 1) / chunk;
   std::vector<ProbabilityCheck> partial(chunks);
-  const std::size_t classes = probabilities.size();
 
 #pragma omp parallel for schedule(static)
   for (long long k = 0; k < static_cast<long long>(chunks); ++k)
@@ -395,7 +451,7 @@ ProbabilityCheck checkProbabilities(
       double sum = 0.0;
       for (std::size_t n = 0; n < classes; ++n)
       {
-        const float p = probabilities[n][v];
+        const float p = source.probability(n, v);
         if (!(p >= -tolerance && p <= 1.0 + tolerance)) // also catches NaN
         {
           if (r.outOfRange == 0)
@@ -448,6 +504,19 @@ ProbabilityCheck checkProbabilities(
     total.sumOff += r.sumOff;
   }
   return total;
+}
+} // namespace
+
+ProbabilityCheck checkProbabilities(
+  const std::vector<const float*>& probabilities, std::size_t count, double tolerance)
+{
+  return checkFrom(FloatSource{ probabilities, nullptr }, probabilities.size(), count, tolerance);
+}
+
+ProbabilityCheck checkProbabilities(
+  const std::vector<const std::uint8_t*>& probabilities, std::size_t count, double tolerance)
+{
+  return checkFrom(ByteSource{ probabilities, nullptr }, probabilities.size(), count, tolerance);
 }
 
 } // namespace compositor

@@ -76,6 +76,16 @@ ComposedRange composeRGBA(const std::vector<const float*>& probabilities, std::s
   const std::vector<ClassTable>& tables, const float* uncertainty,
   const CompositionOptions& options, std::uint8_t* rgba);
 
+/**
+ * The same from 8-bit probabilities and uncertainty (the Forest Classifier's ProbabilityPrecision
+ * 8-bit): byte b stands for b / 255 (common/ProbabilityBytes.h), read in place with no float
+ * copy. The RGBA bytes are those composeRGBA gives for the floats probabilityOfByte(b), bit for
+ * bit (the same arithmetic, only the load differs).
+ */
+ComposedRange composeRGBA(const std::vector<const std::uint8_t*>& probabilities, std::size_t count,
+  const std::vector<ClassTable>& tables, const std::uint8_t* uncertainty,
+  const CompositionOptions& options, std::uint8_t* rgba);
+
 // What checkProbabilities found; voxel indices are offsets into the arrays.
 struct ProbabilityCheck
 {
@@ -96,6 +106,11 @@ struct ProbabilityCheck
 // `tolerance`. Parallel; the result is identical for any thread count.
 ProbabilityCheck checkProbabilities(
   const std::vector<const float*>& probabilities, std::size_t count, double tolerance);
+// The same for 8-bit probabilities (b / 255). Their values are in [0, 1] by construction; each
+// is off its float by up to 0.5/255, so a voxel's sum may be off 1 by up to L * 0.5/255 (0.0059
+// for 3 classes, 0.0157 for 8): the caller widens `tolerance` by that.
+ProbabilityCheck checkProbabilities(
+  const std::vector<const std::uint8_t*>& probabilities, std::size_t count, double tolerance);
 
 } // namespace compositor
 } // namespace sparsevr
