@@ -48,6 +48,7 @@ void vtkApplyForest::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ModelFileName: " << this->ModelFileName << "\n";
+  os << indent << "ProbabilityPrecision: " << this->ProbabilityPrecision << "\n";
 }
 
 int vtkApplyForest::RequestData(
@@ -60,7 +61,7 @@ int vtkApplyForest::RequestData(
         !input || !output ? "Apply Forest needs image data (vtkImageData) with feature arrays as input."
           : this->ModelFileName.empty() ? "Apply Forest needs a model file: set ModelFileName to a file the Forest "
                                           "Classifier saved (its ModelFileName)."
-                                        : ""))
+                                        : vtkForestHelpers::CheckPrecision(this->ProbabilityPrecision, "Apply Forest")))
   {
     return vtkSparseVRParallel::Failed(*comm, { output });
   }
@@ -139,7 +140,8 @@ int vtkApplyForest::RequestData(
       }
     }
     vtkForestHelpers::Features features;
-    std::string local;
+    std::string local, precisionNotice;
+    bool bytes = false;
     if (voxels > 0)
     {
       try
@@ -170,13 +172,13 @@ int vtkApplyForest::RequestData(
         {
           throw sparsevr::InputError(local);
         }
-        // memory guard: 8-bit codes per feature, then float probabilities per class, Label,
-        // Confidence and Uncertainty per voxel
-        const std::size_t perVoxel = wanted.size() + 4 * (static_cast<std::size_t>(model.numberOfClasses) + 3);
-        sparsevr::requireMemory(sparsevr::bytesFor(voxels, perVoxel), "Apply Forest",
-          std::to_string(voxels) + " voxels, " + std::to_string(perVoxel) + " bytes each for the 8-bit codes of " +
-            std::to_string(wanted.size()) + " features and the output arrays",
-          "Classify a smaller volume (Extract Subset) or free memory.");
+        // memory guard: 8-bit codes per feature, then the probabilities per class, Label,
+        // Confidence and Uncertainty per voxel (in float or in 8 bits)
+        bytes = vtkForestHelpers::RequireClassificationMemory(this->ProbabilityPrecision, "Apply Forest", voxels,
+          static_cast<std::size_t>(model.numberOfClasses), wanted.size(),
+          std::to_string(voxels) + " voxels: the 8-bit codes of " + std::to_string(wanted.size()) +
+            " features and the output arrays",
+          "Classify a smaller volume (Extract Subset) or free memory.", precisionNotice);
       }
       catch (const sparsevr::InputError& e)
       {
@@ -184,6 +186,8 @@ int vtkApplyForest::RequestData(
       }
     }
     comm->raiseIfAny(local);
+    bytes = comm->anyTrue(bytes); // one precision on every rank
+    vtkSparseVRParallel::Warn(*comm, this, precisionNotice);
     vtkSparseVRParallel::Warn(*comm, this,
       unusedCount ? "The input has " + std::to_string(unusedCount) +
           " feature array(s) the forest was not trained on; they are ignored:" + unused.str() + "."
@@ -218,7 +222,7 @@ int vtkApplyForest::RequestData(
     const auto names = vtkForestHelpers::CompleteClassNames(model.classNames, model.numberOfClasses);
     vtkForestHelpers::Prediction prediction;
     const auto start = std::chrono::steady_clock::now();
-    const auto out = prediction.Allocate(voxels, names);
+    const auto out = prediction.Allocate(voxels, names, bytes);
     if (voxels > 0)
     {
       sparsevr::forest::predict(model, cache.codes.codes.data(), voxels, out, range.sub(0.25, 1.0));

@@ -14,7 +14,8 @@
  * Output: the input plus Probability_<name> per class, Label, Confidence and Uncertainty as
  * the Forest Classifier writes them, and field data LabelNames (the model's), OOBAccuracy,
  * FeatureNames, FeatureImportance, NumberOfTrees, MeanTreeDepth, SeedsPerClass (of training)
- * and PredictSeconds. The model is read again only when the file name or the file's
+ * and PredictSeconds. ProbabilityPrecision as the Forest Classifier's (Float, 8-bit, Automatic:
+ * float where it fits, else 8-bit with a warning). The model is read again only when the file name or the file's
  * modification time changes.
  */
 
@@ -40,6 +41,13 @@ public:
   vtkGetCharFromStdStringMacro(ModelFileName);
   ///@}
 
+  ///@{
+  /// How Probability_<class>, Confidence and Uncertainty are stored, as the Forest
+  /// Classifier's ProbabilityPrecision (vtkForestHelpers::Precision). Default 2 (Automatic).
+  vtkSetMacro(ProbabilityPrecision, int);
+  vtkGetMacro(ProbabilityPrecision, int);
+  ///@}
+
 protected:
   vtkApplyForest();
   ~vtkApplyForest() override;
@@ -47,6 +55,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::string ModelFileName;
+  int ProbabilityPrecision = 2; // vtkForestHelpers::AutomaticPrecision
 
 private:
   vtkApplyForest(const vtkApplyForest&) = delete;

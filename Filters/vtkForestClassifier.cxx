@@ -213,6 +213,7 @@ struct vtkForestClassifier::Cache
   vtkForestHelpers::Prediction prediction;
   std::uint64_t predictionModel = 0, predictionCodes = 0;
   std::vector<std::string> predictionNames;
+  int predictionPrecision = -1; // the ProbabilityPrecision setting it was made with
   std::string savedFile;
   std::uint64_t savedModel = 0;
   std::vector<std::string> savedNames;
@@ -280,6 +281,7 @@ void vtkForestClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ModelFileName: " << this->ModelFileName << "\n";
   os << indent << "StreamVoxels: " << this->StreamVoxels << "\n";
   os << indent << "KeepStreamedCodes: " << this->KeepStreamedCodes << "\n";
+  os << indent << "ProbabilityPrecision: " << this->ProbabilityPrecision << "\n";
 }
 
 int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info)
@@ -320,8 +322,12 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
     return 0; // a producer that computes the whole volume whatever it is asked: nothing to gain
   }
   // the whole-volume path holds the features, their 8-bit codes (a quarter of their floats) and
-  // the classification arrays (about 8 classes and 3 summaries, as the classifier's own guard)
-  const double whole_bytes = static_cast<double>(whole.count()) * (perVoxel * 1.25 + 4.0 * 11.0);
+  // the classification arrays (about 8 classes and 3 summaries, as the classifier's own guard);
+  // with ProbabilityPrecision Automatic in float: where they do not fit, streaming keeps the
+  // float results (bit for bit) before 8 bits are taken
+  const bool wholeBytes = vtkForestHelpers::UsesBytes(this->ProbabilityPrecision, true);
+  const double whole_bytes =
+    static_cast<double>(whole.count()) * (perVoxel * 1.25 + vtkForestHelpers::ClassificationBytesPerVoxel(8, wholeBytes));
   const double available = static_cast<double>(sparsevr::availableMemoryBytes());
   if (available <= 0.0 || whole_bytes <= available)
   {
@@ -341,9 +347,11 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   this->StreamBudget->featureBytesPerVoxel = perVoxel * 1.25;
   this->StreamBudget->available = available;
   this->StreamBudget->wholeBytes = whole_bytes;
-  // not even one plane of features beside the classification of the fewest classes: the
-  // whole-volume path would not fit either, so the features are not asked for, and the refusal
-  // says what would fit (the plan step refuses likewise for the seeds' classes)
+  // not even one plane of features beside the classification of the fewest classes (in 8 bits
+  // when Automatic finds that the float arrays do not fit): the whole-volume path would not fit
+  // either, so the features are not asked for, and the refusal says what would fit (the plan
+  // step refuses likewise for the seeds' classes, and chooses the precision again for them)
+  *this->StreamBudget = vtkForestStream::WithPrecision(*this->StreamBudget, this->ProbabilityPrecision, whole, target, 2);
   this->StreamRefusal = vtkForestStream::MemoryRefusal(*this->StreamBudget, whole, target, 2, 8);
   if (!this->StreamRefusal.empty())
   {
@@ -555,6 +563,12 @@ int vtkForestClassifier::RequestData(
                      "number of voxels per slab.");
     return vtkSparseVRParallel::Failed(*comm, { output });
   }
+  const std::string precisionError = vtkForestHelpers::CheckPrecision(this->ProbabilityPrecision, "The Forest Classifier");
+  if (!precisionError.empty())
+  {
+    vtkErrorMacro(<< precisionError);
+    return vtkSparseVRParallel::Failed(*comm, { output });
+  }
   if (comm->size() > 1 && this->StreamVoxels > 0 && comm->rank() == 0)
   {
     vtkWarningMacro(<< "StreamVoxels " << this->StreamVoxels << " is not used on " << comm->size()
@@ -595,13 +609,14 @@ int vtkForestClassifier::RequestData(
       cache.prediction = vtkForestHelpers::Prediction();
       const std::size_t F = in.features.names.size();
       const std::size_t L = 8; // typical class count, for the estimate only
-      std::string tooLarge;
+      std::string tooLarge, notice;
       try
       {
-        sparsevr::requireMemory(sparsevr::bytesFor(voxels, F + 4 * (L + 4)), "The Forest Classifier",
-          "classifying " + std::to_string(voxels) + " voxels with " + std::to_string(F) +
+        // (the precision is chosen again for the seeds' classes when the arrays are allocated)
+        vtkForestHelpers::RequireClassificationMemory(this->ProbabilityPrecision, "The Forest Classifier", voxels, L,
+          F, "classifying " + std::to_string(voxels) + " voxels with " + std::to_string(F) +
             " features: 8-bit codes and the output arrays",
-          "Use fewer features, a smaller volume (Extract Subset) or free memory.");
+          "Use fewer features, a smaller volume (Extract Subset) or free memory.", notice);
       }
       catch (const sparsevr::InputError& e)
       {
@@ -702,13 +717,36 @@ int vtkForestClassifier::RequestData(
     //    only the part asked for while the whole piece's prediction is not at hand
     const bool predicted = cache.predictionModel == cache.modelGeneration &&
       cache.predictionCodes == cache.codes.generation && cache.predictionNames == classNames &&
-      !cache.prediction.probability.empty();
+      cache.predictionPrecision == this->ProbabilityPrecision && !cache.prediction.probability.empty();
     part = predicted ? sparsevr::Extent() : requestedPart(outputVector->GetInformationObject(0), in.dataExtent, comm->size());
+    // the arrays' precision for the seeds' classes, the same on every rank
+    bool bytes = cache.prediction.bytes;
+    if (!predicted)
+    {
+      cache.prediction = vtkForestHelpers::Prediction();
+      const std::size_t arrays = part.empty() ? voxels : part.count();
+      std::string tooLarge, notice;
+      try
+      {
+        bytes = vtkForestHelpers::RequireClassificationMemory(this->ProbabilityPrecision, "The Forest Classifier",
+          arrays, classNames.size(), 0,
+          "the classification arrays of " + std::to_string(arrays) + " voxels for " + std::to_string(classNames.size()) +
+            " classes",
+          "Ask for less of the volume (Extract Subset) or free memory.", notice);
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        tooLarge = e.what();
+      }
+      comm->raiseIfAny(tooLarge);
+      bytes = comm->anyTrue(bytes);
+      vtkSparseVRParallel::Warn(*comm, this, notice);
+    }
     if (!part.empty())
     {
       const auto start = std::chrono::steady_clock::now();
       const std::vector<std::uint8_t> codes = codesOf(cache.codes.codes.data(), in.dataExtent, part, in.features.names.size());
-      const auto out = partPrediction.Allocate(part.count(), classNames);
+      const auto out = partPrediction.Allocate(part.count(), classNames, bytes);
       sparsevr::forest::predict(*cache.model, codes.data(), part.count(), out, range.sub(0.45, 1.0));
       partPrediction.CacheRanges();
       partPrediction.seconds = secondsSince(start);
@@ -716,15 +754,15 @@ int vtkForestClassifier::RequestData(
     }
     else if (!predicted)
     {
-      cache.prediction = vtkForestHelpers::Prediction();
       const auto start = std::chrono::steady_clock::now();
-      const auto out = cache.prediction.Allocate(voxels, classNames);
+      const auto out = cache.prediction.Allocate(voxels, classNames, bytes);
       sparsevr::forest::predict(*cache.model, cache.codes.codes.data(), voxels, out, range.sub(0.45, 1.0));
       cache.prediction.CacheRanges();
       cache.prediction.seconds = secondsSince(start);
       cache.predictionModel = cache.modelGeneration;
       cache.predictionCodes = cache.codes.generation;
       cache.predictionNames = classNames;
+      cache.predictionPrecision = this->ProbabilityPrecision;
       recomputed[2] = 1;
     }
     error.clear();

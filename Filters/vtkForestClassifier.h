@@ -22,6 +22,12 @@
  * and the Seeds' ClassColors when they have them (the Seed Editor's: the Probabilistic Volume's
  * default class colours).
  *
+ * ProbabilityPrecision: Probability_<class>, Confidence and Uncertainty in float (0), in 8 bits
+ * (1: unsigned char round(255 p), VALUE_SCALE 1/255; the Label, taken from the float
+ * probabilities, is the same) or Automatic (2, the default: float where the float arrays fit,
+ * else 8-bit with a warning naming both sizes). The memory guards and the stream's plan count
+ * the precision chosen.
+ *
  * Caching: the volume's 8-bit feature codes are kept while the feature arrays are the same
  * (pointer and modification time), the trained forest while the codes, seed labels and forest
  * parameters are the same, and the prediction while the forest and codes are. So new strokes
@@ -141,6 +147,15 @@ public:
   vtkBooleanMacro(KeepStreamedCodes, bool);
   ///@}
 
+  ///@{
+  /// How Probability_<class>, Confidence and Uncertainty are stored (vtkForestHelpers::Precision):
+  /// 0 Float, 1 8-bit (unsigned char round(255 p), array information VALUE_SCALE 1/255; Label as
+  /// in float), 2 Automatic (default): float where the float arrays fit in memory (streamed or
+  /// not), else 8-bit, with a warning naming the bytes of both.
+  vtkSetMacro(ProbabilityPrecision, int);
+  vtkGetMacro(ProbabilityPrecision, int);
+  ///@}
+
   /// Drops the cached codes, forest and prediction (they are rebuilt on the next update).
   void ReleaseCaches();
 
@@ -177,6 +192,7 @@ protected:
   int RandomSeed = 0;
   vtkIdType StreamVoxels = 0;
   bool KeepStreamedCodes = true;
+  int ProbabilityPrecision = 2; // vtkForestHelpers::AutomaticPrecision
   std::string ModelFileName;
 
 private:

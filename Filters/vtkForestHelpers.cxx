@@ -15,8 +15,12 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "common/ClassNames.h"
+#include "common/HugePages.h"
+#include "common/Memory.h"
+#include "common/ProbabilityBytes.h"
 #include "common/Random.h"
 #include "forest/ForestTrainer.h"
 
@@ -111,25 +115,136 @@ std::vector<std::string> vtkForestHelpers::CompleteClassNames(const std::vector<
   return sparsevr::uniqueClassNames(names, classes, "class");
 }
 
+std::string vtkForestHelpers::CheckPrecision(int precision, const char* filter)
+{
+  if (precision >= FloatPrecision && precision <= AutomaticPrecision)
+  {
+    return std::string();
+  }
+  return std::string(filter) + ": ProbabilityPrecision " + std::to_string(precision) +
+    " is not valid: 0 (Float), 1 (8-bit) or 2 (Automatic: float where it fits, else 8-bit).";
+}
+
+double vtkForestHelpers::ClassificationBytesPerVoxel(std::size_t classes, bool bytes)
+{
+  // the probabilities, Confidence and Uncertainty in float or in bytes, and the int Label
+  const double value = bytes ? 1.0 : 4.0;
+  return value * static_cast<double>(classes + 2) + 4.0;
+}
+
+std::string vtkForestHelpers::BytePrecisionNotice(
+  const char* filter, std::size_t voxels, std::size_t classes, const std::string& why)
+{
+  const double n = static_cast<double>(voxels);
+  std::ostringstream msg;
+  msg << filter << " stores its classification arrays in 8 bits (ProbabilityPrecision Automatic): in float they "
+      << "would take " << sparsevr::formatBytes(n * ClassificationBytesPerVoxel(classes, false)) << " for "
+      << classes << " classes, in 8 bits they take " << sparsevr::formatBytes(n * ClassificationBytesPerVoxel(classes, true))
+      << ", and " << why << ". Probability_<class>, Confidence and Uncertainty hold round(255 p) (unsigned char, "
+      << "VALUE_SCALE 1/255: p = value/255, within 0.002); Label is unchanged. Free memory for Float, or set "
+      << "ProbabilityPrecision to 8-bit to say so.";
+  return msg.str();
+}
+
+bool vtkForestHelpers::RequireClassificationMemory(int precision, const char* filter, std::size_t voxels,
+  std::size_t classes, std::size_t besidesPerVoxel, const std::string& what, const std::string& advice,
+  std::string& notice)
+{
+  auto need = [&](bool bytes) {
+    return sparsevr::bytesFor(voxels,
+      besidesPerVoxel + static_cast<std::size_t>(ClassificationBytesPerVoxel(classes, bytes)));
+  };
+  const std::size_t available = sparsevr::availableMemoryBytes();
+  const bool floatFits = available == 0 || need(false) <= available;
+  const bool bytes = UsesBytes(precision, floatFits);
+  const std::string precisionText = bytes ? ", the classification arrays in 8 bits" : "";
+  sparsevr::requireMemory(need(bytes), filter, what + precisionText, advice);
+  notice.clear();
+  if (bytes && precision == AutomaticPrecision)
+  {
+    notice = BytePrecisionNotice(filter, voxels, classes,
+      "with them " + what + " would need " + sparsevr::formatBytes(static_cast<double>(need(false))) + " but " +
+        sparsevr::formatBytes(static_cast<double>(available)) + " is available");
+  }
+  return bytes;
+}
+
+namespace
+{
+// Arrays on huge pages, as vtkSparseVRDataUtilities::NewFloatArray: every prediction's arrays
+// are new, and their first touch on 4 KiB pages was a sixth of a streamed classification's time.
+vtkSmartPointer<vtkUnsignedCharArray> newByteArray(const std::string& name, std::size_t tuples)
+{
+  auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  a->SetName(name.c_str());
+  if (tuples > 0)
+  {
+    auto* values = static_cast<unsigned char*>(sparsevr::allocateOnHugePages(tuples));
+    a->SetArray(values, static_cast<vtkIdType>(tuples), 0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+    a->SetArrayFreeFunction(&sparsevr::releaseHugePages);
+  }
+  vtkSparseVRKeys::SetValueScale(a, sparsevr::ProbabilityByteScale);
+  return a;
+}
+
+vtkSmartPointer<vtkDataArray> newValueArray(const std::string& name, std::size_t tuples, bool bytes)
+{
+  if (bytes)
+  {
+    return newByteArray(name, tuples);
+  }
+  return vtkSparseVRDataUtilities::NewFloatArray(name, tuples);
+}
+
+template <class T>
+T* valuesAt(vtkDataArray* array, std::size_t at)
+{
+  return static_cast<T*>(array->GetVoidPointer(0)) + at;
+}
+} // namespace
+
 sparsevr::forest::PredictionOutput vtkForestHelpers::Prediction::Allocate(
-  std::size_t voxels, const std::vector<std::string>& classNames)
+  std::size_t voxels, const std::vector<std::string>& classNames, bool inBytes)
 {
   this->probability.clear();
-  sparsevr::forest::PredictionOutput out;
+  this->bytes = inBytes;
   for (const std::string& name : sparsevr::classArrayNames(classNames, static_cast<int>(classNames.size())))
   {
-    vtkSmartPointer<vtkFloatArray> p = vtkSparseVRDataUtilities::NewFloatArray(name, voxels);
-    out.probability.push_back(p->GetPointer(0));
-    this->probability.emplace_back(p);
+    this->probability.emplace_back(newValueArray(name, voxels, inBytes));
   }
   this->label = vtkSmartPointer<vtkIntArray>::New();
   this->label->SetName(vtkSparseVRDataUtilities::LabelArrayName());
   this->label->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
-  this->confidence = vtkSparseVRDataUtilities::NewFloatArray("Confidence", voxels);
-  this->uncertainty = vtkSparseVRDataUtilities::NewFloatArray("Uncertainty", voxels);
-  out.label = this->label->GetPointer(0);
-  out.confidence = this->confidence->GetPointer(0);
-  out.uncertainty = this->uncertainty->GetPointer(0);
+  this->confidence = newValueArray("Confidence", voxels, inBytes);
+  this->uncertainty = newValueArray("Uncertainty", voxels, inBytes);
+  return this->Output(0);
+}
+
+sparsevr::forest::PredictionOutput vtkForestHelpers::Prediction::Output(std::size_t at) const
+{
+  sparsevr::forest::PredictionOutput out;
+  out.label = this->label->GetPointer(0) + at;
+  for (const auto& p : this->probability)
+  {
+    if (this->bytes)
+    {
+      out.probabilityBytes.push_back(valuesAt<std::uint8_t>(p, at));
+    }
+    else
+    {
+      out.probability.push_back(valuesAt<float>(p, at));
+    }
+  }
+  if (this->bytes)
+  {
+    out.confidenceBytes = valuesAt<std::uint8_t>(this->confidence, at);
+    out.uncertaintyBytes = valuesAt<std::uint8_t>(this->uncertainty, at);
+  }
+  else
+  {
+    out.confidence = valuesAt<float>(this->confidence, at);
+    out.uncertainty = valuesAt<float>(this->uncertainty, at);
+  }
   return out;
 }
 

@@ -80,19 +80,59 @@ public:
   /// where present and not empty, else "class<c>", a repeated name made unique ("same_3").
   static std::vector<std::string> CompleteClassNames(const std::vector<std::string>& names, int classes);
 
+  ///@{
+  /// ProbabilityPrecision of the Forest Classifier and Apply Forest: how Probability_<class>,
+  /// Confidence and Uncertainty are stored (Label is an int in every case). Float: 4 bytes a
+  /// value. 8-bit: unsigned char round(255 p), the array's VALUE_SCALE 1/255
+  /// (common/ProbabilityBytes.h). Automatic: float where the float arrays fit, else 8-bit with
+  /// a warning naming both sizes.
+  enum Precision
+  {
+    FloatPrecision = 0,
+    BytePrecision = 1,
+    AutomaticPrecision = 2
+  };
+  /// Empty when `precision` is one of the three, else the error naming them.
+  static std::string CheckPrecision(int precision, const char* filter);
+  /// Whether `precision` stores bytes, for Automatic given whether the float arrays fit.
+  static bool UsesBytes(int precision, bool floatFits)
+  {
+    return precision == BytePrecision || (precision == AutomaticPrecision && !floatFits);
+  }
+  /// Bytes per voxel of the classification arrays of `classes` classes (probabilities, label,
+  /// confidence, uncertainty) in float or in bytes.
+  static double ClassificationBytesPerVoxel(std::size_t classes, bool bytes);
+  /// The warning of an Automatic precision that chose 8-bit: the float and 8-bit sizes of the
+  /// arrays of `voxels` voxels and `classes` classes, and `why` the float ones do not fit.
+  static std::string BytePrecisionNotice(
+    const char* filter, std::size_t voxels, std::size_t classes, const std::string& why);
+  /// The memory guard of a classification of `voxels` voxels and `classes` classes whose
+  /// allocation also holds `besidesPerVoxel` bytes a voxel (e.g. the features' 8-bit codes):
+  /// returns whether its arrays are bytes (for Automatic: float when those fit, else 8-bit and
+  /// `notice` says so); throws requireMemory's InputError, with `what` and `advice`, naming the
+  /// bytes of the precision chosen, when they do not fit.
+  static bool RequireClassificationMemory(int precision, const char* filter, std::size_t voxels, std::size_t classes,
+    std::size_t besidesPerVoxel, const std::string& what, const std::string& advice, std::string& notice);
+  ///@}
+
   /// The per-voxel results of one prediction, kept so that an execution that changes nothing
   /// the prediction depends on reuses them.
   struct Prediction
   {
-    std::vector<vtkSmartPointer<vtkFloatArray>> probability;
+    // vtkFloatArray, or vtkUnsignedCharArray with VALUE_SCALE 1/255 (bytes)
+    std::vector<vtkSmartPointer<vtkDataArray>> probability;
     vtkSmartPointer<vtkIntArray> label;
-    vtkSmartPointer<vtkFloatArray> confidence;
-    vtkSmartPointer<vtkFloatArray> uncertainty;
+    vtkSmartPointer<vtkDataArray> confidence;
+    vtkSmartPointer<vtkDataArray> uncertainty;
+    bool bytes = false;
     double seconds = 0.0;
 
     /// Allocates the arrays (names from the class names by sparsevr::classArrayNames, the rule the
-    /// Probabilistic Volume finds them by) and returns where predict() writes.
-    sparsevr::forest::PredictionOutput Allocate(std::size_t voxels, const std::vector<std::string>& classNames);
+    /// Probabilistic Volume finds them by), in float or in bytes, and returns where predict() writes.
+    sparsevr::forest::PredictionOutput Allocate(
+      std::size_t voxels, const std::vector<std::string>& classNames, bool bytes);
+    /// Where predict() writes voxels from `at` on.
+    sparsevr::forest::PredictionOutput Output(std::size_t at) const;
     /// Adds the arrays to the output's point data (replacing arrays of the same names).
     void Attach(vtkImageData* output) const;
     /// Caches the arrays' ranges (see vtkSparseVRDataUtilities::ComputeAndCacheRange); call

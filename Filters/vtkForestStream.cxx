@@ -64,33 +64,44 @@ double vtkForestStream::DeliveredBytesPerVoxel(vtkImageData* features)
   return bytes;
 }
 
-double vtkForestStream::OutputBytes(std::size_t voxels, std::size_t classes)
+double vtkForestStream::OutputBytes(std::size_t voxels, std::size_t classes, bool bytes)
 {
-  return static_cast<double>(voxels) * 4.0 * static_cast<double>(classes + 3);
+  return static_cast<double>(voxels) * vtkForestHelpers::ClassificationBytesPerVoxel(classes, bytes);
+}
+
+vtkForestStream::Budget vtkForestStream::WithPrecision(
+  Budget budget, int precision, const sparsevr::Extent& whole, const sparsevr::Extent& target, std::size_t classes)
+{
+  budget.bytes = false;
+  const bool floatFits = MemoryRefusal(budget, whole, target, classes, classes).empty();
+  budget.bytes = vtkForestHelpers::UsesBytes(precision, floatFits);
+  return budget;
 }
 
 int vtkForestStream::AutomaticPlanes(
   const Budget& budget, const sparsevr::Extent& whole, const sparsevr::Extent& target, std::size_t classes)
 {
-  const double rest = budget.available - OutputBytes(target.count(), classes) - budget.codes;
+  const double rest = budget.available - OutputBytes(target.count(), classes, budget.bytes) - budget.codes;
   return PlanesFor(whole, budget.featureBytesPerVoxel, std::min(budget.available / 4.0, rest / 3.0));
 }
 
 std::string vtkForestStream::MemoryRefusal(const Budget& budget, const sparsevr::Extent& whole,
   const sparsevr::Extent& target, std::size_t classes, std::size_t fitClasses)
 {
-  const double outputs = OutputBytes(target.count(), classes);
+  const double outputs = OutputBytes(target.count(), classes, budget.bytes);
   const double plane = static_cast<double>(whole.dim(0)) * static_cast<double>(whole.dim(1)) * budget.featureBytesPerVoxel;
   if (outputs + plane <= budget.available)
   {
     return std::string();
   }
-  const double perPlane = OutputBytes(static_cast<std::size_t>(target.dim(0)) * static_cast<std::size_t>(target.dim(1)), fitClasses);
+  const double perPlane = OutputBytes(
+    static_cast<std::size_t>(target.dim(0)) * static_cast<std::size_t>(target.dim(1)), fitClasses, budget.bytes);
   const long long fit = static_cast<long long>(std::floor((budget.available - plane) / perPlane));
   std::ostringstream msg;
   msg << "The Forest Classifier needs " << (classes == fitClasses ? "about " : "at least ")
       << sparsevr::formatBytes(outputs + plane) << " for this " << target.dim(0) << "x" << target.dim(1) << "x"
-      << target.dim(2) << " extent (" << sparsevr::formatBytes(outputs) << " for its classification arrays, for "
+      << target.dim(2) << " extent (" << sparsevr::formatBytes(outputs) << " for its classification arrays"
+      << (budget.bytes ? " in 8 bits" : "") << ", for "
       << classes << " classes" << (classes == fitClasses ? "" : ", the fewest") << ", and "
       << sparsevr::formatBytes(plane) << " for one z plane of the features beside them, the least it can stream) but "
       << "only " << sparsevr::formatBytes(budget.available) << " is available. Free memory (close other pipelines, or "
@@ -308,26 +319,49 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
       sparsevr::availableMemoryBytes(static_cast<std::size_t>(features->GetActualMemorySize()) * 1024 + staleCodes));
     const double codes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
     const bool keep = self->GetKeepStreamedCodes() && (codesHeld || codes <= this->AutomaticBudget.available / 3.0);
+    const std::size_t L = this->ClassNames.size();
+    const int precision = self->GetProbabilityPrecision();
     this->AutomaticBudget.featureBytesPerVoxel = measured;
     this->AutomaticBudget.codes = keep && !codesHeld ? codes : 0.0;
-    this->AutomaticBudget.wholeBytes =
-      static_cast<double>(this->Whole.count()) * measured + OutputBytes(this->Whole.count(), this->ClassNames.size());
+    this->AutomaticBudget.wholeBytes = static_cast<double>(this->Whole.count()) * measured +
+      OutputBytes(this->Whole.count(), L, vtkForestHelpers::UsesBytes(precision, true));
     this->CodesBudget = keep ? codes : 0.0;
-    error = MemoryRefusal(this->AutomaticBudget, this->Whole, this->Target, this->ClassNames.size(), this->ClassNames.size());
+    // the precision for the seeds' classes: Automatic keeps float when its arrays and one plane fit
+    this->AutomaticBudget = WithPrecision(this->AutomaticBudget, precision, this->Whole, this->Target, L);
+    error = MemoryRefusal(this->AutomaticBudget, this->Whole, this->Target, L, L);
     if (!error.empty())
     {
       return false;
     }
-    this->Planes = std::max(1, AutomaticPlanes(this->AutomaticBudget, this->Whole, this->Target, this->ClassNames.size()));
+    this->Planes = std::max(1, AutomaticPlanes(this->AutomaticBudget, this->Whole, this->Target, L));
     this->PredictSlabs = slabsOf(this->Target, this->Planes);
+    if (this->AutomaticBudget.bytes && precision == vtkForestHelpers::AutomaticPrecision)
+    {
+      const double plane =
+        static_cast<double>(this->Whole.dim(0)) * static_cast<double>(this->Whole.dim(1)) * measured;
+      self->WarnNotice(vtkForestHelpers::BytePrecisionNotice("The Forest Classifier", this->Target.count(), L,
+        "the float ones and one z plane of features would need " +
+          sparsevr::formatBytes(OutputBytes(this->Target.count(), L, false) + plane) + " but " +
+          sparsevr::formatBytes(this->AutomaticBudget.available) + " is available; in 8 bits the slabs are " +
+          std::to_string(this->Planes) + (this->Planes == 1 ? " plane" : " planes") + " thick"));
+    }
+    // in float, what 8 bits would buy: thicker slabs (fewer halo planes computed)
+    Budget inBytes = this->AutomaticBudget;
+    inBytes.bytes = true;
+    const int bytePlanes = this->AutomaticBudget.bytes ? this->Planes : AutomaticPlanes(inBytes, this->Whole, this->Target, L);
     std::ostringstream notice;
     notice << "The whole volume's features, their codes and the classification need about "
            << sparsevr::formatBytes(this->AutomaticBudget.wholeBytes) << " but "
            << sparsevr::formatBytes(this->AutomaticBudget.available)
            << " is available: the Forest Classifier streams them in z-slabs of " << this->Planes << " planes ("
            << (this->Whole.dim(2) + this->Planes - 1) / this->Planes << " slabs, chosen by StreamVoxels 0 for "
-           << this->ClassNames.size() << " classes and " << measured
-           << " bytes per voxel of arrays and codes; -1 reads the whole volume at once)"
+           << L << " classes and " << measured << " bytes per voxel of arrays and codes, with "
+           << sparsevr::formatBytes(OutputBytes(this->Target.count(), L, this->AutomaticBudget.bytes))
+           << " of classification arrays in " << (this->AutomaticBudget.bytes ? "8 bits" : "float")
+           << (bytePlanes > this->Planes ? "; in 8 bits (ProbabilityPrecision 8-bit) the slabs would be " +
+                   std::to_string(bytePlanes) + " planes"
+                                         : std::string())
+           << "; -1 reads the whole volume at once)"
            << (keep ? ", and keeps their 8-bit codes (" + sparsevr::formatBytes(codes) +
                     ") for the next strokes."
                   : ".");
@@ -461,15 +495,8 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
 void vtkForestStream::PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& slab)
 {
   const auto start = std::chrono::steady_clock::now();
-  sparsevr::forest::PredictionOutput out;
-  const std::size_t at = this->Target.index(slab.lo(0), slab.lo(1), slab.lo(2));
-  for (const auto& p : this->Out.probability)
-  {
-    out.probability.push_back(p->GetPointer(0) + at);
-  }
-  out.label = this->Out.label->GetPointer(0) + at;
-  out.confidence = this->Out.confidence->GetPointer(0) + at;
-  out.uncertainty = this->Out.uncertainty->GetPointer(0) + at;
+  const sparsevr::forest::PredictionOutput out =
+    this->Out.Output(this->Target.index(slab.lo(0), slab.lo(1), slab.lo(2)));
   sparsevr::forest::predict(*this->Model, codes, slab.count(), out);
   this->PredictSeconds += secondsSince(start);
   this->Recomputed[2] = 1;
@@ -531,10 +558,18 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
       this->Stop();
       return false;
     }
-    sparsevr::requireMemory(sparsevr::bytesFor(this->Target.count(), 4 * (this->ClassNames.size() + 3)),
-      "The Forest Classifier", "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
-      "Ask for less of the volume (Extract Subset) or free memory.");
-    this->Out.Allocate(this->Target.count(), this->ClassNames);
+    // an automatic plan chose the precision already (for its budget); a stream of given slabs
+    // chooses it here
+    const int precision = !this->Automatic      ? self->GetProbabilityPrecision()
+      : this->AutomaticBudget.bytes ? vtkForestHelpers::BytePrecision
+                                    : vtkForestHelpers::FloatPrecision;
+    std::string notice;
+    const bool bytes = vtkForestHelpers::RequireClassificationMemory(precision, "The Forest Classifier",
+      this->Target.count(), this->ClassNames.size(), 0,
+      "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
+      "Ask for less of the volume (Extract Subset) or free memory.", notice);
+    self->WarnNotice(notice);
+    this->Out.Allocate(this->Target.count(), this->ClassNames, bytes);
     this->Step = Steps::Train;
     this->Next = 0;
   }

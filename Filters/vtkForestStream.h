@@ -42,6 +42,7 @@ struct vtkForestStreamBudget
   double available = 0.0;
   double codes = 0.0;
   double wholeBytes = 0.0;
+  bool bytes = false; // the classification arrays in 8 bits (ProbabilityPrecision)
 };
 
 class vtkForestStream
@@ -63,8 +64,13 @@ public:
   /// Bytes per voxel of the point arrays of `features` (every array, as a slab carries them).
   static double DeliveredBytesPerVoxel(vtkImageData* features);
   /// Bytes of the classification arrays (the classes' probabilities, label, confidence,
-  /// uncertainty) of `voxels`.
-  static double OutputBytes(std::size_t voxels, std::size_t classes);
+  /// uncertainty) of `voxels`, in float or in 8 bits (vtkForestHelpers::ClassificationBytesPerVoxel).
+  static double OutputBytes(std::size_t voxels, std::size_t classes, bool bytes);
+  /// The budget's precision for a ProbabilityPrecision setting: for Automatic, float when the
+  /// float arrays of `classes` classes and one plane fit (MemoryRefusal), else 8-bit. Returns the
+  /// budget with `bytes` set.
+  static Budget WithPrecision(Budget budget, int precision, const sparsevr::Extent& whole,
+    const sparsevr::Extent& target, std::size_t classes);
 
   bool Running() const { return this->Step != Steps::Idle; }
   /// The first REQUEST_UPDATE_EXTENT of a stream: the extent to classify, the whole extent,

@@ -13,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -656,6 +657,11 @@ bool vtkSparseVRDataUtilities::ComputeRange(vtkDataArray* array, double range[2]
   if (auto i = vtkIntArray::SafeDownCast(array))
   {
     return plainRange<int>(i->GetPointer(0), i->GetNumberOfTuples(), range, finite);
+  }
+  if (auto b = vtkUnsignedCharArray::SafeDownCast(array))
+  {
+    // the forest's 8-bit probabilities (ProbabilityPrecision)
+    return plainRange<unsigned char>(b->GetPointer(0), b->GetNumberOfTuples(), range, finite);
   }
   return false;
 }

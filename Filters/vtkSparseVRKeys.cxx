@@ -12,6 +12,7 @@
 vtkStandardNewMacro(vtkSparseVRKeys);
 vtkInformationKeyMacro(vtkSparseVRKeys, FEATURE_ARRAY, Integer);
 vtkInformationKeyMacro(vtkSparseVRKeys, EXTENT_BYTES_PER_VOXEL, Double);
+vtkInformationKeyMacro(vtkSparseVRKeys, VALUE_SCALE, Double);
 
 void vtkSparseVRKeys::SetExtentBytesPerVoxel(vtkInformation* inInfo, vtkInformation* outInfo, double own)
 {
@@ -62,4 +63,21 @@ bool vtkSparseVRKeys::IsFeature(vtkAbstractArray* array)
   }
   vtkInformation* info = array->GetInformation();
   return info->Has(vtkSparseVRKeys::FEATURE_ARRAY()) && info->Get(vtkSparseVRKeys::FEATURE_ARRAY()) != 0;
+}
+
+void vtkSparseVRKeys::SetValueScale(vtkAbstractArray* array, double scale)
+{
+  if (array)
+  {
+    array->GetInformation()->Set(vtkSparseVRKeys::VALUE_SCALE(), scale);
+  }
+}
+
+double vtkSparseVRKeys::GetValueScale(vtkAbstractArray* array)
+{
+  if (!array || !array->HasInformation() || !array->GetInformation()->Has(vtkSparseVRKeys::VALUE_SCALE()))
+  {
+    return 0.0;
+  }
+  return array->GetInformation()->Get(vtkSparseVRKeys::VALUE_SCALE());
 }

@@ -28,6 +28,7 @@ public:
 
   static vtkInformationIntegerKey* FEATURE_ARRAY();
   static vtkInformationDoubleKey* EXTENT_BYTES_PER_VOXEL();
+  static vtkInformationDoubleKey* VALUE_SCALE();
 
   /// Sets EXTENT_BYTES_PER_VOXEL on `outInfo` (in RequestInformation): `own` plus the input's
   /// (when it has one).
@@ -41,6 +42,11 @@ public:
   static void MarkAsFeature(vtkAbstractArray* array);
   /// True when the array carries FEATURE_ARRAY with a non-zero value.
   static bool IsFeature(vtkAbstractArray* array);
+
+  /// Sets VALUE_SCALE on an array.
+  static void SetValueScale(vtkAbstractArray* array, double scale);
+  /// VALUE_SCALE of an array, 0 when it has none (its values are what they say).
+  static double GetValueScale(vtkAbstractArray* array);
 
 protected:
   vtkSparseVRKeys() = default;

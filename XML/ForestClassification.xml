@@ -212,6 +212,29 @@
           no features. Off: memory holds one slab's features and the outputs only.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ProbabilityPrecision"
+                         label="Probability Precision"
+                         command="SetProbabilityPrecision"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Float" />
+          <Entry value="1" text="8-bit" />
+          <Entry value="2" text="Automatic" />
+        </EnumerationDomain>
+        <Documentation>
+          How Probability_name, Confidence and Uncertainty are stored (Label is an int in every
+          case). Float: 4 bytes a value. 8-bit: unsigned char round(255 p), with the array
+          information key VALUE_SCALE 1/255 (p = value/255, within 0.002); the Label is taken
+          from the float probabilities, so it is the same as in Float. For 3 classes a voxel
+          takes 24 bytes in float, 9 in 8 bits. Automatic (default): float wherever the float
+          arrays fit (a volume streamed in slabs keeps float while the float arrays and one z
+          plane of features fit), else 8-bit with a warning naming the bytes of both; when not
+          even the 8-bit arrays fit, the refusal names what would. The Probabilistic Volume
+          composes 8-bit probabilities directly, without a float copy.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="ModelFileName"
                             label="Model File Name"
                             command="SetModelFileName"
@@ -268,6 +291,31 @@
           <FileChooser extensions="svrf" file_description="SparseVR forest" />
         </Hints>
       </StringVectorProperty>
+      <IntVectorProperty name="ProbabilityPrecision"
+                         label="Probability Precision"
+                         command="SetProbabilityPrecision"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Float" />
+          <Entry value="1" text="8-bit" />
+          <Entry value="2" text="Automatic" />
+        </EnumerationDomain>
+        <Documentation>
+          How Probability_name, Confidence and Uncertainty are stored (Label is an int in every
+          case). Float: 4 bytes a value. 8-bit: unsigned char round(255 p), with the array
+          information key VALUE_SCALE 1/255 (p = value/255, within 0.002); the Label is taken
+          from the float probabilities, so it is the same as in Float. For 3 classes a voxel
+          takes 24 bytes in float, 9 in 8 bits. Automatic (default): float wherever the float
+          arrays fit (a volume streamed in slabs keeps float while the float arrays and one z
+          plane of features fit), else 8-bit with a warning naming the bytes of both; when not
+          even the 8-bit arrays fit, the refusal names what would. The Probabilistic Volume
+          composes 8-bit probabilities directly, without a float copy. As the Forest
+          Classifier's; Apply Forest's memory guard counts the codes of the model's features
+          and the arrays.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="SparseVR" />
       </Hints>
