@@ -16,6 +16,7 @@
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkSparseVRKeys.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "compositor/ClassDefaults.h"
@@ -24,6 +25,7 @@
 #include "common/ClassNames.h"
 #include "common/Errors.h"
 #include "common/Memory.h"
+#include "common/ProbabilityBytes.h"
 
 #include <algorithm>
 #include <array>
@@ -202,8 +204,19 @@ void storeComponentRanges(vtkUnsignedCharArray* array, const pc::ComposedRange& 
   }
 }
 
+// The forest's 8-bit values (ProbabilityPrecision 8-bit: unsigned char with VALUE_SCALE 1/255),
+// read in place by the compositor's byte path; null for any other array.
+const std::uint8_t* probabilityBytes(vtkDataArray* array)
+{
+  auto bytes = vtkUnsignedCharArray::SafeDownCast(array);
+  const double scale = bytes ? vtkSparseVRKeys::GetValueScale(bytes) : 0.0;
+  return bytes && std::fabs(scale / sparsevr::ProbabilityByteScale - 1.0) < 1e-9 ? bytes->GetPointer(0) : nullptr;
+}
+
 // A one-component array as float values: the array's own memory when it is float already, else a
-// converted copy kept until the array changes.
+// converted copy kept until the array changes (8-bit values as value/255, an array with another
+// VALUE_SCALE s as value * s). Only arrays that do not go to the byte path are copied: a volume
+// whose composed probabilities (and uncertainty) are all 8-bit is composed from the bytes.
 struct FloatView
 {
   vtkSmartPointer<vtkDataArray> source;
@@ -222,9 +235,18 @@ struct FloatView
     {
       const vtkIdType n = array->GetNumberOfTuples();
       this->copy.resize(static_cast<std::size_t>(n));
-      for (vtkIdType i = 0; i < n; ++i)
+      if (const std::uint8_t* bytes = probabilityBytes(array))
       {
-        this->copy[static_cast<std::size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
+        std::transform(bytes, bytes + n, this->copy.begin(), sparsevr::probabilityOfByte);
+      }
+      else
+      {
+        const double scale = vtkSparseVRKeys::GetValueScale(array);
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          const double value = array->GetComponent(i, 0);
+          this->copy[static_cast<std::size_t>(i)] = static_cast<float>(scale > 0.0 ? value * scale : value);
+        }
       }
       this->source = array;
       this->sourceTime = array->GetMTime();
@@ -461,13 +483,31 @@ int vtkProbabilisticVolumeCompositor::RequestData(
   if (stamp != in.CheckedArrays)
   {
     in.CheckedArrays = stamp;
-    std::vector<const float*> values;
+    // all 8-bit: checked in place; each 8-bit value is off its float by up to 0.5/255, so the
+    // sums' tolerance is widened by that per 8-bit array (3 classes: 0.0059)
+    std::vector<const std::uint8_t*> bytes;
     for (vtkDataArray* a : all)
     {
-      values.push_back(in.Views[a->GetName()].get(a));
+      if (const std::uint8_t* b = probabilityBytes(a))
+      {
+        bytes.push_back(b);
+      }
     }
-    const pc::ProbabilityCheck check =
-      pc::checkProbabilities(values, static_cast<std::size_t>(count), this->SumTolerance);
+    const double tolerance = this->SumTolerance + 0.5 * sparsevr::ProbabilityByteScale * static_cast<double>(bytes.size());
+    pc::ProbabilityCheck check;
+    if (bytes.size() == all.size())
+    {
+      check = pc::checkProbabilities(bytes, static_cast<std::size_t>(count), tolerance);
+    }
+    else
+    {
+      std::vector<const float*> values;
+      for (vtkDataArray* a : all)
+      {
+        values.push_back(in.Views[a->GetName()].get(a));
+      }
+      check = pc::checkProbabilities(values, static_cast<std::size_t>(count), tolerance);
+    }
     in.CheckPassed = check.valuesInRange();
     if (!check.valuesInRange())
     {
@@ -484,7 +524,7 @@ int vtkProbabilisticVolumeCompositor::RequestData(
       vtkWarningMacro("The class probabilities do not sum to 1 in "
         << check.sumOff << " of " << check.voxels << " voxels (e.g. " << check.worstSum
         << " at voxel " << voxelName(input, check.worstSumVoxel) << "; tolerance "
-        << this->SumTolerance << "), so colours and opacities are not those of Eq. 8-9. Give "
+        << tolerance << "), so colours and opacities are not those of Eq. 8-9. Give "
         << "the input one " << this->ProbabilityArrayPrefix
         << "<class> array for every class, each voxel's summing to 1, as the Forest "
            "Classifier writes them.");
@@ -539,27 +579,33 @@ int vtkProbabilisticVolumeCompositor::RequestData(
     return 1;
   }
 
-  std::vector<const float*> probabilities;
+  std::vector<vtkDataArray*> composedArrays;
   std::vector<pc::ClassTable> tables;
   for (const ClassEntry* c : composed)
   {
-    vtkDataArray* a = input->GetPointData()->GetArray(c->arrayName.c_str());
-    probabilities.push_back(in.Views[c->arrayName].get(a));
+    composedArrays.push_back(input->GetPointData()->GetArray(c->arrayName.c_str()));
     tables.push_back(
       sampleTable(in.lookupTableOf(c->arrayName), c->defaults, vtkProbabilisticVolumeCompositor::GetTableSize()));
   }
 
-  const float* uncertainty = nullptr;
+  vtkDataArray* uncertaintyArray = nullptr;
   std::string uncertaintyNotice;
   if (this->UncertaintyDisplay != 0 && !this->UncertaintyArrayName.empty())
   {
     vtkDataArray* u = input->GetPointData()->GetArray(this->UncertaintyArrayName.c_str());
     if (u && u->GetNumberOfComponents() == 1)
     {
-      uncertainty = in.Views[this->UncertaintyArrayName].get(u);
-      // scanned once per change of the array, not at every transfer-function edit
-      if (in.CheckedUncertainty != std::make_pair(u, u->GetMTime()))
+      uncertaintyArray = u;
+      // scanned once per change of the array, not at every transfer-function edit (8-bit
+      // values are in [0, 1] by construction)
+      if (probabilityBytes(u))
       {
+        in.CheckedUncertainty = { u, u->GetMTime() };
+        in.UncertaintyRangeNotice.clear();
+      }
+      else if (in.CheckedUncertainty != std::make_pair(u, u->GetMTime()))
+      {
+        const float* uncertainty = in.Views[this->UncertaintyArrayName].get(u);
         in.CheckedUncertainty = { u, u->GetMTime() };
         in.UncertaintyRangeNotice =
           uncertaintyRangeNotice(input, this->UncertaintyArrayName, uncertainty, static_cast<std::size_t>(count));
@@ -614,8 +660,31 @@ int vtkProbabilisticVolumeCompositor::RequestData(
   pc::ComposedRange range;
   try
   {
-    range = pc::composeRGBA(probabilities, static_cast<std::size_t>(count), tables, uncertainty,
-      options, rgba->GetPointer(0));
+    // 8-bit probabilities (and uncertainty) are composed in place: a float copy would cost 4
+    // bytes a voxel and class, what 8 bits saved; any other array goes through a float view
+    std::vector<const std::uint8_t*> bytes;
+    for (vtkDataArray* a : composedArrays)
+    {
+      if (const std::uint8_t* b = probabilityBytes(a))
+      {
+        bytes.push_back(b);
+      }
+    }
+    const std::uint8_t* uncertaintyBytes = uncertaintyArray ? probabilityBytes(uncertaintyArray) : nullptr;
+    if (bytes.size() == composedArrays.size() && (!uncertaintyArray || uncertaintyBytes))
+    {
+      range = pc::composeRGBA(bytes, static_cast<std::size_t>(count), tables, uncertaintyBytes, options, rgba->GetPointer(0));
+    }
+    else
+    {
+      std::vector<const float*> probabilities;
+      for (vtkDataArray* a : composedArrays)
+      {
+        probabilities.push_back(in.Views[a->GetName()].get(a));
+      }
+      const float* uncertainty = uncertaintyArray ? in.Views[this->UncertaintyArrayName].get(uncertaintyArray) : nullptr;
+      range = pc::composeRGBA(probabilities, static_cast<std::size_t>(count), tables, uncertainty, options, rgba->GetPointer(0));
+    }
   }
   catch (const std::exception& e)
   {
