@@ -417,10 +417,13 @@ def check_output(case, output, inputs, checks, errors):
             problems.append("array %s has non-finite values" % n)
             break
     if kind in ("forest", "apply", "render"):
+        # 8-bit probabilities (ProbabilityPrecision) stand for value / 255
         probs = [vtk_to_numpy(pd.GetArray(n)) for n in names if n.startswith("Probability_")]
+        in_bytes = any(p.dtype == np.uint8 for p in probs)
+        probs = [p / 255.0 if p.dtype == np.uint8 else p for p in probs]
         if probs:
             total = np.sum(probs, axis=0)
-            if not np.allclose(total, 1.0, atol=1e-3):
+            if not np.allclose(total, 1.0, atol=1e-3 + (0.5 / 255 * len(probs) if in_bytes else 0.0)):
                 problems.append("probabilities do not sum to 1")
         fd = output.GetFieldData()
         fn = fd.GetAbstractArray("FeatureNames")

@@ -87,14 +87,16 @@ with T.ErrorCatcher() as errors:
     through.UpdatePipeline()
 T.check(through.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray("StreamedSlabs") is None,
         "never streamed from CSC")
-# the classification arrays of 130^3 (44 MB for 2 classes, the fewest) leave no plane of
-# features in 40 MiB: the forest refuses before the seeds are read, naming what would fit (for up
-# to 8 classes), without asking the bank for the whole volume (whose refusal would only name the
-# features); the remedy it names, an Extract Subset of that many z planes, is then classified
+# the float classification arrays of 130^3 (44 MB for 2 classes, the fewest) leave no plane of
+# features in 40 MiB: with ProbabilityPrecision Float the forest refuses before the seeds are
+# read, naming what would fit (for up to 8 classes), without asking the bank for the whole volume
+# (whose refusal would only name the features); the remedy it names, an Extract Subset of that
+# many z planes, is then classified. (Automatic takes 8 bits there: TestProbabilityPrecision.py)
 M = 130
 big = SyntheticScene(Scene="BallsAndRods", Dimensions=[M, M, M], NoiseLevel=0.3)
 big_bank = FilterBankFeatures(Input=big)
-crowded = ForestClassifier(Input=big_bank, Seeds=SeedsFromLabels(Input=big), NumberOfTrees=10)
+crowded = ForestClassifier(Input=big_bank, Seeds=SeedsFromLabels(Input=big), NumberOfTrees=10,
+                           ProbabilityPrecision="Float")
 with T.ErrorCatcher() as errors:
     crowded.UpdatePipeline()
     text = errors.text()
