@@ -1,5 +1,7 @@
 #include "vtkSparseVRDataUtilities.h"
 
+#include "vtkSparseVRKeys.h"
+
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -280,6 +282,10 @@ std::string workingArrays(vtkDataSet* data, vtkSparseVRDataUtilities::ArrayRole 
       continue;
     }
     const std::string name = array->GetName();
+    if (role == vtkSparseVRDataUtilities::ArrayRole::Labels && vtkSparseVRKeys::GetValueScale(array) > 0.0)
+    {
+      continue; // scaled values (the forest's 8-bit probabilities), not classes
+    }
     if (role == vtkSparseVRDataUtilities::ArrayRole::Data && sparsevr::isAnswerArrayName(name))
     {
       answers += (answers.empty() ? "" : ", ") + name;
@@ -379,6 +385,18 @@ vtkDataArray* vtkSparseVRDataUtilities::GetNamedPointArray(
   {
     error = "The point array " + quoted + " has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
       std::to_string(data->GetNumberOfPoints()) + " points.";
+    return nullptr;
+  }
+  const double scale = vtkSparseVRKeys::GetValueScale(array);
+  if (role == ArrayRole::Labels && scale > 0.0)
+  {
+    // integers that stand for fractions (the Forest Classifier's 8-bit probabilities, value/255)
+    // would otherwise pass as classes 0..255
+    std::ostringstream msg;
+    msg << "The point array " << quoted << " holds scaled values (VALUE_SCALE " << scale
+        << ": value x " << scale << ", e.g. the Forest Classifier's 8-bit probabilities), not classes: choose an "
+        << "integer array of classes such as Label.";
+    error = msg.str() + choices;
     return nullptr;
   }
   return array;

@@ -104,6 +104,23 @@ check_same_classification(output(applied["Float"]), output(applied["8-bit"]), "A
 T.check(np.array_equal(classification(output(applied["8-bit"]))["Probability_a"],
                        classification(output(forests["8-bit"]))["Probability_a"]), "Apply Forest = Forest Classifier")
 
+# Classification Accuracy reads the Label of an 8-bit output as of a float one, and refuses an
+# 8-bit probability named as the predicted classes (its integers would pass as classes 0..255)
+scores = {}
+for p in ("Float", "8-bit"):
+    accuracy = ClassificationAccuracy(Input=forests[p])
+    accuracy.UpdatePipeline()
+    scores[p] = output(accuracy).GetFieldData().GetArray("MeanDice").GetValue(0)
+T.check(scores["Float"] == scores["8-bit"] and scores["Float"] > 0.5, "the same Dice: %s" % scores)
+with T.ErrorCatcher() as errors:
+    ClassificationAccuracy(Input=forests["8-bit"], PredictedArray="Probability_a").UpdatePipeline()
+    T.check("The point array 'Probability_a' (PredictedArray) holds scaled values (VALUE_SCALE 0.00392157" in errors.text()
+            and "not classes: choose an integer array of classes such as Label." in errors.text()
+            and "Point arrays that would work: " in errors.text(), "an 8-bit probability is no label: %r" % errors.text())
+    working = errors.text().split("Point arrays that would work: ")[1].split(". ")[0].split(", ")
+    T.check("Label" in working and not any(n.startswith("Probability_") or n in SUMMARIES for n in working),
+            "the 8-bit arrays are not offered as classes: %s" % working)
+
 # a precision that is none of the three is refused, naming them
 bad = ForestClassifier(Input=features, Seeds=seeds, NumberOfTrees=10)
 bad.ProbabilityPrecision = 7
