@@ -796,12 +796,21 @@ TEST(Forest, MixedDrawGrowsTheTreesOfBothDraws)
   }
 }
 
+namespace
+{
+// `trees` trees of default parameters on the seeds of every 7th voxel
+ForestModel trainTrees(const Problem& p, int trees)
+{
+  ForestParameters params;
+  params.numberOfTrees = trees;
+  return trainOn(p, p.seeds(7), params);
+}
+} // namespace
+
 TEST(Forest, ProbabilitiesAreDistributionsAndSummariesAgree)
 {
   const Problem p = gaussianProblem(20000, 12, 4, 4, 1.2, 31);
-  ForestParameters params;
-  params.numberOfTrees = 25;
-  const ForestModel model = trainOn(p, p.seeds(7), params);
+  const ForestModel model = trainTrees(p, 25);
   const Prediction r = predictAll(model, p);
   for (std::size_t v = 0; v < p.n; ++v)
   {
@@ -848,9 +857,7 @@ TEST(Forest, ProbabilitiesAreDistributionsAndSummariesAgree)
 TEST(Forest, ByteOutputsAreTheRoundedFloatsAndTheLabelIsTheFloatArgmax)
 {
   const Problem p = gaussianProblem(20000, 12, 4, 4, 0.6, 37);
-  ForestParameters params;
-  params.numberOfTrees = 25;
-  const ForestModel model = trainOn(p, p.seeds(7), params);
+  const ForestModel model = trainTrees(p, 25);
   const Prediction floats = predictAll(model, p);
   std::vector<std::vector<std::uint8_t>> bytes(static_cast<std::size_t>(p.L), std::vector<std::uint8_t>(p.n));
   std::vector<std::uint8_t> confidence(p.n), uncertainty(p.n);
