@@ -3,7 +3,9 @@ large for the whole volume's features: the forest streams them in z-slabs (Strea
 default, chooses it); with --csc-first, Hierarchical CSC Features (defaults) before the bank, which
 then streams from CSC's whole-volume output. Prints the wall time of each stage, the slabs, the process's peak RSS and
 the Dice of each class against the scene's truth; then one more stroke (the seeds change), and
-one z slice through Extract Subset after it. One size per process. Prints figures; not a test.
+one z slice through Extract Subset after it. One size per process. --precision sets the forest's
+ProbabilityPrecision and the run prints the classification arrays' types and bytes; --first-only
+stops after the first classification. Prints figures; not a test.
 
     Scripts/with-xvfb.sh pvbatch Testing/Benchmarks/StreamedClassification.py \\
         --plugin build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so --size 512
@@ -25,6 +27,9 @@ parser = volume_arguments(__doc__)
 parser.add_argument("--trees", type=int, default=100)
 parser.add_argument("--stream-voxels", type=int, default=0, help="the forest's StreamVoxels (0: its automatic choice)")
 parser.add_argument("--keep-codes", type=int, default=1, help="the forest's KeepStreamedCodes")
+parser.add_argument("--precision", default="Automatic", choices=["Float", "8-bit", "Automatic"],
+                    help="the forest's ProbabilityPrecision (the classification arrays in float or 8 bits)")
+parser.add_argument("--first-only", action="store_true", help="stop after the first classification")
 parser.add_argument("--csc-first", action="store_true",
                     help="Hierarchical CSC Features (defaults) before the bank: CSC codes the whole volume once, "
                          "the bank streams from it")
@@ -58,17 +63,25 @@ if args.csc_first:
     timed("CSC features, whole volume", volume)
 bank = FilterBankFeatures(Input=volume)
 forest = ForestClassifier(Input=bank, Seeds=seeds, NumberOfTrees=args.trees, StreamVoxels=args.stream_voxels,
-                          KeepStreamedCodes=args.keep_codes)
+                          KeepStreamedCodes=args.keep_codes, ProbabilityPrecision=args.precision)
 total = timed("bank and forest, whole volume", forest)
 out = forest.GetClientSideObject().GetOutputDataObject(0)
 print("  slabs: %g to train, %g computed, %g planes of codes kept; quantise %.2f s, train %.2f s, predict %.2f s"
       % (field(out, "TrainedSlabs"), field(out, "ComputedSlabs"), field(out, "KeptCodePlanes"), field(out, "QuantiseSeconds"),
          field(out, "TrainSeconds"), field(out, "PredictSeconds")))
+pd = out.GetPointData()
+classification = [pd.GetArray(i) for i in range(pd.GetNumberOfArrays())
+                  if pd.GetArrayName(i).startswith("Probability_") or pd.GetArrayName(i) in ("Label", "Confidence", "Uncertainty")]
+print("  classification arrays (ProbabilityPrecision %s): %s, %.3f GiB"
+      % (args.precision, ", ".join("%s %s" % (a.GetName(), a.GetDataTypeAsString()) for a in classification),
+         sum(a.GetNumberOfValues() * a.GetDataTypeSize() for a in classification) / 2.0 ** 30))
 label = vtk_to_numpy(out.GetPointData().GetArray("Label"))
 truth = vtk_to_numpy(scene.GetClientSideObject().GetOutputDataObject(0).GetPointData().GetArray("TrueLabel"))
 dice = dice_per_class(label, truth, background=0)
 print("  Dice per class %s, mean %.4f" % (" ".join("%.4f" % d for d in dice), float(np.mean(dice))))
 del label, truth
+if args.first_only:
+    sys.exit(0)
 
 # one more stroke: other seeds (one more slice of the label volume)
 seeds.NumberOfSlices = seeds.GetPropertyValue("NumberOfSlices") + 1
