@@ -38,7 +38,10 @@
           Classifier writes them; field data LabelNames pairs each class with its array by the
           same rule, so classes keep their names, order and ClassColors). Default: all of them; a class that appears later is added. An
           unchecked class contributes neither colour nor opacity; with none checked nothing is
-          shown.
+          shown. Float arrays and the Forest Classifier's 8-bit ones (ProbabilityPrecision 8-bit:
+          unsigned char with VALUE_SCALE 1/255, value v meaning v/255) are composed in place,
+          the latter exactly as the floats v/255; the check that a voxel's probabilities sum to
+          1 then allows 0.5/255 more per 8-bit array.
         </Documentation>
       </StringVectorProperty>
       <ProxyProperty name="ClassLookupTables"
