@@ -335,8 +335,8 @@
           Circular treats the volume as periodic (fastest, least memory; atoms near a face also
           see the opposite face). A length with a prime factor above 7 (e.g. 103 or 131) slows
           every Fourier transform, so such an axis is coded over the volume continued past its
-          high face by its mirror image to the next length without one (103 x 94 x 161 is coded
-          as 105 x 96 x 162) and cropped back. Padded extends every axis by the atom size with
+          high face by its mirror image to the next length without one, even along x (103 x 94 x
+          161 is coded as 108 x 96 x 162), and cropped back. Padded extends every axis by the atom size with
           the volume's mirror image and crops back (more memory and time, most at the last level).
         </Documentation>
       </IntVectorProperty>

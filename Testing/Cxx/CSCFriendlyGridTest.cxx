@@ -1,5 +1,5 @@
 // Unit tests of the grid Boundary Circular codes on (csc/FriendlyGrid.h): lengths that are not
-// 7-smooth grow to the next 7-smooth length at the high faces, only pieces on those faces grow,
+// 7-smooth grow to the next 7-smooth length (even along x) at the high faces, only pieces on those faces grow,
 // the band mirrors the voxels inside the face, and the crop returns the part asked for.
 
 #include "common/Extent.h"
@@ -14,8 +14,9 @@ using namespace sparsevr::csc;
 
 TEST(CSCFriendlyGrid, UnfriendlyLengthsGrowToTheNextSevenSmoothLength)
 {
-  // ct-tooth's 103 x 94 x 161 (103 prime, 2 x 47, 7 x 23)
-  EXPECT_EQ(friendlyCodingExtent(Extent(0, 102, 0, 93, 0, 160)), Extent(0, 104, 0, 95, 0, 161));
+  // ct-tooth's 103 x 94 x 161 (103 prime, 2 x 47, 7 x 23): x to the next even 7-smooth length
+  EXPECT_EQ(friendlyCodingExtent(Extent(0, 102, 0, 93, 0, 160)), Extent(0, 107, 0, 95, 0, 161));
+  EXPECT_EQ(friendlyCodingExtent(Extent(0, 123, 0, 159, 0, 139)), Extent(0, 125, 0, 159, 0, 139)); // flair-lesion
   // friendly lengths, and a flat axis, stay
   EXPECT_EQ(friendlyCodingExtent(Extent(0, 127, 0, 95, 0, 0)), Extent(0, 127, 0, 95, 0, 0));
   // the extent's origin is kept: only the high face moves

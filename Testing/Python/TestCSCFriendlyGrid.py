@@ -1,6 +1,6 @@
 """Hierarchical CSC Features with Boundary Circular on lengths that are not FFT-friendly (a prime
 factor above 7): the volume is coded continued past its high faces by its mirror image to the
-next 7-smooth lengths, and the features are cropped back (csc/FriendlyGrid.h). Checked: the
+next 7-smooth lengths (even along x), and the features are cropped back (csc/FriendlyGrid.h). Checked: the
 features equal those of the volume padded so by hand (numpy's 'reflect') and cropped, bit for bit;
 the coding grid reported is the friendly one; a friendly volume is coded on its own lengths;
 blockwise coding of the same volume codes the same extended grid (its features follow the whole

@@ -96,7 +96,7 @@ def results(ns, model_path):
         out.update({prefix + k: v for k, v in arrays.items()})
 
     # lengths that are not FFT-friendly (26 = 2 x 13, 19, 22 = 2 x 11): every rank codes the
-    # volume extended to 27 x 20 x 24 as one rank does (csc/FriendlyGrid.h), in slabs and in blocks
+    # volume extended to 28 x 20 x 24 as one rank does (csc/FriendlyGrid.h), in slabs and in blocks
     odd = SyntheticScene(Scene="BallsAndRods", Dimensions=[26, 19, 22], NoiseLevel=0.3)
     for prefix, coding in [("csc_odd_", 0), ("csc_odd_blocks_", 1)]:
         arrays, _ = T.gather_point_arrays(HierarchicalCSCFeatures(Input=odd, DistributedCoding=coding, **CSC),

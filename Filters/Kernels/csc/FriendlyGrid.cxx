@@ -18,7 +18,15 @@ Extent friendlyCodingExtent(const Extent& whole)
   {
     if (whole.dim(a) > 1)
     {
-      extended.e[2 * a + 1] = whole.lo(a) + fftFriendlySize(whole.dim(a)) - 1;
+      int length = fftFriendlySize(whole.dim(a));
+      // x is the real-to-complex transforms' halved axis, where FFTW is fast on even lengths
+      // only (3D transform pairs: 160 x 140 planes 10.4 ns/voxel at x = 125, 6.1 at 126; 96 x 162
+      // planes 11.0 at 105, 7.4 at 108)
+      while (a == 0 && length % 2 != 0)
+      {
+        length = fftFriendlySize(length + 1);
+      }
+      extended.e[2 * a + 1] = whole.lo(a) + length - 1;
     }
   }
   return extended;

@@ -4,8 +4,8 @@
 // factor above 7: the default CSC features of 128 x 128 x 131 took 1.96x the CPU time of
 // 128 x 128 x 128 and those of ct-tooth's 103 x 94 x 161 2.8x those of 104 x 96 x 160. So an
 // axis whose length is not 7-smooth is coded over the volume continued past its high face by its
-// mirror image (voxel hi + t is voxel hi - t) to the next 7-smooth length (103 x 94 x 161 ->
-// 105 x 96 x 162), and the features are cropped back: a band of a few voxels between the high
+// mirror image (voxel hi + t is voxel hi - t) to the next 7-smooth length, even along x
+// (103 x 94 x 161 -> 108 x 96 x 162), and the features are cropped back: a band of a few voxels between the high
 // face and the periodic wrap to the low face, which whole, blockwise and distributed coding all
 // see alike, since each codes the extended volume. A rank whose piece reaches a high face fills
 // the band from its own voxels.
@@ -18,8 +18,9 @@ namespace csc
 {
 
 /// The extent Circular coding codes for a volume of extent `whole`: each high face moved out to
-/// the next FFT-friendly length (csc/FFT.h fftFriendlySize) along every axis longer than one
-/// voxel whose length is not one already; `whole` itself when every length is.
+/// the next FFT-friendly length (csc/FFT.h fftFriendlySize; along x the next even one) along
+/// every axis longer than one voxel whose length is not one already; `whole` itself when every
+/// length is.
 Extent friendlyCodingExtent(const Extent& whole);
 
 /// `box` (a piece of `whole`, or the voxels a rank holds) with each side that lies on a high face
