@@ -57,7 +57,7 @@ DictionaryUpdater::DictionaryUpdater(
   , A(shape, initial.count)
   , B(shape, initial.count)
   , Sf(shape.bufferFloats())
-  , H(static_cast<std::size_t>(initial.count) * shape.count(), 0.0f)
+  , H(static_cast<std::size_t>(initial.count) * shape.count())
   , G(initial)
   , Active(static_cast<std::size_t>(initial.count), 1)
   , Options(options)

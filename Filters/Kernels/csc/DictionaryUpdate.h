@@ -61,7 +61,7 @@ private:
   SpectrumStack A;
   SpectrumStack B;
   AlignedFloats Sf;
-  std::vector<float> H;
+  ZeroedArray<float> H;
   Dictionary G;
   std::vector<std::size_t> Offsets;      // support voxels in the padded layout
   std::vector<std::size_t> DenseOffsets; // ... and in the dense layout

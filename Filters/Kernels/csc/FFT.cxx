@@ -178,56 +178,6 @@ void inverse(const PlanPair& plans, float* buffer)
   fftwf_execute_dft_c2r(plans.inverse, reinterpret_cast<fftwf_complex*>(buffer), buffer);
 }
 
-AlignedFloats::AlignedFloats(std::size_t n)
-  : Size(n)
-{
-  if (n > 0)
-  {
-    this->Data = static_cast<float*>(fftwf_malloc(n * sizeof(float)));
-    if (!this->Data)
-    {
-      throw std::bad_alloc();
-    }
-    std::memset(this->Data, 0, n * sizeof(float));
-  }
-}
-
-AlignedFloats::~AlignedFloats()
-{
-  this->reset();
-}
-
-AlignedFloats::AlignedFloats(AlignedFloats&& o) noexcept
-  : Data(o.Data)
-  , Size(o.Size)
-{
-  o.Data = nullptr;
-  o.Size = 0;
-}
-
-AlignedFloats& AlignedFloats::operator=(AlignedFloats&& o) noexcept
-{
-  if (this != &o)
-  {
-    this->reset();
-    this->Data = o.Data;
-    this->Size = o.Size;
-    o.Data = nullptr;
-    o.Size = 0;
-  }
-  return *this;
-}
-
-void AlignedFloats::reset()
-{
-  if (this->Data)
-  {
-    fftwf_free(this->Data);
-  }
-  this->Data = nullptr;
-  this->Size = 0;
-}
-
 SpectrumStack::SpectrumStack(const Shape& shape, int count)
   : SpectrumStack(shape, count, shape.bufferFloats())
 {

@@ -21,6 +21,8 @@
 
 #include <fftw3.h>
 
+#include "csc/ZeroedArray.h"
+
 namespace sparsevr
 {
 namespace csc
@@ -90,27 +92,8 @@ bool measurePlanning();
 // Where wisdom is read from and written to ("" = disk cache off).
 const char* wisdomPath();
 
-// 64-byte aligned float storage from fftwf_malloc; zero-initialised, move-only.
-class AlignedFloats
-{
-public:
-  AlignedFloats() = default;
-  explicit AlignedFloats(std::size_t n);
-  ~AlignedFloats();
-  AlignedFloats(AlignedFloats&& o) noexcept;
-  AlignedFloats& operator=(AlignedFloats&& o) noexcept;
-  AlignedFloats(const AlignedFloats&) = delete;
-  AlignedFloats& operator=(const AlignedFloats&) = delete;
-
-  float* data() { return this->Data; }
-  const float* data() const { return this->Data; }
-  std::size_t size() const { return this->Size; }
-  void reset();
-
-private:
-  float* Data = nullptr;
-  std::size_t Size = 0;
-};
+// Zero-filled, aligned float storage (csc/ZeroedArray.h: large buffers are huge-page mappings).
+using AlignedFloats = ZeroedArray<float>;
 
 // K in-place FFT buffers of one shape, contiguous: the real view of buffer k is a padded real
 // array, the complex view its half spectrum.

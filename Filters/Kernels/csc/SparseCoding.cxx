@@ -158,7 +158,7 @@ SparseCoder::SparseCoder(SlabFFT& slab, int atoms, std::vector<float*> codes)
   , Df(slab.spectrumShape(), atoms, slab.bufferFloats())
   , B(slab.spectrumShape(), atoms, slab.bufferFloats())
   , Sf(slab.bufferFloats())
-  , U(static_cast<std::size_t>(atoms) * slab.realShape().count(), 0)
+  , U(static_cast<std::size_t>(atoms) * slab.realShape().count())
   , Codes(std::move(codes))
   , Energies(static_cast<std::size_t>(atoms), 0.0)
 {
@@ -177,7 +177,7 @@ SparseCoder::SparseCoder(const Shape& shape, int atoms, std::vector<float*> code
   , Df(shape, atoms)
   , B(shape, atoms)
   , Sf(shape.bufferFloats())
-  , U(static_cast<std::size_t>(atoms) * shape.count(), 0)
+  , U(static_cast<std::size_t>(atoms) * shape.count())
   , Codes(std::move(codes))
   , Energies(static_cast<std::size_t>(atoms), 0.0)
 {
@@ -221,7 +221,7 @@ void SparseCoder::adoptCodes()
   const int atoms = this->K;
   if (this->Codes.empty())
   {
-    this->OwnedCodes.assign(static_cast<std::size_t>(atoms) * this->N, 0.0f);
+    this->OwnedCodes = ZeroedArray<float>(static_cast<std::size_t>(atoms) * this->N);
     for (int k = 0; k < atoms; ++k)
     {
       this->Codes.push_back(this->OwnedCodes.data() + static_cast<std::size_t>(k) * this->N);

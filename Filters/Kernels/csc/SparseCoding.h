@@ -162,8 +162,8 @@ private:
   SpectrumStack Df;
   SpectrumStack B;
   AlignedFloats Sf;
-  std::vector<std::int16_t> U;
-  std::vector<float> OwnedCodes;
+  ZeroedArray<std::int16_t> U;
+  ZeroedArray<float> OwnedCodes;
   std::vector<float*> Codes;
   const float* Signal = nullptr;
   CodingOptions Options;
