@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -146,6 +147,19 @@ void mirrorPad(const float* v, const Dims& dims, const Dims& padded, float* out)
       }
     }
   }
+}
+
+// out = |r| smoothed by a Gaussian of `sigma` voxels per axis (the pooled response); `work` is
+// the smoothing's scratch, reused between calls.
+void poolResponse(const float* r, const Dims& grid, const std::array<double, 3>& sigma, float* out, std::vector<float>& work)
+{
+  const std::size_t ln = countOf(grid);
+#pragma omp parallel for schedule(static) if (worthParallel(ln))
+  for (long long i = 0; i < static_cast<long long>(ln); ++i)
+  {
+    out[static_cast<std::size_t>(i)] = std::fabs(r[static_cast<std::size_t>(i)]);
+  }
+  features::gaussianSmooth(out, grid, sigma, out, work);
 }
 
 double elapsedSince(std::chrono::steady_clock::time_point t0)
@@ -480,7 +494,9 @@ MemoryEstimate HierarchicalCSC::estimateMemory(const std::array<int, 3>& dims) c
     const bool padded = coding != grid;
     // Pooled alone: the raw responses of a level in the kernel's own arrays; pooling: two
     // volumes; a coarse level's responses are made in the kernel's arrays, then expanded
-    const std::size_t pooling = (p.responses == Responses::Raw ? 0 : 2 * ln * sizeof(float)) +
+    // (a coarse level pools one atom per thread, each with its own two volumes)
+    const std::size_t poolingWork = (coarse ? static_cast<std::size_t>(maxThreads()) : 1) * 2 * ln * sizeof(float);
+    const std::size_t pooling = (p.responses == Responses::Raw ? 0 : poolingWork) +
       (p.responses == Responses::Pooled || coarse ? static_cast<std::size_t>(K) * ln * sizeof(float) : 0) +
       (coarse && p.responses == Responses::RawAndPooled ? static_cast<std::size_t>(K) * ln * sizeof(float) : 0);
     // level input + reconstruction (+ the reduced volume beside them) + padded signal
@@ -843,44 +859,64 @@ void HierarchicalCSC::run(const float* data, const Extent& extent, const std::ve
     report.finalObjective = coder->responses(levelFeatures, reconstruction.data(), &report.finalDataFidelity,
       padded ? &crop : nullptr);
     coder.reset();
-    if (!levelPooled.empty())
+    // |r_k| smoothed at the atom's scale; an axis the atom does not extend along stays as it is
+    std::array<double, 3> sigma{};
+    for (int a = 0; a < 3; ++a)
     {
-      // |r_k| smoothed at the atom's scale; an axis the atom does not extend along stays as it is
-      std::array<double, 3> sigma{};
-      for (int a = 0; a < 3; ++a)
+      sigma[static_cast<std::size_t>(a)] =
+        support[static_cast<std::size_t>(a)] > 1 ? p.poolingScale * support[static_cast<std::size_t>(a)] : 0.0;
+    }
+    if (coarse)
+    {
+      // Pooled and expanded back to the volume's grid (the caller's arrays are written only
+      // here), one atom per thread in one parallel region: atom by atom, the smoothing's and the
+      // expansion's own parallel loops made about 70 regions per level of little work each, and
+      // with other jobs on the cores each waited for a descheduled thread (at 128^3, level 2 on
+      // 64^3: 1.1 s of the level's 2.1 s coding). The results are the same: the smoothing and
+      // the expansion do not depend on the thread count.
+      const int factor = 1 << this->levelShift(m);
+      codingProgress.checkpoint();
+      std::exception_ptr failure; // (an exception may not leave a parallel region)
+#pragma omp parallel if (worthParallel(n * static_cast<std::size_t>(K)))
       {
-        sigma[static_cast<std::size_t>(a)] =
-          support[static_cast<std::size_t>(a)] > 1 ? p.poolingScale * support[static_cast<std::size_t>(a)] : 0.0;
+        std::vector<float> work;
+#pragma omp for schedule(dynamic, 1)
+        for (int k = 0; k < K; ++k)
+        {
+          try
+          {
+            if (!levelPooled.empty())
+            {
+              poolResponse(levelFeatures[static_cast<std::size_t>(k)], grid, sigma, levelPooled[static_cast<std::size_t>(k)], work);
+            }
+            if (!callerRaw.empty())
+            {
+              expand(levelFeatures[static_cast<std::size_t>(k)], grid, factor, dims, callerRaw[static_cast<std::size_t>(k)]);
+            }
+            if (!callerPooled.empty())
+            {
+              expand(levelPooled[static_cast<std::size_t>(k)], grid, factor, dims, callerPooled[static_cast<std::size_t>(k)]);
+            }
+          }
+          catch (...)
+          {
+#pragma omp critical(sparsevr_csc_pooling_failure)
+            failure = std::current_exception();
+          }
+        }
       }
+      if (failure)
+      {
+        std::rethrow_exception(failure);
+      }
+    }
+    else if (!levelPooled.empty())
+    {
       std::vector<float> work;
       for (int k = 0; k < K; ++k)
       {
         codingProgress.checkpoint();
-        const float* r = levelFeatures[static_cast<std::size_t>(k)];
-        float* out = levelPooled[static_cast<std::size_t>(k)];
-#pragma omp parallel for schedule(static) if (worthParallel(ln))
-        for (long long i = 0; i < static_cast<long long>(ln); ++i)
-        {
-          out[static_cast<std::size_t>(i)] = std::fabs(r[static_cast<std::size_t>(i)]);
-        }
-        features::gaussianSmooth(out, grid, sigma, out, work);
-      }
-    }
-    if (coarse)
-    {
-      // back to the volume's grid: the caller's arrays are written only here
-      const int factor = 1 << this->levelShift(m);
-      for (int k = 0; k < K; ++k)
-      {
-        codingProgress.checkpoint();
-        if (!callerRaw.empty())
-        {
-          expand(levelFeatures[static_cast<std::size_t>(k)], grid, factor, dims, callerRaw[static_cast<std::size_t>(k)]);
-        }
-        if (!callerPooled.empty())
-        {
-          expand(levelPooled[static_cast<std::size_t>(k)], grid, factor, dims, callerPooled[static_cast<std::size_t>(k)]);
-        }
+        poolResponse(levelFeatures[static_cast<std::size_t>(k)], grid, sigma, levelPooled[static_cast<std::size_t>(k)], work);
       }
     }
     if (this->KeepReconstruction && m == L - 1)
