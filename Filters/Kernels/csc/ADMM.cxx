@@ -69,13 +69,16 @@ __attribute__((target_clones("avx2", "default"))) double solveBlock(const Spectr
 
 // The sum of blockSum(j0, n) over the blocks [j0, j0 + n) of FrequencyBlock of the m frequencies,
 // the blocks in parallel (when `work` is worth it) and their sums added in block order, so the
-// total is the same for any thread count.
+// total is the same for any thread count and any schedule. Blocks are handed out 8 at a time
+// rather than in two static halves: with other jobs on the cores a descheduled thread left the
+// other waiting at the end of its half (at 128^3 under load 2-5, perf: the main thread's largest
+// share of waiting in libgomp, 1.1% of the samples, was at the end of this region).
 template <typename BlockSum>
 double sumOverFrequencyBlocks(std::size_t m, std::size_t work, const BlockSum& blockSum)
 {
   const std::size_t blocks = (m + FrequencyBlock - 1) / FrequencyBlock;
   std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static) if (worthParallel(work))
+#pragma omp parallel for schedule(dynamic, 8) if (worthParallel(work))
   for (long long blk = 0; blk < static_cast<long long>(blocks); ++blk)
   {
     const std::size_t j0 = static_cast<std::size_t>(blk) * FrequencyBlock;
