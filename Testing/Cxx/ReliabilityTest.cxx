@@ -82,6 +82,42 @@ TEST(Memory, HugePageBuffersAreReusedOnlyWhileAReuseScopeLives)
   EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), 0u);
 }
 
+TEST(Memory, ZeroedHugePageBuffersAreZeroEvenWhenReused)
+{
+  const std::size_t big = std::size_t(4) << 20;
+  auto allZero = [](const void* p, std::size_t bytes) {
+    const unsigned char* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < bytes; ++i)
+    {
+      if (c[i] != 0)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  // heap-sized and mapped buffers, fresh
+  for (std::size_t bytes : { std::size_t(100), big })
+  {
+    void* p = sparsevr::allocateZeroedOnHugePages(bytes);
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % 64, 0u);
+    EXPECT_TRUE(allZero(p, bytes));
+    std::memset(p, 0xab, bytes);
+    sparsevr::releaseHugePages(p);
+  }
+  EXPECT_EQ(sparsevr::allocateZeroedOnHugePages(0), nullptr);
+  // a kept mapping handed out again is cleared (a fresh one is zero from the kernel)
+  sparsevr::HugePageReuse scope;
+  void* first = sparsevr::allocateOnHugePages(big);
+  std::memset(first, 0xab, big);
+  sparsevr::releaseHugePages(first);
+  void* again = sparsevr::allocateZeroedOnHugePages(big);
+  EXPECT_EQ(again, first);
+  EXPECT_TRUE(allZero(again, big));
+  sparsevr::releaseHugePages(again);
+}
+
 TEST(Memory, EstimatesSaturateInsteadOfWrapping)
 {
   const std::size_t big = std::numeric_limits<std::size_t>::max() / 2;

@@ -3,6 +3,7 @@
 #include "common/Memory.h"
 
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <new>
@@ -76,10 +77,11 @@ Kept& kept()
   static Kept k;
   return k;
 }
-}
 
-void* allocateOnHugePages(std::size_t bytes)
+// A buffer of `bytes`; *fresh says whether it is a new mapping (zero until written).
+void* allocate(std::size_t bytes, bool* fresh)
 {
+  *fresh = false;
   if (bytes == 0)
   {
     return nullptr;
@@ -99,6 +101,7 @@ void* allocateOnHugePages(std::size_t bytes)
       throw std::bad_alloc();
     }
     madvise(base, total, MADV_HUGEPAGE); // advice only: without it, 4 KiB pages
+    *fresh = true;
   }
   else if (!(base = std::aligned_alloc(HeaderBytes, (total + HeaderBytes - 1) / HeaderBytes * HeaderBytes)))
   {
@@ -106,6 +109,24 @@ void* allocateOnHugePages(std::size_t bytes)
   }
   *static_cast<Header*>(base) = Header{ total, mapped };
   return static_cast<char*>(base) + HeaderBytes;
+}
+} // namespace
+
+void* allocateOnHugePages(std::size_t bytes)
+{
+  bool fresh = false;
+  return allocate(bytes, &fresh);
+}
+
+void* allocateZeroedOnHugePages(std::size_t bytes)
+{
+  bool fresh = false;
+  void* buffer = allocate(bytes, &fresh);
+  if (buffer && !fresh)
+  {
+    std::memset(buffer, 0, bytes);
+  }
+  return buffer;
 }
 
 void releaseHugePages(void* buffer)

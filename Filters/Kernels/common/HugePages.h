@@ -18,6 +18,11 @@ namespace sparsevr
 /// 0 bytes gives nullptr.
 void* allocateOnHugePages(std::size_t bytes);
 
+/// As allocateOnHugePages, but zero-filled. A fresh mapping is not cleared here: the kernel hands
+/// its pages out zeroed at their first touch (clearing the CSC coder's 0.3 GB at 128^3 with
+/// memset, then faulting it in, took 16% of a run's samples); a kept or heap buffer is.
+void* allocateZeroedOnHugePages(std::size_t bytes);
+
 /// Frees a buffer of allocateOnHugePages (nullptr is ignored). Its signature is the one VTK's
 /// arrays take for user-defined memory (vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED).
 void releaseHugePages(void* buffer);

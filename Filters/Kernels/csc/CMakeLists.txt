@@ -15,5 +15,4 @@ target_sources(SparseVRKernels PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/Pyramid.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SlabCoding.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/SlabFFT.cxx
-  ${CMAKE_CURRENT_SOURCE_DIR}/SparseCoding.cxx
-  ${CMAKE_CURRENT_SOURCE_DIR}/ZeroedArray.cxx)
+  ${CMAKE_CURRENT_SOURCE_DIR}/SparseCoding.cxx)
