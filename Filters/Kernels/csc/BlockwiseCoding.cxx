@@ -5,6 +5,7 @@
 #include "common/HaloExchange.h"
 #include "common/Random.h"
 #include "csc/FFT.h"
+#include "csc/GridCount.h"
 #include "csc/LearningMosaic.h"
 #include "csc/LevelMessages.h"
 #include "csc/Pyramid.h"
@@ -27,11 +28,6 @@ namespace csc
 namespace
 {
 using Dims = std::array<int, 3>;
-
-std::size_t countOf(const Dims& d)
-{
-  return static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1]) * static_cast<std::size_t>(d[2]);
-}
 
 double secondsSince(std::chrono::steady_clock::time_point t0)
 {

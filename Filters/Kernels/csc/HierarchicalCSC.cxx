@@ -6,6 +6,7 @@
 #include "common/Random.h"
 #include "csc/ADMMSolve.h"
 #include "csc/DictionaryLearning.h"
+#include "csc/GridCount.h"
 #include "csc/LearningMosaic.h"
 #include "csc/LevelMessages.h"
 #include "csc/Pyramid.h"
@@ -32,11 +33,6 @@ using Dims = std::array<int, 3>;
 std::string dimsText(const Dims& d)
 {
   return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
-}
-
-std::size_t countOf(const Dims& d)
-{
-  return static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1]) * static_cast<std::size_t>(d[2]);
 }
 
 Shape shapeOf(const Dims& d)

@@ -2,6 +2,7 @@
 
 #include "common/Random.h"
 #include "csc/FFT.h"
+#include "csc/GridCount.h"
 
 #include <algorithm>
 #include <numeric>
@@ -13,10 +14,6 @@ namespace csc
 namespace
 {
 using Dims = std::array<int, 3>;
-std::size_t countOf(const Dims& d)
-{
-  return static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1]) * static_cast<std::size_t>(d[2]);
-}
 } // namespace
 
 MosaicPlan planMosaic(const Dims& dims, const Dims& support, std::size_t budget)

@@ -2,6 +2,7 @@
 
 #include "common/Extent.h"
 #include "csc/FFT.h"
+#include "csc/GridCount.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,11 +15,6 @@ namespace csc
 namespace
 {
 using Dims = std::array<int, 3>;
-
-std::size_t countOf(const Dims& d)
-{
-  return Extent::fromDimensions(d[0], d[1], d[2]).count();
-}
 
 std::size_t strideOf(const Dims& d, int axis)
 {
