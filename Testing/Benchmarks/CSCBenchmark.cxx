@@ -155,7 +155,7 @@ int iterationBenchmark(int n, int atoms)
 {
   const Shape g(n, n, n);
   std::printf("coding iteration at %d^3, %d atoms, %d threads, FFTW planner %s, load %s\n", n, atoms,
-    maxThreads(), measurePlanning() ? "measure" : "estimate", loadAverage().c_str());
+    maxThreads(), plannerName(), loadAverage().c_str());
   double t0 = now();
   plansFor(g);
   std::printf("  planning (or wisdom lookup): %.2f s\n", now() - t0);

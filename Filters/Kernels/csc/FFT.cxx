@@ -28,9 +28,10 @@ namespace
 struct PlannerState
 {
   bool measure = true;
+  unsigned timedRigour = FFTW_MEASURE; // FFTW_PATIENT with SPARSEVR_FFTW_PLANNER=patient
   bool wisdomLoaded = false;
   std::string wisdomFile;
-  std::map<std::tuple<int, int, int, bool>, PlanPair> plans;
+  std::map<std::tuple<int, int, int, unsigned>, PlanPair> plans;
 
   PlannerState()
   {
@@ -38,6 +39,10 @@ struct PlannerState
     if (mode && (std::strcmp(mode, "estimate") == 0 || std::strcmp(mode, "ESTIMATE") == 0))
     {
       this->measure = false;
+    }
+    if (mode && (std::strcmp(mode, "patient") == 0 || std::strcmp(mode, "PATIENT") == 0))
+    {
+      this->timedRigour = FFTW_PATIENT;
     }
     const char* path = std::getenv("SPARSEVR_FFTW_WISDOM");
     if (path)
@@ -110,6 +115,18 @@ bool measurePlanning()
   return state().measure;
 }
 
+unsigned plannerFlags()
+{
+  std::lock_guard<std::mutex> lock(plannerMutex());
+  return state().measure ? state().timedRigour : FFTW_ESTIMATE;
+}
+
+const char* plannerName()
+{
+  const unsigned flags = plannerFlags();
+  return flags == FFTW_ESTIMATE ? "estimate" : (flags == FFTW_PATIENT ? "patient" : "measure");
+}
+
 const char* wisdomPath()
 {
   return state().wisdomFile.c_str();
@@ -119,7 +136,8 @@ const PlanPair& plansFor(const Shape& shape)
 {
   std::lock_guard<std::mutex> lock(plannerMutex());
   PlannerState& s = state();
-  const auto key = std::make_tuple(shape.nx, shape.ny, shape.nz, s.measure);
+  const unsigned flags = s.measure ? s.timedRigour : FFTW_ESTIMATE;
+  const auto key = std::make_tuple(shape.nx, shape.ny, shape.nz, flags);
   auto found = s.plans.find(key);
   if (found != s.plans.end())
   {
@@ -138,7 +156,6 @@ const PlanPair& plansFor(const Shape& shape)
   AlignedFloats scratch(shape.bufferFloats());
   float* r = scratch.data();
   auto* c = reinterpret_cast<fftwf_complex*>(r);
-  const unsigned flags = s.measure ? FFTW_MEASURE : FFTW_ESTIMATE;
   // Bounds the planning time of large shapes; the choice is then kept in wisdom.
   fftwf_set_timelimit(s.measure ? 20.0 : FFTW_NO_TIMELIMIT);
   PlanPair p;

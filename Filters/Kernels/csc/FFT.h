@@ -8,7 +8,10 @@
 // than FFTW's own threads, which split every transform into barrier-separated stages.
 //
 // Planning: FFTW_MEASURE (times candidate algorithms, 0.3 s at 64^3 to several seconds at
-// 256^3) unless SPARSEVR_FFTW_PLANNER=estimate. Measured plans are remembered in-process and
+// 256^3) unless SPARSEVR_FFTW_PLANNER=estimate, or =patient: FFTW_PATIENT tries more algorithms
+// (a transform pair at 128^3 in 6.8 ms against 8.0-9.4 ms, at 64^3 0.60 against 0.82 ms, for
+// planning in 9.2 s against 1.1 s at 128^3; features differ from MEASURE's plans in the last bits,
+// as plans of other timings do). Measured plans are remembered in-process and
 // their wisdom is stored in $SPARSEVR_FFTW_WISDOM (a file path; "off" disables the disk cache),
 // by default $XDG_CACHE_HOME/sparsevr/fftw3f.wisdom or ~/.cache/sparsevr/fftw3f.wisdom. A plan
 // chosen by timing may differ between processes (results then differ in the last bits), never
@@ -88,6 +91,9 @@ std::mutex& plannerMutex();
 // Initialised from SPARSEVR_FFTW_PLANNER; plans already made are kept.
 void setMeasurePlanning(bool measure);
 bool measurePlanning();
+// The FFTW planner flag for new plans (FFTW_ESTIMATE, FFTW_MEASURE or FFTW_PATIENT) and its name.
+unsigned plannerFlags();
+const char* plannerName();
 
 // Where wisdom is read from and written to ("" = disk cache off).
 const char* wisdomPath();

@@ -64,9 +64,9 @@ SlabFFT::SlabFFT(const Shape& grid, Communicator& comm)
   this->Block = AlignedFloats(roundedFloats(2 * hx * largestBlock));
   this->Outgoing = AlignedFloats(roundedFloats(2 * hx * largestBlock));
 
-  const bool measure = measurePlanning();
+  const unsigned flags = plannerFlags();
+  const bool measure = flags != FFTW_ESTIMATE;
   std::lock_guard<std::mutex> lock(plannerMutex());
-  const unsigned flags = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
   fftwf_set_timelimit(measure ? 20.0 : FFTW_NO_TIMELIMIT);
   // planning may overwrite the array: plan on the scratch buffer, execute on the caller's
   float* r = this->Scratch.data();
