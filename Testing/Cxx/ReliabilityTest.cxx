@@ -82,7 +82,7 @@ TEST(Memory, HugePageBuffersAreReusedOnlyWhileAReuseScopeLives)
   EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), 0u);
 }
 
-TEST(Memory, ZeroedHugePageBuffersAreZeroEvenWhenReused)
+TEST(Memory, ZeroedHugePageBuffersAreZeroAndLeaveTheKeptMappingsAlone)
 {
   const std::size_t big = std::size_t(4) << 20;
   auto allZero = [](const void* p, std::size_t bytes) {
@@ -107,14 +107,24 @@ TEST(Memory, ZeroedHugePageBuffersAreZeroEvenWhenReused)
     sparsevr::releaseHugePages(p);
   }
   EXPECT_EQ(sparsevr::allocateZeroedOnHugePages(0), nullptr);
-  // a kept mapping handed out again is cleared (a fresh one is zero from the kernel)
+  // inside a reuse scope a zeroed buffer neither takes a kept mapping (whose old values would
+  // show, and which a stream keeps for its next slab) nor is kept itself
   sparsevr::HugePageReuse scope;
   void* first = sparsevr::allocateOnHugePages(big);
   std::memset(first, 0xab, big);
   sparsevr::releaseHugePages(first);
-  void* again = sparsevr::allocateZeroedOnHugePages(big);
+  const std::size_t kept = sparsevr::HugePageReuse::keptBytes();
+  EXPECT_GE(kept, big);
+  void* zeroed = sparsevr::allocateZeroedOnHugePages(big);
+  EXPECT_NE(zeroed, first);
+  EXPECT_TRUE(allZero(zeroed, big));
+  EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), kept);
+  std::memset(zeroed, 0xab, big);
+  sparsevr::releaseHugePages(zeroed);
+  EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), kept);
+  // and the kept one still serves the next reusable buffer
+  void* again = sparsevr::allocateOnHugePages(big);
   EXPECT_EQ(again, first);
-  EXPECT_TRUE(allZero(again, big));
   sparsevr::releaseHugePages(again);
 }
 

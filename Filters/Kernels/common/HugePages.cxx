@@ -20,6 +20,7 @@ struct Header
 {
   std::size_t bytes;
   bool mapped;
+  bool reusable; // may be kept by a HugePageReuse scope when released
 };
 constexpr std::size_t HeaderBytes = 64;
 static_assert(sizeof(Header) <= HeaderBytes, "the header fits its room");
@@ -78,10 +79,9 @@ Kept& kept()
   return k;
 }
 
-// A buffer of `bytes`; *fresh says whether it is a new mapping (zero until written).
-void* allocate(std::size_t bytes, bool* fresh)
+// A buffer of `bytes`; a `reusable` one may be a kept mapping and may be kept when released.
+void* allocate(std::size_t bytes, bool reusable)
 {
-  *fresh = false;
   if (bytes == 0)
   {
     return nullptr;
@@ -89,7 +89,7 @@ void* allocate(std::size_t bytes, bool* fresh)
   const std::size_t total = bytes + HeaderBytes;
   const bool mapped = total >= HugePage;
   void* base = nullptr;
-  if (mapped && (base = kept().take(total)))
+  if (mapped && reusable && (base = kept().take(total)))
   {
     return static_cast<char*>(base) + HeaderBytes; // its header holds its own mapped size
   }
@@ -101,30 +101,27 @@ void* allocate(std::size_t bytes, bool* fresh)
       throw std::bad_alloc();
     }
     madvise(base, total, MADV_HUGEPAGE); // advice only: without it, 4 KiB pages
-    *fresh = true;
   }
   else if (!(base = std::aligned_alloc(HeaderBytes, (total + HeaderBytes - 1) / HeaderBytes * HeaderBytes)))
   {
     throw std::bad_alloc();
   }
-  *static_cast<Header*>(base) = Header{ total, mapped };
+  *static_cast<Header*>(base) = Header{ total, mapped, reusable };
   return static_cast<char*>(base) + HeaderBytes;
 }
 } // namespace
 
 void* allocateOnHugePages(std::size_t bytes)
 {
-  bool fresh = false;
-  return allocate(bytes, &fresh);
+  return allocate(bytes, true);
 }
 
 void* allocateZeroedOnHugePages(std::size_t bytes)
 {
-  bool fresh = false;
-  void* buffer = allocate(bytes, &fresh);
-  if (buffer && !fresh)
+  void* buffer = allocate(bytes, false);
+  if (buffer && bytes + HeaderBytes < HugePage)
   {
-    std::memset(buffer, 0, bytes);
+    std::memset(buffer, 0, bytes); // from the heap; a fresh mapping is zero
   }
   return buffer;
 }
@@ -139,7 +136,7 @@ void releaseHugePages(void* buffer)
   const Header header = *static_cast<const Header*>(base);
   if (header.mapped)
   {
-    if (!kept().keep(base, header.bytes))
+    if (!header.reusable || !kept().keep(base, header.bytes))
     {
       munmap(base, header.bytes);
     }

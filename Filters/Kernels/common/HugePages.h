@@ -18,9 +18,11 @@ namespace sparsevr
 /// 0 bytes gives nullptr.
 void* allocateOnHugePages(std::size_t bytes);
 
-/// As allocateOnHugePages, but zero-filled. A fresh mapping is not cleared here: the kernel hands
-/// its pages out zeroed at their first touch (clearing the CSC coder's 0.3 GB at 128^3 with
-/// memset, then faulting it in, took 16% of a run's samples); a kept or heap buffer is.
+/// As allocateOnHugePages, but zero-filled, and never taken from nor given to a HugePageReuse
+/// scope: a large one is always a fresh mapping, whose pages the kernel hands out zeroed at their
+/// first touch, so it is not cleared here (clearing the CSC coder's 0.3 GB at 128^3 with memset,
+/// then faulting it in, took 16% of a run's samples). A stream's kept slabs are left alone by
+/// such allocations (CSC codes the whole volume inside the Forest Classifier's stream).
 void* allocateZeroedOnHugePages(std::size_t bytes);
 
 /// Frees a buffer of allocateOnHugePages (nullptr is ignored). Its signature is the one VTK's
