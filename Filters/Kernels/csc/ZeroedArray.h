@@ -1,7 +1,8 @@
 #pragma once
 // Zero-filled, 64-byte aligned arrays for the coder's large state (spectra, duals, codes), on
-// transparent huge pages (common/HugePages.h): a fresh mapping's pages come zeroed from the kernel
-// at their first touch, so they are not cleared a second time, and a 2 MiB page takes one fault
+// transparent huge pages (common/allocateZeroedOnHugePages: a large array is always a fresh
+// mapping, outside any HugePageReuse pool), whose pages come zeroed from the kernel at their first
+// touch, so they are not cleared a second time, and a 2 MiB page takes one fault
 // where 4 KiB pages take 512. Measured at 128^3 (default CSC features, perf): clearing the
 // coder's 0.3 GB with memset and its 4 KiB page faults took 16% of the run's samples, and building
 // the coder about 1 s of every level's coding, on one thread while the other waited.
