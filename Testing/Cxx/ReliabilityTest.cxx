@@ -82,6 +82,52 @@ TEST(Memory, HugePageBuffersAreReusedOnlyWhileAReuseScopeLives)
   EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), 0u);
 }
 
+TEST(Memory, ZeroedHugePageBuffersAreZeroAndLeaveTheKeptMappingsAlone)
+{
+  const std::size_t big = std::size_t(4) << 20;
+  auto allZero = [](const void* p, std::size_t bytes) {
+    const unsigned char* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < bytes; ++i)
+    {
+      if (c[i] != 0)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  // heap-sized and mapped buffers, fresh
+  for (std::size_t bytes : { std::size_t(100), big })
+  {
+    void* p = sparsevr::allocateZeroedOnHugePages(bytes);
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % 64, 0u);
+    EXPECT_TRUE(allZero(p, bytes));
+    std::memset(p, 0xab, bytes);
+    sparsevr::releaseHugePages(p);
+  }
+  EXPECT_EQ(sparsevr::allocateZeroedOnHugePages(0), nullptr);
+  // inside a reuse scope a zeroed buffer neither takes a kept mapping (whose old values would
+  // show, and which a stream keeps for its next slab) nor is kept itself
+  sparsevr::HugePageReuse scope;
+  void* first = sparsevr::allocateOnHugePages(big);
+  std::memset(first, 0xab, big);
+  sparsevr::releaseHugePages(first);
+  const std::size_t kept = sparsevr::HugePageReuse::keptBytes();
+  EXPECT_GE(kept, big);
+  void* zeroed = sparsevr::allocateZeroedOnHugePages(big);
+  EXPECT_NE(zeroed, first);
+  EXPECT_TRUE(allZero(zeroed, big));
+  EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), kept);
+  std::memset(zeroed, 0xab, big);
+  sparsevr::releaseHugePages(zeroed);
+  EXPECT_EQ(sparsevr::HugePageReuse::keptBytes(), kept);
+  // and the kept one still serves the next reusable buffer
+  void* again = sparsevr::allocateOnHugePages(big);
+  EXPECT_EQ(again, first);
+  sparsevr::releaseHugePages(again);
+}
+
 TEST(Memory, EstimatesSaturateInsteadOfWrapping)
 {
   const std::size_t big = std::numeric_limits<std::size_t>::max() / 2;

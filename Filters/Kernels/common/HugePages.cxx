@@ -3,6 +3,7 @@
 #include "common/Memory.h"
 
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <new>
@@ -19,6 +20,7 @@ struct Header
 {
   std::size_t bytes;
   bool mapped;
+  bool reusable; // may be kept by a HugePageReuse scope when released
 };
 constexpr std::size_t HeaderBytes = 64;
 static_assert(sizeof(Header) <= HeaderBytes, "the header fits its room");
@@ -76,9 +78,9 @@ Kept& kept()
   static Kept k;
   return k;
 }
-}
 
-void* allocateOnHugePages(std::size_t bytes)
+// A buffer of `bytes`; a `reusable` one may be a kept mapping and may be kept when released.
+void* allocate(std::size_t bytes, bool reusable)
 {
   if (bytes == 0)
   {
@@ -87,7 +89,7 @@ void* allocateOnHugePages(std::size_t bytes)
   const std::size_t total = bytes + HeaderBytes;
   const bool mapped = total >= HugePage;
   void* base = nullptr;
-  if (mapped && (base = kept().take(total)))
+  if (mapped && reusable && (base = kept().take(total)))
   {
     return static_cast<char*>(base) + HeaderBytes; // its header holds its own mapped size
   }
@@ -104,8 +106,24 @@ void* allocateOnHugePages(std::size_t bytes)
   {
     throw std::bad_alloc();
   }
-  *static_cast<Header*>(base) = Header{ total, mapped };
+  *static_cast<Header*>(base) = Header{ total, mapped, reusable };
   return static_cast<char*>(base) + HeaderBytes;
+}
+} // namespace
+
+void* allocateOnHugePages(std::size_t bytes)
+{
+  return allocate(bytes, true);
+}
+
+void* allocateZeroedOnHugePages(std::size_t bytes)
+{
+  void* buffer = allocate(bytes, false);
+  if (buffer && bytes + HeaderBytes < HugePage)
+  {
+    std::memset(buffer, 0, bytes); // from the heap; a fresh mapping is zero
+  }
+  return buffer;
 }
 
 void releaseHugePages(void* buffer)
@@ -118,7 +136,7 @@ void releaseHugePages(void* buffer)
   const Header header = *static_cast<const Header*>(base);
   if (header.mapped)
   {
-    if (!kept().keep(base, header.bytes))
+    if (!header.reusable || !kept().keep(base, header.bytes))
     {
       munmap(base, header.bytes);
     }
