@@ -19,6 +19,7 @@
 #include "pqServerManagerModel.h"
 #include "pqView.h"
 #include "pqUndoStack.h"
+#include "vtkLogger.h"
 #include "vtkOutputWindow.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
@@ -30,6 +31,7 @@
 #include <QButtonGroup>
 #include <QCheckBox>
 #include <QColorDialog>
+#include <QElapsedTimer>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -539,12 +541,17 @@ void pqSparseVRPaintingPanel::classify()
   Internals& d = *this->Internal;
   pqOutputPort* port = pqActiveObjects::instance().activePort();
   QString error;
+  QElapsedTimer clock;
+  clock.start();
   const pqSparseVRPipelineBuilder::Pipeline pipeline = pqSparseVRPipelineBuilder::classify(port, d.Overlay, error);
   if (!pipeline.Editor)
   {
     this->showStatus(error);
     return;
   }
+  // the features are computed here, before the first stroke can be classified: the part of
+  // "Classify to the first overlay" that the user waits for (the latency benchmarks read it)
+  vtkLogF(INFO, "SparseVR: Classify built the pipeline and computed its features in %.2f s", clock.elapsed() / 1000.0);
   this->setEditor(pipeline.Editor);
   d.Live->setClassificationView(pipeline.ClassificationView);
   if (pipeline.Volume)
