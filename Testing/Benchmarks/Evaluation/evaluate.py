@@ -83,7 +83,10 @@ LARGE_SEED = 5
 RESOLUTIONS = ["Full", "Pyramid"]
 RESOLUTION_MEAN, RESOLUTION_CASE = 0.005, 0.02
 # the groups whose runs train --forest-seeds forests on the same features
-FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "automodels-cheap")
+FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "automodels-cheap", "oddsize")
+# lengths with a prime factor above 7 along every axis (67, 61, 71; about 64^3 voxels): the
+# default pipeline there, to compare versions of CSC's Circular coding grid (csc/FriendlyGrid.h)
+ODD_SIZE = [67, 61, 71]
 
 
 def ablations():
@@ -177,6 +180,22 @@ def build_grid(quick, data_dir):
                     spec.update(json.loads(json.dumps(m)))
                     spec["forest"] = {"trees": trees_of(m, trees)}
                     runs.append(spec)
+
+    # The default pipeline on volumes whose lengths are not FFT-friendly (group oddsize): every
+    # scene at ODD_SIZE with the main grid's noises, and flair-lesion (124 = 4 x 31 voxels in x);
+    # at the lower noise and on flair-lesion with CSC RandomSeed 0, 1 and 2 (sweep_value), since
+    # a change of the coding grid draws other dictionaries
+    if not quick:
+        odd = [(scene, ODD_SIZE, noise, 0) for scene in SCENES for noise in noises]
+        odd += [("file:flair-lesion.vti", None, None, 0)] if os.path.exists(os.path.join(data_dir, "flair-lesion.vti")) else []
+        for scene, case_size, noise, seed in odd:
+            for csc_seed in [0, 1, 2] if noise in (None, noises[0]) else [0]:
+                spec = case_spec("oddsize", scene, case_size, noise, seed)
+                spec.update(json.loads(json.dumps(DEFAULT)))
+                spec["csc"]["seed"] = csc_seed
+                spec["sweep_value"] = csc_seed
+                spec["forest"] = {"trees": trees}
+                runs.append(spec)
 
     # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
     for m in (DEFAULT, CSC_ALONE):

@@ -66,7 +66,7 @@ def run(spec):
         volume = XMLImageDataReader(FileName=[path])
         volume.UpdatePipeline()
     else:
-        volume = SyntheticScene(Scene=spec["scene"], Dimensions=[spec["size"]] * 3,
+        volume = SyntheticScene(Scene=spec["scene"], Dimensions=spec["size"] if isinstance(spec["size"], list) else [spec["size"]] * 3,
                                 NoiseLevel=spec["noise"], RandomSeed=spec.get("scene_seed", 0))
         volume.UpdatePipeline()
     timings["volume_s"] = time.perf_counter() - start
