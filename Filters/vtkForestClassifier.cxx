@@ -9,11 +9,13 @@
 #include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -200,6 +202,32 @@ std::vector<std::uint8_t> codesOf(const std::uint8_t* codes, const sparsevr::Ext
   return out;
 }
 
+sparsevr::Extent streamTarget(const sparsevr::Extent& whole, vtkInformation* outInfo)
+{
+  // what the output is asked for (on N ranks: this rank's piece), the whole volume if nothing
+  if (!outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    return whole;
+  }
+  const sparsevr::Extent asked =
+    sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
+  return asked.empty() ? whole : asked;
+}
+
+// This rank's output piece on N ranks: the piece of the whole volume VTK's extent translator
+// gives it (BLOCK mode, no ghost levels), as a source splits a request for the whole volume, so
+// that the streamed output pieces are the whole-volume path's.
+sparsevr::Extent rankPiece(const sparsevr::Extent& whole, vtkInformation* outInfo)
+{
+  vtkNew<vtkExtentTranslator> translator;
+  int wholeExtent[6], piece[6];
+  std::copy(whole.e.begin(), whole.e.end(), wholeExtent);
+  translator->PieceToExtentThreadSafe(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 0, wholeExtent, piece,
+    vtkExtentTranslator::BLOCK_MODE, 0);
+  return sparsevr::Extent::fromArray(piece);
+}
+
 } // namespace
 
 struct vtkForestClassifier::Cache
@@ -300,8 +328,7 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
 {
   this->AutomaticStream = false;
   this->StreamRefusal.clear();
-  if (this->StreamVoxels < 0 || vtkSparseVRParallel::ForRequest(outInfo)->size() > 1 ||
-    !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  if (this->StreamVoxels < 0 || !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     return 0;
   }
@@ -311,10 +338,18 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return 0;
   }
-  this->StreamCodesBudget = this->KeepStreamedCodes ? -1.0 : 0.0;
+  const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
+  // (codes are not kept on N ranks: each rank would hold the whole volume's)
+  this->StreamCodesBudget = this->KeepStreamedCodes && !ranks ? -1.0 : 0.0;
   if (this->StreamVoxels > 0)
   {
     return vtkForestStream::PlanesFor(whole, 1.0, static_cast<double>(this->StreamVoxels));
+  }
+  if (ranks)
+  {
+    // the automatic choice is made on one process only: it would have to be the same on every
+    // rank (README, Many ranks)
+    return 0;
   }
   double perVoxel = 0.0;
   if (!vtkSparseVRKeys::GetExtentBytesPerVoxel(featuresInfo, perVoxel))
@@ -336,13 +371,7 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   // Memory for the stream, planned before anything is allocated (vtkForestStream::AutomaticPlanes);
   // the seeds are not read yet, so this plan is for up to 8 classes, and the stream's plan step
   // sizes the slabs again for the seeds' classes
-  sparsevr::Extent target = whole;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-  {
-    const sparsevr::Extent asked =
-      sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
-    target = asked.empty() ? whole : asked;
-  }
+  const sparsevr::Extent target = streamTarget(whole, outInfo);
   const double codes = static_cast<double>(whole.count()) * perVoxel / 4.0;
   this->StreamBudget->featureBytesPerVoxel = perVoxel * 1.25;
   this->StreamBudget->available = available;
@@ -409,26 +438,34 @@ int vtkForestClassifier::RequestUpdateExtent(
       featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
       return 1;
     }
-    sparsevr::Extent target = whole;
-    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-    {
-      const sparsevr::Extent asked =
-        sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
-      target = asked.empty() ? whole : asked;
-    }
+    const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
+    const sparsevr::Extent target = ranks ? rankPiece(whole, outInfo) : streamTarget(whole, outInfo);
     vtkImageData* held = vtkImageData::SafeDownCast(featuresInfo->Get(vtkDataObject::DATA_OBJECT()));
     sparsevr::Extent heldExtent;
-    if (held && held->GetNumberOfPoints() > 0)
+    if (held && ranks)
+    {
+      // on N ranks every step must execute the producer on every rank (vtkForestStream): the
+      // plan step too, whatever each rank holds
+      held->ReleaseData();
+    }
+    else if (held && held->GetNumberOfPoints() > 0)
     {
       heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
     }
-    this->Stream->Start(
-      target, whole, planes, heldExtent, this->StreamCodesBudget, this->AutomaticStream ? this->StreamBudget.get() : nullptr);
+    this->Stream->Start(target, whole, planes, heldExtent, this->StreamCodesBudget,
+      this->AutomaticStream ? this->StreamBudget.get() : nullptr, ranks);
   }
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), this->Stream->InputExtent().e.data(), 6);
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
   return 1;
 }
+
+vtkMTimeType vtkForestClassifier::FeaturesKey()
+{
+  vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
+  return producer ? producer->GetPipelineMTime() : 0;
+}
+
 
 std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
 {
@@ -456,7 +493,8 @@ std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
 
 void vtkForestClassifier::WarnNotice(const std::string& text)
 {
-  if (!text.empty())
+  // (on N ranks from rank 0 only: every rank would give it)
+  if (!text.empty() && vtkSparseVRParallel::IsReportingRank())
   {
     vtkWarningMacro(<< text);
   }
@@ -477,7 +515,8 @@ int vtkForestClassifier::RequestStreamedData(
   vtkImageData* features = vtkImageData::GetData(inputVector[0]);
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (this->CheckAbort())
+  const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
+  if (comm->size() > 1 ? vtkSparseVRParallel::AbortRequested(*comm, this) : this->CheckAbort())
   {
     // this filter or the features above it were aborted: the stream ends, an empty output
     this->Stream->Stop();
@@ -485,9 +524,11 @@ int vtkForestClassifier::RequestStreamedData(
     output->Initialize();
     return 1;
   }
-  // the features' identity: anything modified above the features input
-  vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
-  const std::uint64_t featuresKey = producer ? static_cast<std::uint64_t>(producer->GetPipelineMTime()) : 0;
+  if (comm->size() > 1)
+  {
+    return this->RequestStreamedDataOnRanks(request, inputVector, outputVector);
+  }
+  const std::uint64_t featuresKey = this->FeaturesKey();
   std::string error;
   bool more = false;
   try
@@ -531,6 +572,53 @@ int vtkForestClassifier::RequestStreamedData(
   return 1;
 }
 
+int vtkForestClassifier::RequestStreamedDataOnRanks(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  const auto ranks = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
+  sparsevr::Communicator& comm = *ranks;
+  const std::uint64_t featuresKey = this->FeaturesKey();
+  std::string error;
+  int state = -1;
+  try
+  {
+    state = this->Stream->ExecuteRanks(this, vtkImageData::GetData(inputVector[0]),
+      inputVector[0]->GetInformationObject(0), vtkImageData::GetData(inputVector[1]),
+      inputVector[1]->GetInformationObject(0), output, outputVector->GetInformationObject(0), featuresKey, comm);
+  }
+  catch (const sparsevr::Cancelled&)
+  {
+    state = -2;
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    // (thrown alike on every rank: the training's refusal, broadcast from rank 0)
+    error = e.what();
+  }
+  if (state == 1)
+  {
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  if (state == 0)
+  {
+    return 1;
+  }
+  this->Stream->Stop();
+  if (state == -2)
+  {
+    output->Initialize();
+    return 1;
+  }
+  if (!error.empty())
+  {
+    vtkSparseVRParallel::Agree(comm, this, error);
+  }
+  return vtkSparseVRParallel::Failed(comm, { output }, outputVector->GetInformationObject(0));
+}
+
 int vtkForestClassifier::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -568,11 +656,6 @@ int vtkForestClassifier::RequestData(
   {
     vtkErrorMacro(<< precisionError);
     return vtkSparseVRParallel::Failed(*comm, { output });
-  }
-  if (comm->size() > 1 && this->StreamVoxels > 0 && comm->rank() == 0)
-  {
-    vtkWarningMacro(<< "StreamVoxels " << this->StreamVoxels << " is not used on " << comm->size()
-                    << " ranks: each rank reads its piece of the features whole (streaming runs on one process).");
   }
 
   // 0. inputs: every rank checks its piece; no rank goes on unless all can
@@ -669,37 +752,8 @@ int vtkForestClassifier::RequestData(
       cache.prediction = vtkForestHelpers::Prediction();
       const sparsevr::forest::ForestParameters params = vtkForestHelpers::ParametersOf(this);
       const auto start = std::chrono::steady_clock::now();
-      auto model = std::make_shared<sparsevr::forest::ForestModel>();
-      std::string failed;
-      if (comm->rank() == 0)
-      {
-        try
-        {
-          *model = sparsevr::forest::train(cache.codes.quantiser, seeds, params, classNames, range.sub(0.2, 0.45));
-        }
-        catch (const sparsevr::Cancelled&)
-        {
-          failed = "cancelled";
-        }
-        catch (const std::exception& e)
-        {
-          failed = e.what();
-        }
-      }
-      comm->broadcast(failed, 0);
-      if (failed == "cancelled")
-      {
-        throw sparsevr::Cancelled();
-      }
-      if (!failed.empty())
-      {
-        throw sparsevr::InputError(failed);
-      }
-      if (comm->size() > 1)
-      {
-        sparsevr::forest::broadcastModel(*model, *comm);
-      }
-      cache.model = model;
+      cache.model = vtkForestHelpers::TrainOnRankZero(*comm,
+        [&]() { return sparsevr::forest::train(cache.codes.quantiser, seeds, params, classNames, range.sub(0.2, 0.45)); });
       cache.trainSeconds = secondsSince(start);
       cache.modelKey = key;
       cache.modelGeneration = cache.nextGeneration++;

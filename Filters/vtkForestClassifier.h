@@ -172,6 +172,11 @@ protected:
   /// The slab thickness when this update is streamed, 0 for the whole-volume path, -1 when not
   /// even one plane of features fits beside the classification (StreamRefusal says why).
   int StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo);
+  /// RequestStreamedData on N ranks (collective: vtkForestStream::ExecuteRanks).
+  int RequestStreamedDataOnRanks(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  /// The features' identity for a stream: anything modified above the features input.
+  vtkMTimeType FeaturesKey();
   /// What a running stream was started for (the features' pipeline time, this filter's time,
   /// the requested extent): a stream is continued only for the same.
   std::string StreamKey(vtkInformation* outInfo);

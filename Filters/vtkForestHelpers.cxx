@@ -21,7 +21,10 @@
 #include "common/HugePages.h"
 #include "common/Memory.h"
 #include "common/ProbabilityBytes.h"
+#include "common/Communicator.h"
+#include "common/Errors.h"
 #include "common/Random.h"
+#include "forest/DistributedForest.h"
 #include "forest/ForestTrainer.h"
 
 #include <sstream>
@@ -453,4 +456,40 @@ std::string vtkForestHelpers::NoFeaturesError(vtkImageData* input)
          "(Filter Bank Features, Intensity Features or Hierarchical CSC Features), or name the arrays to use in "
          "FeatureArrays. Point arrays: " +
     vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
+}
+
+std::shared_ptr<sparsevr::forest::ForestModel> vtkForestHelpers::TrainOnRankZero(
+  sparsevr::Communicator& comm, const std::function<sparsevr::forest::ForestModel()>& train)
+{
+  auto model = std::make_shared<sparsevr::forest::ForestModel>();
+  std::string failed;
+  if (comm.rank() == 0)
+  {
+    try
+    {
+      *model = train();
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      failed = "cancelled";
+    }
+    catch (const std::exception& e)
+    {
+      failed = e.what();
+    }
+  }
+  comm.broadcast(failed, 0);
+  if (failed == "cancelled")
+  {
+    throw sparsevr::Cancelled();
+  }
+  if (!failed.empty())
+  {
+    throw sparsevr::InputError(failed);
+  }
+  if (comm.size() > 1)
+  {
+    sparsevr::forest::broadcastModel(*model, comm);
+  }
+  return model;
 }

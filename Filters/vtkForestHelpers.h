@@ -15,6 +15,7 @@
 #include "forest/ForestModel.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@ class vtkInformation;
 
 namespace sparsevr
 {
+class Communicator;
 namespace forest
 {
 struct ForestParameters;
@@ -166,6 +168,12 @@ public:
 
   /// Warnings about classes without seeds or with a single seed voxel (empty when none).
   static std::string SeedWarnings(const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames);
+  /// Collective: `train` run on rank 0 only and its forest broadcast to every rank (complete,
+  /// forest/DistributedForest's broadcastModel), so that every rank predicts with the one forest.
+  /// A refusal on rank 0 is thrown as InputError on every rank, a cancel as Cancelled.
+  static std::shared_ptr<sparsevr::forest::ForestModel> TrainOnRankZero(
+    sparsevr::Communicator& comm, const std::function<sparsevr::forest::ForestModel()>& train);
+
   /// Warnings about a forest that found no split, or a FeaturesPerSplit above the feature count.
   static std::string DegenerateForestNotice(
     const sparsevr::forest::ForestModel& model, vtkForestClassifier* classifier, std::size_t numberOfFeatures);

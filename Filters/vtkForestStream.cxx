@@ -2,6 +2,7 @@
 
 #include "vtkForestClassifier.h"
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -14,6 +15,7 @@
 #include "common/Errors.h"
 #include "common/Memory.h"
 #include "common/Random.h"
+#include "forest/DistributedForest.h"
 #include "forest/ForestTrainer.h"
 
 #include <algorithm>
@@ -40,6 +42,60 @@ std::vector<sparsevr::Extent> slabsOf(const sparsevr::Extent& e, int planes)
     slabs.push_back(s);
   }
   return slabs;
+}
+
+// Empty when `features` holds the slab `asked`; else why the stream stops. Less than what was
+// asked (an aborted or failed producer gives an empty output) ends the stream, or it would ask
+// for the same slab for ever.
+std::string missingSlabError(vtkImageData* features, const sparsevr::Extent& asked)
+{
+  const sparsevr::Extent given = features ? sparsevr::Extent::fromArray(features->GetExtent()) : sparsevr::Extent();
+  if (given.contains(asked) && features && features->GetNumberOfPoints() > 0)
+  {
+    return std::string();
+  }
+  std::ostringstream msg;
+  msg << "The features input gave extent " << given.lo(0) << ".." << given.hi(0) << " " << given.lo(1) << ".."
+      << given.hi(1) << " " << given.lo(2) << ".." << given.hi(2) << " for the slab " << asked.lo(2) << ".."
+      << asked.hi(2) << " the Forest Classifier asked for; the stream stops (see the producer's messages).";
+  return msg.str();
+}
+
+// The codes (voxel-major, x fastest) of the voxels of `box` from features laid out over `data`.
+void encodeBox(const sparsevr::forest::FeatureQuantiser& q, const vtkForestHelpers::Features& in,
+  const sparsevr::Extent& data, const sparsevr::Extent& box, std::uint8_t* codes)
+{
+  const std::size_t F = q.edges.size();
+  if (data.dim(0) == box.dim(0) && data.dim(1) == box.dim(1))
+  {
+    const std::size_t begin = data.index(box.lo(0), box.lo(1), box.lo(2));
+    q.encode(in.columns, begin, begin + box.count(), codes);
+    return;
+  }
+  std::size_t o = 0;
+  for (int k = box.lo(2); k <= box.hi(2); ++k)
+    for (int j = box.lo(1); j <= box.hi(1); ++j)
+    {
+      const std::size_t begin = data.index(box.lo(0), j, k);
+      q.encode(in.columns, begin, begin + static_cast<std::size_t>(box.dim(0)), codes + o * F);
+      o += static_cast<std::size_t>(box.dim(0));
+    }
+}
+
+// The codes of the voxels of `part` (inside `box`) from codes over `box`.
+std::vector<std::uint8_t> codesOfPart(
+  const std::uint8_t* codes, const sparsevr::Extent& box, const sparsevr::Extent& part, std::size_t F)
+{
+  std::vector<std::uint8_t> out(part.count() * F);
+  std::uint8_t* o = out.data();
+  for (int k = part.lo(2); k <= part.hi(2); ++k)
+    for (int j = part.lo(1); j <= part.hi(1); ++j)
+    {
+      const std::size_t row = static_cast<std::size_t>(part.dim(0)) * F;
+      std::copy_n(codes + box.index(part.lo(0), j, k) * F, row, o);
+      o += row;
+    }
+  return out;
 }
 
 } // namespace
@@ -113,7 +169,7 @@ std::string vtkForestStream::MemoryRefusal(const Budget& budget, const sparsevr:
 }
 
 void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes,
-  const sparsevr::Extent& held, double codesBudget, const Budget* automatic)
+  const sparsevr::Extent& held, double codesBudget, const Budget* automatic, bool ranks)
 {
   this->Automatic = automatic != nullptr;
   this->AutomaticBudget = automatic ? *automatic : Budget();
@@ -123,7 +179,8 @@ void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Exte
   this->Planes = std::max(1, planes);
   this->Held = held.intersect(whole);
   this->TrainSlabs.clear();
-  this->PredictSlabs = slabsOf(target, this->Planes);
+  // (on N ranks the slabs of the whole volume, asked alike of every rank)
+  this->PredictSlabs = slabsOf(ranks ? whole : target, this->Planes);
   this->Next = 0;
   this->StepsDone = 0.0;
   this->Step = Steps::Plan;
@@ -154,6 +211,8 @@ void vtkForestStream::Stop()
   this->Step = Steps::Idle;
   this->Out = vtkForestHelpers::Prediction();
   this->Reuse.reset();
+  this->Geometry = nullptr;
+  this->Covered = std::vector<std::uint8_t>();
 }
 
 void vtkForestStream::Release()
@@ -227,7 +286,7 @@ void vtkForestStream::PlanSample(std::uint64_t featuresKey, bool probes)
 }
 
 bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
-  vtkImageData* seeds, vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error)
+  vtkImageData* seeds, vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error, bool seedsRead)
 {
   if (!features || !seeds)
   {
@@ -240,43 +299,40 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
   {
     return false;
   }
-  if (sparsevr::Extent::fromArray(seeds->GetExtent()) != this->Whole)
+  if (!seedsRead && sparsevr::Extent::fromArray(seeds->GetExtent()) != this->Whole)
   {
     error = "The Seeds dataset does not hold the whole volume; the streamed Forest Classifier needs every seed.";
     return false;
   }
-  vtkDataArray* seedArray = vtkSparseVRDataUtilities::GetNamedPointArray(
-    seeds, self->GetSeedArray(), "SeedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, error);
-  if (!seedArray)
+  if (!seedsRead)
   {
-    error = "The Seeds input: " + error;
-    return false;
+    vtkDataArray* seedArray = vtkSparseVRDataUtilities::GetNamedPointArray(
+      seeds, self->GetSeedArray(), "SeedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, error);
+    if (!seedArray)
+    {
+      error = "The Seeds input: " + error;
+      return false;
+    }
+    if (!vtkSparseVRDataUtilities::ExtractLabels(seedArray, "The seed array", this->SeedLabels, error))
+    {
+      return false;
+    }
   }
-  if (!vtkSparseVRDataUtilities::ExtractLabels(seedArray, "The seed array", this->SeedLabels, error))
+  if (!seedsRead)
   {
-    return false;
+    this->FeatureNames = FeatureNamesOf(self, features);
+    this->GivenClassNames = vtkSparseVRDataUtilities::GetLabelNames(seeds->GetFieldData());
+    if (this->GivenClassNames.empty())
+    {
+      this->GivenClassNames = vtkSparseVRDataUtilities::GetLabelNames(features->GetFieldData());
+    }
   }
-  this->FeatureNames.clear();
-  for (int f = 0; f < self->GetNumberOfFeatureArrays(); ++f)
-  {
-    this->FeatureNames.emplace_back(self->GetFeatureArray(f));
-  }
-  if (this->FeatureNames.empty())
-  {
-    this->FeatureNames = vtkForestHelpers::MarkedFeatureNames(features);
-  }
-  // one column order (by name), as the whole-volume path: the trees are the same
-  std::sort(this->FeatureNames.begin(), this->FeatureNames.end());
   if (this->FeatureNames.empty())
   {
     error = vtkForestHelpers::NoFeaturesError(features);
     return false;
   }
-  std::vector<std::string> given = vtkSparseVRDataUtilities::GetLabelNames(seeds->GetFieldData());
-  if (given.empty())
-  {
-    given = vtkSparseVRDataUtilities::GetLabelNames(features->GetFieldData());
-  }
+  const std::vector<std::string>& given = this->GivenClassNames;
 
   // the kept codes of every plane when there are (the features unchanged): the whole-volume
   // path's training, from codes
@@ -463,22 +519,7 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
     buffer.resize(slab.count() * F);
     codes = buffer.data();
   }
-  if (data.dim(0) == slab.dim(0) && data.dim(1) == slab.dim(1))
-  {
-    const std::size_t begin = data.index(slab.lo(0), slab.lo(1), slab.lo(2));
-    q.encode(in.columns, begin, begin + slab.count(), codes);
-  }
-  else
-  {
-    std::size_t o = 0;
-    for (int k = slab.lo(2); k <= slab.hi(2); ++k)
-      for (int j = slab.lo(1); j <= slab.hi(1); ++j)
-      {
-        const std::size_t begin = data.index(slab.lo(0), j, k);
-        q.encode(in.columns, begin, begin + static_cast<std::size_t>(slab.dim(0)), codes + o * F);
-        o += static_cast<std::size_t>(slab.dim(0));
-      }
-  }
+  encodeBox(q, in, data, slab, codes);
   if (keep)
   {
     for (int k = slab.lo(2); k <= slab.hi(2); ++k)
@@ -502,16 +543,16 @@ void vtkForestStream::PredictCodes(const std::uint8_t* codes, const sparsevr::Ex
   this->Recomputed[2] = 1;
 }
 
-void vtkForestStream::Finish(vtkImageData* features, vtkImageData* seeds, vtkImageData* output)
+void vtkForestStream::Finish(vtkImageData* geometry, vtkImageData* seeds, vtkImageData* output)
 {
   this->Out.CacheRanges();
   this->Out.seconds = this->PredictSeconds;
   output->Initialize();
-  output->SetOrigin(features->GetOrigin());
-  output->SetSpacing(features->GetSpacing());
-  output->SetDirectionMatrix(features->GetDirectionMatrix());
+  output->SetOrigin(geometry->GetOrigin());
+  output->SetSpacing(geometry->GetSpacing());
+  output->SetDirectionMatrix(geometry->GetDirectionMatrix());
   output->SetExtent(const_cast<int*>(this->Target.e.data()));
-  output->GetFieldData()->ShallowCopy(features->GetFieldData());
+  output->GetFieldData()->ShallowCopy(geometry->GetFieldData());
   this->Out.Attach(output);
   vtkForestHelpers::AddClassificationFieldData(output->GetFieldData(), *this->Model, seeds->GetFieldData(),
     this->QuantiseSeconds, this->TrainSeconds, this->PredictSeconds, this->Recomputed);
@@ -522,6 +563,7 @@ void vtkForestStream::Finish(vtkImageData* features, vtkImageData* seeds, vtkIma
   this->Out = vtkForestHelpers::Prediction();
   this->Step = Steps::Idle;
   this->Reuse.reset();
+  this->Geometry = nullptr;
 }
 
 bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
@@ -529,18 +571,11 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
   std::uint64_t featuresKey, std::string& error)
 {
   const double total = 1.0 + static_cast<double>(this->PredictSlabs.size()) + static_cast<double>(this->TrainSlabs.size());
-  // the features input computed what this step asked (the plan step asks for what it holds);
-  // less than that (an aborted or failed producer gives an empty output) ends the stream, or it
-  // would ask for the same slab for ever
+  // the features input computed what this step asked (the plan step asks for what it holds)
   const sparsevr::Extent asked = this->InputExtent();
-  const sparsevr::Extent given = features ? sparsevr::Extent::fromArray(features->GetExtent()) : sparsevr::Extent();
-  if (!given.contains(asked) || (features && features->GetNumberOfPoints() == 0))
+  error = missingSlabError(features, asked);
+  if (!error.empty())
   {
-    std::ostringstream msg;
-    msg << "The features input gave extent " << given.lo(0) << ".." << given.hi(0) << " " << given.lo(1) << ".."
-        << given.hi(1) << " " << given.lo(2) << ".." << given.hi(2) << " for the slab " << asked.lo(2) << ".."
-        << asked.hi(2) << " the Forest Classifier asked for; the stream stops (see the producer's messages).";
-    error = msg.str();
     this->Stop();
     return false;
   }
@@ -642,4 +677,398 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
       this->StepsDone += 1.0;
     }
   }
+}
+
+std::vector<std::string> vtkForestStream::FeatureNamesOf(vtkForestClassifier* self, vtkImageData* features)
+{
+  std::vector<std::string> names;
+  for (int f = 0; f < self->GetNumberOfFeatureArrays(); ++f)
+  {
+    names.emplace_back(self->GetFeatureArray(f));
+  }
+  if (names.empty())
+  {
+    names = vtkForestHelpers::MarkedFeatureNames(features);
+  }
+  // one column order (by name), as the whole-volume path: the trees are the same
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string vtkForestStream::GatherSeeds(vtkForestClassifier* self, vtkImageData* seeds, sparsevr::Communicator& comm)
+{
+  // each rank's seeds (the piece its Seeds input gives, or the whole volume), as (voxel of the
+  // whole volume, label) pairs of the seeded voxels only: strokes are sparse
+  std::string error;
+  std::vector<std::uint64_t> voxels;
+  std::vector<int> labels;
+  const sparsevr::Extent extent = seeds ? sparsevr::Extent::fromArray(seeds->GetExtent()) : sparsevr::Extent();
+  if (!seeds)
+  {
+    error = "The Forest Classifier needs a seed dataset as its Seeds input (e.g. Scribble or Seeds From Labels on the "
+            "same grid).";
+  }
+  else if (seeds->GetNumberOfPoints() > 0)
+  {
+    vtkDataArray* seedArray = vtkSparseVRDataUtilities::GetNamedPointArray(
+      seeds, self->GetSeedArray(), "SeedArray", vtkSparseVRDataUtilities::ArrayRole::Labels, error);
+    std::vector<int> piece;
+    if (!seedArray)
+    {
+      error = "The Seeds input: " + error;
+    }
+    else if (!this->Whole.contains(extent))
+    {
+      error = "The Seeds piece (extent " + std::to_string(extent.lo(2)) + ".." + std::to_string(extent.hi(2)) +
+        " in z) is not inside the features' whole extent: make the seeds from the same volume.";
+    }
+    else if (vtkSparseVRDataUtilities::ExtractLabels(seedArray, "The seed array", piece, error))
+    {
+      std::size_t o = 0;
+      for (int k = extent.lo(2); k <= extent.hi(2); ++k)
+        for (int j = extent.lo(1); j <= extent.hi(1); ++j)
+          for (int i = extent.lo(0); i <= extent.hi(0); ++i, ++o)
+          {
+            if (piece[o] != 0)
+            {
+              voxels.push_back(this->Whole.index(i, j, k));
+              labels.push_back(piece[o]);
+            }
+          }
+    }
+  }
+  sparsevr::ByteWriter out;
+  out.putVector(voxels).putVector(labels);
+  const std::vector<std::string> parts = comm.allGather(out.take());
+  this->SeedLabels.assign(this->Whole.count(), 0);
+  for (const std::string& part : parts)
+  {
+    sparsevr::ByteReader in(part);
+    const std::vector<std::uint64_t> v = in.getVector<std::uint64_t>();
+    const std::vector<int> l = in.getVector<int>();
+    for (std::size_t s = 0; s < v.size(); ++s)
+    {
+      this->SeedLabels[static_cast<std::size_t>(v[s])] = l[s];
+    }
+  }
+  return error;
+}
+
+void vtkForestStream::PlanSlabsRanks(sparsevr::Communicator& comm)
+{
+  // trained already on every rank (the same features, seeds and parameters), or trained anew;
+  // the slabs to read are rank 0's (its sample holds every value the last training gathered)
+  if (!comm.allTrue(this->Model != nullptr))
+  {
+    this->Model.reset();
+  }
+  sparsevr::ByteWriter out;
+  std::vector<std::uint64_t> wanted;
+  for (std::size_t s = 0; comm.rank() == 0 && !this->Model && s < this->PredictSlabs.size(); ++s)
+  {
+    if (this->Sample->wants(this->PredictSlabs[s]))
+    {
+      wanted.push_back(s);
+    }
+  }
+  std::string bytes = out.putVector(wanted).take();
+  comm.broadcast(bytes, 0);
+  sparsevr::ByteReader in(bytes);
+  this->TrainSlabs.clear();
+  for (std::uint64_t s : in.getVector<std::uint64_t>())
+  {
+    this->TrainSlabs.push_back(this->PredictSlabs[static_cast<std::size_t>(s)]);
+  }
+  // every rank's output piece, for the exchange of codes
+  sparsevr::ByteWriter mine;
+  mine.put(this->Target);
+  this->Pieces.clear();
+  for (const std::string& piece : comm.allGather(mine.take()))
+  {
+    sparsevr::ByteReader read(piece);
+    this->Pieces.push_back(read.get<sparsevr::Extent>());
+  }
+}
+
+void vtkForestStream::PredictBox(const std::uint8_t* codes, const sparsevr::Extent& box)
+{
+  // in runs as long as the box is contiguous in the output piece (one call per box or plane)
+  const std::size_t F = this->FeatureNames.size();
+  const bool rows = box.dim(0) != this->Target.dim(0);
+  const bool planes = !rows && box.dim(1) != this->Target.dim(1);
+  std::size_t o = 0;
+  for (int k = box.lo(2); k <= box.hi(2); ++k)
+    for (int j = box.lo(1); j <= box.hi(1); ++j)
+    {
+      if ((!rows && j != box.lo(1)) || (!rows && !planes && k != box.lo(2)))
+      {
+        continue;
+      }
+      const std::size_t n = rows ? static_cast<std::size_t>(box.dim(0))
+        : planes ? static_cast<std::size_t>(box.dim(0)) * static_cast<std::size_t>(box.dim(1))
+                 : box.count();
+      const std::size_t at = this->Target.index(box.lo(0), j, k);
+      sparsevr::forest::predict(*this->Model, codes + o * F, n, this->Out.Output(at));
+      std::fill_n(this->Covered.begin() + static_cast<std::ptrdiff_t>(at), n, 1);
+      o += n;
+    }
+}
+
+void vtkForestStream::PredictOnRanks(vtkImageData* features, const sparsevr::Extent& data, sparsevr::Communicator& comm,
+  std::string& error)
+{
+  // this rank's part of the slab coded, each rank's share of it (its output piece) sent there,
+  // and the shares the others send predicted into this rank's piece
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t F = this->FeatureNames.size();
+  std::vector<std::uint8_t> codes;
+  if (!data.empty() && error.empty())
+  {
+    vtkForestHelpers::Features in;
+    if (vtkForestHelpers::CollectFeatures(features, this->FeatureNames, in, error))
+    {
+      codes.resize(data.count() * F);
+      try
+      {
+        encodeBox(this->Model->quantiser, in, sparsevr::Extent::fromArray(features->GetExtent()), data, codes.data());
+      }
+      catch (const sparsevr::InputError& e)
+      {
+        error = e.what();
+        codes.clear();
+      }
+    }
+  }
+  const bool have = !codes.empty();
+  const int me = comm.rank();
+  auto shareOf = [&](int rank) {
+    return have ? this->Pieces[static_cast<std::size_t>(rank)].intersect(data) : sparsevr::Extent();
+  };
+  std::vector<std::pair<sparsevr::Extent, std::vector<std::uint8_t>>> received;
+  const int tag = 7301;
+  sparsevr::exchangeWithEveryRank(
+    comm,
+    [&](int other) {
+      const sparsevr::Extent share = shareOf(other);
+      const std::vector<std::uint8_t> part =
+        share.empty() ? std::vector<std::uint8_t>() : codesOfPart(codes.data(), data, share, F);
+      const std::uint64_t bytes = part.size();
+      comm.send(share.e.data(), sizeof(int) * 6, other, tag);
+      comm.send(&bytes, sizeof(bytes), other, tag + 1);
+      if (bytes > 0)
+      {
+        comm.send(part.data(), part.size(), other, tag + 2);
+      }
+    },
+    [&](int other) {
+      sparsevr::Extent share;
+      std::uint64_t bytes = 0;
+      comm.receive(share.e.data(), sizeof(int) * 6, other, tag);
+      comm.receive(&bytes, sizeof(bytes), other, tag + 1);
+      std::vector<std::uint8_t> part(static_cast<std::size_t>(bytes));
+      if (bytes > 0)
+      {
+        comm.receive(part.data(), part.size(), other, tag + 2);
+        received.emplace_back(share, std::move(part));
+      }
+    });
+  const sparsevr::Extent own = shareOf(me);
+  if (!own.empty())
+  {
+    this->PredictBox(codesOfPart(codes.data(), data, own, F).data(), own);
+  }
+  for (const auto& share : received)
+  {
+    this->PredictBox(share.second.data(), share.first);
+  }
+  this->Recomputed[2] = 1;
+  this->PredictSeconds += secondsSince(start);
+}
+
+void vtkForestStream::TrainRanks(vtkForestClassifier* self, sparsevr::Communicator& comm)
+{
+  auto start = std::chrono::steady_clock::now();
+  sparsevr::forest::gatherSampleOnRoot(*this->Sample, comm);
+  const std::size_t missing = this->Sample->missingVoxels();
+  this->Model = vtkForestHelpers::TrainOnRankZero(comm, [&]() {
+    if (missing > 0)
+    {
+      throw sparsevr::InputError("On " + std::to_string(comm.size()) +
+        " ranks the streamed Forest Classifier trains from the slabs of every rank's piece, and the pieces asked for "
+        "miss " + std::to_string(missing) + " of the voxels training needs (a part asked through Extract Subset?): "
+        "classify the whole volume, or use StreamVoxels -1 (each rank reads its piece whole).");
+    }
+    const sparsevr::forest::FeatureQuantiser quantiser = this->Sample->quantiser();
+    const sparsevr::forest::SeedSet seeds = this->Sample->seeds(quantiser);
+    this->QuantiseSeconds = secondsSince(start);
+    start = std::chrono::steady_clock::now();
+    return sparsevr::forest::train(quantiser, seeds, vtkForestHelpers::ParametersOf(self), this->ClassNames);
+  });
+  this->TrainSeconds = secondsSince(start);
+  this->Kept = Codes();
+  this->Recomputed[0] = this->Recomputed[1] = 1;
+  self->WarnNotice(vtkForestHelpers::DegenerateForestNotice(*this->Model, self, this->FeatureNames.size()));
+}
+
+int vtkForestStream::ExecuteRanks(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
+  vtkImageData* seeds, vtkInformation* seedsInfo, vtkImageData* output, vtkInformation* outputInfo,
+  std::uint64_t featuresKey, sparsevr::Communicator& comm)
+{
+  // Every rank asks for the same slab of the volume at every step and gets its part of it (the
+  // pieces VTK's extent translator makes of the request above); every rank runs every
+  // collective below in the same order, and what a rank finds wrong is agreed at the next one,
+  // so that no rank waits for another that gave up.
+  const bool plan = this->Step == Steps::Plan;
+  const sparsevr::Extent asked = this->InputExtent();
+  const sparsevr::Extent data = features && features->GetNumberOfPoints() > 0
+    ? sparsevr::Extent::fromArray(features->GetExtent()).intersect(asked)
+    : sparsevr::Extent();
+  std::string error;
+  if (plan)
+  {
+    // the seeds, the feature names and the class names of every rank (a rank may be given no
+    // part of the first slab)
+    error = this->GatherSeeds(self, seeds, comm);
+    this->FeatureNames = vtkSparseVRParallel::FirstNonEmpty(comm, FeatureNamesOf(self, features));
+    this->GivenClassNames = vtkSparseVRParallel::FirstNonEmpty(
+      comm, seeds ? vtkSparseVRDataUtilities::GetLabelNames(seeds->GetFieldData()) : std::vector<std::string>());
+    const std::vector<std::string> fromFeatures = vtkSparseVRParallel::FirstNonEmpty(
+      comm, features ? vtkSparseVRDataUtilities::GetLabelNames(features->GetFieldData()) : std::vector<std::string>());
+    if (this->GivenClassNames.empty())
+    {
+      this->GivenClassNames = fromFeatures;
+    }
+  }
+  if (!vtkSparseVRParallel::Agree(comm, self, error))
+  {
+    this->Stop();
+    return -1;
+  }
+  this->ComputedSlabs += 1;
+  if (plan)
+  {
+    this->PredictSeconds = 0.0;
+    output->GetPointData()->Initialize();
+    vtkSparseVRDataUtilities::ReleasePostFilterCopies(outputInfo);
+    bool bytes = false;
+    std::string notice;
+    this->Kept = Codes(); // (not kept on N ranks)
+    try
+    {
+      if (this->Plan(self, features, featuresInfo, seeds, seedsInfo, featuresKey, error, true))
+      {
+        bytes = vtkForestHelpers::RequireClassificationMemory(self->GetProbabilityPrecision(), "The Forest Classifier",
+          this->Target.count(), this->ClassNames.size(), 0,
+          "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
+          "Ask for less of the volume (Extract Subset) or free memory.", notice);
+      }
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      error = e.what();
+    }
+    if (!vtkSparseVRParallel::Agree(comm, self, error))
+    {
+      this->Stop();
+      return -1;
+    }
+    vtkSparseVRParallel::Warn(comm, self, notice);
+    this->PlanSlabsRanks(comm);
+    this->Out.Allocate(this->Target.count(), this->ClassNames, comm.anyTrue(bytes));
+    this->Covered.assign(this->Target.count(), 0);
+    this->Step = Steps::Train;
+    this->Next = 0;
+  }
+  if (!this->Geometry && !data.empty())
+  {
+    // the output's origin, spacing and field data: the first features this rank is given
+    this->Geometry = vtkSmartPointer<vtkImageData>::New();
+    this->Geometry->CopyStructure(features);
+    this->Geometry->GetFieldData()->ShallowCopy(features->GetFieldData());
+  }
+  const double total = 1.0 + static_cast<double>(this->PredictSlabs.size() + this->TrainSlabs.size());
+  self->UpdateProgress(this->StepsDone / total);
+
+  // 1. training: this rank's part of each slab training needs, then the sample completed on
+  //    rank 0, the forest trained there and broadcast
+  if (this->Step == Steps::Train)
+  {
+    try
+    {
+      vtkForestHelpers::Features columns;
+      if (!data.empty() && vtkForestHelpers::CollectFeatures(features, this->FeatureNames, columns, error))
+      {
+        this->Sample->add(columns.columns, sparsevr::Extent::fromArray(features->GetExtent()));
+      }
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      error = e.what();
+    }
+    if (!vtkSparseVRParallel::Agree(comm, self, error))
+    {
+      this->Stop();
+      return -1;
+    }
+    // (the plan step's slab counts when training wants it: it is read)
+    if (this->Next < this->TrainSlabs.size() && this->TrainSlabs[this->Next] == asked)
+    {
+      ++this->Next;
+      this->StepsDone += 1.0;
+    }
+    if (this->Next < this->TrainSlabs.size())
+    {
+      features->ReleaseData();
+      return 1;
+    }
+    if (!this->Model)
+    {
+      this->TrainRanks(self, comm);
+    }
+    this->Step = Steps::Predict;
+    this->Next = 0;
+    // the slab the ranks hold now first (the last one read for training)
+    std::stable_partition(this->PredictSlabs.begin(), this->PredictSlabs.end(),
+      [&asked](const sparsevr::Extent& slab) { return slab == asked; });
+  }
+
+  // 2. prediction: the slab asked, coded where its features are and predicted in the ranks'
+  //    output pieces
+  if (this->PredictSlabs[this->Next] == asked)
+  {
+    this->PredictOnRanks(features, data, comm, error);
+    if (!vtkSparseVRParallel::Agree(comm, self, error))
+    {
+      this->Stop();
+      return -1;
+    }
+    ++this->Next;
+    this->StepsDone += 1.0;
+  }
+  if (this->Next < this->PredictSlabs.size())
+  {
+    // released, so that the producer executes on every rank at the next step whatever each
+    // holds (VTK does not execute a producer asked for an extent it holds, and the ranks that
+    // do would wait for it in their collectives)
+    features->ReleaseData();
+    return 1;
+  }
+  const std::size_t missing = static_cast<std::size_t>(std::count(this->Covered.begin(), this->Covered.end(), 0));
+  if (missing > 0)
+  {
+    error = "The features input's pieces of the slabs left " + std::to_string(missing) + " voxels of this rank's " +
+      "output piece without features: the stream stops (see the producer's messages).";
+  }
+  if (!vtkSparseVRParallel::Agree(comm, self, error))
+  {
+    this->Stop();
+    return -1;
+  }
+  if (!this->Geometry)
+  {
+    this->Geometry = vtkSmartPointer<vtkImageData>::New();
+  }
+  this->Finish(this->Geometry, seeds, output);
+  this->Covered = std::vector<std::uint8_t>();
+  return 0;
 }

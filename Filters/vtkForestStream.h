@@ -12,13 +12,23 @@
 // slabs predicted are kept too when the whole volume's codes fit in a third of the available
 // memory (a quarter of the features' floats): once every plane is coded, another stroke or
 // another forest trains and predicts from them, exactly as the whole-volume path does from its
-// codes, and asks nothing of the features input. Not wrapped: the classifier uses it, users do
-// not.
+// codes, and asks nothing of the features input.
+// On N MPI ranks (ExecuteRanks) the ranks stream in lockstep: every rank asks for the same
+// z-slab of the volume at every step and is given its part of it (VTK's extent translator splits
+// each request over the ranks at the source), so the upstream filters' collectives see every
+// rank at every step; each step's features are released once read, so that the producer
+// executes on every rank whatever each held. Training adds each rank's parts to its sample,
+// which rank 0 completes with the others' values (forest/DistributedForest) to train the one
+// forest and broadcast it; prediction codes each rank's part and sends every rank the codes of
+// its output piece (the translator's piece of the whole volume, as the whole-volume path's),
+// which it predicts. Codes are not kept on N ranks (each rank would hold the whole volume's).
+// Not wrapped: the classifier uses it, users do not.
 #ifndef vtkForestStream_h
 #define vtkForestStream_h
 
 #include "vtkForestHelpers.h"
 
+#include "common/Communicator.h"
 #include "common/Extent.h"
 #include "common/HugePages.h"
 #include "forest/ForestModel.h"
@@ -28,6 +38,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "vtkSmartPointer.h"
 
 class vtkForestClassifier;
 class vtkImageData;
@@ -78,9 +90,10 @@ public:
   /// `codesBudget`: bytes the kept codes may take (0: not kept; negative: a third of the memory
   /// available when the forest is trained).
   /// `automatic`: the budget of an automatic plan, which the plan step sizes again for the
-  /// seeds' classes (null: `planes` as given).
+  /// seeds' classes (null: `planes` as given). `ranks`: on N ranks (ExecuteRanks), `target`
+  /// being this rank's output piece.
   void Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes, const sparsevr::Extent& held,
-    double codesBudget, const Budget* automatic = nullptr);
+    double codesBudget, const Budget* automatic = nullptr, bool ranks = false);
   /// What the current step asks of the features input.
   sparsevr::Extent InputExtent() const;
   /// One REQUEST_DATA. Returns true when the stream goes on (the caller sets
@@ -89,6 +102,13 @@ public:
   bool Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
     vtkInformation* seedsInfo, vtkImageData* output, vtkInformation* outputInfo, std::uint64_t featuresKey,
     std::string& error);
+  /// One REQUEST_DATA on N ranks (collective; see above). Returns 1 when the stream goes on, 0
+  /// when it is done on every rank, -1 when it failed on some rank (every rank returns -1, and
+  /// rank 0 has reported the errors through `self`). Throws sparsevr::InputError alike on every
+  /// rank (training refused), and the stream is then to be stopped.
+  int ExecuteRanks(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
+    vtkInformation* seedsInfo, vtkImageData* output, vtkInformation* outputInfo, std::uint64_t featuresKey,
+    sparsevr::Communicator& comm);
   /// Ends a stream (after an error or an abort); the training sample and forest are kept.
   void Stop();
   /// Drops everything kept between executions.
@@ -107,10 +127,18 @@ private:
   std::size_t Next = 0; // index of the current slab in its list
   double StepsDone = 0.0;
   int ComputedSlabs = 0; // slabs the features input computed for this execution
+  // (N ranks) every rank's output piece, the output's origin, spacing and field data, and
+  // which voxels of this rank's piece were predicted
+  std::vector<sparsevr::Extent> Pieces;
+  vtkSmartPointer<vtkImageData> Geometry;
+  std::vector<std::uint8_t> Covered;
 
   // read by the plan step
   std::vector<int> SeedLabels;
   std::vector<std::string> FeatureNames, ClassNames;
+  std::vector<std::string> GivenClassNames; // the seeds' (else the features') LabelNames
+  /// FeatureArrays, else the features' marked arrays, in one order (by name).
+  static std::vector<std::string> FeatureNamesOf(vtkForestClassifier* self, vtkImageData* features);
   std::uint64_t SeedHash = 0;
 
   // kept between executions
@@ -143,12 +171,20 @@ private:
   std::unique_ptr<sparsevr::HugePageReuse> Reuse;
 
   void PlanSample(std::uint64_t featuresKey, bool probes);
+  /// `seedsRead`: SeedLabels, FeatureNames and GivenClassNames hold every rank's already (N
+  /// ranks: GatherSeeds).
   bool Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
-    vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error);
+    vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error, bool seedsRead = false);
   void Train(vtkForestClassifier* self);
+  void TrainRanks(vtkForestClassifier* self, sparsevr::Communicator& comm);
+  std::string GatherSeeds(vtkForestClassifier* self, vtkImageData* seeds, sparsevr::Communicator& comm);
+  void PlanSlabsRanks(sparsevr::Communicator& comm);
+  void PredictOnRanks(vtkImageData* features, const sparsevr::Extent& data, sparsevr::Communicator& comm, std::string& error);
+  void PredictBox(const std::uint8_t* codes, const sparsevr::Extent& box);
   void Predict(vtkImageData* features, const sparsevr::Extent& slab);
   void PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& slab);
-  void Finish(vtkImageData* features, vtkImageData* seeds, vtkImageData* output);
+  /// `geometry`: the image whose origin, spacing, direction and field data the output takes.
+  void Finish(vtkImageData* geometry, vtkImageData* seeds, vtkImageData* output);
 };
 
 #endif

@@ -167,6 +167,8 @@ set_tests_properties(pvbatch.MPIReference PROPERTIES FIXTURES_SETUP mpi_referenc
 if (MPIEXEC_EXECUTABLE)
   sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 2)
   sparsevr_add_mpi_test(Pipeline TestMPIPipeline.py RANKS 3)
+  sparsevr_add_mpi_test(ForestStreaming TestMPIForestStreaming.py RANKS 2)
+  sparsevr_add_mpi_test(ForestStreaming TestMPIForestStreaming.py RANKS 3)
   sparsevr_add_mpi_test(Symmetric TestMPISymmetric.py RANKS 2 SYMMETRIC)
   sparsevr_add_mpi_test(Abort TestMPIAbort.py RANKS 2 SYMMETRIC)
   sparsevr_add_mpi_test(ClientServer TestMPIClientServer.py RANKS 2 CLIENT pvpython)

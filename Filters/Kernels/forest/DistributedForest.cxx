@@ -263,6 +263,18 @@ SeedSet gatherSeedsAcrossRanks(const std::uint8_t* codes, const int* seedLabels,
   return s;
 }
 
+void gatherSampleOnRoot(TrainingSample& sample, Communicator& comm, int root)
+{
+  const std::vector<std::string> parts = comm.gather(sample.filledValues(), root);
+  for (int r = 0; comm.rank() == root && r < comm.size(); ++r)
+  {
+    if (r != root)
+    {
+      sample.addFilled(parts[static_cast<std::size_t>(r)]);
+    }
+  }
+}
+
 void broadcastModel(ForestModel& model, Communicator& comm, int root)
 {
   std::string bytes;

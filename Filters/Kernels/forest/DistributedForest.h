@@ -12,6 +12,7 @@
 #include "forest/FeatureQuantiser.h"
 #include "forest/ForestModel.h"
 #include "forest/ForestTrainer.h"
+#include "forest/TrainingSample.h"
 
 #include <cstdint>
 #include <string>
@@ -33,6 +34,13 @@ FeatureQuantiser fitAcrossRanks(const std::vector<FeatureColumn>& columns, const
 /// the same probes); the other ranks get its counts (n, numberOfClasses, perClass) only.
 SeedSet gatherSeedsAcrossRanks(const std::uint8_t* codes, const int* seedLabels, const Extent& dataExtent,
   const PieceLayout& layout, int numberOfFeatures, Communicator& comm, std::size_t maxProbes = MaxProbes);
+
+/// A training sample filled piece by piece on every rank (each rank's slabs of its own piece,
+/// the same seeds and features everywhere) completed on `root` with the values the other
+/// ranks hold: root's sample then gives the bins and seeds of the whole volume (TrainingSample),
+/// the other ranks' samples are unchanged. Where pieces overlap, the lowest rank's value is kept
+/// (the ranks' features are identical there).
+void gatherSampleOnRoot(TrainingSample& sample, Communicator& comm, int root = 0);
 
 /// `model` of `root` on every rank, complete (also what the model file does not keep).
 void broadcastModel(ForestModel& model, Communicator& comm, int root = 0);

@@ -1,5 +1,6 @@
 #include "forest/TrainingSample.h"
 
+#include "common/Communicator.h"
 #include "common/Errors.h"
 
 #include <algorithm>
@@ -115,6 +116,54 @@ void TrainingSample::carryOver(const TrainingSample& earlier)
     {
       std::copy_n(earlier.Values.begin() + static_cast<std::ptrdiff_t>(o * F), F,
         this->Values.begin() + static_cast<std::ptrdiff_t>(w * F));
+      this->Filled[w] = 1;
+      --this->Missing;
+    }
+  }
+}
+
+std::string TrainingSample::filledValues() const
+{
+  const std::size_t F = this->Names.size();
+  ByteWriter out;
+  out.put(static_cast<std::uint64_t>(F));
+  for (std::size_t w = 0; w < this->Wanted.size(); ++w)
+  {
+    if (this->Filled[w])
+    {
+      out.put(static_cast<std::uint64_t>(this->Wanted[w]));
+      for (std::size_t f = 0; f < F; ++f)
+      {
+        out.put(this->Values[w * F + f]);
+      }
+    }
+  }
+  return out.take();
+}
+
+void TrainingSample::addFilled(const std::string& values)
+{
+  const std::size_t F = this->Names.size();
+  ByteReader in(values);
+  if (in.get<std::uint64_t>() != F)
+  {
+    throw InputError("internal: a training sample of another number of features");
+  }
+  while (!in.atEnd())
+  {
+    const std::size_t voxel = static_cast<std::size_t>(in.get<std::uint64_t>());
+    const std::size_t w = this->slotOf(voxel);
+    const bool take = w < this->Wanted.size() && this->Wanted[w] == voxel && !this->Filled[w];
+    for (std::size_t f = 0; f < F; ++f)
+    {
+      const double v = in.get<double>();
+      if (take)
+      {
+        this->Values[w * F + f] = v;
+      }
+    }
+    if (take)
+    {
       this->Filled[w] = 1;
       --this->Missing;
     }

@@ -38,6 +38,13 @@ public:
   /// probes move with the seeds, of the probes it does not share).
   void carryOver(const TrainingSample& earlier);
 
+  /// The values this sample holds (each filled voxel's index and features), for another
+  /// sample of the same seeds and features to take with addFilled: pieces of the volume
+  /// gathered on different ranks complete one sample (DistributedForest's gatherSampleOnRoot).
+  std::string filledValues() const;
+  /// Takes the values of `filledValues()` of another sample for the voxels still missing here.
+  void addFilled(const std::string& values);
+
   /// True when `extent` holds a voxel still wanted.
   bool wants(const Extent& extent) const;
   /// True when every wanted voxel has been added.
@@ -50,6 +57,7 @@ public:
 
   const SeedSet& seedVoxels() const { return this->Seeds; }
   std::size_t wantedVoxels() const { return this->Wanted.size(); }
+  std::size_t missingVoxels() const { return this->Missing; }
 
 private:
   Extent Whole;
