@@ -9,6 +9,7 @@
 #include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -187,20 +188,6 @@ sparsevr::Extent requestedPart(vtkInformation* outInfo, const sparsevr::Extent& 
   return asked.empty() || asked == piece ? sparsevr::Extent() : asked;
 }
 
-// The codes (voxel-major, F per voxel) of the voxels of `part`, from codes over `piece`.
-std::vector<std::uint8_t> codesOf(const std::uint8_t* codes, const sparsevr::Extent& piece, const sparsevr::Extent& part, std::size_t F)
-{
-  std::vector<std::uint8_t> out(part.count() * F);
-  std::uint8_t* o = out.data();
-  for (int k = part.lo(2); k <= part.hi(2); ++k)
-    for (int j = part.lo(1); j <= part.hi(1); ++j)
-    {
-      const std::size_t row = static_cast<std::size_t>(part.dim(0)) * F;
-      std::copy_n(codes + piece.index(part.lo(0), j, k) * F, row, o);
-      o += row;
-    }
-  return out;
-}
 
 sparsevr::Extent streamTarget(const sparsevr::Extent& whole, vtkInformation* outInfo)
 {
@@ -226,6 +213,45 @@ sparsevr::Extent rankPiece(const sparsevr::Extent& whole, vtkInformation* outInf
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 0, wholeExtent, piece,
     vtkExtentTranslator::BLOCK_MODE, 0);
   return sparsevr::Extent::fromArray(piece);
+}
+
+// StreamPlanes for StreamVoxels 0 on N ranks, with the notice when it streams.
+int streamPlanesOnRanks(const sparsevr::Extent& whole, double perVoxel, vtkInformation* outInfo, int precision,
+  std::string& noticeText)
+{
+  // Collective (every rank plans a stream at the same request): each rank's share of the
+  // whole-volume path is its piece's features, codes and classification arrays; when that does
+  // not fit on some rank, every rank streams, in slabs as thick as the tightest rank allows. A
+  // rank holds its part of each slab, about 1/N of it, beside its piece's arrays.
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  const sparsevr::Extent piece = rankPiece(whole, outInfo);
+  const bool wholeBytes = vtkForestHelpers::UsesBytes(precision, true);
+  const double need =
+    static_cast<double>(piece.count()) * (perVoxel * 1.25 + vtkForestHelpers::ClassificationBytesPerVoxel(8, wholeBytes));
+  const double available = static_cast<double>(sparsevr::availableMemoryBytes());
+  const bool fits = available <= 0.0 || need <= available;
+  const double mostNeeded = comm->allReduceMax(need);
+  const double leastAvailable = comm->allReduceMin(available > 0.0 ? available : mostNeeded);
+  if (comm->allTrue(fits))
+  {
+    return 0;
+  }
+  vtkForestStreamBudget budget;
+  budget.featureBytesPerVoxel = perVoxel * 1.25 / static_cast<double>(comm->size());
+  budget.available = available;
+  budget.wholeBytes = need;
+  budget = vtkForestStream::WithPrecision(budget, precision, whole, piece, 8);
+  const int planes = static_cast<int>(
+    comm->allReduceMin(static_cast<double>(std::max(1, vtkForestStream::AutomaticPlanes(budget, whole, piece, 8)))));
+  std::ostringstream notice;
+  notice << "Each rank's piece of the whole volume's features, their codes and the classification needs up to "
+         << sparsevr::formatBytes(mostNeeded) << " but as little as " << sparsevr::formatBytes(leastAvailable)
+         << " is available on some rank: the Forest Classifier streams them on " << comm->size()
+         << " ranks in z-slabs of " << planes << " planes (" << (whole.dim(2) + planes - 1) / planes
+         << " slabs, chosen by StreamVoxels 0 for up to 8 classes; each rank computes its part of every slab; -1 reads "
+            "each rank's piece whole).";
+  noticeText = notice.str();
+  return planes;
 }
 
 } // namespace
@@ -345,16 +371,17 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return vtkForestStream::PlanesFor(whole, 1.0, static_cast<double>(this->StreamVoxels));
   }
-  if (ranks)
-  {
-    // the automatic choice is made on one process only: it would have to be the same on every
-    // rank (README, Many ranks)
-    return 0;
-  }
   double perVoxel = 0.0;
   if (!vtkSparseVRKeys::GetExtentBytesPerVoxel(featuresInfo, perVoxel))
   {
     return 0; // a producer that computes the whole volume whatever it is asked: nothing to gain
+  }
+  if (ranks)
+  {
+    std::string notice;
+    const int planes = streamPlanesOnRanks(whole, perVoxel, outInfo, this->ProbabilityPrecision, notice);
+    this->WarnNotice(notice);
+    return planes;
   }
   // the whole-volume path holds the features, their 8-bit codes (a quarter of their floats) and
   // the classification arrays (about 8 classes and 3 summaries, as the classifier's own guard);
@@ -446,7 +473,7 @@ int vtkForestClassifier::RequestUpdateExtent(
     {
       // on N ranks every step must execute the producer on every rank (vtkForestStream): the
       // plan step too, whatever each rank holds
-      held->ReleaseData();
+      this->ReleaseStreamedInputs();
     }
     else if (held && held->GetNumberOfPoints() > 0)
     {
@@ -466,6 +493,56 @@ vtkMTimeType vtkForestClassifier::FeaturesKey()
   return producer ? producer->GetPipelineMTime() : 0;
 }
 
+
+void vtkForestClassifier::ReleaseStreamedInputs()
+{
+  // The features input's data and, upstream, that of every producer that computes what it is
+  // asked (it publishes its bytes per voxel) or splits the request over the ranks
+  // (CAN_PRODUCE_SUB_EXTENT, as sources and readers do). Released, each executes again at the
+  // next step on every rank, with pieces made for that step's request: a source asked for an
+  // extent its previous pieces held did not execute on that rank alone (64^3, the default bank,
+  // slabs of 8 planes on 2 ranks), and the bank above it combined pieces of two requests (its
+  // ghost-layer exchange crashed). Producers that compute the whole volume whatever they are
+  // asked (Hierarchical CSC Features) keep their output: they do not execute again anyway.
+  std::vector<vtkExecutive*> pending;
+  if (this->GetNumberOfInputConnections(0) > 0)
+  {
+    pending.push_back(this->GetInputExecutive(0, 0));
+    if (vtkDataObject* data = this->GetInputDataObject(0, 0))
+    {
+      data->ReleaseData();
+    }
+  }
+  std::vector<vtkExecutive*> seen;
+  while (!pending.empty())
+  {
+    vtkExecutive* executive = pending.back();
+    pending.pop_back();
+    if (!executive || std::find(seen.begin(), seen.end(), executive) != seen.end())
+    {
+      continue;
+    }
+    seen.push_back(executive);
+    for (int port = 0; port < executive->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkInformation* info = executive->GetOutputInformation(port);
+      double perVoxel = 0.0;
+      vtkDataObject* data = info ? info->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
+      if (data && (info->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) || vtkSparseVRKeys::GetExtentBytesPerVoxel(info, perVoxel)))
+      {
+        data->ReleaseData();
+      }
+    }
+    vtkAlgorithm* algorithm = executive->GetAlgorithm();
+    for (int port = 0; algorithm && port < algorithm->GetNumberOfInputPorts(); ++port)
+    {
+      for (int c = 0; c < algorithm->GetNumberOfInputConnections(port); ++c)
+      {
+        pending.push_back(algorithm->GetInputExecutive(port, c));
+      }
+    }
+  }
+}
 
 std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
 {
@@ -799,7 +876,7 @@ int vtkForestClassifier::RequestData(
     if (!part.empty())
     {
       const auto start = std::chrono::steady_clock::now();
-      const std::vector<std::uint8_t> codes = codesOf(cache.codes.codes.data(), in.dataExtent, part, in.features.names.size());
+      const std::vector<std::uint8_t> codes = vtkForestHelpers::CodesOf(cache.codes.codes.data(), in.dataExtent, part, in.features.names.size());
       const auto out = partPrediction.Allocate(part.count(), classNames, bytes);
       sparsevr::forest::predict(*cache.model, codes.data(), part.count(), out, range.sub(0.45, 1.0));
       partPrediction.CacheRanges();

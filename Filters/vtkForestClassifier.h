@@ -175,6 +175,9 @@ protected:
   /// RequestStreamedData on N ranks (collective: vtkForestStream::ExecuteRanks).
   int RequestStreamedDataOnRanks(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector);
+  /// On N ranks: releases the data of the features input and of the producers above it that
+  /// compute what they are asked, so that each stream step executes them on every rank.
+  void ReleaseStreamedInputs();
   /// The features' identity for a stream: anything modified above the features input.
   vtkMTimeType FeaturesKey();
   /// What a running stream was started for (the features' pipeline time, this filter's time,

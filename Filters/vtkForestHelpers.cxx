@@ -27,6 +27,7 @@
 #include "forest/DistributedForest.h"
 #include "forest/ForestTrainer.h"
 
+#include <algorithm>
 #include <sstream>
 
 std::vector<std::string> vtkForestHelpers::MarkedFeatureNames(vtkImageData* image)
@@ -492,4 +493,19 @@ std::shared_ptr<sparsevr::forest::ForestModel> vtkForestHelpers::TrainOnRankZero
     sparsevr::forest::broadcastModel(*model, comm);
   }
   return model;
+}
+
+std::vector<std::uint8_t> vtkForestHelpers::CodesOf(
+  const std::uint8_t* codes, const sparsevr::Extent& box, const sparsevr::Extent& part, std::size_t F)
+{
+  std::vector<std::uint8_t> out(part.count() * F);
+  std::uint8_t* o = out.data();
+  for (int k = part.lo(2); k <= part.hi(2); ++k)
+    for (int j = part.lo(1); j <= part.hi(1); ++j)
+    {
+      const std::size_t row = static_cast<std::size_t>(part.dim(0)) * F;
+      std::copy_n(codes + box.index(part.lo(0), j, k) * F, row, o);
+      o += row;
+    }
+  return out;
 }

@@ -11,6 +11,7 @@
 #include "vtkType.h"
 
 #include "common/CodeBuffer.h"
+#include "common/Extent.h"
 #include "forest/FeatureQuantiser.h"
 #include "forest/ForestModel.h"
 
@@ -168,6 +169,11 @@ public:
 
   /// Warnings about classes without seeds or with a single seed voxel (empty when none).
   static std::string SeedWarnings(const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames);
+  /// The codes (voxel-major, F per voxel) of the voxels of `part`, from codes over `box`
+  /// (`part` inside `box`).
+  static std::vector<std::uint8_t> CodesOf(
+    const std::uint8_t* codes, const sparsevr::Extent& box, const sparsevr::Extent& part, std::size_t F);
+
   /// Collective: `train` run on rank 0 only and its forest broadcast to every rank (complete,
   /// forest/DistributedForest's broadcastModel), so that every rank predicts with the one forest.
   /// A refusal on rank 0 is thrown as InputError on every rank, a cancel as Cancelled.

@@ -82,21 +82,6 @@ void encodeBox(const sparsevr::forest::FeatureQuantiser& q, const vtkForestHelpe
     }
 }
 
-// The codes of the voxels of `part` (inside `box`) from codes over `box`.
-std::vector<std::uint8_t> codesOfPart(
-  const std::uint8_t* codes, const sparsevr::Extent& box, const sparsevr::Extent& part, std::size_t F)
-{
-  std::vector<std::uint8_t> out(part.count() * F);
-  std::uint8_t* o = out.data();
-  for (int k = part.lo(2); k <= part.hi(2); ++k)
-    for (int j = part.lo(1); j <= part.hi(1); ++j)
-    {
-      const std::size_t row = static_cast<std::size_t>(part.dim(0)) * F;
-      std::copy_n(codes + box.index(part.lo(0), j, k) * F, row, o);
-      o += row;
-    }
-  return out;
-}
 
 } // namespace
 
@@ -851,7 +836,7 @@ void vtkForestStream::PredictOnRanks(vtkImageData* features, const sparsevr::Ext
     [&](int other) {
       const sparsevr::Extent share = shareOf(other);
       const std::vector<std::uint8_t> part =
-        share.empty() ? std::vector<std::uint8_t>() : codesOfPart(codes.data(), data, share, F);
+        share.empty() ? std::vector<std::uint8_t>() : vtkForestHelpers::CodesOf(codes.data(), data, share, F);
       const std::uint64_t bytes = part.size();
       comm.send(share.e.data(), sizeof(int) * 6, other, tag);
       comm.send(&bytes, sizeof(bytes), other, tag + 1);
@@ -875,7 +860,7 @@ void vtkForestStream::PredictOnRanks(vtkImageData* features, const sparsevr::Ext
   const sparsevr::Extent own = shareOf(me);
   if (!own.empty())
   {
-    this->PredictBox(codesOfPart(codes.data(), data, own, F).data(), own);
+    this->PredictBox(vtkForestHelpers::CodesOf(codes.data(), data, own, F).data(), own);
   }
   for (const auto& share : received)
   {
@@ -1018,7 +1003,7 @@ int vtkForestStream::ExecuteRanks(vtkForestClassifier* self, vtkImageData* featu
     }
     if (this->Next < this->TrainSlabs.size())
     {
-      features->ReleaseData();
+      self->ReleaseStreamedInputs();
       return 1;
     }
     if (!this->Model)
@@ -1047,10 +1032,10 @@ int vtkForestStream::ExecuteRanks(vtkForestClassifier* self, vtkImageData* featu
   }
   if (this->Next < this->PredictSlabs.size())
   {
-    // released, so that the producer executes on every rank at the next step whatever each
+    // released, so that the producers execute on every rank at the next step whatever each
     // holds (VTK does not execute a producer asked for an extent it holds, and the ranks that
     // do would wait for it in their collectives)
-    features->ReleaseData();
+    self->ReleaseStreamedInputs();
     return 1;
   }
   const std::size_t missing = static_cast<std::size_t>(std::count(this->Covered.begin(), this->Covered.end(), 0));

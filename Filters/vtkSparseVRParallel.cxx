@@ -203,9 +203,25 @@ bool vtkSparseVRParallel::CompleteGhostLayers(sparsevr::Communicator& comm, cons
   {
     return false;
   }
-  const sparsevr::Extent held = needed.intersect(dataExtent);
+  // A rank's halo box holds what it needs and what it owns of the others' needs: it provides
+  // those voxels from it, and the exchange requires them inside its computed box. A rank that
+  // needs nothing itself still provides (a slab asked of some ranks' pieces only: 2 ranks, slab
+  // z 0..7 of 64^3, rank 1 needing nothing and owning z 31..63 of rank 0's halo; with the needed
+  // box as its halo box it provided nothing, and rank 0's exchange read past its buffer).
+  sparsevr::ByteWriter mine;
+  mine.put(needed);
+  sparsevr::Extent others;
+  const std::vector<std::string> boxes = comm.allGather(mine.take());
+  for (int r = 0; r < comm.size(); ++r)
+  {
+    sparsevr::ByteReader in(boxes[static_cast<std::size_t>(r)]);
+    const sparsevr::Extent theirs = in.get<sparsevr::Extent>();
+    others = r == comm.rank() ? others : sparsevr::boundingBox(others, theirs);
+  }
+  const sparsevr::Extent provided = layout.piece(comm.rank()).intersect(dataExtent).intersect(others);
   sparsevr::HaloBox box;
-  box.box = needed.empty() ? sparsevr::Extent() : needed;
+  box.box = sparsevr::boundingBox(needed, provided);
+  const sparsevr::Extent held = box.box.intersect(dataExtent);
   box.values.assign(box.box.count(), 0.0f);
   for (int k = held.lo(2); k <= held.hi(2); ++k)
     for (int j = held.lo(1); j <= held.hi(1); ++j)
@@ -216,7 +232,19 @@ bool vtkSparseVRParallel::CompleteGhostLayers(sparsevr::Communicator& comm, cons
   const sparsevr::HaloExchange exchange(
     layout, held.empty() ? sparsevr::Extent() : held, box.box, layout.whole().dims(), comm);
   exchange.exchange(box, 0);
-  completed.swap(box.values);
+  if (box.box == needed)
+  {
+    completed.swap(box.values);
+    return true;
+  }
+  completed.resize(needed.count());
+  std::size_t o = 0;
+  for (int k = needed.lo(2); k <= needed.hi(2); ++k)
+    for (int j = needed.lo(1); j <= needed.hi(1); ++j)
+      for (int i = needed.lo(0); i <= needed.hi(0); ++i)
+      {
+        completed[o++] = box.at(i, j, k);
+      }
   return true;
 }
 

@@ -37,6 +37,10 @@ def classify(stream_voxels, seeds_input):
 
 whole_forest, whole, _, whole_slabs = classify(-1, seeds)
 T.check(all(s is None for s in whole_slabs), "StreamVoxels -1 does not stream: %s" % whole_slabs)
+# the automatic choice (StreamVoxels 0) with the memory of this machine: every piece fits
+_, automatic, _, automatic_slabs = classify(0, seeds)
+T.check(all(s is None for s in automatic_slabs), "StreamVoxels 0 streams although the pieces fit: %s" % automatic_slabs)
+T.check(np.array_equal(automatic["Label"], whole["Label"]), "StreamVoxels 0 gives the whole-volume labels")
 T.check(np.array_equal(whole["Label"], reference["bank_Label"]), "the N-rank whole-volume labels are one rank's")
 
 # slabs of 3 planes of a 32 x 32 piece: at least 6 slabs for training and as many for prediction
