@@ -131,8 +131,8 @@ public:
   /// asked for); a positive value streams in slabs of at most that many voxels
   /// (at least one z plane); -1 never streams. Streaming gives the labels and probabilities of the
   /// whole-volume path bit for bit; its output holds the classification arrays only (not the
-  /// input's arrays), on the requested extent. One process only (on several ranks each rank
-  /// reads its piece whole).
+  /// input's arrays), on the requested extent. On several MPI ranks every rank streams its part
+  /// of the same slabs (vtkForestStream); 0 streams when some rank's piece would not fit.
   vtkSetMacro(StreamVoxels, vtkIdType);
   vtkGetMacro(StreamVoxels, vtkIdType);
   ///@}

@@ -195,7 +195,10 @@
           streams. A streamed classification is the whole-volume one bit for bit; its output
           holds the classification arrays only, on the extent asked for. When not even one z
           plane of features fits beside the classification arrays, the filter refuses, naming
-          what it needs and how many z planes an Extract Subset may have to fit. One process only.
+          what it needs and how many z planes an Extract Subset may have to fit. On several MPI
+          ranks every rank streams its part of the same slabs (0: when some rank's piece would
+          not fit), the forest is trained once from every rank's parts, and the result is one
+          process's; the codes are not kept there.
         </Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="KeepStreamedCodes"
@@ -209,7 +212,8 @@
           Keep the 8-bit codes of a streamed classification's slabs when a third of the available
           memory holds the whole volume's (a quarter of its features' floats): once every plane
           is coded, another stroke or another forest trains and predicts from them and computes
-          no features. Off: memory holds one slab's features and the outputs only.
+          no features. Off: memory holds one slab's features and the outputs only. Not used on
+          several MPI ranks (each rank would hold the whole volume's codes).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ProbabilityPrecision"

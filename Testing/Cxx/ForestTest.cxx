@@ -1533,6 +1533,64 @@ TEST(DistributedForest, RanksReproduceTheSingleProcessForest)
   }
 }
 
+// The streamed classification on N ranks: every rank adds its part of each z-slab (the part
+// VTK's extent translator gives it of that slab), and rank 0's sample, completed with the others'
+// values, gives the bins and seeds of the whole volume; the other ranks' samples keep their own.
+TEST(TrainingSample, PartsOnRanksCompleteTheSampleOnRankZero)
+{
+  const Extent whole(0, 23, 0, 17, 0, 20);
+  Problem p = gaussianProblem(whole.count(), 4, 3, 3, 1.5, 29);
+  const std::vector<FeatureColumn> columns = p.featureColumns();
+  const std::size_t sampleSize = 1000;
+  const FeatureQuantiser q = FeatureQuantiser::fit(columns, p.names, p.n, sampleSize);
+  std::vector<std::uint8_t> codes(p.n * static_cast<std::size_t>(p.F));
+  q.encode(columns, 0, p.n, codes.data());
+  std::vector<int> seeds = p.seeds(41, 5);
+  const SeedSet expected = gatherSeeds(codes.data(), p.n, p.F, seeds.data(), 300);
+  for (int ranks : { 2, 3 })
+  {
+    multirank::runRanks(ranks, [&](Communicator& comm) {
+      TrainingSample sample(seeds.data(), whole, p.names, sampleSize, 300);
+      for (int z = 0; z <= whole.hi(2); z += 4)
+      {
+        const Extent slab(0, whole.hi(0), 0, whole.hi(1), z, std::min(whole.hi(2), z + 3));
+        const Extent part = multirank::translatorPiece(slab, comm.rank(), ranks);
+        if (part.empty())
+        {
+          continue;
+        }
+        std::vector<std::vector<float>> cropped;
+        std::vector<FeatureColumn> local(static_cast<std::size_t>(p.F));
+        for (int f = 0; f < p.F; ++f)
+        {
+          cropped.push_back(multirank::cropTo(p.columns[static_cast<std::size_t>(f)], whole, part));
+        }
+        for (int f = 0; f < p.F; ++f)
+        {
+          local[static_cast<std::size_t>(f)].f32 = cropped[static_cast<std::size_t>(f)].data();
+        }
+        sample.add(local, part);
+      }
+      EXPECT_FALSE(sample.complete()) << "rank " << comm.rank() << " holds its parts only";
+      const std::size_t missing = sample.missingVoxels();
+      gatherSampleOnRoot(sample, comm);
+      if (comm.rank() != 0)
+      {
+        EXPECT_EQ(sample.missingVoxels(), missing);
+        return;
+      }
+      ASSERT_TRUE(sample.complete()) << ranks << " ranks";
+      const FeatureQuantiser gathered = sample.quantiser();
+      EXPECT_EQ(gathered.edges, q.edges);
+      const SeedSet s = sample.seeds(gathered);
+      EXPECT_EQ(s.voxels, expected.voxels);
+      EXPECT_EQ(s.labels, expected.labels);
+      EXPECT_EQ(s.codes, expected.codes);
+      EXPECT_EQ(s.probeRows, expected.probeRows);
+    });
+  }
+}
+
 TEST(TrainingSample, SlabsInAnyOrderGiveTheWholeVolumesBinsAndSeeds)
 {
   const Extent whole(0, 23, 0, 17, 0, 20);
