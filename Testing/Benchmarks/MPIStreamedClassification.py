@@ -19,14 +19,16 @@ from paraview.simple import *
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchmark_volume import dice_per_class, dimensions, volume_arguments  # noqa: E402
+from benchmark_volume import dice_per_class, dimensions, peak_rss_gib, volume_arguments  # noqa: E402
 
 parser = volume_arguments(__doc__)
 parser.add_argument("--trees", type=int, default=100)
 parser.add_argument("--stream-voxels", type=int, default=0, help="the forest's StreamVoxels (0: its automatic choice)")
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+process = servermanager.vtkProcessModule.GetProcessModule()
+ranks = max(1, servermanager.ActiveConnection.GetNumberOfDataPartitions())
+me = process.GetPartitionId() if process.GetSymmetricMPIMode() else 0
 
 dims = dimensions(args.size)
 scene = SyntheticScene(Scene=args.scene, Dimensions=dims, NoiseLevel=args.noise)
@@ -37,6 +39,7 @@ forest = ForestClassifier(Input=FilterBankFeatures(Input=scene), Seeds=seeds, Nu
 start = time.perf_counter()
 forest.UpdatePipeline()
 seconds = time.perf_counter() - start
+print("rank %d: peak RSS %.2f GiB after the bank and forest" % (me, peak_rss_gib()), flush=True)
 slabs = []
 labels = np.zeros(dims[::-1], dtype=np.int32)
 truth = np.zeros(dims[::-1], dtype=np.int32)
@@ -51,6 +54,7 @@ for rank in range(ranks):
         if proxy is forest:
             a = piece.GetFieldData().GetArray("StreamedSlabs")
             slabs.append(a.GetValue(0) if a else None)
-dice = dice_per_class(labels.ravel(), truth.ravel(), background=0)
-print("%d rank(s), %s, StreamVoxels %d: bank and forest %.1f s, StreamedSlabs per rank %s, mean Dice %.4f"
-      % (ranks, "x".join(map(str, dims)), args.stream_voxels, seconds, slabs, float(np.mean(dice))))
+if me == 0:  # (fetched data reaches rank 0 only)
+    dice = dice_per_class(labels.ravel(), truth.ravel(), background=0)
+    print("%d rank(s), %s, StreamVoxels %d: bank and forest %.1f s, StreamedSlabs per rank %s, mean Dice %.4f"
+          % (ranks, "x".join(map(str, dims)), args.stream_voxels, seconds, slabs, float(np.mean(dice))))
