@@ -1533,6 +1533,23 @@ TEST(DistributedForest, RanksReproduceTheSingleProcessForest)
   }
 }
 
+// A complete training sample gives the whole volume's bins and the SeedSet gatherSeeds gives.
+void expectWholeVolumeTraining(const TrainingSample& sample, const FeatureQuantiser& q, const SeedSet& expected)
+{
+  ASSERT_TRUE(sample.complete());
+  const FeatureQuantiser streamed = sample.quantiser();
+  EXPECT_EQ(streamed.edges, q.edges);
+  const SeedSet s = sample.seeds(streamed);
+  EXPECT_EQ(s.n, expected.n);
+  EXPECT_EQ(s.voxels, expected.voxels);
+  EXPECT_EQ(s.labels, expected.labels);
+  EXPECT_EQ(s.perClass, expected.perClass);
+  EXPECT_EQ(s.numberOfClasses, expected.numberOfClasses);
+  EXPECT_EQ(s.codes, expected.codes);
+  EXPECT_EQ(s.probeCount, expected.probeCount);
+  EXPECT_EQ(s.probeRows, expected.probeRows);
+}
+
 // The streamed classification on N ranks: every rank adds its part of each z-slab (the part
 // VTK's extent translator gives it of that slab), and rank 0's sample, completed with the others'
 // values, gives the bins and seeds of the whole volume; the other ranks' samples keep their own.
@@ -1579,14 +1596,7 @@ TEST(TrainingSample, PartsOnRanksCompleteTheSampleOnRankZero)
         EXPECT_EQ(sample.missingVoxels(), missing);
         return;
       }
-      ASSERT_TRUE(sample.complete()) << ranks << " ranks";
-      const FeatureQuantiser gathered = sample.quantiser();
-      EXPECT_EQ(gathered.edges, q.edges);
-      const SeedSet s = sample.seeds(gathered);
-      EXPECT_EQ(s.voxels, expected.voxels);
-      EXPECT_EQ(s.labels, expected.labels);
-      EXPECT_EQ(s.codes, expected.codes);
-      EXPECT_EQ(s.probeRows, expected.probeRows);
+      expectWholeVolumeTraining(sample, q, expected);
     });
   }
 }
@@ -1643,18 +1653,7 @@ TEST(TrainingSample, SlabsInAnyOrderGiveTheWholeVolumesBinsAndSeeds)
     sample.add(local, slab);
     EXPECT_FALSE(sample.wants(slab));
   }
-  ASSERT_TRUE(sample.complete());
-  const FeatureQuantiser streamed = sample.quantiser();
-  EXPECT_EQ(streamed.edges, q.edges);
-  const SeedSet s = sample.seeds(streamed);
-  EXPECT_EQ(s.n, expected.n);
-  EXPECT_EQ(s.voxels, expected.voxels);
-  EXPECT_EQ(s.labels, expected.labels);
-  EXPECT_EQ(s.perClass, expected.perClass);
-  EXPECT_EQ(s.numberOfClasses, expected.numberOfClasses);
-  EXPECT_EQ(s.codes, expected.codes);
-  EXPECT_EQ(s.probeCount, expected.probeCount);
-  EXPECT_EQ(s.probeRows, expected.probeRows);
+  expectWholeVolumeTraining(sample, q, expected);
 
   // one more seed voxel: carried over, only the slab holding it and the moved probes are wanted
   std::vector<int> more = seeds;
