@@ -9,11 +9,14 @@
 #include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -185,19 +188,70 @@ sparsevr::Extent requestedPart(vtkInformation* outInfo, const sparsevr::Extent& 
   return asked.empty() || asked == piece ? sparsevr::Extent() : asked;
 }
 
-// The codes (voxel-major, F per voxel) of the voxels of `part`, from codes over `piece`.
-std::vector<std::uint8_t> codesOf(const std::uint8_t* codes, const sparsevr::Extent& piece, const sparsevr::Extent& part, std::size_t F)
+
+sparsevr::Extent streamTarget(const sparsevr::Extent& whole, vtkInformation* outInfo)
 {
-  std::vector<std::uint8_t> out(part.count() * F);
-  std::uint8_t* o = out.data();
-  for (int k = part.lo(2); k <= part.hi(2); ++k)
-    for (int j = part.lo(1); j <= part.hi(1); ++j)
-    {
-      const std::size_t row = static_cast<std::size_t>(part.dim(0)) * F;
-      std::copy_n(codes + piece.index(part.lo(0), j, k) * F, row, o);
-      o += row;
-    }
-  return out;
+  // what the output is asked for (on N ranks: this rank's piece), the whole volume if nothing
+  if (!outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    return whole;
+  }
+  const sparsevr::Extent asked =
+    sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
+  return asked.empty() ? whole : asked;
+}
+
+// This rank's output piece on N ranks: the piece of the whole volume VTK's extent translator
+// gives it (BLOCK mode, no ghost levels), as a source splits a request for the whole volume, so
+// that the streamed output pieces are the whole-volume path's.
+sparsevr::Extent rankPiece(const sparsevr::Extent& whole, vtkInformation* outInfo)
+{
+  vtkNew<vtkExtentTranslator> translator;
+  int wholeExtent[6], piece[6];
+  std::copy(whole.e.begin(), whole.e.end(), wholeExtent);
+  translator->PieceToExtentThreadSafe(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 0, wholeExtent, piece,
+    vtkExtentTranslator::BLOCK_MODE, 0);
+  return sparsevr::Extent::fromArray(piece);
+}
+
+// StreamPlanes for StreamVoxels 0 on N ranks, with the notice when it streams.
+int streamPlanesOnRanks(const sparsevr::Extent& whole, double perVoxel, vtkInformation* outInfo, int precision,
+  std::string& noticeText)
+{
+  // Collective (every rank plans a stream at the same request): each rank's share of the
+  // whole-volume path is its piece's features, codes and classification arrays; when that does
+  // not fit on some rank, every rank streams, in slabs as thick as the tightest rank allows. A
+  // rank holds its part of each slab, about 1/N of it, beside its piece's arrays.
+  const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
+  const sparsevr::Extent piece = rankPiece(whole, outInfo);
+  const bool wholeBytes = vtkForestHelpers::UsesBytes(precision, true);
+  const double need =
+    static_cast<double>(piece.count()) * (perVoxel * 1.25 + vtkForestHelpers::ClassificationBytesPerVoxel(8, wholeBytes));
+  const double available = static_cast<double>(sparsevr::availableMemoryBytes());
+  const bool fits = available <= 0.0 || need <= available;
+  const double mostNeeded = comm->allReduceMax(need);
+  const double leastAvailable = comm->allReduceMin(available > 0.0 ? available : mostNeeded);
+  if (comm->allTrue(fits))
+  {
+    return 0;
+  }
+  vtkForestStreamBudget budget;
+  budget.featureBytesPerVoxel = perVoxel * 1.25 / static_cast<double>(comm->size());
+  budget.available = available;
+  budget.wholeBytes = need;
+  budget = vtkForestStream::WithPrecision(budget, precision, whole, piece, 8);
+  const int planes = static_cast<int>(
+    comm->allReduceMin(static_cast<double>(std::max(1, vtkForestStream::AutomaticPlanes(budget, whole, piece, 8)))));
+  std::ostringstream notice;
+  notice << "Each rank's piece of the whole volume's features, their codes and the classification needs up to "
+         << sparsevr::formatBytes(mostNeeded) << " but as little as " << sparsevr::formatBytes(leastAvailable)
+         << " is available on some rank: the Forest Classifier streams them on " << comm->size()
+         << " ranks in z-slabs of " << planes << " planes (" << (whole.dim(2) + planes - 1) / planes
+         << " slabs, chosen by StreamVoxels 0 for up to 8 classes; each rank computes its part of every slab; -1 reads "
+            "each rank's piece whole).";
+  noticeText = notice.str();
+  return planes;
 }
 
 } // namespace
@@ -300,8 +354,7 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
 {
   this->AutomaticStream = false;
   this->StreamRefusal.clear();
-  if (this->StreamVoxels < 0 || vtkSparseVRParallel::ForRequest(outInfo)->size() > 1 ||
-    !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  if (this->StreamVoxels < 0 || !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     return 0;
   }
@@ -311,7 +364,9 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   {
     return 0;
   }
-  this->StreamCodesBudget = this->KeepStreamedCodes ? -1.0 : 0.0;
+  const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
+  // (codes are not kept on N ranks: each rank would hold the whole volume's)
+  this->StreamCodesBudget = this->KeepStreamedCodes && !ranks ? -1.0 : 0.0;
   if (this->StreamVoxels > 0)
   {
     return vtkForestStream::PlanesFor(whole, 1.0, static_cast<double>(this->StreamVoxels));
@@ -320,6 +375,13 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   if (!vtkSparseVRKeys::GetExtentBytesPerVoxel(featuresInfo, perVoxel))
   {
     return 0; // a producer that computes the whole volume whatever it is asked: nothing to gain
+  }
+  if (ranks)
+  {
+    std::string notice;
+    const int planes = streamPlanesOnRanks(whole, perVoxel, outInfo, this->ProbabilityPrecision, notice);
+    this->WarnNotice(notice);
+    return planes;
   }
   // the whole-volume path holds the features, their 8-bit codes (a quarter of their floats) and
   // the classification arrays (about 8 classes and 3 summaries, as the classifier's own guard);
@@ -336,13 +398,7 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
   // Memory for the stream, planned before anything is allocated (vtkForestStream::AutomaticPlanes);
   // the seeds are not read yet, so this plan is for up to 8 classes, and the stream's plan step
   // sizes the slabs again for the seeds' classes
-  sparsevr::Extent target = whole;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-  {
-    const sparsevr::Extent asked =
-      sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
-    target = asked.empty() ? whole : asked;
-  }
+  const sparsevr::Extent target = streamTarget(whole, outInfo);
   const double codes = static_cast<double>(whole.count()) * perVoxel / 4.0;
   this->StreamBudget->featureBytesPerVoxel = perVoxel * 1.25;
   this->StreamBudget->available = available;
@@ -409,25 +465,83 @@ int vtkForestClassifier::RequestUpdateExtent(
       featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
       return 1;
     }
-    sparsevr::Extent target = whole;
-    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-    {
-      const sparsevr::Extent asked =
-        sparsevr::Extent::fromArray(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT())).intersect(whole);
-      target = asked.empty() ? whole : asked;
-    }
+    const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
+    const sparsevr::Extent target = ranks ? rankPiece(whole, outInfo) : streamTarget(whole, outInfo);
     vtkImageData* held = vtkImageData::SafeDownCast(featuresInfo->Get(vtkDataObject::DATA_OBJECT()));
     sparsevr::Extent heldExtent;
-    if (held && held->GetNumberOfPoints() > 0)
+    if (held && ranks)
+    {
+      // on N ranks every step must execute the producer on every rank (vtkForestStream): the
+      // plan step too, whatever each rank holds
+      this->ReleaseStreamedInputs();
+    }
+    else if (held && held->GetNumberOfPoints() > 0)
     {
       heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
     }
-    this->Stream->Start(
-      target, whole, planes, heldExtent, this->StreamCodesBudget, this->AutomaticStream ? this->StreamBudget.get() : nullptr);
+    this->Stream->Start(target, whole, planes, heldExtent, this->StreamCodesBudget,
+      this->AutomaticStream ? this->StreamBudget.get() : nullptr, ranks);
   }
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), this->Stream->InputExtent().e.data(), 6);
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
   return 1;
+}
+
+vtkMTimeType vtkForestClassifier::FeaturesKey()
+{
+  vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
+  return producer ? producer->GetPipelineMTime() : 0;
+}
+
+
+void vtkForestClassifier::ReleaseStreamedInputs()
+{
+  // The features input's data and, upstream, that of every producer that computes what it is
+  // asked (it publishes its bytes per voxel) or splits the request over the ranks
+  // (CAN_PRODUCE_SUB_EXTENT, as sources and readers do). Released, each executes again at the
+  // next step on every rank, with pieces made for that step's request: a source asked for an
+  // extent its previous pieces held did not execute on that rank alone (64^3, the default bank,
+  // slabs of 8 planes on 2 ranks), and the bank above it combined pieces of two requests (its
+  // ghost-layer exchange crashed). Producers that compute the whole volume whatever they are
+  // asked (Hierarchical CSC Features) keep their output: they do not execute again anyway.
+  std::vector<vtkExecutive*> pending;
+  if (this->GetNumberOfInputConnections(0) > 0)
+  {
+    pending.push_back(this->GetInputExecutive(0, 0));
+    if (vtkDataObject* data = this->GetInputDataObject(0, 0))
+    {
+      data->ReleaseData();
+    }
+  }
+  std::vector<vtkExecutive*> seen;
+  while (!pending.empty())
+  {
+    vtkExecutive* executive = pending.back();
+    pending.pop_back();
+    if (!executive || std::find(seen.begin(), seen.end(), executive) != seen.end())
+    {
+      continue;
+    }
+    seen.push_back(executive);
+    for (int port = 0; port < executive->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkInformation* info = executive->GetOutputInformation(port);
+      double perVoxel = 0.0;
+      vtkDataObject* data = info ? info->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
+      if (data && (info->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) || vtkSparseVRKeys::GetExtentBytesPerVoxel(info, perVoxel)))
+      {
+        data->ReleaseData();
+      }
+    }
+    vtkAlgorithm* algorithm = executive->GetAlgorithm();
+    for (int port = 0; algorithm && port < algorithm->GetNumberOfInputPorts(); ++port)
+    {
+      for (int c = 0; c < algorithm->GetNumberOfInputConnections(port); ++c)
+      {
+        pending.push_back(algorithm->GetInputExecutive(port, c));
+      }
+    }
+  }
 }
 
 std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
@@ -456,7 +570,8 @@ std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
 
 void vtkForestClassifier::WarnNotice(const std::string& text)
 {
-  if (!text.empty())
+  // (on N ranks from rank 0 only: every rank would give it)
+  if (!text.empty() && vtkSparseVRParallel::IsReportingRank())
   {
     vtkWarningMacro(<< text);
   }
@@ -477,7 +592,8 @@ int vtkForestClassifier::RequestStreamedData(
   vtkImageData* features = vtkImageData::GetData(inputVector[0]);
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (this->CheckAbort())
+  const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
+  if (comm->size() > 1 ? vtkSparseVRParallel::AbortRequested(*comm, this) : this->CheckAbort())
   {
     // this filter or the features above it were aborted: the stream ends, an empty output
     this->Stream->Stop();
@@ -485,9 +601,11 @@ int vtkForestClassifier::RequestStreamedData(
     output->Initialize();
     return 1;
   }
-  // the features' identity: anything modified above the features input
-  vtkDemandDrivenPipeline* producer = vtkDemandDrivenPipeline::SafeDownCast(this->GetInputExecutive(0, 0));
-  const std::uint64_t featuresKey = producer ? static_cast<std::uint64_t>(producer->GetPipelineMTime()) : 0;
+  if (comm->size() > 1)
+  {
+    return this->RequestStreamedDataOnRanks(request, inputVector, outputVector);
+  }
+  const std::uint64_t featuresKey = this->FeaturesKey();
   std::string error;
   bool more = false;
   try
@@ -531,6 +649,53 @@ int vtkForestClassifier::RequestStreamedData(
   return 1;
 }
 
+int vtkForestClassifier::RequestStreamedDataOnRanks(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  const auto ranks = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
+  sparsevr::Communicator& comm = *ranks;
+  const std::uint64_t featuresKey = this->FeaturesKey();
+  std::string error;
+  int state = -1;
+  try
+  {
+    state = this->Stream->ExecuteRanks(this, vtkImageData::GetData(inputVector[0]),
+      inputVector[0]->GetInformationObject(0), vtkImageData::GetData(inputVector[1]),
+      inputVector[1]->GetInformationObject(0), output, outputVector->GetInformationObject(0), featuresKey, comm);
+  }
+  catch (const sparsevr::Cancelled&)
+  {
+    state = -2;
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    // (thrown alike on every rank: the training's refusal, broadcast from rank 0)
+    error = e.what();
+  }
+  if (state == 1)
+  {
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  if (state == 0)
+  {
+    return 1;
+  }
+  this->Stream->Stop();
+  if (state == -2)
+  {
+    output->Initialize();
+    return 1;
+  }
+  if (!error.empty())
+  {
+    vtkSparseVRParallel::Agree(comm, this, error);
+  }
+  return vtkSparseVRParallel::Failed(comm, { output }, outputVector->GetInformationObject(0));
+}
+
 int vtkForestClassifier::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -568,11 +733,6 @@ int vtkForestClassifier::RequestData(
   {
     vtkErrorMacro(<< precisionError);
     return vtkSparseVRParallel::Failed(*comm, { output });
-  }
-  if (comm->size() > 1 && this->StreamVoxels > 0 && comm->rank() == 0)
-  {
-    vtkWarningMacro(<< "StreamVoxels " << this->StreamVoxels << " is not used on " << comm->size()
-                    << " ranks: each rank reads its piece of the features whole (streaming runs on one process).");
   }
 
   // 0. inputs: every rank checks its piece; no rank goes on unless all can
@@ -669,37 +829,8 @@ int vtkForestClassifier::RequestData(
       cache.prediction = vtkForestHelpers::Prediction();
       const sparsevr::forest::ForestParameters params = vtkForestHelpers::ParametersOf(this);
       const auto start = std::chrono::steady_clock::now();
-      auto model = std::make_shared<sparsevr::forest::ForestModel>();
-      std::string failed;
-      if (comm->rank() == 0)
-      {
-        try
-        {
-          *model = sparsevr::forest::train(cache.codes.quantiser, seeds, params, classNames, range.sub(0.2, 0.45));
-        }
-        catch (const sparsevr::Cancelled&)
-        {
-          failed = "cancelled";
-        }
-        catch (const std::exception& e)
-        {
-          failed = e.what();
-        }
-      }
-      comm->broadcast(failed, 0);
-      if (failed == "cancelled")
-      {
-        throw sparsevr::Cancelled();
-      }
-      if (!failed.empty())
-      {
-        throw sparsevr::InputError(failed);
-      }
-      if (comm->size() > 1)
-      {
-        sparsevr::forest::broadcastModel(*model, *comm);
-      }
-      cache.model = model;
+      cache.model = vtkForestHelpers::TrainOnRankZero(*comm,
+        [&]() { return sparsevr::forest::train(cache.codes.quantiser, seeds, params, classNames, range.sub(0.2, 0.45)); });
       cache.trainSeconds = secondsSince(start);
       cache.modelKey = key;
       cache.modelGeneration = cache.nextGeneration++;
@@ -745,7 +876,7 @@ int vtkForestClassifier::RequestData(
     if (!part.empty())
     {
       const auto start = std::chrono::steady_clock::now();
-      const std::vector<std::uint8_t> codes = codesOf(cache.codes.codes.data(), in.dataExtent, part, in.features.names.size());
+      const std::vector<std::uint8_t> codes = vtkForestHelpers::CodesOf(cache.codes.codes.data(), in.dataExtent, part, in.features.names.size());
       const auto out = partPrediction.Allocate(part.count(), classNames, bytes);
       sparsevr::forest::predict(*cache.model, codes.data(), part.count(), out, range.sub(0.45, 1.0));
       partPrediction.CacheRanges();

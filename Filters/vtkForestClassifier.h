@@ -131,8 +131,8 @@ public:
   /// asked for); a positive value streams in slabs of at most that many voxels
   /// (at least one z plane); -1 never streams. Streaming gives the labels and probabilities of the
   /// whole-volume path bit for bit; its output holds the classification arrays only (not the
-  /// input's arrays), on the requested extent. One process only (on several ranks each rank
-  /// reads its piece whole).
+  /// input's arrays), on the requested extent. On several MPI ranks every rank streams its part
+  /// of the same slabs (vtkForestStream); 0 streams when some rank's piece would not fit.
   vtkSetMacro(StreamVoxels, vtkIdType);
   vtkGetMacro(StreamVoxels, vtkIdType);
   ///@}
@@ -172,6 +172,14 @@ protected:
   /// The slab thickness when this update is streamed, 0 for the whole-volume path, -1 when not
   /// even one plane of features fits beside the classification (StreamRefusal says why).
   int StreamPlanes(vtkInformation* featuresInfo, vtkInformation* outInfo);
+  /// RequestStreamedData on N ranks (collective: vtkForestStream::ExecuteRanks).
+  int RequestStreamedDataOnRanks(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+  /// On N ranks: releases the data of the features input and of the producers above it that
+  /// compute what they are asked, so that each stream step executes them on every rank.
+  void ReleaseStreamedInputs();
+  /// The features' identity for a stream: anything modified above the features input.
+  vtkMTimeType FeaturesKey();
   /// What a running stream was started for (the features' pipeline time, this filter's time,
   /// the requested extent): a stream is continued only for the same.
   std::string StreamKey(vtkInformation* outInfo);

@@ -21,9 +21,13 @@
 #include "common/HugePages.h"
 #include "common/Memory.h"
 #include "common/ProbabilityBytes.h"
+#include "common/Communicator.h"
+#include "common/Errors.h"
 #include "common/Random.h"
+#include "forest/DistributedForest.h"
 #include "forest/ForestTrainer.h"
 
+#include <algorithm>
 #include <sstream>
 
 std::vector<std::string> vtkForestHelpers::MarkedFeatureNames(vtkImageData* image)
@@ -453,4 +457,55 @@ std::string vtkForestHelpers::NoFeaturesError(vtkImageData* input)
          "(Filter Bank Features, Intensity Features or Hierarchical CSC Features), or name the arrays to use in "
          "FeatureArrays. Point arrays: " +
     vtkSparseVRDataUtilities::ListPointArrays(input) + ".";
+}
+
+std::shared_ptr<sparsevr::forest::ForestModel> vtkForestHelpers::TrainOnRankZero(
+  sparsevr::Communicator& comm, const std::function<sparsevr::forest::ForestModel()>& train)
+{
+  auto model = std::make_shared<sparsevr::forest::ForestModel>();
+  std::string failed;
+  if (comm.rank() == 0)
+  {
+    try
+    {
+      *model = train();
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      failed = "cancelled";
+    }
+    catch (const std::exception& e)
+    {
+      failed = e.what();
+    }
+  }
+  comm.broadcast(failed, 0);
+  if (failed == "cancelled")
+  {
+    throw sparsevr::Cancelled();
+  }
+  if (!failed.empty())
+  {
+    throw sparsevr::InputError(failed);
+  }
+  if (comm.size() > 1)
+  {
+    sparsevr::forest::broadcastModel(*model, comm);
+  }
+  return model;
+}
+
+std::vector<std::uint8_t> vtkForestHelpers::CodesOf(
+  const std::uint8_t* codes, const sparsevr::Extent& box, const sparsevr::Extent& part, std::size_t F)
+{
+  std::vector<std::uint8_t> out(part.count() * F);
+  std::uint8_t* o = out.data();
+  for (int k = part.lo(2); k <= part.hi(2); ++k)
+    for (int j = part.lo(1); j <= part.hi(1); ++j)
+    {
+      const std::size_t row = static_cast<std::size_t>(part.dim(0)) * F;
+      std::copy_n(codes + box.index(part.lo(0), j, k) * F, row, o);
+      o += row;
+    }
+  return out;
 }

@@ -11,10 +11,12 @@
 #include "vtkType.h"
 
 #include "common/CodeBuffer.h"
+#include "common/Extent.h"
 #include "forest/FeatureQuantiser.h"
 #include "forest/ForestModel.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +28,7 @@ class vtkInformation;
 
 namespace sparsevr
 {
+class Communicator;
 namespace forest
 {
 struct ForestParameters;
@@ -166,6 +169,17 @@ public:
 
   /// Warnings about classes without seeds or with a single seed voxel (empty when none).
   static std::string SeedWarnings(const sparsevr::forest::SeedSet& seeds, const std::vector<std::string>& classNames);
+  /// The codes (voxel-major, F per voxel) of the voxels of `part`, from codes over `box`
+  /// (`part` inside `box`).
+  static std::vector<std::uint8_t> CodesOf(
+    const std::uint8_t* codes, const sparsevr::Extent& box, const sparsevr::Extent& part, std::size_t F);
+
+  /// Collective: `train` run on rank 0 only and its forest broadcast to every rank (complete,
+  /// forest/DistributedForest's broadcastModel), so that every rank predicts with the one forest.
+  /// A refusal on rank 0 is thrown as InputError on every rank, a cancel as Cancelled.
+  static std::shared_ptr<sparsevr::forest::ForestModel> TrainOnRankZero(
+    sparsevr::Communicator& comm, const std::function<sparsevr::forest::ForestModel()>& train);
+
   /// Warnings about a forest that found no split, or a FeaturesPerSplit above the feature count.
   static std::string DegenerateForestNotice(
     const sparsevr::forest::ForestModel& model, vtkForestClassifier* classifier, std::size_t numberOfFeatures);
