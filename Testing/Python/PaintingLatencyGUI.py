@@ -23,7 +23,10 @@ import sys
 from TestPaintingGUI import _report, describe, where  # noqa: F401 (the events call them)
 from TestPredictionOverlayGUI import screenshot  # noqa: F401
 
-VOLUME = "ct-tooth.vti"
+# SPARSEVR_LATENCY_VOLUME names another .vti to time the same session on (e.g. a 256^3 scene
+# written by Testing/Benchmarks/WriteSceneVolume.py); check() then only applies to ct-tooth
+LATENCY_VOLUME = os.environ.get("SPARSEVR_LATENCY_VOLUME", "")
+VOLUME = os.path.basename(LATENCY_VOLUME) if LATENCY_VOLUME else "ct-tooth.vti"
 
 
 @_report
@@ -33,7 +36,7 @@ def open_volume():
     import sparsevr_testing as T
 
     T.load_plugin(simple.__dict__)
-    path = T.shared_data(VOLUME)
+    path = LATENCY_VOLUME if LATENCY_VOLUME else T.shared_data(VOLUME)
     if path is None:
         sys.__stdout__.write("SPARSEVR-GUI-CHECKS-PASSED (skipped: no %s)\n" % VOLUME)
         sys.__stdout__.flush()
