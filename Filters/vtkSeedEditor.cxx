@@ -26,7 +26,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
+#include <new>
 #include <sstream>
 
 namespace
@@ -199,18 +201,43 @@ std::string describeProblems(std::vector<ss::StrokeProblem> problems, std::size_
 
 // The output array: `piece` cut from the seeds painted over `work`, its range cached (ParaView
 // asks for it after every stroke).
-vtkSmartPointer<vtkIntArray> cutSeeds(
-  const std::vector<int>& seeds, const sparsevr::Extent& work, const sparsevr::Extent& piece, const std::string& name)
+// An int array of n zeros from calloc: a large block comes as fresh pages the kernel has zeroed,
+// so nothing clears them a second time. At 256^3 a stroke's update spent 0.33 s in the editor,
+// most of it clearing this buffer and copying it into the output array (perf: memset 15%,
+// memmove 15%, their page faults 23%).
+vtkSmartPointer<vtkIntArray> zeroedSeeds(std::size_t n, const std::string& name)
 {
+  int* values = static_cast<int*>(std::calloc(n > 0 ? n : 1, sizeof(int)));
+  if (!values)
+  {
+    throw std::bad_alloc();
+  }
+  auto seeds = vtkSmartPointer<vtkIntArray>::New();
+  seeds->SetName(name.c_str());
+  seeds->SetArray(values, static_cast<vtkIdType>(n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return seeds;
+}
+
+// The output's seeds: the painted ones themselves when the request is what was painted (no
+// region grow), else the requested extent cut from them.
+vtkSmartPointer<vtkIntArray> cutSeeds(
+  vtkIntArray* painted, const sparsevr::Extent& work, const sparsevr::Extent& piece, const std::string& name)
+{
+  if (piece == work)
+  {
+    vtkSparseVRDataUtilities::ComputeAndCacheRange(painted);
+    return painted;
+  }
   auto out = vtkSmartPointer<vtkIntArray>::New();
   out->SetName(name.c_str());
   out->SetNumberOfTuples(static_cast<vtkIdType>(piece.count()));
+  const int* seeds = painted->GetPointer(0);
   int* o = out->GetPointer(0);
   for (int k = piece.lo(2); k <= piece.hi(2); ++k)
   {
     for (int j = piece.lo(1); j <= piece.hi(1); ++j)
     {
-      std::copy_n(seeds.data() + work.index(piece.lo(0), j, k), piece.dim(0), o + piece.index(piece.lo(0), j, k));
+      std::copy_n(seeds + work.index(piece.lo(0), j, k), piece.dim(0), o + piece.index(piece.lo(0), j, k));
     }
   }
   vtkSparseVRDataUtilities::ComputeAndCacheRange(out);
@@ -430,7 +457,8 @@ int vtkSeedEditor::RequestData(
   }
 
   // 3. the seeds to start from
-  std::vector<int> seeds(work.count(), 0);
+  vtkSmartPointer<vtkIntArray> painted = zeroedSeeds(work.count(), this->SeedArrayName);
+  int* seeds = painted->GetPointer(0);
   std::vector<std::string> startingNames;
   if (startingSeeds)
   {
@@ -442,7 +470,7 @@ int vtkSeedEditor::RequestData(
         << "' (SeedArrayName). Its point arrays: " << vtkSparseVRDataUtilities::ListPointArrays(startingSeeds) << ".");
       return 0;
     }
-    if (!copySeeds(startingSeeds, array, work, seeds.data(), error))
+    if (!copySeeds(startingSeeds, array, work, seeds, error))
     {
       vtkErrorMacro(<< error);
       return 0;
@@ -473,7 +501,7 @@ int vtkSeedEditor::RequestData(
   std::size_t applied = 0;
   try
   {
-    const ss::PaintResult painted = ss::paintStrokes(strokes.strokes, grid, work, seeds.data(), intensity, intensityStd);
+    const ss::PaintResult painted = ss::paintStrokes(strokes.strokes, grid, work, seeds, intensity, intensityStd);
     problems.insert(problems.end(), painted.problems.begin(), painted.problems.end());
     applied = strokes.strokes.size() - painted.problems.size();
   }
@@ -493,7 +521,7 @@ int vtkSeedEditor::RequestData(
   output->SetOrigin(input->GetOrigin());
   output->SetSpacing(input->GetSpacing());
   output->SetDirectionMatrix(input->GetDirectionMatrix());
-  vtkSmartPointer<vtkIntArray> out = cutSeeds(seeds, work, outputExtent, this->SeedArrayName);
+  vtkSmartPointer<vtkIntArray> out = cutSeeds(painted, work, outputExtent, this->SeedArrayName);
   output->GetPointData()->AddArray(out);
   output->GetPointData()->SetActiveScalars(this->SeedArrayName.c_str());
   double range[2];
