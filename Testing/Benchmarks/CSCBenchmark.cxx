@@ -495,16 +495,61 @@ int boundaryBenchmark(int n)
 }
 } // namespace
 
+// The cost of one in-place transform pair (csc/FFT.h: the coder's plans, single-threaded, as
+// planned by SPARSEVR_FFTW_PLANNER) per grid "nx x ny x nz", in ns per voxel: what the lengths
+// cost (csc/FriendlyGrid.h chooses 7-smooth ones, even along x).
+int transformsBenchmark(int argc, char** argv)
+{
+  std::printf("transform pair (r2c + c2r, in place, %s, one thread)\n", plannerName());
+  for (int i = 0; i < argc; ++i)
+  {
+    int nx = 0, ny = 0, nz = 0;
+    if (std::sscanf(argv[i], "%dx%dx%d", &nx, &ny, &nz) != 3 || nx < 1 || ny < 1 || nz < 1)
+    {
+      std::fprintf(stderr, "a grid is nx x ny x nz, e.g. 103x94x161; got %s\n", argv[i]);
+      return 2;
+    }
+    const Shape shape(nx, ny, nz);
+    const PlanPair& plans = plansFor(shape);
+    AlignedFloats buffer(shape.bufferFloats());
+    for (std::size_t k = 0; k < shape.bufferFloats(); ++k)
+    {
+      buffer.data()[k] = static_cast<float>(k % 7) * 0.1f;
+    }
+    forward(plans, buffer.data());
+    inverse(plans, buffer.data());
+    double best = 1e300;
+    for (int run = 0; run < 3; ++run)
+    {
+      const int repeats = 10;
+      const auto start = std::chrono::steady_clock::now();
+      for (int r = 0; r < repeats; ++r)
+      {
+        forward(plans, buffer.data());
+        inverse(plans, buffer.data());
+      }
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats);
+    }
+    std::printf("%5d x %5d x %5d  %9.2f ms  %7.2f ns/voxel\n", nx, ny, nz, best * 1e3, best * 1e9 / static_cast<double>(shape.count()));
+  }
+  return 0;
+}
+
 int main(int argc, char** argv)
 {
   std::setvbuf(stdout, nullptr, _IOLBF, 0); // lines appear as they are measured, also in a pipe
   if (argc < 3)
   {
     std::fprintf(stderr,
-      "usage: %s iteration <n> [atoms] | features <n> [name=value ...] | boundary <n>\n", argv[0]);
+      "usage: %s iteration <n> [atoms] | features <n> [name=value ...] | boundary <n> | transforms <nx>x<ny>x<nz> ...\n",
+      argv[0]);
     return 2;
   }
   const std::string mode = argv[1];
+  if (mode == "transforms")
+  {
+    return transformsBenchmark(argc - 2, argv + 2);
+  }
   const int n = std::atoi(argv[2]);
   if (mode == "iteration")
   {

@@ -19,9 +19,9 @@ Extent friendlyCodingExtent(const Extent& whole)
     if (whole.dim(a) > 1)
     {
       int length = fftFriendlySize(whole.dim(a));
-      // x is the real-to-complex transforms' halved axis, where FFTW is fast on even lengths
-      // only (3D transform pairs: 160 x 140 planes 10.4 ns/voxel at x = 125, 6.1 at 126; 96 x 162
-      // planes 11.0 at 105, 7.4 at 108)
+      // x is the real-to-complex transforms' halved axis, where FFTW is faster on even lengths
+      // (CSCBenchmark transforms, idle: 96 x 162 planes 7.3 ns/voxel at x = 105, 4.9 at 108;
+      // 160 x 140 planes 7.3 at 125, 6.0 at 126)
       while (a == 0 && length % 2 != 0)
       {
         length = fftFriendlySize(length + 1);
