@@ -83,10 +83,17 @@ LARGE_SEED = 5
 RESOLUTIONS = ["Full", "Pyramid"]
 RESOLUTION_MEAN, RESOLUTION_CASE = 0.005, 0.02
 # the groups whose runs train --forest-seeds forests on the same features
-FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "automodels-cheap", "oddsize")
+FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "automodels-cheap", "oddsize",
+                        "heldout-auto")
 # lengths with a prime factor above 7 along every axis (67, 61, 71; about 64^3 voxels): the
 # default pipeline there, to compare versions of CSC's Circular coding grid (csc/FriendlyGrid.h)
 ODD_SIZE = [67, 61, 71]
+# Cases that chose nothing: Auto Cheapest models' thresholds (csc/FamilyChoice.h) were set on the
+# automodels-* cases, so it is checked on scenes drawn anew (seed HELDOUT_SEED, used nowhere
+# else), at a size and noises the grid does not have (group heldout-auto)
+HELDOUT_SIZE = 80
+HELDOUT_NOISES = [0.15, 0.5]
+HELDOUT_SEED = 11
 
 
 def ablations():
@@ -196,6 +203,18 @@ def build_grid(quick, data_dir):
                 spec["sweep_value"] = csc_seed
                 spec["forest"] = {"trees": trees}
                 runs.append(spec)
+
+    # Auto Cheapest models out of sample (group heldout-auto): the bank, the default pipeline and
+    # Auto 2 on every scene drawn with HELDOUT_SEED at HELDOUT_SIZE and HELDOUT_NOISES, the three
+    # runs of a case one after the other so that they share the machine's load
+    if not quick:
+        for scene in SCENES:
+            for noise in HELDOUT_NOISES:
+                for m in (BANK, DEFAULT, AUTO_CHEAP):
+                    spec = case_spec("heldout-auto", scene, HELDOUT_SIZE, noise, HELDOUT_SEED)
+                    spec.update(json.loads(json.dumps(m)))
+                    spec["forest"] = {"trees": trees_of(m, trees)}
+                    runs.append(spec)
 
     # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
     for m in (DEFAULT, CSC_ALONE):
@@ -587,6 +606,58 @@ def auto_models_section(ok):
     return lines
 
 
+def heldout_auto_section(ok):
+    """Auto Cheapest models on cases its thresholds were not set on (group heldout-auto): per case
+    the bank, the default pipeline and Auto 2 with its choice, and over all cases Auto 2 against the
+    best fixed pipeline of the two (the one with the higher mean Dice): mean Dice, worst case, wall
+    and CPU time ratios. Target (issue: CSC at a fraction of its cost): within 0.01 mean Dice in at
+    most half the time."""
+    runs = [r for r in ok if r.get("group") == "heldout-auto"]
+
+    def column_of(r):
+        return "Auto" if r["method"] == "Auto" else r["method"]
+
+    columns = ["FilterBank", "Bank+CSC", "Auto"]
+    table = {((r["scene"], r["noise"]), column_of(r)): r for r in runs}
+    cases = sorted(set(c for c, _ in table if all((c, k) in table for k in columns)),
+                   key=lambda c: (SCENES.index(c[0]) if c[0] in SCENES else 99, c[1]))
+    if not cases:
+        return []
+
+    def chose(r):
+        if r["csc"]["levels"] == 0:
+            return "bank only"
+        resolution = r.get("auto_level_resolution")
+        return "CSC" + ((" " + resolution) if resolution else "")
+
+    lines = ["", "## Auto Cheapest models on held-out scenes (%d³, noise %s, scenes and strokes drawn with seed %d; "
+             "mean Dice / seconds)" % (HELDOUT_SIZE, " and ".join(str(n) for n in HELDOUT_NOISES), HELDOUT_SEED), "",
+             "| case | bank | Bank+CSC (Full) | Auto Cheapest models | chose | Auto − Full |", "|---|---|---|---|---|---|"]
+    for c in cases:
+        b, f, a = (table[(c, k)] for k in columns)
+        lines.append("| %s | %s | %s | %+.3f |" % (
+            case_name(c[0], c[1]), " | ".join("%.3f / %.1f" % (r["mean_dice"], r["total_s"]) for r in (b, f, a)),
+            chose(a), a["mean_dice"] - f["mean_dice"]))
+    means = {k: statistics.mean(table[(c, k)]["mean_dice"] for c in cases) for k in columns}
+    best = max(("FilterBank", "Bank+CSC"), key=lambda k: means[k])
+
+    def ratio(key, seconds):
+        rows, ref = [table[(c, key)] for c in cases], [table[(c, best)] for c in cases]
+        if not all(seconds in r for r in rows + ref):
+            return float("nan")
+        return sum(r[seconds] for r in rows) / sum(r[seconds] for r in ref)
+
+    worst = min(cases, key=lambda c: table[(c, "Auto")]["mean_dice"] - table[(c, best)]["mean_dice"])
+    lines += ["", "Over the %d cases: bank %.3f, Bank+CSC %.3f, Auto Cheapest models %.3f; against the best fixed "
+              "pipeline (%s) Auto is %+.3f mean Dice in %.2f of its wall time (CPU %.2f), worst case %s %+.3f; the bank "
+              "alone is %+.3f in %.2f." % (
+                  len(cases), means["FilterBank"], means["Bank+CSC"], means["Auto"], best, means["Auto"] - means[best],
+                  ratio("Auto", "total_s"), ratio("Auto", "total_cpu_s"), case_name(worst[0], worst[1]),
+                  table[(worst, "Auto")]["mean_dice"] - table[(worst, best)]["mean_dice"],
+                  means["FilterBank"] - means[best], ratio("FilterBank", "total_s"))]
+    return lines
+
+
 def summary(results, output, quick):
     ok = [r for r in results if "error" not in r]
     lines = ["# SparseVR evaluation%s" % (" (quick mode)" if quick else ""), ""]
@@ -701,6 +772,7 @@ def summary(results, output, quick):
     lines += size96_section(ok)
     lines += resolution_section(ok)
     lines += auto_models_section(ok)
+    lines += heldout_auto_section(ok)
 
     # The paper's ablations (CSC alone, the CSC defaults but for what is ablated).
     ablation_cases = [c for c in cases if c[0] in ABLATION_SCENES]
