@@ -3,6 +3,7 @@
 set(classes
   vtkApplyForest
   vtkClassificationAccuracy
+  vtkDefaultFeaturesPlan
   vtkFilterBankFeatures
   vtkForestClassifier
   vtkHierarchicalCSCFeatures

@@ -552,6 +552,10 @@ void pqSparseVRPaintingPanel::classify()
   // the features are computed here, before the first stroke can be classified: the part of
   // "Classify to the first overlay" that the user waits for (the latency benchmarks read it)
   vtkLogF(INFO, "SparseVR: Classify built the pipeline and computed its features in %.2f s", clock.elapsed() / 1000.0);
+  if (!pipeline.FeaturesNotice.isEmpty())
+  {
+    vtkLogF(INFO, "SparseVR: %s", pipeline.FeaturesNotice.toUtf8().constData());
+  }
   this->setEditor(pipeline.Editor);
   d.Live->setClassificationView(pipeline.ClassificationView);
   if (pipeline.Volume)
@@ -567,8 +571,9 @@ void pqSparseVRPaintingPanel::classify()
   const QString aborted = pqSparseVRAbortBehavior::abortedNotice(pipeline.Features);
   this->showStatus(!d.Refusal.isEmpty() ? d.Refusal
       : !aborted.isEmpty()               ? aborted
-                                         : tr("Paint a stroke of each class on the slice (left-drag); the classification "
-                                           "appears on the right once two classes have strokes."));
+                                         : pipeline.FeaturesNotice + (pipeline.FeaturesNotice.isEmpty() ? "" : " ") +
+          tr("Paint a stroke of each class on the slice (left-drag); the classification appears on the right once "
+             "two classes have strokes."));
 }
 
 void pqSparseVRPaintingPanel::refreshClasses()

@@ -14,6 +14,7 @@
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkNew.h"
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
@@ -28,6 +29,8 @@
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTrace.h"
 #include "vtkSMTransferFunctionProxy.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
 #include "vtkSMViewLayoutProxy.h"
 
 #include <QMap>
@@ -182,24 +185,72 @@ QList<pqPipelineSource*> pqSparseVRPipelineBuilder::classifiersOf(pqPipelineSour
   return forests;
 }
 
-pqPipelineSource* pqSparseVRPipelineBuilder::createDefaultFeatures(pqPipelineSource* volume, int port)
+namespace
+{
+// The server's answer (vtkDefaultFeaturesPlan) for the volume `port` delivers: its extent and
+// the type of its scalars (the array CSC and the bank read), from the data information
+vtkSmartPointer<vtkSMProxy> defaultFeaturesPlan(pqOutputPort* port)
+{
+  vtkSMSessionProxyManager* pxm = port->getServer()->proxyManager();
+  vtkSmartPointer<vtkSMProxy> plan;
+  plan.TakeReference(pxm->NewProxy("misc", "DefaultFeaturesPlan"));
+  if (!plan)
+  {
+    return plan;
+  }
+  vtkPVDataInformation* info = port->getDataInformation();
+  vtkPVDataSetAttributesInformation* points = info->GetPointDataInformation();
+  vtkPVArrayInformation* scalars = points->GetAttributeInformation(vtkDataSetAttributes::SCALARS);
+  if (!scalars && points->GetNumberOfArrays() > 0)
+  {
+    scalars = points->GetArrayInformation(0);
+  }
+  vtkSMPropertyHelper(plan, "WholeExtent").Set(info->GetExtent(), 6);
+  vtkSMPropertyHelper(plan, "ScalarType").Set(scalars ? scalars->GetDataType() : VTK_FLOAT);
+  plan->UpdateVTKObjects();
+  plan->UpdatePropertyInformation();
+  return plan;
+}
+} // namespace
+
+pqSparseVRPipelineBuilder::DefaultFeatures pqSparseVRPipelineBuilder::createDefaultFeatures(pqPipelineSource* volume, int port)
 {
   // The product's default features: the filter bank, then hierarchical CSC on the same volume
   // (each passes its input's arrays through, so the forest sees both); nothing else in the GUI
-  // names the features.
-  QMap<QString, QList<pqOutputPort*>> bankInputs;
-  bankInputs["Input"] << volume->getOutputPort(port);
-  pqPipelineSource* bank = createFilter("FilterBankFeatures", bankInputs);
-  if (!bank)
+  // names the features. CSC codes the whole volume and asks its input whole, so a bank above it
+  // that does not fit whole refused the volume (512^3: "needs about 28.02 GiB"): the server's
+  // plan puts CSC first then, or leaves it out when it cannot code the volume whole in memory.
+  DefaultFeatures features;
+  vtkSmartPointer<vtkSMProxy> plan = defaultFeaturesPlan(volume->getOutputPort(port));
+  const int order = plan ? vtkSMPropertyHelper(plan, "Order").GetAsInt() : 0;
+  const bool computeAll = plan ? vtkSMPropertyHelper(plan, "ComputeAtClassify").GetAsInt() != 0 : true;
+  features.Notice = plan ? QString::fromUtf8(vtkSMPropertyHelper(plan, "Notice").GetAsString()) : QString();
+  const QStringList names = order == 1 ? QStringList{ "HierarchicalCSCFeatures", "FilterBankFeatures" }
+    : order == 2                       ? QStringList{ "FilterBankFeatures" }
+                                       : QStringList{ "FilterBankFeatures", "HierarchicalCSCFeatures" };
+  pqOutputPort* input = volume->getOutputPort(port);
+  pqPipelineSource* first = nullptr;
+  for (int f = 0; f < names.size(); ++f)
   {
-    return nullptr;
+    QMap<QString, QList<pqOutputPort*>> inputs;
+    inputs["Input"] << input;
+    pqPipelineSource* filter = createFilter(names[f].toUtf8().constData(), inputs);
+    if (!filter)
+    {
+      return DefaultFeatures();
+    }
+    first = first ? first : filter;
+    features.Last = filter;
+    if (f + 1 < names.size())
+    {
+      // applied, not shown: left "not applied", Apply stayed green after Classify and, pressed,
+      // showed the bank as a new filter in place of its input, the grey slice painted on
+      applyWithoutShowing(filter);
+    }
+    input = filter->getOutputPort(0);
   }
-  // applied, not shown: left "not applied", Apply stayed green after Classify and, pressed,
-  // showed the bank as a new filter in place of its input, the grey slice painted on
-  applyWithoutShowing(bank);
-  QMap<QString, QList<pqOutputPort*>> cscInputs;
-  cscInputs["Input"] << bank->getOutputPort(0);
-  return createFilter("HierarchicalCSCFeatures", cscInputs);
+  features.ComputeAtClassify = computeAll ? features.Last : order == 1 ? first : nullptr;
+  return features;
 }
 
 pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(
@@ -231,7 +282,9 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(
   pqScopedUndoSet undo(QObject::tr("Classify"));
   pipeline.Volume = volume->getSource();
   pipeline.Port = volume->getPortNumber();
-  pipeline.Features = createDefaultFeatures(pipeline.Volume, pipeline.Port);
+  const DefaultFeatures features = createDefaultFeatures(pipeline.Volume, pipeline.Port);
+  pipeline.Features = features.Last;
+  pipeline.FeaturesNotice = features.Notice;
 
   QMap<QString, QList<pqOutputPort*>> editorInputs;
   editorInputs["Input"] << volume;
@@ -301,13 +354,19 @@ pqSparseVRPipelineBuilder::Pipeline pqSparseVRPipelineBuilder::classify(
   pqActiveObjects::instance().setActiveSource(pipeline.Editor);
   pipeline.PaintView->render();
 
-  // the features now (progress bar, abortable), so that strokes only train and predict
-  pipeline.Features->updatePipeline();
+  // the features now (progress bar, abortable), so that strokes only train and predict; those
+  // that do not fit whole are streamed by the forest's first classification instead
+  if (features.ComputeAtClassify)
+  {
+    features.ComputeAtClassify->updatePipeline();
+  }
   // The forest was made before the features existed, so its Feature Arrays list (the features'
   // arrays) was empty: every feature was used, but the Properties panel showed every box
-  // unchecked. Now that the list is known, its default: all of them.
+  // unchecked. Now that the list is known, its default: all of them. (Not known when the bank
+  // is streamed: the list stays empty, which also means all of them.)
   vtkSMProxy* forest = pipeline.Forest->getProxy();
-  if (vtkSMProperty* arrays = forest->GetProperty("FeatureArrays"))
+  vtkSMProperty* arrays = features.ComputeAtClassify == features.Last ? forest->GetProperty("FeatureArrays") : nullptr;
+  if (arrays)
   {
     arrays->ResetToDomainDefaults();
     forest->UpdateVTKObjects();

@@ -3,7 +3,8 @@
  * @brief   The one-step "Classify": the default pipeline for a volume, laid out to paint on.
  *
  * classify() builds, for the active volume, features (Filter Bank Features -> Hierarchical CSC
- * Features) and the Seed Editor -> Forest Classifier, shows the volume as a grey slice with the
+ * Features, or on a volume too large for that the order or the features that fit: see
+ * createDefaultFeatures) and the Seed Editor -> Forest Classifier, shows the volume as a grey slice with the
  * prediction overlay (pqSparseVRSliceOverlay, hidden until two classes have strokes) and the
  * seeds over it (categorical, 0 transparent) in the active render view, splits the layout for a
  * render view where the Forest Classifier's output appears as Probabilistic Volume once two
@@ -32,6 +33,9 @@ public:
     QPointer<pqPipelineSource> Volume;
     int Port = 0;
     QPointer<pqPipelineSource> Features;
+    /// why the features are not the bank then CSC, or are not computed at Classify (empty when
+    /// they are)
+    QString FeaturesNotice;
     QPointer<pqPipelineSource> Editor;
     QPointer<pqPipelineSource> Forest;
     QPointer<pqRenderView> PaintView;
@@ -41,11 +45,22 @@ public:
   /// The forest size Classify sets (see classify()).
   static constexpr int LivePaintingTrees = 30;
 
+  struct DefaultFeatures
+  {
+    /// the filter the forest reads
+    pqPipelineSource* Last = nullptr;
+    /// the filter Classify computes whole (the last, CSC when only it fits whole, or none)
+    pqPipelineSource* ComputeAtClassify = nullptr;
+    QString Notice;
+  };
+
   /**
    * The features Classify computes. THE one place that chooses them: Filter Bank Features, then
-   * Hierarchical CSC Features on its output, each with its defaults.
+   * Hierarchical CSC Features on its output, each with its defaults; where the server's memory
+   * does not hold them whole (the DefaultFeaturesPlan proxy, vtkDefaultFeaturesPlan), CSC first
+   * and the bank after it, streamed by the forest, or the bank alone, with a notice saying why.
    */
-  static pqPipelineSource* createDefaultFeatures(pqPipelineSource* volume, int port);
+  static DefaultFeatures createDefaultFeatures(pqPipelineSource* volume, int port);
 
   /// Builds and shows the pipeline for `volume`, the prediction overlay in `overlay`; on failure
   /// returns an empty Pipeline and says why in `error`.

@@ -10,6 +10,7 @@ set(sparsevr_server_manager_xmls
   "${sparsevr_xml_dir}/FilterBankFeatures.xml"
   "${sparsevr_xml_dir}/ForestClassification.xml"
   "${sparsevr_xml_dir}/ClassificationAccuracy.xml"
+  "${sparsevr_xml_dir}/DefaultFeaturesPlan.xml"
   "${sparsevr_xml_dir}/ProbabilisticVolumeRepresentation.xml")
 
 # The Qt part (GUI/): ParaView instantiates these in the GUI only; pvpython, pvbatch and pvserver

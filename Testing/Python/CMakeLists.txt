@@ -120,6 +120,7 @@ sparsevr_add_pvbatch_test(SceneRendering TestSceneRendering.py)
 sparsevr_add_pvbatch_test(HierarchicalCSCFeatures TestHierarchicalCSCFeatures.py)
 sparsevr_add_pvbatch_test(HierarchicalCSCBadInput TestHierarchicalCSCBadInput.py)
 sparsevr_add_pvbatch_test(CSCFriendlyGrid TestCSCFriendlyGrid.py)
+sparsevr_add_pvbatch_test(DefaultFeaturesPlan TestDefaultFeaturesPlan.py)
 sparsevr_add_pvbatch_test(BlockwiseCSC TestBlockwiseCSC.py)
 sparsevr_add_python_test(ClientServer TestClientServer.py CLIENT pvpython)
 sparsevr_add_python_test(SeedEditorInputDirection TestSeedEditorInputDirection.py CLIENT pvpython)
@@ -196,6 +197,8 @@ sparsevr_add_gui_events_test(InterruptedVolumeUpdateGUI InterruptedVolumeUpdate.
 sparsevr_add_gui_events_test(UndoKeyboardGUI UndoKeyboard.xml)
 sparsevr_add_gui_events_test(RenameCollisionGUI RenameCollision.xml)
 sparsevr_add_gui_events_test(ClassifyBeforeApplyGUI ClassifyBeforeApply.xml)
+sparsevr_add_gui_events_test(LargeVolumeClassifyGUI LargeVolumeClassify.xml
+  EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "Classify uses Filter Bank Features alone on this 32x32x32 volume")
 sparsevr_add_gui_events_test(ObliquePaintingGUI PaintObliqueVolume.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "oblique.vti has a direction matrix")
 sparsevr_add_gui_events_test(EditClassGUI EditClass.xml)
