@@ -84,7 +84,7 @@ RESOLUTIONS = ["Full", "Pyramid"]
 RESOLUTION_MEAN, RESOLUTION_CASE = 0.005, 0.02
 # the groups whose runs train --forest-seeds forests on the same features
 FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "automodels-cheap", "oddsize",
-                        "heldout-auto")
+                        "heldout-auto", "heldout-pyramid")
 # lengths with a prime factor above 7 along every axis (67, 61, 71; about 64^3 voxels): the
 # default pipeline there, to compare versions of CSC's Circular coding grid (csc/FriendlyGrid.h)
 ODD_SIZE = [67, 61, 71]
@@ -215,6 +215,15 @@ def build_grid(quick, data_dir):
                     spec.update(json.loads(json.dumps(m)))
                     spec["forest"] = {"trees": trees_of(m, trees)}
                     runs.append(spec)
+        # and the default pipeline at LevelResolution Pyramid on the same cases (group
+        # heldout-pyramid): what Auto 2 would give if it chose Pyramid where it chose the bank
+        for scene in SCENES:
+            for noise in HELDOUT_NOISES:
+                spec = case_spec("heldout-pyramid", scene, HELDOUT_SIZE, noise, HELDOUT_SEED)
+                spec.update(json.loads(json.dumps(csc_method("Bank+CSC", level_resolution=RESOLUTIONS.index("Pyramid")))))
+                spec["resolution"] = "Pyramid"
+                spec["forest"] = {"trees": trees}
+                runs.append(spec)
 
     # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
     for m in (DEFAULT, CSC_ALONE):
@@ -607,54 +616,61 @@ def auto_models_section(ok):
 
 
 def heldout_auto_section(ok):
-    """Auto Cheapest models on cases its thresholds were not set on (group heldout-auto): per case
-    the bank, the default pipeline and Auto 2 with its choice, and over all cases Auto 2 against the
-    best fixed pipeline of the two (the one with the higher mean Dice): mean Dice, worst case, wall
-    and CPU time ratios. Target (issue: CSC at a fraction of its cost): within 0.01 mean Dice in at
+    """Auto Cheapest models on cases its thresholds were not set on (groups heldout-*): per case
+    the bank, the default pipeline (Full), the default pipeline at Pyramid and Auto 2 with its
+    choice; over all cases each against the default pipeline (the best fixed pipeline of the
+    grid): mean Dice, worst case, wall and CPU time ratios, and Auto 2 with Pyramid where it chose
+    the bank alone. Target (issue: CSC at a fraction of its cost): within 0.01 mean Dice in at
     most half the time."""
-    runs = [r for r in ok if r.get("group") == "heldout-auto"]
+    runs = [r for r in ok if r.get("group", "").startswith("heldout-")]
 
     def column_of(r):
-        return "Auto" if r["method"] == "Auto" else r["method"]
+        return "Pyramid" if r.get("group") == "heldout-pyramid" else r["method"]
 
-    columns = ["FilterBank", "Bank+CSC", "Auto"]
     table = {((r["scene"], r["noise"]), column_of(r)): r for r in runs}
+    columns = ["FilterBank", "Bank+CSC", "Pyramid", "Auto"]
     cases = sorted(set(c for c, _ in table if all((c, k) in table for k in columns)),
                    key=lambda c: (SCENES.index(c[0]) if c[0] in SCENES else 99, c[1]))
     if not cases:
         return []
 
+    def bank_only(r):
+        return r["csc"]["levels"] == 0
+
     def chose(r):
-        if r["csc"]["levels"] == 0:
+        if bank_only(r):
             return "bank only"
         resolution = r.get("auto_level_resolution")
-        return "CSC" + ((" " + resolution) if resolution else "")
+        return "CSC" + ((" " + resolution[0]) if resolution else "")
 
     lines = ["", "## Auto Cheapest models on held-out scenes (%d³, noise %s, scenes and strokes drawn with seed %d; "
              "mean Dice / seconds)" % (HELDOUT_SIZE, " and ".join(str(n) for n in HELDOUT_NOISES), HELDOUT_SEED), "",
-             "| case | bank | Bank+CSC (Full) | Auto Cheapest models | chose | Auto − Full |", "|---|---|---|---|---|---|"]
+             "| case | bank | Bank+CSC (Full) | Bank+CSC (Pyramid) | Auto Cheapest models | chose | Auto − Full |",
+             "|---|---|---|---|---|---|---|"]
     for c in cases:
-        b, f, a = (table[(c, k)] for k in columns)
+        rows = [table[(c, k)] for k in columns]
         lines.append("| %s | %s | %s | %+.3f |" % (
-            case_name(c[0], c[1]), " | ".join("%.3f / %.1f" % (r["mean_dice"], r["total_s"]) for r in (b, f, a)),
-            chose(a), a["mean_dice"] - f["mean_dice"]))
-    means = {k: statistics.mean(table[(c, k)]["mean_dice"] for c in cases) for k in columns}
-    best = max(("FilterBank", "Bank+CSC"), key=lambda k: means[k])
+            case_name(c[0], c[1]), " | ".join("%.3f / %.1f" % (r["mean_dice"], r["total_s"]) for r in rows),
+            chose(rows[3]), rows[3]["mean_dice"] - rows[1]["mean_dice"]))
 
-    def ratio(key, seconds):
-        rows, ref = [table[(c, key)] for c in cases], [table[(c, best)] for c in cases]
-        if not all(seconds in r for r in rows + ref):
-            return float("nan")
-        return sum(r[seconds] for r in rows) / sum(r[seconds] for r in ref)
+    def pick(c, key):
+        if key == "Auto, Pyramid for bank only":
+            auto = table[(c, "Auto")]
+            return table[(c, "Pyramid")] if bank_only(auto) else auto
+        return table[(c, key)]
 
-    worst = min(cases, key=lambda c: table[(c, "Auto")]["mean_dice"] - table[(c, best)]["mean_dice"])
-    lines += ["", "Over the %d cases: bank %.3f, Bank+CSC %.3f, Auto Cheapest models %.3f; against the best fixed "
-              "pipeline (%s) Auto is %+.3f mean Dice in %.2f of its wall time (CPU %.2f), worst case %s %+.3f; the bank "
-              "alone is %+.3f in %.2f." % (
-                  len(cases), means["FilterBank"], means["Bank+CSC"], means["Auto"], best, means["Auto"] - means[best],
-                  ratio("Auto", "total_s"), ratio("Auto", "total_cpu_s"), case_name(worst[0], worst[1]),
-                  table[(worst, "Auto")]["mean_dice"] - table[(worst, best)]["mean_dice"],
-                  means["FilterBank"] - means[best], ratio("FilterBank", "total_s"))]
+    lines += ["", "| against Bank+CSC (Full), %d cases | mean Dice | worst case | wall time | CPU time |" % len(cases),
+              "|---|---|---|---|---|"]
+    full = [table[(c, "Bank+CSC")] for c in cases]
+    for key in ("FilterBank", "Pyramid", "Auto", "Auto, Pyramid for bank only"):
+        rows = [pick(c, key) for c in cases]
+        gains = [r["mean_dice"] - f["mean_dice"] for r, f in zip(rows, full)]
+        worst = min(range(len(cases)), key=lambda i: gains[i])
+        cpu = (sum(r["total_cpu_s"] for r in rows) / sum(f["total_cpu_s"] for f in full)
+               if all("total_cpu_s" in r for r in rows + full) else float("nan"))
+        lines.append("| %s | %+.4f | %s %+.3f | %.2f | %.2f |" % (
+            key, statistics.mean(gains), case_name(*cases[worst]), gains[worst],
+            sum(r["total_s"] for r in rows) / sum(f["total_s"] for f in full), cpu))
     return lines
 
 
