@@ -24,7 +24,7 @@ from TestPaintingGUI import _report, describe, where  # noqa: F401 (the events c
 from TestPredictionOverlayGUI import screenshot  # noqa: F401
 
 # SPARSEVR_LATENCY_VOLUME names another .vti to time the same session on (e.g. a 256^3 scene
-# written by Testing/Benchmarks/WriteSceneVolume.py); check() then only applies to ct-tooth
+# written by Testing/Benchmarks/WriteSceneVolume.py); its strokes land where the events put them
 LATENCY_VOLUME = os.environ.get("SPARSEVR_LATENCY_VOLUME", "")
 VOLUME = os.path.basename(LATENCY_VOLUME) if LATENCY_VOLUME else "ct-tooth.vti"
 
@@ -56,14 +56,19 @@ def check():
     import sparsevr_testing as T
 
     editor = simple.FindSource("SeedEditor1")
-    seeds = T.point_array(editor, "Seeds").reshape(161, 94, 103)
+    # the volume's grid (ct-tooth: 103 x 94 x 161), z slowest; Classify shows the middle z slice
+    e = editor.GetDataInformation().GetExtent()
+    shape = (e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1)
+    middle = (shape[0] - 1) // 2
+    seeds = T.point_array(editor, "Seeds").reshape(shape)
     counts = [int((seeds == c).sum()) for c in (1, 2, 3)]
     sys.__stdout__.write("seeds per class: %s on slices %s\n" % (counts, sorted(set(np.nonzero(seeds)[0].tolist()))))
     T.check(min(counts) > 0, "a stroke of each class: %s" % counts)
     subset = simple.FindSource("Prediction on the slice")
     shown = T.point_array(subset, "Label")
-    whole = T.point_array(simple.FindSource("ForestClassifier1"), "Label").reshape(161, 94, 103)
-    T.check(np.array_equal(shown, whole[80].ravel()), "the overlay must equal the forest's prediction on slice 80")
+    whole = T.point_array(simple.FindSource("ForestClassifier1"), "Label").reshape(shape)
+    T.check(np.array_equal(shown, whole[middle].ravel()),
+            "the overlay must equal the forest's prediction on slice %d" % middle)
     sys.__stdout__.write("SPARSEVR-GUI-CHECKS-PASSED\n")
     sys.__stdout__.flush()
 
