@@ -199,6 +199,8 @@ sparsevr_add_gui_events_test(RenameCollisionGUI RenameCollision.xml)
 sparsevr_add_gui_events_test(ClassifyBeforeApplyGUI ClassifyBeforeApply.xml)
 sparsevr_add_gui_events_test(LargeVolumeClassifyGUI LargeVolumeClassify.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "Classify uses Filter Bank Features alone on this 32x32x32 volume")
+sparsevr_add_gui_events_test(CSCFirstClassifyGUI CSCFirstClassify.xml
+  EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "Classify puts Hierarchical CSC Features before Filter Bank Features on this 32x32x32 volume")
 sparsevr_add_gui_events_test(ObliquePaintingGUI PaintObliqueVolume.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "oblique.vti has a direction matrix")
 sparsevr_add_gui_events_test(EditClassGUI EditClass.xml)
