@@ -19,6 +19,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/ClassNames.h"
@@ -66,7 +67,9 @@ std::string describeExtent(const sparsevr::Extent& e)
 struct Inputs
 {
   vtkForestHelpers::Features features;
-  std::vector<int> seedLabels;     // over dataExtent
+  const int* seedLabels = nullptr; // over dataExtent: the seed array's own ints, or ownedLabels
+  std::vector<int> ownedLabels;    // the seed labels converted, or cut to dataExtent
+  vtkSmartPointer<vtkDataArray> seedArray; // holds what seedLabels may point into
   sparsevr::Extent dataExtent;     // this rank's piece of the Input
   sparsevr::PieceLayout layout;    // every rank's piece, for counting voxels once
   std::vector<std::string> classNames;
@@ -150,6 +153,17 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   {
     return "The Seeds input: " + arrayError;
   }
+  // The Seed Editor's int array over the piece is read as it is: converting it into a new
+  // vector faulted in 67 MB at 256^3 on every stroke (perf: 33% of a stroke's update in pvbatch,
+  // in the vector's zero fill). Every int is a label; gatherSeeds refuses negative ones.
+  auto ints = vtkIntArray::SafeDownCast(seedArray);
+  if (ints && ints->GetNumberOfComponents() == 1 && seedsExtent == in.dataExtent &&
+    ints->GetNumberOfTuples() == static_cast<vtkIdType>(in.dataExtent.count()))
+  {
+    in.seedArray = ints;
+    in.seedLabels = ints->GetPointer(0);
+    return std::string();
+  }
   std::vector<int> labels;
   if (!vtkSparseVRDataUtilities::ExtractLabels(seedArray, "The seed array", labels, error))
   {
@@ -157,19 +171,20 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   }
   if (seedsExtent == in.dataExtent)
   {
-    in.seedLabels.swap(labels);
+    in.ownedLabels.swap(labels);
   }
   else
   {
-    in.seedLabels.resize(in.dataExtent.count());
+    in.ownedLabels.resize(in.dataExtent.count());
     std::size_t o = 0;
     for (int k = in.dataExtent.lo(2); k <= in.dataExtent.hi(2); ++k)
       for (int j = in.dataExtent.lo(1); j <= in.dataExtent.hi(1); ++j)
         for (int i = in.dataExtent.lo(0); i <= in.dataExtent.hi(0); ++i)
         {
-          in.seedLabels[o++] = labels[seedsExtent.index(i, j, k)];
+          in.ownedLabels[o++] = labels[seedsExtent.index(i, j, k)];
         }
   }
+  in.seedLabels = in.ownedLabels.data();
   return std::string();
 }
 
@@ -811,8 +826,8 @@ int vtkForestClassifier::RequestData(
     const int F = static_cast<int>(in.features.names.size());
     const sparsevr::forest::SeedSet seeds = comm->size() > 1
       ? sparsevr::forest::gatherSeedsAcrossRanks(
-          cache.codes.codes.data(), in.seedLabels.data(), in.dataExtent, in.layout, F, *comm)
-      : sparsevr::forest::gatherSeeds(cache.codes.codes.data(), voxels, F, in.seedLabels.data());
+          cache.codes.codes.data(), in.seedLabels, in.dataExtent, in.layout, F, *comm)
+      : sparsevr::forest::gatherSeeds(cache.codes.codes.data(), voxels, F, in.seedLabels);
     TrainingKey key;
     key.codes = cache.codes.generation;
     key.seedHash = comm->rank() == 0 ? vtkForestHelpers::HashSeeds(seeds) : 0;
