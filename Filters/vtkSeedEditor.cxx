@@ -20,15 +20,15 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "common/Errors.h"
+#include "common/HugePages.h"
 #include "common/Memory.h"
 #include "compositor/ClassDefaults.h"
+#include "seeds/LabelCounts.h"
 #include "seeds/PaintStrokes.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <memory>
-#include <new>
 #include <sstream>
 
 namespace
@@ -111,10 +111,9 @@ std::vector<ss::StrokeProblem> checkClassColors(const std::vector<double>& color
 // (the given colour of a class, else the Probabilistic Volume's default), SeedsPerClass over the
 // output's voxels and SeededClasses.
 void addClassFieldData(vtkFieldData* fd, const std::vector<std::string>& classNames,
-  const std::vector<std::string>& startingNames, const std::vector<double>& classColors, const int* seeds,
-  std::size_t count, int largest)
+  const std::vector<std::string>& startingNames, const std::vector<double>& classColors, const ss::LabelCounts& counts)
 {
-  const int classes = std::max(largest, static_cast<int>(classNames.size()));
+  const int classes = std::max(counts.largest(), static_cast<int>(classNames.size()));
   std::vector<std::string> names(static_cast<std::size_t>(classes));
   for (int c = 1; c <= classes; ++c)
   {
@@ -147,12 +146,9 @@ void addClassFieldData(vtkFieldData* fd, const std::vector<std::string>& classNa
   perClass->SetName("SeedsPerClass");
   perClass->SetNumberOfTuples(classes);
   perClass->Fill(0);
-  for (std::size_t v = 0; v < count; ++v)
+  for (std::size_t c = 0; c < counts.perClass.size(); ++c)
   {
-    if (seeds[v] > 0)
-    {
-      perClass->SetValue(seeds[v] - 1, perClass->GetValue(seeds[v] - 1) + 1);
-    }
+    perClass->SetValue(static_cast<vtkIdType>(c), static_cast<vtkIdType>(counts.perClass[c]));
   }
   int seeded = 0;
   for (int c = 0; c < classes; ++c)
@@ -199,22 +195,21 @@ std::string describeProblems(std::vector<ss::StrokeProblem> problems, std::size_
   return msg.str();
 }
 
-// The output array: `piece` cut from the seeds painted over `work`, its range cached (ParaView
-// asks for it after every stroke).
-// An int array of n zeros from calloc: a large block comes as fresh pages the kernel has zeroed,
-// so nothing clears them a second time. At 256^3 a stroke's update spent 0.33 s in the editor,
-// most of it clearing this buffer and copying it into the output array (perf: memset 15%,
-// memmove 15%, their page faults 23%).
+// An int array of n zeros on a fresh mapping advised onto huge pages, zeroed by the kernel at its
+// first touch (nothing clears it here). The editor writes only the strokes' voxels and reads only
+// the box they changed (countAndCacheRange); the first reader of the whole array (the Forest
+// Classifier finding its seeds) faults it in, 2 MiB at a time. From calloc's 4 KiB pages, the
+// range's pass over a stroke's new 67 MB at 256^3 took a page fault every 4 KiB: 36% of a
+// stroke's update in pvbatch (perf, ComputeRange under asm_exc_page_fault); the editor's update
+// took 0.49-0.60 s a stroke there, 0.07-0.10 s on huge pages, 0.004-0.022 s reading only the
+// changed box (load 6-7).
 vtkSmartPointer<vtkIntArray> zeroedSeeds(std::size_t n, const std::string& name)
 {
-  int* values = static_cast<int*>(std::calloc(n > 0 ? n : 1, sizeof(int)));
-  if (!values)
-  {
-    throw std::bad_alloc();
-  }
   auto seeds = vtkSmartPointer<vtkIntArray>::New();
   seeds->SetName(name.c_str());
-  seeds->SetArray(values, static_cast<vtkIdType>(n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  int* values = static_cast<int*>(sparsevr::allocateZeroedOnHugePages((n > 0 ? n : 1) * sizeof(int)));
+  seeds->SetArray(values, static_cast<vtkIdType>(n), 0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+  seeds->SetArrayFreeFunction(&sparsevr::releaseHugePages);
   return seeds;
 }
 
@@ -225,7 +220,6 @@ vtkSmartPointer<vtkIntArray> cutSeeds(
 {
   if (piece == work)
   {
-    vtkSparseVRDataUtilities::ComputeAndCacheRange(painted);
     return painted;
   }
   auto out = vtkSmartPointer<vtkIntArray>::New();
@@ -240,8 +234,20 @@ vtkSmartPointer<vtkIntArray> cutSeeds(
       std::copy_n(seeds + work.index(piece.lo(0), j, k), piece.dim(0), o + piece.index(piece.lo(0), j, k));
     }
   }
-  vtkSparseVRDataUtilities::ComputeAndCacheRange(out);
   return out;
+}
+
+// The classes of the output's seeds, and their range cached in the array (ParaView asks for it
+// after every stroke). Painted on zeros, the seeds are zero outside the box the strokes changed:
+// only that box is read (at 256^3 a slice stroke's box is one slice of the 16.8 M voxels).
+ss::LabelCounts countAndCacheRange(vtkIntArray* out, const sparsevr::Extent& outputExtent, const sparsevr::Extent& changed,
+  bool paintedOnZeros)
+{
+  const ss::LabelCounts counts =
+    ss::countLabels(out->GetPointer(0), outputExtent, paintedOnZeros ? changed : outputExtent);
+  const double range[2] = { static_cast<double>(counts.smallest()), static_cast<double>(counts.largest()) };
+  vtkSparseVRDataUtilities::CacheRange(out, range, range);
+  return counts;
 }
 } // namespace
 
@@ -499,11 +505,13 @@ int vtkSeedEditor::RequestData(
     }
   }
   std::size_t applied = 0;
+  sparsevr::Extent changed;
   try
   {
     const ss::PaintResult painted = ss::paintStrokes(strokes.strokes, grid, work, seeds, intensity, intensityStd);
     problems.insert(problems.end(), painted.problems.begin(), painted.problems.end());
     applied = strokes.strokes.size() - painted.problems.size();
+    changed = painted.changed;
   }
   catch (const sparsevr::InputError& e)
   {
@@ -524,13 +532,9 @@ int vtkSeedEditor::RequestData(
   vtkSmartPointer<vtkIntArray> out = cutSeeds(painted, work, outputExtent, this->SeedArrayName);
   output->GetPointData()->AddArray(out);
   output->GetPointData()->SetActiveScalars(this->SeedArrayName.c_str());
-  double range[2];
-  out->GetRange(range); // cached by cutSeeds
-  const int largest = static_cast<int>(range[1]);
-  const int* o = out->GetPointer(0);
+  const ss::LabelCounts counts = countAndCacheRange(out, outputExtent, changed, !startingSeeds && out == painted);
 
   // 6. field data: class names and colours, seed counts
-  addClassFieldData(output->GetFieldData(), this->ClassNames, startingNames, this->ClassColors, o,
-    outputExtent.count(), largest);
+  addClassFieldData(output->GetFieldData(), this->ClassNames, startingNames, this->ClassColors, counts);
   return 1;
 }

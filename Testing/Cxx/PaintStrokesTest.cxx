@@ -1,4 +1,5 @@
 #include "common/Errors.h"
+#include "seeds/LabelCounts.h"
 #include "seeds/PaintStrokes.h"
 
 #include "ObliqueGrid.h"
@@ -587,4 +588,87 @@ TEST(PaintStrokes, GridsWithoutAWorldToVoxelMapAreRefused)
   {
     EXPECT_NE(std::string(e.what()).find("The Input volume's grid has no usable map"), std::string::npos) << e.what();
   }
+}
+
+// The Seed Editor counts the classes and takes the array's range from the box the strokes
+// changed only: on zeros, every voxel a stroke wrote (brush, erase, a region grow in a slice or
+// in 3D, a ball brush) must lie in it, and the counts of the box must be the whole volume's.
+TEST(PaintStrokes, ChangedBoxHoldsEveryVoxelTheStrokesWrote)
+{
+  const GridGeometry g = makeGrid(24, 20, 12);
+  std::vector<float> intensity(g.whole().count(), 0.0f);
+  for (int k = 3; k <= 8; ++k)
+    for (int j = 4; j <= 15; ++j)
+      for (int i = 14; i <= 21; ++i)
+        intensity[g.whole().index(i, j, k)] = 1.0f;
+  const double sd = standardDeviation(intensity.data(), intensity.size());
+  const std::vector<std::vector<double>> lists = {
+    stroke(0, 2, 1.5, 2, { { 3, 4, 6 }, { 9, 7, 6 } }),
+    stroke(0, 3, 2.0, -1, { { 5, 15, 2 } }),
+    concat({ stroke(0, 1, 1.0, 0, { { 11, 2, 1 }, { 11, 18, 10 } }), stroke(1, 0, 1.0, 0, { { 11, 10, 5 } }) }),
+    concat({ stroke(0, 2, 1.0, 2, { { 2, 2, 0 } }), grow(3, 2, { 17, 9, 5 }, 0.2, 0.0) }),
+    concat({ grow(1, -1, { 17, 9, 5 }, 0.2, 0.0), stroke(0, 2, 0.0, 1, { { 1, 19, 11 }, { 23, 19, 11 } }) }),
+  };
+  for (const auto& list : lists)
+  {
+    PaintResult r;
+    const auto seeds = paint(list, g, &r, intensity.data(), sd);
+    ASSERT_FALSE(r.changed.empty());
+    EXPECT_TRUE(g.whole().contains(r.changed));
+    std::size_t nonzero = 0;
+    for (int k = 0; k < 12; ++k)
+      for (int j = 0; j < 20; ++j)
+        for (int i = 0; i < 24; ++i)
+          if (seeds[g.whole().index(i, j, k)] != 0)
+          {
+            ++nonzero;
+            EXPECT_TRUE(r.changed.contains(i, j, k)) << i << " " << j << " " << k;
+          }
+    EXPECT_GT(nonzero, 0u);
+    const LabelCounts inBox = countLabels(seeds.data(), g.whole(), r.changed);
+    const LabelCounts all = countLabels(seeds.data(), g.whole(), g.whole());
+    EXPECT_EQ(inBox.perClass, all.perClass);
+    EXPECT_EQ(inBox.voxels, g.whole().count());
+    EXPECT_EQ(inBox.smallest(), 0);
+    EXPECT_EQ(inBox.largest(), all.largest());
+  }
+  // an erase on zeros writes zeros: a box, and no class in it
+  PaintResult erased;
+  const auto none = paint(stroke(1, 0, 2.0, 2, { { 6, 6, 6 } }), g, &erased);
+  EXPECT_FALSE(erased.changed.empty());
+  EXPECT_TRUE(countLabels(none.data(), g.whole(), erased.changed).perClass.empty());
+  // a stroke outside the volume changes nothing
+  PaintResult outside;
+  const StrokeList parsed = parseStrokes(stroke(0, 1, 1.0, 2, { { 60, 60, 6 } }), ThreeClasses);
+  std::vector<int> untouched(g.whole().count(), 0);
+  outside = paintStrokes(parsed.strokes, g, g.whole(), untouched.data());
+  EXPECT_TRUE(outside.changed.empty());
+}
+
+TEST(LabelCounts, CountsAndRangeOfABoxOfAVolume)
+{
+  const Extent layout(10, 13, 0, 2, 5, 6); // 4 x 3 x 2, not at the origin
+  std::vector<int> seeds(layout.count(), 0);
+  seeds[layout.index(10, 0, 5)] = 3;
+  seeds[layout.index(12, 1, 5)] = 3;
+  seeds[layout.index(13, 2, 6)] = 1;
+  seeds[layout.index(11, 2, 6)] = 5;
+  const LabelCounts all = countLabels(seeds.data(), layout, layout);
+  EXPECT_EQ(all.perClass, (std::vector<std::size_t>{ 1, 0, 2, 0, 1 }));
+  EXPECT_EQ(all.voxels, 24u);
+  EXPECT_EQ(all.smallest(), 0);
+  EXPECT_EQ(all.largest(), 5);
+  // the box's voxels only, the rest taken as unlabeled; a box reaching outside is clipped
+  const LabelCounts front = countLabels(seeds.data(), layout, Extent(0, 12, 0, 1, 5, 5));
+  EXPECT_EQ(front.perClass, (std::vector<std::size_t>{ 0, 0, 2 }));
+  EXPECT_EQ(front.largest(), 3);
+  EXPECT_TRUE(countLabels(seeds.data(), layout, Extent()).perClass.empty());
+  EXPECT_EQ(countLabels(seeds.data(), layout, Extent()).largest(), 0);
+  // every voxel labeled: the range starts at the smallest class
+  std::vector<int> full(layout.count(), 4);
+  full[layout.index(13, 0, 6)] = 2;
+  const LabelCounts labeled = countLabels(full.data(), layout, layout);
+  EXPECT_EQ(labeled.smallest(), 2);
+  EXPECT_EQ(labeled.largest(), 4);
+  EXPECT_EQ(countLabels(full.data(), layout, Extent(10, 12, 0, 2, 5, 6)).smallest(), 0);
 }

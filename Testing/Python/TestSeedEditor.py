@@ -230,6 +230,38 @@ values = vtk_to_numpy(piece.GetPointData().GetArray("Seeds")).reshape(3, 36, 40)
 T.check(list(piece.GetExtent()) == [0, 39, 0, 35, 14, 16] and np.array_equal(values, whole[14:17]),
         "a piece with a region grow is cut from the whole")
 
+# --- SeedsPerClass, SeededClasses and the cached range of Seeds are those of the output's ---
+# values, whatever the path: strokes on zeros (counted in the box they changed), erases, region
+# grows, a Seeds input to start from, pieces, every voxel labeled (the range then starts above 0)
+
+
+def check_counts(data, where):
+    values = vtk_to_numpy(data.GetPointData().GetArray("Seeds"))
+    per_class = [int(n) for n in T.field_array(data, "SeedsPerClass")]
+    counts = np.bincount(values, minlength=len(per_class) + 1)[1:]
+    T.check(per_class == counts.tolist(), "%s: SeedsPerClass %s, the output holds %s" % (where, per_class, counts.tolist()))
+    T.check(int(T.field_array(data, "SeededClasses")[0]) == int((counts > 0).sum()), "%s: SeededClasses" % where)
+    cached = data.GetPointData().GetArray("Seeds").GetRange(0)
+    T.check(cached == (float(values.min()), float(values.max())),
+            "%s: the Seeds range %s, its values %s..%s" % (where, cached, values.min(), values.max()))
+
+
+everywhere = stroke(BRUSH, 2, 100.0, -1, [20, 18, 15])
+for name, strokes in [("no stroke", []), ("two strokes", horizontal + vertical),
+                      ("strokes and erases", horizontal + vertical + stroke(ERASE, 0, 3.0, 2, [20, 18, 15])
+                       + stroke(ERASE, 3, 50.0, 2, [20, 18, 15])),
+                      ("an erase alone", stroke(ERASE, 0, 3.0, 2, [20, 18, 15])),
+                      ("a slice grow", horizontal + grow(3, 2, [float(x), float(y), 15.0], 1.0)),
+                      ("a 3D grow", grow(2, -1, [float(x), float(y), 15.0], 1.0, 6.0) + vertical),
+                      ("every voxel", everywhere), ("every voxel, then a stroke", everywhere + vertical)]:
+    editor.Strokes = strokes
+    check_counts(servermanager.Fetch(editor), name)
+    on_top.Strokes = strokes
+    check_counts(servermanager.Fetch(on_top), name + " on a Seeds input")
+    algorithm.Modified()
+    algorithm.UpdateExtent([5, 30, 0, 35, 14, 16])
+    check_counts(algorithm.GetOutputDataObject(0), name + " in a piece")
+
 # --- the input is never modified -----------------------------------------------------------
 data = servermanager.Fetch(scene)
 T.check(data.GetPointData().GetArray("Seeds") is None, "the Seed Editor added an array to its input")

@@ -112,6 +112,22 @@ std::string outsideSlice(const PaintStroke& stroke, const GridGeometry& grid, do
   return msg.str();
 }
 
+// `box` grown to hold voxel (i, j, k) (an empty box becomes that voxel).
+void growToHold(Extent& box, int i, int j, int k)
+{
+  if (box.empty())
+  {
+    box = Extent(i, i, j, j, k, k);
+    return;
+  }
+  const int v[3] = { i, j, k };
+  for (int a = 0; a < 3; ++a)
+  {
+    box.e[2 * a] = std::min(box.e[2 * a], v[a]);
+    box.e[2 * a + 1] = std::max(box.e[2 * a + 1], v[a]);
+  }
+}
+
 // Calls f(i, j, k) for every voxel of `box` in the footprint of a brush or erase stroke (a voxel
 // may come more than once, from neighbouring segments); stops when f returns false.
 template <class F>
@@ -172,7 +188,7 @@ bool startVoxel(const PaintStroke& stroke, const GridGeometry& grid, std::array<
 
 std::size_t regionGrow(const PaintStroke& stroke, const GridGeometry& grid, int* seeds,
   const float* intensity, double intensityStd, std::vector<std::uint8_t>& visited,
-  std::vector<StrokeProblem>& problems)
+  std::vector<StrokeProblem>& problems, Extent& changed)
 {
   const Extent& whole = grid.whole();
   int start[3];
@@ -230,6 +246,7 @@ std::size_t regionGrow(const PaintStroke& stroke, const GridGeometry& grid, int*
     const auto v = queue.front();
     queue.pop_front();
     seeds[whole.index(v[0], v[1], v[2])] = stroke.label;
+    growToHold(changed, v[0], v[1], v[2]);
     ++grown;
     for (const auto& s : steps)
     {
@@ -473,7 +490,7 @@ PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeom
         throw InputError("A region grow needs the intensity of the whole volume (internal error: "
                          "the caller gave a piece or no intensity).");
       }
-      result.painted[s] = regionGrow(stroke, grid, seeds, intensity, intensityStd, visited, result.problems);
+      result.painted[s] = regionGrow(stroke, grid, seeds, intensity, intensityStd, visited, result.problems, result.changed);
       continue;
     }
     std::vector<std::size_t> covered;
@@ -488,6 +505,7 @@ PaintResult paintStrokes(const std::vector<PaintStroke>& strokes, const GridGeom
         seeds[o] = 0;
       }
       covered.push_back(o);
+      growToHold(result.changed, i, j, k);
       return true;
     });
     std::sort(covered.begin(), covered.end());

@@ -94,6 +94,7 @@ struct PaintResult
 {
   std::vector<std::size_t> painted;    // per stroke: voxels of the piece it set (or cleared)
   std::vector<StrokeProblem> problems; // strokes that touch no voxel of the whole grid
+  Extent changed;                      // the smallest box holding every voxel written (empty: none)
 };
 
 // Applies `strokes` in order to `seeds`, laid out over `piece` (inside grid.whole()). Brush and
