@@ -70,6 +70,8 @@ struct Inputs
   const int* seedLabels = nullptr; // over dataExtent: the seed array's own ints, or ownedLabels
   std::vector<int> ownedLabels;    // the seed labels converted, or cut to dataExtent
   vtkSmartPointer<vtkDataArray> seedArray; // holds what seedLabels may point into
+  bool labeledBoxKnown = false;    // the seed array's LABELED_EXTENT: no seed outside labeledBox
+  sparsevr::Extent labeledBox;
   sparsevr::Extent dataExtent;     // this rank's piece of the Input
   sparsevr::PieceLayout layout;    // every rank's piece, for counting voxels once
   std::vector<std::string> classNames;
@@ -155,13 +157,18 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   }
   // The Seed Editor's int array over the piece is read as it is: converting it into a new
   // vector faulted in 67 MB at 256^3 on every stroke (perf: 33% of a stroke's update in pvbatch,
-  // in the vector's zero fill). Every int is a label; gatherSeeds refuses negative ones.
+  // in the vector's zero fill). Every int is a label; gatherSeeds refuses negative ones. Its
+  // LABELED_EXTENT, while current (the Seed Editor's box of changed voxels), is where the seeds
+  // are looked for: at 256^3 one slice, where the whole scan read and faulted in all 67 MB.
   auto ints = vtkIntArray::SafeDownCast(seedArray);
   if (ints && ints->GetNumberOfComponents() == 1 && seedsExtent == in.dataExtent &&
     ints->GetNumberOfTuples() == static_cast<vtkIdType>(in.dataExtent.count()))
   {
     in.seedArray = ints;
     in.seedLabels = ints->GetPointer(0);
+    int box[6];
+    in.labeledBoxKnown = vtkSparseVRKeys::GetLabeledExtent(ints, box);
+    in.labeledBox = sparsevr::Extent::fromArray(box);
     return std::string();
   }
   std::vector<int> labels;
@@ -827,6 +834,8 @@ int vtkForestClassifier::RequestData(
     const sparsevr::forest::SeedSet seeds = comm->size() > 1
       ? sparsevr::forest::gatherSeedsAcrossRanks(
           cache.codes.codes.data(), in.seedLabels, in.dataExtent, in.layout, F, *comm)
+      : in.labeledBoxKnown
+      ? sparsevr::forest::gatherSeedsInBox(cache.codes.codes.data(), in.dataExtent, in.labeledBox, F, in.seedLabels)
       : sparsevr::forest::gatherSeeds(cache.codes.codes.data(), voxels, F, in.seedLabels);
     TrainingKey key;
     key.codes = cache.codes.generation;

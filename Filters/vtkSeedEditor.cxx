@@ -1,6 +1,7 @@
 #include "vtkSeedEditor.h"
 
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRKeys.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -197,7 +198,7 @@ std::string describeProblems(std::vector<ss::StrokeProblem> problems, std::size_
 
 // An int array of n zeros on a fresh mapping advised onto huge pages, zeroed by the kernel at its
 // first touch (nothing clears it here). The editor writes only the strokes' voxels and reads only
-// the box they changed (countAndCacheRange); the first reader of the whole array (the Forest
+// the box they changed (describeSeeds); the first reader of the whole array (the Forest
 // Classifier finding its seeds) faults it in, 2 MiB at a time. From calloc's 4 KiB pages, the
 // range's pass over a stroke's new 67 MB at 256^3 took a page fault every 4 KiB: 36% of a
 // stroke's update in pvbatch (perf, ComputeRange under asm_exc_page_fault); the editor's update
@@ -239,14 +240,19 @@ vtkSmartPointer<vtkIntArray> cutSeeds(
 
 // The classes of the output's seeds, and their range cached in the array (ParaView asks for it
 // after every stroke). Painted on zeros, the seeds are zero outside the box the strokes changed:
-// only that box is read (at 256^3 a slice stroke's box is one slice of the 16.8 M voxels).
-ss::LabelCounts countAndCacheRange(vtkIntArray* out, const sparsevr::Extent& outputExtent, const sparsevr::Extent& changed,
+// only that box is read (at 256^3 a slice stroke's box is one slice of the 16.8 M voxels), and
+// the array carries it (LABELED_EXTENT) for the Forest Classifier to find the seeds in.
+ss::LabelCounts describeSeeds(vtkIntArray* out, const sparsevr::Extent& outputExtent, const sparsevr::Extent& changed,
   bool paintedOnZeros)
 {
   const ss::LabelCounts counts =
     ss::countLabels(out->GetPointer(0), outputExtent, paintedOnZeros ? changed : outputExtent);
   const double range[2] = { static_cast<double>(counts.smallest()), static_cast<double>(counts.largest()) };
   vtkSparseVRDataUtilities::CacheRange(out, range, range);
+  if (paintedOnZeros)
+  {
+    vtkSparseVRKeys::SetLabeledExtent(out, changed.e.data());
+  }
   return counts;
 }
 } // namespace
@@ -532,7 +538,7 @@ int vtkSeedEditor::RequestData(
   vtkSmartPointer<vtkIntArray> out = cutSeeds(painted, work, outputExtent, this->SeedArrayName);
   output->GetPointData()->AddArray(out);
   output->GetPointData()->SetActiveScalars(this->SeedArrayName.c_str());
-  const ss::LabelCounts counts = countAndCacheRange(out, outputExtent, changed, !startingSeeds && out == painted);
+  const ss::LabelCounts counts = describeSeeds(out, outputExtent, changed, !startingSeeds && out == painted);
 
   // 6. field data: class names and colours, seed counts
   addClassFieldData(output->GetFieldData(), this->ClassNames, startingNames, this->ClassColors, counts);

@@ -6,13 +6,17 @@
 #include "vtkAlgorithm.h"
 #include "vtkInformationExecutivePortKey.h"
 #include "vtkInformationDoubleKey.h"
+#include "vtkInformationIdTypeKey.h"
 #include "vtkInformationIntegerKey.h"
+#include "vtkInformationIntegerVectorKey.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkSparseVRKeys);
 vtkInformationKeyMacro(vtkSparseVRKeys, FEATURE_ARRAY, Integer);
 vtkInformationKeyMacro(vtkSparseVRKeys, EXTENT_BYTES_PER_VOXEL, Double);
 vtkInformationKeyMacro(vtkSparseVRKeys, VALUE_SCALE, Double);
+vtkInformationKeyMacro(vtkSparseVRKeys, LABELED_EXTENT, IntegerVector);
+vtkInformationKeyMacro(vtkSparseVRKeys, LABELED_EXTENT_TIME, IdType);
 
 void vtkSparseVRKeys::SetExtentBytesPerVoxel(vtkInformation* inInfo, vtkInformation* outInfo, double own)
 {
@@ -80,4 +84,28 @@ double vtkSparseVRKeys::GetValueScale(vtkAbstractArray* array)
     return 0.0;
   }
   return array->GetInformation()->Get(vtkSparseVRKeys::VALUE_SCALE());
+}
+
+void vtkSparseVRKeys::SetLabeledExtent(vtkAbstractArray* array, const int extent[6])
+{
+  if (!array)
+  {
+    return;
+  }
+  // the information first: making it modifies the array, whose MTime the key then keeps
+  vtkInformation* info = array->GetInformation();
+  info->Set(LABELED_EXTENT(), extent, 6);
+  info->Set(LABELED_EXTENT_TIME(), static_cast<vtkIdType>(array->GetMTime()));
+}
+
+bool vtkSparseVRKeys::GetLabeledExtent(vtkAbstractArray* array, int extent[6])
+{
+  vtkInformation* info = array && array->HasInformation() ? array->GetInformation() : nullptr;
+  if (!info || !info->Has(LABELED_EXTENT()) || info->Length(LABELED_EXTENT()) != 6 || !info->Has(LABELED_EXTENT_TIME()) ||
+    info->Get(LABELED_EXTENT_TIME()) != static_cast<vtkIdType>(array->GetMTime()))
+  {
+    return false;
+  }
+  info->Get(LABELED_EXTENT(), extent);
+  return true;
 }

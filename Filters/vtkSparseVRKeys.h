@@ -17,7 +17,9 @@
 class vtkAbstractArray;
 class vtkInformation;
 class vtkInformationDoubleKey;
+class vtkInformationIdTypeKey;
 class vtkInformationIntegerKey;
+class vtkInformationIntegerVectorKey;
 
 class SPARSEVRFILTERS_EXPORT vtkSparseVRKeys : public vtkObject
 {
@@ -29,6 +31,8 @@ public:
   static vtkInformationIntegerKey* FEATURE_ARRAY();
   static vtkInformationDoubleKey* EXTENT_BYTES_PER_VOXEL();
   static vtkInformationDoubleKey* VALUE_SCALE();
+  static vtkInformationIntegerVectorKey* LABELED_EXTENT();
+  static vtkInformationIdTypeKey* LABELED_EXTENT_TIME();
 
   /// Sets EXTENT_BYTES_PER_VOXEL on `outInfo` (in RequestInformation): `own` plus the input's
   /// (when it has one).
@@ -47,6 +51,15 @@ public:
   static void SetValueScale(vtkAbstractArray* array, double scale);
   /// VALUE_SCALE of an array, 0 when it has none (its values are what they say).
   static double GetValueScale(vtkAbstractArray* array);
+
+  /// Sets LABELED_EXTENT on a label array: the extent (of the array's data set) outside which
+  /// every value is 0, for the array as it is now (LABELED_EXTENT_TIME keeps its MTime). The Seed
+  /// Editor's seeds carry the box its strokes changed, so that the Forest Classifier finds the
+  /// seeds of a 256^3 volume in one slice instead of reading all 16.8 M voxels every stroke.
+  static void SetLabeledExtent(vtkAbstractArray* array, const int extent[6]);
+  /// The array's LABELED_EXTENT; false when it has none, or when the array was modified since it
+  /// was set (a copy of the array, or its values changed, no longer promise the extent).
+  static bool GetLabeledExtent(vtkAbstractArray* array, int extent[6]);
 
 protected:
   vtkSparseVRKeys() = default;

@@ -1384,6 +1384,43 @@ TEST(Forest, BadSeedsGiveClearErrors)
   EXPECT_NE(errorOf([&] { gatherSeeds(p.codes.data(), p.n, p.F, seeds.data()); }).find("label 256 at voxel 30"), std::string::npos);
 }
 
+// The Forest Classifier reads only the box the Seed Editor's strokes changed (LABELED_EXTENT): the
+// seeds found there, in voxel order, with their codes and the probes over the whole volume, are
+// those of the whole scan, and so are its errors (voxels counted over the whole layout).
+TEST(Forest, SeedsInALabeledBoxAreTheWholeScans)
+{
+  const Extent layout(2, 21, 0, 14, 3, 19); // not at the origin
+  const Problem p = gaussianProblem(layout.count(), 5, 3, 3, 1.5, 131);
+  std::vector<int> seeds(p.n, 0);
+  const Extent box(6, 15, 4, 9, 10, 12);
+  for (int k = box.lo(2); k <= box.hi(2); ++k)
+    for (int j = box.lo(1); j <= box.hi(1); ++j)
+      for (int i = box.lo(0); i <= box.hi(0); i += 2)
+      {
+        seeds[layout.index(i, j, k)] = 1 + (i + j + k) % 3;
+      }
+  seeds[layout.index(box.hi(0), box.hi(1), box.hi(2))] = 3; // the box's last voxel
+  const SeedSet whole = gatherSeeds(p.codes.data(), p.n, p.F, seeds.data(), 200);
+  for (const Extent given : { box, Extent(0, 40, -5, 9, 10, 30), layout })
+  {
+    const SeedSet inBox = gatherSeedsInBox(p.codes.data(), layout, given, p.F, seeds.data(), 200);
+    EXPECT_EQ(inBox.voxels, whole.voxels);
+    EXPECT_EQ(inBox.labels, whole.labels);
+    EXPECT_EQ(inBox.perClass, whole.perClass);
+    EXPECT_EQ(inBox.codes, whole.codes);
+    EXPECT_EQ(inBox.probeRows, whole.probeRows);
+    EXPECT_EQ(inBox.probeCount, whole.probeCount);
+    EXPECT_EQ(inBox.numberOfClasses, whole.numberOfClasses);
+  }
+  EXPECT_NE(errorOf([&] { gatherSeedsInBox(p.codes.data(), layout, Extent(), p.F, seeds.data()); }).find("labels no voxel"),
+    std::string::npos);
+  const std::size_t bad = layout.index(box.lo(0), box.lo(1), box.lo(2));
+  seeds[bad] = 256;
+  EXPECT_NE(errorOf([&] { gatherSeedsInBox(p.codes.data(), layout, box, p.F, seeds.data()); })
+              .find("label 256 at voxel " + std::to_string(bad)),
+    std::string::npos);
+}
+
 TEST(Forest, SingleVoxelClassesAndUnseededClassesAreDocumentedBehaviour)
 {
   // class 3 has one seed voxel, class 2 none: the forest trains; class 2 gets probability 0

@@ -167,4 +167,26 @@ for listed in ([], sorted(bank_names), list(reversed(sorted(bank_names)))):
     Delete(ordered)
 for other in labels[1:]:
     T.check(np.array_equal(labels[0], other), "the same forest whatever the order of FeatureArrays")
+
+# a Seed Editor's seeds are looked for in the box its strokes changed (LABELED_EXTENT on its
+# array): the same forest as from a copy of the seeds (read whole); a seed array modified since
+# (in place, then Modified) is read whole, so a seed put outside the box counts
+editor = SeedEditor(Input=scene)
+editor.ClassNames = ["background", "a", "b"]
+editor.Strokes = [0, 1, 1.5, 2, 2, 3.0, 3.0, 20.0, 36.0, 3.0, 20.0, 0, 2, 1.5, 2, 2, 3.0, 30.0, 20.0, 36.0, 30.0, 20.0]
+boxed = ForestClassifier(Input=features, Seeds=editor, NumberOfTrees=10)
+copied = ForestClassifier(Input=features, NumberOfTrees=10,
+                          Seeds=Calculator(Input=editor, Function="Seeds", ResultArrayName="Seeds", ResultArrayType="Int"))
+T.check(np.array_equal(T.point_array(boxed, "Label"), T.point_array(copied, "Label")),
+        "the seeds found in the strokes' box train the forest the whole scan trains")
+T.check("Probability_b" not in boxed.PointData.keys(), "two classes painted: %s" % boxed.PointData.keys())
+painted = editor.GetClientSideObject().GetOutputDataObject(0).GetPointData().GetArray("Seeds")
+vtk_to_numpy(painted).reshape(40, 40, 40)[5, 35, 5] = 3  # slice 5: outside the strokes' slice 20
+painted.Modified()
+algorithm = boxed.GetClientSideObject()  # the proxy would not update: none of its properties changed
+algorithm.Modified()
+algorithm.Update()
+out = algorithm.GetOutputDataObject(0).GetPointData()
+names = [out.GetArrayName(a) for a in range(out.GetNumberOfArrays())]
+T.check("Probability_b" in names, "a seed of class 3 put in the array since must be found: %s" % names)
 print("Forest Classifier: arrays, field data, caches and selection checked")

@@ -15,28 +15,25 @@ namespace sparsevr
 namespace forest
 {
 
-SeedSet seedVoxels(const int* seedLabels, std::size_t numberOfVoxels, int numberOfFeatures)
+namespace
 {
-  SeedSet s;
-  s.numberOfFeatures = numberOfFeatures;
-  int maxLabel = 0;
-  for (std::size_t v = 0; v < numberOfVoxels; ++v)
+// Adds voxel v of label c (not 0) to the seeds, or throws for a label that is not a class.
+void addSeed(SeedSet& s, std::size_t v, int c, int& maxLabel)
+{
+  if (c < 0 || c > MaxClasses)
   {
-    const int c = seedLabels[v];
-    if (c == 0)
-    {
-      continue;
-    }
-    if (c < 0 || c > MaxClasses)
-    {
-      std::ostringstream msg;
-      msg << "The seed array holds the label " << c << " at voxel " << v
-          << "; seed labels must be 0 (not labeled) or classes 1.." << MaxClasses << ".";
-      throw InputError(msg.str());
-    }
-    maxLabel = std::max(maxLabel, c);
-    s.voxels.push_back(v);
+    std::ostringstream msg;
+    msg << "The seed array holds the label " << c << " at voxel " << v
+        << "; seed labels must be 0 (not labeled) or classes 1.." << MaxClasses << ".";
+    throw InputError(msg.str());
   }
+  maxLabel = std::max(maxLabel, c);
+  s.voxels.push_back(v);
+}
+
+// The per-class counts and labels of the seeds found, or the error of too few classes.
+SeedSet& completeSeeds(SeedSet& s, const int* seedLabels, int maxLabel)
+{
   if (s.voxels.empty())
   {
     throw InputError("The seed array labels no voxel (every value is 0 = not labeled). Draw strokes "
@@ -68,6 +65,67 @@ SeedSet seedVoxels(const int* seedLabels, std::size_t numberOfVoxels, int number
     s.labels[i] = static_cast<std::uint8_t>(seedLabels[s.voxels[i]] - 1);
   }
   return s;
+}
+
+// The seeds' codes (feature-major) and the probes spread over the whole volume.
+SeedSet& addCodes(SeedSet& s, const std::uint8_t* volumeCodes, std::size_t numberOfVoxels, std::size_t maxProbes)
+{
+  const std::size_t F = static_cast<std::size_t>(s.numberOfFeatures);
+  s.codes.resize(s.n * F);
+  for (std::size_t i = 0; i < s.n; ++i)
+  {
+    const std::uint8_t* row = volumeCodes + s.voxels[i] * F;
+    for (std::size_t f = 0; f < F; ++f)
+    {
+      s.codes[f * s.n + i] = row[f];
+    }
+  }
+  for (std::size_t v : probeVoxels(s.voxels, numberOfVoxels, maxProbes))
+  {
+    s.probeRows.insert(s.probeRows.end(), volumeCodes + v * F, volumeCodes + (v + 1) * F);
+    ++s.probeCount;
+  }
+  return s;
+}
+
+// The seeds inside `box` of labels laid out over `layout`, in voxel order (the box's rows are).
+SeedSet seedVoxelsInBox(const int* seedLabels, const Extent& layout, const Extent& box, int numberOfFeatures)
+{
+  SeedSet s;
+  s.numberOfFeatures = numberOfFeatures;
+  int maxLabel = 0;
+  const Extent inside = box.intersect(layout);
+  for (int k = inside.lo(2); !inside.empty() && k <= inside.hi(2); ++k)
+  {
+    for (int j = inside.lo(1); j <= inside.hi(1); ++j)
+    {
+      const std::size_t first = layout.index(inside.lo(0), j, k);
+      for (std::size_t v = first; v < first + static_cast<std::size_t>(inside.dim(0)); ++v)
+      {
+        if (seedLabels[v] != 0)
+        {
+          addSeed(s, v, seedLabels[v], maxLabel);
+        }
+      }
+    }
+  }
+  return completeSeeds(s, seedLabels, maxLabel);
+}
+} // namespace
+
+SeedSet seedVoxels(const int* seedLabels, std::size_t numberOfVoxels, int numberOfFeatures)
+{
+  SeedSet s;
+  s.numberOfFeatures = numberOfFeatures;
+  int maxLabel = 0;
+  for (std::size_t v = 0; v < numberOfVoxels; ++v)
+  {
+    if (seedLabels[v] != 0)
+    {
+      addSeed(s, v, seedLabels[v], maxLabel);
+    }
+  }
+  return completeSeeds(s, seedLabels, maxLabel);
 }
 
 std::vector<std::size_t> probeVoxels(
@@ -105,23 +163,14 @@ SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
   int numberOfFeatures, const int* seedLabels, std::size_t maxProbes)
 {
   SeedSet s = seedVoxels(seedLabels, numberOfVoxels, numberOfFeatures);
-  const std::size_t F = static_cast<std::size_t>(numberOfFeatures);
-  s.codes.resize(s.n * F);
-  for (std::size_t i = 0; i < s.n; ++i)
-  {
-    const std::uint8_t* row = volumeCodes + s.voxels[i] * F;
-    for (std::size_t f = 0; f < F; ++f)
-    {
-      s.codes[f * s.n + i] = row[f];
-    }
-  }
-  // probes spread over the whole volume
-  for (std::size_t v : probeVoxels(s.voxels, numberOfVoxels, maxProbes))
-  {
-    s.probeRows.insert(s.probeRows.end(), volumeCodes + v * F, volumeCodes + (v + 1) * F);
-    ++s.probeCount;
-  }
-  return s;
+  return addCodes(s, volumeCodes, numberOfVoxels, maxProbes);
+}
+
+SeedSet gatherSeedsInBox(const std::uint8_t* volumeCodes, const Extent& layout, const Extent& labeledBox,
+  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes)
+{
+  SeedSet s = seedVoxelsInBox(seedLabels, layout, labeledBox, numberOfFeatures);
+  return addCodes(s, volumeCodes, layout.count(), maxProbes);
 }
 
 namespace

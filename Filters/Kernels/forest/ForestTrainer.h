@@ -11,6 +11,7 @@
 
 #include "forest/ForestModel.h"
 
+#include "common/Extent.h"
 #include "common/Progress.h"
 
 #include <cstddef>
@@ -52,6 +53,13 @@ struct SeedSet
  * unlabeled voxels, evenly spread, for the automatic forest size (SeedSet::probeRows).
  */
 SeedSet gatherSeeds(const std::uint8_t* volumeCodes, std::size_t numberOfVoxels,
+  int numberOfFeatures, const int* seedLabels, std::size_t maxProbes = MaxProbes);
+
+/// gatherSeeds of labels laid out over `layout` (numberOfVoxels = layout.count()) whose every
+/// labeled voxel lies inside `labeledBox`, the rest being 0: only the box is read, for the same
+/// SeedSet. The Seed Editor knows the box its strokes changed: at 256^3 a slice stroke's box is
+/// one slice of the 16.8 M voxels the whole scan read (and faulted in) after every stroke.
+SeedSet gatherSeedsInBox(const std::uint8_t* volumeCodes, const Extent& layout, const Extent& labeledBox,
   int numberOfFeatures, const int* seedLabels, std::size_t maxProbes = MaxProbes);
 
 /// The seeds of a label volume without their codes: voxels (ascending), labels, per-class
