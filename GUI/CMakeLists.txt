@@ -1,7 +1,8 @@
 # SparseVR's Qt part (ParaView GUI only): the painting panel and its tools, the one-step
-# Classify, live update, the Probabilistic Volume's class picker and the abort behaviour. A
-# static library linked into the one SparseVR plugin, whose CMakeLists registers these classes
-# with ParaView's plugin macros (dock window, auto-start, property widget).
+# Classify, live update, the Probabilistic Volume's class picker, the abort behaviour and the
+# behaviour that keeps Orthographic Slice Views from re-slicing unchanged displays. A static
+# library linked into the one SparseVR plugin, whose CMakeLists registers these classes with
+# ParaView's plugin macros (dock window, auto-start, property widget).
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 
 set(sparsevr_gui_classes
@@ -13,7 +14,8 @@ set(sparsevr_gui_classes
   pqSparseVRPaintingPanel
   pqSparseVRPipelineBuilder
   pqSparseVRSliceOverlay
-  pqSparseVRSlicePlane)
+  pqSparseVRSlicePlane
+  pqSparseVRUnchangedSlicesBehavior)
 
 set(sparsevr_gui_sources pqSparseVRObserver.h)
 foreach (class IN LISTS sparsevr_gui_classes)

@@ -30,6 +30,12 @@ paraview_plugin_add_auto_start(
   SOURCES sources)
 list(APPEND sparsevr_ui_interfaces ${interfaces})
 list(APPEND sparsevr_ui_sources ${sources})
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqSparseVRUnchangedSlicesBehavior
+  INTERFACES interfaces
+  SOURCES sources)
+list(APPEND sparsevr_ui_interfaces ${interfaces})
+list(APPEND sparsevr_ui_sources ${sources})
 paraview_plugin_add_property_widget(
   KIND WIDGET
   TYPE "sparsevr_class_picker"
