@@ -9,9 +9,10 @@
  * filter newer (vtkGeometryRepresentation::RequestData marks the filter modified on every run).
  * So a stroke, which changes only the panes' prediction subsets, re-sliced the whole grey volume
  * too: on ct-tooth (1.56 M voxels) four vtkThreeSliceFilter runs, each building a
- * vtkPointLocator over every voxel, 1.2 s of a 1.4 s pane update in the GUI (perf), and 1.9 of
- * the 2.3 s of a pvbatch render of the view after a change to three small subsets, against
- * 0.5 s without them.
+ * vtkPointLocator over every voxel; in pvbatch they took 1.17 s of the view's 1.22 s update
+ * after a small other display changed, and a render after a change to three pane-sized subsets
+ * took 1.9-2.3 s, 0.5 s with this behaviour (load 4-6). In the GUI the panes came 3.0-3.5 s
+ * after a stroke, 1.0-1.6 s with it (PaintingLatencyOrthoCTTooth.xml, load 7-10).
  *
  * Before each render of an Orthographic Slice View (the view proxy's StartEvent, which comes
  * before its update) this behaviour marks every slice representation of the view as newer than
