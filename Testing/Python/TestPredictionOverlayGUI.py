@@ -180,6 +180,75 @@ def close_ortho():
     sys.__stdout__.flush()
 
 
+def _pane_cuts(ortho):
+    """What each 2D pane of the Orthographic Slice View draws, from the client's representations
+    (built-in session): per pane normal (0 x, 1 y, 2 z), the points and point arrays (name ->
+    values) of each visible display's cut there."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
+
+    view = ortho.GetClientSideObject()
+    cuts = {0: [], 1: [], 2: []}
+    for i in range(view.GetNumberOfRepresentations()):
+        rep = view.GetRepresentation(i)
+        # the three 2D panes' representations (modes 0-2; 3, all slices, is the 3D pane's)
+        if not rep.IsA("vtkGeometrySliceRepresentation") or not rep.GetVisibility() or rep.GetMode() > 2:
+            continue
+        data = rep.GetRenderedDataObject(0)
+        blocks = []
+        if data is not None and data.IsA("vtkCompositeDataSet"):
+            it = data.NewIterator()
+            it.InitTraversal()
+            while not it.IsDoneWithTraversal():
+                blocks.append(it.GetCurrentDataObject())
+                it.GoToNextItem()
+        elif data is not None:
+            blocks.append(data)
+        for block in blocks:
+            if block is None or block.GetNumberOfPoints() == 0:
+                continue
+            pd = block.GetPointData()
+            arrays = {pd.GetArrayName(a): vtk_to_numpy(pd.GetArray(a)) for a in range(pd.GetNumberOfArrays())
+                      if pd.GetArray(a) is not None}
+            cuts[rep.GetMode()].append((vtk_to_numpy(block.GetPoints().GetData()), arrays))
+    return cuts
+
+
+def _check_pane_cuts(ortho, whole):
+    """Each 2D pane draws the grey volume and the prediction on the plane of the view's slice
+    position (none of them left at an earlier position: the Orthographic Slice View re-slices
+    only the displays that changed, pqSparseVRUnchangedSlicesBehavior), the prediction's labels
+    those of the forest's whole output there (`whole`, [z, y, x]) where the position is on a
+    voxel plane (between planes the cut interpolates)."""
+    import numpy as np
+    import sparsevr_testing as T
+
+    position = list(ortho.SlicePosition)
+    cuts = _pane_cuts(ortho)
+    compared = 0
+    for axis in range(3):
+        labelled = [c for c in cuts[axis] if "Label" in c[1]]
+        grey = [c for c in cuts[axis] if "Label" not in c[1]]
+        T.check(labelled and grey, "pane %d must draw the grey volume and the prediction: %d and %d cuts"
+                % (axis, len(grey), len(labelled)))
+        for points, arrays in labelled + grey:
+            off = float(np.abs(points[:, axis] - position[axis]).max())
+            T.check(off < 1e-4, "pane %d draws a cut %.3g off the slice position %s (a display left unsliced)"
+                    % (axis, off, position))
+        if abs(position[axis] - round(position[axis])) > 1e-6:
+            continue
+        for points, arrays in labelled:
+            ijk = np.rint(points).astype(int)  # the scene's voxels are 1 apart from the origin
+            expected = whole[ijk[:, 2], ijk[:, 1], ijk[:, 0]]
+            T.check(np.array_equal(arrays["Label"].astype(int), expected),
+                    "pane %d's prediction must be the forest's labels at %s: %d of %d points differ"
+                    % (axis, position, int((arrays["Label"].astype(int) != expected).sum()), len(expected)))
+            compared += len(expected)
+    sys.__stdout__.write("panes' cuts on the slice position %s; %d predicted points equal the forest's labels\n"
+                         % (position, compared))
+    sys.__stdout__.flush()
+
+
 def _quadrant_differences(view, displays):
     """The mean absolute difference (0-255) between the view's image with `displays` shown and
     hidden, in each quarter of the view (the Orthographic Slice View's four panes)."""
@@ -261,6 +330,7 @@ def check_ortho(visible, opacity):
         expected = np.take(whole, range(voi[2 * axis], voi[2 * axis + 1] + 1), axis=2 - axis).ravel()
         T.check(np.array_equal(T.point_array(subset, "Label"), expected),
                 "%s must equal the forest's prediction on that slice" % PANES[axis])
+    _check_pane_cuts(ortho, whole)
     differences = _quadrant_differences(ortho, displays)
     sys.__stdout__.write("orthographic overlay at opacity %s, position %s: mean difference per pane %s\n"
                          % (opacity, position, ["%.1f" % d for d in differences]))
