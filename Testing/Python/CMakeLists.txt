@@ -194,6 +194,7 @@ sparsevr_add_gui_events_test(InterruptedVolumeUpdateGUI InterruptedVolumeUpdate.
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "The 3D view is out of date: a stroke stopped its update"
   "the 3D view is out of date (its update was stopped by a stroke)" "(after 1 update(s) stopped by a stroke)")
 sparsevr_add_gui_events_test(UndoKeyboardGUI UndoKeyboard.xml)
+sparsevr_add_gui_events_test(OrthoCloseUndoGUI OrthoCloseUndo.xml)
 sparsevr_add_gui_events_test(RenameCollisionGUI RenameCollision.xml)
 sparsevr_add_gui_events_test(ClassifyBeforeApplyGUI ClassifyBeforeApply.xml)
 sparsevr_add_gui_events_test(ObliquePaintingGUI PaintObliqueVolume.xml
