@@ -64,11 +64,13 @@ std::array<int, 6> sliceExtent(vtkSMProxy* slice)
 }
 
 // The voxels an Orthographic Slice View's pane at `position` shows along its normal `axis`: the
-// voxel planes before and after the position, and one more on each side (clamped to the volume).
-// The view cuts each display with a plane at its slice position, interpolating between the
-// planes around it; a plane that is a face of the subset cuts nothing: a subset one voxel thick
-// left every pane empty, and one of the two planes around the position left the panes empty
-// whenever the position was on a voxel plane.
+// fewest voxel planes that hold the position strictly inside (clamped to the volume): the two
+// around it, or, on a plane, that plane and its neighbours. The view cuts each display with a
+// plane at its slice position, interpolating between the planes around it; a plane that is a
+// face of the subset cuts nothing: a subset one voxel thick left every pane empty, and the two
+// planes from the one at the position left the panes empty whenever it was on a voxel plane.
+// Each plane more is more voxels for the forest to predict and for the view to slice (four
+// slice representations per subset, each building a point locator over all of its points).
 std::array<int, 6> paneExtent(vtkSMProxy* volume, int port, const double position[3], int axis)
 {
   auto source = vtkSMSourceProxy::SafeDownCast(volume);
@@ -83,11 +85,15 @@ std::array<int, 6> paneExtent(vtkSMProxy* volume, int port, const double positio
   const int count = whole[2 * axis + 1] - whole[2 * axis];
   const double length = bounds[2 * axis + 1] - bounds[2 * axis];
   const double spacing = count > 0 && length > 0 ? length / count : 1.0;
-  const double index = std::floor((position[axis] - bounds[2 * axis]) / spacing);
-  const int below = static_cast<int>(std::max(0.0, std::min(static_cast<double>(count), index)));
+  const double index = (position[axis] - bounds[2 * axis]) / spacing;
+  // on a voxel plane to a millionth of a voxel (positions typed, or stepped a voxel at a time)
+  const bool onPlane = std::abs(index - std::round(index)) < 1e-6;
+  const double first = onPlane ? std::round(index) - 1 : std::floor(index);
+  const double last = onPlane ? std::round(index) + 1 : std::floor(index) + 1;
+  const auto clamp = [count](double i) { return static_cast<int>(std::max(0.0, std::min(static_cast<double>(count), i))); };
   std::array<int, 6> voi{ whole[0], whole[1], whole[2], whole[3], whole[4], whole[5] };
-  voi[2 * axis] = whole[2 * axis] + std::max(0, below - 1);
-  voi[2 * axis + 1] = whole[2 * axis] + std::min(count, below + 2);
+  voi[2 * axis] = whole[2 * axis] + clamp(first);
+  voi[2 * axis + 1] = whole[2 * axis] + clamp(last);
   return voi;
 }
 

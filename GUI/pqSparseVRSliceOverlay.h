@@ -12,8 +12,9 @@
  *
  * Each Orthographic Slice View that shows the volume gets three more subsets, one per 2D pane,
  * kept on the view's SlicePosition (the voxel planes around it along the pane's normal, which the
- * view's cut at that position interpolates, and one more on each side, so that the position is
- * never on a face of the subset), with the same colours, toggle and opacity: each
+ * view's cut at that position interpolates, and, when it is on a plane, the planes on each side of
+ * it, so that the position is never on a face of the subset), with the same colours, toggle and
+ * opacity: each
  * pane asks the forest for its own slice, and the live update draws the panes in its first step
  * with the painted slice. Before, the panes showed the forest's whole output, cut at the slice
  * positions, and so waited for every voxel to be predicted, as the 3D view does. A pane's subset

@@ -286,7 +286,7 @@ def move_ortho(index):
 def check_ortho(visible, opacity):
     """Each 2D pane of the Orthographic Slice View shows the prediction on its own slice: an
     Extract Subset of the forest, the voxel planes around the view's slice position along the
-    pane's normal and one more each side (so the forest predicts only those voxels), coloured by Label through the classes'
+    pane's normal (three when it is on a plane; the forest predicts only those voxels), coloured by Label through the classes'
     colours at the overlay's opacity, equal to the whole volume's prediction there; or nothing
     when hidden. The view shows no whole-volume output of the forest."""
     import numpy as np
@@ -322,9 +322,12 @@ def check_ortho(visible, opacity):
     whole = T.point_array(forest, "Label").reshape(N, N, N)  # [z, y, x]
     position = [int(p // 1) for p in ortho.SlicePosition]  # the scene's voxels are 1 apart from 0
     for axis, subset in enumerate(subsets):
-        # the voxel planes around the position, which the view's cut interpolates, one more each side
+        # the voxel planes around the position, which the view's cut interpolates; on a plane,
+        # that plane and its neighbours (the position never on the subset's face)
         voi = [0, N - 1] * 3
-        voi[2 * axis], voi[2 * axis + 1] = max(0, position[axis] - 1), min(N - 1, position[axis] + 2)
+        p = ortho.SlicePosition[axis]
+        first, last = (round(p) - 1, round(p) + 1) if abs(p - round(p)) < 1e-6 else (position[axis], position[axis] + 1)
+        voi[2 * axis], voi[2 * axis + 1] = max(0, first), min(N - 1, last)
         T.check(list(subset.VOI) == voi, "pane %s must be the slices at the view's position %s: VOI %s"
                 % (PANES[axis], position, list(subset.VOI)))
         expected = np.take(whole, range(voi[2 * axis], voi[2 * axis + 1] + 1), axis=2 - axis).ravel()
