@@ -24,18 +24,14 @@ paraview_plugin_add_dock_window(
   SOURCES sources)
 list(APPEND sparsevr_ui_interfaces ${interfaces})
 list(APPEND sparsevr_ui_sources ${sources})
-paraview_plugin_add_auto_start(
-  CLASS_NAME pqSparseVRAbortBehavior
-  INTERFACES interfaces
-  SOURCES sources)
-list(APPEND sparsevr_ui_interfaces ${interfaces})
-list(APPEND sparsevr_ui_sources ${sources})
-paraview_plugin_add_auto_start(
-  CLASS_NAME pqSparseVRUnchangedSlicesBehavior
-  INTERFACES interfaces
-  SOURCES sources)
-list(APPEND sparsevr_ui_interfaces ${interfaces})
-list(APPEND sparsevr_ui_sources ${sources})
+foreach (behavior IN ITEMS pqSparseVRAbortBehavior pqSparseVRUnchangedSlicesBehavior)
+  paraview_plugin_add_auto_start(
+    CLASS_NAME ${behavior}
+    INTERFACES interfaces
+    SOURCES sources)
+  list(APPEND sparsevr_ui_interfaces ${interfaces})
+  list(APPEND sparsevr_ui_sources ${sources})
+endforeach ()
 paraview_plugin_add_property_widget(
   KIND WIDGET
   TYPE "sparsevr_class_picker"

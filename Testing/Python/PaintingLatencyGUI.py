@@ -21,7 +21,7 @@ import os
 import sys
 
 from TestPaintingGUI import _report, describe, where  # noqa: F401 (the events call them)
-from TestPredictionOverlayGUI import screenshot  # noqa: F401
+from TestPredictionOverlayGUI import open_ortho_beside, screenshot  # noqa: F401
 
 # SPARSEVR_LATENCY_VOLUME names another .vti to time the same session on (e.g. a 256^3 scene
 # written by Testing/Benchmarks/WriteSceneVolume.py); check() then only applies to ct-tooth
@@ -72,20 +72,7 @@ def check():
 def show_ortho():
     """The user opens an Orthographic Slice View beside the classification view (the painted view
     keeps its place and size) and shows the volume in it."""
-    from paraview import simple
-
-    paint = simple.GetActiveView()
-    layout = simple.GetLayout(paint)
-    classification = [v for v in simple.GetViews() if v is not paint and v.GetXMLName() == "RenderView"][0]
-    cell = layout.GetViewLocation(classification)
-    first = layout.SplitVertical(cell, 0.5)
-    layout.AssignView(first, classification)
-    ortho = simple.CreateView("OrthographicSliceView")
-    layout.AssignView(first + 1, ortho)
-    simple.Show(simple.FindSource(VOLUME), ortho)
-    ortho.ResetCamera()
-    simple.Render(ortho)
-    simple.SetActiveView(paint)
+    ortho, _ = open_ortho_beside(VOLUME)
     sys.__stdout__.write("orthographic slice view opened: %s\n" % list(ortho.ViewSize))
     sys.__stdout__.flush()
 

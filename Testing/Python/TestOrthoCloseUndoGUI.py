@@ -10,7 +10,8 @@ printed fails the test (its driver matches ERR| lines)."""
 import sys
 
 from TestPaintingGUI import SLICE, VOLUME_SIZE, _report, open_volume  # noqa: F401 (the events call open_volume)
-from TestPredictionOverlayGUI import _SEEDS, PANES, check, check_ortho, remember_seeds, same_seeds  # noqa: F401
+from TestPredictionOverlayGUI import (  # noqa: F401 (the events call check_ortho and remember_seeds)
+    _SEEDS, PANES, check, check_ortho, open_ortho_beside, remember_seeds, same_seeds)
 
 
 def _ortho():
@@ -22,24 +23,10 @@ def _ortho():
 
 @_report
 def show_ortho():
-    """The user splits the classification view's frame and opens an Orthographic Slice View in
-    the new frame, showing the volume; the painted view stays active. Prints the frame's number
-    (the close button the events press is that frame's)."""
-    from paraview import simple
-
-    paint = simple.GetActiveView()
-    layout = simple.GetLayout(paint)
-    classification = [v for v in simple.GetViews() if v is not paint and v.GetXMLName() == "RenderView"][0]
-    cell = layout.GetViewLocation(classification)
-    first = layout.SplitHorizontal(cell, 0.5)
-    layout.AssignView(first, classification)
-    ortho = simple.CreateView("OrthographicSliceView")
-    layout.AssignView(first + 1, ortho)
-    simple.Show(simple.FindSource("SyntheticScene1"), ortho)
-    ortho.ResetCamera()
-    simple.Render(ortho)
-    simple.SetActiveView(paint)
-    sys.__stdout__.write("orthographic slice view opened in frame %d\n" % layout.GetViewLocation(ortho))
+    """The user opens an Orthographic Slice View in a frame split off the classification view's,
+    showing the volume. Prints the frame's number (the events press that frame's close button)."""
+    _, frame = open_ortho_beside("SyntheticScene1")
+    sys.__stdout__.write("orthographic slice view opened in frame %d\n" % frame)
     sys.__stdout__.flush()
 
 

@@ -158,6 +158,27 @@ def show_ortho():
     simple.Render(ortho)
 
 
+def open_ortho_beside(volume):
+    """An Orthographic Slice View opened in a frame split off the classification view's (the
+    painted view keeps its place, size and activity), showing `volume` (a source's name):
+    what a user does to see the panes while painting. Returns the view and its frame's number."""
+    from paraview import simple
+
+    paint = simple.GetActiveView()
+    layout = simple.GetLayout(paint)
+    classification = [v for v in simple.GetViews() if v is not paint and v.GetXMLName() == "RenderView"][0]
+    cell = layout.GetViewLocation(classification)
+    first = layout.SplitVertical(cell, 0.5)
+    layout.AssignView(first, classification)
+    ortho = simple.CreateView("OrthographicSliceView")
+    layout.AssignView(first + 1, ortho)
+    simple.Show(simple.FindSource(volume), ortho)
+    ortho.ResetCamera()
+    simple.Render(ortho)
+    simple.SetActiveView(paint)
+    return ortho, layout.GetViewLocation(ortho)
+
+
 @_report
 def close_ortho():
     """The user closes the Orthographic Slice View: its panes' subsets leave the pipeline with it
