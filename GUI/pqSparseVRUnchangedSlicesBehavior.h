@@ -9,10 +9,11 @@
  * filter newer (vtkGeometryRepresentation::RequestData marks the filter modified on every run).
  * So a stroke, which changes only the panes' prediction subsets, re-sliced the whole grey volume
  * too: on ct-tooth (1.56 M voxels) four vtkThreeSliceFilter runs, each building a
- * vtkPointLocator over every voxel; in pvbatch they took 1.17 s of the view's 1.22 s update
- * after a small other display changed, and a render after a change to three pane-sized subsets
- * took 1.9-2.3 s, 0.5 s with this behaviour (load 4-6). In the GUI the panes came 3.0-3.5 s
- * after a stroke, 1.0-1.6 s with it (PaintingLatencyOrthoCTTooth.xml, load 7-10).
+ * vtkPointLocator over every voxel. In pvbatch (Testing/Benchmarks/OrthographicSliceReslicing.py,
+ * ct-tooth and three subsets three voxel planes thick, load 4.5-5.2) a render after the subsets
+ * changed took 2.17-2.33 s, 0.56-0.59 s with the slice representations marked current; in the
+ * GUI the panes came 3.0-3.5 s after a stroke, 1.0-1.6 s with this behaviour
+ * (PaintingLatencyOrthoCTTooth.xml, load 7-10).
  *
  * Before each render of an Orthographic Slice View (the view proxy's StartEvent, which comes
  * before its update) this behaviour marks every slice representation of the view as newer than
