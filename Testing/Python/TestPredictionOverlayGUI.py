@@ -158,6 +158,27 @@ def show_ortho():
     simple.Render(ortho)
 
 
+def open_ortho_beside(volume):
+    """An Orthographic Slice View opened in a frame split off the classification view's (the
+    painted view keeps its place, size and activity), showing `volume` (a source's name):
+    what a user does to see the panes while painting. Returns the view and its frame's number."""
+    from paraview import simple
+
+    paint = simple.GetActiveView()
+    layout = simple.GetLayout(paint)
+    classification = [v for v in simple.GetViews() if v is not paint and v.GetXMLName() == "RenderView"][0]
+    cell = layout.GetViewLocation(classification)
+    first = layout.SplitVertical(cell, 0.5)
+    layout.AssignView(first, classification)
+    ortho = simple.CreateView("OrthographicSliceView")
+    layout.AssignView(first + 1, ortho)
+    simple.Show(simple.FindSource(volume), ortho)
+    ortho.ResetCamera()
+    simple.Render(ortho)
+    simple.SetActiveView(paint)
+    return ortho, layout.GetViewLocation(ortho)
+
+
 @_report
 def close_ortho():
     """The user closes the Orthographic Slice View: its panes' subsets leave the pipeline with it
@@ -177,6 +198,75 @@ def close_ortho():
     T.check([name for name, _ in grids] == ["Prediction on the slice"],
             "only the painted slice's subset must stay in the proxy manager: %s" % grids)
     sys.__stdout__.write("orthographic view closed: its panes' subsets deleted\n")
+    sys.__stdout__.flush()
+
+
+def _pane_cuts(ortho):
+    """What each 2D pane of the Orthographic Slice View draws, from the client's representations
+    (built-in session): per pane normal (0 x, 1 y, 2 z), the points and point arrays (name ->
+    values) of each visible display's cut there."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkCompositeDataSet
+
+    view = ortho.GetClientSideObject()
+    cuts = {0: [], 1: [], 2: []}
+    for i in range(view.GetNumberOfRepresentations()):
+        rep = view.GetRepresentation(i)
+        # the three 2D panes' representations (modes 0-2; 3, all slices, is the 3D pane's)
+        if not rep.IsA("vtkGeometrySliceRepresentation") or not rep.GetVisibility() or rep.GetMode() > 2:
+            continue
+        data = rep.GetRenderedDataObject(0)
+        blocks = []
+        if data is not None and data.IsA("vtkCompositeDataSet"):
+            it = data.NewIterator()
+            it.InitTraversal()
+            while not it.IsDoneWithTraversal():
+                blocks.append(it.GetCurrentDataObject())
+                it.GoToNextItem()
+        elif data is not None:
+            blocks.append(data)
+        for block in blocks:
+            if block is None or block.GetNumberOfPoints() == 0:
+                continue
+            pd = block.GetPointData()
+            arrays = {pd.GetArrayName(a): vtk_to_numpy(pd.GetArray(a)) for a in range(pd.GetNumberOfArrays())
+                      if pd.GetArray(a) is not None}
+            cuts[rep.GetMode()].append((vtk_to_numpy(block.GetPoints().GetData()), arrays))
+    return cuts
+
+
+def _check_pane_cuts(ortho, whole):
+    """Each 2D pane draws the grey volume and the prediction on the plane of the view's slice
+    position (none of them left at an earlier position: the Orthographic Slice View re-slices
+    only the displays that changed, pqSparseVRUnchangedSlicesBehavior), the prediction's labels
+    those of the forest's whole output there (`whole`, [z, y, x]) where the position is on a
+    voxel plane (between planes the cut interpolates)."""
+    import numpy as np
+    import sparsevr_testing as T
+
+    position = list(ortho.SlicePosition)
+    cuts = _pane_cuts(ortho)
+    compared = 0
+    for axis in range(3):
+        labelled = [c for c in cuts[axis] if "Label" in c[1]]
+        grey = [c for c in cuts[axis] if "Label" not in c[1]]
+        T.check(labelled and grey, "pane %d must draw the grey volume and the prediction: %d and %d cuts"
+                % (axis, len(grey), len(labelled)))
+        for points, arrays in labelled + grey:
+            off = float(np.abs(points[:, axis] - position[axis]).max())
+            T.check(off < 1e-4, "pane %d draws a cut %.3g off the slice position %s (a display left unsliced)"
+                    % (axis, off, position))
+        if abs(position[axis] - round(position[axis])) > 1e-6:
+            continue
+        for points, arrays in labelled:
+            ijk = np.rint(points).astype(int)  # the scene's voxels are 1 apart from the origin
+            expected = whole[ijk[:, 2], ijk[:, 1], ijk[:, 0]]
+            T.check(np.array_equal(arrays["Label"].astype(int), expected),
+                    "pane %d's prediction must be the forest's labels at %s: %d of %d points differ"
+                    % (axis, position, int((arrays["Label"].astype(int) != expected).sum()), len(expected)))
+            compared += len(expected)
+    sys.__stdout__.write("panes' cuts on the slice position %s; %d predicted points equal the forest's labels\n"
+                         % (position, compared))
     sys.__stdout__.flush()
 
 
@@ -217,7 +307,7 @@ def move_ortho(index):
 def check_ortho(visible, opacity):
     """Each 2D pane of the Orthographic Slice View shows the prediction on its own slice: an
     Extract Subset of the forest, the voxel planes around the view's slice position along the
-    pane's normal and one more each side (so the forest predicts only those voxels), coloured by Label through the classes'
+    pane's normal (three when it is on a plane; the forest predicts only those voxels), coloured by Label through the classes'
     colours at the overlay's opacity, equal to the whole volume's prediction there; or nothing
     when hidden. The view shows no whole-volume output of the forest."""
     import numpy as np
@@ -253,14 +343,18 @@ def check_ortho(visible, opacity):
     whole = T.point_array(forest, "Label").reshape(N, N, N)  # [z, y, x]
     position = [int(p // 1) for p in ortho.SlicePosition]  # the scene's voxels are 1 apart from 0
     for axis, subset in enumerate(subsets):
-        # the voxel planes around the position, which the view's cut interpolates, one more each side
+        # the voxel planes around the position, which the view's cut interpolates; on a plane,
+        # that plane and its neighbours (the position never on the subset's face)
         voi = [0, N - 1] * 3
-        voi[2 * axis], voi[2 * axis + 1] = max(0, position[axis] - 1), min(N - 1, position[axis] + 2)
+        p = ortho.SlicePosition[axis]
+        first, last = (round(p) - 1, round(p) + 1) if abs(p - round(p)) < 1e-6 else (position[axis], position[axis] + 1)
+        voi[2 * axis], voi[2 * axis + 1] = max(0, first), min(N - 1, last)
         T.check(list(subset.VOI) == voi, "pane %s must be the slices at the view's position %s: VOI %s"
                 % (PANES[axis], position, list(subset.VOI)))
         expected = np.take(whole, range(voi[2 * axis], voi[2 * axis + 1] + 1), axis=2 - axis).ravel()
         T.check(np.array_equal(T.point_array(subset, "Label"), expected),
                 "%s must equal the forest's prediction on that slice" % PANES[axis])
+    _check_pane_cuts(ortho, whole)
     differences = _quadrant_differences(ortho, displays)
     sys.__stdout__.write("orthographic overlay at opacity %s, position %s: mean difference per pane %s\n"
                          % (opacity, position, ["%.1f" % d for d in differences]))
