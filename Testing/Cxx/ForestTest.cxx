@@ -1384,6 +1384,19 @@ TEST(Forest, BadSeedsGiveClearErrors)
   EXPECT_NE(errorOf([&] { gatherSeeds(p.codes.data(), p.n, p.F, seeds.data()); }).find("label 256 at voxel 30"), std::string::npos);
 }
 
+// Two SeedSets alike: the same seeds (voxels, labels, per-class counts, codes) and probes.
+void expectSameSeeds(const SeedSet& s, const SeedSet& expected)
+{
+  EXPECT_EQ(s.n, expected.n);
+  EXPECT_EQ(s.voxels, expected.voxels);
+  EXPECT_EQ(s.labels, expected.labels);
+  EXPECT_EQ(s.perClass, expected.perClass);
+  EXPECT_EQ(s.numberOfClasses, expected.numberOfClasses);
+  EXPECT_EQ(s.codes, expected.codes);
+  EXPECT_EQ(s.probeCount, expected.probeCount);
+  EXPECT_EQ(s.probeRows, expected.probeRows);
+}
+
 // The Forest Classifier reads only the box the Seed Editor's strokes changed (LABELED_EXTENT): the
 // seeds found there, in voxel order, with their codes and the probes over the whole volume, are
 // those of the whole scan, and so are its errors (voxels counted over the whole layout).
@@ -1403,14 +1416,7 @@ TEST(Forest, SeedsInALabeledBoxAreTheWholeScans)
   const SeedSet whole = gatherSeeds(p.codes.data(), p.n, p.F, seeds.data(), 200);
   for (const Extent given : { box, Extent(0, 40, -5, 9, 10, 30), layout })
   {
-    const SeedSet inBox = gatherSeedsInBox(p.codes.data(), layout, given, p.F, seeds.data(), 200);
-    EXPECT_EQ(inBox.voxels, whole.voxels);
-    EXPECT_EQ(inBox.labels, whole.labels);
-    EXPECT_EQ(inBox.perClass, whole.perClass);
-    EXPECT_EQ(inBox.codes, whole.codes);
-    EXPECT_EQ(inBox.probeRows, whole.probeRows);
-    EXPECT_EQ(inBox.probeCount, whole.probeCount);
-    EXPECT_EQ(inBox.numberOfClasses, whole.numberOfClasses);
+    expectSameSeeds(gatherSeedsInBox(p.codes.data(), layout, given, p.F, seeds.data(), 200), whole);
   }
   EXPECT_NE(errorOf([&] { gatherSeedsInBox(p.codes.data(), layout, Extent(), p.F, seeds.data()); }).find("labels no voxel"),
     std::string::npos);
@@ -1576,15 +1582,7 @@ void expectWholeVolumeTraining(const TrainingSample& sample, const FeatureQuanti
   ASSERT_TRUE(sample.complete());
   const FeatureQuantiser streamed = sample.quantiser();
   EXPECT_EQ(streamed.edges, q.edges);
-  const SeedSet s = sample.seeds(streamed);
-  EXPECT_EQ(s.n, expected.n);
-  EXPECT_EQ(s.voxels, expected.voxels);
-  EXPECT_EQ(s.labels, expected.labels);
-  EXPECT_EQ(s.perClass, expected.perClass);
-  EXPECT_EQ(s.numberOfClasses, expected.numberOfClasses);
-  EXPECT_EQ(s.codes, expected.codes);
-  EXPECT_EQ(s.probeCount, expected.probeCount);
-  EXPECT_EQ(s.probeRows, expected.probeRows);
+  expectSameSeeds(sample.seeds(streamed), expected);
 }
 
 // The streamed classification on N ranks: every rank adds its part of each z-slab (the part
