@@ -10,7 +10,10 @@
  * volume's grid with one int point array, SeedArrayName (default "Seeds": 0 = not labeled,
  * 1..L = classes), and field data LabelNames (ClassNames), ClassColors (RGB per class),
  * SeedsPerClass (seed voxels of classes 1..L in the output's extent) and SeededClasses (how
- * many classes have seeds). The inputs are never modified.
+ * many classes have seeds). The inputs are never modified. Painted without a Seeds input, the
+ * seeds are zero outside the box the strokes changed: the counts and the array's range are read
+ * from that box only, and the array carries it (vtkSparseVRKeys::LABELED_EXTENT) for the Forest
+ * Classifier to look for the seeds there.
  *
  * Every edit is a property, so undo, state files and scripts replay it: ClassNames (class k+1 is
  * the k-th name), ClassColors (3 values per class; classes without one get the Probabilistic
