@@ -166,7 +166,7 @@ std::string readInputs(vtkForestClassifier* self, vtkImageData* input, vtkImageD
   {
     in.seedArray = ints;
     in.seedLabels = ints->GetPointer(0);
-    int box[6];
+    int box[6] = { 0, -1, 0, -1, 0, -1 };
     in.labeledBoxKnown = vtkSparseVRKeys::GetLabeledExtent(ints, box);
     in.labeledBox = sparsevr::Extent::fromArray(box);
     return std::string();
