@@ -201,18 +201,23 @@ sparsevr::Extent streamTarget(const sparsevr::Extent& whole, vtkInformation* out
   return asked.empty() ? whole : asked;
 }
 
-// This rank's output piece on N ranks: the piece of the whole volume VTK's extent translator
-// gives it (BLOCK mode, no ghost levels), as a source splits a request for the whole volume, so
-// that the streamed output pieces are the whole-volume path's.
-sparsevr::Extent rankPiece(const sparsevr::Extent& whole, vtkInformation* outInfo)
+// Piece `piece` of `pieces` of the whole volume as VTK's extent translator makes it (BLOCK
+// mode, no ghost levels), as a source splits a request for the whole volume, so that the
+// streamed output pieces are the whole-volume path's.
+sparsevr::Extent translatorPiece(const sparsevr::Extent& whole, int piece, int pieces)
 {
   vtkNew<vtkExtentTranslator> translator;
-  int wholeExtent[6], piece[6];
+  int wholeExtent[6], extent[6];
   std::copy(whole.e.begin(), whole.e.end(), wholeExtent);
-  translator->PieceToExtentThreadSafe(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 0, wholeExtent, piece,
-    vtkExtentTranslator::BLOCK_MODE, 0);
-  return sparsevr::Extent::fromArray(piece);
+  translator->PieceToExtentThreadSafe(piece, pieces, 0, wholeExtent, extent, vtkExtentTranslator::BLOCK_MODE, 0);
+  return sparsevr::Extent::fromArray(extent);
+}
+
+// This rank's output piece on N ranks.
+sparsevr::Extent rankPiece(const sparsevr::Extent& whole, vtkInformation* outInfo)
+{
+  return translatorPiece(whole, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
 }
 
 // StreamPlanes for StreamVoxels 0 on N ranks, with the notice when it streams.
@@ -222,7 +227,7 @@ int streamPlanesOnRanks(const sparsevr::Extent& whole, double perVoxel, vtkInfor
   // Collective (every rank plans a stream at the same request): each rank's share of the
   // whole-volume path is its piece's features, codes and classification arrays; when that does
   // not fit on some rank, every rank streams, in slabs as thick as the tightest rank allows. A
-  // rank holds its part of each slab, about 1/N of it, beside its piece's arrays.
+  // rank holds a slab of its own piece beside its piece's arrays.
   const auto comm = vtkSparseVRParallel::ForRequest(outInfo);
   const sparsevr::Extent piece = rankPiece(whole, outInfo);
   const bool wholeBytes = vtkForestHelpers::UsesBytes(precision, true);
@@ -237,21 +242,40 @@ int streamPlanesOnRanks(const sparsevr::Extent& whole, double perVoxel, vtkInfor
     return 0;
   }
   vtkForestStreamBudget budget;
-  budget.featureBytesPerVoxel = perVoxel * 1.25 / static_cast<double>(comm->size());
+  budget.featureBytesPerVoxel = perVoxel * 1.25;
   budget.available = available;
   budget.wholeBytes = need;
-  budget = vtkForestStream::WithPrecision(budget, precision, whole, piece, 8);
-  const int planes = static_cast<int>(
-    comm->allReduceMin(static_cast<double>(std::max(1, vtkForestStream::AutomaticPlanes(budget, whole, piece, 8)))));
+  budget = vtkForestStream::WithPrecision(budget, precision, piece, piece, 8);
+  const int planes = static_cast<int>(comm->allReduceMin(
+    static_cast<double>(piece.empty() ? whole.dim(2) : std::max(1, vtkForestStream::AutomaticPlanes(budget, piece, piece, 8)))));
+  const int slabs = static_cast<int>(comm->allReduceMax(static_cast<double>((piece.dim(2) + planes - 1) / planes)));
   std::ostringstream notice;
   notice << "Each rank's piece of the whole volume's features, their codes and the classification needs up to "
          << sparsevr::formatBytes(mostNeeded) << " but as little as " << sparsevr::formatBytes(leastAvailable)
          << " is available on some rank: the Forest Classifier streams them on " << comm->size()
-         << " ranks in z-slabs of " << planes << " planes (" << (whole.dim(2) + planes - 1) / planes
-         << " slabs, chosen by StreamVoxels 0 for up to 8 classes; each rank computes its part of every slab; -1 reads "
-            "each rank's piece whole).";
+         << " ranks in z-slabs of " << planes << " planes (up to " << slabs
+         << " slabs of its own piece on each rank, chosen by StreamVoxels 0 for up to 8 classes; -1 reads each rank's "
+            "piece whole).";
   noticeText = notice.str();
   return planes;
+}
+
+// On N ranks a stream asks its inputs as one process does (piece 0 of 1, no ghost levels).
+void askAsOneProcess(vtkInformation* inInfo)
+{
+  if (inInfo)
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+}
+
+// True when `held` was computed for a request as one process's (askAsOneProcess).
+bool heldOneProcessSlab(vtkImageData* held)
+{
+  return held && held->GetNumberOfPoints() > 0 &&
+    held->GetInformation()->Get(vtkDataObject::DATA_NUMBER_OF_PIECES()) == 1;
 }
 
 } // namespace
@@ -365,11 +389,12 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
     return 0;
   }
   const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
-  // (codes are not kept on N ranks: each rank would hold the whole volume's)
+  // (codes are not kept on N ranks)
   this->StreamCodesBudget = this->KeepStreamedCodes && !ranks ? -1.0 : 0.0;
   if (this->StreamVoxels > 0)
   {
-    return vtkForestStream::PlanesFor(whole, 1.0, static_cast<double>(this->StreamVoxels));
+    // (on N ranks slabs of StreamVoxels voxels of each rank's own piece)
+    return vtkForestStream::PlanesFor(ranks ? rankPiece(whole, outInfo) : whole, 1.0, static_cast<double>(this->StreamVoxels));
   }
   double perVoxel = 0.0;
   if (!vtkSparseVRKeys::GetExtentBytesPerVoxel(featuresInfo, perVoxel))
@@ -447,6 +472,7 @@ int vtkForestClassifier::RequestUpdateExtent(
     this->Stream->Stop();
   }
   this->RunningStreamKey = streamKey;
+  const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
   if (!this->Stream->Running())
   {
     const int planes = this->StreamPlanes(featuresInfo, outInfo);
@@ -465,25 +491,42 @@ int vtkForestClassifier::RequestUpdateExtent(
       featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
       return 1;
     }
-    const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
     const sparsevr::Extent target = ranks ? rankPiece(whole, outInfo) : streamTarget(whole, outInfo);
     vtkImageData* held = vtkImageData::SafeDownCast(featuresInfo->Get(vtkDataObject::DATA_OBJECT()));
     sparsevr::Extent heldExtent;
-    if (held && ranks)
-    {
-      // on N ranks every step must execute the producer on every rank (vtkForestStream): the
-      // plan step too, whatever each rank holds
-      this->ReleaseStreamedInputs();
-    }
-    else if (held && held->GetNumberOfPoints() > 0)
+    if (held && held->GetNumberOfPoints() > 0)
     {
       heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
     }
+    if (ranks && !(heldOneProcessSlab(held) && target.contains(heldExtent) && heldExtent.dim(2) <= planes))
+    {
+      // on N ranks only a slab of this rank's piece that an earlier stream asked for (a piece
+      // of N the whole-volume path asked would be computed again, whole, as one process's)
+      heldExtent = sparsevr::Extent();
+    }
+    std::vector<sparsevr::Extent> pieces;
+    const int count = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+    for (int piece = 0; ranks && piece < count; ++piece)
+    {
+      pieces.push_back(translatorPiece(whole, piece, count));
+    }
     this->Stream->Start(target, whole, planes, heldExtent, this->StreamCodesBudget,
-      this->AutomaticStream ? this->StreamBudget.get() : nullptr, ranks);
+      this->AutomaticStream ? this->StreamBudget.get() : nullptr, pieces,
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()));
   }
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), this->Stream->InputExtent().e.data(), 6);
   featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  if (ranks)
+  {
+    // On N ranks each rank asks for the slabs of its own piece, and for the seeds whole, as one
+    // process does (vtkForestStream): the filters above then compute each rank's request on
+    // that rank alone, and execute only for what it does not hold. Asked as piece r of N, a
+    // source or reader splits every request over the ranks (CAN_PRODUCE_SUB_EXTENT), so that
+    // every rank had to ask for the same slab, every filter above had to run its collectives
+    // at every step, and a source that held its part on one rank only left the others waiting.
+    askAsOneProcess(featuresInfo);
+    askAsOneProcess(seedsInfo);
+  }
   return 1;
 }
 
@@ -493,56 +536,6 @@ vtkMTimeType vtkForestClassifier::FeaturesKey()
   return producer ? producer->GetPipelineMTime() : 0;
 }
 
-
-void vtkForestClassifier::ReleaseStreamedInputs()
-{
-  // The features input's data and, upstream, that of every producer that computes what it is
-  // asked (it publishes its bytes per voxel) or splits the request over the ranks
-  // (CAN_PRODUCE_SUB_EXTENT, as sources and readers do). Released, each executes again at the
-  // next step on every rank, with pieces made for that step's request: a source asked for an
-  // extent its previous pieces held did not execute on that rank alone (64^3, the default bank,
-  // slabs of 8 planes on 2 ranks), and the bank above it combined pieces of two requests (its
-  // ghost-layer exchange crashed). Producers that compute the whole volume whatever they are
-  // asked (Hierarchical CSC Features) keep their output: they do not execute again anyway.
-  std::vector<vtkExecutive*> pending;
-  if (this->GetNumberOfInputConnections(0) > 0)
-  {
-    pending.push_back(this->GetInputExecutive(0, 0));
-    if (vtkDataObject* data = this->GetInputDataObject(0, 0))
-    {
-      data->ReleaseData();
-    }
-  }
-  std::vector<vtkExecutive*> seen;
-  while (!pending.empty())
-  {
-    vtkExecutive* executive = pending.back();
-    pending.pop_back();
-    if (!executive || std::find(seen.begin(), seen.end(), executive) != seen.end())
-    {
-      continue;
-    }
-    seen.push_back(executive);
-    for (int port = 0; port < executive->GetNumberOfOutputPorts(); ++port)
-    {
-      vtkInformation* info = executive->GetOutputInformation(port);
-      double perVoxel = 0.0;
-      vtkDataObject* data = info ? info->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
-      if (data && (info->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) || vtkSparseVRKeys::GetExtentBytesPerVoxel(info, perVoxel)))
-      {
-        data->ReleaseData();
-      }
-    }
-    vtkAlgorithm* algorithm = executive->GetAlgorithm();
-    for (int port = 0; algorithm && port < algorithm->GetNumberOfInputPorts(); ++port)
-    {
-      for (int c = 0; c < algorithm->GetNumberOfInputConnections(port); ++c)
-      {
-        pending.push_back(algorithm->GetInputExecutive(port, c));
-      }
-    }
-  }
-}
 
 std::string vtkForestClassifier::StreamKey(vtkInformation* outInfo)
 {

@@ -131,8 +131,9 @@ public:
   /// asked for); a positive value streams in slabs of at most that many voxels
   /// (at least one z plane); -1 never streams. Streaming gives the labels and probabilities of the
   /// whole-volume path bit for bit; its output holds the classification arrays only (not the
-  /// input's arrays), on the requested extent. On several MPI ranks every rank streams its part
-  /// of the same slabs (vtkForestStream); 0 streams when some rank's piece would not fit.
+  /// input's arrays), on the requested extent. On several MPI ranks every rank streams the slabs
+  /// of its own piece, of at most that many voxels each (vtkForestStream); 0 streams when some
+  /// rank's piece would not fit.
   vtkSetMacro(StreamVoxels, vtkIdType);
   vtkGetMacro(StreamVoxels, vtkIdType);
   ///@}
@@ -175,9 +176,6 @@ protected:
   /// RequestStreamedData on N ranks (collective: vtkForestStream::ExecuteRanks).
   int RequestStreamedDataOnRanks(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector);
-  /// On N ranks: releases the data of the features input and of the producers above it that
-  /// compute what they are asked, so that each stream step executes them on every rank.
-  void ReleaseStreamedInputs();
   /// The features' identity for a stream: anything modified above the features input.
   vtkMTimeType FeaturesKey();
   /// What a running stream was started for (the features' pipeline time, this filter's time,

@@ -10,6 +10,7 @@
 #include "vtkPointData.h"
 #include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
+#include "vtkNew.h"
 
 #include "common/ClassNames.h"
 #include "common/Errors.h"
@@ -82,6 +83,65 @@ void encodeBox(const sparsevr::forest::FeatureQuantiser& q, const vtkForestHelpe
     }
 }
 
+// Runs `work`, this rank's own part of a step on N ranks, and returns the error it raised:
+// every rank must reach the step's next collective whatever its own work gave.
+template <typename Work>
+std::string localError(Work&& work)
+{
+  try
+  {
+    work();
+  }
+  catch (const sparsevr::InputError& e)
+  {
+    return e.what();
+  }
+  return std::string();
+}
+
+
+// The box of the voxels rank `r` owns (PieceLayout's rule: the lowest rank whose piece holds
+// them): its piece without the layers it shares with lower ranks' pieces (the extent
+// translator's pieces share a layer of points on each inner face). False when they form no box.
+bool ownedBox(const std::vector<sparsevr::Extent>& pieces, int r, sparsevr::Extent& box)
+{
+  box = pieces[static_cast<std::size_t>(r)];
+  for (bool cut = true; cut && !box.empty();)
+  {
+    cut = false;
+    for (int q = 0; q < r && !cut; ++q)
+    {
+      const sparsevr::Extent shared = box.intersect(pieces[static_cast<std::size_t>(q)]);
+      for (int a = 0; a < 3 && !cut && !shared.empty(); ++a)
+      {
+        // a layer across the whole box along axis a, on one of its faces
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        if (shared.dim(b) != box.dim(b) || shared.dim(c) != box.dim(c))
+        {
+          continue;
+        }
+        if (shared.lo(a) == box.lo(a))
+        {
+          box.e[2 * a] = shared.hi(a) + 1;
+          cut = true;
+        }
+        else if (shared.hi(a) == box.hi(a))
+        {
+          box.e[2 * a + 1] = shared.lo(a) - 1;
+          cut = true;
+        }
+      }
+    }
+  }
+  for (int q = 0; q < r; ++q)
+  {
+    if (!box.intersect(pieces[static_cast<std::size_t>(q)]).empty())
+    {
+      return false;
+    }
+  }
+  return true;
+}
 
 } // namespace
 
@@ -154,7 +214,8 @@ std::string vtkForestStream::MemoryRefusal(const Budget& budget, const sparsevr:
 }
 
 void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes,
-  const sparsevr::Extent& held, double codesBudget, const Budget* automatic, bool ranks)
+  const sparsevr::Extent& held, double codesBudget, const Budget* automatic, const std::vector<sparsevr::Extent>& pieces,
+  int rank)
 {
   this->Automatic = automatic != nullptr;
   this->AutomaticBudget = automatic ? *automatic : Budget();
@@ -164,9 +225,23 @@ void vtkForestStream::Start(const sparsevr::Extent& target, const sparsevr::Exte
   this->Planes = std::max(1, planes);
   this->Held = held.intersect(whole);
   this->TrainSlabs.clear();
-  // (on N ranks the slabs of the whole volume, asked alike of every rank)
-  this->PredictSlabs = slabsOf(ranks ? whole : target, this->Planes);
+  // (N ranks) the boxes each rank owns when they all are boxes, else every rank's whole piece
+  this->Pieces = pieces;
+  this->StreamedBoxes = pieces;
+  for (int r = 0; r < static_cast<int>(pieces.size()); ++r)
+  {
+    if (!ownedBox(pieces, r, this->StreamedBoxes[static_cast<std::size_t>(r)]))
+    {
+      this->StreamedBoxes = pieces;
+      break;
+    }
+  }
+  this->Streamed = pieces.empty() ? target : this->StreamedBoxes[static_cast<std::size_t>(rank)];
+  this->SharedCodes.assign(pieces.size(), {});
+  this->PredictSlabs = this->Streamed.empty() ? std::vector<sparsevr::Extent>() : slabsOf(this->Streamed, this->Planes);
   this->Next = 0;
+  this->LastAsked = sparsevr::Extent();
+  this->PhaseSteps = this->PhaseStepsTaken = 0;
   this->StepsDone = 0.0;
   this->Step = Steps::Plan;
   this->Reuse = std::make_unique<sparsevr::HugePageReuse>();
@@ -181,11 +256,14 @@ sparsevr::Extent vtkForestStream::InputExtent() const
   {
     case Steps::Plan:
       // what the input holds already (nothing is computed for it), else the first slab to predict
-      return this->Held.empty() ? this->PredictSlabs.front() : this->Held;
+      // (on N ranks a rank with an empty piece asks for nothing)
+      return !this->Held.empty() ? this->Held
+        : this->PredictSlabs.empty() ? this->Streamed
+                                     : this->PredictSlabs.front();
     case Steps::Train:
-      return this->TrainSlabs[this->Next];
+      return this->Next < this->TrainSlabs.size() ? this->TrainSlabs[this->Next] : this->LastAsked;
     case Steps::Predict:
-      return this->PredictSlabs[this->Next];
+      return this->Next < this->PredictSlabs.size() ? this->PredictSlabs[this->Next] : this->LastAsked;
     default:
       return this->Target;
   }
@@ -194,10 +272,9 @@ sparsevr::Extent vtkForestStream::InputExtent() const
 void vtkForestStream::Stop()
 {
   this->Step = Steps::Idle;
+  this->SharedCodes.clear();
   this->Out = vtkForestHelpers::Prediction();
   this->Reuse.reset();
-  this->Geometry = nullptr;
-  this->Covered = std::vector<std::uint8_t>();
 }
 
 void vtkForestStream::Release()
@@ -505,6 +582,15 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
     codes = buffer.data();
   }
   encodeBox(q, in, data, slab, codes);
+  for (std::size_t r = 0; r < this->SharedCodes.size(); ++r)
+  {
+    // (N ranks) the voxels of this slab that another rank's piece holds but does not stream
+    const sparsevr::Extent part = this->Pieces[r].intersect(slab);
+    if (!part.empty() && !this->StreamedBoxes[r].contains(part))
+    {
+      this->SharedCodes[r].emplace_back(part, vtkForestHelpers::CodesOf(codes, slab, part, F));
+    }
+  }
   if (keep)
   {
     for (int k = slab.lo(2); k <= slab.hi(2); ++k)
@@ -518,14 +604,74 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
   this->PredictCodes(codes, slab);
 }
 
-void vtkForestStream::PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& slab)
+void vtkForestStream::PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& box)
 {
+  // in runs as long as the box is contiguous in Target: one call for slabs as wide as Target,
+  // else one per plane or row (a rank's owned box inside its piece)
   const auto start = std::chrono::steady_clock::now();
-  const sparsevr::forest::PredictionOutput out =
-    this->Out.Output(this->Target.index(slab.lo(0), slab.lo(1), slab.lo(2)));
-  sparsevr::forest::predict(*this->Model, codes, slab.count(), out);
+  const std::size_t F = this->FeatureNames.size();
+  const bool rows = box.dim(0) != this->Target.dim(0);
+  const bool planes = !rows && box.dim(1) != this->Target.dim(1);
+  const std::size_t run = rows ? static_cast<std::size_t>(box.dim(0))
+    : planes ? static_cast<std::size_t>(box.dim(0)) * static_cast<std::size_t>(box.dim(1))
+             : box.count();
+  for (std::size_t o = 0; o < box.count(); o += run)
+  {
+    const std::size_t row = o / static_cast<std::size_t>(box.dim(0));
+    const int j = box.lo(1) + static_cast<int>(row % static_cast<std::size_t>(box.dim(1)));
+    const int k = box.lo(2) + static_cast<int>(row / static_cast<std::size_t>(box.dim(1)));
+    sparsevr::forest::predict(*this->Model, codes + o * F, run, this->Out.Output(this->Target.index(box.lo(0), j, k)));
+  }
   this->PredictSeconds += secondsSince(start);
   this->Recomputed[2] = 1;
+}
+
+std::string vtkForestStream::ExchangeSharedCodes(sparsevr::Communicator& comm)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::pair<sparsevr::Extent, std::vector<std::uint8_t>>> received;
+  const int tag = 7301;
+  sparsevr::exchangeWithEveryRank(
+    comm,
+    [&](int other) {
+      sparsevr::ByteWriter out;
+      out.put(static_cast<std::uint64_t>(this->SharedCodes[static_cast<std::size_t>(other)].size()));
+      for (const auto& part : this->SharedCodes[static_cast<std::size_t>(other)])
+      {
+        out.put(part.first).putVector(part.second);
+      }
+      const std::string bytes = out.take();
+      const std::uint64_t size = bytes.size();
+      comm.send(&size, sizeof(size), other, tag);
+      comm.send(bytes.data(), bytes.size(), other, tag + 1);
+    },
+    [&](int other) {
+      std::uint64_t size = 0;
+      comm.receive(&size, sizeof(size), other, tag);
+      std::string bytes(static_cast<std::size_t>(size), '\0');
+      comm.receive(&bytes[0], bytes.size(), other, tag + 1);
+      sparsevr::ByteReader in(bytes);
+      for (std::uint64_t n = in.get<std::uint64_t>(); n > 0; --n)
+      {
+        const sparsevr::Extent part = in.get<sparsevr::Extent>();
+        received.emplace_back(part, in.getVector<std::uint8_t>());
+      }
+    });
+  this->SharedCodes.assign(this->SharedCodes.size(), {});
+  std::size_t predicted = this->Streamed.count();
+  for (const auto& part : received)
+  {
+    this->PredictCodes(part.second.data(), part.first);
+    predicted += part.first.count();
+  }
+  this->PredictSeconds += secondsSince(start);
+  if (predicted != this->Target.count())
+  {
+    return "The Forest Classifier predicted " + std::to_string(predicted) + " voxels of this rank's piece of " +
+      std::to_string(this->Target.count()) + ": its streamed box and the shared voxels other ranks sent do not tile "
+      "it; the stream stops.";
+  }
+  return std::string();
 }
 
 void vtkForestStream::Finish(vtkImageData* geometry, vtkImageData* seeds, vtkImageData* output)
@@ -548,7 +694,6 @@ void vtkForestStream::Finish(vtkImageData* geometry, vtkImageData* seeds, vtkIma
   this->Out = vtkForestHelpers::Prediction();
   this->Step = Steps::Idle;
   this->Reuse.reset();
-  this->Geometry = nullptr;
 }
 
 bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
@@ -595,26 +740,18 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
   }
   // every slab the features input holds now, then ask for the next
   const sparsevr::Extent data = features ? sparsevr::Extent::fromArray(features->GetExtent()) : sparsevr::Extent();
-  vtkForestHelpers::Features columns;
-  bool haveColumns = false;
+  bool added = false;
   while (true)
   {
     self->CheckStreamAbort(this->StepsDone / total);
     if (this->Step == Steps::Train)
     {
-      if (!haveColumns && !data.empty() && this->Sample && !this->FromKeptCodes)
+      if (!added && !data.empty() && this->Sample && !this->FromKeptCodes)
       {
-        if (!vtkForestHelpers::CollectFeatures(features, this->FeatureNames, columns, error))
-        {
-          this->Stop();
-          return false;
-        }
-        haveColumns = true;
-      }
-      if (haveColumns)
-      {
-        // whatever this data holds of the sample (the plan step's data included)
-        this->Sample->add(columns.columns, data);
+        // whatever this data holds of the sample (the plan step's data included); an error is
+        // thrown (the caller stops the stream)
+        this->AddToSample(features);
+        added = true;
       }
       while (this->Next < this->TrainSlabs.size() && !this->Sample->wants(this->TrainSlabs[this->Next]))
       {
@@ -739,135 +876,70 @@ std::string vtkForestStream::GatherSeeds(vtkForestClassifier* self, vtkImageData
   return error;
 }
 
-void vtkForestStream::PlanSlabsRanks(sparsevr::Communicator& comm)
+void vtkForestStream::AddToSample(vtkImageData* features)
 {
-  // trained already on every rank (the same features, seeds and parameters), or trained anew;
-  // the slabs to read are rank 0's (its sample holds every value the last training gathered)
+  vtkForestHelpers::Features columns;
+  std::string error;
+  if (!vtkForestHelpers::CollectFeatures(features, this->FeatureNames, columns, error))
+  {
+    throw sparsevr::InputError(error);
+  }
+  this->Sample->add(columns.columns, sparsevr::Extent::fromArray(features->GetExtent()));
+}
+
+std::string vtkForestStream::PlanSlabsRanks(vtkImageData* features, sparsevr::Communicator& comm)
+{
+  // trained already on every rank (the same features, seeds and parameters), or trained anew
+  // from the slabs of each rank's own piece that its sample still needs (each rank's sample
+  // holds the values its piece gave earlier streams; rank 0's also those it gathered)
   if (!comm.allTrue(this->Model != nullptr))
   {
     this->Model.reset();
   }
-  sparsevr::ByteWriter out;
-  std::vector<std::uint64_t> wanted;
-  for (std::size_t s = 0; comm.rank() == 0 && !this->Model && s < this->PredictSlabs.size(); ++s)
-  {
-    if (this->Sample->wants(this->PredictSlabs[s]))
-    {
-      wanted.push_back(s);
-    }
-  }
-  std::string bytes = out.putVector(wanted).take();
-  comm.broadcast(bytes, 0);
-  sparsevr::ByteReader in(bytes);
   this->TrainSlabs.clear();
-  for (std::uint64_t s : in.getVector<std::uint64_t>())
-  {
-    this->TrainSlabs.push_back(this->PredictSlabs[static_cast<std::size_t>(s)]);
-  }
-  // every rank's output piece, for the exchange of codes
-  sparsevr::ByteWriter mine;
-  mine.put(this->Target);
-  this->Pieces.clear();
-  for (const std::string& piece : comm.allGather(mine.take()))
-  {
-    sparsevr::ByteReader read(piece);
-    this->Pieces.push_back(read.get<sparsevr::Extent>());
-  }
-}
-
-void vtkForestStream::PredictBox(const std::uint8_t* codes, const sparsevr::Extent& box)
-{
-  // in runs as long as the box is contiguous in the output piece (one call per box or plane)
-  const std::size_t F = this->FeatureNames.size();
-  const bool rows = box.dim(0) != this->Target.dim(0);
-  const bool planes = !rows && box.dim(1) != this->Target.dim(1);
-  std::size_t o = 0;
-  for (int k = box.lo(2); k <= box.hi(2); ++k)
-    for (int j = box.lo(1); j <= box.hi(1); ++j)
+  const std::string error = localError([&]() {
+    if (!this->Model && this->Sample && !this->FromKeptCodes)
     {
-      if ((!rows && j != box.lo(1)) || (!rows && !planes && k != box.lo(2)))
+      if (features && features->GetNumberOfPoints() > 0)
       {
-        continue;
+        this->AddToSample(features); // (the plan step's slab)
       }
-      const std::size_t n = rows ? static_cast<std::size_t>(box.dim(0))
-        : planes ? static_cast<std::size_t>(box.dim(0)) * static_cast<std::size_t>(box.dim(1))
-                 : box.count();
-      const std::size_t at = this->Target.index(box.lo(0), j, k);
-      sparsevr::forest::predict(*this->Model, codes + o * F, n, this->Out.Output(at));
-      std::fill_n(this->Covered.begin() + static_cast<std::ptrdiff_t>(at), n, 1);
-      o += n;
-    }
-}
-
-void vtkForestStream::PredictOnRanks(vtkImageData* features, const sparsevr::Extent& data, sparsevr::Communicator& comm,
-  std::string& error)
-{
-  // this rank's part of the slab coded, each rank's share of it (its output piece) sent there,
-  // and the shares the others send predicted into this rank's piece
-  const auto start = std::chrono::steady_clock::now();
-  const std::size_t F = this->FeatureNames.size();
-  std::vector<std::uint8_t> codes;
-  if (!data.empty() && error.empty())
-  {
-    vtkForestHelpers::Features in;
-    if (vtkForestHelpers::CollectFeatures(features, this->FeatureNames, in, error))
-    {
-      codes.resize(data.count() * F);
-      try
+      for (const sparsevr::Extent& slab : this->PredictSlabs)
       {
-        encodeBox(this->Model->quantiser, in, sparsevr::Extent::fromArray(features->GetExtent()), data, codes.data());
-      }
-      catch (const sparsevr::InputError& e)
-      {
-        error = e.what();
-        codes.clear();
+        if (this->Sample->wants(slab))
+        {
+          this->TrainSlabs.push_back(slab);
+        }
       }
     }
-  }
-  const bool have = !codes.empty();
-  const int me = comm.rank();
-  auto shareOf = [&](int rank) {
-    return have ? this->Pieces[static_cast<std::size_t>(rank)].intersect(data) : sparsevr::Extent();
-  };
-  std::vector<std::pair<sparsevr::Extent, std::vector<std::uint8_t>>> received;
-  const int tag = 7301;
-  sparsevr::exchangeWithEveryRank(
-    comm,
-    [&](int other) {
-      const sparsevr::Extent share = shareOf(other);
-      const std::vector<std::uint8_t> part =
-        share.empty() ? std::vector<std::uint8_t>() : vtkForestHelpers::CodesOf(codes.data(), data, share, F);
-      const std::uint64_t bytes = part.size();
-      comm.send(share.e.data(), sizeof(int) * 6, other, tag);
-      comm.send(&bytes, sizeof(bytes), other, tag + 1);
-      if (bytes > 0)
-      {
-        comm.send(part.data(), part.size(), other, tag + 2);
-      }
-    },
-    [&](int other) {
-      sparsevr::Extent share;
-      std::uint64_t bytes = 0;
-      comm.receive(share.e.data(), sizeof(int) * 6, other, tag);
-      comm.receive(&bytes, sizeof(bytes), other, tag + 1);
-      std::vector<std::uint8_t> part(static_cast<std::size_t>(bytes));
-      if (bytes > 0)
-      {
-        comm.receive(part.data(), part.size(), other, tag + 2);
-        received.emplace_back(share, std::move(part));
-      }
-    });
-  const sparsevr::Extent own = shareOf(me);
-  if (!own.empty())
-  {
-    this->PredictBox(vtkForestHelpers::CodesOf(codes.data(), data, own, F).data(), own);
-  }
-  for (const auto& share : received)
-  {
-    this->PredictBox(share.second.data(), share.first);
-  }
-  this->Recomputed[2] = 1;
-  this->PredictSeconds += secondsSince(start);
+  });
+  this->PhaseSteps = static_cast<std::size_t>(comm.allReduceMax(static_cast<double>(this->TrainSlabs.size())));
+  this->PhaseStepsTaken = 0;
+  return error;
+}
+
+std::string vtkForestStream::StartPredictingRanks(vtkImageData* features, sparsevr::Communicator& comm)
+{
+  this->Step = Steps::Predict;
+  this->Next = 0;
+  // the slab this rank holds now first (the last one read for training, or the plan step's):
+  // predicted in this step, not computed again at the end of the pass
+  const sparsevr::Extent data = features && features->GetNumberOfPoints() > 0
+    ? sparsevr::Extent::fromArray(features->GetExtent())
+    : sparsevr::Extent();
+  auto held = [&data](const sparsevr::Extent& slab) { return !data.empty() && data.contains(slab); };
+  std::stable_partition(this->PredictSlabs.begin(), this->PredictSlabs.end(), held);
+  const std::string error = localError([&]() {
+    for (; this->Next < this->PredictSlabs.size() && held(this->PredictSlabs[this->Next]); ++this->Next)
+    {
+      this->Predict(features, this->PredictSlabs[this->Next]);
+      this->StepsDone += 1.0;
+    }
+  });
+  this->PhaseSteps =
+    static_cast<std::size_t>(comm.allReduceMax(static_cast<double>(this->PredictSlabs.size() - this->Next)));
+  this->PhaseStepsTaken = 0;
+  return error;
 }
 
 void vtkForestStream::TrainRanks(vtkForestClassifier* self, sparsevr::Communicator& comm)
@@ -899,20 +971,21 @@ int vtkForestStream::ExecuteRanks(vtkForestClassifier* self, vtkImageData* featu
   vtkImageData* seeds, vtkInformation* seedsInfo, vtkImageData* output, vtkInformation* outputInfo,
   std::uint64_t featuresKey, sparsevr::Communicator& comm)
 {
-  // Every rank asks for the same slab of the volume at every step and gets its part of it (the
-  // pieces VTK's extent translator makes of the request above); every rank runs every
-  // collective below in the same order, and what a rank finds wrong is agreed at the next one,
-  // so that no rank waits for another that gave up.
-  const bool plan = this->Step == Steps::Plan;
+  // Every rank runs every collective below in the same order whatever its own work gave (that
+  // work's errors are caught and agreed at the next Agree), so that no rank waits for another
+  // that gave up; a rank whose slabs ran out in a phase asks again for what it holds.
+  const Steps phase = this->Step;
   const sparsevr::Extent asked = this->InputExtent();
-  const sparsevr::Extent data = features && features->GetNumberOfPoints() > 0
-    ? sparsevr::Extent::fromArray(features->GetExtent()).intersect(asked)
-    : sparsevr::Extent();
+  const bool slab = phase == Steps::Plan ? !asked.empty()
+    : phase == Steps::Train             ? this->Next < this->TrainSlabs.size()
+                                        : this->Next < this->PredictSlabs.size();
+  const double total = 1.0 + static_cast<double>(this->PredictSlabs.size() + this->TrainSlabs.size());
+  self->UpdateProgress(this->StepsDone / total);
   std::string error;
-  if (plan)
+  if (phase == Steps::Plan)
   {
-    // the seeds, the feature names and the class names of every rank (a rank may be given no
-    // part of the first slab)
+    // the seeds, the feature names and the class names of every rank (a rank with an empty
+    // piece has no features)
     error = this->GatherSeeds(self, seeds, comm);
     this->FeatureNames = vtkSparseVRParallel::FirstNonEmpty(comm, FeatureNamesOf(self, features));
     this->GivenClassNames = vtkSparseVRParallel::FirstNonEmpty(
@@ -924,13 +997,17 @@ int vtkForestStream::ExecuteRanks(vtkForestClassifier* self, vtkImageData* featu
       this->GivenClassNames = fromFeatures;
     }
   }
+  if (error.empty() && slab)
+  {
+    error = missingSlabError(features, asked);
+  }
   if (!vtkSparseVRParallel::Agree(comm, self, error))
   {
     this->Stop();
     return -1;
   }
-  this->ComputedSlabs += 1;
-  if (plan)
+  this->ComputedSlabs += slab && (phase != Steps::Plan || this->Held.empty()) ? 1 : 0;
+  if (phase == Steps::Plan)
   {
     this->PredictSeconds = 0.0;
     output->GetPointData()->Initialize();
@@ -938,122 +1015,79 @@ int vtkForestStream::ExecuteRanks(vtkForestClassifier* self, vtkImageData* featu
     bool bytes = false;
     std::string notice;
     this->Kept = Codes(); // (not kept on N ranks)
-    try
-    {
-      if (this->Plan(self, features, featuresInfo, seeds, seedsInfo, featuresKey, error, true))
+    std::string refused;
+    error = localError([&]() {
+      if (this->Plan(self, features, featuresInfo, seeds, seedsInfo, featuresKey, refused, true))
       {
         bytes = vtkForestHelpers::RequireClassificationMemory(self->GetProbabilityPrecision(), "The Forest Classifier",
           this->Target.count(), this->ClassNames.size(), 0,
           "the classification arrays of " + std::to_string(this->Target.count()) + " voxels",
           "Ask for less of the volume (Extract Subset) or free memory.", notice);
       }
-    }
-    catch (const sparsevr::InputError& e)
-    {
-      error = e.what();
-    }
+    });
+    error = error.empty() ? refused : error;
     if (!vtkSparseVRParallel::Agree(comm, self, error))
     {
       this->Stop();
       return -1;
     }
     vtkSparseVRParallel::Warn(comm, self, notice);
-    this->PlanSlabsRanks(comm);
     this->Out.Allocate(this->Target.count(), this->ClassNames, comm.anyTrue(bytes));
-    this->Covered.assign(this->Target.count(), 0);
     this->Step = Steps::Train;
     this->Next = 0;
+    error = this->PlanSlabsRanks(features, comm);
   }
-  if (!this->Geometry && !data.empty())
+  else if (phase == Steps::Train && slab)
   {
-    // the output's origin, spacing and field data: the first features this rank is given
-    this->Geometry = vtkSmartPointer<vtkImageData>::New();
-    this->Geometry->CopyStructure(features);
-    this->Geometry->GetFieldData()->ShallowCopy(features->GetFieldData());
-  }
-  const double total = 1.0 + static_cast<double>(this->PredictSlabs.size() + this->TrainSlabs.size());
-  self->UpdateProgress(this->StepsDone / total);
-
-  // 1. training: this rank's part of each slab training needs, then the sample completed on
-  //    rank 0, the forest trained there and broadcast
-  if (this->Step == Steps::Train)
-  {
-    try
-    {
-      vtkForestHelpers::Features columns;
-      if (!data.empty() && vtkForestHelpers::CollectFeatures(features, this->FeatureNames, columns, error))
-      {
-        this->Sample->add(columns.columns, sparsevr::Extent::fromArray(features->GetExtent()));
-      }
-    }
-    catch (const sparsevr::InputError& e)
-    {
-      error = e.what();
-    }
-    if (!vtkSparseVRParallel::Agree(comm, self, error))
-    {
-      this->Stop();
-      return -1;
-    }
-    // (the plan step's slab counts when training wants it: it is read)
-    if (this->Next < this->TrainSlabs.size() && this->TrainSlabs[this->Next] == asked)
-    {
-      ++this->Next;
-      this->StepsDone += 1.0;
-    }
-    if (this->Next < this->TrainSlabs.size())
-    {
-      self->ReleaseStreamedInputs();
-      return 1;
-    }
-    if (!this->Model)
-    {
-      this->TrainRanks(self, comm);
-    }
-    this->Step = Steps::Predict;
-    this->Next = 0;
-    // the slab the ranks hold now first (the last one read for training)
-    std::stable_partition(this->PredictSlabs.begin(), this->PredictSlabs.end(),
-      [&asked](const sparsevr::Extent& slab) { return slab == asked; });
-  }
-
-  // 2. prediction: the slab asked, coded where its features are and predicted in the ranks'
-  //    output pieces
-  if (this->PredictSlabs[this->Next] == asked)
-  {
-    this->PredictOnRanks(features, data, comm, error);
-    if (!vtkSparseVRParallel::Agree(comm, self, error))
-    {
-      this->Stop();
-      return -1;
-    }
+    // 1. training: this rank's slabs that its sample needs
+    error = localError([&]() { this->AddToSample(features); });
     ++this->Next;
     this->StepsDone += 1.0;
   }
-  if (this->Next < this->PredictSlabs.size())
+  else if (phase == Steps::Predict && slab)
   {
-    // released, so that the producers execute on every rank at the next step whatever each
-    // holds (VTK does not execute a producer asked for an extent it holds, and the ranks that
-    // do would wait for it in their collectives)
-    self->ReleaseStreamedInputs();
-    return 1;
-  }
-  const std::size_t missing = static_cast<std::size_t>(std::count(this->Covered.begin(), this->Covered.end(), 0));
-  if (missing > 0)
-  {
-    error = "The features input's pieces of the slabs left " + std::to_string(missing) + " voxels of this rank's " +
-      "output piece without features: the stream stops (see the producer's messages).";
+    // 3. prediction: this rank's slabs
+    error = localError([&]() { this->Predict(features, asked); });
+    ++this->Next;
+    this->StepsDone += 1.0;
   }
   if (!vtkSparseVRParallel::Agree(comm, self, error))
   {
     this->Stop();
     return -1;
   }
-  if (!this->Geometry)
+  this->PhaseStepsTaken += phase == Steps::Plan ? 0 : 1;
+  if (this->Step == Steps::Train)
   {
-    this->Geometry = vtkSmartPointer<vtkImageData>::New();
+    if (this->PhaseStepsTaken < this->PhaseSteps)
+    {
+      this->LastAsked = asked;
+      return 1;
+    }
+    // 2. the sample completed on rank 0, the forest trained there and broadcast
+    if (!this->Model)
+    {
+      this->TrainRanks(self, comm);
+    }
+    error = this->StartPredictingRanks(features, comm);
+    if (!vtkSparseVRParallel::Agree(comm, self, error))
+    {
+      this->Stop();
+      return -1;
+    }
   }
-  this->Finish(this->Geometry, seeds, output);
-  this->Covered = std::vector<std::uint8_t>();
+  if (this->PhaseStepsTaken < this->PhaseSteps)
+  {
+    this->LastAsked = asked;
+    return 1;
+  }
+  // 4. the shared voxels: codes to the ranks whose pieces hold them
+  if (!vtkSparseVRParallel::Agree(comm, self, this->ExchangeSharedCodes(comm)))
+  {
+    this->Stop();
+    return -1;
+  }
+  vtkNew<vtkImageData> none;
+  this->Finish(features ? features : none.GetPointer(), seeds, output);
   return 0;
 }

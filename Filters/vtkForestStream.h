@@ -13,15 +13,18 @@
 // memory (a quarter of the features' floats): once every plane is coded, another stroke or
 // another forest trains and predicts from them, exactly as the whole-volume path does from its
 // codes, and asks nothing of the features input.
-// On N MPI ranks (ExecuteRanks) the ranks stream in lockstep: every rank asks for the same
-// z-slab of the volume at every step and is given its part of it (VTK's extent translator splits
-// each request over the ranks at the source), so the upstream filters' collectives see every
-// rank at every step; each step's features are released once read, so that the producer
-// executes on every rank whatever each held. Training adds each rank's parts to its sample,
-// which rank 0 completes with the others' values (forest/DistributedForest) to train the one
-// forest and broadcast it; prediction codes each rank's part and sends every rank the codes of
-// its output piece (the translator's piece of the whole volume, as the whole-volume path's),
-// which it predicts. Codes are not kept on N ranks (each rank would hold the whole volume's).
+// On N MPI ranks (ExecuteRanks) each rank streams the z-slabs of its own output piece (the
+// extent translator's piece of the whole volume, the whole-volume path's pieces), and asks for
+// them as one process does (piece 0 of 1; the seeds whole: vtkForestClassifier), so that the
+// filters above compute each rank's slab on that rank alone, without collectives, and execute
+// only when it does not hold the slab (a source asked for the whole volume by the seeds holds
+// every slab). Neighbouring pieces share a layer of points (0..63 and 63..127): each rank
+// streams the box of the voxels it owns (PieceLayout, the lowest rank's), and at the last step
+// sends the codes of the other pieces' shared voxels to their ranks, which predict them. The ranks step in lockstep, so that every rank takes part in each step's
+// agreement on errors and aborts: a rank with fewer slabs than another asks again for what it
+// holds, which executes nothing. Training adds each rank's slabs to its sample, which rank 0
+// completes with the others' values (forest/DistributedForest) to train the one forest and
+// broadcast it; each rank predicts its own slabs. Codes are not kept on N ranks.
 // Not wrapped: the classifier uses it, users do not.
 #ifndef vtkForestStream_h
 #define vtkForestStream_h
@@ -90,11 +93,14 @@ public:
   /// `codesBudget`: bytes the kept codes may take (0: not kept; negative: a third of the memory
   /// available when the forest is trained).
   /// `automatic`: the budget of an automatic plan, which the plan step sizes again for the
-  /// seeds' classes (null: `planes` as given). `ranks`: on N ranks (ExecuteRanks), `target`
-  /// being this rank's output piece.
+  /// seeds' classes (null: `planes` as given). On N ranks (ExecuteRanks) `target` is this
+  /// rank's output piece.
+  /// `pieces`: on N ranks, every rank's output piece (`target` is this rank's, pieces[rank]).
   void Start(const sparsevr::Extent& target, const sparsevr::Extent& whole, int planes, const sparsevr::Extent& held,
-    double codesBudget, const Budget* automatic = nullptr, bool ranks = false);
-  /// What the current step asks of the features input.
+    double codesBudget, const Budget* automatic = nullptr, const std::vector<sparsevr::Extent>& pieces = {},
+    int rank = 0);
+  /// What the current step asks of the features input (on N ranks, a rank without a slab in
+  /// this step asks again for what the last step asked).
   sparsevr::Extent InputExtent() const;
   /// One REQUEST_DATA. Returns true when the stream goes on (the caller sets
   /// CONTINUE_EXECUTING), false when it is done (the output is complete) or failed (`error`).
@@ -127,11 +133,15 @@ private:
   std::size_t Next = 0; // index of the current slab in its list
   double StepsDone = 0.0;
   int ComputedSlabs = 0; // slabs the features input computed for this execution
-  // (N ranks) every rank's output piece, the output's origin, spacing and field data, and
-  // which voxels of this rank's piece were predicted
-  std::vector<sparsevr::Extent> Pieces;
-  vtkSmartPointer<vtkImageData> Geometry;
-  std::vector<std::uint8_t> Covered;
+  // the extent the last step asked for; (N ranks) the lockstep steps of the current phase, the
+  // same on every rank, and those taken
+  sparsevr::Extent LastAsked;
+  std::size_t PhaseSteps = 0, PhaseStepsTaken = 0;
+  // the part of Target this rank streams (Target on one process); (N ranks) every rank's output
+  // piece and streamed box, and the codes of the other pieces' voxels this rank streamed, by rank
+  sparsevr::Extent Streamed;
+  std::vector<sparsevr::Extent> Pieces, StreamedBoxes;
+  std::vector<std::vector<std::pair<sparsevr::Extent, std::vector<std::uint8_t>>>> SharedCodes;
 
   // read by the plan step
   std::vector<int> SeedLabels;
@@ -178,11 +188,21 @@ private:
   void Train(vtkForestClassifier* self);
   void TrainRanks(vtkForestClassifier* self, sparsevr::Communicator& comm);
   std::string GatherSeeds(vtkForestClassifier* self, vtkImageData* seeds, sparsevr::Communicator& comm);
-  void PlanSlabsRanks(sparsevr::Communicator& comm);
-  void PredictOnRanks(vtkImageData* features, const sparsevr::Extent& data, sparsevr::Communicator& comm, std::string& error);
-  void PredictBox(const std::uint8_t* codes, const sparsevr::Extent& box);
+  /// (N ranks) after the plan: whether every rank holds the forest already, the slabs of this
+  /// rank's piece training needs (the plan step's `features` added to the sample first), and
+  /// the training steps every rank takes. Collective; returns this rank's error.
+  std::string PlanSlabsRanks(vtkImageData* features, sparsevr::Communicator& comm);
+  /// Adds whatever `features` hold of the training sample. Throws InputError.
+  void AddToSample(vtkImageData* features);
+  /// (N ranks) from training to prediction: the slabs `features` hold predicted first, then the
+  /// prediction steps every rank takes for the rest. Collective; returns this rank's error.
+  std::string StartPredictingRanks(vtkImageData* features, sparsevr::Communicator& comm);
+  /// (N ranks, the last step) the shared voxels' codes sent to the ranks whose pieces hold
+  /// them, and those received predicted. Collective; returns this rank's error.
+  std::string ExchangeSharedCodes(sparsevr::Communicator& comm);
   void Predict(vtkImageData* features, const sparsevr::Extent& slab);
-  void PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& slab);
+  /// `codes` (voxel-major) of the voxels of `box`, a box inside Target, predicted.
+  void PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& box);
   /// `geometry`: the image whose origin, spacing, direction and field data the output takes.
   void Finish(vtkImageData* geometry, vtkImageData* seeds, vtkImageData* output);
 };

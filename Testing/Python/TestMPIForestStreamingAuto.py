@@ -1,7 +1,7 @@
 """The Forest Classifier's automatic choice (StreamVoxels 0, the default) on N MPI ranks under a
 memory limit (SPARSEVR_MEMORY_LIMIT, set by the test on every rank): each rank's piece of the
-whole-volume path would not fit, so every rank streams, in the same slabs, says so once (from
-rank 0), and gives the explicitly streamed result (TestMPIForestStreaming.py proves that equal
+whole-volume path would not fit, so every rank streams its own piece, in slabs of the same
+thickness, says so once (from rank 0), and gives the explicitly streamed result (TestMPIForestStreaming.py proves that equal
 to one rank's whole-volume path)."""
 
 import os
@@ -38,7 +38,8 @@ T.check(text.count("streams them on %d ranks in z-slabs of" % ranks) == 1, "the 
 planes = int(text.split("z-slabs of ")[1].split(" ")[0])
 slabs = slabs_of(auto)
 print("%d ranks: slabs of %d planes, StreamedSlabs %s" % (ranks, planes, slabs))
-T.check(all(s is not None and s >= 2 * -(-N // planes) for s in slabs), "every rank streamed: %s" % slabs)
+# (each rank its own piece: about N / ranks planes, in slabs for prediction and for training)
+T.check(all(s is not None and s >= -(-(N // ranks) // planes) for s in slabs), "every rank streamed: %s" % slabs)
 got, _ = T.gather_point_arrays(auto, OUTPUTS)
 
 explicit = ForestClassifier(Input=FilterBankFeatures(Input=scene), Seeds=seeds, NumberOfTrees=10,
