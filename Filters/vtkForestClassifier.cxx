@@ -389,8 +389,7 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
     return 0;
   }
   const bool ranks = vtkSparseVRParallel::ForRequest(outInfo)->size() > 1;
-  // (codes are not kept on N ranks)
-  this->StreamCodesBudget = this->KeepStreamedCodes && !ranks ? -1.0 : 0.0;
+  this->StreamCodesBudget = this->KeepStreamedCodes ? -1.0 : 0.0;
   if (this->StreamVoxels > 0)
   {
     // (on N ranks slabs of StreamVoxels voxels of each rank's own piece)

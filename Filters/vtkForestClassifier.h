@@ -142,7 +142,8 @@ public:
   /// Keep the 8-bit codes of a streamed classification's slabs when a third of the available
   /// memory holds the whole volume's (a quarter of its features' floats): once every plane is
   /// coded, another stroke or forest trains and predicts from them and computes no features.
-  /// Off: memory holds one slab's features and the outputs only. Default on.
+  /// On N ranks each rank keeps those of its own piece (vtkForestStream). Off: memory holds one
+  /// slab's features and the outputs only. Default on.
   vtkSetMacro(KeepStreamedCodes, bool);
   vtkGetMacro(KeepStreamedCodes, bool);
   vtkBooleanMacro(KeepStreamedCodes, bool);

@@ -15,6 +15,7 @@
 #include "common/ClassNames.h"
 #include "common/Errors.h"
 #include "common/Memory.h"
+#include "common/PieceLayout.h"
 #include "common/Random.h"
 #include "forest/DistributedForest.h"
 #include "forest/ForestTrainer.h"
@@ -22,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace
@@ -286,15 +288,16 @@ void vtkForestStream::Release()
   this->Kept = Codes();
 }
 
-bool vtkForestStream::Codes::holds(const sparsevr::Extent& whole, const sparsevr::Extent& slab) const
+bool vtkForestStream::Codes::holds(const sparsevr::Extent& slab) const
 {
-  if (this->codes.empty() || slab.dim(0) != whole.dim(0) || slab.dim(1) != whole.dim(1))
+  if (this->codes.empty() || slab.dim(0) != this->box.dim(0) || slab.dim(1) != this->box.dim(1) ||
+    !this->box.contains(slab))
   {
     return false;
   }
   for (int k = slab.lo(2); k <= slab.hi(2); ++k)
   {
-    if (!this->planeCoded[static_cast<std::size_t>(k - whole.lo(2))])
+    if (!this->planeCoded[static_cast<std::size_t>(k - this->box.lo(2))])
     {
       return false;
     }
@@ -304,30 +307,33 @@ bool vtkForestStream::Codes::holds(const sparsevr::Extent& whole, const sparsevr
 
 bool vtkForestStream::KeptCodesValid(std::uint64_t featuresKey) const
 {
-  return this->Kept.complete() && this->Kept.features == featuresKey && this->Kept.names == this->FeatureNames;
+  return this->Kept.complete() && this->Kept.features == featuresKey && this->Kept.names == this->FeatureNames &&
+    this->Kept.box == this->CodesBox();
 }
 
 void vtkForestStream::KeepCodesFor(const sparsevr::forest::FeatureQuantiser& quantiser, std::uint64_t featuresKey)
 {
-  if (this->Kept.features != featuresKey || this->Kept.names != this->FeatureNames || this->Kept.edges != quantiser.edges)
+  if (this->Kept.features != featuresKey || this->Kept.names != this->FeatureNames || this->Kept.edges != quantiser.edges ||
+    this->Kept.box != this->CodesBox())
   {
     this->Kept = Codes();
     this->Kept.features = featuresKey;
     this->Kept.names = this->FeatureNames;
     this->Kept.edges = quantiser.edges;
+    this->Kept.box = this->CodesBox();
   }
   if (!this->Kept.codes.empty())
   {
     return;
   }
   // a quarter of the features' floats, kept when the budget holds them
-  const double bytes = static_cast<double>(this->Whole.count()) * static_cast<double>(this->FeatureNames.size());
+  const double bytes = static_cast<double>(this->Kept.box.count()) * static_cast<double>(this->FeatureNames.size());
   const double budget =
     this->CodesBudget < 0.0 ? static_cast<double>(sparsevr::availableMemoryBytes()) / 3.0 : this->CodesBudget;
-  if (bytes <= budget)
+  if (bytes > 0.0 && bytes <= budget)
   {
     this->Kept.codes.resize(static_cast<std::size_t>(bytes));
-    this->Kept.planeCoded.assign(static_cast<std::size_t>(this->Whole.dim(2)), 0);
+    this->Kept.planeCoded.assign(static_cast<std::size_t>(this->Kept.box.dim(2)), 0);
     this->Kept.planesCoded = 0;
   }
 }
@@ -527,7 +533,7 @@ void vtkForestStream::Train(vtkForestClassifier* self)
   {
     quantiser.names = this->FeatureNames;
     quantiser.edges = this->Kept.edges;
-    seeds = sparsevr::forest::gatherSeeds(this->Kept.codes.data(), this->Whole.count(),
+    seeds = sparsevr::forest::gatherSeeds(this->Kept.codes.data(), this->Kept.box.count(),
       static_cast<int>(this->FeatureNames.size()), this->SeedLabels.data(), probes);
     this->SeedLabels.clear();
   }
@@ -568,13 +574,13 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
   const std::size_t F = this->FeatureNames.size();
   const sparsevr::forest::FeatureQuantiser& q = this->Model->quantiser;
   // whole planes go to the kept codes (when kept), anything else to a buffer of its own
-  const bool keep = !this->Kept.codes.empty() && this->Kept.edges == q.edges && slab.dim(0) == this->Whole.dim(0) &&
-    slab.dim(1) == this->Whole.dim(1);
+  const bool keep = !this->Kept.codes.empty() && this->Kept.edges == q.edges && this->Kept.box.contains(slab) &&
+    slab.dim(0) == this->Kept.box.dim(0) && slab.dim(1) == this->Kept.box.dim(1);
   std::vector<std::uint8_t> buffer;
   std::uint8_t* codes = nullptr;
   if (keep)
   {
-    codes = this->Kept.codes.data() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F;
+    codes = this->Kept.at(slab.lo(0), slab.lo(1), slab.lo(2), F);
   }
   else
   {
@@ -582,6 +588,22 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
     codes = buffer.data();
   }
   encodeBox(q, in, data, slab, codes);
+  if (keep)
+  {
+    for (int k = slab.lo(2); k <= slab.hi(2); ++k)
+    {
+      std::uint8_t& coded = this->Kept.planeCoded[static_cast<std::size_t>(k - this->Kept.box.lo(2))];
+      this->Kept.planesCoded += coded ? 0 : 1;
+      coded = 1;
+    }
+  }
+  this->PredictSeconds += secondsSince(start);
+  this->PredictSlab(codes, slab);
+}
+
+void vtkForestStream::PredictSlab(const std::uint8_t* codes, const sparsevr::Extent& slab)
+{
+  const std::size_t F = this->FeatureNames.size();
   for (std::size_t r = 0; r < this->SharedCodes.size(); ++r)
   {
     // (N ranks) the voxels of this slab that another rank's piece holds but does not stream
@@ -591,16 +613,6 @@ void vtkForestStream::Predict(vtkImageData* features, const sparsevr::Extent& sl
       this->SharedCodes[r].emplace_back(part, vtkForestHelpers::CodesOf(codes, slab, part, F));
     }
   }
-  if (keep)
-  {
-    for (int k = slab.lo(2); k <= slab.hi(2); ++k)
-    {
-      std::uint8_t& coded = this->Kept.planeCoded[static_cast<std::size_t>(k - this->Whole.lo(2))];
-      this->Kept.planesCoded += coded ? 0 : 1;
-      coded = 1;
-    }
-  }
-  this->PredictSeconds += secondsSince(start);
   this->PredictCodes(codes, slab);
 }
 
@@ -782,10 +794,9 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
         return false;
       }
       const sparsevr::Extent& slab = this->PredictSlabs[this->Next];
-      if (this->Kept.holds(this->Whole, slab) && this->Kept.edges == this->Model->quantiser.edges)
+      if (this->Kept.holds(slab) && this->Kept.edges == this->Model->quantiser.edges)
       {
-        const std::size_t F = this->FeatureNames.size();
-        this->PredictCodes(this->Kept.codes.data() + this->Whole.index(slab.lo(0), slab.lo(1), slab.lo(2)) * F, slab);
+        this->PredictSlab(this->Kept.at(slab.lo(0), slab.lo(1), slab.lo(2), this->FeatureNames.size()), slab);
       }
       else if (!data.contains(slab))
       {
@@ -922,17 +933,27 @@ std::string vtkForestStream::StartPredictingRanks(vtkImageData* features, sparse
 {
   this->Step = Steps::Predict;
   this->Next = 0;
-  // the slab this rank holds now first (the last one read for training, or the plan step's):
-  // predicted in this step, not computed again at the end of the pass
+  // the slabs of the kept codes and the slab this rank holds now (the last one read for
+  // training, or the plan step's) first: predicted in this step, not computed again at the end
   const sparsevr::Extent data = features && features->GetNumberOfPoints() > 0
     ? sparsevr::Extent::fromArray(features->GetExtent())
     : sparsevr::Extent();
-  auto held = [&data](const sparsevr::Extent& slab) { return !data.empty() && data.contains(slab); };
+  const bool codes = !this->Kept.codes.empty() && this->Kept.edges == this->Model->quantiser.edges;
+  auto kept = [&](const sparsevr::Extent& slab) { return codes && this->Kept.holds(slab); };
+  auto held = [&](const sparsevr::Extent& slab) { return kept(slab) || (!data.empty() && data.contains(slab)); };
   std::stable_partition(this->PredictSlabs.begin(), this->PredictSlabs.end(), held);
   const std::string error = localError([&]() {
     for (; this->Next < this->PredictSlabs.size() && held(this->PredictSlabs[this->Next]); ++this->Next)
     {
-      this->Predict(features, this->PredictSlabs[this->Next]);
+      const sparsevr::Extent& slab = this->PredictSlabs[this->Next];
+      if (kept(slab))
+      {
+        this->PredictSlab(this->Kept.at(slab.lo(0), slab.lo(1), slab.lo(2), this->FeatureNames.size()), slab);
+      }
+      else
+      {
+        this->Predict(features, slab);
+      }
       this->StepsDone += 1.0;
     }
   });
@@ -945,25 +966,67 @@ std::string vtkForestStream::StartPredictingRanks(vtkImageData* features, sparse
 void vtkForestStream::TrainRanks(vtkForestClassifier* self, sparsevr::Communicator& comm)
 {
   auto start = std::chrono::steady_clock::now();
-  sparsevr::forest::gatherSampleOnRoot(*this->Sample, comm);
-  const std::size_t missing = this->Sample->missingVoxels();
-  this->Model = vtkForestHelpers::TrainOnRankZero(comm, [&]() {
-    if (missing > 0)
-    {
-      throw sparsevr::InputError("On " + std::to_string(comm.size()) +
-        " ranks the streamed Forest Classifier trains from the slabs of every rank's piece, and the pieces asked for "
-        "miss " + std::to_string(missing) + " of the voxels training needs (a part asked through Extract Subset?): "
-        "classify the whole volume, or use StreamVoxels -1 (each rank reads its piece whole).");
-    }
-    const sparsevr::forest::FeatureQuantiser quantiser = this->Sample->quantiser();
-    const sparsevr::forest::SeedSet seeds = this->Sample->seeds(quantiser);
-    this->QuantiseSeconds = secondsSince(start);
-    start = std::chrono::steady_clock::now();
-    return sparsevr::forest::train(quantiser, seeds, vtkForestHelpers::ParametersOf(self), this->ClassNames);
-  });
+  std::function<sparsevr::forest::ForestModel()> train;
+  sparsevr::forest::SeedSet seeds;
+  if (this->FromKeptCodes)
+  {
+    // every rank's kept codes of its seeds gathered on rank 0 in voxel order, as the
+    // whole-volume path gathers its own (the streamed boxes are the layout), with the quantiser
+    // that made them
+    const sparsevr::Extent& box = this->Kept.box;
+    std::vector<int> labels(box.count());
+    std::size_t o = 0;
+    for (int k = box.lo(2); k <= box.hi(2); ++k)
+      for (int j = box.lo(1); j <= box.hi(1); ++j)
+        for (int i = box.lo(0); i <= box.hi(0); ++i)
+        {
+          labels[o++] = this->SeedLabels[this->Whole.index(i, j, k)];
+        }
+    const sparsevr::PieceLayout layout(this->Whole, this->StreamedBoxes, comm.rank());
+    seeds = sparsevr::forest::gatherSeedsAcrossRanks(this->Kept.codes.data(), labels.data(), box, layout,
+      static_cast<int>(this->FeatureNames.size()), comm, self->GetNumberOfTrees() <= 0 ? sparsevr::forest::MaxProbes : 0);
+    this->SeedLabels.clear();
+    train = [&]() {
+      sparsevr::forest::FeatureQuantiser quantiser;
+      quantiser.names = this->FeatureNames;
+      quantiser.edges = this->Kept.edges;
+      this->QuantiseSeconds = secondsSince(start);
+      start = std::chrono::steady_clock::now();
+      return sparsevr::forest::train(quantiser, seeds, vtkForestHelpers::ParametersOf(self), this->ClassNames);
+    };
+  }
+  else
+  {
+    sparsevr::forest::gatherSampleOnRoot(*this->Sample, comm);
+    const std::size_t missing = this->Sample->missingVoxels();
+    train = [&]() {
+      if (missing > 0)
+      {
+        throw sparsevr::InputError("On " + std::to_string(comm.size()) +
+          " ranks the streamed Forest Classifier trains from the slabs of every rank's piece, and the pieces asked for "
+          "miss " + std::to_string(missing) + " of the voxels training needs (a part asked through Extract Subset?): "
+          "classify the whole volume, or use StreamVoxels -1 (each rank reads its piece whole).");
+      }
+      const sparsevr::forest::FeatureQuantiser quantiser = this->Sample->quantiser();
+      seeds = this->Sample->seeds(quantiser);
+      this->QuantiseSeconds = secondsSince(start);
+      start = std::chrono::steady_clock::now();
+      return sparsevr::forest::train(quantiser, seeds, vtkForestHelpers::ParametersOf(self), this->ClassNames);
+    };
+  }
+  this->Model = vtkForestHelpers::TrainOnRankZero(comm, train);
   this->TrainSeconds = secondsSince(start);
-  this->Kept = Codes();
-  this->Recomputed[0] = this->Recomputed[1] = 1;
+  if (!self->GetKeepStreamedCodes())
+  {
+    this->Kept = Codes();
+  }
+  else if (!this->FromKeptCodes)
+  {
+    // the codes of this rank's box, made with the quantiser every rank now holds (the model's)
+    this->KeepCodesFor(this->Model->quantiser, this->SampleFeatures);
+  }
+  this->Recomputed[0] = this->FromKeptCodes ? 0 : 1;
+  this->Recomputed[1] = 1;
   self->WarnNotice(vtkForestHelpers::DegenerateForestNotice(*this->Model, self, this->FeatureNames.size()));
 }
 
@@ -1014,7 +1077,11 @@ int vtkForestStream::ExecuteRanks(vtkForestClassifier* self, vtkImageData* featu
     vtkSparseVRDataUtilities::ReleasePostFilterCopies(outputInfo);
     bool bytes = false;
     std::string notice;
-    this->Kept = Codes(); // (not kept on N ranks)
+    // the kept codes train and predict only when every rank holds all of its box's
+    if (!comm.allTrue(self->GetKeepStreamedCodes() && this->KeptCodesValid(featuresKey)))
+    {
+      this->Kept = Codes();
+    }
     std::string refused;
     error = localError([&]() {
       if (this->Plan(self, features, featuresInfo, seeds, seedsInfo, featuresKey, refused, true))

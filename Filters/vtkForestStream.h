@@ -24,7 +24,10 @@
 // agreement on errors and aborts: a rank with fewer slabs than another asks again for what it
 // holds, which executes nothing. Training adds each rank's slabs to its sample, which rank 0
 // completes with the others' values (forest/DistributedForest) to train the one forest and
-// broadcast it; each rank predicts its own slabs. Codes are not kept on N ranks.
+// broadcast it; each rank predicts its own slabs. Each rank keeps the codes of its own box
+// (KeepStreamedCodes): once every rank holds all of its box's, another stroke or forest is
+// trained from them, gathered on rank 0 as the whole-volume path gathers its seeds' codes, and
+// predicted from them, with no features computed.
 // Not wrapped: the classifier uses it, users do not.
 #ifndef vtkForestStream_h
 #define vtkForestStream_h
@@ -157,20 +160,26 @@ private:
   std::shared_ptr<sparsevr::forest::ForestModel> Model;
   std::string ModelKey;
 
-  // the codes of the whole volume, plane by plane as slabs are predicted (empty when not kept)
+  // the codes of the whole volume (on N ranks of this rank's streamed box), plane by plane as
+  // slabs are predicted (empty when not kept)
   struct Codes
   {
     std::uint64_t features = 0;
     std::vector<std::string> names;
     std::vector<std::vector<float>> edges; // the quantiser that made them
-    sparsevr::CodeBuffer codes; // voxel-major over Whole (pages touched as planes are coded)
-    std::vector<std::uint8_t> planeCoded;  // per z plane of Whole
+    sparsevr::Extent box;                  // what they cover: CodesBox()
+    sparsevr::CodeBuffer codes; // voxel-major over box (pages touched as planes are coded)
+    std::vector<std::uint8_t> planeCoded;  // per z plane of box
     std::size_t planesCoded = 0;
     bool complete() const { return !this->codes.empty() && this->planesCoded == this->planeCoded.size(); }
-    bool holds(const sparsevr::Extent& whole, const sparsevr::Extent& slab) const;
+    bool holds(const sparsevr::Extent& slab) const;
+    /// Where the codes of the voxels from (i, j, k) on are.
+    std::uint8_t* at(int i, int j, int k, std::size_t F) { return this->codes.data() + this->box.index(i, j, k) * F; }
   };
   Codes Kept;
   bool FromKeptCodes = false; // this execution trains from the kept codes
+  /// The extent kept codes cover: the whole volume, on N ranks this rank's streamed box.
+  const sparsevr::Extent& CodesBox() const { return this->Pieces.empty() ? this->Whole : this->Streamed; }
   bool KeptCodesValid(std::uint64_t featuresKey) const;
   void KeepCodesFor(const sparsevr::forest::FeatureQuantiser& quantiser, std::uint64_t featuresKey);
   double QuantiseSeconds = 0.0, TrainSeconds = 0.0, PredictSeconds = 0.0;
@@ -186,6 +195,8 @@ private:
   bool Plan(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
     vtkInformation* seedsInfo, std::uint64_t featuresKey, std::string& error, bool seedsRead = false);
   void Train(vtkForestClassifier* self);
+  /// (N ranks) the sample completed on rank 0, or the seeds' kept codes gathered there; the
+  /// forest trained there and broadcast. Collective; throws InputError alike on every rank.
   void TrainRanks(vtkForestClassifier* self, sparsevr::Communicator& comm);
   std::string GatherSeeds(vtkForestClassifier* self, vtkImageData* seeds, sparsevr::Communicator& comm);
   /// (N ranks) after the plan: whether every rank holds the forest already, the slabs of this
@@ -201,6 +212,9 @@ private:
   /// them, and those received predicted. Collective; returns this rank's error.
   std::string ExchangeSharedCodes(sparsevr::Communicator& comm);
   void Predict(vtkImageData* features, const sparsevr::Extent& slab);
+  /// `codes` of a slab of Streamed predicted, and (N ranks) the part other ranks' pieces hold
+  /// kept for them (SharedCodes).
+  void PredictSlab(const std::uint8_t* codes, const sparsevr::Extent& slab);
   /// `codes` (voxel-major) of the voxels of `box`, a box inside Target, predicted.
   void PredictCodes(const std::uint8_t* codes, const sparsevr::Extent& box);
   /// `geometry`: the image whose origin, spacing, direction and field data the output takes.

@@ -196,9 +196,9 @@
           holds the classification arrays only, on the extent asked for. When not even one z
           plane of features fits beside the classification arrays, the filter refuses, naming
           what it needs and how many z planes an Extract Subset may have to fit. On several MPI
-          ranks every rank streams its part of the same slabs (0: when some rank's piece would
-          not fit), the forest is trained once from every rank's parts, and the result is one
-          process's; the codes are not kept there.
+          ranks every rank streams the slabs of its own piece (slabs of at most that many voxels
+          each; 0: when some rank's piece would not fit), the forest is trained once from every
+          rank's slabs, and the result is one process's.
         </Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="KeepStreamedCodes"
@@ -212,8 +212,9 @@
           Keep the 8-bit codes of a streamed classification's slabs when a third of the available
           memory holds the whole volume's (a quarter of its features' floats): once every plane
           is coded, another stroke or another forest trains and predicts from them and computes
-          no features. Off: memory holds one slab's features and the outputs only. Not used on
-          several MPI ranks (each rank would hold the whole volume's codes).
+          no features. Off: memory holds one slab's features and the outputs only. On several MPI
+          ranks each rank keeps the codes of its own piece (when a third of its memory holds
+          them), and another stroke uses them once every rank holds all of its piece's.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ProbabilityPrecision"

@@ -1,15 +1,18 @@
 """Filter Bank Features (defaults, 50 arrays) and a Forest Classifier on a Synthetic Scene, run
 under mpiexec (or on one process): prints the wall time of the bank and forest, the slabs every
 rank streamed (StreamedSlabs) and the mean Dice of the gathered labels against the scene's
-truth. Each rank's peak RSS comes from the command in front (/usr/bin/time per process). Prints
-figures; not a test.
+truth; under pvbatch --symmetric every rank prints its peak RSS and the CPU seconds it spent in
+the bank and forest (user and system: on a machine other jobs share, the wall time depends on
+their load, the CPU time less so; MPI's waiting polls, so it counts too). Prints figures; not a
+test.
 
-    mpiexec --allow-run-as-root --oversubscribe -np 2 /usr/bin/time -f "rank peak RSS %M KiB, %e s" \\
-        pvbatch Testing/Benchmarks/MPIStreamedClassification.py \\
+    mpiexec --allow-run-as-root --oversubscribe -np 2 -x OMP_NUM_THREADS=1 pvbatch --symmetric \\
+        Testing/Benchmarks/MPIStreamedClassification.py \\
         --plugin build/lib/paraview-5.11/plugins/SparseVR/SparseVR.so --size 128 --stream-voxels 262144
 """
 
 import os
+import resource
 import sys
 import time
 
@@ -36,10 +39,18 @@ seeds = SeedsFromLabels(Input=scene)
 seeds.UpdatePipeline()
 forest = ForestClassifier(Input=FilterBankFeatures(Input=scene), Seeds=seeds, NumberOfTrees=args.trees,
                           StreamVoxels=args.stream_voxels)
-start = time.perf_counter()
+
+
+def cpu_seconds():
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
+
+
+start, cpu = time.perf_counter(), cpu_seconds()
 forest.UpdatePipeline()
 seconds = time.perf_counter() - start
-print("rank %d: peak RSS %.2f GiB after the bank and forest" % (me, peak_rss_gib()), flush=True)
+print("rank %d: peak RSS %.2f GiB after the bank and forest, %.1f s CPU in them" % (me, peak_rss_gib(), cpu_seconds() - cpu),
+      flush=True)
 slabs = []
 labels = np.zeros(dims[::-1], dtype=np.int32)
 truth = np.zeros(dims[::-1], dtype=np.int32)

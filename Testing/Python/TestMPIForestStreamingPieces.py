@@ -5,7 +5,10 @@ piece without the layer of points it shares with lower ranks' pieces), as many a
 says it computed (ComputedSlabs); the source, which the seeds asked for the whole volume, is
 not executed again for each slab; and every rank's piece, the shared layers that a rank
 receives from their owner as codes included, holds one process's labels (the mpi.Reference
-fixture's bank forest, mpi_pipeline.py)."""
+fixture's bank forest, mpi_pipeline.py). Each rank keeps the codes of its box
+(KeepStreamedCodes): another stroke is trained and predicted from them, with no features
+computed on any rank (the bank does not execute), and gives the whole-volume path's labels and
+probabilities (one process's: mpi.Pipeline)."""
 
 from paraview import servermanager
 from vtkmodules.vtkCommonExecutionModel import vtkExtentTranslator
@@ -65,16 +68,54 @@ for e in bank_extents:
             "rank %d: the bank computed %s, which meets a lower rank's piece (computed there)" % (rank, e))
 T.check(len(scene_runs) <= 1, "rank %d: the source executed %d times during the stream" % (rank, len(scene_runs)))
 
+
+
+def values(piece, name):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    e = piece.GetExtent()
+    return vtk_to_numpy(piece.GetPointData().GetArray(name)).reshape(e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1)
+
+
 # every rank's piece whole against one process's labels (gather_point_arrays keeps the lowest
 # rank's values where pieces overlap, so each piece is compared here)
 fetched = [servermanager.Fetch(forest, r) for r in range(ranks)]
 if rank == 0:
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     whole = reference["bank_Label"].reshape(N, N, N)
     for r, p in enumerate(fetched):
         e = p.GetExtent()
-        labels = vtk_to_numpy(p.GetPointData().GetArray("Label")).reshape(e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1)
-        expected = whole[e[4]:e[5] + 1, e[2]:e[3] + 1, e[0]:e[1] + 1]
+        labels, expected = values(p, "Label"), whole[e[4]:e[5] + 1, e[2]:e[3] + 1, e[0]:e[1] + 1]
         T.check(np.array_equal(labels, expected),
                 "rank %d's piece %s differs from one process's labels at %d voxels" % (r, e, int(np.sum(labels != expected))))
 print("rank %d: each rank streamed the slabs of its own piece alone, with one process's labels" % rank)
+
+# another stroke: trained and predicted from every rank's kept codes, no features computed
+owned = [e for e in bank_extents]
+kept = out.GetFieldData().GetArray("KeptCodePlanes")
+planes = max(e[5] for e in owned) - min(e[4] for e in owned) + 1
+T.check(kept is not None and kept.GetValue(0) == planes,
+        "rank %d: the stream kept the codes of %s planes, not its box's %d" % (rank, kept and kept.GetValue(0), planes))
+more_seeds = SeedsFromLabels(Input=scene, NumberOfSlices=4, ErosionRadius=1, Fraction=0.5,
+                             MaxSeedsPerClassAndSlice=60, RandomSeed=3)
+del bank_extents[:]
+forest.Seeds = more_seeds
+forest.UpdatePipeline()
+out = forest.GetClientSideObject().GetOutputDataObject(0)
+recomputed = out.GetFieldData().GetArray("Recomputed")
+T.check(bank_extents == [] and out.GetFieldData().GetArray("ComputedSlabs").GetValue(0) == 0,
+        "rank %d: another stroke computed features again: %s" % (rank, bank_extents))
+T.check([recomputed.GetValue(i) for i in range(3)] == [0, 1, 1],
+        "rank %d: another stroke should train and predict from the kept codes (Recomputed %s)"
+        % (rank, [recomputed.GetValue(i) for i in range(3)]))
+OUTPUTS = ["Label", "Probability_background", "Probability_balls", "Probability_rods", "Confidence", "Uncertainty"]
+streamed = [servermanager.Fetch(forest, r) for r in range(ranks)]
+whole_volume = ForestClassifier(Input=bank, Seeds=more_seeds, NumberOfTrees=20, StreamVoxels=-1)
+whole_volume.UpdatePipeline()
+expected = [servermanager.Fetch(whole_volume, r) for r in range(ranks)]
+if rank == 0:
+    for r in range(ranks):
+        T.check(streamed[r].GetExtent() == expected[r].GetExtent(), "rank %d's pieces differ" % r)
+        for name in OUTPUTS:
+            a, b = values(streamed[r], name), values(expected[r], name)
+            T.check(np.array_equal(a, b), "after another stroke, rank %d's %s differs from the whole-volume path's at %d voxels"
+                    % (r, name, int(np.sum(a != b))))
+print("rank %d: another stroke came from the kept codes, with the whole-volume path's results" % rank)
