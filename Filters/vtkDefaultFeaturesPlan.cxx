@@ -86,19 +86,16 @@ void vtkDefaultFeaturesPlan::Plan()
 
 int vtkDefaultFeaturesPlan::GetOrder()
 {
-  this->Plan();
   return this->PlannedOrder;
 }
 
 int vtkDefaultFeaturesPlan::GetComputeAtClassify()
 {
-  this->Plan();
   return this->PlannedComputeAtClassify;
 }
 
 const char* vtkDefaultFeaturesPlan::GetNotice()
 {
-  this->Plan();
   return this->PlannedNotice.c_str();
 }
 

@@ -46,7 +46,12 @@ public:
   vtkSetMacro(ScalarType, int);
   vtkGetMacro(ScalarType, int);
 
-  /// The choice for the current extent and type (computed when asked).
+  /// Makes the choice for the current extent and type and the memory available now; the
+  /// getters below return that choice, so that the three agree (the memory changes between
+  /// calls).
+  void Plan();
+
+  /// The choice Plan() made.
   int GetOrder();
   /// Whether the features the forest reads (the last features filter, with everything above it)
   /// fit whole, so that Classify computes them at once (with its progress bar and abort). When
@@ -63,7 +68,6 @@ protected:
 private:
   vtkDefaultFeaturesPlan(const vtkDefaultFeaturesPlan&) = delete;
   void operator=(const vtkDefaultFeaturesPlan&) = delete;
-  void Plan();
 
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int ScalarType = 10; // VTK_FLOAT

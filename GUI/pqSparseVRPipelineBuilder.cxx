@@ -29,9 +29,9 @@
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTrace.h"
 #include "vtkSMTransferFunctionProxy.h"
+#include "vtkSMViewLayoutProxy.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
-#include "vtkSMViewLayoutProxy.h"
 
 #include <QMap>
 
@@ -208,6 +208,7 @@ vtkSmartPointer<vtkSMProxy> defaultFeaturesPlan(pqOutputPort* port)
   vtkSMPropertyHelper(plan, "WholeExtent").Set(info->GetExtent(), 6);
   vtkSMPropertyHelper(plan, "ScalarType").Set(scalars ? scalars->GetDataType() : VTK_FLOAT);
   plan->UpdateVTKObjects();
+  plan->InvokeCommand("Plan");
   plan->UpdatePropertyInformation();
   return plan;
 }

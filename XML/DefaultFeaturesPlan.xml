@@ -18,6 +18,9 @@
       <IntVectorProperty name="ScalarType" command="SetScalarType" number_of_elements="1" default_values="10">
         <Documentation>The VTK type of the volume's scalars (10, float, needs no float copy).</Documentation>
       </IntVectorProperty>
+      <Property name="Plan" command="Plan">
+        <Documentation>Makes the choice (invoke it after setting WholeExtent and ScalarType, then update the information properties): from the memory available at that moment, so that Order, ComputeAtClassify and Notice agree.</Documentation>
+      </Property>
       <IntVectorProperty name="Order" command="GetOrder" information_only="1">
         <SimpleIntInformationHelper />
         <Documentation>0 bank then CSC, 1 CSC then bank, 2 bank alone.</Documentation>

@@ -27,6 +27,7 @@ def ask(limit, n=N, scalar_type=10):
         os.environ.pop("SPARSEVR_MEMORY_LIMIT", None)
     plan.WholeExtent = [0, n - 1, 0, n - 1, 0, n - 1]
     plan.ScalarType = scalar_type
+    plan.SMProxy.InvokeCommand("Plan")
     plan.UpdatePropertyInformation()
     return plan.GetPropertyValue("Order"), plan.GetPropertyValue("ComputeAtClassify"), plan.GetPropertyValue("Notice")
 
