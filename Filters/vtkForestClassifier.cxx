@@ -29,6 +29,7 @@
 #include "forest/DistributedForest.h"
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
+#include "forest/StridedCodes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -282,6 +283,21 @@ int streamPlanesOnRanks(const sparsevr::Extent& whole, double perVoxel, vtkInfor
   return planes;
 }
 
+// The output port a request is for (0 when it names none).
+int fromOutputPort(vtkInformation* request)
+{
+  return request && request->Has(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
+    ? request->Get(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
+    : 0;
+}
+
+// What `info`'s data object holds (empty when nothing).
+sparsevr::Extent heldExtentOf(vtkInformation* info)
+{
+  vtkImageData* held = vtkImageData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
+  return held && held->GetNumberOfPoints() > 0 ? sparsevr::Extent::fromArray(held->GetExtent()) : sparsevr::Extent();
+}
+
 // On N ranks a stream asks its inputs as one process does (piece 0 of 1, no ghost levels).
 void askAsOneProcess(vtkInformation* inInfo)
 {
@@ -327,6 +343,7 @@ vtkForestClassifier::vtkForestClassifier()
   , StreamBudget(new vtkForestStreamBudget)
 {
   this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2); // the classification, its coarse preview
 }
 
 vtkForestClassifier::~vtkForestClassifier() = default;
@@ -382,6 +399,146 @@ void vtkForestClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StreamVoxels: " << this->StreamVoxels << "\n";
   os << indent << "KeepStreamedCodes: " << this->KeepStreamedCodes << "\n";
   os << indent << "ProbabilityPrecision: " << this->ProbabilityPrecision << "\n";
+  os << indent << "PreviewVoxels: " << this->PreviewVoxels << "\n";
+}
+
+vtkTypeBool vtkForestClassifier::ProcessRequest(
+  vtkInformation* request, vtkInformationVector* inputVector[], vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_NOT_GENERATED()))
+  {
+    // the port not asked for keeps its data and stays out of date, so that it executes when it
+    // is asked for: the preview's execution predicts 1/s^3 of the voxels and leaves the full
+    // output as it was, the full output's leaves the preview
+    const int asked = fromOutputPort(request);
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      vtkInformation* info = outputVector->GetInformationObject(port);
+      if (port == asked)
+      {
+        info->Remove(vtkDemandDrivenPipeline::DATA_NOT_GENERATED());
+      }
+      else
+      {
+        info->Set(vtkDemandDrivenPipeline::DATA_NOT_GENERATED(), 1);
+      }
+    }
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+int vtkForestClassifier::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestInformation(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* previewInfo = outputVector->GetInformationObject(1);
+  this->PreviewStride = 0;
+  sparsevr::Extent grid; // empty: no preview
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    const sparsevr::Extent whole =
+      sparsevr::Extent::fromArray(inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+    this->PreviewStride = sparsevr::forest::strideForBudget(whole, static_cast<std::size_t>(this->PreviewVoxels));
+    if (this->PreviewStride >= 2)
+    {
+      grid = sparsevr::forest::stridedExtent(whole, this->PreviewStride);
+    }
+  }
+  previewInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), grid.e.data(), 6);
+  if (inInfo && inInfo->Has(vtkDataObject::SPACING()) && this->PreviewStride >= 2)
+  {
+    const double* spacing = inInfo->Get(vtkDataObject::SPACING());
+    const double s = this->PreviewStride;
+    previewInfo->Set(vtkDataObject::SPACING(), spacing[0] * s, spacing[1] * s, spacing[2] * s);
+  }
+  return 1;
+}
+
+void vtkForestClassifier::RequestPreviewUpdateExtent(vtkInformation* featuresInfo, vtkInformation* outInfo)
+{
+  this->PreviewFrom = PreviewCodes::None;
+  bool whole = false;
+  if (this->PreviewStride >= 2 && !this->Stream->Running() &&
+    vtkSparseVRParallel::ForRequest(outInfo)->size() == 1 &&
+    featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    if (this->Stream->HoldsCompleteCodes(this->FeaturesKey()))
+    {
+      this->PreviewFrom = PreviewCodes::KeptStreamCodes;
+    }
+    else if (this->StreamPlanes(featuresInfo, outInfo) == 0)
+    {
+      this->PreviewFrom = PreviewCodes::WholeVolume;
+      whole = true;
+    }
+    // (a refusal is the full output's to report)
+    this->StreamRefusal.clear();
+  }
+  // the whole volume's features for the whole-volume path (what its full output asks), else
+  // what the input holds, so that nothing is computed for the preview: a stream's kept codes
+  // hold every feature, and a streamed volume whose codes are not complete gets no preview
+  const sparsevr::Extent asked = whole
+    ? sparsevr::Extent::fromArray(featuresInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    : heldExtentOf(featuresInfo);
+  featuresInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), asked.e.data(), 6);
+  featuresInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+}
+
+int vtkForestClassifier::RequestStreamedPreview(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* preview = vtkImageData::GetData(outputVector, 1);
+  preview->Initialize();
+  if (this->PreviewFrom == PreviewCodes::KeptStreamCodes)
+  {
+    vtkInformation* featuresInfo = inputVector[0]->GetInformationObject(0);
+    const sparsevr::Extent whole =
+      sparsevr::Extent::fromArray(featuresInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+    std::string error;
+    bool made = false;
+    try
+    {
+      made = this->Stream->Preview(this, vtkImageData::GetData(inputVector[0]), featuresInfo,
+        vtkImageData::GetData(inputVector[1]), inputVector[1]->GetInformationObject(0), whole, this->PreviewStride,
+        this->FeaturesKey(), preview, error);
+    }
+    catch (const sparsevr::Cancelled&)
+    {
+      this->Stream->Stop();
+      preview->Initialize();
+      return 1;
+    }
+    catch (const sparsevr::InputError& e)
+    {
+      this->Stream->Stop();
+      error = e.what();
+    }
+    catch (const std::bad_alloc&)
+    {
+      this->Stream->Stop();
+      error = "The Forest Classifier ran out of memory while predicting its preview. Set a smaller PreviewVoxels "
+              "(or 0: no preview).";
+    }
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      sparsevr::SerialCommunicator one;
+      return vtkSparseVRParallel::Failed(one, { preview });
+    }
+    if (made)
+    {
+      vtkForestHelpers::AddValue(preview->GetFieldData(), "PreviewStride", this->PreviewStride);
+      return 1;
+    }
+  }
+  // no preview: a streamed volume whose codes do not cover every plane yet (its first full
+  // classification codes them), a stream running, several ranks, or none needed
+  preview->Initialize();
+  vtkForestHelpers::AddValue(preview->GetFieldData(), "PreviewStride", 0);
+  return 1;
 }
 
 int vtkForestClassifier::FillInputPortInformation(int port, vtkInformation* info)
@@ -467,7 +624,7 @@ int vtkForestClassifier::StreamPlanes(vtkInformation* featuresInfo, vtkInformati
 }
 
 int vtkForestClassifier::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* featuresInfo = inputVector[0]->GetInformationObject(0);
@@ -481,6 +638,11 @@ int vtkForestClassifier::RequestUpdateExtent(
   }
   if (!featuresInfo || !featuresInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
+    return 1;
+  }
+  if (fromOutputPort(request) == 1)
+  {
+    this->RequestPreviewUpdateExtent(featuresInfo, outInfo);
     return 1;
   }
   const sparsevr::Extent whole =
@@ -713,13 +875,20 @@ int vtkForestClassifier::RequestStreamedDataOnRanks(
 int vtkForestClassifier::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (this->Stream->Running())
+  // the preview (output port 1) from the whole-volume path's codes, here; from a stream's kept
+  // codes (or none) in RequestStreamedPreview
+  const bool preview = fromOutputPort(request) == 1;
+  if (preview && this->PreviewFrom != PreviewCodes::WholeVolume)
+  {
+    return this->RequestStreamedPreview(inputVector, outputVector);
+  }
+  if (!preview && this->Stream->Running())
   {
     return this->RequestStreamedData(request, inputVector, outputVector);
   }
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* seedsImage = vtkImageData::GetData(inputVector[1]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkImageData* output = vtkImageData::GetData(outputVector, preview ? 1 : 0);
   const auto comm = vtkSparseVRParallel::ForRequest(outputVector->GetInformationObject(0));
   if (output && this->CheckAbort())
   {
@@ -765,6 +934,7 @@ int vtkForestClassifier::RequestData(
   int recomputed[3] = { 0, 0, 0 };
   std::vector<std::string> classNames;
   sparsevr::Extent part; // not empty: only these voxels predicted, into partPrediction
+  sparsevr::Extent coarse; // the preview: the voxels at PreviewStride, into partPrediction
   vtkForestHelpers::Prediction partPrediction;
   // progress, and an abort on any rank stops every rank here
   auto stage = [&](double fraction) {
@@ -865,7 +1035,9 @@ int vtkForestClassifier::RequestData(
     const bool predicted = cache.predictionModel == cache.modelGeneration &&
       cache.predictionCodes == cache.codes.generation && cache.predictionNames == classNames &&
       cache.predictionPrecision == this->ProbabilityPrecision && !cache.prediction.probability.empty();
-    part = predicted ? sparsevr::Extent() : requestedPart(outputVector->GetInformationObject(0), in.dataExtent, comm->size());
+    part = predicted || preview
+      ? sparsevr::Extent()
+      : requestedPart(outputVector->GetInformationObject(0), in.dataExtent, comm->size());
     // the arrays' precision for the seeds' classes, the same on every rank
     bool bytes = cache.prediction.bytes;
     if (!predicted)
@@ -889,7 +1061,20 @@ int vtkForestClassifier::RequestData(
       bytes = comm->anyTrue(bytes);
       vtkSparseVRParallel::Warn(*comm, this, notice);
     }
-    if (!part.empty())
+    if (preview)
+    {
+      // (the arrays in the precision the full output takes: the same values at these voxels)
+      const auto start = std::chrono::steady_clock::now();
+      coarse = sparsevr::forest::stridedExtent(in.dataExtent, this->PreviewStride);
+      const std::vector<std::uint8_t> codes = sparsevr::forest::stridedCodes(
+        cache.codes.codes.data(), in.dataExtent, this->PreviewStride, in.features.names.size());
+      const auto out = partPrediction.Allocate(coarse.count(), classNames, bytes);
+      sparsevr::forest::predict(*cache.model, codes.data(), coarse.count(), out, range.sub(0.45, 1.0));
+      partPrediction.CacheRanges();
+      partPrediction.seconds = secondsSince(start);
+      recomputed[2] = 1;
+    }
+    else if (!part.empty())
     {
       const auto start = std::chrono::steady_clock::now();
       const std::vector<std::uint8_t> codes = vtkForestHelpers::CodesOf(cache.codes.codes.data(), in.dataExtent, part, in.features.names.size());
@@ -920,7 +1105,10 @@ int vtkForestClassifier::RequestData(
   }
   catch (const sparsevr::Cancelled&)
   {
-    cache.prediction = vtkForestHelpers::Prediction();
+    if (!preview)
+    {
+      cache.prediction = vtkForestHelpers::Prediction();
+    }
     output->Initialize();
     return 1;
   }
@@ -934,7 +1122,8 @@ int vtkForestClassifier::RequestData(
     return vtkSparseVRParallel::Failed(*comm, { output });
   }
 
-  if (part.empty())
+  const bool whole = part.empty() && !preview;
+  if (whole)
   {
     output->ShallowCopy(input);
     cache.prediction.Attach(output);
@@ -943,17 +1132,17 @@ int vtkForestClassifier::RequestData(
   {
     // The part holds the prediction's arrays only: a part is asked for to be looked at (the
     // overlay), and cropping ct-tooth's 131 feature arrays to the slice and gathering their
-    // information took longer than training and predicting it.
-    output->Initialize();
-    output->SetOrigin(input->GetOrigin());
-    output->SetSpacing(input->GetSpacing());
-    output->SetDirectionMatrix(input->GetDirectionMatrix());
-    output->SetExtent(part.e.data());
-    output->GetFieldData()->ShallowCopy(input->GetFieldData());
+    // information took longer than training and predicting it. The preview likewise.
+    vtkForestHelpers::InitializeOnGrid(output, input, preview ? coarse : part, preview ? this->PreviewStride : 1);
     partPrediction.Attach(output);
   }
   vtkForestHelpers::AddClassificationFieldData(output->GetFieldData(), *cache.model, seedsImage->GetFieldData(),
-    cache.codes.seconds, cache.trainSeconds, part.empty() ? cache.prediction.seconds : partPrediction.seconds, recomputed);
+    cache.codes.seconds, cache.trainSeconds, whole ? cache.prediction.seconds : partPrediction.seconds, recomputed);
+  if (preview)
+  {
+    vtkForestHelpers::AddValue(output->GetFieldData(), "PreviewStride", this->PreviewStride);
+    return 1; // (the full output's execution saves the forest)
+  }
 
   // 4. save for Apply Forest (rank 0 writes the one file)
   if (!this->ModelFileName.empty() &&

@@ -28,6 +28,19 @@
  * else 8-bit with a warning naming both sizes). The memory guards and the stream's plan count
  * the precision chosen.
  *
+ * Output port 1 ("Preview"): the coarse preview of the classification, for a view to show the
+ * whole volume first: the voxels at a stride s on every axis (the smallest s at which at most
+ * PreviewVoxels voxels remain; forest/StridedCodes), on a grid of the same origin and s times the
+ * spacing, with the same arrays, whose values are the full output's at those voxels bit for bit.
+ * It is predicted from the codes the forest holds: the whole-volume path's, or a stream's kept
+ * codes once they cover every plane; before that (a streamed volume's first classification) it
+ * is empty rather than a prediction of other codes. Field data: the classification's, and
+ * PreviewStride (s, or 0 when the port holds no preview). An execution for one port leaves the
+ * other untouched (DATA_NOT_GENERATED), so the preview costs 1/s^3 of the prediction and the
+ * full output stays current. When the volume has at most PreviewVoxels voxels (or
+ * PreviewVoxels is 0) no preview is needed: the port's whole extent is empty. Not on several
+ * MPI ranks yet (the port stays empty).
+ *
  * Caching: the volume's 8-bit feature codes are kept while the feature arrays are the same
  * (pointer and modification time), the trained forest while the codes, seed labels and forest
  * parameters are the same, and the prediction while the forest and codes are. So new strokes
@@ -158,6 +171,24 @@ public:
   vtkGetMacro(ProbabilityPrecision, int);
   ///@}
 
+  ///@{
+  /// The most voxels the coarse preview on output port 1 may have: its stride is the smallest
+  /// at which the voxels at that stride on every axis are at most this many. 0: no preview.
+  /// Default 2097152 (128^3): 512^3 previews at stride 4, 256^3 at stride 2, and a volume of at
+  /// most 128^3 voxels (ct-tooth) needs none.
+  vtkSetClampMacro(PreviewVoxels, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(PreviewVoxels, vtkIdType);
+  ///@}
+
+  /// The preview's stride for the volume of the last REQUEST_INFORMATION: at least 2 when output
+  /// port 1 holds a preview, 1 when the volume is within PreviewVoxels, 0 without a volume or
+  /// with PreviewVoxels 0.
+  vtkGetMacro(PreviewStride, int);
+
+  /// Each execution makes only the port it was asked for (the other is marked not generated).
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
   /// Drops the cached codes, forest and prediction (they are rebuilt on the next update).
   void ReleaseCaches();
 
@@ -168,7 +199,15 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   /// vtkSparseVRStreamingExecutive: a failed input ends the stream's loop instead of spinning.
   vtkExecutive* CreateDefaultExecutive() override;
+  /// Output port 1's whole extent and spacing: the preview's grid.
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestUpdateExtent for output port 1: which codes the preview is predicted from, and
+  /// the features asked for accordingly (the whole volume for the whole-volume path, else
+  /// what the input holds, so that nothing is computed for the preview).
+  void RequestPreviewUpdateExtent(vtkInformation* featuresInfo, vtkInformation* outInfo);
+  /// RequestData for output port 1 from a stream's kept codes, or an empty preview.
+  int RequestStreamedPreview(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestStreamedData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   /// The slab thickness when this update is streamed, 0 for the whole-volume path, -1 when not
@@ -200,6 +239,7 @@ protected:
   vtkIdType StreamVoxels = 0;
   bool KeepStreamedCodes = true;
   int ProbabilityPrecision = 2; // vtkForestHelpers::AutomaticPrecision
+  vtkIdType PreviewVoxels = 2097152;
   std::string ModelFileName;
 
 private:
@@ -214,6 +254,10 @@ private:
   std::string StreamRefusal;       // why this update cannot classify at all (not even one plane fits)
   double StreamCodesBudget = -1.0; // bytes the stream's kept codes may take (vtkForestStream::Start)
   std::string RunningStreamKey;
+  int PreviewStride = 0;
+  /// Where this update's preview comes from (RequestPreviewUpdateExtent).
+  enum class PreviewCodes { None, WholeVolume, KeptStreamCodes };
+  PreviewCodes PreviewFrom = PreviewCodes::None;
 };
 
 #endif

@@ -509,3 +509,15 @@ std::vector<std::uint8_t> vtkForestHelpers::CodesOf(
     }
   return out;
 }
+
+void vtkForestHelpers::InitializeOnGrid(
+  vtkImageData* output, vtkImageData* geometry, const sparsevr::Extent& extent, int stride)
+{
+  output->Initialize();
+  output->SetOrigin(geometry->GetOrigin());
+  const double* spacing = geometry->GetSpacing();
+  output->SetSpacing(spacing[0] * stride, spacing[1] * stride, spacing[2] * stride);
+  output->SetDirectionMatrix(geometry->GetDirectionMatrix());
+  output->SetExtent(const_cast<int*>(extent.e.data()));
+  output->GetFieldData()->ShallowCopy(geometry->GetFieldData());
+}

@@ -143,6 +143,11 @@ public:
     void CacheRanges() const;
   };
 
+  /// Makes `output` an empty image on `extent` of `geometry`'s grid (its origin and direction, its
+  /// spacing times `stride`: the coarse preview's grid at a stride above 1) with `geometry`'s
+  /// field data, for the classification arrays to be attached to.
+  static void InitializeOnGrid(vtkImageData* output, vtkImageData* geometry, const sparsevr::Extent& extent, int stride = 1);
+
   /// Field-data arrays describing a model: importance, OOB accuracy, trees, depth.
   static void AddModelFieldData(vtkFieldData* fieldData, const sparsevr::forest::ForestModel& model);
   static void AddValue(vtkFieldData* fieldData, const char* name, double value);

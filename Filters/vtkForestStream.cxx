@@ -2,6 +2,7 @@
 
 #include "vtkForestClassifier.h"
 #include "vtkSparseVRDataUtilities.h"
+#include "vtkSparseVRKernelProgress.h"
 #include "vtkSparseVRParallel.h"
 
 #include "vtkDataArray.h"
@@ -19,6 +20,7 @@
 #include "common/Random.h"
 #include "forest/DistributedForest.h"
 #include "forest/ForestTrainer.h"
+#include "forest/StridedCodes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -690,12 +692,7 @@ void vtkForestStream::Finish(vtkImageData* geometry, vtkImageData* seeds, vtkIma
 {
   this->Out.CacheRanges();
   this->Out.seconds = this->PredictSeconds;
-  output->Initialize();
-  output->SetOrigin(geometry->GetOrigin());
-  output->SetSpacing(geometry->GetSpacing());
-  output->SetDirectionMatrix(geometry->GetDirectionMatrix());
-  output->SetExtent(const_cast<int*>(this->Target.e.data()));
-  output->GetFieldData()->ShallowCopy(geometry->GetFieldData());
+  vtkForestHelpers::InitializeOnGrid(output, geometry, this->Target);
   this->Out.Attach(output);
   vtkForestHelpers::AddClassificationFieldData(output->GetFieldData(), *this->Model, seeds->GetFieldData(),
     this->QuantiseSeconds, this->TrainSeconds, this->PredictSeconds, this->Recomputed);
@@ -747,6 +744,7 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
       "Ask for less of the volume (Extract Subset) or free memory.", notice);
     self->WarnNotice(notice);
     this->Out.Allocate(this->Target.count(), this->ClassNames, bytes);
+    this->OutBytes = bytes;
     this->Step = Steps::Train;
     this->Next = 0;
   }
@@ -810,6 +808,57 @@ bool vtkForestStream::Execute(vtkForestClassifier* self, vtkImageData* features,
       this->StepsDone += 1.0;
     }
   }
+}
+
+bool vtkForestStream::HoldsCompleteCodes(std::uint64_t featuresKey) const
+{
+  return this->Pieces.empty() && this->Kept.complete() && this->Kept.features == featuresKey &&
+    this->Kept.box == this->Whole;
+}
+
+bool vtkForestStream::Preview(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo,
+  vtkImageData* seeds, vtkInformation* seedsInfo, const sparsevr::Extent& whole, int stride,
+  std::uint64_t featuresKey, vtkImageData* preview, std::string& error)
+{
+  if (this->Running() || !features || !self->GetKeepStreamedCodes() || whole != this->Whole ||
+    !this->HoldsCompleteCodes(featuresKey) ||
+    FeatureNamesOf(self, features) != this->Kept.names)
+  {
+    return false;
+  }
+  // the plan and training steps of a stream of the whole volume, which read no slab when the kept
+  // codes hold every plane (Plan: FromKeptCodes), so that the forest is the next stream's
+  this->Start(whole, whole, whole.dim(2), sparsevr::Extent(), this->CodesBudget);
+  if (!this->Plan(self, features, featuresInfo, seeds, seedsInfo, featuresKey, error))
+  {
+    this->Stop();
+    return false;
+  }
+  if (!this->Model)
+  {
+    this->Train(self);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::uint8_t> codes =
+    sparsevr::forest::stridedCodes(this->Kept.codes.data(), this->Kept.box, stride, this->FeatureNames.size());
+  const sparsevr::Extent coarse = sparsevr::forest::stridedExtent(whole, stride);
+  // the arrays in the precision of the stream that coded the volume, so that they are the full
+  // output's values at the strided voxels
+  const bool bytes = self->GetProbabilityPrecision() == vtkForestHelpers::AutomaticPrecision
+    ? this->OutBytes
+    : self->GetProbabilityPrecision() == vtkForestHelpers::BytePrecision;
+  vtkForestHelpers::Prediction prediction;
+  vtkSparseVRKernelProgress progress(self);
+  sparsevr::forest::predict(*this->Model, codes.data(), coarse.count(),
+    prediction.Allocate(coarse.count(), this->ClassNames, bytes), sparsevr::ProgressRange(&progress));
+  prediction.CacheRanges();
+  this->Recomputed[2] = 1;
+  vtkForestHelpers::InitializeOnGrid(preview, features, coarse, stride);
+  prediction.Attach(preview);
+  vtkForestHelpers::AddClassificationFieldData(preview->GetFieldData(), *this->Model, seeds->GetFieldData(),
+    this->QuantiseSeconds, this->TrainSeconds, secondsSince(start), this->Recomputed);
+  this->Stop();
+  return true;
 }
 
 std::vector<std::string> vtkForestStream::FeatureNamesOf(vtkForestClassifier* self, vtkImageData* features)

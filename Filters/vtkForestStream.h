@@ -118,6 +118,19 @@ public:
   int ExecuteRanks(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
     vtkInformation* seedsInfo, vtkImageData* output, vtkInformation* outputInfo, std::uint64_t featuresKey,
     sparsevr::Communicator& comm);
+  /// Whether the kept codes cover every plane of the whole volume (one process) for the features
+  /// of `featuresKey`: a preview can then be predicted from them.
+  bool HoldsCompleteCodes(std::uint64_t featuresKey) const;
+  /// The coarse preview from the kept codes (no stream running, HoldsCompleteCodes): the forest
+  /// of the current seeds (trained from the kept codes, as a stream's plan and training steps
+  /// do, when the seeds or parameters changed), then the voxels at `stride` on every axis of
+  /// the whole extent `whole` predicted into `preview` (forest/StridedCodes' grid). `features`
+  /// is what the features input holds (read for its arrays' names and grid only). Returns false
+  /// with `error` when the seeds are refused, false without one when the kept codes are not those
+  /// of these features (no preview: never one of other codes).
+  bool Preview(vtkForestClassifier* self, vtkImageData* features, vtkInformation* featuresInfo, vtkImageData* seeds,
+    vtkInformation* seedsInfo, const sparsevr::Extent& whole, int stride, std::uint64_t featuresKey,
+    vtkImageData* preview, std::string& error);
   /// Ends a stream (after an error or an abort); the training sample and forest are kept.
   void Stop();
   /// Drops everything kept between executions.
@@ -186,6 +199,7 @@ private:
   int Recomputed[3] = { 0, 0, 0 };
 
   vtkForestHelpers::Prediction Out;
+  bool OutBytes = false; // the last stream's classification arrays in 8 bits (a preview's follow)
   // while the stream runs, each slab's arrays reuse the pages of the slab before
   std::unique_ptr<sparsevr::HugePageReuse> Reuse;
 

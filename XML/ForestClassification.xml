@@ -27,8 +27,26 @@
         is streamed (StreamVoxels): Filter Bank Features and Intensity Features compute one
         z-slab at a time, the forest and its labels are the whole-volume path's bit for bit,
         and the output then holds the classification arrays only. Set ModelFileName to
-        save the forest for Apply Forest.
+        save the forest for Apply Forest. A second output port, Preview, holds a coarse preview
+        of the whole classification (PreviewVoxels), for a view to show first.
       </Documentation>
+      <OutputPort name="Classification" index="0">
+        <Documentation>
+          The classification (see above).
+        </Documentation>
+      </OutputPort>
+      <OutputPort name="Preview" index="1">
+        <Documentation>
+          A coarse preview of the whole classification: the voxels at a stride s on every axis
+          (PreviewVoxels), on a grid of the same origin and s times the spacing, with the
+          classification's arrays, whose values are the full output's at those voxels bit for
+          bit. It is predicted from the feature codes the forest holds (the whole volume's, or a
+          stream's kept codes once they cover every plane) in 1/s^3 of the prediction's time,
+          and is empty when those codes are not complete (a streamed volume's first
+          classification). Field data: the classification's and PreviewStride (s, 0 when empty).
+          Updating one port leaves the other as it was.
+        </Documentation>
+      </OutputPort>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
@@ -238,6 +256,29 @@
           plane of features fit), else 8-bit with a warning naming the bytes of both; when not
           even the 8-bit arrays fit, the refusal names what would. The Probabilistic Volume
           composes 8-bit probabilities directly, without a float copy.
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="PreviewVoxels"
+                            label="Preview Voxels"
+                            command="SetPreviewVoxels"
+                            number_of_elements="1"
+                            default_values="2097152"
+                            panel_visibility="advanced">
+        <Documentation>
+          The most voxels the coarse preview (output port Preview) may have: its stride is the
+          smallest s at which the voxels at stride s on every axis are at most this many.
+          Default 2097152 (128^3): a 512^3 volume previews at stride 4 and a 256^3 one at
+          stride 2; a volume of at most this many voxels needs no preview (the port is empty,
+          the painting panel's 3D view then shows the full resolution only). 0: no preview.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="PreviewStride"
+                         command="GetPreviewStride"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          The preview's stride for the current volume: 2 or more when the Preview port holds a
+          preview, 1 when the volume is within PreviewVoxels, 0 with PreviewVoxels 0.
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="ModelFileName"

@@ -139,6 +139,7 @@ set_property(TEST pvbatch.IntensityFeatures APPEND PROPERTY ENVIRONMENT "MALLOC_
 sparsevr_add_pvbatch_test(ForestClassifier TestForestClassifier.py)
 sparsevr_add_pvbatch_test(ForestSlicePrediction TestForestSlicePrediction.py)
 sparsevr_add_pvbatch_test(ForestStreaming TestForestStreaming.py)
+sparsevr_add_pvbatch_test(ForestPreview TestForestPreview.py)
 sparsevr_add_pvbatch_test(ForestStreamingAuto TestForestStreamingAuto.py)
 set_property(TEST pvbatch.ForestStreamingAuto APPEND PROPERTY ENVIRONMENT "SPARSEVR_MEMORY_LIMIT=40M")
 sparsevr_add_pvbatch_test(ProbabilityPrecision TestProbabilityPrecision.py)
