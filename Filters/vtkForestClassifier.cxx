@@ -409,12 +409,14 @@ vtkTypeBool vtkForestClassifier::ProcessRequest(
   {
     // the port not asked for keeps its data and stays out of date, so that it executes when it
     // is asked for: the preview's execution predicts 1/s^3 of the voxels and leaves the full
-    // output as it was, the full output's leaves the preview
+    // output as it was, the full output's leaves the preview. Where no preview is needed the
+    // full output's execution makes the empty preview port too, so that updating both ports
+    // (vtkSMSourceProxy::UpdatePipeline) executes once, as before the preview
     const int asked = fromOutputPort(request);
     for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
     {
       vtkInformation* info = outputVector->GetInformationObject(port);
-      if (port == asked)
+      if (port == asked || (port == 1 && this->PreviewStride < 2))
       {
         info->Remove(vtkDemandDrivenPipeline::DATA_NOT_GENERATED());
       }
@@ -878,6 +880,11 @@ int vtkForestClassifier::RequestData(
   // the preview (output port 1) from the whole-volume path's codes, here; from a stream's kept
   // codes (or none) in RequestStreamedPreview
   const bool preview = fromOutputPort(request) == 1;
+  if (!preview && this->PreviewStride < 2)
+  {
+    // (the empty preview port, made with the full output: ProcessRequest)
+    vtkForestHelpers::AddValue(vtkImageData::GetData(outputVector, 1)->GetFieldData(), "PreviewStride", 0);
+  }
   if (preview && this->PreviewFrom != PreviewCodes::WholeVolume)
   {
     return this->RequestStreamedPreview(inputVector, outputVector);

@@ -85,7 +85,10 @@ T.check(text == "", "an aborted forest must not report an error:\n" + text)
 T.check(watch.aborted_after is not None, "the forest's abort was never requested")
 T.check(forest.GetDataInformation().GetNumberOfPoints() == 0, "an aborted forest must leave an empty output")
 T.check(watch.events_after_abort() <= 1, "the forest went on after the abort: %s" % watch.values[watch.aborted_after:])
-T.check(max(watch.values[:-1]) < 0.5, "the forest stopped early (progress reached %.2f)" % max(watch.values[:-1]))
+# (the aborted execution's progress, up to the executive's 1.0 at its end: the preview port is
+# updated in the same request and starts, then stops at once)
+aborted_run = watch.values[:watch.values.index(1.0, watch.aborted_after - 1)]
+T.check(max(aborted_run) < 0.5, "the forest stopped early (progress reached %.2f)" % max(aborted_run))
 watch.remove()
 T.clear_abort(forest)
 T.check(update_quietly(forest) == "", "the forest's run after an abort must not fail")
