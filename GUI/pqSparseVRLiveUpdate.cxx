@@ -16,13 +16,16 @@
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
 #include "vtkPVDataSetAttributesInformation.h"
+#include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSmartPointer.h"
 #include "vtkLogger.h"
 #include "vtkWeakPointer.h"
 
 #include <QElapsedTimer>
+#include <QPair>
 #include <QPointer>
+#include <QSet>
 #include <QTimer>
 
 #include <algorithm>
@@ -32,9 +35,9 @@ namespace
 {
 // A one-value field array of a source's output (its data information holds the value as the
 // array's range); `fallback` when absent.
-double fieldValue(pqPipelineSource* source, const char* name, double fallback)
+double fieldValue(pqPipelineSource* source, const char* name, double fallback, int port = 0)
 {
-  vtkPVDataInformation* info = source->getOutputPort(0)->getDataInformation();
+  vtkPVDataInformation* info = source->getOutputPort(port)->getDataInformation();
   vtkPVArrayInformation* array = info ? info->GetFieldDataInformation()->GetArrayInformation(name) : nullptr;
   return array ? array->GetComponentRange(0)[0] : fallback;
 }
@@ -45,6 +48,40 @@ QString logged(const QString& text)
 {
   vtkLogF(INFO, "SparseVR live update: %s", text.toUtf8().constData());
   return text;
+}
+
+// The stride of a Forest Classifier's coarse preview for its volume (its PreviewStride
+// information property): 2 or more when it has one.
+int previewStride(pqPipelineSource* forest)
+{
+  vtkSMProxy* proxy = forest->getProxy();
+  if (!proxy->GetProperty("PreviewStride"))
+  {
+    return 0;
+  }
+  proxy->UpdatePropertyInformation();
+  return vtkSMPropertyHelper(proxy, "PreviewStride").GetAsInt();
+}
+
+// The representation of `forest`'s preview port in `full`'s view, made as Probabilistic Volume
+// when missing, with `full`'s settings (its probability arrays and opacities; the colour and
+// opacity curves are per array name, the same for both): the preview looks as the full
+// resolution will.
+pqDataRepresentation* previewOf(pqPipelineSource* forest, pqDataRepresentation* full)
+{
+  pqView* view = full->getView();
+  pqDataRepresentation* preview = forest->getOutputPort(1)->getRepresentation(view);
+  if (!preview)
+  {
+    preview = pqSparseVRPipelineBuilder::showProbabilisticVolume(forest, 1, view, false);
+  }
+  if (preview)
+  {
+    // (the proxy properties, its input among them, stay the preview's own)
+    preview->getProxy()->Copy(full->getProxy(), "vtkSMProxyProperty");
+    preview->getProxy()->UpdateVTKObjects();
+  }
+  return preview;
 }
 
 bool shows(pqView* view, const QList<pqPipelineSource*>& sources)
@@ -325,7 +362,10 @@ void pqSparseVRLiveUpdate::classifyVolume()
   // rendering a view updates its representations, which ask the forest for the whole volume
   // (the forest proxy's own update would repeat the last request, the overlay's slice)
   d.Interrupted = false;
+  d.Last.PreviewStride = 0;
+  d.Last.Preview = 0;
   Q_EMIT this->volumeUpdateStarted();
+  this->showPreviews(forests);
   for (pqView* view : pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>())
   {
     if (shows(view, forests) && !d.Interrupted)
@@ -370,6 +410,79 @@ void pqSparseVRLiveUpdate::classifyVolume()
   this->runPending();
 }
 
+void pqSparseVRLiveUpdate::showPreviews(const QList<pqPipelineSource*>& forests)
+{
+  // 1. the coarse preview of each forest that has one (a volume above its PreviewVoxels), in
+  //    place of its full resolution: the forest predicts 1/s^3 of the voxels (1/64 at 512^3)
+  Internals& d = *this->Internal;
+  QList<QPair<pqDataRepresentation*, pqDataRepresentation*>> shown; // (full, preview)
+  QSet<pqView*> views;
+  int stride = 0;
+  for (pqPipelineSource* forest : forests)
+  {
+    const int s = previewStride(forest);
+    for (pqView* view : s >= 2 ? pqApplicationCore::instance()->getServerManagerModel()->findItems<pqView*>() : QList<pqView*>())
+    {
+      pqDataRepresentation* full = forest->getOutputPort(0)->getRepresentation(view);
+      if (!full || !full->isVisible() || pqSparseVRSliceOverlay::isOrthographicSliceView(view->getProxy()))
+      {
+        continue;
+      }
+      if (pqDataRepresentation* preview = previewOf(forest, full))
+      {
+        full->setVisible(false);
+        preview->setVisible(true);
+        shown << qMakePair(full, preview);
+        views << view;
+        stride = std::max(stride, s);
+      }
+    }
+  }
+  if (shown.isEmpty())
+  {
+    return;
+  }
+  for (pqView* view : views)
+  {
+    if (!d.Interrupted)
+    {
+      view->forceRender();
+    }
+  }
+  // what the previews hold: a streamed volume whose codes are not complete yet has none (its
+  // port is empty rather than a prediction of older strokes)
+  bool held = false;
+  for (const auto& pair : shown)
+  {
+    held = fieldValue(qobject_cast<pqPipelineSource*>(pair.second->getInput()), "PreviewStride", 0.0, 1) >= 2 || held;
+  }
+  d.Last.PreviewStride = held ? stride : -1;
+  d.Last.Preview = d.SinceStroke.nsecsElapsed() * 1e-9;
+  Q_EMIT this->finished(this->previewSummary());
+  // 2. then the full resolution, in place of the preview (the caller renders the views; a stroke
+  //    stops that update, and the 3D view then shows no classification, as before the preview)
+  for (const auto& pair : shown)
+  {
+    pair.second->setVisible(false);
+    pair.first->setVisible(true);
+  }
+}
+
+QString pqSparseVRLiveUpdate::previewSummary() const
+{
+  const Internals& d = *this->Internal;
+  const auto s = [](double seconds) { return QString::number(seconds, 'f', 2); };
+  if (d.Last.PreviewStride > 0)
+  {
+    return logged(tr("3D view: a preview at 1/%1 resolution, %2 s after the last stroke; the full resolution is "
+                     "computing (a stroke stops it).")
+                    .arg(d.Last.PreviewStride)
+                    .arg(s(d.Last.Preview)));
+  }
+  return logged(tr("3D view: no coarse preview this time, the streamed features are not all coded yet (this "
+                   "update codes them); the full resolution is computing (a stroke stops it)."));
+}
+
 void pqSparseVRLiveUpdate::volumeUpdateInterrupted()
 {
   this->Internal->Interrupted = true;
@@ -400,10 +513,14 @@ QString pqSparseVRLiveUpdate::summary(bool volume) const
   {
     const QString restarted =
       t.Interrupted > 0 ? tr(" (after %n update(s) stopped by a stroke)", "", t.Interrupted) : QString();
+    const QString preview = t.PreviewStride > 0
+      ? tr(" Its preview at 1/%1 resolution came %2 s after the last stroke.").arg(t.PreviewStride).arg(s(t.Preview))
+      : t.PreviewStride < 0 ? tr(" No coarse preview: the streamed features were not all coded yet.") : QString();
     text = tr("Overlay and 3D view current. 3D view %1 s after the last stroke (its overlay and the pause %2 s, the "
               "volume predicted and rendered %3 s), %n edit(s) in one update%5; that edit's overlay %4 s after its stroke.",
              "", t.Edits)
-             .arg(s(t.Volume), s(t.Paused), s(t.Forest), s(d.PendingOverlay), restarted);
+             .arg(s(t.Volume), s(t.Paused), s(t.Forest), s(d.PendingOverlay), restarted) +
+      preview;
   }
   else
   {

@@ -18,7 +18,10 @@
  *    runs stops it (pqSparseVRPaintTool holds the press and asks for the abort between
  *    volumeUpdateStarted() and volumeUpdateEnded()): the forest's output is left empty, the status
  *    line says the 3D view is out of date, and the update runs again, with every stroke, once
- *    painting pauses; it never shows a forest of older strokes over part of the volume.
+ *    painting pauses; it never shows a forest of older strokes over part of the volume. A forest
+ *    with a coarse preview (vtkForestClassifier's output port 1, on volumes above its
+ *    PreviewVoxels) is shown first as that preview, from the same forest, in place of its full
+ *    resolution (the status line says so), then as the full resolution.
  * The forest keeps the quantised features, so only training and prediction run. With Live
  * Update off only the seeds are redrawn (and the overlay hidden); classifyNow() classifies on
  * demand, the 3D view at once. Each step reports where its time went, in parts that add up to
@@ -82,6 +85,10 @@ public:
   {
     double Overlay = 0, Waiting = 0, Seeds = 0, Slice = 0, Panes = 0, Volume = 0, Paused = 0, Forest = 0;
     int PaneViews = 0, Edits = 0;
+    /// The 3D update's coarse preview: its stride (0: none needed, -1: none available, the
+    /// streamed codes not complete) and when it was on screen, from the last edit's stroke end.
+    int PreviewStride = 0;
+    double Preview = 0;
     /// 3D updates stopped by a stroke before the one that completed (Volume counts from the
     /// last edit's stroke end all the same).
     int Interrupted = 0;
@@ -113,6 +120,11 @@ private:
   void classifyVolume();
   void runPending();
   QString summary(bool volume) const;
+  /// Step 1 of the 3D update: the forests' coarse previews rendered in place of their full
+  /// resolution, which is made visible again for the caller's render.
+  void showPreviews(const QList<pqPipelineSource*>& forests);
+  /// The status line while the full resolution computes after the preview.
+  QString previewSummary() const;
   /// The status line after a 3D update a stroke stopped.
   QString interruptedSummary() const;
 

@@ -30,6 +30,7 @@
 #include "vtkSMTrace.h"
 #include "vtkSMTransferFunctionProxy.h"
 #include "vtkSMViewLayoutProxy.h"
+#include "vtkSMViewProxy.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -382,19 +383,61 @@ pqDataRepresentation* pqSparseVRPipelineBuilder::showClassification(pqPipelineSo
   {
     return nullptr;
   }
-  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-  vtkSMProxy* repr = controller->Show(forest->getSourceProxy(), 0, view->getViewProxy());
-  if (!repr || !vtkSMRepresentationProxy::SetRepresentationType(repr, "Probabilistic Volume"))
+  pqDataRepresentation* repr = forest->getOutputPort(0)->getRepresentation(view);
+  if (repr)
+  {
+    repr->setVisible(true);
+  }
+  else if (!(repr = showProbabilisticVolume(forest, 0, view, true)))
   {
     return nullptr;
   }
-  repr->UpdateVTKObjects();
   // seen from above the painted slices and a little aside, so that depth reads
   vtkSMRenderViewProxy* viewProxy = view->getRenderViewProxy();
   vtkSMPropertyHelper(viewProxy, "CameraPosition").Set(std::array<double, 3>{ 0.6, -1.0, 1.6 }.data(), 3);
   vtkSMPropertyHelper(viewProxy, "CameraFocalPoint").Set(std::array<double, 3>{ 0.0, 0.0, 0.0 }.data(), 3);
   vtkSMPropertyHelper(viewProxy, "CameraViewUp").Set(std::array<double, 3>{ 0.0, 1.0, 0.0 }.data(), 3);
   viewProxy->UpdateVTKObjects();
-  view->resetCamera();
-  return forest->getOutputPort(0)->getRepresentation(view);
+  // to the volume's bounds (the seeds', on the same grid and computed already): the view's own
+  // reset updates its representations first, which predicted the whole volume here
+  auto filter = qobject_cast<pqPipelineFilter*>(forest);
+  pqOutputPort* seeds = filter ? filter->getInput("Seeds", 0) : nullptr;
+  vtkPVDataInformation* info = seeds ? seeds->getDataInformation() : nullptr;
+  if (info && info->GetNumberOfPoints() > 0)
+  {
+    double bounds[6];
+    info->GetBounds(bounds);
+    viewProxy->ResetCamera(bounds);
+  }
+  else
+  {
+    view->resetCamera();
+  }
+  return repr;
+}
+
+pqDataRepresentation* pqSparseVRPipelineBuilder::showProbabilisticVolume(
+  pqPipelineSource* source, int port, pqView* view, bool visible)
+{
+  vtkSMViewProxy* viewProxy = view->getViewProxy();
+  vtkSmartPointer<vtkSMProxy> proxy;
+  proxy.TakeReference(viewProxy->CreateDefaultRepresentation(source->getSourceProxy(), port));
+  if (!proxy)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  controller->PreInitializeProxy(proxy);
+  vtkSMPropertyHelper(proxy, "Input").Set(source->getSourceProxy(), port);
+  vtkSMPropertyHelper(proxy, "Visibility").Set(visible ? 1 : 0);
+  controller->PostInitializeProxy(proxy);
+  controller->RegisterRepresentationProxy(proxy);
+  vtkSMPropertyHelper(viewProxy, "Representations").Add(proxy);
+  viewProxy->UpdateVTKObjects();
+  if (!vtkSMRepresentationProxy::SetRepresentationType(proxy, "Probabilistic Volume"))
+  {
+    return nullptr;
+  }
+  proxy->UpdateVTKObjects();
+  return source->getOutputPort(port)->getRepresentation(view);
 }

@@ -24,6 +24,7 @@ class pqOutputPort;
 class pqPipelineSource;
 class pqRenderView;
 class pqSparseVRSliceOverlay;
+class pqView;
 
 class pqSparseVRPipelineBuilder
 {
@@ -66,8 +67,14 @@ public:
   /// returns an empty Pipeline and says why in `error`.
   static Pipeline classify(pqOutputPort* volume, pqSparseVRSliceOverlay* overlay, QString& error);
 
-  /// Shows `forest` as Probabilistic Volume in `view` (resetting its camera) and returns it.
+  /// Shows `forest` as Probabilistic Volume in `view` (resetting its camera to the volume's
+  /// bounds) and returns it. The forest is not updated here: the caller's render does it.
   static pqDataRepresentation* showClassification(pqPipelineSource* forest, pqRenderView* view);
+
+  /// A new Probabilistic Volume representation of `source`'s `port` in `view`, `visible` or not,
+  /// made as the pipeline controller's Show makes one but without the update Show runs first
+  /// (that updates every output port: the Forest Classifier's whole volume before its preview).
+  static pqDataRepresentation* showProbabilisticVolume(pqPipelineSource* source, int port, pqView* view, bool visible);
 
   /// The Forest Classifiers whose Seeds input is `editor`'s output.
   static QList<pqPipelineSource*> classifiersOf(pqPipelineSource* editor);

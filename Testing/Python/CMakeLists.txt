@@ -197,6 +197,8 @@ sparsevr_add_gui_events_test(DeferredVolumeUpdateGUI DeferredVolumeUpdate.xml
 sparsevr_add_gui_events_test(InterruptedVolumeUpdateGUI InterruptedVolumeUpdate.xml
   EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "The 3D view is out of date: a stroke stopped its update"
   "the 3D view is out of date (its update was stopped by a stroke)" "(after 1 update(s) stopped by a stroke)")
+sparsevr_add_gui_events_test(VolumePreviewGUI VolumePreview.xml
+  EXPECT "SPARSEVR-GUI-CHECKS-PASSED" "3D view: a preview at 1/2 resolution" "Its preview at 1/2 resolution came")
 sparsevr_add_gui_events_test(UndoKeyboardGUI UndoKeyboard.xml)
 sparsevr_add_gui_events_test(OrthoCloseUndoGUI OrthoCloseUndo.xml)
 sparsevr_add_gui_events_test(RenameCollisionGUI RenameCollision.xml)
