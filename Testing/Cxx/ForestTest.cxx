@@ -9,6 +9,7 @@
 #include "forest/ForestSerialisation.h"
 #include "forest/ForestTrainer.h"
 #include "forest/SliceValidation.h"
+#include "forest/StridedCodes.h"
 #include "forest/TrainingSample.h"
 
 #include "PieceSplit.h"
@@ -1842,4 +1843,42 @@ TEST(SliceValidation, InformativeFeaturesScoreHighAndNoiseLow)
   ScopedThreadCount one(1);
   const SliceValidation single = validateAcrossSlices({ good, bad }, f, params);
   EXPECT_EQ(single.score, withSignal.score);
+}
+
+TEST(StridedCodes, CoarseGridHoldsTheMultiplesOfTheStrideAndTheirCodes)
+{
+  using sparsevr::Extent;
+  namespace f = sparsevr::forest;
+  // per axis the indices c with c * stride inside the box, negative and uneven bounds included
+  EXPECT_EQ(f::stridedExtent(Extent(0, 27, 0, 23, 0, 29), 3), Extent(0, 9, 0, 7, 0, 9));
+  EXPECT_EQ(f::stridedExtent(Extent(-5, 5, 1, 7, 2, 2), 2), Extent(-2, 2, 1, 3, 1, 1));
+  EXPECT_TRUE(f::stridedExtent(Extent(1, 1, 0, 3, 0, 3), 2).empty());
+  // the smallest stride within the budget; 1 when the box is; 0 for no budget
+  EXPECT_EQ(f::strideForBudget(Extent::fromDimensions(512, 512, 512), 2097152), 4);
+  EXPECT_EQ(f::strideForBudget(Extent::fromDimensions(256, 256, 256), 2097152), 2);
+  EXPECT_EQ(f::strideForBudget(Extent::fromDimensions(103, 94, 161), 2097152), 1);
+  EXPECT_EQ(f::strideForBudget(Extent::fromDimensions(28, 24, 30), 1000), 3);
+  EXPECT_EQ(f::strideForBudget(Extent::fromDimensions(28, 24, 30), 0), 0);
+  // the codes of voxel (s i, s j, s k), F per voxel, in the coarse grid's order
+  const Extent box(-1, 4, 0, 3, 2, 6);
+  const std::size_t F = 2;
+  std::vector<std::uint8_t> codes(box.count() * F);
+  for (int k = box.lo(2); k <= box.hi(2); ++k)
+    for (int j = box.lo(1); j <= box.hi(1); ++j)
+      for (int i = box.lo(0); i <= box.hi(0); ++i)
+      {
+        codes[box.index(i, j, k) * F] = static_cast<std::uint8_t>(10 * (i + 1) + j);
+        codes[box.index(i, j, k) * F + 1] = static_cast<std::uint8_t>(k);
+      }
+  const Extent coarse = f::stridedExtent(box, 2);
+  ASSERT_EQ(coarse, Extent(0, 2, 0, 1, 1, 3));
+  const std::vector<std::uint8_t> strided = f::stridedCodes(codes.data(), box, 2, F);
+  ASSERT_EQ(strided.size(), coarse.count() * F);
+  for (int k = coarse.lo(2); k <= coarse.hi(2); ++k)
+    for (int j = coarse.lo(1); j <= coarse.hi(1); ++j)
+      for (int i = coarse.lo(0); i <= coarse.hi(0); ++i)
+      {
+        EXPECT_EQ(strided[coarse.index(i, j, k) * F], 10 * (2 * i + 1) + 2 * j);
+        EXPECT_EQ(strided[coarse.index(i, j, k) * F + 1], 2 * k);
+      }
 }
