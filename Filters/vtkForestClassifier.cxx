@@ -678,11 +678,7 @@ int vtkForestClassifier::RequestUpdateExtent(
     }
     const sparsevr::Extent target = ranks ? rankPiece(whole, outInfo) : streamTarget(whole, outInfo);
     vtkImageData* held = vtkImageData::SafeDownCast(featuresInfo->Get(vtkDataObject::DATA_OBJECT()));
-    sparsevr::Extent heldExtent;
-    if (held && held->GetNumberOfPoints() > 0)
-    {
-      heldExtent = sparsevr::Extent::fromArray(held->GetExtent());
-    }
+    sparsevr::Extent heldExtent = heldExtentOf(featuresInfo);
     if (ranks && !(heldOneProcessSlab(held) && target.contains(heldExtent) && heldExtent.dim(2) <= planes))
     {
       // on N ranks only a slab of this rank's piece that an earlier stream asked for (a piece
@@ -1068,7 +1064,17 @@ int vtkForestClassifier::RequestData(
       bytes = comm->anyTrue(bytes);
       vtkSparseVRParallel::Warn(*comm, this, notice);
     }
-    if (preview)
+    if (preview && predicted)
+    {
+      // the full prediction is current (e.g. a class renamed): its values at these voxels, which
+      // is what predicting them gives, without the prediction (about 1.4 s at 256^3 under load)
+      const auto start = std::chrono::steady_clock::now();
+      coarse = sparsevr::forest::stridedExtent(in.dataExtent, this->PreviewStride);
+      partPrediction.TakeVoxels(
+        cache.prediction, sparsevr::forest::stridedIndices(in.dataExtent, this->PreviewStride), classNames);
+      partPrediction.seconds = secondsSince(start);
+    }
+    else if (preview)
     {
       // (the arrays in the precision the full output takes: the same values at these voxels)
       const auto start = std::chrono::steady_clock::now();

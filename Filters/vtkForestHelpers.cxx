@@ -9,6 +9,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -520,4 +521,24 @@ void vtkForestHelpers::InitializeOnGrid(
   output->SetDirectionMatrix(geometry->GetDirectionMatrix());
   output->SetExtent(const_cast<int*>(extent.e.data()));
   output->GetFieldData()->ShallowCopy(geometry->GetFieldData());
+}
+
+void vtkForestHelpers::Prediction::TakeVoxels(
+  const Prediction& from, const std::vector<std::size_t>& voxels, const std::vector<std::string>& classNames)
+{
+  this->Allocate(voxels.size(), classNames, from.bytes);
+  vtkNew<vtkIdList> ids;
+  ids->SetNumberOfIds(static_cast<vtkIdType>(voxels.size()));
+  for (std::size_t v = 0; v < voxels.size(); ++v)
+  {
+    ids->SetId(static_cast<vtkIdType>(v), static_cast<vtkIdType>(voxels[v]));
+  }
+  for (std::size_t c = 0; c < this->probability.size() && c < from.probability.size(); ++c)
+  {
+    from.probability[c]->GetTuples(ids, this->probability[c]);
+  }
+  from.label->GetTuples(ids, this->label);
+  from.confidence->GetTuples(ids, this->confidence);
+  from.uncertainty->GetTuples(ids, this->uncertainty);
+  this->CacheRanges();
 }

@@ -141,6 +141,10 @@ public:
     /// Caches the arrays' ranges (see vtkSparseVRDataUtilities::ComputeAndCacheRange); call
     /// once predict() has filled them.
     void CacheRanges() const;
+    /// The voxels `voxels` of `from` (allocated here as `from`'s arrays: names, precision,
+    /// keys), in that order.
+    void TakeVoxels(const Prediction& from, const std::vector<std::size_t>& voxels,
+      const std::vector<std::string>& classNames);
   };
 
   /// Makes `output` an empty image on `extent` of `geometry`'s grid (its origin and direction, its

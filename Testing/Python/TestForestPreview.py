@@ -103,6 +103,9 @@ for precision in ("Float", "8-bit"):
         for name in two:
             T.check(np.array_equal(full[name], two[name]), "whole path: %s is not the reference's" % name)
     check_preview(whole, full, "whole-volume path, %s" % precision)
+    # (made after the full output, from its arrays: nothing predicted again)
+    again = [output(whole, 1).GetFieldData().GetArray("Recomputed").GetValue(i) for i in range(3)]
+    T.check(again == [0, 0, 0], "whole path: the preview after the full output predicted again (Recomputed %s)" % again)
 
     # another stroke: the preview alone is updated first, and is the new forest's; the full
     # output is left as it was until it is asked for

@@ -53,17 +53,29 @@ int strideForBudget(const Extent& box, std::size_t budget)
   return stride;
 }
 
-std::vector<std::uint8_t> stridedCodes(const std::uint8_t* codes, const Extent& box, int stride, std::size_t F)
+std::vector<std::size_t> stridedIndices(const Extent& box, int stride)
 {
   const Extent coarse = stridedExtent(box, stride);
-  std::vector<std::uint8_t> out(coarse.count() * F);
-  std::uint8_t* o = out.data();
+  std::vector<std::size_t> out;
+  out.reserve(coarse.count());
   for (int k = coarse.lo(2); k <= coarse.hi(2); ++k)
     for (int j = coarse.lo(1); j <= coarse.hi(1); ++j)
       for (int i = coarse.lo(0); i <= coarse.hi(0); ++i)
       {
-        o = std::copy_n(codes + box.index(i * stride, j * stride, k * stride) * F, F, o);
+        out.push_back(box.index(i * stride, j * stride, k * stride));
       }
+  return out;
+}
+
+std::vector<std::uint8_t> stridedCodes(const std::uint8_t* codes, const Extent& box, int stride, std::size_t F)
+{
+  const std::vector<std::size_t> voxels = stridedIndices(box, stride);
+  std::vector<std::uint8_t> out(voxels.size() * F);
+  std::uint8_t* o = out.data();
+  for (const std::size_t v : voxels)
+  {
+    o = std::copy_n(codes + v * F, F, o);
+  }
   return out;
 }
 

@@ -24,6 +24,9 @@ Extent stridedExtent(const Extent& box, int stride);
 /// the box itself has; 0 for a budget of 0: no preview).
 int strideForBudget(const Extent& box, std::size_t budget);
 
+/// The indices, in an array over `box`, of the coarse grid's voxels, in the coarse grid's order.
+std::vector<std::size_t> stridedIndices(const Extent& box, int stride);
+
 /// The codes (voxel-major, F per voxel) of the coarse grid's voxels, from codes over `box`.
 std::vector<std::uint8_t> stridedCodes(const std::uint8_t* codes, const Extent& box, int stride, std::size_t F);
 
