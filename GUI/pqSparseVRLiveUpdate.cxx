@@ -16,6 +16,7 @@
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
 #include "vtkPVDataSetAttributesInformation.h"
+#include "vtkSMOutputPort.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSmartPointer.h"
@@ -454,7 +455,12 @@ void pqSparseVRLiveUpdate::showPreviews(const QList<pqPipelineSource*>& forests)
   bool held = false;
   for (const auto& pair : shown)
   {
-    held = fieldValue(qobject_cast<pqPipelineSource*>(pair.second->getInput()), "PreviewStride", 0.0, 1) >= 2 || held;
+    // (the port's data information gathered again, for what this render made: at 512^3 the
+    // status said "no coarse preview" after the first full update, which left every code; the
+    // previous update's information is the likely cause, not confirmed)
+    pqOutputPort* port = pair.second->getOutputPortFromInput();
+    port->getOutputPortProxy()->InvalidateDataInformation();
+    held = fieldValue(port->getSource(), "PreviewStride", 0.0, 1) >= 2 || held;
   }
   d.Last.PreviewStride = held ? stride : -1;
   d.Last.Preview = d.SinceStroke.nsecsElapsed() * 1e-9;
