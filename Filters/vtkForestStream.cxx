@@ -519,6 +519,11 @@ bool vtkForestStream::Plan(vtkForestClassifier* self, vtkImageData* features, vt
       this->TrainSlabs.push_back(slab);
     }
   }
+  // the slabs under the requested extent last: the last one read for training is then predicted
+  // from the features the input holds (a slice through Extract Subset computed its slab twice,
+  // 9 slab computations for 7 slabs at 512^3)
+  std::stable_partition(this->TrainSlabs.begin(), this->TrainSlabs.end(),
+    [this](const sparsevr::Extent& slab) { return slab.intersect(this->Target).empty(); });
   this->SeedLabels.clear();
   return true;
 }

@@ -69,6 +69,19 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
                 "%s: the features' last extent %s is not one slab of %d planes" % (family, ext, planes))
 
         if planes == 4:
+            # a fresh pipeline asked for one slice through Extract Subset: the plan step computes
+            # the slice, training reads every slab (the quantiser's sample), the slice's slab
+            # last, so that the slice is predicted from the features the input holds (it used to
+            # be computed a third time: slabs + 2)
+            fresh = ForestClassifier(Input=make(), Seeds=seeds, NumberOfTrees=12, StreamVoxels=planes * PLANE + 5)
+            ExtractSubset(Input=fresh, VOI=[0, NX - 1, 0, NY - 1, 13, 13]).UpdatePipeline()
+            part = fresh.GetClientSideObject().GetOutputDataObject(0)
+            T.check(field(part, "TrainedSlabs") == slabs and field(part, "ComputedSlabs") == slabs + 1,
+                    "%s, a fresh slice: TrainedSlabs %s, ComputedSlabs %s (expected %d and %d)"
+                    % (family, field(part, "TrainedSlabs"), field(part, "ComputedSlabs"), slabs, slabs + 1))
+            same(arrays_of(part), {n: v.reshape(NZ, NY, NX)[13].ravel() for n, v in reference.items()},
+                 "%s, a fresh slice z = 13" % family)
+            Delete(fresh)
             # another forest (RandomSeed) asked for one slice through Extract Subset: the training
             # sample is kept (no slab read for it), the slice's slab alone is computed and predicted
             whole.RandomSeed = streamed.RandomSeed = 3
