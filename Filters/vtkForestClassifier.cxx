@@ -10,13 +10,11 @@
 
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
-#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
@@ -223,22 +221,12 @@ sparsevr::Extent streamTarget(const sparsevr::Extent& whole, vtkInformation* out
   return asked.empty() ? whole : asked;
 }
 
-// Piece `piece` of `pieces` of the whole volume as VTK's extent translator makes it (BLOCK
-// mode, no ghost levels), as a source splits a request for the whole volume, so that the
-// streamed output pieces are the whole-volume path's.
-sparsevr::Extent translatorPiece(const sparsevr::Extent& whole, int piece, int pieces)
-{
-  vtkNew<vtkExtentTranslator> translator;
-  int wholeExtent[6], extent[6];
-  std::copy(whole.e.begin(), whole.e.end(), wholeExtent);
-  translator->PieceToExtentThreadSafe(piece, pieces, 0, wholeExtent, extent, vtkExtentTranslator::BLOCK_MODE, 0);
-  return sparsevr::Extent::fromArray(extent);
-}
+
 
 // This rank's output piece on N ranks.
 sparsevr::Extent rankPiece(const sparsevr::Extent& whole, vtkInformation* outInfo)
 {
-  return translatorPiece(whole, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
+  return vtkSparseVRParallel::TranslatorPiece(whole, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()),
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
 }
 
@@ -529,7 +517,7 @@ int vtkForestClassifier::RequestUpdateExtent(
     const int count = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
     for (int piece = 0; ranks && piece < count; ++piece)
     {
-      pieces.push_back(translatorPiece(whole, piece, count));
+      pieces.push_back(vtkSparseVRParallel::TranslatorPiece(whole, piece, count));
     }
     this->Stream->Start(target, whole, planes, heldExtent, this->StreamCodesBudget,
       this->AutomaticStream ? this->StreamBudget.get() : nullptr, pieces,

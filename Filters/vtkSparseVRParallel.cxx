@@ -8,6 +8,7 @@
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkExecutive.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -79,6 +80,15 @@ std::unique_ptr<sparsevr::Communicator> vtkSparseVRParallel::ForRequest(vtkInfor
     return std::unique_ptr<sparsevr::Communicator>(new vtkSparseVRCommunicator(controller));
   }
   return std::unique_ptr<sparsevr::Communicator>(new sparsevr::SerialCommunicator);
+}
+
+sparsevr::Extent vtkSparseVRParallel::TranslatorPiece(const sparsevr::Extent& whole, int piece, int pieces)
+{
+  vtkNew<vtkExtentTranslator> translator;
+  int wholeExtent[6], extent[6];
+  std::copy(whole.e.begin(), whole.e.end(), wholeExtent);
+  translator->PieceToExtentThreadSafe(piece, pieces, 0, wholeExtent, extent, vtkExtentTranslator::BLOCK_MODE, 0);
+  return sparsevr::Extent::fromArray(extent);
 }
 
 void vtkSparseVRParallel::RequestGhostLevels(vtkInformation* inInfo, vtkInformation* outInfo, int extra)

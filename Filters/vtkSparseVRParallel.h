@@ -57,6 +57,11 @@ public:
   /// The whole extent from the input's pipeline information (the image's extent if absent).
   static sparsevr::Extent WholeExtent(vtkInformation* inInfo, vtkImageData* image);
 
+  /// Piece `piece` of `pieces` of the whole volume as VTK's extent translator makes it (BLOCK
+  /// mode, no ghost levels), as a source splits a request for the whole volume: the piece a
+  /// rank's filters compute on N ranks.
+  static sparsevr::Extent TranslatorPiece(const sparsevr::Extent& whole, int piece, int pieces);
+
   /// Empty when `input` holds `piece` grown by `layers` voxels (inside `whole`); else a message
   /// saying that its producer ignored the ghost levels `what` (e.g. "the derivatives") needs.
   static std::string MissingGhostLayers(

@@ -180,6 +180,13 @@ TEST(CodingPlan, SlabsOnRanksAndRefusedWhenTheShareDoesNotFit)
   EXPECT_NE(plan.error.find("on rank 0 to code its share of this 48x48x48 volume in slabs over 2 ranks"),
     std::string::npos)
     << plan.error;
+  // slabBytes is the share the refusal names, and exactly that much memory codes it
+  EXPECT_NE(plan.error.find("needs about " + formatBytes(static_cast<double>(plan.slabBytes))), std::string::npos)
+    << plan.error;
+  r.availableBytes = plan.slabBytes;
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Slabs);
+  r.availableBytes = plan.slabBytes - 1;
+  EXPECT_EQ(planCoding(r).mode, CodingMode::Refused);
 }
 
 TEST(CodingPlan, EstimateIsTheFiltersFormer)

@@ -176,6 +176,7 @@ if (MPIEXEC_EXECUTABLE)
   sparsevr_add_mpi_test(ForestStreamingAbort TestMPIForestStreamingAbort.py RANKS 2 SYMMETRIC)
   set_property(TEST mpi2.ForestStreamingAuto APPEND PROPERTY ENVIRONMENT "SPARSEVR_MEMORY_LIMIT=12M")
   sparsevr_add_mpi_test(Symmetric TestMPISymmetric.py RANKS 2 SYMMETRIC)
+  sparsevr_add_mpi_test(DefaultFeaturesPlan TestMPIDefaultFeaturesPlan.py RANKS 2 SYMMETRIC)
   sparsevr_add_mpi_test(Abort TestMPIAbort.py RANKS 2 SYMMETRIC)
   sparsevr_add_mpi_test(ClientServer TestMPIClientServer.py RANKS 2 CLIENT pvpython)
   # the Probabilistic Volume of a volume split over ranks matches one rank's baseline image

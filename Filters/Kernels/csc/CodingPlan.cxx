@@ -4,6 +4,7 @@
 #include "csc/SlabCoding.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -124,8 +125,10 @@ private:
     {
       coding = std::max(coding, slabLevelBytes(p, m, this->R.whole, this->R.piece, this->R.ranks));
     }
-    const std::size_t need =
-      arrays + this->Copy + BlockwiseCoding(p, plan.options).inputBytes(this->R.whole, this->R.piece) + coding;
+    // the level's dictionary is learned before its slabs are coded
+    const std::size_t need = arrays + this->Copy + BlockwiseCoding(p, plan.options).inputBytes(this->R.whole, this->R.piece) +
+      std::max(coding, this->learningBytes(p));
+    plan.slabBytes = need;
     if (available > 0 && need > available)
     {
       std::ostringstream msg;
@@ -142,17 +145,37 @@ private:
   // stay; the rest of the memory holds one block's coding
   std::size_t fixedBytes(const HierarchicalParameters& t, const BlockwiseOptions& options) const
   {
-    const std::size_t side = static_cast<std::size_t>(std::cbrt(static_cast<double>(t.learningVoxels))) + 1;
+    const std::size_t arrays = this->OnDisk ? 0 : featureBytesOf(t, this->N) + this->Positions;
+    return arrays + this->Copy + BlockwiseCoding(t, options).inputBytes(this->R.whole, this->R.piece) +
+      this->learningBytes(t);
+  }
+
+  // rank 0 learns each level's dictionary (unless given) on the whole level input when it has at
+  // most learningVoxels voxels, else on a mosaic of about that many: one level of the largest
+  // atoms on that grid, its responses included
+  std::size_t learningBytes(const HierarchicalParameters& t) const
+  {
+    if (this->R.rank != 0 || !this->R.given.empty())
+    {
+      return 0;
+    }
     HierarchicalParameters learning = t;
     learning.levels = 1;
     learning.filterSizes = { *std::max_element(t.filterSizes.begin(), t.filterSizes.end()) };
-    const std::size_t learn = this->R.rank == 0 && this->R.given.empty()
-      ? HierarchicalCSC(learning)
-          .estimateMemory({ static_cast<int>(side), static_cast<int>(side), static_cast<int>(side) })
-          .total()
-      : 0;
-    const std::size_t arrays = this->OnDisk ? 0 : featureBytesOf(t, this->N) + this->Positions;
-    return arrays + this->Copy + BlockwiseCoding(t, options).inputBytes(this->R.whole, this->R.piece) + learn;
+    std::array<int, 3> grid = this->R.whole.dims(); // the level's coding grid, padded as BlockwiseCoding pads it
+    if (t.boundary == Boundary::Padded)
+    {
+      for (int& d : grid)
+      {
+        d = d > 1 ? d + learning.filterSizes[0] - 1 : d;
+      }
+    }
+    if (static_cast<std::size_t>(grid[0]) * grid[1] * grid[2] > t.learningVoxels)
+    {
+      const int side = static_cast<int>(std::cbrt(static_cast<double>(t.learningVoxels))) + 1;
+      grid = { side, side, side };
+    }
+    return HierarchicalCSC(learning).estimateMemory(grid).total();
   }
 
   void planBlocks(CodingPlan& plan) const

@@ -72,6 +72,9 @@ struct CodingPlan
   std::size_t wholeBytes = 0;
   // this rank's feature arrays
   std::size_t featureBytes = 0;
+  // Slabs: what this rank needs (its feature arrays, input copy, level inputs and its share of
+  // the costliest level's coding), whether or not it fits
+  std::size_t slabBytes = 0;
   // a warning to show (blocks chosen because whole coding does not fit), empty when none
   std::string notice;
   // why the volume is not coded and the settings that would fit (mode Refused)
