@@ -258,10 +258,25 @@ sparsevr::Extent vtkForestStream::InputExtent() const
   {
     case Steps::Plan:
       // what the input holds already (nothing is computed for it), else the first slab to predict
-      // (on N ranks a rank with an empty piece asks for nothing)
-      return !this->Held.empty() ? this->Held
-        : this->PredictSlabs.empty() ? this->Streamed
-                                     : this->PredictSlabs.front();
+      // (on N ranks a rank with an empty piece asks for nothing). A forest's first stream on one
+      // process (no training sample yet) reads every slab for training before it predicts, and
+      // the slab to predict is then computed again: it asks for that slab's first voxel, whose
+      // arrays give the names and bytes per voxel the plan needs (a fresh 512^3 slice computed
+      // the slice with its 120 planes of halo, a quarter of the volume, for the plan alone)
+      if (!this->Held.empty())
+      {
+        return this->Held;
+      }
+      if (this->PredictSlabs.empty())
+      {
+        return this->Streamed;
+      }
+      if (!this->Sample && this->Pieces.empty())
+      {
+        const sparsevr::Extent& first = this->PredictSlabs.front();
+        return sparsevr::Extent(first.lo(0), first.lo(0), first.lo(1), first.lo(1), first.lo(2), first.lo(2));
+      }
+      return this->PredictSlabs.front();
     case Steps::Train:
       return this->Next < this->TrainSlabs.size() ? this->TrainSlabs[this->Next] : this->LastAsked;
     case Steps::Predict:

@@ -58,8 +58,9 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
         T.check(list(out.GetExtent()) == [0, NX - 1, 0, NY - 1, 0, NZ - 1], "%s: streamed extent %s" % (family, list(out.GetExtent())))
         same(arrays_of(out), reference, "%s, slabs of %d planes" % (family, planes))
         slabs = -(-NZ // planes)
-        # the last slab read for training is predicted first, not computed again
-        T.check(field(out, "ComputedSlabs") == 2 * slabs - 1 and field(out, "TrainedSlabs") == slabs,
+        # the plan step computes one voxel (no sample yet: training reads every slab), and the
+        # last slab read for training is predicted first, not computed again
+        T.check(field(out, "ComputedSlabs") == 1 + 2 * slabs - 1 and field(out, "TrainedSlabs") == slabs,
                 "%s: %d slabs to train and %d to predict; ComputedSlabs %s, TrainedSlabs %s"
                 % (family, slabs, slabs, field(out, "ComputedSlabs"), field(out, "TrainedSlabs")))
         T.check(field(out, "KeptCodePlanes") == NZ, "%s: every plane's codes kept: %s" % (family, field(out, "KeptCodePlanes")))
@@ -70,12 +71,19 @@ for family, make in (("bank", lambda: FilterBankFeatures(Input=scene)),
 
         if planes == 4:
             # a fresh pipeline asked for one slice through Extract Subset: the plan step computes
-            # the slice, training reads every slab (the quantiser's sample), the slice's slab
-            # last, so that the slice is predicted from the features the input holds (it used to
-            # be computed a third time: slabs + 2)
+            # one voxel, training reads every slab (the quantiser's sample), the slice's slab
+            # last, so that the slice is predicted from the features the input holds (the plan
+            # step used to compute the slice, and the prediction the slice's slab again)
             fresh = ForestClassifier(Input=make(), Seeds=seeds, NumberOfTrees=12, StreamVoxels=planes * PLANE + 5)
+            fresh_features = fresh.Input
+            executed = []
+            fresh_features.GetClientSideObject().AddObserver(
+                "EndEvent", lambda o, e: executed.append(list(o.GetOutputDataObject(0).GetExtent())))
             ExtractSubset(Input=fresh, VOI=[0, NX - 1, 0, NY - 1, 13, 13]).UpdatePipeline()
             part = fresh.GetClientSideObject().GetOutputDataObject(0)
+            T.check(len(executed) == slabs + 1 and executed[0][0::2] == executed[0][1::2]
+                    and all(e[5] - e[4] + 1 <= planes for e in executed[1:]) and executed[-1][4] <= 13 <= executed[-1][5],
+                    "%s, a fresh slice: the features computed one voxel, then slabs, the slice's last: %s" % (family, executed))
             T.check(field(part, "TrainedSlabs") == slabs and field(part, "ComputedSlabs") == slabs + 1,
                     "%s, a fresh slice: TrainedSlabs %s, ComputedSlabs %s (expected %d and %d)"
                     % (family, field(part, "TrainedSlabs"), field(part, "ComputedSlabs"), slabs, slabs + 1))
