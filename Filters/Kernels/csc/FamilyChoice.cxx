@@ -112,6 +112,7 @@ FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& presen
       options);
   }
   c.scoreWithout = v.score;
+  c.validation = v;
   if (v.score >= 1.0 - options.margin)
   {
     c.decision = FamilyChoice::WithoutCSC;

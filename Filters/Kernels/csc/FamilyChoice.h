@@ -52,6 +52,7 @@ struct FamilyChoice
   // the level resolution of the CSC computed, when options.chooseResolution (else the caller's)
   LevelResolution resolution = LevelResolution::Full;
   double scoreWithout = -1.0; // slice-validation score of the present features; < 0: not measured
+  forest::SliceValidation validation; // that validation in full (its signals beside the score)
   int folds = 0;              // validated folds (stroke slices or groups of them)
   int axis = -1;
   std::vector<std::string> reasons; // one sentence per step, for the user

@@ -84,7 +84,7 @@ RESOLUTIONS = ["Full", "Pyramid"]
 RESOLUTION_MEAN, RESOLUTION_CASE = 0.005, 0.02
 # the groups whose runs train --forest-seeds forests on the same features
 FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "automodels-cheap", "oddsize",
-                        "heldout-auto", "heldout-pyramid")
+                        "heldout-auto", "heldout-pyramid", "heldout2-auto", "heldout2-pyramid")
 # lengths with a prime factor above 7 along every axis (67, 61, 71; about 64^3 voxels): the
 # default pipeline there, to compare versions of CSC's Circular coding grid (csc/FriendlyGrid.h)
 ODD_SIZE = [67, 61, 71]
@@ -94,6 +94,12 @@ ODD_SIZE = [67, 61, 71]
 HELDOUT_SIZE = 80
 HELDOUT_NOISES = [0.15, 0.5]
 HELDOUT_SEED = 11
+# A second held-out set (groups heldout2-*), drawn after Auto's rule for the bank's saturated
+# score was set on the automodels-* cases and first checked on heldout-*: seed, size and
+# noises again used nowhere else
+HELDOUT2_SIZE = 72
+HELDOUT2_NOISES = [0.1, 0.4]
+HELDOUT2_SEED = 29
 
 
 def ablations():
@@ -207,23 +213,27 @@ def build_grid(quick, data_dir):
     # Auto Cheapest models out of sample (group heldout-auto): the bank, the default pipeline and
     # Auto 2 on every scene drawn with HELDOUT_SEED at HELDOUT_SIZE and HELDOUT_NOISES, the three
     # runs of a case one after the other so that they share the machine's load
+    # The same on the second held-out set (groups heldout2-*).
     if not quick:
-        for scene in SCENES:
-            for noise in HELDOUT_NOISES:
-                for m in (BANK, DEFAULT, AUTO_CHEAP):
-                    spec = case_spec("heldout-auto", scene, HELDOUT_SIZE, noise, HELDOUT_SEED)
-                    spec.update(json.loads(json.dumps(m)))
-                    spec["forest"] = {"trees": trees_of(m, trees)}
+        for prefix, heldout_size, heldout_noises, heldout_seed in (
+                ("heldout", HELDOUT_SIZE, HELDOUT_NOISES, HELDOUT_SEED),
+                ("heldout2", HELDOUT2_SIZE, HELDOUT2_NOISES, HELDOUT2_SEED)):
+            for scene in SCENES:
+                for noise in heldout_noises:
+                    for m in (BANK, DEFAULT, AUTO_CHEAP):
+                        spec = case_spec(prefix + "-auto", scene, heldout_size, noise, heldout_seed)
+                        spec.update(json.loads(json.dumps(m)))
+                        spec["forest"] = {"trees": trees_of(m, trees)}
+                        runs.append(spec)
+            # and the default pipeline at LevelResolution Pyramid on the same cases (group
+            # <prefix>-pyramid): what Auto 2 would give if it chose Pyramid where it chose the bank
+            for scene in SCENES:
+                for noise in heldout_noises:
+                    spec = case_spec(prefix + "-pyramid", scene, heldout_size, noise, heldout_seed)
+                    spec.update(json.loads(json.dumps(csc_method("Bank+CSC", level_resolution=RESOLUTIONS.index("Pyramid")))))
+                    spec["resolution"] = "Pyramid"
+                    spec["forest"] = {"trees": trees}
                     runs.append(spec)
-        # and the default pipeline at LevelResolution Pyramid on the same cases (group
-        # heldout-pyramid): what Auto 2 would give if it chose Pyramid where it chose the bank
-        for scene in SCENES:
-            for noise in HELDOUT_NOISES:
-                spec = case_spec("heldout-pyramid", scene, HELDOUT_SIZE, noise, HELDOUT_SEED)
-                spec.update(json.loads(json.dumps(csc_method("Bank+CSC", level_resolution=RESOLUTIONS.index("Pyramid")))))
-                spec["resolution"] = "Pyramid"
-                spec["forest"] = {"trees": trees}
-                runs.append(spec)
 
     # CSC's dependence on its RandomSeed alone: strokes, scene and forest fixed.
     for m in (DEFAULT, CSC_ALONE):
@@ -849,6 +859,7 @@ def main():
     parser.add_argument("--quick", action="store_true", help="a small grid that fits in a few minutes")
     parser.add_argument("--timeout", type=int, default=1800, help="seconds allowed per run")
     parser.add_argument("--only", default="", help="run only groups starting with this prefix")
+    parser.add_argument("--method", default="", help="run only the runs of this method (e.g. Auto) in those groups")
     parser.add_argument("--forest-seeds", type=int, default=1,
                         help="forests per run of the main grid and of size96 (RandomSeed 0..N-1 on the same features and "
                              "seeds); its Dice is their mean, the CSV also gives their spread")
@@ -864,7 +875,8 @@ def main():
         return 0
     os.makedirs(args.output, exist_ok=True)
     data_dir = os.path.abspath(args.data_dir)
-    grid = [s for s in build_grid(args.quick, data_dir) if s["group"].startswith(args.only)]
+    grid = [s for s in build_grid(args.quick, data_dir)
+            if s["group"].startswith(args.only) and (not args.method or s["method"] == args.method)]
     if args.forest_seeds > 1:
         for spec in grid:
             if spec["group"] in FOREST_SEEDED_GROUPS:

@@ -158,7 +158,8 @@ def run(spec):
         if method == "Auto":
             for key, name in (("auto_model", "AutoModel"), ("auto_features", "AutoFeatures"),
                               ("auto_feature_scores", "AutoFeatureScores"),
-                              ("auto_level_resolution", "AutoLevelResolution")):
+                              ("auto_level_resolution", "AutoLevelResolution"),
+                              ("auto_validation_signals", "AutoValidationSignals")):
                 array = feature_data.GetFieldData().GetAbstractArray(name)
                 if array is not None:
                     result[key] = [array.GetVariantValue(i).ToString() if array.IsA("vtkStringArray")
