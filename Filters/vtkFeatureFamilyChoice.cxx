@@ -79,15 +79,11 @@ void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
   scores->InsertNextValue(this->Result.scoreWithout);
   fd->RemoveArray("AutoFeatureScores");
   fd->AddArray(scores);
-  vtkNew<vtkDoubleArray> signals;
-  signals->SetName("AutoValidationSignals");
-  const sparsevr::forest::SliceValidation& v = this->Result.validation;
-  for (double value : { v.trueProbability, v.logLoss, v.probeDisagreement, v.probeUncertainty, v.probeAmbiguous })
-  {
-    signals->InsertNextValue(value);
-  }
-  fd->RemoveArray("AutoValidationSignals");
-  fd->AddArray(signals);
+  vtkNew<vtkDoubleArray> confidence;
+  confidence->SetName("AutoFeatureConfidence");
+  confidence->InsertNextValue(this->Result.confidenceWithout);
+  fd->RemoveArray("AutoFeatureConfidence");
+  fd->AddArray(confidence);
   fd->RemoveArray("AutoLevelResolution");
   if (this->Options.chooseResolution && this->KeepsCSC())
   {

@@ -32,7 +32,8 @@ public:
   bool KeepsCSC() const { return this->Result.decision != sparsevr::csc::FamilyChoice::WithoutCSC; }
 
   /// AutoFeatures ("FilterBank"-like names of the families kept), AutoFeatureScores (the
-  /// input's features' validation score; -1 = not measured), AutoLevelResolution ("Full" or
+  /// input's features' validation score; -1 = not measured), AutoFeatureConfidence (its held-out
+  /// seeds' mean probability of their own class; -1 = not measured), AutoLevelResolution ("Full" or
   /// "Pyramid", when chosen and CSC is computed) and the reasons, appended to AutoModel.
   void AddFieldData(vtkFieldData* fieldData) const;
 

@@ -116,12 +116,14 @@
           perfect 1, CSC cannot be worth its time and the output is the input without CSC
           arrays; otherwise CSC is computed, and kept. Cheapest models (needs the Seeds input):
           the same validation chooses among the input's features alone (score within 0.01 of
-          1), them with CSC at Level Resolution Pyramid (a score from 0.7 up: the
-          input's features already tell most seeds apart) and them with CSC at Full (below it),
-          coding with Levels, Atoms Per Level and Filter Sizes as set. The score
-          (AutoFeatureScores: the input's features' validation score; -1 = not measured), the
-          families kept (AutoFeatures), the resolution chosen (AutoLevelResolution) and the
-          reasons (AutoModel) are in the output's field data.
+          1, and the validation forests give the left-out seeds their own class with a mean
+          probability of at least 0.96), them with CSC at Level Resolution Pyramid (a score
+          from 0.7 up: the input's features already tell most seeds apart) and them with CSC at
+          Full (below it), coding with Levels, Atoms Per Level and Filter Sizes as set. The score
+          (AutoFeatureScores: the input's features' validation score; -1 = not measured), that
+          mean probability (AutoFeatureConfidence; -1 = not measured), the families kept
+          (AutoFeatures), the resolution chosen (AutoLevelResolution) and the reasons
+          (AutoModel) are in the output's field data.
         </Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="SeedArray"

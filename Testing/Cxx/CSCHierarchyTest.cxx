@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -619,6 +620,50 @@ TEST(CSCFamilyChoice, LevelResolutionFromTheValidationScore)
   EXPECT_EQ(blind.resolution, LevelResolution::Full);
   ASSERT_EQ(blind.reasons.size(), 2u);
   EXPECT_NE(blind.reasons[1].find("no validation score"), std::string::npos) << blind.reasons[1];
+}
+
+// Auto's cheapest models at a saturated score: the present features alone only while their
+// validation forests give the held-out seeds' own class a mean probability of at least
+// options.bankAloneConfidence, else CSC at Pyramid; Auto Model size (no chooseResolution) keeps
+// the bank alone at that score whatever the probability.
+TEST(CSCFamilyChoice, SaturatedScoreNeedsConfidenceForTheFeaturesAlone)
+{
+  const SeedsBySign data(false);
+  const forest::SliceFolds folds = forest::sliceFolds(data.seeds.data(), data.e);
+  forest::FeatureColumn column;
+  column.f32 = data.signal.data();
+  FamilyChoiceOptions options;
+  options.chooseResolution = true;
+  const FamilyChoice measured = chooseBeforeCoding({ column }, folds, options, ProgressRange(nullptr));
+  ASSERT_GE(measured.scoreWithout, 1.0 - options.margin);
+  const double confidence = measured.confidenceWithout;
+  ASSERT_GT(confidence, 0.5);
+  ASSERT_LE(confidence, 1.0);
+
+  char shown[32];
+  std::snprintf(shown, sizeof(shown), "%.3f", confidence);
+  options.bankAloneConfidence = confidence - 0.01;
+  const FamilyChoice alone = chooseBeforeCoding({ column }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(alone.decision, FamilyChoice::WithoutCSC);
+  ASSERT_EQ(alone.reasons.size(), 1u);
+  EXPECT_NE(alone.reasons[0].find(std::string("with a mean probability of their own class of ") + shown),
+    std::string::npos)
+    << alone.reasons[0];
+
+  options.bankAloneConfidence = confidence + 0.01;
+  const FamilyChoice coded = chooseBeforeCoding({ column }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(coded.decision, FamilyChoice::WithCSC);
+  EXPECT_EQ(coded.resolution, LevelResolution::Pyramid);
+  ASSERT_EQ(coded.reasons.size(), 2u);
+  EXPECT_NE(coded.reasons[0].find("but gives the left-out seeds their own class with a mean probability of"),
+    std::string::npos)
+    << coded.reasons[0];
+  EXPECT_NE(coded.reasons[1].find("LevelResolution Pyramid"), std::string::npos) << coded.reasons[1];
+
+  options.chooseResolution = false;
+  const FamilyChoice modelSize = chooseBeforeCoding({ column }, folds, options, ProgressRange(nullptr));
+  EXPECT_EQ(modelSize.decision, FamilyChoice::WithoutCSC);
+  EXPECT_EQ(modelSize.reasons[0].find("mean probability"), std::string::npos) << modelSize.reasons[0];
 }
 
 // Seeds that cannot validate anything for a reason other than their slices: none at all, or one

@@ -1843,3 +1843,52 @@ TEST(SliceValidation, InformativeFeaturesScoreHighAndNoiseLow)
   const SliceValidation single = validateAcrossSlices({ good, bad }, f, params);
   EXPECT_EQ(single.score, withSignal.score);
 }
+
+// The mean probability of the held-out seeds' own class keeps falling where the F1 has
+// saturated: noise columns beside a feature that labels every held-out seed right leave the F1
+// at 1 but send some of the trees' splits astray, so the held-out seeds' leaves are less pure.
+TEST(SliceValidation, OwnClassProbabilityFallsWhereTheScoreSaturates)
+{
+  const Extent e = Extent::fromDimensions(24, 24, 16);
+  Rng rng(5, 0);
+  std::vector<float> informative(e.count());
+  std::vector<std::vector<float>> noise(8, std::vector<float>(e.count()));
+  std::vector<int> seeds(e.count(), 0);
+  for (std::size_t v = 0; v < e.count(); ++v)
+  {
+    informative[v] = static_cast<float>(rng.normal());
+    for (std::vector<float>& n : noise)
+    {
+      n[v] = static_cast<float>(rng.normal());
+    }
+  }
+  // seeds well away from the class boundary (|feature| > 0.5), as strokes are interior voxels
+  for (int k : { 1, 5, 9, 13 })
+    for (int j = 0; j < 24; j += 2)
+      for (int i = 0; i < 24; i += 2)
+      {
+        const std::size_t v = e.index(i, j, k);
+        if (std::abs(informative[v]) > 0.5f)
+        {
+          seeds[v] = informative[v] < 0.0f ? 1 : 2;
+        }
+      }
+  const SliceFolds f = sliceFolds(seeds.data(), e);
+  ForestParameters params;
+  params.numberOfTrees = 20;
+  std::vector<FeatureColumn> clean(1), noisy(1 + noise.size());
+  clean[0].f32 = informative.data();
+  noisy[0].f32 = informative.data();
+  for (std::size_t c = 0; c < noise.size(); ++c)
+  {
+    noisy[c + 1].f32 = noise[c].data();
+  }
+  const SliceValidation alone = validateAcrossSlices(clean, f, params);
+  const SliceValidation diluted = validateAcrossSlices(noisy, f, params);
+  ASSERT_TRUE(alone.valid && diluted.valid);
+  EXPECT_EQ(alone.score, 1.0);
+  EXPECT_GE(diluted.score, 0.99) << "the F1 is (nearly) saturated with the noise columns too";
+  EXPECT_GT(alone.trueProbability, 0.99);
+  EXPECT_LT(diluted.trueProbability, alone.trueProbability - 0.03) << diluted.score;
+  EXPECT_GT(diluted.trueProbability, 0.5) << "still the right class on average";
+}

@@ -240,6 +240,11 @@ T.check(dictionary.GetBlock(2).GetDimensions()[0] == (8 if expected == "Pyramid"
 arrays, scores, kept, reasons, out, _ = auto_with_seeds("NoisySpiral", "Cheapest models")
 T.check(kept == ["FB"] and out.GetFieldData().GetAbstractArray("AutoLevelResolution") is None,
         "NoisySpiral: the bank alone, no resolution: %s %s" % (kept, reasons))
+# the bank alone at a saturated score needs a confident validation too (csc/FamilyChoice.h,
+# bankAloneConfidence): the reason names the mean probability of the seeds' own class, reported
+confidence = list(T.field_array(out, "AutoFeatureConfidence"))
+T.check(len(confidence) == 1 and 0.96 <= confidence[0] <= 1.0, "NoisySpiral confidence %s" % confidence)
+T.check(("with a mean probability of their own class of %.3f (at least 0.960)" % confidence[0]) in reasons[-1], reasons[-1])
 with T.ErrorCatcher() as catcher:
     unseeded = HierarchicalCSCFeatures(Input=FilterBankFeatures(Input=scene), Auto="Cheapest models")
     unseeded.UpdatePipeline()

@@ -112,20 +112,31 @@ FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& presen
       options);
   }
   c.scoreWithout = v.score;
-  c.validation = v;
+  c.confidenceWithout = v.trueProbability;
+  const std::string validated = "a forest on the input's features labels the seeds of " + std::to_string(c.folds) +
+    " stroke slices (along " + axisName(folds.axis) + ") left out with mean F1 " + fixed3(v.score);
+  if (v.score >= 1.0 - options.margin && options.chooseResolution && v.trueProbability < options.bankAloneConfidence)
+  {
+    return withCSC(c,
+      "Features: the input's and CSC: " + validated + ", within " + fixed3(options.margin) +
+        " of a perfect 1, but gives the left-out seeds their own class with a mean probability of " +
+        fixed3(v.trueProbability) + ", below " + fixed3(options.bankAloneConfidence) +
+        " (where filter banks validated so, CSC at Pyramid gained 0.013 Dice on average).",
+      options);
+  }
   if (v.score >= 1.0 - options.margin)
   {
     c.decision = FamilyChoice::WithoutCSC;
-    c.reasons.push_back("Features: the input's alone, without CSC: a forest on them labels the seeds of each of " +
-      std::to_string(c.folds) + " stroke slices (along " + axisName(folds.axis) +
-      ") left out with mean F1 " + fixed3(v.score) + ", within " + fixed3(options.margin) +
-      " of a perfect 1, so CSC could not be worth its time.");
+    c.reasons.push_back("Features: the input's alone, without CSC: " + validated + ", within " +
+      fixed3(options.margin) + " of a perfect 1" +
+      (options.chooseResolution ? ", with a mean probability of their own class of " + fixed3(v.trueProbability) +
+            " (at least " + fixed3(options.bankAloneConfidence) + ")"
+                                : std::string()) +
+      ", so CSC could not be worth its time.");
     return c;
   }
-  return withCSC(c,
-    "Features: the input's and CSC: a forest on the input's features labels the seeds of " + std::to_string(c.folds) +
-      " stroke slices (along " + axisName(folds.axis) + ") left out with mean F1 " + fixed3(v.score) + ", more than " +
-      fixed3(options.margin) + " below a perfect 1.",
+  return withCSC(
+    c, "Features: the input's and CSC: " + validated + ", more than " + fixed3(options.margin) + " below a perfect 1.",
     options);
 }
 

@@ -39,6 +39,17 @@ struct FamilyChoiceOptions
   // scored 0.61-0.99, with Pyramid -0.016 to +0.071 against Full. 0.7 keeps the letters below it
   // with a margin of 0.07 (README, "Auto with cheaper models").
   double fullBelow = 0.7;
+  // With chooseResolution, the present features alone also need their validation forests to give
+  // the held-out seeds' own class a mean probability (SliceValidation::trueProbability) of at
+  // least this; below it, CSC is coded (at Pyramid). The score saturates at 1.0 on cases where
+  // CSC still adds much and where it does not; this probability did not, on the 20 of the 42
+  // evaluation cases whose bank scored at least 1 - margin: the 6 below 0.96 (0.886-0.950) gained
+  // -0.011 to +0.037 Dice with Pyramid (+0.013 on average), the 14 above (0.969-1.000) -0.052 to
+  // +0.187 (+0.006, the +0.187 being BallsAndRods at noise 0 and 0.989, which no signal measured
+  // told from its neighbours at noise 0.35 and 0.7, -0.024 and -0.040). 0.96 lies midway between
+  // 0.950 and 0.969, set on those cases alone; on two held-out sets it first met the issue's
+  // target (README, "Auto with cheaper models").
+  double bankAloneConfidence = 0.96;
 };
 
 struct FamilyChoice
@@ -52,7 +63,7 @@ struct FamilyChoice
   // the level resolution of the CSC computed, when options.chooseResolution (else the caller's)
   LevelResolution resolution = LevelResolution::Full;
   double scoreWithout = -1.0; // slice-validation score of the present features; < 0: not measured
-  forest::SliceValidation validation; // that validation in full (its signals beside the score)
+  double confidenceWithout = -1.0; // its held-out seeds' mean probability of their own class; < 0: not measured
   int folds = 0;              // validated folds (stroke slices or groups of them)
   int axis = -1;
   std::vector<std::string> reasons; // one sentence per step, for the user

@@ -38,7 +38,6 @@ std::vector<std::pair<int, int>> runsOf(const std::set<int>& indices)
 SliceFolds sliceFolds(const int* seedLabels, const Extent& extent)
 {
   SliceFolds f;
-  f.voxels = extent.count();
   std::set<int> occupied[3];
   std::vector<std::array<int, 3>> where;
   std::size_t o = 0;
@@ -111,18 +110,12 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
   // the seeds' own values, so the quantiser and the codes cover them alone
   const std::size_t n = folds.seeds.size();
   const std::size_t F = columns.size();
-  const std::vector<std::size_t> probes = probeVoxels(folds.seeds, folds.voxels, MaxProbes);
-  const std::size_t P = probes.size();
-  std::vector<std::vector<float>> values(F, std::vector<float>(n + P));
+  std::vector<std::vector<float>> values(F, std::vector<float>(n));
   for (std::size_t c = 0; c < F; ++c)
   {
     for (std::size_t s = 0; s < n; ++s)
     {
       values[c][s] = static_cast<float>(columns[c].at(folds.seeds[s]));
-    }
-    for (std::size_t q = 0; q < P; ++q)
-    {
-      values[c][n + q] = static_cast<float>(columns[c].at(probes[q]));
     }
   }
   std::vector<FeatureColumn> compact(F);
@@ -133,16 +126,11 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
     names[c] = "feature" + std::to_string(c);
   }
   const FeatureQuantiser quantiser = FeatureQuantiser::fit(compact, names, n);
-  std::vector<std::uint8_t> codes((n + P) * F);
-  quantiser.encode(compact, 0, n + P, codes.data());
-  const std::uint8_t* probeCodes = codes.data() + n * F;
-  std::vector<int> probeLabelOfFirstFold(P, 0);
-  std::vector<char> probeDisagrees(P, 0);
-  double probeUncertaintySum = 0.0, probeAmbiguousSum = 0.0, trueProbabilitySum = 0.0, logLossSum = 0.0;
-  int probeFolds = 0;
+  std::vector<std::uint8_t> codes(n * F);
+  quantiser.encode(compact, 0, n, codes.data());
 
   const int L = *std::max_element(folds.labels.begin(), folds.labels.end());
-  double sum = 0.0;
+  double sum = 0.0, trueProbabilitySum = 0.0;
   int scored = 0;
   for (int k = 0; k < K; ++k)
   {
@@ -182,36 +170,17 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
       std::copy_n(codes.data() + held[h] * F, F, heldCodes.data() + h * F);
     }
     std::vector<int> predicted(held.size());
-    std::vector<std::vector<float>> probability(static_cast<std::size_t>(model.numberOfClasses), std::vector<float>(held.size()));
+    std::vector<std::vector<float>> probability(
+      static_cast<std::size_t>(model.numberOfClasses), std::vector<float>(held.size()));
     PredictionOutput out;
     out.label = predicted.data();
-    for (auto& p : probability)
+    for (std::vector<float>& p : probability)
     {
       out.probability.push_back(p.data());
     }
-    predict(model, heldCodes.data(), held.size(), out, step.sub(0.8, 0.9));
-    if (P > 0)
-    {
-      std::vector<int> probeLabel(P);
-      std::vector<float> probeUncertainty(P);
-      PredictionOutput probeOut;
-      probeOut.label = probeLabel.data();
-      probeOut.uncertainty = probeUncertainty.data();
-      predict(model, probeCodes, P, probeOut, step.sub(0.9, 1.0));
-      for (std::size_t q = 0; q < P; ++q)
-      {
-        if (probeFolds == 0)
-        {
-          probeLabelOfFirstFold[q] = probeLabel[q];
-        }
-        probeDisagrees[q] |= probeLabel[q] != probeLabelOfFirstFold[q];
-        probeUncertaintySum += probeUncertainty[q];
-        probeAmbiguousSum += probeUncertainty[q] > 0.5f ? 1.0 : 0.0;
-      }
-      ++probeFolds;
-    }
+    predict(model, heldCodes.data(), held.size(), out, step.sub(0.8, 1.0));
     // mean F1 over the classes seeded both here and elsewhere
-    double f1 = 0.0, trueProbability = 0.0, logLoss = 0.0;
+    double f1 = 0.0, trueProbability = 0.0;
     int classes = 0;
     for (int c = 1; c <= L; ++c)
     {
@@ -220,24 +189,21 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
         continue;
       }
       std::size_t tp = 0, fp = 0, fn = 0, members = 0;
-      double p = 0.0, loss = 0.0;
+      double ownProbability = 0.0; // a class seeded elsewhere is one of the model's (c <= its L)
       for (std::size_t h = 0; h < held.size(); ++h)
       {
         const bool truth = folds.labels[held[h]] == c, guess = predicted[h] == c;
         tp += truth && guess;
         fp += !truth && guess;
         fn += truth && !guess;
-        if (truth && c <= model.numberOfClasses)
+        if (truth)
         {
-          const double q = probability[static_cast<std::size_t>(c - 1)][h];
-          p += q;
-          loss -= std::log(std::max(q, 1e-3));
+          ownProbability += probability[static_cast<std::size_t>(c - 1)][h];
           ++members;
         }
       }
       f1 += 2.0 * static_cast<double>(tp) / static_cast<double>(std::max<std::size_t>(1, 2 * tp + fp + fn));
-      trueProbability += p / static_cast<double>(std::max<std::size_t>(1, members));
-      logLoss += loss / static_cast<double>(std::max<std::size_t>(1, members));
+      trueProbability += ownProbability / static_cast<double>(members); // >= 1: the class is seeded here
       ++classes;
     }
     if (classes == 0)
@@ -248,24 +214,11 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
     v.foldScores.push_back(f1 / classes);
     sum += f1 / classes;
     trueProbabilitySum += trueProbability / classes;
-    logLossSum += logLoss / classes;
     ++scored;
   }
   v.valid = scored > 0;
   v.score = scored > 0 ? sum / scored : 0.0;
   v.trueProbability = scored > 0 ? trueProbabilitySum / scored : 0.0;
-  v.logLoss = scored > 0 ? logLossSum / scored : 0.0;
-  if (probeFolds > 0)
-  {
-    std::size_t disagree = 0;
-    for (char d : probeDisagrees)
-    {
-      disagree += d ? 1 : 0;
-    }
-    v.probeDisagreement = static_cast<double>(disagree) / static_cast<double>(P);
-    v.probeUncertainty = probeUncertaintySum / static_cast<double>(P * static_cast<std::size_t>(probeFolds));
-    v.probeAmbiguous = probeAmbiguousSum / static_cast<double>(P * static_cast<std::size_t>(probeFolds));
-  }
   return v;
 }
 

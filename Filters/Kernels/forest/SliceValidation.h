@@ -32,7 +32,6 @@ struct SliceFolds
   std::vector<std::size_t> seeds; // voxel index (over the extent) of every seed
   std::vector<int> labels;        // its class
   std::vector<int> fold;          // its fold
-  std::size_t voxels = 0;         // voxels of the extent (the probes are drawn among them)
   int folds() const { return static_cast<int>(this->firstSlice.size()); }
 };
 
@@ -46,16 +45,12 @@ struct SliceValidation
   bool valid = false;             // false: no two runs of seeded slices, nothing was validated
   double score = 0.0;             // mean over folds of the mean F1 of the validated classes
   std::vector<double> foldScores; // per fold (NaN where no class could be validated)
-  // Beside the F1, which saturates at 1 once every held-out seed is labelled right: the
-  // class-averaged mean probability the fold forests give the held-out seeds' own class and its
-  // log-loss (mean over folds), and on probes (unlabeled voxels spread over the volume,
-  // forest::probeVoxels) the share on which the fold forests do not all agree, the mean
-  // uncertainty 1 - (p1 - p2) and the share of uncertainty above 0.5 (over probes and folds).
+  // The mean probability the fold forests give the held-out seeds' own class (per fold the mean
+  // over the validated classes of their seeds' mean, then the mean over folds). The F1 saturates
+  // at 1 once every held-out seed is labelled right; this does not: on the 20 of the evaluation's
+  // 42 cases whose filter bank scored at least 0.99 it ranged 0.886-1.000 (README, "Auto with
+  // cheaper models").
   double trueProbability = 0.0;
-  double logLoss = 0.0;
-  double probeDisagreement = 0.0;
-  double probeUncertainty = 0.0;
-  double probeAmbiguous = 0.0;
 };
 
 /**

@@ -159,7 +159,7 @@ def run(spec):
             for key, name in (("auto_model", "AutoModel"), ("auto_features", "AutoFeatures"),
                               ("auto_feature_scores", "AutoFeatureScores"),
                               ("auto_level_resolution", "AutoLevelResolution"),
-                              ("auto_validation_signals", "AutoValidationSignals")):
+                              ("auto_feature_confidence", "AutoFeatureConfidence")):
                 array = feature_data.GetFieldData().GetAbstractArray(name)
                 if array is not None:
                     result[key] = [array.GetVariantValue(i).ToString() if array.IsA("vtkStringArray")
