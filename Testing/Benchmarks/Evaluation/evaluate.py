@@ -89,17 +89,12 @@ FOREST_SEEDED_GROUPS = ("main", "size96", "resolution", "automodels-before", "au
 # default pipeline there, to compare versions of CSC's Circular coding grid (csc/FriendlyGrid.h)
 ODD_SIZE = [67, 61, 71]
 # Cases that chose nothing: Auto Cheapest models' thresholds (csc/FamilyChoice.h) were set on the
-# automodels-* cases, so it is checked on scenes drawn anew (seed HELDOUT_SEED, used nowhere
-# else), at a size and noises the grid does not have (group heldout-auto)
-HELDOUT_SIZE = 80
-HELDOUT_NOISES = [0.15, 0.5]
-HELDOUT_SEED = 11
-# A second held-out set (groups heldout2-*), drawn after Auto's rule for the bank's saturated
-# score was set on the automodels-* cases and first checked on heldout-*: seed, size and
-# noises again used nowhere else
-HELDOUT2_SIZE = 72
-HELDOUT2_NOISES = [0.1, 0.4]
-HELDOUT2_SEED = 29
+# automodels-* cases, so it is checked on scenes drawn anew (seed 11, used nowhere
+# else), at a size and noises the grid does not have (groups heldout-*); a second held-out set
+# (groups heldout2-*), seed, size and noises again used nowhere else, was drawn after the rule for
+# the bank's saturated score (csc/FamilyChoice.h, bankAloneConfidence) was set on the
+# automodels-* cases. Per set: group prefix, size, noises, seed of scenes and strokes.
+HELDOUT_SETS = [("heldout", 80, [0.15, 0.5], 11), ("heldout2", 72, [0.1, 0.4], 29)]
 
 
 def ablations():
@@ -210,14 +205,12 @@ def build_grid(quick, data_dir):
                 spec["forest"] = {"trees": trees}
                 runs.append(spec)
 
-    # Auto Cheapest models out of sample (group heldout-auto): the bank, the default pipeline and
-    # Auto 2 on every scene drawn with HELDOUT_SEED at HELDOUT_SIZE and HELDOUT_NOISES, the three
-    # runs of a case one after the other so that they share the machine's load
-    # The same on the second held-out set (groups heldout2-*).
+    # Auto Cheapest models out of sample (groups <prefix>-auto): the bank, the default pipeline and
+    # Auto 2 on every scene drawn with the set's seed at its size and noises, the three
+    # runs of a case one after the other so that they share the machine's load; the same on every
+    # held-out set (HELDOUT_SETS)
     if not quick:
-        for prefix, heldout_size, heldout_noises, heldout_seed in (
-                ("heldout", HELDOUT_SIZE, HELDOUT_NOISES, HELDOUT_SEED),
-                ("heldout2", HELDOUT2_SIZE, HELDOUT2_NOISES, HELDOUT2_SEED)):
+        for prefix, heldout_size, heldout_noises, heldout_seed in HELDOUT_SETS:
             for scene in SCENES:
                 for noise in heldout_noises:
                     for m in (BANK, DEFAULT, AUTO_CHEAP):
@@ -625,17 +618,20 @@ def auto_models_section(ok):
     return lines
 
 
-def heldout_auto_section(ok):
-    """Auto Cheapest models on cases its thresholds were not set on (groups heldout-*): per case
-    the bank, the default pipeline (Full), the default pipeline at Pyramid and Auto 2 with its
-    choice; over all cases each against the default pipeline (the best fixed pipeline of the
-    grid): mean Dice, worst case, wall and CPU time ratios, and Auto 2 with Pyramid where it chose
-    the bank alone. Target (issue: CSC at a fraction of its cost): within 0.01 mean Dice in at
-    most half the time."""
-    runs = [r for r in ok if r.get("group", "").startswith("heldout-")]
+def heldout_auto_section(ok, prefix, size, noises, seed):
+    """Auto Cheapest models on cases its thresholds were not set on (groups <prefix>-*, one of
+    HELDOUT_SETS): per case the bank, the default pipeline (Full), the default pipeline at
+    Pyramid, Auto 2 with its choice and the bank's validation (score, mean probability of the
+    seeds' own class), and Auto 2 of an earlier rule where results of it were merged (runs tagged
+    auto_rule, --merge); over all cases each against the default pipeline (the best fixed
+    pipeline of the grid): mean Dice, worst case, wall and CPU time ratios. Target (issue: CSC at
+    a fraction of its cost): within 0.01 mean Dice in at most half the time."""
+    runs = [r for r in ok if r.get("group", "").startswith(prefix + "-")]
 
     def column_of(r):
-        return "Pyramid" if r.get("group") == "heldout-pyramid" else r["method"]
+        if r.get("group") == prefix + "-pyramid":
+            return "Pyramid"
+        return r["method"] + ((" (" + r["auto_rule"] + ")") if r["method"] == "Auto" and r.get("auto_rule") else "")
 
     table = {((r["scene"], r["noise"]), column_of(r)): r for r in runs}
     columns = ["FilterBank", "Bank+CSC", "Pyramid", "Auto"]
@@ -643,6 +639,8 @@ def heldout_auto_section(ok):
                    key=lambda c: (SCENES.index(c[0]) if c[0] in SCENES else 99, c[1]))
     if not cases:
         return []
+    earlier = sorted(set(k for _, k in table if k.startswith("Auto (")))
+    earlier = [k for k in earlier if all((c, k) in table for c in cases)]
 
     def bank_only(r):
         return r["csc"]["levels"] == 0
@@ -653,27 +651,29 @@ def heldout_auto_section(ok):
         resolution = r.get("auto_level_resolution")
         return "CSC" + ((" " + resolution[0]) if resolution else "")
 
+    def validation(r):
+        score = r.get("auto_feature_scores", [float("nan")])[0]
+        confidence = r.get("auto_feature_confidence", [float("nan")])[0]
+        return "%.3f / %.3f" % (score, confidence)
+
     lines = ["", "## Auto Cheapest models on held-out scenes (%d³, noise %s, scenes and strokes drawn with seed %d; "
-             "mean Dice / seconds)" % (HELDOUT_SIZE, " and ".join(str(n) for n in HELDOUT_NOISES), HELDOUT_SEED), "",
-             "| case | bank | Bank+CSC (Full) | Bank+CSC (Pyramid) | Auto Cheapest models | chose | Auto − Full |",
-             "|---|---|---|---|---|---|---|"]
+             "mean Dice / seconds)" % (size, " and ".join(str(n) for n in noises), seed), "",
+             "| case | bank | Bank+CSC (Full) | Bank+CSC (Pyramid) | Auto Cheapest models | chose | bank's score / confidence | "
+             "Auto − Full |" + "".join(" %s | chose |" % k for k in earlier),
+             "|---|---|---|---|---|---|---|---|" + "---|---|" * len(earlier)]
     for c in cases:
         rows = [table[(c, k)] for k in columns]
-        lines.append("| %s | %s | %s | %+.3f |" % (
+        lines.append("| %s | %s | %s | %s | %+.3f |%s" % (
             case_name(c[0], c[1]), " | ".join("%.3f / %.1f" % (r["mean_dice"], r["total_s"]) for r in rows),
-            chose(rows[3]), rows[3]["mean_dice"] - rows[1]["mean_dice"]))
-
-    def pick(c, key):
-        if key == "Auto, Pyramid for bank only":
-            auto = table[(c, "Auto")]
-            return table[(c, "Pyramid")] if bank_only(auto) else auto
-        return table[(c, key)]
+            chose(rows[3]), validation(rows[3]), rows[3]["mean_dice"] - rows[1]["mean_dice"],
+            "".join(" %.3f / %.1f | %s |" % (table[(c, k)]["mean_dice"], table[(c, k)]["total_s"], chose(table[(c, k)]))
+                    for k in earlier)))
 
     lines += ["", "| against Bank+CSC (Full), %d cases | mean Dice | worst case | wall time | CPU time |" % len(cases),
               "|---|---|---|---|---|"]
     full = [table[(c, "Bank+CSC")] for c in cases]
-    for key in ("FilterBank", "Pyramid", "Auto", "Auto, Pyramid for bank only"):
-        rows = [pick(c, key) for c in cases]
+    for key in ["FilterBank", "Pyramid"] + earlier + ["Auto"]:
+        rows = [table[(c, key)] for c in cases]
         gains = [r["mean_dice"] - f["mean_dice"] for r, f in zip(rows, full)]
         worst = min(range(len(cases)), key=lambda i: gains[i])
         cpu = (sum(r["total_cpu_s"] for r in rows) / sum(f["total_cpu_s"] for f in full)
@@ -798,7 +798,8 @@ def summary(results, output, quick):
     lines += size96_section(ok)
     lines += resolution_section(ok)
     lines += auto_models_section(ok)
-    lines += heldout_auto_section(ok)
+    for heldout in HELDOUT_SETS:
+        lines += heldout_auto_section(ok, *heldout)
 
     # The paper's ablations (CSC alone, the CSC defaults but for what is ablated).
     ablation_cases = [c for c in cases if c[0] in ABLATION_SCENES]
@@ -865,10 +866,20 @@ def main():
                              "seeds); its Dice is their mean, the CSV also gives their spread")
     parser.add_argument("--report", action="store_true",
                         help="no runs: redraw the charts and summary from <output>/results.json")
+    parser.add_argument("--merge", action="append", default=[], metavar="DIR[=RULE]",
+                        help="with --report, also the runs of DIR/results.json; =RULE tags its Auto runs as made "
+                             "by an earlier Auto rule (auto_rule RULE), listed beside this revision's (repeatable)")
     args = parser.parse_args()
     if args.report:
         with open(os.path.join(args.output, "results.json")) as f:
             results = json.load(f)
+        for merged in args.merge:
+            directory, _, rule = merged.partition("=")
+            with open(os.path.join(directory, "results.json")) as f:
+                for r in json.load(f):
+                    if rule and r.get("method") == "Auto":
+                        r["auto_rule"] = rule
+                    results.append(r)
         chart_pareto(results, os.path.join(args.output, "pareto.png"))
         chart_stability(results, args.output)
         print(summary(results, args.output, args.quick))
