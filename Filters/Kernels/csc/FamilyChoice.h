@@ -47,8 +47,9 @@ struct FamilyChoiceOptions
   // -0.011 to +0.037 Dice with Pyramid (+0.013 on average), the 14 above (0.969-1.000) -0.052 to
   // +0.187 (+0.006, the +0.187 being BallsAndRods at noise 0 and 0.989, which no signal measured
   // told from its neighbours at noise 0.35 and 0.7, -0.024 and -0.040). 0.96 lies midway between
-  // 0.950 and 0.969, set on those cases alone; on two held-out sets it first met the issue's
-  // target (README, "Auto with cheaper models").
+  // 0.950 and 0.969, set on those cases alone. On two held-out sets (16 cases each) Auto 2 was
+  // then -0.009 and -0.003 mean Dice against the default pipeline in 0.43 and 0.48 of its CPU
+  // time (the score alone: -0.015 and -0.002 in 0.36 and 0.39; README, "Auto with cheaper models").
   double bankAloneConfidence = 0.96;
 };
 
