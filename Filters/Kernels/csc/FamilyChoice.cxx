@@ -121,7 +121,8 @@ FamilyChoice chooseBeforeCoding(const std::vector<forest::FeatureColumn>& presen
       "Features: the input's and CSC: " + validated + ", within " + fixed3(options.margin) +
         " of a perfect 1, but gives the left-out seeds their own class with a mean probability of " +
         fixed3(v.trueProbability) + ", below " + fixed3(options.bankAloneConfidence) +
-        " (where filter banks validated so, CSC at Pyramid gained 0.013 Dice on average).",
+        ": on the evaluation's cases where a filter bank validated so, CSC at Pyramid added 0.013 Dice to it on "
+        "average.",
       options);
   }
   if (v.score >= 1.0 - options.margin)
