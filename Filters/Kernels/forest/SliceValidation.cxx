@@ -130,7 +130,7 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
   quantiser.encode(compact, 0, n, codes.data());
 
   const int L = *std::max_element(folds.labels.begin(), folds.labels.end());
-  double sum = 0.0;
+  double sum = 0.0, trueProbabilitySum = 0.0;
   int scored = 0;
   for (int k = 0; k < K; ++k)
   {
@@ -170,11 +170,17 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
       std::copy_n(codes.data() + held[h] * F, F, heldCodes.data() + h * F);
     }
     std::vector<int> predicted(held.size());
+    std::vector<std::vector<float>> probability(
+      static_cast<std::size_t>(model.numberOfClasses), std::vector<float>(held.size()));
     PredictionOutput out;
     out.label = predicted.data();
+    for (std::vector<float>& p : probability)
+    {
+      out.probability.push_back(p.data());
+    }
     predict(model, heldCodes.data(), held.size(), out, step.sub(0.8, 1.0));
     // mean F1 over the classes seeded both here and elsewhere
-    double f1 = 0.0;
+    double f1 = 0.0, trueProbability = 0.0;
     int classes = 0;
     for (int c = 1; c <= L; ++c)
     {
@@ -182,15 +188,22 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
       {
         continue;
       }
-      std::size_t tp = 0, fp = 0, fn = 0;
+      std::size_t tp = 0, fp = 0, fn = 0, members = 0;
+      double ownProbability = 0.0; // a class seeded elsewhere is one of the model's (c <= its L)
       for (std::size_t h = 0; h < held.size(); ++h)
       {
         const bool truth = folds.labels[held[h]] == c, guess = predicted[h] == c;
         tp += truth && guess;
         fp += !truth && guess;
         fn += truth && !guess;
+        if (truth)
+        {
+          ownProbability += probability[static_cast<std::size_t>(c - 1)][h];
+          ++members;
+        }
       }
       f1 += 2.0 * static_cast<double>(tp) / static_cast<double>(std::max<std::size_t>(1, 2 * tp + fp + fn));
+      trueProbability += ownProbability / static_cast<double>(members); // >= 1: the class is seeded here
       ++classes;
     }
     if (classes == 0)
@@ -200,10 +213,12 @@ SliceValidation validateAcrossSlices(const std::vector<FeatureColumn>& columns, 
     }
     v.foldScores.push_back(f1 / classes);
     sum += f1 / classes;
+    trueProbabilitySum += trueProbability / classes;
     ++scored;
   }
   v.valid = scored > 0;
   v.score = scored > 0 ? sum / scored : 0.0;
+  v.trueProbability = scored > 0 ? trueProbabilitySum / scored : 0.0;
   return v;
 }
 
