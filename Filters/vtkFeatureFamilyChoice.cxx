@@ -79,6 +79,11 @@ void vtkFeatureFamilyChoice::AddFieldData(vtkFieldData* fd) const
   scores->InsertNextValue(this->Result.scoreWithout);
   fd->RemoveArray("AutoFeatureScores");
   fd->AddArray(scores);
+  vtkNew<vtkDoubleArray> confidence;
+  confidence->SetName("AutoFeatureConfidence");
+  confidence->InsertNextValue(this->Result.confidenceWithout);
+  fd->RemoveArray("AutoFeatureConfidence");
+  fd->AddArray(confidence);
   fd->RemoveArray("AutoLevelResolution");
   if (this->Options.chooseResolution && this->KeepsCSC())
   {

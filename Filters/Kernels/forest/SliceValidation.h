@@ -45,6 +45,12 @@ struct SliceValidation
   bool valid = false;             // false: no two runs of seeded slices, nothing was validated
   double score = 0.0;             // mean over folds of the mean F1 of the validated classes
   std::vector<double> foldScores; // per fold (NaN where no class could be validated)
+  // The mean probability the fold forests give the held-out seeds' own class (per fold the mean
+  // over the validated classes of their seeds' mean, then the mean over folds). The F1 saturates
+  // at 1 once every held-out seed is labelled right; this does not: on the 20 of the evaluation's
+  // 42 cases whose filter bank scored at least 0.99 it ranged 0.886-1.000 (README, "Auto with
+  // cheaper models").
+  double trueProbability = 0.0;
 };
 
 /**
