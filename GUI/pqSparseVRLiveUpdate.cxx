@@ -455,9 +455,9 @@ void pqSparseVRLiveUpdate::showPreviews(const QList<pqPipelineSource*>& forests)
   bool held = false;
   for (const auto& pair : shown)
   {
-    // (the port's data information gathered again, for what this render made: at 512^3 the
-    // status said "no coarse preview" after the first full update, which left every code; the
-    // previous update's information is the likely cause, not confirmed)
+    // (the port's data information gathered again, for what this render made: read as the
+    // previous update left it, the 512^3 session's status said "no coarse preview" for the
+    // preview on screen after the first full update; gathered again, it reports the preview)
     pqOutputPort* port = pair.second->getOutputPortFromInput();
     port->getOutputPortProxy()->InvalidateDataInformation();
     held = fieldValue(port->getSource(), "PreviewStride", 0.0, 1) >= 2 || held;
