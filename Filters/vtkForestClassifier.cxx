@@ -222,8 +222,6 @@ sparsevr::Extent streamTarget(const sparsevr::Extent& whole, vtkInformation* out
   return asked.empty() ? whole : asked;
 }
 
-
-
 // This rank's output piece on N ranks.
 sparsevr::Extent rankPiece(const sparsevr::Extent& whole, vtkInformation* outInfo)
 {
